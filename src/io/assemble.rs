@@ -1,0 +1,404 @@
+//! Decoding a [`RawStore`] into a [`Recording`]: scans become frames, poses are
+//! interpolated at each scan's stamp, mounts come from `/tf_static`, sonar
+//! readings are attached to the frame they belong to, the world is parsed.
+
+use std::path::Path;
+
+use super::IoError;
+use super::ros::{
+    LaserScanMsg, OdometryMsg, PoseWithCovarianceStampedMsg, RangeMsg, RangeWithVarianceMsg,
+    RosType, TfMessageMsg, decode_cdr, range_has_variance,
+};
+use crate::geom::Pose2;
+use crate::record::{
+    Frame, PoseTrack, RawChannel, RawStore, Recording, Scan, SonarMount, SonarReading, World,
+};
+
+/// Which topics to use; `None` means the defaults of the spec.
+#[derive(Debug, Clone, Default)]
+pub struct TopicChoice {
+    /// Scan topic (default `/scan`, else the first `LaserScan` channel).
+    pub scan: Option<String>,
+    /// Pose topic (default: `/ground_truth/odom`, `/pose`, `/odom`, in this order).
+    pub pose: Option<String>,
+}
+
+/// Default pose sources, in the order of the spec.
+pub const POSE_TOPICS: [&str; 3] = ["/ground_truth/odom", "/pose", "/odom"];
+
+/// The world channel.
+pub const WORLD_TOPIC: &str = "/ground_truth/world";
+
+/// How long a sonar reading stays "of that moment" before a scan (ns).
+const SONAR_MAX_AGE_NS: i64 = 500_000_000;
+
+fn ros_type(c: &RawChannel) -> Option<RosType> {
+    (c.message_encoding == "cdr")
+        .then(|| RosType::from_schema_name(&c.schema_name))
+        .flatten()
+}
+
+/// Builds the recording. Messages that do not decode are skipped with a warning
+/// naming the topic and what is wrong (at most a few per topic, then a count).
+pub fn assemble(
+    raw: RawStore,
+    path: &Path,
+    topics: &TopicChoice,
+    mut warnings: Vec<String>,
+) -> Result<Recording, IoError> {
+    let name = path.display().to_string();
+    let mut problems = ProblemLog::new(&name);
+    let scan_channel = choose_scan_channel(&raw, path, topics)?;
+    let pose_channel = choose_pose_channel(&raw, path, topics)?;
+
+    let track = match pose_channel {
+        Some(c) => decode_poses(&raw, c, &mut problems),
+        None => PoseTrack::default(),
+    };
+    let (laser_mount, sonar_mounts) = decode_mounts(&raw, &mut problems);
+    let mut sonar = decode_sonar(&raw, &mut problems);
+    sonar.sort_by_key(|r| r.stamp_ns);
+
+    let mut frames = Vec::new();
+    let topic = &raw.channels[scan_channel].topic;
+    for m in raw.messages_of(scan_channel) {
+        let msg: LaserScanMsg = match decode_cdr(&m.data) {
+            Ok(msg) => msg,
+            Err(e) => {
+                problems.push(topic, m.log_time, &e.to_string());
+                continue;
+            }
+        };
+        match scan_from_msg(msg) {
+            Ok((stamp_ns, scan)) => frames.push(Frame {
+                stamp_ns,
+                scan,
+                pose: None,
+                sonar: Vec::new(),
+            }),
+            Err(why) => problems.push(topic, m.log_time, &why),
+        }
+    }
+    frames.sort_by_key(|f| f.stamp_ns);
+    for f in &mut frames {
+        f.pose = track.at(f.stamp_ns);
+        f.sonar = sonar_of_moment(&sonar, f.stamp_ns);
+    }
+    if pose_channel.is_some() && !frames.is_empty() {
+        let without = frames.iter().filter(|f| f.pose.is_none()).count();
+        if without > 0 {
+            warnings.push(format!(
+                "{name}: {without} of {} scans lie outside the pose stream and have no pose",
+                frames.len()
+            ));
+        }
+    }
+
+    let world = decode_world(&raw, path)?;
+    warnings.extend(problems.finish());
+    Ok(Recording {
+        source: name,
+        frames,
+        scan_topic: topic.clone(),
+        pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
+        laser_mount,
+        sonar_mounts,
+        world,
+        raw,
+        warnings,
+    })
+}
+
+fn topic_list(raw: &RawStore) -> String {
+    let t: Vec<&str> = raw.channels.iter().map(|c| c.topic.as_str()).collect();
+    if t.is_empty() {
+        "none".into()
+    } else {
+        t.join(", ")
+    }
+}
+
+fn choose_scan_channel(
+    raw: &RawStore,
+    path: &Path,
+    topics: &TopicChoice,
+) -> Result<usize, IoError> {
+    let is_scan = |c: &RawChannel| ros_type(c) == Some(RosType::LaserScan);
+    if let Some(t) = &topics.scan {
+        let i = raw.channel_by_topic(t).ok_or_else(|| IoError::Topic {
+            path: path.to_path_buf(),
+            topic: t.clone(),
+            problem: format!("not in the file (topics: {})", topic_list(raw)),
+        })?;
+        if !is_scan(&raw.channels[i]) {
+            return Err(IoError::Topic {
+                path: path.to_path_buf(),
+                topic: t.clone(),
+                problem: format!(
+                    "is {} ({}), not sensor_msgs/msg/LaserScan (cdr)",
+                    raw.channels[i].schema_name, raw.channels[i].message_encoding
+                ),
+            });
+        }
+        return Ok(i);
+    }
+    raw.channel_by_topic("/scan")
+        .filter(|&i| is_scan(&raw.channels[i]))
+        .or_else(|| raw.channels.iter().position(is_scan))
+        .ok_or_else(|| IoError::NoScanTopic {
+            path: path.to_path_buf(),
+            topics: topic_list(raw),
+        })
+}
+
+fn is_pose_type(c: &RawChannel) -> bool {
+    matches!(
+        ros_type(c),
+        Some(RosType::Odometry | RosType::PoseWithCovarianceStamped)
+    )
+}
+
+fn choose_pose_channel(
+    raw: &RawStore,
+    path: &Path,
+    topics: &TopicChoice,
+) -> Result<Option<usize>, IoError> {
+    if let Some(t) = &topics.pose {
+        let i = raw.channel_by_topic(t).ok_or_else(|| IoError::Topic {
+            path: path.to_path_buf(),
+            topic: t.clone(),
+            problem: format!("not in the file (topics: {})", topic_list(raw)),
+        })?;
+        if !is_pose_type(&raw.channels[i]) {
+            return Err(IoError::Topic {
+                path: path.to_path_buf(),
+                topic: t.clone(),
+                problem: format!(
+                    "is {}, not nav_msgs/msg/Odometry or geometry_msgs/msg/PoseWithCovarianceStamped",
+                    raw.channels[i].schema_name
+                ),
+            });
+        }
+        return Ok(Some(i));
+    }
+    Ok(POSE_TOPICS.iter().find_map(|t| {
+        raw.channel_by_topic(t)
+            .filter(|&i| is_pose_type(&raw.channels[i]) && raw.count_of(i) > 0)
+    }))
+}
+
+fn decode_poses(raw: &RawStore, channel: usize, problems: &mut ProblemLog) -> PoseTrack {
+    let c = &raw.channels[channel];
+    let ty = ros_type(c);
+    let mut samples = Vec::new();
+    for m in raw.messages_of(channel) {
+        let decoded = match ty {
+            Some(RosType::Odometry) => decode_cdr::<OdometryMsg>(&m.data)
+                .map(|o| (o.header.stamp.to_ns(), o.pose.pose.to_pose2())),
+            _ => decode_cdr::<PoseWithCovarianceStampedMsg>(&m.data)
+                .map(|o| (o.header.stamp.to_ns(), o.pose.pose.to_pose2())),
+        };
+        match decoded {
+            Ok((t, p)) if p.is_finite() => samples.push((t, p)),
+            Ok(_) => problems.push(&c.topic, m.log_time, "non-finite pose"),
+            Err(e) => problems.push(&c.topic, m.log_time, &e.to_string()),
+        }
+    }
+    PoseTrack::new(samples)
+}
+
+fn decode_mounts(raw: &RawStore, problems: &mut ProblemLog) -> (Pose2, Vec<SonarMount>) {
+    let mut laser = Pose2::IDENTITY;
+    let mut sonars: Vec<SonarMount> = Vec::new();
+    let Some(c) = raw.channel_by_topic("/tf_static") else {
+        return (laser, sonars);
+    };
+    if ros_type(&raw.channels[c]) != Some(RosType::TfMessage) {
+        return (laser, sonars);
+    }
+    for m in raw.messages_of(c) {
+        let tf: TfMessageMsg = match decode_cdr(&m.data) {
+            Ok(tf) => tf,
+            Err(e) => {
+                problems.push("/tf_static", m.log_time, &e.to_string());
+                continue;
+            }
+        };
+        for t in tf.transforms {
+            let pose = Pose2::new(
+                t.transform.translation.x,
+                t.transform.translation.y,
+                t.transform.rotation.yaw(),
+            );
+            if !pose.is_finite() {
+                problems.push("/tf_static", m.log_time, "non-finite transform");
+                continue;
+            }
+            if t.child_frame_id == "laser" {
+                laser = pose;
+            } else if t.child_frame_id.starts_with("sonar") {
+                sonars.retain(|s| s.frame_id != t.child_frame_id);
+                sonars.push(SonarMount {
+                    frame_id: t.child_frame_id,
+                    pose,
+                });
+            }
+        }
+    }
+    (laser, sonars)
+}
+
+fn decode_sonar(raw: &RawStore, problems: &mut ProblemLog) -> Vec<SonarReading> {
+    let mut out = Vec::new();
+    for (ci, c) in raw.channels.iter().enumerate() {
+        if ros_type(c) != Some(RosType::Range) {
+            continue;
+        }
+        let with_variance = range_has_variance(&c.schema_data);
+        for m in raw.messages_of(ci) {
+            let decoded = if with_variance {
+                decode_cdr::<RangeWithVarianceMsg>(&m.data).map(|r| RangeMsg {
+                    header: r.header,
+                    radiation_type: r.radiation_type,
+                    field_of_view: r.field_of_view,
+                    min_range: r.min_range,
+                    max_range: r.max_range,
+                    range: r.range,
+                })
+            } else {
+                decode_cdr::<RangeMsg>(&m.data)
+            };
+            match decoded {
+                Ok(r) => out.push(SonarReading {
+                    topic: c.topic.clone(),
+                    stamp_ns: r.header.stamp.to_ns(),
+                    frame_id: r.header.frame_id,
+                    field_of_view: r.field_of_view,
+                    min_range: r.min_range,
+                    max_range: r.max_range,
+                    range: r.range,
+                }),
+                Err(e) => problems.push(&c.topic, m.log_time, &e.to_string()),
+            }
+        }
+    }
+    out
+}
+
+/// The latest reading per sonar topic at or before `t`, not older than half a second.
+fn sonar_of_moment(sorted: &[SonarReading], t: i64) -> Vec<SonarReading> {
+    let end = sorted.partition_point(|r| r.stamp_ns <= t);
+    let start = sorted[..end].partition_point(|r| r.stamp_ns < t - SONAR_MAX_AGE_NS);
+    let mut latest: Vec<SonarReading> = Vec::new();
+    for r in sorted[start..end].iter().rev() {
+        if !latest.iter().any(|l| l.topic == r.topic) {
+            latest.push(r.clone());
+        }
+    }
+    latest.sort_by(|a, b| a.topic.cmp(&b.topic));
+    latest
+}
+
+fn decode_world(raw: &RawStore, path: &Path) -> Result<Option<World>, IoError> {
+    let Some(c) = raw.channel_by_topic(WORLD_TOPIC) else {
+        return Ok(None);
+    };
+    let Some(m) = raw.messages_of(c).last() else {
+        return Ok(None);
+    };
+    World::from_json_slice(&m.data)
+        .map(Some)
+        .map_err(|source| IoError::World {
+            path: path.join(WORLD_TOPIC.trim_start_matches('/')),
+            source,
+        })
+}
+
+/// Turns a decoded message into a scan, or says why it cannot be used.
+fn scan_from_msg(msg: LaserScanMsg) -> Result<(i64, Scan), String> {
+    if !msg.angle_increment.is_finite() || msg.angle_increment == 0.0 {
+        return Err(format!(
+            "angle_increment is {} (must be finite and non-zero)",
+            msg.angle_increment
+        ));
+    }
+    if !msg.angle_min.is_finite() {
+        return Err(format!("angle_min is {}", msg.angle_min));
+    }
+    if !msg.intensities.is_empty() && msg.intensities.len() != msg.ranges.len() {
+        return Err(format!(
+            "{} intensities for {} ranges (must be equal or empty)",
+            msg.intensities.len(),
+            msg.ranges.len()
+        ));
+    }
+    Ok((
+        msg.header.stamp.to_ns(),
+        Scan {
+            frame_id: msg.header.frame_id,
+            angle_min: msg.angle_min,
+            angle_increment: msg.angle_increment,
+            time_increment: if msg.time_increment.is_finite() {
+                msg.time_increment
+            } else {
+                0.0
+            },
+            scan_time: msg.scan_time,
+            range_min: msg.range_min,
+            range_max: msg.range_max,
+            ranges: msg.ranges,
+            intensities: msg.intensities,
+        },
+    ))
+}
+
+/// Collects per-message problems; reports the first few per topic in full, then counts.
+struct ProblemLog {
+    file: String,
+    lines: Vec<String>,
+    counts: Vec<(String, usize)>,
+}
+
+impl ProblemLog {
+    const SHOWN_PER_TOPIC: usize = 3;
+
+    fn new(file: &str) -> Self {
+        Self {
+            file: file.to_string(),
+            lines: Vec::new(),
+            counts: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, topic: &str, log_time: u64, what: &str) {
+        let n = match self.counts.iter_mut().find(|(t, _)| t == topic) {
+            Some((_, n)) => {
+                *n += 1;
+                *n
+            }
+            None => {
+                self.counts.push((topic.to_string(), 1));
+                1
+            }
+        };
+        if n <= Self::SHOWN_PER_TOPIC {
+            self.lines.push(format!(
+                "{}: topic {topic}: message at log time {:.3} s skipped: {what}",
+                self.file,
+                log_time as f64 * 1e-9
+            ));
+        }
+    }
+
+    fn finish(mut self) -> Vec<String> {
+        for (topic, n) in &self.counts {
+            if *n > Self::SHOWN_PER_TOPIC {
+                self.lines.push(format!(
+                    "{}: topic {topic}: {n} messages skipped in all",
+                    self.file
+                ));
+            }
+        }
+        self.lines
+    }
+}

@@ -1,0 +1,75 @@
+//! Writing a [`RawStore`] as an MCAP file (profile `ros2`, zstd chunks, with a
+//! summary). Every message is written with the bytes it has, so channels that
+//! nobody changed pass through byte for byte. The file is written next to its
+//! destination under a temporary name and renamed when complete, so a failed
+//! write never leaves a half-written file where the output should be.
+
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+use mcap::records::MessageHeader;
+use mcap::{Compression, WriteOptions, Writer};
+
+use super::IoError;
+use crate::record::RawStore;
+
+/// Writes `store` to `path` atomically.
+pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
+    let fail = |what: String| IoError::Write {
+        path: path.to_path_buf(),
+        what,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let tmp = tempfile::Builder::new()
+        .prefix(".mirrorscope-")
+        .suffix(".mcap.tmp")
+        .tempfile_in(dir)
+        .map_err(|e| IoError::os(dir, e))?;
+    {
+        let file = tmp
+            .as_file()
+            .try_clone()
+            .map_err(|e| IoError::os(path, e))?;
+        let mut writer = WriteOptions::new()
+            .profile("ros2")
+            .library(concat!("mirrorscope ", env!("CARGO_PKG_VERSION")))
+            .compression(Some(Compression::Zstd))
+            .create(BufWriter::new(file))
+            .map_err(|e| fail(e.to_string()))?;
+        write_store(&mut writer, store).map_err(|e| fail(e.to_string()))?;
+        writer.finish().map_err(|e| fail(e.to_string()))?;
+        let mut inner = writer.into_inner();
+        inner.flush().map_err(|e| IoError::os(path, e))?;
+    }
+    tmp.as_file().sync_all().map_err(|e| IoError::os(path, e))?;
+    tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
+    Ok(())
+}
+
+fn write_store<W: std::io::Write + std::io::Seek>(
+    writer: &mut Writer<W>,
+    store: &RawStore,
+) -> mcap::McapResult<()> {
+    let mut ids = Vec::with_capacity(store.channels.len());
+    for c in &store.channels {
+        let schema_id = if c.schema_name.is_empty() && c.schema_data.is_empty() {
+            0
+        } else {
+            writer.add_schema(&c.schema_name, &c.schema_encoding, &c.schema_data)?
+        };
+        ids.push(writer.add_channel(schema_id, &c.topic, &c.message_encoding, &c.metadata)?);
+    }
+    for m in &store.messages {
+        let header = MessageHeader {
+            channel_id: ids[m.channel],
+            sequence: m.sequence,
+            log_time: m.log_time,
+            publish_time: m.publish_time,
+        };
+        writer.write_to_known_channel(&header, &m.data)?;
+    }
+    Ok(())
+}

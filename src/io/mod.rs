@@ -1,0 +1,86 @@
+//! Everything that touches files: MCAP recordings (read and write), CARMEN
+//! logs, world files. Nothing else in the crate opens a file.
+
+mod assemble;
+mod carmen;
+mod error;
+mod mcap_read;
+mod mcap_write;
+pub mod ros;
+
+pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
+pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
+pub use error::IoError;
+pub use mcap_read::{RawRead, read_mcap_bytes};
+pub use mcap_write::write_mcap;
+
+use std::path::Path;
+
+use crate::record::{Recording, World};
+
+/// The kinds of file mirrorscope opens.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// An MCAP recording.
+    Mcap,
+    /// A CARMEN log (`.log` or `.log.gz`).
+    Carmen,
+}
+
+impl FileKind {
+    /// Guesses from the name: `.log` and `.log.gz` are CARMEN, anything else MCAP.
+    pub fn of(path: &Path) -> FileKind {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().to_lowercase())
+            .unwrap_or_default();
+        if name.ends_with(".log") || name.ends_with(".log.gz") {
+            FileKind::Carmen
+        } else {
+            FileKind::Mcap
+        }
+    }
+}
+
+/// Reads the raw messages of a file of either kind (memory-mapped for MCAP).
+pub fn read_raw(path: &Path, progress: &dyn Fn(f32)) -> Result<RawRead, IoError> {
+    match FileKind::of(path) {
+        FileKind::Carmen => {
+            let log = read_carmen_file(path)?;
+            progress(0.5);
+            Ok(RawRead {
+                store: log.to_raw_store(),
+                warnings: log.warnings,
+            })
+        }
+        FileKind::Mcap => {
+            let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
+            // SAFETY: the map is only read; a file changed underneath us by another
+            // process could give garbage bytes, which the reader treats as corrupt
+            // data (every length is checked), never as memory to trust.
+            let map = unsafe { memmap2::Mmap::map(&file) }.map_err(|e| IoError::os(path, e))?;
+            read_mcap_bytes(&map, path, progress)
+        }
+    }
+}
+
+/// Reads a recording (MCAP or CARMEN) and builds its frames.
+pub fn read_recording(
+    path: &Path,
+    topics: &TopicChoice,
+    progress: &dyn Fn(f32),
+) -> Result<Recording, IoError> {
+    let raw = read_raw(path, progress)?;
+    let recording = assemble(raw.store, path, topics, raw.warnings)?;
+    progress(1.0);
+    Ok(recording)
+}
+
+/// Loads a world file (TOML).
+pub fn read_world_file(path: &Path) -> Result<World, IoError> {
+    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
+    World::from_toml_str(&text).map_err(|source| IoError::World {
+        path: path.to_path_buf(),
+        source,
+    })
+}

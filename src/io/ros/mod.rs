@@ -1,0 +1,13 @@
+//! ROS 2 messages mirrorscope reads and writes, and their CDR encoding.
+//!
+//! Decoding is by schema name; variants that differ between ROS 2 releases are
+//! told apart by the schema text (e.g. `sensor_msgs/msg/Range` gained
+//! `variance` in Jazzy).
+
+mod cdr;
+mod messages;
+mod schemas;
+
+pub use cdr::{CdrError, decode_cdr, encode_cdr};
+pub use messages::*;
+pub use schemas::{RosType, range_has_variance, schema_text};

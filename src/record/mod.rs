@@ -1,0 +1,91 @@
+//! The in-memory recording every stage reads: frames in time order, each a
+//! laser scan with the robot's pose at that moment, plus the laser mount, the
+//! sonar readings, the world when one travels with the data, and every raw
+//! message so that a writer can pass untouched channels through byte for byte.
+
+mod pose_track;
+mod raw;
+mod scan;
+mod sonar;
+mod world;
+
+pub use pose_track::PoseTrack;
+pub use raw::{RawChannel, RawMessage, RawStore};
+pub use scan::Scan;
+pub use sonar::{SonarMount, SonarReading};
+pub use world::{Material, Segment, World, WorldError};
+
+use crate::geom::Pose2;
+
+/// One laser sweep and what was known at its moment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// The scan's `header.stamp`, nanoseconds since the epoch.
+    pub stamp_ns: i64,
+    /// The sweep itself.
+    pub scan: Scan,
+    /// Pose of `base_link` in `map` at `stamp_ns`; `None` when the stamp lies
+    /// outside the pose stream (the scan is then shown in the sensor frame).
+    pub pose: Option<Pose2>,
+    /// The latest reading of each sonar at or before `stamp_ns` (at most one per sonar).
+    pub sonar: Vec<SonarReading>,
+}
+
+/// A whole recording, ready for the pipeline.
+#[derive(Debug, Clone, Default)]
+pub struct Recording {
+    /// Where it came from (a file name), used in messages.
+    pub source: String,
+    /// Frames sorted by `stamp_ns`.
+    pub frames: Vec<Frame>,
+    /// Topic the scans came from.
+    pub scan_topic: String,
+    /// Topic the poses came from, if any.
+    pub pose_topic: Option<String>,
+    /// `base_link` -> laser, from `/tf_static` (identity when absent).
+    pub laser_mount: Pose2,
+    /// `base_link` -> `sonar_<k>` mounts, from `/tf_static`.
+    pub sonar_mounts: Vec<SonarMount>,
+    /// The world, when the recording carries one.
+    pub world: Option<World>,
+    /// Every message of the source, by channel, for pass-through.
+    pub raw: RawStore,
+    /// Things that were wrong with the input but did not stop loading.
+    pub warnings: Vec<String>,
+}
+
+impl Recording {
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// Whether the recording has no frames.
+    pub fn is_empty(&self) -> bool {
+        self.frames.is_empty()
+    }
+
+    /// Pose of the laser in `map` for frame `i` (robot pose composed with the mount).
+    pub fn laser_pose(&self, i: usize) -> Option<Pose2> {
+        let pose = self.frames.get(i)?.pose?;
+        Some(pose.compose(&self.laser_mount))
+    }
+
+    /// Seconds from the first frame to frame `i`.
+    pub fn seconds_since_start(&self, i: usize) -> f64 {
+        match (self.frames.first(), self.frames.get(i)) {
+            (Some(first), Some(f)) => (f.stamp_ns - first.stamp_ns) as f64 * 1e-9,
+            _ => 0.0,
+        }
+    }
+
+    /// Duration from the first to the last frame, seconds.
+    pub fn duration_s(&self) -> f64 {
+        self.seconds_since_start(self.frames.len().saturating_sub(1))
+    }
+
+    /// Number of frames that have a pose.
+    pub fn frames_with_pose(&self) -> usize {
+        self.frames.iter().filter(|f| f.pose.is_some()).count()
+    }
+}

@@ -1,0 +1,122 @@
+//! One laser sweep, as in `sensor_msgs/msg/LaserScan`.
+
+use crate::geom::Point2;
+
+/// A laser sweep in the laser frame.
+///
+/// Beam `i` points at `angle_min + i * angle_increment` and was measured at
+/// `stamp + i * time_increment`. `intensities` is either empty or as long as
+/// `ranges` (the reader checks this).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Scan {
+    /// `header.frame_id` of the scan.
+    pub frame_id: String,
+    /// Angle of beam 0, radians.
+    pub angle_min: f32,
+    /// Angle between consecutive beams, radians (non-zero, finite).
+    pub angle_increment: f32,
+    /// Time between consecutive beams, seconds.
+    pub time_increment: f32,
+    /// Time between scans, seconds.
+    pub scan_time: f32,
+    /// Shortest valid range, metres.
+    pub range_min: f32,
+    /// Longest valid range, metres.
+    pub range_max: f32,
+    /// Ranges in metres; see [`Scan::is_return`] for what counts as a return.
+    pub ranges: Vec<f32>,
+    /// Intensities (8-bit scale expected, 0-255), or empty.
+    pub intensities: Vec<f32>,
+}
+
+impl Scan {
+    /// Number of beams.
+    pub fn len(&self) -> usize {
+        self.ranges.len()
+    }
+
+    /// Whether the scan has no beams.
+    pub fn is_empty(&self) -> bool {
+        self.ranges.is_empty()
+    }
+
+    /// Angle of beam `i` in the laser frame, radians.
+    pub fn beam_angle(&self, i: usize) -> f64 {
+        self.angle_min as f64 + i as f64 * self.angle_increment as f64
+    }
+
+    /// Time of beam `i` relative to the scan's stamp, seconds.
+    pub fn beam_time(&self, i: usize) -> f64 {
+        i as f64 * self.time_increment as f64
+    }
+
+    /// Whether beam `i` returned: finite and within `[range_min, range_max]`.
+    pub fn is_return(&self, i: usize) -> bool {
+        match self.ranges.get(i) {
+            Some(&r) => r.is_finite() && r >= self.range_min && r <= self.range_max,
+            None => false,
+        }
+    }
+
+    /// Intensity of beam `i`, if the scan has intensities.
+    pub fn intensity(&self, i: usize) -> Option<f32> {
+        self.intensities.get(i).copied()
+    }
+
+    /// Whether the scan carries intensities.
+    pub fn has_intensities(&self) -> bool {
+        !self.intensities.is_empty()
+    }
+
+    /// The end point of beam `i` in the laser frame, when it returned.
+    pub fn point(&self, i: usize) -> Option<Point2> {
+        if !self.is_return(i) {
+            return None;
+        }
+        let r = self.ranges[i] as f64;
+        let (s, c) = self.beam_angle(i).sin_cos();
+        Some([r * c, r * s])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scan(ranges: Vec<f32>) -> Scan {
+        Scan {
+            angle_min: -std::f32::consts::FRAC_PI_2,
+            angle_increment: std::f32::consts::FRAC_PI_2,
+            range_min: 0.1,
+            range_max: 10.0,
+            ranges,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn no_return_rules() {
+        let s = scan(vec![
+            f32::NAN,
+            f32::INFINITY,
+            0.05,
+            10.5,
+            3.0,
+            f32::NEG_INFINITY,
+        ]);
+        let returns: Vec<bool> = (0..7).map(|i| s.is_return(i)).collect();
+        assert_eq!(returns, [false, false, false, false, true, false, false]);
+    }
+
+    #[test]
+    fn beam_points_by_hand() {
+        let s = scan(vec![2.0, 1.0, 3.0]);
+        // beam 0 at -90 deg, beam 1 at 0 deg, beam 2 at +90 deg
+        let p0 = s.point(0).unwrap();
+        let p1 = s.point(1).unwrap();
+        let p2 = s.point(2).unwrap();
+        assert!(p0[0].abs() < 1e-6 && (p0[1] + 2.0).abs() < 1e-6);
+        assert!((p1[0] - 1.0).abs() < 1e-6 && p1[1].abs() < 1e-6);
+        assert!(p2[0].abs() < 1e-6 && (p2[1] - 3.0).abs() < 1e-6);
+    }
+}

@@ -1,1 +1,51 @@
-//! placeholder
+//! The desktop GUI (eframe + wgpu). It only paints what `view` builds from
+//! the `pipeline`; it computes nothing about the data itself.
+
+mod legend_panel;
+mod loader;
+mod map_view;
+mod paint;
+mod side_panel;
+mod timeline;
+mod top_bar;
+mod viewer;
+
+pub use loader::{LoadState, Loader};
+pub use map_view::{Hover, MapView};
+pub use timeline::Timeline;
+pub use viewer::Viewer;
+
+use std::path::PathBuf;
+
+/// The window title.
+pub const TITLE: &str = "mirrorscope";
+
+/// Opens the GUI on `path` and returns when the window closes.
+pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title(TITLE)
+            .with_inner_size([1280.0, 800.0])
+            .with_drag_and_drop(true),
+        ..Default::default()
+    };
+    eframe::run_native(
+        TITLE,
+        options,
+        Box::new(move |cc| {
+            let mut viewer = Viewer::new();
+            viewer.open(path, &cc.egui_ctx);
+            Ok(Box::new(MirrorscopeApp { viewer }))
+        }),
+    )
+}
+
+struct MirrorscopeApp {
+    viewer: Viewer,
+}
+
+impl eframe::App for MirrorscopeApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.viewer.ui(ui);
+    }
+}

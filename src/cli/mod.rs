@@ -1,1 +1,134 @@
-//! placeholder
+//! The command line (../shared/spec/cli.md). The only module that prints.
+
+mod info;
+mod progress;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use clap::{Parser, Subcommand};
+
+use crate::io::{FileKind, TopicChoice, read_recording, write_mcap};
+
+/// See and fix what mirrors and windows do to a 2D LiDAR.
+///
+/// Without a command, opens the GUI on the bundled default recording.
+#[derive(Debug, Parser)]
+#[command(name = "mirrorscope", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do (default: open the GUI on the bundled recording).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// Topic choices shared by the commands that read recordings.
+#[derive(Debug, Clone, clap::Args, Default)]
+pub struct TopicArgs {
+    /// Scan topic (default `/scan`, else the first sensor_msgs/msg/LaserScan channel).
+    #[arg(long, value_name = "TOPIC")]
+    pub scan_topic: Option<String>,
+    /// Pose topic (default: /ground_truth/odom, /pose, /odom, the first present).
+    #[arg(long, value_name = "TOPIC")]
+    pub pose_topic: Option<String>,
+}
+
+impl TopicArgs {
+    fn choice(&self) -> TopicChoice {
+        TopicChoice {
+            scan: self.scan_topic.clone(),
+            pose: self.pose_topic.clone(),
+        }
+    }
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Open the GUI on FILE (MCAP, or CARMEN .log/.log.gz); the bundled recording without FILE.
+    View {
+        /// The recording.
+        file: Option<PathBuf>,
+    },
+    /// Topics, message counts, duration, frames with a pose, beams per scan, intensities.
+    Info {
+        /// The recording (MCAP, or CARMEN .log/.log.gz).
+        file: PathBuf,
+        /// Print JSON instead of text.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        topics: TopicArgs,
+    },
+    /// Convert a CARMEN log (.log or .log.gz) to an MCAP recording.
+    Import {
+        /// The CARMEN log.
+        file: PathBuf,
+        /// Where to write the recording (written to a temporary file, then renamed).
+        #[arg(long, value_name = "OUT.mcap")]
+        out: PathBuf,
+    },
+}
+
+/// The recording the GUI opens when none is given.
+pub fn bundled_recording() -> PathBuf {
+    let built_in = Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/intel.mcap");
+    if built_in.exists() {
+        return built_in;
+    }
+    // A relocated binary: look next to it and in the working directory.
+    let beside_exe = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent().map(|d| d.join("recordings/intel.mcap")));
+    beside_exe
+        .filter(|p| p.exists())
+        .unwrap_or_else(|| PathBuf::from("recordings/intel.mcap"))
+}
+
+/// Runs the command line; errors are user errors (exit 1).
+pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    match cli.command {
+        None => view(None),
+        Some(Command::View { file }) => view(file),
+        Some(Command::Info { file, json, topics }) => {
+            let rec = load(&file, &topics.choice())?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&info::summary(&rec))?);
+            } else {
+                print!("{}", info::text(&rec));
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Import { file, out }) => {
+            if FileKind::of(&file) != FileKind::Carmen {
+                bail!("{}: import takes a CARMEN log (.log or .log.gz)", file.display());
+            }
+            let rec = load(&file, &TopicChoice::default())?;
+            write_mcap(&rec.raw, &out)?;
+            eprintln!(
+                "wrote {}: {} scans, {} with a pose, {} messages",
+                out.display(),
+                rec.len(),
+                rec.frames_with_pose(),
+                rec.raw.messages.len()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn load(file: &Path, topics: &TopicChoice) -> anyhow::Result<crate::record::Recording> {
+    let bar = progress::bar(&format!("reading {}", file.display()));
+    let rec = read_recording(file, topics, &|f| bar.set_position((f * 1000.0) as u64))?;
+    bar.finish_and_clear();
+    for w in &rec.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(rec)
+}
+
+fn view(file: Option<PathBuf>) -> anyhow::Result<ExitCode> {
+    let path = file.unwrap_or_else(bundled_recording);
+    crate::app::run_gui(path).context("the GUI could not start (is there a display?)")?;
+    Ok(ExitCode::SUCCESS)
+}

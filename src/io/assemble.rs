@@ -308,9 +308,9 @@ fn decode_world(raw: &RawStore, path: &Path) -> Result<Option<World>, IoError> {
     };
     World::from_json_slice(&m.data)
         .map(Some)
-        .map_err(|source| IoError::World {
+        .map_err(|problem| IoError::World {
             path: path.join(WORLD_TOPIC.trim_start_matches('/')),
-            source,
+            problem,
         })
 }
 

@@ -8,12 +8,12 @@ use crate::record::WorldError;
 #[derive(Debug, thiserror::Error)]
 pub enum IoError {
     /// The OS refused (missing file, permissions, disk full).
-    #[error("{path}: {source}")]
+    #[error("{path}: {cause}")]
     Os {
         /// The file.
         path: PathBuf,
-        /// What the OS said.
-        source: std::io::Error,
+        /// What the OS said (part of the message, so not chained again).
+        cause: std::io::Error,
     },
     /// The bytes are not an MCAP file.
     #[error("{path}: not an MCAP file (no MCAP magic at the start)")]
@@ -68,12 +68,12 @@ pub enum IoError {
         problem: String,
     },
     /// A world description is invalid.
-    #[error("{path}: {source}")]
+    #[error("{path}: {problem}")]
     World {
         /// The file (or file and channel).
         path: PathBuf,
         /// What is wrong.
-        source: WorldError,
+        problem: WorldError,
     },
     /// Writing failed.
     #[error("{path}: cannot write: {what}")]
@@ -86,10 +86,10 @@ pub enum IoError {
 }
 
 impl IoError {
-    pub(crate) fn os(path: &std::path::Path, source: std::io::Error) -> Self {
+    pub(crate) fn os(path: &std::path::Path, cause: std::io::Error) -> Self {
         IoError::Os {
             path: path.to_path_buf(),
-            source,
+            cause,
         }
     }
 }

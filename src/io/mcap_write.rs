@@ -27,7 +27,13 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
         .prefix(".mirrorscope-")
         .suffix(".mcap.tmp")
         .tempfile_in(dir)
-        .map_err(|e| IoError::os(dir, e))?;
+        .map_err(|e| {
+            fail(format!(
+                "cannot create a file in {}: {}",
+                dir.display(),
+                std::io::Error::from(e.kind())
+            ))
+        })?;
     {
         let file = tmp
             .as_file()
@@ -45,6 +51,13 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
         inner.flush().map_err(|e| IoError::os(path, e))?;
     }
     tmp.as_file().sync_all().map_err(|e| IoError::os(path, e))?;
+    // Temporary files are private (0600); a recording is an ordinary file.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::Permissions::from_mode(0o644);
+        tmp.as_file().set_permissions(mode).map_err(|e| IoError::os(path, e))?;
+    }
     tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
     Ok(())
 }

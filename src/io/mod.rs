@@ -79,8 +79,8 @@ pub fn read_recording(
 /// Loads a world file (TOML).
 pub fn read_world_file(path: &Path) -> Result<World, IoError> {
     let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
-    World::from_toml_str(&text).map_err(|source| IoError::World {
+    World::from_toml_str(&text).map_err(|problem| IoError::World {
         path: path.to_path_buf(),
-        source,
+        problem,
     })
 }

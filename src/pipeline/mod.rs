@@ -1,1 +1,80 @@
-//! placeholder
+//! The pipeline answers per-frame questions about a recording and caches the
+//! answers, so the GUI and the headless renderer never compute anything
+//! themselves. (Detection, tracking, correction and mapping join here as
+//! stages when they exist.)
+
+mod frame_data;
+
+pub use frame_data::{BeamPoint, FrameData};
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+use crate::geom::Point2;
+use crate::record::Recording;
+
+/// How many frames' results are kept.
+const CACHE_FRAMES: usize = 64;
+
+/// Per-frame results over one recording.
+pub struct Pipeline {
+    recording: Arc<Recording>,
+    /// Robot position per frame (`None` without a pose), for trajectories.
+    positions: Vec<Option<Point2>>,
+    cache: Mutex<HashMap<usize, Arc<FrameData>>>,
+}
+
+impl Pipeline {
+    /// A pipeline over `recording`.
+    pub fn new(recording: Arc<Recording>) -> Self {
+        let positions = recording
+            .frames
+            .iter()
+            .map(|f| f.pose.map(|p| [p.x, p.y]))
+            .collect();
+        Self {
+            recording,
+            positions,
+            cache: Mutex::new(HashMap::new()),
+        }
+    }
+
+    /// The recording.
+    pub fn recording(&self) -> &Arc<Recording> {
+        &self.recording
+    }
+
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.recording.len()
+    }
+
+    /// Whether there are no frames.
+    pub fn is_empty(&self) -> bool {
+        self.recording.is_empty()
+    }
+
+    /// The results for frame `i` (computed once, then cached).
+    pub fn frame(&self, i: usize) -> Option<Arc<FrameData>> {
+        if i >= self.recording.len() {
+            return None;
+        }
+        // A poisoned lock only means another thread panicked mid-insert; the map is still valid.
+        let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(hit) = cache.get(&i) {
+            return Some(hit.clone());
+        }
+        let data = Arc::new(FrameData::compute(&self.recording, i));
+        if cache.len() >= CACHE_FRAMES {
+            cache.clear();
+        }
+        cache.insert(i, data.clone());
+        Some(data)
+    }
+
+    /// Robot positions of frames `0..=i` that have a pose, in order.
+    pub fn trajectory_until(&self, i: usize) -> impl Iterator<Item = Point2> + '_ {
+        let end = (i + 1).min(self.positions.len());
+        self.positions[..end].iter().flatten().copied()
+    }
+}

@@ -1,1 +1,21 @@
-//! placeholder
+//! Backend-free drawing: each layer turns pipeline answers into a list of
+//! shapes in map coordinates (metres); `app` paints them with egui, and a
+//! headless renderer can paint the very same lists.
+
+mod camera;
+mod color;
+mod draw_list;
+mod layers;
+mod legend;
+mod metric_grid;
+mod robot_layer;
+mod scan_layer;
+mod trajectory_layer;
+mod world_layer;
+
+pub use camera::Camera;
+pub use color::{Color, intensity_color, material_color};
+pub use draw_list::{DrawList, Layer, Shape};
+pub use layers::{LayerKind, LayerSet, build_frame_view};
+pub use legend::{ColorBar, Legend, LegendEntry, legend_for};
+pub use metric_grid::{ScaleBar, grid_layer, grid_step, scale_bar};

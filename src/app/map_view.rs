@@ -1,0 +1,174 @@
+//! The 2D map view: pan (drag), zoom (wheel or pinch, about the mouse), fit,
+//! metric grid, scale bar, and the beam under the mouse.
+
+use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
+
+use super::paint::{ScreenTransform, paint_layer, paint_list};
+use crate::pipeline::Pipeline;
+use crate::view::{Camera, DrawList, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step, scale_bar};
+
+/// How close (pixels) the mouse must be to a scan point to pick it.
+const PICK_RADIUS_PX: f32 = 8.0;
+
+/// The beam under the mouse.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hover {
+    /// Beam index.
+    pub index: usize,
+    /// Range, metres.
+    pub range: f32,
+    /// Intensity, if the scan has intensities.
+    pub intensity: Option<f32>,
+    /// Beam angle in the laser frame, radians.
+    pub angle: f64,
+}
+
+/// The map view's state.
+pub struct MapView {
+    /// The camera.
+    pub camera: Camera,
+    /// Fit the camera to the content at the next paint.
+    pub fit_requested: bool,
+    /// The beam under the mouse at the last paint.
+    pub hover: Option<Hover>,
+    /// The draw list of the last paint (what the headless renderer would draw).
+    pub last_list: DrawList,
+}
+
+impl Default for MapView {
+    fn default() -> Self {
+        Self {
+            camera: Camera::default(),
+            fit_requested: true,
+            hover: None,
+            last_list: DrawList::default(),
+        }
+    }
+}
+
+impl MapView {
+    /// Shows frame `frame` of `pipeline` with `layers`, filling the available space.
+    pub fn ui(&mut self, ui: &mut egui::Ui, pipeline: &Pipeline, frame: usize, layers: &LayerSet) {
+        let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
+        let rect = response.rect;
+        let size = [rect.width() as f64, rect.height() as f64];
+        painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
+        let list = build_frame_view(pipeline, frame, layers);
+
+        if self.fit_requested {
+            if let Some(b) = fit_bounds(pipeline, &list) {
+                self.camera = Camera::fit(b, size);
+            }
+            self.fit_requested = false;
+        }
+        if response.dragged() {
+            let d = response.drag_delta();
+            self.camera.pan([d.x as f64, d.y as f64]);
+        }
+        if let Some(pointer) = response.hover_pos() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = zoom as f64 * (scroll as f64 / 200.0).exp();
+            if factor != 1.0 {
+                let p = pointer - rect.min;
+                self.camera.zoom_about([p.x as f64, p.y as f64], size, factor);
+            }
+        }
+        if response.double_clicked() {
+            self.fit_requested = true;
+        }
+
+        let t = ScreenTransform { camera: self.camera, rect };
+        let painter = painter.with_clip_rect(rect);
+        if layers.shows(LayerKind::Grid) {
+            paint_layer(&painter, &t, &grid_layer(&self.camera, size));
+        }
+        paint_list(&painter, &t, &list);
+        self.paint_scale_bar(&painter, rect, ui.visuals().text_color());
+
+        self.hover = response.hover_pos().and_then(|pos| pick_beam(pipeline, frame, &t, pos));
+        if let Some(h) = &self.hover {
+            let text = hover_text(h);
+            response.on_hover_ui_at_pointer(|ui| {
+                ui.label(text);
+            });
+        }
+        self.last_list = list;
+    }
+
+    fn paint_scale_bar(&self, painter: &egui::Painter, rect: Rect, color: Color32) {
+        let bar = scale_bar(&self.camera);
+        let start = rect.left_bottom() + vec2(16.0, -16.0);
+        let end = start + vec2(bar.length_px as f32, 0.0);
+        let stroke = Stroke::new(2.0, color);
+        painter.line_segment([start, end], stroke);
+        for x in [start, end] {
+            painter.line_segment([x, x - vec2(0.0, 6.0)], stroke);
+        }
+        let grid = format_length(grid_step(self.camera.px_per_m));
+        painter.text(
+            start - vec2(0.0, 8.0),
+            Align2::LEFT_BOTTOM,
+            format!("{}   (grid {grid})", bar.label),
+            FontId::proportional(12.0),
+            color,
+        );
+    }
+}
+
+/// Metres with a unit that keeps the number readable.
+pub fn format_length(m: f64) -> String {
+    if m >= 1.0 {
+        format!("{m} m")
+    } else {
+        format!("{} cm", (m * 100.0).round())
+    }
+}
+
+/// What the tooltip says about a beam.
+pub fn hover_text(h: &Hover) -> String {
+    let intensity = h.intensity.map_or("none".to_string(), |i| format!("{i:.1}"));
+    format!(
+        "beam {}\nrange {:.3} m\nintensity {intensity}\nangle {:.2} deg",
+        h.index,
+        h.range,
+        h.angle.to_degrees()
+    )
+}
+
+/// The world and the whole trajectory when there is one, else the current frame.
+fn fit_bounds(pipeline: &Pipeline, list: &DrawList) -> Option<[[f32; 2]; 2]> {
+    let mut b = list.bounds();
+    let mut grow = |p: [f32; 2]| {
+        let r = b.get_or_insert([p, p]);
+        r[0] = [r[0][0].min(p[0]), r[0][1].min(p[1])];
+        r[1] = [r[1][0].max(p[0]), r[1][1].max(p[1])];
+    };
+    if let Some(w) = &pipeline.recording().world {
+        for s in &w.segments {
+            grow([s.from[0] as f32, s.from[1] as f32]);
+            grow([s.to[0] as f32, s.to[1] as f32]);
+        }
+    }
+    for p in pipeline.trajectory_until(usize::MAX) {
+        grow([p[0] as f32, p[1] as f32]);
+    }
+    b
+}
+
+fn pick_beam(pipeline: &Pipeline, frame: usize, t: &ScreenTransform, pos: egui::Pos2) -> Option<Hover> {
+    let data = pipeline.frame(frame)?;
+    let mut best: Option<(f32, &crate::pipeline::BeamPoint)> = None;
+    for b in &data.beams {
+        let s = t.to_screen([b.position[0] as f32, b.position[1] as f32]);
+        let d = s.distance(pos);
+        if d <= PICK_RADIUS_PX && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, b));
+        }
+    }
+    best.map(|(_, b)| Hover {
+        index: b.index,
+        range: b.range,
+        intensity: b.intensity,
+        angle: b.angle,
+    })
+}

@@ -1,0 +1,170 @@
+//! The timeline: frame slider, steps of 1 and 10, play/pause at a chosen
+//! speed, keyboard shortcuts, frame number and time.
+
+use egui::{Key, Modifiers};
+
+/// Playback speeds offered, times real time.
+pub const SPEEDS: [f64; 6] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0];
+
+/// Timeline state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Timeline {
+    /// Current frame index.
+    pub frame: usize,
+    /// Whether playback runs.
+    pub playing: bool,
+    /// Playback speed, times real time.
+    pub speed: f64,
+    /// Recording time reached by playback, seconds since the first frame.
+    play_time: f64,
+}
+
+impl Default for Timeline {
+    fn default() -> Self {
+        Self {
+            frame: 0,
+            playing: false,
+            speed: 1.0,
+            play_time: 0.0,
+        }
+    }
+}
+
+impl Timeline {
+    /// Moves by `delta` frames, clamped to `0..len`.
+    pub fn step(&mut self, delta: i64, len: usize) {
+        let last = len.saturating_sub(1) as i64;
+        self.frame = (self.frame as i64 + delta).clamp(0, last.max(0)) as usize;
+    }
+
+    /// Handles the keyboard: Left/Right step 1, Shift+Left/Right or PageUp/PageDown
+    /// step 10, Space plays or pauses, Home/End jump to the ends. Keys are left
+    /// alone while a text field has the focus.
+    pub fn handle_keys(&mut self, ctx: &egui::Context, len: usize) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let mut steps: Vec<i64> = Vec::new();
+        ctx.input_mut(|i| {
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowRight) || i.consume_key(Modifiers::NONE, Key::PageDown) {
+                steps.push(10);
+            }
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowLeft) || i.consume_key(Modifiers::NONE, Key::PageUp) {
+                steps.push(-10);
+            }
+            if i.consume_key(Modifiers::NONE, Key::ArrowRight) {
+                steps.push(1);
+            }
+            if i.consume_key(Modifiers::NONE, Key::ArrowLeft) {
+                steps.push(-1);
+            }
+            if i.consume_key(Modifiers::NONE, Key::Home) {
+                steps.push(i64::MIN / 2);
+            }
+            if i.consume_key(Modifiers::NONE, Key::End) {
+                steps.push(i64::MAX / 2);
+            }
+            if i.consume_key(Modifiers::NONE, Key::Space) {
+                self.playing = !self.playing;
+            }
+        });
+        for s in steps {
+            self.playing = false;
+            self.step(s, len);
+        }
+    }
+
+    /// Advances playback by `dt` seconds of wall time; `times` are the frames'
+    /// seconds since the first frame (sorted).
+    pub fn advance(&mut self, dt: f64, times: &[f64]) {
+        if !self.playing || times.is_empty() {
+            return;
+        }
+        let current = times[self.frame.min(times.len() - 1)];
+        self.play_time = self.play_time.max(current) + dt * self.speed;
+        let next = times.partition_point(|&t| t <= self.play_time).saturating_sub(1);
+        self.frame = next.max(self.frame);
+        if self.frame + 1 >= times.len() {
+            self.playing = false;
+        }
+    }
+
+    /// The timeline bar.
+    pub fn ui(&mut self, ui: &mut egui::Ui, len: usize, time_s: f64) {
+        ui.horizontal(|ui| {
+            let last = len.saturating_sub(1);
+            for (label, delta, tip) in [
+                ("⏮", i64::MIN / 2, "First frame (Home)"),
+                ("-10", -10, "Back 10 frames (Shift+Left, PageUp)"),
+                ("-1", -1, "Previous frame (Left)"),
+            ] {
+                if ui.button(label).on_hover_text(tip).clicked() {
+                    self.playing = false;
+                    self.step(delta, len);
+                }
+            }
+            let play_label = if self.playing { "⏸ Pause" } else { "▶ Play" };
+            if ui.button(play_label).on_hover_text("Play or pause (Space)").clicked() {
+                self.playing = !self.playing;
+                self.play_time = 0.0;
+            }
+            for (label, delta, tip) in [
+                ("+1", 1, "Next frame (Right)"),
+                ("+10", 10, "Forward 10 frames (Shift+Right, PageDown)"),
+                ("⏭", i64::MAX / 2, "Last frame (End)"),
+            ] {
+                if ui.button(label).on_hover_text(tip).clicked() {
+                    self.playing = false;
+                    self.step(delta, len);
+                }
+            }
+            egui::ComboBox::from_id_salt("speed")
+                .selected_text(format!("{}x", self.speed))
+                .width(60.0)
+                .show_ui(ui, |ui| {
+                    for s in SPEEDS {
+                        ui.selectable_value(&mut self.speed, s, format!("{s}x"));
+                    }
+                })
+                .response
+                .on_hover_text("Playback speed, times real time");
+            ui.label(format!("frame {} / {}   t = {:.3} s", self.frame, last, time_s));
+        });
+        ui.spacing_mut().slider_width = ui.available_width() - 80.0;
+        let mut f = self.frame;
+        let slider = egui::Slider::new(&mut f, 0..=len.saturating_sub(1)).text("frame");
+        if ui.add_enabled(len > 0, slider).on_hover_text("Drag to scrub through the frames").changed() {
+            self.frame = f;
+            self.playing = false;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_clamp_to_the_recording() {
+        let mut t = Timeline::default();
+        t.step(-1, 10);
+        assert_eq!(t.frame, 0);
+        t.step(10, 10);
+        assert_eq!(t.frame, 9);
+        t.step(-3, 10);
+        assert_eq!(t.frame, 6);
+        t.step(5, 0);
+        assert_eq!(t.frame, 0);
+    }
+
+    #[test]
+    fn playback_follows_recording_time() {
+        let times: Vec<f64> = (0..20).map(|i| i as f64 * 0.1).collect();
+        let mut t = Timeline { playing: true, speed: 2.0, ..Default::default() };
+        t.advance(0.25, &times); // 0.5 s of recording
+        assert_eq!(t.frame, 5);
+        t.advance(10.0, &times);
+        assert_eq!(t.frame, 19);
+        assert!(!t.playing, "stops at the end");
+    }
+}

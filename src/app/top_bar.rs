@@ -1,0 +1,55 @@
+//! The top bar: open by dialog or by path, fit the view.
+
+use std::path::PathBuf;
+
+/// What the user asked for in the top bar.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TopBarAction {
+    /// Open this file.
+    Open(PathBuf),
+    /// Fit the view to the content.
+    Fit,
+}
+
+/// Top bar state.
+#[derive(Debug, Clone, Default)]
+pub struct TopBar {
+    /// The path field's text.
+    pub path_text: String,
+}
+
+impl TopBar {
+    /// Draws the bar; returns what was asked for.
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> Option<TopBarAction> {
+        let mut action = None;
+        ui.horizontal(|ui| {
+            ui.strong("mirrorscope");
+            ui.separator();
+            if ui.button("Open…").on_hover_text("Choose a recording (MCAP, CARMEN .log/.log.gz)").clicked() {
+                // Without a desktop portal the dialog returns None; the path field still works.
+                if let Some(p) = rfd::FileDialog::new()
+                    .add_filter("recordings", &["mcap", "log", "gz"])
+                    .pick_file()
+                {
+                    action = Some(TopBarAction::Open(p));
+                }
+            }
+            let field = ui.add(
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text("path to a recording")
+                    .desired_width(420.0),
+            );
+            let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if (ui.button("Load path").on_hover_text("Open the file named in the field").clicked() || enter)
+                && !self.path_text.trim().is_empty()
+            {
+                action = Some(TopBarAction::Open(PathBuf::from(self.path_text.trim())));
+            }
+            ui.separator();
+            if ui.button("Fit").on_hover_text("Fit the view to the world and trajectory (or double-click the view)").clicked() {
+                action = Some(TopBarAction::Fit);
+            }
+        });
+        action
+    }
+}

@@ -1,0 +1,165 @@
+//! The whole viewer: top bar, side panel, timeline, map view.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::loader::{LoadState, Loader};
+use super::map_view::MapView;
+use super::side_panel::SidePanel;
+use super::timeline::Timeline;
+use super::top_bar::{TopBar, TopBarAction};
+use crate::pipeline::Pipeline;
+use crate::view::LayerSet;
+
+/// The viewer's state; `ui` draws it and handles input.
+pub struct Viewer {
+    /// Loading status and, once loaded, the pipeline.
+    pub state: LoadState,
+    /// The load in flight.
+    pub loader: Option<Loader>,
+    /// The file shown (or being loaded).
+    pub path: Option<PathBuf>,
+    /// Timeline.
+    pub timeline: Timeline,
+    /// Map view.
+    pub map: MapView,
+    /// Visible layers.
+    pub layers: LayerSet,
+    /// Top bar (path field).
+    pub top_bar: TopBar,
+    /// Frame times, seconds since the first frame (for playback).
+    times: Vec<f64>,
+}
+
+impl Default for Viewer {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Viewer {
+    /// An empty viewer.
+    pub fn new() -> Self {
+        Self {
+            state: LoadState::Empty,
+            loader: None,
+            path: None,
+            timeline: Timeline::default(),
+            map: MapView::default(),
+            layers: LayerSet::default(),
+            top_bar: TopBar::default(),
+            times: Vec::new(),
+        }
+    }
+
+    /// A viewer showing an already loaded pipeline (tests, headless rendering).
+    pub fn with_pipeline(pipeline: Arc<Pipeline>) -> Self {
+        let mut v = Self::new();
+        v.show(pipeline);
+        v
+    }
+
+    /// Starts loading `path` in the background.
+    pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
+        let ctx = ctx.clone();
+        self.loader = Some(Loader::start(&path, move || ctx.request_repaint()));
+        self.top_bar.path_text = path.display().to_string();
+        self.path = Some(path);
+        self.state = LoadState::Loading;
+    }
+
+    fn show(&mut self, pipeline: Arc<Pipeline>) {
+        let rec = pipeline.recording();
+        self.times = (0..rec.len()).map(|i| rec.seconds_since_start(i)).collect();
+        self.timeline = Timeline::default();
+        self.map.fit_requested = true;
+        self.state = LoadState::Loaded(pipeline);
+    }
+
+    /// The loaded pipeline, if any.
+    pub fn pipeline(&self) -> Option<&Arc<Pipeline>> {
+        match &self.state {
+            LoadState::Loaded(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// Whether a load is in flight.
+    pub fn is_loading(&self) -> bool {
+        matches!(self.state, LoadState::Loading)
+    }
+
+    fn poll_loader(&mut self) {
+        let Some(loader) = &self.loader else { return };
+        if let Some(result) = loader.poll() {
+            self.loader = None;
+            match result {
+                Ok(p) => self.show(Arc::new(p)),
+                Err(e) => self.state = LoadState::Failed(e),
+            }
+        }
+    }
+
+    /// Draws the viewer into `ui` and handles its input.
+    pub fn ui(&mut self, ui: &mut egui::Ui) {
+        self.poll_loader();
+        let ctx = ui.ctx().clone();
+        let dropped: Option<PathBuf> = ctx.input(|i| i.raw.dropped_files.iter().find_map(|f| { let p = f.path(); (!p.as_os_str().is_empty()).then(|| p.to_path_buf()) }));
+        if let Some(p) = dropped {
+            self.open(p, &ctx);
+        }
+
+        let loaded = self.pipeline().cloned();
+        egui::Panel::top("top_bar").show(ui, |ui| match self.top_bar.ui(ui) {
+            Some(TopBarAction::Open(p)) => self.open(p, &ctx),
+            Some(TopBarAction::Fit) => self.map.fit_requested = true,
+            None => {}
+        });
+        if let Some(pipeline) = &loaded {
+            let len = pipeline.len();
+            self.timeline.handle_keys(&ctx, len);
+            let dt = ctx.input(|i| i.stable_dt) as f64;
+            self.timeline.advance(dt, &self.times);
+            if self.timeline.playing {
+                ctx.request_repaint();
+            }
+            let time_s = self.times.get(self.timeline.frame).copied().unwrap_or(0.0);
+            egui::Panel::bottom("timeline").show(ui, |ui| {
+                ui.add_space(4.0);
+                self.timeline.ui(ui, len, time_s);
+                ui.add_space(4.0);
+            });
+            egui::Panel::left("side_panel").resizable(true).default_size(260.0).show(ui, |ui| {
+                SidePanel::ui(ui, pipeline, self.timeline.frame, &mut self.layers, self.map.hover.as_ref());
+            });
+        }
+        egui::CentralPanel::default().show(ui, |ui| match &self.state {
+            LoadState::Loaded(p) => {
+                let p = p.clone();
+                self.map.ui(ui, &p, self.timeline.frame, &self.layers);
+            }
+            LoadState::Loading => {
+                let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());
+                ui.vertical_centered(|ui| {
+                    ui.add_space(ui.available_height() / 3.0);
+                    ui.label(format!("Loading {}", self.path.as_deref().map_or("".into(), |p: &Path| p.display().to_string())));
+                    ui.add(egui::ProgressBar::new(progress).show_percentage().desired_width(400.0));
+                });
+            }
+            LoadState::Failed(e) => {
+                ui.vertical_centered(|ui| {
+                    ui.add_space(ui.available_height() / 3.0);
+                    ui.colored_label(ui.visuals().error_fg_color, "Could not open the recording");
+                    ui.label(e);
+                    ui.label("Open another file above, or drop one on the window.");
+                });
+            }
+            LoadState::Empty => {
+                ui.vertical_centered(|ui| {
+                    ui.add_space(ui.available_height() / 3.0);
+                    ui.label("Open a recording (MCAP or CARMEN .log/.log.gz) above, or drop one on the window.");
+                });
+            }
+        });
+    }
+}

@@ -1,0 +1,101 @@
+//! `mirrorscope info`: what a recording holds.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::record::Recording;
+
+/// One topic's line.
+#[derive(Debug, Serialize)]
+pub struct TopicInfo {
+    /// Topic.
+    pub topic: String,
+    /// Schema name.
+    #[serde(rename = "type")]
+    pub type_name: String,
+    /// Message encoding.
+    pub encoding: String,
+    /// Messages.
+    pub messages: usize,
+}
+
+/// Everything `info` reports.
+#[derive(Debug, Serialize)]
+pub struct InfoSummary {
+    /// The file.
+    pub recording: String,
+    /// Topics in file order.
+    pub topics: Vec<TopicInfo>,
+    /// Seconds from the first to the last scan.
+    pub duration_s: f64,
+    /// Scans (frames).
+    pub frames: usize,
+    /// Frames with a pose.
+    pub frames_with_pose: usize,
+    /// The scan topic.
+    pub scan_topic: String,
+    /// The pose topic, if any.
+    pub pose_topic: Option<String>,
+    /// Beams per scan -> number of scans with that many.
+    pub beams_per_scan: BTreeMap<usize, usize>,
+    /// Whether the scans carry intensities.
+    pub intensities: bool,
+    /// Whether the recording carries a world.
+    pub world: bool,
+    /// Warnings while reading.
+    pub warnings: Vec<String>,
+}
+
+/// Builds the summary.
+pub fn summary(rec: &Recording) -> InfoSummary {
+    let topics = rec
+        .raw
+        .channels
+        .iter()
+        .enumerate()
+        .map(|(i, c)| TopicInfo {
+            topic: c.topic.clone(),
+            type_name: c.schema_name.clone(),
+            encoding: c.message_encoding.clone(),
+            messages: rec.raw.count_of(i),
+        })
+        .collect();
+    let mut beams_per_scan = BTreeMap::new();
+    for f in &rec.frames {
+        *beams_per_scan.entry(f.scan.len()).or_insert(0) += 1;
+    }
+    InfoSummary {
+        recording: rec.source.clone(),
+        topics,
+        duration_s: rec.duration_s(),
+        frames: rec.len(),
+        frames_with_pose: rec.frames_with_pose(),
+        scan_topic: rec.scan_topic.clone(),
+        pose_topic: rec.pose_topic.clone(),
+        beams_per_scan,
+        intensities: rec.frames.iter().any(|f| f.scan.has_intensities()),
+        world: rec.world.is_some(),
+        warnings: rec.warnings.clone(),
+    }
+}
+
+/// The human-readable form.
+pub fn text(rec: &Recording) -> String {
+    let s = summary(rec);
+    let mut out = format!("recording   {}\n", s.recording);
+    out += &format!("duration    {:.3} s\n", s.duration_s);
+    out += &format!("frames      {} ({} with a pose)\n", s.frames, s.frames_with_pose);
+    out += &format!("scan topic  {}\n", s.scan_topic);
+    out += &format!("pose topic  {}\n", s.pose_topic.as_deref().unwrap_or("none"));
+    let beams: Vec<String> = s.beams_per_scan.iter().map(|(b, n)| format!("{b} beams x {n}")).collect();
+    out += &format!("beams/scan  {}\n", beams.join(", "));
+    out += &format!("intensities {}\n", if s.intensities { "yes" } else { "no" });
+    out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
+    out += "topics\n";
+    let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);
+    for t in &s.topics {
+        out += &format!("  {:<width$}  {:>7}  {} ({})\n", t.topic, t.messages, t.type_name, t.encoding);
+    }
+    out
+}

@@ -1,0 +1,71 @@
+//! What one frame shows: the returned beams placed in the map frame.
+
+use crate::geom::{Point2, Pose2};
+use crate::record::Recording;
+
+/// One returned beam.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamPoint {
+    /// Beam index in the scan.
+    pub index: usize,
+    /// Measured range, metres.
+    pub range: f32,
+    /// Intensity, when the scan has intensities.
+    pub intensity: Option<f32>,
+    /// Beam angle in the laser frame, radians.
+    pub angle: f64,
+    /// End point: map frame when the frame has a pose, else laser frame.
+    pub position: Point2,
+}
+
+/// The per-frame answer the views draw from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameData {
+    /// Frame index.
+    pub frame: usize,
+    /// Stamp, ns.
+    pub stamp_ns: i64,
+    /// Robot pose in the map, if known.
+    pub robot_pose: Option<Pose2>,
+    /// Laser pose in the map, if known.
+    pub laser_pose: Option<Pose2>,
+    /// Returned beams (no-return beams are left out).
+    pub beams: Vec<BeamPoint>,
+    /// Beams in the scan, returned or not.
+    pub beam_count: usize,
+}
+
+impl FrameData {
+    /// Places the returns of frame `i`.
+    pub fn compute(recording: &Recording, i: usize) -> FrameData {
+        let frame = &recording.frames[i];
+        let laser_pose = recording.laser_pose(i);
+        let place = laser_pose.unwrap_or(Pose2::IDENTITY);
+        let scan = &frame.scan;
+        let beams = (0..scan.len())
+            .filter_map(|b| {
+                let p = scan.point(b)?;
+                Some(BeamPoint {
+                    index: b,
+                    range: scan.ranges[b],
+                    intensity: scan.intensity(b),
+                    angle: scan.beam_angle(b),
+                    position: place.transform_point(p),
+                })
+            })
+            .collect();
+        FrameData {
+            frame: i,
+            stamp_ns: frame.stamp_ns,
+            robot_pose: frame.pose,
+            laser_pose,
+            beams,
+            beam_count: scan.len(),
+        }
+    }
+
+    /// Whether positions are in the map frame (else the laser frame).
+    pub fn in_map_frame(&self) -> bool {
+        self.laser_pose.is_some()
+    }
+}

@@ -1,0 +1,117 @@
+//! Where the view looks: a centre in metres and a zoom in pixels per metre.
+//! Map y points up, screen y down.
+
+/// The view's camera.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    /// Map point at the centre of the view, metres.
+    pub center: [f64; 2],
+    /// Zoom, pixels per metre.
+    pub px_per_m: f64,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Self {
+            center: [0.0, 0.0],
+            px_per_m: 40.0,
+        }
+    }
+}
+
+impl Camera {
+    /// Closest and farthest zoom allowed, pixels per metre.
+    pub const ZOOM_RANGE: (f64, f64) = (0.05, 5000.0);
+
+    /// Screen position (pixels from the view's top-left) of a map point, for a view of `size`.
+    pub fn to_screen(&self, p: [f64; 2], size: [f64; 2]) -> [f64; 2] {
+        [
+            size[0] / 2.0 + (p[0] - self.center[0]) * self.px_per_m,
+            size[1] / 2.0 - (p[1] - self.center[1]) * self.px_per_m,
+        ]
+    }
+
+    /// The map point under a screen position.
+    pub fn to_map(&self, s: [f64; 2], size: [f64; 2]) -> [f64; 2] {
+        [
+            self.center[0] + (s[0] - size[0] / 2.0) / self.px_per_m,
+            self.center[1] - (s[1] - size[1] / 2.0) / self.px_per_m,
+        ]
+    }
+
+    /// The visible map rectangle `[min, max]`.
+    pub fn visible(&self, size: [f64; 2]) -> [[f64; 2]; 2] {
+        let a = self.to_map([0.0, size[1]], size);
+        let b = self.to_map([size[0], 0.0], size);
+        [a, b]
+    }
+
+    /// Moves the view by a screen drag of `delta` pixels (content follows the mouse).
+    pub fn pan(&mut self, delta: [f64; 2]) {
+        self.center[0] -= delta[0] / self.px_per_m;
+        self.center[1] += delta[1] / self.px_per_m;
+    }
+
+    /// Zooms by `factor` keeping the map point under `screen` fixed.
+    pub fn zoom_about(&mut self, screen: [f64; 2], size: [f64; 2], factor: f64) {
+        if !factor.is_finite() || factor <= 0.0 {
+            return;
+        }
+        let before = self.to_map(screen, size);
+        self.px_per_m = (self.px_per_m * factor).clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1);
+        let after = self.to_map(screen, size);
+        self.center[0] += before[0] - after[0];
+        self.center[1] += before[1] - after[1];
+    }
+
+    /// A camera showing `bounds` whole in a view of `size`, with a margin.
+    pub fn fit(bounds: [[f32; 2]; 2], size: [f64; 2]) -> Camera {
+        let w = ((bounds[1][0] - bounds[0][0]) as f64).max(1.0);
+        let h = ((bounds[1][1] - bounds[0][1]) as f64).max(1.0);
+        let zoom = (size[0] / w).min(size[1] / h) * 0.9;
+        Camera {
+            center: [
+                (bounds[0][0] as f64 + bounds[1][0] as f64) / 2.0,
+                (bounds[0][1] as f64 + bounds[1][1] as f64) / 2.0,
+            ],
+            px_per_m: zoom.clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn screen_and_map_invert_and_y_flips() {
+        let c = Camera { center: [1.0, 2.0], px_per_m: 10.0 };
+        let size = [200.0, 100.0];
+        assert_eq!(c.to_screen([1.0, 2.0], size), [100.0, 50.0]);
+        // One metre up in the map is ten pixels up on screen.
+        assert_eq!(c.to_screen([1.0, 3.0], size), [100.0, 40.0]);
+        let m = c.to_map([37.0, 81.0], size);
+        let s = c.to_screen(m, size);
+        assert!((s[0] - 37.0).abs() < 1e-9 && (s[1] - 81.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn zoom_keeps_the_point_under_the_mouse() {
+        let mut c = Camera::default();
+        let size = [400.0, 300.0];
+        let mouse = [300.0, 50.0];
+        let before = c.to_map(mouse, size);
+        c.zoom_about(mouse, size, 2.5);
+        let after = c.to_map(mouse, size);
+        assert!((before[0] - after[0]).abs() < 1e-9 && (before[1] - after[1]).abs() < 1e-9);
+        assert_eq!(c.px_per_m, 100.0);
+    }
+
+    #[test]
+    fn fit_shows_the_whole_box() {
+        let c = Camera::fit([[0.0, 0.0], [14.0, 2.0]], [700.0, 500.0]);
+        let v = c.visible([700.0, 500.0]);
+        assert!(v[0][0] < 0.0 && v[1][0] > 14.0 && v[0][1] < 0.0 && v[1][1] > 2.0);
+        assert!((c.px_per_m - 45.0).abs() < 1e-9); // 700 / 14 * 0.9
+    }
+}

@@ -1,0 +1,63 @@
+//! Colours shared by every layer and the legend, so a material or an
+//! intensity looks the same everywhere.
+
+use crate::record::Material;
+
+/// sRGB colour with alpha, unmultiplied.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Color(pub [u8; 4]);
+
+impl Color {
+    /// An opaque colour.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Color {
+        Color([r, g, b, 255])
+    }
+
+    /// Scan points when the scan has no intensities.
+    pub const SCAN_PLAIN: Color = Color::rgb(255, 140, 40);
+    /// The trajectory so far.
+    pub const TRAJECTORY: Color = Color::rgb(90, 170, 255);
+    /// The robot body.
+    pub const ROBOT: Color = Color::rgb(240, 240, 240);
+    /// The robot outline and heading.
+    pub const ROBOT_OUTLINE: Color = Color::rgb(20, 20, 20);
+    /// Minor grid lines.
+    pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
+    /// Major grid lines.
+    pub const GRID_MAJOR: Color = Color([128, 128, 128, 90]);
+}
+
+/// The material palette (same in the view and in the legend).
+pub fn material_color(m: Material) -> Color {
+    match m {
+        Material::Wall => Color::rgb(150, 150, 150),
+        Material::Dark => Color::rgb(110, 80, 60),
+        Material::Metal => Color::rgb(120, 150, 190),
+        Material::Mirror => Color::rgb(255, 60, 200),
+        Material::Glass => Color::rgb(60, 220, 220),
+    }
+}
+
+/// Intensity on the 8-bit scale (0-255) through the viridis map; values
+/// outside the scale are clamped.
+pub fn intensity_color(intensity: f32) -> Color {
+    let t = if intensity.is_finite() { (intensity / 255.0).clamp(0.0, 1.0) } else { 0.0 };
+    let c = colorous::VIRIDIS.eval_continuous(t as f64);
+    Color::rgb(c.r, c.g, c.b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn intensity_scale_ends() {
+        // viridis starts dark purple and ends yellow.
+        let lo = intensity_color(0.0).0;
+        let hi = intensity_color(255.0).0;
+        assert!(lo[2] > lo[1] && lo[0] < 100, "{lo:?}");
+        assert!(hi[0] > 200 && hi[1] > 200 && hi[2] < 100, "{hi:?}");
+        assert_eq!(intensity_color(1000.0), intensity_color(255.0));
+        assert_eq!(intensity_color(f32::NAN), intensity_color(0.0));
+    }
+}

@@ -1,0 +1,113 @@
+//! The layers a frame view is made of, and building them.
+
+use std::collections::BTreeSet;
+
+use super::{DrawList, robot_layer, scan_layer, trajectory_layer, world_layer};
+use crate::pipeline::Pipeline;
+
+/// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum LayerKind {
+    /// Metric grid lines.
+    Grid,
+    /// The world's segments, coloured by material.
+    World,
+    /// The robot's path up to the current frame.
+    Trajectory,
+    /// The current scan's returns, coloured by intensity.
+    Scan,
+    /// The robot at the current frame.
+    Robot,
+}
+
+impl LayerKind {
+    /// All layers, bottom first.
+    pub const ALL: [LayerKind; 5] = [
+        LayerKind::Grid,
+        LayerKind::World,
+        LayerKind::Trajectory,
+        LayerKind::Scan,
+        LayerKind::Robot,
+    ];
+
+    /// Stable name.
+    pub fn name(self) -> &'static str {
+        match self {
+            LayerKind::Grid => "grid",
+            LayerKind::World => "world",
+            LayerKind::Trajectory => "trajectory",
+            LayerKind::Scan => "scan",
+            LayerKind::Robot => "robot",
+        }
+    }
+
+    /// What the layer shows, for tooltips and `--layers help`.
+    pub fn description(self) -> &'static str {
+        match self {
+            LayerKind::Grid => "metric grid (1-2-5 steps)",
+            LayerKind::World => "world segments coloured by material",
+            LayerKind::Trajectory => "robot path up to the current frame",
+            LayerKind::Scan => "current scan returns, coloured by intensity",
+            LayerKind::Robot => "robot pose and laser position",
+        }
+    }
+
+    /// The layer with this name.
+    pub fn from_name(name: &str) -> Option<LayerKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// Which layers are shown.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LayerSet(pub BTreeSet<LayerKind>);
+
+impl Default for LayerSet {
+    fn default() -> Self {
+        LayerSet(LayerKind::ALL.into_iter().collect())
+    }
+}
+
+impl LayerSet {
+    /// Whether a layer is shown.
+    pub fn shows(&self, kind: LayerKind) -> bool {
+        self.0.contains(&kind)
+    }
+
+    /// Shows or hides a layer.
+    pub fn set(&mut self, kind: LayerKind, on: bool) {
+        if on {
+            self.0.insert(kind);
+        } else {
+            self.0.remove(&kind);
+        }
+    }
+}
+
+/// The draw list of frame `frame`, with the layers in `layers` (the grid is
+/// camera-dependent and made by [`super::grid_layer`]).
+pub fn build_frame_view(pipeline: &Pipeline, frame: usize, layers: &LayerSet) -> DrawList {
+    let mut list = DrawList::default();
+    let Some(data) = pipeline.frame(frame) else {
+        return list;
+    };
+    let rec = pipeline.recording();
+    if layers.shows(LayerKind::World) {
+        // The world is in the map frame: meaningless over a scan shown in the laser frame.
+        if let (Some(world), true) = (&rec.world, data.in_map_frame()) {
+            list.layers.push(world_layer::build(world));
+        }
+    }
+    if layers.shows(LayerKind::Trajectory) && data.in_map_frame() {
+        list.layers.push(trajectory_layer::build(pipeline.trajectory_until(frame)));
+    }
+    if layers.shows(LayerKind::Scan) {
+        list.layers.push(scan_layer::build(&data));
+    }
+    if layers.shows(LayerKind::Robot) {
+        if let Some(l) = robot_layer::build(&data) {
+            list.layers.push(l);
+        }
+    }
+    list
+}

@@ -1,0 +1,73 @@
+//! What the colours of the current view mean.
+
+use super::{Color, LayerKind, LayerSet, intensity_color, material_color};
+use crate::record::{Material, Recording};
+
+/// A swatch and its meaning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendEntry {
+    /// Colour.
+    pub color: Color,
+    /// Meaning.
+    pub label: String,
+}
+
+/// A continuous colour scale.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColorBar {
+    /// What is scaled, with unit.
+    pub label: String,
+    /// Value at the left end.
+    pub min: f32,
+    /// Value at the right end.
+    pub max: f32,
+    /// Colours from left to right.
+    pub stops: Vec<Color>,
+}
+
+/// The legend of a view.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Legend {
+    /// Swatches.
+    pub entries: Vec<LegendEntry>,
+    /// The intensity scale, when scan points are coloured by intensity.
+    pub color_bar: Option<ColorBar>,
+}
+
+/// The legend for what `layers` show of `recording`.
+pub fn legend_for(recording: &Recording, layers: &LayerSet) -> Legend {
+    let mut legend = Legend::default();
+    if layers.shows(LayerKind::Scan) {
+        let has_intensities = recording.frames.iter().any(|f| f.scan.has_intensities());
+        if has_intensities {
+            legend.color_bar = Some(ColorBar {
+                label: "intensity (0-255)".into(),
+                min: 0.0,
+                max: 255.0,
+                stops: (0..=16).map(|k| intensity_color(k as f32 * 255.0 / 16.0)).collect(),
+            });
+        } else {
+            legend.entries.push(LegendEntry {
+                color: Color::SCAN_PLAIN,
+                label: "scan return (no intensities)".into(),
+            });
+        }
+    }
+    if layers.shows(LayerKind::Trajectory) && recording.frames_with_pose() > 0 {
+        legend.entries.push(LegendEntry {
+            color: Color::TRAJECTORY,
+            label: "trajectory".into(),
+        });
+    }
+    if let (true, Some(world)) = (layers.shows(LayerKind::World), &recording.world) {
+        for m in Material::ALL {
+            if world.segments.iter().any(|s| s.material == m) {
+                legend.entries.push(LegendEntry {
+                    color: material_color(m),
+                    label: m.name().into(),
+                });
+            }
+        }
+    }
+    legend
+}

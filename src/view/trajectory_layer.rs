@@ -1,0 +1,16 @@
+//! The robot's path so far.
+
+use super::{Color, Layer, LayerKind, Shape};
+use crate::geom::Point2;
+
+/// A polyline through the robot positions.
+pub fn build(points: impl Iterator<Item = Point2>) -> Layer {
+    Layer {
+        kind: LayerKind::Trajectory,
+        shapes: vec![Shape::Polyline {
+            points: points.map(|p| [p[0] as f32, p[1] as f32]).collect(),
+            color: Color::TRAJECTORY,
+            width_px: 1.5,
+        }],
+    }
+}

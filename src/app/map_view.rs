@@ -33,6 +33,8 @@ pub struct MapView {
     pub hover: Option<Hover>,
     /// The draw list of the last paint (what the headless renderer would draw).
     pub last_list: DrawList,
+    /// Where the view was on screen at the last paint.
+    pub last_rect: Rect,
 }
 
 impl Default for MapView {
@@ -42,6 +44,7 @@ impl Default for MapView {
             fit_requested: true,
             hover: None,
             last_list: DrawList::default(),
+            last_rect: Rect::NOTHING,
         }
     }
 }
@@ -93,6 +96,13 @@ impl MapView {
             });
         }
         self.last_list = list;
+        self.last_rect = rect;
+    }
+
+    /// Screen position of a map point at the last paint.
+    pub fn screen_pos(&self, p: [f64; 2]) -> egui::Pos2 {
+        let t = ScreenTransform { camera: self.camera, rect: self.last_rect };
+        t.to_screen([p[0] as f32, p[1] as f32])
     }
 
     fn paint_scale_bar(&self, painter: &egui::Painter, rect: Rect, color: Color32) {

@@ -1,6 +1,7 @@
 //! The desktop GUI (eframe + wgpu). It only paints what `view` builds from
 //! the `pipeline`; it computes nothing about the data itself.
 
+mod headless;
 mod legend_panel;
 mod loader;
 mod map_view;
@@ -10,6 +11,7 @@ mod timeline;
 mod top_bar;
 mod viewer;
 
+pub use headless::headless_wgpu_setup;
 pub use loader::{LoadState, Loader};
 pub use map_view::{Hover, MapView};
 pub use timeline::Timeline;

@@ -94,7 +94,7 @@ impl Timeline {
         ui.horizontal(|ui| {
             let last = len.saturating_sub(1);
             for (label, delta, tip) in [
-                ("⏮", i64::MIN / 2, "First frame (Home)"),
+                ("|<", i64::MIN / 2, "First frame (Home)"),
                 ("-10", -10, "Back 10 frames (Shift+Left, PageUp)"),
                 ("-1", -1, "Previous frame (Left)"),
             ] {
@@ -103,7 +103,7 @@ impl Timeline {
                     self.step(delta, len);
                 }
             }
-            let play_label = if self.playing { "⏸ Pause" } else { "▶ Play" };
+            let play_label = if self.playing { "Pause" } else { "Play" };
             if ui.button(play_label).on_hover_text("Play or pause (Space)").clicked() {
                 self.playing = !self.playing;
                 self.play_time = 0.0;
@@ -111,7 +111,7 @@ impl Timeline {
             for (label, delta, tip) in [
                 ("+1", 1, "Next frame (Right)"),
                 ("+10", 10, "Forward 10 frames (Shift+Right, PageDown)"),
-                ("⏭", i64::MAX / 2, "Last frame (End)"),
+                (">|", i64::MAX / 2, "Last frame (End)"),
             ] {
                 if ui.button(label).on_hover_text(tip).clicked() {
                     self.playing = false;
@@ -130,7 +130,7 @@ impl Timeline {
                 .on_hover_text("Playback speed, times real time");
             ui.label(format!("frame {} / {}   t = {:.3} s", self.frame, last, time_s));
         });
-        ui.spacing_mut().slider_width = ui.available_width() - 80.0;
+        ui.spacing_mut().slider_width = ui.available_width() - 120.0;
         let mut f = self.frame;
         let slider = egui::Slider::new(&mut f, 0..=len.saturating_sub(1)).text("frame");
         if ui.add_enabled(len > 0, slider).on_hover_text("Drag to scrub through the frames").changed() {

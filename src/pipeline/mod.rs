@@ -74,7 +74,7 @@ impl Pipeline {
 
     /// Robot positions of frames `0..=i` that have a pose, in order.
     pub fn trajectory_until(&self, i: usize) -> impl Iterator<Item = Point2> + '_ {
-        let end = (i + 1).min(self.positions.len());
+        let end = i.saturating_add(1).min(self.positions.len());
         self.positions[..end].iter().flatten().copied()
     }
 }

@@ -1,0 +1,128 @@
+//! The viewer driven like a user would: open a recording, step with buttons and
+//! keys, hover a point, and a snapshot of the main view (GL backend pinned).
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui::Key;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use mirrorscope::app::{Viewer, headless_wgpu_setup};
+
+/// Relative to the package root (cargo's working directory for tests), so the
+/// path the window shows, and so the snapshot, is the same in every checkout.
+fn shared(rel: &str) -> PathBuf {
+    Path::new("../shared/data").join(rel)
+}
+
+fn harness() -> Harness<'static, Viewer> {
+    Harness::builder()
+        .with_size((1100.0, 700.0))
+        .wgpu_setup(headless_wgpu_setup())
+        .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new())
+}
+
+/// Opens `path` through the background loader and waits for it.
+fn open(h: &mut Harness<'static, Viewer>, path: &Path) {
+    let ctx = h.ctx.clone();
+    h.state_mut().open(path.to_path_buf(), &ctx);
+    let start = Instant::now();
+    while h.state().is_loading() {
+        assert!(start.elapsed() < Duration::from_secs(60), "loading took over a minute");
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+}
+
+fn frame(h: &Harness<'static, Viewer>) -> usize {
+    h.state().timeline.frame
+}
+
+#[test]
+fn buttons_and_keys_step_through_frames() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    assert_eq!(h.state().pipeline().map(|p| p.len()), Some(399));
+    assert_eq!(frame(&h), 0);
+
+    h.get_by_label("+1").click();
+    h.run();
+    assert_eq!(frame(&h), 1);
+    h.get_by_label("+10").click();
+    h.run();
+    assert_eq!(frame(&h), 11);
+    h.get_by_label("-1").click();
+    h.run();
+    assert_eq!(frame(&h), 10);
+    h.get_by_label("-10").click();
+    h.get_by_label("-10").click();
+    h.run();
+    assert_eq!(frame(&h), 0, "clamped at the first frame");
+
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert_eq!(frame(&h), 1);
+    h.key_press_modifiers(egui::Modifiers::SHIFT, Key::ArrowRight);
+    h.run();
+    assert_eq!(frame(&h), 11);
+    h.key_press(Key::ArrowLeft);
+    h.run();
+    assert_eq!(frame(&h), 10);
+    h.key_press(Key::End);
+    h.run();
+    assert_eq!(frame(&h), 398);
+    h.key_press(Key::Home);
+    h.run();
+    assert_eq!(frame(&h), 0);
+
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().timeline.playing, "space starts playback");
+    h.key_press(Key::Space);
+    h.step();
+    assert!(!h.state().timeline.playing, "space pauses");
+
+    // The frame label follows: 10 frames per second in corridor60.
+    h.get_by_label("|<").click();
+    h.get_by_label("+10").click();
+    h.run();
+    assert_eq!(frame(&h), 10);
+    h.get_by_label("frame 10 / 398   t = 1.000 s");
+}
+
+#[test]
+fn hovering_a_scan_point_names_the_beam() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let pipeline = h.state().pipeline().unwrap().clone();
+    let data = pipeline.frame(0).unwrap();
+    // Beam 180 points to the right (-90 deg) from the laser: the wall at y = 0.
+    let beam = data.beams.iter().find(|b| b.index == 180).unwrap();
+    let pos = h.state().map.screen_pos(beam.position);
+    h.hover_at(pos);
+    h.run();
+    let hover = h.state().map.hover.clone().expect("a beam under the mouse");
+    assert_eq!(hover.index, 180);
+    assert_eq!(hover.range, beam.range);
+    assert!((hover.angle + std::f64::consts::FRAC_PI_2).abs() < 1e-6);
+    // The side panel shows the same.
+    assert_eq!(h.get_all_by_label_contains("beam 180").count(), 2, "tooltip and side panel");
+}
+
+#[test]
+fn unreadable_file_shows_its_error_in_the_window() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.world.toml"));
+    h.get_by_label("Could not open the recording");
+    h.get_by_label_contains("not an MCAP file");
+}
+
+#[test]
+fn main_view_snapshot() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.state_mut().timeline.frame = 180;
+    h.run();
+    h.snapshot("viewer_corridor60_frame180");
+}

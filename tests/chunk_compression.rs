@@ -17,8 +17,13 @@ fn write_with(store: &RawStore, path: &Path, compression: Option<mcap::Compressi
         .unwrap();
     let mut ids = Vec::new();
     for c in &store.channels {
-        let s = w.add_schema(&c.schema_name, &c.schema_encoding, &c.schema_data).unwrap();
-        ids.push(w.add_channel(s, &c.topic, &c.message_encoding, &c.metadata).unwrap());
+        let s = w
+            .add_schema(&c.schema_name, &c.schema_encoding, &c.schema_data)
+            .unwrap();
+        ids.push(
+            w.add_channel(s, &c.topic, &c.message_encoding, &c.metadata)
+                .unwrap(),
+        );
     }
     for m in &store.messages {
         let header = mcap::records::MessageHeader {
@@ -34,7 +39,8 @@ fn write_with(store: &RawStore, path: &Path, compression: Option<mcap::Compressi
 
 #[test]
 fn every_chunk_kind_gives_the_same_frames() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/independent/corridor60.mcap");
+    let src =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/independent/corridor60.mcap");
     let rec = read_recording(&src, &TopicChoice::default(), &|_| {}).unwrap();
     let dir = tempfile::tempdir().unwrap();
     for (name, compression, chunks) in [

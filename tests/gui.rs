@@ -28,7 +28,10 @@ fn open(h: &mut Harness<'static, Viewer>, path: &Path) {
     h.state_mut().open(path.to_path_buf(), &ctx);
     let start = Instant::now();
     while h.state().is_loading() {
-        assert!(start.elapsed() < Duration::from_secs(60), "loading took over a minute");
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "loading took over a minute"
+        );
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
@@ -107,7 +110,11 @@ fn hovering_a_scan_point_names_the_beam() {
     assert_eq!(hover.range, beam.range);
     assert!((hover.angle + std::f64::consts::FRAC_PI_2).abs() < 1e-6);
     // The side panel shows the same.
-    assert_eq!(h.get_all_by_label_contains("beam 180").count(), 2, "tooltip and side panel");
+    assert_eq!(
+        h.get_all_by_label_contains("beam 180").count(),
+        2,
+        "tooltip and side panel"
+    );
 }
 
 #[test]

@@ -4,7 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use mirrorscope::io::ros::{Header, LaserScanMsg, RosType, Time, encode_cdr, schema_text};
-use mirrorscope::io::{IoError, TopicChoice, assemble, read_mcap_bytes, read_recording, write_mcap};
+use mirrorscope::io::{
+    IoError, TopicChoice, assemble, read_mcap_bytes, read_recording, write_mcap,
+};
 use mirrorscope::record::{RawChannel, RawMessage, RawStore};
 
 fn corridor() -> PathBuf {
@@ -24,17 +26,29 @@ fn round_trip_keeps_frames_and_bytes() {
     let back = load(&out).unwrap();
     assert!(back.warnings.is_empty(), "{:?}", back.warnings);
     assert_eq!(back.len(), rec.len());
-    assert!(back.frames == rec.frames, "frames differ after the round trip");
+    assert!(
+        back.frames == rec.frames,
+        "frames differ after the round trip"
+    );
     assert!(back.world == rec.world);
     for (i, c) in rec.raw.channels.iter().enumerate() {
         let j = back.raw.channel_by_topic(&c.topic).expect("channel kept");
         assert!(back.raw.channels[j] == *c, "channel {} changed", c.topic);
-        let a = rec.raw.messages_of(i).map(|m| (m.sequence, m.log_time, m.publish_time, &m.data));
-        let b = back.raw.messages_of(j).map(|m| (m.sequence, m.log_time, m.publish_time, &m.data));
+        let a = rec
+            .raw
+            .messages_of(i)
+            .map(|m| (m.sequence, m.log_time, m.publish_time, &m.data));
+        let b = back
+            .raw
+            .messages_of(j)
+            .map(|m| (m.sequence, m.log_time, m.publish_time, &m.data));
         assert!(a.eq(b), "messages of {} differ", c.topic);
     }
     // Nothing but the output is left in the directory (no temporary file).
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names, vec![std::ffi::OsString::from("copy.mcap")]);
 }
 
@@ -50,13 +64,27 @@ fn truncated_copies_load_their_complete_prefix_with_a_warning() {
         std::fs::write(&path, &full_bytes[..cut]).unwrap();
         let rec = load(&path).unwrap_or_else(|e| panic!("cut at {cut}: {e}"));
         assert!(!rec.warnings.is_empty(), "cut at {cut}: no warning");
-        assert!(rec.warnings.iter().any(|w| w.contains(&path.display().to_string())));
-        assert!(rec.len() < full.len() && rec.len() >= previous, "cut at {cut}: {} frames", rec.len());
+        assert!(
+            rec.warnings
+                .iter()
+                .any(|w| w.contains(&path.display().to_string()))
+        );
+        assert!(
+            rec.len() < full.len() && rec.len() >= previous,
+            "cut at {cut}: {} frames",
+            rec.len()
+        );
         // The frames kept are exactly the first ones of the complete file.
-        assert!(rec.frames[..] == full.frames[..rec.len()], "cut at {cut}: not a prefix");
+        assert!(
+            rec.frames[..] == full.frames[..rec.len()],
+            "cut at {cut}: not a prefix"
+        );
         previous = rec.len();
     }
-    assert!(previous > 200, "a cut at 99% keeps most frames, kept {previous}");
+    assert!(
+        previous > 200,
+        "a cut at 99% keeps most frames, kept {previous}"
+    );
 }
 
 #[test]
@@ -66,7 +94,9 @@ fn not_mcap_and_missing_files_name_the_file() {
     std::fs::write(&junk, b"this is not an mcap file at all").unwrap();
     let e = load(&junk).unwrap_err().to_string();
     assert!(e.contains("junk.mcap") && e.contains("not an MCAP"), "{e}");
-    let e = load(&dir.path().join("missing.mcap")).unwrap_err().to_string();
+    let e = load(&dir.path().join("missing.mcap"))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("missing.mcap"), "{e}");
     let empty_log = dir.path().join("empty.log");
     std::fs::write(&empty_log, b"ODOM 1 2\n").unwrap();
@@ -87,7 +117,10 @@ fn scan_channel(topic: &str) -> RawChannel {
 
 fn scan_msg(sec: i32) -> LaserScanMsg {
     LaserScanMsg {
-        header: Header { stamp: Time { sec, nanosec: 0 }, frame_id: "laser".into() },
+        header: Header {
+            stamp: Time { sec, nanosec: 0 },
+            frame_id: "laser".into(),
+        },
         angle_min: -1.0,
         angle_max: 1.0,
         angle_increment: 1.0,
@@ -103,7 +136,13 @@ fn store_of(messages: Vec<Vec<u8>>) -> RawStore {
     let mut store = RawStore::default();
     store.channels.push(scan_channel("/scan"));
     for (i, data) in messages.into_iter().enumerate() {
-        store.messages.push(RawMessage { channel: 0, sequence: i as u32, log_time: i as u64, publish_time: 0, data });
+        store.messages.push(RawMessage {
+            channel: 0,
+            sequence: i as u32,
+            log_time: i as u64,
+            publish_time: 0,
+            data,
+        });
     }
     store
 }
@@ -126,12 +165,25 @@ fn bad_scans_are_skipped_with_a_warning_naming_the_topic() {
         encode_cdr(&nan_step).unwrap(),
         corrupt,
     ]);
-    let rec = assemble(store, Path::new("bad.mcap"), &TopicChoice::default(), vec![]).unwrap();
+    let rec = assemble(
+        store,
+        Path::new("bad.mcap"),
+        &TopicChoice::default(),
+        vec![],
+    )
+    .unwrap();
     assert_eq!(rec.len(), 1, "only the good scan stays");
     // NaN and inf ranges are kept and read as no return.
-    assert!(rec.frames[0].scan.is_return(0) && !rec.frames[0].scan.is_return(1) && !rec.frames[0].scan.is_return(2));
+    assert!(
+        rec.frames[0].scan.is_return(0)
+            && !rec.frames[0].scan.is_return(1)
+            && !rec.frames[0].scan.is_return(2)
+    );
     let all = rec.warnings.join("\n");
-    assert!(all.contains("bad.mcap") && all.contains("topic /scan"), "{all}");
+    assert!(
+        all.contains("bad.mcap") && all.contains("topic /scan"),
+        "{all}"
+    );
     assert!(all.contains("2 intensities for 3 ranges"), "{all}");
     assert!(all.contains("angle_increment is 0"), "{all}");
     assert!(all.contains("4 messages skipped in all"), "{all}");
@@ -142,11 +194,29 @@ fn no_scan_topic_and_wrong_topics_are_errors() {
     let mut store = store_of(vec![]);
     store.channels[0].schema_name = "std_msgs/msg/String".into();
     store.channels[0].topic = "/chatter".into();
-    let e = assemble(store.clone(), Path::new("x.mcap"), &TopicChoice::default(), vec![]).unwrap_err().to_string();
-    assert!(e.contains("x.mcap") && e.contains("no scan topic") && e.contains("/chatter"), "{e}");
-    let topics = TopicChoice { scan: Some("/laser".into()), pose: None };
-    let e = assemble(store_of(vec![]), Path::new("x.mcap"), &topics, vec![]).unwrap_err().to_string();
-    assert!(e.contains("topic /laser") && e.contains("not in the file"), "{e}");
+    let e = assemble(
+        store.clone(),
+        Path::new("x.mcap"),
+        &TopicChoice::default(),
+        vec![],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("x.mcap") && e.contains("no scan topic") && e.contains("/chatter"),
+        "{e}"
+    );
+    let topics = TopicChoice {
+        scan: Some("/laser".into()),
+        pose: None,
+    };
+    let e = assemble(store_of(vec![]), Path::new("x.mcap"), &topics, vec![])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("topic /laser") && e.contains("not in the file"),
+        "{e}"
+    );
 }
 
 /// A small recording (the first frames of corridor60) to corrupt.
@@ -194,7 +264,11 @@ fn thousands_of_corrupted_files_never_panic() {
             // write a huge length somewhere (8 bytes of 0xff or a random u64)
             1 => {
                 let i = rng.below(bytes.len() - 8);
-                let v = if rng.below(2) == 0 { u64::MAX } else { rng.next() };
+                let v = if rng.below(2) == 0 {
+                    u64::MAX
+                } else {
+                    rng.next()
+                };
                 bytes[i..i + 8].copy_from_slice(&v.to_le_bytes());
             }
             // cut anywhere
@@ -213,11 +287,98 @@ fn thousands_of_corrupted_files_never_panic() {
         match result {
             Ok(_) => ok += 1,
             Err(e) => {
-                assert!(e.to_string().contains("corrupt.mcap"), "error does not name the file: {e}");
+                assert!(
+                    e.to_string().contains("corrupt.mcap"),
+                    "error does not name the file: {e}"
+                );
                 failed += 1;
             }
         }
     }
     // Both outcomes occur: the corruption is real and the reader recovers from much of it.
     assert!(ok > 100 && failed > 100, "ok {ok}, failed {failed}");
+}
+
+/// `sensor_msgs/msg/Range` gained `variance` in ROS 2 Jazzy: the schema text decides the layout.
+#[test]
+fn range_layout_follows_the_schema_text() {
+    use mirrorscope::io::ros::{RangeMsg, RangeWithVarianceMsg};
+    let header = Header {
+        stamp: Time { sec: 1, nanosec: 0 },
+        frame_id: "sonar_0".into(),
+    };
+    let old = RangeMsg {
+        header: header.clone(),
+        field_of_view: 0.4,
+        min_range: 0.1,
+        max_range: 5.0,
+        range: 2.5,
+        ..Default::default()
+    };
+    let jazzy = RangeWithVarianceMsg {
+        header,
+        field_of_view: 0.4,
+        min_range: 0.1,
+        max_range: 5.0,
+        range: 3.5,
+        variance: 0.01,
+        ..Default::default()
+    };
+    let old_schema = schema_text(RosType::Range).to_string();
+    let jazzy_schema =
+        old_schema.replacen("float32 range\n", "float32 range\nfloat32 variance\n", 1);
+    assert_ne!(old_schema, jazzy_schema);
+    for (schema, data, expected) in [
+        (old_schema, encode_cdr(&old).unwrap(), 2.5f32),
+        (jazzy_schema, encode_cdr(&jazzy).unwrap(), 3.5f32),
+    ] {
+        let mut store = store_of(vec![encode_cdr(&scan_msg(1)).unwrap()]);
+        store.channels.push(RawChannel {
+            topic: "/sonar/0".into(),
+            schema_name: RosType::Range.schema_name().into(),
+            schema_encoding: "ros2msg".into(),
+            schema_data: schema.into_bytes(),
+            message_encoding: "cdr".into(),
+            metadata: Default::default(),
+        });
+        store.messages.insert(
+            0,
+            RawMessage {
+                channel: 1,
+                sequence: 0,
+                log_time: 0,
+                publish_time: 0,
+                data,
+            },
+        );
+        let rec = assemble(store, Path::new("s.mcap"), &TopicChoice::default(), vec![]).unwrap();
+        assert!(rec.warnings.is_empty(), "{:?}", rec.warnings);
+        assert_eq!(rec.frames[0].sonar.len(), 1);
+        assert_eq!(rec.frames[0].sonar[0].range, expected);
+    }
+}
+
+#[test]
+fn progressive_read_shows_a_prefix_first() {
+    use mirrorscope::io::read_recording_progressive;
+    let mut firsts = Vec::new();
+    let full =
+        read_recording_progressive(&corridor(), &TopicChoice::default(), &|_| {}, &mut |r| {
+            firsts.push(r)
+        })
+        .unwrap();
+    assert_eq!(firsts.len(), 1, "the beginning is handed over once");
+    let first = &firsts[0];
+    // corridor60 has three chunks: the beginning is the first one's frames.
+    assert!(
+        !first.is_empty() && first.len() < full.len(),
+        "{} of {}",
+        first.len(),
+        full.len()
+    );
+    assert!(
+        first.frames[..first.len() - 1] == full.frames[..first.len() - 1],
+        "not a prefix"
+    );
+    assert!(first.world == full.world && first.laser_mount == full.laser_mount);
 }

@@ -1,11 +1,11 @@
 //! Loading a recording on a background thread, with progress.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
-use std::sync::Arc;
 
-use crate::io::{TopicChoice, read_recording};
+use crate::io::{TopicChoice, read_recording_progressive};
 use crate::pipeline::Pipeline;
 
 /// Where loading stands.
@@ -20,12 +20,20 @@ pub enum LoadState {
     Failed(String),
 }
 
+/// What the loading thread reports.
+pub enum LoadEvent {
+    /// The beginning of the file, to show while the rest loads.
+    Partial(Pipeline),
+    /// The whole file, or why it could not be read.
+    Done(Result<Pipeline, String>),
+}
+
 /// A background load of one file.
 pub struct Loader {
     /// The file being loaded.
     pub path: PathBuf,
     progress: Arc<AtomicU32>,
-    result: Receiver<Result<Pipeline, String>>,
+    events: Receiver<LoadEvent>,
 }
 
 impl Loader {
@@ -40,17 +48,26 @@ impl Loader {
                 thread_progress.store(f.to_bits(), Ordering::Relaxed);
                 repaint();
             };
-            let result = read_recording(&thread_path, &TopicChoice::default(), &report)
-                .map(|r| Pipeline::new(Arc::new(r)))
-                .map_err(|e| e.to_string());
             // The receiver is gone only when the viewer dropped this load for another.
-            let _ = tx.send(result);
+            let mut first = |partial| {
+                let _ = tx.send(LoadEvent::Partial(Pipeline::new(Arc::new(partial))));
+                repaint();
+            };
+            let result = read_recording_progressive(
+                &thread_path,
+                &TopicChoice::default(),
+                &report,
+                &mut first,
+            )
+            .map(|r| Pipeline::new(Arc::new(r)))
+            .map_err(|e| e.to_string());
+            let _ = tx.send(LoadEvent::Done(result));
             repaint();
         });
         Loader {
             path: path.to_path_buf(),
             progress,
-            result: rx,
+            events: rx,
         }
     }
 
@@ -59,14 +76,15 @@ impl Loader {
         f32::from_bits(self.progress.load(Ordering::Relaxed))
     }
 
-    /// The outcome, once there is one.
-    pub fn poll(&self) -> Option<Result<Pipeline, String>> {
-        match self.result.try_recv() {
-            Ok(r) => Some(r),
+    /// The next event, if there is one.
+    pub fn poll(&self) -> Option<LoadEvent> {
+        match self.events.try_recv() {
+            Ok(e) => Some(e),
             Err(TryRecvError::Empty) => None,
-            Err(TryRecvError::Disconnected) => {
-                Some(Err(format!("{}: the loading thread stopped", self.path.display())))
-            }
+            Err(TryRecvError::Disconnected) => Some(LoadEvent::Done(Err(format!(
+                "{}: the loading thread stopped",
+                self.path.display()
+            )))),
         }
     }
 }

@@ -5,7 +5,9 @@ use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, paint_layer, paint_list};
 use crate::pipeline::Pipeline;
-use crate::view::{Camera, DrawList, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step, scale_bar};
+use crate::view::{
+    Camera, DrawList, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step, scale_bar,
+};
 
 /// How close (pixels) the mouse must be to a scan point to pick it.
 const PICK_RADIUS_PX: f32 = 8.0;
@@ -73,14 +75,18 @@ impl MapView {
             let factor = zoom as f64 * (scroll as f64 / 200.0).exp();
             if factor != 1.0 {
                 let p = pointer - rect.min;
-                self.camera.zoom_about([p.x as f64, p.y as f64], size, factor);
+                self.camera
+                    .zoom_about([p.x as f64, p.y as f64], size, factor);
             }
         }
         if response.double_clicked() {
             self.fit_requested = true;
         }
 
-        let t = ScreenTransform { camera: self.camera, rect };
+        let t = ScreenTransform {
+            camera: self.camera,
+            rect,
+        };
         let painter = painter.with_clip_rect(rect);
         if layers.shows(LayerKind::Grid) {
             paint_layer(&painter, &t, &grid_layer(&self.camera, size));
@@ -88,7 +94,9 @@ impl MapView {
         paint_list(&painter, &t, &list);
         self.paint_scale_bar(&painter, rect, ui.visuals().text_color());
 
-        self.hover = response.hover_pos().and_then(|pos| pick_beam(pipeline, frame, &t, pos));
+        self.hover = response
+            .hover_pos()
+            .and_then(|pos| pick_beam(pipeline, frame, &t, pos));
         if let Some(h) = &self.hover {
             let text = hover_text(h);
             response.on_hover_ui_at_pointer(|ui| {
@@ -101,7 +109,10 @@ impl MapView {
 
     /// Screen position of a map point at the last paint.
     pub fn screen_pos(&self, p: [f64; 2]) -> egui::Pos2 {
-        let t = ScreenTransform { camera: self.camera, rect: self.last_rect };
+        let t = ScreenTransform {
+            camera: self.camera,
+            rect: self.last_rect,
+        };
         t.to_screen([p[0] as f32, p[1] as f32])
     }
 
@@ -136,7 +147,9 @@ pub fn format_length(m: f64) -> String {
 
 /// What the tooltip says about a beam.
 pub fn hover_text(h: &Hover) -> String {
-    let intensity = h.intensity.map_or("none".to_string(), |i| format!("{i:.1}"));
+    let intensity = h
+        .intensity
+        .map_or("none".to_string(), |i| format!("{i:.1}"));
     format!(
         "beam {}\nrange {:.3} m\nintensity {intensity}\nangle {:.2} deg",
         h.index,
@@ -165,7 +178,12 @@ fn fit_bounds(pipeline: &Pipeline, list: &DrawList) -> Option<[[f32; 2]; 2]> {
     b
 }
 
-fn pick_beam(pipeline: &Pipeline, frame: usize, t: &ScreenTransform, pos: egui::Pos2) -> Option<Hover> {
+fn pick_beam(
+    pipeline: &Pipeline,
+    frame: usize,
+    t: &ScreenTransform,
+    pos: egui::Pos2,
+) -> Option<Hover> {
     let data = pipeline.frame(frame)?;
     let mut best: Option<(f32, &crate::pipeline::BeamPoint)> = None;
     for b in &data.beams {

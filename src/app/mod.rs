@@ -12,7 +12,7 @@ mod top_bar;
 mod viewer;
 
 pub use headless::headless_wgpu_setup;
-pub use loader::{LoadState, Loader};
+pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};
 pub use timeline::Timeline;
 pub use viewer::Viewer;

@@ -24,7 +24,9 @@ impl ScreenTransform {
 
     /// Screen position of a map point.
     pub fn to_screen(&self, p: [f32; 2]) -> Pos2 {
-        let s = self.camera.to_screen([p[0] as f64, p[1] as f64], self.size());
+        let s = self
+            .camera
+            .to_screen([p[0] as f64, p[1] as f64], self.size());
         self.rect.min + egui::vec2(s[0] as f32, s[1] as f32)
     }
 }
@@ -59,7 +61,10 @@ pub fn paint_layer(painter: &egui::Painter, t: &ScreenTransform, layer: &Layer) 
             } => {
                 if points.len() >= 2 {
                     let pts: Vec<Pos2> = points.iter().map(|p| t.to_screen(*p)).collect();
-                    painter.add(egui::Shape::line(pts, Stroke::new(*width_px, color32(*color))));
+                    painter.add(egui::Shape::line(
+                        pts,
+                        Stroke::new(*width_px, color32(*color)),
+                    ));
                 }
             }
             Shape::Segments {

@@ -46,10 +46,14 @@ impl Timeline {
         }
         let mut steps: Vec<i64> = Vec::new();
         ctx.input_mut(|i| {
-            if i.consume_key(Modifiers::SHIFT, Key::ArrowRight) || i.consume_key(Modifiers::NONE, Key::PageDown) {
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowRight)
+                || i.consume_key(Modifiers::NONE, Key::PageDown)
+            {
                 steps.push(10);
             }
-            if i.consume_key(Modifiers::SHIFT, Key::ArrowLeft) || i.consume_key(Modifiers::NONE, Key::PageUp) {
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowLeft)
+                || i.consume_key(Modifiers::NONE, Key::PageUp)
+            {
                 steps.push(-10);
             }
             if i.consume_key(Modifiers::NONE, Key::ArrowRight) {
@@ -82,7 +86,9 @@ impl Timeline {
         }
         let current = times[self.frame.min(times.len() - 1)];
         self.play_time = self.play_time.max(current) + dt * self.speed;
-        let next = times.partition_point(|&t| t <= self.play_time).saturating_sub(1);
+        let next = times
+            .partition_point(|&t| t <= self.play_time)
+            .saturating_sub(1);
         self.frame = next.max(self.frame);
         if self.frame + 1 >= times.len() {
             self.playing = false;
@@ -104,7 +110,11 @@ impl Timeline {
                 }
             }
             let play_label = if self.playing { "Pause" } else { "Play" };
-            if ui.button(play_label).on_hover_text("Play or pause (Space)").clicked() {
+            if ui
+                .button(play_label)
+                .on_hover_text("Play or pause (Space)")
+                .clicked()
+            {
                 self.playing = !self.playing;
                 self.play_time = 0.0;
             }
@@ -128,12 +138,19 @@ impl Timeline {
                 })
                 .response
                 .on_hover_text("Playback speed, times real time");
-            ui.label(format!("frame {} / {}   t = {:.3} s", self.frame, last, time_s));
+            ui.label(format!(
+                "frame {} / {}   t = {:.3} s",
+                self.frame, last, time_s
+            ));
         });
         ui.spacing_mut().slider_width = ui.available_width() - 120.0;
         let mut f = self.frame;
         let slider = egui::Slider::new(&mut f, 0..=len.saturating_sub(1)).text("frame");
-        if ui.add_enabled(len > 0, slider).on_hover_text("Drag to scrub through the frames").changed() {
+        if ui
+            .add_enabled(len > 0, slider)
+            .on_hover_text("Drag to scrub through the frames")
+            .changed()
+        {
             self.frame = f;
             self.playing = false;
         }
@@ -160,7 +177,11 @@ mod tests {
     #[test]
     fn playback_follows_recording_time() {
         let times: Vec<f64> = (0..20).map(|i| i as f64 * 0.1).collect();
-        let mut t = Timeline { playing: true, speed: 2.0, ..Default::default() };
+        let mut t = Timeline {
+            playing: true,
+            speed: 2.0,
+            ..Default::default()
+        };
         t.advance(0.25, &times); // 0.5 s of recording
         assert_eq!(t.frame, 5);
         t.advance(10.0, &times);

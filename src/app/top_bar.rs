@@ -25,7 +25,11 @@ impl TopBar {
         ui.horizontal(|ui| {
             ui.strong("mirrorscope");
             ui.separator();
-            if ui.button("Open…").on_hover_text("Choose a recording (MCAP, CARMEN .log/.log.gz)").clicked() {
+            if ui
+                .button("Open…")
+                .on_hover_text("Choose a recording (MCAP, CARMEN .log/.log.gz)")
+                .clicked()
+            {
                 // Without a desktop portal the dialog returns None; the path field still works.
                 if let Some(p) = rfd::FileDialog::new()
                     .add_filter("recordings", &["mcap", "log", "gz"])
@@ -40,13 +44,23 @@ impl TopBar {
                     .desired_width(420.0),
             );
             let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if (ui.button("Load path").on_hover_text("Open the file named in the field").clicked() || enter)
+            if (ui
+                .button("Load path")
+                .on_hover_text("Open the file named in the field")
+                .clicked()
+                || enter)
                 && !self.path_text.trim().is_empty()
             {
                 action = Some(TopBarAction::Open(PathBuf::from(self.path_text.trim())));
             }
             ui.separator();
-            if ui.button("Fit").on_hover_text("Fit the view to the world and trajectory (or double-click the view)").clicked() {
+            if ui
+                .button("Fit")
+                .on_hover_text(
+                    "Fit the view to the world and trajectory (or double-click the view)",
+                )
+                .clicked()
+            {
                 action = Some(TopBarAction::Fit);
             }
         });

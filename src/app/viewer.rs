@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::loader::{LoadState, Loader};
+use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::side_panel::SidePanel;
 use super::timeline::Timeline;
@@ -84,27 +84,46 @@ impl Viewer {
         }
     }
 
-    /// Whether a load is in flight.
+    /// Whether a load is in flight (the beginning of the file may already show).
     pub fn is_loading(&self) -> bool {
-        matches!(self.state, LoadState::Loading)
+        self.loader.is_some()
     }
 
     fn poll_loader(&mut self) {
-        let Some(loader) = &self.loader else { return };
-        if let Some(result) = loader.poll() {
-            self.loader = None;
-            match result {
-                Ok(p) => self.show(Arc::new(p)),
-                Err(e) => self.state = LoadState::Failed(e),
+        while let Some(event) = self.loader.as_ref().and_then(|l| l.poll()) {
+            match event {
+                LoadEvent::Partial(p) => self.show(Arc::new(p)),
+                LoadEvent::Done(result) => {
+                    let was_showing = self.pipeline().is_some();
+                    self.loader = None;
+                    match result {
+                        // Keep the frame and camera the user may have moved to meanwhile.
+                        Ok(p) if was_showing => self.replace(Arc::new(p)),
+                        Ok(p) => self.show(Arc::new(p)),
+                        Err(e) => self.state = LoadState::Failed(e),
+                    }
+                }
             }
         }
+    }
+
+    fn replace(&mut self, pipeline: Arc<Pipeline>) {
+        let rec = pipeline.recording();
+        self.times = (0..rec.len()).map(|i| rec.seconds_since_start(i)).collect();
+        self.timeline.frame = self.timeline.frame.min(rec.len().saturating_sub(1));
+        self.state = LoadState::Loaded(pipeline);
     }
 
     /// Draws the viewer into `ui` and handles its input.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         self.poll_loader();
         let ctx = ui.ctx().clone();
-        let dropped: Option<PathBuf> = ctx.input(|i| i.raw.dropped_files.iter().find_map(|f| { let p = f.path(); (!p.as_os_str().is_empty()).then(|| p.to_path_buf()) }));
+        let dropped: Option<PathBuf> = ctx.input(|i| {
+            i.raw.dropped_files.iter().find_map(|f| {
+                let p = f.path();
+                (!p.as_os_str().is_empty()).then(|| p.to_path_buf())
+            })
+        });
         if let Some(p) = dropped {
             self.open(p, &ctx);
         }
@@ -124,14 +143,30 @@ impl Viewer {
                 ctx.request_repaint();
             }
             let time_s = self.times.get(self.timeline.frame).copied().unwrap_or(0.0);
+            let still_loading = self.loader.as_ref().map(|l| l.progress());
             egui::Panel::bottom("timeline").show(ui, |ui| {
                 ui.add_space(4.0);
+                if let Some(progress) = still_loading {
+                    ui.add(egui::ProgressBar::new(progress).text(format!(
+                        "loading the rest of the file: {:.0}%",
+                        progress * 100.0
+                    )));
+                }
                 self.timeline.ui(ui, len, time_s);
                 ui.add_space(4.0);
             });
-            egui::Panel::left("side_panel").resizable(true).default_size(260.0).show(ui, |ui| {
-                SidePanel::ui(ui, pipeline, self.timeline.frame, &mut self.layers, self.map.hover.as_ref());
-            });
+            egui::Panel::left("side_panel")
+                .resizable(true)
+                .default_size(260.0)
+                .show(ui, |ui| {
+                    SidePanel::ui(
+                        ui,
+                        pipeline,
+                        self.timeline.frame,
+                        &mut self.layers,
+                        self.map.hover.as_ref(),
+                    );
+                });
         }
         egui::CentralPanel::default().show(ui, |ui| match &self.state {
             LoadState::Loaded(p) => {

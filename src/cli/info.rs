@@ -85,17 +85,30 @@ pub fn text(rec: &Recording) -> String {
     let s = summary(rec);
     let mut out = format!("recording   {}\n", s.recording);
     out += &format!("duration    {:.3} s\n", s.duration_s);
-    out += &format!("frames      {} ({} with a pose)\n", s.frames, s.frames_with_pose);
+    out += &format!(
+        "frames      {} ({} with a pose)\n",
+        s.frames, s.frames_with_pose
+    );
     out += &format!("scan topic  {}\n", s.scan_topic);
-    out += &format!("pose topic  {}\n", s.pose_topic.as_deref().unwrap_or("none"));
-    let beams: Vec<String> = s.beams_per_scan.iter().map(|(b, n)| format!("{b} beams x {n}")).collect();
+    out += &format!(
+        "pose topic  {}\n",
+        s.pose_topic.as_deref().unwrap_or("none")
+    );
+    let beams: Vec<String> = s
+        .beams_per_scan
+        .iter()
+        .map(|(b, n)| format!("{b} beams x {n}"))
+        .collect();
     out += &format!("beams/scan  {}\n", beams.join(", "));
     out += &format!("intensities {}\n", if s.intensities { "yes" } else { "no" });
     out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
     out += "topics\n";
     let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);
     for t in &s.topics {
-        out += &format!("  {:<width$}  {:>7}  {} ({})\n", t.topic, t.messages, t.type_name, t.encoding);
+        out += &format!(
+            "  {:<width$}  {:>7}  {} ({})\n",
+            t.topic, t.messages, t.type_name, t.encoding
+        );
     }
     out
 }

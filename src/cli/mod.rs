@@ -101,7 +101,10 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Some(Command::Import { file, out }) => {
             if FileKind::of(&file) != FileKind::Carmen {
-                bail!("{}: import takes a CARMEN log (.log or .log.gz)", file.display());
+                bail!(
+                    "{}: import takes a CARMEN log (.log or .log.gz)",
+                    file.display()
+                );
             }
             let rec = load(&file, &TopicChoice::default())?;
             write_mcap(&rec.raw, &out)?;

@@ -34,6 +34,18 @@ pub fn read_mcap_bytes(
     path: &Path,
     progress: &dyn Fn(f32),
 ) -> Result<RawRead, IoError> {
+    read_mcap_bytes_with(bytes, path, progress, &mut |_| {})
+}
+
+/// Like [`read_mcap_bytes`], and shows `so_far` the messages read up to each
+/// chunk boundary (every few megabytes when reading linearly), so a caller can
+/// show the beginning of a large file before the rest is read.
+pub fn read_mcap_bytes_with(
+    bytes: &[u8],
+    path: &Path,
+    progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
+) -> Result<RawRead, IoError> {
     if bytes.len() < mcap::MAGIC.len() || bytes[..mcap::MAGIC.len()] != *mcap::MAGIC {
         return Err(IoError::NotMcap {
             path: path.to_path_buf(),
@@ -42,7 +54,7 @@ pub fn read_mcap_bytes(
     let mut warnings = Vec::new();
     match Summary::read(bytes) {
         Ok(Some(summary)) if !summary.chunk_indexes.is_empty() => {
-            match read_indexed(bytes, &summary, progress) {
+            match read_indexed(bytes, &summary, progress, so_far) {
                 Ok(store) => return Ok(RawRead { store, warnings }),
                 Err(e) => warnings.push(format!(
                     "{}: the index is damaged ({e}); read linearly instead",
@@ -60,7 +72,7 @@ pub fn read_mcap_bytes(
             path.display()
         )),
     }
-    let (store, error) = read_linear(bytes, progress);
+    let (store, error) = read_linear(bytes, progress, so_far);
     if let Some(e) = error {
         if store.messages.is_empty() && store.channels.is_empty() {
             return Err(IoError::Mcap {
@@ -110,6 +122,7 @@ fn read_indexed(
     bytes: &[u8],
     summary: &Summary,
     progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
 ) -> Result<RawStore, String> {
     let options = IndexedReaderOptions::new()
         .with_order(ReadOrder::File)
@@ -128,6 +141,10 @@ fn read_indexed(
     while let Some(event) = reader.next_event() {
         match event.map_err(|e| e.to_string())? {
             IndexedReadEvent::ReadChunkRequest { offset, length } => {
+                // File order: every message of the chunks before this one has been yielded.
+                if !store.messages.is_empty() {
+                    so_far(&store);
+                }
                 let start =
                     usize::try_from(offset).map_err(|_| "chunk offset overflows".to_string())?;
                 let end = start
@@ -160,8 +177,15 @@ fn read_indexed(
     Ok(store)
 }
 
+/// How much to read linearly between looks at what was read so far.
+const LINEAR_PARTIAL_BYTES: usize = 4 << 20;
+
 /// Reads records front to back; returns what was complete and the error that stopped it.
-fn read_linear(bytes: &[u8], progress: &dyn Fn(f32)) -> (RawStore, Option<String>) {
+fn read_linear(
+    bytes: &[u8],
+    progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
+) -> (RawStore, Option<String>) {
     let options = LinearReaderOptions::default().with_record_length_limit(bytes.len());
     let mut reader = MessageReader::new_with_options(options);
     let mut store = RawStore::default();
@@ -169,6 +193,7 @@ fn read_linear(bytes: &[u8], progress: &dyn Fn(f32)) -> (RawStore, Option<String
     let mut pos = 0usize;
     let total = bytes.len().max(1) as f32;
     let mut last_report = 0usize;
+    let mut last_partial = 0usize;
     while let Some(event) = reader.next_event() {
         match event {
             Ok(MessageReadEvent::ReadRequest(need)) => {
@@ -179,6 +204,10 @@ fn read_linear(bytes: &[u8], progress: &dyn Fn(f32)) -> (RawStore, Option<String
                 if pos - last_report > 1 << 20 {
                     progress(pos as f32 / total);
                     last_report = pos;
+                }
+                if pos - last_partial > LINEAR_PARTIAL_BYTES && !store.messages.is_empty() {
+                    so_far(&store);
+                    last_partial = pos;
                 }
             }
             Ok(MessageReadEvent::Message(message)) => {

@@ -56,7 +56,9 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
     {
         use std::os::unix::fs::PermissionsExt;
         let mode = std::fs::Permissions::from_mode(0o644);
-        tmp.as_file().set_permissions(mode).map_err(|e| IoError::os(path, e))?;
+        tmp.as_file()
+            .set_permissions(mode)
+            .map_err(|e| IoError::os(path, e))?;
     }
     tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
     Ok(())

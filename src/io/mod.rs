@@ -11,12 +11,12 @@ pub mod ros;
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;
-pub use mcap_read::{RawRead, read_mcap_bytes};
+pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
 pub use mcap_write::write_mcap;
 
 use std::path::Path;
 
-use crate::record::{Recording, World};
+use crate::record::{RawStore, Recording, World};
 
 /// The kinds of file mirrorscope opens.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -44,6 +44,14 @@ impl FileKind {
 
 /// Reads the raw messages of a file of either kind (memory-mapped for MCAP).
 pub fn read_raw(path: &Path, progress: &dyn Fn(f32)) -> Result<RawRead, IoError> {
+    read_raw_with(path, progress, &mut |_| {})
+}
+
+fn read_raw_with(
+    path: &Path,
+    progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
+) -> Result<RawRead, IoError> {
     match FileKind::of(path) {
         FileKind::Carmen => {
             let log = read_carmen_file(path)?;
@@ -59,7 +67,7 @@ pub fn read_raw(path: &Path, progress: &dyn Fn(f32)) -> Result<RawRead, IoError>
             // process could give garbage bytes, which the reader treats as corrupt
             // data (every length is checked), never as memory to trust.
             let map = unsafe { memmap2::Mmap::map(&file) }.map_err(|e| IoError::os(path, e))?;
-            read_mcap_bytes(&map, path, progress)
+            read_mcap_bytes_with(&map, path, progress, so_far)
         }
     }
 }
@@ -71,6 +79,34 @@ pub fn read_recording(
     progress: &dyn Fn(f32),
 ) -> Result<Recording, IoError> {
     let raw = read_raw(path, progress)?;
+    let recording = assemble(raw.store, path, topics, raw.warnings)?;
+    progress(1.0);
+    Ok(recording)
+}
+
+/// Like [`read_recording`], and hands `first` a recording of the beginning of
+/// the file as soon as that holds a scan (at most once, before the whole file is
+/// read), so a viewer can show the first frames of a large file at once.
+pub fn read_recording_progressive(
+    path: &Path,
+    topics: &TopicChoice,
+    progress: &dyn Fn(f32),
+    first: &mut dyn FnMut(Recording),
+) -> Result<Recording, IoError> {
+    let mut delivered = false;
+    let mut so_far = |store: &RawStore| {
+        if delivered {
+            return;
+        }
+        // Errors here (e.g. no scan yet) just mean "not yet": the full read reports them.
+        if let Ok(partial) = assemble(store.clone(), path, topics, Vec::new())
+            && !partial.is_empty()
+        {
+            delivered = true;
+            first(partial);
+        }
+    };
+    let raw = read_raw_with(path, progress, &mut so_far)?;
     let recording = assemble(raw.store, path, topics, raw.warnings)?;
     progress(1.0);
     Ok(recording)

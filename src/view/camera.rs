@@ -85,7 +85,10 @@ mod tests {
 
     #[test]
     fn screen_and_map_invert_and_y_flips() {
-        let c = Camera { center: [1.0, 2.0], px_per_m: 10.0 };
+        let c = Camera {
+            center: [1.0, 2.0],
+            px_per_m: 10.0,
+        };
         let size = [200.0, 100.0];
         assert_eq!(c.to_screen([1.0, 2.0], size), [100.0, 50.0]);
         // One metre up in the map is ten pixels up on screen.

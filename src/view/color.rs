@@ -41,7 +41,11 @@ pub fn material_color(m: Material) -> Color {
 /// Intensity on the 8-bit scale (0-255) through the viridis map; values
 /// outside the scale are clamped.
 pub fn intensity_color(intensity: f32) -> Color {
-    let t = if intensity.is_finite() { (intensity / 255.0).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if intensity.is_finite() {
+        (intensity / 255.0).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let c = colorous::VIRIDIS.eval_continuous(t as f64);
     Color::rgb(c.r, c.g, c.b)
 }

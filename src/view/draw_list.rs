@@ -86,7 +86,9 @@ impl DrawList {
                     Shape::Polyline { points, .. } | Shape::Polygon { points, .. } => {
                         points.iter().for_each(|p| add(*p))
                     }
-                    Shape::Segments { segments, .. } => segments.iter().flatten().for_each(|p| add(*p)),
+                    Shape::Segments { segments, .. } => {
+                        segments.iter().flatten().for_each(|p| add(*p))
+                    }
                 }
             }
         }

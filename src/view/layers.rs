@@ -99,15 +99,16 @@ pub fn build_frame_view(pipeline: &Pipeline, frame: usize, layers: &LayerSet) ->
         }
     }
     if layers.shows(LayerKind::Trajectory) && data.in_map_frame() {
-        list.layers.push(trajectory_layer::build(pipeline.trajectory_until(frame)));
+        list.layers
+            .push(trajectory_layer::build(pipeline.trajectory_until(frame)));
     }
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));
     }
-    if layers.shows(LayerKind::Robot) {
-        if let Some(l) = robot_layer::build(&data) {
-            list.layers.push(l);
-        }
+    if layers.shows(LayerKind::Robot)
+        && let Some(l) = robot_layer::build(&data)
+    {
+        list.layers.push(l);
     }
     list
 }

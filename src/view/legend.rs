@@ -44,7 +44,9 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet) -> Legend {
                 label: "intensity (0-255)".into(),
                 min: 0.0,
                 max: 255.0,
-                stops: (0..=16).map(|k| intensity_color(k as f32 * 255.0 / 16.0)).collect(),
+                stops: (0..=16)
+                    .map(|k| intensity_color(k as f32 * 255.0 / 16.0))
+                    .collect(),
             });
         } else {
             legend.entries.push(LegendEntry {

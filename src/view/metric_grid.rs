@@ -41,7 +41,11 @@ pub fn grid_layer(camera: &Camera, size: [f64; 2]) -> Layer {
                 ([lo[0] as f32, v], [hi[0] as f32, v])
             };
             segments.push([a, b]);
-            colors.push(if k.rem_euclid(5) == 0 { Color::GRID_MAJOR } else { Color::GRID_MINOR });
+            colors.push(if k.rem_euclid(5) == 0 {
+                Color::GRID_MAJOR
+            } else {
+                Color::GRID_MINOR
+            });
         }
     };
     lines(0);
@@ -112,21 +116,38 @@ mod tests {
     #[test]
     fn scale_bar_fits_and_is_round() {
         for zoom in [0.3, 3.0, 17.0, 40.0, 333.0, 4000.0] {
-            let c = Camera { center: [0.0, 0.0], px_per_m: zoom };
+            let c = Camera {
+                center: [0.0, 0.0],
+                px_per_m: zoom,
+            };
             let s = scale_bar(&c);
-            assert!(s.length_px <= SCALE_BAR_MAX_PX + 1e-9 && s.length_px >= SCALE_BAR_MAX_PX / 5.0, "{zoom}: {s:?}");
+            assert!(
+                s.length_px <= SCALE_BAR_MAX_PX + 1e-9 && s.length_px >= SCALE_BAR_MAX_PX / 5.0,
+                "{zoom}: {s:?}"
+            );
         }
-        let s = scale_bar(&Camera { center: [0.0, 0.0], px_per_m: 40.0 });
+        let s = scale_bar(&Camera {
+            center: [0.0, 0.0],
+            px_per_m: 40.0,
+        });
         assert_eq!((s.length_m, s.label.as_str()), (2.0, "2 m"));
-        let s = scale_bar(&Camera { center: [0.0, 0.0], px_per_m: 1000.0 });
+        let s = scale_bar(&Camera {
+            center: [0.0, 0.0],
+            px_per_m: 1000.0,
+        });
         assert_eq!(s.label, "10 cm");
     }
 
     #[test]
     fn grid_covers_the_view() {
-        let c = Camera { center: [0.0, 0.0], px_per_m: 50.0 };
+        let c = Camera {
+            center: [0.0, 0.0],
+            px_per_m: 50.0,
+        };
         let l = grid_layer(&c, [500.0, 300.0]);
-        let Shape::Segments { segments, .. } = &l.shapes[0] else { panic!() };
+        let Shape::Segments { segments, .. } = &l.shapes[0] else {
+            panic!()
+        };
         // x from -5 to 5 (11 lines), y from -3 to 3 (7 lines), step 1 m.
         assert_eq!(segments.len(), 11 + 7);
     }

@@ -11,9 +11,18 @@ pub fn build(world: &World) -> Layer {
     let segments = world
         .segments
         .iter()
-        .map(|s| [[s.from[0] as f32, s.from[1] as f32], [s.to[0] as f32, s.to[1] as f32]])
+        .map(|s| {
+            [
+                [s.from[0] as f32, s.from[1] as f32],
+                [s.to[0] as f32, s.to[1] as f32],
+            ]
+        })
         .collect();
-    let colors = world.segments.iter().map(|s| material_color(s.material)).collect();
+    let colors = world
+        .segments
+        .iter()
+        .map(|s| material_color(s.material))
+        .collect();
     Layer {
         kind: LayerKind::World,
         shapes: vec![Shape::Segments {

@@ -27,7 +27,10 @@ fn synthetic_recording() -> PathBuf {
     let target = target_bytes();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench-data");
     let path = dir.join(format!("synthetic-{}mb.mcap", target >> 20));
-    if std::fs::metadata(&path).map(|m| m.len() >= target).unwrap_or(false) {
+    if std::fs::metadata(&path)
+        .map(|m| m.len() >= target)
+        .unwrap_or(false)
+    {
         return path;
     }
     std::fs::create_dir_all(&dir).unwrap();

@@ -63,7 +63,10 @@ fn max_range_readings_are_no_return() {
             }
         }
     }
-    assert_eq!(coded, 4172, "count of 81.83 readings in the log (zcat | grep FLASER)");
+    assert_eq!(
+        coded, 4172,
+        "count of 81.83 readings in the log (zcat | grep FLASER)"
+    );
 }
 
 #[test]

@@ -382,3 +382,20 @@ fn progressive_read_shows_a_prefix_first() {
     );
     assert!(first.world == full.world && first.laser_mount == full.laser_mount);
 }
+
+#[test]
+fn file_kind_follows_the_content_not_only_the_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let log =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/carmen/aces-corrected.log.gz");
+    let renamed = dir.path().join("aces.dat");
+    std::fs::copy(&log, &renamed).unwrap();
+    assert_eq!(load(&renamed).unwrap().len(), 440);
+    let mcap_as_log = dir.path().join("corridor.log");
+    std::fs::copy(corridor(), &mcap_as_log).unwrap();
+    assert_eq!(load(&mcap_as_log).unwrap().len(), 399);
+    let text = dir.path().join("notes.mcap");
+    std::fs::write(&text, "FLASER 2 1.0\n").unwrap();
+    let e = load(&text).unwrap_err().to_string();
+    assert!(e.contains("notes.mcap") && e.contains("FLASER"), "{e}");
+}

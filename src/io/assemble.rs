@@ -55,7 +55,6 @@ pub fn assemble(
         Some(c) => decode_poses(&raw, c, &mut problems),
         None => PoseTrack::default(),
     };
-    let (laser_mount, sonar_mounts) = decode_mounts(&raw, &mut problems);
     let mut sonar = decode_sonar(&raw, &mut problems);
     sonar.sort_by_key(|r| r.stamp_ns);
 
@@ -80,6 +79,8 @@ pub fn assemble(
         }
     }
     frames.sort_by_key(|f| f.stamp_ns);
+    let laser_frame = frames.first().map_or("laser", |f| f.scan.frame_id.as_str());
+    let (laser_mount, sonar_mounts) = decode_mounts(&raw, laser_frame, &mut problems);
     for f in &mut frames {
         f.pose = track.at(f.stamp_ns);
         f.sonar = sonar_of_moment(&sonar, f.stamp_ns);
@@ -207,7 +208,18 @@ fn decode_poses(raw: &RawStore, channel: usize, problems: &mut ProblemLog) -> Po
     PoseTrack::new(samples)
 }
 
-fn decode_mounts(raw: &RawStore, problems: &mut ProblemLog) -> (Pose2, Vec<SonarMount>) {
+/// The laser's mount is the transform to the scans' frame (`laser` when the
+/// scans name none); sonar mounts are the transforms to `sonar*` frames.
+fn decode_mounts(
+    raw: &RawStore,
+    laser_frame: &str,
+    problems: &mut ProblemLog,
+) -> (Pose2, Vec<SonarMount>) {
+    let laser_frame = if laser_frame.is_empty() {
+        "laser"
+    } else {
+        laser_frame
+    };
     let mut laser = Pose2::IDENTITY;
     let mut sonars: Vec<SonarMount> = Vec::new();
     let Some(c) = raw.channel_by_topic("/tf_static") else {
@@ -234,7 +246,7 @@ fn decode_mounts(raw: &RawStore, problems: &mut ProblemLog) -> (Pose2, Vec<Sonar
                 problems.push("/tf_static", m.log_time, "non-finite transform");
                 continue;
             }
-            if t.child_frame_id == "laser" {
+            if t.child_frame_id == laser_frame {
                 laser = pose;
             } else if t.child_frame_id.starts_with("sonar") {
                 sonars.retain(|s| s.frame_id != t.child_frame_id);

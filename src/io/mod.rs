@@ -28,13 +28,32 @@ pub enum FileKind {
 }
 
 impl FileKind {
-    /// Guesses from the name: `.log` and `.log.gz` are CARMEN, anything else MCAP.
+    /// From the first bytes when the file can be read (MCAP magic; gzip or text
+    /// is CARMEN), else from the name (`.log` and `.log.gz` are CARMEN, anything
+    /// else MCAP, whose reader then says what is wrong).
     pub fn of(path: &Path) -> FileKind {
+        let mut head = [0u8; 8];
+        let n = std::fs::File::open(path)
+            .and_then(|mut f| std::io::Read::read(&mut f, &mut head))
+            .unwrap_or(0);
+        if n == head.len() && head == *mcap::MAGIC {
+            return FileKind::Mcap;
+        }
         let name = path
             .file_name()
             .map(|n| n.to_string_lossy().to_lowercase())
             .unwrap_or_default();
-        if name.ends_with(".log") || name.ends_with(".log.gz") {
+        let gzip = n >= 2 && head[..2] == [0x1f, 0x8b];
+        let carmen_text = n > 0
+            && head[..n]
+                .iter()
+                .all(|b| b.is_ascii_graphic() || b.is_ascii_whitespace())
+            && (head.starts_with(b"#")
+                || head.starts_with(b"PARAM")
+                || head.starts_with(b"FLASER")
+                || head.starts_with(b"ODOM")
+                || head.starts_with(b"ROBOTLAS"));
+        if gzip || carmen_text || name.ends_with(".log") || name.ends_with(".log.gz") {
             FileKind::Carmen
         } else {
             FileKind::Mcap

@@ -133,3 +133,37 @@ fn main_view_snapshot() {
     h.run();
     h.snapshot("viewer_corridor60_frame180");
 }
+
+/// A file dropped on the window, as the windowing integration hands it to egui.
+#[derive(Debug)]
+struct Dropped(PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn dropping_a_file_on_the_window_opens_it() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let yw = shared("independent/yw_corridor.mcap");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(yw.clone())));
+    h.step();
+    let start = Instant::now();
+    while h.state().is_loading() {
+        assert!(start.elapsed() < Duration::from_secs(60));
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    assert_eq!(h.state().path.as_deref(), Some(yw.as_path()));
+    assert_eq!(h.state().pipeline().map(|p| p.len()), Some(465));
+    assert_eq!(frame(&h), 0);
+}

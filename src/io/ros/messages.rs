@@ -325,6 +325,32 @@ mod tests {
     }
 
     #[test]
+    fn big_endian_laserscan_decodes_like_little_endian() {
+        let msg = LaserScanMsg {
+            header: Header {
+                stamp: Time { sec: 3, nanosec: 4 },
+                frame_id: "laser".into(),
+            },
+            angle_min: -1.5,
+            angle_increment: 0.25,
+            ranges: vec![1.0, 2.5, f32::INFINITY],
+            intensities: vec![10.0, 250.0, 0.0],
+            ..Default::default()
+        };
+        let body = cdr_encoding::to_vec::<_, byteorder::BigEndian>(&msg).unwrap();
+        let mut be = vec![0u8, 0, 0, 0];
+        be.extend(body);
+        assert_eq!(decode_cdr::<LaserScanMsg>(&be).unwrap(), msg);
+        assert_eq!(
+            decode_cdr::<LaserScanMsg>(&encode_cdr(&msg).unwrap()).unwrap(),
+            msg
+        );
+        // An unknown representation (e.g. PL_CDR) is refused, not misread.
+        be[1] = 2;
+        assert!(decode_cdr::<LaserScanMsg>(&be).is_err());
+    }
+
+    #[test]
     fn big_endian_decodes() {
         let mut be = vec![0u8, 0, 0, 0];
         be.extend(7i32.to_be_bytes());

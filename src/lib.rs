@@ -11,4 +11,5 @@ pub mod geom;
 pub mod io;
 pub mod pipeline;
 pub mod record;
+pub mod sim;
 pub mod view;

@@ -1,0 +1,144 @@
+//! Nearest-surface ray queries over a world's segments, through parry2d's BVH.
+
+use parry2d::math::{Point, Vector};
+use parry2d::query::Ray;
+use parry2d::shape::{CompositeShapeRef, Polyline};
+
+use crate::geom::Point2;
+use crate::record::{Material, World};
+
+/// Where a ray met a surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceHit {
+    /// Index of the segment in the world.
+    pub segment: usize,
+    /// Its material.
+    pub material: Material,
+    /// Distance from the ray's origin, metres.
+    pub distance: f64,
+    /// The hit point, map frame.
+    pub point: Point2,
+    /// Unit normal of the segment, facing the incoming ray.
+    pub normal: [f64; 2],
+    /// Angle between the ray and the normal, radians (0 = head on).
+    pub incidence: f64,
+}
+
+/// A world prepared for ray casting.
+pub struct Tracer {
+    polyline: Option<Polyline>,
+    materials: Vec<Material>,
+    reflectivity: Vec<f64>,
+}
+
+impl Tracer {
+    /// Builds the BVH over `world`'s segments.
+    pub fn new(world: &World) -> Tracer {
+        let mut vertices = Vec::with_capacity(world.segments.len() * 2);
+        let mut indices = Vec::with_capacity(world.segments.len());
+        for (i, s) in world.segments.iter().enumerate() {
+            vertices.push(Point::new(s.from[0] as f32, s.from[1] as f32));
+            vertices.push(Point::new(s.to[0] as f32, s.to[1] as f32));
+            indices.push([2 * i as u32, 2 * i as u32 + 1]);
+        }
+        let polyline = (!indices.is_empty()).then(|| Polyline::new(vertices, Some(indices)));
+        Tracer {
+            polyline,
+            materials: world.segments.iter().map(|s| s.material).collect(),
+            reflectivity: world
+                .segments
+                .iter()
+                .map(|s| {
+                    s.reflectivity
+                        .or(s.material.default_reflectivity())
+                        .unwrap_or(0.0)
+                })
+                .collect(),
+        }
+    }
+
+    /// Reflectivity of a segment (its own, or its material's default; 0 for mirror and glass).
+    pub fn reflectivity(&self, segment: usize) -> f64 {
+        self.reflectivity.get(segment).copied().unwrap_or(0.0)
+    }
+
+    /// The nearest surface along `dir` (unit vector) from `origin` within `max_distance`.
+    pub fn first_hit(
+        &self,
+        origin: Point2,
+        dir: [f64; 2],
+        max_distance: f64,
+    ) -> Option<SurfaceHit> {
+        let polyline = self.polyline.as_ref()?;
+        let ray = Ray::new(
+            Point::new(origin[0] as f32, origin[1] as f32),
+            Vector::new(dir[0] as f32, dir[1] as f32),
+        );
+        let (segment, hit) = CompositeShapeRef(polyline).cast_local_ray_and_get_normal(
+            &ray,
+            max_distance as f32,
+            true,
+        )?;
+        let segment = segment as usize;
+        // The segment's own normal, turned to face the ray (parry's may face either way).
+        let s = polyline.segment(segment as u32);
+        let (tx, ty) = ((s.b.x - s.a.x) as f64, (s.b.y - s.a.y) as f64);
+        let len = tx.hypot(ty);
+        let mut normal = [-ty / len, tx / len];
+        let cos = dir[0] * normal[0] + dir[1] * normal[1];
+        if cos > 0.0 {
+            normal = [-normal[0], -normal[1]];
+        }
+        let distance = hit.time_of_impact as f64;
+        Some(SurfaceHit {
+            segment,
+            material: self.materials[segment],
+            distance,
+            point: [origin[0] + dir[0] * distance, origin[1] + dir[1] * distance],
+            normal,
+            incidence: cos.abs().min(1.0).acos(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::Segment;
+
+    fn wall(from: Point2, to: Point2, material: Material) -> Segment {
+        Segment {
+            from,
+            to,
+            material,
+            reflectivity: None,
+        }
+    }
+
+    #[test]
+    fn nearest_hit_normal_and_incidence_by_hand() {
+        let world = World {
+            name: String::new(),
+            segments: vec![
+                wall([2.0, -5.0], [2.0, 5.0], Material::Wall),
+                wall([4.0, -5.0], [4.0, 5.0], Material::Mirror),
+            ],
+        };
+        let t = Tracer::new(&world);
+        let h = t.first_hit([0.0, 0.0], [1.0, 0.0], 10.0).unwrap();
+        assert_eq!(h.segment, 0);
+        assert!((h.distance - 2.0).abs() < 1e-6);
+        assert_eq!(h.normal, [-1.0, 0.0]);
+        assert!(h.incidence.abs() < 1e-9);
+        // 60 degrees off the normal: distance 2 / cos 60 = 4.
+        let d = [60f64.to_radians().cos(), 60f64.to_radians().sin()];
+        let h = t.first_hit([0.0, 0.0], d, 10.0).unwrap();
+        assert!((h.distance - 4.0).abs() < 1e-5, "{}", h.distance);
+        assert!((h.incidence - 60f64.to_radians()).abs() < 1e-6);
+        assert!(t.first_hit([0.0, 0.0], [-1.0, 0.0], 10.0).is_none());
+        assert!(
+            t.first_hit([0.0, 0.0], [1.0, 0.0], 1.5).is_none(),
+            "beyond max distance"
+        );
+    }
+}

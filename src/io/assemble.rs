@@ -102,6 +102,7 @@ pub fn assemble(
         frames,
         scan_topic: topic.clone(),
         pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
+        poses: track,
         laser_mount,
         sonar_mounts,
         world,

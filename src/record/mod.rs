@@ -42,6 +42,8 @@ pub struct Recording {
     pub scan_topic: String,
     /// Topic the poses came from, if any.
     pub pose_topic: Option<String>,
+    /// The pose stream itself (for poses between scans, e.g. per beam).
+    pub poses: PoseTrack,
     /// `base_link` -> laser, from `/tf_static` (identity when absent).
     pub laser_mount: Pose2,
     /// `base_link` -> `sonar_<k>` mounts, from `/tf_static`.

@@ -1,13 +1,19 @@
 //! The simulator: worlds traced with parry2d, a sensor model made of named
 //! effects that can both sample and score beams.
 
+mod agreement;
 pub mod beam_trace;
 pub mod effects;
 mod model;
 pub mod prediction;
+mod replay;
+mod scan_sim;
 mod tracer;
 
+pub use agreement::{Agreement, agreement};
 pub use beam_trace::{BeamTrace, Outcome, Physics, trace_beam};
 pub use model::{Effect, SensorModel};
 pub use prediction::{IntensityPrediction, Measurement, MixedRange, Prediction};
+pub use replay::replay;
+pub use scan_sim::{ScanGeometry, SimulatedScan, frame_rng, simulate_scan, trace_scan};
 pub use tracer::{SurfaceHit, Tracer};

@@ -69,3 +69,43 @@ fn hidden_mount_yaw_clearly_disagrees() {
         "none {none:?}\nyaw {yaw:?}"
     );
 }
+
+/// Scoring: the measured beams of `hidden_mount_yaw` are more likely under the
+/// model with the hidden effect than under the default model.
+#[test]
+fn the_right_effect_scores_the_measurements_higher() {
+    use mirrorscope::sim::effects::MountYaw;
+    use mirrorscope::sim::{Effect, Measurement};
+    let rec = read_recording(
+        &shared("hidden_mount_yaw.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
+    let mean_ll = |model: &SensorModel| {
+        let sims = replay(&rec, &world, model, 3);
+        let (mut sum, mut n) = (0.0, 0usize);
+        for (sim, frame) in sims.iter().zip(&rec.frames).step_by(8) {
+            let Some(sim) = sim else { continue };
+            for (i, p) in sim.predictions.iter().enumerate() {
+                let s = &frame.scan;
+                let m = Measurement {
+                    range: s.is_return(i).then(|| s.ranges[i] as f64),
+                    intensity: s.intensity(i).unwrap_or(0.0) as f64,
+                };
+                sum += p.log_likelihood(&m);
+                n += 1;
+            }
+        }
+        sum / n as f64
+    };
+    let default = mean_ll(&SensorModel::default());
+    let mut with_yaw = SensorModel::default();
+    with_yaw
+        .effects
+        .push(Effect::MountYaw(MountYaw { yaw_deg: 2.0 }));
+    let yaw = mean_ll(&with_yaw);
+    eprintln!("mean log-likelihood per beam: default {default:.3}, with mount_yaw 2 deg {yaw:.3}");
+    assert!(yaw > default + 1.0, "default {default}, yaw {yaw}");
+}

@@ -22,6 +22,7 @@ fn walls(extra: Vec<Segment>) -> World {
     ];
     segments.extend(extra);
     World {
+        sonar: None,
         name: "test".into(),
         segments,
     }
@@ -131,6 +132,7 @@ fn grazing_dropout_loses_the_expected_fraction() {
     // A beam at 70 deg meets the wall x = 1 at 70 deg incidence (2.9 m away):
     // loss (70 - 60) / (80 - 60) = 0.5.
     let world = World {
+        sonar: None,
         name: "near wall".into(),
         segments: vec![seg([1.0, -50.0], [1.0, 50.0], Material::Wall)],
     };
@@ -175,6 +177,7 @@ fn low_reflectivity_dropout_cuts_dark_surfaces_beyond_its_range() {
     );
     let near = walls(vec![seg([3.0, -1.0], [3.0, 1.0], Material::Dark)]);
     let far = World {
+        sonar: None,
         name: "far".into(),
         segments: vec![seg([4.5, -1.0], [4.5, 1.0], Material::Dark)],
     };
@@ -318,4 +321,35 @@ fn mixed_pixels_fall_between_foreground_and_background() {
         }
     }
     assert_eq!(edges, 2, "one far-side beam at each edge of the post");
+}
+
+#[test]
+fn a_run_does_not_depend_on_the_thread_count() {
+    use mirrorscope::sim::{Trajectory, simulate_run};
+    let world = walls(vec![
+        seg([1.0, -1.0], [1.0, 1.0], Material::Mirror),
+        seg([-2.0, 2.0], [2.0, 2.5], Material::Glass),
+    ]);
+    let t = Trajectory::from_toml_str(
+        "waypoints = [[0.0, 0.0], [3.0, 1.0], [-3.0, -1.0]]\nspeed = 1.0\n",
+    )
+    .unwrap();
+    let run = |threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| simulate_run(&world, &SensorModel::default(), &t, 5))
+    };
+    let (one, four) = (run(1), run(4));
+    assert!(one.frames.len() > 50);
+    for (a, b) in one.frames.iter().zip(&four.frames) {
+        assert_eq!(
+            (a.stamp_ns, &a.scan, a.truth, a.odom),
+            (b.stamp_ns, &b.scan, b.truth, b.odom)
+        );
+    }
+    // And another seed gives another run.
+    let other = simulate_run(&world, &SensorModel::default(), &t, 6);
+    assert_ne!(other.frames[10].scan.ranges, one.frames[10].scan.ranges);
 }

@@ -2,6 +2,7 @@
 
 mod info;
 mod progress;
+mod sim;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -68,21 +69,26 @@ pub enum Command {
         #[arg(long, value_name = "OUT.mcap")]
         out: PathBuf,
     },
+    /// Simulate a recording in a world, or replay a recording's poses through the sensor model.
+    Sim(sim::SimArgs),
 }
 
-/// The recording the GUI opens when none is given.
+/// The bundled recording the GUI opens when none is given (Zhu et al.'s corridor).
+pub const DEFAULT_RECORDING: &str = "recordings/zhu_corridor.mcap";
+
+/// Where the bundled default recording is.
 pub fn bundled_recording() -> PathBuf {
-    let built_in = Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/intel.mcap");
+    let built_in = Path::new(env!("CARGO_MANIFEST_DIR")).join(DEFAULT_RECORDING);
     if built_in.exists() {
         return built_in;
     }
     // A relocated binary: look next to it and in the working directory.
     let beside_exe = std::env::current_exe()
         .ok()
-        .and_then(|e| e.parent().map(|d| d.join("recordings/intel.mcap")));
+        .and_then(|e| e.parent().map(|d| d.join(DEFAULT_RECORDING)));
     beside_exe
         .filter(|p| p.exists())
-        .unwrap_or_else(|| PathBuf::from("recordings/intel.mcap"))
+        .unwrap_or_else(|| PathBuf::from(DEFAULT_RECORDING))
 }
 
 /// Runs the command line; errors are user errors (exit 1).
@@ -97,6 +103,10 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 print!("{}", info::text(&rec));
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Sim(args)) => {
+            sim::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Import { file, out }) => {

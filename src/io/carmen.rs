@@ -16,11 +16,11 @@ use std::path::Path;
 use super::IoError;
 use super::ros::{
     Header, LaserScanMsg, OdometryMsg, PoseMsg, PoseWithCovariance, PoseWithCovarianceStampedMsg,
-    RosType, TfMessageMsg, Time, TransformMsg, TransformStampedMsg, Vector3, encode_cdr,
-    schema_text,
+    RosType, TfMessageMsg, Time, TransformMsg, TransformStampedMsg, Vector3, cdr_channel,
+    encode_cdr,
 };
 use crate::geom::Pose2;
-use crate::record::{RawChannel, RawMessage, RawStore};
+use crate::record::{RawMessage, RawStore};
 
 /// Readings this close below the log's largest value are its max-range code too (m).
 const MAX_CODE_TOLERANCE_M: f64 = 0.06;
@@ -289,17 +289,6 @@ fn parse_odom(rest: &[&str]) -> Result<(f64, Pose2, f64, f64), String> {
 
 fn stamp(seconds: f64) -> Time {
     Time::from_ns((seconds * 1e9).round() as i64)
-}
-
-fn cdr_channel(ty: RosType, topic: &str) -> RawChannel {
-    RawChannel {
-        topic: topic.into(),
-        schema_name: ty.schema_name().into(),
-        schema_encoding: "ros2msg".into(),
-        schema_data: schema_text(ty).as_bytes().to_vec(),
-        message_encoding: "cdr".into(),
-        metadata: Default::default(),
-    }
 }
 
 impl CarmenLog {

@@ -75,6 +75,14 @@ pub enum IoError {
         /// What is wrong.
         problem: WorldError,
     },
+    /// A model, trajectory or parameter file is invalid.
+    #[error("{path}: {problem}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        problem: String,
+    },
     /// Writing failed.
     #[error("{path}: cannot write: {what}")]
     Write {

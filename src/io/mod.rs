@@ -7,12 +7,14 @@ mod error;
 mod mcap_read;
 mod mcap_write;
 pub mod ros;
+mod sim_encode;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;
 pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
 pub use mcap_write::write_mcap;
+pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
 
 use std::path::Path;
 
@@ -129,6 +131,24 @@ pub fn read_recording_progressive(
     let recording = assemble(raw.store, path, topics, raw.warnings)?;
     progress(1.0);
     Ok(recording)
+}
+
+/// Loads a sensor model file (TOML).
+pub fn read_model_file(path: &Path) -> Result<crate::sim::SensorModel, IoError> {
+    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
+    crate::sim::SensorModel::from_toml_str(&text).map_err(|problem| IoError::Invalid {
+        path: path.to_path_buf(),
+        problem,
+    })
+}
+
+/// Loads a trajectory file (TOML).
+pub fn read_trajectory_file(path: &Path) -> Result<crate::sim::Trajectory, IoError> {
+    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
+    crate::sim::Trajectory::from_toml_str(&text).map_err(|problem| IoError::Invalid {
+        path: path.to_path_buf(),
+        problem,
+    })
 }
 
 /// Loads a world file (TOML).

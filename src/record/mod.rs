@@ -13,7 +13,7 @@ pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
 pub use scan::Scan;
 pub use sonar::{SonarMount, SonarReading};
-pub use world::{Material, Segment, World, WorldError};
+pub use world::{Material, Segment, SonarRing, World, WorldError};
 
 use crate::geom::Pose2;
 

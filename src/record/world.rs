@@ -75,6 +75,28 @@ impl Segment {
     }
 }
 
+/// A ring of ultrasonic transducers the world asks the simulator for
+/// (mirrorscope's extension of the world file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SonarRing {
+    /// Transducers, evenly spaced, the first facing forward.
+    pub count: usize,
+    /// Distance from `base_link`, metres.
+    #[serde(default = "default_ring_radius")]
+    pub radius_m: f64,
+    /// Cone opening, degrees.
+    #[serde(default = "default_sonar_fov")]
+    pub fov_deg: f64,
+}
+
+fn default_ring_radius() -> f64 {
+    0.2
+}
+fn default_sonar_fov() -> f64 {
+    25.0
+}
+
 /// A world: a name and its segments.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct World {
@@ -84,6 +106,9 @@ pub struct World {
     /// Segments.
     #[serde(default)]
     pub segments: Vec<Segment>,
+    /// A sonar ring to simulate, if the scene has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sonar: Option<SonarRing>,
 }
 
 /// What is wrong with a world description (the caller adds the file name).
@@ -121,6 +146,17 @@ impl World {
     /// Checks coordinates are finite, segments have length, reflectivity is in 0..1
     /// and only given for diffuse materials.
     pub fn validate(&self) -> Result<(), WorldError> {
+        if let Some(r) = &self.sonar {
+            let ok = (1..=64).contains(&r.count)
+                && (0.0..5.0).contains(&r.radius_m)
+                && r.fov_deg > 0.0
+                && r.fov_deg < 180.0;
+            if !ok {
+                return Err(WorldError::Parse(format!(
+                    "sonar: need 1..64 transducers, radius 0..5 m, fov 0..180 deg (got {r:?})"
+                )));
+            }
+        }
         for (index, s) in self.segments.iter().enumerate() {
             let bad = |problem: String| WorldError::Segment { index, problem };
             if !s.from.iter().chain(s.to.iter()).all(|v| v.is_finite()) {

@@ -203,6 +203,7 @@ mod tests {
     /// A mirror on y = 0 from x = -5 to 5, a wall on y = 3 (the room the mirror shows).
     fn mirror_room() -> Tracer {
         Tracer::new(&World {
+            sonar: None,
             name: String::new(),
             segments: vec![
                 seg([-5.0, 0.0], [5.0, 0.0], Material::Mirror),
@@ -246,6 +247,7 @@ mod tests {
     #[test]
     fn glass_transmits_at_thirty_and_returns_at_one_degree() {
         let world = World {
+            sonar: None,
             name: String::new(),
             segments: vec![
                 seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
@@ -271,6 +273,7 @@ mod tests {
     fn facing_mirrors_bounce_until_max_bounces() {
         // Mirrors on x = 0 and x = 2; a beam from (1, 0) at 45 deg goes up 2 m per crossing.
         let world = World {
+            sonar: None,
             name: String::new(),
             segments: vec![
                 seg([0.0, -1.0], [0.0, 100.0], Material::Mirror),

@@ -7,13 +7,18 @@ pub mod effects;
 mod model;
 pub mod prediction;
 mod replay;
+mod run;
 mod scan_sim;
+pub mod sonar;
 mod tracer;
+mod trajectory;
 
 pub use agreement::{Agreement, agreement};
 pub use beam_trace::{BeamTrace, Outcome, Physics, trace_beam};
 pub use model::{Effect, SensorModel};
 pub use prediction::{IntensityPrediction, Measurement, MixedRange, Prediction};
 pub use replay::replay;
+pub use run::{LASER_MOUNT, START_NS, SimFrame, SimRun, simulate_run, sonar_mounts};
 pub use scan_sim::{ScanGeometry, SimulatedScan, frame_rng, simulate_scan, trace_scan};
 pub use tracer::{SurfaceHit, Tracer};
+pub use trajectory::{LaserPreset, MotionSample, Trajectory};

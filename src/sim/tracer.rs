@@ -118,6 +118,7 @@ mod tests {
     #[test]
     fn nearest_hit_normal_and_incidence_by_hand() {
         let world = World {
+            sonar: None,
             name: String::new(),
             segments: vec![
                 wall([2.0, -5.0], [2.0, 5.0], Material::Wall),

@@ -5,9 +5,11 @@
 //! `variance` in Jazzy).
 
 mod cdr;
+mod convert;
 mod messages;
 mod schemas;
 
 pub use cdr::{CdrError, decode_cdr, encode_cdr};
+pub use convert::{cdr_channel, laser_scan_msg, odometry_msg, range_msg, tf_msg, world_channel};
 pub use messages::*;
 pub use schemas::{RosType, range_has_variance, schema_text};

@@ -1,6 +1,6 @@
-//! `intensity_falloff`: diffuse returns have I = i0 * reflectivity * cos(incidence)
-//! * exp(-beta_per_m * path), times the attenuation of every bounce and pane,
-//! plus N(0, 2) noise, clipped to 0..255.
+//! `intensity_falloff`: diffuse returns have
+//! `I = i0 * reflectivity * cos(incidence) * exp(-beta_per_m * path)`, times the
+//! attenuation of every bounce and pane, plus N(0, 2) noise, clipped to 0..255.
 
 use serde::{Deserialize, Serialize};
 

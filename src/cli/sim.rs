@@ -1,0 +1,113 @@
+//! `mirrorscope sim`: simulate a run through a world, or replay a recording.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, bail};
+
+use crate::io::{
+    TopicChoice, read_model_file, read_trajectory_file, read_world_file, replay_to_store,
+    sim_run_to_store, write_mcap,
+};
+use crate::sim::{SensorModel, Trajectory, agreement, replay, simulate_run};
+
+/// Arguments of `sim`.
+#[derive(Debug, clap::Args)]
+pub struct SimArgs {
+    /// The world (TOML).
+    pub world: PathBuf,
+    /// Where to write the recording (written to a temporary file, then renamed).
+    #[arg(long, value_name = "OUT.mcap")]
+    pub out: PathBuf,
+    /// Sensor model (TOML); the default model of the spec when omitted.
+    #[arg(long, value_name = "M.toml")]
+    pub model: Option<PathBuf>,
+    /// Random seed (the same seed gives the same recording).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Trajectory (TOML); default: `NAME.trajectory.toml` beside `NAME.world.toml`,
+    /// or `assets/trajectories/NAME.toml`.
+    #[arg(long, value_name = "T.toml", conflicts_with = "replay")]
+    pub trajectory: Option<PathBuf>,
+    /// Simulate the scans of this recording at its poses, beam geometry and stamps instead.
+    #[arg(long, value_name = "REC.mcap")]
+    pub replay: Option<PathBuf>,
+}
+
+/// The trajectory that goes with a world file when none is named.
+pub fn default_trajectory(world: &Path) -> Option<PathBuf> {
+    let name = world.file_name()?.to_string_lossy().to_string();
+    let stem = name
+        .strip_suffix(".world.toml")
+        .or_else(|| name.strip_suffix(".toml"))?;
+    let beside = world.with_file_name(format!("{stem}.trajectory.toml"));
+    if beside.exists() {
+        return Some(beside);
+    }
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/trajectories")
+        .join(format!("{stem}.toml"));
+    assets.exists().then_some(assets)
+}
+
+/// Runs `sim`.
+pub fn run(args: SimArgs) -> anyhow::Result<()> {
+    let world = read_world_file(&args.world)?;
+    let model = match &args.model {
+        Some(p) => read_model_file(p)?,
+        None => SensorModel::default(),
+    };
+    if let Some(rec_path) = &args.replay {
+        let rec = super::load(rec_path, &TopicChoice::default())?;
+        if rec.frames_with_pose() == 0 {
+            bail!(
+                "{}: no frame has a pose: nothing to replay from",
+                rec_path.display()
+            );
+        }
+        let sims = replay(&rec, &world, &model, args.seed);
+        let a = agreement(
+            sims.iter()
+                .zip(&rec.frames)
+                .filter_map(|(s, f)| s.as_ref().map(|s| (&s.scan, &f.scan))),
+        );
+        let (store, summary) = replay_to_store(&rec, &sims, &world);
+        write_mcap(&store, &args.out)?;
+        eprintln!(
+            "wrote {}: {} scans simulated at the recording's poses, {} without a pose dropped",
+            args.out.display(),
+            summary.replaced,
+            summary.dropped
+        );
+        eprintln!(
+            "agreement with the measured scans: median |range difference| {:.4} m, {:.1}% of both-return beams within 5 cm, {:.2}% of beams return on one side only",
+            a.median_abs_range_m,
+            100.0 * a.within_5cm,
+            100.0 * a.mismatch_rate()
+        );
+        return Ok(());
+    }
+    let trajectory_path = match &args.trajectory {
+        Some(p) => p.clone(),
+        None => default_trajectory(&args.world).with_context(|| {
+            format!(
+                "{}: no trajectory beside the world and none in assets/trajectories: give --trajectory T.toml",
+                args.world.display()
+            )
+        })?,
+    };
+    let trajectory: Trajectory = read_trajectory_file(&trajectory_path)?;
+    let run = simulate_run(&world, &model, &trajectory, args.seed);
+    write_mcap(&sim_run_to_store(&run), &args.out)?;
+    let secs = run
+        .frames
+        .last()
+        .map_or(0.0, |f| (f.stamp_ns - run.frames[0].stamp_ns) as f64 * 1e-9);
+    eprintln!(
+        "wrote {}: {} scans over {:.1} s along {}",
+        args.out.display(),
+        run.frames.len(),
+        secs,
+        trajectory_path.display()
+    );
+    Ok(())
+}

@@ -109,3 +109,52 @@ fn the_right_effect_scores_the_measurements_higher() {
     eprintln!("mean log-likelihood per beam: default {default:.3}, with mount_yaw 2 deg {yaw:.3}");
     assert!(yaw > default + 1.0, "default {default}, yaw {yaw}");
 }
+
+/// The sonar cone model against the independent recording's 16-sonar ring.
+#[test]
+fn sonar_echoes_agree_with_the_independent_recording() {
+    use mirrorscope::sim::Tracer;
+    use mirrorscope::sim::sonar::sonar_echo;
+    let rec = read_recording(
+        &shared("yw_corridor.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let world = read_world_file(&shared("yw_corridor.world.toml")).unwrap();
+    let tracer = Tracer::new(&world);
+    let (mut both, mut neither, mut one_side) = (0, 0, 0);
+    let mut diffs = Vec::new();
+    for f in &rec.frames {
+        let pose = f.pose.unwrap();
+        for r in &f.sonar {
+            let mount = rec
+                .sonar_mounts
+                .iter()
+                .find(|m| m.frame_id == r.frame_id)
+                .unwrap();
+            let echo = sonar_echo(&tracer, pose.compose(&mount.pose), r.field_of_view as f64);
+            match (echo, r.range.is_finite()) {
+                (Some(e), true) => {
+                    both += 1;
+                    diffs.push((e - r.range as f64).abs());
+                }
+                (None, false) => neither += 1,
+                _ => one_side += 1,
+            }
+        }
+    }
+    diffs.sort_by(f64::total_cmp);
+    let total = both + neither + one_side;
+    let median = diffs[diffs.len() / 2];
+    eprintln!(
+        "sonar: {both} both echo, {neither} neither, {one_side} one side only of {total}; median |d| {median:.4} m"
+    );
+    assert_eq!(total, 465 * 16);
+    // Noise is N(0, 2 cm) on their side only: median |d| ~ 1.35 cm.
+    assert!(median < 0.02, "{median}");
+    assert!(
+        (one_side as f64) < 0.03 * total as f64,
+        "{one_side} of {total}"
+    );
+}

@@ -105,6 +105,19 @@ pub fn trace_beam(
     max_path: f64,
     physics: &Physics,
 ) -> BeamTrace {
+    let first = tracer.first_hit(origin, dir, max_path);
+    trace_beam_from(tracer, origin, dir, max_path, physics, first)
+}
+
+/// [`trace_beam`] with the first surface already found (e.g. by a fan query).
+pub fn trace_beam_from(
+    tracer: &Tracer,
+    origin: Point2,
+    dir: [f64; 2],
+    max_path: f64,
+    physics: &Physics,
+    first: Option<SurfaceHit>,
+) -> BeamTrace {
     let mut trace = BeamTrace {
         origin,
         dir,
@@ -118,8 +131,13 @@ pub fn trace_beam(
         attenuation: 1.0,
     };
     let (mut from, mut d) = (origin, dir);
+    let mut pending = Some(first);
     loop {
-        let Some(hit) = tracer.first_hit(from, d, max_path - trace.path) else {
+        let next = match pending.take() {
+            Some(known) => known,
+            None => tracer.first_hit(from, d, max_path - trace.path),
+        };
+        let Some(hit) = next else {
             return trace;
         };
         trace.first.get_or_insert(hit);

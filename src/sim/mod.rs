@@ -4,6 +4,7 @@
 mod agreement;
 pub mod beam_trace;
 pub mod effects;
+mod fan_cast;
 mod model;
 pub mod prediction;
 mod replay;
@@ -15,6 +16,7 @@ mod trajectory;
 
 pub use agreement::{Agreement, agreement};
 pub use beam_trace::{BeamTrace, Outcome, Physics, trace_beam};
+pub use fan_cast::{fan_directions, first_hits_fan, first_hits_fan_dirs};
 pub use model::{Effect, SensorModel};
 pub use prediction::{IntensityPrediction, Measurement, MixedRange, Prediction};
 pub use replay::replay;

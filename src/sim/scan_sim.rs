@@ -4,7 +4,8 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::beam_trace::{BeamTrace, trace_beam};
+use super::beam_trace::{BeamTrace, trace_beam, trace_beam_from};
+use super::fan_cast::{fan_directions, first_hits_fan_dirs};
 use super::model::SensorModel;
 use super::prediction::{Measurement, Prediction};
 use super::tracer::Tracer;
@@ -125,6 +126,21 @@ pub fn trace_scan(
     let mount = Pose2::new(mount.x, mount.y, mount.yaw + model.mount_yaw());
     let per_beam_time = model.motion_distortion();
     let max_path = geometry.range_max as f64 + TRACE_MARGIN_M;
+    if !per_beam_time {
+        // Every beam leaves the same origin: one fan query finds all first surfaces.
+        let laser = at_stamp.compose(&mount);
+        let angle0 = laser.yaw + geometry.angle_min as f64;
+        let inc = geometry.angle_increment as f64;
+        let dirs = fan_directions(angle0, inc, geometry.beams);
+        let origin = [laser.x, laser.y];
+        let firsts = first_hits_fan_dirs(tracer, origin, angle0, inc, &dirs, max_path);
+        let traces = dirs
+            .iter()
+            .zip(firsts)
+            .map(|(d, first)| trace_beam_from(tracer, origin, *d, max_path, &physics, first))
+            .collect();
+        return Some(traces);
+    }
     let traces = (0..geometry.beams)
         .map(|i| {
             let robot = if per_beam_time {

@@ -27,8 +27,15 @@ pub struct SurfaceHit {
 /// A world prepared for ray casting.
 pub struct Tracer {
     polyline: Option<Polyline>,
+    segments: Vec<[Point2; 2]>,
+    /// Unit normal of each segment (left of from -> to).
+    normals: Vec<[f64; 2]>,
     materials: Vec<Material>,
     reflectivity: Vec<f64>,
+}
+
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
 }
 
 impl Tracer {
@@ -44,6 +51,16 @@ impl Tracer {
         let polyline = (!indices.is_empty()).then(|| Polyline::new(vertices, Some(indices)));
         Tracer {
             polyline,
+            segments: world.segments.iter().map(|s| [s.from, s.to]).collect(),
+            normals: world
+                .segments
+                .iter()
+                .map(|s| {
+                    let (tx, ty) = (s.to[0] - s.from[0], s.to[1] - s.from[1]);
+                    let len = tx.hypot(ty);
+                    [-ty / len, tx / len]
+                })
+                .collect(),
             materials: world.segments.iter().map(|s| s.material).collect(),
             reflectivity: world
                 .segments
@@ -62,7 +79,46 @@ impl Tracer {
         self.reflectivity.get(segment).copied().unwrap_or(0.0)
     }
 
-    /// The nearest surface along `dir` (unit vector) from `origin` within `max_distance`.
+    /// The segments' end points, in world order.
+    pub fn segments(&self) -> &[[Point2; 2]] {
+        &self.segments
+    }
+
+    /// Distance along `dir` from `origin` to segment `k`, if the ray crosses it
+    /// (exact, in f64: `origin + t dir = a + u (b - a)`, `t > 0`, `0 <= u <= 1`).
+    pub fn intersect(&self, k: usize, origin: Point2, dir: [f64; 2]) -> Option<f64> {
+        let [a, b] = self.segments[k];
+        let e = [b[0] - a[0], b[1] - a[1]];
+        let denom = cross(dir, e);
+        if denom == 0.0 {
+            return None;
+        }
+        let ao = [a[0] - origin[0], a[1] - origin[1]];
+        let t = cross(ao, e) / denom;
+        let u = cross(ao, dir) / denom;
+        (t > 0.0 && (0.0..=1.0).contains(&u)).then_some(t)
+    }
+
+    /// The hit on segment `k` at distance `t` along the ray, with the segment's
+    /// normal turned to face the ray and the incidence angle.
+    pub fn surface_hit(&self, k: usize, origin: Point2, dir: [f64; 2], t: f64) -> SurfaceHit {
+        let mut normal = self.normals[k];
+        let cos = dir[0] * normal[0] + dir[1] * normal[1];
+        if cos > 0.0 {
+            normal = [-normal[0], -normal[1]];
+        }
+        SurfaceHit {
+            segment: k,
+            material: self.materials[k],
+            distance: t,
+            point: [origin[0] + dir[0] * t, origin[1] + dir[1] * t],
+            normal,
+            incidence: cos.abs().min(1.0).acos(),
+        }
+    }
+
+    /// The nearest surface along `dir` (unit vector) from `origin` within
+    /// `max_distance`: the BVH finds the segment, the distance is then solved exactly.
     pub fn first_hit(
         &self,
         origin: Point2,
@@ -79,25 +135,12 @@ impl Tracer {
             max_distance as f32,
             true,
         )?;
-        let segment = segment as usize;
-        // The segment's own normal, turned to face the ray (parry's may face either way).
-        let s = polyline.segment(segment as u32);
-        let (tx, ty) = ((s.b.x - s.a.x) as f64, (s.b.y - s.a.y) as f64);
-        let len = tx.hypot(ty);
-        let mut normal = [-ty / len, tx / len];
-        let cos = dir[0] * normal[0] + dir[1] * normal[1];
-        if cos > 0.0 {
-            normal = [-normal[0], -normal[1]];
-        }
-        let distance = hit.time_of_impact as f64;
-        Some(SurfaceHit {
-            segment,
-            material: self.materials[segment],
-            distance,
-            point: [origin[0] + dir[0] * distance, origin[1] + dir[1] * distance],
-            normal,
-            incidence: cos.abs().min(1.0).acos(),
-        })
+        let k = segment as usize;
+        // Near an end point the f32 query and the exact test may disagree by a hair.
+        let t = self
+            .intersect(k, origin, dir)
+            .unwrap_or(hit.time_of_impact as f64);
+        (t <= max_distance).then(|| self.surface_hit(k, origin, dir, t))
     }
 }
 

@@ -167,3 +167,81 @@ fn dropping_a_file_on_the_window_opens_it() {
     assert_eq!(h.state().pipeline().map(|p| p.len()), Some(465));
     assert_eq!(frame(&h), 0);
 }
+
+/// Steps the harness until the simulate panel's background work is done.
+fn wait_for_simulation(h: &mut Harness<'static, Viewer>) {
+    let start = Instant::now();
+    h.step();
+    while h.state().simulate.is_busy() {
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "simulation took over two minutes"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+}
+
+#[test]
+fn replay_through_the_model_draws_the_simulated_scan() {
+    use mirrorscope::view::{LayerKind, Shape};
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.get_by_label("Replay through the model").click();
+    wait_for_simulation(&mut h);
+    let replay = h.state().simulate.replay.clone().expect("a replay");
+    assert_eq!(replay.sims.len(), 399);
+    // corridor60 was made by an independent simulator of the same default model.
+    assert!(replay.agreement.within_5cm > 0.98, "{:?}", replay.agreement);
+    h.get_by_label_contains("of both-return beams within 5 cm");
+    let layer = h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::Simulated)
+        .expect("simulated layer drawn");
+    let Shape::Points { positions, .. } = &layer.shapes[0] else {
+        panic!("points expected")
+    };
+    assert!(
+        positions.len() > 500,
+        "{} simulated returns",
+        positions.len()
+    );
+    // Hiding the layer hides it.
+    h.get_by_label("simulated").click();
+    h.run();
+    assert!(
+        h.state()
+            .map
+            .last_list
+            .layer(LayerKind::Simulated)
+            .is_none()
+    );
+}
+
+#[test]
+fn simulate_a_new_run_opens_it() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    // The button sits low in the side panel: scroll to it as a user would.
+    h.get_by_label("Simulate a new run").scroll_to_me();
+    h.run();
+    h.get_by_label("Simulate a new run").click();
+    wait_for_simulation(&mut h);
+    assert!(
+        h.state().simulate.message.is_none(),
+        "{:?}",
+        h.state().simulate.message
+    );
+    let p = h.state().pipeline().expect("the new run is shown").clone();
+    assert!(
+        p.recording().source.starts_with("simulated zhu_corridor"),
+        "{}",
+        p.recording().source
+    );
+    // The scene's own trajectory: the same number of sweeps as the bundled recording.
+    assert_eq!(p.len(), 508);
+    assert!(p.recording().world.is_some());
+}

@@ -5,6 +5,7 @@ use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, paint_layer, paint_list};
 use crate::pipeline::Pipeline;
+use crate::record::Scan;
 use crate::view::{
     Camera, DrawList, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step, scale_bar,
 };
@@ -52,13 +53,21 @@ impl Default for MapView {
 }
 
 impl MapView {
-    /// Shows frame `frame` of `pipeline` with `layers`, filling the available space.
-    pub fn ui(&mut self, ui: &mut egui::Ui, pipeline: &Pipeline, frame: usize, layers: &LayerSet) {
+    /// Shows frame `frame` of `pipeline` with `layers`, filling the available space;
+    /// `simulated` is the frame's simulated scan when a replay has been run.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        pipeline: &Pipeline,
+        frame: usize,
+        layers: &LayerSet,
+        simulated: Option<&Scan>,
+    ) {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
         let size = [rect.width() as f64, rect.height() as f64];
         painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
-        let list = build_frame_view(pipeline, frame, layers);
+        let list = build_frame_view(pipeline, frame, layers, simulated);
 
         if self.fit_requested {
             if let Some(b) = fit_bounds(pipeline, &list) {

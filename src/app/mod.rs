@@ -7,6 +7,7 @@ mod loader;
 mod map_view;
 mod paint;
 mod side_panel;
+mod simulate_panel;
 mod timeline;
 mod top_bar;
 mod viewer;
@@ -14,6 +15,7 @@ mod viewer;
 pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};
+pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use viewer::Viewer;
 

@@ -1,7 +1,10 @@
-//! The side panel: recording facts, layers, legend, the hovered beam, warnings.
+//! The side panel: recording facts, layers, legend, simulation, the hovered beam, warnings.
+
+use std::sync::Arc;
 
 use super::legend_panel;
 use super::map_view::{Hover, hover_text};
+use super::simulate_panel::{SimulateAction, SimulatePanel};
 use crate::pipeline::Pipeline;
 use crate::view::{LayerKind, LayerSet, legend_for};
 
@@ -9,15 +12,17 @@ use crate::view::{LayerKind, LayerSet, legend_for};
 pub struct SidePanel;
 
 impl SidePanel {
-    /// Draws the panel.
+    /// Draws the panel; returns what the simulate section asks for.
     pub fn ui(
         ui: &mut egui::Ui,
         pipeline: &Pipeline,
         frame: usize,
         layers: &mut LayerSet,
         hover: Option<&Hover>,
-    ) {
+        simulate: &mut SimulatePanel,
+    ) -> Option<SimulateAction> {
         let rec = pipeline.recording();
+        let mut action = None;
         egui::ScrollArea::vertical().show(ui, |ui| {
             egui::CollapsingHeader::new("Recording")
                 .default_open(true)
@@ -63,7 +68,12 @@ impl SidePanel {
             egui::CollapsingHeader::new("Legend")
                 .default_open(true)
                 .show(ui, |ui| {
-                    legend_panel::ui(ui, &legend_for(rec, layers));
+                    legend_panel::ui(ui, &legend_for(rec, layers, simulate.replay.is_some()));
+                });
+            egui::CollapsingHeader::new("Simulate")
+                .default_open(true)
+                .show(ui, |ui| {
+                    action = simulate.ui(ui, &Arc::clone(rec));
                 });
             egui::CollapsingHeader::new("Beam under the mouse")
                 .default_open(true)
@@ -82,5 +92,6 @@ impl SidePanel {
                 );
             }
         });
+        action
     }
 }

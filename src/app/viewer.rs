@@ -6,6 +6,7 @@ use std::sync::Arc;
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::side_panel::SidePanel;
+use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
 use super::top_bar::{TopBar, TopBarAction};
 use crate::pipeline::Pipeline;
@@ -27,6 +28,8 @@ pub struct Viewer {
     pub layers: LayerSet,
     /// Top bar (path field).
     pub top_bar: TopBar,
+    /// The simulate section of the side panel.
+    pub simulate: SimulatePanel,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
 }
@@ -48,6 +51,7 @@ impl Viewer {
             map: MapView::default(),
             layers: LayerSet::default(),
             top_bar: TopBar::default(),
+            simulate: SimulatePanel::default(),
             times: Vec::new(),
         }
     }
@@ -73,6 +77,7 @@ impl Viewer {
         self.times = (0..rec.len()).map(|i| rec.seconds_since_start(i)).collect();
         self.timeline = Timeline::default();
         self.map.fit_requested = true;
+        self.simulate.clear();
         self.state = LoadState::Loaded(pipeline);
     }
 
@@ -129,6 +134,7 @@ impl Viewer {
         }
 
         let loaded = self.pipeline().cloned();
+        let mut sim_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| match self.top_bar.ui(ui) {
             Some(TopBarAction::Open(p)) => self.open(p, &ctx),
             Some(TopBarAction::Fit) => self.map.fit_requested = true,
@@ -159,19 +165,29 @@ impl Viewer {
                 .resizable(true)
                 .default_size(260.0)
                 .show(ui, |ui| {
-                    SidePanel::ui(
+                    sim_action = SidePanel::ui(
                         ui,
                         pipeline,
                         self.timeline.frame,
                         &mut self.layers,
                         self.map.hover.as_ref(),
+                        &mut self.simulate,
                     );
                 });
+        }
+        if let Some(SimulateAction::Open(p)) = sim_action {
+            let name = p.recording().source.clone();
+            self.loader = None;
+            self.path = None;
+            self.top_bar.path_text = name;
+            self.show(Arc::new(p));
         }
         egui::CentralPanel::default().show(ui, |ui| match &self.state {
             LoadState::Loaded(p) => {
                 let p = p.clone();
-                self.map.ui(ui, &p, self.timeline.frame, &self.layers);
+                let replay = self.simulate.replay.clone();
+                let simulated = replay.as_ref().and_then(|r| r.scan(self.timeline.frame));
+                self.map.ui(ui, &p, self.timeline.frame, &self.layers, simulated);
             }
             LoadState::Loading => {
                 let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());

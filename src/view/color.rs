@@ -21,6 +21,10 @@ impl Color {
     pub const ROBOT: Color = Color::rgb(240, 240, 240);
     /// The robot outline and heading.
     pub const ROBOT_OUTLINE: Color = Color::rgb(20, 20, 20);
+    /// Simulated scan points.
+    pub const SIMULATED: Color = Color::rgb(255, 70, 70);
+    /// The band under a true mirror segment.
+    pub const TRUE_MIRROR: Color = Color([255, 60, 200, 90]);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

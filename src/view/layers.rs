@@ -2,31 +2,41 @@
 
 use std::collections::BTreeSet;
 
-use super::{DrawList, robot_layer, scan_layer, trajectory_layer, world_layer};
+use super::{
+    DrawList, robot_layer, scan_layer, simulated_layer, trajectory_layer, true_mirror_layer,
+    world_layer,
+};
 use crate::pipeline::Pipeline;
+use crate::record::Scan;
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum LayerKind {
     /// Metric grid lines.
     Grid,
+    /// The true mirror segments of the world (simulated or surveyed recordings).
+    TrueMirrors,
     /// The world's segments, coloured by material.
     World,
     /// The robot's path up to the current frame.
     Trajectory,
     /// The current scan's returns, coloured by intensity.
     Scan,
+    /// The simulated scan of the current frame (after a replay through the model).
+    Simulated,
     /// The robot at the current frame.
     Robot,
 }
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 5] = [
+    pub const ALL: [LayerKind; 7] = [
         LayerKind::Grid,
+        LayerKind::TrueMirrors,
         LayerKind::World,
         LayerKind::Trajectory,
         LayerKind::Scan,
+        LayerKind::Simulated,
         LayerKind::Robot,
     ];
 
@@ -34,9 +44,11 @@ impl LayerKind {
     pub fn name(self) -> &'static str {
         match self {
             LayerKind::Grid => "grid",
+            LayerKind::TrueMirrors => "true_mirrors",
             LayerKind::World => "world",
             LayerKind::Trajectory => "trajectory",
             LayerKind::Scan => "scan",
+            LayerKind::Simulated => "simulated",
             LayerKind::Robot => "robot",
         }
     }
@@ -45,9 +57,15 @@ impl LayerKind {
     pub fn description(self) -> &'static str {
         match self {
             LayerKind::Grid => "metric grid (1-2-5 steps)",
+            LayerKind::TrueMirrors => {
+                "the true mirror segments of the world (the answer a detector should find)"
+            }
             LayerKind::World => "world segments coloured by material",
             LayerKind::Trajectory => "robot path up to the current frame",
             LayerKind::Scan => "current scan returns, coloured by intensity",
+            LayerKind::Simulated => {
+                "the simulated scan of this frame, after a replay through the sensor model"
+            }
             LayerKind::Robot => "robot pose and laser position",
         }
     }
@@ -85,13 +103,26 @@ impl LayerSet {
 }
 
 /// The draw list of frame `frame`, with the layers in `layers` (the grid is
-/// camera-dependent and made by [`super::grid_layer`]).
-pub fn build_frame_view(pipeline: &Pipeline, frame: usize, layers: &LayerSet) -> DrawList {
+/// camera-dependent and made by [`super::grid_layer`]); `simulated` is the
+/// frame's simulated scan when a replay has been run.
+pub fn build_frame_view(
+    pipeline: &Pipeline,
+    frame: usize,
+    layers: &LayerSet,
+    simulated: Option<&Scan>,
+) -> DrawList {
     let mut list = DrawList::default();
     let Some(data) = pipeline.frame(frame) else {
         return list;
     };
     let rec = pipeline.recording();
+    if let (true, Some(world), true) = (
+        layers.shows(LayerKind::TrueMirrors),
+        &rec.world,
+        data.in_map_frame(),
+    ) {
+        list.layers.push(true_mirror_layer::build(world));
+    }
     if layers.shows(LayerKind::World) {
         // The world is in the map frame: meaningless over a scan shown in the laser frame.
         if let (Some(world), true) = (&rec.world, data.in_map_frame()) {
@@ -104,6 +135,13 @@ pub fn build_frame_view(pipeline: &Pipeline, frame: usize, layers: &LayerSet) ->
     }
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));
+    }
+    if let (true, Some(scan), Some(laser)) = (
+        layers.shows(LayerKind::Simulated),
+        simulated,
+        data.laser_pose,
+    ) {
+        list.layers.push(simulated_layer::build(scan, laser));
     }
     if layers.shows(LayerKind::Robot)
         && let Some(l) = robot_layer::build(&data)

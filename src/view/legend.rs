@@ -34,8 +34,8 @@ pub struct Legend {
     pub color_bar: Option<ColorBar>,
 }
 
-/// The legend for what `layers` show of `recording`.
-pub fn legend_for(recording: &Recording, layers: &LayerSet) -> Legend {
+/// The legend for what `layers` show of `recording` (`simulated`: a replay is shown).
+pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> Legend {
     let mut legend = Legend::default();
     if layers.shows(LayerKind::Scan) {
         let has_intensities = recording.frames.iter().any(|f| f.scan.has_intensities());
@@ -54,6 +54,22 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet) -> Legend {
                 label: "scan return (no intensities)".into(),
             });
         }
+    }
+    if simulated && layers.shows(LayerKind::Simulated) {
+        legend.entries.push(LegendEntry {
+            color: Color::SIMULATED,
+            label: "simulated scan (replay)".into(),
+        });
+    }
+    let has_mirror = recording
+        .world
+        .as_ref()
+        .is_some_and(|w| w.segments.iter().any(|s| s.material == Material::Mirror));
+    if layers.shows(LayerKind::TrueMirrors) && has_mirror {
+        legend.entries.push(LegendEntry {
+            color: Color::TRUE_MIRROR,
+            label: "true mirror (from the world)".into(),
+        });
     }
     if layers.shows(LayerKind::Trajectory) && recording.frames_with_pose() > 0 {
         legend.entries.push(LegendEntry {

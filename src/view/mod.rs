@@ -10,7 +10,9 @@ mod legend;
 mod metric_grid;
 mod robot_layer;
 mod scan_layer;
+mod simulated_layer;
 mod trajectory_layer;
+mod true_mirror_layer;
 mod world_layer;
 
 pub use camera::Camera;

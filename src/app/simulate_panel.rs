@@ -33,6 +33,15 @@ enum Job {
     Simulate(Receiver<Result<Pipeline, String>>),
 }
 
+/// The job's result once it has one (a vanished thread is an error).
+fn finished<T>(rx: &Receiver<Result<T, String>>) -> Option<Result<T, String>> {
+    match rx.try_recv() {
+        Ok(r) => Some(r),
+        Err(TryRecvError::Empty) => None,
+        Err(TryRecvError::Disconnected) => Some(Err("the simulation stopped".into())),
+    }
+}
+
 /// What the panel asks the viewer to do.
 pub enum SimulateAction {
     /// Show this newly simulated recording.
@@ -159,38 +168,18 @@ impl SimulatePanel {
     }
 
     fn poll(&mut self) -> Option<SimulateAction> {
-        let job = self.job.as_ref()?;
-        let outcome = match job {
-            Job::Replay(rx) => match rx.try_recv() {
-                Ok(Ok(r)) => {
-                    self.replay = Some(Arc::new(r));
-                    None
-                }
-                Ok(Err(e)) => {
-                    self.message = Some(e);
-                    None
-                }
-                Err(TryRecvError::Empty) => return None,
-                Err(TryRecvError::Disconnected) => {
-                    self.message = Some("the replay stopped".into());
-                    None
-                }
-            },
-            Job::Simulate(rx) => match rx.try_recv() {
-                Ok(Ok(p)) => Some(SimulateAction::Open(p)),
-                Ok(Err(e)) => {
-                    self.message = Some(e);
-                    None
-                }
-                Err(TryRecvError::Empty) => return None,
-                Err(TryRecvError::Disconnected) => {
-                    self.message = Some("the simulation stopped".into());
-                    None
-                }
-            },
+        let outcome = match self.job.as_ref()? {
+            Job::Replay(rx) => finished(rx)?.map(|r| {
+                self.replay = Some(Arc::new(r));
+                None
+            }),
+            Job::Simulate(rx) => finished(rx)?.map(|p| Some(SimulateAction::Open(p))),
         };
         self.job = None;
-        outcome
+        outcome.unwrap_or_else(|e| {
+            self.message = Some(e);
+            None
+        })
     }
 
     /// Draws the panel for `recording`; returns what the viewer should do.

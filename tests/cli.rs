@@ -1,0 +1,161 @@
+//! The command line as scripts use it (../shared/spec/cli.md): exit codes,
+//! messages naming the file, and the files the commands write.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use mirrorscope::io::{TopicChoice, read_recording};
+
+fn mirrorscope(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run mirrorscope")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn independent(name: &str) -> String {
+    format!("../shared/data/independent/{name}")
+}
+
+#[test]
+fn info_reports_topics_frames_and_intensities() {
+    let o = mirrorscope(&["info", &independent("corridor60.mcap"), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["frames"], 399);
+    assert_eq!(v["frames_with_pose"], 399);
+    assert_eq!(v["intensities"], true);
+    assert_eq!(v["beams_per_scan"]["720"], 399);
+    let scan = v["topics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["topic"] == "/scan")
+        .unwrap();
+    assert_eq!(scan["type"], "sensor_msgs/msg/LaserScan");
+    assert_eq!(scan["messages"], 399);
+    let text = mirrorscope(&["info", "recordings/intel.mcap"]);
+    let out = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        out.contains("910 (910 with a pose)") && out.contains("intensities no"),
+        "{out}"
+    );
+}
+
+#[test]
+fn user_errors_exit_1_and_name_the_file() {
+    let o = mirrorscope(&["info", "no/such/file.mcap"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("no/such/file.mcap"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"));
+    let o = mirrorscope(&["info", &independent("corridor60.world.toml")]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("not an MCAP file"), "{}", stderr(&o));
+    let o = mirrorscope(&[
+        "import",
+        &independent("corridor60.mcap"),
+        "--out",
+        "/tmp/x.mcap",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("CARMEN"), "{}", stderr(&o));
+    let dir = tempfile::tempdir().unwrap();
+    let bad_model = dir.path().join("bad.toml");
+    std::fs::write(&bad_model, "[[effects]]\nname = \"lens_flare\"\n").unwrap();
+    let out = dir.path().join("never.mcap");
+    let o = mirrorscope(&[
+        "sim",
+        "assets/worlds/lab.toml",
+        "--model",
+        bad_model.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("bad.toml") && stderr(&o).contains("lens_flare"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!out.exists(), "nothing written on an error");
+}
+
+#[test]
+fn import_writes_a_recording_that_reads_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let out: PathBuf = dir.path().join("aces.mcap");
+    let o = mirrorscope(&[
+        "import",
+        "../shared/data/carmen/aces-corrected.log.gz",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rec = read_recording(&out, &TopicChoice::default(), &|_| {}).unwrap();
+    assert_eq!(rec.len(), 440);
+    assert_eq!(rec.pose_topic.as_deref(), Some("/pose"));
+}
+
+#[test]
+fn sim_and_replay_write_recordings() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("lab.mcap");
+    let o = mirrorscope(&[
+        "sim",
+        "assets/worlds/lab.toml",
+        "--seed",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rec = read_recording(&out, &TopicChoice::default(), &|_| {}).unwrap();
+    assert_eq!(rec.pose_topic.as_deref(), Some("/ground_truth/odom"));
+    assert!(rec.len() > 400 && rec.frames_with_pose() == rec.len());
+    assert!(rec.world.as_ref().is_some_and(|w| w.name == "lab"));
+    assert_eq!(rec.frames[0].scan.len(), 720);
+
+    let replayed = dir.path().join("replay.mcap");
+    let o = mirrorscope(&[
+        "sim",
+        &independent("hidden_none.world.toml"),
+        "--replay",
+        &independent("hidden_none.mcap"),
+        "--out",
+        replayed.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("816 scans simulated"), "{}", stderr(&o));
+    let measured = read_recording(
+        Path::new(&format!(
+            "{}/{}",
+            env!("CARGO_MANIFEST_DIR"),
+            independent("hidden_none.mcap")
+        )),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let sim = read_recording(&replayed, &TopicChoice::default(), &|_| {}).unwrap();
+    // Same stamps, poses and beam geometry; other channels pass through byte for byte.
+    assert_eq!(sim.len(), measured.len());
+    for (a, b) in sim.frames.iter().zip(&measured.frames) {
+        assert_eq!(
+            (a.stamp_ns, a.pose, a.scan.len(), a.scan.angle_min),
+            (b.stamp_ns, b.pose, b.scan.len(), b.scan.angle_min)
+        );
+    }
+    let odom = |r: &mirrorscope::record::Recording| {
+        let c = r.raw.channel_by_topic("/odom").unwrap();
+        r.raw
+            .messages_of(c)
+            .map(|m| m.data.clone())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(odom(&sim), odom(&measured));
+}

@@ -353,3 +353,82 @@ fn a_run_does_not_depend_on_the_thread_count() {
     let other = simulate_run(&world, &SensorModel::default(), &t, 6);
     assert_ne!(other.frames[10].scan.ranges, one.frames[10].scan.ranges);
 }
+
+#[test]
+fn range_noise_has_the_spec_sigma() {
+    // sigma = sigma0 + sigma1 * range: 0.02 + 0.01 * 5 = 0.07 m on the wall 5 m ahead.
+    let mut model = SensorModel::default();
+    for e in &mut model.effects {
+        if let Effect::RangeNoise(n) = e {
+            n.sigma0_m = 0.02;
+            n.sigma1 = 0.01;
+        }
+    }
+    let n = 4000;
+    let r: Vec<f64> = (0..n)
+        .map(|k| sweep(&walls(vec![]), &model, &one_beam(0.0), &still, k).ranges[0] as f64)
+        .collect();
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let sd = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+    assert!(
+        (mean - 5.0).abs() < 3.0 * 0.07 / (n as f64).sqrt(),
+        "{mean}"
+    );
+    // The standard error of a sample sd is sigma / sqrt(2 (n - 1)).
+    assert!(
+        (sd - 0.07).abs() < 3.0 * 0.07 / (2.0 * (n - 1) as f64).sqrt(),
+        "{sd}"
+    );
+}
+
+#[test]
+fn the_facing_mirror_scene_has_multiple_reflections() {
+    use mirrorscope::io::read_world_file;
+    use mirrorscope::sim::trace_scan;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let world = read_world_file(&root.join("assets/worlds/zhu_facing.toml")).unwrap();
+    let tracer = Tracer::new(&world);
+    // Between the 80 cm and 40 cm mirrors facing each other across the corridor.
+    let at = |_| Some(Pose2::new(3.4, 1.5, 0.0));
+    let traces = trace_scan(
+        &tracer,
+        &SensorModel::default(),
+        &ScanGeometry::default_laser(),
+        0,
+        &at,
+        Pose2::IDENTITY,
+    )
+    .unwrap();
+    let multi = traces.iter().filter(|t| t.bounces >= 2).count();
+    assert!(multi > 0, "no beam bounces twice");
+}
+
+#[test]
+fn models_save_and_load_through_files() {
+    use mirrorscope::io::{read_model_file, write_model_file};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("model.toml");
+    let model = with(
+        SensorModel::default(),
+        Effect::GrazingDropout(GrazingDropout {
+            onset_deg: 55.0,
+            full_deg: 85.0,
+        }),
+    );
+    write_model_file(&model, &path).unwrap();
+    assert_eq!(read_model_file(&path).unwrap(), model);
+    std::fs::write(&path, "[[effects]]\nname = \"range_scale\"\nscale = 7.0\n").unwrap();
+    let e = read_model_file(&path).unwrap_err().to_string();
+    assert!(e.contains("model.toml") && e.contains("scale"), "{e}");
+    // A world file's errors name the file and the segment.
+    let world = dir.path().join("w.toml");
+    std::fs::write(
+        &world,
+        "[[segments]]\nfrom = [0.0, 0.0]\nto = [0.0, 0.0]\nmaterial = \"wall\"\n",
+    )
+    .unwrap();
+    let e = mirrorscope::io::read_world_file(&world)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("w.toml") && e.contains("segment 0"), "{e}");
+}

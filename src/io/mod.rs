@@ -142,6 +142,26 @@ pub fn read_model_file(path: &Path) -> Result<crate::sim::SensorModel, IoError> 
     })
 }
 
+/// Writes a sensor model file (TOML), to a temporary file renamed when complete.
+pub fn write_model_file(model: &crate::sim::SensorModel, path: &Path) -> Result<(), IoError> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let fail = |e: std::io::Error| IoError::Write {
+        path: path.to_path_buf(),
+        what: e.to_string(),
+    };
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".mirrorscope-")
+        .suffix(".toml.tmp")
+        .tempfile_in(dir)
+        .map_err(fail)?;
+    std::io::Write::write_all(&mut tmp, model.to_toml_string().as_bytes()).map_err(fail)?;
+    tmp.persist(path).map_err(|e| fail(e.error))?;
+    Ok(())
+}
+
 /// Loads a trajectory file (TOML).
 pub fn read_trajectory_file(path: &Path) -> Result<crate::sim::Trajectory, IoError> {
     let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;

@@ -1,0 +1,7 @@
+//! Mirror detection from single scans. Each paper's per-frame step lives in
+//! its own folder, one query per file, named as in the paper.
+
+pub mod line;
+pub mod zhu;
+
+pub use line::Line2;

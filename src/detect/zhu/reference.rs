@@ -1,0 +1,33 @@
+//! The plain version of Zhu et al.'s per-frame step, as the paper writes it:
+//! every point against every other for the symmetric pairs. Kept for tests
+//! and benchmarks; [`super::detect`] must give the same result.
+
+use super::symmetric_pairs::{LinePoint, is_pair};
+use super::{ZhuDetection, ZhuParams, detect_at, detection_points};
+use crate::geom::Point2;
+use crate::record::Scan;
+
+/// All pairs by two nested loops.
+pub fn symmetric_pairs_all(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, usize)> {
+    let bounds = params.pair_angle_bounds();
+    let mut pairs = Vec::new();
+    for (i, a) in points.iter().enumerate() {
+        for (j, b) in points.iter().enumerate() {
+            if is_pair(a, b, bounds, params.d_min) {
+                pairs.push((i, j));
+            }
+        }
+    }
+    pairs
+}
+
+/// Sec. IV with the plain pair search.
+pub fn detect_reference(scan: &Scan, params: &ZhuParams) -> Vec<ZhuDetection> {
+    let returns: Vec<(usize, Point2)> = (0..scan.len())
+        .filter_map(|i| scan.point(i).map(|p| (i, p)))
+        .collect();
+    detection_points(scan, params.intensity_threshold)
+        .into_iter()
+        .map(|d| detect_at(d, &returns, params, symmetric_pairs_all))
+        .collect()
+}

@@ -1,0 +1,76 @@
+//! Zhu et al. 2024, Sec. IV-B (Eq. 6-8): pairs of scan points symmetric about
+//! the candidate line: joined perpendicular to it (Eq. 6, see
+//! [`ZhuParams::pair_angle_bounds`](super::ZhuParams::pair_angle_bounds)), on
+//! opposite sides (Eq. 7), both farther than `d_min` from it (Eq. 8).
+
+use super::ZhuParams;
+use crate::detect::Line2;
+use crate::geom::Point2;
+
+/// A scan point seen from the candidate line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinePoint {
+    /// Beam index.
+    pub beam: usize,
+    /// The point, laser frame.
+    pub point: Point2,
+    /// Position along the line.
+    pub s: f64,
+    /// Signed distance from the line (laser side negative).
+    pub d: f64,
+}
+
+/// The returns of a scan in line coordinates.
+pub fn line_points(points: &[(usize, Point2)], line: &Line2) -> Vec<LinePoint> {
+    points
+        .iter()
+        .map(|&(beam, point)| LinePoint {
+            beam,
+            point,
+            s: line.along(point),
+            d: line.distance(point),
+        })
+        .collect()
+}
+
+/// Whether `near` (laser side) and `far` form a symmetric pair (Eq. 6-8).
+pub fn is_pair(near: &LinePoint, far: &LinePoint, bounds: (f64, f64), d_min: f64) -> bool {
+    if !(near.d < -d_min && far.d > d_min) {
+        return false;
+    }
+    let eps = (far.s - near.s).atan2(far.d - near.d);
+    eps > bounds.0 && eps < bounds.1
+}
+
+/// Every symmetric pair `(near, far)` as indices into `points`, sorted.
+///
+/// Far-side points are sorted by position along the line; for a laser-side
+/// point only those within the widest window the angle bounds allow are
+/// tested, instead of every point of the scan.
+pub fn symmetric_pairs(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, usize)> {
+    let bounds = params.pair_angle_bounds();
+    let (tan_lo, tan_hi) = (bounds.0.tan(), bounds.1.tan());
+    let mut far: Vec<usize> = (0..points.len())
+        .filter(|&i| points[i].d > params.d_min)
+        .collect();
+    far.sort_by(|&a, &b| points[a].s.total_cmp(&points[b].s));
+    let far_s: Vec<f64> = far.iter().map(|&i| points[i].s).collect();
+    let max_far_d = far.iter().map(|&i| points[i].d).fold(0.0, f64::max);
+    let mut pairs = Vec::new();
+    for (ni, near) in points.iter().enumerate() {
+        if near.d >= -params.d_min {
+            continue;
+        }
+        let widest = max_far_d - near.d;
+        let (lo, hi) = (near.s + tan_lo * widest, near.s + tan_hi * widest);
+        let start = far_s.partition_point(|&s| s < lo);
+        let end = far_s.partition_point(|&s| s <= hi);
+        for &fi in &far[start..end] {
+            if is_pair(near, &points[fi], bounds, params.d_min) {
+                pairs.push((ni, fi));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    pairs
+}

@@ -56,13 +56,16 @@ pub fn detect(scan: &Scan, params: &ZhuParams) -> Vec<ZhuDetection> {
         .collect()
 }
 
+/// A symmetric-pair search: indices `(laser side, far side)` into the line points.
+pub(crate) type PairSearch = fn(&[LinePoint], &ZhuParams) -> Vec<(usize, usize)>;
+
 /// The steps after the detection point; `pairs_of` finds the symmetric pairs
 /// (the fast search here, the plain loops in [`reference`]).
 pub(crate) fn detect_at(
     detection: DetectionPoint,
     returns: &[(usize, Point2)],
     params: &ZhuParams,
-    pairs_of: fn(&[LinePoint], &ZhuParams) -> Vec<(usize, usize)>,
+    pairs_of: PairSearch,
 ) -> ZhuDetection {
     let line = candidate_line(&detection);
     let points = line_points(returns, &line);

@@ -47,12 +47,26 @@ impl ZhuDetection {
 
 /// Runs Sec. IV on one scan (laser frame).
 pub fn detect(scan: &Scan, params: &ZhuParams) -> Vec<ZhuDetection> {
+    detect_with(scan, params, symmetric_pairs)
+}
+
+/// Sec. IV with a given pair search.
+pub(crate) fn detect_with(
+    scan: &Scan,
+    params: &ZhuParams,
+    pairs_of: PairSearch,
+) -> Vec<ZhuDetection> {
+    let found = detection_points(scan, params.intensity_threshold);
+    if found.is_empty() {
+        // Most frames see no mirror head on: skip placing the points.
+        return Vec::new();
+    }
     let returns: Vec<(usize, Point2)> = (0..scan.len())
         .filter_map(|i| scan.point(i).map(|p| (i, p)))
         .collect();
-    detection_points(scan, params.intensity_threshold)
+    found
         .into_iter()
-        .map(|detection| detect_at(detection, &returns, params, symmetric_pairs))
+        .map(|detection| detect_at(detection, &returns, params, pairs_of))
         .collect()
 }
 

@@ -3,8 +3,7 @@
 //! and benchmarks; [`super::detect`] must give the same result.
 
 use super::symmetric_pairs::{LinePoint, is_pair};
-use super::{ZhuDetection, ZhuParams, detect_at, detection_points};
-use crate::geom::Point2;
+use super::{ZhuDetection, ZhuParams, detect_with};
 use crate::record::Scan;
 
 /// All pairs by two nested loops.
@@ -23,11 +22,5 @@ pub fn symmetric_pairs_all(points: &[LinePoint], params: &ZhuParams) -> Vec<(usi
 
 /// Sec. IV with the plain pair search.
 pub fn detect_reference(scan: &Scan, params: &ZhuParams) -> Vec<ZhuDetection> {
-    let returns: Vec<(usize, Point2)> = (0..scan.len())
-        .filter_map(|i| scan.point(i).map(|p| (i, p)))
-        .collect();
-    detection_points(scan, params.intensity_threshold)
-        .into_iter()
-        .map(|d| detect_at(d, &returns, params, symmetric_pairs_all))
-        .collect()
+    detect_with(scan, params, symmetric_pairs_all)
 }

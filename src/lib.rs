@@ -13,4 +13,5 @@ pub mod io;
 pub mod pipeline;
 pub mod record;
 pub mod sim;
+pub mod track;
 pub mod view;

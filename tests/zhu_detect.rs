@@ -118,6 +118,15 @@ fn the_mirror_map_recovers_the_true_mirrors() {
                 t.to,
                 100.0 * best
             );
+            if hold {
+                assert!(
+                    best >= 0.98,
+                    "{file}: mirror {:?}-{:?}: only {:.1}% found",
+                    t.from,
+                    t.to,
+                    100.0 * best
+                );
+            }
         }
         eprintln!("{file}: {} map mirrors", map.mirrors.len());
     }

@@ -159,3 +159,70 @@ fn sim_and_replay_write_recordings() {
     };
     assert_eq!(odom(&sim), odom(&measured));
 }
+
+#[test]
+fn run_writes_the_report_of_the_spec() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("r.json");
+    let o = mirrorscope(&[
+        "run",
+        &independent("corridor60.mcap"),
+        "--report",
+        report.to_str().unwrap(),
+        "--detector",
+        "zhu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert_eq!(v["recording"], "corridor60.mcap");
+    assert_eq!(v["detector"], "zhu");
+    assert_eq!(v["frames"], 399);
+    let mirrors = v["mirrors"].as_array().unwrap();
+    assert_eq!(mirrors.len(), 1);
+    let m = &mirrors[0];
+    for key in [
+        "id",
+        "start",
+        "end",
+        "alpha",
+        "rho",
+        "covariance",
+        "observations",
+        "first_frame",
+        "last_frame",
+        "confidence",
+    ] {
+        assert!(!m[key].is_null(), "mirror key {key} missing");
+    }
+    // The mirror lies on y = 0: alpha = +-90 deg, rho = 0 (x cos a + y sin a = rho).
+    let (alpha, rho) = (m["alpha"].as_f64().unwrap(), m["rho"].as_f64().unwrap());
+    assert!(
+        (alpha.abs() - std::f64::consts::FRAC_PI_2).abs() < 0.02 && rho.abs() < 0.02,
+        "{alpha} {rho}"
+    );
+    for key in ["detect_mean", "detect_p99", "detect_max", "frame_mean"] {
+        assert!(
+            v["timing_us"][key].as_f64().unwrap() >= 0.0,
+            "timing key {key}"
+        );
+    }
+    assert!(String::from_utf8_lossy(&o.stdout).contains("length acc."));
+    // The defaults print as a parameter file that loads back.
+    let p = mirrorscope(&["run", "--print-params"]);
+    let text = String::from_utf8_lossy(&p.stdout);
+    assert!(
+        mirrorscope::pipeline::Params::from_toml_str(&text).is_ok(),
+        "{text}"
+    );
+    // A detector not built yet is a clear user error.
+    let o = mirrorscope(&[
+        "run",
+        &independent("corridor60.mcap"),
+        "--report",
+        report.to_str().unwrap(),
+        "--detector",
+        "fused",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("only `zhu`"), "{}", stderr(&o));
+}

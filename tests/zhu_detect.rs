@@ -56,78 +56,51 @@ fn corridor_segments_lie_on_the_true_mirror_and_match_the_reference() {
     }
 }
 
-/// Zhu's per-frame detector feeding the Sec. V map, over a whole recording.
-fn zhu_map(rec: &mirrorscope::record::Recording) -> mirrorscope::track::ZhuMirrorMap {
-    let params = ZhuParams::default();
-    let mut map = mirrorscope::track::ZhuMirrorMap::default();
-    for (i, f) in rec.frames.iter().enumerate() {
-        let Some(laser) = rec.laser_pose(i) else {
-            continue;
-        };
-        for d in detect(&f.scan, &params) {
-            if let Some(seg) = d.segment_in_map(&laser) {
-                map.add(seg, i, &params);
-            }
-        }
-    }
-    map
-}
-
-/// Length accuracy (the paper's metric: detected length on the true mirror over
-/// its length) of the Sec. V map. The scenes with facing mirrors and the mirror
-/// box are reported, not yet held to the 98% (see the closing note of issue 4).
+/// The Sec. V map over whole recordings, evaluated like the paper's tables:
+/// length accuracy (detected length / true length) within 2% of 100% and no
+/// false mirrors. The scenes where a mirror is never met head on, or is seen
+/// only briefly (facing mirrors, the mirror box, the lab), are reported, not
+/// yet held (see the closing note of issue 4).
 #[test]
 fn the_mirror_map_recovers_the_true_mirrors() {
+    use mirrorscope::pipeline::{Params, run_zhu, zhu_report};
+    let params = Params::default();
     for (file, hold) in [
         ("../shared/data/independent/corridor60.mcap", true),
         ("../shared/data/independent/box4.mcap", true),
+        ("../shared/data/independent/yw_corridor.mcap", true),
         ("recordings/zhu_corridor.mcap", true),
         ("recordings/zhu_classroom.mcap", true),
+        ("recordings/yw_corridor.mcap", true),
         ("recordings/zhu_facing.mcap", false),
         ("recordings/zhu_box.mcap", false),
     ] {
         let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-        let world = rec.world.clone().unwrap();
-        let map = zhu_map(&rec);
-        let truth: Vec<_> = world
-            .segments
-            .iter()
-            .filter(|s| s.material == mirrorscope::record::Material::Mirror)
-            .collect();
-        for t in &truth {
-            let line = mirrorscope::detect::Line2::through(t.from, {
-                let d = [t.to[0] - t.from[0], t.to[1] - t.from[1]];
-                let l = d[0].hypot(d[1]);
-                [-d[1] / l, d[0] / l]
-            });
-            let best = map
-                .mirrors
-                .iter()
-                .filter(|m| m.ends.iter().all(|p| line.distance(*p).abs() < 0.05))
-                .map(|m| {
-                    let (a, b) = (line.along(m.ends[0]), line.along(m.ends[1]));
-                    let (ta, tb) = (line.along(t.from), line.along(t.to));
-                    // Length of the part of the detection on the true mirror, over its length.
-                    let overlap = (a.max(b).min(ta.max(tb)) - a.min(b).max(ta.min(tb))).max(0.0);
-                    overlap / t.length()
-                })
-                .fold(0.0f64, f64::max);
+        let report = zhu_report(file, &rec, &run_zhu(&rec, &params), &params);
+        let e = report.evaluation.expect("the recording has a world");
+        for r in &e.true_mirrors {
             eprintln!(
-                "{file}: mirror {:?}-{:?}: {:.1}% found",
-                t.from,
-                t.to,
-                100.0 * best
+                "{file}: mirror {:?}-{:?}: length accuracy {:.1}%",
+                r.from,
+                r.to,
+                100.0 * r.length_accuracy
             );
             if hold {
                 assert!(
-                    best >= 0.98,
-                    "{file}: mirror {:?}-{:?}: only {:.1}% found",
-                    t.from,
-                    t.to,
-                    100.0 * best
+                    (r.length_accuracy - 1.0).abs() <= 0.02,
+                    "{file}: mirror {:?}-{:?}: {r:?}",
+                    r.from,
+                    r.to
                 );
             }
         }
-        eprintln!("{file}: {} map mirrors", map.mirrors.len());
+        eprintln!(
+            "{file}: {} false mirrors, {} panes taken for mirrors",
+            e.false_mirrors, e.glass_as_mirror
+        );
+        assert_eq!(e.glass_as_mirror, 0, "{file}");
+        if hold {
+            assert_eq!(e.false_mirrors, 0, "{file}");
+        }
     }
 }

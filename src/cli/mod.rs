@@ -2,6 +2,7 @@
 
 mod info;
 mod progress;
+mod run;
 mod sim;
 
 use std::path::{Path, PathBuf};
@@ -71,6 +72,8 @@ pub enum Command {
     },
     /// Simulate a recording in a world, or replay a recording's poses through the sensor model.
     Sim(sim::SimArgs),
+    /// Detect and track mirrors over a whole recording and write the report.
+    Run(run::RunArgs),
 }
 
 /// The bundled recording the GUI opens when none is given (Zhu et al.'s corridor).
@@ -103,6 +106,10 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 print!("{}", info::text(&rec));
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Run(args)) => {
+            run::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Sim(args)) => {

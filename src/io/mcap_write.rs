@@ -19,21 +19,7 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
         path: path.to_path_buf(),
         what,
     };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".mirrorscope-")
-        .suffix(".mcap.tmp")
-        .tempfile_in(dir)
-        .map_err(|e| {
-            fail(format!(
-                "cannot create a file in {}: {}",
-                dir.display(),
-                std::io::Error::from(e.kind())
-            ))
-        })?;
+    let tmp = super::atomic::temp_beside(path)?;
     {
         let file = tmp
             .as_file()
@@ -50,18 +36,7 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
         let mut inner = writer.into_inner();
         inner.flush().map_err(|e| IoError::os(path, e))?;
     }
-    tmp.as_file().sync_all().map_err(|e| IoError::os(path, e))?;
-    // Temporary files are private (0600); a recording is an ordinary file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = std::fs::Permissions::from_mode(0o644);
-        tmp.as_file()
-            .set_permissions(mode)
-            .map_err(|e| IoError::os(path, e))?;
-    }
-    tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
-    Ok(())
+    super::atomic::persist(tmp, path)
 }
 
 fn write_store<W: std::io::Write + std::io::Seek>(

@@ -2,6 +2,7 @@
 //! logs, world files. Nothing else in the crate opens a file.
 
 mod assemble;
+mod atomic;
 mod carmen;
 mod error;
 mod mcap_read;
@@ -10,6 +11,7 @@ pub mod ros;
 mod sim_encode;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
+pub use atomic::write_atomic;
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;
 pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
@@ -144,22 +146,25 @@ pub fn read_model_file(path: &Path) -> Result<crate::sim::SensorModel, IoError> 
 
 /// Writes a sensor model file (TOML), to a temporary file renamed when complete.
 pub fn write_model_file(model: &crate::sim::SensorModel, path: &Path) -> Result<(), IoError> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let fail = |e: std::io::Error| IoError::Write {
+    atomic::write_atomic(path, model.to_toml_string().as_bytes())
+}
+
+/// Writes a value as pretty JSON (a report), atomically.
+pub fn write_json_file(value: &impl serde::Serialize, path: &Path) -> Result<(), IoError> {
+    let text = serde_json::to_vec_pretty(value).map_err(|e| IoError::Write {
         path: path.to_path_buf(),
         what: e.to_string(),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".mirrorscope-")
-        .suffix(".toml.tmp")
-        .tempfile_in(dir)
-        .map_err(fail)?;
-    std::io::Write::write_all(&mut tmp, model.to_toml_string().as_bytes()).map_err(fail)?;
-    tmp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
+    })?;
+    atomic::write_atomic(path, &text)
+}
+
+/// Loads a parameter file (TOML).
+pub fn read_params_file(path: &Path) -> Result<crate::pipeline::Params, IoError> {
+    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
+    crate::pipeline::Params::from_toml_str(&text).map_err(|problem| IoError::Invalid {
+        path: path.to_path_buf(),
+        problem,
+    })
 }
 
 /// Loads a trajectory file (TOML).

@@ -3,9 +3,17 @@
 //! themselves. (Detection, tracking, correction and mapping join here as
 //! stages when they exist.)
 
+mod evaluation;
 mod frame_data;
+mod params;
+mod report;
+mod zhu_run;
 
+pub use evaluation::{Detected, Evaluation, TrueMirrorResult, evaluate};
 pub use frame_data::{BeamPoint, FrameData};
+pub use params::{MapParams, Params};
+pub use report::{ReportMirror, RunReport, Timing, zhu_report};
+pub use zhu_run::{ZhuRun, run_zhu};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

@@ -167,7 +167,7 @@ mod tests {
         for (eps, expected) in [(1.9f64, true), (2.2, false), (-1.9, true), (-2.0, false)] {
             let far = pt(3.0, 2.0 * eps.to_radians().tan());
             assert_eq!(
-                is_pair(&near, &far, p.pair_angle_bounds(), p.d_min),
+                is_pair(&near, &far, p.pair_angle_bounds(), &p),
                 expected,
                 "{eps} deg"
             );

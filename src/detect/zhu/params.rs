@@ -16,6 +16,12 @@ pub struct ZhuParams {
     pub d_min: f64,
     /// Intersection points closer than this along the line belong to one cluster, metres (paper: 0.03).
     pub d_limit: f64,
+    /// Not in the paper: the two points of a pair must be equally far from the
+    /// line within this, metres (a reflection is exactly as far behind the mirror
+    /// as its source is in front). Pairs of real objects that merely line up
+    /// across the mirror line, such as desks placed symmetrically about the room
+    /// rather than about the mirror, fail it. `inf` gives the paper's three conditions.
+    pub max_distance_mismatch: f64,
     /// Same-line test for merging: largest offset difference, metres (paper: eps_length 0.15, Eq. 13-16).
     pub eps_length: f64,
     /// Same-line test for merging: largest angle difference, degrees (paper: eps_angle 2, Eq. 13-16).
@@ -30,6 +36,7 @@ impl Default for ZhuParams {
             k_max: -0.93,
             d_min: 0.08,
             d_limit: 0.03,
+            max_distance_mismatch: 0.1,
             eps_length: 0.15,
             eps_angle_deg: 2.0,
         }
@@ -51,6 +58,9 @@ impl ZhuParams {
         }
         if !(self.d_limit > 0.0 && self.d_limit < 1.0) {
             return bad("d_limit must be in (0, 1) m");
+        }
+        if self.max_distance_mismatch.is_nan() || self.max_distance_mismatch <= 0.0 {
+            return bad("max_distance_mismatch must be > 0 m (inf to disable)");
         }
         if !(self.eps_length > 0.0 && self.eps_length < 5.0) {
             return bad("eps_length must be in (0, 5) m");

@@ -12,7 +12,7 @@ pub fn symmetric_pairs_all(points: &[LinePoint], params: &ZhuParams) -> Vec<(usi
     let mut pairs = Vec::new();
     for (i, a) in points.iter().enumerate() {
         for (j, b) in points.iter().enumerate() {
-            if is_pair(a, b, bounds, params.d_min) {
+            if is_pair(a, b, bounds, params) {
                 pairs.push((i, j));
             }
         }

@@ -1,7 +1,8 @@
 //! Zhu et al. 2024, Sec. IV-B (Eq. 6-8): pairs of scan points symmetric about
 //! the candidate line: joined perpendicular to it (Eq. 6, see
 //! [`ZhuParams::pair_angle_bounds`](super::ZhuParams::pair_angle_bounds)), on
-//! opposite sides (Eq. 7), both farther than `d_min` from it (Eq. 8).
+//! opposite sides (Eq. 7), both farther than `d_min` from it (Eq. 8); and, an
+//! addition to the paper, about equally far from it.
 
 use super::ZhuParams;
 use crate::detect::Line2;
@@ -33,9 +34,14 @@ pub fn line_points(points: &[(usize, Point2)], line: &Line2) -> Vec<LinePoint> {
         .collect()
 }
 
-/// Whether `near` (laser side) and `far` form a symmetric pair (Eq. 6-8).
-pub fn is_pair(near: &LinePoint, far: &LinePoint, bounds: (f64, f64), d_min: f64) -> bool {
-    if !(near.d < -d_min && far.d > d_min) {
+/// Whether `near` (laser side) and `far` form a symmetric pair (Eq. 6-8, and
+/// the distance check of [`ZhuParams::max_distance_mismatch`]); `bounds` are
+/// [`ZhuParams::pair_angle_bounds`].
+pub fn is_pair(near: &LinePoint, far: &LinePoint, bounds: (f64, f64), params: &ZhuParams) -> bool {
+    if !(near.d < -params.d_min && far.d > params.d_min) {
+        return false;
+    }
+    if (far.d + near.d).abs() > params.max_distance_mismatch {
         return false;
     }
     let eps = (far.s - near.s).atan2(far.d - near.d);
@@ -66,7 +72,7 @@ pub fn symmetric_pairs(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, 
         let start = far_s.partition_point(|&s| s < lo);
         let end = far_s.partition_point(|&s| s <= hi);
         for &fi in &far[start..end] {
-            if is_pair(near, &points[fi], bounds, params.d_min) {
+            if is_pair(near, &points[fi], bounds, params) {
                 pairs.push((ni, fi));
             }
         }

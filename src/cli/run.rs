@@ -1,0 +1,125 @@
+//! `mirrorscope run`: detection and tracking over a whole recording, with the report.
+
+use std::path::PathBuf;
+
+use anyhow::bail;
+
+use crate::io::{TopicChoice, read_params_file, write_json_file};
+use crate::pipeline::{Params, RunReport, run_zhu, zhu_report};
+
+/// Which detector `run` uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Detector {
+    /// Zhu et al. 2024: intensity + symmetry.
+    Zhu,
+    /// Yang & Wang 2008: gaps + symmetry + EKF (not built yet).
+    YangWang,
+    /// Both combined (not built yet).
+    Fused,
+}
+
+/// Arguments of `run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// The recording.
+    #[arg(required_unless_present = "print_params")]
+    pub file: Option<PathBuf>,
+    /// Where to write the JSON report (../shared/spec/cli.md).
+    #[arg(long, value_name = "R.json", required_unless_present = "print_params")]
+    pub report: Option<PathBuf>,
+    /// The detector.
+    #[arg(long, value_enum, default_value = "zhu")]
+    pub detector: Detector,
+    /// Parameters (TOML); the papers' values when omitted.
+    #[arg(long, value_name = "P.toml")]
+    pub params: Option<PathBuf>,
+    /// Print the default parameters (TOML) and exit.
+    #[arg(long)]
+    pub print_params: bool,
+}
+
+fn print_table(report: &RunReport) {
+    println!(
+        "{} mirror(s) confirmed over {} frames",
+        report.mirrors.len(),
+        report.frames
+    );
+    for m in &report.mirrors {
+        println!(
+            "  #{:<3} ({:.3}, {:.3}) - ({:.3}, {:.3}) m, {} observations, frames {}-{}",
+            m.id,
+            m.start[0],
+            m.start[1],
+            m.end[0],
+            m.end[1],
+            m.observations,
+            m.first_frame,
+            m.last_frame
+        );
+    }
+    if let Some(e) = &report.evaluation {
+        println!(
+            "true mirror                        length acc.  coverage  end err.  angle err.  offset err."
+        );
+        for r in &e.true_mirrors {
+            let opt = |v: Option<f64>, unit: &str| {
+                v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"))
+            };
+            println!(
+                "  ({:6.2}, {:6.2})-({:6.2}, {:6.2})  {:9.1}%  {:7.1}%  {:>9}  {:>10}  {:>10}",
+                r.from[0],
+                r.from[1],
+                r.to[0],
+                r.to[1],
+                100.0 * r.length_accuracy,
+                100.0 * r.coverage,
+                opt(r.endpoint_error_m, "m"),
+                opt(r.angle_error_deg, "deg"),
+                opt(r.offset_error_m, "m")
+            );
+        }
+        println!(
+            "false mirrors: {}   glass reported as mirror: {}",
+            e.false_mirrors, e.glass_as_mirror
+        );
+    }
+    let t = &report.timing_us;
+    println!(
+        "timing per frame: detect mean {:.1} us, p99 {:.1} us, max {:.1} us; detect + track mean {:.1} us",
+        t.detect_mean, t.detect_p99, t.detect_max, t.frame_mean
+    );
+}
+
+/// Runs `run`.
+pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    if args.print_params {
+        print!("{}", Params::default().to_toml_string());
+        return Ok(());
+    }
+    let (Some(file), Some(report_path)) = (args.file, args.report) else {
+        bail!("run needs FILE and --report R.json");
+    };
+    let params = match &args.params {
+        Some(p) => read_params_file(p)?,
+        None => Params::default(),
+    };
+    if args.detector != Detector::Zhu {
+        bail!("--detector {:?}: only `zhu` is built so far", args.detector);
+    }
+    let rec = super::load(&file, &TopicChoice::default())?;
+    if rec.frames_with_pose() == 0 {
+        eprintln!(
+            "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
+            file.display()
+        );
+    }
+    let result = run_zhu(&rec, &params);
+    let name = file.file_name().map_or_else(
+        || file.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    let report = zhu_report(&name, &rec, &result, &params);
+    write_json_file(&report, &report_path)?;
+    print_table(&report);
+    Ok(())
+}

@@ -1,0 +1,78 @@
+//! Every tunable of the detection pipeline in one file (`--params`, the GUI).
+
+use serde::{Deserialize, Serialize};
+
+use crate::detect::zhu::ZhuParams;
+
+/// The mirror map's confirmation rule.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MapParams {
+    /// Observations (merged segments) before a mirror counts as confirmed and is reported.
+    pub min_observations: usize,
+}
+
+impl Default for MapParams {
+    fn default() -> Self {
+        Self {
+            min_observations: 3,
+        }
+    }
+}
+
+/// All parameters; `Default` is the papers' values.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Params {
+    /// Zhu et al. 2024 detector and map merging.
+    pub zhu: ZhuParams,
+    /// Mirror map confirmation.
+    pub map: MapParams,
+}
+
+impl Params {
+    /// Parses and validates a parameter file's text.
+    pub fn from_toml_str(text: &str) -> Result<Params, String> {
+        let p: Params = toml::from_str(text).map_err(|e| e.to_string())?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    /// The parameters as TOML.
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), String> {
+        self.zhu.validate()?;
+        if !(1..=1000).contains(&self.map.min_observations) {
+            return Err("map.min_observations must be in 1..1000".into());
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_round_trip_and_partial_files_fill_in() {
+        let p = Params::default();
+        assert_eq!(Params::from_toml_str(&p.to_toml_string()).unwrap(), p);
+        let q = Params::from_toml_str("[zhu]\nintensity_threshold = 240.0\n").unwrap();
+        assert_eq!(q.zhu.intensity_threshold, 240.0);
+        assert_eq!(q.zhu.d_limit, 0.03);
+        assert!(
+            Params::from_toml_str("[zhu]\nd_limt = 0.1\n")
+                .unwrap_err()
+                .contains("d_limt")
+        );
+        assert!(
+            Params::from_toml_str("[zhu]\nd_limit = -1.0\n")
+                .unwrap_err()
+                .contains("d_limit")
+        );
+    }
+}

@@ -1,0 +1,128 @@
+//! The `run` report of ../shared/spec/cli.md.
+
+use serde::Serialize;
+
+use super::evaluation::{Detected, Evaluation, evaluate};
+use super::params::Params;
+use super::zhu_run::ZhuRun;
+use crate::geom::Point2;
+use crate::record::Recording;
+
+/// One confirmed mirror.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReportMirror {
+    /// Id.
+    pub id: usize,
+    /// Start, map frame, metres.
+    pub start: Point2,
+    /// End, map frame, metres.
+    pub end: Point2,
+    /// Line `x cos(alpha) + y sin(alpha) = rho`: alpha, radians.
+    pub alpha: f64,
+    /// rho, metres.
+    pub rho: f64,
+    /// Covariance over (alpha, rho).
+    pub covariance: [[f64; 2]; 2],
+    /// Observations merged into it.
+    pub observations: usize,
+    /// First frame that saw it.
+    pub first_frame: usize,
+    /// Last frame that saw it.
+    pub last_frame: usize,
+    /// `observations / (observations + min_observations)`: 0.5 when just confirmed, towards 1 with evidence.
+    pub confidence: f64,
+}
+
+/// Per-frame timing, microseconds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Timing {
+    /// Mean detection time.
+    pub detect_mean: f64,
+    /// 99th percentile detection time.
+    pub detect_p99: f64,
+    /// Longest detection time.
+    pub detect_max: f64,
+    /// Mean detection + tracking time.
+    pub frame_mean: f64,
+}
+
+/// The report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunReport {
+    /// The recording's file name.
+    pub recording: String,
+    /// `zhu`, `yang-wang` or `fused`.
+    pub detector: String,
+    /// Frames processed.
+    pub frames: usize,
+    /// Confirmed mirrors.
+    pub mirrors: Vec<ReportMirror>,
+    /// Timing.
+    pub timing_us: Timing,
+    /// Against the world, when the recording carries one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation: Option<Evaluation>,
+}
+
+fn timing(detect: &[f64], frame: &[f64]) -> Timing {
+    let mean = |v: &[f64]| {
+        if v.is_empty() {
+            0.0
+        } else {
+            v.iter().sum::<f64>() / v.len() as f64
+        }
+    };
+    let mut sorted = detect.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let p99 = sorted
+        .get(((sorted.len() as f64 * 0.99).ceil() as usize).saturating_sub(1))
+        .copied()
+        .unwrap_or(0.0);
+    Timing {
+        detect_mean: mean(detect),
+        detect_p99: p99,
+        detect_max: sorted.last().copied().unwrap_or(0.0),
+        frame_mean: mean(frame),
+    }
+}
+
+/// The report of a Zhu run over `recording` (named `name`).
+pub fn zhu_report(name: &str, recording: &Recording, run: &ZhuRun, params: &Params) -> RunReport {
+    let k = params.map.min_observations;
+    let mirrors: Vec<ReportMirror> = run
+        .map
+        .mirrors
+        .iter()
+        .filter(|m| m.observations >= k)
+        .map(|m| ReportMirror {
+            id: m.id,
+            start: m.ends[0],
+            end: m.ends[1],
+            alpha: m.fit.alpha(),
+            rho: m.fit.rho(),
+            covariance: m.fit.covariance,
+            observations: m.observations,
+            first_frame: m.frames.0,
+            last_frame: m.frames.1,
+            confidence: m.observations as f64 / (m.observations + k) as f64,
+        })
+        .collect();
+    let evaluation = recording.world.as_ref().map(|w| {
+        let detected: Vec<Detected> = mirrors
+            .iter()
+            .map(|m| Detected {
+                id: m.id,
+                ends: [m.start, m.end],
+            })
+            .collect();
+        evaluate(w, &detected)
+    });
+    RunReport {
+        recording: name.to_string(),
+        detector: "zhu".into(),
+        frames: recording.len(),
+        mirrors,
+        timing_us: timing(&run.detect_us, &run.frame_us),
+        evaluation,
+    }
+}

@@ -188,6 +188,8 @@ fn replay_through_the_model_draws_the_simulated_scan() {
     use mirrorscope::view::{LayerKind, Shape};
     let mut h = harness();
     open(&mut h, &shared("independent/corridor60.mcap"));
+    h.get_by_label("Replay through the model").scroll_to_me();
+    h.run();
     h.get_by_label("Replay through the model").click();
     wait_for_simulation(&mut h);
     let replay = h.state().simulate.replay.clone().expect("a replay");
@@ -210,6 +212,8 @@ fn replay_through_the_model_draws_the_simulated_scan() {
         positions.len()
     );
     // Hiding the layer hides it.
+    h.get_by_label("simulated").scroll_to_me();
+    h.run();
     h.get_by_label("simulated").click();
     h.run();
     assert!(
@@ -244,4 +248,49 @@ fn simulate_a_new_run_opens_it() {
     // The scene's own trajectory: the same number of sweeps as the bundled recording.
     assert_eq!(p.len(), 508);
     assert!(p.recording().world.is_some());
+}
+
+#[test]
+fn zhu_steps_are_drawn_as_layers_on_a_mirror_frame() {
+    use mirrorscope::view::{LayerKind, Shape};
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    // Frame 180: the laser stands over the mirror and hits it head on.
+    h.state_mut().timeline.frame = 180;
+    h.run();
+    let list = h.state().map.last_list.clone();
+    let points = |kind| match list.layer(kind).map(|l| &l.shapes[0]) {
+        Some(Shape::Points { positions, .. }) => positions.clone(),
+        _ => Vec::new(),
+    };
+    let beams = points(LayerKind::ZhuBeams);
+    assert_eq!(beams.len(), 1, "one detection point");
+    // It lies on the mirror (y = 0, x in 6.0 .. 6.6).
+    assert!(
+        beams[0][1].abs() < 0.03 && beams[0][0] > 6.0 && beams[0][0] < 6.6,
+        "{:?}",
+        beams[0]
+    );
+    assert!(points(LayerKind::ZhuIntersections).len() > 10);
+    assert!(
+        list.layer(LayerKind::ZhuSegments).is_some() && list.layer(LayerKind::ZhuLines).is_some()
+    );
+    assert!(
+        list.layer(LayerKind::ZhuPairs).is_none(),
+        "pairs are off by default"
+    );
+    // Frame 0 sees no mirror head on: no detection point.
+    h.state_mut().timeline.frame = 0;
+    h.run();
+    let beams = match h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::ZhuBeams)
+        .map(|l| &l.shapes[0])
+    {
+        Some(Shape::Points { positions, .. }) => positions.len(),
+        _ => 0,
+    };
+    assert_eq!(beams, 0);
 }

@@ -1,5 +1,8 @@
-//! What one frame shows: the returned beams placed in the map frame.
+//! What one frame shows: the returned beams placed in the map frame, and
+//! what the per-frame detectors found in it.
 
+use super::Params;
+use crate::detect::zhu::{ZhuDetection, detect};
 use crate::geom::{Point2, Pose2};
 use crate::record::Recording;
 
@@ -33,11 +36,13 @@ pub struct FrameData {
     pub beams: Vec<BeamPoint>,
     /// Beams in the scan, returned or not.
     pub beam_count: usize,
+    /// Zhu et al.'s per-frame detections (laser frame).
+    pub zhu: Vec<ZhuDetection>,
 }
 
 impl FrameData {
-    /// Places the returns of frame `i`.
-    pub fn compute(recording: &Recording, i: usize) -> FrameData {
+    /// Places the returns of frame `i` and runs the per-frame detectors.
+    pub fn compute(recording: &Recording, i: usize, params: &Params) -> FrameData {
         let frame = &recording.frames[i];
         let laser_pose = recording.laser_pose(i);
         let place = laser_pose.unwrap_or(Pose2::IDENTITY);
@@ -61,6 +66,7 @@ impl FrameData {
             laser_pose,
             beams,
             beam_count: scan.len(),
+            zhu: detect(scan, &params.zhu),
         }
     }
 

@@ -29,12 +29,18 @@ pub struct Pipeline {
     recording: Arc<Recording>,
     /// Robot position per frame (`None` without a pose), for trajectories.
     positions: Vec<Option<Point2>>,
+    params: Params,
     cache: Mutex<HashMap<usize, Arc<FrameData>>>,
 }
 
 impl Pipeline {
-    /// A pipeline over `recording`.
+    /// A pipeline over `recording` with the papers' parameters.
     pub fn new(recording: Arc<Recording>) -> Self {
+        Self::with_params(recording, Params::default())
+    }
+
+    /// A pipeline over `recording` with `params`.
+    pub fn with_params(recording: Arc<Recording>, params: Params) -> Self {
         let positions = recording
             .frames
             .iter()
@@ -43,8 +49,14 @@ impl Pipeline {
         Self {
             recording,
             positions,
+            params,
             cache: Mutex::new(HashMap::new()),
         }
+    }
+
+    /// The parameters the pipeline runs with.
+    pub fn params(&self) -> &Params {
+        &self.params
     }
 
     /// The recording.
@@ -72,7 +84,7 @@ impl Pipeline {
         if let Some(hit) = cache.get(&i) {
             return Some(hit.clone());
         }
-        let data = Arc::new(FrameData::compute(&self.recording, i));
+        let data = Arc::new(FrameData::compute(&self.recording, i, &self.params));
         if cache.len() >= CACHE_FRAMES {
             cache.clear();
         }

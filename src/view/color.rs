@@ -25,6 +25,18 @@ impl Color {
     pub const SIMULATED: Color = Color::rgb(255, 70, 70);
     /// The band under a true mirror segment.
     pub const TRUE_MIRROR: Color = Color([255, 60, 200, 90]);
+    /// Zhu: a beam above the intensity threshold (the detection point).
+    pub const ZHU_BEAM: Color = Color::rgb(255, 235, 0);
+    /// Zhu: a candidate mirror line.
+    pub const ZHU_LINE: Color = Color([255, 230, 120, 170]);
+    /// Zhu: a symmetric pair, joined.
+    pub const ZHU_PAIR: Color = Color([120, 200, 255, 70]);
+    /// Zhu: a reflection point in the mirror's cluster.
+    pub const ZHU_IN_CLUSTER: Color = Color::rgb(80, 255, 120);
+    /// Zhu: a reflection point outside it.
+    pub const ZHU_OUT_OF_CLUSTER: Color = Color::rgb(255, 130, 60);
+    /// Zhu: the per-frame mirror segment.
+    pub const ZHU_SEGMENT: Color = Color::rgb(40, 220, 40);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

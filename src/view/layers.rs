@@ -4,7 +4,7 @@ use std::collections::BTreeSet;
 
 use super::{
     DrawList, robot_layer, scan_layer, simulated_layer, trajectory_layer, true_mirror_layer,
-    world_layer,
+    world_layer, zhu_layers,
 };
 use crate::pipeline::Pipeline;
 use crate::record::Scan;
@@ -22,6 +22,16 @@ pub enum LayerKind {
     Trajectory,
     /// The current scan's returns, coloured by intensity.
     Scan,
+    /// Zhu: symmetric point pairs, joined.
+    ZhuPairs,
+    /// Zhu: candidate mirror lines (perpendicular to a strong beam).
+    ZhuLines,
+    /// Zhu: reflection points, in the mirror cluster or not.
+    ZhuIntersections,
+    /// Zhu: the per-frame mirror segments.
+    ZhuSegments,
+    /// Zhu: beams above the intensity threshold.
+    ZhuBeams,
     /// The simulated scan of the current frame (after a replay through the model).
     Simulated,
     /// The robot at the current frame.
@@ -30,12 +40,17 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 7] = [
+    pub const ALL: [LayerKind; 12] = [
         LayerKind::Grid,
         LayerKind::TrueMirrors,
         LayerKind::World,
         LayerKind::Trajectory,
         LayerKind::Scan,
+        LayerKind::ZhuPairs,
+        LayerKind::ZhuLines,
+        LayerKind::ZhuIntersections,
+        LayerKind::ZhuSegments,
+        LayerKind::ZhuBeams,
         LayerKind::Simulated,
         LayerKind::Robot,
     ];
@@ -48,6 +63,11 @@ impl LayerKind {
             LayerKind::World => "world",
             LayerKind::Trajectory => "trajectory",
             LayerKind::Scan => "scan",
+            LayerKind::ZhuPairs => "zhu_pairs",
+            LayerKind::ZhuLines => "zhu_lines",
+            LayerKind::ZhuIntersections => "zhu_intersections",
+            LayerKind::ZhuSegments => "zhu_segments",
+            LayerKind::ZhuBeams => "zhu_beams",
             LayerKind::Simulated => "simulated",
             LayerKind::Robot => "robot",
         }
@@ -63,6 +83,17 @@ impl LayerKind {
             LayerKind::World => "world segments coloured by material",
             LayerKind::Trajectory => "robot path up to the current frame",
             LayerKind::Scan => "current scan returns, coloured by intensity",
+            LayerKind::ZhuPairs => {
+                "Zhu: symmetric point pairs about a candidate line (Eq. 6-8), joined"
+            }
+            LayerKind::ZhuLines => {
+                "Zhu: candidate mirror lines, perpendicular to a beam above the intensity threshold (Eq. 1-5)"
+            }
+            LayerKind::ZhuIntersections => {
+                "Zhu: reflection points on the line; green in the mirror's cluster (d_limit), orange outside"
+            }
+            LayerKind::ZhuSegments => "Zhu: the mirror segment found in this frame",
+            LayerKind::ZhuBeams => "Zhu: beams above the intensity threshold (detection points)",
             LayerKind::Simulated => {
                 "the simulated scan of this frame, after a replay through the sensor model"
             }
@@ -81,8 +112,15 @@ impl LayerKind {
 pub struct LayerSet(pub BTreeSet<LayerKind>);
 
 impl Default for LayerSet {
+    /// Every layer but the symmetric pairs (thousands of lines on a mirror frame:
+    /// switched on when needed).
     fn default() -> Self {
-        LayerSet(LayerKind::ALL.into_iter().collect())
+        LayerSet(
+            LayerKind::ALL
+                .into_iter()
+                .filter(|k| *k != LayerKind::ZhuPairs)
+                .collect(),
+        )
     }
 }
 
@@ -136,6 +174,7 @@ pub fn build_frame_view(
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));
     }
+    list.layers.extend(zhu_layers::build(&data, layers));
     if let (true, Some(scan), Some(laser)) = (
         layers.shows(LayerKind::Simulated),
         simulated,

@@ -55,6 +55,44 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> 
             });
         }
     }
+    let zhu = [
+        (
+            LayerKind::ZhuBeams,
+            Color::ZHU_BEAM,
+            "Zhu: beam above the intensity threshold",
+        ),
+        (
+            LayerKind::ZhuLines,
+            Color::ZHU_LINE,
+            "Zhu: candidate mirror line",
+        ),
+        (LayerKind::ZhuPairs, Color::ZHU_PAIR, "Zhu: symmetric pair"),
+        (
+            LayerKind::ZhuIntersections,
+            Color::ZHU_IN_CLUSTER,
+            "Zhu: reflection point in the cluster",
+        ),
+        (
+            LayerKind::ZhuIntersections,
+            Color::ZHU_OUT_OF_CLUSTER,
+            "Zhu: reflection point outside",
+        ),
+        (
+            LayerKind::ZhuSegments,
+            Color::ZHU_SEGMENT,
+            "Zhu: mirror segment of this frame",
+        ),
+    ];
+    if recording.frames.iter().any(|f| f.scan.has_intensities()) {
+        for (kind, color, label) in zhu {
+            if layers.shows(kind) {
+                legend.entries.push(LegendEntry {
+                    color,
+                    label: label.into(),
+                });
+            }
+        }
+    }
     if simulated && layers.shows(LayerKind::Simulated) {
         legend.entries.push(LegendEntry {
             color: Color::SIMULATED,

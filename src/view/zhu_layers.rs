@@ -1,0 +1,118 @@
+//! Zhu et al.'s per-frame steps, one layer each: the high-intensity beams,
+//! the candidate mirror lines, the symmetric pairs, the reflection points
+//! (in the mirror cluster or not) and the per-frame mirror segments.
+
+use super::{Color, Layer, LayerKind, LayerSet, Shape};
+use crate::geom::{Point2, Pose2};
+use crate::pipeline::FrameData;
+
+/// Half length of a drawn candidate line, metres.
+const LINE_HALF_M: f64 = 1.5;
+
+fn f32p(p: Point2) -> [f32; 2] {
+    [p[0] as f32, p[1] as f32]
+}
+
+/// The layers of the Zhu steps that `layers` shows, for one frame.
+pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
+    let place = data.laser_pose.unwrap_or(Pose2::IDENTITY);
+    let at = |p: Point2| f32p(place.transform_point(p));
+    let beam_point = |beam: usize| {
+        data.beams
+            .iter()
+            .find(|b| b.index == beam)
+            .map(|b| f32p(b.position))
+    };
+    let mut out = Vec::new();
+    let dets = &data.zhu;
+    if layers.shows(LayerKind::ZhuPairs) {
+        let segments: Vec<[[f32; 2]; 2]> = dets
+            .iter()
+            .flat_map(|d| d.pairs.iter())
+            .filter_map(|&(a, b)| Some([beam_point(a)?, beam_point(b)?]))
+            .collect();
+        let colors = vec![Color::ZHU_PAIR; segments.len()];
+        out.push(Layer {
+            kind: LayerKind::ZhuPairs,
+            shapes: vec![Shape::Segments {
+                segments,
+                colors,
+                width_px: 1.0,
+            }],
+        });
+    }
+    if layers.shows(LayerKind::ZhuLines) {
+        let segments: Vec<[[f32; 2]; 2]> = dets
+            .iter()
+            .map(|d| {
+                let s = d.line.along(d.detection.point);
+                [
+                    at(d.line.point_at(s - LINE_HALF_M)),
+                    at(d.line.point_at(s + LINE_HALF_M)),
+                ]
+            })
+            .collect();
+        let colors = vec![Color::ZHU_LINE; segments.len()];
+        out.push(Layer {
+            kind: LayerKind::ZhuLines,
+            shapes: vec![Shape::Segments {
+                segments,
+                colors,
+                width_px: 1.0,
+            }],
+        });
+    }
+    if layers.shows(LayerKind::ZhuIntersections) {
+        let (positions, colors): (Vec<[f32; 2]>, Vec<Color>) = dets
+            .iter()
+            .flat_map(|d| d.intersections.iter())
+            .map(|(x, member)| {
+                (
+                    at(x.point),
+                    if *member {
+                        Color::ZHU_IN_CLUSTER
+                    } else {
+                        Color::ZHU_OUT_OF_CLUSTER
+                    },
+                )
+            })
+            .unzip();
+        out.push(Layer {
+            kind: LayerKind::ZhuIntersections,
+            shapes: vec![Shape::Points {
+                positions,
+                colors,
+                radius_px: 2.5,
+            }],
+        });
+    }
+    if layers.shows(LayerKind::ZhuSegments) {
+        let segments: Vec<[[f32; 2]; 2]> = dets
+            .iter()
+            .filter_map(|d| d.segment)
+            .map(|[a, b]| [at(a), at(b)])
+            .collect();
+        let colors = vec![Color::ZHU_SEGMENT; segments.len()];
+        out.push(Layer {
+            kind: LayerKind::ZhuSegments,
+            shapes: vec![Shape::Segments {
+                segments,
+                colors,
+                width_px: 4.0,
+            }],
+        });
+    }
+    if layers.shows(LayerKind::ZhuBeams) {
+        let positions: Vec<[f32; 2]> = dets.iter().map(|d| at(d.detection.point)).collect();
+        let colors = vec![Color::ZHU_BEAM; positions.len()];
+        out.push(Layer {
+            kind: LayerKind::ZhuBeams,
+            shapes: vec![Shape::Points {
+                positions,
+                colors,
+                radius_px: 5.0,
+            }],
+        });
+    }
+    out
+}

@@ -140,6 +140,17 @@ impl Tracer {
         let t = self
             .intersect(k, origin, dir)
             .unwrap_or(hit.time_of_impact as f64);
+        if t <= 1e-9 {
+            // The ray starts on this segment: look again from a hair further on.
+            const STEP: f64 = 1e-7;
+            let ahead = [origin[0] + dir[0] * STEP, origin[1] + dir[1] * STEP];
+            return self
+                .first_hit(ahead, dir, max_distance - STEP)
+                .map(|mut h| {
+                    h.distance += STEP;
+                    h
+                });
+        }
         (t <= max_distance).then(|| self.surface_hit(k, origin, dir, t))
     }
 }

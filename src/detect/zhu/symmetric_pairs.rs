@@ -35,17 +35,23 @@ pub fn line_points(points: &[(usize, Point2)], line: &Line2) -> Vec<LinePoint> {
 }
 
 /// Whether `near` (laser side) and `far` form a symmetric pair (Eq. 6-8, and
-/// the distance check of [`ZhuParams::max_distance_mismatch`]); `bounds` are
-/// [`ZhuParams::pair_angle_bounds`].
-pub fn is_pair(near: &LinePoint, far: &LinePoint, bounds: (f64, f64), params: &ZhuParams) -> bool {
+/// the distance check of [`ZhuParams::max_distance_mismatch`]); `tan_bounds`
+/// are the tangents of [`ZhuParams::pair_angle_bounds`].
+pub fn is_pair(
+    near: &LinePoint,
+    far: &LinePoint,
+    tan_bounds: (f64, f64),
+    params: &ZhuParams,
+) -> bool {
     if !(near.d < -params.d_min && far.d > params.d_min) {
         return false;
     }
     if (far.d + near.d).abs() > params.max_distance_mismatch {
         return false;
     }
-    let eps = (far.s - near.s).atan2(far.d - near.d);
-    eps > bounds.0 && eps < bounds.1
+    // eps = atan2(ds, dd) with dd > 0, so lo < eps < hi is tan(lo) dd < ds < tan(hi) dd.
+    let (ds, dd) = (far.s - near.s, far.d - near.d);
+    ds > tan_bounds.0 * dd && ds < tan_bounds.1 * dd
 }
 
 /// Every symmetric pair `(near, far)` as indices into `points`, sorted.
@@ -56,10 +62,11 @@ pub fn is_pair(near: &LinePoint, far: &LinePoint, bounds: (f64, f64), params: &Z
 pub fn symmetric_pairs(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, usize)> {
     let bounds = params.pair_angle_bounds();
     let (tan_lo, tan_hi) = (bounds.0.tan(), bounds.1.tan());
+    let tan_bounds = (tan_lo, tan_hi);
     let mut far: Vec<usize> = (0..points.len())
         .filter(|&i| points[i].d > params.d_min)
         .collect();
-    far.sort_by(|&a, &b| points[a].s.total_cmp(&points[b].s));
+    far.sort_unstable_by(|&a, &b| points[a].s.total_cmp(&points[b].s));
     let far_s: Vec<f64> = far.iter().map(|&i| points[i].s).collect();
     let max_far_d = far.iter().map(|&i| points[i].d).fold(0.0, f64::max);
     let mut pairs = Vec::new();
@@ -67,12 +74,13 @@ pub fn symmetric_pairs(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, 
         if near.d >= -params.d_min {
             continue;
         }
-        let widest = max_far_d - near.d;
+        // The partner is at most `max_distance_mismatch` farther from the line than `near`.
+        let widest = max_far_d.min(-near.d + params.max_distance_mismatch) - near.d;
         let (lo, hi) = (near.s + tan_lo * widest, near.s + tan_hi * widest);
         let start = far_s.partition_point(|&s| s < lo);
         let end = far_s.partition_point(|&s| s <= hi);
         for &fi in &far[start..end] {
-            if is_pair(near, &points[fi], bounds, params) {
+            if is_pair(near, &points[fi], tan_bounds, params) {
                 pairs.push((ni, fi));
             }
         }

@@ -33,6 +33,20 @@ enum Job {
     Simulate(Receiver<Result<Pipeline, String>>),
 }
 
+/// Runs `work` on a background thread; its result arrives on the receiver, then `repaint` is called.
+fn spawn_job<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, String> + Send + 'static,
+    repaint: impl Fn() + Send + 'static,
+) -> Receiver<Result<T, String>> {
+    let (tx, rx) = channel();
+    std::thread::spawn(move || {
+        // The receiver is gone only when the panel dropped the job.
+        let _ = tx.send(work());
+        repaint();
+    });
+    rx
+}
+
 /// The job's result once it has one (a vanished thread is an error).
 fn finished<T>(rx: &Receiver<Result<T, String>>) -> Option<Result<T, String>> {
     match rx.try_recv() {
@@ -96,10 +110,9 @@ impl SimulatePanel {
 
     /// Starts replaying `recording` through the chosen model.
     pub fn start_replay(&mut self, recording: Arc<Recording>, repaint: impl Fn() + Send + 'static) {
-        let (tx, rx) = channel();
         let (model_path, seed) = (self.model_path.clone(), self.seed);
-        std::thread::spawn(move || {
-            let result = (|| {
+        let rx = spawn_job(
+            move || {
                 let world = recording
                     .world
                     .as_ref()
@@ -116,10 +129,9 @@ impl SimulatePanel {
                     agreement,
                     label: format!("{name}, seed {seed}"),
                 })
-            })();
-            let _ = tx.send(result);
-            repaint();
-        });
+            },
+            repaint,
+        );
         self.job = Some(Job::Replay(rx));
         self.message = None;
     }
@@ -130,14 +142,13 @@ impl SimulatePanel {
         recording: Arc<Recording>,
         repaint: impl Fn() + Send + 'static,
     ) {
-        let (tx, rx) = channel();
         let (model_path, trajectory_path, seed) = (
             self.model_path.clone(),
             self.trajectory_path.clone(),
             self.seed,
         );
-        std::thread::spawn(move || {
-            let result = (|| {
+        let rx = spawn_job(
+            move || {
                 let world = recording
                     .world
                     .as_ref()
@@ -159,10 +170,9 @@ impl SimulatePanel {
                 )
                 .map_err(|e| e.to_string())?;
                 Ok(Pipeline::new(Arc::new(rec)))
-            })();
-            let _ = tx.send(result);
-            repaint();
-        });
+            },
+            repaint,
+        );
         self.job = Some(Job::Simulate(rx));
         self.message = None;
     }

@@ -13,6 +13,39 @@ fn f32p(p: Point2) -> [f32; 2] {
     [p[0] as f32, p[1] as f32]
 }
 
+fn segments_layer(
+    kind: LayerKind,
+    segments: Vec<[[f32; 2]; 2]>,
+    color: Color,
+    width_px: f32,
+) -> Layer {
+    let colors = vec![color; segments.len()];
+    Layer {
+        kind,
+        shapes: vec![Shape::Segments {
+            segments,
+            colors,
+            width_px,
+        }],
+    }
+}
+
+fn points_layer(
+    kind: LayerKind,
+    positions: Vec<[f32; 2]>,
+    colors: Vec<Color>,
+    radius_px: f32,
+) -> Layer {
+    Layer {
+        kind,
+        shapes: vec![Shape::Points {
+            positions,
+            colors,
+            radius_px,
+        }],
+    }
+}
+
 /// The layers of the Zhu steps that `layers` shows, for one frame.
 pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
     let place = data.laser_pose.unwrap_or(Pose2::IDENTITY);
@@ -23,26 +56,23 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
             .find(|b| b.index == beam)
             .map(|b| f32p(b.position))
     };
-    let mut out = Vec::new();
     let dets = &data.zhu;
+    let mut out = Vec::new();
     if layers.shows(LayerKind::ZhuPairs) {
-        let segments: Vec<[[f32; 2]; 2]> = dets
+        let segments = dets
             .iter()
             .flat_map(|d| d.pairs.iter())
             .filter_map(|&(a, b)| Some([beam_point(a)?, beam_point(b)?]))
             .collect();
-        let colors = vec![Color::ZHU_PAIR; segments.len()];
-        out.push(Layer {
-            kind: LayerKind::ZhuPairs,
-            shapes: vec![Shape::Segments {
-                segments,
-                colors,
-                width_px: 1.0,
-            }],
-        });
+        out.push(segments_layer(
+            LayerKind::ZhuPairs,
+            segments,
+            Color::ZHU_PAIR,
+            1.0,
+        ));
     }
     if layers.shows(LayerKind::ZhuLines) {
-        let segments: Vec<[[f32; 2]; 2]> = dets
+        let segments = dets
             .iter()
             .map(|d| {
                 let s = d.line.along(d.detection.point);
@@ -52,18 +82,15 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
                 ]
             })
             .collect();
-        let colors = vec![Color::ZHU_LINE; segments.len()];
-        out.push(Layer {
-            kind: LayerKind::ZhuLines,
-            shapes: vec![Shape::Segments {
-                segments,
-                colors,
-                width_px: 1.0,
-            }],
-        });
+        out.push(segments_layer(
+            LayerKind::ZhuLines,
+            segments,
+            Color::ZHU_LINE,
+            1.0,
+        ));
     }
     if layers.shows(LayerKind::ZhuIntersections) {
-        let (positions, colors): (Vec<[f32; 2]>, Vec<Color>) = dets
+        let (positions, colors) = dets
             .iter()
             .flat_map(|d| d.intersections.iter())
             .map(|(x, member)| {
@@ -77,42 +104,30 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
                 )
             })
             .unzip();
-        out.push(Layer {
-            kind: LayerKind::ZhuIntersections,
-            shapes: vec![Shape::Points {
-                positions,
-                colors,
-                radius_px: 2.5,
-            }],
-        });
+        out.push(points_layer(
+            LayerKind::ZhuIntersections,
+            positions,
+            colors,
+            2.5,
+        ));
     }
     if layers.shows(LayerKind::ZhuSegments) {
-        let segments: Vec<[[f32; 2]; 2]> = dets
+        let segments = dets
             .iter()
             .filter_map(|d| d.segment)
             .map(|[a, b]| [at(a), at(b)])
             .collect();
-        let colors = vec![Color::ZHU_SEGMENT; segments.len()];
-        out.push(Layer {
-            kind: LayerKind::ZhuSegments,
-            shapes: vec![Shape::Segments {
-                segments,
-                colors,
-                width_px: 4.0,
-            }],
-        });
+        out.push(segments_layer(
+            LayerKind::ZhuSegments,
+            segments,
+            Color::ZHU_SEGMENT,
+            4.0,
+        ));
     }
     if layers.shows(LayerKind::ZhuBeams) {
         let positions: Vec<[f32; 2]> = dets.iter().map(|d| at(d.detection.point)).collect();
         let colors = vec![Color::ZHU_BEAM; positions.len()];
-        out.push(Layer {
-            kind: LayerKind::ZhuBeams,
-            shapes: vec![Shape::Points {
-                positions,
-                colors,
-                radius_px: 5.0,
-            }],
-        });
+        out.push(points_layer(LayerKind::ZhuBeams, positions, colors, 5.0));
     }
     out
 }

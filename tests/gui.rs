@@ -2,6 +2,7 @@
 //! keys, hover a point, and a snapshot of the main view (GL backend pinned).
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use egui::Key;
@@ -26,11 +27,17 @@ fn harness() -> Harness<'static, Viewer> {
 fn open(h: &mut Harness<'static, Viewer>, path: &Path) {
     let ctx = h.ctx.clone();
     h.state_mut().open(path.to_path_buf(), &ctx);
+    wait_while(h, Viewer::is_loading);
+}
+
+/// Steps the harness while `busy` holds (background work), at most two minutes.
+fn wait_while(h: &mut Harness<'static, Viewer>, busy: impl Fn(&Viewer) -> bool) {
     let start = Instant::now();
-    while h.state().is_loading() {
+    h.step();
+    while busy(h.state()) {
         assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "loading took over a minute"
+            start.elapsed() < Duration::from_secs(120),
+            "background work took over two minutes"
         );
         std::thread::sleep(Duration::from_millis(20));
         h.step();
@@ -129,6 +136,9 @@ fn unreadable_file_shows_its_error_in_the_window() {
 fn main_view_snapshot() {
     let mut h = harness();
     open(&mut h, &shared("independent/corridor60.mcap"));
+    // The whole-recording run shows its result in the panel: wait for it, so the
+    // image does not depend on timing.
+    wait_while(&mut h, |v| v.params.is_running());
     h.state_mut().timeline.frame = 180;
     h.run();
     h.snapshot("viewer_corridor60_frame180");
@@ -156,13 +166,7 @@ fn dropping_a_file_on_the_window_opens_it() {
         .dropped_files
         .push(std::sync::Arc::new(Dropped(yw.clone())));
     h.step();
-    let start = Instant::now();
-    while h.state().is_loading() {
-        assert!(start.elapsed() < Duration::from_secs(60));
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
+    wait_while(&mut h, Viewer::is_loading);
     assert_eq!(h.state().path.as_deref(), Some(yw.as_path()));
     assert_eq!(h.state().pipeline().map(|p| p.len()), Some(465));
     assert_eq!(frame(&h), 0);
@@ -170,17 +174,7 @@ fn dropping_a_file_on_the_window_opens_it() {
 
 /// Steps the harness until the simulate panel's background work is done.
 fn wait_for_simulation(h: &mut Harness<'static, Viewer>) {
-    let start = Instant::now();
-    h.step();
-    while h.state().simulate.is_busy() {
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "simulation took over two minutes"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
+    wait_while(h, |v| v.simulate.is_busy());
 }
 
 #[test]
@@ -293,4 +287,48 @@ fn zhu_steps_are_drawn_as_layers_on_a_mirror_frame() {
         _ => 0,
     };
     assert_eq!(beams, 0);
+}
+
+#[test]
+fn the_intensity_slider_reruns_the_frame_and_the_recording() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    let first = h
+        .state()
+        .params
+        .last_run
+        .clone()
+        .expect("a run after loading");
+    assert_eq!(first.report.mirrors.len(), 1);
+    h.state_mut().timeline.frame = 180;
+    h.run();
+    let count = |h: &Harness<'static, Viewer>| {
+        let p = h.state().pipeline().unwrap().clone();
+        let d = p.frame(180).unwrap();
+        d.zhu
+            .iter()
+            .map(|z| z.detection.run.1 - z.detection.run.0 + 1)
+            .sum::<usize>()
+    };
+    let before = count(&h);
+    h.get_by_label(&format!(
+        "beams above the threshold on this frame: {before}"
+    ));
+    h.get_by_role_and_label(Role::Slider, "intensity threshold")
+        .set_value_accesskit(110.0);
+    h.run();
+    assert_eq!(h.state().params.params.zhu.intensity_threshold, 110.0);
+    let after = count(&h);
+    assert!(
+        after > before,
+        "a lower threshold lets more beams through: {before} -> {after}"
+    );
+    h.get_by_label(&format!("beams above the threshold on this frame: {after}"));
+    // The whole recording reruns in the background with the new threshold.
+    wait_while(&mut h, |v| v.params.is_running());
+    let rerun = h.state().params.last_run.clone().unwrap();
+    assert_eq!(rerun.params.zhu.intensity_threshold, 110.0);
+    assert!(!Arc::ptr_eq(&rerun, &first));
 }

@@ -5,9 +5,9 @@ use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, paint_layer, paint_list};
 use crate::pipeline::Pipeline;
-use crate::record::Scan;
 use crate::view::{
-    Camera, DrawList, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step, scale_bar,
+    Camera, DrawList, FrameExtras, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step,
+    scale_bar,
 };
 
 /// How close (pixels) the mouse must be to a scan point to pick it.
@@ -61,13 +61,13 @@ impl MapView {
         pipeline: &Pipeline,
         frame: usize,
         layers: &LayerSet,
-        simulated: Option<&Scan>,
+        extras: FrameExtras<'_>,
     ) {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
         let size = [rect.width() as f64, rect.height() as f64];
         painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
-        let list = build_frame_view(pipeline, frame, layers, simulated);
+        let list = build_frame_view(pipeline, frame, layers, extras);
 
         if self.fit_requested {
             if let Some(b) = fit_bounds(pipeline, &list) {

@@ -5,12 +5,13 @@ use std::sync::Arc;
 
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
+use super::params_panel::ParamsPanel;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
 use super::top_bar::{TopBar, TopBarAction};
 use crate::pipeline::Pipeline;
-use crate::view::LayerSet;
+use crate::view::{FrameExtras, LayerSet};
 
 /// The viewer's state; `ui` draws it and handles input.
 pub struct Viewer {
@@ -30,8 +31,12 @@ pub struct Viewer {
     pub top_bar: TopBar,
     /// The simulate section of the side panel.
     pub simulate: SimulatePanel,
+    /// The parameter panel (right).
+    pub params: ParamsPanel,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
+    /// The context to wake when background work finishes (known after the first frame).
+    repaint_ctx: Option<egui::Context>,
 }
 
 impl Default for Viewer {
@@ -52,7 +57,9 @@ impl Viewer {
             layers: LayerSet::default(),
             top_bar: TopBar::default(),
             simulate: SimulatePanel::default(),
+            params: ParamsPanel::default(),
             times: Vec::new(),
+            repaint_ctx: None,
         }
     }
 
@@ -73,12 +80,22 @@ impl Viewer {
     }
 
     fn show(&mut self, pipeline: Arc<Pipeline>) {
-        let rec = pipeline.recording();
-        self.times = (0..rec.len()).map(|i| rec.seconds_since_start(i)).collect();
         self.timeline = Timeline::default();
         self.map.fit_requested = true;
         self.simulate.clear();
-        self.state = LoadState::Loaded(pipeline);
+        self.replace(pipeline);
+    }
+
+    /// The pipeline with the panel's parameters (rebuilt when they differ).
+    fn with_current_params(&self, pipeline: Arc<Pipeline>) -> Arc<Pipeline> {
+        if pipeline.params() == &self.params.params {
+            pipeline
+        } else {
+            Arc::new(Pipeline::with_params(
+                pipeline.recording().clone(),
+                self.params.params.clone(),
+            ))
+        }
     }
 
     /// The loaded pipeline, if any.
@@ -112,17 +129,31 @@ impl Viewer {
         }
     }
 
+    /// Shows `pipeline` (with the current parameters), keeping frame and camera,
+    /// and reruns the whole recording in the background.
     fn replace(&mut self, pipeline: Arc<Pipeline>) {
-        let rec = pipeline.recording();
+        let pipeline = self.with_current_params(pipeline);
+        let rec = pipeline.recording().clone();
         self.times = (0..rec.len()).map(|i| rec.seconds_since_start(i)).collect();
         self.timeline.frame = self.timeline.frame.min(rec.len().saturating_sub(1));
         self.state = LoadState::Loaded(pipeline);
+        if let Some(ctx) = &self.repaint_ctx {
+            let ctx = ctx.clone();
+            self.params.start_run(rec, move || ctx.request_repaint());
+        }
     }
 
     /// Draws the viewer into `ui` and handles its input.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        self.poll_loader();
         let ctx = ui.ctx().clone();
+        if self.repaint_ctx.is_none() {
+            self.repaint_ctx = Some(ctx.clone());
+            // A pipeline shown before the first frame (tests, headless) gets its run now.
+            if let Some(p) = self.pipeline().cloned() {
+                self.replace(p);
+            }
+        }
+        self.poll_loader();
         let dropped: Option<PathBuf> = ctx.input(|i| {
             i.raw.dropped_files.iter().find_map(|f| {
                 let p = f.path();
@@ -161,6 +192,28 @@ impl Viewer {
                 self.timeline.ui(ui, len, time_s);
                 ui.add_space(4.0);
             });
+            let beams_above = pipeline.frame(self.timeline.frame).map_or(0, |d| {
+                d.zhu
+                    .iter()
+                    .map(|z| z.detection.run.1 - z.detection.run.0 + 1)
+                    .sum::<usize>()
+            });
+            let mut params_changed = false;
+            egui::Panel::right("params_panel")
+                .resizable(true)
+                .default_size(280.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        ui.heading("Parameters");
+                        ui.label(format!(
+                            "beams above the threshold on this frame: {beams_above}"
+                        ));
+                        params_changed = self.params.ui(ui);
+                    });
+                });
+            if params_changed && self.params.params.validate().is_ok() {
+                self.replace(pipeline.clone());
+            }
             egui::Panel::left("side_panel")
                 .resizable(true)
                 .default_size(260.0)
@@ -185,9 +238,14 @@ impl Viewer {
         egui::CentralPanel::default().show(ui, |ui| match &self.state {
             LoadState::Loaded(p) => {
                 let p = p.clone();
+                let frame = self.timeline.frame;
                 let replay = self.simulate.replay.clone();
-                let simulated = replay.as_ref().and_then(|r| r.scan(self.timeline.frame));
-                self.map.ui(ui, &p, self.timeline.frame, &self.layers, simulated);
+                let mirrors = self.params.mirrors_known_by(frame);
+                let extras = FrameExtras {
+                    simulated: replay.as_ref().and_then(|r| r.scan(frame)),
+                    mirrors: &mirrors,
+                };
+                self.map.ui(ui, &p, frame, &self.layers, extras);
             }
             LoadState::Loading => {
                 let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());

@@ -13,7 +13,7 @@ pub use evaluation::{Detected, Evaluation, TrueMirrorResult, evaluate};
 pub use frame_data::{BeamPoint, FrameData};
 pub use params::{MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, zhu_report};
-pub use zhu_run::{ZhuRun, run_zhu};
+pub use zhu_run::{ZhuRun, run_zhu, run_zhu_until};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

@@ -22,8 +22,21 @@ pub struct ZhuRun {
 
 /// Detects in every frame and feeds the segments of frames with a pose to the map.
 pub fn run_zhu(recording: &Recording, params: &Params) -> ZhuRun {
+    run_zhu_until(recording, params, &|_| true).unwrap_or_default()
+}
+
+/// [`run_zhu`] that asks `keep_going(frame)` before each frame and gives up
+/// (`None`) when it says no: a newer parameter change supersedes this run.
+pub fn run_zhu_until(
+    recording: &Recording,
+    params: &Params,
+    keep_going: &dyn Fn(usize) -> bool,
+) -> Option<ZhuRun> {
     let mut run = ZhuRun::default();
     for (i, f) in recording.frames.iter().enumerate() {
+        if !keep_going(i) {
+            return None;
+        }
         let start = Instant::now();
         let detections = detect(&f.scan, &params.zhu);
         let detected = start.elapsed();
@@ -41,5 +54,5 @@ pub fn run_zhu(recording: &Recording, params: &Params) -> ZhuRun {
         run.detect_us.push(detected.as_secs_f64() * 1e6);
         run.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
-    run
+    Some(run)
 }

@@ -37,6 +37,8 @@ impl Color {
     pub const ZHU_OUT_OF_CLUSTER: Color = Color::rgb(255, 130, 60);
     /// Zhu: the per-frame mirror segment.
     pub const ZHU_SEGMENT: Color = Color::rgb(40, 220, 40);
+    /// A confirmed mirror of the mirror map.
+    pub const MIRROR_MAP: Color = Color::rgb(255, 255, 255);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

@@ -6,8 +6,18 @@ use super::{
     DrawList, robot_layer, scan_layer, simulated_layer, trajectory_layer, true_mirror_layer,
     world_layer, zhu_layers,
 };
+use crate::geom::Point2;
 use crate::pipeline::Pipeline;
 use crate::record::Scan;
+
+/// What a view shows beyond the pipeline's per-frame answers.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FrameExtras<'a> {
+    /// The frame's simulated scan, when a replay has been run.
+    pub simulated: Option<&'a Scan>,
+    /// Confirmed mirrors of the whole-recording run known by this frame (map frame).
+    pub mirrors: &'a [[Point2; 2]],
+}
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -32,6 +42,8 @@ pub enum LayerKind {
     ZhuSegments,
     /// Zhu: beams above the intensity threshold.
     ZhuBeams,
+    /// Confirmed mirrors of the mirror map (whole-recording run).
+    MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
     Simulated,
     /// The robot at the current frame.
@@ -40,7 +52,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 12] = [
+    pub const ALL: [LayerKind; 13] = [
         LayerKind::Grid,
         LayerKind::TrueMirrors,
         LayerKind::World,
@@ -51,6 +63,7 @@ impl LayerKind {
         LayerKind::ZhuIntersections,
         LayerKind::ZhuSegments,
         LayerKind::ZhuBeams,
+        LayerKind::MirrorMap,
         LayerKind::Simulated,
         LayerKind::Robot,
     ];
@@ -68,6 +81,7 @@ impl LayerKind {
             LayerKind::ZhuIntersections => "zhu_intersections",
             LayerKind::ZhuSegments => "zhu_segments",
             LayerKind::ZhuBeams => "zhu_beams",
+            LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
             LayerKind::Robot => "robot",
         }
@@ -94,6 +108,9 @@ impl LayerKind {
             }
             LayerKind::ZhuSegments => "Zhu: the mirror segment found in this frame",
             LayerKind::ZhuBeams => "Zhu: beams above the intensity threshold (detection points)",
+            LayerKind::MirrorMap => {
+                "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame"
+            }
             LayerKind::Simulated => {
                 "the simulated scan of this frame, after a replay through the sensor model"
             }
@@ -147,7 +164,7 @@ pub fn build_frame_view(
     pipeline: &Pipeline,
     frame: usize,
     layers: &LayerSet,
-    simulated: Option<&Scan>,
+    extras: FrameExtras<'_>,
 ) -> DrawList {
     let mut list = DrawList::default();
     let Some(data) = pipeline.frame(frame) else {
@@ -175,9 +192,25 @@ pub fn build_frame_view(
         list.layers.push(scan_layer::build(&data));
     }
     list.layers.extend(zhu_layers::build(&data, layers));
+    if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
+        let segments: Vec<[[f32; 2]; 2]> = extras
+            .mirrors
+            .iter()
+            .map(|[a, b]| [[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]])
+            .collect();
+        let colors = vec![super::Color::MIRROR_MAP; segments.len()];
+        list.layers.push(super::Layer {
+            kind: LayerKind::MirrorMap,
+            shapes: vec![super::Shape::Segments {
+                segments,
+                colors,
+                width_px: 3.0,
+            }],
+        });
+    }
     if let (true, Some(scan), Some(laser)) = (
         layers.shows(LayerKind::Simulated),
-        simulated,
+        extras.simulated,
         data.laser_pose,
     ) {
         list.layers.push(simulated_layer::build(scan, laser));

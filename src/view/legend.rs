@@ -93,6 +93,12 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> 
             }
         }
     }
+    if layers.shows(LayerKind::MirrorMap) {
+        legend.entries.push(LegendEntry {
+            color: Color::MIRROR_MAP,
+            label: "confirmed mirror (mirror map)".into(),
+        });
+    }
     if simulated && layers.shows(LayerKind::Simulated) {
         legend.entries.push(LegendEntry {
             color: Color::SIMULATED,

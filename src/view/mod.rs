@@ -19,6 +19,6 @@ mod zhu_layers;
 pub use camera::Camera;
 pub use color::{Color, intensity_color, material_color};
 pub use draw_list::{DrawList, Layer, Shape};
-pub use layers::{LayerKind, LayerSet, build_frame_view};
+pub use layers::{FrameExtras, LayerKind, LayerSet, build_frame_view};
 pub use legend::{ColorBar, Legend, LegendEntry, legend_for};
 pub use metric_grid::{ScaleBar, grid_layer, grid_step, scale_bar};

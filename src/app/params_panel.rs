@@ -1,0 +1,226 @@
+//! The parameter panel: a slider for every threshold, each rerunning the
+//! current frame at once (the pipeline recomputes it) and the whole recording
+//! in the background; a newer change cancels an older run.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::mpsc::{Receiver, channel};
+
+use crate::pipeline::{Params, RunReport, ZhuRun, run_zhu_until, zhu_report};
+use crate::record::Recording;
+
+/// A finished whole-recording run.
+pub struct RecordingRun {
+    /// The run.
+    pub run: ZhuRun,
+    /// Its report (with the evaluation when the recording has a world).
+    pub report: RunReport,
+    /// The parameters it ran with.
+    pub params: Params,
+}
+
+/// Panel state.
+pub struct ParamsPanel {
+    /// The parameters being edited.
+    pub params: Params,
+    /// The last finished whole-recording run.
+    pub last_run: Option<Arc<RecordingRun>>,
+    generation: Arc<AtomicU64>,
+    progress: Arc<AtomicUsize>,
+    pending: Option<(u64, usize, Receiver<RecordingRun>)>,
+}
+
+impl Default for ParamsPanel {
+    fn default() -> Self {
+        Self {
+            params: Params::default(),
+            last_run: None,
+            generation: Arc::new(AtomicU64::new(0)),
+            progress: Arc::new(AtomicUsize::new(0)),
+            pending: None,
+        }
+    }
+}
+
+/// A labelled slider with the paper's default in its tooltip; true when moved.
+fn slider<T: egui::emath::Numeric>(
+    ui: &mut egui::Ui,
+    value: &mut T,
+    range: std::ops::RangeInclusive<T>,
+    label: &str,
+    tip: &str,
+) -> bool {
+    ui.add(egui::Slider::new(value, range).text(label))
+        .on_hover_text(tip)
+        .changed()
+}
+
+impl ParamsPanel {
+    /// Confirmed mirrors of the last run already seen by `frame` (map frame).
+    pub fn mirrors_known_by(&self, frame: usize) -> Vec<[crate::geom::Point2; 2]> {
+        self.last_run.as_ref().map_or_else(Vec::new, |r| {
+            r.report
+                .mirrors
+                .iter()
+                .filter(|m| m.first_frame <= frame)
+                .map(|m| [m.start, m.end])
+                .collect()
+        })
+    }
+
+    /// Whether a whole-recording run is in flight.
+    pub fn is_running(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// Starts a background run over `recording` with the current parameters,
+    /// superseding any older one.
+    pub fn start_run(&mut self, recording: Arc<Recording>, repaint: impl Fn() + Send + 'static) {
+        let generation = self.generation.fetch_add(1, Ordering::SeqCst) + 1;
+        let (tx, rx) = channel();
+        let (params, current, progress) = (
+            self.params.clone(),
+            self.generation.clone(),
+            self.progress.clone(),
+        );
+        progress.store(0, Ordering::Relaxed);
+        let frames = recording.len();
+        std::thread::spawn(move || {
+            let keep_going = |i: usize| {
+                progress.store(i, Ordering::Relaxed);
+                current.load(Ordering::SeqCst) == generation
+            };
+            if let Some(run) = run_zhu_until(&recording, &params, &keep_going) {
+                let name = recording
+                    .source
+                    .rsplit('/')
+                    .next()
+                    .unwrap_or(&recording.source)
+                    .to_string();
+                let report = zhu_report(&name, &recording, &run, &params);
+                // The receiver is gone when a newer run replaced this one.
+                let _ = tx.send(RecordingRun {
+                    run,
+                    report,
+                    params,
+                });
+                repaint();
+            }
+        });
+        self.pending = Some((generation, frames, rx));
+    }
+
+    fn poll(&mut self) {
+        if let Some((_, _, rx)) = &self.pending
+            && let Ok(done) = rx.try_recv()
+        {
+            self.last_run = Some(Arc::new(done));
+            self.pending = None;
+        }
+    }
+
+    /// Draws the sliders; returns true when a parameter changed (the viewer
+    /// then rebuilds the pipeline and starts a run).
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
+        self.poll();
+        let z = &mut self.params.zhu;
+        let mut changed = false;
+        ui.label("Zhu et al. 2024");
+        changed |= slider(
+            ui,
+            &mut z.intensity_threshold,
+            0.0..=255.0,
+            "intensity threshold",
+            "Beams above this intensity (0-255) count as head-on mirror hits. Paper: 250.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.k_min,
+            -1.5..=-1.0,
+            "k_min",
+            "Lower bound of the slope product of a symmetric pair (Eq. 6). Paper: -1.07.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.k_max,
+            -1.0..=-0.6,
+            "k_max",
+            "Upper bound of the slope product of a symmetric pair (Eq. 6). Paper: -0.93.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.d_min,
+            0.0..=0.5,
+            "d_min (m)",
+            "Both points of a pair farther than this from the mirror line (Eq. 8). Paper: 0.08 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.d_limit,
+            0.005..=0.2,
+            "d_limit (m)",
+            "Reflection points closer than this along the line form one cluster. Paper: 0.03 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.max_distance_mismatch,
+            0.01..=2.0,
+            "distance mismatch (m)",
+            "Not in the paper: a pair's two points equally far from the line within this. Default 0.1 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.eps_length,
+            0.01..=0.5,
+            "eps_length (m)",
+            "Same line when the new segment is this close to a map mirror (Eq. 13-16). Paper: 0.15 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut z.eps_angle_deg,
+            0.1..=10.0,
+            "eps_angle (deg)",
+            "Same line when the directions differ by less (Eq. 13-16). Paper: 2 deg.",
+        );
+        ui.label("Mirror map");
+        changed |= slider(
+            ui,
+            &mut self.params.map.min_observations,
+            1..=20,
+            "min observations",
+            "Merged segments before a mirror is confirmed and reported. Default 3.",
+        );
+        if ui
+            .button("Reset to the papers' values")
+            .on_hover_text("Every parameter back to its default")
+            .clicked()
+        {
+            self.params = Params::default();
+            changed = true;
+        }
+        if let Some((_, total, _)) = &self.pending {
+            let done = self.progress.load(Ordering::Relaxed) as f32 / (*total).max(1) as f32;
+            ui.add(egui::ProgressBar::new(done).text("rerunning the recording"));
+        }
+        if let Some(r) = &self.last_run {
+            ui.label(format!(
+                "{} mirror(s) confirmed over {} frames",
+                r.report.mirrors.len(),
+                r.report.frames
+            ));
+            if let Some(e) = &r.report.evaluation {
+                for t in &e.true_mirrors {
+                    ui.label(format!(
+                        "true mirror: length accuracy {:.1}%",
+                        100.0 * t.length_accuracy
+                    ));
+                }
+                ui.label(format!(
+                    "false mirrors {}, glass as mirror {}",
+                    e.false_mirrors, e.glass_as_mirror
+                ));
+            }
+        }
+        changed
+    }
+}

@@ -88,6 +88,19 @@ fn load_model(path: &str) -> Result<(SensorModel, String), String> {
         .map_err(|e| e.to_string())
 }
 
+/// The recording's world and the chosen model (with its name), or why not.
+fn world_and_model<'a>(
+    recording: &'a Recording,
+    model_path: &str,
+) -> Result<(&'a crate::record::World, SensorModel, String), String> {
+    let world = recording
+        .world
+        .as_ref()
+        .ok_or("the recording carries no world")?;
+    let (model, name) = load_model(model_path)?;
+    Ok((world, model, name))
+}
+
 /// The trajectory of a bundled scene named like the world.
 fn scene_trajectory(world_name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -113,11 +126,7 @@ impl SimulatePanel {
         let (model_path, seed) = (self.model_path.clone(), self.seed);
         let rx = spawn_job(
             move || {
-                let world = recording
-                    .world
-                    .as_ref()
-                    .ok_or("the recording carries no world")?;
-                let (model, name) = load_model(&model_path)?;
+                let (world, model, name) = world_and_model(&recording, &model_path)?;
                 let sims = replay(&recording, world, &model, seed);
                 let pairs = sims
                     .iter()
@@ -149,11 +158,7 @@ impl SimulatePanel {
         );
         let rx = spawn_job(
             move || {
-                let world = recording
-                    .world
-                    .as_ref()
-                    .ok_or("the recording carries no world")?;
-                let (model, _) = load_model(&model_path)?;
+                let (world, model, _) = world_and_model(&recording, &model_path)?;
                 let tpath = if trajectory_path.trim().is_empty() {
                     scene_trajectory(&world.name)
                 } else {

@@ -2,6 +2,7 @@
 //! its own folder, one query per file, named as in the paper.
 
 pub mod line;
+pub mod yang_wang;
 pub mod zhu;
 
 pub use line::Line2;

@@ -1,0 +1,95 @@
+//! Yang & Wang 2008, Sec. III-A (Eq. 3-5): a mirror shows in a scan as a run of
+//! beams that jump far beyond their neighbours (the phantom room, or no return)
+//! between two nearer points, the mirror's edges. The line through those two
+//! edge points is a potential mirror.
+
+use crate::geom::Point2;
+use crate::record::Scan;
+
+/// A gap `G_ij`: beams strictly between `i` and `j` lie beyond the line `p_i p_j`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gap {
+    /// The beam before the jump out.
+    pub i: usize,
+    /// The beam after the jump back.
+    pub j: usize,
+    /// End point of beam `i`, laser frame.
+    pub p_i: Point2,
+    /// End point of beam `j`, laser frame.
+    pub p_j: Point2,
+}
+
+impl Gap {
+    /// Beams inside the gap.
+    pub fn inner(&self) -> std::ops::Range<usize> {
+        self.i + 1..self.j
+    }
+}
+
+/// Whether beam `k` lies "far": it returned more than `jump` beyond `reference`, or not at all.
+fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
+    !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
+}
+
+/// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
+/// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
+/// range again; at least `min_beams` beams in between.
+pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
+    let n = scan.len();
+    let mut gaps = Vec::new();
+    let mut i = 0;
+    while i + 1 < n {
+        if !scan.is_return(i) || !far(scan, i + 1, scan.ranges[i], jump) {
+            i += 1;
+            continue;
+        }
+        let r_i = scan.ranges[i];
+        // Walk through the far beams to the first beam that is near again.
+        let mut j = i + 1;
+        while j < n && far(scan, j, r_i, jump) {
+            j += 1;
+        }
+        // j must also stand out from its own far neighbour (the jump back, Eq. 4).
+        let closes = j < n && far(scan, j - 1, scan.ranges[j], jump);
+        // j - i - 1 beams lie in between.
+        if closes
+            && j - i > min_beams
+            && let (Some(p_i), Some(p_j)) = (scan.point(i), scan.point(j))
+        {
+            gaps.push(Gap { i, j, p_i, p_j });
+        }
+        i = j.max(i + 1);
+    }
+    gaps
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scan(ranges: Vec<f32>) -> Scan {
+        Scan {
+            angle_min: 0.0,
+            angle_increment: 0.01,
+            range_min: 0.05,
+            range_max: 12.0,
+            ranges,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_gap_between_two_edges_by_hand() {
+        // Beams 2 and 7 are the mirror's edges at 2 m; 3..6 see the phantom at 5 m or nothing.
+        let s = scan(vec![2.0, 2.0, 2.0, 5.0, 5.1, f32::INFINITY, 5.2, 2.05, 2.0]);
+        let gaps = find_gaps(&s, 1.5, 3);
+        assert_eq!(gaps.len(), 1);
+        assert_eq!((gaps[0].i, gaps[0].j), (2, 7));
+        assert_eq!(gaps[0].inner(), 3..7);
+        // A step that never comes back is no gap; nor is a jump smaller than d.
+        assert!(find_gaps(&scan(vec![2.0, 2.0, 5.0, 5.0, 5.0, 5.0]), 1.5, 3).is_empty());
+        assert!(find_gaps(&scan(vec![2.0, 3.0, 3.2, 3.1, 3.0, 2.0]), 1.5, 3).is_empty());
+        // Too narrow.
+        assert!(find_gaps(&scan(vec![2.0, 5.0, 5.0, 2.0]), 1.5, 3).is_empty());
+    }
+}

@@ -1,0 +1,80 @@
+//! Yang & Wang 2008, Sec. III-B (Eq. 6-7): the returns inside a gap are
+//! reflected back across the potential mirror line to where the real surfaces
+//! are; the restored points are then checked against a likelihood field of the
+//! real scan: if they land on surfaces the laser also sees directly, the gap is
+//! a mirror.
+
+use super::gaps::Gap;
+use crate::detect::Line2;
+use crate::geom::Point2;
+use crate::record::Scan;
+
+/// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
+pub fn gap_line(gap: &Gap) -> Option<Line2> {
+    let d = [gap.p_j[0] - gap.p_i[0], gap.p_j[1] - gap.p_i[1]];
+    let len = d[0].hypot(d[1]);
+    if len < 1e-9 {
+        return None;
+    }
+    let mut n = [-d[1] / len, d[0] / len];
+    // The laser (origin) must be on the negative side.
+    if n[0] * gap.p_i[0] + n[1] * gap.p_i[1] < 0.0 {
+        n = [-n[0], -n[1]];
+    }
+    Some(Line2::through(gap.p_i, n))
+}
+
+/// The gap's returns mirrored across its line (Eq. 6-7), with their beams.
+pub fn restore(scan: &Scan, gap: &Gap, line: &Line2) -> Vec<(usize, Point2)> {
+    gap.inner()
+        .filter_map(|k| scan.point(k).map(|p| (k, line.reflect(p))))
+        .collect()
+}
+
+/// Mean likelihood of `points` under the likelihood field of `real` (the scan's
+/// returns outside the gap): each point scores `exp(-dist^2 / (2 sigma^2))` for the
+/// distance to its nearest real point.
+pub fn likelihood(points: &[(usize, Point2)], real: &[Point2], sigma: f64) -> f64 {
+    if points.is_empty() || real.is_empty() {
+        return 0.0;
+    }
+    let two_s2 = 2.0 * sigma * sigma;
+    let sum: f64 = points
+        .iter()
+        .map(|(_, p)| {
+            let d2 = real
+                .iter()
+                .map(|q| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2))
+                .fold(f64::INFINITY, f64::min);
+            (-d2 / two_s2).exp()
+        })
+        .sum();
+    sum / points.len() as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn restored_points_land_on_the_real_wall_by_hand() {
+        // Mirror edges at (2, -0.5) and (2, 0.5): the line x = 2, normal +x.
+        let gap = Gap {
+            i: 0,
+            j: 4,
+            p_i: [2.0, -0.5],
+            p_j: [2.0, 0.5],
+        };
+        let line = gap_line(&gap).unwrap();
+        assert_eq!(line.normal, [1.0, 0.0]);
+        assert_eq!(line.offset, 2.0);
+        // A phantom at (3, 0.2) restores to (1, 0.2).
+        assert_eq!(line.reflect([3.0, 0.2]), [1.0, 0.2]);
+        // Restored points right on real points score 1; 0.1 m off (one sigma) score exp(-1/2).
+        let restored = [(1, [1.0, 0.2]), (2, [1.0, 0.3])];
+        let real = [[1.0, 0.2], [1.1, 0.3]];
+        let l = likelihood(&restored, &real, 0.1);
+        assert!((l - (1.0 + (-0.5f64).exp()) / 2.0).abs() < 1e-12, "{l}");
+        assert_eq!(likelihood(&[], &real, 0.1), 0.0);
+    }
+}

@@ -332,3 +332,34 @@ fn the_intensity_slider_reruns_the_frame_and_the_recording() {
     assert_eq!(rerun.params.zhu.intensity_threshold, 110.0);
     assert!(!Arc::ptr_eq(&rerun, &first));
 }
+
+#[test]
+fn yang_wang_gaps_are_drawn_verified_or_rejected() {
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let p = h.state().pipeline().unwrap().clone();
+    // The first frame with a gap verified as a mirror.
+    let frame = (0..p.len())
+        .find(|&i| p.frame(i).unwrap().yang_wang.iter().any(|c| c.is_mirror))
+        .expect("a verified gap");
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    let list = h.state().map.last_list.clone();
+    let Some(Shape::Segments { colors, .. }) = list.layer(LayerKind::YwGaps).map(|l| &l.shapes[0])
+    else {
+        panic!("no gap layer on frame {frame}");
+    };
+    assert!(colors.contains(&Color::YW_VERIFIED), "frame {frame}");
+    let Some(Shape::Points { positions, .. }) =
+        list.layer(LayerKind::YwRestored).map(|l| &l.shapes[0])
+    else {
+        panic!("no restored points on frame {frame}");
+    };
+    // Restored points land inside the corridor (0 <= y <= 2), not in the phantom room below it.
+    assert!(!positions.is_empty());
+    assert!(
+        positions.iter().filter(|q| q[1] > -0.05).count() * 10 >= positions.len() * 9,
+        "{positions:?}"
+    );
+}

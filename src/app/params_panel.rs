@@ -182,6 +182,36 @@ impl ParamsPanel {
             "eps_angle (deg)",
             "Same line when the directions differ by less (Eq. 13-16). Paper: 2 deg.",
         );
+        let y = &mut self.params.yang_wang;
+        ui.label("Yang & Wang 2008");
+        changed |= slider(
+            ui,
+            &mut y.gap_jump_m,
+            0.2..=5.0,
+            "gap jump d (m)",
+            "A range jump larger than this opens or closes a gap (Eq. 3-5). Paper: 1.5 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.min_likelihood,
+            0.0..=1.0,
+            "likelihood l",
+            "Restored points at least this likely make the gap a mirror. Paper: 0.5.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.likelihood_sigma_m,
+            0.01..=1.0,
+            "field sigma (m)",
+            "Spread of the likelihood field of the real scan. Default 0.1 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.min_gap_beams,
+            1..=50,
+            "min gap beams",
+            "Narrower gaps are not considered. Default 3.",
+        );
         ui.label("Mirror map");
         changed |= slider(
             ui,

@@ -2,6 +2,7 @@
 //! what the per-frame detectors found in it.
 
 use super::Params;
+use crate::detect::yang_wang::{YangWangCandidate, predict};
 use crate::detect::zhu::{ZhuDetection, detect};
 use crate::geom::{Point2, Pose2};
 use crate::record::Recording;
@@ -38,6 +39,8 @@ pub struct FrameData {
     pub beam_count: usize,
     /// Zhu et al.'s per-frame detections (laser frame).
     pub zhu: Vec<ZhuDetection>,
+    /// Yang & Wang's gaps with their restoration and verdict (laser frame).
+    pub yang_wang: Vec<YangWangCandidate>,
 }
 
 impl FrameData {
@@ -67,6 +70,7 @@ impl FrameData {
             beams,
             beam_count: scan.len(),
             zhu: detect(scan, &params.zhu),
+            yang_wang: predict(scan, &params.yang_wang),
         }
     }
 

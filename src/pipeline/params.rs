@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::detect::yang_wang::YangWangParams;
 use crate::detect::zhu::ZhuParams;
 
 /// The mirror map's confirmation rule.
@@ -26,6 +27,8 @@ impl Default for MapParams {
 pub struct Params {
     /// Zhu et al. 2024 detector and map merging.
     pub zhu: ZhuParams,
+    /// Yang & Wang 2008 mirror prediction.
+    pub yang_wang: YangWangParams,
     /// Mirror map confirmation.
     pub map: MapParams,
 }
@@ -46,6 +49,7 @@ impl Params {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), String> {
         self.zhu.validate()?;
+        self.yang_wang.validate()?;
         if !(1..=1000).contains(&self.map.min_observations) {
             return Err("map.min_observations must be in 1..1000".into());
         }

@@ -37,6 +37,10 @@ impl Color {
     pub const ZHU_OUT_OF_CLUSTER: Color = Color::rgb(255, 130, 60);
     /// Zhu: the per-frame mirror segment.
     pub const ZHU_SEGMENT: Color = Color::rgb(40, 220, 40);
+    /// Yang & Wang: a gap (or its restored points) verified as a mirror.
+    pub const YW_VERIFIED: Color = Color::rgb(0, 200, 255);
+    /// Yang & Wang: a gap rejected by the likelihood test.
+    pub const YW_REJECTED: Color = Color::rgb(230, 60, 60);
     /// A confirmed mirror of the mirror map.
     pub const MIRROR_MAP: Color = Color::rgb(255, 255, 255);
     /// Minor grid lines.

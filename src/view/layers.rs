@@ -4,7 +4,7 @@ use std::collections::BTreeSet;
 
 use super::{
     DrawList, robot_layer, scan_layer, simulated_layer, trajectory_layer, true_mirror_layer,
-    world_layer, zhu_layers,
+    world_layer, yang_wang_layers, zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -42,6 +42,10 @@ pub enum LayerKind {
     ZhuSegments,
     /// Zhu: beams above the intensity threshold.
     ZhuBeams,
+    /// Yang & Wang: gaps, as the line through their edges (verified or rejected).
+    YwGaps,
+    /// Yang & Wang: the gap's returns restored by mirror symmetry.
+    YwRestored,
     /// Confirmed mirrors of the mirror map (whole-recording run).
     MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
@@ -52,7 +56,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 13] = [
+    pub const ALL: [LayerKind; 15] = [
         LayerKind::Grid,
         LayerKind::TrueMirrors,
         LayerKind::World,
@@ -63,6 +67,8 @@ impl LayerKind {
         LayerKind::ZhuIntersections,
         LayerKind::ZhuSegments,
         LayerKind::ZhuBeams,
+        LayerKind::YwGaps,
+        LayerKind::YwRestored,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
         LayerKind::Robot,
@@ -81,6 +87,8 @@ impl LayerKind {
             LayerKind::ZhuIntersections => "zhu_intersections",
             LayerKind::ZhuSegments => "zhu_segments",
             LayerKind::ZhuBeams => "zhu_beams",
+            LayerKind::YwGaps => "yw_gaps",
+            LayerKind::YwRestored => "yw_restored",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
             LayerKind::Robot => "robot",
@@ -108,6 +116,12 @@ impl LayerKind {
             }
             LayerKind::ZhuSegments => "Zhu: the mirror segment found in this frame",
             LayerKind::ZhuBeams => "Zhu: beams above the intensity threshold (detection points)",
+            LayerKind::YwGaps => {
+                "Yang & Wang: gaps from range jumps (Eq. 3-5), the line through their edges; blue verified, red rejected"
+            }
+            LayerKind::YwRestored => {
+                "Yang & Wang: returns in a gap reflected across its line (Eq. 6-7); blue verified, red rejected"
+            }
             LayerKind::MirrorMap => {
                 "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame"
             }
@@ -192,6 +206,7 @@ pub fn build_frame_view(
         list.layers.push(scan_layer::build(&data));
     }
     list.layers.extend(zhu_layers::build(&data, layers));
+    list.layers.extend(yang_wang_layers::build(&data, layers));
     if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
         let segments: Vec<[[f32; 2]; 2]> = extras
             .mirrors

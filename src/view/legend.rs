@@ -93,6 +93,16 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> 
             }
         }
     }
+    if layers.shows(LayerKind::YwGaps) || layers.shows(LayerKind::YwRestored) {
+        legend.entries.push(LegendEntry {
+            color: Color::YW_VERIFIED,
+            label: "Yang & Wang: gap verified as mirror".into(),
+        });
+        legend.entries.push(LegendEntry {
+            color: Color::YW_REJECTED,
+            label: "Yang & Wang: gap rejected".into(),
+        });
+    }
     if layers.shows(LayerKind::MirrorMap) {
         legend.entries.push(LegendEntry {
             color: Color::MIRROR_MAP,

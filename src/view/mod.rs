@@ -14,6 +14,7 @@ mod simulated_layer;
 mod trajectory_layer;
 mod true_mirror_layer;
 mod world_layer;
+mod yang_wang_layers;
 mod zhu_layers;
 
 pub use camera::Camera;

@@ -14,10 +14,6 @@ pub struct YangWangParams {
     pub likelihood_sigma_m: f64,
     /// Gaps narrower than this many beams are not considered (a gap needs restored points to verify).
     pub min_gap_beams: usize,
-    /// Prior standard deviation of a mirror line's angle, degrees (paper: sigma_alpha 3, Eq. 9).
-    pub sigma_alpha_deg: f64,
-    /// Prior standard deviation of a mirror line's offset, metres (paper: sigma_rho 0.2, Eq. 9).
-    pub sigma_rho_m: f64,
 }
 
 impl Default for YangWangParams {
@@ -27,8 +23,6 @@ impl Default for YangWangParams {
             min_likelihood: 0.5,
             likelihood_sigma_m: 0.1,
             min_gap_beams: 3,
-            sigma_alpha_deg: 3.0,
-            sigma_rho_m: 0.2,
         }
     }
 }
@@ -58,14 +52,6 @@ impl YangWangParams {
         check(
             (1..=10_000).contains(&self.min_gap_beams),
             "min_gap_beams must be in 1..10000",
-        )?;
-        check(
-            self.sigma_alpha_deg > 0.0 && self.sigma_alpha_deg < 90.0,
-            "sigma_alpha_deg must be in (0, 90)",
-        )?;
-        check(
-            self.sigma_rho_m > 0.0 && self.sigma_rho_m < 10.0,
-            "sigma_rho_m must be in (0, 10) m",
         )
     }
 }

@@ -68,7 +68,7 @@ impl SidePanel {
             egui::CollapsingHeader::new("Legend")
                 .default_open(true)
                 .show(ui, |ui| {
-                    legend_panel::ui(ui, &legend_for(rec, layers, simulate.replay.is_some()));
+                    legend_panel::ui(ui, &legend_for(pipeline, layers, simulate.replay.is_some()));
                 });
             egui::CollapsingHeader::new("Simulate")
                 .default_open(true)

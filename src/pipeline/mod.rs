@@ -29,6 +29,8 @@ pub struct Pipeline {
     recording: Arc<Recording>,
     /// Robot position per frame (`None` without a pose), for trajectories.
     positions: Vec<Option<Point2>>,
+    /// Whether any scan carries intensities (asked on every paint by the legend).
+    has_intensities: bool,
     params: Params,
     cache: Mutex<HashMap<usize, Arc<FrameData>>>,
 }
@@ -46,12 +48,19 @@ impl Pipeline {
             .iter()
             .map(|f| f.pose.map(|p| [p.x, p.y]))
             .collect();
+        let has_intensities = recording.frames.iter().any(|f| f.scan.has_intensities());
         Self {
             recording,
             positions,
+            has_intensities,
             params,
             cache: Mutex::new(HashMap::new()),
         }
+    }
+
+    /// Whether any scan of the recording carries intensities.
+    pub fn has_intensities(&self) -> bool {
+        self.has_intensities
     }
 
     /// The parameters the pipeline runs with.

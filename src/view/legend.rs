@@ -1,7 +1,8 @@
 //! What the colours of the current view mean.
 
 use super::{Color, LayerKind, LayerSet, intensity_color, material_color};
-use crate::record::{Material, Recording};
+use crate::pipeline::Pipeline;
+use crate::record::Material;
 
 /// A swatch and its meaning.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,12 +35,12 @@ pub struct Legend {
     pub color_bar: Option<ColorBar>,
 }
 
-/// The legend for what `layers` show of `recording` (`simulated`: a replay is shown).
-pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> Legend {
+/// The legend for what `layers` show of `pipeline`'s recording (`simulated`: a replay is shown).
+pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Legend {
+    let recording = pipeline.recording();
     let mut legend = Legend::default();
     if layers.shows(LayerKind::Scan) {
-        let has_intensities = recording.frames.iter().any(|f| f.scan.has_intensities());
-        if has_intensities {
+        if pipeline.has_intensities() {
             legend.color_bar = Some(ColorBar {
                 label: "intensity (0-255)".into(),
                 min: 0.0,
@@ -83,7 +84,7 @@ pub fn legend_for(recording: &Recording, layers: &LayerSet, simulated: bool) -> 
             "Zhu: mirror segment of this frame",
         ),
     ];
-    if recording.frames.iter().any(|f| f.scan.has_intensities()) {
+    if pipeline.has_intensities() {
         for (kind, color, label) in zhu {
             if layers.shows(kind) {
                 legend.entries.push(LegendEntry {

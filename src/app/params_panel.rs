@@ -91,13 +91,7 @@ impl ParamsPanel {
                 current.load(Ordering::SeqCst) == generation
             };
             if let Some(run) = run_zhu_until(&recording, &params, &keep_going) {
-                let name = recording
-                    .source
-                    .rsplit('/')
-                    .next()
-                    .unwrap_or(&recording.source)
-                    .to_string();
-                let report = zhu_report(&name, &recording, &run, &params);
+                let report = zhu_report(&recording.file_name(), &recording, &run, &params);
                 // The receiver is gone when a newer run replaced this one.
                 let _ = tx.send(RecordingRun {
                     run,

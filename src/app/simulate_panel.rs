@@ -6,7 +6,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::io::{TopicChoice, assemble, read_model_file, read_trajectory_file, sim_run_to_store};
+use crate::io::{
+    TopicChoice, assemble, read_model_file, read_trajectory_file, scene_trajectory,
+    sim_run_to_store,
+};
 use crate::pipeline::Pipeline;
 use crate::record::{Recording, Scan};
 use crate::sim::{Agreement, SensorModel, SimulatedScan, agreement, replay, simulate_run};
@@ -101,13 +104,6 @@ fn world_and_model<'a>(
     Ok((world, model, name))
 }
 
-/// The trajectory of a bundled scene named like the world.
-fn scene_trajectory(world_name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/trajectories")
-        .join(format!("{world_name}.toml"))
-}
-
 impl SimulatePanel {
     /// Whether work is running.
     pub fn is_busy(&self) -> bool {
@@ -160,7 +156,12 @@ impl SimulatePanel {
             move || {
                 let (world, model, _) = world_and_model(&recording, &model_path)?;
                 let tpath = if trajectory_path.trim().is_empty() {
-                    scene_trajectory(&world.name)
+                    scene_trajectory(&world.name).ok_or_else(|| {
+                        format!(
+                            "no bundled trajectory for the scene {:?}: name a trajectory file",
+                            world.name
+                        )
+                    })?
                 } else {
                     PathBuf::from(trajectory_path.trim())
                 };

@@ -114,11 +114,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         );
     }
     let result = run_zhu(&rec, &params);
-    let name = file.file_name().map_or_else(
-        || file.display().to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    );
-    let report = zhu_report(&name, &rec, &result, &params);
+    let report = zhu_report(&rec.file_name(), &rec, &result, &params);
     write_json_file(&report, &report_path)?;
     print_table(&report);
     Ok(())

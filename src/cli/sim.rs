@@ -43,10 +43,7 @@ pub fn default_trajectory(world: &Path) -> Option<PathBuf> {
     if beside.exists() {
         return Some(beside);
     }
-    let assets = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/trajectories")
-        .join(format!("{stem}.toml"));
-    assets.exists().then_some(assets)
+    crate::io::scene_trajectory(stem)
 }
 
 /// Runs `sim`.

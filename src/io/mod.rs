@@ -167,6 +167,14 @@ pub fn read_params_file(path: &Path) -> Result<crate::pipeline::Params, IoError>
     })
 }
 
+/// The bundled trajectory of the scene named `name` (`assets/trajectories/NAME.toml`), if there is one.
+pub fn scene_trajectory(name: &str) -> Option<std::path::PathBuf> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/trajectories")
+        .join(format!("{name}.toml"));
+    path.exists().then_some(path)
+}
+
 /// Loads a trajectory file (TOML).
 pub fn read_trajectory_file(path: &Path) -> Result<crate::sim::Trajectory, IoError> {
     let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;

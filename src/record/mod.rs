@@ -67,6 +67,13 @@ impl Recording {
         self.frames.is_empty()
     }
 
+    /// The last part of `source` (the file name), for reports and titles.
+    pub fn file_name(&self) -> String {
+        std::path::Path::new(&self.source)
+            .file_name()
+            .map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())
+    }
+
     /// Pose of the laser in `map` for frame `i` (robot pose composed with the mount).
     pub fn laser_pose(&self, i: usize) -> Option<Pose2> {
         let pose = self.frames.get(i)?.pose?;

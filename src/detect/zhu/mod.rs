@@ -167,12 +167,7 @@ mod tests {
         for (eps, expected) in [(1.9f64, true), (2.2, false), (-1.9, true), (-2.0, false)] {
             let far = pt(3.0, 2.0 * eps.to_radians().tan());
             assert_eq!(
-                is_pair(
-                    &near,
-                    &far,
-                    (p.pair_angle_bounds().0.tan(), p.pair_angle_bounds().1.tan()),
-                    &p
-                ),
+                is_pair(&near, &far, p.pair_tan_bounds(), &p),
                 expected,
                 "{eps} deg"
             );

@@ -88,6 +88,12 @@ impl ZhuParams {
         let q = std::f64::consts::FRAC_PI_4;
         (q - (-self.k_min).atan(), q - (-self.k_max).atan())
     }
+
+    /// The tangents of [`Self::pair_angle_bounds`], as the pair test uses them.
+    pub fn pair_tan_bounds(&self) -> (f64, f64) {
+        let (lo, hi) = self.pair_angle_bounds();
+        (lo.tan(), hi.tan())
+    }
 }
 
 #[cfg(test)]

@@ -8,8 +8,7 @@ use crate::record::Scan;
 
 /// All pairs by two nested loops.
 pub fn symmetric_pairs_all(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, usize)> {
-    let bounds = params.pair_angle_bounds();
-    let tan_bounds = (bounds.0.tan(), bounds.1.tan());
+    let tan_bounds = params.pair_tan_bounds();
     let mut pairs = Vec::new();
     for (i, a) in points.iter().enumerate() {
         for (j, b) in points.iter().enumerate() {

@@ -60,9 +60,8 @@ pub fn is_pair(
 /// point only those within the widest window the angle bounds allow are
 /// tested, instead of every point of the scan.
 pub fn symmetric_pairs(points: &[LinePoint], params: &ZhuParams) -> Vec<(usize, usize)> {
-    let bounds = params.pair_angle_bounds();
-    let (tan_lo, tan_hi) = (bounds.0.tan(), bounds.1.tan());
-    let tan_bounds = (tan_lo, tan_hi);
+    let tan_bounds = params.pair_tan_bounds();
+    let (tan_lo, tan_hi) = tan_bounds;
     let mut far: Vec<usize> = (0..points.len())
         .filter(|&i| points[i].d > params.d_min)
         .collect();

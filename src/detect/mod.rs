@@ -2,7 +2,9 @@
 //! its own folder, one query per file, named as in the paper.
 
 pub mod line;
+pub mod observation;
 pub mod yang_wang;
 pub mod zhu;
 
 pub use line::Line2;
+pub use observation::{Evidence, LineObservation};

@@ -4,7 +4,9 @@
 //! trackers) build their own math on nalgebra where the literature does.
 
 mod angle;
+mod point_grid;
 mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
+pub use point_grid::PointGrid;
 pub use pose2::{Point2, Pose2};

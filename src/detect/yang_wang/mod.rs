@@ -4,15 +4,19 @@
 //! directly (III-B); then the line's covariance (III-C) and tracking (Sec. IV).
 
 mod gaps;
+mod icp;
+mod observation;
 mod params;
 mod restore;
 
 pub use gaps::{Gap, find_gaps};
+pub use icp::{LineRegistration, register_line};
+pub use observation::gap_observation;
 pub use params::YangWangParams;
-pub use restore::{gap_line, likelihood, restore};
+pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, restore};
 
-use crate::detect::Line2;
-use crate::geom::Point2;
+use crate::detect::{Line2, LineObservation};
+use crate::geom::{Point2, PointGrid};
 use crate::record::Scan;
 
 /// A gap with its restoration and verdict (laser frame).
@@ -28,30 +32,40 @@ pub struct YangWangCandidate {
     pub likelihood: f64,
     /// Whether the gap is predicted to be a mirror (likelihood >= `min_likelihood`).
     pub is_mirror: bool,
+    /// For a predicted mirror: the registered line with its covariance and seen extent (Sec. III-C).
+    pub observation: Option<LineObservation>,
 }
 
-/// Sec. III-A and III-B on one sweep.
+/// Sec. III-A to III-C on one sweep.
 pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
     let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
     if gaps.is_empty() {
         return Vec::new();
     }
+    // One field for the sweep, indexed by beam, so each gap can leave its own returns out.
+    let by_beam: Vec<Point2> = (0..scan.len())
+        .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
+        .collect();
+    let reach = (FIELD_REACH_SIGMAS * params.likelihood_sigma_m).max(params.icp_max_distance_m);
+    let real = PointGrid::new(&by_beam, reach);
     gaps.into_iter()
         .filter_map(|gap| {
             let line = gap_line(&gap)?;
             let restored = restore(scan, &gap, &line);
-            // The field is built from the returns outside this gap.
-            let real: Vec<Point2> = (0..scan.len())
-                .filter(|k| !gap.inner().contains(k))
-                .filter_map(|k| scan.point(k))
-                .collect();
-            let l = likelihood(&restored, &real, params.likelihood_sigma_m);
+            let l = likelihood(&restored, &real, gap.inner(), params.likelihood_sigma_m);
+            let is_mirror = !restored.is_empty() && l >= params.min_likelihood;
+            let observation = if is_mirror {
+                gap_observation(scan, &gap, &line, &real, params)
+            } else {
+                None
+            };
             Some(YangWangCandidate {
-                is_mirror: !restored.is_empty() && l >= params.min_likelihood,
+                is_mirror,
                 gap,
                 line,
                 restored,
                 likelihood: l,
+                observation,
             })
         })
         .collect()

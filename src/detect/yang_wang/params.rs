@@ -14,6 +14,14 @@ pub struct YangWangParams {
     pub likelihood_sigma_m: f64,
     /// Gaps narrower than this many beams are not considered (a gap needs restored points to verify).
     pub min_gap_beams: usize,
+    /// Angle uncertainty of a gap line besides its registration, degrees (paper: sigma_alpha = 3, Sec. III-C).
+    pub sigma_alpha_deg: f64,
+    /// Offset uncertainty of a gap line besides its registration, metres (paper: sigma_rho = 0.2, Sec. III-C).
+    pub sigma_rho_m: f64,
+    /// A restored point matches the nearest real return within this distance in the registration, metres.
+    pub icp_max_distance_m: f64,
+    /// Gauss-Newton steps of the registration (it usually settles in 3-5).
+    pub icp_iterations: usize,
 }
 
 impl Default for YangWangParams {
@@ -23,6 +31,10 @@ impl Default for YangWangParams {
             min_likelihood: 0.5,
             likelihood_sigma_m: 0.1,
             min_gap_beams: 3,
+            sigma_alpha_deg: 3.0,
+            sigma_rho_m: 0.2,
+            icp_max_distance_m: 0.3,
+            icp_iterations: 10,
         }
     }
 }
@@ -52,6 +64,22 @@ impl YangWangParams {
         check(
             (1..=10_000).contains(&self.min_gap_beams),
             "min_gap_beams must be in 1..10000",
+        )?;
+        check(
+            self.sigma_alpha_deg > 0.0 && self.sigma_alpha_deg <= 90.0,
+            "sigma_alpha_deg must be in (0, 90] deg",
+        )?;
+        check(
+            self.sigma_rho_m > 0.0 && self.sigma_rho_m <= 10.0,
+            "sigma_rho_m must be in (0, 10] m",
+        )?;
+        check(
+            self.icp_max_distance_m > 0.0 && self.icp_max_distance_m <= 5.0,
+            "icp_max_distance_m must be in (0, 5] m",
+        )?;
+        check(
+            (1..=100).contains(&self.icp_iterations),
+            "icp_iterations must be in 1..100",
         )
     }
 }

@@ -6,7 +6,7 @@
 
 use super::gaps::Gap;
 use crate::detect::Line2;
-use crate::geom::Point2;
+use crate::geom::{Point2, PointGrid};
 use crate::record::Scan;
 
 /// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
@@ -31,23 +31,30 @@ pub fn restore(scan: &Scan, gap: &Gap, line: &Line2) -> Vec<(usize, Point2)> {
         .collect()
 }
 
+/// How far the likelihood field reaches, in sigmas: beyond 4 sigma a point
+/// would score below exp(-8) = 3e-4, so it scores 0.
+pub const FIELD_REACH_SIGMAS: f64 = 4.0;
+
 /// Mean likelihood of `points` under the likelihood field of `real` (the scan's
-/// returns outside the gap): each point scores `exp(-dist^2 / (2 sigma^2))` for the
-/// distance to its nearest real point.
-pub fn likelihood(points: &[(usize, Point2)], real: &[Point2], sigma: f64) -> f64 {
-    if points.is_empty() || real.is_empty() {
+/// returns, ignoring the input positions in `exclude`: the gap's own returns):
+/// each point scores `exp(-dist^2 / (2 sigma^2))` for the distance to its nearest
+/// real point, 0 beyond [`FIELD_REACH_SIGMAS`] sigmas. `real` must have been built
+/// with a radius of at least that reach.
+pub fn likelihood(
+    points: &[(usize, Point2)],
+    real: &PointGrid,
+    exclude: std::ops::Range<usize>,
+    sigma: f64,
+) -> f64 {
+    if points.is_empty() {
         return 0.0;
     }
     let two_s2 = 2.0 * sigma * sigma;
+    let reach = FIELD_REACH_SIGMAS * sigma;
     let sum: f64 = points
         .iter()
-        .map(|(_, p)| {
-            let d2 = real
-                .iter()
-                .map(|q| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2))
-                .fold(f64::INFINITY, f64::min);
-            (-d2 / two_s2).exp()
-        })
+        .filter_map(|(_, p)| real.nearest_within_excluding(*p, reach, exclude.clone()))
+        .map(|(_, d2)| (-d2 / two_s2).exp())
         .sum();
     sum / points.len() as f64
 }
@@ -72,9 +79,13 @@ mod tests {
         assert_eq!(line.reflect([3.0, 0.2]), [1.0, 0.2]);
         // Restored points right on real points score 1; 0.1 m off (one sigma) score exp(-1/2).
         let restored = [(1, [1.0, 0.2]), (2, [1.0, 0.3])];
-        let real = [[1.0, 0.2], [1.1, 0.3]];
-        let l = likelihood(&restored, &real, 0.1);
+        let real = PointGrid::new(&[[1.0, 0.2], [1.1, 0.3], [1.0, 0.3]], 0.4);
+        // Without the third point (excluded, as a gap's own returns are).
+        let l = likelihood(&restored, &real, 2..3, 0.1);
         assert!((l - (1.0 + (-0.5f64).exp()) / 2.0).abs() < 1e-12, "{l}");
-        assert_eq!(likelihood(&[], &real, 0.1), 0.0);
+        assert_eq!(likelihood(&restored, &real, 0..0, 0.1), 1.0);
+        assert_eq!(likelihood(&[], &real, 0..0, 0.1), 0.0);
+        // Beyond 4 sigma a point scores nothing.
+        assert_eq!(likelihood(&[(0, [1.0, 0.75])], &real, 0..0, 0.1), 0.0);
     }
 }

@@ -1,0 +1,57 @@
+//! What a detector hands the tracker: one mirror line seen in one scan.
+
+use crate::detect::Line2;
+use crate::geom::Point2;
+
+/// Which evidence produced an observation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Evidence {
+    /// Zhu et al.: a head-on strong return with symmetric pairs about it.
+    Intensity,
+    /// Yang & Wang: a gap whose restored points land on real surfaces.
+    Gap,
+}
+
+/// A mirror line in the laser frame as `x cos(alpha) + y sin(alpha) = rho`
+/// (Yang & Wang Eq. 8), with the covariance of (alpha, rho) and the seen
+/// extent, which stays outside the filter state (Sec. III-C).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineObservation {
+    /// Direction of the line's normal, radians (the normal points away from the laser).
+    pub alpha: f64,
+    /// Distance of the line from the laser along the normal, metres (>= 0).
+    pub rho: f64,
+    /// Covariance of (alpha, rho): `[[var_a, cov], [cov, var_r]]`.
+    pub covariance: [[f64; 2]; 2],
+    /// The seen part of the mirror: two points on the line, laser frame.
+    pub ends: [Point2; 2],
+    /// What saw it.
+    pub evidence: Evidence,
+}
+
+impl LineObservation {
+    /// The observation of `line` between `ends` with `covariance`.
+    pub fn new(
+        line: &Line2,
+        ends: [Point2; 2],
+        covariance: [[f64; 2]; 2],
+        evidence: Evidence,
+    ) -> LineObservation {
+        LineObservation {
+            alpha: line.normal[1].atan2(line.normal[0]),
+            rho: line.offset,
+            covariance,
+            ends,
+            evidence,
+        }
+    }
+
+    /// The line in normal form.
+    pub fn line(&self) -> Line2 {
+        Line2 {
+            normal: [self.alpha.cos(), self.alpha.sin()],
+            offset: self.rho,
+        }
+    }
+}

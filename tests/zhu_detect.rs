@@ -63,8 +63,11 @@ fn corridor_segments_lie_on_the_true_mirror_and_match_the_reference() {
 /// yet held (see the closing note of issue 4).
 #[test]
 fn the_mirror_map_recovers_the_true_mirrors() {
-    use mirrorscope::pipeline::{Params, run_zhu, zhu_report};
-    let params = Params::default();
+    use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors, run_report};
+    let params = Params {
+        detector: DetectorKind::Zhu,
+        ..Params::default()
+    };
     for (file, hold) in [
         ("../shared/data/independent/corridor60.mcap", true),
         ("../shared/data/independent/box4.mcap", true),
@@ -76,7 +79,7 @@ fn the_mirror_map_recovers_the_true_mirrors() {
         ("recordings/zhu_box.mcap", false),
     ] {
         let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-        let report = zhu_report(file, &rec, &run_zhu(&rec, &params), &params);
+        let report = run_report(file, &rec, &run_mirrors(&rec, &params), &params);
         let e = report.evaluation.expect("the recording has a world");
         for r in &e.true_mirrors {
             eprintln!(

@@ -6,13 +6,13 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
-use crate::pipeline::{Params, RunReport, ZhuRun, run_zhu_until, zhu_report};
+use crate::pipeline::{MirrorRun, Params, RunReport, run_mirrors_until, run_report};
 use crate::record::Recording;
 
 /// A finished whole-recording run.
 pub struct RecordingRun {
     /// The run.
-    pub run: ZhuRun,
+    pub run: MirrorRun,
     /// Its report (with the evaluation when the recording has a world).
     pub report: RunReport,
     /// The parameters it ran with.
@@ -86,12 +86,12 @@ impl ParamsPanel {
         progress.store(0, Ordering::Relaxed);
         let frames = recording.len();
         std::thread::spawn(move || {
-            let keep_going = |i: usize| {
+            let mut keep_going = |i: usize| {
                 progress.store(i, Ordering::Relaxed);
                 current.load(Ordering::SeqCst) == generation
             };
-            if let Some(run) = run_zhu_until(&recording, &params, &keep_going) {
-                let report = zhu_report(&recording.file_name(), &recording, &run, &params);
+            if let Some(run) = run_mirrors_until(&recording, &params, &mut keep_going) {
+                let report = run_report(&recording.file_name(), &recording, &run, &params);
                 // The receiver is gone when a newer run replaced this one.
                 let _ = tx.send(RecordingRun {
                     run,

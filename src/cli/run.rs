@@ -5,17 +5,27 @@ use std::path::PathBuf;
 use anyhow::bail;
 
 use crate::io::{TopicChoice, read_params_file, write_json_file};
-use crate::pipeline::{Params, RunReport, run_zhu, zhu_report};
+use crate::pipeline::{DetectorKind, Params, RunReport, run_mirrors_until, run_report};
 
 /// Which detector `run` uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Detector {
     /// Zhu et al. 2024: intensity + symmetry.
     Zhu,
-    /// Yang & Wang 2008: gaps + symmetry + EKF (not built yet).
+    /// Yang & Wang 2008: gaps + symmetry + EKF.
     YangWang,
-    /// Both combined (not built yet).
+    /// Both combined in one EKF map, windows told apart (the default).
     Fused,
+}
+
+impl From<Detector> for DetectorKind {
+    fn from(d: Detector) -> Self {
+        match d {
+            Detector::Zhu => DetectorKind::Zhu,
+            Detector::YangWang => DetectorKind::YangWang,
+            Detector::Fused => DetectorKind::Fused,
+        }
+    }
 }
 
 /// Arguments of `run`.
@@ -27,9 +37,9 @@ pub struct RunArgs {
     /// Where to write the JSON report (../shared/spec/cli.md).
     #[arg(long, value_name = "R.json", required_unless_present = "print_params")]
     pub report: Option<PathBuf>,
-    /// The detector.
-    #[arg(long, value_enum, default_value = "zhu")]
-    pub detector: Detector,
+    /// The detector (default: the parameter file's `detector`, else `fused`).
+    #[arg(long, value_enum)]
+    pub detector: Option<Detector>,
     /// Parameters (TOML); the papers' values when omitted.
     #[arg(long, value_name = "P.toml")]
     pub params: Option<PathBuf>,
@@ -44,9 +54,14 @@ fn print_table(report: &RunReport) {
         report.mirrors.len(),
         report.frames
     );
-    for m in &report.mirrors {
+    for (what, m) in report
+        .mirrors
+        .iter()
+        .map(|m| ("mirror", m))
+        .chain(report.windows.iter().map(|w| ("window", w)))
+    {
         println!(
-            "  #{:<3} ({:.3}, {:.3}) - ({:.3}, {:.3}) m, {} observations, frames {}-{}",
+            "  {what} #{:<3} ({:.3}, {:.3}) - ({:.3}, {:.3}) m, {} observations, frames {}-{}",
             m.id,
             m.start[0],
             m.start[1],
@@ -99,12 +114,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let (Some(file), Some(report_path)) = (args.file, args.report) else {
         bail!("run needs FILE and --report R.json");
     };
-    let params = match &args.params {
+    let mut params = match &args.params {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
     };
-    if args.detector != Detector::Zhu {
-        bail!("--detector {:?}: only `zhu` is built so far", args.detector);
+    if let Some(d) = args.detector {
+        params.detector = d.into();
     }
     let rec = super::load(&file, &TopicChoice::default())?;
     if rec.frames_with_pose() == 0 {
@@ -113,8 +128,18 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             file.display()
         );
     }
-    let result = run_zhu(&rec, &params);
-    let report = zhu_report(&rec.file_name(), &rec, &result, &params);
+    let bar = super::progress::bar(&format!("{} on {}", params.detector.name(), file.display()));
+    let frames = rec.len().max(1);
+    let mut tick = |i: usize| {
+        if i.is_multiple_of(64) {
+            bar.set_position((i * 1000 / frames) as u64);
+        }
+        true
+    };
+    let result = run_mirrors_until(&rec, &params, &mut tick)
+        .ok_or_else(|| anyhow::anyhow!("the run was cancelled"))?;
+    bar.finish_and_clear();
+    let report = run_report(&rec.file_name(), &rec, &result, &params);
     write_json_file(&report, &report_path)?;
     print_table(&report);
     Ok(())

@@ -11,6 +11,8 @@ pub enum Evidence {
     Intensity,
     /// Yang & Wang: a gap whose restored points land on real surfaces.
     Gap,
+    /// A head-on strong return with no symmetric pairs: a mirror or a window pane.
+    HeadOn,
 }
 
 /// A mirror line in the laser frame as `x cos(alpha) + y sin(alpha) = rho`
@@ -26,6 +28,11 @@ pub struct LineObservation {
     pub covariance: [[f64; 2]; 2],
     /// The seen part of the mirror: two points on the line, laser frame.
     pub ends: [Point2; 2],
+    /// The laser-frame directions of the beams that met the ends, when the ends
+    /// are where beams cross the line: the tracker then crosses those beams with
+    /// its own, better line (at grazing incidence a small error in this frame's
+    /// line moves the crossing far along it).
+    pub end_beams: Option<[f64; 2]>,
     /// What saw it.
     pub evidence: Evidence,
 }
@@ -43,6 +50,7 @@ impl LineObservation {
             rho: line.offset,
             covariance,
             ends,
+            end_beams: None,
             evidence,
         }
     }

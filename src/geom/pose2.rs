@@ -44,6 +44,16 @@ impl Pose2 {
         [c * p[0] - s * p[1] + self.x, s * p[0] + c * p[1] + self.y]
     }
 
+    /// The inverse pose: maps parent-frame points into this pose's frame.
+    pub fn inverse(&self) -> Pose2 {
+        let (s, c) = self.yaw.sin_cos();
+        Pose2::new(
+            -(c * self.x + s * self.y),
+            s * self.x - c * self.y,
+            -self.yaw,
+        )
+    }
+
     /// `self * other`: first `other`, then `self` (e.g. `robot_in_map * laser_in_robot`).
     pub fn compose(&self, other: &Pose2) -> Pose2 {
         let [x, y] = self.transform_point([other.x, other.y]);
@@ -68,6 +78,16 @@ impl Pose2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_inverse_undoes_the_pose() {
+        let p = Pose2::new(1.0, 2.0, std::f64::consts::FRAC_PI_2);
+        // (1, 2) facing +y: the map point (1, 5) is 3 m ahead.
+        let q = p.inverse().transform_point([1.0, 5.0]);
+        assert!((q[0] - 3.0).abs() < 1e-12 && q[1].abs() < 1e-12);
+        let i = p.compose(&p.inverse());
+        assert!(i.x.abs() < 1e-12 && i.y.abs() < 1e-12 && i.yaw.abs() < 1e-12);
+    }
     use std::f64::consts::FRAC_PI_2;
 
     #[test]

@@ -3,17 +3,22 @@
 //! themselves. (Detection, tracking, correction and mapping join here as
 //! stages when they exist.)
 
+mod detector;
 mod evaluation;
 mod frame_data;
+mod mirror_run;
+mod observations;
 mod params;
 mod report;
-mod zhu_run;
 
 pub use evaluation::{Detected, Evaluation, TrueMirrorResult, evaluate};
 pub use frame_data::{BeamPoint, FrameData};
-pub use params::{MapParams, Params};
-pub use report::{ReportMirror, RunReport, Timing, zhu_report};
-pub use zhu_run::{ZhuRun, run_zhu, run_zhu_until};
+pub use mirror_run::{
+    MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
+};
+pub use observations::{frame_observations, head_on_observation, zhu_observation};
+pub use params::{DetectorKind, MapParams, Params};
+pub use report::{ReportMirror, RunReport, Timing, run_report};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

@@ -4,6 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::detect::yang_wang::YangWangParams;
 use crate::detect::zhu::ZhuParams;
+use crate::track::TrackParams;
+
+pub use super::detector::DetectorKind;
 
 /// The mirror map's confirmation rule.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -25,10 +28,14 @@ impl Default for MapParams {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Params {
+    /// The detector `run` and the GUI use (`zhu`, `yang-wang` or `fused`).
+    pub detector: DetectorKind,
     /// Zhu et al. 2024 detector and map merging.
     pub zhu: ZhuParams,
     /// Yang & Wang 2008 mirror prediction.
     pub yang_wang: YangWangParams,
+    /// Yang & Wang 2008 EKF tracking (also the fused detector's).
+    pub track: TrackParams,
     /// Mirror map confirmation.
     pub map: MapParams,
 }
@@ -50,6 +57,7 @@ impl Params {
     pub fn validate(&self) -> Result<(), String> {
         self.zhu.validate()?;
         self.yang_wang.validate()?;
+        self.track.validate()?;
         if !(1..=1000).contains(&self.map.min_observations) {
             return Err("map.min_observations must be in 1..1000".into());
         }

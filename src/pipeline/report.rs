@@ -2,11 +2,13 @@
 
 use serde::Serialize;
 
+use super::detector::DetectorKind;
 use super::evaluation::{Detected, Evaluation, evaluate};
+use super::mirror_run::{MirrorRun, RunMap, SurfaceKind, surface_kind};
 use super::params::Params;
-use super::zhu_run::ZhuRun;
 use crate::geom::Point2;
 use crate::record::Recording;
+use crate::track::{MirrorTrack, ZhuMirrorMap};
 
 /// One confirmed mirror.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -57,6 +59,9 @@ pub struct RunReport {
     pub frames: usize,
     /// Confirmed mirrors.
     pub mirrors: Vec<ReportMirror>,
+    /// Confirmed tracks the fused detector judged window panes (not mirrors).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub windows: Vec<ReportMirror>,
     /// Timing.
     pub timing_us: Timing,
     /// Against the world, when the recording carries one.
@@ -86,12 +91,8 @@ fn timing(detect: &[f64], frame: &[f64]) -> Timing {
     }
 }
 
-/// The report of a Zhu run over `recording` (named `name`).
-pub fn zhu_report(name: &str, recording: &Recording, run: &ZhuRun, params: &Params) -> RunReport {
-    let k = params.map.min_observations;
-    let mirrors: Vec<ReportMirror> = run
-        .map
-        .mirrors
+fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
+    map.mirrors
         .iter()
         .filter(|m| m.observations >= k)
         .map(|m| ReportMirror {
@@ -106,7 +107,62 @@ pub fn zhu_report(name: &str, recording: &Recording, run: &ZhuRun, params: &Para
             last_frame: m.frames.1,
             confidence: m.observations as f64 / (m.observations + k) as f64,
         })
-        .collect();
+        .collect()
+}
+
+fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
+    let c = t.state.covariance;
+    let (first, last) = t.frames();
+    ReportMirror {
+        id: t.id,
+        start: t.ends[0],
+        end: t.ends[1],
+        alpha: t.state.alpha,
+        rho: t.state.rho,
+        covariance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+        observations: t.observations(),
+        first_frame: first,
+        last_frame: last,
+        confidence: t.observations() as f64 / (t.observations() + k) as f64,
+    }
+}
+
+/// The report of `run` over `recording` (named `name`): confirmed mirrors
+/// (for `fused`, the confirmed tracks judged mirrors; the ones judged windows
+/// go to `windows`), timing, and the evaluation when there is a world.
+pub fn run_report(
+    name: &str,
+    recording: &Recording,
+    run: &MirrorRun,
+    params: &Params,
+) -> RunReport {
+    let k = params.map.min_observations;
+    let (mirrors, windows) = match &run.map {
+        RunMap::Zhu(map) => (zhu_mirrors(map, k), Vec::new()),
+        RunMap::Tracks(map) => {
+            let fused = run.detector == DetectorKind::Fused;
+            let kind = |t: &MirrorTrack| {
+                if fused {
+                    surface_kind(t)
+                } else {
+                    SurfaceKind::Mirror
+                }
+            };
+            let confirmed: Vec<&MirrorTrack> = map.confirmed(k).collect();
+            (
+                confirmed
+                    .iter()
+                    .filter(|t| kind(t) == SurfaceKind::Mirror)
+                    .map(|t| track_mirror(t, k))
+                    .collect(),
+                confirmed
+                    .iter()
+                    .filter(|t| kind(t) == SurfaceKind::Window)
+                    .map(|t| track_mirror(t, k))
+                    .collect(),
+            )
+        }
+    };
     let evaluation = recording.world.as_ref().map(|w| {
         let detected: Vec<Detected> = mirrors
             .iter()
@@ -119,9 +175,10 @@ pub fn zhu_report(name: &str, recording: &Recording, run: &ZhuRun, params: &Para
     });
     RunReport {
         recording: name.to_string(),
-        detector: "zhu".into(),
+        detector: run.detector.name().into(),
         frames: recording.len(),
         mirrors,
+        windows,
         timing_us: timing(&run.detect_us, &run.frame_us),
         evaluation,
     }

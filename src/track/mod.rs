@@ -1,7 +1,17 @@
 //! Mirror maps built over time from per-frame detections.
 
+pub mod crossings;
+pub mod ekf;
+pub mod ekf_map;
 pub mod line_fit;
+pub mod map_frame;
+pub mod params;
 pub mod zhu_map;
 
+pub use crossings::{CrossingTally, tally_crossings};
+pub use ekf::{MirrorTrack, TrackStep};
+pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};
 pub use line_fit::{LineFit, fit_line};
+pub use map_frame::{MapLine, to_map};
+pub use params::TrackParams;
 pub use zhu_map::{MapMirror, MergeOutcome, ZhuMirrorMap};

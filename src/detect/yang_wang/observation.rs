@@ -1,6 +1,7 @@
 //! Yang & Wang 2008, Sec. III-C: a mirror prediction becomes an observation
-//! for the tracker: the line as (alpha, rho) (Eq. 8), registered against the
-//! scan, with covariance (Eq. 9), and the seen extent kept beside it.
+//! for the tracker: the line as (alpha, rho) (Eq. 8) with the covariance of
+//! registering its restored points against the scan (Eq. 9), and the seen
+//! extent kept beside it.
 
 use super::icp::register_line;
 use super::{Gap, YangWangParams};
@@ -8,65 +9,77 @@ use crate::detect::{Evidence, Line2, LineObservation};
 use crate::geom::PointGrid;
 use crate::record::Scan;
 
-/// The registration may move the gap line this far in angle before it is
-/// distrusted (it then matched a different surface), radians (10 deg).
-const MAX_REGISTRATION_TURN: f64 = 0.1745;
-
 /// The observation of a predicted mirror.
 ///
-/// The line starts as the gap's edge line and is registered (Eq. 9, see
-/// [`register_line`]); a registration that fails, or turns the line more than
-/// 10 deg or moves it more than `icp_max_distance_m`, is not used and the edge
-/// line stands. Covariance: the registration's (zero when unused) plus
-/// `diag(sigma_alpha^2, sigma_rho^2)`, the paper's uncertainty of a gap line.
-/// Extent: where the first and last beams inside the gap cross the line (the
-/// edges `p_i`, `p_j` themselves lie on the wall beside the mirror).
+/// The line is the gap's edge line `p_i p_j` (Eq. 8). Its covariance (Eq. 9)
+/// is the registration's (see [`register_line`]: the restored points
+/// registered against the scan by moving the line; zero when they cannot be
+/// registered) plus `diag(sigma_alpha^2, sigma_rho^2)`, the paper's
+/// uncertainty of a gap line. The registered line itself is not used: at
+/// grazing angles a few restored points can pull it off the wall, while the
+/// edges lie on it. Extent: where the outermost beams of the gap whose
+/// restored points land on a real surface (within 2 sigma of the likelihood
+/// field) cross the line, kept between the edges (which lie on the wall
+/// beside the mirror).
 pub fn gap_observation(
     scan: &Scan,
     gap: &Gap,
-    edge_line: &Line2,
+    line: &Line2,
     real: &PointGrid,
     params: &YangWangParams,
 ) -> Option<LineObservation> {
+    // The laser is at the origin: the normal points away from it.
+    if line.offset <= 0.0 {
+        return None;
+    }
     let phantoms: Vec<_> = gap.inner().filter_map(|k| scan.point(k)).collect();
-    let registered = register_line(
+    let icp_cov = register_line(
         &phantoms,
-        edge_line,
+        line,
         real,
         gap.inner(),
         params.icp_max_distance_m,
         params.icp_iterations,
     )
-    .filter(|r| {
-        let turn = (r.line.normal[0] * edge_line.normal[1]
-            - r.line.normal[1] * edge_line.normal[0])
-            .atan2(r.line.normal[0] * edge_line.normal[0] + r.line.normal[1] * edge_line.normal[1]);
-        turn.abs() <= MAX_REGISTRATION_TURN
-            && (r.line.offset - edge_line.offset).abs() <= params.icp_max_distance_m
-            && r.covariance.iter().flatten().all(|v| v.is_finite())
-    });
-    let (line, icp_cov) = match registered {
-        Some(r) => (r.line, r.covariance),
-        None => (*edge_line, [[0.0; 2]; 2]),
+    .map(|r| r.covariance)
+    .filter(|c| c.iter().flatten().all(|v| v.is_finite()))
+    .unwrap_or([[0.0; 2]; 2]);
+    let (lo, hi) = {
+        let (a, b) = (line.along(gap.p_i), line.along(gap.p_j));
+        (a.min(b), a.max(b))
     };
-    // The laser is at the origin: keep the normal pointing away from it.
-    if line.offset <= 0.0 {
-        return None;
-    }
     let cross = |k: usize| {
         let a = scan.beam_angle(k);
         let d = [a.cos(), a.sin()];
         let nd = line.normal[0] * d[0] + line.normal[1] * d[1];
-        (nd > 1e-3).then(|| [d[0] * line.offset / nd, d[1] * line.offset / nd])
+        (nd > 1e-3).then(|| {
+            let s = line.along([d[0] * line.offset / nd, d[1] * line.offset / nd]);
+            line.point_at(s.clamp(lo, hi))
+        })
     };
-    let ends = [cross(gap.i + 1)?, cross(gap.j - 1)?];
+    // The outermost beams whose restored points land within 2 sigma of a real
+    // return: those certainly met the mirror (a beam by the edge may have
+    // slipped past it, and over many frames the farthest pair fills in the rest).
+    let reach = 2.0 * params.likelihood_sigma_m;
+    let mut matched = gap.inner().filter(|&k| {
+        scan.point(k).is_some_and(|p| {
+            real.nearest_within_excluding(line.reflect(p), reach, gap.inner())
+                .is_some()
+        })
+    });
+    let first = matched.next()?;
+    let last = matched.next_back().unwrap_or(first);
+    let ends = [cross(first)?, cross(last)?];
     let sa = params.sigma_alpha_deg.to_radians();
     let sr = params.sigma_rho_m;
     let covariance = [
         [icp_cov[0][0] + sa * sa, icp_cov[0][1]],
         [icp_cov[1][0], icp_cov[1][1] + sr * sr],
     ];
-    Some(LineObservation::new(&line, ends, covariance, Evidence::Gap))
+    Some(LineObservation {
+        end_beams: Some([scan.beam_angle(first), scan.beam_angle(last)]),
+        ..LineObservation::new(line, ends, covariance, Evidence::Gap)
+    })
 }
 
 #[cfg(test)]
@@ -78,8 +91,7 @@ mod tests {
     fn a_mirror_in_a_wall_by_hand() {
         // A wall x = 2 seen by beams from -45 to 45 deg in 1 deg steps; the mirror
         // covers y in [-0.5, 0.5] (beams within atan(0.25) = 14.04 deg), and its
-        // phantoms are the wall x = -2 behind the laser (2 m from the mirror, 4 m
-        // from the laser).
+        // phantoms are the wall x = -2 behind the laser (4 m from the mirror).
         let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
         let ranges: Vec<f32> = angles
             .iter()
@@ -105,23 +117,36 @@ mod tests {
         // Beams at -14 .. 14 deg are inside: i is at -15 deg, j at +15 deg.
         assert_eq!((gaps[0].i, gaps[0].j), (30, 60));
         let line = gap_line(&gaps[0]).unwrap();
-        // Real returns: a wall 4 m behind that the laser never sees directly, so
-        // the phantoms (x = 6 restored to x = -2) match nothing; the edge line stands.
-        let pts: Vec<_> = (0..scan.len())
+        // With only the scan as the real surfaces, the phantoms (x = 6, restored
+        // to x = -2) land on nothing the laser saw: no beam verifies, no extent.
+        let mut pts: Vec<_> = (0..scan.len())
             .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
             .collect();
+        let p = YangWangParams::default();
+        let alone = PointGrid::new(&pts, 0.4);
+        assert!(gap_observation(&scan, &gaps[0], &line, &alone, &p).is_none());
+        // Add the real wall x = -2 (as if seen, every 1 cm) behind the scan's beams.
+        pts.extend((-200..=200).map(|i| [-2.0, i as f64 * 0.01]));
         let grid = PointGrid::new(&pts, 0.4);
-        let o = gap_observation(&scan, &gaps[0], &line, &grid, &YangWangParams::default()).unwrap();
+        let o = gap_observation(&scan, &gaps[0], &line, &grid, &p).unwrap();
         assert!(o.alpha.abs() < 1e-6 && (o.rho - 2.0).abs() < 1e-6, "{o:?}");
-        // The extent is where the -14 and 14 deg beams meet x = 2.
+        // The extent is where the -14 and 14 deg beams meet x = 2, and the tracker
+        // is told those beams.
         let y14 = 2.0 * 14f64.to_radians().tan();
         assert!(
             (o.ends[0][1] + y14).abs() < 1e-5 && (o.ends[1][1] - y14).abs() < 1e-5,
             "{o:?}"
         );
-        // Covariance: the paper's (3 deg)^2 and (0.2 m)^2.
-        assert!((o.covariance[0][0] - 3f64.to_radians().powi(2)).abs() < 1e-12);
-        assert!((o.covariance[1][1] - 0.04).abs() < 1e-12);
+        let b = o.end_beams.unwrap();
+        assert!(
+            (b[0] + 14f64.to_radians()).abs() < 1e-6 && (b[1] - 14f64.to_radians()).abs() < 1e-6
+        );
+        // Covariance: the paper's (3 deg)^2 and (0.2 m)^2 plus the registration's,
+        // which is small here (restored points within half a centimetre of the wall).
+        let (va, vr) = (o.covariance[0][0], o.covariance[1][1]);
+        let (pa, pr) = (3f64.to_radians().powi(2), 0.04);
+        assert!(va >= pa && va < pa * 1.01, "{va} {pa}");
+        assert!(vr >= pr && vr < pr * 1.01, "{vr}");
         assert_eq!(o.evidence, Evidence::Gap);
     }
 }

@@ -1,0 +1,186 @@
+//! Running a detector and its mirror map over a whole recording.
+
+use std::time::Instant;
+
+use super::detector::DetectorKind;
+use super::observations::frame_observations;
+use super::params::Params;
+use crate::detect::yang_wang::{FIELD_REACH_SIGMAS, predict};
+use crate::detect::zhu::detect;
+use crate::detect::{Evidence, Line2};
+use crate::geom::{Point2, PointGrid, Pose2};
+use crate::record::{Recording, Scan};
+use crate::track::{EkfMirrorMap, MirrorTrack, ZhuMirrorMap, tally_crossings};
+
+/// The map a run builds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunMap {
+    /// Zhu et al.'s Sec. V map.
+    Zhu(ZhuMirrorMap),
+    /// Yang & Wang's EKF tracks (also the fused detector's).
+    Tracks(EkfMirrorMap),
+}
+
+/// What a track is, by the fused detector's evidence.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SurfaceKind {
+    /// Phantoms behind it reflect onto real surfaces.
+    Mirror,
+    /// Strong head-on returns, and beams through it see real surfaces behind.
+    Window,
+    /// Not enough evidence either way.
+    Unknown,
+}
+
+/// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
+/// segments, verified gaps, reflected crossings) outweighing see-through
+/// crossings; a window needs head-on returns and more see-through than phantom
+/// evidence.
+pub fn surface_kind(track: &MirrorTrack) -> SurfaceKind {
+    let phantom =
+        track.count(Evidence::Intensity) + track.count(Evidence::Gap) + track.reflected_frames;
+    if phantom > track.passed_frames {
+        SurfaceKind::Mirror
+    } else if track.count(Evidence::HeadOn) > 0 && track.passed_frames > phantom {
+        SurfaceKind::Window
+    } else {
+        SurfaceKind::Unknown
+    }
+}
+
+/// What the run found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MirrorRun {
+    /// The detector.
+    pub detector: DetectorKind,
+    /// The map at the end.
+    pub map: RunMap,
+    /// Per frame: detection time, microseconds.
+    pub detect_us: Vec<f64>,
+    /// Per frame: detection plus map update, microseconds.
+    pub frame_us: Vec<f64>,
+    /// Per frame: observations made (segments for Zhu, observations for the EKF).
+    pub detections: Vec<usize>,
+}
+
+/// Runs `params.detector` over every frame.
+pub fn run_mirrors(recording: &Recording, params: &Params) -> MirrorRun {
+    let mut keep = |_| true;
+    run_mirrors_until(recording, params, &mut keep).expect("never cancelled")
+}
+
+/// A track's crossings are tallied only while its middle is this near the laser,
+/// metres (farther, the beams across it are too sparse to vote).
+const TALLY_RANGE_M: f64 = 8.0;
+
+/// Tallies the crossings of every live track the laser at `laser` sees.
+fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
+    let inv = laser.inverse();
+    let mut grid: Option<PointGrid> = None;
+    for t in &mut map.tracks {
+        let ends = t.ends.map(|p| inv.transform_point(p));
+        let mid = [
+            (ends[0][0] + ends[1][0]) / 2.0,
+            (ends[0][1] + ends[1][1]) / 2.0,
+        ];
+        if mid[0].hypot(mid[1]) > TALLY_RANGE_M {
+            continue;
+        }
+        let d = [ends[1][0] - ends[0][0], ends[1][1] - ends[0][1]];
+        let len = d[0].hypot(d[1]);
+        if len < 0.15 {
+            continue;
+        }
+        let mut line = Line2::through(ends[0], [-d[1] / len, d[0] / len]);
+        if line.offset < 0.0 {
+            line = Line2::through(ends[0], [d[1] / len, -d[0] / len]);
+        }
+        let real = grid.get_or_insert_with(|| {
+            let pts: Vec<Point2> = (0..scan.len())
+                .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
+                .collect();
+            PointGrid::new(
+                &pts,
+                FIELD_REACH_SIGMAS * params.yang_wang.likelihood_sigma_m,
+            )
+        });
+        let tally = tally_crossings(scan, &line, ends, real, params.yang_wang.likelihood_sigma_m);
+        // A frame votes when at least three beams cross.
+        if tally.reflected + tally.passed >= 3 {
+            if tally.reflected >= tally.passed {
+                t.reflected_frames += 1;
+            } else {
+                t.passed_frames += 1;
+            }
+        }
+    }
+}
+
+/// [`run_mirrors`] that asks `keep_going(frame)` before each frame and gives up
+/// (`None`) when it says no: a newer parameter change supersedes this run.
+pub fn run_mirrors_until(
+    recording: &Recording,
+    params: &Params,
+    keep_going: &mut dyn FnMut(usize) -> bool,
+) -> Option<MirrorRun> {
+    let detector = params.detector;
+    let mut zhu_map = ZhuMirrorMap::default();
+    let mut tracks = EkfMirrorMap::default();
+    let n = recording.len();
+    let (mut detect_us, mut frame_us, mut detections) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for (i, f) in recording.frames.iter().enumerate() {
+        if !keep_going(i) {
+            return None;
+        }
+        let start = Instant::now();
+        let laser = recording.laser_pose(i);
+        let zhu = match detector {
+            DetectorKind::YangWang => Vec::new(),
+            _ => detect(&f.scan, &params.zhu),
+        };
+        if detector == DetectorKind::Zhu {
+            detect_us.push(start.elapsed().as_secs_f64() * 1e6);
+            let mut made = 0;
+            for seg in zhu
+                .iter()
+                .filter_map(|d| laser.and_then(|l| d.segment_in_map(&l)))
+            {
+                zhu_map.add(seg, i, &params.zhu);
+                made += 1;
+            }
+            detections.push(made);
+            frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+            continue;
+        }
+        let yw = predict(&f.scan, &params.yang_wang);
+        let observations = frame_observations(detector, &f.scan, &zhu, &yw, params);
+        detect_us.push(start.elapsed().as_secs_f64() * 1e6);
+        detections.push(observations.len());
+        if let Some(l) = laser {
+            for o in &observations {
+                tracks.add(o, &l, i, &params.track);
+            }
+            if detector == DetectorKind::Fused && !tracks.tracks.is_empty() {
+                tally_tracks(&mut tracks, &f.scan, &l, params);
+            }
+        }
+        tracks.end_frame(i, params.map.min_observations, &params.track);
+        frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+    }
+    let map = match detector {
+        DetectorKind::Zhu => RunMap::Zhu(zhu_map),
+        _ => RunMap::Tracks(tracks),
+    };
+    Some(MirrorRun {
+        detector,
+        map,
+        detect_us,
+        frame_us,
+        detections,
+    })
+}

@@ -1,0 +1,282 @@
+//! Yang & Wang 2008, Sec. IV: one mirror as an EKF over its line (alpha, rho)
+//! in the map frame. Mirrors do not move, so the prediction is the identity;
+//! the measurement is the line itself (`H = I`), so the update is the standard
+//! one with `S = P + R`, `K = P S^-1`. The extent is kept outside the state and
+//! grown by projecting the old and the new end points onto the updated line
+//! and keeping the farthest pair (Eq. 12).
+
+use nalgebra::{Matrix2, Vector2};
+
+use super::map_frame::MapLine;
+use crate::detect::{Evidence, Line2};
+use crate::geom::{Point2, Pose2, normalize_angle, shortest_arc};
+
+/// One step of a track's life, for its history.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackStep {
+    /// Frame of the observation.
+    pub frame: usize,
+    /// The observation, in the map frame and aligned with the track.
+    pub observed: MapLine,
+    /// The state after the update.
+    pub state: MapLine,
+    /// Normalised innovation squared of the observation.
+    pub nis: f64,
+    /// What saw it.
+    pub evidence: Evidence,
+}
+
+/// A tracked mirror.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MirrorTrack {
+    /// Stable id.
+    pub id: usize,
+    /// State: the line and its covariance.
+    pub state: MapLine,
+    /// The seen extent: two points on the line.
+    pub ends: [Point2; 2],
+    /// Every observation's step, in order.
+    pub history: Vec<TrackStep>,
+    /// Frames whose beams through the mirror were reflections of real surfaces.
+    pub reflected_frames: usize,
+    /// Frames whose beams passed through to surfaces that reflections do not explain.
+    pub passed_frames: usize,
+}
+
+/// The innovation of `z` against `x`: `z` is first written the way round that
+/// points like `x`'s normal.
+pub fn align(x: &MapLine, z: &MapLine) -> MapLine {
+    if shortest_arc(x.alpha, z.alpha).abs() > std::f64::consts::FRAC_PI_2 {
+        z.flipped()
+    } else {
+        *z
+    }
+}
+
+/// Innovation `nu = z - x` (angle wrapped) and its covariance `S = P + R`.
+pub fn innovation(x: &MapLine, z: &MapLine) -> (Vector2<f64>, Matrix2<f64>) {
+    let z = align(x, z);
+    (
+        Vector2::new(shortest_arc(x.alpha, z.alpha), z.rho - x.rho),
+        x.covariance + z.covariance,
+    )
+}
+
+/// `nu^T S^-1 nu`, or infinity when `S` is singular.
+pub fn mahalanobis2(nu: &Vector2<f64>, s: &Matrix2<f64>) -> f64 {
+    match s.try_inverse() {
+        Some(si) => (nu.transpose() * si * nu)[(0, 0)],
+        None => f64::INFINITY,
+    }
+}
+
+/// The standard Kalman update of `x` by `z` (Joseph form, which keeps `P`
+/// symmetric and positive definite). Returns the updated line and the NIS.
+pub fn update(x: &MapLine, z: &MapLine) -> (MapLine, f64) {
+    let z = align(x, z);
+    let (nu, s) = innovation(x, &z);
+    let Some(si) = s.try_inverse() else {
+        return (*x, f64::INFINITY);
+    };
+    let nis = (nu.transpose() * si * nu)[(0, 0)];
+    let k = x.covariance * si;
+    let dx = k * nu;
+    let i_k = Matrix2::identity() - k;
+    let p = i_k * x.covariance * i_k.transpose() + k * z.covariance * k.transpose();
+    (
+        MapLine {
+            alpha: normalize_angle(x.alpha + dx[0]),
+            rho: x.rho + dx[1],
+            covariance: 0.5 * (p + p.transpose()),
+        },
+        nis,
+    )
+}
+
+impl MapLine {
+    /// The line in normal form.
+    pub fn line(&self) -> Line2 {
+        Line2 {
+            normal: [self.alpha.cos(), self.alpha.sin()],
+            offset: self.rho,
+        }
+    }
+}
+
+/// Eq. 12: the end points of `old` and `new` projected onto `line`; the farthest pair.
+pub fn grow_ends(line: &MapLine, old: [Point2; 2], new: [Point2; 2]) -> [Point2; 2] {
+    let l = line.line();
+    let s = [old[0], old[1], new[0], new[1]].map(|p| l.along(p));
+    let lo = s.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = s.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    [l.point_at(lo), l.point_at(hi)]
+}
+
+/// Where the beam at `bearing` (laser frame) from `laser` meets `line`; `None`
+/// when it runs away from the line or along it (within about 3 deg).
+pub fn beam_crossing(laser: &Pose2, bearing: f64, line: &MapLine) -> Option<Point2> {
+    let l = line.line();
+    let a = laser.yaw + bearing;
+    let d = [a.cos(), a.sin()];
+    let o = [laser.x, laser.y];
+    let nd = l.normal[0] * d[0] + l.normal[1] * d[1];
+    let t = -l.distance(o) / nd;
+    (nd.abs() > 0.05 && t > 0.0).then(|| [o[0] + t * d[0], o[1] + t * d[1]])
+}
+
+impl MirrorTrack {
+    /// A new track from its first observation.
+    pub fn new(id: usize, frame: usize, z: MapLine, ends: [Point2; 2], evidence: Evidence) -> Self {
+        let ends = grow_ends(&z, ends, ends);
+        MirrorTrack {
+            id,
+            state: z,
+            ends,
+            history: vec![TrackStep {
+                frame,
+                observed: z,
+                state: z,
+                nis: 0.0,
+                evidence,
+            }],
+            reflected_frames: 0,
+            passed_frames: 0,
+        }
+    }
+
+    /// Observations so far.
+    pub fn observations(&self) -> usize {
+        self.history.len()
+    }
+
+    /// First and last frame that observed it.
+    pub fn frames(&self) -> (usize, usize) {
+        (
+            self.history.first().map_or(0, |s| s.frame),
+            self.history.last().map_or(0, |s| s.frame),
+        )
+    }
+
+    /// Observations with `evidence`.
+    pub fn count(&self, evidence: Evidence) -> usize {
+        self.history
+            .iter()
+            .filter(|s| s.evidence == evidence)
+            .count()
+    }
+
+    /// Mean NIS of the last `window` updates (the first observation has none).
+    pub fn mean_nis(&self, window: usize) -> f64 {
+        let updates = &self.history[1.min(self.history.len())..];
+        let tail = &updates[updates.len().saturating_sub(window)..];
+        if tail.is_empty() {
+            0.0
+        } else {
+            tail.iter().map(|s| s.nis).sum::<f64>() / tail.len() as f64
+        }
+    }
+
+    /// Length of the seen extent, metres.
+    pub fn length(&self) -> f64 {
+        let [a, b] = self.ends;
+        (b[0] - a[0]).hypot(b[1] - a[1])
+    }
+
+    /// The extent along the line, as tangent positions `(lo, hi)`.
+    pub fn extent(&self) -> (f64, f64) {
+        let l = self.state.line();
+        let (a, b) = (l.along(self.ends[0]), l.along(self.ends[1]));
+        (a.min(b), a.max(b))
+    }
+
+    /// Updates the track with `z` seen over `ends` at `frame`. With `end_beams`
+    /// (the laser pose and the directions of the beams that met the ends), the
+    /// new ends are where those beams cross the updated line instead.
+    pub fn observe(
+        &mut self,
+        frame: usize,
+        z: &MapLine,
+        ends: [Point2; 2],
+        end_beams: Option<(Pose2, [f64; 2])>,
+        evidence: Evidence,
+    ) {
+        let observed = align(&self.state, z);
+        let (state, nis) = update(&self.state, &observed);
+        let ends = match end_beams.map(|(laser, b)| b.map(|b| beam_crossing(&laser, b, &state))) {
+            Some([Some(a), Some(b)]) => [a, b],
+            _ => ends,
+        };
+        self.ends = grow_ends(&state, self.ends, ends);
+        self.state = state;
+        self.history.push(TrackStep {
+            frame,
+            observed,
+            state,
+            nis,
+            evidence,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line(alpha: f64, rho: f64, cov: [f64; 3]) -> MapLine {
+        MapLine {
+            alpha,
+            rho,
+            covariance: Matrix2::new(cov[0], cov[1], cov[1], cov[2]),
+        }
+    }
+
+    #[test]
+    fn an_ekf_update_by_hand() {
+        // Prior: alpha 0, rho 2, P = diag(0.04, 0.09). Observation: alpha 0.1,
+        // rho 2.3, R = diag(0.04, 0.18).
+        let x = line(0.0, 2.0, [0.04, 0.0, 0.09]);
+        let z = line(0.1, 2.3, [0.04, 0.0, 0.18]);
+        let (u, nis) = update(&x, &z);
+        // S = diag(0.08, 0.27); K = diag(0.5, 1/3).
+        // alpha = 0 + 0.5 * 0.1 = 0.05; rho = 2 + 0.3 / 3 = 2.1.
+        assert!((u.alpha - 0.05).abs() < 1e-12, "{u:?}");
+        assert!((u.rho - 2.1).abs() < 1e-12);
+        // P = (I - K) P: diag(0.02, 0.06) (Joseph: (1-k)^2 p + k^2 r = 0.01 + 0.01, 4/9 .09 + 1/9 .18).
+        assert!((u.covariance[(0, 0)] - 0.02).abs() < 1e-12);
+        assert!((u.covariance[(1, 1)] - 0.06).abs() < 1e-12);
+        assert!(u.covariance[(0, 1)].abs() < 1e-15);
+        // NIS = 0.1^2 / 0.08 + 0.3^2 / 0.27 = 0.125 + 1/3.
+        assert!((nis - (0.125 + 1.0 / 3.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_correlated_update_by_hand() {
+        // P = [[0.02, 0.01], [0.01, 0.02]], R = 0: the state jumps to the observation
+        // and P vanishes; with R = P, it goes half way and P halves.
+        let x = line(0.0, 1.0, [0.02, 0.01, 0.02]);
+        let z = line(0.2, 1.4, [0.02, 0.01, 0.02]);
+        let (u, _) = update(&x, &z);
+        assert!((u.alpha - 0.1).abs() < 1e-12 && (u.rho - 1.2).abs() < 1e-12);
+        assert!((u.covariance[(0, 1)] - 0.005).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_observation_written_the_other_way_round_is_the_same_line() {
+        let x = line(0.0, 2.0, [0.04, 0.0, 0.09]);
+        // alpha pi, rho -2.3 is the line x = 2.3.
+        let z = line(std::f64::consts::PI, -2.3, [0.04, 0.0, 0.18]);
+        let (nu, _) = innovation(&x, &z);
+        assert!(nu[0].abs() < 1e-12 && (nu[1] - 0.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn end_points_grow_to_the_farthest_projected_pair() {
+        // The line y = 1 (alpha 90 deg): old ends at x 0 and 1, new at x 0.5 and 1.7
+        // slightly off the line; Eq. 12 keeps x 0 and 1.7 projected onto y = 1.
+        let l = line(std::f64::consts::FRAC_PI_2, 1.0, [0.0; 3]);
+        let e = grow_ends(&l, [[0.0, 1.0], [1.0, 1.0]], [[0.5, 1.1], [1.7, 0.95]]);
+        let xs = [e[0][0], e[1][0]];
+        assert!((xs[0].min(xs[1]) - 0.0).abs() < 1e-12 && (xs[0].max(xs[1]) - 1.7).abs() < 1e-12);
+        assert!((e[0][1] - 1.0).abs() < 1e-12 && (e[1][1] - 1.0).abs() < 1e-12);
+    }
+}

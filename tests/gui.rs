@@ -363,3 +363,23 @@ fn yang_wang_gaps_are_drawn_verified_or_rejected() {
         "{positions:?}"
     );
 }
+
+#[test]
+fn the_detector_selector_reruns_the_recording_with_that_detector() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    let first = h.state().params.last_run.clone().unwrap();
+    assert_eq!(first.report.detector, "fused");
+    for name in ["yang-wang", "zhu", "fused"] {
+        h.get_by_label(name).scroll_to_me();
+        h.get_by_label(name).click();
+        h.run();
+        wait_while(&mut h, |v| v.params.is_running());
+        let run = h.state().params.last_run.clone().unwrap();
+        assert_eq!(run.report.detector, name);
+        // The corridor's one mirror, whichever detector.
+        assert_eq!(run.report.mirrors.len(), 1, "{name}");
+        h.get_by_label_contains(&format!("{name}: 1 mirror(s)"));
+    }
+}

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
-use crate::pipeline::{MirrorRun, Params, RunReport, run_mirrors_until, run_report};
+use crate::pipeline::{DetectorKind, MirrorRun, Params, RunReport, run_mirrors_until, run_report};
 use crate::record::Recording;
 
 /// A finished whole-recording run.
@@ -39,6 +39,14 @@ impl Default for ParamsPanel {
             progress: Arc::new(AtomicUsize::new(0)),
             pending: None,
         }
+    }
+}
+
+fn detector_tip(d: DetectorKind) -> &'static str {
+    match d {
+        DetectorKind::Zhu => "Zhu et al. 2024: intensity peaks + symmetric pairs, Sec. V map",
+        DetectorKind::YangWang => "Yang & Wang 2008: range gaps + restored points, EKF tracks",
+        DetectorKind::Fused => "Both in one EKF map; windows told apart from mirrors",
     }
 }
 
@@ -117,8 +125,17 @@ impl ParamsPanel {
     /// then rebuilds the pipeline and starts a run).
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         self.poll();
-        let z = &mut self.params.zhu;
         let mut changed = false;
+        ui.horizontal(|ui| {
+            ui.label("detector");
+            for d in DetectorKind::ALL {
+                changed |= ui
+                    .radio_value(&mut self.params.detector, d, d.name())
+                    .on_hover_text(detector_tip(d))
+                    .changed();
+            }
+        });
+        let z = &mut self.params.zhu;
         ui.label("Zhu et al. 2024");
         changed |= slider(
             ui,
@@ -206,6 +223,50 @@ impl ParamsPanel {
             "min gap beams",
             "Narrower gaps are not considered. Default 3.",
         );
+        changed |= slider(
+            ui,
+            &mut y.sigma_alpha_deg,
+            0.1..=20.0,
+            "sigma_alpha (deg)",
+            "Angle uncertainty of a gap line besides its registration (Sec. III-C). Paper: 3 deg.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.sigma_rho_m,
+            0.01..=1.0,
+            "sigma_rho (m)",
+            "Offset uncertainty of a gap line besides its registration (Sec. III-C). Paper: 0.2 m.",
+        );
+        let t = &mut self.params.track;
+        ui.label("EKF tracker");
+        changed |= slider(
+            ui,
+            &mut t.gate_chi2,
+            0.5..=50.0,
+            "gate chi2",
+            "Mahalanobis gate of data association, chi-square 2 dof (Sec. IV). Default 9.21 (99%).",
+        );
+        changed |= slider(
+            ui,
+            &mut t.max_end_gap_m,
+            0.0..=2.0,
+            "max end gap (m)",
+            "An observation joins a track only if its extent overlaps or comes this close. Default 0.3 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.max_unseen_frames,
+            1..=500,
+            "max unseen frames",
+            "Unconfirmed tracks are dropped after this many frames without an observation. Default 30.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.max_mean_nis,
+            0.5..=50.0,
+            "max mean NIS",
+            "Tracks whose mean normalised innovation exceeds this diverge and are dropped (Fig. 7). Default 6.",
+        );
         ui.label("Mirror map");
         changed |= slider(
             ui,
@@ -228,8 +289,10 @@ impl ParamsPanel {
         }
         if let Some(r) = &self.last_run {
             ui.label(format!(
-                "{} mirror(s) confirmed over {} frames",
+                "{}: {} mirror(s), {} window(s) confirmed over {} frames",
+                r.report.detector,
                 r.report.mirrors.len(),
+                r.report.windows.len(),
                 r.report.frames
             ));
             if let Some(e) = &r.report.evaluation {

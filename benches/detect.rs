@@ -54,5 +54,53 @@ fn detectors(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, detectors);
+/// Yang & Wang's and the fused per-frame steps, and a whole 5,000-frame rerun
+/// of detection + tracking (what a slider change costs).
+fn tracking(c: &mut Criterion) {
+    use mirrorscope::detect::yang_wang::predict;
+    use mirrorscope::pipeline::{DetectorKind, Params, frame_observations, run_mirrors};
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/independent/corridor60.mcap");
+    let rec = read_recording(&path, &TopicChoice::default(), &|_| {}).unwrap();
+    let params = Params::default();
+    let all: Vec<_> = rec.frames.iter().map(|f| &f.scan).collect();
+    let mut group = c.benchmark_group("per_frame_all_frames");
+    group.bench_function("yang_wang", |b| {
+        b.iter(|| {
+            all.iter()
+                .map(|s| predict(black_box(s), &params.yang_wang).len())
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("fused", |b| {
+        b.iter(|| {
+            all.iter()
+                .map(|s| {
+                    let z = detect(black_box(s), &params.zhu);
+                    let y = predict(s, &params.yang_wang);
+                    frame_observations(DetectorKind::Fused, s, &z, &y, &params).len()
+                })
+                .sum::<usize>()
+        })
+    });
+    group.finish();
+    // corridor60's frames over and over, 5,000 of them.
+    let mut long = rec.clone();
+    long.frames = rec.frames.iter().cycle().take(5000).cloned().collect();
+    let mut group = c.benchmark_group("rerun_5000_frames");
+    group.sample_size(10);
+    for detector in DetectorKind::ALL {
+        let p = Params {
+            detector,
+            ..Params::default()
+        };
+        group.bench_function(detector.name(), |b| {
+            b.iter(|| run_mirrors(black_box(&long), &p).detections.len())
+        });
+    }
+    group.finish();
+    eprintln!("corridor60: {} frames of {} beams", all.len(), all[0].len());
+}
+
+criterion_group!(benches, detectors, tracking);
 criterion_main!(benches);

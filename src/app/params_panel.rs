@@ -76,6 +76,27 @@ impl ParamsPanel {
         })
     }
 
+    /// The 2-sigma bands of [`ParamsPanel::mirrors_known_by`], in the same order.
+    pub fn bands_known_by(&self, frame: usize) -> Vec<Vec<crate::geom::Point2>> {
+        use crate::track::{MapLine, uncertainty::band_outline};
+        self.last_run.as_ref().map_or_else(Vec::new, |r| {
+            r.report
+                .mirrors
+                .iter()
+                .filter(|m| m.first_frame <= frame)
+                .map(|m| {
+                    let c = m.covariance;
+                    let line = MapLine {
+                        alpha: m.alpha,
+                        rho: m.rho,
+                        covariance: nalgebra::Matrix2::new(c[0][0], c[0][1], c[1][0], c[1][1]),
+                    };
+                    band_outline(&line, [m.start, m.end], 2.0, 16)
+                })
+                .collect()
+        })
+    }
+
     /// Whether a whole-recording run is in flight.
     pub fn is_running(&self) -> bool {
         self.pending.is_some()

@@ -241,9 +241,11 @@ impl Viewer {
                 let frame = self.timeline.frame;
                 let replay = self.simulate.replay.clone();
                 let mirrors = self.params.mirrors_known_by(frame);
+                let bands = self.params.bands_known_by(frame);
                 let extras = FrameExtras {
                     simulated: replay.as_ref().and_then(|r| r.scan(frame)),
                     mirrors: &mirrors,
+                    bands: &bands,
                 };
                 self.map.ui(ui, &p, frame, &self.layers, extras);
             }

@@ -6,6 +6,7 @@ pub mod ekf_map;
 pub mod line_fit;
 pub mod map_frame;
 pub mod params;
+pub mod uncertainty;
 pub mod zhu_map;
 
 pub use crossings::{CrossingTally, tally_crossings};

@@ -17,6 +17,8 @@ pub struct FrameExtras<'a> {
     pub simulated: Option<&'a Scan>,
     /// Confirmed mirrors of the whole-recording run known by this frame (map frame).
     pub mirrors: &'a [[Point2; 2]],
+    /// Their 2-sigma bands (closed outlines, map frame; see `track::uncertainty`).
+    pub bands: &'a [Vec<Point2>],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -123,7 +125,7 @@ impl LayerKind {
                 "Yang & Wang: returns in a gap reflected across its line (Eq. 6-7); blue verified, red rejected"
             }
             LayerKind::MirrorMap => {
-                "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame"
+                "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame, with their 2-sigma bands"
             }
             LayerKind::Simulated => {
                 "the simulated scan of this frame, after a replay through the sensor model"
@@ -214,13 +216,28 @@ pub fn build_frame_view(
             .map(|[a, b]| [[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]])
             .collect();
         let colors = vec![super::Color::MIRROR_MAP; segments.len()];
+        let mut shapes: Vec<super::Shape> = extras
+            .bands
+            .iter()
+            .filter(|b| !b.is_empty())
+            .map(|b| super::Shape::Polyline {
+                points: b
+                    .iter()
+                    .chain(b.first())
+                    .map(|p| [p[0] as f32, p[1] as f32])
+                    .collect(),
+                color: super::Color::MIRROR_MAP,
+                width_px: 1.0,
+            })
+            .collect();
+        shapes.push(super::Shape::Segments {
+            segments,
+            colors,
+            width_px: 3.0,
+        });
         list.layers.push(super::Layer {
             kind: LayerKind::MirrorMap,
-            shapes: vec![super::Shape::Segments {
-                segments,
-                colors,
-                width_px: 3.0,
-            }],
+            shapes,
         });
     }
     if let (true, Some(scan), Some(laser)) = (

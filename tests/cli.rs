@@ -214,15 +214,32 @@ fn run_writes_the_report_of_the_spec() {
         mirrorscope::pipeline::Params::from_toml_str(&text).is_ok(),
         "{text}"
     );
-    // A detector not built yet is a clear user error.
+    // Each detector writes its name; fused (the default) finds the corridor's mirror too.
+    let corridor = independent("corridor60.mcap");
+    for (args, name) in [
+        (vec!["--detector", "yang-wang"], "yang-wang"),
+        (vec![], "fused"),
+    ] {
+        let mut a = vec!["run", &corridor, "--report", report.to_str().unwrap()];
+        a.extend(args);
+        let o = mirrorscope(&a);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+        assert_eq!(v["detector"], name);
+        assert_eq!(v["mirrors"].as_array().unwrap().len(), 1, "{name}");
+    }
+    // A bad parameter value is a user error naming the field.
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "[track]\ngate_chi2 = -1.0\n").unwrap();
     let o = mirrorscope(&[
         "run",
-        &independent("corridor60.mcap"),
+        &corridor,
         "--report",
         report.to_str().unwrap(),
-        "--detector",
-        "fused",
+        "--params",
+        bad.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("only `zhu`"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("track.gate_chi2"), "{}", stderr(&o));
 }

@@ -383,3 +383,76 @@ fn the_detector_selector_reruns_the_recording_with_that_detector() {
         h.get_by_label_contains(&format!("{name}: 1 mirror(s)"));
     }
 }
+
+/// A press and release at `pos`, as the windowing integration reports a click.
+fn click_at(h: &mut Harness<'static, Viewer>, pos: egui::Pos2) {
+    h.hover_at(pos);
+    h.run();
+    for pressed in [true, false] {
+        h.input_mut().events.push(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+}
+
+#[test]
+fn clicking_a_confirmed_mirror_shows_its_history() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    h.state_mut().timeline.frame = 300;
+    h.run();
+    let known = h.state().params.known_mirrors(300);
+    assert_eq!(
+        known.len(),
+        1,
+        "the corridor's mirror is known by frame 300"
+    );
+    let (id, [a, b]) = known[0];
+    // Half a metre off the mirror nothing is selected; on its middle it is.
+    let off = h.state().map.screen_pos([(a[0] + b[0]) / 2.0, a[1] + 0.5]);
+    click_at(&mut h, off);
+    assert_eq!(h.state().plots.selected_mirror, None);
+    let mid = h
+        .state()
+        .map
+        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+    click_at(&mut h, mid);
+    assert_eq!(h.state().plots.selected_mirror, Some(id));
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
+    // The fused track's history: its observations by evidence, judged a mirror.
+    h.get_by_label_contains(&format!("mirror #{id}:"));
+    let evidence = h.get_by_label_contains("evidence:");
+    let text = format!("{evidence:?}");
+    assert!(text.contains("Mirror"), "{text}");
+}
+
+#[test]
+fn the_intensity_plot_names_the_beams_above_the_threshold() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.state_mut().timeline.frame = 180;
+    h.run();
+    let above = h
+        .state()
+        .pipeline()
+        .unwrap()
+        .frame(180)
+        .unwrap()
+        .beams
+        .iter()
+        .filter(|b| b.intensity.is_some_and(|i| i > 250.0))
+        .count();
+    assert!(above > 0);
+    h.get_by_label(&format!("frame 180: {above} beams above the threshold 250"));
+    // The per-frame and evaluation tabs once the run is in.
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("evaluation").click();
+    h.run();
+    h.get_by_label_contains("fused: 1 confirmed mirror(s)");
+    h.get_by_label("length accuracy");
+}

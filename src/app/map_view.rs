@@ -38,6 +38,8 @@ pub struct MapView {
     pub last_list: DrawList,
     /// Where the view was on screen at the last paint.
     pub last_rect: Rect,
+    /// Where the last paint saw a single click, on screen (the viewer picks a mirror there).
+    pub clicked_at: Option<egui::Pos2>,
 }
 
 impl Default for MapView {
@@ -48,6 +50,7 @@ impl Default for MapView {
             hover: None,
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
+            clicked_at: None,
         }
     }
 }
@@ -91,6 +94,10 @@ impl MapView {
         if response.double_clicked() {
             self.fit_requested = true;
         }
+        self.clicked_at = response
+            .clicked()
+            .then(|| response.interact_pointer_pos())
+            .flatten();
 
         let t = ScreenTransform {
             camera: self.camera,
@@ -114,6 +121,23 @@ impl MapView {
         }
         self.last_list = list;
         self.last_rect = rect;
+    }
+
+    /// The mirror of `mirrors` (id, ends in the map) within 8 pixels of the last
+    /// click, nearest first.
+    pub fn clicked_mirror(&self, mirrors: &[(usize, [[f64; 2]; 2])]) -> Option<usize> {
+        let at = self.clicked_at?;
+        mirrors
+            .iter()
+            .map(|(id, [a, b])| {
+                let (a, b) = (self.screen_pos(*a), self.screen_pos(*b));
+                let ab = b - a;
+                let t = ((at - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+                (*id, (a + ab * t).distance(at))
+            })
+            .filter(|(_, d)| *d <= 8.0)
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .map(|(id, _)| id)
     }
 
     /// Screen position of a map point at the last paint.

@@ -1,12 +1,17 @@
 //! The desktop GUI (eframe + wgpu). It only paints what `view` builds from
 //! the `pipeline`; it computes nothing about the data itself.
 
+mod evaluation_table;
 mod headless;
+mod intensity_plot;
 mod legend_panel;
 mod loader;
 mod map_view;
+mod mirror_history;
 mod paint;
 mod params_panel;
+mod per_frame_plot;
+mod plots_panel;
 mod side_panel;
 mod simulate_panel;
 mod timeline;
@@ -17,6 +22,7 @@ pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};
 pub use params_panel::{ParamsPanel, RecordingRun};
+pub use plots_panel::{PlotTab, PlotsPanel};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use viewer::Viewer;

@@ -66,12 +66,20 @@ fn slider<T: egui::emath::Numeric>(
 impl ParamsPanel {
     /// Confirmed mirrors of the last run already seen by `frame` (map frame).
     pub fn mirrors_known_by(&self, frame: usize) -> Vec<[crate::geom::Point2; 2]> {
+        self.known_mirrors(frame)
+            .into_iter()
+            .map(|(_, e)| e)
+            .collect()
+    }
+
+    /// [`ParamsPanel::mirrors_known_by`] with the mirrors' ids.
+    pub fn known_mirrors(&self, frame: usize) -> Vec<(usize, [crate::geom::Point2; 2])> {
         self.last_run.as_ref().map_or_else(Vec::new, |r| {
             r.report
                 .mirrors
                 .iter()
                 .filter(|m| m.first_frame <= frame)
-                .map(|m| [m.start, m.end])
+                .map(|m| (m.id, [m.start, m.end]))
                 .collect()
         })
     }

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::params_panel::ParamsPanel;
+use super::plots_panel::PlotsPanel;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
@@ -33,6 +34,8 @@ pub struct Viewer {
     pub simulate: SimulatePanel,
     /// The parameter panel (right).
     pub params: ParamsPanel,
+    /// The plots under the map.
+    pub plots: PlotsPanel,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
     /// The context to wake when background work finishes (known after the first frame).
@@ -58,6 +61,7 @@ impl Viewer {
             top_bar: TopBar::default(),
             simulate: SimulatePanel::default(),
             params: ParamsPanel::default(),
+            plots: PlotsPanel::default(),
             times: Vec::new(),
             repaint_ctx: None,
         }
@@ -214,6 +218,14 @@ impl Viewer {
             if params_changed && self.params.params.validate().is_ok() {
                 self.replace(pipeline.clone());
             }
+            let frame = self.timeline.frame;
+            let run = self.params.last_run.clone();
+            egui::Panel::bottom("plots_panel")
+                .resizable(true)
+                .default_size(220.0)
+                .show(ui, |ui| {
+                    self.plots.ui(ui, pipeline, frame, run.as_deref());
+                });
             egui::Panel::left("side_panel")
                 .resizable(true)
                 .default_size(260.0)
@@ -248,6 +260,9 @@ impl Viewer {
                     bands: &bands,
                 };
                 self.map.ui(ui, &p, frame, &self.layers, extras);
+                if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
+                    self.plots.select(id);
+                }
             }
             LoadState::Loading => {
                 let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());

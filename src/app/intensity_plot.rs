@@ -1,0 +1,52 @@
+//! Intensity by beam index on the current frame, with Zhu et al.'s threshold.
+
+use egui_plot::{HLine, Legend, Plot, Points};
+
+use super::paint::to_color32;
+use crate::pipeline::FrameData;
+use crate::view::Color;
+
+/// Draws the plot (nothing to plot when the scan has no intensities).
+pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
+    let (mut below, mut above) = (Vec::new(), Vec::new());
+    for b in &data.beams {
+        if let Some(i) = b.intensity {
+            let p = [b.index as f64, i as f64];
+            if i > threshold {
+                above.push(p)
+            } else {
+                below.push(p)
+            }
+        }
+    }
+    if below.is_empty() && above.is_empty() {
+        ui.label("this scan carries no intensities");
+        return;
+    }
+    ui.label(format!(
+        "frame {}: {} beams above the threshold {threshold:.0}",
+        data.frame,
+        above.len()
+    ));
+    Plot::new("intensity_by_beam")
+        .legend(Legend::default())
+        .x_axis_label("beam")
+        .y_axis_label("intensity")
+        .include_y(0.0)
+        .include_y(255.0)
+        .show(ui, |p| {
+            p.points(
+                Points::new("returns", below)
+                    .radius(1.5)
+                    .color(egui::Color32::from_gray(170)),
+            );
+            p.points(
+                Points::new("above the threshold", above)
+                    .radius(3.0)
+                    .color(to_color32(Color::ZHU_BEAM)),
+            );
+            p.hline(
+                HLine::new("threshold", threshold as f64).color(to_color32(Color::YW_REJECTED)),
+            );
+        });
+}

@@ -1,0 +1,113 @@
+//! A clicked mirror's history: its observations, how its uncertainty shrank,
+//! and (alpha, rho) with the 2-sigma ellipse.
+
+use egui_plot::{Legend, Line, Plot, Points};
+
+use super::paint::to_color32;
+use crate::detect::Evidence;
+use crate::pipeline::{MirrorRun, ReportMirror, RunMap, surface_kind};
+use crate::track::uncertainty::ellipse;
+use crate::view::Color;
+
+/// Draws the history of `mirror` from `run`.
+pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun) {
+    let deg = 180.0 / std::f64::consts::PI;
+    ui.label(format!(
+        "mirror #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
+         alpha {:.2} deg, rho {:.3} m",
+        mirror.id,
+        mirror.start[0],
+        mirror.start[1],
+        mirror.end[0],
+        mirror.end[1],
+        mirror.observations,
+        mirror.first_frame,
+        mirror.last_frame,
+        mirror.alpha * deg,
+        mirror.rho
+    ));
+    let c = mirror.covariance;
+    let cov = nalgebra::Matrix2::new(c[0][0], c[0][1], c[1][0], c[1][1]);
+    let to_plot = |p: [f64; 2]| [p[0] * deg, p[1]];
+    let final_ellipse: Vec<[f64; 2]> = ellipse([mirror.alpha, mirror.rho], &cov, 2.0, 64)
+        .into_iter()
+        .chain(std::iter::once([
+            mirror.alpha + 2.0 * c[0][0].sqrt(),
+            mirror.rho,
+        ]))
+        .map(to_plot)
+        .collect();
+    let track = match &run.map {
+        RunMap::Tracks(map) => map.find(mirror.id),
+        RunMap::Zhu(_) => None,
+    };
+    let Some(track) = track else {
+        ui.label("Zhu's map keeps no per-observation history: the fit's 2-sigma ellipse only");
+        Plot::new("alpha_rho")
+            .x_axis_label("alpha (deg)")
+            .y_axis_label("rho (m)")
+            .show(ui, |p| {
+                p.line(Line::new("2-sigma", final_ellipse));
+            });
+        return;
+    };
+    ui.label(format!(
+        "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} frames \
+         reflected, {} passed; judged {:?}; mean NIS {:.2}",
+        track.count(Evidence::Intensity),
+        track.count(Evidence::Gap),
+        track.count(Evidence::HeadOn),
+        track.reflected_frames,
+        track.passed_frames,
+        surface_kind(track),
+        track.mean_nis(track.history.len())
+    ));
+    let sigma_a: Vec<[f64; 2]> = track
+        .history
+        .iter()
+        .map(|s| {
+            [
+                s.frame as f64,
+                s.state.covariance[(0, 0)].max(0.0).sqrt() * deg,
+            ]
+        })
+        .collect();
+    let sigma_r: Vec<[f64; 2]> = track
+        .history
+        .iter()
+        .map(|s| {
+            [
+                s.frame as f64,
+                s.state.covariance[(1, 1)].max(0.0).sqrt() * 100.0,
+            ]
+        })
+        .collect();
+    let observed: Vec<[f64; 2]> = track
+        .history
+        .iter()
+        .map(|s| to_plot([s.observed.alpha, s.observed.rho]))
+        .collect();
+    ui.columns(2, |cols| {
+        Plot::new("mirror_sigma")
+            .legend(Legend::default())
+            .x_axis_label("frame")
+            .include_y(0.0)
+            .show(&mut cols[0], |p| {
+                p.line(Line::new("sigma alpha (deg)", sigma_a));
+                p.line(Line::new("sigma rho (cm)", sigma_r));
+            });
+        Plot::new("alpha_rho")
+            .legend(Legend::default())
+            .x_axis_label("alpha (deg)")
+            .y_axis_label("rho (m)")
+            .show(&mut cols[1], |p| {
+                p.points(Points::new("observations", observed).radius(2.0));
+                p.line(Line::new("2-sigma", final_ellipse).color(to_color32(Color::MIRROR_MAP)));
+                p.points(
+                    Points::new("estimate", vec![to_plot([mirror.alpha, mirror.rho])])
+                        .radius(4.0)
+                        .color(to_color32(Color::ZHU_SEGMENT)),
+                );
+            });
+    });
+}

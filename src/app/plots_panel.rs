@@ -1,0 +1,96 @@
+//! The plots under the map: intensity by beam, detections and timing per
+//! frame, the evaluation table, and the selected mirror's history.
+
+use super::params_panel::RecordingRun;
+use crate::pipeline::Pipeline;
+
+/// Which plot is shown.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PlotTab {
+    /// Intensity by beam index on the current frame.
+    #[default]
+    Intensity,
+    /// Detections and timing per frame.
+    PerFrame,
+    /// The evaluation against the truth.
+    Evaluation,
+    /// The selected mirror's history.
+    Mirror,
+}
+
+/// Panel state.
+#[derive(Debug, Default)]
+pub struct PlotsPanel {
+    /// The tab shown.
+    pub tab: PlotTab,
+    /// The mirror clicked on the map (its id in the last run's report).
+    pub selected_mirror: Option<usize>,
+}
+
+impl PlotsPanel {
+    /// Selects mirror `id` and shows its history.
+    pub fn select(&mut self, id: usize) {
+        self.selected_mirror = Some(id);
+        self.tab = PlotTab::Mirror;
+    }
+
+    /// Draws the tabs and the chosen plot for `frame`.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        pipeline: &Pipeline,
+        frame: usize,
+        run: Option<&RecordingRun>,
+    ) {
+        ui.horizontal(|ui| {
+            for (tab, name) in [
+                (PlotTab::Intensity, "intensity by beam"),
+                (PlotTab::PerFrame, "per frame"),
+                (PlotTab::Evaluation, "evaluation"),
+                (PlotTab::Mirror, "mirror history"),
+            ] {
+                ui.selectable_value(&mut self.tab, tab, name);
+            }
+        });
+        match self.tab {
+            PlotTab::Intensity => match pipeline.frame(frame) {
+                Some(data) => {
+                    super::intensity_plot::ui(ui, &data, pipeline.params().zhu.intensity_threshold)
+                }
+                None => {
+                    ui.label("no frame");
+                }
+            },
+            PlotTab::PerFrame => match run {
+                Some(r) => super::per_frame_plot::ui(ui, &r.run, frame),
+                None => {
+                    ui.label("the whole-recording run has not finished yet");
+                }
+            },
+            PlotTab::Evaluation => match run {
+                Some(r) => super::evaluation_table::ui(ui, &r.report),
+                None => {
+                    ui.label("the whole-recording run has not finished yet");
+                }
+            },
+            PlotTab::Mirror => {
+                let found = run.and_then(|r| {
+                    let id = self.selected_mirror?;
+                    let m = r
+                        .report
+                        .mirrors
+                        .iter()
+                        .chain(&r.report.windows)
+                        .find(|m| m.id == id)?;
+                    Some((r, m))
+                });
+                match found {
+                    Some((r, m)) => super::mirror_history::ui(ui, m, &r.run),
+                    None => {
+                        ui.label("click a confirmed mirror on the map to see its history");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,8 +1,9 @@
-//! Every detector over whole recordings whose mirrors are known, evaluated
-//! like the papers' tables: each true mirror found with its length (detected /
-//! true) within a tolerance of 100%, no false mirrors, no glass taken for a
-//! mirror. The scenes a detector does not yet meet are run and printed, not
-//! held (issue 4's closing note lists them with their numbers).
+//! Yang & Wang and the fused detector over whole recordings whose mirrors are
+//! known, evaluated like the papers' tables: each true mirror found with its
+//! length (detected / true) within a tolerance of 100%, no false mirrors, no
+//! glass taken for a mirror. What a detector does not meet is run and
+//! printed, not held (issue 4's closing note lists it with its numbers). Zhu's
+//! detector is held in `zhu_detect.rs`.
 
 use std::path::{Path, PathBuf};
 
@@ -58,9 +59,10 @@ fn hold(file: &str, detector: DetectorKind, tolerance: f64) {
     assert_eq!(e.glass_as_mirror, 0, "{file} {}", detector.name());
 }
 
-const HELD: [&str; 7] = [
+const HELD: [&str; 8] = [
     "../shared/data/independent/corridor60.mcap",
     "../shared/data/independent/yw_corridor.mcap",
+    "../shared/data/independent/hidden_none.mcap",
     "recordings/zhu_corridor.mcap",
     "recordings/zhu_classroom.mcap",
     "recordings/zhu_facing.mcap",
@@ -68,40 +70,38 @@ const HELD: [&str; 7] = [
     "recordings/lab.mcap",
 ];
 
-/// Scenes not met yet: the mirror-clad pillars (box4, zhu_box), whose gaps are
-/// bounded by the background; hidden_none (fused: one false mirror); and
-/// hidden_mount_yaw, whose recorded laser mount is deliberately wrong (finding
-/// that is the model-gap workflow's job), so every line lands turned.
-const REPORTED: [&str; 4] = [
+/// The mirror-clad pillars: four mirrors around a box, with symmetric desks.
+const PILLARS: [&str; 2] = [
     "../shared/data/independent/box4.mcap",
     "recordings/zhu_box.mcap",
-    "../shared/data/independent/hidden_none.mcap",
-    "../shared/data/independent/hidden_mount_yaw.mcap",
 ];
 
+/// hidden_mount_yaw's recorded laser mount is deliberately wrong (finding that
+/// is the model-gap workflow's job), so every line lands turned.
+const MISCALIBRATED: &str = "../shared/data/independent/hidden_mount_yaw.mcap";
+
 #[test]
-fn fused_finds_every_mirror_within_four_percent_and_nothing_else() {
+fn fused_finds_every_mirror_and_nothing_else() {
     for file in HELD {
         hold(file, DetectorKind::Fused, 0.04);
     }
-    for file in REPORTED {
-        let r = run(file, DetectorKind::Fused);
-        assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0, "{file}");
+    // On the pillars every face is found and nothing else, one face 8% long
+    // (box4: its ends reach the box's corner pieces) and one 5% short (zhu_box).
+    for file in PILLARS {
+        hold(file, DetectorKind::Fused, 0.09);
     }
+    let r = run(MISCALIBRATED, DetectorKind::Fused);
+    assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
 }
 
 #[test]
 fn yang_wang_finds_every_mirror_and_nothing_else() {
     for file in HELD {
-        // Gap extents run long at grazing incidence on the framed corridor mirror.
-        let tolerance = if file.contains("zhu_corridor") {
-            0.12
-        } else {
-            0.05
-        };
-        hold(file, DetectorKind::YangWang, tolerance);
+        hold(file, DetectorKind::YangWang, 0.05);
     }
-    for file in REPORTED {
+    // A pillar's faces leave no gap bounded by the surface a mirror sits in:
+    // Yang & Wang's prediction does not apply (reported, not held).
+    for file in PILLARS.into_iter().chain([MISCALIBRATED]) {
         let r = run(file, DetectorKind::YangWang);
         assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0, "{file}");
     }

@@ -7,4 +7,4 @@ pub mod yang_wang;
 pub mod zhu;
 
 pub use line::Line2;
-pub use observation::{Evidence, LineObservation};
+pub use observation::{Evidence, LineObservation, ObservedEndBeams};

@@ -15,6 +15,15 @@ pub enum Evidence {
     HeadOn,
 }
 
+/// The beams that met an observation's ends (laser frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObservedEndBeams {
+    /// Their directions, radians.
+    pub bearings: [f64; 2],
+    /// The surface points bounding the mirror (a gap's edges): the ends lie between them.
+    pub edges: [Point2; 2],
+}
+
 /// A mirror line in the laser frame as `x cos(alpha) + y sin(alpha) = rho`
 /// (Yang & Wang Eq. 8), with the covariance of (alpha, rho) and the seen
 /// extent, which stays outside the filter state (Sec. III-C).
@@ -28,11 +37,10 @@ pub struct LineObservation {
     pub covariance: [[f64; 2]; 2],
     /// The seen part of the mirror: two points on the line, laser frame.
     pub ends: [Point2; 2],
-    /// The laser-frame directions of the beams that met the ends, when the ends
-    /// are where beams cross the line: the tracker then crosses those beams with
-    /// its own, better line (at grazing incidence a small error in this frame's
-    /// line moves the crossing far along it).
-    pub end_beams: Option<[f64; 2]>,
+    /// When the ends are where beams cross the line: those beams, so that the
+    /// tracker can cross them with its own, better line (at grazing incidence a
+    /// small error in this frame's line moves the crossing far along it).
+    pub end_beams: Option<ObservedEndBeams>,
     /// What saw it.
     pub evidence: Evidence,
 }

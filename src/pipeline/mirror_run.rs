@@ -79,6 +79,11 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
     let inv = laser.inverse();
     let mut grid: Option<PointGrid> = None;
     for t in &mut map.tracks {
+        // Only from the side it was seen from: from behind, a pillar's far face
+        // is hidden by its near ones, and its beams say nothing about it.
+        if t.state.line().distance([laser.x, laser.y]).signum() != t.seen_from {
+            continue;
+        }
         let ends = t.ends.map(|p| inv.transform_point(p));
         let mid = [
             (ends[0][0] + ends[1][0]) / 2.0,
@@ -163,7 +168,11 @@ pub fn run_mirrors_until(
         detections.push(observations.len());
         if let Some(l) = laser {
             for o in &observations {
-                tracks.add(o, &l, i, &params.track);
+                let ends = o.ends.map(|p| l.transform_point(p));
+                let k = params.map.min_observations;
+                if tracks.behind_confirmed(&l, ends, k).is_none() {
+                    tracks.add(o, &l, i, &params.track);
+                }
             }
             if detector == DetectorKind::Fused && !tracks.tracks.is_empty() {
                 tally_tracks(&mut tracks, &f.scan, &l, params);
@@ -171,6 +180,9 @@ pub fn run_mirrors_until(
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
         frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+    }
+    if !tracks.tracks.is_empty() {
+        tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
     }
     let map = match detector {
         DetectorKind::Zhu => RunMap::Zhu(zhu_map),

@@ -41,6 +41,9 @@ pub struct MirrorTrack {
     pub reflected_frames: usize,
     /// Frames whose beams passed through to surfaces that reflections do not explain.
     pub passed_frames: usize,
+    /// The side of the line the first observation was made from (the sign of
+    /// the laser's distance from the line): a mirror reflects on that side.
+    pub seen_from: f64,
 }
 
 /// The innovation of `z` against `x`: `z` is first written the way round that
@@ -112,6 +115,17 @@ pub fn grow_ends(line: &MapLine, old: [Point2; 2], new: [Point2; 2]) -> [Point2;
     [l.point_at(lo), l.point_at(hi)]
 }
 
+/// The beams that met an observation's ends, for crossing with the updated line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndBeams {
+    /// The laser pose in the map.
+    pub laser: Pose2,
+    /// The beams' directions, laser frame.
+    pub bearings: [f64; 2],
+    /// The gap's edges in the map: the crossings are kept between them.
+    pub edges: [Point2; 2],
+}
+
 /// Where the beam at `bearing` (laser frame) from `laser` meets `line`; `None`
 /// when it runs away from the line or along it (within about 3 deg).
 pub fn beam_crossing(laser: &Pose2, bearing: f64, line: &MapLine) -> Option<Point2> {
@@ -141,6 +155,7 @@ impl MirrorTrack {
             }],
             reflected_frames: 0,
             passed_frames: 0,
+            seen_from: 1.0,
         }
     }
 
@@ -189,22 +204,32 @@ impl MirrorTrack {
         (a.min(b), a.max(b))
     }
 
-    /// Updates the track with `z` seen over `ends` at `frame`. With `end_beams`
-    /// (the laser pose and the directions of the beams that met the ends), the
-    /// new ends are where those beams cross the updated line instead.
+    /// Updates the track with `z` seen over `ends` at `frame`. With `end_beams`,
+    /// the new ends are where those beams cross the updated line instead.
     pub fn observe(
         &mut self,
         frame: usize,
         z: &MapLine,
         ends: [Point2; 2],
-        end_beams: Option<(Pose2, [f64; 2])>,
+        end_beams: Option<EndBeams>,
         evidence: Evidence,
     ) {
         let observed = align(&self.state, z);
         let (state, nis) = update(&self.state, &observed);
-        let ends = match end_beams.map(|(laser, b)| b.map(|b| beam_crossing(&laser, b, &state))) {
-            Some([Some(a), Some(b)]) => [a, b],
-            _ => ends,
+        // The crossings stay between the gap's edges (a beam by an edge may have
+        // met the line beside the mirror).
+        let ends = match end_beams {
+            Some(b) => {
+                let l = state.line();
+                let (a, c) = (l.along(b.edges[0]), l.along(b.edges[1]));
+                let (lo, hi) = (a.min(c), a.max(c));
+                let crossed = b.bearings.map(|d| beam_crossing(&b.laser, d, &state));
+                [0, 1].map(|k| match crossed[k] {
+                    Some(p) => l.point_at(l.along(p).clamp(lo, hi)),
+                    None => ends[k],
+                })
+            }
+            None => ends,
         };
         self.ends = grow_ends(&state, self.ends, ends);
         self.state = state;

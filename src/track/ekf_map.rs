@@ -8,7 +8,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::ekf::{MirrorTrack, align, innovation, mahalanobis2, update};
+use super::ekf::{EndBeams, MirrorTrack, align, innovation, mahalanobis2, update};
 use super::map_frame::{MapLine, to_map};
 use super::params::TrackParams;
 use crate::detect::LineObservation;
@@ -32,6 +32,8 @@ pub enum DropReason {
     Diverged,
     /// It was merged into another track.
     Merged(usize),
+    /// Most of its observations were made through this confirmed mirror.
+    BehindMirror(usize),
 }
 
 /// The tracked mirrors.
@@ -98,7 +100,11 @@ impl EkfMirrorMap {
         let ends = obs.ends.map(|p| laser.transform_point(p));
         match self.associate(&z, ends, params) {
             Some(k) => {
-                let rays = obs.end_beams.map(|b| (*laser, b));
+                let rays = obs.end_beams.map(|b| EndBeams {
+                    laser: *laser,
+                    bearings: b.bearings,
+                    edges: b.edges.map(|p| laser.transform_point(p)),
+                });
                 self.tracks[k].observe(frame, &z, ends, rays, obs.evidence);
                 let id = self.tracks[k].id;
                 self.absorb_into(k, frame, params);
@@ -109,6 +115,9 @@ impl EkfMirrorMap {
                 self.next_id += 1;
                 self.tracks
                     .push(MirrorTrack::new(id, frame, z, ends, obs.evidence));
+                if let Some(t) = self.tracks.last_mut() {
+                    t.seen_from = t.state.line().distance([laser.x, laser.y]).signum();
+                }
                 TrackOutcome::New(id)
             }
         }
@@ -166,6 +175,82 @@ impl EkfMirrorMap {
                     self.dropped.push((t, frame, r));
                 }
                 None => k += 1,
+            }
+        }
+    }
+
+    /// The confirmed track (at least `min_observations`) that hides the middle of
+    /// `ends` (map frame) from `laser`: the ray to it crosses that track's
+    /// segment more than 5 cm before. Whatever is seen behind a mirror is a
+    /// reflection, so a line observed there is a phantom's, not a mirror's.
+    pub fn behind_confirmed(
+        &self,
+        laser: &Pose2,
+        ends: [Point2; 2],
+        min_observations: usize,
+    ) -> Option<usize> {
+        let o = [laser.x, laser.y];
+        let mid = [
+            (ends[0][0] + ends[1][0]) / 2.0,
+            (ends[0][1] + ends[1][1]) / 2.0,
+        ];
+        self.confirmed(min_observations)
+            .find(|t| {
+                let l = t.state.line();
+                let Some(f) = l.crossing(o, mid) else {
+                    return false;
+                };
+                let at = [o[0] + f * (mid[0] - o[0]), o[1] + f * (mid[1] - o[1])];
+                let (lo, hi) = t.extent();
+                let s = l.along(at);
+                let before = (1.0 - f) * (mid[0] - o[0]).hypot(mid[1] - o[1]);
+                s >= lo && s <= hi && before > 0.05
+            })
+            .map(|t| t.id)
+    }
+
+    /// Drops the tracks most of whose observations, from the laser poses
+    /// `laser_at(frame)`, were made through another confirmed mirror (as the
+    /// mirrors are known at the end): lines seen there are phantoms' lines.
+    pub fn drop_hidden(
+        &mut self,
+        laser_at: &dyn Fn(usize) -> Option<Pose2>,
+        frame: usize,
+        min_observations: usize,
+    ) {
+        let mut hidden = Vec::new();
+        for t in &self.tracks {
+            let others = EkfMirrorMap {
+                tracks: self
+                    .tracks
+                    .iter()
+                    .filter(|o| o.id != t.id)
+                    .cloned()
+                    .collect(),
+                dropped: Vec::new(),
+                next_id: 0,
+            };
+            let mut by: Option<usize> = None;
+            let through = t
+                .history
+                .iter()
+                .filter(|s| {
+                    let hit = laser_at(s.frame)
+                        .and_then(|l| others.behind_confirmed(&l, t.ends, min_observations));
+                    by = by.or(hit);
+                    hit.is_some()
+                })
+                .count();
+            if let Some(id) = by
+                && 2 * through > t.history.len()
+            {
+                hidden.push((t.id, id));
+            }
+        }
+        for (id, by) in hidden {
+            if let Some(k) = self.tracks.iter().position(|t| t.id == id) {
+                let t = self.tracks.remove(k);
+                self.dropped.push((t, frame, DropReason::BehindMirror(by)));
             }
         }
     }
@@ -236,6 +321,34 @@ mod tests {
             TrackOutcome::New(2)
         );
         assert_eq!(map.confirmed(3).count(), 1);
+    }
+
+    #[test]
+    fn a_line_seen_through_a_confirmed_mirror_is_behind_it() {
+        let p = TrackParams::default();
+        let mut map = EkfMirrorMap::default();
+        let laser = Pose2::new(0.0, 0.0, 0.0);
+        for f in 0..3 {
+            map.add(&seen(3.0, -0.5, 0.5), &laser, f, &p);
+        }
+        // 1 m behind the mirror, straight ahead: hidden by it.
+        assert_eq!(
+            map.behind_confirmed(&laser, [[4.0, -0.2], [4.0, 0.2]], 3),
+            Some(0)
+        );
+        // Beside it, or in front of it: not hidden; nor by an unconfirmed track.
+        assert_eq!(
+            map.behind_confirmed(&laser, [[4.0, 2.0], [4.0, 2.5]], 3),
+            None
+        );
+        assert_eq!(
+            map.behind_confirmed(&laser, [[2.0, -0.2], [2.0, 0.2]], 3),
+            None
+        );
+        assert_eq!(
+            map.behind_confirmed(&laser, [[4.0, -0.2], [4.0, 0.2]], 4),
+            None
+        );
     }
 
     #[test]

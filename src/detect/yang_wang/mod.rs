@@ -36,6 +36,34 @@ pub struct YangWangCandidate {
     pub observation: Option<LineObservation>,
 }
 
+/// How many beams beyond each edge must continue the edge line.
+const EDGE_BEAMS: usize = 3;
+
+/// Whether the returns just outside the gap (up to [`EDGE_BEAMS`] beams beyond
+/// each edge, at least one on each side) lie within `tolerance` of the edge
+/// line: the gap is then a hole in one surface, as a mirror in a wall is. A
+/// gap between a mirror-clad pillar's edge and the background behind it is
+/// not: its "edge line" runs through the room. (An addition to the paper.)
+pub fn edges_on_line(scan: &Scan, gap: &Gap, line: &Line2, tolerance: f64) -> bool {
+    if tolerance.is_infinite() {
+        return true;
+    }
+    let side = |beams: &mut dyn Iterator<Item = usize>| {
+        let mut seen = false;
+        for k in beams {
+            if let Some(p) = scan.point(k) {
+                if line.distance(p).abs() > tolerance {
+                    return false;
+                }
+                seen = true;
+            }
+        }
+        seen
+    };
+    side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
+        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(scan.len())))
+}
+
 /// Sec. III-A to III-C on one sweep.
 pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
     let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
@@ -51,6 +79,9 @@ pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
     gaps.into_iter()
         .filter_map(|gap| {
             let line = gap_line(&gap)?;
+            if !edges_on_line(scan, &gap, &line, params.edge_collinearity_m) {
+                return None;
+            }
             let restored = restore(scan, &gap, &line);
             let l = likelihood(&restored, &real, gap.inner(), params.likelihood_sigma_m);
             let is_mirror = !restored.is_empty() && l >= params.min_likelihood;
@@ -69,4 +100,44 @@ pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Beams from -45 to 45 deg, one per degree; a mirror at x = 2 over |y| <= 0.5
+    /// (phantoms 4 m behind it); beside it `wall(y)` gives the x of the surface.
+    fn scan(wall: impl Fn(f64) -> f64) -> Scan {
+        let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
+        Scan {
+            angle_min: angles[0] as f32,
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 12.0,
+            ranges: angles
+                .iter()
+                .map(|a| {
+                    let y = 2.0 * a.tan();
+                    (if y.abs() <= 0.5 { 6.0 } else { wall(y) } / a.cos()) as f32
+                })
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_gap_in_a_wall_is_bounded_by_it_and_a_gap_beside_a_step_is_not() {
+        let flush = scan(|_| 2.0);
+        let g = &find_gaps(&flush, 1.5, 3)[0];
+        assert!(edges_on_line(&flush, g, &gap_line(g).unwrap(), 0.05));
+        // Right of the mirror the wall steps back to x = 2.6 (as the background
+        // behind a pillar does): the returns past the edge leave the edge line.
+        let step = scan(|y| if y > 0.0 { 2.6 } else { 2.0 });
+        let g = &find_gaps(&step, 1.5, 3)[0];
+        let line = gap_line(g).unwrap();
+        assert!(!edges_on_line(&step, g, &line, 0.05));
+        // The paper's test (no check) accepts both.
+        assert!(edges_on_line(&step, g, &line, f64::INFINITY));
+    }
 }

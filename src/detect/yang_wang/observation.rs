@@ -5,7 +5,7 @@
 
 use super::icp::register_line;
 use super::{Gap, YangWangParams};
-use crate::detect::{Evidence, Line2, LineObservation};
+use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
 use crate::geom::PointGrid;
 use crate::record::Scan;
 
@@ -77,7 +77,10 @@ pub fn gap_observation(
         [icp_cov[1][0], icp_cov[1][1] + sr * sr],
     ];
     Some(LineObservation {
-        end_beams: Some([scan.beam_angle(first), scan.beam_angle(last)]),
+        end_beams: Some(ObservedEndBeams {
+            bearings: [scan.beam_angle(first), scan.beam_angle(last)],
+            edges: [gap.p_i, gap.p_j],
+        }),
         ..LineObservation::new(line, ends, covariance, Evidence::Gap)
     })
 }
@@ -137,7 +140,7 @@ mod tests {
             (o.ends[0][1] + y14).abs() < 1e-5 && (o.ends[1][1] - y14).abs() < 1e-5,
             "{o:?}"
         );
-        let b = o.end_beams.unwrap();
+        let b = o.end_beams.unwrap().bearings;
         assert!(
             (b[0] + 14f64.to_radians()).abs() < 1e-6 && (b[1] - 14f64.to_radians()).abs() < 1e-6
         );

@@ -22,6 +22,8 @@ pub struct YangWangParams {
     pub icp_max_distance_m: f64,
     /// Gauss-Newton steps of the registration (it usually settles in 3-5).
     pub icp_iterations: usize,
+    /// Not in the paper: the return just outside each edge must lie within this of the edge line, metres (the gap is bounded by the surface the mirror sits in; `inf` restores the paper).
+    pub edge_collinearity_m: f64,
 }
 
 impl Default for YangWangParams {
@@ -35,6 +37,7 @@ impl Default for YangWangParams {
             sigma_rho_m: 0.2,
             icp_max_distance_m: 0.3,
             icp_iterations: 10,
+            edge_collinearity_m: 0.05,
         }
     }
 }
@@ -80,6 +83,10 @@ impl YangWangParams {
         check(
             (1..=100).contains(&self.icp_iterations),
             "icp_iterations must be in 1..100",
+        )?;
+        check(
+            self.edge_collinearity_m > 0.0,
+            "edge_collinearity_m must be > 0 m (inf to turn the check off)",
         )
     }
 }

@@ -6,7 +6,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mirrorscope::detect::zhu::{ZhuParams, detect, reference::detect_reference};
+use mirrorscope::detect::zhu::{ZhuParams, detect, detect_segments, reference::detect_reference};
 use mirrorscope::io::{TopicChoice, read_recording};
 
 fn detectors(c: &mut Criterion) {
@@ -28,6 +28,21 @@ fn detectors(c: &mut Criterion) {
             with_mirror
                 .iter()
                 .map(|s| detect(black_box(s), &params).len())
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("walk_mirror_frames", |b| {
+        b.iter(|| {
+            with_mirror
+                .iter()
+                .map(|s| detect_segments(black_box(s), &params).len())
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("walk_all_frames", |b| {
+        b.iter(|| {
+            all.iter()
+                .map(|s| detect_segments(black_box(s), &params).len())
                 .sum::<usize>()
         })
     });
@@ -76,7 +91,7 @@ fn tracking(c: &mut Criterion) {
         b.iter(|| {
             all.iter()
                 .map(|s| {
-                    let z = detect(black_box(s), &params.zhu);
+                    let z = detect_segments(black_box(s), &params.zhu);
                     let y = predict(s, &params.yang_wang);
                     frame_observations(DetectorKind::Fused, s, &z, &y, &params).len()
                 })

@@ -107,3 +107,91 @@ fn the_mirror_map_recovers_the_true_mirrors() {
         }
     }
 }
+
+/// The tracker's walk gives the reference's segments on every frame of
+/// recordings with straight, facing, boxed and grazing mirrors.
+#[test]
+fn the_cluster_walk_gives_the_references_segments() {
+    use mirrorscope::detect::zhu::detect_segments;
+    for file in [
+        "../shared/data/independent/corridor60.mcap",
+        "../shared/data/independent/box4.mcap",
+        "../shared/data/independent/hidden_none.mcap",
+        "recordings/zhu_facing.mcap",
+        "recordings/zhu_box.mcap",
+        "recordings/lab.mcap",
+    ] {
+        let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
+        let params = ZhuParams::default();
+        let mut segments = 0;
+        for (i, f) in rec.frames.iter().enumerate() {
+            let walk = detect_segments(&f.scan, &params);
+            let reference = detect_reference(&f.scan, &params);
+            assert_eq!(walk.len(), reference.len(), "{file} frame {i}");
+            for (w, r) in walk.iter().zip(&reference) {
+                assert_eq!(w.detection, r.detection, "{file} frame {i}");
+                assert_eq!(w.segment, r.segment, "{file} frame {i}");
+                segments += w.segment.is_some() as usize;
+                // Every reflection point the walk used is one of the reference's, in the cluster.
+                for (x, _) in &w.intersections {
+                    assert!(
+                        r.intersections
+                            .iter()
+                            .any(|(y, inside)| *inside && y.s == x.s),
+                        "{file} frame {i}: {x:?}"
+                    );
+                }
+            }
+        }
+        eprintln!("{file}: {segments} segments agree");
+        assert!(segments > 0, "{file}");
+    }
+}
+
+/// The same on partial sweeps turned so that they cross the +-pi seam, and on
+/// sweeps running clockwise (negative angle increment).
+#[test]
+fn the_cluster_walk_holds_on_partial_turned_and_clockwise_sweeps() {
+    use mirrorscope::detect::zhu::detect_segments;
+    let rec = read_recording(
+        &path("../shared/data/independent/corridor60.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let params = ZhuParams::default();
+    let mut segments = 0;
+    for f in &rec.frames {
+        for (offset, beams, clockwise) in [
+            (0.0f32, 540, false),
+            (3.0, 540, false),
+            (-2.0, 720, false),
+            (1.0, 720, true),
+            (2.5, 500, true),
+        ] {
+            let mut s = f.scan.clone();
+            s.angle_min += offset;
+            s.ranges.truncate(beams);
+            s.intensities.truncate(beams);
+            if clockwise {
+                // The same sweep listed the other way round.
+                let last = s.angle_min + s.angle_increment * (beams - 1) as f32;
+                s.ranges.reverse();
+                s.intensities.reverse();
+                s.angle_min = last;
+                s.angle_increment = -s.angle_increment;
+            }
+            let walk = detect_segments(&s, &params);
+            let reference = detect_reference(&s, &params);
+            assert_eq!(walk.len(), reference.len());
+            for (w, r) in walk.iter().zip(&reference) {
+                assert_eq!(
+                    w.segment, r.segment,
+                    "offset {offset}, {beams} beams, clockwise {clockwise}"
+                );
+                segments += w.segment.is_some() as usize;
+            }
+        }
+    }
+    assert!(segments > 50, "{segments}");
+}

@@ -6,7 +6,7 @@ use super::detector::DetectorKind;
 use super::observations::frame_observations;
 use super::params::Params;
 use crate::detect::yang_wang::{FIELD_REACH_SIGMAS, predict};
-use crate::detect::zhu::detect;
+use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2};
 use crate::geom::{Point2, PointGrid, Pose2};
 use crate::record::{Recording, Scan};
@@ -146,7 +146,7 @@ pub fn run_mirrors_until(
         let laser = recording.laser_pose(i);
         let zhu = match detector {
             DetectorKind::YangWang => Vec::new(),
-            _ => detect(&f.scan, &params.zhu),
+            _ => detect_segments(&f.scan, &params.zhu),
         };
         if detector == DetectorKind::Zhu {
             detect_us.push(start.elapsed().as_secs_f64() * 1e6);

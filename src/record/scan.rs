@@ -1,6 +1,16 @@
 //! One laser sweep, as in `sensor_msgs/msg/LaserScan`.
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
 use crate::geom::Point2;
+
+/// What fixes a sweep's beam directions: angle_min and angle_increment (as
+/// bits) and the beam count.
+type GeometryKey = (u32, u32, usize);
+
+/// Unit beam directions `(cos, sin)`, shared between sweeps of one geometry.
+pub type Directions = Rc<[[f64; 2]]>;
 
 /// A laser sweep in the laser frame.
 ///
@@ -77,11 +87,86 @@ impl Scan {
         let (s, c) = self.beam_angle(i).sin_cos();
         Some([r * c, r * s])
     }
+
+    /// Every beam's unit direction `(cos, sin)`, laser frame. Sweeps of one
+    /// recording share their geometry, so the table is computed once per
+    /// geometry and thread (the same values [`Scan::point`] computes).
+    pub fn directions(&self) -> Directions {
+        thread_local! {
+            static LAST: RefCell<Option<(GeometryKey, Directions)>> =
+                const { RefCell::new(None) };
+        }
+        let key = (
+            self.angle_min.to_bits(),
+            self.angle_increment.to_bits(),
+            self.len(),
+        );
+        LAST.with(|last| {
+            let mut last = last.borrow_mut();
+            if let Some((k, table)) = last.as_ref()
+                && *k == key
+            {
+                return table.clone();
+            }
+            let table: Directions = (0..self.len())
+                .map(|i| {
+                    let (s, c) = self.beam_angle(i).sin_cos();
+                    [c, s]
+                })
+                .collect();
+            *last = Some((key, table.clone()));
+            table
+        })
+    }
+
+    /// The returned beams with their end points (as [`Scan::point`] gives them).
+    pub fn returns(&self) -> Vec<(usize, Point2)> {
+        let dirs = self.directions();
+        (0..self.len())
+            .filter(|&i| self.is_return(i))
+            .map(|i| {
+                let r = self.ranges[i] as f64;
+                (i, [r * dirs[i][0], r * dirs[i][1]])
+            })
+            .collect()
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn returns_are_the_points_bit_for_bit() {
+        let s = Scan {
+            angle_min: -2.1,
+            angle_increment: 0.0123,
+            range_min: 0.1,
+            range_max: 30.0,
+            ranges: (0..300)
+                .map(|i| {
+                    if i % 7 == 0 {
+                        f32::NAN
+                    } else {
+                        1.0 + i as f32 * 0.01
+                    }
+                })
+                .collect(),
+            ..Default::default()
+        };
+        let r = s.returns();
+        assert_eq!(r.len(), 300 - 43);
+        for (i, p) in r {
+            assert_eq!(Some(p), s.point(i));
+        }
+        // Another geometry gets its own table.
+        let t = Scan {
+            angle_increment: 0.5,
+            ranges: vec![1.0; 3],
+            ..s.clone()
+        };
+        assert_eq!(t.returns()[2].1, t.point(2).unwrap());
+    }
 
     fn scan(ranges: Vec<f32>) -> Scan {
         Scan {

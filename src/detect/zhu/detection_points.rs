@@ -22,7 +22,8 @@ pub struct DetectionPoint {
 /// Runs of consecutive returned beams with intensity above `threshold` (Eq. 1),
 /// each reduced to its strongest beam.
 pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
-    let strong = |i: usize| scan.is_return(i) && scan.intensity(i).is_some_and(|v| v > threshold);
+    // The intensity first: it rules out nearly every beam.
+    let strong = |i: usize| scan.intensity(i).is_some_and(|v| v > threshold) && scan.is_return(i);
     let mut out = Vec::new();
     let mut i = 0;
     while i < scan.len() {

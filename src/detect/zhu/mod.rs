@@ -5,6 +5,7 @@
 //! the mirror segment; then it is placed in the map (Eq. 9-12).
 
 mod cluster;
+pub mod cluster_walk;
 mod detection_points;
 mod intersections;
 mod params;
@@ -43,6 +44,34 @@ impl ZhuDetection {
         self.segment
             .map(|[a, b]| [laser.transform_point(a), laser.transform_point(b)])
     }
+}
+
+/// Sec. IV on one scan for the tracker: the same detection points, lines and
+/// segments as [`detect`], found by walking the cluster outward from the
+/// head-on beam (see `cluster_walk.rs`) instead of listing every pair. Its
+/// `pairs` and `intersections` are only the cluster's, one pair per
+/// reflection point, as beam indices; [`detect`] lists them all for the views.
+pub fn detect_segments(scan: &Scan, params: &ZhuParams) -> Vec<ZhuDetection> {
+    let found = detection_points(scan, params.intensity_threshold);
+    if found.is_empty() {
+        return Vec::new();
+    }
+    let dirs = scan.directions();
+    found
+        .into_iter()
+        .map(|detection| {
+            let line = candidate_line(&detection);
+            let (segment, found) =
+                cluster_walk::walk_cluster(scan, &dirs, &detection, &line, params);
+            ZhuDetection {
+                pairs: found.iter().map(|i| i.pair).collect(),
+                intersections: found.into_iter().map(|i| (i, true)).collect(),
+                detection,
+                line,
+                segment,
+            }
+        })
+        .collect()
 }
 
 /// Runs Sec. IV on one scan (laser frame).

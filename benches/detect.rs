@@ -72,7 +72,7 @@ fn detectors(c: &mut Criterion) {
 /// Yang & Wang's and the fused per-frame steps, and a whole 5,000-frame rerun
 /// of detection + tracking (what a slider change costs).
 fn tracking(c: &mut Criterion) {
-    use mirrorscope::detect::yang_wang::predict;
+    use mirrorscope::detect::yang_wang::{predict, reference::predict_reference};
     use mirrorscope::pipeline::{DetectorKind, Params, frame_observations, run_mirrors};
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/independent/corridor60.mcap");
@@ -84,6 +84,13 @@ fn tracking(c: &mut Criterion) {
         b.iter(|| {
             all.iter()
                 .map(|s| predict(black_box(s), &params.yang_wang).len())
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("yang_wang_reference", |b| {
+        b.iter(|| {
+            all.iter()
+                .map(|s| predict_reference(black_box(s), &params.yang_wang).len())
                 .sum::<usize>()
         })
     });

@@ -74,3 +74,56 @@ fn gaps_over_the_mirror_verify_and_gaps_over_the_glass_do_not() {
         );
     }
 }
+
+/// The grid-backed step gives the plain reference's predictions and
+/// observations on every frame of recordings with mirrors, glass and pillars.
+#[test]
+fn the_grid_gives_the_references_predictions() {
+    use mirrorscope::detect::yang_wang::reference::predict_reference;
+    let params = YangWangParams::default();
+    let mut verified = 0;
+    for file in [
+        "../shared/data/independent/yw_corridor.mcap",
+        "../shared/data/independent/box4.mcap",
+        "recordings/zhu_corridor.mcap",
+        "recordings/lab.mcap",
+    ] {
+        let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
+        for (i, f) in rec.frames.iter().enumerate() {
+            let fast = predict(&f.scan, &params);
+            let plain = predict_reference(&f.scan, &params);
+            assert_eq!(fast.len(), plain.len(), "{file} frame {i}");
+            for (a, b) in fast.iter().zip(&plain) {
+                assert_eq!(
+                    (&a.gap, &a.restored, a.is_mirror),
+                    (&b.gap, &b.restored, b.is_mirror),
+                    "{file} frame {i}"
+                );
+                assert!(
+                    (a.likelihood - b.likelihood).abs() < 1e-12,
+                    "{file} frame {i}"
+                );
+                match (&a.observation, &b.observation) {
+                    (Some(x), Some(y)) => {
+                        verified += 1;
+                        assert_eq!(x.ends, y.ends, "{file} frame {i}");
+                        for (u, v) in x
+                            .covariance
+                            .iter()
+                            .flatten()
+                            .zip(y.covariance.iter().flatten())
+                        {
+                            assert!(
+                                (u - v).abs() <= 1e-9 * v.abs().max(1e-12),
+                                "{file} frame {i}: {u} {v}"
+                            );
+                        }
+                    }
+                    (None, None) => {}
+                    other => panic!("{file} frame {i}: {other:?}"),
+                }
+            }
+        }
+    }
+    assert!(verified > 200, "{verified}");
+}

@@ -8,5 +8,5 @@ mod point_grid;
 mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
-pub use point_grid::PointGrid;
+pub use point_grid::{EveryPoint, NearestPoint, PointGrid};
 pub use pose2::{Point2, Pose2};

@@ -135,6 +135,54 @@ impl PointGrid {
     }
 }
 
+/// "The nearest point within a radius", whoever answers it.
+pub trait NearestPoint {
+    /// The nearest point to `q` within `radius`, with its squared distance,
+    /// ignoring the input points whose positions lie in `exclude`.
+    fn nearest_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> Option<(Point2, f64)>;
+}
+
+impl NearestPoint for PointGrid {
+    fn nearest_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> Option<(Point2, f64)> {
+        PointGrid::nearest_within_excluding(self, q, radius, exclude)
+    }
+}
+
+/// Every point looked at, as the plain reference implementations do.
+#[derive(Debug, Clone, Copy)]
+pub struct EveryPoint<'a>(pub &'a [Point2]);
+
+impl NearestPoint for EveryPoint<'_> {
+    fn nearest_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> Option<(Point2, f64)> {
+        let mut best: Option<(Point2, f64)> = None;
+        for (i, p) in self.0.iter().enumerate() {
+            if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
+                continue;
+            }
+            let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+            if d2 <= radius * radius && best.is_none_or(|(_, b)| d2 < b) {
+                best = Some((*p, d2));
+            }
+        }
+        best
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,6 +235,7 @@ mod tests {
                 .fold(None, |b: Option<f64>, d2| Some(b.map_or(d2, |b| b.min(d2))));
             let got = PointGrid::new(&pts, r).nearest_within(q, r).map(|x| x.1);
             prop_assert_eq!(got, expect);
+            prop_assert_eq!(EveryPoint(&pts).nearest_within_excluding(q, r, 0..0).map(|x| x.1), expect);
         }
     }
 }

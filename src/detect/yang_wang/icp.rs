@@ -8,7 +8,7 @@
 //! variance `s^2 = sum |e|^2 / (2N - 2)`.
 
 use crate::detect::Line2;
-use crate::geom::{Point2, PointGrid};
+use crate::geom::{NearestPoint, Point2};
 
 /// The outcome of registering a gap's phantoms by moving the mirror line.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,7 +56,7 @@ fn inverse(m: [[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
 pub fn register_line(
     phantoms: &[Point2],
     start: &Line2,
-    real: &PointGrid,
+    real: &dyn NearestPoint,
     exclude: std::ops::Range<usize>,
     max_distance: f64,
     iterations: usize,
@@ -122,6 +122,7 @@ pub fn register_line(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::PointGrid;
 
     /// A real wall x = 1 (y from -1 to 1, every 1 cm) seen in a mirror x = 2:
     /// its phantoms lie on x = 3.

@@ -3,12 +3,15 @@
 //! a gap, reflected across the line, must land on surfaces the laser also sees
 //! directly (III-B); then the line's covariance (III-C) and tracking (Sec. IV).
 
+mod beam_index;
 mod gaps;
 mod icp;
 mod observation;
 mod params;
+pub mod reference;
 mod restore;
 
+pub use beam_index::BeamIndex;
 pub use gaps::{Gap, find_gaps};
 pub use icp::{LineRegistration, register_line};
 pub use observation::gap_observation;
@@ -16,7 +19,7 @@ pub use params::YangWangParams;
 pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, restore};
 
 use crate::detect::{Line2, LineObservation};
-use crate::geom::{Point2, PointGrid};
+use crate::geom::{NearestPoint, Point2};
 use crate::record::Scan;
 
 /// A gap with its restoration and verdict (laser frame).
@@ -66,16 +69,32 @@ pub fn edges_on_line(scan: &Scan, gap: &Gap, line: &Line2, tolerance: f64) -> bo
 
 /// Sec. III-A to III-C on one sweep.
 pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
+    predict_with(scan, params, &|by_beam| {
+        Box::new(BeamIndex::new(scan, by_beam))
+    })
+}
+
+/// The sweep's returns indexed by beam, answering nearest-point queries.
+pub(crate) type FieldOf<'a> = dyn Fn(&[Point2]) -> Box<dyn NearestPoint + '_> + 'a;
+
+/// Sec. III-A to III-C with the nearest-point queries of `field_of`
+/// (a grid here, every point in [`reference`]).
+pub(crate) fn predict_with(
+    scan: &Scan,
+    params: &YangWangParams,
+    field_of: &FieldOf,
+) -> Vec<YangWangCandidate> {
     let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
     if gaps.is_empty() {
         return Vec::new();
     }
     // One field for the sweep, indexed by beam, so each gap can leave its own returns out.
-    let by_beam: Vec<Point2> = (0..scan.len())
-        .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
-        .collect();
-    let reach = (FIELD_REACH_SIGMAS * params.likelihood_sigma_m).max(params.icp_max_distance_m);
-    let real = PointGrid::new(&by_beam, reach);
+    let mut by_beam: Vec<Point2> = vec![[f64::NAN; 2]; scan.len()];
+    for (k, p) in scan.returns() {
+        by_beam[k] = p;
+    }
+    let field = field_of(&by_beam);
+    let real = field.as_ref();
     gaps.into_iter()
         .filter_map(|gap| {
             let line = gap_line(&gap)?;
@@ -83,10 +102,10 @@ pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
                 return None;
             }
             let restored = restore(scan, &gap, &line);
-            let l = likelihood(&restored, &real, gap.inner(), params.likelihood_sigma_m);
+            let l = likelihood(&restored, real, gap.inner(), params.likelihood_sigma_m);
             let is_mirror = !restored.is_empty() && l >= params.min_likelihood;
             let observation = if is_mirror {
-                gap_observation(scan, &gap, &line, &real, params)
+                gap_observation(scan, &gap, &line, real, params)
             } else {
                 None
             };

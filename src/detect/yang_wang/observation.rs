@@ -6,7 +6,7 @@
 use super::icp::register_line;
 use super::{Gap, YangWangParams};
 use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
-use crate::geom::PointGrid;
+use crate::geom::NearestPoint;
 use crate::record::Scan;
 
 /// The observation of a predicted mirror.
@@ -25,7 +25,7 @@ pub fn gap_observation(
     scan: &Scan,
     gap: &Gap,
     line: &Line2,
-    real: &PointGrid,
+    real: &dyn NearestPoint,
     params: &YangWangParams,
 ) -> Option<LineObservation> {
     // The laser is at the origin: the normal points away from it.
@@ -89,6 +89,7 @@ pub fn gap_observation(
 mod tests {
     use super::*;
     use crate::detect::yang_wang::{find_gaps, gap_line};
+    use crate::geom::PointGrid;
 
     #[test]
     fn a_mirror_in_a_wall_by_hand() {

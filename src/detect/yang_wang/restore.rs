@@ -6,7 +6,7 @@
 
 use super::gaps::Gap;
 use crate::detect::Line2;
-use crate::geom::{Point2, PointGrid};
+use crate::geom::{NearestPoint, Point2};
 use crate::record::Scan;
 
 /// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
@@ -42,7 +42,7 @@ pub const FIELD_REACH_SIGMAS: f64 = 4.0;
 /// with a radius of at least that reach.
 pub fn likelihood(
     points: &[(usize, Point2)],
-    real: &PointGrid,
+    real: &dyn NearestPoint,
     exclude: std::ops::Range<usize>,
     sigma: f64,
 ) -> f64 {
@@ -62,6 +62,7 @@ pub fn likelihood(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::PointGrid;
 
     #[test]
     fn restored_points_land_on_the_real_wall_by_hand() {

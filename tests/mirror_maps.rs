@@ -106,3 +106,36 @@ fn yang_wang_finds_every_mirror_and_nothing_else() {
         assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0, "{file}");
     }
 }
+
+/// The fused detector reports each glass pane as a window (head-on returns
+/// near normal incidence, see-through beams elsewhere) and nothing else as one.
+#[test]
+fn fused_reports_every_pane_as_a_window_and_nothing_else() {
+    for file in [
+        "../shared/data/independent/yw_corridor.mcap",
+        "../shared/data/independent/hidden_none.mcap",
+        "recordings/yw_corridor.mcap",
+        "recordings/lab.mcap",
+    ] {
+        let report = run(file, DetectorKind::Fused);
+        let w = report.evaluation.unwrap().windows.unwrap();
+        assert!(!w.true_windows.is_empty(), "{file}");
+        for r in &w.true_windows {
+            assert!(
+                (r.length_accuracy - 1.0).abs() <= 0.02,
+                "{file}: pane {:?}-{:?}: {r:?}",
+                r.from,
+                r.to
+            );
+        }
+        assert_eq!(w.false_windows, 0, "{file}");
+    }
+    // Scenes without glass report no windows.
+    for file in HELD
+        .iter()
+        .chain(&PILLARS)
+        .filter(|f| !f.contains("yw_corridor") && !f.contains("hidden_none") && !f.contains("lab"))
+    {
+        assert!(run(file, DetectorKind::Fused).windows.is_empty(), "{file}");
+    }
+}

@@ -6,11 +6,12 @@ use egui_plot::{Legend, Line, Plot, Points};
 use super::paint::to_color32;
 use crate::detect::Evidence;
 use crate::pipeline::{MirrorRun, ReportMirror, RunMap, surface_kind};
+use crate::track::TrackParams;
 use crate::track::uncertainty::ellipse;
 use crate::view::Color;
 
 /// Draws the history of `mirror` from `run`.
-pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun) {
+pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun, track_params: &TrackParams) {
     let deg = 180.0 / std::f64::consts::PI;
     ui.label(format!(
         "mirror #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
@@ -57,9 +58,9 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun) {
         track.count(Evidence::Intensity),
         track.count(Evidence::Gap),
         track.count(Evidence::HeadOn),
-        track.reflected_frames,
-        track.passed_frames,
-        surface_kind(track),
+        track.crossing_counts().0,
+        track.crossing_counts().1,
+        surface_kind(track, track_params),
         track.mean_nis(track.history.len())
     ));
     let sigma_a: Vec<[f64; 2]> = track

@@ -85,7 +85,7 @@ impl PlotsPanel {
                     Some((r, m))
                 });
                 match found {
-                    Some((r, m)) => super::mirror_history::ui(ui, m, &r.run),
+                    Some((r, m)) => super::mirror_history::ui(ui, m, &r.run, &r.params.track),
                     None => {
                         ui.label("click a confirmed mirror on the map to see its history");
                     }

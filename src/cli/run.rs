@@ -97,6 +97,20 @@ fn print_table(report: &RunReport) {
             "false mirrors: {}   glass reported as mirror: {}",
             e.false_mirrors, e.glass_as_mirror
         );
+        if let Some(w) = &e.windows {
+            for r in &w.true_windows {
+                println!(
+                    "  pane ({:6.2}, {:6.2})-({:6.2}, {:6.2}) found as window: {}  length acc. {:.1}%",
+                    r.from[0],
+                    r.from[1],
+                    r.to[0],
+                    r.to[1],
+                    r.detected_id.map_or("no".into(), |id| format!("#{id}")),
+                    100.0 * r.length_accuracy
+                );
+            }
+            println!("false windows: {}", w.false_windows);
+        }
     }
     let t = &report.timing_us;
     println!(

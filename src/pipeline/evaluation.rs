@@ -52,6 +52,9 @@ pub struct Evaluation {
     pub false_mirrors: usize,
     /// Detected mirrors lying on glass.
     pub glass_as_mirror: usize,
+    /// The detected windows against the panes (the fused detector).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub windows: Option<WindowEvaluation>,
 }
 
 fn line_of(s: &Segment) -> Line2 {
@@ -83,6 +86,33 @@ fn coverage(truth: &Segment, ends: [Point2; 2]) -> Option<f64> {
     let (ta, tb) = (line.along(truth.from), line.along(truth.to));
     let overlap = a.max(b).min(ta.max(tb)) - a.min(b).max(ta.min(tb));
     (overlap > 0.0).then(|| overlap / truth.length())
+}
+
+/// Detected windows against the glass panes of a world.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WindowEvaluation {
+    /// One row per true pane (length accuracy, end point, angle and offset errors).
+    pub true_windows: Vec<TrueMirrorResult>,
+    /// Detected windows with no pane under them (mirrors included).
+    pub false_windows: usize,
+}
+
+/// Evaluates `windows` against the panes of `world`: the mirror evaluation
+/// with glass as the truth and mirrors as ordinary surfaces.
+pub fn evaluate_windows(world: &World, windows: &[Detected]) -> WindowEvaluation {
+    let mut panes = world.clone();
+    for s in &mut panes.segments {
+        s.material = match s.material {
+            Material::Glass => Material::Mirror,
+            Material::Mirror => Material::Wall,
+            m => m,
+        };
+    }
+    let e = evaluate(&panes, windows);
+    WindowEvaluation {
+        true_windows: e.true_mirrors,
+        false_windows: e.false_mirrors,
+    }
 }
 
 /// Evaluates `detected` against the mirrors (and panes) of `world`.
@@ -147,6 +177,7 @@ pub fn evaluate(world: &World, detected: &[Detected]) -> Evaluation {
         true_mirrors,
         false_mirrors: detected.iter().filter(|d| !on_any(&mirrors, d)).count(),
         glass_as_mirror: detected.iter().filter(|d| on_any(&panes, d)).count(),
+        windows: None,
     }
 }
 

@@ -10,7 +10,7 @@ use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2};
 use crate::geom::{Point2, PointGrid, Pose2};
 use crate::record::{Recording, Scan};
-use crate::track::{EkfMirrorMap, MirrorTrack, ZhuMirrorMap, tally_crossings};
+use crate::track::{EkfMirrorMap, MirrorTrack, TrackParams, ZhuMirrorMap, tally_crossings};
 
 /// The map a run builds.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,14 +35,17 @@ pub enum SurfaceKind {
 
 /// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
 /// segments, verified gaps, reflected crossings) outweighing see-through
-/// crossings; a window needs head-on returns and more see-through than phantom
-/// evidence.
-pub fn surface_kind(track: &MirrorTrack) -> SurfaceKind {
-    let phantom =
-        track.count(Evidence::Intensity) + track.count(Evidence::Gap) + track.reflected_frames;
-    if phantom > track.passed_frames {
+/// crossings; a window needs head-on returns, more see-through than phantom
+/// evidence, and see-through crossings on `min_window_frames` frames.
+pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
+    let (reflected, passed) = track.crossing_counts();
+    let phantom = track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected;
+    if phantom > passed {
         SurfaceKind::Mirror
-    } else if track.count(Evidence::HeadOn) > 0 && track.passed_frames > phantom {
+    } else if track.count(Evidence::HeadOn) > 0
+        && passed > phantom
+        && passed >= params.min_window_frames
+    {
         SurfaceKind::Window
     } else {
         SurfaceKind::Unknown
@@ -74,6 +77,23 @@ pub fn run_mirrors(recording: &Recording, params: &Params) -> MirrorRun {
 /// metres (farther, the beams across it are too sparse to vote).
 const TALLY_RANGE_M: f64 = 8.0;
 
+/// How far past a head-on-only track's ends its crossings are tallied, metres.
+const HEAD_ON_MARGIN_M: f64 = 1.0;
+
+/// `ends` moved `margin` apart along their line, each way.
+fn widen(ends: [Point2; 2], margin: f64) -> [Point2; 2] {
+    let d = [ends[1][0] - ends[0][0], ends[1][1] - ends[0][1]];
+    let len = d[0].hypot(d[1]);
+    if len < 1e-9 || margin == 0.0 {
+        return ends;
+    }
+    let u = [d[0] / len * margin, d[1] / len * margin];
+    [
+        [ends[0][0] - u[0], ends[0][1] - u[1]],
+        [ends[1][0] + u[0], ends[1][1] + u[1]],
+    ]
+}
+
 /// Tallies the crossings of every live track the laser at `laser` sees.
 fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
     let inv = laser.inverse();
@@ -84,7 +104,11 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
         if t.state.line().distance([laser.x, laser.y]).signum() != t.seen_from {
             continue;
         }
-        let ends = t.ends.map(|p| inv.transform_point(p));
+        // A track seen only head on knows its surface only where the laser met it
+        // square; the beams just past that are the ones that say glass or mirror.
+        let head_on_only = t.count(Evidence::Intensity) + t.count(Evidence::Gap) == 0;
+        let margin = if head_on_only { HEAD_ON_MARGIN_M } else { 0.0 };
+        let ends = widen(t.ends, margin).map(|p| inv.transform_point(p));
         let mid = [
             (ends[0][0] + ends[1][0]) / 2.0,
             (ends[0][1] + ends[1][1]) / 2.0,
@@ -113,11 +137,8 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
         let tally = tally_crossings(scan, &line, ends, real, params.yang_wang.likelihood_sigma_m);
         // A frame votes when at least three beams cross.
         if tally.reflected + tally.passed >= 3 {
-            if tally.reflected >= tally.passed {
-                t.reflected_frames += 1;
-            } else {
-                t.passed_frames += 1;
-            }
+            let at = laser.transform_point(tally.mean_crossing);
+            t.crossing_votes.push((at, tally.reflected >= tally.passed));
         }
     }
 }

@@ -11,7 +11,9 @@ mod observations;
 mod params;
 mod report;
 
-pub use evaluation::{Detected, Evaluation, TrueMirrorResult, evaluate};
+pub use evaluation::{
+    Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
+};
 pub use frame_data::{BeamPoint, FrameData};
 pub use mirror_run::{
     MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,

@@ -3,7 +3,7 @@
 use super::Params;
 use super::detector::DetectorKind;
 use crate::detect::yang_wang::YangWangCandidate;
-use crate::detect::zhu::ZhuDetection;
+use crate::detect::zhu::{DetectionPoint, ZhuDetection, candidate_line, detection_points};
 use crate::detect::{Evidence, LineObservation};
 
 /// A Zhu detection with a segment as an observation: the candidate line
@@ -22,20 +22,17 @@ pub fn zhu_observation(d: &ZhuDetection, params: &Params) -> Option<LineObservat
     ))
 }
 
-/// A Zhu detection point without a segment (no symmetric pairs) as a
-/// head-on observation: the candidate line over the run of beams above the
-/// threshold. Only the fused detector uses it, to find windows.
+/// A head-on strong return with no segment (no symmetric pairs) as an
+/// observation: the candidate line over the run of beams above the threshold.
+/// Only the fused detector uses it, to find windows.
 pub fn head_on_observation(
-    d: &ZhuDetection,
+    detection: &DetectionPoint,
     scan: &crate::record::Scan,
     params: &Params,
 ) -> Option<LineObservation> {
-    if d.segment.is_some() {
-        return None;
-    }
-    let line = d.line;
+    let line = candidate_line(detection);
     let end = |k: usize| scan.point(k).map(|p| line.point_at(line.along(p)));
-    let ends = [end(d.detection.run.0)?, end(d.detection.run.1)?];
+    let ends = [end(detection.run.0)?, end(detection.run.1)?];
     let sa = params.track.intensity_sigma_alpha_deg.to_radians();
     let sr = params.track.intensity_sigma_rho_m;
     Some(LineObservation::new(
@@ -44,6 +41,29 @@ pub fn head_on_observation(
         [[sa * sa, 0.0], [0.0, sr * sr]],
         Evidence::HeadOn,
     ))
+}
+
+/// Head-on returns above the window threshold (glass returns strongly only
+/// near normal incidence, less than a mirror does) that no Zhu detection
+/// already covers.
+fn window_seeds(
+    scan: &crate::record::Scan,
+    zhu: &[ZhuDetection],
+    params: &Params,
+) -> Vec<DetectionPoint> {
+    let threshold = params.track.window_intensity_threshold;
+    if threshold >= params.zhu.intensity_threshold {
+        return Vec::new();
+    }
+    detection_points(scan, threshold)
+        .into_iter()
+        .filter(|w| {
+            !zhu.iter().any(|z| {
+                let (a, b) = z.detection.run;
+                w.run.0 <= b && a <= w.run.1
+            })
+        })
+        .collect()
 }
 
 /// The observations the EKF gets from one frame: Yang & Wang's verified gaps,
@@ -62,8 +82,14 @@ pub fn frame_observations(
         DetectorKind::Fused => zhu
             .iter()
             .filter_map(|d| {
-                zhu_observation(d, params).or_else(|| head_on_observation(d, scan, params))
+                zhu_observation(d, params)
+                    .or_else(|| head_on_observation(&d.detection, scan, params))
             })
+            .chain(
+                window_seeds(scan, zhu, params)
+                    .iter()
+                    .filter_map(|w| head_on_observation(w, scan, params)),
+            )
             .chain(gaps)
             .collect(),
     }

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use super::detector::DetectorKind;
-use super::evaluation::{Detected, Evaluation, evaluate};
+use super::evaluation::{Detected, Evaluation, evaluate, evaluate_windows};
 use super::mirror_run::{MirrorRun, RunMap, SurfaceKind, surface_kind};
 use super::params::Params;
 use crate::geom::Point2;
@@ -143,7 +143,7 @@ pub fn run_report(
             let fused = run.detector == DetectorKind::Fused;
             let kind = |t: &MirrorTrack| {
                 if fused {
-                    surface_kind(t)
+                    surface_kind(t, &params.track)
                 } else {
                     SurfaceKind::Mirror
                 }
@@ -171,7 +171,18 @@ pub fn run_report(
                 ends: [m.start, m.end],
             })
             .collect();
-        evaluate(w, &detected)
+        let mut e = evaluate(w, &detected);
+        if run.detector == DetectorKind::Fused {
+            let found: Vec<Detected> = windows
+                .iter()
+                .map(|m| Detected {
+                    id: m.id,
+                    ends: [m.start, m.end],
+                })
+                .collect();
+            e.windows = Some(evaluate_windows(w, &found));
+        }
+        e
     });
     RunReport {
         recording: name.to_string(),

@@ -9,12 +9,15 @@ use crate::geom::{Point2, PointGrid};
 use crate::record::Scan;
 
 /// One sweep's verdict on one tracked line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CrossingTally {
     /// Crossing beams whose reflected returns land on real surfaces.
     pub reflected: usize,
     /// Crossing beams whose reflected returns land on nothing.
     pub passed: usize,
+    /// Where the crossing beams meet the line, on average (laser frame; the
+    /// origin when none cross).
+    pub mean_crossing: Point2,
 }
 
 /// A crossing beam's return must lie this far beyond the line to count
@@ -40,20 +43,29 @@ pub fn tally_crossings(
     if lo >= hi || line.offset <= 0.0 {
         return CrossingTally::default();
     }
+    let mut sum = [0.0, 0.0];
     let crossing: Vec<(usize, Point2)> = (0..scan.len())
         .filter_map(|k| {
             let p = scan.point(k)?;
             let t = line.crossing([0.0, 0.0], p)?;
             let at = [p[0] * t, p[1] * t];
             let s = line.along(at);
-            (s > lo && s < hi && line.distance(p) > BEYOND_M).then_some((k, p))
+            let keep = s > lo && s < hi && line.distance(p) > BEYOND_M;
+            if keep {
+                sum = [sum[0] + at[0], sum[1] + at[1]];
+            }
+            keep.then_some((k, p))
         })
         .collect();
     let (Some(first), Some(last)) = (crossing.first(), crossing.last()) else {
         return CrossingTally::default();
     };
     let own = first.0..last.0 + 1;
-    let mut tally = CrossingTally::default();
+    let n = crossing.len() as f64;
+    let mut tally = CrossingTally {
+        mean_crossing: [sum[0] / n, sum[1] / n],
+        ..CrossingTally::default()
+    };
     for (_, p) in &crossing {
         match real.nearest_within_excluding(line.reflect(*p), 2.0 * sigma, own.clone()) {
             Some(_) => tally.reflected += 1,
@@ -116,5 +128,8 @@ mod tests {
         // seen wall x = 1.5 starts at y = 1.5 tan(17 deg) = 0.4586, within 2 sigma = 0.2
         // for tan a >= 0.1034, a >= 5.91 deg: beams 6..15 deg on each side reflect.
         assert_eq!((m.reflected, m.passed), (20, 11), "{m:?}");
+        // Symmetric about the x axis: the crossings average on it.
+        // (The beam angles are f32: symmetric to about 1e-7 rad.)
+        assert!((m.mean_crossing[0] - 2.0).abs() < 1e-9 && m.mean_crossing[1].abs() < 1e-5);
     }
 }

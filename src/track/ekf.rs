@@ -37,10 +37,10 @@ pub struct MirrorTrack {
     pub ends: [Point2; 2],
     /// Every observation's step, in order.
     pub history: Vec<TrackStep>,
-    /// Frames whose beams through the mirror were reflections of real surfaces.
-    pub reflected_frames: usize,
-    /// Frames whose beams passed through to surfaces that reflections do not explain.
-    pub passed_frames: usize,
+    /// Per frame whose beams crossed the line: where they crossed on average
+    /// (map frame), and whether they were reflections of real surfaces (else
+    /// they passed through to surfaces reflections do not explain).
+    pub crossing_votes: Vec<(Point2, bool)>,
     /// The side of the line the first observation was made from (the sign of
     /// the laser's distance from the line): a mirror reflects on that side.
     pub seen_from: f64,
@@ -153,8 +153,7 @@ impl MirrorTrack {
                 nis: 0.0,
                 evidence,
             }],
-            reflected_frames: 0,
-            passed_frames: 0,
+            crossing_votes: Vec::new(),
             seen_from: 1.0,
         }
     }
@@ -189,6 +188,27 @@ impl MirrorTrack {
         } else {
             tail.iter().map(|s| s.nis).sum::<f64>() / tail.len() as f64
         }
+    }
+
+    /// Frames whose crossing beams, met within the extent (5 cm of slack),
+    /// were reflections and were see-through: `(reflected, passed)`. Votes cast
+    /// past the ends (a head-on-only track is tallied a little beyond them)
+    /// count once the extent has grown over them.
+    pub fn crossing_counts(&self) -> (usize, usize) {
+        let (lo, hi) = self.extent();
+        let l = self.state.line();
+        self.crossing_votes
+            .iter()
+            .filter(|(p, _)| {
+                let s = l.along(*p);
+                s >= lo - 0.05 && s <= hi + 0.05
+            })
+            .fold(
+                (0, 0),
+                |(r, p), (_, reflected)| {
+                    if *reflected { (r + 1, p) } else { (r, p + 1) }
+                },
+            )
     }
 
     /// Length of the seen extent, metres.

@@ -147,8 +147,9 @@ impl EkfMirrorMap {
             target.state = state;
             target.history.extend(other.history.iter().copied());
             target.history.sort_by_key(|s| s.frame);
-            target.reflected_frames += other.reflected_frames;
-            target.passed_frames += other.passed_frames;
+            target
+                .crossing_votes
+                .extend(other.crossing_votes.iter().copied());
             let into = target.id;
             self.dropped.push((other, frame, DropReason::Merged(into)));
             return self.absorb_into(k, frame, params);

@@ -24,6 +24,10 @@ pub struct TrackParams {
     pub intensity_sigma_alpha_deg: f64,
     /// Zhu observations in the fused detector: offset uncertainty, metres.
     pub intensity_sigma_rho_m: f64,
+    /// The fused detector's window seeds: head-on returns above this intensity (0-255) but below Zhu's threshold (glass returns about 240 at normal incidence).
+    pub window_intensity_threshold: f32,
+    /// A window needs see-through crossings on at least this many frames (glass is seen through wherever the laser meets it obliquely; a metal face or a wall end only now and then).
+    pub min_window_frames: usize,
 }
 
 impl Default for TrackParams {
@@ -38,6 +42,8 @@ impl Default for TrackParams {
             max_mean_nis: 6.0,
             intensity_sigma_alpha_deg: 1.0,
             intensity_sigma_rho_m: 0.02,
+            window_intensity_threshold: 200.0,
+            min_window_frames: 20,
         }
     }
 }
@@ -87,6 +93,14 @@ impl TrackParams {
         check(
             self.intensity_sigma_rho_m > 0.0 && self.intensity_sigma_rho_m <= 10.0,
             "intensity_sigma_rho_m must be in (0, 10] m",
+        )?;
+        check(
+            (0.0..=255.0).contains(&self.window_intensity_threshold),
+            "window_intensity_threshold must be in 0..255",
+        )?;
+        check(
+            (1..=100_000).contains(&self.min_window_frames),
+            "min_window_frames must be in 1..100000",
         )
     }
 }

@@ -129,6 +129,14 @@ fn fused_reports_every_pane_as_a_window_and_nothing_else() {
             );
         }
         assert_eq!(w.false_windows, 0, "{file}");
+        // Where there are sonars (Yang & Wang's corridor), they echo from the pane
+        // and the mirror alike and never answer from beyond them.
+        if file.contains("yw_corridor") {
+            for m in report.mirrors.iter().chain(&report.windows) {
+                let e = m.evidence.as_ref().unwrap();
+                assert!(e.sonar_echoes > 10 && e.sonar_through == 0, "{file}: {e:?}");
+            }
+        }
     }
     // Scenes without glass report no windows.
     for file in HELD

@@ -54,12 +54,14 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun, track_param
     };
     ui.label(format!(
         "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} frames \
-         reflected, {} passed; judged {:?}; mean NIS {:.2}",
+         reflected, {} passed; sonar: {} echoes, {} through; judged {:?}; mean NIS {:.2}",
         track.count(Evidence::Intensity),
         track.count(Evidence::Gap),
         track.count(Evidence::HeadOn),
         track.crossing_counts().0,
         track.crossing_counts().1,
+        track.sonar.0,
+        track.sonar.1,
         surface_kind(track, track_params),
         track.mean_nis(track.history.len())
     ));

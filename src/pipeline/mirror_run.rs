@@ -10,7 +10,10 @@ use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2};
 use crate::geom::{Point2, PointGrid, Pose2};
 use crate::record::{Recording, Scan};
-use crate::track::{EkfMirrorMap, MirrorTrack, TrackParams, ZhuMirrorMap, tally_crossings};
+use crate::track::{
+    EkfMirrorMap, MirrorTrack, SonarVerdict, TrackParams, ZhuMirrorMap, sonar_verdict,
+    tally_crossings,
+};
 
 /// The map a run builds.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,9 +39,15 @@ pub enum SurfaceKind {
 /// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
 /// segments, verified gaps, reflected crossings) outweighing see-through
 /// crossings; a window needs head-on returns, more see-through than phantom
-/// evidence, and see-through crossings on `min_window_frames` frames.
+/// evidence, and see-through crossings on `min_window_frames` frames. Where
+/// the recording has sonar, a line the sound mostly passes is neither.
 pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
     let (reflected, passed) = track.crossing_counts();
+    // Sound that keeps passing where the line is says there is no surface.
+    let (echoes, through) = track.sonar;
+    if through >= 3 && through > echoes {
+        return SurfaceKind::Unknown;
+    }
     let phantom = track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected;
     if phantom > passed {
         SurfaceKind::Mirror
@@ -143,6 +152,32 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
     }
 }
 
+/// Tallies the sonar readings of frame `i` against every live track.
+fn tally_sonar(map: &mut EkfMirrorMap, recording: &Recording, i: usize) {
+    let frame = &recording.frames[i];
+    let Some(robot) = frame.pose else { return };
+    for reading in &frame.sonar {
+        let Some(mount) = recording
+            .sonar_mounts
+            .iter()
+            .find(|m| m.frame_id == reading.frame_id)
+        else {
+            continue;
+        };
+        if !(reading.range >= reading.min_range && reading.range < reading.max_range) {
+            continue;
+        }
+        let sonar = robot.compose(&mount.pose);
+        for t in &mut map.tracks {
+            match sonar_verdict(&sonar, reading.range as f64, t.ends) {
+                Some(SonarVerdict::Echo) => t.sonar.0 += 1,
+                Some(SonarVerdict::Through) => t.sonar.1 += 1,
+                None => {}
+            }
+        }
+    }
+}
+
 /// [`run_mirrors`] that asks `keep_going(frame)` before each frame and gives up
 /// (`None`) when it says no: a newer parameter change supersedes this run.
 pub fn run_mirrors_until(
@@ -197,6 +232,7 @@ pub fn run_mirrors_until(
             }
             if detector == DetectorKind::Fused && !tracks.tracks.is_empty() {
                 tally_tracks(&mut tracks, &f.scan, &l, params);
+                tally_sonar(&mut tracks, recording, i);
             }
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);

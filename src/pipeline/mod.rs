@@ -20,7 +20,7 @@ pub use mirror_run::{
 };
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
-pub use report::{ReportMirror, RunReport, Timing, run_report};
+pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

@@ -6,6 +6,7 @@ use super::detector::DetectorKind;
 use super::evaluation::{Detected, Evaluation, evaluate, evaluate_windows};
 use super::mirror_run::{MirrorRun, RunMap, SurfaceKind, surface_kind};
 use super::params::Params;
+use crate::detect::Evidence;
 use crate::geom::Point2;
 use crate::record::Recording;
 use crate::track::{MirrorTrack, ZhuMirrorMap};
@@ -33,6 +34,28 @@ pub struct ReportMirror {
     pub last_frame: usize,
     /// `observations / (observations + min_observations)`: 0.5 when just confirmed, towards 1 with evidence.
     pub confidence: f64,
+    /// What the EKF detectors saw of it (absent for Zhu's map).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evidence: Option<TrackEvidence>,
+}
+
+/// The evidence behind a tracked mirror or window.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrackEvidence {
+    /// Zhu segments (intensity + symmetry).
+    pub intensity: usize,
+    /// Yang & Wang verified gaps.
+    pub gap: usize,
+    /// Head-on strong returns without symmetric pairs.
+    pub head_on: usize,
+    /// Frames whose beams through it were reflections of real surfaces.
+    pub reflected_frames: usize,
+    /// Frames whose beams through it saw real surfaces behind it.
+    pub see_through_frames: usize,
+    /// Sonar readings echoing from it.
+    pub sonar_echoes: usize,
+    /// Sonar readings answering from beyond it.
+    pub sonar_through: usize,
 }
 
 /// Per-frame timing, microseconds.
@@ -106,6 +129,7 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
             first_frame: m.frames.0,
             last_frame: m.frames.1,
             confidence: m.observations as f64 / (m.observations + k) as f64,
+            evidence: None,
         })
         .collect()
 }
@@ -124,6 +148,15 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
         first_frame: first,
         last_frame: last,
         confidence: t.observations() as f64 / (t.observations() + k) as f64,
+        evidence: Some(TrackEvidence {
+            intensity: t.count(Evidence::Intensity),
+            gap: t.count(Evidence::Gap),
+            head_on: t.count(Evidence::HeadOn),
+            reflected_frames: t.crossing_counts().0,
+            see_through_frames: t.crossing_counts().1,
+            sonar_echoes: t.sonar.0,
+            sonar_through: t.sonar.1,
+        }),
     }
 }
 

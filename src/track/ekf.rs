@@ -41,6 +41,8 @@ pub struct MirrorTrack {
     /// (map frame), and whether they were reflections of real surfaces (else
     /// they passed through to surfaces reflections do not explain).
     pub crossing_votes: Vec<(Point2, bool)>,
+    /// Sonar readings whose axis met the line: echoes from it, and answers from beyond it.
+    pub sonar: (usize, usize),
     /// The side of the line the first observation was made from (the sign of
     /// the laser's distance from the line): a mirror reflects on that side.
     pub seen_from: f64,
@@ -154,6 +156,7 @@ impl MirrorTrack {
                 evidence,
             }],
             crossing_votes: Vec::new(),
+            sonar: (0, 0),
             seen_from: 1.0,
         }
     }

@@ -150,6 +150,10 @@ impl EkfMirrorMap {
             target
                 .crossing_votes
                 .extend(other.crossing_votes.iter().copied());
+            target.sonar = (
+                target.sonar.0 + other.sonar.0,
+                target.sonar.1 + other.sonar.1,
+            );
             let into = target.id;
             self.dropped.push((other, frame, DropReason::Merged(into)));
             return self.absorb_into(k, frame, params);

@@ -6,6 +6,7 @@ pub mod ekf_map;
 pub mod line_fit;
 pub mod map_frame;
 pub mod params;
+pub mod sonar_echo;
 pub mod uncertainty;
 pub mod zhu_map;
 
@@ -15,4 +16,5 @@ pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};
 pub use line_fit::{LineFit, fit_line};
 pub use map_frame::{MapLine, to_map};
 pub use params::TrackParams;
+pub use sonar_echo::{SonarVerdict, sonar_verdict};
 pub use zhu_map::{MapMirror, MergeOutcome, ZhuMirrorMap};

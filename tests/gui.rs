@@ -456,3 +456,52 @@ fn the_intensity_plot_names_the_beams_above_the_threshold() {
     h.get_by_label_contains("fused: 1 confirmed mirror(s)");
     h.get_by_label("length accuracy");
 }
+
+#[test]
+fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let mut h = harness();
+    open(
+        &mut h,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/yw_corridor.mcap"),
+    );
+    wait_while(&mut h, |v| v.params.is_running());
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let list = h.state().map.last_list.clone();
+    let layer = list
+        .layer(LayerKind::MirrorMap)
+        .expect("the mirror map layer");
+    let segments: Vec<_> = layer
+        .shapes
+        .iter()
+        .filter_map(|s| match s {
+            Shape::Segments {
+                segments, colors, ..
+            } => Some(segments.iter().zip(colors)),
+            _ => None,
+        })
+        .flatten()
+        .collect();
+    // The pane (9-15 m on y = 0) as a window, the mirror (4-5 m) as a mirror.
+    let on = |c: Color, x0: f32, x1: f32| {
+        segments.iter().any(|([a, b], col)| {
+            **col == c
+                && (a[0].min(b[0]) - x0).abs() < 0.05
+                && (a[0].max(b[0]) - x1).abs() < 0.05
+                && a[1].abs() < 0.05
+        })
+    };
+    assert!(on(Color::WINDOW_MAP, 9.0, 15.0), "{segments:?}");
+    assert!(on(Color::MIRROR_MAP, 4.0, 5.0), "{segments:?}");
+    // The mirror's 2-sigma band is drawn as a closed outline around it.
+    assert!(
+        layer
+            .shapes
+            .iter()
+            .any(|s| matches!(s, Shape::Polyline { points, .. } if points.len() > 10)),
+        "no band"
+    );
+    h.get_by_label("confirmed window (fused detector)");
+}

@@ -84,6 +84,18 @@ impl ParamsPanel {
         })
     }
 
+    /// Confirmed windows of the last run already seen by `frame` (map frame).
+    pub fn windows_known_by(&self, frame: usize) -> Vec<[crate::geom::Point2; 2]> {
+        self.last_run.as_ref().map_or_else(Vec::new, |r| {
+            r.report
+                .windows
+                .iter()
+                .filter(|m| m.first_frame <= frame)
+                .map(|m| [m.start, m.end])
+                .collect()
+        })
+    }
+
     /// The 2-sigma bands of [`ParamsPanel::mirrors_known_by`], in the same order.
     pub fn bands_known_by(&self, frame: usize) -> Vec<Vec<crate::geom::Point2>> {
         use crate::track::{MapLine, uncertainty::band_outline};

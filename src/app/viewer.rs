@@ -254,10 +254,12 @@ impl Viewer {
                 let replay = self.simulate.replay.clone();
                 let mirrors = self.params.mirrors_known_by(frame);
                 let bands = self.params.bands_known_by(frame);
+                let windows = self.params.windows_known_by(frame);
                 let extras = FrameExtras {
                     simulated: replay.as_ref().and_then(|r| r.scan(frame)),
                     mirrors: &mirrors,
                     bands: &bands,
+                    windows: &windows,
                 };
                 self.map.ui(ui, &p, frame, &self.layers, extras);
                 if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {

@@ -43,6 +43,8 @@ impl Color {
     pub const YW_REJECTED: Color = Color::rgb(230, 60, 60);
     /// A confirmed mirror of the mirror map.
     pub const MIRROR_MAP: Color = Color::rgb(255, 255, 255);
+    /// A confirmed window (fused detector).
+    pub const WINDOW_MAP: Color = Color::rgb(120, 255, 255);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

@@ -19,6 +19,8 @@ pub struct FrameExtras<'a> {
     pub mirrors: &'a [[Point2; 2]],
     /// Their 2-sigma bands (closed outlines, map frame; see `track::uncertainty`).
     pub bands: &'a [Vec<Point2>],
+    /// Confirmed windows of the run known by this frame (map frame).
+    pub windows: &'a [[Point2; 2]],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -215,7 +217,12 @@ pub fn build_frame_view(
             .iter()
             .map(|[a, b]| [[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]])
             .collect();
-        let colors = vec![super::Color::MIRROR_MAP; segments.len()];
+        let mut colors = vec![super::Color::MIRROR_MAP; segments.len()];
+        let mut segments = segments;
+        for [a, b] in extras.windows {
+            segments.push([[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]]);
+            colors.push(super::Color::WINDOW_MAP);
+        }
         let mut shapes: Vec<super::Shape> = extras
             .bands
             .iter()

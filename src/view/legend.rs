@@ -107,7 +107,11 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
     if layers.shows(LayerKind::MirrorMap) {
         legend.entries.push(LegendEntry {
             color: Color::MIRROR_MAP,
-            label: "confirmed mirror (mirror map)".into(),
+            label: "confirmed mirror (mirror map), 2-sigma band".into(),
+        });
+        legend.entries.push(LegendEntry {
+            color: Color::WINDOW_MAP,
+            label: "confirmed window (fused detector)".into(),
         });
     }
     if simulated && layers.shows(LayerKind::Simulated) {

@@ -49,5 +49,26 @@ pub fn ui(ui: &mut egui::Ui, report: &RunReport) {
                 ui.label(opt(r.offset_error_m, "m"));
                 ui.end_row();
             }
+            if let Some(w) = &e.windows {
+                for r in &w.true_windows {
+                    ui.label(format!(
+                        "pane ({:.2}, {:.2})-({:.2}, {:.2})",
+                        r.from[0], r.from[1], r.to[0], r.to[1]
+                    ));
+                    ui.label(
+                        r.detected_id
+                            .map_or("-".into(), |id| format!("window #{id}")),
+                    );
+                    ui.label(format!("{:.1}%", 100.0 * r.length_accuracy));
+                    ui.label(format!("{:.1}%", 100.0 * r.coverage));
+                    ui.label(opt(r.endpoint_error_m, "m"));
+                    ui.label(opt(r.angle_error_deg, "deg"));
+                    ui.label(opt(r.offset_error_m, "m"));
+                    ui.end_row();
+                }
+            }
         });
+    if let Some(w) = &e.windows {
+        ui.label(format!("false windows {}", w.false_windows));
+    }
 }

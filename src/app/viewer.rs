@@ -177,6 +177,8 @@ impl Viewer {
         });
         if let Some(pipeline) = &loaded {
             let len = pipeline.len();
+            // A frame set from outside (or kept from a longer recording) stays in range.
+            self.timeline.frame = self.timeline.frame.min(len.saturating_sub(1));
             self.timeline.handle_keys(&ctx, len);
             let dt = ctx.input(|i| i.stable_dt) as f64;
             self.timeline.advance(dt, &self.times);

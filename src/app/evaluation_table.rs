@@ -1,6 +1,25 @@
 //! The evaluation against the truth, like the papers' tables.
 
-use crate::pipeline::RunReport;
+use crate::pipeline::{RunReport, TrueMirrorResult};
+
+/// One row: the true segment (named with `what`), what found it, the errors.
+fn row(ui: &mut egui::Ui, what: &str, found_as: &str, r: &TrueMirrorResult) {
+    let opt = |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
+    ui.label(format!(
+        "{what}({:.2}, {:.2})-({:.2}, {:.2})",
+        r.from[0], r.from[1], r.to[0], r.to[1]
+    ));
+    ui.label(
+        r.detected_id
+            .map_or("-".into(), |id| format!("{found_as}{id}")),
+    );
+    ui.label(format!("{:.1}%", 100.0 * r.length_accuracy));
+    ui.label(format!("{:.1}%", 100.0 * r.coverage));
+    ui.label(opt(r.endpoint_error_m, "m"));
+    ui.label(opt(r.angle_error_deg, "deg"));
+    ui.label(opt(r.offset_error_m, "m"));
+    ui.end_row();
+}
 
 /// Draws the table (a note when the recording has no world).
 pub fn ui(ui: &mut egui::Ui, report: &RunReport) {
@@ -20,7 +39,6 @@ pub fn ui(ui: &mut egui::Ui, report: &RunReport) {
         t.detect_mean,
         t.detect_p99
     ));
-    let opt = |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
     egui::Grid::new("evaluation_table")
         .striped(true)
         .show(ui, |ui| {
@@ -37,34 +55,11 @@ pub fn ui(ui: &mut egui::Ui, report: &RunReport) {
             }
             ui.end_row();
             for r in &e.true_mirrors {
-                ui.label(format!(
-                    "({:.2}, {:.2})-({:.2}, {:.2})",
-                    r.from[0], r.from[1], r.to[0], r.to[1]
-                ));
-                ui.label(r.detected_id.map_or("-".into(), |id| format!("#{id}")));
-                ui.label(format!("{:.1}%", 100.0 * r.length_accuracy));
-                ui.label(format!("{:.1}%", 100.0 * r.coverage));
-                ui.label(opt(r.endpoint_error_m, "m"));
-                ui.label(opt(r.angle_error_deg, "deg"));
-                ui.label(opt(r.offset_error_m, "m"));
-                ui.end_row();
+                row(ui, "", "#", r);
             }
             if let Some(w) = &e.windows {
                 for r in &w.true_windows {
-                    ui.label(format!(
-                        "pane ({:.2}, {:.2})-({:.2}, {:.2})",
-                        r.from[0], r.from[1], r.to[0], r.to[1]
-                    ));
-                    ui.label(
-                        r.detected_id
-                            .map_or("-".into(), |id| format!("window #{id}")),
-                    );
-                    ui.label(format!("{:.1}%", 100.0 * r.length_accuracy));
-                    ui.label(format!("{:.1}%", 100.0 * r.coverage));
-                    ui.label(opt(r.endpoint_error_m, "m"));
-                    ui.label(opt(r.angle_error_deg, "deg"));
-                    ui.label(opt(r.offset_error_m, "m"));
-                    ui.end_row();
+                    row(ui, "pane ", "window #", r);
                 }
             }
         });

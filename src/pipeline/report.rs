@@ -196,24 +196,19 @@ pub fn run_report(
             )
         }
     };
-    let evaluation = recording.world.as_ref().map(|w| {
-        let detected: Vec<Detected> = mirrors
+    let as_detected = |found: &[ReportMirror]| -> Vec<Detected> {
+        found
             .iter()
             .map(|m| Detected {
                 id: m.id,
                 ends: [m.start, m.end],
             })
-            .collect();
-        let mut e = evaluate(w, &detected);
+            .collect()
+    };
+    let evaluation = recording.world.as_ref().map(|w| {
+        let mut e = evaluate(w, &as_detected(&mirrors));
         if run.detector == DetectorKind::Fused {
-            let found: Vec<Detected> = windows
-                .iter()
-                .map(|m| Detected {
-                    id: m.id,
-                    ends: [m.start, m.end],
-                })
-                .collect();
-            e.windows = Some(evaluate_windows(w, &found));
+            e.windows = Some(evaluate_windows(w, &as_detected(&windows)));
         }
         e
     });

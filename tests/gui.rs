@@ -505,3 +505,45 @@ fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
     );
     h.get_by_label("confirmed window (fused detector)");
 }
+
+#[test]
+fn parameters_save_and_load_as_the_run_commands_params_file() {
+    use egui::accesskit::Role;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.toml");
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_role_and_label(Role::Slider, "intensity threshold")
+        .set_value_accesskit(240.0);
+    h.run();
+    h.state_mut().params.file_text = file.display().to_string();
+    h.get_by_label("Save params").scroll_to_me();
+    h.get_by_label("Save params").click();
+    h.run();
+    // The file is what `mirrorscope run --params` reads.
+    let saved = mirrorscope::io::read_params_file(&file).unwrap();
+    assert_eq!(saved.zhu.intensity_threshold, 240.0);
+    h.get_by_label_contains("saved ");
+    // Reset, then load it back: the slider's value returns and the recording reruns.
+    h.get_by_label("Reset to the papers' values").click();
+    h.run();
+    assert_eq!(h.state().params.params.zhu.intensity_threshold, 250.0);
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("Load params").click();
+    h.run();
+    assert_eq!(h.state().params.params.zhu.intensity_threshold, 240.0);
+    wait_while(&mut h, |v| v.params.is_running());
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.params.zhu.intensity_threshold, 240.0);
+    // A bad file names itself and the field, and changes nothing.
+    std::fs::write(&file, "[zhu]\nintensity_threshold = 300.0\n").unwrap();
+    h.get_by_label("Load params").click();
+    h.run();
+    assert_eq!(h.state().params.params.zhu.intensity_threshold, 240.0);
+    let status = h.state().params.file_status.clone().unwrap();
+    assert!(
+        status.contains("p.toml") && status.contains("intensity_threshold"),
+        "{status}"
+    );
+}

@@ -25,6 +25,10 @@ pub struct ParamsPanel {
     pub params: Params,
     /// The last finished whole-recording run.
     pub last_run: Option<Arc<RecordingRun>>,
+    /// The parameter file field (save / load).
+    pub file_text: String,
+    /// What the last save or load did (or why it failed).
+    pub file_status: Option<String>,
     generation: Arc<AtomicU64>,
     progress: Arc<AtomicUsize>,
     pending: Option<(u64, usize, Receiver<RecordingRun>)>,
@@ -35,6 +39,8 @@ impl Default for ParamsPanel {
         Self {
             params: Params::default(),
             last_run: None,
+            file_text: "params.toml".into(),
+            file_status: None,
             generation: Arc::new(AtomicU64::new(0)),
             progress: Arc::new(AtomicUsize::new(0)),
             pending: None,
@@ -115,6 +121,63 @@ impl ParamsPanel {
                 })
                 .collect()
         })
+    }
+
+    /// Saves the parameters to `path` (the `--params` file of `mirrorscope
+    /// run`), atomically; the status line says where, or why not.
+    pub fn save(&mut self, path: &std::path::Path) {
+        self.file_status = Some(match crate::io::write_params_file(&self.params, path) {
+            Ok(()) => format!("saved {}", path.display()),
+            Err(e) => e.to_string(),
+        });
+    }
+
+    /// Loads the parameters from `path`; true when they changed. A bad file
+    /// leaves them as they were and says why.
+    pub fn load(&mut self, path: &std::path::Path) -> bool {
+        match crate::io::read_params_file(path) {
+            Ok(p) => {
+                let changed = p != self.params;
+                self.params = p;
+                self.file_status = Some(format!("loaded {}", path.display()));
+                changed
+            }
+            Err(e) => {
+                self.file_status = Some(e.to_string());
+                false
+            }
+        }
+    }
+
+    fn file_ui(&mut self, ui: &mut egui::Ui) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::TextEdit::singleline(&mut self.file_text)
+                    .desired_width(120.0)
+                    .hint_text("params.toml"),
+            )
+            .on_hover_text("The parameter file (TOML): what `mirrorscope run --params` reads");
+            if ui.button("Save params").clicked() {
+                let path = std::path::PathBuf::from(self.file_text.trim());
+                self.save(&path);
+            }
+            if ui.button("Load params").clicked() {
+                let path = std::path::PathBuf::from(self.file_text.trim());
+                changed = self.load(&path);
+            }
+            if ui.button("...").on_hover_text("Choose the file").clicked()
+                && let Some(p) = rfd::FileDialog::new()
+                    .add_filter("parameters", &["toml"])
+                    .pick_file()
+            {
+                self.file_text = p.display().to_string();
+            }
+        });
+        if let Some(s) = &self.file_status {
+            ui.label(s.as_str());
+        }
+        changed
     }
 
     /// Whether a whole-recording run is in flight.
@@ -316,6 +379,7 @@ impl ParamsPanel {
             "min observations",
             "Merged segments before a mirror is confirmed and reported. Default 3.",
         );
+        changed |= self.file_ui(ui);
         if ui
             .button("Reset to the papers' values")
             .on_hover_text("Every parameter back to its default")

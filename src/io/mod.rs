@@ -158,6 +158,11 @@ pub fn write_json_file(value: &impl serde::Serialize, path: &Path) -> Result<(),
     atomic::write_atomic(path, &text)
 }
 
+/// Writes a parameter file (TOML), atomically.
+pub fn write_params_file(params: &crate::pipeline::Params, path: &Path) -> Result<(), IoError> {
+    atomic::write_atomic(path, params.to_toml_string().as_bytes())
+}
+
 /// Loads a parameter file (TOML).
 pub fn read_params_file(path: &Path) -> Result<crate::pipeline::Params, IoError> {
     let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;

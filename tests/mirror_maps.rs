@@ -147,3 +147,62 @@ fn fused_reports_every_pane_as_a_window_and_nothing_else() {
         assert!(run(file, DetectorKind::Fused).windows.is_empty(), "{file}");
     }
 }
+
+/// Sweeps no reader would let through unchecked still never panic a detector:
+/// empty, one beam, all NaN or infinite, saturated intensities on no returns,
+/// mismatched intensities, a missing pose, a sonar with NaN range.
+#[test]
+fn degenerate_sweeps_give_no_mirrors_and_no_panic() {
+    use mirrorscope::geom::Pose2;
+    use mirrorscope::record::{Frame, Recording, Scan, SonarReading};
+    let scan = |ranges: Vec<f32>, intensities: Vec<f32>| Scan {
+        angle_min: -1.0,
+        angle_increment: 0.01,
+        range_min: 0.1,
+        range_max: 10.0,
+        ranges,
+        intensities,
+        ..Default::default()
+    };
+    let sweeps = [
+        scan(vec![], vec![]),
+        scan(vec![2.0], vec![255.0]),
+        scan(vec![f32::NAN; 200], vec![255.0; 200]),
+        scan(vec![f32::INFINITY; 200], vec![]),
+        scan(
+            (0..200)
+                .map(|i| if i % 2 == 0 { f32::NAN } else { 3.0 })
+                .collect(),
+            vec![255.0; 200],
+        ),
+        scan(vec![1.0; 200], vec![255.0; 3]),
+        scan(vec![1e30; 200], vec![255.0; 200]),
+    ];
+    let mut rec = Recording::default();
+    for (i, s) in sweeps.into_iter().enumerate() {
+        rec.frames.push(Frame {
+            stamp_ns: i as i64,
+            scan: s,
+            pose: (i != 3).then(|| Pose2::new(0.0, 0.0, 0.0)),
+            sonar: vec![SonarReading {
+                topic: "/sonar/0".into(),
+                frame_id: "sonar_0".into(),
+                stamp_ns: i as i64,
+                field_of_view: 0.4,
+                min_range: 0.1,
+                max_range: 5.0,
+                range: f32::NAN,
+            }],
+        });
+    }
+    for detector in DetectorKind::ALL {
+        let params = Params {
+            detector,
+            ..Params::default()
+        };
+        let run = run_mirrors(&rec, &params);
+        let report = run_report("degenerate", &rec, &run, &params);
+        assert!(report.mirrors.is_empty(), "{}", detector.name());
+        assert_eq!(run.detect_us.len(), rec.len());
+    }
+}

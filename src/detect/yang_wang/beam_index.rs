@@ -7,7 +7,7 @@
 //! surfaces a restored point lands on, after a few beams. No structure is
 //! built; the sweep's order is the index.
 
-use crate::geom::{NearestPoint, Point2};
+use crate::geom::{EveryPoint, NearestPoint, Point2};
 use crate::record::Scan;
 
 /// A sweep's returns by beam (NaN where a beam did not return).
@@ -45,6 +45,11 @@ impl NearestPoint for BeamIndex<'_> {
         // Beam slots around one turn; a partial sweep leaves slots n.. empty, a
         // sweep of more than a turn puts several beams in one slot.
         let turn = ((tau / inc).round() as i64).max(1);
+        // A sweep covering a small part of the turn (or a degenerate increment)
+        // would walk mostly empty slots: looking at its few beams is cheaper.
+        if turn > 4 * n {
+            return EveryPoint(self.points).nearest_within_excluding(q, radius, exclude);
+        }
         // q's bearing as a fractional slot, in [0, turn).
         let turns = (q[1].atan2(q[0]) - self.angle_min).rem_euclid(tau) / tau;
         let at = if self.increment > 0.0 {
@@ -101,8 +106,21 @@ impl NearestPoint for BeamIndex<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::EveryPoint;
     use proptest::prelude::*;
+
+    #[test]
+    fn a_sweep_with_a_vanishing_increment_is_answered_at_once() {
+        let scan = Scan {
+            angle_increment: 1e-12,
+            range_min: 0.1,
+            range_max: 10.0,
+            ranges: vec![1.0, 2.0],
+            ..Default::default()
+        };
+        let pts: Vec<Point2> = (0..2).map(|k| scan.point(k).unwrap()).collect();
+        let got = BeamIndex::new(&scan, &pts).nearest_within_excluding([0.0, 0.0], 5.0, 0..0);
+        assert_eq!(got.map(|x| x.0), Some([1.0, 0.0]));
+    }
 
     proptest! {
         /// Finds what looking at every return finds, on full and partial sweeps

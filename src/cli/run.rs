@@ -50,8 +50,10 @@ pub struct RunArgs {
 
 fn print_table(report: &RunReport) {
     println!(
-        "{} mirror(s) confirmed over {} frames",
+        "{}: {} mirror(s) and {} window(s) confirmed over {} frames",
+        report.detector,
         report.mirrors.len(),
+        report.windows.len(),
         report.frames
     );
     for (what, m) in report

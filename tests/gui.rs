@@ -519,6 +519,7 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
     h.run();
     h.state_mut().params.file_text = file.display().to_string();
     h.get_by_label("Save params").scroll_to_me();
+    h.run();
     h.get_by_label("Save params").click();
     h.run();
     // The file is what `mirrorscope run --params` reads.
@@ -546,4 +547,36 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
         status.contains("p.toml") && status.contains("intensity_threshold"),
         "{status}"
     );
+}
+
+#[test]
+fn the_window_threshold_slider_decides_whether_the_pane_is_found() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(
+        &mut h,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/yw_corridor.mcap"),
+    );
+    wait_while(&mut h, |v| v.loader.is_some() || v.params.is_running());
+    assert_eq!(
+        h.state()
+            .params
+            .last_run
+            .clone()
+            .unwrap()
+            .report
+            .windows
+            .len(),
+        1
+    );
+    // At Zhu's own threshold no beam seeds a window: the pane goes unreported.
+    let slider = h.get_by_role_and_label(Role::Slider, "window threshold");
+    slider.scroll_to_me();
+    slider.set_value_accesskit(250.0);
+    h.run();
+    wait_while(&mut h, |v| v.params.is_running());
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.params.track.window_intensity_threshold, 250.0);
+    assert!(run.report.windows.is_empty());
+    assert_eq!(run.report.mirrors.len(), 1, "the mirror stays");
 }

@@ -341,6 +341,27 @@ impl ParamsPanel {
             "sigma_rho (m)",
             "Offset uncertainty of a gap line besides its registration (Sec. III-C). Paper: 0.2 m.",
         );
+        changed |= slider(
+            ui,
+            &mut y.edge_collinearity_m,
+            0.005..=1.0,
+            "edge collinearity (m)",
+            "Not in the paper: the returns past each edge must lie this close to the edge line. Default 0.05 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.icp_max_distance_m,
+            0.02..=2.0,
+            "ICP match distance (m)",
+            "Restored points match real returns within this in the registration (Eq. 9). Default 0.3 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.icp_iterations,
+            1..=30,
+            "ICP iterations",
+            "Gauss-Newton steps of the registration. Default 10.",
+        );
         let t = &mut self.params.track;
         ui.label("EKF tracker");
         changed |= slider(
@@ -370,6 +391,56 @@ impl ParamsPanel {
             0.5..=50.0,
             "max mean NIS",
             "Tracks whose mean normalised innovation exceeds this diverge and are dropped (Fig. 7). Default 6.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.nis_window,
+            1..=100,
+            "NIS window",
+            "Updates over which the mean normalised innovation is taken. Default 10.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.pose_sigma_xy_m,
+            0.0..=0.5,
+            "pose sigma xy (m)",
+            "Laser position uncertainty carried into the map frame (Eq. 10-11). Default 0.02 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.pose_sigma_theta_deg,
+            0.0..=10.0,
+            "pose sigma theta (deg)",
+            "Laser heading uncertainty carried into the map frame (Eq. 10-11). Default 0.5 deg.",
+        );
+        ui.label("Fused detector");
+        changed |= slider(
+            ui,
+            &mut t.intensity_sigma_alpha_deg,
+            0.05..=10.0,
+            "intensity sigma_alpha (deg)",
+            "Angle uncertainty of a Zhu segment as an EKF observation. Default 1 deg.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.intensity_sigma_rho_m,
+            0.001..=0.5,
+            "intensity sigma_rho (m)",
+            "Offset uncertainty of a Zhu segment as an EKF observation. Default 0.02 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.window_intensity_threshold,
+            0.0..=255.0,
+            "window threshold",
+            "Head-on returns above this (below Zhu's threshold) seed window tracks. Default 200.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.min_window_frames,
+            1..=200,
+            "min window frames",
+            "Frames of see-through crossings before a track is judged a window. Default 20.",
         );
         ui.label("Mirror map");
         changed |= slider(

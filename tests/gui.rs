@@ -19,15 +19,18 @@ fn shared(rel: &str) -> PathBuf {
 fn harness() -> Harness<'static, Viewer> {
     Harness::builder()
         .with_size((1100.0, 700.0))
+        // A background run that finishes asks for repaints: a few more steps settle it.
+        .with_max_steps(16)
         .wgpu_setup(headless_wgpu_setup())
         .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new())
 }
 
-/// Opens `path` through the background loader and waits for it.
+/// Opens `path` through the background loader and waits for it and for the
+/// whole-recording run it starts.
 fn open(h: &mut Harness<'static, Viewer>, path: &Path) {
     let ctx = h.ctx.clone();
     h.state_mut().open(path.to_path_buf(), &ctx);
-    wait_while(h, Viewer::is_loading);
+    wait_while(h, |v| v.is_loading() || v.params.is_running());
 }
 
 /// Steps the harness while `busy` holds (background work), at most two minutes.

@@ -5,7 +5,7 @@
 //! the mirror segment; then it is placed in the map (Eq. 9-12).
 
 mod cluster;
-pub mod cluster_walk;
+mod cluster_walk;
 mod detection_points;
 mod intersections;
 mod params;

@@ -14,4 +14,5 @@ pub mod pipeline;
 pub mod record;
 pub mod sim;
 pub mod track;
+pub mod validate;
 pub mod view;

@@ -4,14 +4,12 @@
 use egui_plot::{Legend, Line, Plot, Points};
 
 use super::paint::to_color32;
-use crate::detect::Evidence;
-use crate::pipeline::{MirrorRun, ReportMirror, RunMap, surface_kind};
-use crate::track::TrackParams;
+use crate::pipeline::{MirrorRun, ReportMirror, RunMap, SurfaceKind};
 use crate::track::uncertainty::ellipse;
 use crate::view::Color;
 
-/// Draws the history of `mirror` from `run`.
-pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun, track_params: &TrackParams) {
+/// Draws the history of `mirror` from `run`; `judged` is what the report made of it (a mirror, or a window).
+pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &MirrorRun) {
     let deg = 180.0 / std::f64::consts::PI;
     ui.label(format!(
         "mirror #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
@@ -27,13 +25,12 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun, track_param
         mirror.alpha * deg,
         mirror.rho
     ));
-    let c = mirror.covariance;
-    let cov = nalgebra::Matrix2::new(c[0][0], c[0][1], c[1][0], c[1][1]);
+    let cov = mirror.line().covariance;
     let to_plot = |p: [f64; 2]| [p[0] * deg, p[1]];
     let final_ellipse: Vec<[f64; 2]> = ellipse([mirror.alpha, mirror.rho], &cov, 2.0, 64)
         .into_iter()
         .chain(std::iter::once([
-            mirror.alpha + 2.0 * c[0][0].sqrt(),
+            mirror.alpha + 2.0 * mirror.covariance[0][0].sqrt(),
             mirror.rho,
         ]))
         .map(to_plot)
@@ -52,19 +49,21 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, run: &MirrorRun, track_param
             });
         return;
     };
-    ui.label(format!(
-        "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} frames \
-         reflected, {} passed; sonar: {} echoes, {} through; judged {:?}; mean NIS {:.2}",
-        track.count(Evidence::Intensity),
-        track.count(Evidence::Gap),
-        track.count(Evidence::HeadOn),
-        track.crossing_counts().0,
-        track.crossing_counts().1,
-        track.sonar.0,
-        track.sonar.1,
-        surface_kind(track, track_params),
-        track.mean_nis(track.history.len())
-    ));
+    if let Some(e) = &mirror.evidence {
+        ui.label(format!(
+            "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} \
+             frames reflected, {} passed; sonar: {} echoes, {} through; judged {judged:?}; \
+             mean NIS {:.2}",
+            e.intensity,
+            e.gap,
+            e.head_on,
+            e.reflected_frames,
+            e.see_through_frames,
+            e.sonar_echoes,
+            e.sonar_through,
+            track.mean_nis(track.history.len())
+        ));
+    }
     let sigma_a: Vec<[f64; 2]> = track
         .history
         .iter()

@@ -6,8 +6,12 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
-use crate::pipeline::{DetectorKind, MirrorRun, Params, RunReport, run_mirrors_until, run_report};
+use crate::geom::Point2;
+use crate::pipeline::{
+    DetectorKind, MirrorRun, Params, ReportMirror, RunReport, run_mirrors_until, run_report,
+};
 use crate::record::Recording;
+use crate::track::uncertainty::band_outline;
 
 /// A finished whole-recording run.
 pub struct RecordingRun {
@@ -70,57 +74,43 @@ fn slider<T: egui::emath::Numeric>(
 }
 
 impl ParamsPanel {
+    /// The confirmed mirrors (or windows, with `windows`) of the last run
+    /// already seen by `frame`.
+    fn known(&self, frame: usize, windows: bool) -> impl Iterator<Item = &ReportMirror> {
+        self.last_run
+            .iter()
+            .flat_map(move |r| {
+                if windows {
+                    &r.report.windows
+                } else {
+                    &r.report.mirrors
+                }
+            })
+            .filter(move |m| m.first_frame <= frame)
+    }
+
     /// Confirmed mirrors of the last run already seen by `frame` (map frame).
-    pub fn mirrors_known_by(&self, frame: usize) -> Vec<[crate::geom::Point2; 2]> {
-        self.known_mirrors(frame)
-            .into_iter()
-            .map(|(_, e)| e)
-            .collect()
+    pub fn mirrors_known_by(&self, frame: usize) -> Vec<[Point2; 2]> {
+        self.known(frame, false).map(|m| [m.start, m.end]).collect()
     }
 
     /// [`ParamsPanel::mirrors_known_by`] with the mirrors' ids.
-    pub fn known_mirrors(&self, frame: usize) -> Vec<(usize, [crate::geom::Point2; 2])> {
-        self.last_run.as_ref().map_or_else(Vec::new, |r| {
-            r.report
-                .mirrors
-                .iter()
-                .filter(|m| m.first_frame <= frame)
-                .map(|m| (m.id, [m.start, m.end]))
-                .collect()
-        })
+    pub fn known_mirrors(&self, frame: usize) -> Vec<(usize, [Point2; 2])> {
+        self.known(frame, false)
+            .map(|m| (m.id, [m.start, m.end]))
+            .collect()
     }
 
     /// Confirmed windows of the last run already seen by `frame` (map frame).
-    pub fn windows_known_by(&self, frame: usize) -> Vec<[crate::geom::Point2; 2]> {
-        self.last_run.as_ref().map_or_else(Vec::new, |r| {
-            r.report
-                .windows
-                .iter()
-                .filter(|m| m.first_frame <= frame)
-                .map(|m| [m.start, m.end])
-                .collect()
-        })
+    pub fn windows_known_by(&self, frame: usize) -> Vec<[Point2; 2]> {
+        self.known(frame, true).map(|m| [m.start, m.end]).collect()
     }
 
     /// The 2-sigma bands of [`ParamsPanel::mirrors_known_by`], in the same order.
-    pub fn bands_known_by(&self, frame: usize) -> Vec<Vec<crate::geom::Point2>> {
-        use crate::track::{MapLine, uncertainty::band_outline};
-        self.last_run.as_ref().map_or_else(Vec::new, |r| {
-            r.report
-                .mirrors
-                .iter()
-                .filter(|m| m.first_frame <= frame)
-                .map(|m| {
-                    let c = m.covariance;
-                    let line = MapLine {
-                        alpha: m.alpha,
-                        rho: m.rho,
-                        covariance: nalgebra::Matrix2::new(c[0][0], c[0][1], c[1][0], c[1][1]),
-                    };
-                    band_outline(&line, [m.start, m.end], 2.0, 16)
-                })
-                .collect()
-        })
+    pub fn bands_known_by(&self, frame: usize) -> Vec<Vec<Point2>> {
+        self.known(frame, false)
+            .map(|m| band_outline(&m.line(), [m.start, m.end], 2.0, 16))
+            .collect()
     }
 
     /// Saves the parameters to `path` (the `--params` file of `mirrorscope

@@ -76,16 +76,11 @@ impl PlotsPanel {
             PlotTab::Mirror => {
                 let found = run.and_then(|r| {
                     let id = self.selected_mirror?;
-                    let m = r
-                        .report
-                        .mirrors
-                        .iter()
-                        .chain(&r.report.windows)
-                        .find(|m| m.id == id)?;
-                    Some((r, m))
+                    let (m, judged) = r.report.find(id)?;
+                    Some((r, m, judged))
                 });
                 match found {
-                    Some((r, m)) => super::mirror_history::ui(ui, m, &r.run, &r.params.track),
+                    Some((r, m, judged)) => super::mirror_history::ui(ui, m, judged, &r.run),
                     None => {
                         ui.label("click a confirmed mirror on the map to see its history");
                     }

@@ -21,6 +21,27 @@ impl Line2 {
         }
     }
 
+    /// The line through `a` and `b` (`None` when they coincide), its normal the
+    /// direction `a -> b` turned a quarter counter-clockwise.
+    pub fn through_points(a: Point2, b: Point2) -> Option<Line2> {
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let len = d[0].hypot(d[1]);
+        (len >= 1e-9).then(|| Line2::through(a, [-d[1] / len, d[0] / len]))
+    }
+
+    /// The same line with its normal pointing away from the origin (the laser,
+    /// in the laser frame), so that the offset is not negative.
+    pub fn facing_away_from_origin(self) -> Line2 {
+        if self.offset < 0.0 {
+            Line2 {
+                normal: [-self.normal[0], -self.normal[1]],
+                offset: -self.offset,
+            }
+        } else {
+            self
+        }
+    }
+
     /// Unit tangent: the normal turned a quarter counter-clockwise.
     pub fn tangent(&self) -> [f64; 2] {
         [-self.normal[1], self.normal[0]]
@@ -81,5 +102,12 @@ mod tests {
         assert_eq!(l.point_at(4.0), [2.0, 4.0]);
         assert_eq!(l.crossing([0.0, 0.0], [4.0, 2.0]), Some(0.5));
         assert_eq!(l.crossing([0.0, 0.0], [1.0, 2.0]), None);
+        // Through (2, 1) then (2, -1): the direction (0, -1) turned counter-clockwise is (1, 0).
+        let t = Line2::through_points([2.0, 1.0], [2.0, -1.0]).unwrap();
+        assert_eq!((t.normal, t.offset), ([1.0, 0.0], 2.0));
+        let back = Line2::through_points([2.0, -1.0], [2.0, 1.0]).unwrap();
+        assert_eq!((back.normal, back.offset), ([-1.0, 0.0], -2.0));
+        assert_eq!(back.facing_away_from_origin(), t);
+        assert_eq!(Line2::through_points([1.0, 1.0], [1.0, 1.0]), None);
     }
 }

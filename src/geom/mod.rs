@@ -4,9 +4,9 @@
 //! trackers) build their own math on nalgebra where the literature does.
 
 mod angle;
-mod point_grid;
+mod nearest;
 mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
-pub use point_grid::{EveryPoint, NearestPoint, PointGrid};
+pub use nearest::{EveryPoint, NearestPoint};
 pub use pose2::{Point2, Pose2};

@@ -5,10 +5,10 @@ use std::time::Instant;
 use super::detector::DetectorKind;
 use super::observations::frame_observations;
 use super::params::Params;
-use crate::detect::yang_wang::{FIELD_REACH_SIGMAS, predict};
+use crate::detect::yang_wang::predict;
 use crate::detect::zhu::detect_segments;
-use crate::detect::{Evidence, Line2};
-use crate::geom::{Point2, PointGrid, Pose2};
+use crate::detect::{BeamIndex, Evidence, Line2};
+use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
     EkfMirrorMap, MirrorTrack, SonarVerdict, TrackParams, ZhuMirrorMap, sonar_verdict,
@@ -106,7 +106,7 @@ fn widen(ends: [Point2; 2], margin: f64) -> [Point2; 2] {
 /// Tallies the crossings of every live track the laser at `laser` sees.
 fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
     let inv = laser.inverse();
-    let mut grid: Option<PointGrid> = None;
+    let mut by_beam: Option<Vec<Point2>> = None;
     for t in &mut map.tracks {
         // Only from the side it was seen from: from behind, a pillar's far face
         // is hidden by its near ones, and its beams say nothing about it.
@@ -125,25 +125,22 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
         if mid[0].hypot(mid[1]) > TALLY_RANGE_M {
             continue;
         }
-        let d = [ends[1][0] - ends[0][0], ends[1][1] - ends[0][1]];
-        let len = d[0].hypot(d[1]);
-        if len < 0.15 {
+        if (ends[1][0] - ends[0][0]).hypot(ends[1][1] - ends[0][1]) < 0.15 {
             continue;
         }
-        let mut line = Line2::through(ends[0], [-d[1] / len, d[0] / len]);
-        if line.offset < 0.0 {
-            line = Line2::through(ends[0], [d[1] / len, -d[0] / len]);
-        }
-        let real = grid.get_or_insert_with(|| {
-            let pts: Vec<Point2> = (0..scan.len())
-                .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
-                .collect();
-            PointGrid::new(
-                &pts,
-                FIELD_REACH_SIGMAS * params.yang_wang.likelihood_sigma_m,
-            )
-        });
-        let tally = tally_crossings(scan, &line, ends, real, params.yang_wang.likelihood_sigma_m);
+        let Some(line) = Line2::through_points(ends[0], ends[1]) else {
+            continue;
+        };
+        let line = line.facing_away_from_origin();
+        let points = by_beam.get_or_insert_with(|| scan.points_by_beam());
+        let real = BeamIndex::new(scan, points);
+        let tally = tally_crossings(
+            points,
+            &line,
+            ends,
+            &real,
+            params.yang_wang.likelihood_sigma_m,
+        );
         // A frame votes when at least three beams cross.
         if tally.reflected + tally.passed >= 3 {
             let at = laser.transform_point(tally.mean_crossing);

@@ -9,7 +9,7 @@ use super::params::Params;
 use crate::detect::Evidence;
 use crate::geom::Point2;
 use crate::record::Recording;
-use crate::track::{MirrorTrack, ZhuMirrorMap};
+use crate::track::{MapLine, MirrorTrack, ZhuMirrorMap};
 
 /// One confirmed mirror.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -92,6 +92,28 @@ pub struct RunReport {
     pub evaluation: Option<Evaluation>,
 }
 
+impl ReportMirror {
+    /// Its line with the (alpha, rho) covariance, as the tracker holds it.
+    pub fn line(&self) -> MapLine {
+        let c = self.covariance;
+        MapLine {
+            alpha: self.alpha,
+            rho: self.rho,
+            covariance: nalgebra::Matrix2::new(c[0][0], c[0][1], c[1][0], c[1][1]),
+        }
+    }
+}
+
+impl RunReport {
+    /// The confirmed mirror or window with id `id`, and which it is.
+    pub fn find(&self, id: usize) -> Option<(&ReportMirror, SurfaceKind)> {
+        let of = |list: &[ReportMirror]| list.iter().position(|m| m.id == id);
+        of(&self.mirrors)
+            .map(|k| (&self.mirrors[k], SurfaceKind::Mirror))
+            .or_else(|| of(&self.windows).map(|k| (&self.windows[k], SurfaceKind::Window)))
+    }
+}
+
 fn timing(detect: &[f64], frame: &[f64]) -> Timing {
     let mean = |v: &[f64]| {
         if v.is_empty() {
@@ -137,6 +159,7 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
 fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
     let c = t.state.covariance;
     let (first, last) = t.frames();
+    let crossings = t.crossing_counts();
     ReportMirror {
         id: t.id,
         start: t.ends[0],
@@ -152,8 +175,8 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
             intensity: t.count(Evidence::Intensity),
             gap: t.count(Evidence::Gap),
             head_on: t.count(Evidence::HeadOn),
-            reflected_frames: t.crossing_counts().0,
-            see_through_frames: t.crossing_counts().1,
+            reflected_frames: crossings.0,
+            see_through_frames: crossings.1,
             sonar_echoes: t.sonar.0,
             sonar_through: t.sonar.1,
         }),
@@ -181,19 +204,15 @@ pub fn run_report(
                     SurfaceKind::Mirror
                 }
             };
-            let confirmed: Vec<&MirrorTrack> = map.confirmed(k).collect();
-            (
-                confirmed
-                    .iter()
-                    .filter(|t| kind(t) == SurfaceKind::Mirror)
-                    .map(|t| track_mirror(t, k))
-                    .collect(),
-                confirmed
-                    .iter()
-                    .filter(|t| kind(t) == SurfaceKind::Window)
-                    .map(|t| track_mirror(t, k))
-                    .collect(),
-            )
+            let (mut mirrors, mut windows) = (Vec::new(), Vec::new());
+            for t in map.confirmed(k) {
+                match kind(t) {
+                    SurfaceKind::Mirror => mirrors.push(track_mirror(t, k)),
+                    SurfaceKind::Window => windows.push(track_mirror(t, k)),
+                    SurfaceKind::Unknown => {}
+                }
+            }
+            (mirrors, windows)
         }
     };
     let as_detected = |found: &[ReportMirror]| -> Vec<Detected> {

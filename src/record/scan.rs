@@ -119,6 +119,16 @@ impl Scan {
         })
     }
 
+    /// Every beam's end point by beam index, NaN where a beam did not return
+    /// (what the nearest-return searches index).
+    pub fn points_by_beam(&self) -> Vec<Point2> {
+        let mut by_beam = vec![[f64::NAN; 2]; self.len()];
+        for (k, p) in self.returns() {
+            by_beam[k] = p;
+        }
+        by_beam
+    }
+
     /// The returned beams with their end points (as [`Scan::point`] gives them).
     pub fn returns(&self) -> Vec<(usize, Point2)> {
         let dirs = self.directions();

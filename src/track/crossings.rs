@@ -5,8 +5,7 @@
 //! pane, and its reflection lands on nothing).
 
 use crate::detect::Line2;
-use crate::geom::{Point2, PointGrid};
-use crate::record::Scan;
+use crate::geom::{NearestPoint, Point2};
 
 /// One sweep's verdict on one tracked line.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -27,15 +26,16 @@ const BEYOND_M: f64 = 0.1;
 /// (the frame, the wall beside the mirror), metres.
 const END_MARGIN_M: f64 = 0.05;
 
-/// Tallies the beams of `scan` that cross `line` between `ends` (laser frame),
-/// scoring each reflected return against `real` (the scan's returns by beam):
+/// Tallies the beams of a sweep (`points`: its end points by beam, NaN without
+/// a return; see `Scan::points_by_beam`) that cross `line` between `ends`
+/// (laser frame), scoring each reflected return against `real` (the same returns):
 /// reflected when its nearest real return (outside the crossing beams) lies
 /// within `2 sigma`, where the likelihood field scores above exp(-2).
 pub fn tally_crossings(
-    scan: &Scan,
+    points: &[Point2],
     line: &Line2,
     ends: [Point2; 2],
-    real: &PointGrid,
+    real: &dyn NearestPoint,
     sigma: f64,
 ) -> CrossingTally {
     let (a, b) = (line.along(ends[0]), line.along(ends[1]));
@@ -44,9 +44,13 @@ pub fn tally_crossings(
         return CrossingTally::default();
     }
     let mut sum = [0.0, 0.0];
-    let crossing: Vec<(usize, Point2)> = (0..scan.len())
-        .filter_map(|k| {
-            let p = scan.point(k)?;
+    let crossing: Vec<(usize, Point2)> = points
+        .iter()
+        .enumerate()
+        .filter_map(|(k, &p)| {
+            if p[0].is_nan() {
+                return None;
+            }
             let t = line.crossing([0.0, 0.0], p)?;
             let at = [p[0] * t, p[1] * t];
             let s = line.along(at);
@@ -78,6 +82,8 @@ pub fn tally_crossings(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::detect::BeamIndex;
+    use crate::record::Scan;
 
     /// Beams from -30 to 30 deg, one per degree, with ranges `range(angle)`.
     fn scan_of(range: impl Fn(f64) -> f64) -> Scan {
@@ -92,13 +98,6 @@ mod tests {
         }
     }
 
-    fn grid(scan: &Scan) -> PointGrid {
-        let pts: Vec<Point2> = (0..scan.len())
-            .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
-            .collect();
-        PointGrid::new(&pts, 0.5)
-    }
-
     #[test]
     fn beams_through_glass_pass_and_beams_off_a_mirror_reflect() {
         let line = Line2::through([2.0, 0.0], [1.0, 0.0]);
@@ -107,7 +106,8 @@ mod tests {
         // wall x = 4 behind; the others see the wall x = 2 beside the pane. Reflected
         // to x = 0, the far returns land on nothing.
         let glass = scan_of(|a| if (2.0 * a.tan()).abs() < 0.6 { 4.0 } else { 2.0 } / a.cos());
-        let t = tally_crossings(&glass, &line, ends, &grid(&glass), 0.1);
+        let points = glass.points_by_beam();
+        let t = tally_crossings(&points, &line, ends, &BeamIndex::new(&glass, &points), 0.1);
         assert_eq!(t.reflected, 0);
         // 2 tan(a) within 0.55 of 0 (the 5 cm margins): |a| <= 15 deg, 31 beams.
         assert_eq!(t.passed, 31);
@@ -123,7 +123,8 @@ mod tests {
                 real_wall / a.cos()
             }
         });
-        let m = tally_crossings(&mirror, &line, ends, &grid(&mirror), 0.1);
+        let points = mirror.points_by_beam();
+        let m = tally_crossings(&points, &line, ends, &BeamIndex::new(&mirror, &points), 0.1);
         // Beam a's phantom (2.5, 2.5 tan a) reflects to (1.5, 2.5 tan a); the directly
         // seen wall x = 1.5 starts at y = 1.5 tan(17 deg) = 0.4586, within 2 sigma = 0.2
         // for tan a >= 0.1034, a >= 5.91 deg: beams 6..15 deg on each side reflect.

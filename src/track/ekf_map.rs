@@ -194,12 +194,25 @@ impl EkfMirrorMap {
         ends: [Point2; 2],
         min_observations: usize,
     ) -> Option<usize> {
+        self.hidden_by(laser, ends, min_observations, None)
+    }
+
+    /// [`EkfMirrorMap::behind_confirmed`] leaving out the track `except` (a
+    /// track does not hide itself).
+    fn hidden_by(
+        &self,
+        laser: &Pose2,
+        ends: [Point2; 2],
+        min_observations: usize,
+        except: Option<usize>,
+    ) -> Option<usize> {
         let o = [laser.x, laser.y];
         let mid = [
             (ends[0][0] + ends[1][0]) / 2.0,
             (ends[0][1] + ends[1][1]) / 2.0,
         ];
         self.confirmed(min_observations)
+            .filter(|t| Some(t.id) != except)
             .find(|t| {
                 let l = t.state.line();
                 let Some(f) = l.crossing(o, mid) else {
@@ -225,23 +238,13 @@ impl EkfMirrorMap {
     ) {
         let mut hidden = Vec::new();
         for t in &self.tracks {
-            let others = EkfMirrorMap {
-                tracks: self
-                    .tracks
-                    .iter()
-                    .filter(|o| o.id != t.id)
-                    .cloned()
-                    .collect(),
-                dropped: Vec::new(),
-                next_id: 0,
-            };
             let mut by: Option<usize> = None;
             let through = t
                 .history
                 .iter()
                 .filter(|s| {
                     let hit = laser_at(s.frame)
-                        .and_then(|l| others.behind_confirmed(&l, t.ends, min_observations));
+                        .and_then(|l| self.hidden_by(&l, t.ends, min_observations, Some(t.id)));
                     by = by.or(hit);
                     hit.is_some()
                 })

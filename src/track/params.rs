@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::validate::require;
+
 /// Parameters of the EKF mirror tracker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -51,13 +53,7 @@ impl Default for TrackParams {
 impl TrackParams {
     /// Checks every field; the message names the field and its valid range.
     pub fn validate(&self) -> Result<(), String> {
-        let check = |ok: bool, what: &str| {
-            if ok {
-                Ok(())
-            } else {
-                Err(format!("track.{what}"))
-            }
-        };
+        let check = |ok: bool, what: &str| require(ok, "track", what);
         check(
             self.gate_chi2 > 0.0 && self.gate_chi2 <= 1000.0,
             "gate_chi2 must be in (0, 1000]",

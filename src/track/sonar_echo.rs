@@ -30,12 +30,7 @@ pub fn sonar_verdict(sonar: &Pose2, range: f64, ends: [Point2; 2]) -> Option<Son
     }
     let o = [sonar.x, sonar.y];
     let dir = [sonar.yaw.cos(), sonar.yaw.sin()];
-    let d = [ends[1][0] - ends[0][0], ends[1][1] - ends[0][1]];
-    let len = d[0].hypot(d[1]);
-    if len < 1e-9 {
-        return None;
-    }
-    let line = Line2::through(ends[0], [-d[1] / len, d[0] / len]);
+    let line = Line2::through_points(ends[0], ends[1])?;
     let nd = line.normal[0] * dir[0] + line.normal[1] * dir[1];
     if nd.abs() < 1e-6 {
         return None;

@@ -122,7 +122,7 @@ pub fn register_line(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::PointGrid;
+    use crate::geom::EveryPoint;
 
     /// A real wall x = 1 (y from -1 to 1, every 1 cm) seen in a mirror x = 2:
     /// its phantoms lie on x = 3.
@@ -135,7 +135,7 @@ mod tests {
     #[test]
     fn a_misplaced_mirror_line_is_moved_onto_the_true_one() {
         let (wall, phantoms) = wall_and_phantoms();
-        let grid = PointGrid::new(&wall, 0.5);
+        let grid = EveryPoint(&wall);
         // Start 0.1 m too near: restored points land at x = 0.8, 0.2 m off the wall.
         let start = Line2::through([1.9, 0.0], [1.0, 0.0]);
         let r = register_line(&phantoms, &start, &grid, 0..0, 0.5, 10).unwrap();
@@ -156,7 +156,7 @@ mod tests {
         // d p / d rho = (2, 0).
         let phantoms = [[3.0, -1.0], [3.0, 0.0], [3.0, 1.0]];
         let real = [[1.01, -1.0], [1.0, 0.0], [0.99, 1.0]];
-        let grid = PointGrid::new(&real, 0.5);
+        let grid = EveryPoint(&real);
         let start = Line2::through([2.0, 0.0], [1.0, 0.0]);
         let r = register_line(&phantoms, &start, &grid, 0..0, 0.5, 1).unwrap();
         // H = sum J^T J: H_aa = sum 4 (y^2 + 1) = 4 (2 + 3) = 20, H_ar = sum -4 y = 0,
@@ -178,7 +178,7 @@ mod tests {
 
     #[test]
     fn too_few_matches_give_no_registration() {
-        let grid = PointGrid::new(&[[1.0, 0.0]], 0.5);
+        let grid = EveryPoint(&[[1.0, 0.0]]);
         let start = Line2::through([2.0, 0.0], [1.0, 0.0]);
         assert!(register_line(&[[3.0, 0.0], [9.0, 9.0]], &start, &grid, 0..0, 0.5, 5).is_none());
     }

@@ -3,7 +3,6 @@
 //! a gap, reflected across the line, must land on surfaces the laser also sees
 //! directly (III-B); then the line's covariance (III-C) and tracking (Sec. IV).
 
-mod beam_index;
 mod gaps;
 mod icp;
 mod observation;
@@ -11,14 +10,13 @@ mod params;
 pub mod reference;
 mod restore;
 
-pub use beam_index::BeamIndex;
 pub use gaps::{Gap, find_gaps};
 pub use icp::{LineRegistration, register_line};
 pub use observation::gap_observation;
 pub use params::YangWangParams;
 pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, restore};
 
-use crate::detect::{Line2, LineObservation};
+use crate::detect::{BeamIndex, Line2, LineObservation};
 use crate::geom::{NearestPoint, Point2};
 use crate::record::Scan;
 
@@ -89,10 +87,7 @@ pub(crate) fn predict_with(
         return Vec::new();
     }
     // One field for the sweep, indexed by beam, so each gap can leave its own returns out.
-    let mut by_beam: Vec<Point2> = vec![[f64::NAN; 2]; scan.len()];
-    for (k, p) in scan.returns() {
-        by_beam[k] = p;
-    }
+    let by_beam = scan.points_by_beam();
     let field = field_of(&by_beam);
     let real = field.as_ref();
     gaps.into_iter()

@@ -89,7 +89,7 @@ pub fn gap_observation(
 mod tests {
     use super::*;
     use crate::detect::yang_wang::{find_gaps, gap_line};
-    use crate::geom::PointGrid;
+    use crate::geom::EveryPoint;
 
     #[test]
     fn a_mirror_in_a_wall_by_hand() {
@@ -127,11 +127,11 @@ mod tests {
             .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
             .collect();
         let p = YangWangParams::default();
-        let alone = PointGrid::new(&pts, 0.4);
+        let alone = EveryPoint(&pts);
         assert!(gap_observation(&scan, &gaps[0], &line, &alone, &p).is_none());
         // Add the real wall x = -2 (as if seen, every 1 cm) behind the scan's beams.
         pts.extend((-200..=200).map(|i| [-2.0, i as f64 * 0.01]));
-        let grid = PointGrid::new(&pts, 0.4);
+        let grid = EveryPoint(&pts);
         let o = gap_observation(&scan, &gaps[0], &line, &grid, &p).unwrap();
         assert!(o.alpha.abs() < 1e-6 && (o.rho - 2.0).abs() < 1e-6, "{o:?}");
         // The extent is where the -14 and 14 deg beams meet x = 2, and the tracker

@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::validate::require;
+
 /// Parameters of the gap + symmetry detector (Yang & Wang 2008, Sec. III).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -45,13 +47,7 @@ impl Default for YangWangParams {
 impl YangWangParams {
     /// Checks every field; the message names the field and its valid range.
     pub fn validate(&self) -> Result<(), String> {
-        let check = |ok: bool, what: &str| {
-            if ok {
-                Ok(())
-            } else {
-                Err(format!("yang_wang.{what}"))
-            }
-        };
+        let check = |ok: bool, what: &str| require(ok, "yang_wang", what);
         check(
             self.gap_jump_m > 0.0 && self.gap_jump_m < 20.0,
             "gap_jump_m must be in (0, 20) m",

@@ -11,17 +11,8 @@ use crate::record::Scan;
 
 /// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
 pub fn gap_line(gap: &Gap) -> Option<Line2> {
-    let d = [gap.p_j[0] - gap.p_i[0], gap.p_j[1] - gap.p_i[1]];
-    let len = d[0].hypot(d[1]);
-    if len < 1e-9 {
-        return None;
-    }
-    let mut n = [-d[1] / len, d[0] / len];
     // The laser (origin) must be on the negative side.
-    if n[0] * gap.p_i[0] + n[1] * gap.p_i[1] < 0.0 {
-        n = [-n[0], -n[1]];
-    }
-    Some(Line2::through(gap.p_i, n))
+    Line2::through_points(gap.p_i, gap.p_j).map(Line2::facing_away_from_origin)
 }
 
 /// The gap's returns mirrored across its line (Eq. 6-7), with their beams.
@@ -62,7 +53,7 @@ pub fn likelihood(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::PointGrid;
+    use crate::geom::EveryPoint;
 
     #[test]
     fn restored_points_land_on_the_real_wall_by_hand() {
@@ -80,7 +71,7 @@ mod tests {
         assert_eq!(line.reflect([3.0, 0.2]), [1.0, 0.2]);
         // Restored points right on real points score 1; 0.1 m off (one sigma) score exp(-1/2).
         let restored = [(1, [1.0, 0.2]), (2, [1.0, 0.3])];
-        let real = PointGrid::new(&[[1.0, 0.2], [1.1, 0.3], [1.0, 0.3]], 0.4);
+        let real = EveryPoint(&[[1.0, 0.2], [1.1, 0.3], [1.0, 0.3]]);
         // Without the third point (excluded, as a gap's own returns are).
         let l = likelihood(&restored, &real, 2..3, 0.1);
         assert!((l - (1.0 + (-0.5f64).exp()) / 2.0).abs() < 1e-12, "{l}");

@@ -27,14 +27,15 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
     ));
     let cov = mirror.line().covariance;
     let to_plot = |p: [f64; 2]| [p[0] * deg, p[1]];
-    let final_ellipse: Vec<[f64; 2]> = ellipse([mirror.alpha, mirror.rho], &cov, 2.0, 64)
+    let mut final_ellipse: Vec<[f64; 2]> = ellipse([mirror.alpha, mirror.rho], &cov, 2.0, 64)
         .into_iter()
-        .chain(std::iter::once([
-            mirror.alpha + 2.0 * mirror.covariance[0][0].sqrt(),
-            mirror.rho,
-        ]))
         .map(to_plot)
         .collect();
+    // Closed by its own first point (on the major axis, not on the alpha axis
+    // unless alpha and rho are uncorrelated).
+    if let Some(&first) = final_ellipse.first() {
+        final_ellipse.push(first);
+    }
     let track = match &run.map {
         RunMap::Tracks(map) => map.find(mirror.id),
         RunMap::Zhu(_) => None,

@@ -42,13 +42,14 @@ fn run(file: &str, detector: DetectorKind) -> RunReport {
     report
 }
 
-/// Holds the thresholds on `file`: every true mirror within `tolerance` of its length, nothing false.
-fn hold(file: &str, detector: DetectorKind, tolerance: f64) {
+/// Holds the thresholds on `file`: every true mirror at least 98% of its length
+/// (the bound) and at most `over` longer, nothing false.
+fn hold(file: &str, detector: DetectorKind, over: f64) {
     let report = run(file, detector);
     let e = report.evaluation.unwrap();
     for r in &e.true_mirrors {
         assert!(
-            (r.length_accuracy - 1.0).abs() <= tolerance,
+            r.length_accuracy >= 0.98 && r.length_accuracy <= 1.0 + over,
             "{file} {}: mirror {:?}-{:?}: {r:?}",
             detector.name(),
             r.from,
@@ -82,13 +83,10 @@ const MISCALIBRATED: &str = "../shared/data/independent/hidden_mount_yaw.mcap";
 
 #[test]
 fn fused_finds_every_mirror_and_nothing_else() {
-    for file in HELD {
-        hold(file, DetectorKind::Fused, 0.04);
-    }
-    // On the pillars every face is found and nothing else, one face 8% long
-    // (box4: its ends reach the box's corner pieces) and one 5% short (zhu_box).
-    for file in PILLARS {
-        hold(file, DetectorKind::Fused, 0.09);
+    // Over: Eq. 12 keeps the farthest ends ever seen, so the noise of the
+    // farthest one shows (1.2 cm on zhu_classroom's 30 cm mirror: 104%).
+    for file in HELD.iter().chain(&PILLARS) {
+        hold(file, DetectorKind::Fused, 0.05);
     }
     let r = run(MISCALIBRATED, DetectorKind::Fused);
     assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
@@ -99,12 +97,24 @@ fn yang_wang_finds_every_mirror_and_nothing_else() {
     for file in HELD {
         hold(file, DetectorKind::YangWang, 0.05);
     }
-    // A pillar's faces leave no gap bounded by the surface a mirror sits in:
-    // Yang & Wang's prediction does not apply (reported, not held).
-    for file in PILLARS.into_iter().chain([MISCALIBRATED]) {
-        let r = run(file, DetectorKind::YangWang);
-        assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0, "{file}");
+    // The pillars: the faces beside the box's corner pieces (horizontal, 5 cm
+    // of wall on their line at each end) are holes in a surface, and found; the
+    // side faces have no surface on their line beside them, so no gap is
+    // bounded there and Yang & Wang's prediction does not apply. Nothing false
+    // either way: the back of a face, 40 cm behind, is another mirror, not
+    // this one seen again (a mirror reflects on one side only).
+    for file in PILLARS {
+        let e = run(file, DetectorKind::YangWang).evaluation.unwrap();
+        for r in e.true_mirrors.iter().filter(|r| r.from[1] == r.to[1]) {
+            assert!(
+                r.length_accuracy >= 0.98 && r.length_accuracy <= 1.05,
+                "{file}: {r:?}"
+            );
+        }
+        assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0), "{file}");
     }
+    let r = run(MISCALIBRATED, DetectorKind::YangWang);
+    assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
 }
 
 /// The fused detector reports each glass pane as a window (head-on returns

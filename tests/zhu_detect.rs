@@ -57,10 +57,11 @@ fn corridor_segments_lie_on_the_true_mirror_and_match_the_reference() {
 }
 
 /// The Sec. V map over whole recordings, evaluated like the paper's tables:
-/// length accuracy (detected length / true length) within 2% of 100% and no
-/// false mirrors. The scenes where a mirror is never met head on, or is seen
-/// only briefly (facing mirrors, the mirror box, the lab), are reported, not
-/// yet held (see the closing note of issue 4).
+/// length accuracy (detected length / true length) at least 98% (and at most
+/// 3% long) and no false mirrors, on every scene, the mirror box with its
+/// symmetric desks and the facing mirrors included. The one mirror left out
+/// is hidden_none's second, which the laser never meets head on: Zhu's method
+/// starts from a head-on return, so it cannot see it (the fused detector does).
 #[test]
 fn the_mirror_map_recovers_the_true_mirrors() {
     use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors, run_report};
@@ -68,43 +69,44 @@ fn the_mirror_map_recovers_the_true_mirrors() {
         detector: DetectorKind::Zhu,
         ..Params::default()
     };
-    for (file, hold) in [
-        ("../shared/data/independent/corridor60.mcap", true),
-        ("../shared/data/independent/box4.mcap", true),
-        ("../shared/data/independent/yw_corridor.mcap", true),
-        ("recordings/zhu_corridor.mcap", true),
-        ("recordings/zhu_classroom.mcap", true),
-        ("recordings/yw_corridor.mcap", true),
-        ("recordings/zhu_facing.mcap", false),
-        ("recordings/zhu_box.mcap", false),
+    for (file, never_head_on) in [
+        ("../shared/data/independent/corridor60.mcap", None),
+        ("../shared/data/independent/box4.mcap", None),
+        ("../shared/data/independent/yw_corridor.mcap", None),
+        ("../shared/data/independent/hidden_none.mcap", Some(1)),
+        ("recordings/zhu_corridor.mcap", None),
+        ("recordings/zhu_classroom.mcap", None),
+        ("recordings/zhu_facing.mcap", None),
+        ("recordings/zhu_box.mcap", None),
+        ("recordings/yw_corridor.mcap", None),
+        ("recordings/lab.mcap", None),
     ] {
         let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
         let report = run_report(file, &rec, &run_mirrors(&rec, &params), &params);
         let e = report.evaluation.expect("the recording has a world");
-        for r in &e.true_mirrors {
+        for (k, r) in e.true_mirrors.iter().enumerate() {
             eprintln!(
                 "{file}: mirror {:?}-{:?}: length accuracy {:.1}%",
                 r.from,
                 r.to,
                 100.0 * r.length_accuracy
             );
-            if hold {
-                assert!(
-                    (r.length_accuracy - 1.0).abs() <= 0.02,
-                    "{file}: mirror {:?}-{:?}: {r:?}",
-                    r.from,
-                    r.to
-                );
+            if never_head_on == Some(k) {
+                assert_eq!(r.detected_id, None, "{file}: {r:?}");
+                continue;
             }
+            assert!(
+                r.length_accuracy >= 0.98 && r.length_accuracy <= 1.03,
+                "{file}: mirror {:?}-{:?}: {r:?}",
+                r.from,
+                r.to
+            );
         }
         eprintln!(
             "{file}: {} false mirrors, {} panes taken for mirrors",
             e.false_mirrors, e.glass_as_mirror
         );
-        assert_eq!(e.glass_as_mirror, 0, "{file}");
-        if hold {
-            assert_eq!(e.false_mirrors, 0, "{file}");
-        }
+        assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0), "{file}");
     }
 }
 

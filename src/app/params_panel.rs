@@ -287,6 +287,13 @@ impl ParamsPanel {
             "eps_angle (deg)",
             "Same line when the directions differ by less (Eq. 13-16). Paper: 2 deg.",
         );
+        changed |= ui
+            .checkbox(&mut z.fit_segment_directions, "merge by segment directions")
+            .on_hover_text(
+                "Not in the paper: refit merged mirrors from their segments' directions \
+                 (off: Eq. 17's least squares over the end points, which range noise tilts).",
+            )
+            .changed();
         let y = &mut self.params.yang_wang;
         ui.label("Yang & Wang 2008");
         changed |= slider(
@@ -337,6 +344,13 @@ impl ParamsPanel {
             0.005..=1.0,
             "edge collinearity (m)",
             "Not in the paper: the returns past each edge must lie this close to the edge line. Default 0.05 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.edge_sigma_m,
+            0.0..=0.1,
+            "edge sigma (m)",
+            "Not in the paper: noise of each gap edge point; narrow gaps give uncertain lines. 0 = paper. Default 0.02 m.",
         );
         changed |= slider(
             ui,

@@ -176,8 +176,13 @@ mod tests {
                 match (f, one) {
                     (Some(f), Some(o)) => {
                         let near = if f.distance < o.distance { f } else { &o };
+                        // The BVH picks its segment in f32: a grazing hit's distance is off
+                        // by about 1e-5 / cos(incidence) there (cross products of 8 m
+                        // coordinates over the sine of the grazing angle), so where two
+                        // segments cross at a grazing beam it may keep the farther one.
+                        let f32_slack = 2e-5 / near.incidence.cos().abs().max(1e-9);
                         prop_assert!(
-                            (f.distance - o.distance).abs() < 1e-4 || edge_case(&tracer, near, [ox, oy], a),
+                            (f.distance - o.distance).abs() < 1e-4 + f32_slack || edge_case(&tracer, near, [ox, oy], a),
                             "beam {i}: fan {} bvh {}", f.distance, o.distance
                         )
                     }

@@ -161,6 +161,32 @@ impl MirrorTrack {
         }
     }
 
+    /// Whether a reflection (symmetric pairs or a verified gap) ever saw it:
+    /// then it is a mirror's face, seen only from [`MirrorTrack::seen_from`].
+    pub fn reflects(&self) -> bool {
+        self.history
+            .iter()
+            .any(|s| matches!(s.evidence, Evidence::Intensity | Evidence::Gap))
+    }
+
+    /// The side of the track's line `p` lies on (the sign of its distance).
+    pub fn side_of(&self, p: Point2) -> f64 {
+        self.state.line().distance(p).signum()
+    }
+
+    /// Whether `other` was seen from the same side of the line as `self`
+    /// (its side written against `self`'s normal).
+    pub fn same_face(&self, other: &MirrorTrack) -> bool {
+        let turned =
+            shortest_arc(self.state.alpha, other.state.alpha).abs() > std::f64::consts::FRAC_PI_2;
+        let side = if turned {
+            -other.seen_from
+        } else {
+            other.seen_from
+        };
+        side == self.seen_from
+    }
+
     /// Observations so far.
     pub fn observations(&self) -> usize {
         self.history.len()
@@ -240,15 +266,27 @@ impl MirrorTrack {
         let observed = align(&self.state, z);
         let (state, nis) = update(&self.state, &observed);
         // The crossings stay between the gap's edges (a beam by an edge may have
-        // met the line beside the mirror).
+        // met the line beside the mirror). Of the crossing and the observed end,
+        // the one less far out is kept: both are the same beam met by a line
+        // with some offset error, which a grazing beam turns into a large shift
+        // along it, and Eq. 12's farthest pair would keep the worst shift.
         let ends = match end_beams {
             Some(b) => {
                 let l = state.line();
                 let (a, c) = (l.along(b.edges[0]), l.along(b.edges[1]));
                 let (lo, hi) = (a.min(c), a.max(c));
+                let mid = 0.5 * (l.along(ends[0]) + l.along(ends[1]));
                 let crossed = b.bearings.map(|d| beam_crossing(&b.laser, d, &state));
                 [0, 1].map(|k| match crossed[k] {
-                    Some(p) => l.point_at(l.along(p).clamp(lo, hi)),
+                    Some(p) => {
+                        let (cross, seen) = (l.along(p).clamp(lo, hi), l.along(ends[k]));
+                        let inner = if (cross - mid).abs() < (seen - mid).abs() {
+                            cross
+                        } else {
+                            seen
+                        };
+                        l.point_at(inner)
+                    }
                     None => ends[k],
                 })
             }

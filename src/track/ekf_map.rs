@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, Vector3};
 use super::ekf::{EndBeams, MirrorTrack, align, innovation, mahalanobis2, update};
 use super::map_frame::{MapLine, to_map};
 use super::params::TrackParams;
-use crate::detect::LineObservation;
+use crate::detect::{Evidence, LineObservation};
 use crate::geom::{Point2, Pose2};
 
 /// What became of an observation.
@@ -74,10 +74,27 @@ impl EkfMirrorMap {
     }
 
     /// The live track `obs` gates with best: (index, NIS).
-    fn associate(&self, z: &MapLine, ends: [Point2; 2], params: &TrackParams) -> Option<usize> {
+    ///
+    /// A mirror reflects only on its face, so a reflection seen from `laser`
+    /// (`evidence` Intensity or Gap) never joins a track whose reflections were
+    /// seen from the other side of its line: the two are different mirrors,
+    /// such as the front and back of a 40 cm mirror box, whose lines gate with
+    /// each other under sigma_rho 0.2 m. Head-on returns (glass is seen from
+    /// both sides) join either way.
+    fn associate(
+        &self,
+        z: &MapLine,
+        ends: [Point2; 2],
+        seen: (Point2, Evidence),
+        params: &TrackParams,
+    ) -> Option<usize> {
+        let (laser, evidence) = seen;
         self.tracks
             .iter()
             .enumerate()
+            .filter(|(_, t)| {
+                evidence == Evidence::HeadOn || !t.reflects() || t.side_of(laser) == t.seen_from
+            })
             .filter_map(|(k, t)| {
                 let (nu, s) = innovation(&t.state, z);
                 let d2 = mahalanobis2(&nu, &s);
@@ -98,7 +115,7 @@ impl EkfMirrorMap {
     ) -> TrackOutcome {
         let z = to_map(obs, laser, &pose_covariance(params));
         let ends = obs.ends.map(|p| laser.transform_point(p));
-        match self.associate(&z, ends, params) {
+        match self.associate(&z, ends, ([laser.x, laser.y], obs.evidence), params) {
             Some(k) => {
                 let rays = obs.end_beams.map(|b| EndBeams {
                     laser: *laser,
@@ -135,7 +152,8 @@ impl EkfMirrorMap {
             let (a, b) = (&self.tracks[k], &self.tracks[j]);
             let (nu, s) = innovation(&a.state, &b.state);
             let overlaps = extent_gap(a.extent(), extent_on(a, b.ends)) <= 0.0;
-            if mahalanobis2(&nu, &s) > params.gate_chi2 || !overlaps {
+            let other_face = a.reflects() && b.reflects() && !a.same_face(b);
+            if mahalanobis2(&nu, &s) > params.gate_chi2 || !overlaps || other_face {
                 j += 1;
                 continue;
             }

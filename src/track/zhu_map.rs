@@ -5,7 +5,7 @@
 //! Different lines that cross: the case is ambiguous and the segment waits
 //! (it is not processed).
 
-use super::line_fit::{LineFit, fit_line};
+use super::line_fit::{LineFit, fit_line, fit_segments};
 use crate::detect::Line2;
 use crate::detect::zhu::ZhuParams;
 use crate::geom::{Point2, normalize_angle};
@@ -55,6 +55,18 @@ pub struct ZhuMirrorMap {
     next_id: usize,
 }
 
+/// The line through a mirror's support (its merged segments' end points, in
+/// pairs): by the segments' directions (see [`fit_segments`]) or, with
+/// `fit_segment_directions` off, Eq. 17's fit to the end points.
+fn refit(support: &[Point2], prefer: [f64; 2], params: &ZhuParams) -> Option<LineFit> {
+    if params.fit_segment_directions {
+        let segments: Vec<[Point2; 2]> = support.chunks_exact(2).map(|s| [s[0], s[1]]).collect();
+        fit_segments(&segments, prefer)
+    } else {
+        fit_line(support, prefer)
+    }
+}
+
 fn segments_cross(a: [Point2; 2], b: [Point2; 2]) -> bool {
     let side = |p: Point2, q: Point2, r: Point2| {
         (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
@@ -99,12 +111,18 @@ fn farthest_ends(line: &Line2, points: &[Point2]) -> [Point2; 2] {
 impl ZhuMirrorMap {
     /// After mirror `k` grew, mirrors on its line that it now overlaps are parts
     /// of the same mirror seen apart before: fold them into it (an extension of
-    /// Sec. V, which compares only new segments with the map).
+    /// Sec. V, which compares only new segments with the map). Two map mirrors
+    /// each within eps_angle of the true line may differ by twice that, so the
+    /// angle test here allows `2 eps_angle`.
     fn absorb_overlapping(&mut self, mut k: usize, params: &ZhuParams) {
+        let between_mirrors = ZhuParams {
+            eps_angle_deg: 2.0 * params.eps_angle_deg,
+            ..params.clone()
+        };
         while let Some(j) = (0..self.mirrors.len()).find(|&j| {
             let grown = &self.mirrors[k];
             j != k
-                && same_line(&grown.fit.line, self.mirrors[j].ends, params)
+                && same_line(&grown.fit.line, self.mirrors[j].ends, &between_mirrors)
                 && overlap(&grown.fit.line, grown.ends, self.mirrors[j].ends)
         }) {
             let absorbed = self.mirrors.remove(j);
@@ -113,7 +131,7 @@ impl ZhuMirrorMap {
             }
             let m = &mut self.mirrors[k];
             m.support.extend(&absorbed.support);
-            if let Some(fit) = fit_line(&m.support, m.fit.line.normal) {
+            if let Some(fit) = refit(&m.support, m.fit.line.normal, params) {
                 m.fit = fit;
             }
             let mut ends = m.ends.to_vec();
@@ -135,7 +153,7 @@ impl ZhuMirrorMap {
         if let Some(k) = target {
             let m = &mut self.mirrors[k];
             m.support.extend(segment);
-            if let Some(fit) = fit_line(&m.support, m.fit.line.normal) {
+            if let Some(fit) = refit(&m.support, m.fit.line.normal, params) {
                 m.fit = fit;
             }
             let mut ends = m.ends.to_vec();
@@ -154,7 +172,7 @@ impl ZhuMirrorMap {
         if crosses {
             return MergeOutcome::Waiting;
         }
-        let Some(fit) = fit_line(&segment, [0.0, 1.0]) else {
+        let Some(fit) = refit(&segment, [0.0, 1.0], params) else {
             return MergeOutcome::Waiting;
         };
         let id = self.next_id;
@@ -179,16 +197,24 @@ mod tests {
         ZhuParams::default()
     }
 
+    /// The paper's Eq. 17: least squares over the end points.
+    fn paper() -> ZhuParams {
+        ZhuParams {
+            fit_segment_directions: false,
+            ..ZhuParams::default()
+        }
+    }
+
     #[test]
     fn overlapping_segments_on_one_line_merge_to_the_farthest_ends() {
         let mut map = ZhuMirrorMap::default();
         assert_eq!(
-            map.add([[6.0, 0.0], [6.4, 0.0]], 1, &p()),
+            map.add([[6.0, 0.0], [6.4, 0.0]], 1, &paper()),
             MergeOutcome::New(0)
         );
         // 1 cm off the line and overlapping: merged; the mirror grows to 5.9 .. 6.5.
         assert_eq!(
-            map.add([[5.9, 0.01], [6.5, 0.01]], 2, &p()),
+            map.add([[5.9, 0.01], [6.5, 0.01]], 2, &paper()),
             MergeOutcome::Merged(0)
         );
         let m = &map.mirrors[0];
@@ -201,6 +227,14 @@ mod tests {
             "{}",
             m.fit.rho()
         );
+        // By the segments' directions (the default): both horizontal; the offset
+        // weighted by length, (0.4 * 0 + 0.6 * 0.01) / 1.0 = 0.006.
+        let mut by_segments = ZhuMirrorMap::default();
+        by_segments.add([[6.0, 0.0], [6.4, 0.0]], 1, &p());
+        by_segments.add([[5.9, 0.01], [6.5, 0.01]], 2, &p());
+        let f = by_segments.mirrors[0].fit;
+        assert!((f.rho() - 0.006).abs() < 1e-12, "{}", f.rho());
+        assert!((f.alpha() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         let (x0, x1) = (
             m.ends[0][0].min(m.ends[1][0]),
             m.ends[0][0].max(m.ends[1][0]),

@@ -12,7 +12,7 @@ mod restore;
 
 pub use gaps::{Gap, find_gaps};
 pub use icp::{LineRegistration, register_line};
-pub use observation::gap_observation;
+pub use observation::{edge_line_covariance, gap_observation};
 pub use params::YangWangParams;
 pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, restore};
 

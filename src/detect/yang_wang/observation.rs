@@ -6,8 +6,32 @@
 use super::icp::register_line;
 use super::{Gap, YangWangParams};
 use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
-use crate::geom::NearestPoint;
+use crate::geom::{NearestPoint, Point2};
 use crate::record::Scan;
+
+/// The covariance of (alpha, rho) of the line through two points `L` apart,
+/// each off the line by independent noise of deviation `sigma`. Offsets `e_i`
+/// and `e_j` at `t_i` and `t_j` along the line turn it by
+/// `d alpha = (e_i - e_j) / (t_j - t_i)` and move its midpoint `t_m` by
+/// `(e_i + e_j) / 2`, which is independent of `d alpha`; rho, taken at the
+/// origin, is `rho_m + t_m alpha`. So `var(alpha) = 2 sigma^2 / L^2`,
+/// `var(rho) = sigma^2 / 2 + t_m^2 var(alpha)` and `cov = t_m var(alpha)`.
+pub fn edge_line_covariance(line: &Line2, p_i: Point2, p_j: Point2, sigma: f64) -> [[f64; 2]; 2] {
+    let (ti, tj) = (line.along(p_i), line.along(p_j));
+    let len = (tj - ti).abs();
+    if sigma == 0.0 {
+        return [[0.0; 2]; 2];
+    }
+    if len.is_nan() || len <= 1e-9 {
+        return [[f64::INFINITY, 0.0], [0.0, f64::INFINITY]];
+    }
+    let tm = 0.5 * (ti + tj);
+    let var_a = 2.0 * sigma * sigma / (len * len);
+    [
+        [var_a, tm * var_a],
+        [tm * var_a, 0.5 * sigma * sigma + tm * tm * var_a],
+    ]
+}
 
 /// The observation of a predicted mirror.
 ///
@@ -15,7 +39,8 @@ use crate::record::Scan;
 /// is the registration's (see [`register_line`]: the restored points
 /// registered against the scan by moving the line; zero when they cannot be
 /// registered) plus `diag(sigma_alpha^2, sigma_rho^2)`, the paper's
-/// uncertainty of a gap line. The registered line itself is not used: at
+/// uncertainty of a gap line, plus what the edge points' own noise leaves
+/// (see [`edge_line_covariance`]). The registered line itself is not used: at
 /// grazing angles a few restored points can pull it off the wall, while the
 /// edges lie on it. Extent: where the outermost beams of the gap whose
 /// restored points land on a real surface (within 2 sigma of the likelihood
@@ -72,9 +97,16 @@ pub fn gap_observation(
     let ends = [cross(first)?, cross(last)?];
     let sa = params.sigma_alpha_deg.to_radians();
     let sr = params.sigma_rho_m;
+    let edge_cov = edge_line_covariance(line, gap.p_i, gap.p_j, params.edge_sigma_m);
     let covariance = [
-        [icp_cov[0][0] + sa * sa, icp_cov[0][1]],
-        [icp_cov[1][0], icp_cov[1][1] + sr * sr],
+        [
+            icp_cov[0][0] + edge_cov[0][0] + sa * sa,
+            icp_cov[0][1] + edge_cov[0][1],
+        ],
+        [
+            icp_cov[1][0] + edge_cov[1][0],
+            icp_cov[1][1] + edge_cov[1][1] + sr * sr,
+        ],
     ];
     Some(LineObservation {
         end_beams: Some(ObservedEndBeams {
@@ -88,6 +120,28 @@ pub fn gap_observation(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn edge_line_covariance_by_hand() {
+        // The line y = 1 (normal (0, 1), tangent (-1, 0)) through edges at x = 2
+        // and x = 2.1: t = -2 and -2.1, L = 0.1, t_m = -2.05. With sigma = 0.01:
+        // var(alpha) = 2e-4 / 0.01 = 0.02 (8.1 deg), cov = -2.05 * 0.02 = -0.041,
+        // var(rho) = 5e-5 + 2.05^2 * 0.02 = 0.08410.
+        let line = Line2 {
+            normal: [0.0, 1.0],
+            offset: 1.0,
+        };
+        let c = edge_line_covariance(&line, [2.0, 1.0], [2.1, 1.0], 0.01);
+        assert!((c[0][0] - 0.02).abs() < 1e-12, "{c:?}");
+        assert!((c[0][1] + 0.041).abs() < 1e-12 && c[0][1] == c[1][0]);
+        assert!((c[1][1] - 0.08410).abs() < 1e-12);
+        // No noise: the paper's covariance alone; coincident edges: no line.
+        assert_eq!(
+            edge_line_covariance(&line, [2.0, 1.0], [2.1, 1.0], 0.0),
+            [[0.0; 2]; 2]
+        );
+        assert!(edge_line_covariance(&line, [2.0, 1.0], [2.0, 1.0], 0.01)[0][0].is_infinite());
+    }
     use crate::detect::yang_wang::{find_gaps, gap_line};
     use crate::geom::EveryPoint;
 
@@ -145,10 +199,16 @@ mod tests {
         assert!(
             (b[0] + 14f64.to_radians()).abs() < 1e-6 && (b[1] - 14f64.to_radians()).abs() < 1e-6
         );
-        // Covariance: the paper's (3 deg)^2 and (0.2 m)^2 plus the registration's,
-        // which is small here (restored points within half a centimetre of the wall).
+        // Covariance: the paper's (3 deg)^2 and (0.2 m)^2, plus the edges' own
+        // (2 cm each, 2 * 2 tan 15 deg = 1.072 m apart, centred on the laser's
+        // foot: 2 s^2 / L^2 and s^2 / 2), plus the registration's, which is small
+        // here (restored points within half a centimetre of the wall).
         let (va, vr) = (o.covariance[0][0], o.covariance[1][1]);
-        let (pa, pr) = (3f64.to_radians().powi(2), 0.04);
+        let l = 4.0 * 15f64.to_radians().tan();
+        let (pa, pr) = (
+            3f64.to_radians().powi(2) + 2.0 * 0.02f64.powi(2) / (l * l),
+            0.04 + 0.02f64.powi(2) / 2.0,
+        );
         assert!(va >= pa && va < pa * 1.01, "{va} {pa}");
         assert!(vr >= pr && vr < pr * 1.01, "{vr}");
         assert_eq!(o.evidence, Evidence::Gap);

@@ -26,6 +26,12 @@ pub struct YangWangParams {
     pub icp_iterations: usize,
     /// Not in the paper: the return just outside each edge must lie within this of the edge line, metres (the gap is bounded by the surface the mirror sits in; `inf` restores the paper).
     pub edge_collinearity_m: f64,
+    /// Not in the paper: position noise of each edge point, metres. The edge
+    /// line's covariance gains what two points this noisy leave uncertain
+    /// (`var(alpha) = 2 s^2 / L^2` for edges `L` apart): a gap 10 cm wide,
+    /// which a head-on return splitting a small mirror leaves, gives a line good
+    /// only to ~16 deg, not the paper's 3. 0 gives the paper's covariance.
+    pub edge_sigma_m: f64,
 }
 
 impl Default for YangWangParams {
@@ -40,6 +46,7 @@ impl Default for YangWangParams {
             icp_max_distance_m: 0.3,
             icp_iterations: 10,
             edge_collinearity_m: 0.05,
+            edge_sigma_m: 0.02,
         }
     }
 }
@@ -75,6 +82,10 @@ impl YangWangParams {
         check(
             self.icp_max_distance_m > 0.0 && self.icp_max_distance_m <= 5.0,
             "icp_max_distance_m must be in (0, 5] m",
+        )?;
+        check(
+            self.edge_sigma_m >= 0.0 && self.edge_sigma_m <= 1.0,
+            "edge_sigma_m must be in 0..1 m",
         )?;
         check(
             (1..=100).contains(&self.icp_iterations),

@@ -2,33 +2,39 @@
 //! the line form a cluster; the cluster that holds the detection point is the
 //! mirror segment.
 
-/// The cluster around `s_detection` among positions `s` (along the line):
-/// its extent `(s_lo, s_hi)` and which positions belong to it. `None` when
-/// nothing but the detection point is in it (no segment to speak of).
+/// The cluster grown from `seed` (the extent along the line of the head-on
+/// run's hits, see [`super::DetectionPoint::run_extent`]) among positions `s`
+/// (along the line): its extent `(s_lo, s_hi)` and which positions belong to
+/// it. Every beam of the run is a detection point of Eq. 1 and lies on the
+/// mirror, so the cluster holds them all; seeding it with the one beam alone
+/// would leave a hole of the run's width around it, where the beams returned
+/// the mirror itself instead of a reflection. `None` when no reflection point
+/// joins the seed (no segment to speak of).
 pub fn mirror_cluster(
-    s_detection: f64,
+    seed: (f64, f64),
     s: &[f64],
     d_limit: f64,
 ) -> Option<((f64, f64), Vec<bool>)> {
-    let mut order: Vec<usize> = (0..s.len()).collect();
-    order.sort_by(|&a, &b| s[a].total_cmp(&s[b]));
-    // Walk outwards from the detection point while consecutive gaps stay within d_limit.
-    let mut sorted: Vec<f64> = order.iter().map(|&i| s[i]).collect();
-    let at = sorted.partition_point(|&v| v < s_detection);
-    sorted.insert(at, s_detection);
-    let (mut lo, mut hi) = (at, at);
-    while lo > 0 && sorted[lo] - sorted[lo - 1] <= d_limit {
-        lo -= 1;
+    let mut sorted = s.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let (mut lo, mut hi) = seed;
+    // Walk outwards from the seed while consecutive gaps stay within d_limit.
+    let below = sorted.partition_point(|&v| v < lo);
+    for &v in sorted[..below].iter().rev() {
+        if lo - v > d_limit {
+            break;
+        }
+        lo = v;
     }
-    while hi + 1 < sorted.len() && sorted[hi + 1] - sorted[hi] <= d_limit {
-        hi += 1;
+    let above = sorted.partition_point(|&v| v <= hi);
+    for &v in &sorted[above..] {
+        if v - hi > d_limit {
+            break;
+        }
+        hi = v;
     }
-    if hi == lo {
-        return None;
-    }
-    let (s_lo, s_hi) = (sorted[lo], sorted[hi]);
-    let member = s.iter().map(|&v| v >= s_lo && v <= s_hi).collect();
-    Some(((s_lo, s_hi), member))
+    let member: Vec<bool> = s.iter().map(|&v| v >= lo && v <= hi).collect();
+    member.contains(&true).then_some(((lo, hi), member))
 }
 
 #[cfg(test)]
@@ -38,13 +44,21 @@ mod tests {
     #[test]
     fn clusters_split_at_gaps_wider_than_d_limit() {
         let s = [0.10, 0.12, 0.14, 0.30, 0.31, -0.02];
-        let ((lo, hi), member) = mirror_cluster(0.11, &s, 0.03).unwrap();
+        let ((lo, hi), member) = mirror_cluster((0.11, 0.11), &s, 0.03).unwrap();
         assert_eq!((lo, hi), (0.10, 0.14));
         assert_eq!(member, vec![true, true, true, false, false, false]);
         // The detection point alone is no segment.
-        assert!(mirror_cluster(0.5, &s, 0.03).is_none());
+        assert!(mirror_cluster((0.5, 0.5), &s, 0.03).is_none());
         // It may itself bridge two groups.
-        let ((lo, hi), _) = mirror_cluster(0.2, &[0.18, 0.22], 0.03).unwrap();
+        let ((lo, hi), _) = mirror_cluster((0.2, 0.2), &[0.18, 0.22], 0.03).unwrap();
         assert_eq!((lo, hi), (0.18, 0.22));
+        // A run 0.16..0.26 wide reaches the group at 0.30 that its middle (0.21)
+        // alone would not, and the seed itself is within the extent.
+        assert!(mirror_cluster((0.21, 0.21), &s, 0.03).is_none());
+        let ((lo, hi), member) = mirror_cluster((0.16, 0.28), &s, 0.03).unwrap();
+        assert_eq!((lo, hi), (0.10, 0.31));
+        assert_eq!(member, vec![true, true, true, true, true, false]);
+        // A seed no reflection point reaches is no segment either.
+        assert!(mirror_cluster((0.5, 0.6), &s, 0.03).is_none());
     }
 }

@@ -192,8 +192,7 @@ pub fn walk_cluster(
         full_circle,
     };
     let tan = params.pair_tan_bounds();
-    let s_det = line.along(detection.point);
-    let (mut lo, mut hi) = (s_det, s_det);
+    let (mut lo, mut hi) = detection.run_extent(scan, line);
     let mut found = Vec::new();
     let rising = scan.angle_increment > 0.0;
     for step in [1isize, -1] {

@@ -6,10 +6,10 @@ use crate::detect::Line2;
 use crate::geom::Point2;
 use crate::record::Scan;
 
-/// A head-on mirror hit: the strongest beam of a run of consecutive beams above the threshold.
+/// A head-on mirror hit: the middle beam of a run of consecutive beams above the threshold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DetectionPoint {
-    /// The strongest beam of the run.
+    /// The middle beam of the run (the lower of the two middle ones for an even run).
     pub beam: usize,
     /// Its end point, laser frame.
     pub point: Point2,
@@ -20,7 +20,15 @@ pub struct DetectionPoint {
 }
 
 /// Runs of consecutive returned beams with intensity above `threshold` (Eq. 1),
-/// each reduced to its strongest beam.
+/// each reduced to its middle beam.
+///
+/// Why the middle and not the strongest: a mirror saturates the receiver over
+/// the whole window of incidence angles around its normal (251-255 with noise
+/// on every beam of the run), so the maximum falls anywhere in the run, and the
+/// candidate line, perpendicular to the chosen beam, is tilted by that beam's
+/// incidence: up to the window's half-width (1.5 deg in the default sensor
+/// model), more than half of eps_angle. The run is symmetric about the normal
+/// of a flat mirror, so its middle beam is within half a beam step of it.
 pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
     // The intensity first: it rules out nearly every beam.
     let strong = |i: usize| scan.intensity(i).is_some_and(|v| v > threshold) && scan.is_return(i);
@@ -35,9 +43,7 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         while i + 1 < scan.len() && strong(i + 1) {
             i += 1;
         }
-        let best = (start..=i)
-            .max_by(|&a, &b| scan.intensities[a].total_cmp(&scan.intensities[b]))
-            .unwrap_or(start);
+        let best = start + (i - start) / 2;
         if let Some(point) = scan.point(best) {
             out.push(DetectionPoint {
                 beam: best,
@@ -49,6 +55,19 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         i += 1;
     }
     out
+}
+
+impl DetectionPoint {
+    /// The extent along `line` (its `s` coordinate) of the end points of the
+    /// run's beams: every one of them met the mirror head on. `(s, s)` of the
+    /// beam itself when the others did not return.
+    pub fn run_extent(&self, scan: &Scan, line: &Line2) -> (f64, f64) {
+        let s0 = line.along(self.point);
+        (self.run.0..=self.run.1)
+            .filter_map(|k| scan.point(k))
+            .map(|p| line.along(p))
+            .fold((s0, s0), |(lo, hi), s| (lo.min(s), hi.max(s)))
+    }
 }
 
 /// The candidate mirror line (Eq. 2-5): perpendicular to the beam through its

@@ -95,7 +95,7 @@ pub(crate) fn detect_with(
         .collect();
     found
         .into_iter()
-        .map(|detection| detect_at(detection, &returns, params, pairs_of))
+        .map(|detection| detect_at(detection, scan, &returns, params, pairs_of))
         .collect()
 }
 
@@ -106,6 +106,7 @@ pub(crate) type PairSearch = fn(&[LinePoint], &ZhuParams) -> Vec<(usize, usize)>
 /// (the fast search here, the plain loops in [`reference`]).
 pub(crate) fn detect_at(
     detection: DetectionPoint,
+    scan: &Scan,
     returns: &[(usize, Point2)],
     params: &ZhuParams,
     pairs_of: PairSearch,
@@ -115,8 +116,8 @@ pub(crate) fn detect_at(
     let pair_idx = pairs_of(&points, params);
     let crossings = intersections(&points, &pair_idx, &line);
     let s: Vec<f64> = crossings.iter().map(|c| c.s).collect();
-    let s_det = line.along(detection.point);
-    let (segment, member) = match mirror_cluster(s_det, &s, params.d_limit) {
+    let seed = detection.run_extent(scan, &line);
+    let (segment, member) = match mirror_cluster(seed, &s, params.d_limit) {
         Some(((lo, hi), member)) => (Some([line.point_at(lo), line.point_at(hi)]), member),
         None => (None, vec![false; s.len()]),
     };

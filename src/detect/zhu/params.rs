@@ -26,6 +26,11 @@ pub struct ZhuParams {
     pub eps_length: f64,
     /// Same-line test for merging: largest angle difference, degrees (paper: eps_angle 2, Eq. 13-16).
     pub eps_angle_deg: f64,
+    /// Not in the paper: merged mirrors are refitted from their segments'
+    /// directions and offsets instead of by Eq. 17's least squares over the end
+    /// points, which range noise tilts on short mirrors (1 cm over 20 cm: 3 deg,
+    /// more than eps_angle, so the mirror splits). `false` gives the paper's fit.
+    pub fit_segment_directions: bool,
 }
 
 impl Default for ZhuParams {
@@ -39,6 +44,7 @@ impl Default for ZhuParams {
             max_distance_mismatch: 0.1,
             eps_length: 0.15,
             eps_angle_deg: 2.0,
+            fit_segment_directions: true,
         }
     }
 }

@@ -7,7 +7,7 @@
 //! surfaces a restored point lands on, after a few beams. No structure is
 //! built; the sweep's order is the index.
 
-use crate::geom::{EveryPoint, NearestPoint, Point2};
+use crate::geom::{EveryPoint, FAST_ATAN2_MAX_ERROR, NearestPoint, NearestTwo, Point2, fast_atan2};
 use crate::record::Scan;
 
 /// A sweep's returns by beam (NaN where a beam did not return).
@@ -28,17 +28,43 @@ impl<'a> BeamIndex<'a> {
     }
 }
 
-impl NearestPoint for BeamIndex<'_> {
-    fn nearest_within_excluding(
-        &self,
-        q: Point2,
-        radius: f64,
-        exclude: std::ops::Range<usize>,
-    ) -> Option<(Point2, f64)> {
-        let n = self.points.len() as i64;
-        if n == 0 || !(q[0].is_finite() && q[1].is_finite()) {
-            return None;
+/// What a walk collects: the points it is offered, and how far it must still look.
+trait Collect {
+    fn offer(&mut self, p: Point2, d2: f64);
+    /// Squared distance past which no point changes the answer.
+    fn reach2(&self) -> f64;
+}
+
+/// The nearest point (`.0`) within the squared radius `.1`.
+struct Nearest(Option<(Point2, f64)>, f64);
+
+impl Collect for Nearest {
+    fn offer(&mut self, p: Point2, d2: f64) {
+        // NaN (no return) fails both comparisons.
+        if d2 <= self.1 && self.0.is_none_or(|(_, b)| d2 < b) {
+            self.0 = Some((p, d2));
         }
+    }
+    fn reach2(&self) -> f64 {
+        self.0.map_or(self.1, |(_, b)| b)
+    }
+}
+
+impl Collect for NearestTwo {
+    fn offer(&mut self, p: Point2, d2: f64) {
+        NearestTwo::offer(self, p, d2);
+    }
+    fn reach2(&self) -> f64 {
+        NearestTwo::reach2(self)
+    }
+}
+
+impl BeamIndex<'_> {
+    /// Offers `into` the returns of the beams around `q`'s bearing, walking
+    /// outward until no farther beam can hold a point within its reach.
+    /// `false` when the sweep is too sparse to walk (the caller looks at every point).
+    fn walk(&self, q: Point2, exclude: &std::ops::Range<usize>, into: &mut impl Collect) -> bool {
+        let n = self.points.len() as i64;
         let q_range = (q[0] * q[0] + q[1] * q[1]).sqrt();
         let tau = std::f64::consts::TAU;
         let inc = self.increment.abs();
@@ -48,58 +74,99 @@ impl NearestPoint for BeamIndex<'_> {
         // A sweep covering a small part of the turn (or a degenerate increment)
         // would walk mostly empty slots: looking at its few beams is cheaper.
         if turn > 4 * n {
-            return EveryPoint(self.points).nearest_within_excluding(q, radius, exclude);
+            return false;
         }
         // q's bearing as a fractional slot, in [0, turn).
-        let turns = (q[1].atan2(q[0]) - self.angle_min).rem_euclid(tau) / tau;
+        let bearing = fast_atan2(q[1], q[0]);
+        let turns = (bearing - self.angle_min).rem_euclid(tau) / tau;
         let at = if self.increment > 0.0 {
             turns
         } else {
             (1.0 - turns).rem_euclid(1.0)
         };
         let center = (at * turn as f64).round() as i64;
-        let mut best: Option<(Point2, f64)> = None;
-        let limit = radius * radius;
-        let consider = |slot: i64, best: &mut Option<(Point2, f64)>| {
+        let consider = |slot: i64, into: &mut dyn FnMut(Point2, f64)| {
             let mut k = slot.rem_euclid(turn);
             while k < n {
                 let p = self.points[k as usize];
                 if !exclude.contains(&(k as usize)) {
-                    let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
-                    // NaN (no return) fails both comparisons.
-                    if d2 <= limit && best.is_none_or(|(_, b)| d2 < b) {
-                        *best = Some((p, d2));
-                    }
+                    into(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
                 }
                 k += turn;
             }
         };
-        // The first slot distance whose bound passes `reach`: slots j from the
-        // rounded centre are at least j - 3/2 slots from q's bearing (rounding
-        // 2 pi / inc to whole slots errs by under a slot a turn), and a return
-        // delta from the bearing lies at least |q| sin(delta) from q.
-        let last_slot = |reach: f64| -> i64 {
-            if reach >= q_range {
-                turn / 2 + 1
+        // Slots j from the rounded centre are at least j - slack slots from q's
+        // bearing: half a slot of rounding, under a slot a turn for rounding
+        // 2 pi / inc to whole slots, and the bearing's own error. A return
+        // delta from the bearing lies at least |q| sin(delta) from q, and
+        // sin(x) >= x - x^3 / 6 for x >= 0 (|q| itself past 90 deg), so the walk
+        // stops at the first slot whose bound, squared, passes the reach: no
+        // asin, no square root per step.
+        let slack = 1.5 + FAST_ATAN2_MAX_ERROR / inc;
+        let half = turn / 2 + 1;
+        let bound2 = |j: i64| -> f64 {
+            let x = (j as f64 - slack) * inc;
+            let s = if x <= 0.0 {
+                0.0
+            } else if x >= std::f64::consts::FRAC_PI_2 {
+                1.0
             } else {
-                ((reach / q_range).asin() / inc + 1.5).ceil() as i64
-            }
+                // Below sin(x) on (0, pi/2]; it dips from 0.943 at sqrt 2 to 0.925,
+                // still below sin, so a later slot's bound may be a hair lower: the
+                // test below is against the largest bound so far.
+                x - x * x * x / 6.0
+            };
+            q_range * q_range * s * s
         };
-        consider(center, &mut best);
-        let mut last = last_slot(best.map_or(radius, |(_, b)| b.sqrt()));
+        consider(center, &mut |p, d2| into.offer(p, d2));
+        let mut reached: f64 = 0.0;
         let mut j = 1;
-        while j <= last.min(turn / 2 + 1) {
-            let before = best.map(|(_, b)| b);
-            consider(center + j, &mut best);
-            consider(center - j, &mut best);
-            if let Some((_, b)) = best
-                && before != Some(b)
-            {
-                last = last_slot(b.sqrt());
+        while j <= half {
+            reached = reached.max(bound2(j));
+            if reached > into.reach2() {
+                break;
             }
+            consider(center + j, &mut |p, d2| into.offer(p, d2));
+            consider(center - j, &mut |p, d2| into.offer(p, d2));
             j += 1;
         }
-        best
+        true
+    }
+}
+
+impl NearestPoint for BeamIndex<'_> {
+    fn nearest_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> Option<(Point2, f64)> {
+        if self.points.is_empty() || !(q[0].is_finite() && q[1].is_finite()) {
+            return None;
+        }
+        let mut nearest = Nearest(None, radius * radius);
+        if self.walk(q, &exclude, &mut nearest) {
+            nearest.0
+        } else {
+            EveryPoint(self.points).nearest_within_excluding(q, radius, exclude)
+        }
+    }
+
+    fn nearest_two_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> (Option<(Point2, f64)>, f64) {
+        if self.points.is_empty() || !(q[0].is_finite() && q[1].is_finite()) {
+            return (None, radius * radius);
+        }
+        let mut two = NearestTwo::new(radius * radius);
+        if self.walk(q, &exclude, &mut two) {
+            (two.best, two.second)
+        } else {
+            EveryPoint(self.points).nearest_two_within_excluding(q, radius, exclude)
+        }
     }
 }
 
@@ -142,9 +209,15 @@ mod tests {
             let pts: Vec<Point2> = (0..n).map(|k| scan.point(k).unwrap_or([f64::NAN; 2])).collect();
             let exclude = ex.0.min(n)..(ex.0 + ex.1).min(n);
             let q = [q.0, q.1];
-            let got = BeamIndex::new(&scan, &pts).nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
-            let want = EveryPoint(&pts).nearest_within_excluding(q, r, exclude).map(|x| x.1);
+            let index = BeamIndex::new(&scan, &pts);
+            let got = index.nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
+            let want = EveryPoint(&pts).nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
             prop_assert_eq!(got, want);
+            // And the second nearest distance.
+            let (got, got2) = index.nearest_two_within_excluding(q, r, exclude.clone());
+            let (want, want2) = EveryPoint(&pts).nearest_two_within_excluding(q, r, exclude);
+            prop_assert_eq!(got.map(|x| x.1), want.map(|x| x.1));
+            prop_assert_eq!(got2, want2);
         }
     }
 }

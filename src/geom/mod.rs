@@ -4,9 +4,11 @@
 //! trackers) build their own math on nalgebra where the literature does.
 
 mod angle;
+mod fast_atan2;
 mod nearest;
 mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
-pub use nearest::{EveryPoint, NearestPoint};
+pub use fast_atan2::{FAST_ATAN2_MAX_ERROR, fast_atan2};
+pub use nearest::{EveryPoint, NearestPoint, NearestTwo};
 pub use pose2::{Point2, Pose2};

@@ -13,6 +13,61 @@ pub trait NearestPoint {
         radius: f64,
         exclude: std::ops::Range<usize>,
     ) -> Option<(Point2, f64)>;
+
+    /// Like [`NearestPoint::nearest_within_excluding`], and the squared
+    /// distance of the second nearest point within `radius` (`radius^2` when
+    /// there is none): every other point lies at least that far from `q`, which
+    /// is what lets a caller whose query moves a little reuse the answer.
+    fn nearest_two_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> (Option<(Point2, f64)>, f64);
+}
+
+/// Keeps the nearest and the second nearest squared distance of the points
+/// offered to it, within `limit` (the squared radius).
+#[derive(Debug, Clone, Copy)]
+pub struct NearestTwo {
+    /// The nearest so far, with its squared distance.
+    pub best: Option<(Point2, f64)>,
+    /// The second nearest squared distance so far (`limit` while there is none).
+    pub second: f64,
+    limit: f64,
+}
+
+impl NearestTwo {
+    /// Nothing offered yet, within the squared radius `limit`.
+    pub fn new(limit: f64) -> Self {
+        NearestTwo {
+            best: None,
+            second: limit,
+            limit,
+        }
+    }
+
+    /// Offers `p` at squared distance `d2` (NaN fails every comparison, so a
+    /// point without a return changes nothing).
+    pub fn offer(&mut self, p: Point2, d2: f64) {
+        if d2 > self.limit || d2.is_nan() {
+            return;
+        }
+        match self.best {
+            Some((_, b)) if d2 >= b => self.second = self.second.min(d2),
+            Some((_, b)) => {
+                self.second = b;
+                self.best = Some((p, d2));
+            }
+            None => self.best = Some((p, d2)),
+        }
+    }
+
+    /// The distance past which no point can change the answer: the second
+    /// nearest's (or the radius).
+    pub fn reach2(&self) -> f64 {
+        self.second
+    }
 }
 
 /// Every point looked at, as the plain reference implementations do
@@ -39,11 +94,53 @@ impl NearestPoint for EveryPoint<'_> {
         }
         best
     }
+
+    fn nearest_two_within_excluding(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+    ) -> (Option<(Point2, f64)>, f64) {
+        let mut two = NearestTwo::new(radius * radius);
+        for (i, p) in self.0.iter().enumerate() {
+            if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
+                continue;
+            }
+            two.offer(*p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+        }
+        (two.best, two.second)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nearest_two_by_hand() {
+        let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.05], [1.2, 0.0]];
+        let g = EveryPoint(&pts);
+        // From (0.9, 0.1): (1, 0) at 0.02, then (1.2, 0) at 0.1, within 0.5.
+        let (best, second) = g.nearest_two_within_excluding([0.9, 0.1], 0.5, 0..0);
+        assert_eq!(best.map(|b| b.0), Some([1.0, 0.0]));
+        assert!((second - 0.1).abs() < 1e-12, "{second}");
+        // Alone within the radius: the second is the radius itself.
+        let (best, second) = g.nearest_two_within_excluding([-0.1, 0.0], 0.5, 0..0);
+        assert_eq!(best.map(|b| b.0), Some([0.0, 0.0]));
+        assert_eq!(second, 0.25);
+        // Nothing within it.
+        assert_eq!(
+            g.nearest_two_within_excluding([5.0, 5.0], 0.5, 0..0),
+            (None, 0.25)
+        );
+        // A tie: the second is as near as the first.
+        let (best, second) = EveryPoint(&[[1.0, 0.0], [-1.0, 0.0]]).nearest_two_within_excluding(
+            [0.0, 0.0],
+            2.0,
+            0..0,
+        );
+        assert_eq!((best.map(|b| b.1), second), (Some(1.0), 1.0));
+    }
 
     #[test]
     fn nearest_by_hand() {

@@ -122,11 +122,20 @@ impl Scan {
     /// Every beam's end point by beam index, NaN where a beam did not return
     /// (what the nearest-return searches index).
     pub fn points_by_beam(&self) -> Vec<Point2> {
-        let mut by_beam = vec![[f64::NAN; 2]; self.len()];
-        for (k, p) in self.returns() {
-            by_beam[k] = p;
-        }
-        by_beam
+        let dirs = self.directions();
+        self.ranges
+            .iter()
+            .zip(dirs.iter())
+            .enumerate()
+            .map(|(i, (&r, d))| {
+                if self.is_return(i) {
+                    let r = r as f64;
+                    [r * d[0], r * d[1]]
+                } else {
+                    [f64::NAN; 2]
+                }
+            })
+            .collect()
     }
 
     /// The returned beams with their end points (as [`Scan::point`] gives them).

@@ -37,12 +37,19 @@ fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
     let mut gaps = Vec::new();
+    let (lo, hi) = (scan.range_min, scan.range_max);
+    let ret = |r: f32| r.is_finite() && r >= lo && r <= hi;
     let mut i = 0;
     while i + 1 < n {
-        if !scan.is_return(i) || !far(scan, i + 1, scan.ranges[i], jump) {
-            i += 1;
-            continue;
-        }
+        // Most beams continue their neighbour's surface: a tight pass over the
+        // ranges finds the next jump out (what `far` decides, without its lookups).
+        let Some(step) = scan.ranges[i..]
+            .windows(2)
+            .position(|w| ret(w[0]) && (!ret(w[1]) || (w[1] - w[0]) as f64 > jump))
+        else {
+            break;
+        };
+        i += step;
         let r_i = scan.ranges[i];
         // Walk through the far beams to the first beam that is near again.
         let mut j = i + 1;

@@ -7,8 +7,9 @@
 //! `H = sum J^T J`; the registration's covariance is `s^2 H^-1` with the residual
 //! variance `s^2 = sum |e|^2 / (2N - 2)`.
 
+use super::GapField;
 use crate::detect::Line2;
-use crate::geom::{NearestPoint, Point2};
+use crate::geom::Point2;
 
 /// The outcome of registering a gap's phantoms by moving the mirror line.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,16 +49,15 @@ fn inverse(m: [[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
     ])
 }
 
-/// Registers `phantoms` (the gap's returns, laser frame) across `start` against
-/// `real` (the scan's returns, ignoring the input positions in `exclude`),
-/// matching within `max_distance`, for at most `iterations` Gauss-Newton steps.
-/// `None` when fewer than three phantoms match or the normal matrix is singular
-/// (all matches on one point, say).
+/// Registers `phantoms` (the gap's returns with their beams, laser frame)
+/// across `start` against `real` (the scan's returns without the gap's),
+/// matching within `max_distance`, for at most `iterations` Gauss-Newton
+/// steps. `None` when fewer than three phantoms match or the normal matrix is
+/// singular (all matches on one point, say).
 pub fn register_line(
-    phantoms: &[Point2],
+    phantoms: &[(usize, Point2)],
     start: &Line2,
-    real: &dyn NearestPoint,
-    exclude: std::ops::Range<usize>,
+    real: &GapField,
     max_distance: f64,
     iterations: usize,
 ) -> Option<LineRegistration> {
@@ -70,10 +70,9 @@ pub fn register_line(
             offset: rho,
         };
         let (mut h, mut g, mut sum_e2, mut n) = ([[0.0; 2]; 2], [0.0; 2], 0.0, 0usize);
-        for &q in phantoms {
+        for &(beam, q) in phantoms {
             let p = line.reflect(q);
-            let Some((m, d2)) = real.nearest_within_excluding(p, max_distance, exclude.clone())
-            else {
+            let Some((m, d2)) = real.nearest(beam, p, max_distance) else {
                 continue;
             };
             let e = [p[0] - m[0], p[1] - m[1]];
@@ -124,6 +123,11 @@ mod tests {
     use super::*;
     use crate::geom::EveryPoint;
 
+    /// Points numbered as beams 0, 1, ...
+    fn beams(points: &[Point2]) -> Vec<(usize, Point2)> {
+        points.iter().copied().enumerate().collect()
+    }
+
     /// A real wall x = 1 (y from -1 to 1, every 1 cm) seen in a mirror x = 2:
     /// its phantoms lie on x = 3.
     fn wall_and_phantoms() -> (Vec<Point2>, Vec<Point2>) {
@@ -138,7 +142,14 @@ mod tests {
         let grid = EveryPoint(&wall);
         // Start 0.1 m too near: restored points land at x = 0.8, 0.2 m off the wall.
         let start = Line2::through([1.9, 0.0], [1.0, 0.0]);
-        let r = register_line(&phantoms, &start, &grid, 0..0, 0.5, 10).unwrap();
+        let r = register_line(
+            &beams(&phantoms),
+            &start,
+            &GapField::plain(&grid, 0..0),
+            0.5,
+            10,
+        )
+        .unwrap();
         assert!((r.line.offset - 2.0).abs() < 1e-6, "{:?}", r.line);
         assert!(r.line.normal[1].abs() < 1e-6);
         assert_eq!(r.matched, phantoms.len());
@@ -158,7 +169,14 @@ mod tests {
         let real = [[1.01, -1.0], [1.0, 0.0], [0.99, 1.0]];
         let grid = EveryPoint(&real);
         let start = Line2::through([2.0, 0.0], [1.0, 0.0]);
-        let r = register_line(&phantoms, &start, &grid, 0..0, 0.5, 1).unwrap();
+        let r = register_line(
+            &beams(&phantoms),
+            &start,
+            &GapField::plain(&grid, 0..0),
+            0.5,
+            1,
+        )
+        .unwrap();
         // H = sum J^T J: H_aa = sum 4 (y^2 + 1) = 4 (2 + 3) = 20, H_ar = sum -4 y = 0,
         // H_rr = 3 * 4 = 12. e: (-0.01, 0), (0, 0), (0.01, 0): s^2 = 2e-4 / 4 = 5e-5.
         let s2 = 2.0e-4 / 4.0;
@@ -180,6 +198,7 @@ mod tests {
     fn too_few_matches_give_no_registration() {
         let grid = EveryPoint(&[[1.0, 0.0]]);
         let start = Line2::through([2.0, 0.0], [1.0, 0.0]);
-        assert!(register_line(&[[3.0, 0.0], [9.0, 9.0]], &start, &grid, 0..0, 0.5, 5).is_none());
+        let field = GapField::plain(&grid, 0..0);
+        assert!(register_line(&beams(&[[3.0, 0.0], [9.0, 9.0]]), &start, &field, 0.5, 5).is_none());
     }
 }

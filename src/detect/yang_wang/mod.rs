@@ -3,6 +3,7 @@
 //! a gap, reflected across the line, must land on surfaces the laser also sees
 //! directly (III-B); then the line's covariance (III-C) and tracking (Sec. IV).
 
+mod gap_field;
 mod gaps;
 mod icp;
 mod observation;
@@ -10,6 +11,7 @@ mod params;
 pub mod reference;
 mod restore;
 
+pub use gap_field::GapField;
 pub use gaps::{Gap, find_gaps};
 pub use icp::{LineRegistration, register_line};
 pub use observation::{edge_line_covariance, gap_observation};
@@ -45,14 +47,16 @@ const EDGE_BEAMS: usize = 3;
 /// line: the gap is then a hole in one surface, as a mirror in a wall is. A
 /// gap between a mirror-clad pillar's edge and the background behind it is
 /// not: its "edge line" runs through the room. (An addition to the paper.)
-pub fn edges_on_line(scan: &Scan, gap: &Gap, line: &Line2, tolerance: f64) -> bool {
+///
+/// `points` are the sweep's end points by beam ([`Scan::points_by_beam`]).
+pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64) -> bool {
     if tolerance.is_infinite() {
         return true;
     }
     let side = |beams: &mut dyn Iterator<Item = usize>| {
         let mut seen = false;
         for k in beams {
-            if let Some(p) = scan.point(k) {
+            if let Some(p) = restore::returned(points, k) {
                 if line.distance(p).abs() > tolerance {
                     return false;
                 }
@@ -62,25 +66,30 @@ pub fn edges_on_line(scan: &Scan, gap: &Gap, line: &Line2, tolerance: f64) -> bo
         seen
     };
     side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
-        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(scan.len())))
+        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(points.len())))
 }
 
 /// Sec. III-A to III-C on one sweep.
 pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
-    predict_with(scan, params, &|by_beam| {
-        Box::new(BeamIndex::new(scan, by_beam))
-    })
+    predict_with(
+        scan,
+        params,
+        &|by_beam| Box::new(BeamIndex::new(scan, by_beam)),
+        true,
+    )
 }
 
 /// The sweep's returns indexed by beam, answering nearest-point queries.
 pub(crate) type FieldOf<'a> = dyn Fn(&[Point2]) -> Box<dyn NearestPoint + '_> + 'a;
 
-/// Sec. III-A to III-C with the nearest-point queries of `field_of`
-/// (a grid here, every point in [`reference`]).
+/// Sec. III-A to III-C with the nearest-point queries of `field_of`, each
+/// gap's answers remembered or not (see [`GapField`]): the sweep walked and
+/// answers remembered here, every point looked at every time in [`reference`].
 pub(crate) fn predict_with(
     scan: &Scan,
     params: &YangWangParams,
     field_of: &FieldOf,
+    remember: bool,
 ) -> Vec<YangWangCandidate> {
     let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
     if gaps.is_empty() {
@@ -93,14 +102,19 @@ pub(crate) fn predict_with(
     gaps.into_iter()
         .filter_map(|gap| {
             let line = gap_line(&gap)?;
-            if !edges_on_line(scan, &gap, &line, params.edge_collinearity_m) {
+            if !edges_on_line(&by_beam, &gap, &line, params.edge_collinearity_m) {
                 return None;
             }
-            let restored = restore(scan, &gap, &line);
-            let l = likelihood(&restored, real, gap.inner(), params.likelihood_sigma_m);
+            let restored = restore(&by_beam, &gap, &line);
+            let field = if remember {
+                GapField::remembering(real, gap.inner())
+            } else {
+                GapField::plain(real, gap.inner())
+            };
+            let l = likelihood(&restored, &field, params.likelihood_sigma_m);
             let is_mirror = !restored.is_empty() && l >= params.min_likelihood;
             let observation = if is_mirror {
-                gap_observation(scan, &gap, &line, real, params)
+                gap_observation(scan, &by_beam, &gap, &line, &field, params)
             } else {
                 None
             };
@@ -144,14 +158,24 @@ mod tests {
     fn a_gap_in_a_wall_is_bounded_by_it_and_a_gap_beside_a_step_is_not() {
         let flush = scan(|_| 2.0);
         let g = &find_gaps(&flush, 1.5, 3)[0];
-        assert!(edges_on_line(&flush, g, &gap_line(g).unwrap(), 0.05));
+        assert!(edges_on_line(
+            &flush.points_by_beam(),
+            g,
+            &gap_line(g).unwrap(),
+            0.05
+        ));
         // Right of the mirror the wall steps back to x = 2.6 (as the background
         // behind a pillar does): the returns past the edge leave the edge line.
         let step = scan(|y| if y > 0.0 { 2.6 } else { 2.0 });
         let g = &find_gaps(&step, 1.5, 3)[0];
         let line = gap_line(g).unwrap();
-        assert!(!edges_on_line(&step, g, &line, 0.05));
+        assert!(!edges_on_line(&step.points_by_beam(), g, &line, 0.05));
         // The paper's test (no check) accepts both.
-        assert!(edges_on_line(&step, g, &line, f64::INFINITY));
+        assert!(edges_on_line(
+            &step.points_by_beam(),
+            g,
+            &line,
+            f64::INFINITY
+        ));
     }
 }

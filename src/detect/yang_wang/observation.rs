@@ -4,9 +4,10 @@
 //! extent kept beside it.
 
 use super::icp::register_line;
-use super::{Gap, YangWangParams};
+use super::restore::returned;
+use super::{Gap, GapField, YangWangParams};
 use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
-use crate::geom::{NearestPoint, Point2};
+use crate::geom::Point2;
 use crate::record::Scan;
 
 /// The covariance of (alpha, rho) of the line through two points `L` apart,
@@ -48,21 +49,24 @@ pub fn edge_line_covariance(line: &Line2, p_i: Point2, p_j: Point2, sigma: f64) 
 /// beside the mirror).
 pub fn gap_observation(
     scan: &Scan,
+    points: &[Point2],
     gap: &Gap,
     line: &Line2,
-    real: &dyn NearestPoint,
+    real: &GapField,
     params: &YangWangParams,
 ) -> Option<LineObservation> {
     // The laser is at the origin: the normal points away from it.
     if line.offset <= 0.0 {
         return None;
     }
-    let phantoms: Vec<_> = gap.inner().filter_map(|k| scan.point(k)).collect();
+    let phantoms: Vec<_> = gap
+        .inner()
+        .filter_map(|k| returned(points, k).map(|p| (k, p)))
+        .collect();
     let icp_cov = register_line(
         &phantoms,
         line,
         real,
-        gap.inner(),
         params.icp_max_distance_m,
         params.icp_iterations,
     )
@@ -87,10 +91,7 @@ pub fn gap_observation(
     // slipped past it, and over many frames the farthest pair fills in the rest).
     let reach = 2.0 * params.likelihood_sigma_m;
     let mut matched = gap.inner().filter(|&k| {
-        scan.point(k).is_some_and(|p| {
-            real.nearest_within_excluding(line.reflect(p), reach, gap.inner())
-                .is_some()
-        })
+        returned(points, k).is_some_and(|p| real.nearest(k, line.reflect(p), reach).is_some())
     });
     let first = matched.next()?;
     let last = matched.next_back().unwrap_or(first);
@@ -182,11 +183,15 @@ mod tests {
             .collect();
         let p = YangWangParams::default();
         let alone = EveryPoint(&pts);
-        assert!(gap_observation(&scan, &gaps[0], &line, &alone, &p).is_none());
+        let inner = gaps[0].inner();
+        let field = GapField::plain(&alone, inner.clone());
+        let by_beam = scan.points_by_beam();
+        assert!(gap_observation(&scan, &by_beam, &gaps[0], &line, &field, &p).is_none());
         // Add the real wall x = -2 (as if seen, every 1 cm) behind the scan's beams.
         pts.extend((-200..=200).map(|i| [-2.0, i as f64 * 0.01]));
         let grid = EveryPoint(&pts);
-        let o = gap_observation(&scan, &gaps[0], &line, &grid, &p).unwrap();
+        let field = GapField::plain(&grid, inner);
+        let o = gap_observation(&scan, &by_beam, &gaps[0], &line, &field, &p).unwrap();
         assert!(o.alpha.abs() < 1e-6 && (o.rho - 2.0).abs() < 1e-6, "{o:?}");
         // The extent is where the -14 and 14 deg beams meet x = 2, and the tracker
         // is told those beams.

@@ -10,5 +10,10 @@ use crate::record::Scan;
 
 /// Sec. III-A to III-C, nearest points by looking at every return.
 pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
-    predict_with(scan, params, &|by_beam| Box::new(EveryPoint(by_beam)))
+    predict_with(
+        scan,
+        params,
+        &|by_beam| Box::new(EveryPoint(by_beam)),
+        false,
+    )
 }

@@ -4,10 +4,10 @@
 //! real scan: if they land on surfaces the laser also sees directly, the gap is
 //! a mirror.
 
+use super::GapField;
 use super::gaps::Gap;
 use crate::detect::Line2;
-use crate::geom::{NearestPoint, Point2};
-use crate::record::Scan;
+use crate::geom::Point2;
 
 /// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
 pub fn gap_line(gap: &Gap) -> Option<Line2> {
@@ -15,28 +15,29 @@ pub fn gap_line(gap: &Gap) -> Option<Line2> {
     Line2::through_points(gap.p_i, gap.p_j).map(Line2::facing_away_from_origin)
 }
 
-/// The gap's returns mirrored across its line (Eq. 6-7), with their beams.
-pub fn restore(scan: &Scan, gap: &Gap, line: &Line2) -> Vec<(usize, Point2)> {
+/// The gap's returns mirrored across its line (Eq. 6-7), with their beams;
+/// `points` are the sweep's end points by beam ([`crate::record::Scan::points_by_beam`], NaN
+/// where a beam did not return).
+pub fn restore(points: &[Point2], gap: &Gap, line: &Line2) -> Vec<(usize, Point2)> {
     gap.inner()
-        .filter_map(|k| scan.point(k).map(|p| (k, line.reflect(p))))
+        .filter_map(|k| returned(points, k).map(|p| (k, line.reflect(p))))
         .collect()
+}
+
+/// Beam `k`'s end point, if it returned.
+pub(crate) fn returned(points: &[Point2], k: usize) -> Option<Point2> {
+    points.get(k).copied().filter(|p| p[0].is_finite())
 }
 
 /// How far the likelihood field reaches, in sigmas: beyond 4 sigma a point
 /// would score below exp(-8) = 3e-4, so it scores 0.
 pub const FIELD_REACH_SIGMAS: f64 = 4.0;
 
-/// Mean likelihood of `points` under the likelihood field of `real` (the scan's
-/// returns, ignoring the input positions in `exclude`: the gap's own returns):
+/// Mean likelihood of `points` (restored points with their beams) under the
+/// likelihood field of `real` (the scan's returns without the gap's own):
 /// each point scores `exp(-dist^2 / (2 sigma^2))` for the distance to its nearest
-/// real point, 0 beyond [`FIELD_REACH_SIGMAS`] sigmas. `real` must have been built
-/// with a radius of at least that reach.
-pub fn likelihood(
-    points: &[(usize, Point2)],
-    real: &dyn NearestPoint,
-    exclude: std::ops::Range<usize>,
-    sigma: f64,
-) -> f64 {
+/// real point, 0 beyond [`FIELD_REACH_SIGMAS`] sigmas.
+pub fn likelihood(points: &[(usize, Point2)], real: &GapField, sigma: f64) -> f64 {
     if points.is_empty() {
         return 0.0;
     }
@@ -44,7 +45,7 @@ pub fn likelihood(
     let reach = FIELD_REACH_SIGMAS * sigma;
     let sum: f64 = points
         .iter()
-        .filter_map(|(_, p)| real.nearest_within_excluding(*p, reach, exclude.clone()))
+        .filter_map(|(k, p)| real.nearest(*k, *p, reach))
         .map(|(_, d2)| (-d2 / two_s2).exp())
         .sum();
     sum / points.len() as f64
@@ -73,11 +74,12 @@ mod tests {
         let restored = [(1, [1.0, 0.2]), (2, [1.0, 0.3])];
         let real = EveryPoint(&[[1.0, 0.2], [1.1, 0.3], [1.0, 0.3]]);
         // Without the third point (excluded, as a gap's own returns are).
-        let l = likelihood(&restored, &real, 2..3, 0.1);
+        let l = likelihood(&restored, &GapField::plain(&real, 2..3), 0.1);
         assert!((l - (1.0 + (-0.5f64).exp()) / 2.0).abs() < 1e-12, "{l}");
-        assert_eq!(likelihood(&restored, &real, 0..0, 0.1), 1.0);
-        assert_eq!(likelihood(&[], &real, 0..0, 0.1), 0.0);
+        let all = GapField::plain(&real, 0..0);
+        assert_eq!(likelihood(&restored, &all, 0.1), 1.0);
+        assert_eq!(likelihood(&[], &all, 0.1), 0.0);
         // Beyond 4 sigma a point scores nothing.
-        assert_eq!(likelihood(&[(0, [1.0, 0.75])], &real, 0..0, 0.1), 0.0);
+        assert_eq!(likelihood(&[(0, [1.0, 0.75])], &all, 0.1), 0.0);
     }
 }

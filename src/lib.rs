@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod detect;
 pub mod geom;
+pub mod grid;
 pub mod io;
 pub mod pipeline;
 pub mod record;

@@ -7,6 +7,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod correct;
 pub mod detect;
 pub mod geom;
 pub mod grid;

@@ -1,0 +1,323 @@
+//! What each beam of a scan really did, given the confirmed mirrors: the
+//! paths the grid builder inserts and the ranges a corrected LaserScan carries.
+//!
+//! A beam that returns from beyond a mirror (or returns nothing) passed
+//! through it on paper only: the mirror turned it. Zhu et al. Sec. VI cut it
+//! at the nearest crossing (Fig. 19): the mirror is the obstacle there. Yang &
+//! Wang Sec. V-B reflect it back (mirror symmetry, Eq. 6-7 again): the phantom
+//! point restored across the mirror is where the beam really ended, on a real
+//! surface, so the turned leg clears real free space and ends on a real hit.
+
+use serde::{Deserialize, Serialize};
+
+use super::mirror_span::mirror_beams;
+use crate::detect::Line2;
+use crate::geom::Point2;
+use crate::record::Scan;
+
+/// How beams through a mirror are corrected.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum CorrectionMode {
+    /// Zhu et al. Sec. VI: cut at the mirror.
+    #[default]
+    Cut,
+    /// Yang & Wang Sec. V-B: reflect the phantom back across the mirror.
+    Reflect,
+}
+
+/// A return this far (metres) beyond a mirror's crossing still counts as the
+/// mirror itself (range noise on a head-on hit), not as a phantom behind it.
+pub const ON_MIRROR_M: f64 = 0.05;
+
+/// Reflections followed at most (facing mirrors send a beam back and forth).
+const MAX_BOUNCES: usize = 4;
+
+/// Where a ray from `o` along the unit `d` meets the segment `[a, b]`: the
+/// distance along the ray, if it meets it ahead (beyond `1e-9`).
+pub fn ray_meets_segment(o: Point2, d: [f64; 2], a: Point2, b: Point2) -> Option<f64> {
+    let e = [b[0] - a[0], b[1] - a[1]];
+    let denom = d[0] * e[1] - d[1] * e[0];
+    if denom.abs() < 1e-12 {
+        return None;
+    }
+    let w = [a[0] - o[0], a[1] - o[1]];
+    let t = (w[0] * e[1] - w[1] * e[0]) / denom;
+    let u = (w[0] * d[1] - w[1] * d[0]) / denom;
+    (t > 1e-9 && (0.0..=1.0).contains(&u)).then_some(t)
+}
+
+/// The nearest mirror each beam crosses: `(distance, mirror)` per beam.
+fn nearest_crossings(
+    scan: &Scan,
+    dirs: &[[f64; 2]],
+    mirrors: &[[Point2; 2]],
+) -> Vec<Option<(f64, usize)>> {
+    let mut nearest: Vec<Option<(f64, usize)>> = vec![None; scan.len()];
+    for (m, &[a, b]) in mirrors.iter().enumerate() {
+        for k in mirror_beams(scan, a, b) {
+            if let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b)
+                && nearest[k].is_none_or(|(best, _)| t < best)
+            {
+                nearest[k] = Some((t, m));
+            }
+        }
+    }
+    nearest
+}
+
+/// Calls `leg(from, to, hit)` for every straight leg of every beam of `scan`
+/// (laser frame; `mirrors` in the laser frame too): free space from `from` to
+/// `to`, and an obstacle at `to` when `hit`. A beam without a return clears
+/// `no_return_m` along its path (nothing when 0). Returns how many beams were
+/// corrected (passed a mirror).
+pub fn for_each_leg(
+    scan: &Scan,
+    mirrors: &[[Point2; 2]],
+    mode: CorrectionMode,
+    no_return_m: f64,
+    mut leg: impl FnMut(Point2, Point2, bool),
+) -> usize {
+    let dirs = scan.directions();
+    let crossings = if mirrors.is_empty() {
+        vec![None; scan.len()]
+    } else {
+        nearest_crossings(scan, &dirs, mirrors)
+    };
+    let mut corrected = 0;
+    for (k, d) in dirs.iter().enumerate() {
+        let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
+        let reach = range.unwrap_or(no_return_m);
+        let through = crossings[k].filter(|&(t, _)| range.is_none_or(|r| r > t + ON_MIRROR_M));
+        let Some((t, m)) = through else {
+            if reach > 0.0 {
+                leg([0.0, 0.0], [d[0] * reach, d[1] * reach], range.is_some());
+            }
+            continue;
+        };
+        corrected += 1;
+        let at = [d[0] * t, d[1] * t];
+        match mode {
+            CorrectionMode::Cut => leg([0.0, 0.0], at, true),
+            CorrectionMode::Reflect => {
+                leg([0.0, 0.0], at, false);
+                reflect_on(at, *d, reach - t, m, mirrors, range.is_some(), &mut leg);
+            }
+        }
+    }
+    corrected
+}
+
+/// The beam turned by mirror `m` at `at` (travelling along `d` before it),
+/// with `left` metres to go: its reflected legs, bouncing off further
+/// mirrors up to [`MAX_BOUNCES`] times; the last ends in a hit when `hit`.
+fn reflect_on(
+    mut at: Point2,
+    mut d: [f64; 2],
+    mut left: f64,
+    mut m: usize,
+    mirrors: &[[Point2; 2]],
+    hit: bool,
+    leg: &mut impl FnMut(Point2, Point2, bool),
+) {
+    for bounce in 0..MAX_BOUNCES {
+        if left <= 0.0 {
+            return;
+        }
+        let [a, b] = mirrors[m];
+        let Some(line) = Line2::through_points(a, b) else {
+            return;
+        };
+        // Turn the direction: reflect the point one step ahead, relative to `at`.
+        let ahead = line.reflect([at[0] + d[0], at[1] + d[1]]);
+        d = [ahead[0] - at[0], ahead[1] - at[1]];
+        let next = mirrors
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != m)
+            .filter_map(|(j, &[a, b])| ray_meets_segment(at, d, a, b).map(|t| (t, j)))
+            .filter(|&(t, _)| t + ON_MIRROR_M < left)
+            .min_by(|x, y| x.0.total_cmp(&y.0));
+        match next {
+            Some((t, j)) if bounce + 1 < MAX_BOUNCES => {
+                let to = [at[0] + d[0] * t, at[1] + d[1] * t];
+                leg(at, to, false);
+                (at, left, m) = (to, left - t, j);
+            }
+            _ => {
+                leg(at, [at[0] + d[0] * left, at[1] + d[1] * left], hit);
+                return;
+            }
+        }
+    }
+}
+
+/// Zhu et al. Sec. VI on a LaserScan: every beam whose ray crosses a mirror
+/// (laser frame) before its return, or that returned nothing, cut at the
+/// nearest crossing; everything else as it was. Returns the scan and how many
+/// beams were cut.
+pub fn cut_scan(scan: &Scan, mirrors: &[[Point2; 2]]) -> (Scan, usize) {
+    let mut out = scan.clone();
+    if mirrors.is_empty() {
+        return (out, 0);
+    }
+    let dirs = scan.directions();
+    let mut cut = 0;
+    for (k, c) in nearest_crossings(scan, &dirs, mirrors)
+        .into_iter()
+        .enumerate()
+    {
+        let Some((t, _)) = c else { continue };
+        let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
+        if range.is_none_or(|r| r > t + ON_MIRROR_M) {
+            out.ranges[k] = t as f32;
+            cut += 1;
+        }
+    }
+    (out, cut)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One beam per degree from -45 to 45 deg; a mirror at x = 2 over |y| <= 0.5
+    /// shows the wall x = -2 behind the laser as phantoms at x = 6.
+    fn corridor() -> (Scan, [[Point2; 2]; 1]) {
+        let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
+        let ranges = angles
+            .iter()
+            .map(|a| {
+                let y = 2.0 * a.tan();
+                (if y.abs() <= 0.5 { 6.0 } else { 2.0 } / a.cos()) as f32
+            })
+            .collect();
+        let scan = Scan {
+            angle_min: -45f32.to_radians(),
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 12.0,
+            ranges,
+            ..Default::default()
+        };
+        (scan, [[[2.0, -0.5], [2.0, 0.5]]])
+    }
+
+    #[test]
+    fn rays_meet_segments_by_hand() {
+        assert_eq!(
+            ray_meets_segment([0.0; 2], [1.0, 0.0], [2.0, -1.0], [2.0, 1.0]),
+            Some(2.0)
+        );
+        assert_eq!(
+            ray_meets_segment([0.0; 2], [-1.0, 0.0], [2.0, -1.0], [2.0, 1.0]),
+            None
+        );
+        assert_eq!(
+            ray_meets_segment([0.0; 2], [1.0, 0.0], [2.0, 0.5], [2.0, 1.0]),
+            None
+        );
+        assert_eq!(
+            ray_meets_segment([0.0; 2], [0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]),
+            None
+        );
+    }
+
+    #[test]
+    fn cut_stops_the_phantoms_at_the_mirror() {
+        let (scan, mirrors) = corridor();
+        let (cut, n) = cut_scan(&scan, &mirrors);
+        // Beams -14 .. 14 deg cross the mirror (2 tan 14 = 0.499): 29 of them,
+        // cut to 2 / cos(a); the rest untouched.
+        assert_eq!(n, 29);
+        for k in 0..scan.len() {
+            let a = scan.beam_angle(k);
+            let want = if (2.0 * a.tan()).abs() <= 0.5 {
+                2.0 / a.cos()
+            } else {
+                scan.ranges[k] as f64
+            };
+            assert!((cut.ranges[k] as f64 - want).abs() < 1e-5, "beam {k}");
+        }
+        // Legs: each crossing beam one leg ending in a hit on x = 2.
+        let mut ends = Vec::new();
+        let m = for_each_leg(&scan, &mirrors, CorrectionMode::Cut, 0.0, |_, to, hit| {
+            ends.push((to, hit))
+        });
+        assert_eq!((m, ends.len()), (29, 91));
+        // The other beams meet the wall beside the mirror, also at x = 2 (f32 ranges).
+        assert!(
+            ends.iter()
+                .all(|(p, hit)| *hit && (p[0] - 2.0).abs() < 1e-5)
+        );
+    }
+
+    #[test]
+    fn reflect_restores_the_phantoms_onto_the_real_wall() {
+        let (scan, mirrors) = corridor();
+        let mut legs = Vec::new();
+        let n = for_each_leg(&scan, &mirrors, CorrectionMode::Reflect, 0.0, |f, t, h| {
+            legs.push((f, t, h))
+        });
+        assert_eq!(n, 29);
+        // 62 untouched beams in one leg, 29 in two: to the mirror (no hit), then
+        // turned back to the real wall x = -2 (hit), 4 m from the mirror.
+        assert_eq!(legs.len(), 62 + 2 * 29);
+        let turned: Vec<_> = legs
+            .iter()
+            .filter(|(f, _, _)| f[0] != 0.0 || f[1] != 0.0)
+            .collect();
+        assert_eq!(turned.len(), 29);
+        for (from, to, hit) in turned {
+            assert!((from[0] - 2.0).abs() < 1e-9 && *hit);
+            assert!((to[0] + 2.0).abs() < 1e-5, "{to:?}");
+            // Mirror symmetry: y of the restored point = y of the phantom.
+            assert!((to[1] - 3.0 * from[1]).abs() < 1e-5, "{from:?} {to:?}");
+        }
+    }
+
+    #[test]
+    fn facing_mirrors_bounce_and_returns_on_the_mirror_stay() {
+        // Mirrors at x = 2 and x = -2 (|y| <= 1); a beam along +x returned at
+        // 9 m: it went 2 to the first, 4 back to the second, 3 out again: ends at
+        // x = -2 + 3 = 1 after two bounces.
+        let scan = Scan {
+            angle_min: 0.0,
+            angle_increment: 0.01,
+            range_min: 0.05,
+            range_max: 20.0,
+            ranges: vec![9.0, 2.02],
+            ..Default::default()
+        };
+        let mirrors = [[[2.0, -1.0], [2.0, 1.0]], [[-2.0, -1.0], [-2.0, 1.0]]];
+        let mut legs = Vec::new();
+        let n = for_each_leg(&scan, &mirrors, CorrectionMode::Reflect, 0.0, |f, t, h| {
+            legs.push((f, t, h))
+        });
+        // Beam 1 returned 2 cm past the mirror: the mirror itself, untouched.
+        assert_eq!(n, 1);
+        let beam0: Vec<_> = legs.iter().take(3).collect();
+        assert!((beam0[0].1[0] - 2.0).abs() < 1e-9 && !beam0[0].2);
+        assert!((beam0[1].1[0] + 2.0).abs() < 1e-9 && !beam0[1].2);
+        assert!((beam0[2].1[0] - 1.0).abs() < 1e-9 && beam0[2].2);
+        assert!((legs[3].1[0] - 2.02 * 0.01f64.cos()).abs() < 1e-6 && legs[3].2);
+        // No return: cut gives a hit at the mirror; reflect clears the rest of
+        // `no_return_m` past it without a hit.
+        let blind = Scan {
+            ranges: vec![f32::NAN],
+            ..scan.clone()
+        };
+        let (cut, n) = cut_scan(&blind, &mirrors[..1]);
+        assert_eq!((n, cut.ranges[0]), (1, 2.0));
+        let mut legs = Vec::new();
+        for_each_leg(
+            &blind,
+            &mirrors[..1],
+            CorrectionMode::Reflect,
+            5.0,
+            |f, t, h| legs.push((f, t, h)),
+        );
+        assert_eq!(legs.len(), 2);
+        assert!((legs[1].1[0] + 1.0).abs() < 1e-9 && !legs[1].2);
+    }
+}

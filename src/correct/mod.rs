@@ -1,0 +1,8 @@
+//! Scan correction: what each beam really did once the mirrors are known
+//! (Zhu et al. Sec. VI cuts, Yang & Wang Sec. V-B reflects).
+
+mod beam_paths;
+mod mirror_span;
+
+pub use beam_paths::{CorrectionMode, ON_MIRROR_M, cut_scan, for_each_leg, ray_meets_segment};
+pub use mirror_span::mirror_beams;

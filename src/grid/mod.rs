@@ -5,8 +5,10 @@ mod bresenham;
 mod geometry;
 mod occupancy;
 mod params;
+mod sonar_cone;
 
 pub use bresenham::line_cells;
 pub use geometry::{Cell, GridGeometry};
 pub use occupancy::{Occupancy, OccupancyGrid, classify, probability};
 pub use params::GridParams;
+pub use sonar_cone::{fuse, insert_sonar};

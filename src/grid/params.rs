@@ -16,9 +16,12 @@ pub struct GridParams {
     pub hit_log_odds: f32,
     /// Log-odds added to every cell a beam passes before its end (-0.4: p = 0.4 per pass).
     pub miss_log_odds: f32,
-    /// Lower clamp of a cell's log-odds (-2: p = 0.12), so a cell can still turn occupied.
+    /// Lower clamp of a cell's log-odds (-4: p = 0.018), so a cell can still
+    /// turn occupied; below Yang & Wang's kappa_l = 0.05 (-2.94), which the
+    /// fusion needs the laser map to reach.
     pub min_log_odds: f32,
-    /// Upper clamp of a cell's log-odds (3.5: p = 0.97), so a cell can still turn free.
+    /// Upper clamp of a cell's log-odds (4: p = 0.982), so a cell can still
+    /// turn free; above kappa_s = 0.95 (2.94), which the sonar map must reach.
     pub max_log_odds: f32,
     /// A cell at or above this probability is occupied (map_server's occupied_thresh).
     pub occupied_probability: f64,
@@ -26,6 +29,13 @@ pub struct GridParams {
     pub free_probability: f64,
     /// A beam without a return clears this far along it, metres (0: it says nothing).
     pub no_return_free_m: f64,
+    /// Log-odds added to a cell on a sonar echo's arc.
+    pub sonar_hit_log_odds: f32,
+    /// Log-odds added to a cell inside a sonar cone before its echo (weaker
+    /// than the laser's: the cone is wide and the sound may slip past an edge).
+    pub sonar_miss_log_odds: f32,
+    /// Thickness of a sonar echo's arc, metres.
+    pub sonar_arc_m: f64,
     /// Room around the poses and hits, metres.
     pub margin_m: f64,
     /// Largest grid accepted, cells (a corrupt pose far away must not allocate gigabytes).
@@ -38,11 +48,14 @@ impl Default for GridParams {
             resolution_m: 0.05,
             hit_log_odds: 0.85,
             miss_log_odds: -0.4,
-            min_log_odds: -2.0,
-            max_log_odds: 3.5,
+            min_log_odds: -4.0,
+            max_log_odds: 4.0,
             occupied_probability: 0.65,
             free_probability: 0.196,
             no_return_free_m: 0.0,
+            sonar_hit_log_odds: 0.85,
+            sonar_miss_log_odds: -0.2,
+            sonar_arc_m: 0.1,
             margin_m: 1.0,
             max_cells: 1 << 26,
         }
@@ -82,6 +95,17 @@ impl GridParams {
         check(
             self.no_return_free_m >= 0.0 && self.no_return_free_m <= 100.0,
             "no_return_free_m must be in 0..100 m",
+        )?;
+        check(
+            self.sonar_hit_log_odds > 0.0
+                && self.sonar_hit_log_odds < 20.0
+                && self.sonar_miss_log_odds < 0.0
+                && self.sonar_miss_log_odds > -20.0,
+            "sonar_hit_log_odds must be in (0, 20) and sonar_miss_log_odds in (-20, 0)",
+        )?;
+        check(
+            self.sonar_arc_m > 0.0 && self.sonar_arc_m <= 2.0,
+            "sonar_arc_m must be in (0, 2] m",
         )?;
         check(
             self.margin_m >= 0.0 && self.margin_m <= 100.0,

@@ -6,6 +6,8 @@
 mod detector;
 mod evaluation;
 mod frame_data;
+mod grids;
+mod map_quality;
 mod mirror_run;
 mod observations;
 mod params;
@@ -15,6 +17,11 @@ pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
 };
 pub use frame_data::{BeamPoint, FrameData};
+pub use grids::{
+    AfterMethod, CorrectionParams, RecordingMaps, map_after_offline, map_after_online, map_before,
+    map_sonar, mark_surfaces, recording_geometry, recording_maps,
+};
+pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
 pub use mirror_run::{
     MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
 };

@@ -4,7 +4,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::detect::yang_wang::YangWangParams;
 use crate::detect::zhu::ZhuParams;
+use crate::grid::GridParams;
 use crate::track::TrackParams;
+
+use super::grids::CorrectionParams;
 
 pub use super::detector::DetectorKind;
 
@@ -38,6 +41,10 @@ pub struct Params {
     pub track: TrackParams,
     /// Mirror map confirmation.
     pub map: MapParams,
+    /// Occupancy grids.
+    pub grid: GridParams,
+    /// Scan correction and the "after" map.
+    pub correction: CorrectionParams,
 }
 
 impl Params {
@@ -58,6 +65,8 @@ impl Params {
         self.zhu.validate()?;
         self.yang_wang.validate()?;
         self.track.validate()?;
+        self.grid.validate()?;
+        self.correction.validate()?;
         if !(1..=1000).contains(&self.map.min_observations) {
             return Err("map.min_observations must be in 1..1000".into());
         }

@@ -32,6 +32,9 @@ pub struct ReportMirror {
     pub first_frame: usize,
     /// Last frame that saw it.
     pub last_frame: usize,
+    /// The frame of its `min_observations`-th observation: from here on the
+    /// tool acts on it (the online map correction starts here).
+    pub confirmed_frame: usize,
     /// `observations / (observations + min_observations)`: 0.5 when just confirmed, towards 1 with evidence.
     pub confidence: f64,
     /// What the EKF detectors saw of it (absent for Zhu's map).
@@ -150,6 +153,7 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
             observations: m.observations,
             first_frame: m.frames.0,
             last_frame: m.frames.1,
+            confirmed_frame: m.frame_of_observation(k).unwrap_or(m.frames.1),
             confidence: m.observations as f64 / (m.observations + k) as f64,
             evidence: None,
         })
@@ -170,6 +174,7 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
         observations: t.observations(),
         first_frame: first,
         last_frame: last,
+        confirmed_frame: t.history.get(k.saturating_sub(1)).map_or(last, |s| s.frame),
         confidence: t.observations() as f64 / (t.observations() + k) as f64,
         evidence: Some(TrackEvidence {
             intensity: t.count(Evidence::Intensity),

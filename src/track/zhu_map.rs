@@ -25,6 +25,16 @@ pub struct MapMirror {
     pub observations: usize,
     /// First and last frame that observed it.
     pub frames: (usize, usize),
+    /// The frame of every merged segment, in order.
+    pub seen_at: Vec<usize>,
+}
+
+impl MapMirror {
+    /// The frame of its `k`-th segment (the frame it was confirmed at, for
+    /// `k` = the confirmation count), if it has that many.
+    pub fn frame_of_observation(&self, k: usize) -> Option<usize> {
+        k.checked_sub(1).and_then(|i| self.seen_at.get(i).copied())
+    }
 }
 
 impl MapMirror {
@@ -138,6 +148,8 @@ impl ZhuMirrorMap {
             ends.extend(absorbed.ends);
             m.ends = farthest_ends(&m.fit.line, &ends);
             m.observations += absorbed.observations;
+            m.seen_at.extend(&absorbed.seen_at);
+            m.seen_at.sort_unstable();
             m.frames = (
                 m.frames.0.min(absorbed.frames.0),
                 m.frames.1.max(absorbed.frames.1),
@@ -161,6 +173,7 @@ impl ZhuMirrorMap {
             m.ends = farthest_ends(&m.fit.line, &ends);
             m.observations += 1;
             m.frames.1 = frame;
+            m.seen_at.push(frame);
             let id = m.id;
             self.absorb_overlapping(k, params);
             return MergeOutcome::Merged(id);
@@ -184,6 +197,7 @@ impl ZhuMirrorMap {
             support: segment.to_vec(),
             observations: 1,
             frames: (frame, frame),
+            seen_at: vec![frame],
         });
         MergeOutcome::New(id)
     }

@@ -4,8 +4,11 @@ use std::path::PathBuf;
 
 use anyhow::bail;
 
-use crate::io::{TopicChoice, read_params_file, write_json_file};
-use crate::pipeline::{DetectorKind, Params, RunReport, run_mirrors_until, run_report};
+use crate::io::{TopicChoice, read_params_file, write_json_file, write_map_files};
+use crate::pipeline::{
+    DetectorKind, Params, RunReport, maps_report, recording_geometry, recording_maps,
+    run_mirrors_until, run_report,
+};
 
 /// Which detector `run` uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -46,6 +49,12 @@ pub struct RunArgs {
     /// Print the default parameters (TOML) and exit.
     #[arg(long)]
     pub print_params: bool,
+    /// Write the raw laser map here (PGM, with its map_server YAML beside it).
+    #[arg(long, value_name = "B.pgm")]
+    pub map_before: Option<PathBuf>,
+    /// Write the corrected map here (PGM + YAML); the fused one when the recording has sonar.
+    #[arg(long, value_name = "A.pgm")]
+    pub map_after: Option<PathBuf>,
 }
 
 fn print_table(report: &RunReport) {
@@ -114,6 +123,39 @@ fn print_table(report: &RunReport) {
             println!("false windows: {}", w.false_windows);
         }
     }
+    if let Some(m) = &report.maps {
+        println!(
+            "maps: {} x {} cells of {} m; occupied before {}, after {} ({} correction, {} map{})",
+            m.width,
+            m.height,
+            m.resolution,
+            m.before.occupied,
+            m.after.occupied,
+            serde_json::to_value(m.correction)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_default(),
+            serde_json::to_value(m.after_method)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_default(),
+            if m.sonar { ", sonar fused" } else { "" }
+        );
+        if let Some(w) = &m.against_world {
+            println!(
+                "  phantom cells {} -> {} ({:.1}% left); true surface cells wrongly cleared {} ({:.2}%); mirror cells occupied {}/{}; pane cells occupied {}/{}",
+                w.before.phantom_cells,
+                w.after.phantom_cells,
+                w.phantom_after_percent_of_before,
+                w.surface_cells_cleared,
+                w.surface_cleared_percent,
+                w.after.mirror_cells_occupied,
+                w.after.mirror_cells,
+                w.after.window_cells_occupied,
+                w.after.window_cells
+            );
+        }
+    }
     let t = &report.timing_us;
     println!(
         "timing per frame: detect mean {:.1} us, p99 {:.1} us, max {:.1} us; detect + track mean {:.1} us",
@@ -155,7 +197,38 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let result = run_mirrors_until(&rec, &params, &mut tick)
         .ok_or_else(|| anyhow::anyhow!("the run was cancelled"))?;
     bar.finish_and_clear();
-    let report = run_report(&rec.file_name(), &rec, &result, &params);
+    let mut report = run_report(&rec.file_name(), &rec, &result, &params);
+    let Some(geometry) = recording_geometry(&rec, &params.grid) else {
+        bail!(
+            "{}: no map: the poses and returns span more than grid.max_cells = {} cells at {} m",
+            file.display(),
+            params.grid.max_cells,
+            params.grid.resolution_m
+        );
+    };
+    let maps = recording_maps(
+        &rec,
+        geometry,
+        rec.len(),
+        &report.mirrors,
+        &report.windows,
+        &params,
+    );
+    report.maps = Some(maps_report(&rec, &maps, &params));
+    if let Some(path) = &args.map_before {
+        write_map_files(
+            maps.fused_before.as_ref().unwrap_or(&maps.before),
+            &params.grid,
+            path,
+        )?;
+    }
+    if let Some(path) = &args.map_after {
+        write_map_files(
+            maps.fused_after.as_ref().unwrap_or(&maps.after),
+            &params.grid,
+            path,
+        )?;
+    }
     write_json_file(&report, &report_path)?;
     print_table(&report);
     Ok(())

@@ -8,6 +8,7 @@ mod evaluation;
 mod frame_data;
 mod grids;
 mod map_quality;
+mod maps_report;
 mod mirror_run;
 mod observations;
 mod params;
@@ -22,6 +23,7 @@ pub use grids::{
     map_sonar, mark_surfaces, recording_geometry, recording_maps,
 };
 pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
+pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, maps_report};
 pub use mirror_run::{
     MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
 };

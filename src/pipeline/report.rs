@@ -93,6 +93,9 @@ pub struct RunReport {
     /// Against the world, when the recording carries one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation: Option<Evaluation>,
+    /// The occupancy maps before and after correction (`run` builds them).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub maps: Option<super::MapsReport>,
 }
 
 impl ReportMirror {
@@ -244,5 +247,6 @@ pub fn run_report(
         windows,
         timing_us: timing(&run.detect_us, &run.frame_us),
         evaluation,
+        maps: None,
     }
 }

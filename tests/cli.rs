@@ -243,3 +243,60 @@ fn run_writes_the_report_of_the_spec() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("track.gate_chi2"), "{}", stderr(&o));
 }
+
+#[test]
+fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let (report, out) = (dir.path().join("r.json"), dir.path().join("out.mcap"));
+    let (r, o_path) = (report.to_str().unwrap(), out.to_str().unwrap());
+    let corridor = independent("corridor60.mcap");
+    // A run's output run again: its added topics are already there.
+    let o = mirrorscope(&["run", &corridor, "--report", r, "--out", o_path]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again = dir.path().join("again.mcap");
+    let o = mirrorscope(&[
+        "run",
+        o_path,
+        "--report",
+        r,
+        "--out",
+        again.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("again.mcap") && stderr(&o).contains("/scan_corrected"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!again.exists());
+    // Only the two output files, no temporary left over.
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "{left:?}");
+    // A map interval that is not a positive number of seconds.
+    let o = mirrorscope(&[
+        "run",
+        &corridor,
+        "--report",
+        r,
+        "--out",
+        o_path,
+        "--map-interval",
+        "0",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--map-interval"), "{}", stderr(&o));
+    // A map file in a directory that does not exist: the error names it.
+    let o = mirrorscope(&[
+        "run",
+        &corridor,
+        "--report",
+        r,
+        "--map-after",
+        "/nonexistent/dir/a.pgm",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("/nonexistent/dir"), "{}", stderr(&o));
+}

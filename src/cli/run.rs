@@ -4,10 +4,13 @@ use std::path::PathBuf;
 
 use anyhow::bail;
 
-use crate::io::{TopicChoice, read_params_file, write_json_file, write_map_files};
+use crate::io::{
+    TopicChoice, assemble, read_params_file, read_raw, write_json_file, write_map_files,
+    write_run_mcap,
+};
 use crate::pipeline::{
     DetectorKind, Params, RunReport, maps_report, recording_geometry, recording_maps,
-    run_mirrors_until, run_report,
+    run_mirrors_until, run_outputs, run_report,
 };
 
 /// Which detector `run` uses.
@@ -55,6 +58,13 @@ pub struct RunArgs {
     /// Write the corrected map here (PGM + YAML); the fused one when the recording has sonar.
     #[arg(long, value_name = "A.pgm")]
     pub map_after: Option<PathBuf>,
+    /// Write the recording here with /scan_corrected, /map_before, /map_after
+    /// and /mirrors added (every input message passes through byte for byte).
+    #[arg(long, value_name = "OUT.mcap")]
+    pub out: Option<PathBuf>,
+    /// Seconds of recording between the maps latched on /map_before and /map_after.
+    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    pub map_interval: f64,
 }
 
 fn print_table(report: &RunReport) {
@@ -179,7 +189,25 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if let Some(d) = args.detector {
         params.detector = d.into();
     }
-    let rec = super::load(&file, &TopicChoice::default())?;
+    if !(args.map_interval.is_finite() && args.map_interval > 0.0) {
+        bail!("--map-interval must be a positive number of seconds");
+    }
+    // With --out the input's own messages are kept to pass through.
+    let (rec, raw) = if args.out.is_some() {
+        let read = read_raw(&file, &|_| {})?;
+        let rec = assemble(
+            read.store.clone(),
+            &file,
+            &TopicChoice::default(),
+            read.warnings,
+        )?;
+        for w in &rec.warnings {
+            eprintln!("warning: {w}");
+        }
+        (rec, Some(read.store))
+    } else {
+        (super::load(&file, &TopicChoice::default())?, None)
+    };
     if rec.frames_with_pose() == 0 {
         eprintln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
@@ -228,6 +256,23 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             &params.grid,
             path,
         )?;
+    }
+    if let (Some(path), Some(raw)) = (&args.out, &raw) {
+        let interval_ns = (args.map_interval * 1e9) as i64;
+        let outputs = run_outputs(
+            &rec,
+            geometry,
+            &report.mirrors,
+            &report.windows,
+            &maps,
+            &params,
+            interval_ns,
+        );
+        let frame = rec
+            .frames
+            .first()
+            .map_or("laser", |f| f.scan.frame_id.as_str());
+        write_run_mcap(raw, &outputs, frame, path)?;
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

@@ -9,6 +9,7 @@ mod map_file;
 mod mcap_read;
 mod mcap_write;
 pub mod ros;
+mod run_mcap;
 mod sim_encode;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
@@ -18,6 +19,7 @@ pub use error::IoError;
 pub use map_file::{map_pgm, map_yaml, write_map_files, yaml_beside};
 pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
 pub use mcap_write::write_mcap;
+pub use run_mcap::{MAP_FRAME, occupancy_grid_msg, run_store, scene_update, write_run_mcap};
 pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
 
 use std::path::Path;

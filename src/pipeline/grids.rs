@@ -201,32 +201,81 @@ pub fn map_after_online(
     windows: &[ReportMirror],
     params: &GridParams,
 ) -> OccupancyGrid {
-    let frames = frames.min(recording.len());
-    let mut grid = OccupancyGrid::new(geometry);
-    let mut active: Vec<[Point2; 2]> = Vec::new();
-    for i in 0..frames {
-        for m in mirrors.iter().filter(|m| m.confirmed_frame == i) {
-            let segment = [m.start, m.end];
-            forget_phantoms(&mut grid, recording, i, segment);
-            active.push(segment);
-        }
-        insert_frame(
-            &mut grid,
+    let mut maps = IncrementalMaps::new(recording, geometry, mirrors, windows, params);
+    maps.advance_to(frames);
+    maps.after
+}
+
+/// The raw and the online-corrected map, grown frame by frame: the maps as
+/// they stood at any frame (the GUI steps through them, `run --out` latches
+/// them at intervals). The corrected one is Zhu Sec. VII's, see
+/// [`map_after_online`].
+#[derive(Debug, Clone)]
+pub struct IncrementalMaps<'a> {
+    recording: &'a Recording,
+    mirrors: &'a [ReportMirror],
+    windows: &'a [ReportMirror],
+    params: &'a GridParams,
+    /// Frames inserted so far: `0..frames`.
+    pub frames: usize,
+    /// The raw laser map so far.
+    pub before: OccupancyGrid,
+    /// The online-corrected map so far.
+    pub after: OccupancyGrid,
+    active: Vec<[Point2; 2]>,
+}
+
+impl<'a> IncrementalMaps<'a> {
+    /// Nothing inserted yet.
+    pub fn new(
+        recording: &'a Recording,
+        geometry: GridGeometry,
+        mirrors: &'a [ReportMirror],
+        windows: &'a [ReportMirror],
+        params: &'a GridParams,
+    ) -> Self {
+        IncrementalMaps {
             recording,
-            i,
-            &active,
-            CorrectionMode::Cut,
+            mirrors,
+            windows,
             params,
-        );
-        mark_surfaces(&mut grid, &active, params);
-        let panes: Vec<[Point2; 2]> = windows
-            .iter()
-            .filter(|w| w.confirmed_frame <= i)
-            .map(|w| [w.start, w.end])
-            .collect();
-        mark_surfaces(&mut grid, &panes, params);
+            frames: 0,
+            before: OccupancyGrid::new(geometry),
+            after: OccupancyGrid::new(geometry),
+            active: Vec::new(),
+        }
     }
-    grid
+
+    /// Inserts frames up to (not including) `frames` (no-op when already past it).
+    pub fn advance_to(&mut self, frames: usize) {
+        let (rec, params) = (self.recording, self.params);
+        while self.frames < frames.min(rec.len()) {
+            let i = self.frames;
+            insert_frame(&mut self.before, rec, i, &[], CorrectionMode::Cut, params);
+            for m in self.mirrors.iter().filter(|m| m.confirmed_frame == i) {
+                let segment = [m.start, m.end];
+                forget_phantoms(&mut self.after, rec, i, segment);
+                self.active.push(segment);
+            }
+            insert_frame(
+                &mut self.after,
+                rec,
+                i,
+                &self.active,
+                CorrectionMode::Cut,
+                params,
+            );
+            mark_surfaces(&mut self.after, &self.active, params);
+            let panes: Vec<[Point2; 2]> = self
+                .windows
+                .iter()
+                .filter(|w| w.confirmed_frame <= i)
+                .map(|w| [w.start, w.end])
+                .collect();
+            mark_surfaces(&mut self.after, &panes, params);
+            self.frames += 1;
+        }
+    }
 }
 
 /// Sets to unknown the cells past `mirror` (map frame) along every beam of

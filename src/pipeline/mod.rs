@@ -13,14 +13,15 @@ mod mirror_run;
 mod observations;
 mod params;
 mod report;
+mod run_outputs;
 
 pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
 };
 pub use frame_data::{BeamPoint, FrameData};
 pub use grids::{
-    AfterMethod, CorrectionParams, RecordingMaps, map_after_offline, map_after_online, map_before,
-    map_sonar, mark_surfaces, recording_geometry, recording_maps,
+    AfterMethod, CorrectionParams, IncrementalMaps, RecordingMaps, map_after_offline,
+    map_after_online, map_before, map_sonar, mark_surfaces, recording_geometry, recording_maps,
 };
 pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
 pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, maps_report};
@@ -30,6 +31,7 @@ pub use mirror_run::{
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
+pub use run_outputs::{RunOutputs, Snapshot, run_outputs};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

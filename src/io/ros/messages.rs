@@ -362,3 +362,29 @@ mod tests {
         assert_eq!(h.frame_id, "");
     }
 }
+
+/// `nav_msgs/msg/MapMetaData`
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct MapMetaDataMsg {
+    /// When the map was loaded.
+    pub map_load_time: Time,
+    /// Cell side, m.
+    pub resolution: f32,
+    /// Columns.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
+    /// Pose of cell (0, 0)'s corner in the map frame.
+    pub origin: PoseMsg,
+}
+
+/// `nav_msgs/msg/OccupancyGrid`
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct OccupancyGridMsg {
+    /// Header (frame `map`).
+    pub header: Header,
+    /// Geometry.
+    pub info: MapMetaDataMsg,
+    /// Row-major from (0, 0), rows along y: -1 unknown, else occupancy in percent.
+    pub data: Vec<i8>,
+}

@@ -13,6 +13,8 @@ pub enum RosType {
     Range,
     /// `tf2_msgs/msg/TFMessage`
     TfMessage,
+    /// `nav_msgs/msg/OccupancyGrid` (written, not read)
+    OccupancyGrid,
 }
 
 impl RosType {
@@ -25,6 +27,7 @@ impl RosType {
             "geometry_msgs/PoseWithCovarianceStamped" => RosType::PoseWithCovarianceStamped,
             "sensor_msgs/Range" => RosType::Range,
             "tf2_msgs/TFMessage" => RosType::TfMessage,
+            "nav_msgs/OccupancyGrid" => RosType::OccupancyGrid,
             _ => return None,
         })
     }
@@ -37,6 +40,7 @@ impl RosType {
             RosType::PoseWithCovarianceStamped => "geometry_msgs/msg/PoseWithCovarianceStamped",
             RosType::Range => "sensor_msgs/msg/Range",
             RosType::TfMessage => "tf2_msgs/msg/TFMessage",
+            RosType::OccupancyGrid => "nav_msgs/msg/OccupancyGrid",
         }
     }
 }
@@ -50,6 +54,7 @@ pub fn schema_text(ty: RosType) -> &'static str {
         RosType::PoseWithCovarianceStamped => include_str!("schemas/PoseWithCovarianceStamped.msg"),
         RosType::Range => include_str!("schemas/Range.msg"),
         RosType::TfMessage => include_str!("schemas/TFMessage.msg"),
+        RosType::OccupancyGrid => include_str!("schemas/OccupancyGrid.msg"),
     }
 }
 

@@ -583,3 +583,71 @@ fn the_window_threshold_slider_decides_whether_the_pane_is_found() {
     assert!(run.report.windows.is_empty());
     assert_eq!(run.report.mirrors.len(), 1, "the mirror stays");
 }
+
+/// The occupancy maps in the viewer: choosing "after" puts the corrected map,
+/// as it stood at the current frame, under the scan; "difference" shows what
+/// the correction cleared; side by side gives two views with one camera.
+#[test]
+fn maps_show_before_after_and_the_difference_as_they_stood() {
+    use mirrorscope::view::{LayerKind, Shape};
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let image = |h: &Harness<'static, Viewer>, right: bool| {
+        let v = h.state();
+        let list = if right {
+            &v.map_right.last_list
+        } else {
+            &v.map.last_list
+        };
+        list.layer(LayerKind::Occupancy)
+            .and_then(|l| match &l.shapes[0] {
+                Shape::Image(i) => Some(i.clone()),
+                _ => None,
+            })
+    };
+    assert!(image(&h, false).is_none(), "no map until one is chosen");
+    h.get_by_label("after").click();
+    h.run();
+    assert_eq!(h.state().maps.shown, mirrorscope::app::MapShown::After);
+    let early = image(&h, false).expect("the corrected map");
+    // Later frames have seen more: more cells known.
+    let known = |i: &mirrorscope::view::GridImage| i.pixels.iter().filter(|c| c.0[3] > 0).count();
+    h.state_mut().timeline.frame = 300;
+    h.run();
+    let late = image(&h, false).unwrap();
+    assert!(
+        known(&late) > known(&early),
+        "{} vs {}",
+        known(&late),
+        known(&early)
+    );
+    // Stepping back shows the map as it stood then again.
+    h.state_mut().timeline.frame = 0;
+    h.run();
+    assert_eq!(known(&image(&h, false).unwrap()), known(&early));
+    // The difference at the end: the phantom room behind the mirror cleared.
+    h.state_mut().timeline.frame = 398;
+    h.get_by_label("difference").click();
+    h.run();
+    let diff = image(&h, false).unwrap();
+    let cleared = diff
+        .pixels
+        .iter()
+        .filter(|c| **c == mirrorscope::view::Color::CELL_CLEARED)
+        .count();
+    let added = diff
+        .pixels
+        .iter()
+        .filter(|c| **c == mirrorscope::view::Color::CELL_ADDED)
+        .count();
+    assert!(
+        cleared > 100 && added > 5,
+        "cleared {cleared}, added {added}"
+    );
+    // Side by side: before on the left, after on the right, one camera.
+    h.get_by_label("before | after side by side").click();
+    h.run();
+    let (l, r) = (image(&h, false).unwrap(), image(&h, true).unwrap());
+    assert_ne!(l.pixels, r.pixels);
+    assert_eq!(h.state().map.camera, h.state().map_right.camera);
+}

@@ -9,7 +9,7 @@ use mirrorscope::correct::CorrectionMode;
 use mirrorscope::grid::{GridParams, Occupancy};
 use mirrorscope::io::{TopicChoice, read_recording};
 use mirrorscope::pipeline::{
-    AfterMethod, MapsAgainstWorld, Params, map_after_online, map_before, maps_report,
+    AfterMethod, MapInputs, MapsAgainstWorld, Params, map_after, map_before, maps_report,
     recording_geometry, recording_maps, run_mirrors, run_report,
 };
 use mirrorscope::record::Recording;
@@ -39,12 +39,10 @@ fn maps_of(rec: &Recording, file: &str, params: &Params) -> MapsAgainstWorld {
     let report = run_report(file, rec, &run, params);
     let geometry = recording_geometry(rec, &params.grid).unwrap();
     let maps = recording_maps(
-        rec,
         geometry,
         rec.len(),
-        &report.mirrors,
-        &report.windows,
-        params,
+        &MapInputs::new(rec, &report.mirrors, &report.windows, params),
+        (params.correction.kappa_l, params.correction.kappa_s),
     );
     maps_report(rec, &maps, params)
         .against_world
@@ -183,14 +181,18 @@ fn an_online_mirror_forgets_its_phantoms() {
         evidence: None,
     };
     let before = map_before(&rec, geometry, 5, &params);
-    let after = map_after_online(
-        &rec,
-        geometry,
-        5,
-        std::slice::from_ref(&mirror),
-        &[],
-        &params,
-    );
+    let online = |mirrors: &[ReportMirror]| {
+        let inputs = MapInputs {
+            recording: &rec,
+            mirrors,
+            windows: &[],
+            grid: &params,
+            after: AfterMethod::Online,
+            mode: CorrectionMode::Cut,
+        };
+        map_after(geometry, 5, &inputs)
+    };
+    let after = online(std::slice::from_ref(&mirror));
     let cell = |x: f64, y: f64| geometry.cell_of([x, Y + y]);
     let occ =
         |g: &mirrorscope::grid::OccupancyGrid, x: f64, y: f64| g.occupancy(cell(x, y), &params);
@@ -210,7 +212,7 @@ fn an_online_mirror_forgets_its_phantoms() {
         confirmed_frame: 5,
         ..mirror
     };
-    let unchanged = map_after_online(&rec, geometry, 5, &[late], &[], &params);
+    let unchanged = online(&[late]);
     assert_eq!(unchanged, before);
 }
 

@@ -3,7 +3,7 @@
 
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
-use super::paint::{ScreenTransform, paint_layer, paint_list};
+use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list};
 use crate::pipeline::Pipeline;
 use crate::view::{
     Camera, DrawList, FrameExtras, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step,
@@ -40,6 +40,8 @@ pub struct MapView {
     pub last_rect: Rect,
     /// Where the last paint saw a single click, on screen (the viewer picks a mirror there).
     pub clicked_at: Option<egui::Pos2>,
+    /// Uploaded grid images.
+    textures: TextureCache,
 }
 
 impl Default for MapView {
@@ -51,6 +53,7 @@ impl Default for MapView {
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
             clicked_at: None,
+            textures: TextureCache::default(),
         }
     }
 }
@@ -105,9 +108,15 @@ impl MapView {
         };
         let painter = painter.with_clip_rect(rect);
         if layers.shows(LayerKind::Grid) {
-            paint_layer(&painter, &t, &grid_layer(&self.camera, size));
+            paint_layer(
+                &painter,
+                &t,
+                &grid_layer(&self.camera, size),
+                &mut self.textures,
+            );
         }
-        paint_list(&painter, &t, &list);
+        paint_list(&painter, &t, &list, &mut self.textures);
+        self.textures.end_frame();
         self.paint_scale_bar(&painter, rect, ui.visuals().text_color());
 
         self.hover = response

@@ -2,7 +2,53 @@
 
 use egui::{Color32, Pos2, Rect, Stroke};
 
-use crate::view::{Camera, Color, DrawList, Layer, Shape};
+use std::collections::HashMap;
+
+use crate::view::{Camera, Color, DrawList, GridImage, Layer, Shape};
+
+/// Textures of the images painted, kept by image key while they are painted.
+#[derive(Default)]
+pub struct TextureCache {
+    textures: HashMap<u64, egui::TextureHandle>,
+    used: Vec<u64>,
+}
+
+impl TextureCache {
+    /// The texture of `image`, uploaded the first time its key is seen. An
+    /// image larger than the GPU allows is taken every n-th cell.
+    fn texture(&mut self, ctx: &egui::Context, image: &GridImage) -> egui::TextureId {
+        self.used.push(image.key);
+        if let Some(t) = self.textures.get(&image.key) {
+            return t.id();
+        }
+        let max_side = ctx.input(|i| i.max_texture_side).max(1);
+        let step = image.width.max(image.height).div_ceil(max_side).max(1);
+        let (w, h) = (image.width.div_ceil(step), image.height.div_ceil(step));
+        let mut rgba = Vec::with_capacity(w * h * 4);
+        // Texture rows run top down; the image's bottom up.
+        for row in (0..h).rev() {
+            for col in 0..w {
+                let c = image.pixels[(row * step) * image.width + col * step];
+                rgba.extend_from_slice(&c.0);
+            }
+        }
+        let color_image = egui::ColorImage::from_rgba_unmultiplied([w, h], &rgba);
+        let handle = ctx.load_texture(
+            format!("grid-{}", image.key),
+            color_image,
+            egui::TextureOptions::NEAREST,
+        );
+        let id = handle.id();
+        self.textures.insert(image.key, handle);
+        id
+    }
+
+    /// Forgets the textures not painted since the last call (call once per frame).
+    pub fn end_frame(&mut self) {
+        let used = std::mem::take(&mut self.used);
+        self.textures.retain(|k, _| used.contains(k));
+    }
+}
 
 fn color32(c: Color) -> Color32 {
     let [r, g, b, a] = c.0;
@@ -32,16 +78,36 @@ impl ScreenTransform {
 }
 
 /// Paints every layer of `list`.
-pub fn paint_list(painter: &egui::Painter, t: &ScreenTransform, list: &DrawList) {
+pub fn paint_list(
+    painter: &egui::Painter,
+    t: &ScreenTransform,
+    list: &DrawList,
+    textures: &mut TextureCache,
+) {
     for layer in &list.layers {
-        paint_layer(painter, t, layer);
+        paint_layer(painter, t, layer, textures);
     }
 }
 
 /// Paints one layer.
-pub fn paint_layer(painter: &egui::Painter, t: &ScreenTransform, layer: &Layer) {
+pub fn paint_layer(
+    painter: &egui::Painter,
+    t: &ScreenTransform,
+    layer: &Layer,
+    textures: &mut TextureCache,
+) {
     for shape in &layer.shapes {
         match shape {
+            Shape::Image(image) => {
+                let id = textures.texture(painter.ctx(), image);
+                let (min, max) = (image.min, image.max());
+                let rect = Rect::from_two_pos(
+                    t.to_screen([min[0], max[1]]),
+                    t.to_screen([max[0], min[1]]),
+                );
+                let uv = Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                painter.image(id, rect, uv, Color32::WHITE);
+            }
             Shape::Points {
                 positions,
                 colors,

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
+use super::maps_panel::{MapShown, MapsPanel};
 use super::params_panel::ParamsPanel;
 use super::plots_panel::PlotsPanel;
 use super::side_panel::SidePanel;
@@ -36,6 +37,10 @@ pub struct Viewer {
     pub params: ParamsPanel,
     /// The plots under the map.
     pub plots: PlotsPanel,
+    /// Which occupancy map the view shows, and the maps grown so far.
+    pub maps: MapsPanel,
+    /// The right-hand view when before and after are side by side.
+    pub map_right: MapView,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
     /// The context to wake when background work finishes (known after the first frame).
@@ -62,6 +67,8 @@ impl Viewer {
             simulate: SimulatePanel::default(),
             params: ParamsPanel::default(),
             plots: PlotsPanel::default(),
+            maps: MapsPanel::default(),
+            map_right: MapView::default(),
             times: Vec::new(),
             repaint_ctx: None,
         }
@@ -232,6 +239,10 @@ impl Viewer {
                 .resizable(true)
                 .default_size(260.0)
                 .show(ui, |ui| {
+                    let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
+                    egui::CollapsingHeader::new("Maps")
+                        .default_open(true)
+                        .show(ui, |ui| self.maps.ui(ui, has_sonar));
                     sim_action = SidePanel::ui(
                         ui,
                         pipeline,
@@ -257,13 +268,49 @@ impl Viewer {
                 let mirrors = self.params.mirrors_known_by(frame);
                 let bands = self.params.bands_known_by(frame);
                 let windows = self.params.windows_known_by(frame);
+                let run = self.params.last_run.clone();
+                let rec = p.recording().clone();
+                let params = self.params.params.clone();
+                let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
+                let mut image_of = |shown: MapShown| {
+                    self.maps.image(&rec, run.as_ref(), &params, frame, shown)
+                };
+                let (left, right) = if side_by_side {
+                    (image_of(MapShown::Before), image_of(MapShown::After))
+                } else {
+                    (image_of(shown), None)
+                };
                 let extras = FrameExtras {
                     simulated: replay.as_ref().and_then(|r| r.scan(frame)),
                     mirrors: &mirrors,
                     bands: &bands,
                     windows: &windows,
+                    occupancy: left.as_ref(),
+                    correction: params.correction.mode,
                 };
-                self.map.ui(ui, &p, frame, &self.layers, extras);
+                if self.maps.side_by_side {
+                    // One camera: whichever view moved it last, the other follows.
+                    let before = self.map.camera;
+                    ui.columns(2, |cols| {
+                        self.map.ui(&mut cols[0], &p, frame, &self.layers, extras);
+                        if self.map.camera != before {
+                            self.map_right.camera = self.map.camera;
+                        }
+                        let moved = self.map_right.camera;
+                        self.map_right.fit_requested = false;
+                        let right_extras = FrameExtras {
+                            occupancy: right.as_ref(),
+                            ..extras
+                        };
+                        self.map_right.ui(&mut cols[1], &p, frame, &self.layers, right_extras);
+                        if self.map_right.camera != moved {
+                            self.map.camera = self.map_right.camera;
+                        }
+                    });
+                } else {
+                    self.map.ui(ui, &p, frame, &self.layers, extras);
+                    self.map_right.camera = self.map.camera;
+                }
                 if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
                     self.plots.select(id);
                 }

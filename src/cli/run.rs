@@ -9,7 +9,7 @@ use crate::io::{
     write_run_mcap,
 };
 use crate::pipeline::{
-    DetectorKind, Params, RunReport, maps_report, recording_geometry, recording_maps,
+    DetectorKind, MapInputs, Params, RunReport, maps_report, recording_geometry, recording_maps,
     run_mirrors_until, run_outputs, run_report,
 };
 
@@ -235,12 +235,10 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         );
     };
     let maps = recording_maps(
-        &rec,
         geometry,
         rec.len(),
-        &report.mirrors,
-        &report.windows,
-        &params,
+        &MapInputs::new(&rec, &report.mirrors, &report.windows, &params),
+        (params.correction.kappa_l, params.correction.kappa_s),
     );
     report.maps = Some(maps_report(&rec, &maps, &params));
     if let Some(path) = &args.map_before {

@@ -149,6 +149,158 @@ pub fn mark_surfaces(grid: &mut OccupancyGrid, surfaces: &[[Point2; 2]], params:
     }
 }
 
+/// What the maps of a recording are built from.
+#[derive(Debug, Clone, Copy)]
+pub struct MapInputs<'a> {
+    /// The recording.
+    pub recording: &'a Recording,
+    /// Its confirmed mirrors (a run report's).
+    pub mirrors: &'a [ReportMirror],
+    /// Its confirmed windows.
+    pub windows: &'a [ReportMirror],
+    /// Grid parameters.
+    pub grid: &'a GridParams,
+    /// How "after" is made.
+    pub after: AfterMethod,
+    /// How the offline method corrects a beam through a mirror (online always cuts).
+    pub mode: CorrectionMode,
+}
+
+/// The maps as they stood after some frames, grown frame by frame (the GUI
+/// steps through them, `run --out` latches them at intervals): the raw laser
+/// map, the corrected one and, when the recording has sonar, the sonar map.
+///
+/// The corrected map by [`AfterMethod::Offline`] (Yang & Wang Sec. V-A) is
+/// every frame corrected by every confirmed mirror (`mode`: cut, or the
+/// phantoms reflected back); by [`AfterMethod::Online`] (Zhu et al. Sec.
+/// VII) each frame is cut by the mirrors confirmed so far, and when a mirror
+/// is confirmed (at its `confirmed_frame`) what the earlier frames saw
+/// through it is undone: along every earlier beam that crossed it and
+/// returned beyond it, the cells from just past the mirror to the phantom end
+/// (the phantom obstacle and the free cells the Bresenham line gave it)
+/// become unknown. Either way the mirrors' cells, and the windows' once
+/// confirmed, are occupied: a robot must not drive into them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IncrementalMaps {
+    /// Frames inserted so far: `0..frames`.
+    pub frames: usize,
+    /// The raw laser map so far.
+    pub before: OccupancyGrid,
+    /// The corrected map so far.
+    pub after: OccupancyGrid,
+    /// The sonar map so far (recordings with sonar).
+    pub sonar: Option<OccupancyGrid>,
+    active: Vec<[Point2; 2]>,
+}
+
+impl<'a> MapInputs<'a> {
+    /// The inputs `params` (grid and correction) give for `recording` and its
+    /// confirmed `mirrors` and `windows`.
+    pub fn new(
+        recording: &'a Recording,
+        mirrors: &'a [ReportMirror],
+        windows: &'a [ReportMirror],
+        params: &'a super::Params,
+    ) -> Self {
+        MapInputs {
+            recording,
+            mirrors,
+            windows,
+            grid: &params.grid,
+            after: params.correction.after,
+            mode: params.correction.mode,
+        }
+    }
+}
+
+impl IncrementalMaps {
+    /// Nothing inserted yet; a sonar map when `inputs`' recording has sonar.
+    pub fn new(geometry: GridGeometry, inputs: &MapInputs<'_>) -> Self {
+        let rec = inputs.recording;
+        let has_sonar =
+            !rec.sonar_mounts.is_empty() && rec.frames.iter().any(|f| !f.sonar.is_empty());
+        IncrementalMaps {
+            frames: 0,
+            before: OccupancyGrid::new(geometry),
+            after: OccupancyGrid::new(geometry),
+            sonar: has_sonar.then(|| OccupancyGrid::new(geometry)),
+            active: Vec::new(),
+        }
+    }
+
+    /// Inserts frames up to (not including) `frames` (no-op when already past it).
+    pub fn advance_to(&mut self, inputs: &MapInputs<'_>, frames: usize) {
+        let (rec, params) = (inputs.recording, inputs.grid);
+        if self.frames == 0 && inputs.after == AfterMethod::Offline {
+            self.active = inputs.mirrors.iter().map(|m| [m.start, m.end]).collect();
+        }
+        while self.frames < frames.min(rec.len()) {
+            let i = self.frames;
+            insert_frame(&mut self.before, rec, i, &[], CorrectionMode::Cut, params);
+            let mode = match inputs.after {
+                AfterMethod::Offline => inputs.mode,
+                AfterMethod::Online => {
+                    for m in inputs.mirrors.iter().filter(|m| m.confirmed_frame == i) {
+                        let segment = [m.start, m.end];
+                        forget_phantoms(&mut self.after, rec, i, segment);
+                        self.active.push(segment);
+                    }
+                    CorrectionMode::Cut
+                }
+            };
+            insert_frame(&mut self.after, rec, i, &self.active, mode, params);
+            if let Some(sonar) = &mut self.sonar {
+                insert_sonar_frame(sonar, rec, i, params);
+            }
+            self.frames += 1;
+        }
+        // The surfaces on top, re-marked after every insertion (beams may have cleared them).
+        mark_surfaces(&mut self.after, &self.active, params);
+        let last = self.frames.checked_sub(1);
+        let panes: Vec<[Point2; 2]> = inputs
+            .windows
+            .iter()
+            .filter(|w| {
+                inputs.after == AfterMethod::Offline || last.is_some_and(|l| w.confirmed_frame <= l)
+            })
+            .map(|w| [w.start, w.end])
+            .collect();
+        mark_surfaces(&mut self.after, &panes, params);
+    }
+}
+
+/// Inserts frame `i`'s valid sonar readings (within their min and max range,
+/// from a sonar whose mount is known) into `grid`.
+fn insert_sonar_frame(
+    grid: &mut OccupancyGrid,
+    recording: &Recording,
+    i: usize,
+    params: &GridParams,
+) {
+    let f = &recording.frames[i];
+    let Some(robot) = f.pose else { return };
+    for reading in &f.sonar {
+        let Some(mount) = recording
+            .sonar_mounts
+            .iter()
+            .find(|m| m.frame_id == reading.frame_id)
+        else {
+            continue;
+        };
+        if !(reading.range >= reading.min_range && reading.range < reading.max_range) {
+            continue;
+        }
+        let sonar = robot.compose(&mount.pose);
+        insert_sonar(
+            grid,
+            &sonar,
+            reading.range as f64,
+            reading.field_of_view as f64,
+            params,
+        );
+    }
+}
+
 /// The raw laser map: frames `0..frames` as recorded.
 pub fn map_before(
     recording: &Recording,
@@ -163,119 +315,12 @@ pub fn map_before(
     grid
 }
 
-/// Yang & Wang Sec. V-A: every frame of `0..frames` corrected by every
-/// confirmed mirror (`mode`: cut or reflected back), then the mirrors' and
-/// windows' cells occupied: a robot must not drive into them.
-pub fn map_after_offline(
-    recording: &Recording,
-    geometry: GridGeometry,
-    frames: usize,
-    mirrors: &[ReportMirror],
-    windows: &[ReportMirror],
-    mode: CorrectionMode,
-    params: &GridParams,
-) -> OccupancyGrid {
-    let segments: Vec<[Point2; 2]> = mirrors.iter().map(|m| [m.start, m.end]).collect();
-    let mut grid = OccupancyGrid::new(geometry);
-    for i in 0..frames.min(recording.len()) {
-        insert_frame(&mut grid, recording, i, &segments, mode, params);
-    }
-    mark_surfaces(&mut grid, &segments, params);
-    let panes: Vec<[Point2; 2]> = windows.iter().map(|m| [m.start, m.end]).collect();
-    mark_surfaces(&mut grid, &panes, params);
-    grid
-}
-
-/// Zhu et al. Sec. VII, online, over frames `0..frames`: each frame is
-/// inserted cut by the mirrors confirmed so far. When a mirror is confirmed
-/// (at its `confirmed_frame`), what the earlier frames saw through it is
-/// undone: along every earlier beam that crossed it and returned beyond it,
-/// the cells from just past the mirror to the phantom end (the phantom
-/// obstacle and the free cells the Bresenham line gave it) become unknown.
-/// Its cells, and the windows' once confirmed, become occupied.
-pub fn map_after_online(
-    recording: &Recording,
-    geometry: GridGeometry,
-    frames: usize,
-    mirrors: &[ReportMirror],
-    windows: &[ReportMirror],
-    params: &GridParams,
-) -> OccupancyGrid {
-    let mut maps = IncrementalMaps::new(recording, geometry, mirrors, windows, params);
-    maps.advance_to(frames);
+/// The corrected map of frames `0..frames` by `inputs.after` (see [`IncrementalMaps`]).
+pub fn map_after(geometry: GridGeometry, frames: usize, inputs: &MapInputs<'_>) -> OccupancyGrid {
+    let mut maps = IncrementalMaps::new(geometry, inputs);
+    maps.sonar = None;
+    maps.advance_to(inputs, frames);
     maps.after
-}
-
-/// The raw and the online-corrected map, grown frame by frame: the maps as
-/// they stood at any frame (the GUI steps through them, `run --out` latches
-/// them at intervals). The corrected one is Zhu Sec. VII's, see
-/// [`map_after_online`].
-#[derive(Debug, Clone)]
-pub struct IncrementalMaps<'a> {
-    recording: &'a Recording,
-    mirrors: &'a [ReportMirror],
-    windows: &'a [ReportMirror],
-    params: &'a GridParams,
-    /// Frames inserted so far: `0..frames`.
-    pub frames: usize,
-    /// The raw laser map so far.
-    pub before: OccupancyGrid,
-    /// The online-corrected map so far.
-    pub after: OccupancyGrid,
-    active: Vec<[Point2; 2]>,
-}
-
-impl<'a> IncrementalMaps<'a> {
-    /// Nothing inserted yet.
-    pub fn new(
-        recording: &'a Recording,
-        geometry: GridGeometry,
-        mirrors: &'a [ReportMirror],
-        windows: &'a [ReportMirror],
-        params: &'a GridParams,
-    ) -> Self {
-        IncrementalMaps {
-            recording,
-            mirrors,
-            windows,
-            params,
-            frames: 0,
-            before: OccupancyGrid::new(geometry),
-            after: OccupancyGrid::new(geometry),
-            active: Vec::new(),
-        }
-    }
-
-    /// Inserts frames up to (not including) `frames` (no-op when already past it).
-    pub fn advance_to(&mut self, frames: usize) {
-        let (rec, params) = (self.recording, self.params);
-        while self.frames < frames.min(rec.len()) {
-            let i = self.frames;
-            insert_frame(&mut self.before, rec, i, &[], CorrectionMode::Cut, params);
-            for m in self.mirrors.iter().filter(|m| m.confirmed_frame == i) {
-                let segment = [m.start, m.end];
-                forget_phantoms(&mut self.after, rec, i, segment);
-                self.active.push(segment);
-            }
-            insert_frame(
-                &mut self.after,
-                rec,
-                i,
-                &self.active,
-                CorrectionMode::Cut,
-                params,
-            );
-            mark_surfaces(&mut self.after, &self.active, params);
-            let panes: Vec<[Point2; 2]> = self
-                .windows
-                .iter()
-                .filter(|w| w.confirmed_frame <= i)
-                .map(|w| [w.start, w.end])
-                .collect();
-            mark_surfaces(&mut self.after, &panes, params);
-            self.frames += 1;
-        }
-    }
 }
 
 /// Sets to unknown the cells past `mirror` (map frame) along every beam of
@@ -318,45 +363,6 @@ fn forget_phantoms(
     }
 }
 
-/// The sonar map of frames `0..frames` (Yang & Wang's M^s): every valid
-/// reading (within its min and max range) of a sonar whose mount is known.
-/// `None` when the recording has no sonar.
-pub fn map_sonar(
-    recording: &Recording,
-    geometry: GridGeometry,
-    frames: usize,
-    params: &GridParams,
-) -> Option<OccupancyGrid> {
-    if recording.sonar_mounts.is_empty() || recording.frames.iter().all(|f| f.sonar.is_empty()) {
-        return None;
-    }
-    let mut grid = OccupancyGrid::new(geometry);
-    for f in recording.frames.iter().take(frames) {
-        let Some(robot) = f.pose else { continue };
-        for reading in &f.sonar {
-            let Some(mount) = recording
-                .sonar_mounts
-                .iter()
-                .find(|m| m.frame_id == reading.frame_id)
-            else {
-                continue;
-            };
-            if !(reading.range >= reading.min_range && reading.range < reading.max_range) {
-                continue;
-            }
-            let sonar = robot.compose(&mount.pose);
-            insert_sonar(
-                &mut grid,
-                &sonar,
-                reading.range as f64,
-                reading.field_of_view as f64,
-                params,
-            );
-        }
-    }
-    Some(grid)
-}
-
 /// Every map of a recording at one frame: the laser maps before and after
 /// correction, and where there is sonar, the sonar map and both fusions.
 #[derive(Debug, Clone, PartialEq)]
@@ -375,40 +381,33 @@ pub struct RecordingMaps {
     pub fused_after: Option<OccupancyGrid>,
 }
 
-/// Builds every map of frames `0..frames` with the confirmed `mirrors` and
-/// `windows` (a run report's), by `params.correction`.
+/// Builds every map of frames `0..frames` (see [`IncrementalMaps`]) and,
+/// where there is sonar, both fusions (Yang & Wang Eq. 1-2 with
+/// `params.correction`'s kappas).
 pub fn recording_maps(
-    recording: &Recording,
     geometry: GridGeometry,
     frames: usize,
-    mirrors: &[ReportMirror],
-    windows: &[ReportMirror],
-    params: &super::Params,
+    inputs: &MapInputs<'_>,
+    kappas: (f64, f64),
 ) -> RecordingMaps {
-    let g = &params.grid;
-    let before = map_before(recording, geometry, frames, g);
-    let after = match params.correction.after {
-        AfterMethod::Online => map_after_online(recording, geometry, frames, mirrors, windows, g),
-        AfterMethod::Offline => map_after_offline(
-            recording,
-            geometry,
-            frames,
-            mirrors,
-            windows,
-            params.correction.mode,
-            g,
-        ),
-    };
-    let sonar = map_sonar(recording, geometry, frames, g);
-    let (kl, ks) = (params.correction.kappa_l, params.correction.kappa_s);
-    let fused_before = sonar.as_ref().map(|s| fuse(&before, s, kl, ks));
-    let fused_after = sonar.as_ref().map(|s| fuse(&after, s, kl, ks));
-    RecordingMaps {
-        frames: frames.min(recording.len()),
-        before,
-        after,
-        sonar,
-        fused_before,
-        fused_after,
+    let mut maps = IncrementalMaps::new(geometry, inputs);
+    maps.advance_to(inputs, frames);
+    RecordingMaps::from_incremental(maps, kappas)
+}
+
+impl RecordingMaps {
+    /// The maps of `maps` with the fusions (`kappas`: kappa_l, kappa_s).
+    pub fn from_incremental(maps: IncrementalMaps, kappas: (f64, f64)) -> Self {
+        let (kl, ks) = kappas;
+        let fused_before = maps.sonar.as_ref().map(|s| fuse(&maps.before, s, kl, ks));
+        let fused_after = maps.sonar.as_ref().map(|s| fuse(&maps.after, s, kl, ks));
+        RecordingMaps {
+            frames: maps.frames,
+            before: maps.before,
+            after: maps.after,
+            sonar: maps.sonar,
+            fused_before,
+            fused_after,
+        }
     }
 }

@@ -20,8 +20,8 @@ pub use evaluation::{
 };
 pub use frame_data::{BeamPoint, FrameData};
 pub use grids::{
-    AfterMethod, CorrectionParams, IncrementalMaps, RecordingMaps, map_after_offline,
-    map_after_online, map_before, map_sonar, mark_surfaces, recording_geometry, recording_maps,
+    AfterMethod, CorrectionParams, IncrementalMaps, MapInputs, RecordingMaps, map_after,
+    map_before, mark_surfaces, recording_geometry, recording_maps,
 };
 pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
 pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, maps_report};

@@ -3,7 +3,7 @@
 //! `io` encodes it.
 
 use super::Params;
-use super::grids::{IncrementalMaps, RecordingMaps};
+use super::grids::{IncrementalMaps, MapInputs, RecordingMaps};
 use super::report::ReportMirror;
 use crate::correct::cut_scan;
 use crate::grid::{GridGeometry, OccupancyGrid};
@@ -69,14 +69,21 @@ pub fn run_outputs(
         corrected.push((f.stamp_ns, cut_scan(&f.scan, &local).0));
     }
     let mut snapshots = Vec::new();
-    let mut growing = IncrementalMaps::new(recording, geometry, mirrors, windows, &params.grid);
+    // The maps as they grew are the online method's: what a robot running the
+    // correction would have had at that time.
+    let inputs = MapInputs {
+        after: super::AfterMethod::Online,
+        ..MapInputs::new(recording, mirrors, windows, params)
+    };
+    let mut growing = IncrementalMaps::new(geometry, &inputs);
+    growing.sonar = None;
     let mut next = recording
         .frames
         .first()
         .map(|f| f.stamp_ns + interval_ns.max(1));
     for (i, f) in recording.frames.iter().enumerate() {
         if next.is_some_and(|t| f.stamp_ns >= t) && i + 1 < recording.len() {
-            growing.advance_to(i + 1);
+            growing.advance_to(&inputs, i + 1);
             snapshots.push(Snapshot {
                 stamp_ns: f.stamp_ns,
                 frames: i + 1,

@@ -37,6 +37,20 @@ impl Color {
     pub const ZHU_OUT_OF_CLUSTER: Color = Color::rgb(255, 130, 60);
     /// Zhu: the per-frame mirror segment.
     pub const ZHU_SEGMENT: Color = Color::rgb(40, 220, 40);
+    /// A free cell of an occupancy grid.
+    pub const CELL_FREE: Color = Color([70, 74, 84, 210]);
+    /// An occupied cell.
+    pub const CELL_OCCUPIED: Color = Color([235, 235, 225, 255]);
+    /// A cell seen but neither free nor occupied.
+    pub const CELL_UNSURE: Color = Color([130, 130, 140, 150]);
+    /// Difference: occupied before correction, not after (a phantom cleared).
+    pub const CELL_CLEARED: Color = Color([255, 70, 70, 230]);
+    /// Difference: occupied after correction, not before (a mirror or pane marked).
+    pub const CELL_ADDED: Color = Color([70, 230, 110, 230]);
+    /// Difference: occupied both before and after.
+    pub const CELL_KEPT: Color = Color([160, 160, 160, 140]);
+    /// A corrected scan's returns.
+    pub const SCAN_CORRECTED: Color = Color::rgb(80, 200, 255);
     /// Yang & Wang: a gap (or its restored points) verified as a mirror.
     pub const YW_VERIFIED: Color = Color::rgb(0, 200, 255);
     /// Yang & Wang: a gap rejected by the likelihood test.

@@ -44,6 +44,35 @@ pub enum Shape {
         /// Outline width on screen.
         stroke_px: f32,
     },
+    /// Cells (an occupancy grid), painted as one image.
+    Image(GridImage),
+}
+
+/// An image of cells laid on the map (an occupancy grid).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridImage {
+    /// Map position of the lower-left corner of the first pixel.
+    pub min: [f32; 2],
+    /// Side of one pixel, metres.
+    pub cell: f32,
+    /// Pixels per row.
+    pub width: usize,
+    /// Rows.
+    pub height: usize,
+    /// Row-major from the bottom row (smallest y) up.
+    pub pixels: std::sync::Arc<Vec<Color>>,
+    /// Changes whenever the pixels do (painters cache the uploaded texture by it).
+    pub key: u64,
+}
+
+impl GridImage {
+    /// Map position of the upper-right corner.
+    pub fn max(&self) -> [f32; 2] {
+        [
+            self.min[0] + self.cell * self.width as f32,
+            self.min[1] + self.cell * self.height as f32,
+        ]
+    }
 }
 
 /// One layer's shapes.
@@ -88,6 +117,10 @@ impl DrawList {
                     }
                     Shape::Segments { segments, .. } => {
                         segments.iter().flatten().for_each(|p| add(*p))
+                    }
+                    Shape::Image(image) => {
+                        add(image.min);
+                        add(image.max());
                     }
                 }
             }

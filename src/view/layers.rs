@@ -3,8 +3,9 @@
 use std::collections::BTreeSet;
 
 use super::{
-    DrawList, robot_layer, scan_layer, simulated_layer, trajectory_layer, true_mirror_layer,
-    world_layer, yang_wang_layers, zhu_layers,
+    DrawList, GridImage, corrected_scan_layer, occupancy_layer, robot_layer, scan_layer,
+    simulated_layer, trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers,
+    zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -21,6 +22,10 @@ pub struct FrameExtras<'a> {
     pub bands: &'a [Vec<Point2>],
     /// Confirmed windows of the run known by this frame (map frame).
     pub windows: &'a [[Point2; 2]],
+    /// The occupancy grid (or difference) to show under everything.
+    pub occupancy: Option<&'a GridImage>,
+    /// How the corrected scan layer corrects beams through `mirrors`.
+    pub correction: crate::correct::CorrectionMode,
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -28,6 +33,8 @@ pub struct FrameExtras<'a> {
 pub enum LayerKind {
     /// Metric grid lines.
     Grid,
+    /// An occupancy grid map (before, after, or their difference), as it stood at this frame.
+    Occupancy,
     /// The true mirror segments of the world (simulated or surveyed recordings).
     TrueMirrors,
     /// The world's segments, coloured by material.
@@ -36,6 +43,8 @@ pub enum LayerKind {
     Trajectory,
     /// The current scan's returns, coloured by intensity.
     Scan,
+    /// The current scan corrected by the mirrors known so far.
+    CorrectedScan,
     /// Zhu: symmetric point pairs, joined.
     ZhuPairs,
     /// Zhu: candidate mirror lines (perpendicular to a strong beam).
@@ -60,12 +69,14 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 15] = [
+    pub const ALL: [LayerKind; 17] = [
         LayerKind::Grid,
+        LayerKind::Occupancy,
         LayerKind::TrueMirrors,
         LayerKind::World,
         LayerKind::Trajectory,
         LayerKind::Scan,
+        LayerKind::CorrectedScan,
         LayerKind::ZhuPairs,
         LayerKind::ZhuLines,
         LayerKind::ZhuIntersections,
@@ -82,6 +93,8 @@ impl LayerKind {
     pub fn name(self) -> &'static str {
         match self {
             LayerKind::Grid => "grid",
+            LayerKind::Occupancy => "occupancy",
+            LayerKind::CorrectedScan => "scan_corrected",
             LayerKind::TrueMirrors => "true_mirrors",
             LayerKind::World => "world",
             LayerKind::Trajectory => "trajectory",
@@ -103,6 +116,12 @@ impl LayerKind {
     pub fn description(self) -> &'static str {
         match self {
             LayerKind::Grid => "metric grid (1-2-5 steps)",
+            LayerKind::Occupancy => {
+                "occupancy grid as it stood at this frame: before or after correction, or what the correction cleared (red) and added (green)"
+            }
+            LayerKind::CorrectedScan => {
+                "this scan corrected by the mirrors known so far: cut at the mirror (Zhu Sec. VI) or reflected back (Yang & Wang Sec. V-B)"
+            }
             LayerKind::TrueMirrors => {
                 "the true mirror segments of the world (the answer a detector should find)"
             }
@@ -189,6 +208,13 @@ pub fn build_frame_view(
         return list;
     };
     let rec = pipeline.recording();
+    if let (true, Some(image), true) = (
+        layers.shows(LayerKind::Occupancy),
+        extras.occupancy,
+        data.in_map_frame(),
+    ) {
+        list.layers.push(occupancy_layer::build(image.clone()));
+    }
     if let (true, Some(world), true) = (
         layers.shows(LayerKind::TrueMirrors),
         &rec.world,
@@ -208,6 +234,18 @@ pub fn build_frame_view(
     }
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));
+    }
+    if let (true, Some(laser), Some(f)) = (
+        layers.shows(LayerKind::CorrectedScan) && !extras.mirrors.is_empty(),
+        data.laser_pose,
+        rec.frames.get(frame),
+    ) {
+        list.layers.push(corrected_scan_layer::build(
+            &f.scan,
+            laser,
+            extras.mirrors,
+            extras.correction,
+        ));
     }
     list.layers.extend(zhu_layers::build(&data, layers));
     list.layers.extend(yang_wang_layers::build(&data, layers));

@@ -4,10 +4,12 @@
 
 mod camera;
 mod color;
+mod corrected_scan_layer;
 mod draw_list;
 mod layers;
 mod legend;
 mod metric_grid;
+mod occupancy_layer;
 mod robot_layer;
 mod scan_layer;
 mod simulated_layer;
@@ -19,7 +21,8 @@ mod zhu_layers;
 
 pub use camera::Camera;
 pub use color::{Color, intensity_color, material_color};
-pub use draw_list::{DrawList, Layer, Shape};
+pub use draw_list::{DrawList, GridImage, Layer, Shape};
 pub use layers::{FrameExtras, LayerKind, LayerSet, build_frame_view};
 pub use legend::{ColorBar, Legend, LegendEntry, legend_for};
 pub use metric_grid::{ScaleBar, grid_layer, grid_step, scale_bar};
+pub use occupancy_layer::{difference_image, occupancy_image};

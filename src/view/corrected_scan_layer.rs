@@ -1,0 +1,92 @@
+//! The current scan as corrected by the mirrors known so far: where each
+//! beam really ended (cut at the mirror, or its phantom reflected back).
+
+use super::Color;
+use super::draw_list::{Layer, Shape};
+use super::layers::LayerKind;
+use crate::correct::{CorrectionMode, for_each_leg};
+use crate::geom::{Point2, Pose2};
+use crate::record::Scan;
+
+/// The corrected returns of `scan` (laser at `laser`, map frame) with
+/// `mirrors` (map frame) corrected by `mode`; the turned legs of reflected
+/// beams as thin lines.
+pub fn build(scan: &Scan, laser: Pose2, mirrors: &[[Point2; 2]], mode: CorrectionMode) -> Layer {
+    let inv = laser.inverse();
+    let local: Vec<[Point2; 2]> = mirrors
+        .iter()
+        .map(|s| s.map(|p| inv.transform_point(p)))
+        .collect();
+    let (mut ends, mut turned) = (Vec::new(), Vec::new());
+    let f = |p: Point2| {
+        let m = laser.transform_point(p);
+        [m[0] as f32, m[1] as f32]
+    };
+    for_each_leg(scan, &local, mode, 0.0, |from, to, hit| {
+        if hit {
+            ends.push(f(to));
+        }
+        if from != [0.0, 0.0] {
+            turned.push([f(from), f(to)]);
+        }
+    });
+    let mut shapes = Vec::new();
+    if !turned.is_empty() {
+        shapes.push(Shape::Segments {
+            colors: vec![Color([80, 200, 255, 60]); turned.len()],
+            segments: turned,
+            width_px: 1.0,
+        });
+    }
+    shapes.push(Shape::Points {
+        colors: vec![Color::SCAN_CORRECTED; ends.len()],
+        positions: ends,
+        radius_px: 1.8,
+    });
+    Layer {
+        kind: LayerKind::CorrectedScan,
+        shapes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn phantoms_are_cut_at_the_mirror_in_the_map_frame() {
+        // The laser at (1, 1) facing +x; one beam along it returned at 5 m
+        // through a mirror 2 m ahead (x = 3): cut, its end at (3, 1).
+        let scan = Scan {
+            angle_min: 0.0,
+            angle_increment: 0.01,
+            range_min: 0.05,
+            range_max: 10.0,
+            ranges: vec![5.0],
+            ..Default::default()
+        };
+        let laser = Pose2::new(1.0, 1.0, 0.0);
+        let layer = build(
+            &scan,
+            laser,
+            &[[[3.0, 0.0], [3.0, 2.0]]],
+            CorrectionMode::Cut,
+        );
+        let Shape::Points { positions, .. } = &layer.shapes[0] else {
+            panic!("{layer:?}")
+        };
+        assert_eq!(positions, &vec![[3.0f32, 1.0]]);
+        // Reflected: back to x = 3 - 3 = 0, with the turned leg drawn.
+        let layer = build(
+            &scan,
+            laser,
+            &[[[3.0, 0.0], [3.0, 2.0]]],
+            CorrectionMode::Reflect,
+        );
+        assert_eq!(layer.shapes.len(), 2);
+        let Shape::Points { positions, .. } = &layer.shapes[1] else {
+            panic!()
+        };
+        assert!((positions[0][0] - 0.0).abs() < 1e-5 && (positions[0][1] - 1.0).abs() < 1e-5);
+    }
+}

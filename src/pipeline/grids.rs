@@ -234,25 +234,46 @@ impl IncrementalMaps {
         if self.frames == 0 && inputs.after == AfterMethod::Offline {
             self.active = inputs.mirrors.iter().map(|m| [m.start, m.end]).collect();
         }
-        while self.frames < frames.min(rec.len()) {
-            let i = self.frames;
-            insert_frame(&mut self.before, rec, i, &[], CorrectionMode::Cut, params);
-            let mode = match inputs.after {
-                AfterMethod::Offline => inputs.mode,
-                AfterMethod::Online => {
-                    for m in inputs.mirrors.iter().filter(|m| m.confirmed_frame == i) {
-                        let segment = [m.start, m.end];
-                        forget_phantoms(&mut self.after, rec, i, segment);
-                        self.active.push(segment);
-                    }
-                    CorrectionMode::Cut
+        let (start, end) = (self.frames, frames.min(rec.len()));
+        if start < end {
+            // The three maps are independent: built side by side on the cores.
+            let IncrementalMaps {
+                before,
+                after,
+                sonar,
+                active,
+                ..
+            } = self;
+            let raw = || {
+                for i in start..end {
+                    insert_frame(before, rec, i, &[], CorrectionMode::Cut, params);
                 }
             };
-            insert_frame(&mut self.after, rec, i, &self.active, mode, params);
-            if let Some(sonar) = &mut self.sonar {
-                insert_sonar_frame(sonar, rec, i, params);
-            }
-            self.frames += 1;
+            let corrected = || {
+                for i in start..end {
+                    let mode = match inputs.after {
+                        AfterMethod::Offline => inputs.mode,
+                        AfterMethod::Online => {
+                            for m in inputs.mirrors.iter().filter(|m| m.confirmed_frame == i) {
+                                let segment = [m.start, m.end];
+                                forget_phantoms(after, rec, i, segment);
+                                active.push(segment);
+                            }
+                            CorrectionMode::Cut
+                        }
+                    };
+                    insert_frame(after, rec, i, active, mode, params);
+                }
+            };
+            let sound = || {
+                if let Some(sonar) = sonar {
+                    for i in start..end {
+                        insert_sonar_frame(sonar, rec, i, params);
+                    }
+                }
+            };
+            rayon::join(raw, || rayon::join(corrected, sound));
+            self.frames = end;
         }
         // The surfaces on top, re-marked after every insertion (beams may have cleared them).
         mark_surfaces(&mut self.after, &self.active, params);

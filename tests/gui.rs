@@ -147,6 +147,28 @@ fn main_view_snapshot() {
     h.snapshot("viewer_corridor60_frame180");
 }
 
+/// The maps of Yang & Wang's corridor side by side at the end of the
+/// recording: the raw laser map with the phantom room behind the mirror, and
+/// the corrected map with the mirror and the window marked (the README's
+/// screenshot of the maps).
+#[test]
+fn maps_side_by_side_snapshot() {
+    let mut h = Harness::builder()
+        .with_size((1400.0, 800.0))
+        .with_max_steps(16)
+        .wgpu_setup(headless_wgpu_setup())
+        .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new());
+    open(&mut h, &shared("independent/yw_corridor.mcap"));
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.state_mut().maps.side_by_side = true;
+    h.run();
+    // Fit the whole map in view (the grid's image is part of what a fit covers).
+    h.get_by_label("Fit").click();
+    h.run();
+    h.snapshot("viewer_yw_corridor_maps_side_by_side");
+}
+
 /// A file dropped on the window, as the windowing integration hands it to egui.
 #[derive(Debug)]
 struct Dropped(PathBuf);

@@ -30,6 +30,25 @@ pub enum CorrectionMode {
 /// mirror itself (range noise on a head-on hit), not as a phantom behind it.
 pub const ON_MIRROR_M: f64 = 0.05;
 
+/// How far past a confirmed mirror's ends a beam still counts as through it,
+/// metres: a mirror's seen extent stops a centimetre or two short of its
+/// frame, and a beam between the two would keep its phantom. Where a wall
+/// frames the mirror that beam returns from the wall, at the crossing, and
+/// is left alone (see [`ON_MIRROR_M`]).
+pub const END_MARGIN_M: f64 = 0.05;
+
+/// `segment` lengthened by [`END_MARGIN_M`] at both ends.
+pub fn widened(segment: [Point2; 2]) -> [Point2; 2] {
+    let [a, b] = segment;
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len = d[0].hypot(d[1]);
+    if len < 1e-9 {
+        return segment;
+    }
+    let u = [d[0] / len * END_MARGIN_M, d[1] / len * END_MARGIN_M];
+    [[a[0] - u[0], a[1] - u[1]], [b[0] + u[0], b[1] + u[1]]]
+}
+
 /// Reflections followed at most (facing mirrors send a beam back and forth).
 const MAX_BOUNCES: usize = 4;
 
@@ -54,7 +73,8 @@ fn nearest_crossings(
     mirrors: &[[Point2; 2]],
 ) -> Vec<Option<(f64, usize)>> {
     let mut nearest: Vec<Option<(f64, usize)>> = vec![None; scan.len()];
-    for (m, &[a, b]) in mirrors.iter().enumerate() {
+    for (m, &segment) in mirrors.iter().enumerate() {
+        let [a, b] = widened(segment);
         for k in mirror_beams(scan, a, b) {
             if let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b)
                 && nearest[k].is_none_or(|(best, _)| t < best)

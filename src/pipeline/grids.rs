@@ -6,7 +6,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::report::ReportMirror;
-use crate::correct::{CorrectionMode, ON_MIRROR_M, for_each_leg, mirror_beams, ray_meets_segment};
+use crate::correct::{
+    CorrectionMode, ON_MIRROR_M, for_each_leg, mirror_beams, ray_meets_segment, widened,
+};
 use crate::geom::{Point2, Pose2};
 use crate::grid::{GridGeometry, GridParams, OccupancyGrid, fuse, insert_sonar, line_cells};
 use crate::record::Recording;
@@ -357,7 +359,7 @@ fn forget_phantoms(
             continue;
         };
         let scan = &recording.frames[i].scan;
-        let [a, b] = in_laser_frame(&[mirror], &laser)[0];
+        let [a, b] = in_laser_frame(&[widened(mirror)], &laser)[0];
         let dirs = scan.directions();
         for k in mirror_beams(scan, a, b) {
             let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b) else {

@@ -216,38 +216,113 @@ fn an_online_mirror_forgets_its_phantoms() {
     assert_eq!(unchanged, before);
 }
 
-/// Yang & Wang's corridor has sonar: the fused maps (Eq. 1-2) mark every cell
-/// of the glass window as an obstacle. (Here the laser map does too: the
-/// forward-looking SICK meets each pane cell at normal incidence last, after
-/// the oblique beams that passed through it, and under clamping the last
-/// updates win. Where the laser only saw through a cell and the sonar echoed
-/// from it, the fusion takes the sonar: `grid::sonar_cone`'s hand-worked test.)
+/// Yang & Wang's corridor has sonar. While the robot drives along the glass
+/// window, the laser sees through the pane ahead of it (only a beam within 3
+/// deg of the normal returns from glass, and that beam reaches each part of
+/// the pane only when the robot is beside it) and calls those cells free, but
+/// the sonar cones reaching ahead echo from them: the fused map (Eq. 1-2)
+/// marks them as an obstacle, the laser map alone does not. At the end the
+/// laser has passed the whole pane at normal incidence, and under clamping
+/// those last hits win: both maps then mark every pane cell.
 #[test]
-fn the_fused_maps_mark_the_window() {
+fn the_fused_map_marks_the_window_the_laser_sees_through() {
+    use mirrorscope::grid::{fuse, line_cells, probability};
+    use mirrorscope::pipeline::IncrementalMaps;
+    use mirrorscope::record::Material;
     for file in [
         "recordings/yw_corridor.mcap",
         "../shared/data/independent/yw_corridor.mcap",
     ] {
         let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-        let w = maps_of(&rec, file, &Params::default());
-        let (fb, fa) = (w.fused_before.unwrap(), w.fused_after.unwrap());
-        eprintln!(
-            "{file}: pane cells occupied: laser {}/{}, fused before {}/{}, fused after {}/{}",
-            w.before.window_cells_occupied,
-            w.before.window_cells,
-            fb.window_cells_occupied,
-            fb.window_cells,
-            fa.window_cells_occupied,
-            fa.window_cells
-        );
-        assert!(fb.window_cells > 40);
-        assert_eq!(fb.window_cells_occupied, fb.window_cells, "{file}");
+        let params = Params::default();
+        let run = run_mirrors(&rec, &params);
+        let report = run_report(file, &rec, &run, &params);
+        let geometry = recording_geometry(&rec, &params.grid).unwrap();
+        let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, &params);
+        let world = rec.world.as_ref().unwrap();
+        let glass: Vec<_> = world
+            .segments
+            .iter()
+            .filter(|s| s.material == Material::Glass)
+            .collect();
+        let mut pane = Vec::new();
+        for s in &glass {
+            line_cells(geometry.cell_of(s.from), geometry.cell_of(s.to), |c| {
+                pane.push(c)
+            });
+        }
+        // The frame where the robot is beside the middle of the pane.
+        let mid_x = glass
+            .iter()
+            .map(|s| (s.from[0] + s.to[0]) / 2.0)
+            .sum::<f64>()
+            / glass.len() as f64;
+        let mid = (0..rec.len())
+            .find(|&i| rec.laser_pose(i).is_some_and(|l| l.x >= mid_x))
+            .unwrap();
+        let mut maps = IncrementalMaps::new(geometry, &inputs);
+        let (kl, ks) = (params.correction.kappa_l, params.correction.kappa_s);
+        let occupied = |g: &mirrorscope::grid::OccupancyGrid, c| {
+            g.occupancy(c, &params.grid) == Occupancy::Occupied
+        };
+        for (when, frames) in [("halfway", mid), ("at the end", rec.len())] {
+            maps.advance_to(&inputs, frames);
+            let sonar = maps.sonar.as_ref().expect("sonar");
+            let fused = fuse(&maps.before, sonar, kl, ks);
+            let laser_n = pane.iter().filter(|c| occupied(&maps.before, **c)).count();
+            let fused_n = pane.iter().filter(|c| occupied(&fused, **c)).count();
+            // Cells the fusion marks that the laser calls free (below kappa_l).
+            let seen_through = pane
+                .iter()
+                .filter(|c| occupied(&fused, **c) && probability(maps.before.at(**c)) < kl)
+                .count();
+            eprintln!(
+                "{file} {when} (frame {frames}): pane cells {}, laser marks {laser_n}, fused marks {fused_n}, of which the laser sees through {seen_through}",
+                pane.len()
+            );
+            if when == "halfway" {
+                assert!(seen_through >= 5 && fused_n >= laser_n + 5, "{file}");
+            } else {
+                assert_eq!(fused_n, pane.len(), "{file}");
+            }
+        }
+        // The corrected fused map marks the whole pane too, and the phantom
+        // room stays gone.
+        let w = maps_of(&rec, file, &params);
+        let fa = w.fused_after.unwrap();
         assert_eq!(fa.window_cells_occupied, fa.window_cells, "{file}");
-        // The fusion adds the sonar's echoes only where the laser saw through:
-        // the phantom room stays gone after correction.
-        assert!(
-            fa.phantom_cells <= w.after.phantom_cells + w.before.phantom_cells / 20,
-            "{file}"
+        assert!(fa.phantom_cells <= w.before.phantom_cells / 20, "{file}");
+    }
+}
+
+/// Maps of the real CARMEN logs (compared by eye with the published PNG
+/// beside each: docs/carmen_intel_map.png is one): every log gives a map of
+/// walls and free space, and the fused detector's few confirmed mirrors
+/// (real glass, perhaps) change only a sliver of it.
+#[test]
+fn every_carmen_log_maps() {
+    for name in ["aces", "csail", "fhw", "freiburg-079", "intel"] {
+        let file = format!("../shared/data/carmen/{name}-corrected.log.gz");
+        let rec = read_recording(&path(&file), &TopicChoice::default(), &|_| {}).unwrap();
+        let params = Params::default();
+        let run = run_mirrors(&rec, &params);
+        let report = run_report(&file, &rec, &run, &params);
+        let geometry = recording_geometry(&rec, &params.grid).unwrap();
+        let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, &params);
+        let maps = recording_maps(geometry, rec.len(), &inputs, (0.05, 0.95));
+        let m = maps_report(&rec, &maps, &params);
+        eprintln!(
+            "{name}: {} x {} cells, occupied {} free {} before; occupied {} after ({} mirrors)",
+            m.width,
+            m.height,
+            m.before.occupied,
+            m.before.free,
+            m.after.occupied,
+            report.mirrors.len()
         );
+        assert!(m.before.occupied > 5_000, "{name}");
+        assert!(m.before.free > 10 * m.before.occupied, "{name}");
+        let changed = m.before.occupied.abs_diff(m.after.occupied);
+        assert!(changed * 50 <= m.before.occupied, "{name}: {changed}");
     }
 }

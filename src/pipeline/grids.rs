@@ -300,20 +300,7 @@ fn insert_sonar_frame(
     i: usize,
     params: &GridParams,
 ) {
-    let f = &recording.frames[i];
-    let Some(robot) = f.pose else { return };
-    for reading in &f.sonar {
-        let Some(mount) = recording
-            .sonar_mounts
-            .iter()
-            .find(|m| m.frame_id == reading.frame_id)
-        else {
-            continue;
-        };
-        if !(reading.range >= reading.min_range && reading.range < reading.max_range) {
-            continue;
-        }
-        let sonar = robot.compose(&mount.pose);
+    for (sonar, reading) in recording.sonar_readings(i) {
         insert_sonar(
             grid,
             &sonar,

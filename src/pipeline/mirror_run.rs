@@ -151,20 +151,7 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
 
 /// Tallies the sonar readings of frame `i` against every live track.
 fn tally_sonar(map: &mut EkfMirrorMap, recording: &Recording, i: usize) {
-    let frame = &recording.frames[i];
-    let Some(robot) = frame.pose else { return };
-    for reading in &frame.sonar {
-        let Some(mount) = recording
-            .sonar_mounts
-            .iter()
-            .find(|m| m.frame_id == reading.frame_id)
-        else {
-            continue;
-        };
-        if !(reading.range >= reading.min_range && reading.range < reading.max_range) {
-            continue;
-        }
-        let sonar = robot.compose(&mount.pose);
+    for (sonar, reading) in recording.sonar_readings(i) {
         for t in &mut map.tracks {
             match sonar_verdict(&sonar, reading.range as f64, t.ends) {
                 Some(SonarVerdict::Echo) => t.sonar.0 += 1,

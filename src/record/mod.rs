@@ -80,6 +80,25 @@ impl Recording {
         Some(pose.compose(&self.laser_mount))
     }
 
+    /// Frame `i`'s valid sonar readings (a range within the reading's own
+    /// min and max, from a sonar whose mount is known) with each sonar's pose
+    /// in `map`; nothing for a frame without a pose.
+    pub fn sonar_readings(&self, i: usize) -> impl Iterator<Item = (Pose2, &SonarReading)> {
+        let frame = self.frames.get(i);
+        let robot = frame.and_then(|f| f.pose);
+        frame
+            .into_iter()
+            .flat_map(|f| f.sonar.iter())
+            .filter(|r| r.range >= r.min_range && r.range < r.max_range)
+            .filter_map(move |r| {
+                let mount = self
+                    .sonar_mounts
+                    .iter()
+                    .find(|m| m.frame_id == r.frame_id)?;
+                Some((robot?.compose(&mount.pose), r))
+            })
+    }
+
     /// Seconds from the first frame to frame `i`.
     pub fn seconds_since_start(&self, i: usize) -> f64 {
         match (self.frames.first(), self.frames.get(i)) {

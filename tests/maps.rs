@@ -44,7 +44,8 @@ fn maps_of(rec: &Recording, file: &str, params: &Params) -> MapsAgainstWorld {
         &MapInputs::new(rec, &report.mirrors, &report.windows, params),
         (params.correction.kappa_l, params.correction.kappa_s),
     );
-    maps_report(rec, &maps, params)
+    let inputs = MapInputs::new(rec, &report.mirrors, &report.windows, params);
+    maps_report(&inputs, &maps, params)
         .against_world
         .expect("a world")
 }
@@ -53,25 +54,21 @@ fn maps_of(rec: &Recording, file: &str, params: &Params) -> MapsAgainstWorld {
 fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
     for file in SCENES {
         let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-        for (after, mode) in [
-            (AfterMethod::Offline, CorrectionMode::Cut),
-            (AfterMethod::Online, CorrectionMode::Cut),
-            (AfterMethod::Offline, CorrectionMode::Reflect),
-        ] {
-            let mut params = Params::default();
-            params.correction.after = after;
-            params.correction.mode = mode;
-            let w = maps_of(&rec, file, &params);
+        // The report measures every method: Zhu online, Yang & Wang offline cut and reflected.
+        let w = maps_of(&rec, file, &Params::default());
+        assert_eq!(w.methods.len(), 3);
+        for q in &w.methods {
+            let (after, mode) = (q.after_method, q.correction);
             eprintln!(
                 "{file} {after:?}/{mode:?}: phantom {} -> {} ({:.1}%), cleared {:.2}%, mirror cells {}/{}, pane cells {}/{} (before {}/{})",
                 w.before.phantom_cells,
-                w.after.phantom_cells,
-                w.phantom_after_percent_of_before,
-                w.surface_cleared_percent,
-                w.after.mirror_cells_occupied,
-                w.after.mirror_cells,
-                w.after.window_cells_occupied,
-                w.after.window_cells,
+                q.after.phantom_cells,
+                q.phantom_after_percent_of_before,
+                q.surface_cleared_percent,
+                q.after.mirror_cells_occupied,
+                q.after.mirror_cells,
+                q.after.window_cells_occupied,
+                q.after.window_cells,
                 w.before.window_cells_occupied,
                 w.before.window_cells,
             );
@@ -90,27 +87,30 @@ fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
                 "{file}: a phantom room to remove"
             );
             assert!(
-                w.phantom_after_percent_of_before <= 5.0,
-                "{file} {after:?}/{mode:?}: {w:?}"
+                q.phantom_after_percent_of_before <= 5.0,
+                "{file} {after:?}/{mode:?}: {q:?}"
             );
             // Reflected legs that run along a wall near a mirror's end clear a
-            // few of its cells (independent yw_corridor: 1.8%): held for cut only.
+            // few of its cells: held for cut only.
             if mode == CorrectionMode::Cut {
                 assert!(
-                    w.surface_cleared_percent <= 1.0,
-                    "{file} {after:?}/{mode:?}: {w:?}"
+                    q.surface_cleared_percent <= 1.0,
+                    "{file} {after:?}/{mode:?}: {q:?}"
                 );
             }
             assert_eq!(
-                w.after.mirror_cells_occupied, w.after.mirror_cells,
+                q.after.mirror_cells_occupied, q.after.mirror_cells,
                 "{file} {after:?}/{mode:?}"
             );
             // Every pane the fused detector reported is an obstacle in the map.
             assert_eq!(
-                w.after.window_cells_occupied, w.after.window_cells,
+                q.after.window_cells_occupied, q.after.window_cells,
                 "{file}"
             );
         }
+        // The configured method (offline, cut) is the one reported on its own.
+        let configured = &w.methods[1];
+        assert_eq!(configured.after, w.after);
     }
 }
 
@@ -310,7 +310,7 @@ fn every_carmen_log_maps() {
         let geometry = recording_geometry(&rec, &params.grid).unwrap();
         let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, &params);
         let maps = recording_maps(geometry, rec.len(), &inputs, (0.05, 0.95));
-        let m = maps_report(&rec, &maps, &params);
+        let m = maps_report(&inputs, &maps, &params);
         eprintln!(
             "{name}: {} x {} cells, occupied {} free {} before; occupied {} after ({} mirrors)",
             m.width,

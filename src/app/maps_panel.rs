@@ -104,7 +104,7 @@ impl MapsPanel {
                     .on_disabled_hover_text("the recording has no sonar")
                     .changed();
                 changed |= ui
-                    .radio_value(&mut self.source, MapSource::Fused, "fused")
+                    .radio_value(&mut self.source, MapSource::Fused, "laser + sonar")
                     .on_hover_text("Yang & Wang Eq. 1-2: the sonar where the laser sees through (kappa_l, kappa_s)")
                     .changed();
             });

@@ -152,6 +152,25 @@ fn print_table(report: &RunReport) {
             if m.sonar { ", sonar fused" } else { "" }
         );
         if let Some(w) = &m.against_world {
+            for q in &w.methods {
+                println!(
+                    "  {:>7} {:<7}: phantom cells {} -> {} ({:.1}% left), surface cells wrongly cleared {:.2}%, mirror cells {}/{}",
+                    serde_json::to_value(q.after_method)
+                        .ok()
+                        .and_then(|v| v.as_str().map(String::from))
+                        .unwrap_or_default(),
+                    serde_json::to_value(q.correction)
+                        .ok()
+                        .and_then(|v| v.as_str().map(String::from))
+                        .unwrap_or_default(),
+                    w.before.phantom_cells,
+                    q.after.phantom_cells,
+                    q.phantom_after_percent_of_before,
+                    q.surface_cleared_percent,
+                    q.after.mirror_cells_occupied,
+                    q.after.mirror_cells
+                );
+            }
             println!(
                 "  phantom cells {} -> {} ({:.1}% left); true surface cells wrongly cleared {} ({:.2}%); mirror cells occupied {}/{}; pane cells occupied {}/{}",
                 w.before.phantom_cells,
@@ -234,13 +253,11 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             params.grid.resolution_m
         );
     };
-    let maps = recording_maps(
-        geometry,
-        rec.len(),
-        &MapInputs::new(&rec, &report.mirrors, &report.windows, &params),
-        (params.correction.kappa_l, params.correction.kappa_s),
-    );
-    report.maps = Some(maps_report(&rec, &maps, &params));
+    let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, &params);
+    let kappas = (params.correction.kappa_l, params.correction.kappa_s);
+    let maps = recording_maps(geometry, rec.len(), &inputs, kappas);
+    let maps_summary = maps_report(&inputs, &maps, &params);
+    report.maps = Some(maps_summary);
     if let Some(path) = &args.map_before {
         write_map_files(
             maps.fused_before.as_ref().unwrap_or(&maps.before),

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::Params;
-use super::grids::{AfterMethod, RecordingMaps};
+use super::grids::{AfterMethod, MapInputs, RecordingMaps, map_after};
 use super::map_quality::{MapQuality, WorldMasks};
 use crate::correct::CorrectionMode;
 use crate::grid::{GridParams, Occupancy, OccupancyGrid};
@@ -45,7 +45,34 @@ pub struct MapsAgainstWorld {
     /// The fusion of the corrected map.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fused_after: Option<MapQuality>,
+    /// The corrected laser map by each method (Zhu online; Yang & Wang
+    /// offline, cut and reflected), the configured one included.
+    pub methods: Vec<MethodQuality>,
 }
+
+/// One correction method's map against the world.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MethodQuality {
+    /// `online` or `offline`.
+    pub after_method: AfterMethod,
+    /// `cut` or `reflect`.
+    pub correction: CorrectionMode,
+    /// Its corrected map.
+    pub after: MapQuality,
+    /// Phantom cells left, in percent of those before.
+    pub phantom_after_percent_of_before: f64,
+    /// True surface cells it wrongly cleared.
+    pub surface_cells_cleared: usize,
+    /// The same in percent of the surface cells occupied before.
+    pub surface_cleared_percent: f64,
+}
+
+/// The methods every report compares.
+const METHODS: [(AfterMethod, CorrectionMode); 3] = [
+    (AfterMethod::Online, CorrectionMode::Cut),
+    (AfterMethod::Offline, CorrectionMode::Cut),
+    (AfterMethod::Offline, CorrectionMode::Reflect),
+];
 
 /// The maps of a run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -92,8 +119,10 @@ fn reach(recording: &Recording) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The report of `maps` built over `recording`.
-pub fn maps_report(recording: &Recording, maps: &RecordingMaps, params: &Params) -> MapsReport {
+/// The report of `maps`, built from `inputs`. With a world, every method's
+/// corrected map is built too and measured beside the configured one.
+pub fn maps_report(inputs: &MapInputs<'_>, maps: &RecordingMaps, params: &Params) -> MapsReport {
+    let recording = inputs.recording;
     let g = &params.grid;
     let geometry = maps.before.geometry;
     let against_world = recording.world.as_ref().map(|world| {
@@ -103,7 +132,37 @@ pub fn maps_report(recording: &Recording, maps: &RecordingMaps, params: &Params)
             masks.measure(&maps.after, g),
         );
         let cleared = masks.cleared_surface_cells(&maps.before, &maps.after, g);
+        let methods = METHODS
+            .iter()
+            .map(|&(method, mode)| {
+                let same = method == inputs.after
+                    && (method == AfterMethod::Online || mode == inputs.mode);
+                let other;
+                let corrected = if same {
+                    &maps.after
+                } else {
+                    let variant = MapInputs {
+                        after: method,
+                        mode,
+                        ..*inputs
+                    };
+                    other = map_after(geometry, maps.frames, &variant);
+                    &other
+                };
+                let q = masks.measure(corrected, g);
+                let cleared = masks.cleared_surface_cells(&maps.before, corrected, g);
+                MethodQuality {
+                    after_method: method,
+                    correction: mode,
+                    phantom_after_percent_of_before: percent(q.phantom_cells, before.phantom_cells),
+                    surface_cells_cleared: cleared,
+                    surface_cleared_percent: percent(cleared, before.surface_cells_occupied),
+                    after: q,
+                }
+            })
+            .collect();
         MapsAgainstWorld {
+            methods,
             phantom_after_percent_of_before: percent(after.phantom_cells, before.phantom_cells),
             surface_cells_cleared: cleared,
             surface_cleared_percent: percent(cleared, before.surface_cells_occupied),

@@ -24,7 +24,7 @@ pub use grids::{
     map_before, mark_surfaces, recording_geometry, recording_maps,
 };
 pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
-pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, maps_report};
+pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, MethodQuality, maps_report};
 pub use mirror_run::{
     MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
 };

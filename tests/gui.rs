@@ -673,3 +673,30 @@ fn maps_show_before_after_and_the_difference_as_they_stood() {
     assert_ne!(l.pixels, r.pixels);
     assert_eq!(h.state().map.camera, h.state().map_right.camera);
 }
+
+/// The map sliders rerun the maps: a coarser cell gives a coarser image.
+#[test]
+fn the_cell_slider_rebuilds_the_maps() {
+    use mirrorscope::view::{LayerKind, Shape};
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.get_by_label("after").click();
+    h.run();
+    let cell = |h: &Harness<'static, Viewer>| {
+        let l = h.state().map.last_list.layer(LayerKind::Occupancy)?;
+        match &l.shapes[0] {
+            Shape::Image(i) => Some(i.cell),
+            _ => None,
+        }
+    };
+    assert_eq!(cell(&h), Some(0.05));
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "cell (m)");
+    slider.scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "cell (m)")
+        .set_value_accesskit(0.1);
+    h.run();
+    wait_while(&mut h, |v| v.params.is_running());
+    assert_eq!(h.state().params.params.grid.resolution_m, 0.1);
+    assert_eq!(cell(&h), Some(0.1));
+}

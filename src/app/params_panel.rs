@@ -215,6 +215,82 @@ impl ParamsPanel {
         }
     }
 
+    /// Scan correction and the maps: the "after" method, cut or reflect,
+    /// Yang & Wang's kappas, the grid's cell size and inverse sensor model.
+    fn correction_ui(&mut self, ui: &mut egui::Ui) -> bool {
+        use crate::correct::CorrectionMode;
+        use crate::pipeline::AfterMethod;
+        let mut changed = false;
+        ui.label("Correction and maps");
+        let c = &mut self.params.correction;
+        ui.horizontal(|ui| {
+            ui.label("corrected map");
+            changed |= ui
+                .radio_value(&mut c.after, AfterMethod::Offline, "offline")
+                .on_hover_text("Yang & Wang Sec. V-A: every frame corrected by every confirmed mirror")
+                .changed();
+            changed |= ui
+                .radio_value(&mut c.after, AfterMethod::Online, "online")
+                .on_hover_text("Zhu et al. Sec. VII: as each mirror is confirmed, what was seen through it is forgotten")
+                .changed();
+        });
+        ui.horizontal(|ui| {
+            ui.label("beams through a mirror");
+            changed |= ui
+                .radio_value(&mut c.mode, CorrectionMode::Cut, "cut")
+                .on_hover_text("Zhu et al. Sec. VI: cut at the mirror")
+                .changed();
+            changed |= ui
+                .radio_value(&mut c.mode, CorrectionMode::Reflect, "reflect")
+                .on_hover_text("Yang & Wang Sec. V-B: the phantom reflected back onto the real surface (offline only)")
+                .changed();
+        });
+        changed |= slider(
+            ui,
+            &mut c.kappa_l,
+            0.005..=0.45,
+            "kappa_l",
+            "Fusion (Eq. 1): a potential obstacle where the laser map's probability is below this. Paper: 0.05.",
+        );
+        changed |= slider(
+            ui,
+            &mut c.kappa_s,
+            0.55..=0.995,
+            "kappa_s",
+            "Fusion (Eq. 1): ... and the sonar map's above this. Paper: 0.95.",
+        );
+        let g = &mut self.params.grid;
+        changed |= slider(
+            ui,
+            &mut g.resolution_m,
+            0.02..=0.5,
+            "cell (m)",
+            "Occupancy grid cell side. Default 0.05 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut g.hit_log_odds,
+            0.05..=3.0,
+            "hit log-odds",
+            "Added to the cell a beam ends in. Default 0.85 (p = 0.7).",
+        );
+        changed |= slider(
+            ui,
+            &mut g.miss_log_odds,
+            -3.0..=-0.05,
+            "miss log-odds",
+            "Added to each cell a beam passes. Default -0.4 (p = 0.4).",
+        );
+        changed |= slider(
+            ui,
+            &mut g.no_return_free_m,
+            0.0..=20.0,
+            "no-return clears (m)",
+            "How far a beam that returned nothing clears (0: it says nothing). Default 0.",
+        );
+        changed
+    }
+
     /// Draws the sliders; returns true when a parameter changed (the viewer
     /// then rebuilds the pipeline and starts a run).
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
@@ -454,6 +530,7 @@ impl ParamsPanel {
             "min observations",
             "Merged segments before a mirror is confirmed and reported. Default 3.",
         );
+        changed |= self.correction_ui(ui);
         changed |= self.file_ui(ui);
         if ui
             .button("Reset to the papers' values")

@@ -4,10 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::bail;
 
-use crate::io::{
-    TopicChoice, assemble, read_params_file, read_raw, write_json_file, write_map_files,
-    write_run_mcap,
-};
+use crate::io::{TopicChoice, read_params_file, write_json_file, write_map_files, write_run_mcap};
 use crate::pipeline::{
     DetectorKind, MapInputs, Params, RunReport, maps_report, recording_geometry, recording_maps,
     run_mirrors_until, run_outputs, run_report,
@@ -211,22 +208,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if !(args.map_interval.is_finite() && args.map_interval > 0.0) {
         bail!("--map-interval must be a positive number of seconds");
     }
-    // With --out the input's own messages are kept to pass through.
-    let (rec, raw) = if args.out.is_some() {
-        let read = read_raw(&file, &|_| {})?;
-        let rec = assemble(
-            read.store.clone(),
-            &file,
-            &TopicChoice::default(),
-            read.warnings,
-        )?;
-        for w in &rec.warnings {
-            eprintln!("warning: {w}");
-        }
-        (rec, Some(read.store))
-    } else {
-        (super::load(&file, &TopicChoice::default())?, None)
-    };
+    // The recording keeps every input message (`rec.raw`) for --out to pass through.
+    let rec = super::load(&file, &TopicChoice::default())?;
     if rec.frames_with_pose() == 0 {
         eprintln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
@@ -272,7 +255,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             path,
         )?;
     }
-    if let (Some(path), Some(raw)) = (&args.out, &raw) {
+    if let Some(path) = &args.out {
+        let raw = &rec.raw;
         let interval_ns = (args.map_interval * 1e9) as i64;
         let outputs = run_outputs(
             &rec,

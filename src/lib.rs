@@ -15,6 +15,7 @@ pub mod io;
 pub mod pipeline;
 pub mod record;
 pub mod sim;
+pub mod snapshot;
 pub mod track;
 pub mod validate;
 pub mod view;

@@ -74,6 +74,12 @@ impl Viewer {
         }
     }
 
+    /// Shows `pipeline` as if just loaded (headless rendering sets up the
+    /// panels first, then calls this).
+    pub fn show_pipeline(&mut self, pipeline: Arc<Pipeline>) {
+        self.show(pipeline);
+    }
+
     /// A viewer showing an already loaded pipeline (tests, headless rendering).
     pub fn with_pipeline(pipeline: Arc<Pipeline>) -> Self {
         let mut v = Self::new();
@@ -151,6 +157,64 @@ impl Viewer {
         if let Some(ctx) = &self.repaint_ctx {
             let ctx = ctx.clone();
             self.params.start_run(rec, move || ctx.request_repaint());
+        }
+    }
+
+    /// The main view of frame `timeline.frame` (and, side by side, its right
+    /// twin), with the extras the whole-recording run and the maps give: what
+    /// the window shows in its centre, and what `mirrorscope snapshot` renders.
+    pub fn main_view(&mut self, ui: &mut egui::Ui, p: &Arc<Pipeline>) {
+        let p = p.clone();
+        let frame = self.timeline.frame;
+        let replay = self.simulate.replay.clone();
+        let mirrors = self.params.mirrors_known_by(frame);
+        let bands = self.params.bands_known_by(frame);
+        let windows = self.params.windows_known_by(frame);
+        let run = self.params.last_run.clone();
+        let rec = p.recording().clone();
+        let params = self.params.params.clone();
+        let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
+        let mut image_of =
+            |shown: MapShown| self.maps.image(&rec, run.as_ref(), &params, frame, shown);
+        let (left, right) = if side_by_side {
+            (image_of(MapShown::Before), image_of(MapShown::After))
+        } else {
+            (image_of(shown), None)
+        };
+        let extras = FrameExtras {
+            simulated: replay.as_ref().and_then(|r| r.scan(frame)),
+            mirrors: &mirrors,
+            bands: &bands,
+            windows: &windows,
+            occupancy: left.as_ref(),
+            correction: params.correction.mode,
+        };
+        if self.maps.side_by_side {
+            // One camera: whichever view moved it last, the other follows.
+            let before = self.map.camera;
+            ui.columns(2, |cols| {
+                self.map.ui(&mut cols[0], &p, frame, &self.layers, extras);
+                if self.map.camera != before {
+                    self.map_right.camera = self.map.camera;
+                }
+                let moved = self.map_right.camera;
+                self.map_right.fit_requested = false;
+                let right_extras = FrameExtras {
+                    occupancy: right.as_ref(),
+                    ..extras
+                };
+                self.map_right
+                    .ui(&mut cols[1], &p, frame, &self.layers, right_extras);
+                if self.map_right.camera != moved {
+                    self.map.camera = self.map_right.camera;
+                }
+            });
+        } else {
+            self.map.ui(ui, &p, frame, &self.layers, extras);
+            self.map_right.camera = self.map.camera;
+        }
+        if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
+            self.plots.select(id);
         }
     }
 
@@ -263,57 +327,7 @@ impl Viewer {
         egui::CentralPanel::default().show(ui, |ui| match &self.state {
             LoadState::Loaded(p) => {
                 let p = p.clone();
-                let frame = self.timeline.frame;
-                let replay = self.simulate.replay.clone();
-                let mirrors = self.params.mirrors_known_by(frame);
-                let bands = self.params.bands_known_by(frame);
-                let windows = self.params.windows_known_by(frame);
-                let run = self.params.last_run.clone();
-                let rec = p.recording().clone();
-                let params = self.params.params.clone();
-                let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
-                let mut image_of = |shown: MapShown| {
-                    self.maps.image(&rec, run.as_ref(), &params, frame, shown)
-                };
-                let (left, right) = if side_by_side {
-                    (image_of(MapShown::Before), image_of(MapShown::After))
-                } else {
-                    (image_of(shown), None)
-                };
-                let extras = FrameExtras {
-                    simulated: replay.as_ref().and_then(|r| r.scan(frame)),
-                    mirrors: &mirrors,
-                    bands: &bands,
-                    windows: &windows,
-                    occupancy: left.as_ref(),
-                    correction: params.correction.mode,
-                };
-                if self.maps.side_by_side {
-                    // One camera: whichever view moved it last, the other follows.
-                    let before = self.map.camera;
-                    ui.columns(2, |cols| {
-                        self.map.ui(&mut cols[0], &p, frame, &self.layers, extras);
-                        if self.map.camera != before {
-                            self.map_right.camera = self.map.camera;
-                        }
-                        let moved = self.map_right.camera;
-                        self.map_right.fit_requested = false;
-                        let right_extras = FrameExtras {
-                            occupancy: right.as_ref(),
-                            ..extras
-                        };
-                        self.map_right.ui(&mut cols[1], &p, frame, &self.layers, right_extras);
-                        if self.map_right.camera != moved {
-                            self.map.camera = self.map_right.camera;
-                        }
-                    });
-                } else {
-                    self.map.ui(ui, &p, frame, &self.layers, extras);
-                    self.map_right.camera = self.map.camera;
-                }
-                if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
-                    self.plots.select(id);
-                }
+                self.main_view(ui, &p);
             }
             LoadState::Loading => {
                 let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());

@@ -4,6 +4,7 @@ mod info;
 mod progress;
 mod run;
 mod sim;
+mod snapshot;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -74,6 +75,8 @@ pub enum Command {
     Sim(sim::SimArgs),
     /// Detect and track mirrors over a whole recording and write the report.
     Run(run::RunArgs),
+    /// Render one frame of the GUI's main view headless to a PNG (and compare with a golden)
+    Snapshot(snapshot::SnapshotArgs),
 }
 
 /// The bundled recording the GUI opens when none is given (Zhu et al.'s corridor).
@@ -112,6 +115,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             run::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::Snapshot(args)) => snapshot::run(args),
         Some(Command::Sim(args)) => {
             sim::run(args)?;
             Ok(ExitCode::SUCCESS)

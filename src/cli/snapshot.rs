@@ -1,0 +1,182 @@
+//! `mirrorscope snapshot`: one frame of the GUI's main view as a PNG, with a
+//! JSON sidecar saying what is in it, and golden-image comparison.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use anyhow::{Context, bail};
+
+use crate::app::MapShown;
+use crate::io::{TopicChoice, read_params_file, write_atomic};
+use crate::pipeline::Params;
+use crate::snapshot::{SnapshotRequest, compare, render};
+use crate::view::LayerKind;
+
+/// Which occupancy map to draw under the view.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MapArg {
+    /// No map.
+    Off,
+    /// The raw laser map.
+    Before,
+    /// The corrected map.
+    After,
+    /// Cells cleared (red) and added (green).
+    Difference,
+}
+
+/// Arguments of `snapshot`.
+#[derive(Debug, clap::Args)]
+pub struct SnapshotArgs {
+    /// The recording.
+    pub file: Option<PathBuf>,
+    /// The frame to render (0-based).
+    #[arg(long, value_name = "N")]
+    pub frame: Option<usize>,
+    /// Where to write the PNG (a JSON sidecar goes beside it: IMG.json).
+    #[arg(long, value_name = "IMG.png")]
+    pub out: Option<PathBuf>,
+    /// Parameters (TOML, as `run --params` and the GUI's Save write them).
+    #[arg(long, value_name = "P.toml")]
+    pub params: Option<PathBuf>,
+    /// Layers to show, comma separated (`--layers help` lists them); the GUI's defaults when omitted.
+    #[arg(long, value_name = "L,...")]
+    pub layers: Option<String>,
+    /// Image size.
+    #[arg(long, value_name = "WxH", default_value = "1024x768")]
+    pub size: String,
+    /// The occupancy map under the view.
+    #[arg(long, value_enum, default_value = "off")]
+    pub map: MapArg,
+    /// Compare with this golden image: exit 2 on a mismatch, with IMG.diff.png and IMG.new.png beside it.
+    #[arg(long, value_name = "GOLDEN.png")]
+    pub compare: Option<PathBuf>,
+    /// With --compare: a pixel fails when a channel differs by more than this (0-255).
+    #[arg(long, value_name = "T", default_value_t = 0)]
+    pub threshold: u8,
+    /// With --compare: how many failing pixels still pass.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub max_failed_pixels: usize,
+    /// With --compare: rewrite the golden with this rendering instead of comparing.
+    #[arg(long)]
+    pub update: bool,
+}
+
+fn parse_size(text: &str) -> anyhow::Result<[u32; 2]> {
+    let parsed = text
+        .split_once(['x', 'X'])
+        .and_then(|(w, h)| Some([w.trim().parse().ok()?, h.trim().parse().ok()?]));
+    parsed.with_context(|| format!("--size {text}: expected WxH in pixels, e.g. 1024x768"))
+}
+
+fn parse_layers(text: &str) -> anyhow::Result<Vec<LayerKind>> {
+    text.split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|name| {
+            LayerKind::from_name(name).with_context(|| {
+                let names: Vec<_> = LayerKind::ALL.iter().map(|k| k.name()).collect();
+                format!(
+                    "--layers: no layer named {name:?} (layers: {})",
+                    names.join(", ")
+                )
+            })
+        })
+        .collect()
+}
+
+fn png_bytes(image: &image::RgbaImage) -> anyhow::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    image.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )?;
+    Ok(bytes)
+}
+
+/// `name.png` -> `name.<what>.png` beside it.
+fn beside(path: &Path, what: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map_or("snapshot".into(), |s| s.to_string_lossy().into_owned());
+    path.with_file_name(format!("{stem}.{what}.png"))
+}
+
+/// Runs `snapshot`.
+pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
+    if args.layers.as_deref() == Some("help") {
+        for k in LayerKind::ALL {
+            println!("{:<18} {}", k.name(), k.description());
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    let (Some(file), Some(frame), Some(out)) = (args.file, args.frame, args.out) else {
+        bail!("snapshot needs FILE, --frame N and --out IMG.png (or --layers help)");
+    };
+    let size = parse_size(&args.size)?;
+    let layers = args.layers.as_deref().map(parse_layers).transpose()?;
+    let params = match &args.params {
+        Some(p) => read_params_file(p)?,
+        None => Params::default(),
+    };
+    let rec = super::load(&file, &TopicChoice::default())?;
+    let request = SnapshotRequest {
+        frame,
+        size,
+        layers,
+        params,
+        map: match args.map {
+            MapArg::Off => MapShown::Off,
+            MapArg::Before => MapShown::Before,
+            MapArg::After => MapShown::After,
+            MapArg::Difference => MapShown::Difference,
+        },
+    };
+    let shot =
+        render(Arc::new(rec), &request).map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+    let png = png_bytes(&shot.image)?;
+    write_atomic(&out, &png)?;
+    let sidecar = out.with_extension("json");
+    write_atomic(
+        &sidecar,
+        serde_json::to_string_pretty(&shot.sidecar)?.as_bytes(),
+    )?;
+    let Some(golden) = args.compare else {
+        eprintln!("wrote {} and {}", out.display(), sidecar.display());
+        return Ok(ExitCode::SUCCESS);
+    };
+    if args.update {
+        write_atomic(&golden, &png)?;
+        eprintln!("wrote {} (golden updated)", golden.display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    let want = image::open(&golden)
+        .with_context(|| format!("{}: cannot read the golden image", golden.display()))?
+        .to_rgba8();
+    let c = compare(&shot.image, &want, args.threshold);
+    if c.failed_pixels <= args.max_failed_pixels {
+        eprintln!(
+            "{} matches {} ({} pixels differ, {} allowed)",
+            out.display(),
+            golden.display(),
+            c.failed_pixels,
+            args.max_failed_pixels
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let (diff, new) = (beside(&golden, "diff"), beside(&golden, "new"));
+    write_atomic(&diff, &png_bytes(&c.diff)?)?;
+    write_atomic(&new, &png)?;
+    eprintln!(
+        "{}: {} pixels differ from {} (threshold {}, {} allowed); wrote {} and {}",
+        out.display(),
+        c.failed_pixels,
+        golden.display(),
+        args.threshold,
+        args.max_failed_pixels,
+        diff.display(),
+        new.display()
+    );
+    Ok(ExitCode::from(2))
+}

@@ -1,0 +1,166 @@
+//! `mirrorscope snapshot`: the GUI's main view of one frame rendered without a
+//! window, through the very code the window uses (`Viewer::main_view`, painted
+//! by egui and rasterised by wgpu; the GL backend unless `WGPU_BACKEND` says
+//! otherwise, so images are byte-stable on one machine), and images compared
+//! pixel by pixel for golden-image tests.
+
+use std::sync::Arc;
+
+use egui_kittest::Harness;
+use image::RgbaImage;
+use serde_json::json;
+
+use crate::app::{MapShown, RecordingRun, Viewer, headless_wgpu_setup};
+use crate::pipeline::{Params, Pipeline, run_mirrors, run_report};
+use crate::record::Recording;
+use crate::view::{LayerKind, LayerSet};
+
+/// What to render.
+#[derive(Debug, Clone)]
+pub struct SnapshotRequest {
+    /// The frame.
+    pub frame: usize,
+    /// Image size, pixels.
+    pub size: [u32; 2],
+    /// The layers shown (`None`: the GUI's defaults).
+    pub layers: Option<Vec<LayerKind>>,
+    /// The parameters (detector, thresholds, maps).
+    pub params: Params,
+    /// The occupancy map under the view.
+    pub map: MapShown,
+}
+
+/// A rendered frame with what is in it.
+pub struct Snapshot {
+    /// The image.
+    pub image: RgbaImage,
+    /// Frame, time, parameters and the mirrors and windows known by the frame
+    /// (the JSON written beside the image).
+    pub sidecar: serde_json::Value,
+}
+
+/// Renders `request` over `recording`: the whole recording is run first (as
+/// the GUI's background run does), so the view shows the mirrors known by
+/// the frame. Errors name the problem (a frame past the end, an image too large).
+pub fn render(recording: Arc<Recording>, request: &SnapshotRequest) -> Result<Snapshot, String> {
+    let n = recording.len();
+    if request.frame >= n {
+        return Err(format!(
+            "frame {} is past the end: the recording has {n} frames (0..{})",
+            request.frame,
+            n.saturating_sub(1)
+        ));
+    }
+    let [w, h] = request.size;
+    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+        return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
+    }
+    let params = request.params.clone();
+    let run = run_mirrors(&recording, &params);
+    let report = run_report(&recording.file_name(), &recording, &run, &params);
+    let pipeline = Arc::new(Pipeline::with_params(recording.clone(), params.clone()));
+    let mut viewer = Viewer::new();
+    viewer.params.params = params.clone();
+    viewer.params.last_run = Some(Arc::new(RecordingRun {
+        run,
+        report: report.clone(),
+        params: params.clone(),
+    }));
+    if let Some(layers) = &request.layers {
+        viewer.layers = LayerSet(layers.iter().copied().collect());
+    }
+    viewer.maps.shown = request.map;
+    viewer.show_pipeline(pipeline.clone());
+    viewer.timeline.frame = request.frame;
+    let mut harness = Harness::builder()
+        .with_size((w as f32, h as f32))
+        .wgpu_setup(headless_wgpu_setup())
+        .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &pipeline), viewer);
+    harness.run();
+    let image = harness.render()?;
+    let frame = request.frame;
+    let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
+        list.iter()
+            .filter(|m| m.first_frame <= frame)
+            .map(|m| json!({"id": m.id, "start": m.start, "end": m.end}))
+            .collect()
+    };
+    let sidecar = json!({
+        "recording": recording.file_name(),
+        "frame": frame,
+        "time_s": recording.seconds_since_start(frame),
+        "size": [w, h],
+        "layers": harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
+        "map": format!("{:?}", request.map).to_lowercase(),
+        "detector": params.detector.name(),
+        "params": serde_json::to_value(&params).unwrap_or_default(),
+        "mirrors": known(&report.mirrors),
+        "windows": known(&report.windows),
+    });
+    Ok(Snapshot { image, sidecar })
+}
+
+/// How two images differ.
+#[derive(Debug)]
+pub struct Comparison {
+    /// Pixels whose channels differ by more than the threshold (all of them
+    /// when the sizes differ).
+    pub failed_pixels: usize,
+    /// The differing pixels in red over a faded copy of the golden image.
+    pub diff: RgbaImage,
+}
+
+/// Compares `new` with `golden`: a pixel fails when any channel differs by
+/// more than `threshold` (0-255).
+pub fn compare(new: &RgbaImage, golden: &RgbaImage, threshold: u8) -> Comparison {
+    if new.dimensions() != golden.dimensions() {
+        let (w, h) = new.dimensions();
+        return Comparison {
+            failed_pixels: (w * h) as usize,
+            diff: RgbaImage::from_pixel(w, h, image::Rgba([255, 0, 0, 255])),
+        };
+    }
+    let mut diff = RgbaImage::new(new.width(), new.height());
+    let mut failed = 0;
+    for ((a, b), d) in new.pixels().zip(golden.pixels()).zip(diff.pixels_mut()) {
+        let off =
+            a.0.iter()
+                .zip(b.0.iter())
+                .any(|(x, y)| x.abs_diff(*y) > threshold);
+        *d = if off {
+            failed += 1;
+            image::Rgba([255, 0, 0, 255])
+        } else {
+            let g = b.0;
+            image::Rgba([g[0] / 4, g[1] / 4, g[2] / 4, 255])
+        };
+    }
+    Comparison {
+        failed_pixels: failed,
+        diff,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comparisons_by_hand() {
+        let golden = RgbaImage::from_pixel(3, 2, image::Rgba([10, 20, 30, 255]));
+        let mut new = golden.clone();
+        assert_eq!(compare(&new, &golden, 0).failed_pixels, 0);
+        new.put_pixel(1, 1, image::Rgba([12, 20, 30, 255]));
+        let c = compare(&new, &golden, 0);
+        assert_eq!(c.failed_pixels, 1);
+        assert_eq!(c.diff.get_pixel(1, 1).0, [255, 0, 0, 255]);
+        assert_eq!(c.diff.get_pixel(0, 0).0, [2, 5, 7, 255]);
+        // Within the threshold.
+        assert_eq!(compare(&new, &golden, 2).failed_pixels, 0);
+        // Another size: every pixel fails.
+        assert_eq!(
+            compare(&RgbaImage::new(2, 2), &golden, 255).failed_pixels,
+            4
+        );
+    }
+}

@@ -1,0 +1,140 @@
+//! `mirrorscope snapshot` as a user's golden-image test calls it
+//! (../shared/spec/cli.md): deterministic bytes, --compare passing on its own
+//! output and failing (exit 2, diff written) after a change, every layer name,
+//! and clear errors.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn mirrorscope(args: &[&str]) -> Output {
+    let dir = tempfile::tempdir().unwrap();
+    Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        // The GL backend (the default) and a private runtime dir for the loader.
+        .env("XDG_RUNTIME_DIR", dir.path())
+        .output()
+        .expect("run mirrorscope")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+const CORRIDOR: &str = "../shared/data/independent/corridor60.mcap";
+
+#[test]
+fn snapshots_are_deterministic_and_compare_against_goldens() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let shot = |out: &str, extra: &[&str]| {
+        let mut a = vec![
+            "snapshot", CORRIDOR, "--frame", "180", "--out", out, "--size", "320x240",
+        ];
+        a.extend_from_slice(extra);
+        mirrorscope(&a)
+    };
+    let (a, b) = (p("a.png"), p("b.png"));
+    let o = shot(&a, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(shot(&b, &[]).status.success());
+    let bytes = std::fs::read(&a).unwrap();
+    assert_eq!(
+        bytes,
+        std::fs::read(&b).unwrap(),
+        "the same input gives the same bytes"
+    );
+    let img = image::open(&a).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (320, 240));
+    // Not a blank image: the scan and the walls are drawn.
+    let distinct: std::collections::HashSet<_> = img.pixels().map(|p| p.0).collect();
+    assert!(distinct.len() > 10, "{}", distinct.len());
+    // The sidecar says what is in it.
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("a.json")).unwrap()).unwrap();
+    assert_eq!(side["frame"], 180);
+    assert_eq!(side["detector"], "fused");
+    assert_eq!(side["mirrors"].as_array().unwrap().len(), 1);
+    // Its own output as the golden: passes.
+    let o = shot(&p("c.png"), &["--compare", &a]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // A parameter change (a lower intensity threshold: more detection points
+    // drawn) fails with exit 2 and writes the diff and the new image beside the golden.
+    let params = p("p.toml");
+    std::fs::write(&params, "[zhu]\nintensity_threshold = 100.0\n").unwrap();
+    let o = shot(&p("d.png"), &["--params", &params, "--compare", &a]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("pixels differ"), "{}", stderr(&o));
+    assert!(Path::new(&p("a.diff.png")).exists() && Path::new(&p("a.new.png")).exists());
+    // --update rewrites the golden, which then passes.
+    let o = shot(
+        &p("e.png"),
+        &["--params", &params, "--compare", &a, "--update"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = shot(&p("f.png"), &["--params", &params, "--compare", &a]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // The maps: the difference layer draws something a plain view does not.
+    let o = shot(
+        &p("g.png"),
+        &["--map", "difference", "--layers", "occupancy"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = shot(&p("h.png"), &["--map", "off", "--layers", "occupancy"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_ne!(
+        std::fs::read(p("g.png")).unwrap(),
+        std::fs::read(p("h.png")).unwrap()
+    );
+}
+
+#[test]
+fn every_layer_name_renders_and_bad_requests_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    let out = out.to_str().unwrap();
+    let help = mirrorscope(&["snapshot", "--layers", "help"]);
+    assert!(help.status.success());
+    let names: Vec<String> = String::from_utf8_lossy(&help.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().next().map(String::from))
+        .collect();
+    assert!(
+        names.len() >= 17 && names.contains(&"occupancy".to_string()),
+        "{names:?}"
+    );
+    for name in &names {
+        let o = mirrorscope(&[
+            "snapshot", CORRIDOR, "--frame", "180", "--out", out, "--size", "64x48", "--layers",
+            name,
+        ]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+    }
+    let o = mirrorscope(&["snapshot", CORRIDOR, "--frame", "399", "--out", out]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("corridor60.mcap") && stderr(&o).contains("399 frames"),
+        "{}",
+        stderr(&o)
+    );
+    let o = mirrorscope(&[
+        "snapshot",
+        CORRIDOR,
+        "--frame",
+        "1",
+        "--out",
+        out,
+        "--layers",
+        "scan,mirrors",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("\"mirrors\""), "{}", stderr(&o));
+    let o = mirrorscope(&["snapshot", "no/such.mcap", "--frame", "1", "--out", out]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("no/such.mcap"), "{}", stderr(&o));
+    let o = mirrorscope(&[
+        "snapshot", CORRIDOR, "--frame", "1", "--out", out, "--size", "big",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--size"), "{}", stderr(&o));
+}

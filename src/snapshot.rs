@@ -18,7 +18,7 @@ use crate::view::{LayerKind, LayerSet};
 /// What to render.
 #[derive(Debug, Clone)]
 pub struct SnapshotRequest {
-    /// The frame.
+    /// The frame (ignored by [`Renderer`], which takes one per call).
     pub frame: usize,
     /// Image size, pixels.
     pub size: [u32; 2],
@@ -39,65 +39,95 @@ pub struct Snapshot {
     pub sidecar: serde_json::Value,
 }
 
-/// Renders `request` over `recording`: the whole recording is run first (as
-/// the GUI's background run does), so the view shows the mirrors known by
-/// the frame. Errors name the problem (a frame past the end, an image too large).
+/// Renders frames of one recording with one request's settings: the whole
+/// recording is run once first (as the GUI's background run does), so every
+/// view shows the mirrors known by its frame.
+pub struct Renderer {
+    recording: Arc<Recording>,
+    request: SnapshotRequest,
+    report: crate::pipeline::RunReport,
+    harness: Harness<'static, Viewer>,
+}
+
+impl Renderer {
+    /// Sets up the run and the headless viewer. Errors name the problem.
+    pub fn new(recording: Arc<Recording>, request: &SnapshotRequest) -> Result<Renderer, String> {
+        let [w, h] = request.size;
+        if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+            return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
+        }
+        if recording.is_empty() {
+            return Err("the recording has no frames".into());
+        }
+        let params = request.params.clone();
+        let run = run_mirrors(&recording, &params);
+        let report = run_report(&recording.file_name(), &recording, &run, &params);
+        let pipeline = Arc::new(Pipeline::with_params(recording.clone(), params.clone()));
+        let mut viewer = Viewer::new();
+        viewer.params.params = params.clone();
+        viewer.params.last_run = Some(Arc::new(RecordingRun {
+            run,
+            report: report.clone(),
+            params,
+        }));
+        if let Some(layers) = &request.layers {
+            viewer.layers = LayerSet(layers.iter().copied().collect());
+        }
+        viewer.maps.shown = request.map;
+        viewer.show_pipeline(pipeline.clone());
+        let harness = Harness::builder()
+            .with_size((w as f32, h as f32))
+            .wgpu_setup(headless_wgpu_setup())
+            .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &pipeline), viewer);
+        Ok(Renderer {
+            recording,
+            request: request.clone(),
+            report,
+            harness,
+        })
+    }
+
+    /// Frame `frame`, as the GUI's main view shows it when fitted to it (each
+    /// frame is fitted afresh, so an image does not depend on the ones before).
+    pub fn render(&mut self, frame: usize) -> Result<Snapshot, String> {
+        let n = self.recording.len();
+        if frame >= n {
+            return Err(format!(
+                "frame {frame} is past the end: the recording has {n} frames (0..{})",
+                n - 1
+            ));
+        }
+        let v = self.harness.state_mut();
+        v.timeline.frame = frame;
+        v.map.fit_requested = true;
+        self.harness.run();
+        let image = self.harness.render()?;
+        let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
+            list.iter()
+                .filter(|m| m.first_frame <= frame)
+                .map(|m| json!({"id": m.id, "start": m.start, "end": m.end}))
+                .collect()
+        };
+        let p = &self.request.params;
+        let sidecar = json!({
+            "recording": self.recording.file_name(),
+            "frame": frame,
+            "time_s": self.recording.seconds_since_start(frame),
+            "size": self.request.size,
+            "layers": self.harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
+            "map": format!("{:?}", self.request.map).to_lowercase(),
+            "detector": p.detector.name(),
+            "params": serde_json::to_value(p).unwrap_or_default(),
+            "mirrors": known(&self.report.mirrors),
+            "windows": known(&self.report.windows),
+        });
+        Ok(Snapshot { image, sidecar })
+    }
+}
+
+/// Renders `request.frame` of `recording` (see [`Renderer`]).
 pub fn render(recording: Arc<Recording>, request: &SnapshotRequest) -> Result<Snapshot, String> {
-    let n = recording.len();
-    if request.frame >= n {
-        return Err(format!(
-            "frame {} is past the end: the recording has {n} frames (0..{})",
-            request.frame,
-            n.saturating_sub(1)
-        ));
-    }
-    let [w, h] = request.size;
-    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
-        return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
-    }
-    let params = request.params.clone();
-    let run = run_mirrors(&recording, &params);
-    let report = run_report(&recording.file_name(), &recording, &run, &params);
-    let pipeline = Arc::new(Pipeline::with_params(recording.clone(), params.clone()));
-    let mut viewer = Viewer::new();
-    viewer.params.params = params.clone();
-    viewer.params.last_run = Some(Arc::new(RecordingRun {
-        run,
-        report: report.clone(),
-        params: params.clone(),
-    }));
-    if let Some(layers) = &request.layers {
-        viewer.layers = LayerSet(layers.iter().copied().collect());
-    }
-    viewer.maps.shown = request.map;
-    viewer.show_pipeline(pipeline.clone());
-    viewer.timeline.frame = request.frame;
-    let mut harness = Harness::builder()
-        .with_size((w as f32, h as f32))
-        .wgpu_setup(headless_wgpu_setup())
-        .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &pipeline), viewer);
-    harness.run();
-    let image = harness.render()?;
-    let frame = request.frame;
-    let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
-        list.iter()
-            .filter(|m| m.first_frame <= frame)
-            .map(|m| json!({"id": m.id, "start": m.start, "end": m.end}))
-            .collect()
-    };
-    let sidecar = json!({
-        "recording": recording.file_name(),
-        "frame": frame,
-        "time_s": recording.seconds_since_start(frame),
-        "size": [w, h],
-        "layers": harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
-        "map": format!("{:?}", request.map).to_lowercase(),
-        "detector": params.detector.name(),
-        "params": serde_json::to_value(&params).unwrap_or_default(),
-        "mirrors": known(&report.mirrors),
-        "windows": known(&report.windows),
-    });
-    Ok(Snapshot { image, sidecar })
+    Renderer::new(recording, request)?.render(request.frame)
 }
 
 /// How two images differ.

@@ -700,3 +700,55 @@ fn the_cell_slider_rebuilds_the_maps() {
     assert_eq!(h.state().params.params.grid.resolution_m, 0.1);
     assert_eq!(cell(&h), Some(0.1));
 }
+
+/// "Export view as PNG" and "Copy snapshot command" agree: the copied
+/// command, run, writes the very bytes the export wrote.
+#[test]
+fn export_and_the_copied_snapshot_command_give_the_same_image() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.state_mut().timeline.frame = 180;
+    h.get_by_label("after").click();
+    h.run();
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().expect("a command");
+    assert!(
+        cmd.starts_with(
+            "mirrorscope snapshot ../shared/data/independent/corridor60.mcap --frame 180 "
+        ),
+        "{cmd}"
+    );
+    assert!(
+        cmd.contains("--map after") && !cmd.contains("--params"),
+        "{cmd}"
+    );
+    h.get_by_label("Export view as PNG").click();
+    h.run();
+    let png = dir.path().join("corridor60_frame000180.png");
+    let exported = std::fs::read(&png).expect("the export");
+    std::fs::remove_file(&png).unwrap();
+    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(&args)
+        .env("XDG_RUNTIME_DIR", dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&png).unwrap(), exported);
+    // Parameters other than the defaults go into a file the command names.
+    h.state_mut().params.params.zhu.intensity_threshold = 240.0;
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    assert!(
+        cmd.contains("--params")
+            && dir
+                .path()
+                .join("corridor60_frame000180_params.toml")
+                .exists(),
+        "{cmd}"
+    );
+}

@@ -138,3 +138,66 @@ fn every_layer_name_renders_and_bad_requests_are_named() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--size"), "{}", stderr(&o));
 }
+
+/// A series renders each frame as the single-frame command does, byte for byte.
+#[test]
+fn a_series_is_the_single_frames() {
+    let dir = tempfile::tempdir().unwrap();
+    let series = dir.path().join("series");
+    let o = mirrorscope(&[
+        "snapshot",
+        CORRIDOR,
+        "--frames",
+        "178..=180",
+        "--out-dir",
+        series.to_str().unwrap(),
+        "--size",
+        "200x150",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut names: Vec<_> = std::fs::read_dir(&series)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "frame_000178.json",
+            "frame_000178.png",
+            "frame_000179.json",
+            "frame_000179.png",
+            "frame_000180.json",
+            "frame_000180.png"
+        ]
+    );
+    let single = dir.path().join("one.png");
+    let o = mirrorscope(&[
+        "snapshot",
+        CORRIDOR,
+        "--frame",
+        "180",
+        "--out",
+        single.to_str().unwrap(),
+        "--size",
+        "200x150",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(&single).unwrap(),
+        std::fs::read(series.join("frame_000180.png")).unwrap()
+    );
+    // Ranges past the end, empty or malformed are user errors.
+    for bad in ["398..400", "5..5", "x..3", "7"] {
+        let o = mirrorscope(&[
+            "snapshot",
+            CORRIDOR,
+            "--frames",
+            bad,
+            "--out-dir",
+            series.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(1), "{bad}");
+        assert!(stderr(&o).contains("--frames"), "{bad}: {}", stderr(&o));
+    }
+}

@@ -9,6 +9,10 @@ pub enum TopBarAction {
     Open(PathBuf),
     /// Fit the view to the content.
     Fit,
+    /// Render the main view with `mirrorscope snapshot`'s renderer to a PNG.
+    ExportPng,
+    /// Put the `mirrorscope snapshot` command that reproduces the view on the clipboard.
+    CopySnapshotCommand,
 }
 
 /// Top bar state.
@@ -16,6 +20,8 @@ pub enum TopBarAction {
 pub struct TopBar {
     /// The path field's text.
     pub path_text: String,
+    /// What the last export or copy did (or why it failed).
+    pub status: Option<String>,
 }
 
 impl TopBar {
@@ -62,6 +68,28 @@ impl TopBar {
                 .clicked()
             {
                 action = Some(TopBarAction::Fit);
+            }
+            ui.separator();
+            if ui
+                .button("Export view as PNG")
+                .on_hover_text(
+                    "The main view of this frame, rendered as `mirrorscope snapshot` renders it",
+                )
+                .clicked()
+            {
+                action = Some(TopBarAction::ExportPng);
+            }
+            if ui
+                .button("Copy snapshot command")
+                .on_hover_text(
+                    "The command line that renders this view headless (for golden-image tests)",
+                )
+                .clicked()
+            {
+                action = Some(TopBarAction::CopySnapshotCommand);
+            }
+            if let Some(s) = &self.status {
+                ui.label(s);
             }
         });
         action

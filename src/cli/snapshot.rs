@@ -10,7 +10,7 @@ use anyhow::{Context, bail};
 use crate::app::MapShown;
 use crate::io::{TopicChoice, read_params_file, write_atomic};
 use crate::pipeline::Params;
-use crate::snapshot::{SnapshotRequest, compare, render};
+use crate::snapshot::{Renderer, SnapshotRequest, compare, render};
 use crate::view::LayerKind;
 
 /// Which occupancy map to draw under the view.
@@ -32,11 +32,17 @@ pub struct SnapshotArgs {
     /// The recording.
     pub file: Option<PathBuf>,
     /// The frame to render (0-based).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", conflicts_with = "frames")]
     pub frame: Option<usize>,
     /// Where to write the PNG (a JSON sidecar goes beside it: IMG.json).
-    #[arg(long, value_name = "IMG.png")]
+    #[arg(long, value_name = "IMG.png", conflicts_with = "out_dir")]
     pub out: Option<PathBuf>,
+    /// A series of frames, `A..B` (B excluded) or `A..=B`, one PNG + JSON each into --out-dir.
+    #[arg(long, value_name = "A..B", requires = "out_dir")]
+    pub frames: Option<String>,
+    /// Where a series goes: frame_NNNNNN.png and frame_NNNNNN.json.
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: Option<PathBuf>,
     /// Parameters (TOML, as `run --params` and the GUI's Save write them).
     #[arg(long, value_name = "P.toml")]
     pub params: Option<PathBuf>,
@@ -86,6 +92,27 @@ fn parse_layers(text: &str) -> anyhow::Result<Vec<LayerKind>> {
         .collect()
 }
 
+/// `A..B` or `A..=B` as the half-open range `[A, B)`, within `0..len`.
+fn parse_frames(text: &str, len: usize) -> anyhow::Result<(usize, usize)> {
+    let bad = || anyhow::anyhow!("--frames {text}: expected A..B or A..=B (frame numbers)");
+    let (a, b, inclusive) = if let Some((a, b)) = text.split_once("..=") {
+        (a, b, true)
+    } else if let Some((a, b)) = text.split_once("..") {
+        (a, b, false)
+    } else {
+        return Err(bad());
+    };
+    let a: usize = a.trim().parse().map_err(|_| bad())?;
+    let b: usize = b.trim().parse::<usize>().map_err(|_| bad())? + usize::from(inclusive);
+    if a >= b || b > len {
+        bail!(
+            "--frames {text}: the recording has {len} frames (0..{}); the range must lie within and hold one",
+            len.saturating_sub(1)
+        );
+    }
+    Ok((a, b))
+}
+
 fn png_bytes(image: &image::RgbaImage) -> anyhow::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     image.write_to(
@@ -111,8 +138,10 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         }
         return Ok(ExitCode::SUCCESS);
     }
-    let (Some(file), Some(frame), Some(out)) = (args.file, args.frame, args.out) else {
-        bail!("snapshot needs FILE, --frame N and --out IMG.png (or --layers help)");
+    let Some(file) = args.file else {
+        bail!(
+            "snapshot needs FILE, and --frame N --out IMG.png or --frames A..B --out-dir DIR (or --layers help)"
+        );
     };
     let size = parse_size(&args.size)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
@@ -122,7 +151,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     };
     let rec = super::load(&file, &TopicChoice::default())?;
     let request = SnapshotRequest {
-        frame,
+        frame: args.frame.unwrap_or(0),
         size,
         layers,
         params,
@@ -133,8 +162,28 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
             MapArg::Difference => MapShown::Difference,
         },
     };
-    let shot =
-        render(Arc::new(rec), &request).map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+    let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
+    if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {
+        let (a, b) = parse_frames(range, rec.len())?;
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
+        let mut renderer = Renderer::new(Arc::new(rec), &request).map_err(named)?;
+        for frame in a..b {
+            let shot = renderer.render(frame).map_err(named)?;
+            let out = dir.join(format!("frame_{frame:06}.png"));
+            write_atomic(&out, &png_bytes(&shot.image)?)?;
+            write_atomic(
+                &out.with_extension("json"),
+                serde_json::to_string_pretty(&shot.sidecar)?.as_bytes(),
+            )?;
+        }
+        eprintln!("wrote frames {a}..{b} to {}", dir.display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    let (Some(frame), Some(out)) = (args.frame, args.out) else {
+        bail!("snapshot needs --frame N and --out IMG.png, or --frames A..B and --out-dir DIR");
+    };
+    let shot = render(Arc::new(rec), &SnapshotRequest { frame, ..request }).map_err(named)?;
     let png = png_bytes(&shot.image)?;
     write_atomic(&out, &png)?;
     let sidecar = out.with_extension("json");

@@ -1,0 +1,97 @@
+//! The project's own golden images: one per important layer on the bundled
+//! scenes, rendered by `mirrorscope snapshot`'s renderer (the GUI's main view)
+//! and compared with egui's thresholds against tests/snapshots/golden_*.png.
+//! After an intended change of a view: `UPDATE_SNAPSHOTS=1 cargo test --test goldens`,
+//! then look at the new PNGs before committing them.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use mirrorscope::app::MapShown;
+use mirrorscope::io::{TopicChoice, read_recording};
+use mirrorscope::pipeline::Params;
+use mirrorscope::snapshot::{Renderer, SnapshotRequest};
+use mirrorscope::view::LayerKind;
+
+fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
+    let rec = read_recording(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(file),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let request = SnapshotRequest {
+        frame: 0,
+        size: [640, 400],
+        layers: Some(layers.to_vec()),
+        params: Params::default(),
+        map,
+    };
+    Renderer::new(Arc::new(rec), &request).unwrap()
+}
+
+fn golden(r: &mut Renderer, frame: usize, name: &str) {
+    let shot = r.render(frame).unwrap();
+    egui_kittest::image_snapshot(&shot.image, format!("golden_{name}"));
+}
+
+#[test]
+fn the_raw_scan_and_the_zhu_steps() {
+    use LayerKind::*;
+    // The Zhu corridor as the robot meets the mirror head on: the raw scan
+    // with its phantom room, then Zhu's candidate line, reflection points and segment.
+    let mut r = renderer(
+        "recordings/zhu_corridor.mcap",
+        &[Grid, World, Scan, Robot],
+        MapShown::Off,
+    );
+    golden(&mut r, 105, "zhu_corridor_raw_scan");
+    let mut r = renderer(
+        "recordings/zhu_corridor.mcap",
+        &[
+            Grid,
+            World,
+            Scan,
+            ZhuLines,
+            ZhuIntersections,
+            ZhuSegments,
+            ZhuBeams,
+            Robot,
+        ],
+        MapShown::Off,
+    );
+    golden(&mut r, 105, "zhu_corridor_zhu_steps");
+}
+
+#[test]
+fn restored_points_and_mirrors_with_their_bands() {
+    use LayerKind::*;
+    // Yang & Wang: the gap's returns restored across its line, onto the real wall.
+    let mut r = renderer(
+        "../shared/data/independent/corridor60.mcap",
+        &[Grid, World, Scan, YwGaps, YwRestored, Robot],
+        MapShown::Off,
+    );
+    golden(&mut r, 180, "corridor60_restored_points");
+    // The classroom's three mirrors confirmed, each with its 2-sigma band, over the truth.
+    let mut r = renderer(
+        "recordings/zhu_classroom.mcap",
+        &[Grid, TrueMirrors, World, Trajectory, MirrorMap, Robot],
+        MapShown::Off,
+    );
+    golden(&mut r, 700, "zhu_classroom_mirrors_with_bands");
+}
+
+#[test]
+fn grids_before_after_and_their_difference() {
+    use LayerKind::*;
+    let layers = [Grid, Occupancy, MirrorMap, Robot];
+    for (map, name) in [
+        (MapShown::Before, "before"),
+        (MapShown::After, "after"),
+        (MapShown::Difference, "difference"),
+    ] {
+        let mut r = renderer("recordings/yw_corridor.mcap", &layers, map);
+        golden(&mut r, 1346, &format!("yw_corridor_grid_{name}"));
+    }
+}

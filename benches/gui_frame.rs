@@ -25,7 +25,12 @@ fn frame(c: &mut Criterion) {
     let pipeline = Arc::new(Pipeline::with_params(rec.clone(), params.clone()));
     let mut viewer = Viewer::new();
     viewer.params.params = params.clone();
-    viewer.params.last_run = Some(Arc::new(RecordingRun { run, report, params }));
+    viewer.params.last_run = Some(Arc::new(RecordingRun {
+        run,
+        report,
+        params,
+        events: Vec::new(),
+    }));
     viewer.maps.shown = MapShown::After;
     viewer.show_pipeline(pipeline.clone());
     viewer.timeline.frame = 180;
@@ -33,10 +38,16 @@ fn frame(c: &mut Criterion) {
     for k in mirrorscope::view::LayerKind::ALL {
         viewer.layers.set(k, true);
     }
-    eprintln!("layers on: {} (of {layers} by default)", viewer.layers.0.len());
+    eprintln!(
+        "layers on: {} (of {layers} by default)",
+        viewer.layers.0.len()
+    );
     let ctx = egui::Context::default();
     let input = egui::RawInput {
-        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0))),
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(1280.0, 800.0),
+        )),
         ..Default::default()
     };
     // Warm up: grow the maps to frame 180 once (stepping to a frame is another cost).
@@ -44,7 +55,9 @@ fn frame(c: &mut Criterion) {
     let mut group = c.benchmark_group("gui_frame");
     group.bench_function("main_view_all_layers_and_grid", |b| {
         b.iter(|| {
-            let out = ctx.run_ui(black_box(input.clone()), |ui| viewer.main_view(ui, &pipeline));
+            let out = ctx.run_ui(black_box(input.clone()), |ui| {
+                viewer.main_view(ui, &pipeline)
+            });
             ctx.tessellate(out.shapes, out.pixels_per_point).len()
         })
     });

@@ -69,6 +69,7 @@ impl Renderer {
             run,
             report: report.clone(),
             params,
+            events: Vec::new(),
         }));
         if let Some(layers) = &request.layers {
             viewer.layers = LayerSet(layers.iter().copied().collect());

@@ -752,3 +752,42 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
         "{cmd}"
     );
 }
+
+/// Bookmarks and "next change": a bookmarked frame is one click away, and
+/// "change >" steps to the frames where something changed.
+#[test]
+fn bookmarks_and_next_change_jump_to_frames() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    let run = h.state().params.last_run.clone().unwrap();
+    let mirror = &run.report.mirrors[0];
+    // Events: the mirror's first sight and confirmation among them, in order.
+    let frames: Vec<usize> = run.events.iter().map(|e| e.frame).collect();
+    assert!(frames.windows(2).all(|w| w[0] <= w[1]));
+    assert!(frames.contains(&mirror.first_frame) && frames.contains(&mirror.confirmed_frame));
+    // Next change from frame 0: the first event after it.
+    let first = run.events.iter().find(|e| e.frame > 0).unwrap().frame;
+    h.get_by_label("change >").click();
+    h.run();
+    assert_eq!(frame(&h), first);
+    h.get_by_label("change >").click();
+    h.run();
+    assert!(frame(&h) > first);
+    h.get_by_label("< change").click();
+    h.run();
+    assert_eq!(frame(&h), first);
+    // Bookmark the mirror's confirmation with a note, go elsewhere, jump back.
+    h.state_mut().timeline.frame = mirror.confirmed_frame;
+    h.run();
+    h.state_mut().bookmarks.note = "the mirror is confirmed".into();
+    h.run();
+    h.get_by_label("Bookmark this frame").click();
+    h.run();
+    assert_eq!(h.state().bookmarks.marks.len(), 1);
+    h.state_mut().timeline.frame = 3;
+    h.run();
+    h.get_by_label(&format!("frame {}: the mirror is confirmed", mirror.confirmed_frame)).click();
+    h.run();
+    assert_eq!(frame(&h), mirror.confirmed_frame);
+}

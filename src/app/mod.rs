@@ -1,6 +1,7 @@
 //! The desktop GUI (eframe + wgpu). It only paints what `view` builds from
 //! the `pipeline`; it computes nothing about the data itself.
 
+mod bookmarks_panel;
 mod evaluation_table;
 mod headless;
 mod intensity_plot;
@@ -19,6 +20,7 @@ mod timeline;
 mod top_bar;
 mod viewer;
 
+pub use bookmarks_panel::{Bookmark, BookmarksPanel};
 pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};

@@ -21,6 +21,8 @@ pub struct RecordingRun {
     pub report: RunReport,
     /// The parameters it ran with.
     pub params: Params,
+    /// Frames where something changed (for "next change").
+    pub events: Vec<crate::pipeline::FrameEvent>,
 }
 
 /// Panel state.
@@ -195,10 +197,12 @@ impl ParamsPanel {
             if let Some(run) = run_mirrors_until(&recording, &params, &mut keep_going) {
                 let report = run_report(&recording.file_name(), &recording, &run, &params);
                 // The receiver is gone when a newer run replaced this one.
+                let events = crate::pipeline::frame_events(&recording, &report, &params);
                 let _ = tx.send(RecordingRun {
                     run,
                     report,
                     params,
+                    events,
                 });
                 repaint();
             }

@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::bookmarks_panel::BookmarksPanel;
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
@@ -39,6 +40,8 @@ pub struct Viewer {
     pub plots: PlotsPanel,
     /// Which occupancy map the view shows, and the maps grown so far.
     pub maps: MapsPanel,
+    /// Bookmarks and "next change".
+    pub bookmarks: BookmarksPanel,
     /// The right-hand view when before and after are side by side.
     pub map_right: MapView,
     /// Where "Export view as PNG" writes (and a non-default parameter file goes).
@@ -72,6 +75,7 @@ impl Viewer {
             params: ParamsPanel::default(),
             plots: PlotsPanel::default(),
             maps: MapsPanel::default(),
+            bookmarks: BookmarksPanel::default(),
             map_right: MapView::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
@@ -427,6 +431,18 @@ impl Viewer {
                     egui::CollapsingHeader::new("Maps")
                         .default_open(true)
                         .show(ui, |ui| self.maps.ui(ui, has_sonar));
+                    let events = self.params.last_run.clone();
+                    let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
+                    let frame = self.timeline.frame;
+                    let jump = egui::CollapsingHeader::new("Bookmarks")
+                        .default_open(true)
+                        .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
+                        .body_returned
+                        .flatten();
+                    if let Some(f) = jump {
+                        self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+                        self.timeline.playing = false;
+                    }
                     sim_action = SidePanel::ui(
                         ui,
                         pipeline,

@@ -6,6 +6,7 @@
 mod detector;
 mod evaluation;
 mod frame_data;
+mod frame_events;
 mod grids;
 mod map_quality;
 mod maps_report;
@@ -19,6 +20,7 @@ pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
 };
 pub use frame_data::{BeamPoint, FrameData};
+pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event};
 pub use grids::{
     AfterMethod, CorrectionParams, IncrementalMaps, MapInputs, RecordingMaps, map_after,
     map_before, mark_surfaces, recording_geometry, recording_maps,

@@ -1,0 +1,133 @@
+//! Frames where something changed, for "next change" in the viewer: a mirror
+//! or window first seen or confirmed, a run of gaps rejected by the
+//! likelihood starting, the two papers' detectors starting to disagree.
+
+use super::Params;
+use super::report::RunReport;
+use crate::detect::yang_wang::predict;
+use crate::detect::zhu::detect_segments;
+use crate::record::Recording;
+
+/// What happened at a frame.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FrameEventKind {
+    /// A confirmed mirror's first observation.
+    MirrorSeen(usize),
+    /// A mirror's confirmation (its `min_observations`-th observation).
+    MirrorConfirmed(usize),
+    /// A window's confirmation.
+    WindowConfirmed(usize),
+    /// The first of a run of frames where Yang & Wang reject a gap (its
+    /// restored points land on nothing).
+    GapRejected,
+    /// The first of a run of frames where one paper's detector sees a mirror
+    /// and the other does not.
+    DetectorsDisagree {
+        /// Zhu's side: a segment this frame.
+        zhu: bool,
+        /// Yang & Wang's side: a verified gap this frame.
+        yang_wang: bool,
+    },
+}
+
+/// An event at a frame.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FrameEvent {
+    /// The frame.
+    pub frame: usize,
+    /// What.
+    pub kind: FrameEventKind,
+}
+
+impl FrameEvent {
+    /// A line for the viewer.
+    pub fn describe(&self) -> String {
+        match &self.kind {
+            FrameEventKind::MirrorSeen(id) => format!("mirror #{id} first seen"),
+            FrameEventKind::MirrorConfirmed(id) => format!("mirror #{id} confirmed"),
+            FrameEventKind::WindowConfirmed(id) => format!("window #{id} confirmed"),
+            FrameEventKind::GapRejected => {
+                "a gap rejected (restored points land on nothing)".into()
+            }
+            FrameEventKind::DetectorsDisagree { zhu, yang_wang } => format!(
+                "detectors disagree: Zhu {}, Yang & Wang {}",
+                if *zhu { "sees a mirror" } else { "none" },
+                if *yang_wang { "sees a mirror" } else { "none" }
+            ),
+        }
+    }
+}
+
+/// Every event of `recording` with `report` (its run) and `params`, in frame order.
+pub fn frame_events(recording: &Recording, report: &RunReport, params: &Params) -> Vec<FrameEvent> {
+    let mut events = Vec::new();
+    for m in &report.mirrors {
+        events.push(FrameEvent {
+            frame: m.first_frame,
+            kind: FrameEventKind::MirrorSeen(m.id),
+        });
+        events.push(FrameEvent {
+            frame: m.confirmed_frame,
+            kind: FrameEventKind::MirrorConfirmed(m.id),
+        });
+    }
+    for w in &report.windows {
+        events.push(FrameEvent {
+            frame: w.confirmed_frame,
+            kind: FrameEventKind::WindowConfirmed(w.id),
+        });
+    }
+    let (mut was_rejecting, mut was_disagreeing) = (false, false);
+    for (i, f) in recording.frames.iter().enumerate() {
+        let zhu = detect_segments(&f.scan, &params.zhu)
+            .iter()
+            .any(|d| d.segment.is_some());
+        let candidates = predict(&f.scan, &params.yang_wang);
+        let yang_wang = candidates.iter().any(|c| c.is_mirror);
+        let rejecting = candidates.iter().any(|c| !c.is_mirror);
+        if rejecting && !was_rejecting {
+            events.push(FrameEvent {
+                frame: i,
+                kind: FrameEventKind::GapRejected,
+            });
+        }
+        let disagreeing = zhu != yang_wang;
+        if disagreeing && !was_disagreeing {
+            events.push(FrameEvent {
+                frame: i,
+                kind: FrameEventKind::DetectorsDisagree { zhu, yang_wang },
+            });
+        }
+        (was_rejecting, was_disagreeing) = (rejecting, disagreeing);
+    }
+    events.sort_by_key(|e| e.frame);
+    events
+}
+
+/// The first event after `frame`, or the last before it (`forward` false).
+pub fn next_event(events: &[FrameEvent], frame: usize, forward: bool) -> Option<&FrameEvent> {
+    if forward {
+        events.iter().find(|e| e.frame > frame)
+    } else {
+        events.iter().rev().find(|e| e.frame < frame)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn next_and_previous_by_hand() {
+        let e = |frame| FrameEvent {
+            frame,
+            kind: FrameEventKind::GapRejected,
+        };
+        let events = [e(3), e(3), e(10)];
+        assert_eq!(next_event(&events, 0, true).map(|e| e.frame), Some(3));
+        assert_eq!(next_event(&events, 3, true).map(|e| e.frame), Some(10));
+        assert_eq!(next_event(&events, 10, true), None);
+        assert_eq!(next_event(&events, 10, false).map(|e| e.frame), Some(3));
+        assert_eq!(next_event(&events, 3, false), None);
+    }
+}

@@ -787,7 +787,75 @@ fn bookmarks_and_next_change_jump_to_frames() {
     assert_eq!(h.state().bookmarks.marks.len(), 1);
     h.state_mut().timeline.frame = 3;
     h.run();
-    h.get_by_label(&format!("frame {}: the mirror is confirmed", mirror.confirmed_frame)).click();
+    h.get_by_label(&format!(
+        "frame {}: the mirror is confirmed",
+        mirror.confirmed_frame
+    ))
+    .click();
     h.run();
     assert_eq!(frame(&h), mirror.confirmed_frame);
+}
+
+/// The session keeps layers, parameters, map choices, the theme and each
+/// recording's bookmarks across runs (written at exit, read at start).
+#[test]
+fn the_session_round_trips_through_its_file() {
+    use mirrorscope::app::{MapShown, Session};
+    use mirrorscope::view::LayerKind;
+    let mut v = Viewer::new();
+    v.path = Some(shared("independent/corridor60.mcap"));
+    v.layers.set(LayerKind::ZhuPairs, true);
+    v.layers.set(LayerKind::World, false);
+    v.params.params.zhu.intensity_threshold = 240.0;
+    v.maps.shown = MapShown::Difference;
+    v.maps.side_by_side = true;
+    v.light_theme = true;
+    v.bookmarks.mark(42, "phantom room");
+    // Another recording's bookmarks already in the file stay.
+    let mut earlier = Session::default();
+    earlier
+        .bookmarks
+        .insert("other.mcap".into(), vec![(7, "door".into())]);
+    let session = earlier.capture(&v);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("nested/session.toml");
+    mirrorscope::io::write_toml_file(&session, &file).unwrap();
+    let back: Session = mirrorscope::io::read_toml_file(&file).unwrap();
+    assert_eq!(back, session);
+    assert_eq!(back.bookmarks["other.mcap"], vec![(7, "door".to_string())]);
+    let mut w = Viewer::new();
+    w.path = v.path.clone();
+    back.apply(&mut w);
+    assert_eq!(w.layers, v.layers);
+    assert_eq!(w.params.params, v.params.params);
+    assert_eq!(
+        (w.maps.shown, w.maps.side_by_side, w.light_theme),
+        (MapShown::Difference, true, true)
+    );
+    assert_eq!(w.bookmarks.marks, v.bookmarks.marks);
+    // A damaged file is an error naming it, not a panic; bad values in a
+    // readable one are left out.
+    std::fs::write(&file, "layers = 3\n").unwrap();
+    let err = mirrorscope::io::read_toml_file::<Session>(&file)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("session.toml"), "{err}");
+    let odd = Session {
+        layers: vec!["scan".into(), "no_such_layer".into()],
+        ..Session::default()
+    };
+    let mut x = Viewer::new();
+    odd.apply(&mut x);
+    assert_eq!(x.layers.0.len(), 1);
+}
+
+#[test]
+fn the_theme_switch_turns_the_panels_light() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    assert_eq!(h.ctx.theme(), egui::Theme::Dark);
+    h.get_by_label("light theme").click();
+    h.run();
+    assert!(h.state().light_theme);
+    assert_eq!(h.ctx.theme(), egui::Theme::Light);
 }

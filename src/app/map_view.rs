@@ -10,6 +10,11 @@ use crate::view::{
     scale_bar,
 };
 
+/// The map view's background, in either theme.
+const CANVAS: Color32 = Color32::from_rgb(10, 10, 10);
+/// Text drawn on the canvas.
+const CANVAS_TEXT: Color32 = Color32::from_rgb(190, 190, 190);
+
 /// How close (pixels) the mouse must be to a scan point to pick it.
 const PICK_RADIUS_PX: f32 = 8.0;
 
@@ -72,7 +77,8 @@ impl MapView {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
         let size = [rect.width() as f64, rect.height() as f64];
-        painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
+        // A dark canvas whatever the theme: the layers' colours are chosen for it.
+        painter.rect_filled(rect, 0.0, CANVAS);
         let list = build_frame_view(pipeline, frame, layers, extras);
 
         if self.fit_requested {
@@ -117,7 +123,7 @@ impl MapView {
         }
         paint_list(&painter, &t, &list, &mut self.textures);
         self.textures.end_frame();
-        self.paint_scale_bar(&painter, rect, ui.visuals().text_color());
+        self.paint_scale_bar(&painter, rect, CANVAS_TEXT);
 
         self.hover = response
             .hover_pos()

@@ -14,6 +14,7 @@ mod paint;
 mod params_panel;
 mod per_frame_plot;
 mod plots_panel;
+mod session;
 mod side_panel;
 mod simulate_panel;
 mod timeline;
@@ -27,6 +28,7 @@ pub use map_view::{Hover, MapView};
 pub use maps_panel::{MapShown, MapSource, MapsPanel};
 pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotTab, PlotsPanel};
+pub use session::{Session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use viewer::Viewer;
@@ -50,18 +52,35 @@ pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
         options,
         Box::new(move |cc| {
             let mut viewer = Viewer::new();
+            // The last session: layers, parameters, maps, theme, this file's bookmarks.
+            // A missing or unreadable one starts afresh.
+            let session: Session = session_path()
+                .and_then(|p| crate::io::read_toml_file(&p).ok())
+                .unwrap_or_default();
+            viewer.path = Some(path.clone());
+            session.apply(&mut viewer);
             viewer.open(path, &cc.egui_ctx);
-            Ok(Box::new(MirrorscopeApp { viewer }))
+            Ok(Box::new(MirrorscopeApp { viewer, session }))
         }),
     )
 }
 
 struct MirrorscopeApp {
     viewer: Viewer,
+    session: Session,
 }
 
 impl eframe::App for MirrorscopeApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.viewer.ui(ui);
+    }
+
+    fn on_exit(&mut self) {
+        let session = std::mem::take(&mut self.session).capture(&self.viewer);
+        if let Some(path) = session_path() {
+            // At exit there is no one left to tell: a session not saved (a
+            // read-only home, say) only means the next start uses the defaults.
+            let _ = crate::io::write_toml_file(&session, &path);
+        }
     }
 }

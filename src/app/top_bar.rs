@@ -25,8 +25,8 @@ pub struct TopBar {
 }
 
 impl TopBar {
-    /// Draws the bar; returns what was asked for.
-    pub fn ui(&mut self, ui: &mut egui::Ui) -> Option<TopBarAction> {
+    /// Draws the bar (with the theme switch, `light`); returns what was asked for.
+    pub fn ui(&mut self, ui: &mut egui::Ui, light: &mut bool) -> Option<TopBarAction> {
         let mut action = None;
         ui.horizontal(|ui| {
             ui.strong("mirrorscope");
@@ -47,7 +47,7 @@ impl TopBar {
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.path_text)
                     .hint_text("path to a recording")
-                    .desired_width(420.0),
+                    .desired_width(300.0),
             );
             let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             if (ui
@@ -88,6 +88,8 @@ impl TopBar {
             {
                 action = Some(TopBarAction::CopySnapshotCommand);
             }
+            ui.checkbox(light, "light theme")
+                .on_hover_text("Light panels (the map keeps its dark canvas)");
             if let Some(s) = &self.status {
                 ui.label(s);
             }

@@ -48,6 +48,8 @@ pub struct Viewer {
     pub export_dir: PathBuf,
     /// The last command "Copy snapshot command" made.
     pub last_snapshot_command: Option<String>,
+    /// The light theme (the map view keeps its dark canvas either way).
+    pub light_theme: bool,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
     /// The context to wake when background work finishes (known after the first frame).
@@ -79,6 +81,7 @@ impl Viewer {
             map_right: MapView::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
+            light_theme: false,
             times: Vec::new(),
             repaint_ctx: None,
         }
@@ -342,6 +345,14 @@ impl Viewer {
             }
         }
         self.poll_loader();
+        let theme = if self.light_theme {
+            egui::Theme::Light
+        } else {
+            egui::Theme::Dark
+        };
+        if ctx.theme() != theme {
+            ctx.set_theme(theme);
+        }
         let dropped: Option<PathBuf> = ctx.input(|i| {
             i.raw.dropped_files.iter().find_map(|f| {
                 let p = f.path();
@@ -354,21 +365,23 @@ impl Viewer {
 
         let loaded = self.pipeline().cloned();
         let mut sim_action = None;
-        egui::Panel::top("top_bar").show(ui, |ui| match self.top_bar.ui(ui) {
-            Some(TopBarAction::Open(p)) => self.open(p, &ctx),
-            Some(TopBarAction::Fit) => self.map.fit_requested = true,
-            Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),
-            Some(TopBarAction::CopySnapshotCommand) => {
-                self.top_bar.status = Some(match self.snapshot_command() {
-                    Ok(cmd) => {
-                        ui.ctx().copy_text(cmd.clone());
-                        self.last_snapshot_command = Some(cmd);
-                        "snapshot command copied".into()
-                    }
-                    Err(e) => e,
-                })
+        egui::Panel::top("top_bar").show(ui, |ui| {
+            match self.top_bar.ui(ui, &mut self.light_theme) {
+                Some(TopBarAction::Open(p)) => self.open(p, &ctx),
+                Some(TopBarAction::Fit) => self.map.fit_requested = true,
+                Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),
+                Some(TopBarAction::CopySnapshotCommand) => {
+                    self.top_bar.status = Some(match self.snapshot_command() {
+                        Ok(cmd) => {
+                            ui.ctx().copy_text(cmd.clone());
+                            self.last_snapshot_command = Some(cmd);
+                            "snapshot command copied".into()
+                        }
+                        Err(e) => e,
+                    })
+                }
+                None => {}
             }
-            None => {}
         });
         if let Some(pipeline) = &loaded {
             let len = pipeline.len();

@@ -167,6 +167,27 @@ pub fn write_params_file(params: &crate::pipeline::Params, path: &Path) -> Resul
     atomic::write_atomic(path, params.to_toml_string().as_bytes())
 }
 
+/// Writes any serde value as TOML to `path`, atomically (the GUI's session).
+pub fn write_toml_file<T: serde::Serialize>(value: &T, path: &Path) -> Result<(), IoError> {
+    let text = toml::to_string(value).map_err(|e| IoError::Write {
+        path: path.to_path_buf(),
+        what: e.to_string(),
+    })?;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| IoError::os(dir, e))?;
+    }
+    atomic::write_atomic(path, text.as_bytes())
+}
+
+/// Reads a TOML file into any serde value.
+pub fn read_toml_file<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, IoError> {
+    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
+    toml::from_str(&text).map_err(|e| IoError::Invalid {
+        path: path.to_path_buf(),
+        problem: e.to_string(),
+    })
+}
+
 /// Loads a parameter file (TOML).
 pub fn read_params_file(path: &Path) -> Result<crate::pipeline::Params, IoError> {
     let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;

@@ -1,0 +1,122 @@
+//! What the viewer keeps across runs: the layers shown, the parameters, the
+//! map choices, the theme and each recording's bookmarks, in a TOML file
+//! (`$MIRRORSCOPE_SESSION`, else `$XDG_CONFIG_HOME/mirrorscope/session.toml`,
+//! else `~/.config/mirrorscope/session.toml`). Which file opens stays the
+//! command line's choice (../shared/spec/cli.md: the bundled one without FILE).
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+use super::maps_panel::{MapShown, MapSource};
+use super::viewer::Viewer;
+use crate::pipeline::Params;
+use crate::view::{LayerKind, LayerSet};
+
+/// The saved state.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Session {
+    /// Layers shown, by name.
+    pub layers: Vec<String>,
+    /// The parameters.
+    pub params: Params,
+    /// The map shown: off, before, after, difference.
+    pub map: String,
+    /// The map's source: laser, sonar, fused.
+    pub map_source: String,
+    /// Before | after side by side.
+    pub side_by_side: bool,
+    /// The light theme instead of the dark one.
+    pub light: bool,
+    /// Bookmarks per recording path: (frame, note).
+    pub bookmarks: BTreeMap<String, Vec<(usize, String)>>,
+}
+
+/// Where the session lives.
+pub fn session_path() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("MIRRORSCOPE_SESSION") {
+        return Some(PathBuf::from(p));
+    }
+    let base = std::env::var_os("XDG_CONFIG_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".config")))?;
+    Some(base.join("mirrorscope").join("session.toml"))
+}
+
+fn recording_key(v: &Viewer) -> Option<String> {
+    v.path.as_ref().map(|p| p.display().to_string())
+}
+
+impl Session {
+    /// The viewer's state (merged into `self`, which keeps other recordings' bookmarks).
+    pub fn capture(mut self, v: &Viewer) -> Session {
+        self.layers = v.layers.0.iter().map(|k| k.name().to_string()).collect();
+        self.params = v.params.params.clone();
+        self.map = match v.maps.shown {
+            MapShown::Off => "off",
+            MapShown::Before => "before",
+            MapShown::After => "after",
+            MapShown::Difference => "difference",
+        }
+        .into();
+        self.map_source = match v.maps.source {
+            MapSource::Laser => "laser",
+            MapSource::Sonar => "sonar",
+            MapSource::Fused => "fused",
+        }
+        .into();
+        self.side_by_side = v.maps.side_by_side;
+        self.light = v.light_theme;
+        if let Some(key) = recording_key(v) {
+            let marks: Vec<(usize, String)> = v
+                .bookmarks
+                .marks
+                .iter()
+                .map(|m| (m.frame, m.note.clone()))
+                .collect();
+            if marks.is_empty() {
+                self.bookmarks.remove(&key);
+            } else {
+                self.bookmarks.insert(key, marks);
+            }
+        }
+        self
+    }
+
+    /// Applies the session to `v` (before its recording opens: the bookmarks
+    /// of `v.path` come along). Unknown layer names and invalid parameters are
+    /// left out (a session written by another version must not stop the viewer).
+    pub fn apply(&self, v: &mut Viewer) {
+        if !self.layers.is_empty() {
+            v.layers = LayerSet(
+                self.layers
+                    .iter()
+                    .filter_map(|n| LayerKind::from_name(n))
+                    .collect(),
+            );
+        }
+        if self.params.validate().is_ok() {
+            v.params.params = self.params.clone();
+        }
+        v.maps.shown = match self.map.as_str() {
+            "before" => MapShown::Before,
+            "after" => MapShown::After,
+            "difference" => MapShown::Difference,
+            _ => MapShown::Off,
+        };
+        v.maps.source = match self.map_source.as_str() {
+            "sonar" => MapSource::Sonar,
+            "fused" => MapSource::Fused,
+            _ => MapSource::Laser,
+        };
+        v.maps.side_by_side = self.side_by_side;
+        v.light_theme = self.light;
+        if let Some(marks) = recording_key(v).and_then(|k| self.bookmarks.get(&k)) {
+            for (frame, note) in marks {
+                v.bookmarks.mark(*frame, note);
+            }
+        }
+    }
+}

@@ -64,6 +64,14 @@ pub struct RunArgs {
     pub map_interval: f64,
 }
 
+/// The name serde gives a unit variant (`online`, `cut`, ...), as the report writes it.
+fn serde_name(value: &impl serde::Serialize) -> String {
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default()
+}
+
 fn print_table(report: &RunReport) {
     println!(
         "{}: {} mirror(s) and {} window(s) confirmed over {} frames",
@@ -138,28 +146,16 @@ fn print_table(report: &RunReport) {
             m.resolution,
             m.before.occupied,
             m.after.occupied,
-            serde_json::to_value(m.correction)
-                .ok()
-                .and_then(|v| v.as_str().map(String::from))
-                .unwrap_or_default(),
-            serde_json::to_value(m.after_method)
-                .ok()
-                .and_then(|v| v.as_str().map(String::from))
-                .unwrap_or_default(),
+            serde_name(&m.correction),
+            serde_name(&m.after_method),
             if m.sonar { ", sonar fused" } else { "" }
         );
         if let Some(w) = &m.against_world {
             for q in &w.methods {
                 println!(
                     "  {:>7} {:<7}: phantom cells {} -> {} ({:.1}% left), surface cells wrongly cleared {:.2}%, mirror cells {}/{}",
-                    serde_json::to_value(q.after_method)
-                        .ok()
-                        .and_then(|v| v.as_str().map(String::from))
-                        .unwrap_or_default(),
-                    serde_json::to_value(q.correction)
-                        .ok()
-                        .and_then(|v| v.as_str().map(String::from))
-                        .unwrap_or_default(),
+                    serde_name(&q.after_method),
+                    serde_name(&q.correction),
                     w.before.phantom_cells,
                     q.after.phantom_cells,
                     q.phantom_after_percent_of_before,

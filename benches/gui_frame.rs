@@ -51,13 +51,17 @@ fn frame(c: &mut Criterion) {
         ..Default::default()
     };
     // Warm up: grow the maps to frame 180 once (stepping to a frame is another cost).
-    let _ = ctx.run_ui(input.clone(), |ui| viewer.main_view(ui, &pipeline));
+    // (No GPU here: the texture uploads the output asks for are dropped on purpose.)
+    ctx.run_ui(input.clone(), |ui| viewer.main_view(ui, &pipeline))
+        .textures_delta
+        .clear();
     let mut group = c.benchmark_group("gui_frame");
     group.bench_function("main_view_all_layers_and_grid", |b| {
         b.iter(|| {
-            let out = ctx.run_ui(black_box(input.clone()), |ui| {
+            let mut out = ctx.run_ui(black_box(input.clone()), |ui| {
                 viewer.main_view(ui, &pipeline)
             });
+            out.textures_delta.clear();
             ctx.tessellate(out.shapes, out.pixels_per_point).len()
         })
     });

@@ -859,3 +859,34 @@ fn the_theme_switch_turns_the_panels_light() {
     assert!(h.state().light_theme);
     assert_eq!(h.ctx.theme(), egui::Theme::Light);
 }
+
+/// The layer checkboxes toggle what the view draws, and the evaluation tab
+/// sets the run against the truth (one row per true mirror, with its accuracy).
+#[test]
+fn layer_checkboxes_and_the_evaluation_tab() {
+    use mirrorscope::view::LayerKind;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.state_mut().timeline.frame = 180;
+    h.run();
+    assert!(h.state().map.last_list.layer(LayerKind::Scan).is_some());
+    let scan = h.get_by_label("scan");
+    scan.scroll_to_me();
+    h.run();
+    h.get_by_label("scan").click();
+    h.run();
+    assert!(!h.state().layers.shows(LayerKind::Scan));
+    assert!(h.state().map.last_list.layer(LayerKind::Scan).is_none());
+    h.get_by_label("scan").click();
+    h.run();
+    assert!(h.state().map.last_list.layer(LayerKind::Scan).is_some());
+    // The evaluation tab: the corridor's one true mirror, found, and the summary line.
+    h.get_by_label("evaluation").click();
+    h.run();
+    let run = h.state().params.last_run.clone().unwrap();
+    let acc = run.report.evaluation.as_ref().unwrap().true_mirrors[0].length_accuracy;
+    h.get_by_label_contains(
+        "fused: 1 confirmed mirror(s), 0 window(s); false mirrors 0, glass as mirror 0",
+    );
+    h.get_by_label(&format!("{:.1}%", 100.0 * acc));
+}

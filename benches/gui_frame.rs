@@ -8,9 +8,9 @@ use std::path::Path;
 use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mirrorscope::app::{MapShown, RecordingRun, Viewer};
+use mirrorscope::app::{MapShown, Viewer};
 use mirrorscope::io::{TopicChoice, read_recording};
-use mirrorscope::pipeline::{Params, Pipeline, run_mirrors, run_report};
+use mirrorscope::pipeline::{Params, Pipeline};
 
 fn frame(c: &mut Criterion) {
     let path =
@@ -20,19 +20,9 @@ fn frame(c: &mut Criterion) {
     // About 400 x 400 cells over corridor60 (16 x 6 m with the margin): 4 cm cells
     // give 450 x 170; 2 cm, 900 x 300 (270,000 cells, more than 400 x 400).
     params.grid.resolution_m = 0.02;
-    let run = run_mirrors(&rec, &params);
-    let report = run_report("corridor60", &rec, &run, &params);
-    let pipeline = Arc::new(Pipeline::with_params(rec.clone(), params.clone()));
-    let mut viewer = Viewer::new();
-    viewer.params.params = params.clone();
-    viewer.params.last_run = Some(Arc::new(RecordingRun {
-        run,
-        report,
-        params,
-        events: Vec::new(),
-    }));
+    let pipeline = Arc::new(Pipeline::with_params(rec.clone(), params));
+    let mut viewer = Viewer::with_finished_run(pipeline.clone());
     viewer.maps.shown = MapShown::After;
-    viewer.show_pipeline(pipeline.clone());
     viewer.timeline.frame = 180;
     let layers = viewer.layers.0.len();
     for k in mirrorscope::view::LayerKind::ALL {

@@ -10,8 +10,8 @@ use egui_kittest::Harness;
 use image::RgbaImage;
 use serde_json::json;
 
-use crate::app::{MapShown, RecordingRun, Viewer, headless_wgpu_setup};
-use crate::pipeline::{Params, Pipeline, run_mirrors, run_report};
+use crate::app::{MapShown, Viewer, headless_wgpu_setup};
+use crate::pipeline::{Params, Pipeline};
 use crate::record::Recording;
 use crate::view::{LayerKind, LayerSet};
 
@@ -59,23 +59,21 @@ impl Renderer {
         if recording.is_empty() {
             return Err("the recording has no frames".into());
         }
-        let params = request.params.clone();
-        let run = run_mirrors(&recording, &params);
-        let report = run_report(&recording.file_name(), &recording, &run, &params);
-        let pipeline = Arc::new(Pipeline::with_params(recording.clone(), params.clone()));
-        let mut viewer = Viewer::new();
-        viewer.params.params = params.clone();
-        viewer.params.last_run = Some(Arc::new(RecordingRun {
-            run,
-            report: report.clone(),
-            params,
-            events: Vec::new(),
-        }));
+        let pipeline = Arc::new(Pipeline::with_params(
+            recording.clone(),
+            request.params.clone(),
+        ));
+        let mut viewer = Viewer::with_finished_run(pipeline.clone());
         if let Some(layers) = &request.layers {
             viewer.layers = LayerSet(layers.iter().copied().collect());
         }
         viewer.maps.shown = request.map;
-        viewer.show_pipeline(pipeline.clone());
+        let report = viewer
+            .params
+            .last_run
+            .as_ref()
+            .map(|r| r.report.clone())
+            .ok_or("no run")?;
         let harness = Harness::builder()
             .with_size((w as f32, h as f32))
             .wgpu_setup(headless_wgpu_setup())

@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use super::params_panel::RecordingRun;
-use crate::grid::{GridGeometry, OccupancyGrid, fuse};
+use crate::grid::{OccupancyGrid, fuse};
 use crate::pipeline::{IncrementalMaps, MapInputs, Params, recording_geometry};
 use crate::record::Recording;
 use crate::view::{GridImage, difference_image, occupancy_image};
@@ -42,7 +42,6 @@ pub enum MapSource {
 struct Grown {
     /// The run they were built with (by pointer), `None` before any run.
     run: Option<usize>,
-    geometry: GridGeometry,
     maps: IncrementalMaps,
     checkpoints: Vec<IncrementalMaps>,
 }
@@ -136,7 +135,6 @@ impl MapsPanel {
             let maps = IncrementalMaps::new(geometry, &inputs);
             self.grown = Some(Grown {
                 run: key,
-                geometry,
                 checkpoints: vec![maps.clone()],
                 maps,
             });
@@ -157,7 +155,6 @@ impl MapsPanel {
                 g.checkpoints.push(g.maps.clone());
             }
         }
-        let _ = g.geometry;
         Some(g)
     }
 

@@ -87,10 +87,24 @@ impl Viewer {
         }
     }
 
-    /// Shows `pipeline` as if just loaded (headless rendering sets up the
-    /// panels first, then calls this).
-    pub fn show_pipeline(&mut self, pipeline: Arc<Pipeline>) {
-        self.show(pipeline);
+    /// A viewer on `pipeline` (with its parameters) whose whole-recording run
+    /// has already finished, computed here rather than in the background:
+    /// what headless rendering shows.
+    pub fn with_finished_run(pipeline: Arc<Pipeline>) -> Self {
+        let rec = pipeline.recording().clone();
+        let params = pipeline.params().clone();
+        let run = crate::pipeline::run_mirrors(&rec, &params);
+        let report = crate::pipeline::run_report(&rec.file_name(), &rec, &run, &params);
+        let mut v = Self::new();
+        v.params.params = params.clone();
+        v.params.last_run = Some(Arc::new(super::RecordingRun {
+            run,
+            report,
+            params,
+            events: Vec::new(),
+        }));
+        v.show(pipeline);
+        v
     }
 
     /// A viewer showing an already loaded pipeline (tests, headless rendering).

@@ -86,6 +86,24 @@ fn nearest_crossings(
     nearest
 }
 
+/// Per beam, the nearest mirror (laser frame) it passed through on paper:
+/// `(distance to the crossing, mirror)` when the beam crosses a mirror
+/// (reaching [`END_MARGIN_M`] past its ends) and returned from beyond it, or
+/// returned nothing; `None` for every other beam (a return on the mirror
+/// itself, within [`ON_MIRROR_M`], or before it).
+pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
+    if mirrors.is_empty() {
+        return vec![None; scan.len()];
+    }
+    let dirs = scan.directions();
+    let mut crossings = nearest_crossings(scan, &dirs, mirrors);
+    for (k, c) in crossings.iter_mut().enumerate() {
+        let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
+        *c = c.filter(|&(t, _)| range.is_none_or(|r| r > t + ON_MIRROR_M));
+    }
+    crossings
+}
+
 /// Calls `leg(from, to, hit)` for every straight leg of every beam of `scan`
 /// (laser frame; `mirrors` in the laser frame too): free space from `from` to
 /// `to`, and an obstacle at `to` when `hit`. A beam without a return clears
@@ -99,17 +117,12 @@ pub fn for_each_leg(
     mut leg: impl FnMut(Point2, Point2, bool),
 ) -> usize {
     let dirs = scan.directions();
-    let crossings = if mirrors.is_empty() {
-        vec![None; scan.len()]
-    } else {
-        nearest_crossings(scan, &dirs, mirrors)
-    };
+    let through = through_mirrors(scan, mirrors);
     let mut corrected = 0;
     for (k, d) in dirs.iter().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
         let reach = range.unwrap_or(no_return_m);
-        let through = crossings[k].filter(|&(t, _)| range.is_none_or(|r| r > t + ON_MIRROR_M));
-        let Some((t, m)) = through else {
+        let Some((t, m)) = through[k] else {
             if reach > 0.0 {
                 leg([0.0, 0.0], [d[0] * reach, d[1] * reach], range.is_some());
             }
@@ -178,18 +191,9 @@ fn reflect_on(
 /// beams were cut.
 pub fn cut_scan(scan: &Scan, mirrors: &[[Point2; 2]]) -> (Scan, usize) {
     let mut out = scan.clone();
-    if mirrors.is_empty() {
-        return (out, 0);
-    }
-    let dirs = scan.directions();
     let mut cut = 0;
-    for (k, c) in nearest_crossings(scan, &dirs, mirrors)
-        .into_iter()
-        .enumerate()
-    {
-        let Some((t, _)) = c else { continue };
-        let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
-        if range.is_none_or(|r| r > t + ON_MIRROR_M) {
+    for (k, c) in through_mirrors(scan, mirrors).into_iter().enumerate() {
+        if let Some((t, _)) = c {
             out.ranges[k] = t as f32;
             cut += 1;
         }

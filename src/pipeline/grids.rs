@@ -6,9 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::report::ReportMirror;
-use crate::correct::{
-    CorrectionMode, ON_MIRROR_M, for_each_leg, mirror_beams, ray_meets_segment, widened,
-};
+use crate::correct::{CorrectionMode, for_each_leg, through_mirrors};
 use crate::geom::{Point2, Pose2};
 use crate::grid::{GridGeometry, GridParams, OccupancyGrid, fuse, insert_sonar, line_cells};
 use crate::record::Recording;
@@ -346,15 +344,13 @@ fn forget_phantoms(
             continue;
         };
         let scan = &recording.frames[i].scan;
-        let [a, b] = in_laser_frame(&[widened(mirror)], &laser)[0];
         let dirs = scan.directions();
-        for k in mirror_beams(scan, a, b) {
-            let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b) else {
+        let through = through_mirrors(scan, &in_laser_frame(&[mirror], &laser));
+        for (k, c) in through.into_iter().enumerate() {
+            // A beam that returned nothing left nothing to forget.
+            let (Some((t, _)), true) = (c, scan.is_return(k)) else {
                 continue;
             };
-            if !scan.is_return(k) || (scan.ranges[k] as f64) <= t + ON_MIRROR_M {
-                continue;
-            }
             let d = dirs[k];
             let r = scan.ranges[k] as f64;
             // From one cell past the crossing, so the mirror's own cell stays.

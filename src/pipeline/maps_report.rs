@@ -115,7 +115,11 @@ fn reach(recording: &Recording) -> f64 {
     recording
         .frames
         .iter()
-        .flat_map(|f| f.scan.returns().into_iter().map(|(_, p)| p[0].hypot(p[1])))
+        .flat_map(|f| {
+            (0..f.scan.len())
+                .filter(|&k| f.scan.is_return(k))
+                .map(|k| f.scan.ranges[k] as f64)
+        })
         .fold(0.0, f64::max)
 }
 

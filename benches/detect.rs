@@ -106,6 +106,36 @@ fn tracking(c: &mut Criterion) {
         })
     });
     group.finish();
+    // As Zhu's speed-up is taken on the frames that see the mirror head on, the
+    // frames where Yang & Wang predict a mirror (what its per-frame step is for).
+    let with_mirror: Vec<_> = all
+        .iter()
+        .copied()
+        .filter(|s| predict(s, &params.yang_wang).iter().any(|c| c.is_mirror))
+        .collect();
+    let mut group = c.benchmark_group("per_frame_mirror_frames");
+    group.bench_function("yang_wang", |b| {
+        b.iter(|| {
+            with_mirror
+                .iter()
+                .map(|s| predict(black_box(s), &params.yang_wang).len())
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("yang_wang_reference", |b| {
+        b.iter(|| {
+            with_mirror
+                .iter()
+                .map(|s| predict_reference(black_box(s), &params.yang_wang).len())
+                .sum::<usize>()
+        })
+    });
+    group.finish();
+    eprintln!(
+        "corridor60: {} of {} frames with a Yang & Wang mirror prediction",
+        with_mirror.len(),
+        all.len()
+    );
     // corridor60's frames over and over, 5,000 of them.
     let mut long = rec.clone();
     long.frames = rec.frames.iter().cycle().take(5000).cloned().collect();

@@ -13,17 +13,25 @@ use crate::record::Scan;
 /// A sweep's returns by beam (NaN where a beam did not return).
 pub struct BeamIndex<'a> {
     points: &'a [Point2],
-    angle_min: f64,
+    /// The first beam's angle in [0, 2 pi).
+    angle0: f64,
     increment: f64,
+    /// Beam slots around one turn (see [`BeamIndex::walk`]).
+    turn: i64,
 }
 
 impl<'a> BeamIndex<'a> {
     /// The index over `points` (one per beam of `scan`, NaN for no return).
     pub fn new(scan: &Scan, points: &'a [Point2]) -> BeamIndex<'a> {
+        let increment = scan.angle_increment as f64;
+        // Beam slots around one turn; a partial sweep leaves slots n.. empty, a
+        // sweep of more than a turn puts several beams in one slot.
+        let turn = ((std::f64::consts::TAU / increment.abs()).round() as i64).max(1);
         BeamIndex {
             points,
-            angle_min: scan.angle_min as f64,
-            increment: scan.angle_increment as f64,
+            angle0: (scan.angle_min as f64).rem_euclid(std::f64::consts::TAU),
+            increment,
+            turn,
         }
     }
 }
@@ -63,14 +71,12 @@ impl BeamIndex<'_> {
     /// Offers `into` the returns of the beams around `q`'s bearing, walking
     /// outward until no farther beam can hold a point within its reach.
     /// `false` when the sweep is too sparse to walk (the caller looks at every point).
-    fn walk(&self, q: Point2, exclude: &std::ops::Range<usize>, into: &mut impl Collect) -> bool {
+    fn walk<C: Collect>(&self, q: Point2, exclude: &std::ops::Range<usize>, into: &mut C) -> bool {
         let n = self.points.len() as i64;
         let q_range = (q[0] * q[0] + q[1] * q[1]).sqrt();
         let tau = std::f64::consts::TAU;
         let inc = self.increment.abs();
-        // Beam slots around one turn; a partial sweep leaves slots n.. empty, a
-        // sweep of more than a turn puts several beams in one slot.
-        let turn = ((tau / inc).round() as i64).max(1);
+        let turn = self.turn;
         // A sweep covering a small part of the turn (or a degenerate increment)
         // would walk mostly empty slots: looking at its few beams is cheaper.
         if turn > 4 * n {
@@ -78,19 +84,42 @@ impl BeamIndex<'_> {
         }
         // q's bearing as a fractional slot, in [0, turn).
         let bearing = fast_atan2(q[1], q[0]);
-        let turns = (bearing - self.angle_min).rem_euclid(tau) / tau;
-        let at = if self.increment > 0.0 {
+        // bearing in [-pi, pi], angle0 in [0, 2 pi): two turns at most bring the
+        // difference into [0, 2 pi) (no fmod per query).
+        let mut from_first = bearing - self.angle0;
+        while from_first < 0.0 {
+            from_first += tau;
+        }
+        if from_first >= tau {
+            from_first -= tau;
+        }
+        let turns = from_first / tau;
+        let at = if self.increment > 0.0 || turns <= 0.0 {
             turns
         } else {
-            (1.0 - turns).rem_euclid(1.0)
+            1.0 - turns
         };
-        let center = (at * turn as f64).round() as i64;
-        let consider = |slot: i64, into: &mut dyn FnMut(Point2, f64)| {
-            let mut k = slot.rem_euclid(turn);
+        // `at` >= 0: adding a half and truncating rounds (no libm call).
+        let center = (at * turn as f64 + 0.5) as i64;
+        let center = if center >= turn {
+            center - turn
+        } else {
+            center
+        };
+        // Slots center +- j with j <= turn / 2 + 1 wrap at most once: no division per slot.
+        // Generic over the collector (not `dyn`), so each offer inlines.
+        let consider = |slot: i64, into: &mut C| {
+            let mut k = if slot < 0 {
+                slot + turn
+            } else if slot >= turn {
+                slot - turn
+            } else {
+                slot
+            };
             while k < n {
                 let p = self.points[k as usize];
                 if !exclude.contains(&(k as usize)) {
-                    into(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+                    into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
                 }
                 k += turn;
             }
@@ -102,7 +131,7 @@ impl BeamIndex<'_> {
         // sin(x) >= x - x^3 / 6 for x >= 0 (|q| itself past 90 deg), so the walk
         // stops at the first slot whose bound, squared, passes the reach: no
         // asin, no square root per step.
-        let slack = 1.5 + FAST_ATAN2_MAX_ERROR / inc;
+        let slack = 1.5 + 1e-9 + FAST_ATAN2_MAX_ERROR / inc;
         let half = turn / 2 + 1;
         let bound2 = |j: i64| -> f64 {
             let x = (j as f64 - slack) * inc;
@@ -118,7 +147,7 @@ impl BeamIndex<'_> {
             };
             q_range * q_range * s * s
         };
-        consider(center, &mut |p, d2| into.offer(p, d2));
+        consider(center, into);
         let mut reached: f64 = 0.0;
         let mut j = 1;
         while j <= half {
@@ -126,8 +155,8 @@ impl BeamIndex<'_> {
             if reached > into.reach2() {
                 break;
             }
-            consider(center + j, &mut |p, d2| into.offer(p, d2));
-            consider(center - j, &mut |p, d2| into.offer(p, d2));
+            consider(center + j, into);
+            consider(center - j, into);
             j += 1;
         }
         true

@@ -123,12 +123,13 @@ impl Scan {
     /// (what the nearest-return searches index).
     pub fn points_by_beam(&self) -> Vec<Point2> {
         let dirs = self.directions();
+        let (lo, hi) = (self.range_min, self.range_max);
+        // What `is_return` decides, without its lookup per beam.
         self.ranges
             .iter()
             .zip(dirs.iter())
-            .enumerate()
-            .map(|(i, (&r, d))| {
-                if self.is_return(i) {
+            .map(|(&r, d)| {
+                if r.is_finite() && r >= lo && r <= hi {
                     let r = r as f64;
                     [r * d[0], r * d[1]]
                 } else {

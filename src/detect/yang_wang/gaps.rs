@@ -31,25 +31,48 @@ fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
     !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
 }
 
+/// The first beam from `from` on that returns while the next one lies more
+/// than `jump` beyond it or gives no return: what [`far`] decides, over the
+/// ranges alone. Most beams continue their neighbour's surface, so the pass
+/// tests blocks of beams with no early exit (which the compiler vectorises)
+/// and looks inside a block only when it holds a jump.
+fn next_jump_out(scan: &Scan, from: usize, jump: f64) -> Option<usize> {
+    const BLOCK: usize = 16;
+    let (lo, hi) = (scan.range_min, scan.range_max);
+    // NaN fails both comparisons; an infinite range fails `r < INFINITY`.
+    let ret = |r: f32| (r >= lo) & (r <= hi) & (r < f32::INFINITY);
+    let jumps_out = |a: f32, b: f32| ret(a) & (!ret(b) | ((b - a) as f64 > jump));
+    let r = scan.ranges.get(from..)?;
+    let pairs = r.len().saturating_sub(1);
+    let mut start = 0;
+    while start + BLOCK <= pairs {
+        let block = &r[start..start + BLOCK + 1];
+        let mut any = false;
+        for k in 0..BLOCK {
+            any |= jumps_out(block[k], block[k + 1]);
+        }
+        if any {
+            break;
+        }
+        start += BLOCK;
+    }
+    (start..pairs)
+        .find(|&k| jumps_out(r[k], r[k + 1]))
+        .map(|k| from + k)
+}
+
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
 /// range again; at least `min_beams` beams in between.
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
     let mut gaps = Vec::new();
-    let (lo, hi) = (scan.range_min, scan.range_max);
-    let ret = |r: f32| r.is_finite() && r >= lo && r <= hi;
     let mut i = 0;
     while i + 1 < n {
-        // Most beams continue their neighbour's surface: a tight pass over the
-        // ranges finds the next jump out (what `far` decides, without its lookups).
-        let Some(step) = scan.ranges[i..]
-            .windows(2)
-            .position(|w| ret(w[0]) && (!ret(w[1]) || (w[1] - w[0]) as f64 > jump))
-        else {
+        let Some(next) = next_jump_out(scan, i, jump) else {
             break;
         };
-        i += step;
+        i = next;
         let r_i = scan.ranges[i];
         // Walk through the far beams to the first beam that is near again.
         let mut j = i + 1;
@@ -73,6 +96,51 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// Eq. 3-5 beam by beam with [`far`]'s lookups, as first written.
+    fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<(usize, usize)> {
+        let n = scan.len();
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i + 1 < n {
+            if !(scan.is_return(i) && far(scan, i + 1, scan.ranges[i], jump)) {
+                i += 1;
+                continue;
+            }
+            let mut j = i + 1;
+            while j < n && far(scan, j, scan.ranges[i], jump) {
+                j += 1;
+            }
+            if j < n && far(scan, j - 1, scan.ranges[j], jump) && j - i > min_beams {
+                out.push((i, j));
+            }
+            i = j.max(i + 1);
+        }
+        out
+    }
+
+    proptest! {
+        /// The block-wise pass finds the gaps the beam-by-beam definition finds,
+        /// whatever the mix of surfaces, jumps, NaN, infinities and out-of-range returns.
+        #[test]
+        fn blockwise_pass_matches_beam_by_beam(
+            ranges in prop::collection::vec(prop_oneof![
+                4 => 1.0f32..3.0,
+                2 => 4.0f32..9.0,
+                1 => Just(f32::NAN),
+                1 => Just(f32::INFINITY),
+                1 => Just(0.01f32),
+                1 => Just(50.0f32),
+            ], 0..120),
+            jump in 0.5f64..3.0,
+            min_beams in 0usize..4,
+        ) {
+            let s = scan(ranges);
+            let got: Vec<_> = find_gaps(&s, jump, min_beams).iter().map(|g| (g.i, g.j)).collect();
+            prop_assert_eq!(got, gaps_beam_by_beam(&s, jump, min_beams));
+        }
+    }
 
     fn scan(ranges: Vec<f32>) -> Scan {
         Scan {

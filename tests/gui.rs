@@ -811,6 +811,10 @@ fn the_session_round_trips_through_its_file() {
     v.maps.side_by_side = true;
     v.light_theme = true;
     v.bookmarks.mark(42, "phantom room");
+    v.layout.params = false;
+    v.layout.side_width = 333.0;
+    v.compare.enabled = true;
+    v.compare.b.params.detector = mirrorscope::pipeline::DetectorKind::Zhu;
     // Another recording's bookmarks already in the file stay.
     let mut earlier = Session::default();
     earlier
@@ -833,6 +837,10 @@ fn the_session_round_trips_through_its_file() {
         (MapShown::Difference, true, true)
     );
     assert_eq!(w.bookmarks.marks, v.bookmarks.marks);
+    assert_eq!(w.layout, v.layout);
+    assert!(w.compare.enabled);
+    assert_eq!(w.compare.b.params, v.compare.b.params);
+    assert_eq!(back.last_file, v.path);
     // A damaged file is an error naming it, not a panic; bad values in a
     // readable one are left out.
     std::fs::write(&file, "layers = 3\n").unwrap();
@@ -889,4 +897,104 @@ fn layer_checkboxes_and_the_evaluation_tab() {
         "fused: 1 confirmed mirror(s), 0 window(s); false mirrors 0, glass as mirror 0",
     );
     h.get_by_label(&format!("{:.1}%", 100.0 * acc));
+}
+
+#[test]
+fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let a = h.state().params.last_run.clone().unwrap();
+    assert_eq!(a.report.mirrors.len(), 1);
+    let a_mirror = a.report.mirrors[0].clone();
+
+    h.get_by_label("Compare").click();
+    h.run();
+    h.get_by_label("compare with B").click();
+    h.run();
+    wait_while(&mut h, |v| {
+        v.compare.b.is_running() || v.params.is_running()
+    });
+    // B starts as A's defaults: nothing differs.
+    h.get_by_label("A and B have the same parameters");
+    h.get_by_label("same mirrors and windows (1 mirrors, 0 windows)");
+    // Two views side by side, one camera.
+    let (ra, rb) = (h.state().map.last_rect, h.state().compare.view.last_rect);
+    assert!(ra.is_positive() && rb.is_positive());
+    assert!(rb.left() >= ra.right() - 1.0, "B beside A: {ra:?} {rb:?}");
+    assert_eq!(h.state().map.camera, h.state().compare.view.camera);
+
+    // The sliders now edit B: Zhu alone, with a threshold no beam passes.
+    h.get_by_label("B").click();
+    h.run();
+    h.get_by_label("Parameters (B)");
+    h.get_by_label("zhu").scroll_to_me();
+    h.get_by_label("zhu").click();
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "intensity threshold")
+        .set_value_accesskit(255.0);
+    h.run();
+    wait_while(&mut h, |v| {
+        v.compare.b.is_running() || v.params.is_running()
+    });
+    // A is untouched; B found nothing.
+    assert_eq!(
+        h.state().params.params,
+        mirrorscope::pipeline::Params::default()
+    );
+    let b = h.state().compare.b.last_run.clone().unwrap();
+    assert_eq!(b.params.detector, mirrorscope::pipeline::DetectorKind::Zhu);
+    assert!(b.report.mirrors.is_empty());
+    h.get_by_label("2 parameters differ (A -> B):");
+    h.get_by_label("mirrors only in A (1)");
+    // The listed mirror jumps to the frame that first saw it.
+    h.state_mut().timeline.frame = 0;
+    h.run();
+    h.get_by_label_contains(&format!("#{} ", a_mirror.id))
+        .click();
+    h.run();
+    assert_eq!(frame(&h), a_mirror.first_frame);
+    // By then A draws its mirror and B does not.
+    let drawn = |v: &mirrorscope::app::MapView| {
+        v.last_list
+            .layer(mirrorscope::view::LayerKind::MirrorMap)
+            .is_some_and(|l| {
+                l.shapes.iter().any(|s| {
+                    matches!(s, mirrorscope::view::Shape::Segments { segments, .. } if !segments.is_empty())
+                })
+            })
+    };
+    assert!(drawn(&h.state().map));
+    assert!(!drawn(&h.state().compare.view));
+    h.snapshot("viewer_corridor60_compare_a_b");
+}
+
+#[test]
+fn panels_hide_from_the_menu_and_reopen_at_their_saved_size() {
+    let mut h = harness();
+    // As a session would set it before the file opens.
+    h.state_mut().layout.side_width = 333.0;
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let left = h.state().map.last_rect.left();
+    assert!(
+        (left - 333.0).abs() < 4.0,
+        "the map starts at the left panel's saved width: {left}"
+    );
+    h.get_by_label("Parameters");
+    // Hide the parameter panel from the menu: the map grows into its room.
+    let right = h.state().map.last_rect.right();
+    h.get_by_label("Panels").click();
+    h.run();
+    h.get_by_label("parameter panel").click();
+    h.run();
+    assert!(!h.state().layout.params);
+    assert!(h.query_by_label("Parameters").is_none());
+    let wider = h.state().map.last_rect.right();
+    assert!(wider > right + 200.0, "{right} -> {wider}");
+    // And the size it had is what it reopens with.
+    let width = h.state().layout.params_width;
+    h.state_mut().layout.params = true;
+    h.run();
+    h.get_by_label("Parameters");
+    assert_eq!(h.state().layout.params_width, width);
 }

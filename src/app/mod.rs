@@ -2,6 +2,7 @@
 //! the `pipeline`; it computes nothing about the data itself.
 
 mod bookmarks_panel;
+mod compare_panel;
 mod evaluation_table;
 mod headless;
 mod intensity_plot;
@@ -11,6 +12,7 @@ mod map_view;
 mod maps_panel;
 mod mirror_history;
 mod paint;
+mod panel_layout;
 mod params_panel;
 mod per_frame_plot;
 mod plots_panel;
@@ -22,10 +24,12 @@ mod top_bar;
 mod viewer;
 
 pub use bookmarks_panel::{Bookmark, BookmarksPanel};
+pub use compare_panel::{CompareAction, ComparePanel};
 pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};
 pub use maps_panel::{MapShown, MapSource, MapsPanel};
+pub use panel_layout::PanelLayout;
 pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotTab, PlotsPanel};
 pub use session::{Session, session_path};

@@ -210,7 +210,8 @@ impl ParamsPanel {
         self.pending = Some((generation, frames, rx));
     }
 
-    fn poll(&mut self) {
+    /// Takes the background run's result when it has finished.
+    pub fn poll(&mut self) {
         if let Some((_, _, rx)) = &self.pending
             && let Ok(done) = rx.try_recv()
         {

@@ -1,8 +1,10 @@
-//! What the viewer keeps across runs: the layers shown, the parameters, the
-//! map choices, the theme and each recording's bookmarks, in a TOML file
+//! What the viewer keeps across runs: the layers shown, the parameters (and
+//! the comparison's second set), the map choices, the panels' layout, the
+//! theme, the last file opened and each recording's bookmarks, in a TOML file
 //! (`$MIRRORSCOPE_SESSION`, else `$XDG_CONFIG_HOME/mirrorscope/session.toml`,
 //! else `~/.config/mirrorscope/session.toml`). Which file opens stays the
-//! command line's choice (../shared/spec/cli.md: the bundled one without FILE).
+//! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
+//! `mirrorscope view --last` reopens `last_file`).
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -10,6 +12,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
+use super::panel_layout::PanelLayout;
 use super::viewer::Viewer;
 use crate::pipeline::Params;
 use crate::view::{LayerKind, LayerSet};
@@ -32,6 +35,14 @@ pub struct Session {
     pub light: bool,
     /// Bookmarks per recording path: (frame, note).
     pub bookmarks: BTreeMap<String, Vec<(usize, String)>>,
+    /// The panels open and their sizes.
+    pub layout: PanelLayout,
+    /// The A | B comparison is on.
+    pub compare: bool,
+    /// The comparison's second parameter set (B).
+    pub params_b: Params,
+    /// The last recording file shown (what `mirrorscope view --last` opens).
+    pub last_file: Option<PathBuf>,
 }
 
 /// Where the session lives.
@@ -69,6 +80,12 @@ impl Session {
         .into();
         self.side_by_side = v.maps.side_by_side;
         self.light = v.light_theme;
+        self.layout = v.layout;
+        self.compare = v.compare.enabled;
+        self.params_b = v.compare.b.params.clone();
+        if v.path.is_some() {
+            self.last_file = v.path.clone();
+        }
         if let Some(key) = recording_key(v) {
             let marks: Vec<(usize, String)> = v
                 .bookmarks
@@ -113,6 +130,11 @@ impl Session {
         };
         v.maps.side_by_side = self.side_by_side;
         v.light_theme = self.light;
+        v.layout = self.layout.sanitized();
+        v.compare.enabled = self.compare;
+        if self.params_b.validate().is_ok() {
+            v.compare.b.params = self.params_b.clone();
+        }
         if let Some(marks) = recording_key(v).and_then(|k| self.bookmarks.get(&k)) {
             for (frame, note) in marks {
                 v.bookmarks.mark(*frame, note);

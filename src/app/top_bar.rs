@@ -25,8 +25,14 @@ pub struct TopBar {
 }
 
 impl TopBar {
-    /// Draws the bar (with the theme switch, `light`); returns what was asked for.
-    pub fn ui(&mut self, ui: &mut egui::Ui, light: &mut bool) -> Option<TopBarAction> {
+    /// Draws the bar (with the theme switch, `light`, and the panel switches,
+    /// `layout`); returns what was asked for.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        light: &mut bool,
+        layout: &mut super::panel_layout::PanelLayout,
+    ) -> Option<TopBarAction> {
         let mut action = None;
         ui.horizontal(|ui| {
             ui.strong("mirrorscope");
@@ -47,7 +53,7 @@ impl TopBar {
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.path_text)
                     .hint_text("path to a recording")
-                    .desired_width(300.0),
+                    .desired_width(240.0),
             );
             let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             if (ui
@@ -69,6 +75,9 @@ impl TopBar {
             {
                 action = Some(TopBarAction::Fit);
             }
+            ui.menu_button("Panels", |ui| layout.ui(ui))
+                .response
+                .on_hover_text("Show or hide the side panels");
             ui.separator();
             if ui
                 .button("Export view as PNG")

@@ -4,9 +4,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::bookmarks_panel::BookmarksPanel;
+use super::compare_panel::{CompareAction, ComparePanel};
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
+use super::panel_layout::PanelLayout;
 use super::params_panel::ParamsPanel;
 use super::plots_panel::PlotsPanel;
 use super::side_panel::SidePanel;
@@ -44,6 +46,10 @@ pub struct Viewer {
     pub bookmarks: BookmarksPanel,
     /// The right-hand view when before and after are side by side.
     pub map_right: MapView,
+    /// A second parameter set (B) beside the first.
+    pub compare: ComparePanel,
+    /// Which panels are open, and their sizes.
+    pub layout: PanelLayout,
     /// Where "Export view as PNG" writes (and a non-default parameter file goes).
     pub export_dir: PathBuf,
     /// The last command "Copy snapshot command" made.
@@ -79,6 +85,8 @@ impl Viewer {
             maps: MapsPanel::default(),
             bookmarks: BookmarksPanel::default(),
             map_right: MapView::default(),
+            compare: ComparePanel::default(),
+            layout: PanelLayout::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
             light_theme: false,
@@ -183,7 +191,19 @@ impl Viewer {
         self.state = LoadState::Loaded(pipeline);
         if let Some(ctx) = &self.repaint_ctx {
             let ctx = ctx.clone();
-            self.params.start_run(rec, move || ctx.request_repaint());
+            self.params
+                .start_run(rec.clone(), move || ctx.request_repaint());
+            if self.compare.enabled && self.compare.needs_run(&rec) {
+                self.rerun_b();
+            }
+        }
+    }
+
+    /// Reruns B (the comparison's parameter set) over the recording shown.
+    fn rerun_b(&mut self) {
+        if let (Some(p), Some(ctx)) = (self.pipeline().cloned(), self.repaint_ctx.clone()) {
+            self.compare
+                .rerun(p.recording().clone(), move || ctx.request_repaint());
         }
     }
 
@@ -203,7 +223,8 @@ impl Viewer {
         let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
         let mut image_of =
             |shown: MapShown| self.maps.image(&rec, run.as_ref(), &params, frame, shown);
-        let (left, right) = if side_by_side {
+        let comparing = self.compare.enabled;
+        let (left, right) = if side_by_side && !comparing {
             (image_of(MapShown::Before), image_of(MapShown::After))
         } else {
             (image_of(shown), None)
@@ -216,7 +237,9 @@ impl Viewer {
             occupancy: left.as_ref(),
             correction: params.correction.mode,
         };
-        if self.maps.side_by_side {
+        if comparing {
+            self.compare_views(ui, &p, extras);
+        } else if self.maps.side_by_side {
             // One camera: whichever view moved it last, the other follows.
             let before = self.map.camera;
             ui.columns(2, |cols| {
@@ -243,6 +266,60 @@ impl Viewer {
         if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
             self.plots.select(id);
         }
+    }
+
+    /// A's view (the panel's parameters) and B's (the comparison's) side by
+    /// side, one time cursor and one camera: `a_extras` are A's.
+    fn compare_views(&mut self, ui: &mut egui::Ui, p: &Arc<Pipeline>, a_extras: FrameExtras<'_>) {
+        let frame = self.timeline.frame;
+        let rec = p.recording().clone();
+        let b_pipeline = self.compare.pipeline(&rec);
+        let b_run = self.compare.b.last_run.clone();
+        let b_params = self.compare.b.params.clone();
+        self.compare.maps.shown = self.maps.shown;
+        self.compare.maps.source = self.maps.source;
+        let b_image =
+            self.compare
+                .maps
+                .image(&rec, b_run.as_ref(), &b_params, frame, self.maps.shown);
+        let b = &self.compare.b;
+        let (mirrors, bands, windows) = (
+            b.mirrors_known_by(frame),
+            b.bands_known_by(frame),
+            b.windows_known_by(frame),
+        );
+        let b_extras = FrameExtras {
+            mirrors: &mirrors,
+            bands: &bands,
+            windows: &windows,
+            occupancy: b_image.as_ref(),
+            correction: b_params.correction.mode,
+            ..a_extras
+        };
+        let running = |on: bool| if on { " (running ...)" } else { "" };
+        let a_title = format!(
+            "A: {}{}",
+            self.params.params.detector.name(),
+            running(self.params.is_running())
+        );
+        let b_title = format!(
+            "B: {}{}",
+            b_params.detector.name(),
+            running(self.compare.b.is_running())
+        );
+        // One camera: B starts each frame where A is; whichever moves it, the other follows.
+        self.compare.view.camera = self.map.camera;
+        ui.columns(2, |cols| {
+            cols[0].label(a_title);
+            self.map.ui(&mut cols[0], p, frame, &self.layers, a_extras);
+            self.compare.view.camera = self.map.camera;
+            self.compare.view.fit_requested = false;
+            cols[1].label(b_title);
+            self.compare
+                .view
+                .ui(&mut cols[1], &b_pipeline, frame, &self.layers, b_extras);
+            self.map.camera = self.compare.view.camera;
+        });
     }
 
     /// What `mirrorscope snapshot` needs to render the current view.
@@ -380,7 +457,7 @@ impl Viewer {
         let loaded = self.pipeline().cloned();
         let mut sim_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| {
-            match self.top_bar.ui(ui, &mut self.light_theme) {
+            match self.top_bar.ui(ui, &mut self.light_theme, &mut self.layout) {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
                 Some(TopBarAction::Fit) => self.map.fit_requested = true,
                 Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),
@@ -420,40 +497,73 @@ impl Viewer {
                 self.timeline.ui(ui, len, time_s);
                 ui.add_space(4.0);
             });
-            let beams_above = pipeline.frame(self.timeline.frame).map_or(0, |d| {
+            let editing_b = self.compare.enabled && self.compare.editing_b;
+            // The count of the set the sliders edit.
+            let edited = if editing_b {
+                self.compare.pipeline(pipeline.recording())
+            } else {
+                pipeline.clone()
+            };
+            let beams_above = edited.frame(self.timeline.frame).map_or(0, |d| {
                 d.zhu
                     .iter()
                     .map(|z| z.detection.run.1 - z.detection.run.0 + 1)
                     .sum::<usize>()
             });
             let mut params_changed = false;
-            egui::Panel::right("params_panel")
+            let mut b_changed = false;
+            // Both runs are collected whichever set the sliders show.
+            self.params.poll();
+            self.compare.b.poll();
+            let mut open = self.layout.params;
+            let shown = egui::Panel::right("params_panel")
                 .resizable(true)
-                .default_size(280.0)
-                .show(ui, |ui| {
+                .default_size(self.layout.params_width)
+                .show_collapsible(ui, &mut open, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| {
-                        ui.heading("Parameters");
+                        ui.heading(match (self.compare.enabled, editing_b) {
+                            (_, true) => "Parameters (B)",
+                            (true, false) => "Parameters (A)",
+                            _ => "Parameters",
+                        });
                         ui.label(format!(
                             "beams above the threshold on this frame: {beams_above}"
                         ));
-                        params_changed = self.params.ui(ui);
+                        if editing_b {
+                            b_changed = self.compare.b.ui(ui);
+                        } else {
+                            params_changed = self.params.ui(ui);
+                        }
                     });
                 });
+            self.layout.params = open;
+            if let Some(r) = shown {
+                self.layout.params_width = r.response.rect.width();
+            }
             if params_changed && self.params.params.validate().is_ok() {
                 self.replace(pipeline.clone());
             }
+            if b_changed && self.compare.b.params.validate().is_ok() {
+                self.rerun_b();
+            }
             let frame = self.timeline.frame;
             let run = self.params.last_run.clone();
-            egui::Panel::bottom("plots_panel")
+            let mut open = self.layout.plots;
+            let shown = egui::Panel::bottom("plots_panel")
                 .resizable(true)
-                .default_size(220.0)
-                .show(ui, |ui| {
+                .default_size(self.layout.plots_height)
+                .show_collapsible(ui, &mut open, |ui| {
                     self.plots.ui(ui, pipeline, frame, run.as_deref());
                 });
-            egui::Panel::left("side_panel")
+            self.layout.plots = open;
+            if let Some(r) = shown {
+                self.layout.plots_height = r.response.rect.height();
+            }
+            let mut open = self.layout.side;
+            let shown = egui::Panel::left("side_panel")
                 .resizable(true)
-                .default_size(260.0)
-                .show(ui, |ui| {
+                .default_size(self.layout.side_width)
+                .show_collapsible(ui, &mut open, |ui| {
                     let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
                     egui::CollapsingHeader::new("Maps")
                         .default_open(true)
@@ -466,6 +576,24 @@ impl Viewer {
                         .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
                         .body_returned
                         .flatten();
+                    let a_running = self.params.is_running();
+                    let a_run = self.params.last_run.clone();
+                    let compared = egui::CollapsingHeader::new("Compare")
+                        .default_open(false)
+                        .show(ui, |ui| {
+                            self.compare
+                                .ui(ui, &self.params.params, a_run.as_ref(), a_running)
+                        })
+                        .body_returned
+                        .flatten();
+                    let jump = match compared {
+                        Some(CompareAction::Jump(f)) => Some(f),
+                        Some(CompareAction::RerunB) => {
+                            self.rerun_b();
+                            jump
+                        }
+                        None => jump,
+                    };
                     if let Some(f) = jump {
                         self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
                         self.timeline.playing = false;
@@ -479,6 +607,10 @@ impl Viewer {
                         &mut self.simulate,
                     );
                 });
+            self.layout.side = open;
+            if let Some(r) = shown {
+                self.layout.side_width = r.response.rect.width();
+            }
         }
         if let Some(SimulateAction::Open(p)) = sim_action {
             let name = p.recording().source.clone();

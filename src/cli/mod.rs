@@ -52,6 +52,9 @@ pub enum Command {
     View {
         /// The recording.
         file: Option<PathBuf>,
+        /// Without FILE: reopen the last file of the session (the bundled recording when there is none).
+        #[arg(long, conflicts_with = "file")]
+        last: bool,
     },
     /// Topics, message counts, duration, frames with a pose, beams per scan, intensities.
     Info {
@@ -101,7 +104,7 @@ pub fn bundled_recording() -> PathBuf {
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         None => view(None),
-        Some(Command::View { file }) => view(file),
+        Some(Command::View { file, last }) => view(file.or_else(|| last.then(last_file).flatten())),
         Some(Command::Info { file, json, topics }) => {
             let rec = load(&file, &topics.choice())?;
             if json {
@@ -149,6 +152,13 @@ fn load(file: &Path, topics: &TopicChoice) -> anyhow::Result<crate::record::Reco
         eprintln!("warning: {w}");
     }
     Ok(rec)
+}
+
+/// The session's last file, when it still exists.
+fn last_file() -> Option<PathBuf> {
+    let session: crate::app::Session =
+        crate::io::read_toml_file(&crate::app::session_path()?).ok()?;
+    session.last_file.filter(|p| p.exists())
 }
 
 fn view(file: Option<PathBuf>) -> anyhow::Result<ExitCode> {

@@ -57,10 +57,10 @@ pub struct Evaluation {
     pub windows: Option<WindowEvaluation>,
 }
 
-fn line_of(s: &Segment) -> Line2 {
-    let d = [s.to[0] - s.from[0], s.to[1] - s.from[1]];
+fn line_of(from: Point2, to: Point2) -> Line2 {
+    let d = [to[0] - from[0], to[1] - from[1]];
     let l = d[0].hypot(d[1]);
-    Line2::through(s.from, [-d[1] / l, d[0] / l])
+    Line2::through(from, [-d[1] / l, d[0] / l])
 }
 
 fn direction(a: Point2, b: Point2) -> f64 {
@@ -75,17 +75,28 @@ fn line_angle_deg(a: f64, b: f64) -> f64 {
 
 /// The covered fraction of `truth` by `ends` when they lie on it, else `None`.
 fn coverage(truth: &Segment, ends: [Point2; 2]) -> Option<f64> {
-    let line = line_of(truth);
-    let on_line = ends.iter().all(|p| line.distance(*p).abs() < ON_LINE_M)
-        && line_angle_deg(direction(ends[0], ends[1]), direction(truth.from, truth.to))
-            < SAME_DIRECTION_DEG;
+    segment_coverage([truth.from, truth.to], ends)
+}
+
+/// The fraction of segment `of` that segment `by` covers when `by` lies on
+/// `of`'s line (both ends within 5 cm of it, directions within 5 deg) and the
+/// two overlap along it; else `None`. What "a detection lies on a true
+/// mirror" means in the evaluation, and "the same mirror" in a comparison.
+pub fn segment_coverage(of: [Point2; 2], by: [Point2; 2]) -> Option<f64> {
+    let length = (of[1][0] - of[0][0]).hypot(of[1][1] - of[0][1]);
+    if length <= 0.0 || !length.is_finite() {
+        return None;
+    }
+    let line = line_of(of[0], of[1]);
+    let on_line = by.iter().all(|p| line.distance(*p).abs() < ON_LINE_M)
+        && line_angle_deg(direction(by[0], by[1]), direction(of[0], of[1])) < SAME_DIRECTION_DEG;
     if !on_line {
         return None;
     }
-    let (a, b) = (line.along(ends[0]), line.along(ends[1]));
-    let (ta, tb) = (line.along(truth.from), line.along(truth.to));
+    let (a, b) = (line.along(by[0]), line.along(by[1]));
+    let (ta, tb) = (line.along(of[0]), line.along(of[1]));
     let overlap = a.max(b).min(ta.max(tb)) - a.min(b).max(ta.min(tb));
-    (overlap > 0.0).then(|| overlap / truth.length())
+    (overlap > 0.0).then(|| overlap / length)
 }
 
 /// Detected windows against the glass panes of a world.

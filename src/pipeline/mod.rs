@@ -14,10 +14,12 @@ mod mirror_run;
 mod observations;
 mod params;
 mod report;
+mod run_diff;
 mod run_outputs;
 
 pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
+    segment_coverage,
 };
 pub use frame_data::{BeamPoint, FrameData};
 pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event};
@@ -33,6 +35,7 @@ pub use mirror_run::{
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
+pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{RunOutputs, Snapshot, run_outputs};
 
 use std::collections::HashMap;

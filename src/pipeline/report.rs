@@ -62,7 +62,7 @@ pub struct TrackEvidence {
 }
 
 /// Per-frame timing, microseconds.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Timing {
     /// Mean detection time.
     pub detect_mean: f64,

@@ -1,0 +1,197 @@
+//! Compare two parameter sets on one recording: B has its own parameters,
+//! its own whole-recording run and its own view beside A's (one time cursor,
+//! one camera); the panel lists the parameters that differ and the confirmed
+//! mirrors and windows only one of the two reports.
+
+use std::sync::Arc;
+
+use super::map_view::{MapView, format_length};
+use super::maps_panel::MapsPanel;
+use super::params_panel::ParamsPanel;
+use crate::pipeline::{Pipeline, ReportMirror, RunDiff, diff_runs, params_diff};
+use crate::record::Recording;
+
+/// The comparison's state.
+#[derive(Default)]
+pub struct ComparePanel {
+    /// Whether B is shown beside A.
+    pub enabled: bool,
+    /// Whether the parameter panel edits B (else A).
+    pub editing_b: bool,
+    /// B's parameters and its whole-recording run.
+    pub b: ParamsPanel,
+    /// B's view (its camera follows A's).
+    pub view: MapView,
+    /// B's maps, grown from B's run.
+    pub maps: MapsPanel,
+    /// B's pipeline: the recording with B's parameters.
+    pipeline: Option<Arc<Pipeline>>,
+    /// The differences of the last pair of finished runs, by the runs' pointers.
+    diff: Option<((usize, usize), RunDiff)>,
+    /// The recording B's last run was started on (by pointer).
+    ran_on: Option<usize>,
+}
+
+/// What the panel asks the viewer to do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CompareAction {
+    /// Go to this frame (a listed mirror's first sighting).
+    Jump(usize),
+    /// B's parameters changed, or the comparison was switched on: rerun B.
+    RerunB,
+}
+
+impl ComparePanel {
+    /// B's pipeline over `recording`, rebuilt when the recording or B's
+    /// parameters changed (the per-frame layers of B's view come from it).
+    pub fn pipeline(&mut self, recording: &Arc<Recording>) -> Arc<Pipeline> {
+        let fresh = self
+            .pipeline
+            .as_ref()
+            .is_none_or(|p| !Arc::ptr_eq(p.recording(), recording) || p.params() != &self.b.params);
+        match &self.pipeline {
+            Some(p) if !fresh => p.clone(),
+            _ => {
+                let p = Arc::new(Pipeline::with_params(
+                    recording.clone(),
+                    self.b.params.clone(),
+                ));
+                self.pipeline = Some(p.clone());
+                p
+            }
+        }
+    }
+
+    /// Starts B's whole-recording run over `recording` (superseding an older one).
+    pub fn rerun(&mut self, recording: Arc<Recording>, repaint: impl Fn() + Send + 'static) {
+        self.diff = None;
+        self.ran_on = Some(Arc::as_ptr(&recording) as usize);
+        self.b.start_run(recording, repaint);
+    }
+
+    /// Whether B's last run was over another recording than `recording` (or none).
+    pub fn needs_run(&self, recording: &Arc<Recording>) -> bool {
+        self.ran_on != Some(Arc::as_ptr(recording) as usize)
+    }
+
+    /// How B's finished run differs from A's (`a`), when both have finished
+    /// with the parameters now set.
+    pub fn diff(&mut self, a: Option<&Arc<super::RecordingRun>>) -> Option<&RunDiff> {
+        self.b.poll();
+        let (a, b) = (a?, self.b.last_run.as_ref()?);
+        let key = (Arc::as_ptr(a) as usize, Arc::as_ptr(b) as usize);
+        if self.diff.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.diff = Some((key, diff_runs(&a.report, &b.report)));
+        }
+        self.diff.as_ref().map(|(_, d)| d)
+    }
+
+    /// The panel: switch, which set the sliders edit, B = A, the parameters
+    /// that differ and the mirrors only one run has (click one to go to the
+    /// frame that first saw it).
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        a: &crate::pipeline::Params,
+        a_run: Option<&Arc<super::RecordingRun>>,
+        a_running: bool,
+    ) -> Option<CompareAction> {
+        let mut action = None;
+        if ui
+            .checkbox(&mut self.enabled, "compare with B")
+            .on_hover_text("Run a second parameter set (B) on this recording and show it beside A")
+            .changed()
+            && self.enabled
+        {
+            action = Some(CompareAction::RerunB);
+        }
+        if !self.enabled {
+            return action;
+        }
+        ui.horizontal(|ui| {
+            ui.label("sliders edit");
+            ui.radio_value(&mut self.editing_b, false, "A")
+                .on_hover_text("The parameter panel edits A (the left view)");
+            ui.radio_value(&mut self.editing_b, true, "B")
+                .on_hover_text("The parameter panel edits B (the right view)");
+        });
+        if ui
+            .button("B = A")
+            .on_hover_text("Copy A's parameters into B")
+            .clicked()
+            && self.b.params != *a
+        {
+            self.b.params = a.clone();
+            action = Some(CompareAction::RerunB);
+        }
+        let changes = params_diff(a, &self.b.params);
+        if changes.is_empty() {
+            ui.label("A and B have the same parameters");
+        } else {
+            ui.label(format!("{} parameters differ (A -> B):", changes.len()));
+            for c in changes.iter().take(12) {
+                ui.label(format!("  {}: {} -> {}", c.name, c.a, c.b));
+            }
+            if changes.len() > 12 {
+                ui.label(format!("  ... and {} more", changes.len() - 12));
+            }
+        }
+        let b_running = self.b.is_running();
+        if a_running || b_running {
+            ui.label(match (a_running, b_running) {
+                (true, true) => "running A and B ...",
+                (true, false) => "running A ...",
+                _ => "running B ...",
+            });
+            return action;
+        }
+        let Some(diff) = self.diff(a_run).cloned() else {
+            return action;
+        };
+        if diff.is_empty() {
+            ui.label(format!(
+                "same mirrors and windows ({} mirrors, {} windows)",
+                diff.mirrors.both.len(),
+                diff.windows.both.len()
+            ));
+        }
+        let mut list = |ui: &mut egui::Ui, title: &str, lines: &[ReportMirror]| {
+            if lines.is_empty() {
+                return;
+            }
+            ui.label(format!("{title} ({})", lines.len()));
+            for m in lines {
+                let len = (m.end[0] - m.start[0]).hypot(m.end[1] - m.start[1]);
+                // Centimetre rounding, and no "-0.00".
+                let cm = |v: f64| (v * 100.0).round() / 100.0 + 0.0;
+                let text = format!(
+                    "  #{} {} at ({:.2}, {:.2}) m, frame {}",
+                    m.id,
+                    format_length(len),
+                    cm((m.start[0] + m.end[0]) / 2.0),
+                    cm((m.start[1] + m.end[1]) / 2.0),
+                    m.first_frame
+                );
+                if ui
+                    .link(text)
+                    .on_hover_text("Go to the frame that first saw it")
+                    .clicked()
+                {
+                    action = Some(CompareAction::Jump(m.first_frame));
+                }
+            }
+        };
+        list(ui, "mirrors only in A", &diff.mirrors.only_a);
+        list(ui, "mirrors only in B", &diff.mirrors.only_b);
+        list(ui, "windows only in A", &diff.windows.only_a);
+        list(ui, "windows only in B", &diff.windows.only_b);
+        if !diff.is_empty() {
+            ui.label(format!(
+                "in both: {} mirrors, {} windows",
+                diff.mirrors.both.len(),
+                diff.windows.both.len()
+            ));
+        }
+        action
+    }
+}

@@ -998,3 +998,45 @@ fn panels_hide_from_the_menu_and_reopen_at_their_saved_size() {
     h.get_by_label("Parameters");
     assert_eq!(h.state().layout.params_width, width);
 }
+
+#[test]
+fn the_legend_follows_the_layers_and_the_per_frame_tab_marks_the_frame() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let mirror_entry = "confirmed mirror (mirror map), 2-sigma band";
+    h.get_by_label(mirror_entry);
+    h.get_by_label("intensity (0-255)");
+    // Switching the mirror map layer off takes its entries out of the legend.
+    h.get_by_label("mirror_map").scroll_to_me();
+    h.run();
+    h.get_by_label("mirror_map").click();
+    h.run();
+    assert!(
+        !h.state()
+            .layers
+            .shows(mirrorscope::view::LayerKind::MirrorMap)
+    );
+    assert!(h.query_by_label(mirror_entry).is_none());
+    assert!(
+        h.query_by_label("confirmed window (fused detector)")
+            .is_none()
+    );
+    h.get_by_label("scan").scroll_to_me();
+    h.run();
+    h.get_by_label("scan").click();
+    h.run();
+    assert!(h.query_by_label("intensity (0-255)").is_none());
+    h.get_by_label("mirror_map").scroll_to_me();
+    h.run();
+    h.get_by_label("mirror_map").click();
+    h.run();
+    h.get_by_label(mirror_entry);
+
+    // The per-frame tab plots the run's observations and timing with the frame marked.
+    h.get_by_label("per frame").click();
+    h.run();
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::PerFrame);
+    h.get_by_label_contains("fused observations");
+    h.get_by_label_contains("detect + track (us)");
+    assert_eq!(h.query_all_by_label("current frame").count(), 2);
+}

@@ -4,6 +4,11 @@
 //! `cargo bench --bench first_frame`. The 1 GB file is made once from
 //! corridor60 (its frames repeated with shifted stamps) under
 //! `target/bench-data/` and reused.
+//!
+//! Then the viewer itself (headless, egui_kittest, no GPU) opens the file
+//! and is scrubbed to a random frame at every step while it loads and after:
+//! the longest step is the longest the window would freeze. Printed, and
+//! checked against 100 ms (a stall a user would feel).
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -115,4 +120,84 @@ fn first_frame(c: &mut Criterion) {
 }
 
 criterion_group!(benches, first_frame);
-criterion_main!(benches);
+
+/// Step times of the viewer scrubbed to a random frame at every step, while
+/// the file loads and for as long again after, in ms: (median, p99, max, steps).
+fn scrub_steps(path: &Path) -> ([f64; 3], usize, [f64; 3], usize, Duration) {
+    use egui_kittest::Harness;
+    use mirrorscope::app::Viewer;
+    let mut h = Harness::builder()
+        .with_size((1280.0, 800.0))
+        .with_max_steps(1)
+        .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new());
+    let ctx = h.ctx.clone();
+    let start = Instant::now();
+    h.state_mut().open(path.to_path_buf(), &ctx);
+    let (mut loading, mut after) = (Vec::new(), Vec::new());
+    let mut loaded_at = None;
+    let mut rng: u64 = 0x9e37_79b9_7f4a_7c15;
+    loop {
+        let len = h.state().pipeline().map_or(0, |p| p.len());
+        if len > 0 {
+            rng = rng
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            h.state_mut().timeline.frame = (rng >> 33) as usize % len;
+        }
+        let t = Instant::now();
+        h.step();
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        if h.state().is_loading() {
+            loading.push(ms);
+        } else {
+            let at = *loaded_at.get_or_insert(start.elapsed());
+            after.push(ms);
+            if start.elapsed() > at * 2 + Duration::from_secs(2) {
+                break;
+            }
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let stats = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        if v.is_empty() {
+            return [0.0; 3];
+        }
+        [v[v.len() / 2], v[v.len() * 99 / 100], v[v.len() - 1]]
+    };
+    let (nl, na) = (loading.len(), after.len());
+    (
+        stats(&mut loading),
+        nl,
+        stats(&mut after),
+        na,
+        loaded_at.unwrap_or_default(),
+    )
+}
+
+fn main() {
+    benches();
+    let path = synthetic_recording();
+    let (loading, nl, after, na, loaded) = scrub_steps(&path);
+    eprintln!(
+        "viewer scrubbing {}: whole file after {:.1} s; step ms while loading median {:.1} p99 {:.1} max {:.1} ({nl} steps); after median {:.1} p99 {:.1} max {:.1} ({na} steps)",
+        path.display(),
+        loaded.as_secs_f64(),
+        loading[0],
+        loading[1],
+        loading[2],
+        after[0],
+        after[1],
+        after[2],
+    );
+    // Debug builds (cargo test runs this once) are slower: the bound is for real runs.
+    if std::env::args().any(|a| a == "--bench") {
+        assert!(
+            loading[2] < 100.0 && after[2] < 100.0,
+            "the viewer froze for over 100 ms while scrubbing"
+        );
+    }
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
+}

@@ -59,7 +59,13 @@ impl Loader {
                 &report,
                 &mut first,
             )
-            .map(|r| Pipeline::new(Arc::new(r)))
+            .map(|mut r| {
+                // The viewer never writes the recording back (`run --out` reads the
+                // file itself): the messages' bytes, as much memory again as the
+                // file, are let go once the frames are built.
+                r.raw.messages = Vec::new();
+                Pipeline::new(Arc::new(r))
+            })
             .map_err(|e| e.to_string());
             let _ = tx.send(LoadEvent::Done(result));
             repaint();

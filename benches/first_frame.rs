@@ -13,7 +13,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use mirrorscope::io::ros::{LaserScanMsg, OdometryMsg, Time, decode_cdr, encode_cdr};
 use mirrorscope::io::{TopicChoice, read_raw, read_recording_progressive, write_mcap};
 use mirrorscope::record::{RawMessage, RawStore};

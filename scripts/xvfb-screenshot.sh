@@ -13,6 +13,8 @@ for tool in xvfb-run import xdotool; do
   command -v "$tool" >/dev/null || { echo "needs $tool (apt-get install xvfb xauth imagemagick xdotool)" >&2; exit 1; }
 done
 cargo build --release --quiet
+# A fresh session (no saved layout, comparison or parameters of whoever runs it).
+export MIRRORSCOPE_SESSION="$(mktemp -d)/session.toml"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 chmod 700 "$XDG_RUNTIME_DIR"
 xvfb-run -a -s "-screen 0 1400x860x24" bash -c '

@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod correct;
 pub mod detect;
+pub mod gap;
 pub mod geom;
 pub mod grid;
 pub mod io;

@@ -205,16 +205,37 @@ impl SensorModel {
     pub fn predict_scan(&self, traces: &[BeamTrace]) -> Vec<Prediction> {
         let mut predictions: Vec<Prediction> = traces.iter().map(Prediction::from_trace).collect();
         for e in &self.effects {
-            match e {
-                Effect::MixedPixels(m) => m.predict_scan(traces, &mut predictions),
-                _ => {
-                    for (t, p) in traces.iter().zip(predictions.iter_mut()) {
-                        apply_beam_effect(e, t, p);
-                    }
+            e.shape(traces, &mut predictions);
+        }
+        predictions
+    }
+}
+
+impl Effect {
+    /// Shapes the predictions of a sweep's beams (`traces`, in beam order) as
+    /// this effect does when it comes next in a model's list; geometry and
+    /// physics effects act on the tracing instead and change nothing here.
+    pub fn shape(&self, traces: &[BeamTrace], predictions: &mut [Prediction]) {
+        match self {
+            Effect::MixedPixels(m) => m.predict_scan(traces, predictions),
+            _ => {
+                for (t, p) in traces.iter().zip(predictions.iter_mut()) {
+                    apply_beam_effect(self, t, p);
                 }
             }
         }
-        predictions
+    }
+
+    /// Whether the effect changes where beams go (tracing), not only what a beam reports.
+    pub fn changes_geometry(&self) -> bool {
+        matches!(
+            self,
+            Effect::MountYaw(_)
+                | Effect::MotionDistortion(_)
+                | Effect::MirrorReflection(_)
+                | Effect::GlassTransmission(_)
+                | Effect::NormalIncidenceReturn(_)
+        )
     }
 }
 

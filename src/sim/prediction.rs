@@ -118,10 +118,27 @@ impl Prediction {
         }
     }
 
-    /// Log-likelihood of the measured range (and whether it returned).
-    pub fn log_likelihood(&self, m: &Measurement) -> f64 {
+    /// Probability that a return would fall outside `range_limits` (the laser
+    /// then reports none, as [`Prediction::sample`] does).
+    pub fn p_out_of_limits(&self, range_limits: [f64; 2]) -> f64 {
+        let sigma = self.range_sigma.max(MIN_SIGMA_M);
+        // P(N(range, sigma) outside [lo, hi]) through the complementary error function.
+        let below = 0.5 * libm::erfc((self.range - range_limits[0]) / (sigma * std::f64::consts::SQRT_2));
+        let above = 0.5 * libm::erfc((range_limits[1] - self.range) / (sigma * std::f64::consts::SQRT_2));
+        let normal = (below + above).min(1.0);
+        match self.mixed {
+            // The mixed reading lies between two traced surfaces, inside the limits.
+            Some(mx) => (1.0 - mx.prob) * normal,
+            None => normal,
+        }
+    }
+
+    /// Log-likelihood of the measured range (and whether it returned), for a
+    /// laser reporting ranges within `range_limits`: no return is either no
+    /// return or a return drawn outside the limits.
+    pub fn log_likelihood(&self, m: &Measurement, range_limits: [f64; 2]) -> f64 {
         let ll = match m.range {
-            None => (1.0 - self.p_return).ln(),
+            None => (1.0 - self.p_return * (1.0 - self.p_out_of_limits(range_limits))).ln(),
             Some(r) => {
                 let sigma = self.range_sigma.max(MIN_SIGMA_M);
                 let z = (r - self.range) / sigma;
@@ -192,24 +209,45 @@ mod tests {
     fn log_likelihood_by_hand() {
         let p = pred();
         // At the mean: ln(0.8) - ln(0.1 sqrt(2 pi)).
-        let at_mean = p.log_likelihood(&Measurement {
-            range: Some(5.0),
-            intensity: 0.0,
-        });
+        let limits = [0.0, 12.0];
+        let at_mean = p.log_likelihood(
+            &Measurement {
+                range: Some(5.0),
+                intensity: 0.0,
+            },
+            limits,
+        );
         let expected = 0.8f64.ln() - (0.1 * (2.0 * std::f64::consts::PI).sqrt()).ln();
         assert!((at_mean - expected).abs() < 1e-12);
-        let none = p.log_likelihood(&Measurement {
-            range: None,
-            intensity: 0.0,
-        });
+        let none = p.log_likelihood(
+            &Measurement {
+                range: None,
+                intensity: 0.0,
+            },
+            limits,
+        );
         assert!((none - 0.2f64.ln()).abs() < 1e-12);
         let sure = Prediction { p_return: 1.0, ..p };
         assert_eq!(
-            sure.log_likelihood(&Measurement {
-                range: None,
-                intensity: 0.0
-            }),
+            sure.log_likelihood(
+                &Measurement {
+                    range: None,
+                    intensity: 0.0
+                },
+                limits
+            ),
             LOG_FLOOR
         );
+        // A sure return 5 m out, 0.1 m of noise, a laser that reports up to
+        // 5 m: half the returns fall beyond the limit, so no return has
+        // probability 1/2; and at one sigma inside the limit, Phi(-1) = 0.158655.
+        let none = Measurement {
+            range: None,
+            intensity: 0.0,
+        };
+        let half = sure.log_likelihood(&none, [0.0, 5.0]);
+        assert!((half - 0.5f64.ln()).abs() < 1e-9, "{half}");
+        let tail = sure.log_likelihood(&none, [0.0, 5.1]);
+        assert!((tail - 0.158_655_25f64.ln()).abs() < 1e-6, "{tail}");
     }
 }

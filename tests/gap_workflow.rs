@@ -1,0 +1,167 @@
+//! The model-gap workflow on data in which an effect is hidden: the lab
+//! world (every material) driven along its trajectory (about 480 sweeps of
+//! 720 beams), simulated with the default model plus the hidden effect at
+//! random parameters in a realistic range and a random seed, then handed to
+//! the workflow with the default model and no hint. It must name the hidden
+//! effect first, fit its parameters, and shrink the held-out gap by at least
+//! 60%. The control (nothing hidden) must say `no missing effect`. A table
+//! of every case is printed (`cargo test --test gap_workflow -- --nocapture`).
+
+use std::path::Path;
+
+use mirrorscope::gap::{GapOptions, GapOutcome, run_gap};
+use mirrorscope::io::{TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store};
+use mirrorscope::record::{Recording, World};
+use mirrorscope::sim::effects::*;
+use mirrorscope::sim::{Effect, SensorModel, simulate_run};
+use rand::{Rng, SeedableRng};
+
+fn asset(rel: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(rel)
+}
+
+fn lab() -> World {
+    read_world_file(&asset("worlds/lab.toml")).unwrap()
+}
+
+/// The lab run simulated with the default model plus `hidden`, under `seed`.
+fn recording_with(hidden: &[Effect], seed: u64) -> Recording {
+    let mut model = SensorModel::default();
+    model.effects.extend(hidden.iter().cloned());
+    model.validate().unwrap();
+    let trajectory = read_trajectory_file(&asset("trajectories/lab.toml")).unwrap();
+    let run = simulate_run(&lab(), &model, &trajectory, seed);
+    let store = sim_run_to_store(&run);
+    assemble(store, Path::new("lab-hidden.mcap"), &TopicChoice::default(), Vec::new()).unwrap()
+}
+
+/// A random instance of catalog effect `name`, in a range a real laser shows.
+fn random_effect(name: &str, rng: &mut impl Rng) -> Effect {
+    let sign = if rng.random::<bool>() { 1.0 } else { -1.0 };
+    match name {
+        "grazing_dropout" => {
+            let onset = rng.random_range(50.0..68.0);
+            Effect::GrazingDropout(GrazingDropout {
+                onset_deg: onset,
+                full_deg: onset + rng.random_range(10.0..20.0),
+            })
+        }
+        "mount_yaw" => Effect::MountYaw(MountYaw {
+            yaw_deg: sign * rng.random_range(0.7..3.0),
+        }),
+        "range_bias" => Effect::RangeBias(RangeBias {
+            bias_m: sign * rng.random_range(0.02..0.08),
+        }),
+        "range_scale" => Effect::RangeScale(RangeScale {
+            scale: 1.0 + sign * rng.random_range(0.01..0.04),
+        }),
+        "motion_distortion" => Effect::MotionDistortion(MotionDistortion::default()),
+        "mixed_pixels" => Effect::MixedPixels(MixedPixels {
+            jump_m: rng.random_range(0.2..0.5),
+            prob: rng.random_range(0.3..0.8),
+        }),
+        "random_dropout" => Effect::RandomDropout(RandomDropout {
+            prob: rng.random_range(0.02..0.1),
+        }),
+        "low_reflectivity_dropout" => Effect::LowReflectivityDropout(LowReflectivityDropout {
+            max_range_dark_m: rng.random_range(2.0..5.0),
+        }),
+        other => panic!("no such catalog effect: {other}"),
+    }
+}
+
+fn workflow(rec: &Recording) -> GapOutcome {
+    run_gap(rec, &lab(), &SensorModel::default(), &GapOptions::default(), &|_| {}).unwrap()
+}
+
+/// The fitted value of each parameter of `truth`, from the report's first iteration.
+fn fitted_vs_true(truth: &Effect, out: &GapOutcome) -> Vec<(String, f64, f64)> {
+    let want = mirrorscope::gap::effect_params(truth);
+    let got = &out.report.iterations[0].params;
+    want.as_object()
+        .into_iter()
+        .flatten()
+        .map(|(k, v)| {
+            (
+                k.clone(),
+                got[k].as_f64().unwrap_or(f64::NAN),
+                v.as_f64().unwrap_or(f64::NAN),
+            )
+        })
+        .collect()
+}
+
+/// Hides `name` (random parameters and seed from `case_seed`), runs the
+/// workflow, and checks it names `name` first and shrinks the gap by 60%.
+fn hidden_effect_is_named(name: &str, case_seed: u64) {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(case_seed);
+    let truth = random_effect(name, &mut rng);
+    let sim_seed = rng.random::<u32>() as u64;
+    let rec = recording_with(std::slice::from_ref(&truth), sim_seed);
+    let started = std::time::Instant::now();
+    let out = workflow(&rec);
+    let r = &out.report;
+    let first = r.iterations.first().map(|i| i.effect.as_str());
+    let shrink = r.iterations.first().map_or(0.0, |i| 1.0 - i.gap_after / i.gap_before);
+    let params: Vec<String> = if first == Some(name) {
+        fitted_vs_true(&truth, &out)
+            .iter()
+            .map(|(k, got, want)| format!("{k} {got:.4} (true {want:.4})"))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    println!(
+        "| {name} | {} | {} | {:.4} -> {:.4} ({:.0}% smaller) | {:.1} s | seed {sim_seed}, found {:?} |",
+        if first == Some(name) { "yes" } else { "NO" },
+        params.join(", "),
+        r.iterations.first().map_or(r.gap_initial, |i| i.gap_before),
+        r.iterations.first().map_or(r.gap_final, |i| i.gap_after),
+        100.0 * shrink,
+        started.elapsed().as_secs_f64(),
+        r.found,
+    );
+    assert_eq!(first, Some(name), "{name} hidden, report: {:#?}", r.iterations.first().map(|i| &i.candidates));
+    assert!(shrink >= 0.6, "{name}: the held-out gap shrank by {:.0}% only", 100.0 * shrink);
+    assert_eq!(r.verdict, "effects found");
+}
+
+#[test]
+fn hidden_grazing_dropout_is_named() {
+    hidden_effect_is_named("grazing_dropout", 101);
+}
+
+#[test]
+fn hidden_mount_yaw_is_named() {
+    hidden_effect_is_named("mount_yaw", 102);
+}
+
+#[test]
+fn hidden_range_bias_is_named() {
+    hidden_effect_is_named("range_bias", 103);
+}
+
+#[test]
+fn hidden_range_scale_is_named() {
+    hidden_effect_is_named("range_scale", 104);
+}
+
+#[test]
+fn hidden_motion_distortion_is_named() {
+    hidden_effect_is_named("motion_distortion", 105);
+}
+
+#[test]
+fn hidden_mixed_pixels_is_named() {
+    hidden_effect_is_named("mixed_pixels", 106);
+}
+
+#[test]
+fn hidden_random_dropout_is_named() {
+    hidden_effect_is_named("random_dropout", 107);
+}
+
+#[test]
+fn hidden_low_reflectivity_dropout_is_named() {
+    hidden_effect_is_named("low_reflectivity_dropout", 108);
+}

@@ -94,7 +94,7 @@ fn the_right_effect_scores_the_measurements_higher() {
                     range: s.is_return(i).then(|| s.ranges[i] as f64),
                     intensity: s.intensity(i).unwrap_or(0.0) as f64,
                 };
-                sum += p.log_likelihood(&m);
+                sum += p.log_likelihood(&m, [s.range_min as f64, s.range_max as f64]);
                 n += 1;
             }
         }

@@ -10,14 +10,18 @@
 use std::path::Path;
 
 use mirrorscope::gap::{GapOptions, GapOutcome, run_gap};
-use mirrorscope::io::{TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store};
+use mirrorscope::io::{
+    TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store,
+};
 use mirrorscope::record::{Recording, World};
 use mirrorscope::sim::effects::*;
 use mirrorscope::sim::{Effect, SensorModel, simulate_run};
 use rand::{Rng, SeedableRng};
 
 fn asset(rel: &str) -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(rel)
 }
 
 fn lab() -> World {
@@ -32,7 +36,13 @@ fn recording_with(hidden: &[Effect], seed: u64) -> Recording {
     let trajectory = read_trajectory_file(&asset("trajectories/lab.toml")).unwrap();
     let run = simulate_run(&lab(), &model, &trajectory, seed);
     let store = sim_run_to_store(&run);
-    assemble(store, Path::new("lab-hidden.mcap"), &TopicChoice::default(), Vec::new()).unwrap()
+    assemble(
+        store,
+        Path::new("lab-hidden.mcap"),
+        &TopicChoice::default(),
+        Vec::new(),
+    )
+    .unwrap()
 }
 
 /// A random instance of catalog effect `name`, in a range a real laser shows.
@@ -71,7 +81,14 @@ fn random_effect(name: &str, rng: &mut impl Rng) -> Effect {
 }
 
 fn workflow(rec: &Recording) -> GapOutcome {
-    run_gap(rec, &lab(), &SensorModel::default(), &GapOptions::default(), &|_| {}).unwrap()
+    run_gap(
+        rec,
+        &lab(),
+        &SensorModel::default(),
+        &GapOptions::default(),
+        &|_| {},
+    )
+    .unwrap()
 }
 
 /// The fitted value of each parameter of `truth`, from the report's first iteration.
@@ -102,7 +119,10 @@ fn hidden_effect_is_named(name: &str, case_seed: u64) {
     let out = workflow(&rec);
     let r = &out.report;
     let first = r.iterations.first().map(|i| i.effect.as_str());
-    let shrink = r.iterations.first().map_or(0.0, |i| 1.0 - i.gap_after / i.gap_before);
+    let shrink = r
+        .iterations
+        .first()
+        .map_or(0.0, |i| 1.0 - i.gap_after / i.gap_before);
     let params: Vec<String> = if first == Some(name) {
         fitted_vs_true(&truth, &out)
             .iter()
@@ -121,8 +141,17 @@ fn hidden_effect_is_named(name: &str, case_seed: u64) {
         started.elapsed().as_secs_f64(),
         r.found,
     );
-    assert_eq!(first, Some(name), "{name} hidden, report: {:#?}", r.iterations.first().map(|i| &i.candidates));
-    assert!(shrink >= 0.6, "{name}: the held-out gap shrank by {:.0}% only", 100.0 * shrink);
+    assert_eq!(
+        first,
+        Some(name),
+        "{name} hidden, report: {:#?}",
+        r.iterations.first().map(|i| &i.candidates)
+    );
+    assert!(
+        shrink >= 0.6,
+        "{name}: the held-out gap shrank by {:.0}% only",
+        100.0 * shrink
+    );
     assert_eq!(r.verdict, "effects found");
 }
 
@@ -164,4 +193,74 @@ fn hidden_random_dropout_is_named() {
 #[test]
 fn hidden_low_reflectivity_dropout_is_named() {
     hidden_effect_is_named("low_reflectivity_dropout", 108);
+}
+
+#[test]
+fn two_hidden_effects_are_both_named_and_each_shrinks_the_gap() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(201);
+    let hidden = [
+        random_effect("grazing_dropout", &mut rng),
+        random_effect("range_bias", &mut rng),
+    ];
+    let rec = recording_with(&hidden, 9_001);
+    let out = workflow(&rec);
+    let r = &out.report;
+    for it in &r.iterations {
+        println!(
+            "two hidden: {} {} gap {:.4} -> {:.4}",
+            it.effect, it.params, it.gap_before, it.gap_after
+        );
+    }
+    let mut found = r.found.clone();
+    found.sort();
+    assert_eq!(found, ["grazing_dropout", "range_bias"], "{:?}", r.found);
+    for it in &r.iterations {
+        assert!(
+            it.gap_after < 0.7 * it.gap_before,
+            "{} shrank the gap too little",
+            it.effect
+        );
+    }
+    assert!(r.gap_final < 0.1 * r.gap_initial);
+    // The final model carries both, with the true parameters.
+    let bias = match out.model.get("range_bias") {
+        Some(Effect::RangeBias(b)) => b.bias_m,
+        other => panic!("{other:?}"),
+    };
+    let Effect::RangeBias(truth) = &hidden[1] else {
+        unreachable!()
+    };
+    assert!(
+        (bias - truth.bias_m).abs() < 0.002,
+        "{bias} vs {}",
+        truth.bias_m
+    );
+}
+
+#[test]
+fn nothing_hidden_gives_no_missing_effect_over_seeds() {
+    let seeds = [11, 12, 13, 14];
+    let mut false_alarms = 0;
+    for seed in seeds {
+        let out = workflow(&recording_with(&[], seed));
+        let r = &out.report;
+        let best = r.last_candidates.first();
+        println!(
+            "control seed {seed}: {} (best candidate {} z {:.1}, gain {:.5} nats/beam), gap {:.4}",
+            r.verdict,
+            best.map_or("-", |c| c.effect.as_str()),
+            best.map_or(0.0, |c| c.z),
+            best.map_or(0.0, |c| c.heldout_gain_per_beam),
+            r.gap_initial
+        );
+        if r.verdict != "no missing effect" {
+            false_alarms += 1;
+        }
+        // Nothing found leaves the model as it was.
+        if r.found.is_empty() && r.calibrated.is_empty() {
+            assert_eq!(out.model, SensorModel::default());
+        }
+    }
+    println!("false alarm rate: {false_alarms} of {}", seeds.len());
+    assert_eq!(false_alarms, 0);
 }

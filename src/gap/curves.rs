@@ -61,7 +61,9 @@ fn feature_of(effect: &Effect) -> Feature {
     };
     match effect {
         Effect::GrazingDropout(_) => f("incidence", "deg", 5.0, 90.0, incidence),
-        Effect::LowReflectivityDropout(_) => f("range on dark surfaces", "m", 0.5, 12.0, dark_range),
+        Effect::LowReflectivityDropout(_) => {
+            f("range on dark surfaces", "m", 0.5, 12.0, dark_range)
+        }
         Effect::MountYaw(_) => f("beam angle from the back", "deg", 15.0, 360.0, beam_angle),
         Effect::MotionDistortion(_) => f("turn rate", "deg/s", 5.0, 90.0, turn_rate),
         Effect::MixedPixels(_) => f("step to the nearer neighbour", "m", 0.1, 3.0, depth_step),
@@ -141,8 +143,14 @@ pub fn curves(
         y_label: "excess surprise (nats per beam)".into(),
         x: x.clone(),
         measured: Vec::new(),
-        before: binned(&feature, per_beam(frames_before, &feature, |_, fi, k| Some(eb[fi][k]))),
-        after: binned(&feature, per_beam(frames_after, &feature, |_, fi, k| Some(ea[fi][k]))),
+        before: binned(
+            &feature,
+            per_beam(frames_before, &feature, |_, fi, k| Some(eb[fi][k])),
+        ),
+        after: binned(
+            &feature,
+            per_beam(frames_after, &feature, |_, fi, k| Some(ea[fi][k])),
+        ),
     }];
     let dropout = matches!(
         effect,
@@ -161,11 +169,23 @@ pub fn curves(
             measured: binned(
                 &feature,
                 per_beam(frames_before, &feature, |f, _, k| {
-                    Some(if f.measured[k].range.is_some() { 1.0 } else { 0.0 })
+                    Some(if f.measured[k].range.is_some() {
+                        1.0
+                    } else {
+                        0.0
+                    })
                 }),
             ),
-            before: binned(&feature, per_beam(frames_before, &feature, |f, fi, k| Some(rate(&pb, fi, k, f)))),
-            after: binned(&feature, per_beam(frames_after, &feature, |f, fi, k| Some(rate(&pa, fi, k, f)))),
+            before: binned(
+                &feature,
+                per_beam(frames_before, &feature, |f, fi, k| {
+                    Some(rate(&pb, fi, k, f))
+                }),
+            ),
+            after: binned(
+                &feature,
+                per_beam(frames_after, &feature, |f, fi, k| Some(rate(&pa, fi, k, f))),
+            ),
         });
     } else {
         // Range residual where both return (a stray mismatch of surfaces left out).
@@ -180,8 +200,14 @@ pub fn curves(
             y_label: "measured - predicted range (m)".into(),
             x,
             measured: Vec::new(),
-            before: binned(&feature, per_beam(frames_before, &feature, |f, fi, k| residual(&pb, f, fi, k))),
-            after: binned(&feature, per_beam(frames_after, &feature, |f, fi, k| residual(&pa, f, fi, k))),
+            before: binned(
+                &feature,
+                per_beam(frames_before, &feature, |f, fi, k| residual(&pb, f, fi, k)),
+            ),
+            after: binned(
+                &feature,
+                per_beam(frames_after, &feature, |f, fi, k| residual(&pa, f, fi, k)),
+            ),
         });
     }
     out

@@ -166,8 +166,22 @@ impl<'a> Fitter<'a> {
                 }
                 let (mut onset, mut full) = (best.0, best.1);
                 for _ in 0..2 {
-                    onset = grid_then_golden(&mut |o| ll(o, full), (onset - 5.0).max(0.0), (full - 0.2).min(onset + 5.0), 4, 0.05).0;
-                    full = grid_then_golden(&mut |x| ll(onset, x), onset + 0.1, (full + 5.0).min(90.0), 4, 0.05).0;
+                    onset = grid_then_golden(
+                        &mut |o| ll(o, full),
+                        (onset - 5.0).max(0.0),
+                        (full - 0.2).min(onset + 5.0),
+                        4,
+                        0.05,
+                    )
+                    .0;
+                    full = grid_then_golden(
+                        &mut |x| ll(onset, x),
+                        onset + 0.1,
+                        (full + 5.0).min(90.0),
+                        4,
+                        0.05,
+                    )
+                    .0;
                 }
                 Effect::GrazingDropout(GrazingDropout {
                     onset_deg: onset,
@@ -188,19 +202,21 @@ impl<'a> Fitter<'a> {
             }
             Effect::LowReflectivityDropout(_) => {
                 let e = |r: f64| {
-                    Effect::LowReflectivityDropout(LowReflectivityDropout { max_range_dark_m: r })
+                    Effect::LowReflectivityDropout(LowReflectivityDropout {
+                        max_range_dark_m: r,
+                    })
                 };
                 e(self.one_parameter(&e, 0.2, 15.0, 74, 1e-3))
             }
             Effect::MixedPixels(_) => {
                 let ll = |jump: f64, prob: f64| {
-                    self.appending(&Effect::MixedPixels(MixedPixels {
-                        jump_m: jump,
-                        prob,
-                    }))
+                    self.appending(&Effect::MixedPixels(MixedPixels { jump_m: jump, prob }))
                 };
                 let ll_grid = |jump: f64, prob: f64| {
-                    self.appending_on(&Effect::MixedPixels(MixedPixels { jump_m: jump, prob }), GRID_FRAME_STRIDE)
+                    self.appending_on(
+                        &Effect::MixedPixels(MixedPixels { jump_m: jump, prob }),
+                        GRID_FRAME_STRIDE,
+                    )
                 };
                 let mut best = (0.3, 0.5, f64::NEG_INFINITY);
                 for jump in [0.1, 0.2, 0.3, 0.5, 0.8, 1.2] {
@@ -210,7 +226,13 @@ impl<'a> Fitter<'a> {
                     }
                 }
                 let (jump, prob) = (best.0, best.1);
-                let (jump, _) = grid_then_golden(&mut |j| ll(j, prob), (jump * 0.5).max(0.02), jump * 1.6, 6, 1e-3);
+                let (jump, _) = grid_then_golden(
+                    &mut |j| ll(j, prob),
+                    (jump * 0.5).max(0.02),
+                    jump * 1.6,
+                    6,
+                    1e-3,
+                );
                 let (prob, _) = grid_then_golden(&mut |p| ll(jump, p), 0.0, 1.0, 10, 1e-4);
                 Effect::MixedPixels(MixedPixels { jump_m: jump, prob })
             }

@@ -127,8 +127,7 @@ pub fn rank_slices(
     predictions: &[Vec<Prediction>],
     value: &[Vec<f64>],
 ) -> Vec<Slice> {
-    let mut tallies: std::collections::BTreeMap<(&'static str, String), Tally> =
-        Default::default();
+    let mut tallies: std::collections::BTreeMap<(&'static str, String), Tally> = Default::default();
     let mut total = 0.0;
     for ((f, preds), vals) in frames.iter().zip(predictions).zip(value) {
         for k in 0..f.traces.len().min(vals.len()).min(preds.len()) {
@@ -155,7 +154,11 @@ pub fn rank_slices(
             feature: feature.into(),
             bucket,
             beams: t.beams,
-            share: if total.abs() > 0.0 { t.sum / total } else { 0.0 },
+            share: if total.abs() > 0.0 {
+                t.sum / total
+            } else {
+                0.0
+            },
             mean: t.sum / t.beams.max(1) as f64,
             measured_return_rate: t.measured_returns as f64 / t.beams.max(1) as f64,
             model_return_rate: t.model_returns / t.beams.max(1) as f64,

@@ -76,7 +76,9 @@ pub enum GapError {
     #[error("sensor model: {0}")]
     Model(String),
     /// Too few frames with a pose to fit and hold out.
-    #[error("{0}: only {1} frames with a pose and a scan the world can be traced for (the workflow needs at least 4)")]
+    #[error(
+        "{0}: only {1} frames with a pose and a scan the world can be traced for (the workflow needs at least 4)"
+    )]
     TooFewFrames(String, usize),
 }
 
@@ -91,7 +93,9 @@ pub struct GapOutcome {
 
 /// The frame indices to use, split into training and held-out blocks.
 fn split(rec: &Recording, opts: &GapOptions) -> (Vec<usize>, Vec<usize>) {
-    let with_pose: Vec<usize> = (0..rec.len()).filter(|&i| rec.frames[i].pose.is_some()).collect();
+    let with_pose: Vec<usize> = (0..rec.len())
+        .filter(|&i| rec.frames[i].pose.is_some())
+        .collect();
     let step = if opts.max_frames > 0 {
         with_pose.len().div_ceil(opts.max_frames).max(1)
     } else {
@@ -100,7 +104,7 @@ fn split(rec: &Recording, opts: &GapOptions) -> (Vec<usize>, Vec<usize>) {
     let used: Vec<usize> = with_pose.into_iter().step_by(step).collect();
     let (mut train, mut test) = (Vec::new(), Vec::new());
     for (k, i) in used.into_iter().enumerate() {
-        if (k / opts.block_frames) % 2 == 0 {
+        if (k / opts.block_frames).is_multiple_of(2) {
             train.push(i);
         } else {
             test.push(i);
@@ -144,12 +148,21 @@ pub fn run_gap(
     let mut train = replay_frames(rec, &tracer, &model, &train_idx);
     let mut test = replay_frames(rec, &tracer, &model, &test_idx);
     if train.len() < 2 || test.len() < 2 {
-        return Err(GapError::TooFewFrames(rec.file_name(), train.len() + test.len()));
+        return Err(GapError::TooFewFrames(
+            rec.file_name(),
+            train.len() + test.len(),
+        ));
     }
     let gap_initial = gap(&model, &test, opts.seed);
     let test_preds: Vec<_> = test.iter().map(|f| predictions(&model, f)).collect();
-    let excess: Vec<Vec<f64>> = test.iter().map(|f| excess_surprise(&model, f, opts.seed)).collect();
-    let where_initial: Vec<_> = rank_slices(&test, &test_preds, &excess).into_iter().take(12).collect();
+    let excess: Vec<Vec<f64>> = test
+        .iter()
+        .map(|f| excess_surprise(&model, f, opts.seed))
+        .collect();
+    let where_initial: Vec<_> = rank_slices(&test, &test_preds, &excess)
+        .into_iter()
+        .take(12)
+        .collect();
     let mut report = GapReport {
         verdict: String::new(),
         found: Vec::new(),
@@ -197,8 +210,14 @@ pub fn run_gap(
                 break;
             }
             // Where the gap it removed was: the slices of (before - after).
-            let before_excess: Vec<Vec<f64>> = test.iter().map(|f| excess_surprise(&model, f, opts.seed)).collect();
-            let after_excess: Vec<Vec<f64>> = new_test.iter().map(|f| excess_surprise(&new_model, f, opts.seed)).collect();
+            let before_excess: Vec<Vec<f64>> = test
+                .iter()
+                .map(|f| excess_surprise(&model, f, opts.seed))
+                .collect();
+            let after_excess: Vec<Vec<f64>> = new_test
+                .iter()
+                .map(|f| excess_surprise(&new_model, f, opts.seed))
+                .collect();
             let removed: Vec<Vec<f64>> = before_excess
                 .iter()
                 .zip(&after_excess)
@@ -213,9 +232,21 @@ pub fn run_gap(
                 where_,
                 gap_before,
                 gap_after,
-                split: format!("held-out frames ({} of {}, blocks of {})", test.len(), test.len() + train.len(), opts.block_frames),
+                split: format!(
+                    "held-out frames ({} of {}, blocks of {})",
+                    test.len(),
+                    test.len() + train.len(),
+                    opts.block_frames
+                ),
                 candidates: trials.iter().map(|t| t.score.clone()).collect(),
-                curves: curves(&best.effect, &model, &new_model, &test, &new_test, opts.seed),
+                curves: curves(
+                    &best.effect,
+                    &model,
+                    &new_model,
+                    &test,
+                    &new_test,
+                    opts.seed,
+                ),
             });
         }
         report.gap_final = gap_after;
@@ -257,47 +288,52 @@ fn trials(
         .collect();
     let total = missing.len() + 1;
     let mut out = Vec::new();
-    let mut score = |name: &str, effect: Effect, candidate: SensorModel, calibration: bool, params: usize| {
-        let geometry = effect.changes_geometry() && !calibration;
-        let retrace = |idx: &[ReplayedFrame]| {
-            let indices: Vec<usize> = idx.iter().map(|f| f.index).collect();
-            replay_frames(rec, tracer, &candidate, &indices)
+    let mut score =
+        |name: &str, effect: Effect, candidate: SensorModel, calibration: bool, params: usize| {
+            let geometry = effect.changes_geometry() && !calibration;
+            let retrace = |idx: &[ReplayedFrame]| {
+                let indices: Vec<usize> = idx.iter().map(|f| f.index).collect();
+                replay_frames(rec, tracer, &candidate, &indices)
+            };
+            let (train_c, test_c) = if geometry {
+                (
+                    frame_lls(&candidate, &retrace(train)),
+                    frame_lls(&candidate, &retrace(test)),
+                )
+            } else {
+                (frame_lls(&candidate, train), frame_lls(&candidate, test))
+            };
+            // Frames dropped by a retrace (none in practice) are left out of the pairing.
+            let gains: Vec<f64> = if test_c.len() == base_test.len() {
+                test_c.iter().zip(&base_test).map(|(a, b)| a - b).collect()
+            } else {
+                Vec::new()
+            };
+            let n = gains.len().max(1) as f64;
+            let mean = gains.iter().sum::<f64>() / n;
+            let var = gains.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+            let se = (var / n).sqrt().max(1e-12);
+            let z = mean / se;
+            let gain_per_beam = gains.iter().sum::<f64>() / test_beams.max(1) as f64;
+            let bic_gain = 2.0 * (train_c.iter().sum::<f64>() - base_train)
+                - params as f64 * (train_beams.max(1) as f64).ln();
+            let significant =
+                z >= opts.min_z && gain_per_beam >= opts.min_gain_per_beam && bic_gain > 0.0;
+            out.push(Trial {
+                name: name.to_string(),
+                effect: effect.clone(),
+                model: candidate.clone(),
+                calibration,
+                score: CandidateScore {
+                    effect: name.to_string(),
+                    params: effect_params(&effect),
+                    heldout_gain_per_beam: gain_per_beam,
+                    z,
+                    bic_gain,
+                    significant,
+                },
+            });
         };
-        let (train_c, test_c) = if geometry {
-            (frame_lls(&candidate, &retrace(train)), frame_lls(&candidate, &retrace(test)))
-        } else {
-            (frame_lls(&candidate, train), frame_lls(&candidate, test))
-        };
-        // Frames dropped by a retrace (none in practice) are left out of the pairing.
-        let gains: Vec<f64> = if test_c.len() == base_test.len() {
-            test_c.iter().zip(&base_test).map(|(a, b)| a - b).collect()
-        } else {
-            Vec::new()
-        };
-        let n = gains.len().max(1) as f64;
-        let mean = gains.iter().sum::<f64>() / n;
-        let var = gains.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-        let se = (var / n).sqrt().max(1e-12);
-        let z = mean / se;
-        let gain_per_beam = gains.iter().sum::<f64>() / test_beams.max(1) as f64;
-        let bic_gain = 2.0 * (train_c.iter().sum::<f64>() - base_train)
-            - params as f64 * (train_beams.max(1) as f64).ln();
-        let significant = z >= opts.min_z && gain_per_beam >= opts.min_gain_per_beam && bic_gain > 0.0;
-        out.push(Trial {
-            name: name.to_string(),
-            effect: effect.clone(),
-            model: candidate.clone(),
-            calibration,
-            score: CandidateScore {
-                effect: name.to_string(),
-                params: effect_params(&effect),
-                heldout_gain_per_beam: gain_per_beam,
-                z,
-                bic_gain,
-                significant,
-            },
-        });
-    };
     for (k, c) in missing.iter().enumerate() {
         progress(k as f32 / total as f32);
         let fitted = fitter.fit(c);
@@ -312,6 +348,10 @@ fn trials(
     {
         score("range_noise", e, calibrated, true, 2);
     }
-    out.sort_by(|a, b| b.score.heldout_gain_per_beam.total_cmp(&a.score.heldout_gain_per_beam));
+    out.sort_by(|a, b| {
+        b.score
+            .heldout_gain_per_beam
+            .total_cmp(&a.score.heldout_gain_per_beam)
+    });
     out
 }

@@ -123,8 +123,10 @@ impl Prediction {
     pub fn p_out_of_limits(&self, range_limits: [f64; 2]) -> f64 {
         let sigma = self.range_sigma.max(MIN_SIGMA_M);
         // P(N(range, sigma) outside [lo, hi]) through the complementary error function.
-        let below = 0.5 * libm::erfc((self.range - range_limits[0]) / (sigma * std::f64::consts::SQRT_2));
-        let above = 0.5 * libm::erfc((range_limits[1] - self.range) / (sigma * std::f64::consts::SQRT_2));
+        let below =
+            0.5 * libm::erfc((self.range - range_limits[0]) / (sigma * std::f64::consts::SQRT_2));
+        let above =
+            0.5 * libm::erfc((range_limits[1] - self.range) / (sigma * std::f64::consts::SQRT_2));
         let normal = (below + above).min(1.0);
         match self.mixed {
             // The mixed reading lies between two traced surfaces, inside the limits.

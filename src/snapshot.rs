@@ -124,6 +124,26 @@ impl Renderer {
     }
 }
 
+/// Renders whatever `draw` puts in a `size` (w, h) panel headless, with the
+/// GUI's renderer (GL pinned, as for the views): the plots of `mirrorscope gap --plots`.
+pub fn render_ui(size: [u32; 2], mut draw: impl FnMut(&mut egui::Ui)) -> Result<RgbaImage, String> {
+    let [w, h] = size;
+    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+        return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
+    }
+    let mut harness = Harness::builder()
+        .with_size((w as f32, h as f32))
+        .wgpu_setup(headless_wgpu_setup())
+        .build_ui(move |ui| {
+            egui::Frame::central_panel(ui.style()).show(ui, |ui| {
+                ui.set_min_size(ui.available_size());
+                draw(ui)
+            });
+        });
+    harness.run();
+    harness.render()
+}
+
 /// Renders `request.frame` of `recording` (see [`Renderer`]).
 pub fn render(recording: Arc<Recording>, request: &SnapshotRequest) -> Result<Snapshot, String> {
     Renderer::new(recording, request)?.render(request.frame)

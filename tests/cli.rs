@@ -300,3 +300,68 @@ fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("/nonexistent/dir"), "{}", stderr(&o));
 }
+
+#[test]
+fn gap_writes_the_report_model_and_plots_of_the_spec() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |n: &str| dir.path().join(n).display().to_string();
+    let o = mirrorscope(&[
+        "gap",
+        &independent("hidden_mount_yaw.mcap"),
+        "--world",
+        &independent("hidden_mount_yaw.world.toml"),
+        "--out-model",
+        &out("m2.toml"),
+        "--report",
+        &out("g.json"),
+        "--plots",
+        &out("plots"),
+        "--max-frames",
+        "240",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("verdict: effects found (mount_yaw)"),
+        "{text}"
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out("g.json")).unwrap()).unwrap();
+    // The keys of ../shared/spec/cli.md.
+    assert_eq!(r["verdict"], "effects found");
+    assert_eq!(r["found"], serde_json::json!(["mount_yaw"]));
+    let it = &r["iterations"][0];
+    assert_eq!(it["effect"], "mount_yaw");
+    assert!((it["params"]["yaw_deg"].as_f64().unwrap() - 2.0).abs() < 0.3);
+    assert!(it["where"].as_str().is_some_and(|w| !w.is_empty()));
+    assert!(it["gap_after"].as_f64().unwrap() < it["gap_before"].as_f64().unwrap());
+    assert!(it["split"].as_str().unwrap().starts_with("held-out frames"));
+    assert!(r["calibrated"].is_array() && r["gap_metric"].is_string());
+    assert_eq!(r["gap_final"], it["gap_after"]);
+    assert!(r["gap_initial"].as_f64().unwrap() > 10.0 * r["gap_final"].as_f64().unwrap());
+    // The new model reads back with the effect in it.
+    let model = mirrorscope::io::read_model_file(Path::new(&out("m2.toml"))).unwrap();
+    assert!(model.has("mount_yaw") && model.has("mirror_reflection"));
+    for png in [
+        "01_mount_yaw_0.png",
+        "01_mount_yaw_1.png",
+        "gap_per_iteration.png",
+    ] {
+        let img = image::open(dir.path().join("plots").join(png)).unwrap();
+        assert_eq!((img.width(), img.height()), (900, 560), "{png}");
+    }
+    // A missing world is a user error naming it; nothing is written.
+    let o = mirrorscope(&[
+        "gap",
+        &independent("hidden_none.mcap"),
+        "--world",
+        "no/such/world.toml",
+        "--out-model",
+        &out("m3.toml"),
+        "--report",
+        &out("g3.json"),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("no/such/world.toml"), "{}", stderr(&o));
+    assert!(!dir.path().join("m3.toml").exists() && !dir.path().join("g3.json").exists());
+}

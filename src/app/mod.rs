@@ -4,6 +4,7 @@
 mod bookmarks_panel;
 mod compare_panel;
 mod evaluation_table;
+pub mod gap_plots;
 mod headless;
 mod intensity_plot;
 mod legend_panel;

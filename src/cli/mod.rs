@@ -1,5 +1,6 @@
 //! The command line (../shared/spec/cli.md). The only module that prints.
 
+mod gap;
 mod info;
 mod progress;
 mod run;
@@ -80,6 +81,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// Render one frame of the GUI's main view headless to a PNG (and compare with a golden)
     Snapshot(snapshot::SnapshotArgs),
+    /// The model-gap workflow: name the effects the sensor model lacks against a measured recording.
+    Gap(gap::GapArgs),
 }
 
 /// The bundled recording the GUI opens when none is given (Zhu et al.'s corridor).
@@ -119,6 +122,10 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Snapshot(args)) => snapshot::run(args),
+        Some(Command::Gap(args)) => {
+            gap::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Sim(args)) => {
             sim::run(args)?;
             Ok(ExitCode::SUCCESS)

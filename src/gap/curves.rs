@@ -64,7 +64,13 @@ fn feature_of(effect: &Effect) -> Feature {
         Effect::LowReflectivityDropout(_) => {
             f("range on dark surfaces", "m", 0.5, 12.0, dark_range)
         }
-        Effect::MountYaw(_) => f("beam angle from the back", "deg", 15.0, 360.0, beam_angle),
+        Effect::MountYaw(_) => f(
+            "bearing from straight behind the laser",
+            "deg",
+            15.0,
+            360.0,
+            beam_angle,
+        ),
         Effect::MotionDistortion(_) => f("turn rate", "deg/s", 5.0, 90.0, turn_rate),
         Effect::MixedPixels(_) => f("step to the nearer neighbour", "m", 0.1, 3.0, depth_step),
         _ => f("range", "m", 1.0, 12.0, range),

@@ -23,6 +23,8 @@ pub struct Slice {
     pub beams: usize,
     /// Its part of the total (excess surprise, or of what an effect removed).
     pub share: f64,
+    /// Its part of the beams.
+    pub beam_share: f64,
     /// Mean per beam, nats.
     pub mean: f64,
     /// Fraction of its beams the laser returned.
@@ -129,10 +131,12 @@ pub fn rank_slices(
 ) -> Vec<Slice> {
     let mut tallies: std::collections::BTreeMap<(&'static str, String), Tally> = Default::default();
     let mut total = 0.0;
+    let mut beams = 0usize;
     for ((f, preds), vals) in frames.iter().zip(predictions).zip(value) {
         for k in 0..f.traces.len().min(vals.len()).min(preds.len()) {
             let v = vals[k];
             total += v;
+            beams += 1;
             for key in features(f, k) {
                 let t = tallies.entry(key).or_default();
                 t.beams += 1;
@@ -159,6 +163,7 @@ pub fn rank_slices(
             } else {
                 0.0
             },
+            beam_share: t.beams as f64 / beams.max(1) as f64,
             mean: t.sum / t.beams.max(1) as f64,
             measured_return_rate: t.measured_returns as f64 / t.beams.max(1) as f64,
             model_return_rate: t.model_returns / t.beams.max(1) as f64,
@@ -169,21 +174,25 @@ pub fn rank_slices(
     slices
 }
 
-/// A sentence naming the slices holding most of `slices`' total: the top
-/// slice of each of the two leading features.
+/// A sentence naming where `slices`' total is concentrated: the slices whose
+/// share of it most exceeds their share of the beams, one per feature, two
+/// features.
 pub fn describe(slices: &[Slice]) -> String {
+    let mut by_excess: Vec<&Slice> = slices.iter().collect();
+    by_excess.sort_by(|a, b| (b.share - b.beam_share).total_cmp(&(a.share - a.beam_share)));
     let mut parts: Vec<String> = Vec::new();
     let mut seen: Vec<&str> = Vec::new();
-    for s in slices {
+    for s in by_excess {
         if seen.contains(&s.feature.as_str()) || s.share <= 0.0 {
             continue;
         }
         seen.push(&s.feature);
         parts.push(format!(
-            "{} {} ({:.0}% of it; returned {:.0}% vs model {:.0}%, range residual {:+.3} m)",
+            "{} {} ({:.0}% of it in {:.0}% of the beams; returned {:.0}% vs model {:.0}%, range residual {:+.3} m)",
             s.feature.replace('_', " "),
             s.bucket,
             100.0 * s.share,
+            100.0 * s.beam_share,
             100.0 * s.measured_return_rate,
             100.0 * s.model_return_rate,
             s.mean_range_residual_m
@@ -196,5 +205,44 @@ pub fn describe(slices: &[Slice]) -> String {
         "nowhere in particular".into()
     } else {
         parts.join("; ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn slice(feature: &str, bucket: &str, share: f64, beam_share: f64) -> Slice {
+        Slice {
+            feature: feature.into(),
+            bucket: bucket.into(),
+            beams: 100,
+            share,
+            beam_share,
+            mean: 0.0,
+            measured_return_rate: 0.5,
+            model_return_rate: 1.0,
+            mean_range_residual_m: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_description_names_where_the_gap_is_concentrated() {
+        // "not beside a depth edge" holds most of the gap but also most of the
+        // beams; incidence 75-90 deg holds 60% of it in 10% of the beams.
+        let slices = [
+            slice("depth_edge", "not beside one", 0.9, 0.92),
+            slice("incidence", "75-90 deg", 0.6, 0.1),
+            slice("incidence", "60-75 deg", 0.3, 0.1),
+            slice("material", "wall", 0.8, 0.5),
+        ];
+        let d = describe(&slices);
+        assert!(
+            d.starts_with("incidence 75-90 deg (60% of it in 10% of the beams"),
+            "{d}"
+        );
+        assert!(d.contains("; material wall (80% of it in 50%"), "{d}");
+        assert!(!d.contains("depth edge"), "{d}");
+        assert_eq!(describe(&[]), "nowhere in particular");
     }
 }

@@ -1040,3 +1040,67 @@ fn the_legend_follows_the_layers_and_the_per_frame_tab_marks_the_frame() {
     h.get_by_label_contains("detect + track (us)");
     assert_eq!(h.query_all_by_label("current frame").count(), 2);
 }
+
+/// The beams the model-gap layer highlights on the current frame.
+fn gap_beams(h: &Harness<'static, Viewer>) -> usize {
+    use mirrorscope::view::{LayerKind, Shape};
+    match h.state().map.last_list.layer(LayerKind::ModelGap) {
+        Some(l) => match &l.shapes[0] {
+            Shape::Points { positions, .. } => positions.len(),
+            _ => 0,
+        },
+        None => 0,
+    }
+}
+
+#[test]
+fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/hidden_mount_yaw.mcap"));
+    h.state_mut().timeline.frame = 300;
+    h.run();
+    // Replayed through the default model, the frame disagrees in many beams.
+    h.get_by_label("Replay through the model").scroll_to_me();
+    h.run();
+    h.get_by_label("Replay through the model").click();
+    wait_for_simulation(&mut h);
+    let before = gap_beams(&h);
+    assert!(
+        before > 30,
+        "{before} disagreeing beams with the default model"
+    );
+    h.get_by_label("Model-gap workflow").scroll_to_me();
+    h.run();
+    h.get_by_label("Model-gap workflow").click();
+    h.run();
+    h.get_by_label("Run workflow").scroll_to_me();
+    h.run();
+    h.get_by_label("Run workflow").click();
+    h.run();
+    assert!(h.state().gap.is_running());
+    wait_while(&mut h, |v| v.gap.is_running());
+    let out = h.state().gap.outcome.clone().expect("a finished workflow");
+    assert_eq!(out.report.found, ["mount_yaw"]);
+    h.get_by_label_contains("effects found: gap");
+    h.get_by_label_contains("1. mount_yaw {\"yaw_deg\":");
+    // Its plots are in the plots panel's tab.
+    h.get_by_label("model gap").click();
+    h.run();
+    h.get_by_label("gap per iteration (held-out frames)");
+    // Apply: the model becomes the Simulate panel's, the frame is replayed with it.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.get_by_label("Apply").scroll_to_me();
+    h.run();
+    h.get_by_label("Apply").click();
+    h.run();
+    wait_for_simulation(&mut h);
+    let path = h.state().simulate.model_path.clone();
+    let model = mirrorscope::io::read_model_file(Path::new(&path)).unwrap();
+    assert!(model.has("mount_yaw"), "{path}");
+    let after = gap_beams(&h);
+    assert!(after * 5 < before, "{before} -> {after} disagreeing beams");
+    h.get_by_label("Model-gap workflow").scroll_to_me();
+    h.run();
+    h.snapshot("viewer_hidden_mount_yaw_model_gap");
+}

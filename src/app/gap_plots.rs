@@ -28,7 +28,7 @@ pub fn curve_plot(ui: &mut egui::Ui, id: &str, curve: &Curve) {
             if !curve.measured.is_empty() {
                 let m = points(&curve.x, &curve.measured);
                 p.points(Points::new("measured", PlotPoints::from(m.clone())).radius(3.0));
-                p.line(Line::new("measured ", m).width(1.0));
+                p.line(Line::new("measured", m).width(1.0));
             }
             p.line(Line::new("model before", points(&curve.x, &curve.before)).width(2.0));
             p.line(Line::new("model after", points(&curve.x, &curve.after)).width(2.0));
@@ -50,6 +50,6 @@ pub fn gap_per_iteration_plot(ui: &mut egui::Ui, id: &str, report: &GapReport) {
         .allow_scroll(false)
         .show(ui, |p| {
             p.points(Points::new("gap", PlotPoints::from(pts.clone())).radius(4.0));
-            p.line(Line::new("gap ", pts));
+            p.line(Line::new("gap", pts));
         });
 }

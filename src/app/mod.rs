@@ -4,6 +4,7 @@
 mod bookmarks_panel;
 mod compare_panel;
 mod evaluation_table;
+mod gap_panel;
 pub mod gap_plots;
 mod headless;
 mod intensity_plot;
@@ -26,6 +27,7 @@ mod viewer;
 
 pub use bookmarks_panel::{Bookmark, BookmarksPanel};
 pub use compare_panel::{CompareAction, ComparePanel};
+pub use gap_panel::{GapAction, GapPanel};
 pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};

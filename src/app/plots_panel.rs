@@ -16,6 +16,8 @@ pub enum PlotTab {
     Evaluation,
     /// The selected mirror's history.
     Mirror,
+    /// The model-gap workflow's plots.
+    ModelGap,
 }
 
 /// Panel state.
@@ -41,6 +43,7 @@ impl PlotsPanel {
         pipeline: &Pipeline,
         frame: usize,
         run: Option<&RecordingRun>,
+        gap: Option<&crate::gap::GapOutcome>,
     ) {
         ui.horizontal(|ui| {
             for (tab, name) in [
@@ -48,6 +51,7 @@ impl PlotsPanel {
                 (PlotTab::PerFrame, "per frame"),
                 (PlotTab::Evaluation, "evaluation"),
                 (PlotTab::Mirror, "mirror history"),
+                (PlotTab::ModelGap, "model gap"),
             ] {
                 ui.selectable_value(&mut self.tab, tab, name);
             }
@@ -73,6 +77,12 @@ impl PlotsPanel {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },
+            PlotTab::ModelGap => match gap {
+                Some(out) => model_gap_plots(ui, out),
+                None => {
+                    ui.label("run the model-gap workflow (left panel) to see its plots");
+                }
+            },
             PlotTab::Mirror => {
                 let found = run.and_then(|r| {
                     let id = self.selected_mirror?;
@@ -88,4 +98,21 @@ impl PlotsPanel {
             }
         }
     }
+}
+
+/// The gap per iteration and each named effect's curves, side by side.
+fn model_gap_plots(ui: &mut egui::Ui, out: &crate::gap::GapOutcome) {
+    let curves: Vec<(String, &crate::gap::Curve)> = out
+        .report
+        .iterations
+        .iter()
+        .flat_map(|it| it.curves.iter().map(move |c| (it.effect.clone(), c)))
+        .collect();
+    ui.columns(1 + curves.len(), |cols| {
+        super::gap_plots::gap_per_iteration_plot(&mut cols[0], "gap_per_iteration", &out.report);
+        for (k, (effect, c)) in curves.iter().enumerate() {
+            cols[k + 1].label(effect.as_str());
+            super::gap_plots::curve_plot(&mut cols[k + 1], &format!("gap_curve_{k}"), c);
+        }
+    });
 }

@@ -23,75 +23,74 @@ impl SidePanel {
     ) -> Option<SimulateAction> {
         let rec = pipeline.recording();
         let mut action = None;
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            egui::CollapsingHeader::new("Recording")
-                .default_open(true)
-                .show(ui, |ui| {
-                    ui.label(&rec.source);
-                    ui.label(format!("{} frames, {:.1} s", rec.len(), rec.duration_s()));
-                    ui.label(format!("scan topic {}", rec.scan_topic));
+        // The viewer puts the whole left panel in one scroll area.
+        egui::CollapsingHeader::new("Recording")
+            .default_open(true)
+            .show(ui, |ui| {
+                ui.label(&rec.source);
+                ui.label(format!("{} frames, {:.1} s", rec.len(), rec.duration_s()));
+                ui.label(format!("scan topic {}", rec.scan_topic));
+                ui.label(format!(
+                    "pose source {}",
+                    rec.pose_topic.as_deref().unwrap_or("none (sensor frame)")
+                ));
+                if let Some(d) = pipeline.frame(frame) {
                     ui.label(format!(
-                        "pose source {}",
-                        rec.pose_topic.as_deref().unwrap_or("none (sensor frame)")
+                        "beams {} ({} returns)",
+                        d.beam_count,
+                        d.beams.len()
                     ));
-                    if let Some(d) = pipeline.frame(frame) {
-                        ui.label(format!(
-                            "beams {} ({} returns)",
-                            d.beam_count,
-                            d.beams.len()
-                        ));
-                        match d.robot_pose {
-                            Some(p) => ui.label(format!(
-                                "pose x {:.3} m, y {:.3} m, yaw {:.1} deg",
-                                p.x,
-                                p.y,
-                                p.yaw.to_degrees()
-                            )),
-                            None => ui.label("no pose: scan shown in the laser frame"),
-                        };
+                    match d.robot_pose {
+                        Some(p) => ui.label(format!(
+                            "pose x {:.3} m, y {:.3} m, yaw {:.1} deg",
+                            p.x,
+                            p.y,
+                            p.yaw.to_degrees()
+                        )),
+                        None => ui.label("no pose: scan shown in the laser frame"),
+                    };
+                }
+            });
+        egui::CollapsingHeader::new("Layers")
+            .default_open(true)
+            .show(ui, |ui| {
+                for kind in LayerKind::ALL {
+                    let mut on = layers.shows(kind);
+                    if ui
+                        .checkbox(&mut on, kind.name())
+                        .on_hover_text(kind.description())
+                        .changed()
+                    {
+                        layers.set(kind, on);
                     }
-                });
-            egui::CollapsingHeader::new("Layers")
-                .default_open(true)
-                .show(ui, |ui| {
-                    for kind in LayerKind::ALL {
-                        let mut on = layers.shows(kind);
-                        if ui
-                            .checkbox(&mut on, kind.name())
-                            .on_hover_text(kind.description())
-                            .changed()
-                        {
-                            layers.set(kind, on);
-                        }
+                }
+            });
+        egui::CollapsingHeader::new("Legend")
+            .default_open(true)
+            .show(ui, |ui| {
+                legend_panel::ui(ui, &legend_for(pipeline, layers, simulate.replay.is_some()));
+            });
+        egui::CollapsingHeader::new("Simulate")
+            .default_open(true)
+            .show(ui, |ui| {
+                action = simulate.ui(ui, &Arc::clone(rec));
+            });
+        egui::CollapsingHeader::new("Beam under the mouse")
+            .default_open(true)
+            .show(ui, |ui| match hover {
+                Some(h) => ui.label(hover_text(h)),
+                None => ui.weak("hover a scan point"),
+            });
+        if !rec.warnings.is_empty() {
+            egui::CollapsingHeader::new(format!("Warnings ({})", rec.warnings.len())).show(
+                ui,
+                |ui| {
+                    for w in &rec.warnings {
+                        ui.label(w);
                     }
-                });
-            egui::CollapsingHeader::new("Legend")
-                .default_open(true)
-                .show(ui, |ui| {
-                    legend_panel::ui(ui, &legend_for(pipeline, layers, simulate.replay.is_some()));
-                });
-            egui::CollapsingHeader::new("Simulate")
-                .default_open(true)
-                .show(ui, |ui| {
-                    action = simulate.ui(ui, &Arc::clone(rec));
-                });
-            egui::CollapsingHeader::new("Beam under the mouse")
-                .default_open(true)
-                .show(ui, |ui| match hover {
-                    Some(h) => ui.label(hover_text(h)),
-                    None => ui.weak("hover a scan point"),
-                });
-            if !rec.warnings.is_empty() {
-                egui::CollapsingHeader::new(format!("Warnings ({})", rec.warnings.len())).show(
-                    ui,
-                    |ui| {
-                        for w in &rec.warnings {
-                            ui.label(w);
-                        }
-                    },
-                );
-            }
-        });
+                },
+            );
+        }
         action
     }
 }

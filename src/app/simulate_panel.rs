@@ -118,6 +118,11 @@ impl SimulatePanel {
     }
 
     /// Starts replaying `recording` through the chosen model.
+    /// The model the panel's field names (the default model when empty).
+    pub fn model(&self) -> Result<SensorModel, String> {
+        load_model(&self.model_path).map(|(m, _)| m)
+    }
+
     pub fn start_replay(&mut self, recording: Arc<Recording>, repaint: impl Fn() + Send + 'static) {
         let (model_path, seed) = (self.model_path.clone(), self.seed);
         let rx = spawn_job(

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use super::bookmarks_panel::BookmarksPanel;
 use super::compare_panel::{CompareAction, ComparePanel};
+use super::gap_panel::{GapAction, GapPanel};
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
@@ -50,6 +51,8 @@ pub struct Viewer {
     pub compare: ComparePanel,
     /// Which panels are open, and their sizes.
     pub layout: PanelLayout,
+    /// The model-gap workflow.
+    pub gap: GapPanel,
     /// Where "Export view as PNG" writes (and a non-default parameter file goes).
     pub export_dir: PathBuf,
     /// The last command "Copy snapshot command" made.
@@ -87,6 +90,7 @@ impl Viewer {
             map_right: MapView::default(),
             compare: ComparePanel::default(),
             layout: PanelLayout::default(),
+            gap: GapPanel::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
             light_theme: false,
@@ -135,6 +139,7 @@ impl Viewer {
         self.timeline = Timeline::default();
         self.map.fit_requested = true;
         self.simulate.clear();
+        self.gap.clear();
         self.replace(pipeline);
     }
 
@@ -231,6 +236,10 @@ impl Viewer {
         };
         let extras = FrameExtras {
             simulated: replay.as_ref().and_then(|r| r.scan(frame)),
+            predictions: replay
+                .as_ref()
+                .and_then(|r| r.sims.get(frame)?.as_ref())
+                .map(|s| &s.predictions[..]),
             mirrors: &mirrors,
             bands: &bands,
             windows: &windows,
@@ -320,6 +329,27 @@ impl Viewer {
                 .ui(&mut cols[1], &b_pipeline, frame, &self.layers, b_extras);
             self.map.camera = self.compare.view.camera;
         });
+    }
+
+    /// Makes `model` the current sensor model: saved beside the exports (the
+    /// Simulate panel names models by file) and the recording replayed through it.
+    pub fn apply_model(&mut self, model: crate::sim::SensorModel) {
+        let path = self
+            .export_dir
+            .join(format!("{}_model.toml", self.export_stem()));
+        if let Err(e) = crate::io::write_model_file(&model, &path) {
+            self.gap.message = Some(e.to_string());
+            return;
+        }
+        self.simulate.model_path = path.display().to_string();
+        self.gap.message = Some(format!(
+            "applied: {} (replaying through it)",
+            path.display()
+        ));
+        if let (Some(p), Some(ctx)) = (self.pipeline().cloned(), self.repaint_ctx.clone()) {
+            self.simulate
+                .start_replay(p.recording().clone(), move || ctx.request_repaint());
+        }
     }
 
     /// What `mirrorscope snapshot` needs to render the current view.
@@ -456,6 +486,7 @@ impl Viewer {
 
         let loaded = self.pipeline().cloned();
         let mut sim_action = None;
+        let mut gap_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| {
             match self.top_bar.ui(ui, &mut self.light_theme, &mut self.layout) {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
@@ -553,7 +584,9 @@ impl Viewer {
                 .resizable(true)
                 .default_size(self.layout.plots_height)
                 .show_collapsible(ui, &mut open, |ui| {
-                    self.plots.ui(ui, pipeline, frame, run.as_deref());
+                    let gap = self.gap.outcome.clone();
+                    self.plots
+                        .ui(ui, pipeline, frame, run.as_deref(), gap.as_deref());
                 });
             self.layout.plots = open;
             if let Some(r) = shown {
@@ -564,53 +597,66 @@ impl Viewer {
                 .resizable(true)
                 .default_size(self.layout.side_width)
                 .show_collapsible(ui, &mut open, |ui| {
-                    let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
-                    egui::CollapsingHeader::new("Maps")
-                        .default_open(true)
-                        .show(ui, |ui| self.maps.ui(ui, has_sonar));
-                    let events = self.params.last_run.clone();
-                    let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
-                    let frame = self.timeline.frame;
-                    let jump = egui::CollapsingHeader::new("Bookmarks")
-                        .default_open(true)
-                        .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
-                        .body_returned
-                        .flatten();
-                    let a_running = self.params.is_running();
-                    let a_run = self.params.last_run.clone();
-                    let compared = egui::CollapsingHeader::new("Compare")
-                        .default_open(false)
-                        .show(ui, |ui| {
-                            self.compare
-                                .ui(ui, &self.params.params, a_run.as_ref(), a_running)
-                        })
-                        .body_returned
-                        .flatten();
-                    let jump = match compared {
-                        Some(CompareAction::Jump(f)) => Some(f),
-                        Some(CompareAction::RerunB) => {
-                            self.rerun_b();
-                            jump
+                    // One scroll area for every section, so none is ever out of reach.
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
+                        egui::CollapsingHeader::new("Maps")
+                            .default_open(true)
+                            .show(ui, |ui| self.maps.ui(ui, has_sonar));
+                        let events = self.params.last_run.clone();
+                        let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
+                        let frame = self.timeline.frame;
+                        let jump = egui::CollapsingHeader::new("Bookmarks")
+                            .default_open(true)
+                            .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
+                            .body_returned
+                            .flatten();
+                        let a_running = self.params.is_running();
+                        let a_run = self.params.last_run.clone();
+                        let compared = egui::CollapsingHeader::new("Compare")
+                            .default_open(false)
+                            .show(ui, |ui| {
+                                self.compare
+                                    .ui(ui, &self.params.params, a_run.as_ref(), a_running)
+                            })
+                            .body_returned
+                            .flatten();
+                        let jump = match compared {
+                            Some(CompareAction::Jump(f)) => Some(f),
+                            Some(CompareAction::RerunB) => {
+                                self.rerun_b();
+                                jump
+                            }
+                            None => jump,
+                        };
+                        if let Some(f) = jump {
+                            self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+                            self.timeline.playing = false;
                         }
-                        None => jump,
-                    };
-                    if let Some(f) = jump {
-                        self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
-                        self.timeline.playing = false;
-                    }
-                    sim_action = SidePanel::ui(
-                        ui,
-                        pipeline,
-                        self.timeline.frame,
-                        &mut self.layers,
-                        self.map.hover.as_ref(),
-                        &mut self.simulate,
-                    );
+                        // Above the scrolling sections, as Maps, Bookmarks and Compare are.
+                        let model = self.simulate.model();
+                        gap_action = egui::CollapsingHeader::new("Model-gap workflow")
+                            .default_open(false)
+                            .show(ui, |ui| self.gap.ui(ui, pipeline.recording(), model))
+                            .body_returned
+                            .flatten();
+                        sim_action = SidePanel::ui(
+                            ui,
+                            pipeline,
+                            self.timeline.frame,
+                            &mut self.layers,
+                            self.map.hover.as_ref(),
+                            &mut self.simulate,
+                        );
+                    });
                 });
             self.layout.side = open;
             if let Some(r) = shown {
                 self.layout.side_width = r.response.rect.width();
             }
+        }
+        if let Some(GapAction::Apply(model)) = gap_action {
+            self.apply_model(model);
         }
         if let Some(SimulateAction::Open(p)) = sim_action {
             let name = p.recording().source.clone();

@@ -8,6 +8,7 @@
 //! The gap metric is [`GAP_METRIC`]: excess surprise, in nats per beam.
 
 mod curves;
+mod disagreement;
 mod fit;
 mod replayed;
 mod report;
@@ -16,6 +17,7 @@ mod search;
 mod slices;
 mod workflow;
 
+pub use disagreement::{Disagreement, disagreement};
 pub use fit::Fitter;
 pub use replayed::{ReplayedFrame, replay_frames};
 pub use report::{Calibration, CandidateScore, Curve, GapReport, Iteration, effect_params};

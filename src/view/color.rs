@@ -23,6 +23,12 @@ impl Color {
     pub const ROBOT_OUTLINE: Color = Color::rgb(20, 20, 20);
     /// Simulated scan points.
     pub const SIMULATED: Color = Color::rgb(255, 70, 70);
+    /// Model gap: a measured return the model does not expect.
+    pub const GAP_ONLY_MEASURED: Color = Color::rgb(255, 220, 0);
+    /// Model gap: a return the model expects and the laser did not give.
+    pub const GAP_ONLY_MODEL: Color = Color::rgb(200, 90, 255);
+    /// Model gap: a range more than 3 sigma from the model's.
+    pub const GAP_RANGE_OFF: Color = Color::rgb(255, 120, 30);
     /// The band under a true mirror segment.
     pub const TRUE_MIRROR: Color = Color([255, 60, 200, 90]);
     /// Zhu: a beam above the intensity threshold (the detection point).

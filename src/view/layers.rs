@@ -16,6 +16,8 @@ use crate::record::Scan;
 pub struct FrameExtras<'a> {
     /// The frame's simulated scan, when a replay has been run.
     pub simulated: Option<&'a Scan>,
+    /// The model's prediction of each beam of the frame, from the same replay.
+    pub predictions: Option<&'a [crate::sim::Prediction]>,
     /// Confirmed mirrors of the whole-recording run known by this frame (map frame).
     pub mirrors: &'a [[Point2; 2]],
     /// Their 2-sigma bands (closed outlines, map frame; see `track::uncertainty`).
@@ -63,13 +65,15 @@ pub enum LayerKind {
     MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
     Simulated,
+    /// Beams where measurement and model disagree, by kind (after a replay).
+    ModelGap,
     /// The robot at the current frame.
     Robot,
 }
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 17] = [
+    pub const ALL: [LayerKind; 18] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
@@ -86,6 +90,7 @@ impl LayerKind {
         LayerKind::YwRestored,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
+        LayerKind::ModelGap,
         LayerKind::Robot,
     ];
 
@@ -108,6 +113,7 @@ impl LayerKind {
             LayerKind::YwRestored => "yw_restored",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
+            LayerKind::ModelGap => "model_gap",
             LayerKind::Robot => "robot",
         }
     }
@@ -150,6 +156,9 @@ impl LayerKind {
             }
             LayerKind::Simulated => {
                 "the simulated scan of this frame, after a replay through the sensor model"
+            }
+            LayerKind::ModelGap => {
+                "after a replay: beams the model does not expect as measured (yellow: only measured, violet: only the model, orange: range over 3 sigma off)"
             }
             LayerKind::Robot => "robot pose and laser position",
         }
@@ -291,6 +300,15 @@ pub fn build_frame_view(
         data.laser_pose,
     ) {
         list.layers.push(simulated_layer::build(scan, laser));
+    }
+    if let (true, Some(predictions), Some(laser), Some(f)) = (
+        layers.shows(LayerKind::ModelGap),
+        extras.predictions,
+        data.laser_pose,
+        pipeline.recording().frames.get(frame),
+    ) {
+        list.layers
+            .push(super::model_gap_layer::build(&f.scan, predictions, laser));
     }
     if layers.shows(LayerKind::Robot)
         && let Some(l) = robot_layer::build(&data)

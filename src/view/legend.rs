@@ -114,6 +114,27 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             label: "confirmed window (fused detector)".into(),
         });
     }
+    if simulated && layers.shows(LayerKind::ModelGap) {
+        for (kind, label) in [
+            (
+                crate::gap::Disagreement::OnlyMeasured,
+                "model gap: measured, not expected",
+            ),
+            (
+                crate::gap::Disagreement::OnlyModel,
+                "model gap: expected, not measured",
+            ),
+            (
+                crate::gap::Disagreement::RangeOff,
+                "model gap: range over 3 sigma off",
+            ),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::model_gap_layer::color(kind),
+                label: label.into(),
+            });
+        }
+    }
     if simulated && layers.shows(LayerKind::Simulated) {
         legend.entries.push(LegendEntry {
             color: Color::SIMULATED,

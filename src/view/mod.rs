@@ -9,6 +9,7 @@ mod draw_list;
 mod layers;
 mod legend;
 mod metric_grid;
+mod model_gap_layer;
 mod occupancy_layer;
 mod robot_layer;
 mod scan_layer;

@@ -1,0 +1,168 @@
+//! The "Model gap" panel: on a recording with a world, run the model-gap
+//! workflow in the background (from the Simulate panel's model), show where
+//! the gap lives, each named effect with its parameters and gaps, and
+//! "Apply" the new model (the Simulate panel then replays the recording
+//! through it, so the view shows the simulated scan and the disagreeing
+//! beams with it). The plots are in the plots panel's "model gap" tab.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+
+use crate::gap::{GapOptions, GapOutcome, run_gap};
+use crate::record::Recording;
+use crate::sim::SensorModel;
+
+/// What the panel asks the viewer to do.
+#[derive(Debug, Clone)]
+pub enum GapAction {
+    /// Make this model the current one (and replay through it).
+    Apply(SensorModel),
+}
+
+/// Panel state.
+#[derive(Default)]
+pub struct GapPanel {
+    /// The last finished workflow.
+    pub outcome: Option<Arc<GapOutcome>>,
+    /// Why the last run failed, or what "Apply" did.
+    pub message: Option<String>,
+    job: Option<(Receiver<Result<GapOutcome, String>>, Arc<AtomicU32>)>,
+}
+
+impl GapPanel {
+    /// Whether a workflow is running.
+    pub fn is_running(&self) -> bool {
+        self.job.is_some()
+    }
+
+    /// Forgets the last result (another recording was opened).
+    pub fn clear(&mut self) {
+        *self = GapPanel::default();
+    }
+
+    /// Starts the workflow over `recording` from `model`, in the background.
+    pub fn start(
+        &mut self,
+        recording: Arc<Recording>,
+        model: SensorModel,
+        repaint: impl Fn() + Send + Sync + 'static,
+    ) {
+        let (tx, rx) = channel();
+        let progress = Arc::new(AtomicU32::new(0));
+        let p = progress.clone();
+        std::thread::spawn(move || {
+            let result = match &recording.world {
+                None => Err(
+                    "the recording carries no world: the workflow replays it through one".into(),
+                ),
+                Some(world) => run_gap(&recording, world, &model, &GapOptions::default(), &|f| {
+                    p.store(f.to_bits(), Ordering::Relaxed);
+                    repaint();
+                })
+                .map_err(|e| e.to_string()),
+            };
+            // The receiver is gone only when the panel was cleared meanwhile.
+            let _ = tx.send(result);
+            repaint();
+        });
+        self.job = Some((rx, progress));
+        self.message = None;
+    }
+
+    fn poll(&mut self) {
+        let Some((rx, _)) = &self.job else {
+            return;
+        };
+        let done = match rx.try_recv() {
+            Ok(r) => r,
+            Err(TryRecvError::Empty) => return,
+            Err(TryRecvError::Disconnected) => Err("the workflow stopped".into()),
+        };
+        self.job = None;
+        match done {
+            Ok(o) => self.outcome = Some(Arc::new(o)),
+            Err(e) => self.message = Some(e),
+        }
+    }
+
+    /// The panel; `model` is where the workflow starts (the Simulate panel's).
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        recording: &Arc<Recording>,
+        model: Result<SensorModel, String>,
+    ) -> Option<GapAction> {
+        self.poll();
+        if recording.world.is_none() {
+            ui.label("needs a recording with a world (the workflow replays it through the world)");
+            return None;
+        }
+        let mut action = None;
+        if let Some((_, progress)) = &self.job {
+            let f = f32::from_bits(progress.load(Ordering::Relaxed));
+            ui.add(egui::ProgressBar::new(f).text(format!("fitting the catalog: {:.0}%", 100.0 * f)));
+        } else if ui
+            .button("Run workflow")
+            .on_hover_text(
+                "Replay the recording through the world with the Simulate panel's model, fit every catalog effect it lacks on half the frames, and name the ones that explain the other half",
+            )
+            .clicked()
+        {
+            match model {
+                Ok(m) => {
+                    let ctx = ui.ctx().clone();
+                    self.start(recording.clone(), m, move || ctx.request_repaint());
+                }
+                Err(e) => self.message = Some(e),
+            }
+        }
+        if let Some(m) = &self.message {
+            ui.label(m.as_str());
+        }
+        let Some(out) = self.outcome.clone() else {
+            return action;
+        };
+        let r = &out.report;
+        ui.label(format!(
+            "{}: gap {:.4} -> {:.4} nats/beam",
+            r.verdict, r.gap_initial, r.gap_final
+        ))
+        .on_hover_text(r.gap_metric.as_str());
+        for (k, it) in r.iterations.iter().enumerate() {
+            ui.label(format!(
+                "{}. {} {}: {:.4} -> {:.4}",
+                k + 1,
+                it.effect,
+                it.params,
+                it.gap_before,
+                it.gap_after
+            ))
+            .on_hover_text(format!("where: {}", it.where_));
+        }
+        for c in &r.calibrated {
+            ui.label(format!("calibrated {}: {}", c.effect, c.params));
+        }
+        ui.label("where the gap was (share of it, of the beams):");
+        for s in r.where_initial.iter().take(5) {
+            ui.label(format!(
+                "  {} {}: {:.0}%, {:.0}%",
+                s.feature.replace('_', " "),
+                s.bucket,
+                100.0 * s.share,
+                100.0 * s.beam_share
+            ));
+        }
+        if (!r.found.is_empty() || !r.calibrated.is_empty())
+            && ui
+                .button("Apply")
+                .on_hover_text(
+                    "Make the model with these effects the current one, and replay through it",
+                )
+                .clicked()
+        {
+            action = Some(GapAction::Apply(out.model.clone()));
+        }
+        action
+    }
+}

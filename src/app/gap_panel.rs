@@ -27,8 +27,11 @@ pub struct GapPanel {
     pub outcome: Option<Arc<GapOutcome>>,
     /// Why the last run failed, or what "Apply" did.
     pub message: Option<String>,
-    job: Option<(Receiver<Result<GapOutcome, String>>, Arc<AtomicU32>)>,
+    job: Option<Job>,
 }
+
+/// A workflow in flight: its result to come, and its progress (f32 bits).
+type Job = (Receiver<Result<GapOutcome, String>>, Arc<AtomicU32>);
 
 impl GapPanel {
     /// Whether a workflow is running.

@@ -33,6 +33,8 @@ pub struct Slice {
     pub model_return_rate: f64,
     /// Mean measured minus predicted range where both return, metres.
     pub mean_range_residual_m: f64,
+    /// Mean measured minus predicted intensity where both return (0-255).
+    pub mean_intensity_residual: f64,
 }
 
 fn bucket(value: f64, edges: &[f64], unit: &str) -> String {
@@ -111,6 +113,14 @@ fn features(frame: &ReplayedFrame, k: usize) -> [(&'static str, String); 7] {
     ]
 }
 
+/// The intensity a prediction expects on average.
+fn expected_intensity(p: &Prediction) -> f64 {
+    match p.intensity {
+        crate::sim::IntensityPrediction::Normal { mean, .. } => mean.clamp(0.0, 255.0),
+        crate::sim::IntensityPrediction::Uniform { lo, hi } => 0.5 * (lo + hi),
+    }
+}
+
 #[derive(Default)]
 struct Tally {
     beams: usize,
@@ -119,6 +129,7 @@ struct Tally {
     model_returns: f64,
     residual_sum: f64,
     residual_n: usize,
+    intensity_sum: f64,
 }
 
 /// The slices of `frames` ranked by their share of the total of `value`
@@ -147,6 +158,7 @@ pub fn rank_slices(
                     if f.traces[k].returned() {
                         t.residual_sum += r - preds[k].range;
                         t.residual_n += 1;
+                        t.intensity_sum += f.measured[k].intensity - expected_intensity(&preds[k]);
                     }
                 }
             }
@@ -168,6 +180,7 @@ pub fn rank_slices(
             measured_return_rate: t.measured_returns as f64 / t.beams.max(1) as f64,
             model_return_rate: t.model_returns / t.beams.max(1) as f64,
             mean_range_residual_m: t.residual_sum / t.residual_n.max(1) as f64,
+            mean_intensity_residual: t.intensity_sum / t.residual_n.max(1) as f64,
         })
         .collect();
     slices.sort_by(|a, b| b.share.total_cmp(&a.share));
@@ -223,6 +236,7 @@ mod tests {
             measured_return_rate: 0.5,
             model_return_rate: 1.0,
             mean_range_residual_m: 0.0,
+            mean_intensity_residual: 0.0,
         }
     }
 

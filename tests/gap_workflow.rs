@@ -264,3 +264,44 @@ fn nothing_hidden_gives_no_missing_effect_over_seeds() {
     println!("false alarm rate: {false_alarms} of {}", seeds.len());
     assert_eq!(false_alarms, 0);
 }
+
+#[test]
+fn a_wrong_effect_already_in_the_model_is_calibrated_not_named() {
+    // The data: grazing dropout from 60 to 75 deg. The model given already has
+    // grazing dropout, from 40 to 50 deg: a refit, not a missing effect.
+    let truth = GrazingDropout {
+        onset_deg: 60.0,
+        full_deg: 75.0,
+    };
+    let rec = recording_with(&[Effect::GrazingDropout(truth.clone())], 4_242);
+    let mut given = SensorModel::default();
+    given.effects.push(Effect::GrazingDropout(GrazingDropout {
+        onset_deg: 40.0,
+        full_deg: 50.0,
+    }));
+    let out = run_gap(&rec, &lab(), &given, &GapOptions::default(), &|_| {}).unwrap();
+    let r = &out.report;
+    println!("calibrated: {:?}", r.calibrated);
+    assert!(r.found.is_empty(), "{:?}", r.found);
+    assert_eq!(r.verdict, "no missing effect");
+    assert_eq!(r.calibrated.len(), 1, "{:?}", r.calibrated);
+    let c = &r.calibrated[0];
+    assert_eq!(c.effect, "grazing_dropout");
+    assert_eq!(c.params_before["onset_deg"], 40.0);
+    let onset = c.params["onset_deg"].as_f64().unwrap();
+    let full = c.params["full_deg"].as_f64().unwrap();
+    assert!(
+        (onset - 60.0).abs() < 1.5 && (full - 75.0).abs() < 1.5,
+        "{onset} {full}"
+    );
+    assert!(
+        c.gap_after < 0.2 * c.gap_before,
+        "{} -> {}",
+        c.gap_before,
+        c.gap_after
+    );
+    let Some(Effect::GrazingDropout(g)) = out.model.get("grazing_dropout") else {
+        panic!("the model keeps its grazing dropout")
+    };
+    assert!((g.onset_deg - onset).abs() < 1e-9);
+}

@@ -189,7 +189,7 @@ pub fn run_gap(
         };
         let best_name = best.name.clone();
         let new_model = best.model.clone();
-        let geometry = best.effect.changes_geometry();
+        let geometry = traces_differently(&model, &new_model);
         let new_test = if geometry {
             replay_frames(rec, &tracer, &new_model, &test_idx)
         } else {
@@ -267,7 +267,14 @@ pub fn run_gap(
     Ok(GapOutcome { report, model })
 }
 
-/// Every candidate fitted and scored against `model`, best held-out gain first.
+/// Whether two models trace beams differently (mount yaw, per-beam time).
+fn traces_differently(a: &SensorModel, b: &SensorModel) -> bool {
+    a.mount_yaw() != b.mount_yaw() || a.motion_distortion() != b.motion_distortion()
+}
+
+/// Every candidate fitted and scored against `model`, best held-out gain first:
+/// each catalog effect it lacks, and as calibrations its range noise and each
+/// catalog effect it has, refitted.
 fn trials(
     rec: &Recording,
     tracer: &Tracer,
@@ -290,7 +297,7 @@ fn trials(
     let mut out = Vec::new();
     let mut score =
         |name: &str, effect: Effect, candidate: SensorModel, calibration: bool, params: usize| {
-            let geometry = effect.changes_geometry() && !calibration;
+            let geometry = traces_differently(model, &candidate);
             let retrace = |idx: &[ReplayedFrame]| {
                 let indices: Vec<usize> = idx.iter().map(|f| f.index).collect();
                 replay_frames(rec, tracer, &candidate, &indices)
@@ -347,6 +354,23 @@ fn trials(
         && let Some(e) = calibrated.get("range_noise").cloned()
     {
         score("range_noise", e, calibrated, true, 2);
+    }
+    // Catalog effects already in the model are refitted too: a calibration.
+    let catalog: Vec<&'static str> = Effect::candidates().iter().map(|c| c.name()).collect();
+    for present in model.effects.iter().filter(|e| catalog.contains(&e.name())) {
+        let mut without = model.clone();
+        without.effects.retain(|e| e.name() != present.name());
+        let frames = if traces_differently(model, &without) {
+            let indices: Vec<usize> = train.iter().map(|f| f.index).collect();
+            replay_frames(rec, tracer, &without, &indices)
+        } else {
+            train.to_vec()
+        };
+        let refit = Fitter::new(rec, tracer, &without, &frames).fit(present);
+        let params = effect_params(&refit).as_object().map_or(0, |m| m.len());
+        let mut candidate = without;
+        candidate.effects.push(refit.clone());
+        score(present.name(), refit, candidate, true, params);
     }
     out.sort_by(|a, b| {
         b.score

@@ -1100,6 +1100,9 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     assert!(model.has("mount_yaw"), "{path}");
     let after = gap_beams(&h);
     assert!(after * 5 < before, "{before} -> {after} disagreeing beams");
+    h.get_by_label_contains("applied: ");
+    // The message names a temporary directory: not in the image.
+    h.state_mut().gap.message = None;
     h.get_by_label("Model-gap workflow").scroll_to_me();
     h.run();
     h.snapshot("viewer_hidden_mount_yaw_model_gap");

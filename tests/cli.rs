@@ -365,3 +365,97 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     assert!(stderr(&o).contains("no/such/world.toml"), "{}", stderr(&o));
     assert!(!dir.path().join("m3.toml").exists() && !dir.path().join("g3.json").exists());
 }
+
+#[test]
+fn run_over_a_directory_or_a_list_writes_one_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let many = dir.path().join("many");
+    std::fs::create_dir(&many).unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    std::fs::copy(
+        root.join(independent("corridor60.mcap")),
+        many.join("a_corridor60.mcap"),
+    )
+    .unwrap();
+    std::fs::copy(
+        root.join(independent("box4.mcap")),
+        many.join("b_box4.mcap"),
+    )
+    .unwrap();
+    // A damaged recording is listed with its error; the others still run.
+    std::fs::write(many.join("c_broken.mcap"), b"\x89MCAP0\r\nnot really").unwrap();
+    std::fs::write(many.join("notes.md"), "not a recording").unwrap();
+    let summary = dir.path().join("summary.json");
+    let o = mirrorscope(&[
+        "run",
+        &many.display().to_string(),
+        "--report",
+        &summary.display().to_string(),
+        "--jobs",
+        "2",
+        "--detector",
+        "zhu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!(
+        (s["ok"].as_u64(), s["failed"].as_u64()),
+        (Some(2), Some(1)),
+        "{s}"
+    );
+    let recs = s["recordings"].as_array().unwrap();
+    assert_eq!(recs.len(), 3, "notes.md is not a recording");
+    assert!(
+        recs[0]["path"]
+            .as_str()
+            .unwrap()
+            .ends_with("a_corridor60.mcap")
+    );
+    // Each report is the single run's, in the order listed.
+    assert_eq!(recs[0]["report"]["frames"], 399);
+    assert_eq!(recs[0]["report"]["detector"], "zhu");
+    assert_eq!(recs[0]["report"]["mirrors"].as_array().unwrap().len(), 1);
+    assert!(
+        recs[2]["error"].as_str().unwrap().contains("c_broken.mcap"),
+        "{}",
+        recs[2]
+    );
+    assert_eq!(
+        s["mirrors"].as_u64().unwrap() as usize,
+        recs.iter()
+            .filter_map(|r| r["report"]["mirrors"].as_array())
+            .map(|m| m.len())
+            .sum::<usize>()
+    );
+    // A list file: comments and blank lines skipped, paths relative to the list.
+    let list = dir.path().join("runs.txt");
+    std::fs::write(
+        &list,
+        "# two of them\nmany/a_corridor60.mcap\n\nmany/b_box4.mcap\n",
+    )
+    .unwrap();
+    let o = mirrorscope(&[
+        "run",
+        &list.display().to_string(),
+        "--report",
+        &summary.display().to_string(),
+        "--detector",
+        "zhu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!((s["ok"].as_u64(), s["failed"].as_u64()), (Some(2), Some(0)));
+    // Outputs that belong to one recording are refused over many.
+    let o = mirrorscope(&[
+        "run",
+        &list.display().to_string(),
+        "--report",
+        &summary.display().to_string(),
+        "--out",
+        "x.mcap",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("summary report only"), "{}", stderr(&o));
+}

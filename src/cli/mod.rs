@@ -4,6 +4,7 @@ mod gap;
 mod info;
 mod progress;
 mod run;
+mod run_many;
 mod sim;
 mod snapshot;
 

@@ -62,6 +62,65 @@ pub struct RunArgs {
     /// Seconds of recording between the maps latched on /map_before and /map_after.
     #[arg(long, value_name = "S", default_value_t = 10.0)]
     pub map_interval: f64,
+    /// With a directory or a list file (.txt/.list, one path per line) as FILE:
+    /// recordings run at once (each independent; --report is then the summary).
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    pub jobs: usize,
+}
+
+/// One recording run: the recording, its report (with the maps against the
+/// world) and the maps, for the outputs that need them.
+struct Analysed {
+    rec: crate::record::Recording,
+    report: RunReport,
+    geometry: crate::grid::GridGeometry,
+    maps: crate::pipeline::RecordingMaps,
+}
+
+/// Reads `file` and runs detection, tracking, correction and mapping with `params`.
+fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::Result<Analysed> {
+    // The recording keeps every input message (`rec.raw`) for --out to pass through.
+    let rec = super::load(file, &TopicChoice::default())?;
+    if rec.frames_with_pose() == 0 {
+        eprintln!(
+            "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
+            file.display()
+        );
+    }
+    let bar = if progress {
+        super::progress::bar(&format!("{} on {}", params.detector.name(), file.display()))
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let frames = rec.len().max(1);
+    let mut tick = |i: usize| {
+        if i.is_multiple_of(64) {
+            bar.set_position((i * 1000 / frames) as u64);
+        }
+        true
+    };
+    let result = run_mirrors_until(&rec, params, &mut tick)
+        .ok_or_else(|| anyhow::anyhow!("the run was cancelled"))?;
+    bar.finish_and_clear();
+    let mut report = run_report(&rec.file_name(), &rec, &result, params);
+    let Some(geometry) = recording_geometry(&rec, &params.grid) else {
+        bail!(
+            "{}: no map: the poses and returns span more than grid.max_cells = {} cells at {} m",
+            file.display(),
+            params.grid.max_cells,
+            params.grid.resolution_m
+        );
+    };
+    let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, params);
+    let kappas = (params.correction.kappa_l, params.correction.kappa_s);
+    let maps = recording_maps(geometry, rec.len(), &inputs, kappas);
+    report.maps = Some(maps_report(&inputs, &maps, params));
+    Ok(Analysed {
+        rec,
+        report,
+        geometry,
+        maps,
+    })
 }
 
 /// The name serde gives a unit variant (`online`, `cut`, ...), as the report writes it.
@@ -204,39 +263,41 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if !(args.map_interval.is_finite() && args.map_interval > 0.0) {
         bail!("--map-interval must be a positive number of seconds");
     }
-    // The recording keeps every input message (`rec.raw`) for --out to pass through.
-    let rec = super::load(&file, &TopicChoice::default())?;
-    if rec.frames_with_pose() == 0 {
-        eprintln!(
-            "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
-            file.display()
-        );
-    }
-    let bar = super::progress::bar(&format!("{} on {}", params.detector.name(), file.display()));
-    let frames = rec.len().max(1);
-    let mut tick = |i: usize| {
-        if i.is_multiple_of(64) {
-            bar.set_position((i * 1000 / frames) as u64);
+    if super::run_many::is_many(&file) {
+        if args.out.is_some() || args.map_before.is_some() || args.map_after.is_some() {
+            bail!(
+                "{}: over many recordings run writes the summary report only (no --out, --map-before, --map-after)",
+                file.display()
+            );
         }
-        true
-    };
-    let result = run_mirrors_until(&rec, &params, &mut tick)
-        .ok_or_else(|| anyhow::anyhow!("the run was cancelled"))?;
-    bar.finish_and_clear();
-    let mut report = run_report(&rec.file_name(), &rec, &result, &params);
-    let Some(geometry) = recording_geometry(&rec, &params.grid) else {
-        bail!(
-            "{}: no map: the poses and returns span more than grid.max_cells = {} cells at {} m",
-            file.display(),
-            params.grid.max_cells,
-            params.grid.resolution_m
+        let one =
+            |p: &std::path::Path, params: &Params| analyse(p, params, false).map(|a| a.report);
+        let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
+        for e in &summary.recordings {
+            match (&e.report, &e.error) {
+                (Some(r), _) => println!(
+                    "{}: {} mirror(s), {} window(s) over {} frames",
+                    e.path,
+                    r.mirrors.len(),
+                    r.windows.len(),
+                    r.frames
+                ),
+                (None, Some(err)) => println!("{}: failed: {err}", e.path),
+                _ => {}
+            }
+        }
+        println!(
+            "{} recording(s) ran, {} failed; {} mirror(s), {} window(s) over {} frames",
+            summary.ok, summary.failed, summary.mirrors, summary.windows, summary.frames
         );
-    };
-    let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, &params);
-    let kappas = (params.correction.kappa_l, params.correction.kappa_s);
-    let maps = recording_maps(geometry, rec.len(), &inputs, kappas);
-    let maps_summary = maps_report(&inputs, &maps, &params);
-    report.maps = Some(maps_summary);
+        return Ok(());
+    }
+    let Analysed {
+        rec,
+        report,
+        geometry,
+        maps,
+    } = analyse(&file, &params, true)?;
     if let Some(path) = &args.map_before {
         write_map_files(
             maps.fused_before.as_ref().unwrap_or(&maps.before),

@@ -399,3 +399,30 @@ fn file_kind_follows_the_content_not_only_the_name() {
     let e = load(&text).unwrap_err().to_string();
     assert!(e.contains("notes.mcap") && e.contains("FLASER"), "{e}");
 }
+
+/// Inputs the fuzzer (`fuzz/`, docs/fuzzing.md) crashed the reader with, kept
+/// as regressions: each is a clear error naming the file, in the library and
+/// from the command line (exit 1, no panic message).
+#[test]
+fn fuzzer_finds_stay_errors() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fuzz-crashes");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let err = load(&path).expect_err(&name).to_string();
+        assert!(err.contains(&name), "{err}");
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+            .args(["info", &path.display().to_string()])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{name}: {stderr}");
+        assert!(
+            stderr.contains(&name) && !stderr.contains("panicked"),
+            "{stderr}"
+        );
+        seen += 1;
+    }
+    assert!(seen >= 1);
+}

@@ -46,6 +46,18 @@ pub fn read_mcap_bytes_with(
     progress: &dyn Fn(f32),
     so_far: &mut dyn FnMut(&RawStore),
 ) -> Result<RawRead, IoError> {
+    // The mcap crate indexes slices with lengths it read from the file in a
+    // few places (an attachment whose header outruns its record, found by the
+    // fuzzer): a panic there is a corrupt file, said as one.
+    super::panic_guard::guarded(path, || read_unguarded(bytes, path, progress, so_far))
+}
+
+fn read_unguarded(
+    bytes: &[u8],
+    path: &Path,
+    progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
+) -> Result<RawRead, IoError> {
     if bytes.len() < mcap::MAGIC.len() || bytes[..mcap::MAGIC.len()] != *mcap::MAGIC {
         return Err(IoError::NotMcap {
             path: path.to_path_buf(),

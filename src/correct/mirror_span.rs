@@ -41,23 +41,50 @@ pub fn mirror_beams(scan: &Scan, a: Point2, b: Point2) -> Vec<usize> {
         (index(lo + span), index(lo + span) + span / inc.abs())
     };
     let (first, last) = ((start - 1e-9).ceil() as i64, (end + 1e-9).floor() as i64);
-    (first..=last)
-        .filter_map(|k| {
-            let k = if full {
-                k.rem_euclid(n as i64)
-            } else if k >= turn.round() as i64 {
-                k - turn.round() as i64
-            } else {
-                k
-            };
-            (0..n as i64).contains(&k).then_some(k as usize)
-        })
+    let n = n as i64;
+    if full {
+        // A full turn has n >= turn - 0.5 slots, and span < pi: under n / 2 + 2 steps.
+        return (first..=last).map(|k| k.rem_euclid(n) as usize).collect();
+    }
+    // A partial sweep: only the slots of its beams, [0, n) and one turn on,
+    // [turn, turn + n), hold beams. Walking just those keeps a degenerate
+    // increment (a turn of 1e30 slots, found by the fuzzer) from walking them all.
+    let turn = turn.round() as i64;
+    let this_turn = first.max(0)..=last.min(n - 1);
+    let next_turn = first.max(turn)..=last.min(turn.saturating_add(n - 1));
+    this_turn
+        .chain(next_turn.map(|k| k - turn))
+        .map(|k| k as usize)
         .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_degenerate_increment_answers_at_once() {
+        let sweep = |inc: f32| Scan {
+            angle_min: -3.0 * inc,
+            angle_increment: inc,
+            range_min: 0.05,
+            range_max: 12.0,
+            ranges: vec![1.0; 8],
+            ..Default::default()
+        };
+        // 1e-6 rad per beam: a turn of 6.3 million slots, 8 beams around 0 rad,
+        // all under a mirror spanning +-0.46 rad; only the sweep's own slots are walked.
+        let beams = mirror_beams(&sweep(1e-6), [1.0, -0.5], [1.0, 0.5]);
+        assert_eq!(beams, (0..8).collect::<Vec<_>>());
+        assert!(mirror_beams(&sweep(1e-6), [1.0, 0.5], [1.0, 1.5]).is_empty());
+        // 1e-30 rad (the fuzzer's): a turn of 6e30 slots, beyond i64 indices; the
+        // answer is at once and names only real beams.
+        let beams = mirror_beams(&sweep(1e-30), [1.0, -0.5], [1.0, 0.5]);
+        assert!(
+            beams.len() <= 8 && beams.iter().all(|&k| k < 8),
+            "{beams:?}"
+        );
+    }
 
     fn scan(angle_min: f32, inc_deg: f32, n: usize) -> Scan {
         Scan {

@@ -19,6 +19,8 @@ use super::top_bar::{TopBar, TopBarAction};
 use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
 
+mod export;
+
 /// The viewer's state; `ui` draws it and handles input.
 pub struct Viewer {
     /// Loading status and, once loaded, the pipeline.
@@ -350,109 +352,6 @@ impl Viewer {
             self.simulate
                 .start_replay(p.recording().clone(), move || ctx.request_repaint());
         }
-    }
-
-    /// What `mirrorscope snapshot` needs to render the current view.
-    fn snapshot_request(&self) -> crate::snapshot::SnapshotRequest {
-        let r = self.map.last_rect;
-        let size = if r.is_positive() {
-            [
-                r.width().round().max(16.0) as u32,
-                r.height().round().max(16.0) as u32,
-            ]
-        } else {
-            [1024, 768]
-        };
-        crate::snapshot::SnapshotRequest {
-            frame: self.timeline.frame,
-            size,
-            layers: Some(self.layers.0.iter().copied().collect()),
-            params: self.params.params.clone(),
-            map: self.maps.shown,
-        }
-    }
-
-    /// The file name stem exports use: the recording's, and the frame.
-    fn export_stem(&self) -> String {
-        let name = self
-            .path
-            .as_ref()
-            .and_then(|p| p.file_stem())
-            .map_or("view".to_string(), |s| {
-                s.to_string_lossy().replace(".log", "")
-            });
-        format!("{name}_frame{:06}", self.timeline.frame)
-    }
-
-    /// Renders the current view with the snapshot renderer into `export_dir`.
-    pub fn export_png(&mut self) -> String {
-        let Some(p) = self.pipeline().cloned() else {
-            return "nothing to export: no recording is open".into();
-        };
-        let request = self.snapshot_request();
-        let out = self.export_dir.join(format!("{}.png", self.export_stem()));
-        let shot = match crate::snapshot::render(p.recording().clone(), &request) {
-            Ok(s) => s,
-            Err(e) => return format!("export failed: {e}"),
-        };
-        let mut png = Vec::new();
-        if let Err(e) = shot
-            .image
-            .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        {
-            return format!("export failed: {e}");
-        }
-        match crate::io::write_atomic(&out, &png) {
-            Ok(()) => format!("exported {}", out.display()),
-            Err(e) => e.to_string(),
-        }
-    }
-
-    /// The `mirrorscope snapshot` command line that renders the current view
-    /// (parameters other than the defaults are saved beside the export first).
-    pub fn snapshot_command(&mut self) -> Result<String, String> {
-        let Some(path) = self.path.clone() else {
-            return Err("this recording is not a file (simulated here): save it first".into());
-        };
-        let request = self.snapshot_request();
-        let quote = |s: &str| {
-            if s.chars()
-                .all(|c| c.is_ascii_alphanumeric() || "/._-=,".contains(c))
-            {
-                s.to_string()
-            } else {
-                format!("'{}'", s.replace('\'', "'\\''"))
-            }
-        };
-        let stem = self.export_stem();
-        let layers: Vec<&str> = self.layers.0.iter().map(|k| k.name()).collect();
-        let map = match request.map {
-            MapShown::Off => "off",
-            MapShown::Before => "before",
-            MapShown::After => "after",
-            MapShown::Difference => "difference",
-        };
-        let mut cmd = format!(
-            "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}",
-            quote(&path.display().to_string()),
-            request.frame,
-            quote(
-                &self
-                    .export_dir
-                    .join(format!("{stem}.png"))
-                    .display()
-                    .to_string()
-            ),
-            request.size[0],
-            request.size[1],
-            layers.join(","),
-        );
-        if self.params.params != crate::pipeline::Params::default() {
-            let file = self.export_dir.join(format!("{stem}_params.toml"));
-            crate::io::write_params_file(&self.params.params, &file).map_err(|e| e.to_string())?;
-            cmd.push_str(&format!(" --params {}", quote(&file.display().to_string())));
-        }
-        Ok(cmd)
     }
 
     /// Draws the viewer into `ui` and handles its input.

@@ -4,7 +4,7 @@
 
 use super::replayed::ReplayedFrame;
 use super::report::Curve;
-use super::score::{beam_log_likelihoods, expected_surprise, predictions};
+use super::score::predictions;
 use crate::record::Material;
 use crate::sim::{Effect, Prediction, SensorModel};
 
@@ -111,35 +111,20 @@ fn per_beam(
     out.into_iter()
 }
 
-/// The curves of `effect`, added to `before` to make `after`, on held-out
-/// frames traced under each (`frames_before`, `frames_after`: the same
-/// frames in the same order).
-pub fn curves(
-    effect: &Effect,
-    before: &SensorModel,
-    after: &SensorModel,
-    frames_before: &[ReplayedFrame],
-    frames_after: &[ReplayedFrame],
-    seed: u64,
-) -> Vec<Curve> {
+/// A model, held-out frames traced under it, and their per-beam excess surprise.
+pub type Side<'a> = (&'a SensorModel, &'a [ReplayedFrame], &'a [Vec<f64>]);
+
+/// The curves of `effect`, added to the model of `before` to make the model
+/// of `after` (the same held-out frames in the same order, each traced under
+/// its model, with their per-beam excess surprise).
+pub fn curves(effect: &Effect, before: Side<'_>, after: Side<'_>) -> Vec<Curve> {
     let feature = feature_of(effect);
     let preds = |m: &SensorModel, fs: &[ReplayedFrame]| -> Vec<Vec<Prediction>> {
         fs.iter().map(|f| predictions(m, f)).collect()
     };
-    let (pb, pa) = (preds(before, frames_before), preds(after, frames_after));
-    let excess = |fs: &[ReplayedFrame], ps: &[Vec<Prediction>]| -> Vec<Vec<f64>> {
-        fs.iter()
-            .zip(ps)
-            .map(|(f, p)| {
-                beam_log_likelihoods(p, f)
-                    .into_iter()
-                    .zip(expected_surprise(p, f, seed))
-                    .map(|(ll, e)| -ll - e)
-                    .collect()
-            })
-            .collect()
-    };
-    let (eb, ea) = (excess(frames_before, &pb), excess(frames_after, &pa));
+    let (frames_before, frames_after) = (before.1, after.1);
+    let (pb, pa) = (preds(before.0, frames_before), preds(after.0, frames_after));
+    let (eb, ea) = (before.2, after.2);
     let n = (feature.max / feature.bin).ceil() as usize;
     let x: Vec<f64> = (0..n).map(|b| (b as f64 + 0.5) * feature.bin).collect();
     let x_label = format!("{} ({})", feature.name, feature.unit);

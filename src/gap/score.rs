@@ -66,15 +66,22 @@ pub fn excess_surprise(model: &SensorModel, frame: &ReplayedFrame, seed: u64) ->
         .collect()
 }
 
+/// [`excess_surprise`] of every beam of every frame of `frames` (in parallel).
+pub fn excess_by_frame(model: &SensorModel, frames: &[ReplayedFrame], seed: u64) -> Vec<Vec<f64>> {
+    use rayon::prelude::*;
+    frames
+        .par_iter()
+        .map(|f| excess_surprise(model, f, seed))
+        .collect()
+}
+
+/// The mean over all beams of per-beam excess surprise ([`GAP_METRIC`]).
+pub fn mean_excess(excess: &[Vec<f64>]) -> f64 {
+    let n: usize = excess.iter().map(Vec::len).sum();
+    excess.iter().map(|e| e.iter().sum::<f64>()).sum::<f64>() / n.max(1) as f64
+}
+
 /// The gap metric ([`GAP_METRIC`]) of `model` on `frames`.
 pub fn gap(model: &SensorModel, frames: &[ReplayedFrame], seed: u64) -> f64 {
-    use rayon::prelude::*;
-    let (sum, n) = frames
-        .par_iter()
-        .map(|f| {
-            let e = excess_surprise(model, f, seed);
-            (e.iter().sum::<f64>(), e.len())
-        })
-        .reduce(|| (0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
-    sum / n.max(1) as f64
+    mean_excess(&excess_by_frame(model, frames, seed))
 }

@@ -14,7 +14,7 @@ use super::curves::curves;
 use super::fit::Fitter;
 use super::replayed::{ReplayedFrame, replay_frames};
 use super::report::{Calibration, CandidateScore, GapReport, Iteration, effect_params};
-use super::score::{GAP_METRIC, excess_surprise, frame_log_likelihood, gap, predictions};
+use super::score::{GAP_METRIC, excess_by_frame, frame_log_likelihood, mean_excess, predictions};
 use super::slices::{describe, rank_slices};
 use crate::record::{Recording, World};
 use crate::sim::{Effect, SensorModel, Tracer};
@@ -153,13 +153,12 @@ pub fn run_gap(
             train.len() + test.len(),
         ));
     }
-    let gap_initial = gap(&model, &test, opts.seed);
+    // The held-out frames' per-beam excess under the current model, kept from
+    // round to round (the gap, where it lives, and what an effect removed).
+    let mut test_excess = excess_by_frame(&model, &test, opts.seed);
+    let gap_initial = mean_excess(&test_excess);
     let test_preds: Vec<_> = test.iter().map(|f| predictions(&model, f)).collect();
-    let excess: Vec<Vec<f64>> = test
-        .iter()
-        .map(|f| excess_surprise(&model, f, opts.seed))
-        .collect();
-    let where_initial: Vec<_> = rank_slices(&test, &test_preds, &excess)
+    let where_initial: Vec<_> = rank_slices(&test, &test_preds, &test_excess)
         .into_iter()
         .take(12)
         .collect();
@@ -195,7 +194,8 @@ pub fn run_gap(
         } else {
             test.clone()
         };
-        let gap_after = gap(&new_model, &new_test, opts.seed);
+        let new_excess = excess_by_frame(&new_model, &new_test, opts.seed);
+        let gap_after = mean_excess(&new_excess);
         if best.calibration {
             let before = model.get(&best_name).map(effect_params).unwrap_or_default();
             report.calibrated.push(Calibration {
@@ -210,17 +210,9 @@ pub fn run_gap(
                 break;
             }
             // Where the gap it removed was: the slices of (before - after).
-            let before_excess: Vec<Vec<f64>> = test
+            let removed: Vec<Vec<f64>> = test_excess
                 .iter()
-                .map(|f| excess_surprise(&model, f, opts.seed))
-                .collect();
-            let after_excess: Vec<Vec<f64>> = new_test
-                .iter()
-                .map(|f| excess_surprise(&new_model, f, opts.seed))
-                .collect();
-            let removed: Vec<Vec<f64>> = before_excess
-                .iter()
-                .zip(&after_excess)
+                .zip(&new_excess)
                 .map(|(b, a)| b.iter().zip(a).map(|(x, y)| x - y).collect())
                 .collect();
             let preds: Vec<_> = test.iter().map(|f| predictions(&model, f)).collect();
@@ -241,11 +233,8 @@ pub fn run_gap(
                 candidates: trials.iter().map(|t| t.score.clone()).collect(),
                 curves: curves(
                     &best.effect,
-                    &model,
-                    &new_model,
-                    &test,
-                    &new_test,
-                    opts.seed,
+                    (&model, &test, &test_excess),
+                    (&new_model, &new_test, &new_excess),
                 ),
             });
         }
@@ -255,6 +244,7 @@ pub fn run_gap(
             train = replay_frames(rec, &tracer, &model, &train_idx);
         }
         test = new_test;
+        test_excess = new_excess;
     }
     report.verdict = if report.found.is_empty() {
         "no missing effect"

@@ -387,6 +387,37 @@ fn yang_wang_gaps_are_drawn_verified_or_rejected() {
         positions.iter().filter(|q| q[1] > -0.05).count() * 10 >= positions.len() * 9,
         "{positions:?}"
     );
+    // The side panel lists the frame's gaps with their likelihood and verdict,
+    // checked against the map built so far once the whole-recording run is in.
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("Yang & Wang gaps").scroll_to_me();
+    h.run();
+    h.get_by_label("Yang & Wang gaps").click();
+    h.run();
+    h.get_by_label_contains("checked against this scan and the map built before this frame");
+    let c = p
+        .frame(frame)
+        .unwrap()
+        .yang_wang
+        .iter()
+        .find(|c| c.is_mirror)
+        .unwrap()
+        .clone();
+    h.get_by_label_contains(&format!(
+        "beams {}-{}: {} restored, likelihood {:.2}",
+        c.gap.i,
+        c.gap.j,
+        c.restored.len(),
+        c.likelihood
+    ));
+    assert!(
+        h.state()
+            .pipeline()
+            .unwrap()
+            .frame(frame)
+            .unwrap()
+            .asked_map
+    );
 }
 
 #[test]

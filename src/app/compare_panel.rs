@@ -49,7 +49,7 @@ impl ComparePanel {
             .pipeline
             .as_ref()
             .is_none_or(|p| !Arc::ptr_eq(p.recording(), recording) || p.params() != &self.b.params);
-        match &self.pipeline {
+        let p = match &self.pipeline {
             Some(p) if !fresh => p.clone(),
             _ => {
                 let p = Arc::new(Pipeline::with_params(
@@ -59,7 +59,14 @@ impl ComparePanel {
                 self.pipeline = Some(p.clone());
                 p
             }
+        };
+        // B's frames are checked against B's run's map so far, once it has finished.
+        if let Some(run) = &self.b.last_run
+            && run.params == *p.params()
+        {
+            p.set_map_field(run.run.map_field.clone());
         }
+        p
     }
 
     /// Starts B's whole-recording run over `recording` (superseding an older one).

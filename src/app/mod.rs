@@ -4,6 +4,7 @@
 mod bookmarks_panel;
 mod compare_panel;
 mod evaluation_table;
+mod frame_gaps;
 mod gap_panel;
 pub mod gap_plots;
 mod headless;

@@ -197,7 +197,12 @@ impl ParamsPanel {
             if let Some(run) = run_mirrors_until(&recording, &params, &mut keep_going) {
                 let report = run_report(&recording.file_name(), &recording, &run, &params);
                 // The receiver is gone when a newer run replaced this one.
-                let events = crate::pipeline::frame_events(&recording, &report, &params);
+                let events = crate::pipeline::frame_events(
+                    &recording,
+                    &report,
+                    &params,
+                    run.map_field.as_deref(),
+                );
                 let _ = tx.send(RecordingRun {
                     run,
                     report,
@@ -446,6 +451,27 @@ impl ParamsPanel {
             1..=30,
             "ICP iterations",
             "Gauss-Newton steps of the registration. Default 10.",
+        );
+        changed |= ui
+            .checkbox(&mut y.map_likelihood, "check against the map so far")
+            .on_hover_text(
+                "Sec. III-B: restored points may also land on what earlier sweeps saw \
+                 (the whole-recording run's map; the frame view uses it once that run has finished). Default on.",
+            )
+            .changed();
+        changed |= slider(
+            ui,
+            &mut y.map_cell_m,
+            0.01..=0.5,
+            "map cell (m)",
+            "Cell size of the map built so far. Default 0.05 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut y.map_min_frames,
+            1..=100,
+            "map min sweeps",
+            "Not in the paper: a cell joins the map so far once this many sweeps returned from it. Default 10.",
         );
         let t = &mut self.params.track;
         ui.label("EKF tracker");

@@ -2,9 +2,9 @@
 
 use std::sync::Arc;
 
-use super::legend_panel;
 use super::map_view::{Hover, hover_text};
 use super::simulate_panel::{SimulateAction, SimulatePanel};
+use super::{frame_gaps, legend_panel};
 use crate::pipeline::Pipeline;
 use crate::view::{LayerKind, LayerSet, legend_for};
 
@@ -51,6 +51,13 @@ impl SidePanel {
                     };
                 }
             });
+        if let Some(d) = pipeline.frame(frame) {
+            egui::CollapsingHeader::new("Yang & Wang gaps")
+                .default_open(false)
+                .show(ui, |ui| {
+                    frame_gaps::ui(ui, &d, pipeline.params().yang_wang.min_likelihood);
+                });
+        }
         egui::CollapsingHeader::new("Layers")
             .default_open(true)
             .show(ui, |ui| {

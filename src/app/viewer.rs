@@ -117,6 +117,7 @@ impl Viewer {
             params,
             events: Vec::new(),
         }));
+        v.give_map_field(&pipeline);
         v.show(pipeline);
         v
     }
@@ -150,10 +151,27 @@ impl Viewer {
         if pipeline.params() == &self.params.params {
             pipeline
         } else {
-            Arc::new(Pipeline::with_params(
-                pipeline.recording().clone(),
-                self.params.params.clone(),
-            ))
+            let next =
+                Pipeline::with_params(pipeline.recording().clone(), self.params.params.clone());
+            // The map so far depends on few parameters: keep it while they hold,
+            // so the frame rerun at once is checked as the coming run will check it.
+            if pipeline
+                .params()
+                .yang_wang
+                .same_map_as(&next.params().yang_wang)
+            {
+                next.set_map_field(pipeline.map_field());
+            }
+            Arc::new(next)
+        }
+    }
+
+    /// Hands the finished run's map so far to `pipeline` when the run had its parameters.
+    fn give_map_field(&self, pipeline: &Pipeline) {
+        if let Some(run) = &self.params.last_run
+            && run.params == *pipeline.params()
+        {
+            pipeline.set_map_field(run.run.map_field.clone());
         }
     }
 
@@ -445,6 +463,7 @@ impl Viewer {
             // Both runs are collected whichever set the sliders show.
             self.params.poll();
             self.compare.b.poll();
+            self.give_map_field(pipeline);
             let mut open = self.layout.params;
             let shown = egui::Panel::right("params_panel")
                 .resizable(true)

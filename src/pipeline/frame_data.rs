@@ -2,7 +2,7 @@
 //! what the per-frame detectors found in it.
 
 use super::Params;
-use crate::detect::yang_wang::{YangWangCandidate, predict};
+use crate::detect::yang_wang::{MapContext, MapField, YangWangCandidate, predict_in_map};
 use crate::detect::zhu::{ZhuDetection, detect};
 use crate::geom::{Point2, Pose2};
 use crate::record::Recording;
@@ -41,11 +41,21 @@ pub struct FrameData {
     pub zhu: Vec<ZhuDetection>,
     /// Yang & Wang's gaps with their restoration and verdict (laser frame).
     pub yang_wang: Vec<YangWangCandidate>,
+    /// Whether Yang & Wang's likelihood asked the map built so far (the
+    /// whole-recording run's, before this frame) besides the scan.
+    pub asked_map: bool,
 }
 
 impl FrameData {
-    /// Places the returns of frame `i` and runs the per-frame detectors.
-    pub fn compute(recording: &Recording, i: usize, params: &Params) -> FrameData {
+    /// Places the returns of frame `i` and runs the per-frame detectors;
+    /// Yang & Wang's against `map` (the map built so far, as a
+    /// whole-recording run fills it) when there is one and the frame has a pose.
+    pub fn compute(
+        recording: &Recording,
+        i: usize,
+        params: &Params,
+        map: Option<&MapField>,
+    ) -> FrameData {
         let frame = &recording.frames[i];
         let laser_pose = recording.laser_pose(i);
         let place = laser_pose.unwrap_or(Pose2::IDENTITY);
@@ -62,6 +72,14 @@ impl FrameData {
                 })
             })
             .collect();
+        let map = match (map, laser_pose) {
+            (Some(field), Some(laser)) if params.yang_wang.map_likelihood => Some(MapContext {
+                field,
+                laser,
+                before: i as u32,
+            }),
+            _ => None,
+        };
         FrameData {
             frame: i,
             stamp_ns: frame.stamp_ns,
@@ -70,7 +88,8 @@ impl FrameData {
             beams,
             beam_count: scan.len(),
             zhu: detect(scan, &params.zhu),
-            yang_wang: predict(scan, &params.yang_wang),
+            yang_wang: predict_in_map(scan, &params.yang_wang, map.as_ref()),
+            asked_map: map.is_some(),
         }
     }
 

@@ -4,7 +4,7 @@
 
 use super::Params;
 use super::report::RunReport;
-use crate::detect::yang_wang::predict;
+use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::record::Recording;
 
@@ -58,8 +58,14 @@ impl FrameEvent {
     }
 }
 
-/// Every event of `recording` with `report` (its run) and `params`, in frame order.
-pub fn frame_events(recording: &Recording, report: &RunReport, params: &Params) -> Vec<FrameEvent> {
+/// Every event of `recording` with `report` (its run), `params` and the run's
+/// map so far (Yang & Wang's gaps checked as the run checked them), in frame order.
+pub fn frame_events(
+    recording: &Recording,
+    report: &RunReport,
+    params: &Params,
+    map_field: Option<&MapField>,
+) -> Vec<FrameEvent> {
     let mut events = Vec::new();
     for m in &report.mirrors {
         events.push(FrameEvent {
@@ -82,7 +88,14 @@ pub fn frame_events(recording: &Recording, report: &RunReport, params: &Params) 
         let zhu = detect_segments(&f.scan, &params.zhu)
             .iter()
             .any(|d| d.segment.is_some());
-        let candidates = predict(&f.scan, &params.yang_wang);
+        let map = map_field
+            .zip(recording.laser_pose(i))
+            .map(|(field, laser)| MapContext {
+                field,
+                laser,
+                before: i as u32,
+            });
+        let candidates = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
         let yang_wang = candidates.iter().any(|c| c.is_mirror);
         let rejecting = candidates.iter().any(|c| !c.is_mirror);
         if rejecting && !was_rejecting {

@@ -1,11 +1,12 @@
 //! Running a detector and its mirror map over a whole recording.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use super::detector::DetectorKind;
 use super::observations::frame_observations;
 use super::params::Params;
-use crate::detect::yang_wang::predict;
+use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::detect::{BeamIndex, Evidence, Line2};
 use crate::geom::{Point2, Pose2};
@@ -74,6 +75,11 @@ pub struct MirrorRun {
     pub frame_us: Vec<f64>,
     /// Per frame: observations made (segments for Zhu, observations for the EKF).
     pub detections: Vec<usize>,
+    /// The map built so far that Yang & Wang's likelihood asked, filled to the
+    /// end, each cell stamped with the frame that first saw it (`None` for
+    /// Zhu, or with `yang_wang.map_likelihood` off): asking it before frame
+    /// `i` gives what the run asked at frame `i`.
+    pub map_field: Option<Arc<MapField>>,
 }
 
 /// Runs `params.detector` over every frame.
@@ -173,6 +179,8 @@ pub fn run_mirrors_until(
     let mut zhu_map = ZhuMirrorMap::default();
     let mut tracks = EkfMirrorMap::default();
     let n = recording.len();
+    let mut map_field = (detector != DetectorKind::Zhu && params.yang_wang.map_likelihood)
+        .then(|| MapField::new(params.yang_wang.map_cell_m, params.yang_wang.map_min_frames));
     let (mut detect_us, mut frame_us, mut detections) = (
         Vec::with_capacity(n),
         Vec::with_capacity(n),
@@ -202,7 +210,15 @@ pub fn run_mirrors_until(
             frame_us.push(start.elapsed().as_secs_f64() * 1e6);
             continue;
         }
-        let yw = predict(&f.scan, &params.yang_wang);
+        let map = match (&map_field, laser) {
+            (Some(field), Some(laser)) => Some(MapContext {
+                field,
+                laser,
+                before: i as u32,
+            }),
+            _ => None,
+        };
+        let yw = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
         let observations = frame_observations(detector, &f.scan, &zhu, &yw, params);
         detect_us.push(start.elapsed().as_secs_f64() * 1e6);
         detections.push(observations.len());
@@ -220,6 +236,10 @@ pub fn run_mirrors_until(
             }
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
+        if let (Some(field), Some(l)) = (&mut map_field, laser) {
+            let y = &params.yang_wang;
+            field.add_sweep(&f.scan, &l, i as u32, y.gap_jump_m, y.min_gap_beams);
+        }
         frame_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
     if !tracks.tracks.is_empty() {
@@ -235,5 +255,76 @@ pub fn run_mirrors_until(
         detect_us,
         frame_us,
         detections,
+        map_field: map_field.map(Arc::new),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detect::yang_wang::tests::mirror_facing_what_only_the_last_sweep_saw;
+    use crate::pipeline::Pipeline;
+    use crate::record::Frame;
+
+    /// The hand-worked scene's sweep behind the laser ten times (a cell is
+    /// in the map once ten sweeps saw it), then the mirror; robot = laser.
+    fn recording() -> Recording {
+        let [behind, ahead] = mirror_facing_what_only_the_last_sweep_saw();
+        let frames = std::iter::repeat_n(behind, 10)
+            .chain([ahead])
+            .enumerate()
+            .map(|(i, (scan, pose))| Frame {
+                stamp_ns: i as i64 * 100_000_000,
+                scan,
+                pose: Some(pose),
+                sonar: Vec::new(),
+            })
+            .collect();
+        Recording {
+            frames,
+            ..Default::default()
+        }
+    }
+
+    fn params_yw() -> Params {
+        Params {
+            detector: DetectorKind::YangWang,
+            ..Params::default()
+        }
+    }
+
+    #[test]
+    fn the_run_and_the_frame_view_check_gaps_against_the_map_built_before_them() {
+        let rec = Arc::new(recording());
+        let params = params_yw();
+        let run = run_mirrors(&rec, &params);
+        // Frame 10's mirror shows the wall only frames 0-9 saw.
+        let mut expected = vec![0; 11];
+        expected[10] = 1;
+        assert_eq!(run.detections, expected);
+        let field = run
+            .map_field
+            .clone()
+            .expect("Yang & Wang runs build the map");
+        // The frame view, before the run's map arrives: the scan alone rejects the gap.
+        let pipeline = Pipeline::with_params(rec.clone(), params.clone());
+        let alone = pipeline.frame(10).unwrap();
+        assert!(!alone.asked_map && !alone.yang_wang[0].is_mirror);
+        // With it, the same verdict as the run's.
+        pipeline.set_map_field(Some(field));
+        let checked = pipeline.frame(10).unwrap();
+        assert!(checked.asked_map && checked.yang_wang[0].is_mirror);
+        assert!(checked.yang_wang[0].likelihood > 0.9);
+        assert_eq!(checked.yang_wang[0].scan_likelihood, 0.0);
+        // The paper's switch off: no map, no mirror.
+        let mut off = params;
+        off.yang_wang.map_likelihood = false;
+        let run = run_mirrors(&rec, &off);
+        assert!(run.map_field.is_none());
+        assert_eq!(run.detections, vec![0; 11]);
+        // Nine sweeps behind are not enough for the map.
+        let mut nine = recording();
+        nine.frames.remove(0);
+        assert_eq!(run_mirrors(&nine, &params_yw()).detections, vec![0; 10]);
+    }
 }

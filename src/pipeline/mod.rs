@@ -41,6 +41,7 @@ pub use run_outputs::{RunOutputs, Snapshot, run_outputs};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
+use crate::detect::yang_wang::MapField;
 use crate::geom::Point2;
 use crate::record::Recording;
 
@@ -55,6 +56,8 @@ pub struct Pipeline {
     /// Whether any scan carries intensities (asked on every paint by the legend).
     has_intensities: bool,
     params: Params,
+    /// The map built so far of a whole-recording run with these parameters.
+    map_field: Mutex<Option<Arc<MapField>>>,
     cache: Mutex<HashMap<usize, Arc<FrameData>>>,
 }
 
@@ -77,8 +80,37 @@ impl Pipeline {
             positions,
             has_intensities,
             params,
+            map_field: Mutex::new(None),
             cache: Mutex::new(HashMap::new()),
         }
+    }
+
+    /// Gives Yang & Wang's per-frame likelihood the map built so far, from a
+    /// whole-recording run ([`MirrorRun::map_field`]) with these parameters:
+    /// from then on each frame's gaps are checked against the map before it,
+    /// as the run checked them. Frames computed before are recomputed.
+    pub fn set_map_field(&self, field: Option<Arc<MapField>>) {
+        // The cache first, as `frame` takes them: no frame computed with the
+        // old field lands in the cache after it is cleared.
+        let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+        let mut mine = self.map_field.lock().unwrap_or_else(|e| e.into_inner());
+        let same = match (&*mine, &field) {
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        if !same {
+            *mine = field;
+            cache.clear();
+        }
+    }
+
+    /// The map built so far the frames are checked against, if one was given.
+    pub fn map_field(&self) -> Option<Arc<MapField>> {
+        self.map_field
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
     }
 
     /// Whether any scan of the recording carries intensities.
@@ -116,7 +148,13 @@ impl Pipeline {
         if let Some(hit) = cache.get(&i) {
             return Some(hit.clone());
         }
-        let data = Arc::new(FrameData::compute(&self.recording, i, &self.params));
+        let field = self.map_field();
+        let data = Arc::new(FrameData::compute(
+            &self.recording,
+            i,
+            &self.params,
+            field.as_deref(),
+        ));
         if cache.len() >= CACHE_FRAMES {
             cache.clear();
         }

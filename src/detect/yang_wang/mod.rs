@@ -6,6 +6,7 @@
 mod gap_field;
 mod gaps;
 mod icp;
+mod map_field;
 mod observation;
 mod params;
 pub mod reference;
@@ -14,9 +15,10 @@ mod restore;
 pub use gap_field::GapField;
 pub use gaps::{Gap, find_gaps};
 pub use icp::{LineRegistration, register_line};
+pub use map_field::{MapContext, MapField, outside_sweep};
 pub use observation::{edge_line_covariance, gap_observation};
 pub use params::YangWangParams;
-pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, restore};
+pub use restore::{FIELD_REACH_SIGMAS, gap_line, likelihood, likelihood_with_map, restore};
 
 use crate::detect::{BeamIndex, Line2, LineObservation};
 use crate::geom::{NearestPoint, Point2};
@@ -31,8 +33,11 @@ pub struct YangWangCandidate {
     pub line: Line2,
     /// The gap's returns reflected across the line, with their beams.
     pub restored: Vec<(usize, Point2)>,
-    /// Their mean likelihood under the field of the real scan.
+    /// Their mean likelihood under the field of the real scan and, when the
+    /// detector was given one, the map built so far: what decides `is_mirror`.
     pub likelihood: f64,
+    /// Their mean likelihood under the field of the real scan alone.
+    pub scan_likelihood: f64,
     /// Whether the gap is predicted to be a mirror (likelihood >= `min_likelihood`).
     pub is_mirror: bool,
     /// For a predicted mirror: the registered line with its covariance and seen extent (Sec. III-C).
@@ -69,13 +74,24 @@ pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64)
         && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(points.len())))
 }
 
-/// Sec. III-A to III-C on one sweep.
+/// Sec. III-A to III-C on one sweep, against the scan alone.
 pub fn predict(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCandidate> {
+    predict_in_map(scan, params, None)
+}
+
+/// Sec. III-A to III-C on one sweep, the restored points checked against the
+/// scan and, with `map` (and `params.map_likelihood`), the map built so far.
+pub fn predict_in_map(
+    scan: &Scan,
+    params: &YangWangParams,
+    map: Option<&MapContext>,
+) -> Vec<YangWangCandidate> {
     predict_with(
         scan,
         params,
         &|by_beam| Box::new(BeamIndex::new(scan, by_beam)),
         true,
+        map,
     )
 }
 
@@ -90,7 +106,9 @@ pub(crate) fn predict_with(
     params: &YangWangParams,
     field_of: &FieldOf,
     remember: bool,
+    map: Option<&MapContext>,
 ) -> Vec<YangWangCandidate> {
+    let map = map.filter(|_| params.map_likelihood);
     let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
     if gaps.is_empty() {
         return Vec::new();
@@ -111,10 +129,15 @@ pub(crate) fn predict_with(
             } else {
                 GapField::plain(real, gap.inner())
             };
-            let l = likelihood(&restored, &field, params.likelihood_sigma_m);
+            let (scan_likelihood, l) = likelihood_with_map(
+                &restored,
+                &field,
+                map.map(|m| (m, &line, scan)),
+                params.likelihood_sigma_m,
+            );
             let is_mirror = !restored.is_empty() && l >= params.min_likelihood;
             let observation = if is_mirror {
-                gap_observation(scan, &by_beam, &gap, &line, &field, params)
+                gap_observation(scan, &by_beam, &gap, &line, &field, map, params)
             } else {
                 None
             };
@@ -124,6 +147,7 @@ pub(crate) fn predict_with(
                 line,
                 restored,
                 likelihood: l,
+                scan_likelihood,
                 observation,
             })
         })
@@ -131,8 +155,86 @@ pub(crate) fn predict_with(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+    use crate::geom::Pose2;
+
+    /// A 180-degree laser at the map origin, 1-degree beams. Frame 0 faces -x
+    /// and sees the wall x = -3; frame 1 faces +x and sees the wall x = 2 with
+    /// a mirror over |y| <= 0.5 in it, which shows the wall x = -3 behind the
+    /// laser: a beam at angle a meets the mirror at (2, 2 tan a) and the wall
+    /// after 7 / cos a, so its phantom lies at (7, 7 tan a) and restores to
+    /// (-3, 7 tan a), which frame 1 cannot see (it lies behind the laser).
+    pub(crate) fn mirror_facing_what_only_the_last_sweep_saw() -> [(Scan, Pose2); 2] {
+        let sweep = |range: &dyn Fn(f64) -> f64| Scan {
+            angle_min: -90f32.to_radians(),
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 30.0,
+            ranges: (-90..=90)
+                .map(|d| range((d as f64).to_radians()) as f32)
+                .collect(),
+            ..Default::default()
+        };
+        let behind = sweep(&|a| 3.0 / a.cos());
+        let ahead = sweep(&|a| {
+            let x = if (2.0 * a.tan()).abs() <= 0.5 {
+                7.0
+            } else {
+                2.0
+            };
+            x / a.cos()
+        });
+        [
+            (behind, Pose2::new(0.0, 0.0, std::f64::consts::PI)),
+            (ahead, Pose2::new(0.0, 0.0, 0.0)),
+        ]
+    }
+
+    #[test]
+    fn a_mirror_showing_only_what_earlier_sweeps_saw_is_verified_by_the_map() {
+        let params = YangWangParams::default();
+        let [(behind, at0), (ahead, at1)] = mirror_facing_what_only_the_last_sweep_saw();
+        // The scan alone: the restored points (-3, 7 tan a) have no return within reach.
+        let alone = predict(&ahead, &params);
+        assert_eq!(alone.len(), 1);
+        let gap = &alone[0];
+        // Beams -14..14 deg (indices 76..104) see the mirror: 2 tan 14 deg = 0.499.
+        assert_eq!((gap.gap.i, gap.gap.j), (75, 105));
+        assert_eq!(gap.restored.len(), 29);
+        assert_eq!(gap.likelihood, 0.0);
+        assert!(!gap.is_mirror);
+        // The map of frame 0: the wall x = -3 on 5 cm cells, so each restored
+        // point lies within half a cell's diagonal (0.035 m) of a cell centre
+        // and scores at least exp(-0.035^2 / (2 * 0.1^2)) = 0.94.
+        let mut field = MapField::new(params.map_cell_m, 1);
+        field.add_sweep(&behind, &at0, 0, params.gap_jump_m, params.min_gap_beams);
+        let ctx = MapContext {
+            field: &field,
+            laser: at1,
+            before: 1,
+        };
+        let with_map = predict_in_map(&ahead, &params, Some(&ctx));
+        let gap = &with_map[0];
+        assert_eq!(gap.scan_likelihood, 0.0);
+        assert!(gap.likelihood >= 0.94, "{}", gap.likelihood);
+        assert!(gap.is_mirror);
+        // The registered line is the mirror's, x = 2.
+        let o = gap
+            .observation
+            .as_ref()
+            .expect("a mirror prediction is registered");
+        assert!((o.line().offset - 2.0).abs() < 0.02, "{:?}", o.line());
+        // Asked before frame 0 (the map as frame 0 saw it), the wall is not there yet.
+        let early = MapContext { before: 0, ..ctx };
+        assert!(!predict_in_map(&ahead, &params, Some(&early))[0].is_mirror);
+        // And the paper's switch turns the map off.
+        let off = YangWangParams {
+            map_likelihood: false,
+            ..params
+        };
+        assert!(!predict_in_map(&ahead, &off, Some(&ctx))[0].is_mirror);
+    }
 
     /// Beams from -45 to 45 deg, one per degree; a mirror at x = 2 over |y| <= 0.5
     /// (phantoms 4 m behind it); beside it `wall(y)` gives the x of the surface.

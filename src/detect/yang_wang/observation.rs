@@ -5,7 +5,7 @@
 
 use super::icp::register_line;
 use super::restore::returned;
-use super::{Gap, GapField, YangWangParams};
+use super::{Gap, GapField, MapContext, YangWangParams, outside_sweep};
 use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
 use crate::geom::Point2;
 use crate::record::Scan;
@@ -39,13 +39,14 @@ pub fn edge_line_covariance(line: &Line2, p_i: Point2, p_j: Point2, sigma: f64) 
 /// The line is the gap's edge line `p_i p_j` (Eq. 8). Its covariance (Eq. 9)
 /// is the registration's (see [`register_line`]: the restored points
 /// registered against the scan by moving the line; zero when they cannot be
-/// registered) plus `diag(sigma_alpha^2, sigma_rho^2)`, the paper's
+/// registered, as when only the map built so far holds their surface) plus `diag(sigma_alpha^2, sigma_rho^2)`, the paper's
 /// uncertainty of a gap line, plus what the edge points' own noise leaves
 /// (see [`edge_line_covariance`]). The registered line itself is not used: at
 /// grazing angles a few restored points can pull it off the wall, while the
 /// edges lie on it. Extent: where the outermost beams of the gap whose
 /// restored points land on a real surface (within 2 sigma of the likelihood
-/// field) cross the line, kept between the edges (which lie on the wall
+/// field of the scan or, when none does and there is a `map`, of the map
+/// built so far) cross the line, kept between the edges (which lie on the wall
 /// beside the mirror).
 pub fn gap_observation(
     scan: &Scan,
@@ -53,6 +54,7 @@ pub fn gap_observation(
     gap: &Gap,
     line: &Line2,
     real: &GapField,
+    map: Option<&MapContext>,
     params: &YangWangParams,
 ) -> Option<LineObservation> {
     // The laser is at the origin: the normal points away from it.
@@ -90,11 +92,26 @@ pub fn gap_observation(
     // return: those certainly met the mirror (a beam by the edge may have
     // slipped past it, and over many frames the farthest pair fills in the rest).
     let reach = 2.0 * params.likelihood_sigma_m;
-    let mut matched = gap.inner().filter(|&k| {
-        returned(points, k).is_some_and(|p| real.nearest(k, line.reflect(p), reach).is_some())
-    });
-    let first = matched.next()?;
-    let last = matched.next_back().unwrap_or(first);
+    let on_scan = |k: usize, q: Point2| real.nearest(k, q, reach).is_some();
+    // Only when the scan holds none of the surfaces, the map built so far: it
+    // holds every surface seen, and a beam that slipped past the mirror's end
+    // finds one there by chance far more often than in one sweep.
+    let side = map.map(|m| (m, m.line_in_map(line)));
+    let on_map = |_: usize, q: Point2| {
+        outside_sweep(scan, q)
+            && side.as_ref().is_some_and(|(m, side)| {
+                let at = m.laser.transform_point(q);
+                m.field.nearest2(at, reach, m.before, side).is_some()
+            })
+    };
+    let outermost = |on_surface: &dyn Fn(usize, Point2) -> bool| {
+        let mut matched = gap
+            .inner()
+            .filter(|&k| returned(points, k).is_some_and(|p| on_surface(k, line.reflect(p))));
+        let first = matched.next()?;
+        Some((first, matched.next_back().unwrap_or(first)))
+    };
+    let (first, last) = outermost(&on_scan).or_else(|| outermost(&on_map))?;
     let ends = [cross(first)?, cross(last)?];
     let sa = params.sigma_alpha_deg.to_radians();
     let sr = params.sigma_rho_m;
@@ -186,12 +203,12 @@ mod tests {
         let inner = gaps[0].inner();
         let field = GapField::plain(&alone, inner.clone());
         let by_beam = scan.points_by_beam();
-        assert!(gap_observation(&scan, &by_beam, &gaps[0], &line, &field, &p).is_none());
+        assert!(gap_observation(&scan, &by_beam, &gaps[0], &line, &field, None, &p).is_none());
         // Add the real wall x = -2 (as if seen, every 1 cm) behind the scan's beams.
         pts.extend((-200..=200).map(|i| [-2.0, i as f64 * 0.01]));
         let grid = EveryPoint(&pts);
         let field = GapField::plain(&grid, inner);
-        let o = gap_observation(&scan, &by_beam, &gaps[0], &line, &field, &p).unwrap();
+        let o = gap_observation(&scan, &by_beam, &gaps[0], &line, &field, None, &p).unwrap();
         assert!(o.alpha.abs() < 1e-6 && (o.rho - 2.0).abs() < 1e-6, "{o:?}");
         // The extent is where the -14 and 14 deg beams meet x = 2, and the tracker
         // is told those beams.

@@ -32,6 +32,16 @@ pub struct YangWangParams {
     /// which a head-on return splitting a small mirror leaves, gives a line good
     /// only to ~16 deg, not the paper's 3. 0 gives the paper's covariance.
     pub edge_sigma_m: f64,
+    /// Check the restored points against the map built so far as well as the
+    /// current scan (paper: yes, Sec. III-B); the map is the earlier sweeps'
+    /// returns outside their gaps. Only a whole-recording run has one.
+    pub map_likelihood: bool,
+    /// Cell size of the map built so far, metres.
+    pub map_cell_m: f64,
+    /// Not in the paper: a cell is in the map built so far once this many
+    /// sweeps have returned from it (people walking by leave no surface;
+    /// at 3 sweeps freiburg-079 had 13 confirmed mirrors, at 10 it has 7).
+    pub map_min_frames: usize,
 }
 
 impl Default for YangWangParams {
@@ -47,11 +57,23 @@ impl Default for YangWangParams {
             icp_iterations: 10,
             edge_collinearity_m: 0.05,
             edge_sigma_m: 0.02,
+            map_likelihood: true,
+            map_cell_m: 0.05,
+            map_min_frames: 10,
         }
     }
 }
 
 impl YangWangParams {
+    /// Whether `other` builds the same map so far (the map depends only on
+    /// the gaps left out and the cell size), so a run's map serves both.
+    pub fn same_map_as(&self, other: &YangWangParams) -> bool {
+        self.gap_jump_m == other.gap_jump_m
+            && self.min_gap_beams == other.min_gap_beams
+            && self.map_cell_m == other.map_cell_m
+            && self.map_min_frames == other.map_min_frames
+    }
+
     /// Checks every field; the message names the field and its valid range.
     pub fn validate(&self) -> Result<(), String> {
         let check = |ok: bool, what: &str| require(ok, "yang_wang", what);
@@ -86,6 +108,14 @@ impl YangWangParams {
         check(
             self.edge_sigma_m >= 0.0 && self.edge_sigma_m <= 1.0,
             "edge_sigma_m must be in 0..1 m",
+        )?;
+        check(
+            self.map_cell_m >= 0.005 && self.map_cell_m <= 1.0,
+            "map_cell_m must be in 0.005..1 m",
+        )?;
+        check(
+            (1..=1000).contains(&self.map_min_frames),
+            "map_min_frames must be in 1..1000",
         )?;
         check(
             (1..=100).contains(&self.icp_iterations),

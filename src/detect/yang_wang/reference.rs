@@ -15,5 +15,6 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
         params,
         &|by_beam| Box::new(EveryPoint(by_beam)),
         false,
+        None,
     )
 }

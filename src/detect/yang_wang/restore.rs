@@ -6,8 +6,10 @@
 
 use super::GapField;
 use super::gaps::Gap;
+use super::map_field::{MapContext, outside_sweep};
 use crate::detect::Line2;
 use crate::geom::Point2;
+use crate::record::Scan;
 
 /// The line through the gap's edge points `p_i p_j`, normal pointing away from the laser.
 pub fn gap_line(gap: &Gap) -> Option<Line2> {
@@ -38,17 +40,47 @@ pub const FIELD_REACH_SIGMAS: f64 = 4.0;
 /// each point scores `exp(-dist^2 / (2 sigma^2))` for the distance to its nearest
 /// real point, 0 beyond [`FIELD_REACH_SIGMAS`] sigmas.
 pub fn likelihood(points: &[(usize, Point2)], real: &GapField, sigma: f64) -> f64 {
+    likelihood_with_map(points, real, None, sigma).1
+}
+
+/// Sec. III-B with the map built so far: [`likelihood`] where a point outside
+/// what the sweep `map.2` covers ([`outside_sweep`]) may find its nearest real
+/// point among the cells of the map (earlier sweeps, on the laser's side of
+/// `map.1`, the gap's potential mirror in the laser frame). Gives
+/// `(scan alone, scan and map)`; both the same without a map.
+pub fn likelihood_with_map(
+    points: &[(usize, Point2)],
+    real: &GapField,
+    map: Option<(&MapContext, &Line2, &Scan)>,
+    sigma: f64,
+) -> (f64, f64) {
     if points.is_empty() {
-        return 0.0;
+        return (0.0, 0.0);
     }
     let two_s2 = 2.0 * sigma * sigma;
     let reach = FIELD_REACH_SIGMAS * sigma;
-    let sum: f64 = points
-        .iter()
-        .filter_map(|(k, p)| real.nearest(*k, *p, reach))
-        .map(|(_, d2)| (-d2 / two_s2).exp())
-        .sum();
-    sum / points.len() as f64
+    let side = map.map(|(ctx, line, scan)| (ctx, ctx.line_in_map(line), scan));
+    let (mut scan_sum, mut sum) = (0.0, 0.0);
+    for (k, p) in points {
+        let scan = real.nearest(*k, *p, reach).map(|(_, d2)| d2);
+        let scan_score = scan.map_or(0.0, |d2| (-d2 / two_s2).exp());
+        scan_sum += scan_score;
+        // Only a map cell nearer than the scan's nearest return can raise the score.
+        let from_map = side.as_ref().and_then(|(ctx, side, sweep)| {
+            if !outside_sweep(sweep, *p) {
+                return None;
+            }
+            let radius = scan.map_or(reach, f64::sqrt);
+            let q = ctx.laser.transform_point(*p);
+            ctx.field.nearest2(q, radius, ctx.before, side)
+        });
+        sum += match from_map {
+            Some(d2) => scan_score.max((-d2 / two_s2).exp()),
+            None => scan_score,
+        };
+    }
+    let n = points.len() as f64;
+    (scan_sum / n, sum / n)
 }
 
 #[cfg(test)]

@@ -14,6 +14,7 @@
 //! the next mirror.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use super::find_gaps;
 use crate::detect::Line2;
@@ -56,8 +57,33 @@ impl Default for Chunk {
 pub struct MapField {
     cell_m: f64,
     min_frames: u16,
-    chunks: HashMap<(i32, i32), Chunk>,
+    /// Chunk coordinates -> index into `chunks`.
+    index: HashMap<(i32, i32), u32, BuildHasherDefault<ChunkHasher>>,
+    chunks: Vec<Chunk>,
     cells: usize,
+}
+
+/// Hashes chunk coordinates by one multiply (the std hasher, SipHash, was
+/// most of a sweep's insertion time); the keys are small integers, not input
+/// an attacker chooses.
+#[derive(Default)]
+struct ChunkHasher(u64);
+
+impl Hasher for ChunkHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u8(*b);
+        }
+    }
+    fn write_u8(&mut self, b: u8) {
+        self.0 = (self.0.rotate_left(8) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    fn write_i32(&mut self, v: i32) {
+        self.0 = (self.0.rotate_left(32) ^ v as u32 as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
 }
 
 impl MapField {
@@ -68,7 +94,8 @@ impl MapField {
         MapField {
             cell_m,
             min_frames: min_frames.clamp(1, u16::MAX as usize) as u16,
-            chunks: HashMap::new(),
+            index: HashMap::default(),
+            chunks: Vec::new(),
             cells: 0,
         }
     }
@@ -90,10 +117,15 @@ impl MapField {
 
     /// The cell holding `p` (map frame); `None` for non-finite or far-off points.
     fn cell_of(&self, p: Point2) -> Option<(i32, i32)> {
-        let (x, y) = ((p[0] / self.cell_m).floor(), (p[1] / self.cell_m).floor());
+        let (x, y) = (p[0] / self.cell_m, p[1] / self.cell_m);
         // Cells beyond a million metres at 5 cm would overflow the chunk arithmetic.
         let ok = |v: f64| v.is_finite() && v.abs() < 1e9;
-        (ok(x) && ok(y)).then_some((x as i32, y as i32))
+        // Truncation, one down for negative fractions: `floor` without the libm call.
+        let floor = |v: f64| {
+            let t = v as i32;
+            t - ((t as f64) > v) as i32
+        };
+        (ok(x) && ok(y)).then(|| (floor(x), floor(y)))
     }
 
     /// The centre of cell `(x, y)`.
@@ -108,20 +140,41 @@ impl MapField {
     /// cell is in the map from the `min_frames`-th such frame on. Frames must
     /// come in order (as a run adds them); a frame counts once per cell.
     pub fn insert(&mut self, p: Point2, frame: u32) {
+        let mut last = None;
+        self.insert_near(p, frame, &mut last);
+    }
+
+    /// [`MapField::insert`] remembering the last chunk used: a sweep's
+    /// consecutive returns mostly fall in one chunk.
+    fn insert_near(&mut self, p: Point2, frame: u32, last: &mut Option<((i32, i32), usize)>) {
         let Some((x, y)) = self.cell_of(p) else {
             return;
         };
-        let chunk = self
-            .chunks
-            .entry((x.div_euclid(CHUNK), y.div_euclid(CHUNK)))
-            .or_default();
+        let key = (x.div_euclid(CHUNK), y.div_euclid(CHUNK));
+        let at = match *last {
+            Some((k, at)) if k == key => at,
+            _ => {
+                let next = self.chunks.len() as u32;
+                let at = *self.index.entry(key).or_insert(next) as usize;
+                if at == self.chunks.len() {
+                    self.chunks.push(Chunk::default());
+                }
+                *last = Some((key, at));
+                at
+            }
+        };
+        let chunk = &mut self.chunks[at];
         let (cx, cy) = (x.rem_euclid(CHUNK), y.rem_euclid(CHUNK));
-        let slot = (cy * CHUNK + cx) as usize;
-        let (last, count) = &mut chunk.seen[slot];
-        if *last == frame || *count >= self.min_frames {
+        // Most of a sweep lands on cells already in the map: the row bits say so.
+        if chunk.rows[cy as usize] & (1 << cx) != 0 {
             return;
         }
-        *last = frame;
+        let slot = (cy * CHUNK + cx) as usize;
+        let (seen_last, count) = &mut chunk.seen[slot];
+        if *seen_last == frame || *count >= self.min_frames {
+            return;
+        }
+        *seen_last = frame;
         *count += 1;
         if *count == self.min_frames {
             chunk.first[slot] = frame;
@@ -147,9 +200,13 @@ impl MapField {
         for gap in find_gaps(scan, gap_jump_m, min_gap_beams) {
             skip[gap.inner()].iter_mut().for_each(|s| *s = true);
         }
+        let mut last = None;
+        // `transform_point` would take the sine and cosine once per beam.
+        let (s, c) = laser.yaw.sin_cos();
         for (p, skip) in points.iter().zip(skip) {
             if !skip && p[0].is_finite() {
-                self.insert(laser.transform_point(*p), frame);
+                let at = [c * p[0] - s * p[1] + laser.x, s * p[0] + c * p[1] + laser.y];
+                self.insert_near(at, frame, &mut last);
             }
         }
     }
@@ -172,9 +229,10 @@ impl MapField {
         let mut found = false;
         for ky in lo.1.div_euclid(CHUNK)..=hi.1.div_euclid(CHUNK) {
             for kx in lo.0.div_euclid(CHUNK)..=hi.0.div_euclid(CHUNK) {
-                let Some(chunk) = self.chunks.get(&(kx, ky)) else {
+                let Some(&at) = self.index.get(&(kx, ky)) else {
                     continue;
                 };
+                let chunk = &self.chunks[at as usize];
                 if chunk.earliest >= before {
                     continue;
                 }

@@ -1,6 +1,8 @@
 //! The viewer driven like a user would: open a recording, step with buttons and
 //! keys, hover a point, and a snapshot of the main view (GL backend pinned).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -125,6 +127,51 @@ fn hovering_a_scan_point_names_the_beam() {
         2,
         "tooltip and side panel"
     );
+}
+
+/// Every file of the broken corpus (tests/common/corpus.rs): the window names
+/// the file and the problem, or shows what could be read, with its warnings;
+/// nothing panics, the whole-recording run finishes, every frame draws.
+#[test]
+fn broken_files_show_their_problem_or_what_could_be_read() {
+    for b in common::corpus::corpus() {
+        let mut h = harness();
+        open(&mut h, &b.path);
+        let name = b.path.file_name().unwrap().to_string_lossy().into_owned();
+        match h.state().pipeline().cloned() {
+            None => {
+                h.get_by_label("Could not open the recording");
+                h.get_by_label_contains(&name);
+            }
+            Some(p) => {
+                assert!(
+                    h.state().params.last_run.is_some(),
+                    "{name} ({}): no run",
+                    b.what
+                );
+                if !p.recording().warnings.is_empty() {
+                    h.get_by_label_contains(&format!(
+                        "Warnings ({})",
+                        p.recording().warnings.len()
+                    ));
+                }
+                for f in [0, p.len() / 2, p.len() - 1] {
+                    h.state_mut().timeline.frame = f;
+                    h.run();
+                    assert!(
+                        h.state()
+                            .map
+                            .last_list
+                            .layers
+                            .iter()
+                            .any(|l| !l.shapes.is_empty())
+                            || p.frame(f).unwrap().beams.is_empty(),
+                        "{name} frame {f}: nothing drawn"
+                    );
+                }
+            }
+        }
+    }
 }
 
 #[test]

@@ -172,7 +172,10 @@ fn bad_scans_are_skipped_with_a_warning_naming_the_topic() {
         vec![],
     )
     .unwrap();
-    assert_eq!(rec.len(), 1, "only the good scan stays");
+    // The mismatched scan keeps its ranges (its intensities dropped); the rest go.
+    assert_eq!(rec.len(), 2, "the good scan and the mismatched one stay");
+    assert!(rec.frames[1].scan.intensities.is_empty());
+    assert_eq!(rec.frames[1].scan.ranges.len(), 3);
     // NaN and inf ranges are kept and read as no return.
     assert!(
         rec.frames[0].scan.is_return(0)
@@ -184,9 +187,13 @@ fn bad_scans_are_skipped_with_a_warning_naming_the_topic() {
         all.contains("bad.mcap") && all.contains("topic /scan"),
         "{all}"
     );
-    assert!(all.contains("2 intensities for 3 ranges"), "{all}");
+    assert!(
+        all.contains("2 intensities for 3 ranges: intensities dropped, ranges kept"),
+        "{all}"
+    );
     assert!(all.contains("angle_increment is 0"), "{all}");
-    assert!(all.contains("4 messages skipped in all"), "{all}");
+    assert!(all.contains("repaired: 2 intensities"), "{all}");
+    assert!(!all.contains("messages skipped in all"), "{all}");
 }
 
 #[test]

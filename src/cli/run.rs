@@ -104,6 +104,16 @@ fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::R
     bar.finish_and_clear();
     let mut report = run_report(&rec.file_name(), &rec, &result, params);
     let Some(geometry) = recording_geometry(&rec, &params.grid) else {
+        if rec.frames_with_pose() == 0 {
+            bail!(
+                "{}: no frame has a pose ({}): mirrors cannot be placed and there is no map to build",
+                file.display(),
+                match &rec.pose_topic {
+                    Some(t) => format!("no pose on {t} at any scan's stamp"),
+                    None => "no pose topic such as /odom".into(),
+                }
+            );
+        }
         bail!(
             "{}: no map: the poses and returns span more than grid.max_cells = {} cells at {} m",
             file.display(),

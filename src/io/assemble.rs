@@ -60,24 +60,46 @@ pub fn assemble(
 
     let mut frames = Vec::new();
     let topic = &raw.channels[scan_channel].topic;
+    let (mut messages, mut first_problem) = (0usize, None);
     for m in raw.messages_of(scan_channel) {
+        messages += 1;
         let msg: LaserScanMsg = match decode_cdr(&m.data) {
             Ok(msg) => msg,
             Err(e) => {
+                first_problem.get_or_insert_with(|| e.to_string());
                 problems.push(topic, m.log_time, &e.to_string());
                 continue;
             }
         };
         match scan_from_msg(msg) {
-            Ok((stamp_ns, scan)) => frames.push(Frame {
-                stamp_ns,
-                scan,
-                pose: None,
-                sonar: Vec::new(),
-            }),
-            Err(why) => problems.push(topic, m.log_time, &why),
+            Ok((note, stamp_ns, scan)) => {
+                if let Some(note) = note {
+                    problems.repaired(topic, m.log_time, &note);
+                }
+                frames.push(Frame {
+                    stamp_ns,
+                    scan,
+                    pose: None,
+                    sonar: Vec::new(),
+                })
+            }
+            Err(why) => {
+                first_problem.get_or_insert_with(|| why.clone());
+                problems.push(topic, m.log_time, &why);
+            }
         }
     }
+    if frames.is_empty() && messages > 0 {
+        return Err(IoError::Topic {
+            path: path.to_path_buf(),
+            topic: topic.clone(),
+            problem: format!(
+                "none of its {messages} scans can be used (the first: {})",
+                first_problem.unwrap_or_default()
+            ),
+        });
+    }
+    warnings.extend(stamp_order_warnings(&name, &frames));
     frames.sort_by_key(|f| f.stamp_ns);
     let laser_frame = frames.first().map_or("laser", |f| f.scan.frame_id.as_str());
     let (laser_mount, sonar_mounts) = decode_mounts(&raw, laser_frame, &mut problems);
@@ -111,8 +133,46 @@ pub fn assemble(
     })
 }
 
+/// Warnings for scans whose stamps go backwards or repeat, in file order
+/// (the frames are then sorted by stamp; a repeated stamp keeps file order).
+fn stamp_order_warnings(name: &str, frames: &[Frame]) -> Vec<String> {
+    let (mut back, mut same, mut first_back) = (0usize, 0usize, None);
+    for (k, w) in frames.windows(2).enumerate() {
+        if w[1].stamp_ns < w[0].stamp_ns {
+            back += 1;
+            first_back.get_or_insert(k + 1);
+        } else if w[1].stamp_ns == w[0].stamp_ns {
+            same += 1;
+        }
+    }
+    let mut out = Vec::new();
+    if let Some(k) = first_back {
+        out.push(format!(
+            "{name}: scan stamps go backwards {back} time(s) in file order (first at scan {k}); frames are sorted by stamp"
+        ));
+    }
+    if same > 0 {
+        out.push(format!(
+            "{name}: {same} scan(s) repeat the stamp of the scan before them; they keep file order"
+        ));
+    }
+    out
+}
+
 fn topic_list(raw: &RawStore) -> String {
-    let t: Vec<&str> = raw.channels.iter().map(|c| c.topic.as_str()).collect();
+    // With their types: "/scan" of the wrong type is the usual surprise.
+    let t: Vec<String> = raw
+        .channels
+        .iter()
+        .map(|c| {
+            let schema = if c.schema_name.is_empty() {
+                "no schema"
+            } else {
+                c.schema_name.as_str()
+            };
+            format!("{} ({schema}, {})", c.topic, c.message_encoding)
+        })
+        .collect();
     if t.is_empty() {
         "none".into()
     } else {
@@ -327,8 +387,9 @@ fn decode_world(raw: &RawStore, path: &Path) -> Result<Option<World>, IoError> {
         })
 }
 
-/// Turns a decoded message into a scan, or says why it cannot be used.
-fn scan_from_msg(msg: LaserScanMsg) -> Result<(i64, Scan), String> {
+/// Turns a decoded message into a scan (with what was repaired, if anything),
+/// or says why it cannot be used.
+fn scan_from_msg(msg: LaserScanMsg) -> Result<(Option<String>, i64, Scan), String> {
     if !msg.angle_increment.is_finite() || msg.angle_increment == 0.0 {
         return Err(format!(
             "angle_increment is {} (must be finite and non-zero)",
@@ -338,14 +399,19 @@ fn scan_from_msg(msg: LaserScanMsg) -> Result<(i64, Scan), String> {
     if !msg.angle_min.is_finite() {
         return Err(format!("angle_min is {}", msg.angle_min));
     }
+    // The ranges stand without intensities: keep them, say what was dropped.
+    let mut msg = msg;
+    let mut note = None;
     if !msg.intensities.is_empty() && msg.intensities.len() != msg.ranges.len() {
-        return Err(format!(
-            "{} intensities for {} ranges (must be equal or empty)",
+        note = Some(format!(
+            "{} intensities for {} ranges: intensities dropped, ranges kept",
             msg.intensities.len(),
             msg.ranges.len()
         ));
+        msg.intensities.clear();
     }
     Ok((
+        note,
         msg.header.stamp.to_ns(),
         Scan {
             frame_id: msg.header.frame_id,
@@ -369,7 +435,7 @@ fn scan_from_msg(msg: LaserScanMsg) -> Result<(i64, Scan), String> {
 struct ProblemLog {
     file: String,
     lines: Vec<String>,
-    counts: Vec<(String, usize)>,
+    counts: Vec<(String, &'static str, usize)>,
 }
 
 impl ProblemLog {
@@ -383,20 +449,34 @@ impl ProblemLog {
         }
     }
 
+    /// A message skipped, and why.
     fn push(&mut self, topic: &str, log_time: u64, what: &str) {
-        let n = match self.counts.iter_mut().find(|(t, _)| t == topic) {
-            Some((_, n)) => {
+        self.note(topic, log_time, "skipped", what);
+    }
+
+    /// A message kept after dropping what was wrong with it.
+    fn repaired(&mut self, topic: &str, log_time: u64, what: &str) {
+        self.note(topic, log_time, "repaired", what);
+    }
+
+    fn note(&mut self, topic: &str, log_time: u64, done: &'static str, what: &str) {
+        let n = match self
+            .counts
+            .iter_mut()
+            .find(|(t, d, _)| t == topic && *d == done)
+        {
+            Some((_, _, n)) => {
                 *n += 1;
                 *n
             }
             None => {
-                self.counts.push((topic.to_string(), 1));
+                self.counts.push((topic.to_string(), done, 1));
                 1
             }
         };
         if n <= Self::SHOWN_PER_TOPIC {
             self.lines.push(format!(
-                "{}: topic {topic}: message at log time {:.3} s skipped: {what}",
+                "{}: topic {topic}: message at log time {:.3} s {done}: {what}",
                 self.file,
                 log_time as f64 * 1e-9
             ));
@@ -404,10 +484,10 @@ impl ProblemLog {
     }
 
     fn finish(mut self) -> Vec<String> {
-        for (topic, n) in &self.counts {
+        for (topic, done, n) in &self.counts {
             if *n > Self::SHOWN_PER_TOPIC {
                 self.lines.push(format!(
-                    "{}: topic {topic}: {n} messages skipped in all",
+                    "{}: topic {topic}: {n} messages {done} in all",
                     self.file
                 ));
             }

@@ -130,6 +130,16 @@ impl ChannelTable {
     }
 }
 
+/// The longest record or decompressed chunk the readers accept, for a file of
+/// `file_len` bytes: a corrupt length past it is an error rather than an
+/// allocation that aborts the process. A record is never longer than the
+/// file, but a chunk decompresses to many times its size (a scan of constant
+/// ranges compresses over 1000-fold), so the bound is the file or 1 GiB,
+/// whichever is larger.
+fn record_length_limit(file_len: usize) -> usize {
+    file_len.max(1 << 30)
+}
+
 fn read_indexed(
     bytes: &[u8],
     summary: &Summary,
@@ -138,7 +148,7 @@ fn read_indexed(
 ) -> Result<RawStore, String> {
     let options = IndexedReaderOptions::new()
         .with_order(ReadOrder::File)
-        .with_record_length_limit(bytes.len());
+        .with_record_length_limit(record_length_limit(bytes.len()));
     let mut reader =
         IndexedReader::new_with_options(summary, options).map_err(|e| e.to_string())?;
     let mut store = RawStore::default();
@@ -198,7 +208,8 @@ fn read_linear(
     progress: &dyn Fn(f32),
     so_far: &mut dyn FnMut(&RawStore),
 ) -> (RawStore, Option<String>) {
-    let options = LinearReaderOptions::default().with_record_length_limit(bytes.len());
+    let options =
+        LinearReaderOptions::default().with_record_length_limit(record_length_limit(bytes.len()));
     let mut reader = MessageReader::new_with_options(options);
     let mut store = RawStore::default();
     let mut table = ChannelTable::default();

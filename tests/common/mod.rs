@@ -1,0 +1,5 @@
+//! Helpers shared by test binaries.
+
+#![allow(dead_code)]
+
+pub mod corpus;

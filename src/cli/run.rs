@@ -338,7 +338,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             .frames
             .first()
             .map_or("laser", |f| f.scan.frame_id.as_str());
-        write_run_mcap(raw, &outputs, frame, path)?;
+        write_run_mcap(raw, outputs, frame, path)?;
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

@@ -15,6 +15,15 @@ use crate::record::RawStore;
 
 /// Writes `store` to `path` atomically.
 pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
+    write_mcap_with(path, &mut |writer| write_store(writer, store))
+}
+
+/// The MCAP writer `write_mcap` uses, as `body` fills it; the file is written
+/// beside `path` and renamed over it when `body` and the summary succeed.
+pub(crate) fn write_mcap_with(
+    path: &Path,
+    body: &mut dyn FnMut(&mut Writer<BufWriter<std::fs::File>>) -> mcap::McapResult<()>,
+) -> Result<(), IoError> {
     let fail = |what: String| IoError::Write {
         path: path.to_path_buf(),
         what,
@@ -31,12 +40,25 @@ pub fn write_mcap(store: &RawStore, path: &Path) -> Result<(), IoError> {
             .compression(Some(Compression::Zstd))
             .create(BufWriter::new(file))
             .map_err(|e| fail(e.to_string()))?;
-        write_store(&mut writer, store).map_err(|e| fail(e.to_string()))?;
+        body(&mut writer).map_err(|e| fail(e.to_string()))?;
         writer.finish().map_err(|e| fail(e.to_string()))?;
         let mut inner = writer.into_inner();
         inner.flush().map_err(|e| IoError::os(path, e))?;
     }
     super::atomic::persist(tmp, path)
+}
+
+/// Adds `c` to `writer` (with its schema, if it has one); the channel id.
+pub(crate) fn add_raw_channel<W: std::io::Write + std::io::Seek>(
+    writer: &mut Writer<W>,
+    c: &crate::record::RawChannel,
+) -> mcap::McapResult<u16> {
+    let schema_id = if c.schema_name.is_empty() && c.schema_data.is_empty() {
+        0
+    } else {
+        writer.add_schema(&c.schema_name, &c.schema_encoding, &c.schema_data)?
+    };
+    writer.add_channel(schema_id, &c.topic, &c.message_encoding, &c.metadata)
 }
 
 fn write_store<W: std::io::Write + std::io::Seek>(
@@ -45,12 +67,7 @@ fn write_store<W: std::io::Write + std::io::Seek>(
 ) -> mcap::McapResult<()> {
     let mut ids = Vec::with_capacity(store.channels.len());
     for c in &store.channels {
-        let schema_id = if c.schema_name.is_empty() && c.schema_data.is_empty() {
-            0
-        } else {
-            writer.add_schema(&c.schema_name, &c.schema_encoding, &c.schema_data)?
-        };
-        ids.push(writer.add_channel(schema_id, &c.topic, &c.message_encoding, &c.metadata)?);
+        ids.push(add_raw_channel(writer, c)?);
     }
     for m in &store.messages {
         let header = MessageHeader {

@@ -21,7 +21,7 @@ pub use map_file::{map_pgm, map_yaml, write_map_files, yaml_beside};
 pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
 pub use mcap_write::write_mcap;
 pub use panic_guard::inside_guard;
-pub use run_mcap::{MAP_FRAME, occupancy_grid_msg, run_store, scene_update, write_run_mcap};
+pub use run_mcap::{MAP_FRAME, occupancy_grid_msg, scene_update, write_run_mcap};
 pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
 
 use std::path::Path;

@@ -10,13 +10,15 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use super::IoError;
+use super::mcap_write::add_raw_channel;
 use super::ros::{
     Header, MapMetaDataMsg, OccupancyGridMsg, PoseMsg, RosType, Time, Vector3, cdr_channel,
     encode_cdr, laser_scan_msg,
 };
 use crate::grid::{OccupancyGrid, probability};
-use crate::pipeline::{ReportMirror, RunOutputs};
-use crate::record::{RawChannel, RawMessage, RawStore};
+use crate::pipeline::{ReportMirror, RunOutput, RunOutputs};
+use crate::record::{RawChannel, RawStore};
+use mcap::records::MessageHeader;
 
 /// The frame the maps and mirrors are in.
 pub const MAP_FRAME: &str = "map";
@@ -133,100 +135,145 @@ pub fn scene_update(stamp_ns: i64, mirrors: &[ReportMirror], windows: &[ReportMi
     json!({"deletions": [], "entities": entities})
 }
 
-/// `input` with the outputs' topics added, messages merged into time order
-/// (the input's own order kept).
-pub fn run_store(
+/// Writes `input` (every message byte for byte, in file order) plus
+/// `outputs` to `path` (atomically), each output encoded as it comes and
+/// placed after every input message not later than it.
+pub fn write_run_mcap(
     input: &RawStore,
-    outputs: &RunOutputs,
+    outputs: RunOutputs<'_>,
     scan_frame: &str,
-) -> Result<RawStore, String> {
-    let mut store = input.clone();
+    path: &Path,
+) -> Result<(), IoError> {
     for topic in ["/scan_corrected", "/map_before", "/map_after", "/mirrors"] {
-        if store.channel_by_topic(topic).is_some() {
-            return Err(format!(
-                "the input already has a {topic} topic (a run's output run again?)"
-            ));
+        if input.channel_by_topic(topic).is_some() {
+            return Err(IoError::Write {
+                path: path.to_path_buf(),
+                what: format!("the input already has a {topic} topic (a run's output run again?)"),
+            });
         }
     }
-    let scan = store.add_channel(cdr_channel(RosType::LaserScan, "/scan_corrected"));
-    let before = store.add_channel(latched(cdr_channel(RosType::OccupancyGrid, "/map_before")));
-    let after = store.add_channel(latched(cdr_channel(RosType::OccupancyGrid, "/map_after")));
-    let mirrors = store.add_channel(RawChannel {
+    let mut outputs = outputs.peekable();
+    let mut failure: Option<String> = None;
+    super::mcap_write::write_mcap_with(path, &mut |w| {
+        let mut ids = Vec::with_capacity(input.channels.len());
+        for c in &input.channels {
+            ids.push(add_raw_channel(w, c)?);
+        }
+        let new = [
+            add_raw_channel(w, &cdr_channel(RosType::LaserScan, "/scan_corrected"))?,
+            add_raw_channel(
+                w,
+                &latched(cdr_channel(RosType::OccupancyGrid, "/map_before")),
+            )?,
+            add_raw_channel(
+                w,
+                &latched(cdr_channel(RosType::OccupancyGrid, "/map_after")),
+            )?,
+            add_raw_channel(w, &mirrors_channel())?,
+        ];
+        let mut seq = [0u32; 4];
+        let mut write_output = |w: &mut mcap::Writer<_>, o: RunOutput| -> mcap::McapResult<()> {
+            match encode_output(o, scan_frame) {
+                Ok(messages) => {
+                    for (k, stamp, data) in messages {
+                        let t = stamp.max(0) as u64;
+                        let header = MessageHeader {
+                            channel_id: new[k],
+                            sequence: seq[k],
+                            log_time: t,
+                            publish_time: t,
+                        };
+                        seq[k] += 1;
+                        w.write_to_known_channel(&header, &data)?;
+                    }
+                    Ok(())
+                }
+                Err(e) => {
+                    failure = Some(e);
+                    Err(mcap::McapError::UnexpectedEof)
+                }
+            }
+        };
+        for m in &input.messages {
+            while outputs
+                .peek()
+                .is_some_and(|o| (output_stamp(o).max(0) as u64) < m.log_time)
+            {
+                let o = outputs.next().expect("peeked");
+                write_output(w, o)?;
+            }
+            let header = MessageHeader {
+                channel_id: ids[m.channel],
+                sequence: m.sequence,
+                log_time: m.log_time,
+                publish_time: m.publish_time,
+            };
+            w.write_to_known_channel(&header, &m.data)?;
+        }
+        for o in outputs.by_ref() {
+            write_output(w, o)?;
+        }
+        Ok(())
+    })
+    .map_err(|e| match (&e, failure.take()) {
+        (IoError::Write { path, .. }, Some(what)) => IoError::Write {
+            path: path.clone(),
+            what,
+        },
+        _ => e,
+    })
+}
+
+/// The `/mirrors` channel (Foxglove scene updates, JSON).
+fn mirrors_channel() -> RawChannel {
+    RawChannel {
         topic: "/mirrors".into(),
         schema_name: "foxglove.SceneUpdate".into(),
         schema_encoding: "jsonschema".into(),
         schema_data: SCENE_UPDATE_SCHEMA.as_bytes().to_vec(),
         message_encoding: "json".into(),
         metadata: BTreeMap::new(),
-    });
-    let mut added: Vec<RawMessage> = Vec::new();
-    let mut push = |channel: usize, stamp_ns: i64, data: Vec<u8>, seq: &mut u32| {
-        let t = stamp_ns.max(0) as u64;
-        added.push(RawMessage {
-            channel,
-            sequence: *seq,
-            log_time: t,
-            publish_time: t,
-            data,
-        });
-        *seq += 1;
-    };
-    let mut seq = [0u32; 4];
-    for (stamp, s) in &outputs.corrected {
-        let mut msg = laser_scan_msg(*stamp, s);
-        msg.header.frame_id = if s.frame_id.is_empty() {
-            scan_frame.to_string()
-        } else {
-            s.frame_id.clone()
-        };
-        push(
-            scan,
-            *stamp,
-            encode_cdr(&msg).map_err(|e| e.to_string())?,
-            &mut seq[0],
-        );
     }
-    for snap in &outputs.snapshots {
-        let b = encode_cdr(&occupancy_grid_msg(&snap.before, snap.stamp_ns))
-            .map_err(|e| e.to_string())?;
-        push(before, snap.stamp_ns, b, &mut seq[1]);
-        let a = encode_cdr(&occupancy_grid_msg(&snap.after, snap.stamp_ns))
-            .map_err(|e| e.to_string())?;
-        push(after, snap.stamp_ns, a, &mut seq[2]);
-        let scene = scene_update(snap.stamp_ns, &snap.mirrors, &snap.windows);
-        push(
-            mirrors,
-            snap.stamp_ns,
-            serde_json::to_vec(&scene).map_err(|e| e.to_string())?,
-            &mut seq[3],
-        );
-    }
-    // Merge: each added message goes after every input message not later than it.
-    added.sort_by_key(|m| m.log_time);
-    let input_messages = std::mem::take(&mut store.messages);
-    let mut merged = Vec::with_capacity(input_messages.len() + added.len());
-    let mut extra = added.into_iter().peekable();
-    for m in input_messages {
-        while extra.peek().is_some_and(|e| e.log_time < m.log_time) {
-            merged.extend(extra.next());
-        }
-        merged.push(m);
-    }
-    merged.extend(extra);
-    store.messages = merged;
-    Ok(store)
 }
 
-/// Writes `input` plus `outputs` to `path` (atomically).
-pub fn write_run_mcap(
-    input: &RawStore,
-    outputs: &RunOutputs,
-    scan_frame: &str,
-    path: &Path,
-) -> Result<(), IoError> {
-    let store = run_store(input, outputs, scan_frame).map_err(|what| IoError::Write {
-        path: path.to_path_buf(),
-        what,
-    })?;
-    super::write_mcap(&store, path)
+/// An output's stamp, ns.
+fn output_stamp(o: &RunOutput) -> i64 {
+    match o {
+        RunOutput::Corrected(stamp, _) => *stamp,
+        RunOutput::Snapshot(s) => s.stamp_ns,
+    }
+}
+
+/// An output as messages: (index of its new channel: 0 `/scan_corrected`,
+/// 1 `/map_before`, 2 `/map_after`, 3 `/mirrors`; stamp; bytes).
+fn encode_output(o: RunOutput, scan_frame: &str) -> Result<Vec<(usize, i64, Vec<u8>)>, String> {
+    let cdr = |e: super::ros::CdrError| e.to_string();
+    Ok(match o {
+        RunOutput::Corrected(stamp, s) => {
+            let mut msg = laser_scan_msg(stamp, &s);
+            msg.header.frame_id = if s.frame_id.is_empty() {
+                scan_frame.to_string()
+            } else {
+                s.frame_id.clone()
+            };
+            vec![(0, stamp, encode_cdr(&msg).map_err(cdr)?)]
+        }
+        RunOutput::Snapshot(snap) => {
+            let t = snap.stamp_ns;
+            let scene = scene_update(t, &snap.mirrors, &snap.windows);
+            vec![
+                (
+                    1,
+                    t,
+                    encode_cdr(&occupancy_grid_msg(&snap.before, t)).map_err(cdr)?,
+                ),
+                (
+                    2,
+                    t,
+                    encode_cdr(&occupancy_grid_msg(&snap.after, t)).map_err(cdr)?,
+                ),
+                (3, t, serde_json::to_vec(&scene).map_err(|e| e.to_string())?),
+            ]
+        }
+    })
 }

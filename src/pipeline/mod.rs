@@ -36,7 +36,7 @@ pub use observations::{frame_observations, head_on_observation, zhu_observation}
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
-pub use run_outputs::{RunOutputs, Snapshot, run_outputs};
+pub use run_outputs::{RunOutput, RunOutputs, Snapshot, run_outputs};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

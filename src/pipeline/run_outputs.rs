@@ -1,6 +1,7 @@
 //! What `run --out` adds to a recording: the corrected scans, the maps latched
-//! at intervals and at the end, and the mirrors as they stood then. Pure data;
-//! `io` encodes it.
+//! at intervals and at the end, and the mirrors as they stood then, made one
+//! at a time as the writer asks (an hour of recording is never held twice).
+//! Pure data; `io` encodes it.
 
 use super::Params;
 use super::grids::{IncrementalMaps, MapInputs, RecordingMaps};
@@ -26,49 +27,49 @@ pub struct Snapshot {
     pub windows: Vec<ReportMirror>,
 }
 
-/// Everything `run --out` writes besides the input's own messages.
+/// One thing `run --out` writes besides the input's own messages.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RunOutputs {
-    /// Per frame with a pose: its stamp and the scan cut at the mirrors
+pub enum RunOutput {
+    /// A frame with a pose: its stamp and the scan cut at the mirrors
     /// confirmed by then (Zhu Sec. VI).
-    pub corrected: Vec<(i64, Scan)>,
-    /// Snapshots at intervals (the online map, Zhu Sec. VII, as it grew) and
+    Corrected(i64, Scan),
+    /// The maps at an interval (the online map, Zhu Sec. VII, as it grew), and
     /// last the final maps (by `params.correction`, the fused ones where there
     /// is sonar).
-    pub snapshots: Vec<Snapshot>,
+    Snapshot(Box<Snapshot>),
+}
+
+/// Everything `run --out` adds, made as it is asked for, in stamp order: each
+/// frame's corrected scan, after it the snapshot when one is due, and last
+/// the final maps. Nothing is kept from one item to the next but the growing
+/// maps, so a writer that writes each item as it comes holds one at a time.
+pub struct RunOutputs<'a> {
+    recording: &'a Recording,
+    mirrors: &'a [ReportMirror],
+    windows: &'a [ReportMirror],
+    maps: &'a RecordingMaps,
+    inputs: MapInputs<'a>,
+    growing: IncrementalMaps,
+    interval_ns: i64,
+    next_snapshot: Option<i64>,
+    /// The next frame to yield.
+    frame: usize,
+    /// A snapshot due after the corrected scan just yielded.
+    due: Option<Snapshot>,
+    finished: bool,
 }
 
 /// The outputs of a run over `recording` whose report found `mirrors` and
 /// `windows`, its final maps `maps`; snapshots every `interval_ns` of recording time.
-pub fn run_outputs(
-    recording: &Recording,
+pub fn run_outputs<'a>(
+    recording: &'a Recording,
     geometry: GridGeometry,
-    mirrors: &[ReportMirror],
-    windows: &[ReportMirror],
-    maps: &RecordingMaps,
-    params: &Params,
+    mirrors: &'a [ReportMirror],
+    windows: &'a [ReportMirror],
+    maps: &'a RecordingMaps,
+    params: &'a Params,
     interval_ns: i64,
-) -> RunOutputs {
-    let confirmed_by = |list: &[ReportMirror], i: usize| -> Vec<ReportMirror> {
-        list.iter()
-            .filter(|m| m.confirmed_frame <= i)
-            .cloned()
-            .collect()
-    };
-    let mut corrected = Vec::with_capacity(recording.len());
-    for (i, f) in recording.frames.iter().enumerate() {
-        let Some(laser) = recording.laser_pose(i) else {
-            continue;
-        };
-        let inv = laser.inverse();
-        let local: Vec<_> = mirrors
-            .iter()
-            .filter(|m| m.confirmed_frame <= i)
-            .map(|m| [inv.transform_point(m.start), inv.transform_point(m.end)])
-            .collect();
-        corrected.push((f.stamp_ns, cut_scan(&f.scan, &local).0));
-    }
-    let mut snapshots = Vec::new();
+) -> RunOutputs<'a> {
     // The maps as they grew are the online method's: what a robot running the
     // correction would have had at that time.
     let inputs = MapInputs {
@@ -77,28 +78,74 @@ pub fn run_outputs(
     };
     let mut growing = IncrementalMaps::new(geometry, &inputs);
     growing.sonar = None;
-    let mut next = recording
-        .frames
-        .first()
-        .map(|f| f.stamp_ns + interval_ns.max(1));
-    for (i, f) in recording.frames.iter().enumerate() {
-        if next.is_some_and(|t| f.stamp_ns >= t) && i + 1 < recording.len() {
-            growing.advance_to(&inputs, i + 1);
-            snapshots.push(Snapshot {
-                stamp_ns: f.stamp_ns,
-                frames: i + 1,
-                before: growing.before.clone(),
-                after: growing.after.clone(),
-                mirrors: confirmed_by(mirrors, i),
-                windows: confirmed_by(windows, i),
-            });
-            next = Some(f.stamp_ns + interval_ns.max(1));
-        }
+    let interval_ns = interval_ns.max(1);
+    RunOutputs {
+        recording,
+        mirrors,
+        windows,
+        maps,
+        inputs,
+        growing,
+        interval_ns,
+        next_snapshot: recording.frames.first().map(|f| f.stamp_ns + interval_ns),
+        frame: 0,
+        due: None,
+        finished: false,
     }
-    if let Some(last) = recording.frames.last() {
-        snapshots.push(Snapshot {
+}
+
+fn confirmed_by(list: &[ReportMirror], i: usize) -> Vec<ReportMirror> {
+    list.iter()
+        .filter(|m| m.confirmed_frame <= i)
+        .cloned()
+        .collect()
+}
+
+impl RunOutputs<'_> {
+    /// Frame `i`'s scan cut at the mirrors confirmed by then, if it has a pose.
+    fn corrected(&self, i: usize) -> Option<RunOutput> {
+        let laser = self.recording.laser_pose(i)?;
+        let f = &self.recording.frames[i];
+        let inv = laser.inverse();
+        let local: Vec<_> = self
+            .mirrors
+            .iter()
+            .filter(|m| m.confirmed_frame <= i)
+            .map(|m| [inv.transform_point(m.start), inv.transform_point(m.end)])
+            .collect();
+        Some(RunOutput::Corrected(
+            f.stamp_ns,
+            cut_scan(&f.scan, &local).0,
+        ))
+    }
+
+    /// The snapshot due at frame `i`, if its interval has passed (never at the
+    /// last frame, which the final maps stand for).
+    fn snapshot_due(&mut self, i: usize) -> Option<Snapshot> {
+        let rec = self.recording;
+        let f = &rec.frames[i];
+        if !(self.next_snapshot.is_some_and(|t| f.stamp_ns >= t) && i + 1 < rec.len()) {
+            return None;
+        }
+        self.growing.advance_to(&self.inputs, i + 1);
+        self.next_snapshot = Some(f.stamp_ns + self.interval_ns);
+        Some(Snapshot {
+            stamp_ns: f.stamp_ns,
+            frames: i + 1,
+            before: self.growing.before.clone(),
+            after: self.growing.after.clone(),
+            mirrors: confirmed_by(self.mirrors, i),
+            windows: confirmed_by(self.windows, i),
+        })
+    }
+
+    /// The final maps, stamped with the last frame.
+    fn last_snapshot(&self) -> Option<Snapshot> {
+        let last = self.recording.frames.last()?;
+        let maps = self.maps;
+        Some(Snapshot {
             stamp_ns: last.stamp_ns,
-            frames: recording.len(),
+            frames: self.recording.len(),
             before: maps
                 .fused_before
                 .clone()
@@ -107,12 +154,38 @@ pub fn run_outputs(
                 .fused_after
                 .clone()
                 .unwrap_or_else(|| maps.after.clone()),
-            mirrors: mirrors.to_vec(),
-            windows: windows.to_vec(),
-        });
+            mirrors: self.mirrors.to_vec(),
+            windows: self.windows.to_vec(),
+        })
     }
-    RunOutputs {
-        corrected,
-        snapshots,
+}
+
+impl Iterator for RunOutputs<'_> {
+    type Item = RunOutput;
+
+    fn next(&mut self) -> Option<RunOutput> {
+        if let Some(s) = self.due.take() {
+            return Some(RunOutput::Snapshot(Box::new(s)));
+        }
+        while self.frame < self.recording.len() {
+            let i = self.frame;
+            self.frame += 1;
+            let corrected = self.corrected(i);
+            let due = self.snapshot_due(i);
+            match (corrected, due) {
+                (Some(c), due) => {
+                    self.due = due;
+                    return Some(c);
+                }
+                (None, Some(s)) => return Some(RunOutput::Snapshot(Box::new(s))),
+                (None, None) => {}
+            }
+        }
+        if self.finished {
+            return None;
+        }
+        self.finished = true;
+        self.last_snapshot()
+            .map(|s| RunOutput::Snapshot(Box::new(s)))
     }
 }

@@ -46,6 +46,19 @@ pub struct MirrorTrack {
     /// The side of the line the first observation was made from (the sign of
     /// the laser's distance from the line): a mirror reflects on that side.
     pub seen_from: f64,
+    /// Observations in `history` per evidence (see [`evidence_slot`]), kept as
+    /// it grows: asked about every track on every frame, which counting the
+    /// history made quadratic in the recording's length.
+    counts: [usize; 3],
+}
+
+/// The slot of `e` in [`MirrorTrack`]'s evidence counts.
+fn evidence_slot(e: Evidence) -> usize {
+    match e {
+        Evidence::Intensity => 0,
+        Evidence::Gap => 1,
+        Evidence::HeadOn => 2,
+    }
 }
 
 /// The innovation of `z` against `x`: `z` is first written the way round that
@@ -158,15 +171,27 @@ impl MirrorTrack {
             crossing_votes: Vec::new(),
             sonar: (0, 0),
             seen_from: 1.0,
+            counts: {
+                let mut c = [0; 3];
+                c[evidence_slot(evidence)] = 1;
+                c
+            },
+        }
+    }
+
+    /// Takes `other`'s observations into this track's history (in frame order).
+    pub fn absorb_history(&mut self, other: &MirrorTrack) {
+        self.history.extend(other.history.iter().copied());
+        self.history.sort_by_key(|s| s.frame);
+        for k in 0..3 {
+            self.counts[k] += other.counts[k];
         }
     }
 
     /// Whether a reflection (symmetric pairs or a verified gap) ever saw it:
     /// then it is a mirror's face, seen only from [`MirrorTrack::seen_from`].
     pub fn reflects(&self) -> bool {
-        self.history
-            .iter()
-            .any(|s| matches!(s.evidence, Evidence::Intensity | Evidence::Gap))
+        self.count(Evidence::Intensity) + self.count(Evidence::Gap) > 0
     }
 
     /// The side of the track's line `p` lies on (the sign of its distance).
@@ -202,10 +227,7 @@ impl MirrorTrack {
 
     /// Observations with `evidence`.
     pub fn count(&self, evidence: Evidence) -> usize {
-        self.history
-            .iter()
-            .filter(|s| s.evidence == evidence)
-            .count()
+        self.counts[evidence_slot(evidence)]
     }
 
     /// Mean NIS of the last `window` updates (the first observation has none).
@@ -301,6 +323,7 @@ impl MirrorTrack {
             nis,
             evidence,
         });
+        self.counts[evidence_slot(evidence)] += 1;
     }
 }
 

@@ -163,8 +163,7 @@ impl EkfMirrorMap {
             let (state, _) = update(&target.state, &align(&target.state, &other.state));
             target.ends = super::ekf::grow_ends(&state, target.ends, other.ends);
             target.state = state;
-            target.history.extend(other.history.iter().copied());
-            target.history.sort_by_key(|s| s.frame);
+            target.absorb_history(&other);
             target
                 .crossing_votes
                 .extend(other.crossing_votes.iter().copied());

@@ -70,13 +70,22 @@ fn write_store<W: std::io::Write + std::io::Seek>(
         ids.push(add_raw_channel(writer, c)?);
     }
     for m in &store.messages {
-        let header = MessageHeader {
-            channel_id: ids[m.channel],
-            sequence: m.sequence,
-            log_time: m.log_time,
-            publish_time: m.publish_time,
-        };
-        writer.write_to_known_channel(&header, &m.data)?;
+        write_raw_message(writer, ids[m.channel], m)?;
     }
     Ok(())
+}
+
+/// Writes `m` on channel `channel_id` with its own sequence, times and bytes.
+pub(crate) fn write_raw_message<W: std::io::Write + std::io::Seek>(
+    writer: &mut Writer<W>,
+    channel_id: u16,
+    m: &crate::record::RawMessage,
+) -> mcap::McapResult<()> {
+    let header = MessageHeader {
+        channel_id,
+        sequence: m.sequence,
+        log_time: m.log_time,
+        publish_time: m.publish_time,
+    };
+    writer.write_to_known_channel(&header, &m.data)
 }

@@ -10,7 +10,7 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use super::IoError;
-use super::mcap_write::add_raw_channel;
+use super::mcap_write::{add_raw_channel, write_raw_message};
 use super::ros::{
     Header, MapMetaDataMsg, OccupancyGridMsg, PoseMsg, RosType, Time, Vector3, cdr_channel,
     encode_cdr, laser_scan_msg,
@@ -202,13 +202,7 @@ pub fn write_run_mcap(
                 let o = outputs.next().expect("peeked");
                 write_output(w, o)?;
             }
-            let header = MessageHeader {
-                channel_id: ids[m.channel],
-                sequence: m.sequence,
-                log_time: m.log_time,
-                publish_time: m.publish_time,
-            };
-            w.write_to_known_channel(&header, &m.data)?;
+            write_raw_message(w, ids[m.channel], m)?;
         }
         for o in outputs.by_ref() {
             write_output(w, o)?;

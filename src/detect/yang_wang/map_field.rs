@@ -435,25 +435,7 @@ mod tests {
     fn a_sweep_adds_its_returns_but_not_those_inside_its_gaps() {
         // Beams -45..45 deg; a wall at x = 2 except a mirror over |y| <= 0.5,
         // whose phantoms return from x = 6.
-        let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
-        let scan = Scan {
-            angle_min: angles[0] as f32,
-            angle_increment: 1f32.to_radians(),
-            range_min: 0.05,
-            range_max: 12.0,
-            ranges: angles
-                .iter()
-                .map(|a| {
-                    let x = if (2.0 * a.tan()).abs() <= 0.5 {
-                        6.0
-                    } else {
-                        2.0
-                    };
-                    (x / a.cos()) as f32
-                })
-                .collect(),
-            ..Default::default()
-        };
+        let scan = crate::detect::yang_wang::tests::scan(|_| 2.0);
         let mut f = MapField::new(0.05, 1);
         // The laser at (1, 1) facing +y: laser x is map +y.
         let laser = Pose2::new(1.0, 1.0, std::f64::consts::FRAC_PI_2);

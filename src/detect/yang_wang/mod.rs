@@ -238,7 +238,7 @@ pub(crate) mod tests {
 
     /// Beams from -45 to 45 deg, one per degree; a mirror at x = 2 over |y| <= 0.5
     /// (phantoms 4 m behind it); beside it `wall(y)` gives the x of the surface.
-    fn scan(wall: impl Fn(f64) -> f64) -> Scan {
+    pub(crate) fn scan(wall: impl Fn(f64) -> f64) -> Scan {
         let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
         Scan {
             angle_min: angles[0] as f32,

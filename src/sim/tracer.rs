@@ -151,9 +151,28 @@ impl Tracer {
                     h
                 });
         }
-        (t <= max_distance).then(|| self.surface_hit(k, origin, dir, t))
+        if t > max_distance {
+            return None;
+        }
+        let hit = self.surface_hit(k, origin, dir, t);
+        // At a grazing hit the f32 query's distance is off by up to centimetres
+        // (1.7 cm at 89.8 deg, 8 m coordinates), enough to prefer the grazed
+        // segment over a nearer one it crosses: look at every segment exactly.
+        if hit.incidence.cos() < GRAZING_COS {
+            let nearest = (0..self.segments.len())
+                .filter_map(|j| self.intersect(j, origin, dir).map(|t| (j, t)))
+                .filter(|(_, t)| *t > 1e-9)
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((j, t)) = nearest.filter(|(j, _)| *j != k) {
+                return (t <= max_distance).then(|| self.surface_hit(j, origin, dir, t));
+            }
+        }
+        Some(hit)
     }
 }
+
+/// Below this cosine of the incidence a hit is checked against every segment (about 84 deg).
+const GRAZING_COS: f64 = 0.1;
 
 #[cfg(test)]
 mod tests {
@@ -167,6 +186,38 @@ mod tests {
             material,
             reflectivity: None,
         }
+    }
+
+    /// A proptest find: a ray grazing one segment (89.8 deg) just past where
+    /// it crosses another that the ray meets squarely 1.4 cm sooner; in f32
+    /// the grazing one came out nearer.
+    #[test]
+    fn a_grazed_segment_does_not_hide_a_nearer_crossing_one() {
+        let world = World {
+            sonar: None,
+            name: String::new(),
+            segments: vec![
+                wall(
+                    [1.0496256365138494, -7.410210600895533],
+                    [2.9789536656015096, 0.8568872717860799],
+                    Material::Wall,
+                ),
+                wall(
+                    [-6.68478990573172, -7.663694575771111],
+                    [3.5874651588580417, 1.3673137966776718],
+                    Material::Wall,
+                ),
+            ],
+        };
+        let a = -1.325668671855834 + 235.0 * (std::f64::consts::TAU / 720.0);
+        let origin = [-1.1710037031009763, -2.845046982836891];
+        let hit = Tracer::new(&world)
+            .first_hit(origin, [a.cos(), a.sin()], 12.0)
+            .unwrap();
+        // Worked exactly (f64, by the crossing formula): segment 0 at t = 5.535166,
+        // segment 1 at t = 5.548739.
+        assert_eq!(hit.segment, 0);
+        assert!((hit.distance - 5.535166343678412).abs() < 1e-9);
     }
 
     #[test]

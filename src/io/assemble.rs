@@ -129,6 +129,7 @@ pub fn assemble(
         sonar_mounts,
         world,
         raw,
+        raw_indexed: false,
         warnings,
     })
 }

@@ -79,10 +79,8 @@ struct Analysed {
 
 /// Reads `file` and runs detection, tracking, correction and mapping with `params`.
 fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::Result<Analysed> {
-    let mut rec = super::load(file, &TopicChoice::default())?;
-    // The frames are built: --out reads the file again to pass its messages
-    // through, so an hour of recording is not held twice.
-    rec.raw.messages = Vec::new();
+    // The recording keeps every input message (`rec.raw`) for --out to pass through.
+    let rec = super::load(file, &TopicChoice::default())?;
     if rec.frames_with_pose() == 0 {
         eprintln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
@@ -325,6 +323,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         )?;
     }
     if let Some(path) = &args.out {
+        let raw = &rec.raw;
         let interval_ns = (args.map_interval * 1e9) as i64;
         let outputs = run_outputs(
             &rec,
@@ -339,12 +338,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             .frames
             .first()
             .map_or("laser", |f| f.scan.frame_id.as_str());
-        let input = crate::io::PassThrough {
-            path: &file,
-            indexed: rec.raw_indexed,
-            channels: &rec.raw.channels,
-        };
-        write_run_mcap(&input, outputs, frame, path)?;
+        write_run_mcap(raw, outputs, frame, path)?;
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

@@ -129,7 +129,6 @@ pub fn assemble(
         sonar_mounts,
         world,
         raw,
-        raw_indexed: false,
         warnings,
     })
 }

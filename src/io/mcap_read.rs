@@ -25,69 +25,6 @@ pub struct RawRead {
     pub store: RawStore,
     /// Recovered problems (truncation, a damaged summary), each a sentence.
     pub warnings: Vec<String>,
-    /// Whether the messages came through the summary's index (else read
-    /// linearly): reading the file again the same way gives the same messages.
-    pub indexed: bool,
-}
-
-/// Where a reader puts what it reads, in file order.
-pub(crate) trait Sink {
-    /// A channel met for the first time; its index among the sink's channels.
-    fn channel(&mut self, channel: RawChannel) -> usize;
-    /// The next message; an error stops the reading.
-    fn message(&mut self, message: RawMessage) -> Result<(), String>;
-    /// Every message before this point has been given (a chunk boundary).
-    fn boundary(&mut self) {}
-}
-
-/// Collects into a store, showing `so_far` the store at each boundary.
-struct StoreSink<'a> {
-    store: RawStore,
-    so_far: &'a mut dyn FnMut(&RawStore),
-}
-
-impl Sink for StoreSink<'_> {
-    fn channel(&mut self, channel: RawChannel) -> usize {
-        self.store.channels.push(channel);
-        self.store.channels.len() - 1
-    }
-    fn message(&mut self, message: RawMessage) -> Result<(), String> {
-        self.store.messages.push(message);
-        Ok(())
-    }
-    fn boundary(&mut self) {
-        if !self.store.messages.is_empty() {
-            (self.so_far)(&self.store);
-        }
-    }
-}
-
-/// Reads the messages of an MCAP held in memory into `sink` the way a first
-/// read did (`indexed`: [`RawRead::indexed`]), with no fallback: the sink has
-/// already been given what it was given. What `run --out` uses to pass the
-/// input through without holding it.
-pub(crate) fn stream_mcap_bytes(
-    bytes: &[u8],
-    path: &Path,
-    indexed: bool,
-    sink: &mut dyn Sink,
-) -> Result<(), IoError> {
-    let fail = |what: String| IoError::Mcap {
-        path: path.to_path_buf(),
-        what,
-    };
-    super::panic_guard::guarded(path, || {
-        if indexed {
-            let summary = Summary::read(bytes)
-                .map_err(|e| fail(e.to_string()))?
-                .ok_or_else(|| fail("the summary is gone".into()))?;
-            read_indexed(bytes, &summary, &|_| {}, sink).map_err(fail)
-        } else {
-            // A linear read stops at the first damaged record, as the first read did.
-            read_linear(bytes, &|_| {}, sink);
-            Ok(())
-        }
-    })
 }
 
 /// Reads an MCAP held in memory (usually a memory map). `progress` gets the
@@ -129,18 +66,8 @@ fn read_unguarded(
     let mut warnings = Vec::new();
     match Summary::read(bytes) {
         Ok(Some(summary)) if !summary.chunk_indexes.is_empty() => {
-            let mut sink = StoreSink {
-                store: RawStore::default(),
-                so_far: &mut *so_far,
-            };
-            match read_indexed(bytes, &summary, progress, &mut sink) {
-                Ok(()) => {
-                    return Ok(RawRead {
-                        store: sink.store,
-                        warnings,
-                        indexed: true,
-                    });
-                }
+            match read_indexed(bytes, &summary, progress, so_far) {
+                Ok(store) => return Ok(RawRead { store, warnings }),
                 Err(e) => warnings.push(format!(
                     "{}: the index is damaged ({e}); read linearly instead",
                     path.display()
@@ -157,12 +84,7 @@ fn read_unguarded(
             path.display()
         )),
     }
-    let mut sink = StoreSink {
-        store: RawStore::default(),
-        so_far,
-    };
-    let error = read_linear(bytes, progress, &mut sink);
-    let store = sink.store;
+    let (store, error) = read_linear(bytes, progress, so_far);
     if let Some(e) = error {
         if store.messages.is_empty() && store.channels.is_empty() {
             return Err(IoError::Mcap {
@@ -176,11 +98,7 @@ fn read_unguarded(
             store.messages.len()
         ));
     }
-    Ok(RawRead {
-        store,
-        warnings,
-        indexed: false,
-    })
+    Ok(RawRead { store, warnings })
 }
 
 /// Maps mcap channel ids to store indices, creating store channels on first sight.
@@ -190,7 +108,7 @@ struct ChannelTable {
 }
 
 impl ChannelTable {
-    fn index(&mut self, sink: &mut dyn Sink, channel: &Arc<Channel<'_>>) -> usize {
+    fn index(&mut self, store: &mut RawStore, channel: &Arc<Channel<'_>>) -> usize {
         if let Some(&i) = self.by_id.get(&channel.id) {
             return i;
         }
@@ -198,7 +116,7 @@ impl ChannelTable {
             Some(s) => (s.name.clone(), s.encoding.clone(), s.data.to_vec()),
             None => (String::new(), String::new(), Vec::new()),
         };
-        let i = sink.channel(RawChannel {
+        store.channels.push(RawChannel {
             topic: channel.topic.clone(),
             schema_name,
             schema_encoding,
@@ -206,6 +124,7 @@ impl ChannelTable {
             message_encoding: channel.message_encoding.clone(),
             metadata: channel.metadata.clone(),
         });
+        let i = store.channels.len() - 1;
         self.by_id.insert(channel.id, i);
         i
     }
@@ -225,26 +144,29 @@ fn read_indexed(
     bytes: &[u8],
     summary: &Summary,
     progress: &dyn Fn(f32),
-    sink: &mut dyn Sink,
-) -> Result<(), String> {
+    so_far: &mut dyn FnMut(&RawStore),
+) -> Result<RawStore, String> {
     let options = IndexedReaderOptions::new()
         .with_order(ReadOrder::File)
         .with_record_length_limit(record_length_limit(bytes.len()));
     let mut reader =
         IndexedReader::new_with_options(summary, options).map_err(|e| e.to_string())?;
+    let mut store = RawStore::default();
     let mut table = ChannelTable::default();
     // Channels in id order, so the store's channel order does not depend on hashing.
     let mut ids: Vec<u16> = summary.channels.keys().copied().collect();
     ids.sort_unstable();
     for id in ids {
-        table.index(sink, &summary.channels[&id]);
+        table.index(&mut store, &summary.channels[&id]);
     }
     let total = bytes.len().max(1) as f32;
     while let Some(event) = reader.next_event() {
         match event.map_err(|e| e.to_string())? {
             IndexedReadEvent::ReadChunkRequest { offset, length } => {
                 // File order: every message of the chunks before this one has been yielded.
-                sink.boundary();
+                if !store.messages.is_empty() {
+                    so_far(&store);
+                }
                 let start =
                     usize::try_from(offset).map_err(|_| "chunk offset overflows".to_string())?;
                 let end = start
@@ -263,28 +185,33 @@ fn read_indexed(
                     .channels
                     .get(&header.channel_id)
                     .ok_or_else(|| format!("message on unknown channel {}", header.channel_id))?;
-                let index = table.index(sink, channel);
-                sink.message(RawMessage {
+                let index = table.index(&mut store, channel);
+                store.messages.push(RawMessage {
                     channel: index,
                     sequence: header.sequence,
                     log_time: header.log_time,
                     publish_time: header.publish_time,
                     data: data.to_vec(),
-                })?;
+                });
             }
         }
     }
-    Ok(())
+    Ok(store)
 }
 
 /// How much to read linearly between looks at what was read so far.
 const LINEAR_PARTIAL_BYTES: usize = 4 << 20;
 
-/// Reads records front to back into `sink`; the error that stopped it, if one did.
-fn read_linear(bytes: &[u8], progress: &dyn Fn(f32), sink: &mut dyn Sink) -> Option<String> {
+/// Reads records front to back; returns what was complete and the error that stopped it.
+fn read_linear(
+    bytes: &[u8],
+    progress: &dyn Fn(f32),
+    so_far: &mut dyn FnMut(&RawStore),
+) -> (RawStore, Option<String>) {
     let options =
         LinearReaderOptions::default().with_record_length_limit(record_length_limit(bytes.len()));
     let mut reader = MessageReader::new_with_options(options);
+    let mut store = RawStore::default();
     let mut table = ChannelTable::default();
     let mut pos = 0usize;
     let total = bytes.len().max(1) as f32;
@@ -301,26 +228,23 @@ fn read_linear(bytes: &[u8], progress: &dyn Fn(f32), sink: &mut dyn Sink) -> Opt
                     progress(pos as f32 / total);
                     last_report = pos;
                 }
-                if pos - last_partial > LINEAR_PARTIAL_BYTES {
-                    sink.boundary();
+                if pos - last_partial > LINEAR_PARTIAL_BYTES && !store.messages.is_empty() {
+                    so_far(&store);
                     last_partial = pos;
                 }
             }
             Ok(MessageReadEvent::Message(message)) => {
-                let index = table.index(sink, &message.channel);
-                let m = RawMessage {
+                let index = table.index(&mut store, &message.channel);
+                store.messages.push(RawMessage {
                     channel: index,
                     sequence: message.sequence,
                     log_time: message.log_time,
                     publish_time: message.publish_time,
                     data: message.data.into_owned(),
-                };
-                if let Err(e) = sink.message(m) {
-                    return Some(e);
-                }
+                });
             }
-            Err(e) => return Some(e.to_string()),
+            Err(e) => return (store, Some(e.to_string())),
         }
     }
-    None
+    (store, None)
 }

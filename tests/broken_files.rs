@@ -131,6 +131,20 @@ fn run_on_every_broken_file_writes_everything_or_nothing() {
             assert!(r["frames"].as_u64().is_some(), "{}", b.what);
             mirrorscope::io::read_recording(&p("out.mcap"), &Default::default(), &|_| {})
                 .unwrap_or_else(|e| panic!("{}: --out does not read back: {e}", b.what));
+            // What the input held passes through byte for byte (read again from
+            // the file, linearly where the first read was: the truncated file).
+            let input = mirrorscope::io::read_raw(&b.path, &|_| {}).unwrap().store;
+            let output = mirrorscope::io::read_raw(&p("out.mcap"), &|_| {})
+                .unwrap()
+                .store;
+            for (k, c) in input.channels.iter().enumerate() {
+                let o = output
+                    .channel_by_topic(&c.topic)
+                    .expect("input topic in --out");
+                let a: Vec<&[u8]> = input.messages_of(k).map(|m| m.data.as_slice()).collect();
+                let z: Vec<&[u8]> = output.messages_of(o).map(|m| m.data.as_slice()).collect();
+                assert!(a == z, "{}: {} differs in --out", b.what, c.topic);
+            }
             for f in ["a.pgm", "a.yaml", "b.pgm", "b.yaml", "out.mcap", "r.json"] {
                 assert!(
                     left.iter().any(|l| l == f),

@@ -24,12 +24,7 @@ use mirrorscope::sim::{
 const SWEEPS: usize = 40;
 
 fn seg(from: [f64; 2], to: [f64; 2], material: Material) -> Segment {
-    Segment {
-        from,
-        to,
-        material,
-        reflectivity: None,
-    }
+    Segment::new(from, to, material)
 }
 
 /// A 12 x 8 m room with `mirrors` mirrors 1 m long set into its walls and

@@ -52,12 +52,7 @@ fn world_300() -> World {
 }
 
 fn seg(from: [f64; 2], to: [f64; 2], material: Material) -> Segment {
-    Segment {
-        from,
-        to,
-        material,
-        reflectivity: None,
-    }
+    Segment::new(from, to, material)
 }
 
 fn simulator(c: &mut Criterion) {

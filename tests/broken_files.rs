@@ -61,7 +61,7 @@ fn leftovers(dir: &Path) -> Vec<String> {
 }
 
 /// What `info` must say about each file (on stderr), by file name.
-const SAYS: [(&str, &str); 10] = [
+const SAYS: [(&str, &str); 8] = [
     ("time_backwards.mcap", "scan stamps go backwards 29 time(s)"),
     ("duplicate_stamps.mcap", "29 scan(s) repeat the stamp"),
     (
@@ -76,8 +76,6 @@ const SAYS: [(&str, &str); 10] = [
     ("truncated.mcap", "the file was probably cut short"),
     ("header_only.mcap", "corrupt MCAP"),
     ("short_line.log", "too few numbers"),
-    ("missing_poses.mcap", ""),
-    ("nan_inf.mcap", ""),
 ];
 
 #[test]

@@ -6,12 +6,7 @@ use mirrorscope::sim::effects::*;
 use mirrorscope::sim::{Effect, ScanGeometry, SensorModel, Tracer, frame_rng, simulate_scan};
 
 fn seg(from: [f64; 2], to: [f64; 2], material: Material) -> Segment {
-    Segment {
-        from,
-        to,
-        material,
-        reflectivity: None,
-    }
+    Segment::new(from, to, material)
 }
 
 /// Walls at x = -5 and x = 5 (long), plus whatever `extra` adds.

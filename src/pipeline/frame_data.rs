@@ -72,14 +72,8 @@ impl FrameData {
                 })
             })
             .collect();
-        let map = match (map, laser_pose) {
-            (Some(field), Some(laser)) if params.yang_wang.map_likelihood => Some(MapContext {
-                field,
-                laser,
-                before: i as u32,
-            }),
-            _ => None,
-        };
+        let map =
+            MapContext::of_frame(map, laser_pose, i).filter(|_| params.yang_wang.map_likelihood);
         FrameData {
             frame: i,
             stamp_ns: frame.stamp_ns,

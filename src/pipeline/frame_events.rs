@@ -88,13 +88,7 @@ pub fn frame_events(
         let zhu = detect_segments(&f.scan, &params.zhu)
             .iter()
             .any(|d| d.segment.is_some());
-        let map = map_field
-            .zip(recording.laser_pose(i))
-            .map(|(field, laser)| MapContext {
-                field,
-                laser,
-                before: i as u32,
-            });
+        let map = MapContext::of_frame(map_field, recording.laser_pose(i), i);
         let candidates = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
         let yang_wang = candidates.iter().any(|c| c.is_mirror);
         let rejecting = candidates.iter().any(|c| !c.is_mirror);

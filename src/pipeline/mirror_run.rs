@@ -210,14 +210,7 @@ pub fn run_mirrors_until(
             frame_us.push(start.elapsed().as_secs_f64() * 1e6);
             continue;
         }
-        let map = match (&map_field, laser) {
-            (Some(field), Some(laser)) => Some(MapContext {
-                field,
-                laser,
-                before: i as u32,
-            }),
-            _ => None,
-        };
+        let map = MapContext::of_frame(map_field.as_ref(), laser, i);
         let yw = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
         let observations = frame_observations(detector, &f.scan, &zhu, &yw, params);
         detect_us.push(start.elapsed().as_secs_f64() * 1e6);

@@ -69,6 +69,16 @@ pub struct Segment {
 }
 
 impl Segment {
+    /// A segment of `material` with the material's own reflectivity.
+    pub fn new(from: Point2, to: Point2, material: Material) -> Segment {
+        Segment {
+            from,
+            to,
+            material,
+            reflectivity: None,
+        }
+    }
+
     /// Length in metres.
     pub fn length(&self) -> f64 {
         (self.to[0] - self.from[0]).hypot(self.to[1] - self.from[1])

@@ -276,7 +276,21 @@ pub struct MapContext<'a> {
     pub before: u32,
 }
 
-impl MapContext<'_> {
+impl<'a> MapContext<'a> {
+    /// Frame `frame`'s question to `field`, when there is a field and the
+    /// frame has a laser pose.
+    pub fn of_frame(
+        field: Option<&'a MapField>,
+        laser: Option<Pose2>,
+        frame: usize,
+    ) -> Option<MapContext<'a>> {
+        Some(MapContext {
+            field: field?,
+            laser: laser?,
+            before: frame as u32,
+        })
+    }
+
     /// `line` (laser frame) in the map frame.
     pub fn line_in_map(&self, line: &Line2) -> Line2 {
         let (s, c) = self.laser.yaw.sin_cos();

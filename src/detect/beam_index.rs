@@ -106,7 +106,7 @@ impl BeamIndex<'_> {
         } else {
             center
         };
-        // Slots center +- j with j <= turn / 2 + 1 wrap at most once: no division per slot.
+        // Slots center +- j with j <= turn / 2 wrap at most once: no division per slot.
         // Generic over the collector (not `dyn`), so each offer inlines.
         let consider = |slot: i64, into: &mut C| {
             let mut k = if slot < 0 {
@@ -132,7 +132,9 @@ impl BeamIndex<'_> {
         // stops at the first slot whose bound, squared, passes the reach: no
         // asin, no square root per step.
         let slack = 1.5 + 1e-9 + FAST_ATAN2_MAX_ERROR / inc;
-        let half = turn / 2 + 1;
+        // Each slot once: center + j for j up to turn / 2, center - j for j up
+        // to (turn - 1) / 2 (a slot offered twice would be its own second nearest).
+        let (ahead, behind) = (turn / 2, (turn - 1) / 2);
         let bound2 = |j: i64| -> f64 {
             let x = (j as f64 - slack) * inc;
             let s = if x <= 0.0 {
@@ -150,13 +152,15 @@ impl BeamIndex<'_> {
         consider(center, into);
         let mut reached: f64 = 0.0;
         let mut j = 1;
-        while j <= half {
+        while j <= ahead {
             reached = reached.max(bound2(j));
             if reached > into.reach2() {
                 break;
             }
             consider(center + j, into);
-            consider(center - j, into);
+            if j <= behind {
+                consider(center - j, into);
+            }
             j += 1;
         }
         true

@@ -40,7 +40,8 @@ pub enum SurfaceKind {
 /// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
 /// segments, verified gaps, reflected crossings) outweighing see-through
 /// crossings; a window needs head-on returns, more see-through than phantom
-/// evidence, and see-through crossings on `min_window_frames` frames. Where
+/// evidence, and see-through crossings on `min_window_frames` frames; neither
+/// is outvoted by the frames that saw the surface solid at a slant. Where
 /// the recording has sonar, a line the sound mostly passes is neither.
 pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
     let (reflected, passed) = track.crossing_counts();
@@ -50,10 +51,13 @@ pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
         return SurfaceKind::Unknown;
     }
     let phantom = track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected;
-    if phantom > passed {
+    // Frames that saw it solid at a slant outvote either (a metal face, a wall).
+    let opaque = track.opaque_frames;
+    if phantom > passed && phantom > opaque {
         SurfaceKind::Mirror
     } else if track.count(Evidence::HeadOn) > 0
         && passed > phantom
+        && passed > opaque
         && passed >= params.min_window_frames
     {
         SurfaceKind::Window
@@ -92,6 +96,10 @@ pub fn run_mirrors(recording: &Recording, params: &Params) -> MirrorRun {
 /// metres (farther, the beams across it are too sparse to vote).
 const TALLY_RANGE_M: f64 = 8.0;
 
+/// A frame votes on a track when at least this many beams cross it (or, for
+/// [`MirrorTrack::opaque_frames`], return from its surface at a slant).
+const MIN_CROSSING_BEAMS: usize = 3;
+
 /// How far past a head-on-only track's ends its crossings are tallied, metres.
 const HEAD_ON_MARGIN_M: f64 = 1.0;
 
@@ -123,6 +131,7 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
         // square; the beams just past that are the ones that say glass or mirror.
         let head_on_only = t.count(Evidence::Intensity) + t.count(Evidence::Gap) == 0;
         let margin = if head_on_only { HEAD_ON_MARGIN_M } else { 0.0 };
+        let surface = t.ends.map(|p| inv.transform_point(p));
         let ends = widen(t.ends, margin).map(|p| inv.transform_point(p));
         let mid = [
             (ends[0][0] + ends[1][0]) / 2.0,
@@ -144,11 +153,15 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
             points,
             &line,
             ends,
+            surface,
             &real,
             params.yang_wang.likelihood_sigma_m,
         );
-        // A frame votes when at least three beams cross.
-        if tally.reflected + tally.passed >= 3 {
+        // A surface seen solid at a slant is neither glass nor a mirror, and the
+        // beams past it crossed the line beyond its ends: no vote.
+        if tally.opaque >= MIN_CROSSING_BEAMS {
+            t.opaque_frames += 1;
+        } else if tally.reflected + tally.passed >= MIN_CROSSING_BEAMS {
             let at = laser.transform_point(tally.mean_crossing);
             t.crossing_votes.push((at, tally.reflected >= tally.passed));
         }

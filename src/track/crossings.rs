@@ -2,7 +2,10 @@
 //! it either saw a reflection (a mirror: the return, reflected back across the
 //! line, lands on a surface the laser sees directly, as in Yang & Wang Sec.
 //! III-B) or went through (glass: the return is a real surface behind the
-//! pane, and its reflection lands on nothing).
+//! pane, and its reflection lands on nothing). Beams that meet the line's
+//! middle at a slant and return from the line itself say neither: glass and
+//! mirrors return only near normal incidence, so the surface is opaque (a metal
+//! face, a painted wall), and beams beyond it pass its ends, not through it.
 
 use crate::detect::Line2;
 use crate::geom::{NearestPoint, Point2};
@@ -17,7 +20,15 @@ pub struct CrossingTally {
     /// Where the crossing beams meet the line, on average (laser frame; the
     /// origin when none cross).
     pub mean_crossing: Point2,
+    /// Beams meeting the middle half of the surface's extent at least
+    /// [`OBLIQUE_DEG`] off its normal whose returns lie on the line (within
+    /// [`BEYOND_M`]): what neither glass nor a mirror returns.
+    pub opaque: usize,
 }
+
+/// Incidence past which glass and mirrors give no return of their own, degrees
+/// (the sensor model's near-normal cone is 3 degrees; real panes a few more).
+pub const OBLIQUE_DEG: f64 = 10.0;
 
 /// A crossing beam's return must lie this far beyond the line to count
 /// (nearer, it may be the pane or the frame itself), metres.
@@ -30,11 +41,14 @@ const END_MARGIN_M: f64 = 0.05;
 /// a return; see `Scan::points_by_beam`) that cross `line` between `ends`
 /// (laser frame), scoring each reflected return against `real` (the same returns):
 /// reflected when its nearest real return (outside the crossing beams) lies
-/// within `2 sigma`, where the likelihood field scores above exp(-2).
+/// within `2 sigma`, where the likelihood field scores above exp(-2). Also
+/// counts the [`CrossingTally::opaque`] returns on the middle half of
+/// `surface` (the extent the line was seen over, which `ends` may widen).
 pub fn tally_crossings(
     points: &[Point2],
     line: &Line2,
     ends: [Point2; 2],
+    surface: [Point2; 2],
     real: &dyn NearestPoint,
     sigma: f64,
 ) -> CrossingTally {
@@ -43,6 +57,7 @@ pub fn tally_crossings(
     if lo >= hi || line.offset <= 0.0 {
         return CrossingTally::default();
     }
+    let opaque = opaque_returns(points, line, surface);
     let mut sum = [0.0, 0.0];
     let crossing: Vec<(usize, Point2)> = points
         .iter()
@@ -62,12 +77,16 @@ pub fn tally_crossings(
         })
         .collect();
     let (Some(first), Some(last)) = (crossing.first(), crossing.last()) else {
-        return CrossingTally::default();
+        return CrossingTally {
+            opaque,
+            ..CrossingTally::default()
+        };
     };
     let own = first.0..last.0 + 1;
     let n = crossing.len() as f64;
     let mut tally = CrossingTally {
         mean_crossing: [sum[0] / n, sum[1] / n],
+        opaque,
         ..CrossingTally::default()
     };
     for (_, p) in &crossing {
@@ -77,6 +96,32 @@ pub fn tally_crossings(
         }
     }
     tally
+}
+
+/// The returns of beams that meet `line` (facing away from the laser) in the
+/// middle half of `surface` at least [`OBLIQUE_DEG`] off the normal and lie
+/// within [`BEYOND_M`] of it. The middle half, so that an extent a little
+/// longer than the pane it tracks does not reach the wall around it.
+fn opaque_returns(points: &[Point2], line: &Line2, surface: [Point2; 2]) -> usize {
+    let (a, b) = (line.along(surface[0]), line.along(surface[1]));
+    let quarter = (a - b).abs() / 4.0;
+    let (lo, hi) = (a.min(b) + quarter, a.max(b) - quarter);
+    let max_cos = OBLIQUE_DEG.to_radians().cos();
+    let n = line.normal;
+    points
+        .iter()
+        .filter(|p| {
+            // NaN (no return) fails every comparison.
+            let along_normal = n[0] * p[0] + n[1] * p[1];
+            let range = p[0].hypot(p[1]);
+            if !(along_normal > 0.0 && along_normal < max_cos * range) {
+                return false;
+            }
+            let t = line.offset / along_normal;
+            let s = line.along([p[0] * t, p[1] * t]);
+            s > lo && s < hi && line.distance(**p).abs() <= BEYOND_M
+        })
+        .count()
 }
 
 #[cfg(test)]
@@ -107,8 +152,15 @@ mod tests {
         // to x = 0, the far returns land on nothing.
         let glass = scan_of(|a| if (2.0 * a.tan()).abs() < 0.6 { 4.0 } else { 2.0 } / a.cos());
         let points = glass.points_by_beam();
-        let t = tally_crossings(&points, &line, ends, &BeamIndex::new(&glass, &points), 0.1);
-        assert_eq!(t.reflected, 0);
+        let t = tally_crossings(
+            &points,
+            &line,
+            ends,
+            ends,
+            &BeamIndex::new(&glass, &points),
+            0.1,
+        );
+        assert_eq!((t.reflected, t.opaque), (0, 0));
         // 2 tan(a) within 0.55 of 0 (the 5 cm margins): |a| <= 15 deg, 31 beams.
         assert_eq!(t.passed, 31);
         // A mirror on the same line whose phantoms are the reflection of a real wall
@@ -124,7 +176,14 @@ mod tests {
             }
         });
         let points = mirror.points_by_beam();
-        let m = tally_crossings(&points, &line, ends, &BeamIndex::new(&mirror, &points), 0.1);
+        let m = tally_crossings(
+            &points,
+            &line,
+            ends,
+            ends,
+            &BeamIndex::new(&mirror, &points),
+            0.1,
+        );
         // Beam a's phantom (2.5, 2.5 tan a) reflects to (1.5, 2.5 tan a); the directly
         // seen wall x = 1.5 starts at y = 1.5 tan(17 deg) = 0.4586, within 2 sigma = 0.2
         // for tan a >= 0.1034, a >= 5.91 deg: beams 6..15 deg on each side reflect.
@@ -132,5 +191,63 @@ mod tests {
         // Symmetric about the x axis: the crossings average on it.
         // (The beam angles are f32: symmetric to about 1e-7 rad.)
         assert!((m.mean_crossing[0] - 2.0).abs() < 1e-9 && m.mean_crossing[1].abs() < 1e-5);
+        assert_eq!(m.opaque, 0);
+    }
+
+    #[test]
+    fn a_solid_face_returns_at_a_slant_and_beams_past_its_ends_are_not_through_it() {
+        // A metal face x = 2, |y| <= 0.6, standing free in front of a wall x = 4:
+        // beams within 16.7 deg return from the face, the others pass its ends.
+        let line = Line2::through([2.0, 0.0], [1.0, 0.0]);
+        let face = [[2.0, -0.6], [2.0, 0.6]];
+        let solid = scan_of(|a| if (2.0 * a.tan()).abs() <= 0.6 { 2.0 } else { 4.0 } / a.cos());
+        let points = solid.points_by_beam();
+        // Widened by 1 m each way (a head-on-only track's margin): the beams past
+        // the ends pass, as through glass...
+        let wide = [[2.0, -1.6], [2.0, 1.6]];
+        let t = tally_crossings(
+            &points,
+            &line,
+            wide,
+            face,
+            &BeamIndex::new(&solid, &points),
+            0.1,
+        );
+        // ... 2 tan(a) in (0.6, 1.55): a from 17 to 30 deg (the sweep's edge), 14 a side.
+        assert_eq!((t.reflected, t.passed), (0, 28), "{t:?}");
+        // but the face's middle half (|y| < 0.3, |a| < 8.53 deg) returns from the line
+        // itself at 10 deg and more off its normal: none; at 0.3 m off the middle...
+        assert_eq!(t.opaque, 0);
+        // ... so seen from 1 m to the side (the laser at y = -1: the face at y 0.4 to
+        // 1.6 in its frame, 11.3 deg to past the sweep's 30), the middle half (y 0.7
+        // to 1.3: 19.3 to 33 deg off the normal) holds beams 20..=30: eleven, each
+        // on the line.
+        let side = scan_of(|a| {
+            let y = -1.0 + 2.0 * a.tan();
+            (if y.abs() <= 0.6 { 2.0 } else { 4.0 }) / a.cos()
+        });
+        let points = side.points_by_beam();
+        let from_side = |p: Point2| [p[0], p[1] + 1.0];
+        let t = tally_crossings(
+            &points,
+            &line,
+            wide.map(from_side),
+            face.map(from_side),
+            &BeamIndex::new(&side, &points),
+            0.1,
+        );
+        assert_eq!(t.opaque, 11, "{t:?}");
+        // Glass there instead: no return from the pane at a slant, so none.
+        let glass = scan_of(|a| 4.0 / a.cos());
+        let points = glass.points_by_beam();
+        let t = tally_crossings(
+            &points,
+            &line,
+            wide.map(from_side),
+            face.map(from_side),
+            &BeamIndex::new(&glass, &points),
+            0.1,
+        );
+        assert_eq!(t.opaque, 0);
     }
 }

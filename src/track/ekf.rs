@@ -41,6 +41,10 @@ pub struct MirrorTrack {
     /// (map frame), and whether they were reflections of real surfaces (else
     /// they passed through to surfaces reflections do not explain).
     pub crossing_votes: Vec<(Point2, bool)>,
+    /// Frames that saw the line's surface return at a slant, as neither glass
+    /// nor a mirror does (see [`crate::track::CrossingTally::opaque`]); their
+    /// crossing beams passed the surface's ends and cast no vote.
+    pub opaque_frames: usize,
     /// Sonar readings whose axis met the line: echoes from it, and answers from beyond it.
     pub sonar: (usize, usize),
     /// The side of the line the first observation was made from (the sign of
@@ -169,6 +173,7 @@ impl MirrorTrack {
                 evidence,
             }],
             crossing_votes: Vec::new(),
+            opaque_frames: 0,
             sonar: (0, 0),
             seen_from: 1.0,
             counts: {

@@ -167,6 +167,7 @@ impl EkfMirrorMap {
             target
                 .crossing_votes
                 .extend(other.crossing_votes.iter().copied());
+            target.opaque_frames += other.opaque_frames;
             target.sonar = (
                 target.sonar.0 + other.sonar.0,
                 target.sonar.1 + other.sonar.1,

@@ -216,3 +216,39 @@ fn degenerate_sweeps_give_no_mirrors_and_no_panic() {
         assert_eq!(run.detect_us.len(), rec.len());
     }
 }
+
+/// The lab driven for several laps (the bundled recording is one): hundreds of
+/// observations make head-on tracks certain, so the free-standing metal cabinet
+/// and the bright free wall, whose lines the beams past their ends cross, must
+/// not become windows or mirrors as the see-through and reflected votes of
+/// those beams pile up; the frames that see them solid at a slant outvote them.
+/// (Before that vote: 4 laps, 7 false windows; 8 laps, 9 false windows and 2 false mirrors.)
+#[test]
+fn laps_of_the_lab_grow_no_false_windows_or_mirrors() {
+    use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
+    use mirrorscope::sim::{SensorModel, simulate_run};
+    let world = read_world_file(&path("assets/worlds/lab.toml")).unwrap();
+    let mut trajectory = read_trajectory_file(&path("assets/trajectories/lab.toml")).unwrap();
+    trajectory.laps = 4;
+    let sim = simulate_run(&world, &SensorModel::default(), &trajectory, 1);
+    let store = sim_run_to_store(&sim);
+    let rec = assemble(store, Path::new("lab x4"), &TopicChoice::default(), vec![]).unwrap();
+    assert!(rec.len() > 2000, "{}", rec.len());
+    let params = Params::default();
+    let report = run_report("lab x4", &rec, &run_mirrors(&rec, &params), &params);
+    let e = report.evaluation.unwrap();
+    for r in &e.true_mirrors {
+        assert!(
+            r.length_accuracy >= 0.98 && r.length_accuracy <= 1.05,
+            "{r:?}"
+        );
+    }
+    assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
+    let w = e.windows.unwrap();
+    assert_eq!(w.true_windows.len(), 1);
+    assert!(
+        (w.true_windows[0].length_accuracy - 1.0).abs() <= 0.02,
+        "{w:?}"
+    );
+    assert_eq!(w.false_windows, 0, "{:?}", report.windows);
+}

@@ -53,13 +53,14 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
     if let Some(e) = &mirror.evidence {
         ui.label(format!(
             "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} \
-             frames reflected, {} passed; sonar: {} echoes, {} through; judged {judged:?}; \
+             frames reflected, {} passed; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
              mean NIS {:.2}",
             e.intensity,
             e.gap,
             e.head_on,
             e.reflected_frames,
             e.see_through_frames,
+            e.opaque_frames,
             e.sonar_echoes,
             e.sonar_through,
             track.mean_nis(track.history.len())

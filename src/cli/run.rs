@@ -1,14 +1,20 @@
 //! `mirrorscope run`: detection and tracking over a whole recording, with the report.
 
-use std::path::PathBuf;
+use std::borrow::Cow;
+use std::path::{Path, PathBuf};
 
 use anyhow::bail;
 
-use crate::io::{TopicChoice, read_params_file, write_json_file, write_map_files, write_run_mcap};
-use crate::pipeline::{
-    DetectorKind, MapInputs, Params, RunReport, maps_report, recording_geometry, recording_maps,
-    run_mirrors_until, run_outputs, run_report,
+use crate::io::{
+    PassError, PassThrough, ScanFile, TopicChoice, open_streamed, read_params_file,
+    write_json_file, write_map_files, write_run_mcap,
 };
+use crate::pipeline::{
+    DetectorKind, FrameScans, GridBounds, IncrementalMaps, MAP_METHODS, MapInputs, MirrorRunner,
+    Params, RecordingMaps, RunReport, is_configured_method, maps_report_with, own_scans,
+    run_outputs, run_report,
+};
+use crate::record::{Recording, Scan};
 
 /// Which detector `run` uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -66,21 +72,93 @@ pub struct RunArgs {
     /// recordings run at once (each independent; --report is then the summary).
     #[arg(long, value_name = "N", default_value_t = 2)]
     pub jobs: usize,
+    /// Hold the whole recording in memory even where it could be read a pass
+    /// at a time (an indexed MCAP with its scans in stamp order); the results
+    /// are the same.
+    #[arg(long)]
+    pub in_memory: bool,
 }
 
 /// One recording run: the recording, its report (with the maps against the
 /// world) and the maps, for the outputs that need them.
 struct Analysed {
-    rec: crate::record::Recording,
+    rec: Recording,
+    /// Where the scans are when `rec` does not hold them.
+    scans: Option<ScanFile>,
     report: RunReport,
-    geometry: crate::grid::GridGeometry,
     maps: crate::pipeline::RecordingMaps,
 }
 
+/// Reads `file` for a run: an indexed MCAP whose scans are in stamp order
+/// without its scans (each pass reads them again: memory does not grow with
+/// the recording), anything else whole. Neither keeps the input's messages:
+/// `--out` reads the file again for its pass-through.
+fn load_for_run(
+    file: &Path,
+    progress: bool,
+    in_memory: bool,
+) -> anyhow::Result<(Recording, Option<ScanFile>)> {
+    let topics = TopicChoice::default();
+    let bar = if progress {
+        super::progress::bar(&format!("reading {}", file.display()))
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let opened = if in_memory {
+        None
+    } else {
+        open_streamed(file, &topics, &|f| bar.set_position((f * 1000.0) as u64))?
+    };
+    bar.finish_and_clear();
+    let (mut rec, scans) = match opened {
+        Some((rec, scans)) => (rec, Some(scans)),
+        None => (super::load(file, &topics)?, None),
+    };
+    if scans.is_some() {
+        for w in &rec.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
+    rec.raw.messages = Vec::new();
+    Ok((rec, scans))
+}
+
+/// A pass over the scans: the recording's own, or read from `scans`' file;
+/// `fail` is asked after the pass for what stopped it early.
+fn scan_pass<'a>(rec: &'a Recording, scans: Option<&ScanFile>) -> (FrameScans<'a>, ScanPassCheck) {
+    match scans {
+        None => (own_scans(rec), ScanPassCheck(None)),
+        Some(file) => {
+            let pass = file.pass();
+            let slot = pass.error_slot();
+            (
+                Box::new(pass.map(|(i, s)| (i, Cow::Owned(s)))),
+                ScanPassCheck(Some(slot)),
+            )
+        }
+    }
+}
+
+/// What ended a pass early, looked at once it is over.
+struct ScanPassCheck(Option<PassError>);
+
+impl ScanPassCheck {
+    fn check(&self) -> anyhow::Result<()> {
+        match self.0.as_ref().and_then(|s| s.take()) {
+            Some(e) => Err(e.into()),
+            None => Ok(()),
+        }
+    }
+}
+
 /// Reads `file` and runs detection, tracking, correction and mapping with `params`.
-fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::Result<Analysed> {
-    // The recording keeps every input message (`rec.raw`) for --out to pass through.
-    let rec = super::load(file, &TopicChoice::default())?;
+fn analyse(
+    file: &Path,
+    params: &Params,
+    progress: bool,
+    in_memory: bool,
+) -> anyhow::Result<Analysed> {
+    let (rec, scans) = load_for_run(file, progress, in_memory)?;
     if rec.frames_with_pose() == 0 {
         eprintln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
@@ -93,17 +171,22 @@ fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::R
         indicatif::ProgressBar::hidden()
     };
     let frames = rec.len().max(1);
-    let mut tick = |i: usize| {
+    // Pass 1: detection and tracking, and what the grid must cover.
+    let mut runner = MirrorRunner::new(params, rec.len());
+    let mut bounds = GridBounds::default();
+    let (pass, check) = scan_pass(&rec, scans.as_ref());
+    for (i, scan) in pass {
         if i.is_multiple_of(64) {
             bar.set_position((i * 1000 / frames) as u64);
         }
-        true
-    };
-    let result = run_mirrors_until(&rec, params, &mut tick)
-        .ok_or_else(|| anyhow::anyhow!("the run was cancelled"))?;
+        runner.step(&rec, i, &scan);
+        bounds.add(rec.laser_pose(i), &scan, &params.grid);
+    }
+    check.check()?;
+    let result = runner.finish(&rec);
     bar.finish_and_clear();
     let mut report = run_report(&rec.file_name(), &rec, &result, params);
-    let Some(geometry) = recording_geometry(&rec, &params.grid) else {
+    let Some(geometry) = bounds.geometry(&params.grid) else {
         if rec.frames_with_pose() == 0 {
             bail!(
                 "{}: no frame has a pose ({}): mirrors cannot be placed and there is no map to build",
@@ -121,17 +204,75 @@ fn analyse(file: &std::path::Path, params: &Params, progress: bool) -> anyhow::R
             params.grid.resolution_m
         );
     };
+    // Pass 2: the maps, and with a world every other method's corrected map
+    // beside them (the report measures them all).
     let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, params);
+    let variants: Vec<MapInputs> = if rec.world.is_some() {
+        MAP_METHODS
+            .iter()
+            .filter(|&&m| !is_configured_method(&inputs, m))
+            .map(|&(after, mode)| MapInputs {
+                after,
+                mode,
+                ..inputs
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut maps = IncrementalMaps::new(geometry, &inputs);
+    let mut others: Vec<IncrementalMaps> = variants
+        .iter()
+        .map(|v| {
+            let mut m = IncrementalMaps::new(geometry, v);
+            m.sonar = None;
+            m
+        })
+        .collect();
+    let (pass, check) = scan_pass(&rec, scans.as_ref());
+    let mut batch = Vec::with_capacity(MAP_BATCH);
+    let mut insert = |batch: &mut Vec<(usize, Cow<'_, Scan>)>| {
+        let refs: Vec<(usize, &Scan)> = batch.iter().map(|(i, s)| (*i, s.as_ref())).collect();
+        maps.advance_with(&inputs, &refs);
+        for (m, v) in others.iter_mut().zip(&variants) {
+            m.advance_with(v, &refs);
+        }
+        batch.clear();
+    };
+    for item in pass {
+        batch.push(item);
+        if batch.len() == MAP_BATCH {
+            insert(&mut batch);
+        }
+    }
+    insert(&mut batch);
+    check.check()?;
     let kappas = (params.correction.kappa_l, params.correction.kappa_s);
-    let maps = recording_maps(geometry, rec.len(), &inputs, kappas);
-    report.maps = Some(maps_report(&inputs, &maps, params));
+    let maps = RecordingMaps::from_incremental(maps, kappas);
+    let other = |v: &MapInputs<'_>| {
+        variants
+            .iter()
+            .position(|w| (w.after, w.mode) == (v.after, v.mode))
+            .map(|k| others[k].after.clone())
+            .unwrap_or_else(|| crate::grid::OccupancyGrid::new(geometry))
+    };
+    report.maps = Some(maps_report_with(
+        &inputs,
+        &maps,
+        params,
+        bounds.longest_range_m,
+        &other,
+    ));
     Ok(Analysed {
         rec,
+        scans,
         report,
-        geometry,
         maps,
     })
 }
+
+/// Frames whose maps are built side by side on the cores at once.
+const MAP_BATCH: usize = 64;
 
 /// The name serde gives a unit variant (`online`, `cut`, ...), as the report writes it.
 fn serde_name(value: &impl serde::Serialize) -> String {
@@ -280,8 +421,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
                 file.display()
             );
         }
-        let one =
-            |p: &std::path::Path, params: &Params| analyse(p, params, false).map(|a| a.report);
+        let one = |p: &std::path::Path, params: &Params| {
+            analyse(p, params, false, args.in_memory).map(|a| a.report)
+        };
         let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
         for e in &summary.recordings {
             match (&e.report, &e.error) {
@@ -304,10 +446,10 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     }
     let Analysed {
         rec,
+        scans,
         report,
-        geometry,
         maps,
-    } = analyse(&file, &params, true)?;
+    } = analyse(&file, &params, true, args.in_memory)?;
     if let Some(path) = &args.map_before {
         write_map_files(
             maps.fused_before.as_ref().unwrap_or(&maps.before),
@@ -323,11 +465,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         )?;
     }
     if let Some(path) = &args.out {
-        let raw = &rec.raw;
         let interval_ns = (args.map_interval * 1e9) as i64;
+        // Pass 3: the corrected scans and the maps as they grew, merged with
+        // the input's messages read once more.
+        let (pass, check) = scan_pass(&rec, scans.as_ref());
         let outputs = run_outputs(
             &rec,
-            geometry,
+            pass,
             &report.mirrors,
             &report.windows,
             &maps,
@@ -338,7 +482,14 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             .frames
             .first()
             .map_or("laser", |f| f.scan.frame_id.as_str());
-        write_run_mcap(raw, outputs, frame, path)?;
+        let input = PassThrough {
+            path: &file,
+            indexed: rec.raw_indexed,
+            channels: &rec.raw.channels,
+        };
+        write_run_mcap(&input, outputs, frame, path, &|| {
+            check.0.as_ref().and_then(|s| s.take())
+        })?;
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

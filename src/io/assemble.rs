@@ -11,7 +11,8 @@ use super::ros::{
 };
 use crate::geom::Pose2;
 use crate::record::{
-    Frame, PoseTrack, RawChannel, RawStore, Recording, Scan, SonarMount, SonarReading, World,
+    Frame, PoseTrack, RawChannel, RawMessage, RawStore, Recording, Scan, SonarMount, SonarReading,
+    World,
 };
 
 /// Which topics to use; `None` means the defaults of the spec.
@@ -44,11 +45,98 @@ pub fn assemble(
     raw: RawStore,
     path: &Path,
     topics: &TopicChoice,
+    warnings: Vec<String>,
+) -> Result<Recording, IoError> {
+    let scan_channel = choose_scan_channel(&raw, path, topics)?;
+    let mut scans = ScanDecoder::new(path, &raw.channels[scan_channel].topic, false);
+    for m in raw.messages_of(scan_channel) {
+        scans.push(m);
+    }
+    assemble_with(raw, path, topics, warnings, scans)
+}
+
+/// Decodes a recording's scan messages one at a time, into frames (with
+/// their scans, or, `strip`ped, with everything but the ranges and
+/// intensities: a recording read again for them as needed) and what was
+/// wrong with them.
+pub(crate) struct ScanDecoder {
+    topic: String,
+    strip: bool,
+    /// The frames so far, in message order, poses and sonar not yet attached.
+    pub frames: Vec<Frame>,
+    messages: usize,
+    first_problem: Option<String>,
+    problems: ProblemLog,
+}
+
+impl ScanDecoder {
+    /// A decoder for the scans of `topic` in the file `path`.
+    pub(crate) fn new(path: &Path, topic: &str, strip: bool) -> Self {
+        ScanDecoder {
+            topic: topic.to_string(),
+            strip,
+            frames: Vec::new(),
+            messages: 0,
+            first_problem: None,
+            problems: ProblemLog::new(&path.display().to_string()),
+        }
+    }
+
+    /// Decodes the next scan message; its scan when it can be used (a frame).
+    pub(crate) fn push(&mut self, m: &RawMessage) -> Option<&Scan> {
+        self.messages += 1;
+        let topic = &self.topic;
+        let msg: LaserScanMsg = match decode_cdr(&m.data) {
+            Ok(msg) => msg,
+            Err(e) => {
+                self.first_problem.get_or_insert_with(|| e.to_string());
+                self.problems.push(topic, m.log_time, &e.to_string());
+                return None;
+            }
+        };
+        match scan_from_msg(msg) {
+            Ok((note, stamp_ns, mut scan)) => {
+                if let Some(note) = note {
+                    self.problems.repaired(topic, m.log_time, &note);
+                }
+                if self.strip {
+                    scan.ranges = Vec::new();
+                    scan.intensities = Vec::new();
+                }
+                self.frames.push(Frame {
+                    stamp_ns,
+                    scan,
+                    pose: None,
+                    sonar: Vec::new(),
+                });
+                self.frames.last().map(|f| &f.scan)
+            }
+            Err(why) => {
+                self.first_problem.get_or_insert_with(|| why.clone());
+                self.problems.push(topic, m.log_time, &why);
+                None
+            }
+        }
+    }
+
+    /// Decodes the next scan message without keeping it: its scan when it can be used.
+    pub(crate) fn take(&mut self, m: &RawMessage) -> Option<Scan> {
+        self.push(m)?;
+        self.frames.pop().map(|f| f.scan)
+    }
+}
+
+/// [`assemble`] with the scans already decoded (`scans`, of the channel
+/// [`choose_scan_channel`] picks); `raw` needs none of the scan messages.
+pub(crate) fn assemble_with(
+    raw: RawStore,
+    path: &Path,
+    topics: &TopicChoice,
     mut warnings: Vec<String>,
+    scans: ScanDecoder,
 ) -> Result<Recording, IoError> {
     let name = path.display().to_string();
     let mut problems = ProblemLog::new(&name);
-    let scan_channel = choose_scan_channel(&raw, path, topics)?;
     let pose_channel = choose_pose_channel(&raw, path, topics)?;
 
     let track = match pose_channel {
@@ -58,41 +146,19 @@ pub fn assemble(
     let mut sonar = decode_sonar(&raw, &mut problems);
     sonar.sort_by_key(|r| r.stamp_ns);
 
-    let mut frames = Vec::new();
-    let topic = &raw.channels[scan_channel].topic;
-    let (mut messages, mut first_problem) = (0usize, None);
-    for m in raw.messages_of(scan_channel) {
-        messages += 1;
-        let msg: LaserScanMsg = match decode_cdr(&m.data) {
-            Ok(msg) => msg,
-            Err(e) => {
-                first_problem.get_or_insert_with(|| e.to_string());
-                problems.push(topic, m.log_time, &e.to_string());
-                continue;
-            }
-        };
-        match scan_from_msg(msg) {
-            Ok((note, stamp_ns, scan)) => {
-                if let Some(note) = note {
-                    problems.repaired(topic, m.log_time, &note);
-                }
-                frames.push(Frame {
-                    stamp_ns,
-                    scan,
-                    pose: None,
-                    sonar: Vec::new(),
-                })
-            }
-            Err(why) => {
-                first_problem.get_or_insert_with(|| why.clone());
-                problems.push(topic, m.log_time, &why);
-            }
-        }
-    }
+    let ScanDecoder {
+        topic,
+        mut frames,
+        messages,
+        first_problem,
+        problems: scan_problems,
+        ..
+    } = scans;
+    problems.append(scan_problems);
     if frames.is_empty() && messages > 0 {
         return Err(IoError::Topic {
             path: path.to_path_buf(),
-            topic: topic.clone(),
+            topic,
             problem: format!(
                 "none of its {messages} scans can be used (the first: {})",
                 first_problem.unwrap_or_default()
@@ -122,13 +188,14 @@ pub fn assemble(
     Ok(Recording {
         source: name,
         frames,
-        scan_topic: topic.clone(),
+        scan_topic: topic,
         pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
         poses: track,
         laser_mount,
         sonar_mounts,
         world,
         raw,
+        raw_indexed: false,
         warnings,
     })
 }
@@ -180,7 +247,7 @@ fn topic_list(raw: &RawStore) -> String {
     }
 }
 
-fn choose_scan_channel(
+pub(crate) fn choose_scan_channel(
     raw: &RawStore,
     path: &Path,
     topics: &TopicChoice,
@@ -481,6 +548,12 @@ impl ProblemLog {
                 log_time as f64 * 1e-9
             ));
         }
+    }
+
+    /// Adds `other`'s problems after this log's (of other topics).
+    fn append(&mut self, other: ProblemLog) {
+        self.lines.extend(other.lines);
+        self.counts.extend(other.counts);
     }
 
     fn finish(mut self) -> Vec<String> {

@@ -25,7 +25,142 @@ pub struct RawRead {
     pub store: RawStore,
     /// Recovered problems (truncation, a damaged summary), each a sentence.
     pub warnings: Vec<String>,
+    /// Whether the messages came through the summary's index (else read
+    /// linearly): reading the file again the same way gives the same messages.
+    pub indexed: bool,
 }
+
+/// Where a reader puts what it reads, in file order.
+pub(crate) trait Sink {
+    /// A channel met for the first time; its index among the sink's channels.
+    fn channel(&mut self, channel: RawChannel) -> usize;
+    /// The next message; an error stops the reading.
+    fn message(&mut self, message: RawMessage) -> Result<(), String>;
+    /// Every message before this point has been given (a chunk boundary).
+    fn boundary(&mut self) {}
+}
+
+/// Collects into a store, showing `so_far` the store at each boundary.
+struct StoreSink<'a> {
+    store: RawStore,
+    so_far: &'a mut dyn FnMut(&RawStore),
+}
+
+impl Sink for StoreSink<'_> {
+    fn channel(&mut self, channel: RawChannel) -> usize {
+        self.store.channels.push(channel);
+        self.store.channels.len() - 1
+    }
+    fn message(&mut self, message: RawMessage) -> Result<(), String> {
+        self.store.messages.push(message);
+        Ok(())
+    }
+    fn boundary(&mut self) {
+        if !self.store.messages.is_empty() {
+            (self.so_far)(&self.store);
+        }
+    }
+}
+
+/// The bytes of a file, read where the reader asks.
+pub(crate) trait Source {
+    /// The file's length.
+    fn len(&self) -> usize;
+    /// Fills `out` with the bytes from `offset` on (all of them, or an error).
+    fn read_at(&self, offset: usize, out: &mut [u8]) -> Result<(), String>;
+}
+
+/// A file held in memory (a memory map) as a [`Source`].
+struct Slice<'a>(&'a [u8]);
+
+impl Source for Slice<'_> {
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+    fn read_at(&self, offset: usize, out: &mut [u8]) -> Result<(), String> {
+        let end = offset
+            .checked_add(out.len())
+            .filter(|&end| end <= self.0.len())
+            .ok_or_else(|| format!("{} bytes at {offset} run past the end", out.len()))?;
+        out.copy_from_slice(&self.0[offset..end]);
+        Ok(())
+    }
+}
+
+/// A file read with positioned reads: what was read is not kept (a memory
+/// map would keep every page it touched resident, the whole file by the end).
+pub(crate) struct FileSource {
+    file: std::fs::File,
+    len: usize,
+}
+
+impl FileSource {
+    /// Opens `path`.
+    pub(crate) fn open(path: &Path) -> Result<FileSource, IoError> {
+        let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
+        let len = file.metadata().map_err(|e| IoError::os(path, e))?.len();
+        let len = usize::try_from(len).map_err(|_| IoError::Mcap {
+            path: path.to_path_buf(),
+            what: "the file is larger than this machine can address".into(),
+        })?;
+        Ok(FileSource { file, len })
+    }
+
+    /// The summary section, read through a memory map of the file's end (dropped here).
+    pub(crate) fn summary(&self) -> Result<Option<Summary>, String> {
+        // SAFETY: read only; a file changed underneath gives garbage bytes,
+        // which the reader treats as corrupt data (every length is checked).
+        let map = unsafe { memmap2::Mmap::map(&self.file) }.map_err(|e| e.to_string())?;
+        Summary::read(&map).map_err(|e| e.to_string())
+    }
+}
+
+impl Source for FileSource {
+    fn len(&self) -> usize {
+        self.len
+    }
+    fn read_at(&self, offset: usize, out: &mut [u8]) -> Result<(), String> {
+        use std::os::unix::fs::FileExt;
+        self.file
+            .read_exact_at(out, offset as u64)
+            .map_err(|e| format!("{} bytes at {offset}: {e}", out.len()))
+    }
+}
+
+/// Reads the messages of an MCAP into `sink` the way a first read did
+/// (`indexed`: [`RawRead::indexed`]), with no fallback: the sink has already
+/// been given what it was given. What `run` uses to read a file again
+/// without holding it.
+pub(crate) fn stream_mcap(
+    src: &FileSource,
+    path: &Path,
+    indexed: bool,
+    sink: &mut dyn Sink,
+) -> Result<(), IoError> {
+    let fail = |what: String| IoError::Mcap {
+        path: path.to_path_buf(),
+        what,
+    };
+    super::panic_guard::guarded(path, || {
+        if indexed {
+            let summary = src
+                .summary()
+                .map_err(fail)?
+                .ok_or_else(|| fail("the summary is gone".into()))?;
+            read_indexed(src, &summary, &|_| {}, sink).map_err(fail)
+        } else {
+            // A linear read stops at the first damaged record, as the first read did.
+            match read_linear(src, &|_| {}, sink) {
+                Some(e) if e.starts_with(SINK_STOPPED) => Err(fail(e)),
+                _ => Ok(()),
+            }
+        }
+    })
+}
+
+/// How a sink's refusal starts when a linear read reports it (a sink's
+/// refusal stops a read; a damaged record ends it as the first read ended).
+const SINK_STOPPED: &str = "stopped: ";
 
 /// Reads an MCAP held in memory (usually a memory map). `progress` gets the
 /// fraction of the file read so far.
@@ -66,8 +201,18 @@ fn read_unguarded(
     let mut warnings = Vec::new();
     match Summary::read(bytes) {
         Ok(Some(summary)) if !summary.chunk_indexes.is_empty() => {
-            match read_indexed(bytes, &summary, progress, so_far) {
-                Ok(store) => return Ok(RawRead { store, warnings }),
+            let mut sink = StoreSink {
+                store: RawStore::default(),
+                so_far: &mut *so_far,
+            };
+            match read_indexed(&Slice(bytes), &summary, progress, &mut sink) {
+                Ok(()) => {
+                    return Ok(RawRead {
+                        store: sink.store,
+                        warnings,
+                        indexed: true,
+                    });
+                }
                 Err(e) => warnings.push(format!(
                     "{}: the index is damaged ({e}); read linearly instead",
                     path.display()
@@ -84,7 +229,12 @@ fn read_unguarded(
             path.display()
         )),
     }
-    let (store, error) = read_linear(bytes, progress, so_far);
+    let mut sink = StoreSink {
+        store: RawStore::default(),
+        so_far,
+    };
+    let error = read_linear(&Slice(bytes), progress, &mut sink);
+    let store = sink.store;
     if let Some(e) = error {
         if store.messages.is_empty() && store.channels.is_empty() {
             return Err(IoError::Mcap {
@@ -98,7 +248,11 @@ fn read_unguarded(
             store.messages.len()
         ));
     }
-    Ok(RawRead { store, warnings })
+    Ok(RawRead {
+        store,
+        warnings,
+        indexed: false,
+    })
 }
 
 /// Maps mcap channel ids to store indices, creating store channels on first sight.
@@ -108,7 +262,7 @@ struct ChannelTable {
 }
 
 impl ChannelTable {
-    fn index(&mut self, store: &mut RawStore, channel: &Arc<Channel<'_>>) -> usize {
+    fn index(&mut self, sink: &mut dyn Sink, channel: &Arc<Channel<'_>>) -> usize {
         if let Some(&i) = self.by_id.get(&channel.id) {
             return i;
         }
@@ -116,7 +270,7 @@ impl ChannelTable {
             Some(s) => (s.name.clone(), s.encoding.clone(), s.data.to_vec()),
             None => (String::new(), String::new(), Vec::new()),
         };
-        store.channels.push(RawChannel {
+        let i = sink.channel(RawChannel {
             topic: channel.topic.clone(),
             schema_name,
             schema_encoding,
@@ -124,7 +278,6 @@ impl ChannelTable {
             message_encoding: channel.message_encoding.clone(),
             metadata: channel.metadata.clone(),
         });
-        let i = store.channels.len() - 1;
         self.by_id.insert(channel.id, i);
         i
     }
@@ -140,43 +293,43 @@ fn record_length_limit(file_len: usize) -> usize {
     file_len.max(1 << 30)
 }
 
-fn read_indexed(
-    bytes: &[u8],
+pub(crate) fn read_indexed(
+    src: &dyn Source,
     summary: &Summary,
     progress: &dyn Fn(f32),
-    so_far: &mut dyn FnMut(&RawStore),
-) -> Result<RawStore, String> {
+    sink: &mut dyn Sink,
+) -> Result<(), String> {
     let options = IndexedReaderOptions::new()
         .with_order(ReadOrder::File)
-        .with_record_length_limit(record_length_limit(bytes.len()));
+        .with_record_length_limit(record_length_limit(src.len()));
     let mut reader =
         IndexedReader::new_with_options(summary, options).map_err(|e| e.to_string())?;
-    let mut store = RawStore::default();
+    let mut chunk = Vec::new();
     let mut table = ChannelTable::default();
     // Channels in id order, so the store's channel order does not depend on hashing.
     let mut ids: Vec<u16> = summary.channels.keys().copied().collect();
     ids.sort_unstable();
     for id in ids {
-        table.index(&mut store, &summary.channels[&id]);
+        table.index(sink, &summary.channels[&id]);
     }
-    let total = bytes.len().max(1) as f32;
+    let total = src.len().max(1) as f32;
     while let Some(event) = reader.next_event() {
         match event.map_err(|e| e.to_string())? {
             IndexedReadEvent::ReadChunkRequest { offset, length } => {
                 // File order: every message of the chunks before this one has been yielded.
-                if !store.messages.is_empty() {
-                    so_far(&store);
-                }
+                sink.boundary();
                 let start =
                     usize::try_from(offset).map_err(|_| "chunk offset overflows".to_string())?;
                 let end = start
                     .checked_add(length)
-                    .filter(|&end| end <= bytes.len())
+                    .filter(|&end| end <= src.len())
                     .ok_or_else(|| {
                         format!("chunk at {offset} of {length} bytes runs past the end")
                     })?;
+                chunk.resize(length, 0);
+                src.read_at(start, &mut chunk)?;
                 reader
-                    .insert_chunk_record_data(offset, &bytes[start..end])
+                    .insert_chunk_record_data(offset, &chunk)
                     .map_err(|e| e.to_string())?;
                 progress(end as f32 / total);
             }
@@ -185,66 +338,66 @@ fn read_indexed(
                     .channels
                     .get(&header.channel_id)
                     .ok_or_else(|| format!("message on unknown channel {}", header.channel_id))?;
-                let index = table.index(&mut store, channel);
-                store.messages.push(RawMessage {
+                let index = table.index(sink, channel);
+                sink.message(RawMessage {
                     channel: index,
                     sequence: header.sequence,
                     log_time: header.log_time,
                     publish_time: header.publish_time,
                     data: data.to_vec(),
-                });
+                })?;
             }
         }
     }
-    Ok(store)
+    Ok(())
 }
 
 /// How much to read linearly between looks at what was read so far.
 const LINEAR_PARTIAL_BYTES: usize = 4 << 20;
 
-/// Reads records front to back; returns what was complete and the error that stopped it.
-fn read_linear(
-    bytes: &[u8],
-    progress: &dyn Fn(f32),
-    so_far: &mut dyn FnMut(&RawStore),
-) -> (RawStore, Option<String>) {
+/// Reads records front to back into `sink`; the error that stopped it, if one did.
+fn read_linear(src: &dyn Source, progress: &dyn Fn(f32), sink: &mut dyn Sink) -> Option<String> {
     let options =
-        LinearReaderOptions::default().with_record_length_limit(record_length_limit(bytes.len()));
+        LinearReaderOptions::default().with_record_length_limit(record_length_limit(src.len()));
     let mut reader = MessageReader::new_with_options(options);
-    let mut store = RawStore::default();
     let mut table = ChannelTable::default();
     let mut pos = 0usize;
-    let total = bytes.len().max(1) as f32;
+    let total = src.len().max(1) as f32;
     let mut last_report = 0usize;
     let mut last_partial = 0usize;
     while let Some(event) = reader.next_event() {
         match event {
             Ok(MessageReadEvent::ReadRequest(need)) => {
-                let n = need.min(bytes.len() - pos);
-                reader.insert(n).copy_from_slice(&bytes[pos..pos + n]);
+                let n = need.min(src.len() - pos);
+                if let Err(e) = src.read_at(pos, reader.insert(n)) {
+                    return Some(e);
+                }
                 reader.notify_read(n);
                 pos += n;
                 if pos - last_report > 1 << 20 {
                     progress(pos as f32 / total);
                     last_report = pos;
                 }
-                if pos - last_partial > LINEAR_PARTIAL_BYTES && !store.messages.is_empty() {
-                    so_far(&store);
+                if pos - last_partial > LINEAR_PARTIAL_BYTES {
+                    sink.boundary();
                     last_partial = pos;
                 }
             }
             Ok(MessageReadEvent::Message(message)) => {
-                let index = table.index(&mut store, &message.channel);
-                store.messages.push(RawMessage {
+                let index = table.index(sink, &message.channel);
+                let m = RawMessage {
                     channel: index,
                     sequence: message.sequence,
                     log_time: message.log_time,
                     publish_time: message.publish_time,
                     data: message.data.into_owned(),
-                });
+                };
+                if let Err(e) = sink.message(m) {
+                    return Some(format!("{SINK_STOPPED}{e}"));
+                }
             }
-            Err(e) => return (store, Some(e.to_string())),
+            Err(e) => return Some(e.to_string()),
         }
     }
-    (store, None)
+    None
 }

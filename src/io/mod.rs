@@ -12,6 +12,7 @@ mod panic_guard;
 pub mod ros;
 mod run_mcap;
 mod sim_encode;
+mod streamed;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
 pub use atomic::write_atomic;
@@ -21,8 +22,9 @@ pub use map_file::{map_pgm, map_yaml, write_map_files, yaml_beside};
 pub use mcap_read::{RawRead, read_mcap_bytes, read_mcap_bytes_with};
 pub use mcap_write::write_mcap;
 pub use panic_guard::inside_guard;
-pub use run_mcap::{MAP_FRAME, occupancy_grid_msg, scene_update, write_run_mcap};
+pub use run_mcap::{MAP_FRAME, PassThrough, occupancy_grid_msg, scene_update, write_run_mcap};
 pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
+pub use streamed::{PassError, ScanFile, ScanPass, open_streamed};
 
 use std::path::Path;
 
@@ -88,6 +90,7 @@ fn read_raw_with(
             Ok(RawRead {
                 store: log.to_raw_store(),
                 warnings: log.warnings,
+                indexed: false,
             })
         }
         FileKind::Mcap => {
@@ -101,6 +104,35 @@ fn read_raw_with(
     }
 }
 
+/// Reads the messages of `path` again, the way `first` (the first read's
+/// [`RawRead::indexed`]) did, into `sink`, holding none of them: an MCAP from
+/// its file by positioned reads, a CARMEN log parsed again.
+pub(crate) fn stream_raw(
+    path: &Path,
+    indexed: bool,
+    sink: &mut dyn mcap_read::Sink,
+) -> Result<(), IoError> {
+    match FileKind::of(path) {
+        FileKind::Carmen => {
+            let store = read_carmen_file(path)?.to_raw_store();
+            for c in store.channels {
+                sink.channel(c);
+            }
+            for m in store.messages {
+                sink.message(m).map_err(|what| IoError::Mcap {
+                    path: path.to_path_buf(),
+                    what,
+                })?;
+            }
+            Ok(())
+        }
+        FileKind::Mcap => {
+            let src = mcap_read::FileSource::open(path)?;
+            mcap_read::stream_mcap(&src, path, indexed, sink)
+        }
+    }
+}
+
 /// Reads a recording (MCAP or CARMEN) and builds its frames.
 pub fn read_recording(
     path: &Path,
@@ -108,7 +140,8 @@ pub fn read_recording(
     progress: &dyn Fn(f32),
 ) -> Result<Recording, IoError> {
     let raw = read_raw(path, progress)?;
-    let recording = assemble(raw.store, path, topics, raw.warnings)?;
+    let mut recording = assemble(raw.store, path, topics, raw.warnings)?;
+    recording.raw_indexed = raw.indexed;
     progress(1.0);
     Ok(recording)
 }
@@ -136,7 +169,8 @@ pub fn read_recording_progressive(
         }
     };
     let raw = read_raw_with(path, progress, &mut so_far)?;
-    let recording = assemble(raw.store, path, topics, raw.warnings)?;
+    let mut recording = assemble(raw.store, path, topics, raw.warnings)?;
+    recording.raw_indexed = raw.indexed;
     progress(1.0);
     Ok(recording)
 }

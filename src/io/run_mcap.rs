@@ -10,6 +10,7 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use super::IoError;
+use super::mcap_read::Sink;
 use super::mcap_write::{add_raw_channel, write_raw_message};
 use super::ros::{
     Header, MapMetaDataMsg, OccupancyGridMsg, PoseMsg, RosType, Time, Vector3, cdr_channel,
@@ -17,7 +18,7 @@ use super::ros::{
 };
 use crate::grid::{OccupancyGrid, probability};
 use crate::pipeline::{ReportMirror, RunOutput, RunOutputs};
-use crate::record::{RawChannel, RawStore};
+use crate::record::{RawChannel, RawMessage};
 use mcap::records::MessageHeader;
 
 /// The frame the maps and mirrors are in.
@@ -135,17 +136,32 @@ pub fn scene_update(stamp_ns: i64, mirrors: &[ReportMirror], windows: &[ReportMi
     json!({"deletions": [], "entities": entities})
 }
 
-/// Writes `input` (every message byte for byte, in file order) plus
-/// `outputs` to `path` (atomically), each output encoded as it comes and
-/// placed after every input message not later than it.
+/// The recording `run --out` passes through: its file, read again the way
+/// the first read did, and its channels (known from that read).
+pub struct PassThrough<'a> {
+    /// The input file.
+    pub path: &'a Path,
+    /// Whether the first read went through the index ([`super::RawRead::indexed`]).
+    pub indexed: bool,
+    /// The input's channels.
+    pub channels: &'a [RawChannel],
+}
+
+/// Writes the input (every message byte for byte, in file order, read again
+/// from its file rather than held) plus `outputs` to `path` (atomically),
+/// each output encoded as it comes and placed after every input message not
+/// later than it. `outputs_failed` is asked once they are written: what cut
+/// them short (their scans read from a file that failed), if anything did;
+/// then nothing is written.
 pub fn write_run_mcap(
-    input: &RawStore,
+    input: &PassThrough<'_>,
     outputs: RunOutputs<'_>,
     scan_frame: &str,
     path: &Path,
+    outputs_failed: &dyn Fn() -> Option<IoError>,
 ) -> Result<(), IoError> {
     for topic in ["/scan_corrected", "/map_before", "/map_after", "/mirrors"] {
-        if input.channel_by_topic(topic).is_some() {
+        if input.channels.iter().any(|c| c.topic == topic) {
             return Err(IoError::Write {
                 path: path.to_path_buf(),
                 what: format!("the input already has a {topic} topic (a run's output run again?)"),
@@ -153,69 +169,121 @@ pub fn write_run_mcap(
         }
     }
     let mut outputs = outputs.peekable();
-    let mut failure: Option<String> = None;
+    let mut failure: Option<IoError> = None;
     super::mcap_write::write_mcap_with(path, &mut |w| {
-        let mut ids = Vec::with_capacity(input.channels.len());
-        for c in &input.channels {
-            ids.push(add_raw_channel(w, c)?);
-        }
-        let new = [
-            add_raw_channel(w, &cdr_channel(RosType::LaserScan, "/scan_corrected"))?,
-            add_raw_channel(
-                w,
-                &latched(cdr_channel(RosType::OccupancyGrid, "/map_before")),
-            )?,
-            add_raw_channel(
-                w,
-                &latched(cdr_channel(RosType::OccupancyGrid, "/map_after")),
-            )?,
-            add_raw_channel(w, &mirrors_channel())?,
-        ];
-        let mut seq = [0u32; 4];
-        let mut write_output = |w: &mut mcap::Writer<_>, o: RunOutput| -> mcap::McapResult<()> {
-            match encode_output(o, scan_frame) {
-                Ok(messages) => {
-                    for (k, stamp, data) in messages {
-                        let t = stamp.max(0) as u64;
-                        let header = MessageHeader {
-                            channel_id: new[k],
-                            sequence: seq[k],
-                            log_time: t,
-                            publish_time: t,
-                        };
-                        seq[k] += 1;
-                        w.write_to_known_channel(&header, &data)?;
-                    }
-                    Ok(())
-                }
-                Err(e) => {
-                    failure = Some(e);
-                    Err(mcap::McapError::UnexpectedEof)
-                }
-            }
+        let mut sink = RunSink {
+            w,
+            ids: Vec::new(),
+            new: None,
+            seq: [0; 4],
+            outputs: &mut outputs,
+            scan_frame,
         };
-        for m in &input.messages {
-            while outputs
-                .peek()
-                .is_some_and(|o| (output_stamp(o).max(0) as u64) < m.log_time)
-            {
-                let o = outputs.next().expect("peeked");
-                write_output(w, o)?;
-            }
-            write_raw_message(w, ids[m.channel], m)?;
+        if let Err(e) = super::stream_raw(input.path, input.indexed, &mut sink) {
+            failure = Some(e);
+            return Err(mcap::McapError::UnexpectedEof);
         }
-        for o in outputs.by_ref() {
-            write_output(w, o)?;
+        sink.write_outputs_until(u64::MAX).map_err(|e| {
+            failure = Some(IoError::Write {
+                path: path.to_path_buf(),
+                what: e.clone(),
+            });
+            mcap::McapError::UnexpectedEof
+        })?;
+        if let Some(e) = outputs_failed() {
+            failure = Some(e);
+            return Err(mcap::McapError::UnexpectedEof);
         }
         Ok(())
     })
-    .map_err(|e| match (&e, failure.take()) {
-        (IoError::Write { path, .. }, Some(what)) => IoError::Write {
-            path: path.clone(),
-            what,
-        },
-        _ => e,
-    })
+    .map_err(|e| failure.take().unwrap_or(e))
+}
+
+/// Passes the input's messages to the writer, the outputs due before each
+/// written ahead of it.
+struct RunSink<'w, 'o, 'r, W: std::io::Write + std::io::Seek> {
+    w: &'w mut mcap::Writer<W>,
+    /// Writer channel ids of the input's channels, by the reader's index.
+    ids: Vec<u16>,
+    /// Writer channel ids of `/scan_corrected`, `/map_before`, `/map_after`,
+    /// `/mirrors`, added before the first output is written.
+    new: Option<[u16; 4]>,
+    seq: [u32; 4],
+    outputs: &'o mut std::iter::Peekable<RunOutputs<'r>>,
+    scan_frame: &'o str,
+}
+
+impl<W: std::io::Write + std::io::Seek> RunSink<'_, '_, '_, W> {
+    /// Writes every output stamped before `log_time` (ns).
+    fn write_outputs_until(&mut self, log_time: u64) -> Result<(), String> {
+        while self
+            .outputs
+            .peek()
+            .is_some_and(|o| (output_stamp(o).max(0) as u64) < log_time)
+        {
+            let o = self.outputs.next().expect("peeked");
+            let new = match self.new {
+                Some(ids) => ids,
+                None => {
+                    let w = &mut *self.w;
+                    let add = |w: &mut mcap::Writer<W>, c: &RawChannel| {
+                        add_raw_channel(w, c).map_err(|e| e.to_string())
+                    };
+                    let ids = [
+                        add(w, &cdr_channel(RosType::LaserScan, "/scan_corrected"))?,
+                        add(
+                            w,
+                            &latched(cdr_channel(RosType::OccupancyGrid, "/map_before")),
+                        )?,
+                        add(
+                            w,
+                            &latched(cdr_channel(RosType::OccupancyGrid, "/map_after")),
+                        )?,
+                        add(w, &mirrors_channel())?,
+                    ];
+                    self.new = Some(ids);
+                    ids
+                }
+            };
+            for (k, stamp, data) in encode_output(o, self.scan_frame)? {
+                let t = stamp.max(0) as u64;
+                let header = MessageHeader {
+                    channel_id: new[k],
+                    sequence: self.seq[k],
+                    log_time: t,
+                    publish_time: t,
+                };
+                self.seq[k] += 1;
+                self.w
+                    .write_to_known_channel(&header, &data)
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<W: std::io::Write + std::io::Seek> Sink for RunSink<'_, '_, '_, W> {
+    fn channel(&mut self, channel: RawChannel) -> usize {
+        // A channel the writer refuses shows at its first message (no id for it).
+        if let Ok(id) = add_raw_channel(self.w, &channel) {
+            self.ids.push(id);
+        } else {
+            self.ids.push(u16::MAX);
+        }
+        self.ids.len() - 1
+    }
+
+    fn message(&mut self, m: RawMessage) -> Result<(), String> {
+        self.write_outputs_until(m.log_time)?;
+        let id = self
+            .ids
+            .get(m.channel)
+            .copied()
+            .filter(|&id| id != u16::MAX);
+        let id = id.ok_or_else(|| format!("channel {} could not be written", m.channel))?;
+        write_raw_message(self.w, id, &m).map_err(|e| e.to_string())
+    }
 }
 
 /// The `/mirrors` channel (Foxglove scene updates, JSON).

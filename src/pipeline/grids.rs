@@ -9,7 +9,7 @@ use super::report::ReportMirror;
 use crate::correct::{CorrectionMode, for_each_leg, through_mirrors};
 use crate::geom::{Point2, Pose2};
 use crate::grid::{GridGeometry, GridParams, OccupancyGrid, fuse, insert_sonar, line_cells};
-use crate::record::Recording;
+use crate::record::{Recording, Scan};
 use crate::validate::require;
 
 /// How the "after" map is made.
@@ -70,34 +70,70 @@ impl CorrectionParams {
 /// The grid covering every laser pose and every return of `recording`, or
 /// `None` when there is nothing to cover or it would exceed `params.max_cells`.
 pub fn recording_geometry(recording: &Recording, params: &GridParams) -> Option<GridGeometry> {
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    let mut grow = |p: Point2| {
-        if p[0].is_finite() && p[1].is_finite() {
-            lo = [lo[0].min(p[0]), lo[1].min(p[1])];
-            hi = [hi[0].max(p[0]), hi[1].max(p[1])];
-        }
-    };
+    let mut bounds = GridBounds::default();
     for (i, f) in recording.frames.iter().enumerate() {
-        let Some(laser) = recording.laser_pose(i) else {
-            continue;
+        bounds.add(recording.laser_pose(i), &f.scan, params);
+    }
+    bounds.geometry(params)
+}
+
+/// What [`recording_geometry`] covers, gathered a frame at a time, and the
+/// longest range reported (what [`super::maps_report`] needs of the scans).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridBounds {
+    lo: Point2,
+    hi: Point2,
+    /// The longest range any return reported, metres.
+    pub longest_range_m: f64,
+}
+
+impl Default for GridBounds {
+    fn default() -> Self {
+        GridBounds {
+            lo: [f64::INFINITY; 2],
+            hi: [f64::NEG_INFINITY; 2],
+            longest_range_m: 0.0,
+        }
+    }
+}
+
+impl GridBounds {
+    fn grow(&mut self, p: Point2) {
+        if p[0].is_finite() && p[1].is_finite() {
+            self.lo = [self.lo[0].min(p[0]), self.lo[1].min(p[1])];
+            self.hi = [self.hi[0].max(p[0]), self.hi[1].max(p[1])];
+        }
+    }
+
+    /// Adds a frame: the laser's pose (`None`: the frame is not placed) and its sweep.
+    pub fn add(&mut self, laser: Option<Pose2>, scan: &Scan, params: &GridParams) {
+        for k in (0..scan.len()).filter(|&k| scan.is_return(k)) {
+            self.longest_range_m = self.longest_range_m.max(scan.ranges[k] as f64);
+        }
+        let Some(laser) = laser else {
+            return;
         };
-        grow([laser.x, laser.y]);
-        for (_, p) in f.scan.returns() {
-            grow(laser.transform_point(p));
+        self.grow([laser.x, laser.y]);
+        for (_, p) in scan.returns() {
+            self.grow(laser.transform_point(p));
         }
         if params.no_return_free_m > 0.0 {
             let r = params.no_return_free_m;
-            grow([laser.x - r, laser.y - r]);
-            grow([laser.x + r, laser.y + r]);
+            self.grow([laser.x - r, laser.y - r]);
+            self.grow([laser.x + r, laser.y + r]);
         }
     }
-    GridGeometry::covering(
-        lo,
-        hi,
-        params.resolution_m,
-        params.margin_m,
-        params.max_cells,
-    )
+
+    /// The grid covering what was added (see [`recording_geometry`]).
+    pub fn geometry(&self, params: &GridParams) -> Option<GridGeometry> {
+        GridGeometry::covering(
+            self.lo,
+            self.hi,
+            params.resolution_m,
+            params.margin_m,
+            params.max_cells,
+        )
+    }
 }
 
 /// The segments of `surfaces` in the laser frame of `laser`.
@@ -109,12 +145,11 @@ fn in_laser_frame(surfaces: &[[Point2; 2]], laser: &Pose2) -> Vec<[Point2; 2]> {
         .collect()
 }
 
-/// Inserts frame `i`'s scan into `grid`, its beams corrected by `mirrors`
-/// (map frame) in `mode`. Returns the cells updated.
+/// Inserts frame `i`'s scan (`scan`) into `grid`, its beams corrected by
+/// `mirrors` (map frame) in `mode`. Returns the cells updated.
 fn insert_frame(
     grid: &mut OccupancyGrid,
-    recording: &Recording,
-    i: usize,
+    (recording, i, scan): (&Recording, usize, &Scan),
     mirrors: &[[Point2; 2]],
     mode: CorrectionMode,
     params: &GridParams,
@@ -125,7 +160,7 @@ fn insert_frame(
     let local = in_laser_frame(mirrors, &laser);
     let mut cells = 0;
     for_each_leg(
-        &recording.frames[i].scan,
+        scan,
         &local,
         mode,
         params.no_return_free_m,
@@ -191,6 +226,20 @@ pub struct IncrementalMaps {
     /// The sonar map so far (recordings with sonar).
     pub sonar: Option<OccupancyGrid>,
     active: Vec<[Point2; 2]>,
+    /// The online method's mirrors not yet confirmed, each with the cells the
+    /// frames so far saw through it (what its confirmation sets to unknown):
+    /// gathered as the frames go in, so no frame is looked at twice.
+    pending: Vec<PendingMirror>,
+}
+
+/// A mirror the online method will confirm at `frame`, and the cells past it
+/// along the beams of the frames inserted so far that crossed it and returned
+/// beyond it (one bit per cell of the grid).
+#[derive(Debug, Clone, PartialEq)]
+struct PendingMirror {
+    frame: usize,
+    segment: [Point2; 2],
+    seen_through: Vec<u64>,
 }
 
 impl<'a> MapInputs<'a> {
@@ -219,61 +268,93 @@ impl IncrementalMaps {
         let rec = inputs.recording;
         let has_sonar =
             !rec.sonar_mounts.is_empty() && rec.frames.iter().any(|f| !f.sonar.is_empty());
+        let (active, pending) = match inputs.after {
+            AfterMethod::Offline => (
+                inputs.mirrors.iter().map(|m| [m.start, m.end]).collect(),
+                Vec::new(),
+            ),
+            AfterMethod::Online => (
+                Vec::new(),
+                inputs
+                    .mirrors
+                    .iter()
+                    .map(|m| PendingMirror {
+                        frame: m.confirmed_frame,
+                        segment: [m.start, m.end],
+                        seen_through: vec![0; geometry.len().div_ceil(64)],
+                    })
+                    .collect(),
+            ),
+        };
         IncrementalMaps {
             frames: 0,
             before: OccupancyGrid::new(geometry),
             after: OccupancyGrid::new(geometry),
             sonar: has_sonar.then(|| OccupancyGrid::new(geometry)),
-            active: Vec::new(),
+            active,
+            pending,
         }
     }
 
     /// Inserts frames up to (not including) `frames` (no-op when already past it).
     pub fn advance_to(&mut self, inputs: &MapInputs<'_>, frames: usize) {
+        let rec = inputs.recording;
+        let end = frames.min(rec.len());
+        let scans: Vec<(usize, &Scan)> = (self.frames.min(end)..end)
+            .map(|i| (i, &rec.frames[i].scan))
+            .collect();
+        self.advance_with(inputs, &scans);
+    }
+
+    /// Inserts the next frames, each with its scan (`scans`: frames
+    /// `self.frames, self.frames + 1, ...` of `inputs`' recording, which need
+    /// not hold the scans itself). Frames out of turn are left out.
+    pub fn advance_with(&mut self, inputs: &MapInputs<'_>, scans: &[(usize, &Scan)]) {
         let (rec, params) = (inputs.recording, inputs.grid);
-        if self.frames == 0 && inputs.after == AfterMethod::Offline {
-            self.active = inputs.mirrors.iter().map(|m| [m.start, m.end]).collect();
-        }
-        let (start, end) = (self.frames, frames.min(rec.len()));
-        if start < end {
+        let start = self.frames;
+        let turn = scans
+            .iter()
+            .enumerate()
+            .take_while(|(k, (i, _))| *i == start + k && *i < rec.len())
+            .count();
+        let scans = &scans[..turn];
+        if !scans.is_empty() {
             // The three maps are independent: built side by side on the cores.
             let IncrementalMaps {
                 before,
                 after,
                 sonar,
                 active,
+                pending,
                 ..
             } = self;
             let raw = || {
-                for i in start..end {
-                    insert_frame(before, rec, i, &[], CorrectionMode::Cut, params);
+                for &(i, scan) in scans {
+                    insert_frame(before, (rec, i, scan), &[], CorrectionMode::Cut, params);
                 }
             };
             let corrected = || {
-                for i in start..end {
+                for &(i, scan) in scans {
                     let mode = match inputs.after {
                         AfterMethod::Offline => inputs.mode,
                         AfterMethod::Online => {
-                            for m in inputs.mirrors.iter().filter(|m| m.confirmed_frame == i) {
-                                let segment = [m.start, m.end];
-                                forget_phantoms(after, rec, i, segment);
-                                active.push(segment);
-                            }
+                            confirm_pending(after, pending, active, i);
+                            remember_seen_through(after.geometry, pending, (rec, i, scan));
                             CorrectionMode::Cut
                         }
                     };
-                    insert_frame(after, rec, i, active, mode, params);
+                    insert_frame(after, (rec, i, scan), active, mode, params);
                 }
             };
             let sound = || {
                 if let Some(sonar) = sonar {
-                    for i in start..end {
+                    for &(i, _) in scans {
                         insert_sonar_frame(sonar, rec, i, params);
                     }
                 }
             };
             rayon::join(raw, || rayon::join(corrected, sound));
-            self.frames = end;
+            self.frames = start + scans.len();
         }
         // The surfaces on top, re-marked after every insertion (beams may have cleared them).
         mark_surfaces(&mut self.after, &self.active, params);
@@ -287,6 +368,73 @@ impl IncrementalMaps {
             .map(|w| [w.start, w.end])
             .collect();
         mark_surfaces(&mut self.after, &panes, params);
+    }
+}
+
+/// The online method at frame `i`: each mirror confirmed there undoes what
+/// the earlier frames saw through it (its remembered cells become unknown)
+/// and cuts the scans from then on.
+fn confirm_pending(
+    grid: &mut OccupancyGrid,
+    pending: &mut Vec<PendingMirror>,
+    active: &mut Vec<[Point2; 2]>,
+    i: usize,
+) {
+    let mut k = 0;
+    while k < pending.len() {
+        if pending[k].frame != i {
+            k += 1;
+            continue;
+        }
+        let m = pending.remove(k);
+        for (word, bits) in m.seen_through.iter().enumerate() {
+            let mut bits = *bits;
+            while bits != 0 {
+                let cell = word * 64 + bits.trailing_zeros() as usize;
+                grid.set(grid.geometry.cell_at(cell), 0.0);
+                bits &= bits - 1;
+            }
+        }
+        active.push(m.segment);
+    }
+}
+
+/// Adds to each pending mirror the cells past it along the beams of frame
+/// `i` (with its `scan`) that crossed it and returned beyond it, from one
+/// cell past the crossing (so the mirror's own cell stays) to the phantom end.
+fn remember_seen_through(
+    geometry: GridGeometry,
+    pending: &mut [PendingMirror],
+    (recording, i, scan): (&Recording, usize, &Scan),
+) {
+    let Some(laser) = recording.laser_pose(i) else {
+        return;
+    };
+    if pending.is_empty() {
+        return;
+    }
+    let dirs = scan.directions();
+    for m in pending.iter_mut() {
+        let through = through_mirrors(scan, &in_laser_frame(&[m.segment], &laser));
+        for (k, c) in through.into_iter().enumerate() {
+            // A beam that returned nothing left nothing to forget.
+            let (Some((t, _)), true) = (c, scan.is_return(k)) else {
+                continue;
+            };
+            let d = dirs[k];
+            let r = scan.ranges[k] as f64;
+            let past = t + geometry.resolution;
+            if past >= r {
+                continue;
+            }
+            let from = geometry.cell_of(laser.transform_point([d[0] * past, d[1] * past]));
+            let to = geometry.cell_of(laser.transform_point([d[0] * r, d[1] * r]));
+            line_cells(from, to, |c| {
+                if let Some(n) = geometry.index(c) {
+                    m.seen_through[n / 64] |= 1 << (n % 64);
+                }
+            });
+        }
     }
 }
 
@@ -317,8 +465,14 @@ pub fn map_before(
     params: &GridParams,
 ) -> OccupancyGrid {
     let mut grid = OccupancyGrid::new(geometry);
-    for i in 0..frames.min(recording.len()) {
-        insert_frame(&mut grid, recording, i, &[], CorrectionMode::Cut, params);
+    for (i, f) in recording.frames.iter().enumerate().take(frames) {
+        insert_frame(
+            &mut grid,
+            (recording, i, &f.scan),
+            &[],
+            CorrectionMode::Cut,
+            params,
+        );
     }
     grid
 }
@@ -329,44 +483,6 @@ pub fn map_after(geometry: GridGeometry, frames: usize, inputs: &MapInputs<'_>) 
     maps.sonar = None;
     maps.advance_to(inputs, frames);
     maps.after
-}
-
-/// Sets to unknown the cells past `mirror` (map frame) along every beam of
-/// frames `0..upto` that crossed it and returned beyond it.
-fn forget_phantoms(
-    grid: &mut OccupancyGrid,
-    recording: &Recording,
-    upto: usize,
-    mirror: [Point2; 2],
-) {
-    for i in 0..upto {
-        let Some(laser) = recording.laser_pose(i) else {
-            continue;
-        };
-        let scan = &recording.frames[i].scan;
-        let dirs = scan.directions();
-        let through = through_mirrors(scan, &in_laser_frame(&[mirror], &laser));
-        for (k, c) in through.into_iter().enumerate() {
-            // A beam that returned nothing left nothing to forget.
-            let (Some((t, _)), true) = (c, scan.is_return(k)) else {
-                continue;
-            };
-            let d = dirs[k];
-            let r = scan.ranges[k] as f64;
-            // From one cell past the crossing, so the mirror's own cell stays.
-            let past = t + grid.geometry.resolution;
-            if past >= r {
-                continue;
-            }
-            let from = grid
-                .geometry
-                .cell_of(laser.transform_point([d[0] * past, d[1] * past]));
-            let to = grid
-                .geometry
-                .cell_of(laser.transform_point([d[0] * r, d[1] * r]));
-            line_cells(from, to, |c| grid.set(c, 0.0));
-        }
-    }
 }
 
 /// Every map of a recording at one frame: the laser maps before and after

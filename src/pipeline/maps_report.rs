@@ -68,7 +68,7 @@ pub struct MethodQuality {
 }
 
 /// The methods every report compares.
-const METHODS: [(AfterMethod, CorrectionMode); 3] = [
+pub const MAP_METHODS: [(AfterMethod, CorrectionMode); 3] = [
     (AfterMethod::Online, CorrectionMode::Cut),
     (AfterMethod::Offline, CorrectionMode::Cut),
     (AfterMethod::Offline, CorrectionMode::Reflect),
@@ -126,23 +126,46 @@ fn reach(recording: &Recording) -> f64 {
 /// The report of `maps`, built from `inputs`. With a world, every method's
 /// corrected map is built too and measured beside the configured one.
 pub fn maps_report(inputs: &MapInputs<'_>, maps: &RecordingMaps, params: &Params) -> MapsReport {
+    let geometry = maps.before.geometry;
+    maps_report_with(inputs, maps, params, reach(inputs.recording), &|variant| {
+        map_after(geometry, maps.frames, variant)
+    })
+}
+
+/// Whether `(method, mode)` of [`MAP_METHODS`] is how `inputs` make the corrected map.
+pub fn is_configured_method(
+    inputs: &MapInputs<'_>,
+    (method, mode): (AfterMethod, CorrectionMode),
+) -> bool {
+    method == inputs.after && (method == AfterMethod::Online || mode == inputs.mode)
+}
+
+/// [`maps_report`] for a caller that read the scans itself: `reach` is the
+/// longest range any return reported, and `other` gives the corrected map of
+/// `maps.frames` frames by each [`MAP_METHODS`] variant of `inputs` that is not
+/// the configured one (asked only when the recording has a world).
+pub fn maps_report_with(
+    inputs: &MapInputs<'_>,
+    maps: &RecordingMaps,
+    params: &Params,
+    reach: f64,
+    other: &dyn Fn(&MapInputs<'_>) -> OccupancyGrid,
+) -> MapsReport {
     let recording = inputs.recording;
     let g = &params.grid;
     let geometry = maps.before.geometry;
     let against_world = recording.world.as_ref().map(|world| {
-        let masks = WorldMasks::new(world, &geometry, recording, reach(recording));
+        let masks = WorldMasks::new(world, &geometry, recording, reach);
         let (before, after) = (
             masks.measure(&maps.before, g),
             masks.measure(&maps.after, g),
         );
         let cleared = masks.cleared_surface_cells(&maps.before, &maps.after, g);
-        let methods = METHODS
+        let methods = MAP_METHODS
             .iter()
             .map(|&(method, mode)| {
-                let same = method == inputs.after
-                    && (method == AfterMethod::Online || mode == inputs.mode);
-                let other;
-                let corrected = if same {
+                let built;
+                let corrected = if is_configured_method(inputs, (method, mode)) {
                     &maps.after
                 } else {
                     let variant = MapInputs {
@@ -150,8 +173,8 @@ pub fn maps_report(inputs: &MapInputs<'_>, maps: &RecordingMaps, params: &Params
                         mode,
                         ..*inputs
                     };
-                    other = map_after(geometry, maps.frames, &variant);
-                    &other
+                    built = other(&variant);
+                    &built
                 };
                 let q = masks.measure(corrected, g);
                 let cleared = masks.cleared_surface_cells(&maps.before, corrected, g);

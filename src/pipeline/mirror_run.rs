@@ -188,46 +188,77 @@ pub fn run_mirrors_until(
     params: &Params,
     keep_going: &mut dyn FnMut(usize) -> bool,
 ) -> Option<MirrorRun> {
-    let detector = params.detector;
-    let mut zhu_map = ZhuMirrorMap::default();
-    let mut tracks = EkfMirrorMap::default();
-    let n = recording.len();
-    let mut map_field = (detector != DetectorKind::Zhu && params.yang_wang.map_likelihood)
-        .then(|| MapField::new(params.yang_wang.map_cell_m, params.yang_wang.map_min_frames));
-    let (mut detect_us, mut frame_us, mut detections) = (
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-        Vec::with_capacity(n),
-    );
+    let mut runner = MirrorRunner::new(params, recording.len());
     for (i, f) in recording.frames.iter().enumerate() {
         if !keep_going(i) {
             return None;
         }
+        runner.step(recording, i, &f.scan);
+    }
+    Some(runner.finish(recording))
+}
+
+/// The run frame by frame, for callers that hand each frame's scan in
+/// themselves (`run` on a recording too large to hold reads them from the
+/// file as it goes): [`MirrorRunner::step`] for frames `0, 1, ...` in order,
+/// then [`MirrorRunner::finish`]. [`run_mirrors_until`] is this over the
+/// recording's own scans.
+pub struct MirrorRunner<'p> {
+    params: &'p Params,
+    zhu_map: ZhuMirrorMap,
+    tracks: EkfMirrorMap,
+    map_field: Option<MapField>,
+    detect_us: Vec<f64>,
+    frame_us: Vec<f64>,
+    detections: Vec<usize>,
+}
+
+impl<'p> MirrorRunner<'p> {
+    /// A run of `params.detector` over a recording of `frames` frames.
+    pub fn new(params: &'p Params, frames: usize) -> Self {
+        let y = &params.yang_wang;
+        MirrorRunner {
+            params,
+            zhu_map: ZhuMirrorMap::default(),
+            tracks: EkfMirrorMap::default(),
+            map_field: (params.detector != DetectorKind::Zhu && y.map_likelihood)
+                .then(|| MapField::new(y.map_cell_m, y.map_min_frames)),
+            detect_us: Vec::with_capacity(frames),
+            frame_us: Vec::with_capacity(frames),
+            detections: Vec::with_capacity(frames),
+        }
+    }
+
+    /// Frame `i` of `recording` (its pose and sonar; `scan` is its sweep,
+    /// which `recording` need not hold).
+    pub fn step(&mut self, recording: &Recording, i: usize, scan: &Scan) {
+        let (params, detector) = (self.params, self.params.detector);
         let start = Instant::now();
         let laser = recording.laser_pose(i);
         let zhu = match detector {
             DetectorKind::YangWang => Vec::new(),
-            _ => detect_segments(&f.scan, &params.zhu),
+            _ => detect_segments(scan, &params.zhu),
         };
         if detector == DetectorKind::Zhu {
-            detect_us.push(start.elapsed().as_secs_f64() * 1e6);
+            self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
             let mut made = 0;
             for seg in zhu
                 .iter()
                 .filter_map(|d| laser.and_then(|l| d.segment_in_map(&l)))
             {
-                zhu_map.add(seg, i, &params.zhu);
+                self.zhu_map.add(seg, i, &params.zhu);
                 made += 1;
             }
-            detections.push(made);
-            frame_us.push(start.elapsed().as_secs_f64() * 1e6);
-            continue;
+            self.detections.push(made);
+            self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+            return;
         }
-        let map = MapContext::of_frame(map_field.as_ref(), laser, i);
-        let yw = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
-        let observations = frame_observations(detector, &f.scan, &zhu, &yw, params);
-        detect_us.push(start.elapsed().as_secs_f64() * 1e6);
-        detections.push(observations.len());
+        let tracks = &mut self.tracks;
+        let map = MapContext::of_frame(self.map_field.as_ref(), laser, i);
+        let yw = predict_in_map(scan, &params.yang_wang, map.as_ref());
+        let observations = frame_observations(detector, scan, &zhu, &yw, params);
+        self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
+        self.detections.push(observations.len());
         if let Some(l) = laser {
             for o in &observations {
                 let ends = o.ends.map(|p| l.transform_point(p));
@@ -237,32 +268,46 @@ pub fn run_mirrors_until(
                 }
             }
             if detector == DetectorKind::Fused && !tracks.tracks.is_empty() {
-                tally_tracks(&mut tracks, &f.scan, &l, params);
-                tally_sonar(&mut tracks, recording, i);
+                tally_tracks(tracks, scan, &l, params);
+                tally_sonar(tracks, recording, i);
             }
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
-        if let (Some(field), Some(l)) = (&mut map_field, laser) {
+        if let (Some(field), Some(l)) = (&mut self.map_field, laser) {
             let y = &params.yang_wang;
-            field.add_sweep(&f.scan, &l, i as u32, y.gap_jump_m, y.min_gap_beams);
+            field.add_sweep(scan, &l, i as u32, y.gap_jump_m, y.min_gap_beams);
         }
-        frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+        self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
-    if !tracks.tracks.is_empty() {
-        tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
+
+    /// What the run found, once every frame of `recording` has been stepped.
+    pub fn finish(self, recording: &Recording) -> MirrorRun {
+        let MirrorRunner {
+            params,
+            zhu_map,
+            mut tracks,
+            map_field,
+            detect_us,
+            frame_us,
+            detections,
+        } = self;
+        if !tracks.tracks.is_empty() {
+            let n = recording.len();
+            tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
+        }
+        let map = match params.detector {
+            DetectorKind::Zhu => RunMap::Zhu(zhu_map),
+            _ => RunMap::Tracks(tracks),
+        };
+        MirrorRun {
+            detector: params.detector,
+            map,
+            detect_us,
+            frame_us,
+            detections,
+            map_field: map_field.map(Arc::new),
+        }
     }
-    let map = match detector {
-        DetectorKind::Zhu => RunMap::Zhu(zhu_map),
-        _ => RunMap::Tracks(tracks),
-    };
-    Some(MirrorRun {
-        detector,
-        map,
-        detect_us,
-        frame_us,
-        detections,
-        map_field: map_field.map(Arc::new),
-    })
 }
 
 #[cfg(test)]

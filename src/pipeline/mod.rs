@@ -24,19 +24,22 @@ pub use evaluation::{
 pub use frame_data::{BeamPoint, FrameData};
 pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event};
 pub use grids::{
-    AfterMethod, CorrectionParams, IncrementalMaps, MapInputs, RecordingMaps, map_after,
-    map_before, mark_surfaces, recording_geometry, recording_maps,
+    AfterMethod, CorrectionParams, GridBounds, IncrementalMaps, MapInputs, RecordingMaps,
+    map_after, map_before, mark_surfaces, recording_geometry, recording_maps,
 };
 pub use map_quality::{MapQuality, SURFACE_TOLERANCE_CELLS, WorldMasks};
-pub use maps_report::{CellCounts, MapsAgainstWorld, MapsReport, MethodQuality, maps_report};
+pub use maps_report::{
+    CellCounts, MAP_METHODS, MapsAgainstWorld, MapsReport, MethodQuality, is_configured_method,
+    maps_report, maps_report_with,
+};
 pub use mirror_run::{
-    MirrorRun, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
+    MirrorRun, MirrorRunner, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
 };
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
-pub use run_outputs::{RunOutput, RunOutputs, Snapshot, run_outputs};
+pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

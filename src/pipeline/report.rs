@@ -55,6 +55,8 @@ pub struct TrackEvidence {
     pub reflected_frames: usize,
     /// Frames whose beams through it saw real surfaces behind it.
     pub see_through_frames: usize,
+    /// Frames that saw its surface return at a slant, as neither glass nor a mirror does.
+    pub opaque_frames: usize,
     /// Sonar readings echoing from it.
     pub sonar_echoes: usize,
     /// Sonar readings answering from beyond it.
@@ -185,6 +187,7 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
             head_on: t.count(Evidence::HeadOn),
             reflected_frames: crossings.0,
             see_through_frames: crossings.1,
+            opaque_frames: t.opaque_frames,
             sonar_echoes: t.sonar.0,
             sonar_through: t.sonar.1,
         }),

@@ -3,11 +3,13 @@
 //! at a time as the writer asks (an hour of recording is never held twice).
 //! Pure data; `io` encodes it.
 
+use std::borrow::Cow;
+
 use super::Params;
 use super::grids::{IncrementalMaps, MapInputs, RecordingMaps};
 use super::report::ReportMirror;
 use crate::correct::cut_scan;
-use crate::grid::{GridGeometry, OccupancyGrid};
+use crate::grid::OccupancyGrid;
 use crate::record::{Recording, Scan};
 
 /// The maps and surfaces as they stood at one time.
@@ -45,6 +47,7 @@ pub enum RunOutput {
 /// maps, so a writer that writes each item as it comes holds one at a time.
 pub struct RunOutputs<'a> {
     recording: &'a Recording,
+    scans: FrameScans<'a>,
     mirrors: &'a [ReportMirror],
     windows: &'a [ReportMirror],
     maps: &'a RecordingMaps,
@@ -59,11 +62,28 @@ pub struct RunOutputs<'a> {
     finished: bool,
 }
 
+/// Each frame's scan in frame order, `(frame, scan)`: the recording's own, or
+/// read from its file as they are needed.
+pub type FrameScans<'a> = Box<dyn Iterator<Item = (usize, Cow<'a, Scan>)> + 'a>;
+
+/// The scans `recording` holds, as [`FrameScans`].
+pub fn own_scans(recording: &Recording) -> FrameScans<'_> {
+    Box::new(
+        recording
+            .frames
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (i, Cow::Borrowed(&f.scan))),
+    )
+}
+
 /// The outputs of a run over `recording` whose report found `mirrors` and
-/// `windows`, its final maps `maps`; snapshots every `interval_ns` of recording time.
+/// `windows`, its final maps `maps` (whose grid the growing maps take);
+/// snapshots every `interval_ns` of recording time. `scans` are the frames' scans in order ([`own_scans`]
+/// unless the recording does not hold them); outputs end where they end.
 pub fn run_outputs<'a>(
     recording: &'a Recording,
-    geometry: GridGeometry,
+    scans: FrameScans<'a>,
     mirrors: &'a [ReportMirror],
     windows: &'a [ReportMirror],
     maps: &'a RecordingMaps,
@@ -76,11 +96,12 @@ pub fn run_outputs<'a>(
         after: super::AfterMethod::Online,
         ..MapInputs::new(recording, mirrors, windows, params)
     };
-    let mut growing = IncrementalMaps::new(geometry, &inputs);
+    let mut growing = IncrementalMaps::new(maps.before.geometry, &inputs);
     growing.sonar = None;
     let interval_ns = interval_ns.max(1);
     RunOutputs {
         recording,
+        scans,
         mirrors,
         windows,
         maps,
@@ -102,8 +123,8 @@ fn confirmed_by(list: &[ReportMirror], i: usize) -> Vec<ReportMirror> {
 }
 
 impl RunOutputs<'_> {
-    /// Frame `i`'s scan cut at the mirrors confirmed by then, if it has a pose.
-    fn corrected(&self, i: usize) -> Option<RunOutput> {
+    /// Frame `i`'s `scan` cut at the mirrors confirmed by then, if it has a pose.
+    fn corrected(&self, i: usize, scan: &Scan) -> Option<RunOutput> {
         let laser = self.recording.laser_pose(i)?;
         let f = &self.recording.frames[i];
         let inv = laser.inverse();
@@ -113,21 +134,20 @@ impl RunOutputs<'_> {
             .filter(|m| m.confirmed_frame <= i)
             .map(|m| [inv.transform_point(m.start), inv.transform_point(m.end)])
             .collect();
-        Some(RunOutput::Corrected(
-            f.stamp_ns,
-            cut_scan(&f.scan, &local).0,
-        ))
+        Some(RunOutput::Corrected(f.stamp_ns, cut_scan(scan, &local).0))
     }
 
-    /// The snapshot due at frame `i`, if its interval has passed (never at the
-    /// last frame, which the final maps stand for).
-    fn snapshot_due(&mut self, i: usize) -> Option<Snapshot> {
+    /// Frame `i` (with its `scan`) into the growing maps, and the snapshot due
+    /// there, if its interval has passed (never at the last frame, which the
+    /// final maps stand for).
+    fn snapshot_due(&mut self, i: usize, scan: &Scan) -> Option<Snapshot> {
         let rec = self.recording;
+        // Frame by frame, so that no scan is needed after its own turn.
+        self.growing.advance_with(&self.inputs, &[(i, scan)]);
         let f = &rec.frames[i];
         if !(self.next_snapshot.is_some_and(|t| f.stamp_ns >= t) && i + 1 < rec.len()) {
             return None;
         }
-        self.growing.advance_to(&self.inputs, i + 1);
         self.next_snapshot = Some(f.stamp_ns + self.interval_ns);
         Some(Snapshot {
             stamp_ns: f.stamp_ns,
@@ -168,10 +188,19 @@ impl Iterator for RunOutputs<'_> {
             return Some(RunOutput::Snapshot(Box::new(s)));
         }
         while self.frame < self.recording.len() {
-            let i = self.frame;
+            let Some((i, scan)) = self.scans.next() else {
+                // The scans ended early (a file that could not be read again):
+                // the caller says so; nothing more to make.
+                self.frame = self.recording.len();
+                break;
+            };
+            if i != self.frame {
+                self.frame = self.recording.len();
+                break;
+            }
             self.frame += 1;
-            let corrected = self.corrected(i);
-            let due = self.snapshot_due(i);
+            let corrected = self.corrected(i, &scan);
+            let due = self.snapshot_due(i, &scan);
             match (corrected, due) {
                 (Some(c), due) => {
                     self.due = due;

@@ -50,8 +50,12 @@ pub struct Recording {
     pub sonar_mounts: Vec<SonarMount>,
     /// The world, when the recording carries one.
     pub world: Option<World>,
-    /// Every message of the source, by channel, for pass-through.
+    /// Every message of the source, by channel, for pass-through (`run`
+    /// keeps only the channels and reads the file again for `--out`).
     pub raw: RawStore,
+    /// Whether the messages were read through the file's index (else
+    /// linearly): reading it again the same way gives the same messages.
+    pub raw_indexed: bool,
     /// Things that were wrong with the input but did not stop loading.
     pub warnings: Vec<String>,
 }

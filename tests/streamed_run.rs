@@ -1,0 +1,168 @@
+//! `run` on a recording read a pass at a time (the scans left in the file,
+//! read again for each pass) gives what it gives on the recording held whole
+//! (`--in-memory`): the same report, maps and `--out` file, byte for byte.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use mirrorscope::io::{TopicChoice, open_streamed, read_recording};
+
+fn path(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+fn mirrorscope(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run mirrorscope")
+}
+
+/// The report without its timings (which differ run to run).
+fn report_without_timing(file: &Path) -> serde_json::Value {
+    let mut r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+    r.as_object_mut().unwrap().remove("timing_us");
+    r
+}
+
+#[test]
+fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
+    // A world (every method's map measured), sonar (the fused maps), and a
+    // recording from the independent simulator.
+    for rec in [
+        "recordings/lab.mcap",
+        "recordings/yw_corridor.mcap",
+        "../shared/data/independent/corridor60.mcap",
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let run = |name: &str, extra: &[&str]| {
+            let d = dir.path().join(name);
+            std::fs::create_dir(&d).unwrap();
+            let p = |f: &str| d.join(f).display().to_string();
+            let mut args = vec!["run", rec, "--report"];
+            let (r, o, b, a) = (p("r.json"), p("o.mcap"), p("b.pgm"), p("a.pgm"));
+            args.extend([
+                r.as_str(),
+                "--out",
+                &o,
+                "--map-before",
+                &b,
+                "--map-after",
+                &a,
+            ]);
+            args.extend(extra);
+            let out = mirrorscope(&args);
+            assert!(
+                out.status.success(),
+                "{rec}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            d
+        };
+        let (passes, whole) = (run("passes", &[]), run("whole", &["--in-memory"]));
+        assert_eq!(
+            report_without_timing(&passes.join("r.json")),
+            report_without_timing(&whole.join("r.json")),
+            "{rec}"
+        );
+        for f in ["o.mcap", "b.pgm", "a.pgm", "b.yaml", "a.yaml"] {
+            let (x, y) = (
+                std::fs::read(passes.join(f)).unwrap(),
+                std::fs::read(whole.join(f)).unwrap(),
+            );
+            assert!(
+                x == y,
+                "{rec}: {f} differs ({} vs {} bytes)",
+                x.len(),
+                y.len()
+            );
+        }
+    }
+}
+
+#[test]
+fn the_frames_without_their_scans_and_the_scans_of_a_pass_are_the_whole_read() {
+    let file = path("recordings/yw_corridor.mcap");
+    let whole = read_recording(&file, &TopicChoice::default(), &|_| {}).unwrap();
+    let (rec, scans) = open_streamed(&file, &TopicChoice::default(), &|_| {})
+        .unwrap()
+        .expect("an indexed MCAP in stamp order");
+    assert_eq!(rec.len(), whole.len());
+    assert!(rec.raw.messages.is_empty(), "no message is held");
+    assert_eq!(rec.raw.channels, whole.raw.channels);
+    assert_eq!(
+        (rec.laser_mount, &rec.sonar_mounts, &rec.warnings),
+        (whole.laser_mount, &whole.sonar_mounts, &whole.warnings)
+    );
+    for (a, b) in rec.frames.iter().zip(&whole.frames) {
+        assert_eq!(
+            (a.stamp_ns, a.pose, &a.sonar),
+            (b.stamp_ns, b.pose, &b.sonar)
+        );
+        assert!(a.scan.ranges.is_empty() && a.scan.intensities.is_empty());
+        assert_eq!(
+            (a.scan.angle_min, a.scan.angle_increment, &a.scan.frame_id),
+            (b.scan.angle_min, b.scan.angle_increment, &b.scan.frame_id)
+        );
+    }
+    // Two passes, each every scan in order.
+    for _ in 0..2 {
+        let mut pass = scans.pass();
+        let mut n = 0;
+        for (i, scan) in pass.by_ref() {
+            assert_eq!(i, n);
+            assert!(scan == whole.frames[i].scan, "frame {i}");
+            n += 1;
+        }
+        assert_eq!(n, whole.len());
+        assert!(pass.error().is_none());
+    }
+    // A pass dropped early stops its reader (nothing hangs).
+    assert_eq!(scans.pass().take(3).count(), 3);
+}
+
+#[test]
+fn a_file_cut_after_it_was_opened_ends_the_pass_with_an_error_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lab.mcap");
+    std::fs::copy(path("recordings/lab.mcap"), &file).unwrap();
+    let (rec, scans) = open_streamed(&file, &TopicChoice::default(), &|_| {})
+        .unwrap()
+        .unwrap();
+    let bytes = std::fs::read(&file).unwrap();
+    std::fs::write(&file, &bytes[..bytes.len() / 2]).unwrap();
+    let mut pass = scans.pass();
+    let got = pass.by_ref().count();
+    assert!(got < rec.len(), "{got} of {}", rec.len());
+    let e = pass
+        .error()
+        .expect("the pass says why it ended")
+        .to_string();
+    assert!(e.contains("lab.mcap"), "{e}");
+}
+
+#[test]
+fn files_that_cannot_be_read_a_pass_at_a_time_are_read_whole() {
+    // A CARMEN log, and an MCAP without its summary (cut short): no index to read by.
+    let carmen = path("../shared/data/carmen/intel-corrected.log.gz");
+    assert!(
+        open_streamed(&carmen, &TopicChoice::default(), &|_| {})
+            .unwrap()
+            .is_none()
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let cut = dir.path().join("cut.mcap");
+    let bytes = std::fs::read(path("recordings/lab.mcap")).unwrap();
+    std::fs::write(&cut, &bytes[..bytes.len() * 6 / 10]).unwrap();
+    assert!(
+        open_streamed(&cut, &TopicChoice::default(), &|_| {})
+            .unwrap()
+            .is_none()
+    );
+    // `run` still runs them (whole).
+    let r = dir.path().join("r.json").display().to_string();
+    let o = mirrorscope(&["run", &cut.display().to_string(), "--report", &r]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

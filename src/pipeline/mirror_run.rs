@@ -12,8 +12,8 @@ use crate::detect::{BeamIndex, Evidence, Line2};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    EkfMirrorMap, MirrorTrack, SonarVerdict, TrackParams, ZhuMirrorMap, sonar_verdict,
-    tally_crossings,
+    EkfMirrorMap, MirrorTrack, SonarVerdict, TrackParams, ZhuMirrorMap, beams_toward,
+    sonar_verdict, tally_crossings,
 };
 
 /// The map a run builds.
@@ -151,6 +151,7 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
         let real = BeamIndex::new(scan, points);
         let tally = tally_crossings(
             points,
+            beams_toward(scan, ends),
             &line,
             ends,
             surface,

@@ -7,8 +7,11 @@
 //! mirrors return only near normal incidence, so the surface is opaque (a metal
 //! face, a painted wall), and beams beyond it pass its ends, not through it.
 
+use std::ops::Range;
+
 use crate::detect::Line2;
 use crate::geom::{NearestPoint, Point2};
+use crate::record::Scan;
 
 /// One sweep's verdict on one tracked line.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -43,9 +46,11 @@ const END_MARGIN_M: f64 = 0.05;
 /// reflected when its nearest real return (outside the crossing beams) lies
 /// within `2 sigma`, where the likelihood field scores above exp(-2). Also
 /// counts the [`CrossingTally::opaque`] returns on the middle half of
-/// `surface` (the extent the line was seen over, which `ends` may widen).
+/// `surface` (the extent the line was seen over, within `ends`). Only the
+/// beams of `beams` are looked at: every beam, or [`beams_toward`] `ends`.
 pub fn tally_crossings(
     points: &[Point2],
+    beams: [Range<usize>; 2],
     line: &Line2,
     ends: [Point2; 2],
     surface: [Point2; 2],
@@ -57,38 +62,56 @@ pub fn tally_crossings(
     if lo >= hi || line.offset <= 0.0 {
         return CrossingTally::default();
     }
-    let opaque = opaque_returns(points, line, surface);
-    let mut sum = [0.0, 0.0];
-    let crossing: Vec<(usize, Point2)> = points
-        .iter()
-        .enumerate()
-        .filter_map(|(k, &p)| {
-            if p[0].is_nan() {
-                return None;
-            }
-            let t = line.crossing([0.0, 0.0], p)?;
-            let at = [p[0] * t, p[1] * t];
-            let s = line.along(at);
-            let keep = s > lo && s < hi && line.distance(p) > BEYOND_M;
-            if keep {
-                sum = [sum[0] + at[0], sum[1] + at[1]];
-            }
-            keep.then_some((k, p))
-        })
-        .collect();
-    let (Some(first), Some(last)) = (crossing.first(), crossing.last()) else {
-        return CrossingTally {
-            opaque,
-            ..CrossingTally::default()
+    // The middle half of the surface, and the largest cosine of incidence
+    // that is oblique (see `CrossingTally::opaque`).
+    let (sa, sb) = (line.along(surface[0]), line.along(surface[1]));
+    let quarter = (sa - sb).abs() / 4.0;
+    let (mid_lo, mid_hi) = (sa.min(sb) + quarter, sa.max(sb) - quarter);
+    let max_cos = OBLIQUE_DEG.to_radians().cos();
+    let n = line.normal;
+    let (mut sum, mut opaque) = ([0.0, 0.0], 0);
+    let mut crossing: Vec<(usize, Point2)> = Vec::new();
+    let [first_range, second_range] = beams;
+    for k in first_range.chain(second_range) {
+        let Some(&p) = points.get(k) else {
+            continue;
         };
-    };
-    let own = first.0..last.0 + 1;
-    let n = crossing.len() as f64;
+        // NaN (no return) fails every comparison below.
+        let along_normal = n[0] * p[0] + n[1] * p[1];
+        if along_normal.is_nan() || along_normal <= 0.0 {
+            continue;
+        }
+        // Where the beam meets the line, and how far beyond it the return lies.
+        let t = line.offset / along_normal;
+        let at = [p[0] * t, p[1] * t];
+        let s = line.along(at);
+        let beyond = along_normal - line.offset;
+        if beyond > BEYOND_M {
+            if s > lo && s < hi {
+                sum = [sum[0] + at[0], sum[1] + at[1]];
+                crossing.push((k, p));
+            }
+        } else if beyond >= -BEYOND_M
+            && s > mid_lo
+            && s < mid_hi
+            && along_normal < max_cos * p[0].hypot(p[1])
+        {
+            opaque += 1;
+        }
+    }
     let mut tally = CrossingTally {
-        mean_crossing: [sum[0] / n, sum[1] / n],
         opaque,
         ..CrossingTally::default()
     };
+    let (Some(first), Some(last)) = (
+        crossing.iter().map(|c| c.0).min(),
+        crossing.iter().map(|c| c.0).max(),
+    ) else {
+        return tally;
+    };
+    let own = first..last + 1;
+    let count = crossing.len() as f64;
+    tally.mean_crossing = [sum[0] / count, sum[1] / count];
     for (_, p) in &crossing {
         match real.nearest_within_excluding(line.reflect(*p), 2.0 * sigma, own.clone()) {
             Some(_) => tally.reflected += 1,
@@ -98,30 +121,52 @@ pub fn tally_crossings(
     tally
 }
 
-/// The returns of beams that meet `line` (facing away from the laser) in the
-/// middle half of `surface` at least [`OBLIQUE_DEG`] off the normal and lie
-/// within [`BEYOND_M`] of it. The middle half, so that an extent a little
-/// longer than the pane it tracks does not reach the wall around it.
-fn opaque_returns(points: &[Point2], line: &Line2, surface: [Point2; 2]) -> usize {
-    let (a, b) = (line.along(surface[0]), line.along(surface[1]));
-    let quarter = (a - b).abs() / 4.0;
-    let (lo, hi) = (a.min(b) + quarter, a.max(b) - quarter);
-    let max_cos = OBLIQUE_DEG.to_radians().cos();
-    let n = line.normal;
-    points
-        .iter()
-        .filter(|p| {
-            // NaN (no return) fails every comparison.
-            let along_normal = n[0] * p[0] + n[1] * p[1];
-            let range = p[0].hypot(p[1]);
-            if !(along_normal > 0.0 && along_normal < max_cos * range) {
-                return false;
-            }
-            let t = line.offset / along_normal;
-            let s = line.along([p[0] * t, p[1] * t]);
-            s > lo && s < hi && line.distance(**p).abs() <= BEYOND_M
-        })
-        .count()
+/// The beams of `scan` whose directions can meet the segment `ends` (laser
+/// frame), two beams of margin each side, in one or two ranges (two where
+/// the segment lies across the start of a full sweep), in index order; every
+/// beam when the sweep covers more than a turn or the arc is most of it.
+pub fn beams_toward(scan: &Scan, ends: [Point2; 2]) -> [Range<usize>; 2] {
+    let n = scan.len();
+    let all = [0..n, n..n];
+    let inc = scan.angle_increment as f64;
+    if !(inc.is_finite() && inc != 0.0) || ends.iter().flatten().any(|v| !v.is_finite()) {
+        return all;
+    }
+    let turn = std::f64::consts::TAU / inc.abs();
+    if turn < 16.0 || n as f64 > turn + 0.5 {
+        return all;
+    }
+    // A bearing as a fractional beam index along the sweep, in [0, turn).
+    let index = |p: Point2| ((p[1].atan2(p[0]) - scan.angle_min as f64) / inc).rem_euclid(turn);
+    let (t0, t1) = (index(ends[0]), index(ends[1]));
+    let d = (t1 - t0).rem_euclid(turn);
+    // The short way round: the segment faces the laser, so it spans under half a turn.
+    let (start, len) = if d <= turn / 2.0 {
+        (t0, d)
+    } else {
+        (t1, turn - d)
+    };
+    let (first, last) = (start.floor() - 2.0, (start + len).ceil() + 2.0);
+    if last - first + 1.0 >= n as f64 {
+        return all;
+    }
+    let clamp = |a: f64, b: f64| -> Range<usize> {
+        let (a, b) = (a.max(0.0), (b + 1.0).min(n as f64));
+        if a < b { a as usize..b as usize } else { n..n }
+    };
+    let main = clamp(first, last);
+    let wrapped = if first < 0.0 {
+        clamp((first + turn).floor(), n as f64)
+    } else if last >= turn {
+        clamp(0.0, (last - turn).floor())
+    } else {
+        n..n
+    };
+    if wrapped.start < main.start {
+        [wrapped, main]
+    } else {
+        [main, wrapped]
+    }
 }
 
 #[cfg(test)]
@@ -129,6 +174,10 @@ mod tests {
     use super::*;
     use crate::detect::BeamIndex;
     use crate::record::Scan;
+
+    fn every(points: &[Point2]) -> [Range<usize>; 2] {
+        [0..points.len(), 0..0]
+    }
 
     /// Beams from -30 to 30 deg, one per degree, with ranges `range(angle)`.
     fn scan_of(range: impl Fn(f64) -> f64) -> Scan {
@@ -154,6 +203,7 @@ mod tests {
         let points = glass.points_by_beam();
         let t = tally_crossings(
             &points,
+            every(&points),
             &line,
             ends,
             ends,
@@ -178,6 +228,7 @@ mod tests {
         let points = mirror.points_by_beam();
         let m = tally_crossings(
             &points,
+            every(&points),
             &line,
             ends,
             ends,
@@ -207,6 +258,7 @@ mod tests {
         let wide = [[2.0, -1.6], [2.0, 1.6]];
         let t = tally_crossings(
             &points,
+            every(&points),
             &line,
             wide,
             face,
@@ -230,6 +282,7 @@ mod tests {
         let from_side = |p: Point2| [p[0], p[1] + 1.0];
         let t = tally_crossings(
             &points,
+            every(&points),
             &line,
             wide.map(from_side),
             face.map(from_side),
@@ -242,6 +295,7 @@ mod tests {
         let points = glass.points_by_beam();
         let t = tally_crossings(
             &points,
+            every(&points),
             &line,
             wide.map(from_side),
             face.map(from_side),
@@ -249,5 +303,64 @@ mod tests {
             0.1,
         );
         assert_eq!(t.opaque, 0);
+    }
+
+    proptest::proptest! {
+        /// The beams toward a segment hold every beam that crosses it or
+        /// returns from it: the tally over them is the tally over all beams,
+        /// on full and partial sweeps either way round.
+        #[test]
+        fn the_beams_toward_a_segment_tally_what_every_beam_does(
+            ranges in proptest::collection::vec(0.3f32..8.0, 40..400),
+            angle_min in -4.0f32..4.0,
+            full in proptest::bool::ANY,
+            clockwise in proptest::bool::ANY,
+            a in (-6.0f64..6.0, -6.0f64..6.0),
+            b in (-6.0f64..6.0, -6.0f64..6.0),
+        ) {
+            let n = ranges.len();
+            let span = if full { std::f32::consts::TAU } else { 3.5 };
+            let inc = if clockwise { -span / n as f32 } else { span / n as f32 };
+            let scan = Scan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 10.0, ranges, ..Default::default() };
+            let (a, b) = ([a.0, a.1], [b.0, b.1]);
+            let Some(line) = Line2::through_points(a, b).map(Line2::facing_away_from_origin) else {
+                return Ok(());
+            };
+            let points = scan.points_by_beam();
+            let real = BeamIndex::new(&scan, &points);
+            let surface = [
+                [a[0] + 0.2 * (b[0] - a[0]), a[1] + 0.2 * (b[1] - a[1])],
+                [a[0] + 0.8 * (b[0] - a[0]), a[1] + 0.8 * (b[1] - a[1])],
+            ];
+            let near = tally_crossings(&points, beams_toward(&scan, [a, b]), &line, [a, b], surface, &real, 0.1);
+            let all = tally_crossings(&points, every(&points), &line, [a, b], surface, &real, 0.1);
+            proptest::prop_assert_eq!(near, all);
+        }
+    }
+
+    #[test]
+    fn the_beams_toward_a_segment_by_hand() {
+        // 360 beams of 1 deg from 0 deg: the segment from (1, -1) to (1, 1)
+        // spans -45..45 deg, beams 315..360 and 0..=45, two of margin each side.
+        let scan = Scan {
+            angle_increment: 1f32.to_radians(),
+            ranges: vec![1.0; 360],
+            ..Default::default()
+        };
+        let r = beams_toward(&scan, [[1.0, -1.0], [1.0, 1.0]]);
+        assert_eq!(r, [0..48, 313..360]);
+        // From 0 to 90 deg (90 deg is 90.00001 beams of the f32 increment: up to
+        // beam 91), the margin before beam 0 wrapping round to 358 and 359.
+        let r = beams_toward(&scan, [[1.0, 0.0], [0.0, 1.0]]);
+        assert_eq!(r, [0..94, 358..360]);
+        // A partial sweep (beams 0..100 only) has no beams to wrap to.
+        let part = Scan {
+            ranges: vec![1.0; 100],
+            ..scan
+        };
+        assert_eq!(
+            beams_toward(&part, [[1.0, 0.0], [0.0, 1.0]]),
+            [0..94, 100..100]
+        );
     }
 }

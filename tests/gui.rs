@@ -1185,3 +1185,48 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     h.run();
     h.snapshot("viewer_hidden_mount_yaw_model_gap");
 }
+
+/// A recording opened paged (as the viewer opens a file of
+/// `io::paged_from_bytes()` or more, 512 MiB: each scan read from the file when shown or
+/// run) shows its scans, and its background run finds what the recording
+/// held whole gives.
+#[test]
+fn a_paged_recording_shows_its_scans_and_runs_as_held_whole() {
+    use mirrorscope::io::{TopicChoice, open_paged, read_recording};
+    use mirrorscope::pipeline::{Params, Pipeline, run_mirrors, run_report};
+    use mirrorscope::view::LayerKind;
+    let file = Path::new("recordings/lab.mcap");
+    let rec = open_paged(file, &TopicChoice::default(), &|_| {})
+        .unwrap()
+        .expect("an indexed MCAP in stamp order");
+    let pipeline = Arc::new(Pipeline::new(Arc::new(rec)));
+    let mut h = Harness::builder()
+        .with_size((1100.0, 700.0))
+        .with_max_steps(16)
+        .wgpu_setup(headless_wgpu_setup())
+        .build_ui_state(
+            |ui, v: &mut Viewer| v.ui(ui),
+            Viewer::with_pipeline(pipeline),
+        );
+    wait_while(&mut h, |v| v.params.is_running());
+    h.state_mut().timeline.frame = 120;
+    h.run();
+    let scan = h.state().map.last_list.layer(LayerKind::Scan).cloned();
+    assert!(
+        scan.is_some_and(|l| !l.shapes.is_empty()),
+        "the scan is drawn"
+    );
+    let whole = read_recording(file, &TopicChoice::default(), &|_| {}).unwrap();
+    let params = Params::default();
+    let want = run_report("lab", &whole, &run_mirrors(&whole, &params), &params);
+    let got = h.state().params.last_run.clone().expect("the run finished");
+    let ends = |r: &mirrorscope::pipeline::RunReport| {
+        r.mirrors
+            .iter()
+            .chain(&r.windows)
+            .map(|m| (m.id, m.start, m.end))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(ends(&got.report), ends(&want));
+    assert_eq!(got.report.mirrors.len(), 2);
+}

@@ -166,3 +166,77 @@ fn files_that_cannot_be_read_a_pass_at_a_time_are_read_whole() {
     let o = mirrorscope(&["run", &cut.display().to_string(), "--report", &r]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// The viewer's way for a large file: the frames without their scans, each
+/// scan read from the file when asked for. Every scan, the whole run and the
+/// maps are what the recording held whole gives.
+#[test]
+fn a_paged_recording_reads_each_scan_and_runs_as_the_whole_one() {
+    use mirrorscope::io::open_paged;
+    use mirrorscope::pipeline::{
+        MapInputs, Params, recording_geometry, recording_maps, run_mirrors, run_report,
+    };
+    let file = path("recordings/lab.mcap");
+    let whole = read_recording(&file, &TopicChoice::default(), &|_| {}).unwrap();
+    let paged = open_paged(&file, &TopicChoice::default(), &|_| {})
+        .unwrap()
+        .unwrap();
+    assert!(paged.scans.is_some());
+    assert_eq!(paged.has_intensities(), whole.has_intensities());
+    // Out of order too: the chunks are read again as asked.
+    for i in (0..whole.len()).rev().step_by(7).chain(0..whole.len()) {
+        assert!(*paged.scan(i) == whole.frames[i].scan, "frame {i}");
+    }
+    let params = Params::default();
+    let report = |rec| {
+        let mut r =
+            serde_json::to_value(run_report("lab", rec, &run_mirrors(rec, &params), &params))
+                .unwrap();
+        r.as_object_mut().unwrap().remove("timing_us");
+        r
+    };
+    assert_eq!(report(&paged), report(&whole));
+    let g = recording_geometry(&paged, &params.grid).unwrap();
+    assert_eq!(Some(g), recording_geometry(&whole, &params.grid));
+    let run = run_mirrors(&whole, &params);
+    let r = run_report("lab", &whole, &run, &params);
+    let maps = |rec| {
+        let inputs = MapInputs::new(rec, &r.mirrors, &r.windows, &params);
+        recording_maps(g, rec.len(), &inputs, (0.05, 0.95))
+    };
+    assert!(maps(&paged) == maps(&whole));
+}
+
+/// A paged recording whose file is cut after it was opened shows the frames it
+/// can no longer read without beams, and says why, naming the file.
+#[test]
+fn a_paged_recording_whose_file_was_cut_says_so() {
+    use mirrorscope::io::open_paged;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lab.mcap");
+    std::fs::copy(path("recordings/lab.mcap"), &file).unwrap();
+    let rec = open_paged(&file, &TopicChoice::default(), &|_| {})
+        .unwrap()
+        .unwrap();
+    assert_eq!(rec.scan(0).len(), 720);
+    let bytes = std::fs::read(&file).unwrap();
+    std::fs::write(&file, &bytes[..bytes.len() / 2]).unwrap();
+    let last = rec.len() - 1;
+    assert_eq!(
+        rec.scan(last).len(),
+        0,
+        "no beams for a frame that cannot be read"
+    );
+    let problem = rec
+        .scans
+        .as_ref()
+        .unwrap()
+        .last_problem()
+        .expect("says why");
+    assert!(
+        problem.contains("lab.mcap") && problem.contains(&format!("frame {last}")),
+        "{problem}"
+    );
+    // What was read before is still shown.
+    assert_eq!(rec.scan(0).len(), 720);
+}

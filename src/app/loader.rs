@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::io::{TopicChoice, read_recording_progressive};
+use crate::io::{TopicChoice, open_paged, paged_from_bytes, read_recording_progressive};
 use crate::pipeline::Pipeline;
 
 /// Where loading stands.
@@ -48,6 +48,23 @@ impl Loader {
                 thread_progress.store(f.to_bits(), Ordering::Relaxed);
                 repaint();
             };
+            let large =
+                std::fs::metadata(&thread_path).is_ok_and(|m| m.len() >= paged_from_bytes());
+            if large {
+                match open_paged(&thread_path, &TopicChoice::default(), &report) {
+                    Ok(Some(r)) => {
+                        let _ = tx.send(LoadEvent::Done(Ok(Pipeline::new(Arc::new(r)))));
+                        repaint();
+                        return;
+                    }
+                    Ok(None) => {}
+                    Err(e) => {
+                        let _ = tx.send(LoadEvent::Done(Err(e.to_string())));
+                        repaint();
+                        return;
+                    }
+                }
+            }
             // The receiver is gone only when the viewer dropped this load for another.
             let mut first = |partial| {
                 let _ = tx.send(LoadEvent::Partial(Pipeline::new(Arc::new(partial))));

@@ -88,15 +88,15 @@ impl SidePanel {
                 Some(h) => ui.label(hover_text(h)),
                 None => ui.weak("hover a scan point"),
             });
-        if !rec.warnings.is_empty() {
-            egui::CollapsingHeader::new(format!("Warnings ({})", rec.warnings.len())).show(
-                ui,
-                |ui| {
-                    for w in &rec.warnings {
-                        ui.label(w);
-                    }
-                },
-            );
+        // A paged recording's scan that could not be read from the file (changed since?).
+        let unread = rec.scans.as_ref().and_then(|s| s.last_problem());
+        let count = rec.warnings.len() + usize::from(unread.is_some());
+        if count > 0 {
+            egui::CollapsingHeader::new(format!("Warnings ({count})")).show(ui, |ui| {
+                for w in rec.warnings.iter().chain(&unread) {
+                    ui.label(w);
+                }
+            });
         }
         action
     }

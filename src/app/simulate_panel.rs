@@ -129,10 +129,11 @@ impl SimulatePanel {
             move || {
                 let (world, model, name) = world_and_model(&recording, &model_path)?;
                 let sims = replay(&recording, world, &model, seed);
+                let measured: Vec<_> = (0..recording.len()).map(|i| recording.scan(i)).collect();
                 let pairs = sims
                     .iter()
-                    .zip(&recording.frames)
-                    .filter_map(|(s, f)| s.as_ref().map(|s| (&s.scan, &f.scan)));
+                    .zip(&measured)
+                    .filter_map(|(s, m)| s.as_ref().map(|s| (&s.scan, m.as_ref())));
                 let agreement = agreement(pairs);
                 Ok(ReplayResult {
                     sims,

@@ -43,7 +43,7 @@ pub struct GapArgs {
 
 /// Runs `gap`.
 pub fn run(args: GapArgs) -> anyhow::Result<()> {
-    let rec = super::load(&args.measured, &TopicChoice::default())?;
+    let rec = super::load_to_show(&args.measured, &TopicChoice::default())?;
     if rec.frames_with_pose() == 0 {
         bail!(
             "{}: no frame has a pose: the workflow replays the measured poses",

@@ -152,9 +152,35 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     }
 }
 
+/// Reads `file` whole.
 fn load(file: &Path, topics: &TopicChoice) -> anyhow::Result<crate::record::Recording> {
+    load_as(file, topics, false)
+}
+
+/// Reads `file` for commands that show or replay it (not write it back):
+/// paged when it is large (see [`crate::io::paged_from_bytes`]), else whole.
+fn load_to_show(file: &Path, topics: &TopicChoice) -> anyhow::Result<crate::record::Recording> {
+    load_as(file, topics, true)
+}
+
+fn load_as(
+    file: &Path,
+    topics: &TopicChoice,
+    may_page: bool,
+) -> anyhow::Result<crate::record::Recording> {
     let bar = progress::bar(&format!("reading {}", file.display()));
-    let rec = read_recording(file, topics, &|f| bar.set_position((f * 1000.0) as u64))?;
+    let progress = |f: f32| bar.set_position((f * 1000.0) as u64);
+    let large =
+        may_page && std::fs::metadata(file).is_ok_and(|m| m.len() >= crate::io::paged_from_bytes());
+    let paged = if large {
+        crate::io::open_paged(file, topics, &progress)?
+    } else {
+        None
+    };
+    let rec = match paged {
+        Some(rec) => rec,
+        None => read_recording(file, topics, &progress)?,
+    };
     bar.finish_and_clear();
     for w in &rec.warnings {
         eprintln!("warning: {w}");

@@ -149,7 +149,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
     };
-    let rec = super::load(&file, &TopicChoice::default())?;
+    let rec = super::load_to_show(&file, &TopicChoice::default())?;
     let request = SnapshotRequest {
         frame: args.frame.unwrap_or(0),
         size,

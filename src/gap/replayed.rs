@@ -72,7 +72,8 @@ pub fn replay_frames(
         .filter_map(|&i| {
             let f = rec.frames.get(i)?;
             f.pose?;
-            let geometry = ScanGeometry::of(&f.scan);
+            let scan = rec.scan(i);
+            let geometry = ScanGeometry::of(&scan);
             let traces = trace_scan(
                 tracer,
                 model,
@@ -81,16 +82,16 @@ pub fn replay_frames(
                 &robot_at,
                 rec.laser_mount,
             )?;
-            let measured = measurements(&f.scan);
+            let measured = measurements(&scan);
             if traces.len() != measured.len() {
                 return None;
             }
             Some(ReplayedFrame {
                 index: i,
                 measured,
-                limits: [f.scan.range_min as f64, f.scan.range_max as f64],
+                limits: [scan.range_min as f64, scan.range_max as f64],
                 traces,
-                beam_angles: (0..f.scan.len()).map(|k| f.scan.beam_angle(k)).collect(),
+                beam_angles: (0..scan.len()).map(|k| scan.beam_angle(k)).collect(),
                 turn_rate: turn_rate(rec, i),
             })
         })

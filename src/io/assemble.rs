@@ -67,6 +67,8 @@ pub(crate) struct ScanDecoder {
     messages: usize,
     first_problem: Option<String>,
     problems: ProblemLog,
+    /// Whether a usable scan carried intensities.
+    pub saw_intensities: bool,
 }
 
 impl ScanDecoder {
@@ -79,6 +81,7 @@ impl ScanDecoder {
             messages: 0,
             first_problem: None,
             problems: ProblemLog::new(&path.display().to_string()),
+            saw_intensities: false,
         }
     }
 
@@ -99,6 +102,7 @@ impl ScanDecoder {
                 if let Some(note) = note {
                     self.problems.repaired(topic, m.log_time, &note);
                 }
+                self.saw_intensities |= scan.has_intensities();
                 if self.strip {
                     scan.ranges = Vec::new();
                     scan.intensities = Vec::new();
@@ -197,6 +201,7 @@ pub(crate) fn assemble_with(
         raw,
         raw_indexed: false,
         warnings,
+        scans: None,
     })
 }
 

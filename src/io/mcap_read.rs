@@ -38,6 +38,8 @@ pub(crate) trait Sink {
     fn message(&mut self, message: RawMessage) -> Result<(), String>;
     /// Every message before this point has been given (a chunk boundary).
     fn boundary(&mut self) {}
+    /// The messages that follow come from the chunk record at `offset`, `length` bytes.
+    fn chunk(&mut self, _offset: u64, _length: usize) {}
 }
 
 /// Collects into a store, showing `so_far` the store at each boundary.
@@ -289,7 +291,7 @@ impl ChannelTable {
 /// file, but a chunk decompresses to many times its size (a scan of constant
 /// ranges compresses over 1000-fold), so the bound is the file or 1 GiB,
 /// whichever is larger.
-fn record_length_limit(file_len: usize) -> usize {
+pub(crate) fn record_length_limit(file_len: usize) -> usize {
     file_len.max(1 << 30)
 }
 
@@ -328,6 +330,7 @@ pub(crate) fn read_indexed(
                     })?;
                 chunk.resize(length, 0);
                 src.read_at(start, &mut chunk)?;
+                sink.chunk(offset, length);
                 reader
                     .insert_chunk_record_data(offset, &chunk)
                     .map_err(|e| e.to_string())?;

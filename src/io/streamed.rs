@@ -7,6 +7,7 @@
 //! file can be read so (the frames are then the scans in file order); any
 //! other file is read whole ([`super::read_recording`]).
 
+use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::sync::{Arc, Mutex};
@@ -14,7 +15,7 @@ use std::sync::{Arc, Mutex};
 use super::IoError;
 use super::assemble::{ScanDecoder, TopicChoice, assemble_with, choose_scan_channel};
 use super::mcap_read::{FileSource, Sink};
-use crate::record::{RawChannel, RawMessage, RawStore, Recording, Scan};
+use crate::record::{RawChannel, RawMessage, RawStore, Recording, Scan, ScanSource};
 
 /// Scans a pass holds at once, decoded ahead of the one being used.
 const READ_AHEAD: usize = 64;
@@ -25,8 +26,15 @@ pub struct ScanFile {
     path: PathBuf,
     /// The scan channel's number in a read of the file.
     channel: usize,
+    /// Its id in the file.
+    channel_id: Option<u16>,
     topic: String,
     frames: usize,
+    /// The chunk records (offset, length), in the order read.
+    chunks: Vec<(u64, usize)>,
+    /// Per frame: its chunk and which of the chunk's usable scans it is.
+    locations: Vec<(u32, u32)>,
+    has_intensities: bool,
 }
 
 /// Opens `path` for passes: the recording without its scans' ranges and
@@ -54,6 +62,9 @@ pub fn open_streamed(
         store: RawStore::default(),
         scans: None,
         failure: None,
+        chunks: Vec::new(),
+        locations: Vec::new(),
+        in_chunk: 0,
     };
     let read = super::panic_guard::guarded(path, || {
         super::mcap_read::read_indexed(&src, &summary, progress, &mut sink).map_err(|what| {
@@ -70,7 +81,13 @@ pub fn open_streamed(
         // A damaged index: the whole read says so and reads linearly.
         return Ok(None);
     }
-    let IndexSink { store, scans, .. } = sink;
+    let IndexSink {
+        store,
+        scans,
+        chunks,
+        locations,
+        ..
+    } = sink;
     let (channel, scans) = match scans {
         Some(s) => s,
         None => {
@@ -87,6 +104,24 @@ pub fn open_streamed(
         return Ok(None);
     }
     let topic = store.channels[channel].topic.clone();
+    let has_intensities = scans.saw_intensities;
+    // The reader numbers the summary's channels in id order: the scan channel's id.
+    let mut ids: Vec<u16> = summary.channels.keys().copied().collect();
+    ids.sort_unstable();
+    let channel_id = ids.get(channel).copied();
+    // The reader asked for each chunk's compressed data; a chunk read by itself
+    // is its whole record (opcode, length, header, data).
+    let chunks = chunks
+        .iter()
+        .map(|&(offset, length)| {
+            summary
+                .chunk_indexes
+                .iter()
+                .find(|c| c.compressed_data_offset().ok() == Some(offset))
+                .and_then(|c| Some((c.chunk_start_offset, usize::try_from(c.chunk_length).ok()?)))
+                .unwrap_or((offset, length))
+        })
+        .collect();
     let mut recording = assemble_with(store, path, topics, Vec::new(), scans)?;
     // The pass-through reads the file again, as the scans are.
     recording.raw.messages = Vec::new();
@@ -98,8 +133,12 @@ pub fn open_streamed(
         ScanFile {
             path: path.to_path_buf(),
             channel,
+            channel_id,
             topic,
             frames,
+            chunks,
+            locations,
+            has_intensities,
         },
     )))
 }
@@ -113,12 +152,23 @@ struct IndexSink<'a> {
     /// channel of an indexed file is known by then).
     scans: Option<(usize, ScanDecoder)>,
     failure: Option<IoError>,
+    /// The chunks' compressed data read, in order.
+    chunks: Vec<(u64, usize)>,
+    /// Per frame: its chunk (in `chunks`) and which of that chunk's usable scans it is.
+    locations: Vec<(u32, u32)>,
+    /// Usable scans in the current chunk so far.
+    in_chunk: u32,
 }
 
 impl Sink for IndexSink<'_> {
     fn channel(&mut self, channel: RawChannel) -> usize {
         self.store.channels.push(channel);
         self.store.channels.len() - 1
+    }
+
+    fn chunk(&mut self, offset: u64, length: usize) {
+        self.chunks.push((offset, length));
+        self.in_chunk = 0;
     }
 
     fn message(&mut self, message: RawMessage) -> Result<(), String> {
@@ -136,7 +186,11 @@ impl Sink for IndexSink<'_> {
         }
         match &mut self.scans {
             Some((c, decoder)) if *c == message.channel => {
-                decoder.push(&message);
+                if decoder.push(&message).is_some() {
+                    let chunk = self.chunks.len().saturating_sub(1) as u32;
+                    self.locations.push((chunk, self.in_chunk));
+                    self.in_chunk += 1;
+                }
             }
             _ => self.store.messages.push(message),
         }
@@ -281,5 +335,171 @@ impl Iterator for ScanPass {
                 None
             }
         }
+    }
+}
+
+/// Files at least this large ([`paged_from_bytes`]) are opened paged by the viewer and by the
+/// commands that show or replay a recording (the frames held without their
+/// scans' ranges and intensities, each scan read from the file when asked for:
+/// memory does not grow with the file), when they can be (see
+/// [`open_paged`]); smaller files are held whole, so scrubbing never waits for
+/// the disk. `MIRRORSCOPE_PAGED_FROM_MB` in the environment sets another
+/// threshold (0: page every file that can be).
+pub fn paged_from_bytes() -> u64 {
+    std::env::var("MIRRORSCOPE_PAGED_FROM_MB")
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .map_or(512 << 20, |mb| mb << 20)
+}
+
+/// Opens `path` as a recording whose frames hold only their scans' metadata
+/// and whose [`Recording::scan`] reads each scan from the file when asked
+/// (a few chunks' scans kept): what the viewer opens a recording too large to
+/// hold as. `None` as for [`open_streamed`].
+pub fn open_paged(
+    path: &Path,
+    topics: &TopicChoice,
+    progress: &dyn Fn(f32),
+) -> Result<Option<Recording>, IoError> {
+    let Some((mut recording, file)) = open_streamed(path, topics, progress)? else {
+        return Ok(None);
+    };
+    let src = FileSource::open(path)?;
+    recording.scans = Some(Arc::new(PagedScans {
+        limit: super::mcap_read::record_length_limit(super::mcap_read::Source::len(&src)),
+        src,
+        file,
+        cache: Mutex::new(VecDeque::new()),
+        problem: Mutex::new(None),
+    }));
+    Ok(Some(recording))
+}
+
+/// Decoded chunks a [`PagedScans`] keeps (the viewer's frame, a background
+/// run and the maps each read their own way along the recording).
+const CACHED_CHUNKS: usize = 8;
+
+/// A recording's scans read from its file a chunk at a time (see [`open_paged`]).
+struct PagedScans {
+    src: FileSource,
+    file: ScanFile,
+    limit: usize,
+    /// The usable scans of the chunks read last, newest at the back.
+    cache: Mutex<VecDeque<(u32, Arc<Vec<Scan>>)>>,
+    /// The last scan that could not be read, and why.
+    problem: Mutex<Option<String>>,
+}
+
+impl std::fmt::Debug for PagedScans {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "PagedScans({}, {} frames)",
+            self.file.path.display(),
+            self.file.frames
+        )
+    }
+}
+
+impl PagedScans {
+    /// The usable scans of chunk `c`, decoded as the first read decoded them.
+    fn read_chunk(&self, c: u32) -> Result<Vec<Scan>, String> {
+        let &(offset, length) = self
+            .file
+            .chunks
+            .get(c as usize)
+            .ok_or_else(|| format!("no chunk {c}"))?;
+        let id = self.file.channel_id.ok_or("no scan channel")?;
+        let mut bytes = vec![0; length];
+        super::mcap_read::Source::read_at(&self.src, offset as usize, &mut bytes)?;
+        // A chunk record: opcode, length (u64 little-endian), body.
+        let body = bytes
+            .get(9..)
+            .filter(|_| bytes[0] == 0x06)
+            .ok_or("not a chunk record")?;
+        let record = mcap::parse_record(0x06, body).map_err(|e| e.to_string())?;
+        let mcap::records::Record::Chunk { header, data } = record else {
+            return Err("not a chunk record".into());
+        };
+        if header.uncompressed_size > self.limit as u64 {
+            return Err(format!(
+                "a chunk of {} bytes uncompressed",
+                header.uncompressed_size
+            ));
+        }
+        let mut decoder = ScanDecoder::new(&self.file.path, &self.file.topic, false);
+        let mut scans = Vec::new();
+        for record in mcap::read::ChunkReader::new(header, &data).map_err(|e| e.to_string())? {
+            if let mcap::records::Record::Message { header, data } =
+                record.map_err(|e| e.to_string())?
+                && header.channel_id == id
+            {
+                let m = RawMessage {
+                    channel: 0,
+                    sequence: header.sequence,
+                    log_time: header.log_time,
+                    publish_time: header.publish_time,
+                    data: data.into_owned(),
+                };
+                scans.extend(decoder.take(&m));
+            }
+        }
+        Ok(scans)
+    }
+}
+
+impl ScanSource for PagedScans {
+    fn scan(&self, i: usize) -> Result<Scan, String> {
+        let read = self.read_scan(i);
+        if let (Err(e), Ok(mut problem)) = (&read, self.problem.lock()) {
+            *problem = Some(format!("frame {i}: {e}"));
+        }
+        read
+    }
+
+    fn has_intensities(&self) -> bool {
+        self.file.has_intensities
+    }
+
+    fn last_problem(&self) -> Option<String> {
+        self.problem.lock().ok().and_then(|p| p.clone())
+    }
+}
+
+impl PagedScans {
+    fn read_scan(&self, i: usize) -> Result<Scan, String> {
+        let path = self.file.path.display();
+        let &(c, k) = self
+            .file
+            .locations
+            .get(i)
+            .ok_or_else(|| format!("{path}: no frame {i}"))?;
+        let cached = self
+            .cache
+            .lock()
+            .ok()
+            .and_then(|cache| cache.iter().find(|(n, _)| *n == c).map(|(_, s)| s.clone()));
+        let scans = match cached {
+            Some(s) => s,
+            None => {
+                let read = super::panic_guard::guarded(&self.file.path, || {
+                    self.read_chunk(c).map_err(|what| IoError::Mcap {
+                        path: self.file.path.clone(),
+                        what,
+                    })
+                });
+                let scans = Arc::new(read.map_err(|e| e.to_string())?);
+                if let Ok(mut cache) = self.cache.lock() {
+                    cache.push_back((c, scans.clone()));
+                    while cache.len() > CACHED_CHUNKS {
+                        cache.pop_front();
+                    }
+                }
+                scans
+            }
+        };
+        scans.get(k as usize).cloned().ok_or_else(|| {
+            format!("{path}: frame {i} is not in its chunk any more (the file changed since it was opened?)")
+        })
     }
 }

@@ -59,7 +59,7 @@ impl FrameData {
         let frame = &recording.frames[i];
         let laser_pose = recording.laser_pose(i);
         let place = laser_pose.unwrap_or(Pose2::IDENTITY);
-        let scan = &frame.scan;
+        let scan = recording.scan(i);
         let beams = (0..scan.len())
             .filter_map(|b| {
                 let p = scan.point(b)?;
@@ -81,8 +81,8 @@ impl FrameData {
             laser_pose,
             beams,
             beam_count: scan.len(),
-            zhu: detect(scan, &params.zhu),
-            yang_wang: predict_in_map(scan, &params.yang_wang, map.as_ref()),
+            zhu: detect(&scan, &params.zhu),
+            yang_wang: predict_in_map(&scan, &params.yang_wang, map.as_ref()),
             asked_map: map.is_some(),
         }
     }

@@ -84,12 +84,13 @@ pub fn frame_events(
         });
     }
     let (mut was_rejecting, mut was_disagreeing) = (false, false);
-    for (i, f) in recording.frames.iter().enumerate() {
-        let zhu = detect_segments(&f.scan, &params.zhu)
+    for i in 0..recording.len() {
+        let scan = recording.scan(i);
+        let zhu = detect_segments(&scan, &params.zhu)
             .iter()
             .any(|d| d.segment.is_some());
         let map = MapContext::of_frame(map_field, recording.laser_pose(i), i);
-        let candidates = predict_in_map(&f.scan, &params.yang_wang, map.as_ref());
+        let candidates = predict_in_map(&scan, &params.yang_wang, map.as_ref());
         let yang_wang = candidates.iter().any(|c| c.is_mirror);
         let rejecting = candidates.iter().any(|c| !c.is_mirror);
         if rejecting && !was_rejecting {

@@ -3,6 +3,8 @@
 //! Wang's offline rebuild (Sec. V-A), the sonar map and Yang & Wang's fusion
 //! (Sec. II, Eq. 1-2).
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 use super::report::ReportMirror;
@@ -71,8 +73,8 @@ impl CorrectionParams {
 /// `None` when there is nothing to cover or it would exceed `params.max_cells`.
 pub fn recording_geometry(recording: &Recording, params: &GridParams) -> Option<GridGeometry> {
     let mut bounds = GridBounds::default();
-    for (i, f) in recording.frames.iter().enumerate() {
-        bounds.add(recording.laser_pose(i), &f.scan, params);
+    for i in 0..recording.len() {
+        bounds.add(recording.laser_pose(i), &recording.scan(i), params);
     }
     bounds.geometry(params)
 }
@@ -300,9 +302,10 @@ impl IncrementalMaps {
     pub fn advance_to(&mut self, inputs: &MapInputs<'_>, frames: usize) {
         let rec = inputs.recording;
         let end = frames.min(rec.len());
-        let scans: Vec<(usize, &Scan)> = (self.frames.min(end)..end)
-            .map(|i| (i, &rec.frames[i].scan))
+        let held: Vec<(usize, Cow<'_, Scan>)> = (self.frames.min(end)..end)
+            .map(|i| (i, rec.scan(i)))
             .collect();
+        let scans: Vec<(usize, &Scan)> = held.iter().map(|(i, s)| (*i, s.as_ref())).collect();
         self.advance_with(inputs, &scans);
     }
 
@@ -465,10 +468,11 @@ pub fn map_before(
     params: &GridParams,
 ) -> OccupancyGrid {
     let mut grid = OccupancyGrid::new(geometry);
-    for (i, f) in recording.frames.iter().enumerate().take(frames) {
+    for i in 0..frames.min(recording.len()) {
+        let scan = recording.scan(i);
         insert_frame(
             &mut grid,
-            (recording, i, &f.scan),
+            (recording, i, &scan),
             &[],
             CorrectionMode::Cut,
             params,

@@ -112,13 +112,13 @@ fn percent(part: usize, whole: usize) -> f64 {
 /// How far behind a mirror its phantom room can lie: the longest range the
 /// laser reported (a phantom is never farther from the mirror than that).
 fn reach(recording: &Recording) -> f64 {
-    recording
-        .frames
-        .iter()
-        .flat_map(|f| {
-            (0..f.scan.len())
-                .filter(|&k| f.scan.is_return(k))
-                .map(|k| f.scan.ranges[k] as f64)
+    (0..recording.len())
+        .map(|i| {
+            let scan = recording.scan(i);
+            (0..scan.len())
+                .filter(|&k| scan.is_return(k))
+                .map(|k| scan.ranges[k] as f64)
+                .fold(0.0, f64::max)
         })
         .fold(0.0, f64::max)
 }

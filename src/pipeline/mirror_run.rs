@@ -190,11 +190,11 @@ pub fn run_mirrors_until(
     keep_going: &mut dyn FnMut(usize) -> bool,
 ) -> Option<MirrorRun> {
     let mut runner = MirrorRunner::new(params, recording.len());
-    for (i, f) in recording.frames.iter().enumerate() {
+    for i in 0..recording.len() {
         if !keep_going(i) {
             return None;
         }
-        runner.step(recording, i, &f.scan);
+        runner.step(recording, i, &recording.scan(i));
     }
     Some(runner.finish(recording))
 }

@@ -77,7 +77,7 @@ impl Pipeline {
             .iter()
             .map(|f| f.pose.map(|p| [p.x, p.y]))
             .collect();
-        let has_intensities = recording.frames.iter().any(|f| f.scan.has_intensities());
+        let has_intensities = recording.has_intensities();
         Self {
             recording,
             positions,

@@ -68,13 +68,7 @@ pub type FrameScans<'a> = Box<dyn Iterator<Item = (usize, Cow<'a, Scan>)> + 'a>;
 
 /// The scans `recording` holds, as [`FrameScans`].
 pub fn own_scans(recording: &Recording) -> FrameScans<'_> {
-    Box::new(
-        recording
-            .frames
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (i, Cow::Borrowed(&f.scan))),
-    )
+    Box::new((0..recording.len()).map(|i| (i, recording.scan(i))))
 }
 
 /// The outputs of a run over `recording` whose report found `mirrors` and

@@ -15,6 +15,9 @@ pub use scan::Scan;
 pub use sonar::{SonarMount, SonarReading};
 pub use world::{Material, Segment, SonarRing, World, WorldError};
 
+use std::borrow::Cow;
+use std::sync::Arc;
+
 use crate::geom::Pose2;
 
 /// One laser sweep and what was known at its moment.
@@ -29,6 +32,18 @@ pub struct Frame {
     pub pose: Option<Pose2>,
     /// The latest reading of each sonar at or before `stamp_ns` (at most one per sonar).
     pub sonar: Vec<SonarReading>,
+}
+
+/// Where the scans of a recording too large to hold are (`io` reads them
+/// from the file as they are asked for): see [`Recording::scan`].
+pub trait ScanSource: Send + Sync + std::fmt::Debug {
+    /// Frame `i`'s scan, or why it cannot be read now (the file changed, say).
+    fn scan(&self, i: usize) -> Result<Scan, String>;
+    /// Whether any scan carries intensities.
+    fn has_intensities(&self) -> bool;
+    /// The last scan that could not be read, and why (shown beside the
+    /// recording's warnings: such a frame shows no beams).
+    fn last_problem(&self) -> Option<String>;
 }
 
 /// A whole recording, ready for the pipeline.
@@ -58,6 +73,9 @@ pub struct Recording {
     pub raw_indexed: bool,
     /// Things that were wrong with the input but did not stop loading.
     pub warnings: Vec<String>,
+    /// Where the scans are when the frames hold only their metadata (a
+    /// recording too large to hold; `None`: each frame holds its scan).
+    pub scans: Option<Arc<dyn ScanSource>>,
 }
 
 impl Recording {
@@ -76,6 +94,24 @@ impl Recording {
         std::path::Path::new(&self.source)
             .file_name()
             .map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())
+    }
+
+    /// Frame `i`'s scan: the frame's own, or read from [`Recording::scans`]
+    /// (a sweep with no beams when that fails: the frame then shows nothing).
+    pub fn scan(&self, i: usize) -> Cow<'_, Scan> {
+        let own = &self.frames[i].scan;
+        match &self.scans {
+            None => Cow::Borrowed(own),
+            Some(source) => source.scan(i).map_or(Cow::Borrowed(own), Cow::Owned),
+        }
+    }
+
+    /// Whether any scan carries intensities.
+    pub fn has_intensities(&self) -> bool {
+        match &self.scans {
+            None => self.frames.iter().any(|f| f.scan.has_intensities()),
+            Some(source) => source.has_intensities(),
+        }
     }
 
     /// Pose of the laser in `map` for frame `i` (robot pose composed with the mount).

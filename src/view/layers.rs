@@ -247,10 +247,10 @@ pub fn build_frame_view(
     if let (true, Some(laser), Some(f)) = (
         layers.shows(LayerKind::CorrectedScan) && !extras.mirrors.is_empty(),
         data.laser_pose,
-        rec.frames.get(frame),
+        rec.frames.get(frame).map(|_| rec.scan(frame)),
     ) {
         list.layers.push(corrected_scan_layer::build(
-            &f.scan,
+            &f,
             laser,
             extras.mirrors,
             extras.correction,
@@ -305,10 +305,14 @@ pub fn build_frame_view(
         layers.shows(LayerKind::ModelGap),
         extras.predictions,
         data.laser_pose,
-        pipeline.recording().frames.get(frame),
+        pipeline
+            .recording()
+            .frames
+            .get(frame)
+            .map(|_| pipeline.recording().scan(frame)),
     ) {
         list.layers
-            .push(super::model_gap_layer::build(&f.scan, predictions, laser));
+            .push(super::model_gap_layer::build(&f, predictions, laser));
     }
     if layers.shows(LayerKind::Robot)
         && let Some(l) = robot_layer::build(&data)

@@ -1,18 +1,14 @@
 //! The command line as scripts use it (../shared/spec/cli.md): exit codes,
 //! messages naming the file, and the files the commands write.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+use common::mirrorscope;
 
 use mirrorscope::io::{TopicChoice, read_recording};
-
-fn mirrorscope(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run mirrorscope")
-}
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

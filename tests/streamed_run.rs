@@ -2,21 +2,16 @@
 //! read again for each pass) gives what it gives on the recording held whole
 //! (`--in-memory`): the same report, maps and `--out` file, byte for byte.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+use common::mirrorscope;
 
 use mirrorscope::io::{TopicChoice, open_streamed, read_recording};
 
 fn path(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
-
-fn mirrorscope(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run mirrorscope")
 }
 
 /// The report without its timings (which differ run to run).

@@ -179,6 +179,18 @@ mod tests {
         [0..points.len(), 0..0]
     }
 
+    /// The tally of every beam of `scan` on `line` between `ends`, `surface` its seen extent.
+    fn tally_all(
+        scan: &Scan,
+        line: &Line2,
+        ends: [Point2; 2],
+        surface: [Point2; 2],
+    ) -> CrossingTally {
+        let points = scan.points_by_beam();
+        let real = BeamIndex::new(scan, &points);
+        tally_crossings(&points, every(&points), line, ends, surface, &real, 0.1)
+    }
+
     /// Beams from -30 to 30 deg, one per degree, with ranges `range(angle)`.
     fn scan_of(range: impl Fn(f64) -> f64) -> Scan {
         let angles: Vec<f64> = (-30..=30).map(|d| (d as f64).to_radians()).collect();
@@ -200,16 +212,7 @@ mod tests {
         // wall x = 4 behind; the others see the wall x = 2 beside the pane. Reflected
         // to x = 0, the far returns land on nothing.
         let glass = scan_of(|a| if (2.0 * a.tan()).abs() < 0.6 { 4.0 } else { 2.0 } / a.cos());
-        let points = glass.points_by_beam();
-        let t = tally_crossings(
-            &points,
-            every(&points),
-            &line,
-            ends,
-            ends,
-            &BeamIndex::new(&glass, &points),
-            0.1,
-        );
+        let t = tally_all(&glass, &line, ends, ends);
         assert_eq!((t.reflected, t.opaque), (0, 0));
         // 2 tan(a) within 0.55 of 0 (the 5 cm margins): |a| <= 15 deg, 31 beams.
         assert_eq!(t.passed, 31);
@@ -225,16 +228,7 @@ mod tests {
                 real_wall / a.cos()
             }
         });
-        let points = mirror.points_by_beam();
-        let m = tally_crossings(
-            &points,
-            every(&points),
-            &line,
-            ends,
-            ends,
-            &BeamIndex::new(&mirror, &points),
-            0.1,
-        );
+        let m = tally_all(&mirror, &line, ends, ends);
         // Beam a's phantom (2.5, 2.5 tan a) reflects to (1.5, 2.5 tan a); the directly
         // seen wall x = 1.5 starts at y = 1.5 tan(17 deg) = 0.4586, within 2 sigma = 0.2
         // for tan a >= 0.1034, a >= 5.91 deg: beams 6..15 deg on each side reflect.
@@ -252,19 +246,10 @@ mod tests {
         let line = Line2::through([2.0, 0.0], [1.0, 0.0]);
         let face = [[2.0, -0.6], [2.0, 0.6]];
         let solid = scan_of(|a| if (2.0 * a.tan()).abs() <= 0.6 { 2.0 } else { 4.0 } / a.cos());
-        let points = solid.points_by_beam();
         // Widened by 1 m each way (a head-on-only track's margin): the beams past
         // the ends pass, as through glass...
         let wide = [[2.0, -1.6], [2.0, 1.6]];
-        let t = tally_crossings(
-            &points,
-            every(&points),
-            &line,
-            wide,
-            face,
-            &BeamIndex::new(&solid, &points),
-            0.1,
-        );
+        let t = tally_all(&solid, &line, wide, face);
         // ... 2 tan(a) in (0.6, 1.55): a from 17 to 30 deg (the sweep's edge), 14 a side.
         assert_eq!((t.reflected, t.passed), (0, 28), "{t:?}");
         // but the face's middle half (|y| < 0.3, |a| < 8.53 deg) returns from the line
@@ -278,30 +263,12 @@ mod tests {
             let y = -1.0 + 2.0 * a.tan();
             (if y.abs() <= 0.6 { 2.0 } else { 4.0 }) / a.cos()
         });
-        let points = side.points_by_beam();
         let from_side = |p: Point2| [p[0], p[1] + 1.0];
-        let t = tally_crossings(
-            &points,
-            every(&points),
-            &line,
-            wide.map(from_side),
-            face.map(from_side),
-            &BeamIndex::new(&side, &points),
-            0.1,
-        );
+        let t = tally_all(&side, &line, wide.map(from_side), face.map(from_side));
         assert_eq!(t.opaque, 11, "{t:?}");
         // Glass there instead: no return from the pane at a slant, so none.
         let glass = scan_of(|a| 4.0 / a.cos());
-        let points = glass.points_by_beam();
-        let t = tally_crossings(
-            &points,
-            every(&points),
-            &line,
-            wide.map(from_side),
-            face.map(from_side),
-            &BeamIndex::new(&glass, &points),
-            0.1,
-        );
+        let t = tally_all(&glass, &line, wide.map(from_side), face.map(from_side));
         assert_eq!(t.opaque, 0);
     }
 

@@ -3,3 +3,12 @@
 #![allow(dead_code)]
 
 pub mod corpus;
+
+/// Runs the binary with `args` in the package root (cargo's directory for tests).
+pub fn mirrorscope(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run mirrorscope")
+}

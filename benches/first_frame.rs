@@ -46,6 +46,7 @@ fn synthetic_recording() -> PathBuf {
     let repeats = target.div_ceil(src_len) + 1;
     let span_ns: u64 = 40_000_000_000; // corridor60 lasts under 40 s
     let mut store = RawStore {
+        released_counts: None,
         channels: base.channels.clone(),
         messages: Vec::new(),
     };

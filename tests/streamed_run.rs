@@ -235,3 +235,30 @@ fn a_paged_recording_whose_file_was_cut_says_so() {
     // What was read before is still shown.
     assert_eq!(rec.scan(0).len(), 720);
 }
+
+/// `info`, `snapshot` and the viewer open a large file paged: `info` says the
+/// same of it either way (topics with their message counts, beams per scan,
+/// intensities, warnings), here with the threshold set to page every file.
+#[test]
+fn info_on_a_paged_recording_says_what_it_says_of_the_whole_one() {
+    let info = |paged: bool| {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"));
+        c.args(["info", "--json", "recordings/yw_corridor.mcap"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"));
+        if paged {
+            c.env("MIRRORSCOPE_PAGED_FROM_MB", "0");
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
+    };
+    let (paged, whole) = (info(true), info(false));
+    assert_eq!(paged, whole);
+    assert!(
+        whole["topics"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|t| t["messages"].as_u64() > Some(0))
+    );
+}

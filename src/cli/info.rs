@@ -62,8 +62,9 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         })
         .collect();
     let mut beams_per_scan = BTreeMap::new();
-    for f in &rec.frames {
-        *beams_per_scan.entry(f.scan.len()).or_insert(0) += 1;
+    // A paged recording's scans are read from the file here, one at a time.
+    for i in 0..rec.len() {
+        *beams_per_scan.entry(rec.scan(i).len()).or_insert(0) += 1;
     }
     InfoSummary {
         recording: rec.source.clone(),
@@ -74,7 +75,7 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         scan_topic: rec.scan_topic.clone(),
         pose_topic: rec.pose_topic.clone(),
         beams_per_scan,
-        intensities: rec.frames.iter().any(|f| f.scan.has_intensities()),
+        intensities: rec.has_intensities(),
         world: rec.world.is_some(),
         warnings: rec.warnings.clone(),
     }

@@ -110,7 +110,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         None => view(None),
         Some(Command::View { file, last }) => view(file.or_else(|| last.then(last_file).flatten())),
         Some(Command::Info { file, json, topics }) => {
-            let rec = load(&file, &topics.choice())?;
+            let rec = load_to_show(&file, &topics.choice())?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&info::summary(&rec))?);
             } else {

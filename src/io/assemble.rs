@@ -123,6 +123,11 @@ impl ScanDecoder {
         }
     }
 
+    /// Scan messages given so far.
+    pub(crate) fn messages(&self) -> usize {
+        self.messages
+    }
+
     /// Decodes the next scan message without keeping it: its scan when it can be used.
     pub(crate) fn take(&mut self, m: &RawMessage) -> Option<Scan> {
         self.push(m)?;

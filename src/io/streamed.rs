@@ -105,6 +105,15 @@ pub fn open_streamed(
     }
     let topic = store.channels[channel].topic.clone();
     let has_intensities = scans.saw_intensities;
+    let counts: Vec<usize> = (0..store.channels.len())
+        .map(|c| {
+            if c == channel {
+                scans.messages()
+            } else {
+                store.count_of(c)
+            }
+        })
+        .collect();
     // The reader numbers the summary's channels in id order: the scan channel's id.
     let mut ids: Vec<u16> = summary.channels.keys().copied().collect();
     ids.sort_unstable();
@@ -125,6 +134,7 @@ pub fn open_streamed(
     let mut recording = assemble_with(store, path, topics, Vec::new(), scans)?;
     // The pass-through reads the file again, as the scans are.
     recording.raw.messages = Vec::new();
+    recording.raw.released_counts = Some(counts);
     recording.raw_indexed = true;
     progress(1.0);
     let frames = recording.len();

@@ -41,6 +41,9 @@ pub struct RawStore {
     pub channels: Vec<RawChannel>,
     /// Messages in file order.
     pub messages: Vec<RawMessage>,
+    /// Messages per channel, kept when the messages themselves were let go
+    /// (a recording read a pass at a time): what [`RawStore::count_of`] answers then.
+    pub released_counts: Option<Vec<usize>>,
 }
 
 impl RawStore {
@@ -65,6 +68,9 @@ impl RawStore {
 
     /// Number of messages of one channel.
     pub fn count_of(&self, channel: usize) -> usize {
-        self.messages_of(channel).count()
+        match &self.released_counts {
+            Some(counts) if self.messages.is_empty() => counts.get(channel).copied().unwrap_or(0),
+            _ => self.messages_of(channel).count(),
+        }
     }
 }

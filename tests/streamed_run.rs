@@ -262,3 +262,36 @@ fn info_on_a_paged_recording_says_what_it_says_of_the_whole_one() {
             .all(|t| t["messages"].as_u64() > Some(0))
     );
 }
+
+/// The viewer shows a large file's beginning at once: opening it paged hands
+/// over the first chunk's frames, their scans held, before the rest is read.
+#[test]
+fn opening_paged_hands_over_the_beginning_first() {
+    use mirrorscope::io::open_paged_with;
+    let file = path("recordings/lab.mcap");
+    let whole = read_recording(&file, &TopicChoice::default(), &|_| {}).unwrap();
+    let mut beginnings = Vec::new();
+    let paged = open_paged_with(&file, &TopicChoice::default(), &|_| {}, &mut |r| {
+        beginnings.push(r)
+    })
+    .unwrap()
+    .unwrap();
+    assert_eq!(beginnings.len(), 1, "once");
+    let first = &beginnings[0];
+    assert!(
+        !first.is_empty() && first.len() < whole.len(),
+        "{} frames",
+        first.len()
+    );
+    assert!(first.scans.is_none(), "the beginning holds its scans");
+    for (i, f) in first.frames.iter().enumerate() {
+        assert!(
+            f.scan == whole.frames[i].scan && f.pose == whole.frames[i].pose,
+            "frame {i}"
+        );
+    }
+    // The whole recording after it is paged, its scans read from the file.
+    assert_eq!(paged.len(), whole.len());
+    assert!(paged.frames.iter().all(|f| f.scan.ranges.is_empty()));
+    assert!(*paged.scan(whole.len() - 1) == whole.frames[whole.len() - 1].scan);
+}

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::io::{TopicChoice, open_paged, paged_from_bytes, read_recording_progressive};
+use crate::io::{TopicChoice, open_paged_with, paged_from_bytes, read_recording_progressive};
 use crate::pipeline::Pipeline;
 
 /// Where loading stands.
@@ -51,18 +51,22 @@ impl Loader {
             let large =
                 std::fs::metadata(&thread_path).is_ok_and(|m| m.len() >= paged_from_bytes());
             if large {
-                match open_paged(&thread_path, &TopicChoice::default(), &report) {
-                    Ok(Some(r)) => {
-                        let _ = tx.send(LoadEvent::Done(Ok(Pipeline::new(Arc::new(r)))));
-                        repaint();
-                        return;
-                    }
-                    Ok(None) => {}
-                    Err(e) => {
-                        let _ = tx.send(LoadEvent::Done(Err(e.to_string())));
-                        repaint();
-                        return;
-                    }
+                // The beginning at once, as for a file held whole.
+                let mut first = |partial| {
+                    let _ = tx.send(LoadEvent::Partial(Pipeline::new(Arc::new(partial))));
+                    repaint();
+                };
+                let paged =
+                    open_paged_with(&thread_path, &TopicChoice::default(), &report, &mut first);
+                let done = match paged {
+                    Ok(Some(r)) => Some(Ok(Pipeline::new(Arc::new(r)))),
+                    Ok(None) => None,
+                    Err(e) => Some(Err(e.to_string())),
+                };
+                if let Some(done) = done {
+                    let _ = tx.send(LoadEvent::Done(done));
+                    repaint();
+                    return;
                 }
             }
             // The receiver is gone only when the viewer dropped this load for another.

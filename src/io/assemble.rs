@@ -59,8 +59,10 @@ pub fn assemble(
 /// their scans, or, `strip`ped, with everything but the ranges and
 /// intensities: a recording read again for them as needed) and what was
 /// wrong with them.
+#[derive(Clone)]
 pub(crate) struct ScanDecoder {
     topic: String,
+    /// Whether scans are stripped as they are decoded (see [`ScanDecoder::strip_from_now`]).
     strip: bool,
     /// The frames so far, in message order, poses and sonar not yet attached.
     pub frames: Vec<Frame>,
@@ -120,6 +122,15 @@ impl ScanDecoder {
                 self.problems.push(topic, m.log_time, &why);
                 None
             }
+        }
+    }
+
+    /// Strips the frames decoded so far and every later one.
+    pub(crate) fn strip_from_now(&mut self) {
+        self.strip = true;
+        for f in &mut self.frames {
+            f.scan.ranges = Vec::new();
+            f.scan.intensities = Vec::new();
         }
     }
 
@@ -509,6 +520,7 @@ fn scan_from_msg(msg: LaserScanMsg) -> Result<(Option<String>, i64, Scan), Strin
 }
 
 /// Collects per-message problems; reports the first few per topic in full, then counts.
+#[derive(Clone)]
 struct ProblemLog {
     file: String,
     lines: Vec<String>,

@@ -24,7 +24,9 @@ pub use mcap_write::write_mcap;
 pub use panic_guard::inside_guard;
 pub use run_mcap::{MAP_FRAME, PassThrough, occupancy_grid_msg, scene_update, write_run_mcap};
 pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
-pub use streamed::{PassError, ScanFile, ScanPass, open_paged, open_streamed, paged_from_bytes};
+pub use streamed::{
+    PassError, ScanFile, ScanPass, open_paged, open_paged_with, open_streamed, paged_from_bytes,
+};
 
 use std::path::Path;
 

@@ -46,6 +46,17 @@ pub fn open_streamed(
     topics: &TopicChoice,
     progress: &dyn Fn(f32),
 ) -> Result<Option<(Recording, ScanFile)>, IoError> {
+    open_streamed_with(path, topics, progress, None)
+}
+
+/// [`open_streamed`], handing `first` a recording of the file's first chunk
+/// (its scans held) as soon as that is read, so a viewer shows it at once.
+fn open_streamed_with<'a>(
+    path: &'a Path,
+    topics: &'a TopicChoice,
+    progress: &dyn Fn(f32),
+    first: Option<&'a mut dyn FnMut(Recording)>,
+) -> Result<Option<(Recording, ScanFile)>, IoError> {
     if super::FileKind::of(path) != super::FileKind::Mcap {
         return Ok(None);
     }
@@ -65,6 +76,7 @@ pub fn open_streamed(
         chunks: Vec::new(),
         locations: Vec::new(),
         in_chunk: 0,
+        first,
     };
     let read = super::panic_guard::guarded(path, || {
         super::mcap_read::read_indexed(&src, &summary, progress, &mut sink).map_err(|what| {
@@ -88,6 +100,11 @@ pub fn open_streamed(
         locations,
         ..
     } = sink;
+    // A file of one chunk: the beginning was never handed over, and its scans are whole.
+    let scans = scans.map(|(c, mut d)| {
+        d.strip_from_now();
+        (c, d)
+    });
     let (channel, scans) = match scans {
         Some(s) => s,
         None => {
@@ -168,6 +185,31 @@ struct IndexSink<'a> {
     locations: Vec<(u32, u32)>,
     /// Usable scans in the current chunk so far.
     in_chunk: u32,
+    /// Who wants the beginning at once; until it has it, scans are kept whole.
+    first: Option<&'a mut dyn FnMut(Recording)>,
+}
+
+impl IndexSink<'_> {
+    /// Hands the recording read so far to `first`, once it has a frame.
+    fn deliver_beginning(&mut self) {
+        let Some((_, decoder)) = &mut self.scans else {
+            return;
+        };
+        if self.first.is_none() || decoder.frames.is_empty() {
+            return;
+        }
+        let partial = assemble_with(
+            self.store.clone(),
+            self.path,
+            self.topics,
+            Vec::new(),
+            decoder.clone(),
+        );
+        decoder.strip_from_now();
+        if let (Ok(partial), Some(first)) = (partial, self.first.take()) {
+            first(partial);
+        }
+    }
 }
 
 impl Sink for IndexSink<'_> {
@@ -181,12 +223,17 @@ impl Sink for IndexSink<'_> {
         self.in_chunk = 0;
     }
 
+    fn boundary(&mut self) {
+        self.deliver_beginning();
+    }
+
     fn message(&mut self, message: RawMessage) -> Result<(), String> {
         if self.scans.is_none() {
             match choose_scan_channel(&self.store, self.path, self.topics) {
                 Ok(c) => {
                     let topic = self.store.channels[c].topic.clone();
-                    self.scans = Some((c, ScanDecoder::new(self.path, &topic, true)));
+                    let strip = self.first.is_none();
+                    self.scans = Some((c, ScanDecoder::new(self.path, &topic, strip)));
                 }
                 Err(e) => {
                     self.failure = Some(e);
@@ -371,7 +418,19 @@ pub fn open_paged(
     topics: &TopicChoice,
     progress: &dyn Fn(f32),
 ) -> Result<Option<Recording>, IoError> {
-    let Some((mut recording, file)) = open_streamed(path, topics, progress)? else {
+    open_paged_with(path, topics, progress, &mut |_| {})
+}
+
+/// [`open_paged`], handing `first` a recording of the file's first chunk (its
+/// scans held) as soon as that is read: what the viewer shows while the rest loads.
+pub fn open_paged_with(
+    path: &Path,
+    topics: &TopicChoice,
+    progress: &dyn Fn(f32),
+    first: &mut dyn FnMut(Recording),
+) -> Result<Option<Recording>, IoError> {
+    let Some((mut recording, file)) = open_streamed_with(path, topics, progress, Some(first))?
+    else {
         return Ok(None);
     };
     let src = FileSource::open(path)?;

@@ -171,6 +171,20 @@ fn a_paged_recording_reads_each_scan_and_runs_as_the_whole_one() {
     use mirrorscope::pipeline::{
         MapInputs, Params, recording_geometry, recording_maps, run_mirrors, run_report,
     };
+    // Another simulator's file too: its chunks as its writer cut them.
+    for other in [
+        "../shared/data/independent/corridor60.mcap",
+        "recordings/yw_corridor.mcap",
+    ] {
+        let file = path(other);
+        let whole = read_recording(&file, &TopicChoice::default(), &|_| {}).unwrap();
+        let paged = open_paged(&file, &TopicChoice::default(), &|_| {})
+            .unwrap()
+            .unwrap();
+        for i in (0..whole.len()).rev().step_by(5) {
+            assert!(*paged.scan(i) == whole.frames[i].scan, "{other} frame {i}");
+        }
+    }
     let file = path("recordings/lab.mcap");
     let whole = read_recording(&file, &TopicChoice::default(), &|_| {}).unwrap();
     let paged = open_paged(&file, &TopicChoice::default(), &|_| {})

@@ -479,12 +479,16 @@ impl PagedScans {
             .get(c as usize)
             .ok_or_else(|| format!("no chunk {c}"))?;
         let id = self.file.channel_id.ok_or("no scan channel")?;
+        // A corrupt index could name any length: no more than the file holds.
+        if length > super::mcap_read::Source::len(&self.src) {
+            return Err(format!("a chunk of {length} bytes, longer than the file"));
+        }
         let mut bytes = vec![0; length];
         super::mcap_read::Source::read_at(&self.src, offset as usize, &mut bytes)?;
         // A chunk record: opcode, length (u64 little-endian), body.
         let body = bytes
             .get(9..)
-            .filter(|_| bytes[0] == 0x06)
+            .filter(|_| bytes.first() == Some(&0x06))
             .ok_or("not a chunk record")?;
         let record = mcap::parse_record(0x06, body).map_err(|e| e.to_string())?;
         let mcap::records::Record::Chunk { header, data } = record else {

@@ -256,13 +256,13 @@ fn a_paged_recording_whose_file_was_cut_says_so() {
 #[test]
 fn info_on_a_paged_recording_says_what_it_says_of_the_whole_one() {
     let info = |paged: bool| {
-        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"));
-        c.args(["info", "--json", "recordings/yw_corridor.mcap"])
-            .current_dir(env!("CARGO_MANIFEST_DIR"));
-        if paged {
-            c.env("MIRRORSCOPE_PAGED_FROM_MB", "0");
-        }
-        let o = c.output().unwrap();
+        let env: &[(&str, &str)] = if paged {
+            &[("MIRRORSCOPE_PAGED_FROM_MB", "0")]
+        } else {
+            &[]
+        };
+        let o =
+            common::mirrorscope_with_env(&["info", "--json", "recordings/yw_corridor.mcap"], env);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
     };

@@ -143,8 +143,13 @@ fn scan_pass<'a>(rec: &'a Recording, scans: Option<&ScanFile>) -> (FrameScans<'a
 struct ScanPassCheck(Option<PassError>);
 
 impl ScanPassCheck {
+    /// What ended the pass early, if anything did (asked once).
+    fn take(&self) -> Option<crate::io::IoError> {
+        self.0.as_ref().and_then(|s| s.take())
+    }
+
     fn check(&self) -> anyhow::Result<()> {
-        match self.0.as_ref().and_then(|s| s.take()) {
+        match self.take() {
             Some(e) => Err(e.into()),
             None => Ok(()),
         }
@@ -207,26 +212,19 @@ fn analyse(
     // Pass 2: the maps, and with a world every other method's corrected map
     // beside them (the report measures them all).
     let inputs = MapInputs::new(&rec, &report.mirrors, &report.windows, params);
-    let variants: Vec<MapInputs> = if rec.world.is_some() {
-        MAP_METHODS
-            .iter()
-            .filter(|&&m| !is_configured_method(&inputs, m))
-            .map(|&(after, mode)| MapInputs {
+    let mut maps = IncrementalMaps::new(geometry, &inputs);
+    let mut others: Vec<(MapInputs, IncrementalMaps)> = MAP_METHODS
+        .iter()
+        .filter(|&&m| rec.world.is_some() && !is_configured_method(&inputs, m))
+        .map(|&(after, mode)| {
+            let variant = MapInputs {
                 after,
                 mode,
                 ..inputs
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let mut maps = IncrementalMaps::new(geometry, &inputs);
-    let mut others: Vec<IncrementalMaps> = variants
-        .iter()
-        .map(|v| {
-            let mut m = IncrementalMaps::new(geometry, v);
+            };
+            let mut m = IncrementalMaps::new(geometry, &variant);
             m.sonar = None;
-            m
+            (variant, m)
         })
         .collect();
     let (pass, check) = scan_pass(&rec, scans.as_ref());
@@ -234,8 +232,8 @@ fn analyse(
     let mut insert = |batch: &mut Vec<(usize, Cow<'_, Scan>)>| {
         let refs: Vec<(usize, &Scan)> = batch.iter().map(|(i, s)| (*i, s.as_ref())).collect();
         maps.advance_with(&inputs, &refs);
-        for (m, v) in others.iter_mut().zip(&variants) {
-            m.advance_with(v, &refs);
+        for (variant, m) in &mut others {
+            m.advance_with(variant, &refs);
         }
         batch.clear();
     };
@@ -249,12 +247,15 @@ fn analyse(
     check.check()?;
     let kappas = (params.correction.kappa_l, params.correction.kappa_s);
     let maps = RecordingMaps::from_incremental(maps, kappas);
+    // The report asks only for the variants built above.
     let other = |v: &MapInputs<'_>| {
-        variants
+        others
             .iter()
-            .position(|w| (w.after, w.mode) == (v.after, v.mode))
-            .map(|k| others[k].after.clone())
-            .unwrap_or_else(|| crate::grid::OccupancyGrid::new(geometry))
+            .find(|(w, _)| (w.after, w.mode) == (v.after, v.mode))
+            .map_or_else(
+                || crate::grid::OccupancyGrid::new(geometry),
+                |(_, m)| m.after.clone(),
+            )
     };
     report.maps = Some(maps_report_with(
         &inputs,

@@ -153,16 +153,20 @@ pub(crate) fn stream_mcap(
         } else {
             // A linear read stops at the first damaged record, as the first read did.
             match read_linear(src, &|_| {}, sink) {
-                Some(e) if e.starts_with(SINK_STOPPED) => Err(fail(e)),
-                _ => Ok(()),
+                Err(LinearStop::Refused(e)) => Err(fail(e)),
+                Ok(()) | Err(LinearStop::Damaged(_)) => Ok(()),
             }
         }
     })
 }
 
-/// How a sink's refusal starts when a linear read reports it (a sink's
-/// refusal stops a read; a damaged record ends it as the first read ended).
-const SINK_STOPPED: &str = "stopped: ";
+/// Why a linear read stopped before the end of the file.
+enum LinearStop {
+    /// A damaged or missing record: the read ends there, keeping what came before.
+    Damaged(String),
+    /// The sink refused a message, or the file could not be read: an error.
+    Refused(String),
+}
 
 /// Reads an MCAP held in memory (usually a memory map). `progress` gets the
 /// fraction of the file read so far.
@@ -235,7 +239,10 @@ fn read_unguarded(
         store: RawStore::default(),
         so_far,
     };
-    let error = read_linear(&Slice(bytes), progress, &mut sink);
+    let error = match read_linear(&Slice(bytes), progress, &mut sink) {
+        Ok(()) => None,
+        Err(LinearStop::Damaged(e) | LinearStop::Refused(e)) => Some(e),
+    };
     let store = sink.store;
     if let Some(e) = error {
         if store.messages.is_empty() && store.channels.is_empty() {
@@ -359,7 +366,11 @@ pub(crate) fn read_indexed(
 const LINEAR_PARTIAL_BYTES: usize = 4 << 20;
 
 /// Reads records front to back into `sink`; the error that stopped it, if one did.
-fn read_linear(src: &dyn Source, progress: &dyn Fn(f32), sink: &mut dyn Sink) -> Option<String> {
+fn read_linear(
+    src: &dyn Source,
+    progress: &dyn Fn(f32),
+    sink: &mut dyn Sink,
+) -> Result<(), LinearStop> {
     let options =
         LinearReaderOptions::default().with_record_length_limit(record_length_limit(src.len()));
     let mut reader = MessageReader::new_with_options(options);
@@ -372,9 +383,8 @@ fn read_linear(src: &dyn Source, progress: &dyn Fn(f32), sink: &mut dyn Sink) ->
         match event {
             Ok(MessageReadEvent::ReadRequest(need)) => {
                 let n = need.min(src.len() - pos);
-                if let Err(e) = src.read_at(pos, reader.insert(n)) {
-                    return Some(e);
-                }
+                src.read_at(pos, reader.insert(n))
+                    .map_err(LinearStop::Refused)?;
                 reader.notify_read(n);
                 pos += n;
                 if pos - last_report > 1 << 20 {
@@ -395,12 +405,10 @@ fn read_linear(src: &dyn Source, progress: &dyn Fn(f32), sink: &mut dyn Sink) ->
                     publish_time: message.publish_time,
                     data: message.data.into_owned(),
                 };
-                if let Err(e) = sink.message(m) {
-                    return Some(format!("{SINK_STOPPED}{e}"));
-                }
+                sink.message(m).map_err(LinearStop::Refused)?;
             }
-            Err(e) => return Some(e.to_string()),
+            Err(e) => return Err(LinearStop::Damaged(e.to_string())),
         }
     }
-    None
+    Ok(())
 }

@@ -256,11 +256,6 @@ impl Sink for IndexSink<'_> {
 }
 
 impl ScanFile {
-    /// The file.
-    pub fn path(&self) -> &Path {
-        &self.path
-    }
-
     /// A pass over the scans: `(frame, scan)` for every frame in order, read
     /// from the file by a thread a few scans ahead. An error reading the file
     /// ends the pass early and is kept in [`ScanPass::error`].

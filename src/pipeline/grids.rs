@@ -109,9 +109,7 @@ impl GridBounds {
 
     /// Adds a frame: the laser's pose (`None`: the frame is not placed) and its sweep.
     pub fn add(&mut self, laser: Option<Pose2>, scan: &Scan, params: &GridParams) {
-        for k in (0..scan.len()).filter(|&k| scan.is_return(k)) {
-            self.longest_range_m = self.longest_range_m.max(scan.ranges[k] as f64);
-        }
+        self.longest_range_m = self.longest_range_m.max(scan.longest_return());
         let Some(laser) = laser else {
             return;
         };

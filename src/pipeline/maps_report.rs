@@ -113,13 +113,7 @@ fn percent(part: usize, whole: usize) -> f64 {
 /// laser reported (a phantom is never farther from the mirror than that).
 fn reach(recording: &Recording) -> f64 {
     (0..recording.len())
-        .map(|i| {
-            let scan = recording.scan(i);
-            (0..scan.len())
-                .filter(|&k| scan.is_return(k))
-                .map(|k| scan.ranges[k] as f64)
-                .fold(0.0, f64::max)
-        })
+        .map(|i| recording.scan(i).longest_return())
         .fold(0.0, f64::max)
 }
 

@@ -68,6 +68,14 @@ impl Scan {
         }
     }
 
+    /// The longest range among the returned beams, metres (0 when none returned).
+    pub fn longest_return(&self) -> f64 {
+        (0..self.len())
+            .filter(|&k| self.is_return(k))
+            .map(|k| self.ranges[k] as f64)
+            .fold(0.0, f64::max)
+    }
+
     /// Intensity of beam `i`, if the scan has intensities.
     pub fn intensity(&self, i: usize) -> Option<f32> {
         self.intensities.get(i).copied()

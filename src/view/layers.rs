@@ -247,7 +247,7 @@ pub fn build_frame_view(
     if let (true, Some(laser), Some(f)) = (
         layers.shows(LayerKind::CorrectedScan) && !extras.mirrors.is_empty(),
         data.laser_pose,
-        rec.frames.get(frame).map(|_| rec.scan(frame)),
+        (frame < rec.len()).then(|| rec.scan(frame)),
     ) {
         list.layers.push(corrected_scan_layer::build(
             &f,
@@ -305,11 +305,7 @@ pub fn build_frame_view(
         layers.shows(LayerKind::ModelGap),
         extras.predictions,
         data.laser_pose,
-        pipeline
-            .recording()
-            .frames
-            .get(frame)
-            .map(|_| pipeline.recording().scan(frame)),
+        (frame < pipeline.recording().len()).then(|| pipeline.recording().scan(frame)),
     ) {
         list.layers
             .push(super::model_gap_layer::build(&f, predictions, laser));

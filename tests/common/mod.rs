@@ -6,8 +6,14 @@ pub mod corpus;
 
 /// Runs the binary with `args` in the package root (cargo's directory for tests).
 pub fn mirrorscope(args: &[&str]) -> std::process::Output {
+    mirrorscope_with_env(args, &[])
+}
+
+/// [`mirrorscope`] with environment variables set.
+pub fn mirrorscope_with_env(args: &[&str], env: &[(&str, &str)]) -> std::process::Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
         .args(args)
+        .envs(env.iter().copied())
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("run mirrorscope")

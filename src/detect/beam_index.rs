@@ -7,8 +7,10 @@
 //! surfaces a restored point lands on, after a few beams. No structure is
 //! built; the sweep's order is the index.
 
-use crate::geom::{EveryPoint, FAST_ATAN2_MAX_ERROR, NearestPoint, NearestTwo, Point2, fast_atan2};
+use crate::geom::{EveryPoint, FAST_ATAN2_MAX_ERROR, NearestFew, NearestPoint, Point2, fast_atan2};
 use crate::record::Scan;
+use std::cell::RefCell;
+use std::rc::Rc;
 
 /// A sweep's returns by beam (NaN where a beam did not return).
 pub struct BeamIndex<'a> {
@@ -18,20 +20,91 @@ pub struct BeamIndex<'a> {
     increment: f64,
     /// Beam slots around one turn (see [`BeamIndex::walk`]).
     turn: i64,
+    /// Beam slots per radian of bearing.
+    slots_per_rad: f64,
+    /// How far (in slots) the rounded centre slot may lie from a query's bearing.
+    slack: f64,
+    /// The walk's stopping bounds by slot (see [`stopping_bounds`]).
+    bounds: Rc<[f64]>,
+}
+
+/// How many slots from the centre [`stopping_bounds`] tabulates: far more
+/// than a walk takes on a surface, and past them the walk computes its bound.
+const TABULATED_SLOTS: usize = 64;
+
+/// The stopping bounds of a walk over slots `rad_per_slot` apart, `slack` slots
+/// of rounding and bearing error: entry `j` times `|q|^2` is at most the
+/// squared distance from `q` to a return `j` slots (or more) from the
+/// rounded centre, so a walk whose entry passes its reach may stop. Sweeps of
+/// one recording share their geometry, so the table is computed once per
+/// geometry and thread.
+fn stopping_bounds(rad_per_slot: f64, slack: f64) -> Rc<[f64]> {
+    /// The geometry a table is for: the bits of `rad_per_slot` and `slack`.
+    type BoundsKey = (u64, u64);
+    thread_local! {
+        static LAST: RefCell<Option<(BoundsKey, Rc<[f64]>)>> = const { RefCell::new(None) };
+    }
+    let key = (rad_per_slot.to_bits(), slack.to_bits());
+    LAST.with(|last| {
+        let mut last = last.borrow_mut();
+        if let Some((k, table)) = last.as_ref()
+            && *k == key
+        {
+            return table.clone();
+        }
+        let mut reached: f64 = 0.0;
+        let table: Rc<[f64]> = (0..=TABULATED_SLOTS)
+            .map(|j| {
+                reached = reached.max(sine_bound(j as f64, rad_per_slot, slack).powi(2));
+                reached
+            })
+            .collect();
+        *last = Some((key, table.clone()));
+        table
+    })
+}
+
+/// A lower bound on `sin` of the angle `j - slack` slots of `rad_per_slot` radians
+/// (at least 0; 1 past 90 deg, where the distance is at least `|q|` itself).
+fn sine_bound(j: f64, rad_per_slot: f64, slack: f64) -> f64 {
+    let x = (j - slack) * rad_per_slot;
+    if x <= 0.0 {
+        0.0
+    } else if x >= std::f64::consts::FRAC_PI_2 {
+        1.0
+    } else {
+        // Below sin(x) on (0, pi/2]; it dips from 0.943 at sqrt 2 to 0.925,
+        // still below sin, so a later slot's bound may be a hair lower: the
+        // walk tests against the largest bound so far.
+        x - x * x * x * (1.0 / 6.0)
+    }
 }
 
 impl<'a> BeamIndex<'a> {
     /// The index over `points` (one per beam of `scan`, NaN for no return).
     pub fn new(scan: &Scan, points: &'a [Point2]) -> BeamIndex<'a> {
         let increment = scan.angle_increment as f64;
+        let inc = increment.abs();
         // Beam slots around one turn; a partial sweep leaves slots n.. empty, a
         // sweep of more than a turn puts several beams in one slot.
-        let turn = ((std::f64::consts::TAU / increment.abs()).round() as i64).max(1);
+        let turn = ((std::f64::consts::TAU / inc).round() as i64).max(1);
+        let slots_per_rad = turn as f64 / std::f64::consts::TAU;
+        // A return j slots from the rounded centre lies at least j - slack
+        // slots of bearing from q: half a slot for rounding the centre, the
+        // bearing's own error, and how far beam k's bearing drifts from slot k
+        // (beam k at k inc, slot k at 2 pi k / turn: at most n |inc turn / 2 pi - 1|
+        // slots over the sweep, under a slot for sweeps of more than one turn).
+        // The 1e-9 slot covers the rounding of angles and bearings (~1e-15 rad).
+        let drift = scan.len() as f64 * (inc * slots_per_rad - 1.0).abs();
+        let slack = 0.5 + drift + FAST_ATAN2_MAX_ERROR * slots_per_rad + 1e-9;
         BeamIndex {
             points,
             angle0: (scan.angle_min as f64).rem_euclid(std::f64::consts::TAU),
             increment,
             turn,
+            slots_per_rad,
+            slack,
+            bounds: stopping_bounds(1.0 / slots_per_rad, slack),
         }
     }
 }
@@ -58,12 +131,12 @@ impl Collect for Nearest {
     }
 }
 
-impl Collect for NearestTwo {
+impl Collect for NearestFew {
     fn offer(&mut self, p: Point2, d2: f64) {
-        NearestTwo::offer(self, p, d2);
+        NearestFew::offer(self, p, d2);
     }
     fn reach2(&self) -> f64 {
-        NearestTwo::reach2(self)
+        NearestFew::reach2(self)
     }
 }
 
@@ -73,9 +146,7 @@ impl BeamIndex<'_> {
     /// `false` when the sweep is too sparse to walk (the caller looks at every point).
     fn walk<C: Collect>(&self, q: Point2, exclude: &std::ops::Range<usize>, into: &mut C) -> bool {
         let n = self.points.len() as i64;
-        let q_range = (q[0] * q[0] + q[1] * q[1]).sqrt();
         let tau = std::f64::consts::TAU;
-        let inc = self.increment.abs();
         let turn = self.turn;
         // A sweep covering a small part of the turn (or a degenerate increment)
         // would walk mostly empty slots: looking at its few beams is cheaper.
@@ -93,77 +164,94 @@ impl BeamIndex<'_> {
         if from_first >= tau {
             from_first -= tau;
         }
-        let turns = from_first / tau;
-        let at = if self.increment > 0.0 || turns <= 0.0 {
-            turns
+        // Slots counted the way the beams turn.
+        let at = if self.increment > 0.0 || from_first <= 0.0 {
+            from_first
         } else {
-            1.0 - turns
+            tau - from_first
         };
         // `at` >= 0: adding a half and truncating rounds (no libm call).
-        let center = (at * turn as f64 + 0.5) as i64;
+        let center = (at * self.slots_per_rad + 0.5) as i64;
         let center = if center >= turn {
             center - turn
         } else {
             center
         };
-        // Slots center +- j with j <= turn / 2 wrap at most once: no division per slot.
-        // Generic over the collector (not `dyn`), so each offer inlines.
-        let consider = |slot: i64, into: &mut C| {
-            let mut k = if slot < 0 {
-                slot + turn
-            } else if slot >= turn {
-                slot - turn
-            } else {
-                slot
-            };
-            while k < n {
-                let p = self.points[k as usize];
-                if !exclude.contains(&(k as usize)) {
-                    into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
-                }
-                k += turn;
-            }
-        };
-        // Slots j from the rounded centre are at least j - slack slots from q's
-        // bearing: half a slot of rounding, under a slot a turn for rounding
-        // 2 pi / inc to whole slots, and the bearing's own error. A return
-        // delta from the bearing lies at least |q| sin(delta) from q, and
-        // sin(x) >= x - x^3 / 6 for x >= 0 (|q| itself past 90 deg), so the walk
-        // stops at the first slot whose bound, squared, passes the reach: no
-        // asin, no square root per step.
-        let slack = 1.5 + 1e-9 + FAST_ATAN2_MAX_ERROR / inc;
+        let consider = |slot: i64, into: &mut C| self.offer_slot(slot, q, exclude, into);
+        // A return delta from the bearing lies at least |q| sin(delta) from q,
+        // so the walk stops at the first slot whose bound, squared, passes the
+        // reach (see [`stopping_bounds`]): no asin, no square root per step.
+        let q2 = q[0] * q[0] + q[1] * q[1];
         // Each slot once: center + j for j up to turn / 2, center - j for j up
         // to (turn - 1) / 2 (a slot offered twice would be its own second nearest).
         let (ahead, behind) = (turn / 2, (turn - 1) / 2);
-        let bound2 = |j: i64| -> f64 {
-            let x = (j as f64 - slack) * inc;
-            let s = if x <= 0.0 {
-                0.0
-            } else if x >= std::f64::consts::FRAC_PI_2 {
-                1.0
-            } else {
-                // Below sin(x) on (0, pi/2]; it dips from 0.943 at sqrt 2 to 0.925,
-                // still below sin, so a later slot's bound may be a hair lower: the
-                // test below is against the largest bound so far.
-                x - x * x * x / 6.0
-            };
-            q_range * q_range * s * s
-        };
         consider(center, into);
-        let mut reached: f64 = 0.0;
-        let mut j = 1;
-        while j <= ahead {
-            reached = reached.max(bound2(j));
-            if reached > into.reach2() {
+        let tabulated = (ahead as usize).min(TABULATED_SLOTS);
+        for j in 1..=tabulated {
+            if q2 * self.bounds[j] > into.reach2() {
+                return true;
+            }
+            let j = j as i64;
+            consider(center + j, into);
+            if j <= behind {
+                consider(center - j, into);
+            }
+        }
+        // Past the table (a sparse neighbourhood), the bound slot by slot.
+        let mut reached = self.bounds[tabulated];
+        for j in tabulated as i64 + 1..=ahead {
+            reached =
+                reached.max(sine_bound(j as f64, 1.0 / self.slots_per_rad, self.slack).powi(2));
+            if q2 * reached > into.reach2() {
                 break;
             }
             consider(center + j, into);
             if j <= behind {
                 consider(center - j, into);
             }
-            j += 1;
         }
         true
+    }
+}
+
+impl BeamIndex<'_> {
+    /// Offers `into` the returns of beam slot `slot` (in `-turn..2 turn`: slots
+    /// centre +- j with j <= turn / 2 wrap at most once, so no division).
+    /// Generic over the collector (not `dyn`) and inlined into the walk, so
+    /// each offer is a few instructions.
+    #[inline(always)]
+    fn offer_slot<C: Collect>(
+        &self,
+        slot: i64,
+        q: Point2,
+        exclude: &std::ops::Range<usize>,
+        into: &mut C,
+    ) {
+        let turn = self.turn;
+        let mut k = if slot < 0 {
+            slot + turn
+        } else if slot >= turn {
+            slot - turn
+        } else {
+            slot
+        };
+        let n = self.points.len() as i64;
+        // A sweep of at most one turn (nearly every sweep) holds one beam per slot.
+        if n <= turn {
+            if let Some(&p) = self.points.get(k as usize)
+                && !exclude.contains(&(k as usize))
+            {
+                into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+            }
+            return;
+        }
+        while k < n {
+            let p = self.points[k as usize];
+            if !exclude.contains(&(k as usize)) {
+                into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+            }
+            k += turn;
+        }
     }
 }
 
@@ -185,20 +273,20 @@ impl NearestPoint for BeamIndex<'_> {
         }
     }
 
-    fn nearest_two_within_excluding(
+    fn nearest_few_within_excluding(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> (Option<(Point2, f64)>, f64) {
+    ) -> NearestFew {
+        let mut few = NearestFew::new(radius * radius);
         if self.points.is_empty() || !(q[0].is_finite() && q[1].is_finite()) {
-            return (None, radius * radius);
+            return few;
         }
-        let mut two = NearestTwo::new(radius * radius);
-        if self.walk(q, &exclude, &mut two) {
-            (two.best, two.second)
+        if self.walk(q, &exclude, &mut few) {
+            few
         } else {
-            EveryPoint(self.points).nearest_two_within_excluding(q, radius, exclude)
+            EveryPoint(self.points).nearest_few_within_excluding(q, radius, exclude)
         }
     }
 }
@@ -223,20 +311,26 @@ mod tests {
     }
 
     proptest! {
-        /// Finds what looking at every return finds, on full and partial sweeps
-        /// either way round.
+        /// Finds what looking at every return finds, on full, partial and
+        /// overlapping sweeps either way round.
         #[test]
         fn matches_looking_at_every_return(
             ranges in prop::collection::vec(prop_oneof![0.2f32..6.0, Just(f32::NAN)], 10..200),
             angle_min in -4.0f32..4.0,
-            full in any::<bool>(),
+            span in prop_oneof![
+                Just(std::f32::consts::TAU),
+                Just(3.0f32),
+                // Sweeps a little short of or past a turn, where beam k's
+                // bearing drifts off slot k, and more than a turn.
+                0.97f32 * std::f32::consts::TAU..1.03 * std::f32::consts::TAU,
+                Just(1.4f32 * std::f32::consts::TAU),
+            ],
             clockwise in any::<bool>(),
             q in (-7.0f64..7.0, -7.0f64..7.0),
             r in 0.05f64..3.0,
             ex in (0usize..200, 0usize..20),
         ) {
             let n = ranges.len();
-            let span = if full { std::f32::consts::TAU } else { 3.0 };
             let inc = if clockwise { -span / n as f32 } else { span / n as f32 };
             let scan = Scan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 10.0, ranges, ..Default::default() };
             let pts: Vec<Point2> = (0..n).map(|k| scan.point(k).unwrap_or([f64::NAN; 2])).collect();
@@ -246,11 +340,12 @@ mod tests {
             let got = index.nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
             let want = EveryPoint(&pts).nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
             prop_assert_eq!(got, want);
-            // And the second nearest distance.
-            let (got, got2) = index.nearest_two_within_excluding(q, r, exclude.clone());
-            let (want, want2) = EveryPoint(&pts).nearest_two_within_excluding(q, r, exclude);
-            prop_assert_eq!(got.map(|x| x.1), want.map(|x| x.1));
-            prop_assert_eq!(got2, want2);
+            // And the few nearest distances, with the bound on every other point.
+            let got = index.nearest_few_within_excluding(q, r, exclude.clone());
+            let want = EveryPoint(&pts).nearest_few_within_excluding(q, r, exclude);
+            let d2 = |f: &NearestFew| f.held().iter().map(|h| h.1).collect::<Vec<_>>();
+            prop_assert_eq!(d2(&got), d2(&want));
+            prop_assert_eq!(got.reach2(), want.reach2());
         }
     }
 }

@@ -14,59 +14,76 @@ pub trait NearestPoint {
         exclude: std::ops::Range<usize>,
     ) -> Option<(Point2, f64)>;
 
-    /// Like [`NearestPoint::nearest_within_excluding`], and the squared
-    /// distance of the second nearest point within `radius` (`radius^2` when
-    /// there is none): every other point lies at least that far from `q`, which
-    /// is what lets a caller whose query moves a little reuse the answer.
-    fn nearest_two_within_excluding(
+    /// The [`FEW`] nearest points to `q` within `radius` and how far every
+    /// other point lies (see [`NearestFew`]): what lets a caller whose query
+    /// moves a little reuse the answer.
+    fn nearest_few_within_excluding(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> (Option<(Point2, f64)>, f64);
+    ) -> NearestFew;
 }
 
-/// Keeps the nearest and the second nearest squared distance of the points
-/// offered to it, within `limit` (the squared radius).
-#[derive(Debug, Clone, Copy)]
-pub struct NearestTwo {
-    /// The nearest so far, with its squared distance.
-    pub best: Option<(Point2, f64)>,
-    /// The second nearest squared distance so far (`limit` while there is none).
-    pub second: f64,
+/// How many nearest points [`NearestFew`] holds.
+pub const FEW: usize = 4;
+
+/// Keeps the [`FEW`] nearest of the points offered to it within `limit` (the
+/// squared radius), nearest first; of equally near points, the one offered
+/// first comes first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NearestFew {
+    held: [(Point2, f64); FEW],
+    len: usize,
     limit: f64,
 }
 
-impl NearestTwo {
+impl NearestFew {
     /// Nothing offered yet, within the squared radius `limit`.
     pub fn new(limit: f64) -> Self {
-        NearestTwo {
-            best: None,
-            second: limit,
+        NearestFew {
+            held: [([0.0; 2], 0.0); FEW],
+            len: 0,
             limit,
         }
     }
 
     /// Offers `p` at squared distance `d2` (NaN fails every comparison, so a
     /// point without a return changes nothing).
+    #[inline]
     pub fn offer(&mut self, p: Point2, d2: f64) {
-        if d2 > self.limit || d2.is_nan() {
+        // Full, a point no nearer than the last held changes nothing.
+        if !(d2 < self.reach2() || (self.len < FEW && d2 <= self.limit)) {
             return;
         }
-        match self.best {
-            Some((_, b)) if d2 >= b => self.second = self.second.min(d2),
-            Some((_, b)) => {
-                self.second = b;
-                self.best = Some((p, d2));
-            }
-            None => self.best = Some((p, d2)),
+        self.len = (self.len + 1).min(FEW);
+        let mut k = self.len - 1;
+        while k > 0 && self.held[k - 1].1 > d2 {
+            self.held[k] = self.held[k - 1];
+            k -= 1;
         }
+        self.held[k] = (p, d2);
     }
 
-    /// The distance past which no point can change the answer: the second
-    /// nearest's (or the radius).
+    /// The points held with their squared distances, nearest first.
+    pub fn held(&self) -> &[(Point2, f64)] {
+        &self.held[..self.len]
+    }
+
+    /// The nearest point held.
+    pub fn best(&self) -> Option<(Point2, f64)> {
+        self.held().first().copied()
+    }
+
+    /// Every point not held lies at least this far (squared): the last held
+    /// one's distance once [`FEW`] are held, else the squared radius. Past it
+    /// no point can change what is held.
     pub fn reach2(&self) -> f64 {
-        self.second
+        if self.len == FEW {
+            self.held[FEW - 1].1
+        } else {
+            self.limit
+        }
     }
 }
 
@@ -95,20 +112,20 @@ impl NearestPoint for EveryPoint<'_> {
         best
     }
 
-    fn nearest_two_within_excluding(
+    fn nearest_few_within_excluding(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> (Option<(Point2, f64)>, f64) {
-        let mut two = NearestTwo::new(radius * radius);
+    ) -> NearestFew {
+        let mut few = NearestFew::new(radius * radius);
         for (i, p) in self.0.iter().enumerate() {
             if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
                 continue;
             }
-            two.offer(*p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+            few.offer(*p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
         }
-        (two.best, two.second)
+        few
     }
 }
 
@@ -117,29 +134,38 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nearest_two_by_hand() {
-        let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.05], [1.2, 0.0]];
+    fn nearest_few_by_hand() {
+        // Points on the x axis at 0.1, 0.2, ... 1.0 offered far ones first, from the origin.
+        let pts: Vec<Point2> = (1..=10).rev().map(|i| [i as f64 * 0.1, 0.0]).collect();
         let g = EveryPoint(&pts);
-        // From (0.9, 0.1): (1, 0) at 0.02, then (1.2, 0) at 0.1, within 0.5.
-        let (best, second) = g.nearest_two_within_excluding([0.9, 0.1], 0.5, 0..0);
-        assert_eq!(best.map(|b| b.0), Some([1.0, 0.0]));
-        assert!((second - 0.1).abs() < 1e-12, "{second}");
-        // Alone within the radius: the second is the radius itself.
-        let (best, second) = g.nearest_two_within_excluding([-0.1, 0.0], 0.5, 0..0);
-        assert_eq!(best.map(|b| b.0), Some([0.0, 0.0]));
-        assert_eq!(second, 0.25);
+        let few = g.nearest_few_within_excluding([0.0, 0.0], 0.1 * FEW as f64 + 0.05, 0..0);
+        let xs: Vec<f64> = few.held().iter().map(|h| h.0[0]).collect();
+        assert_eq!(xs.len(), FEW);
+        for (k, x) in xs.iter().enumerate() {
+            assert!((x - 0.1 * (k + 1) as f64).abs() < 1e-12, "{xs:?}");
+        }
+        // Full: every other point lies at least as far as the last held, 0.1 FEW.
+        assert!((few.reach2() - (0.1 * FEW as f64).powi(2)).abs() < 1e-12);
+        // Within a radius holding one fewer: every other point lies beyond the radius.
+        let radius = 0.1 * (FEW as f64 - 0.5);
+        let few = g.nearest_few_within_excluding([0.0, 0.0], radius, 0..0);
+        assert_eq!(few.held().len(), FEW - 1);
+        assert!((few.reach2() - radius * radius).abs() < 1e-15);
+        assert_eq!(few.best().map(|b| b.0), Some([0.1, 0.0]));
         // Nothing within it.
-        assert_eq!(
-            g.nearest_two_within_excluding([5.0, 5.0], 0.5, 0..0),
-            (None, 0.25)
-        );
-        // A tie: the second is as near as the first.
-        let (best, second) = EveryPoint(&[[1.0, 0.0], [-1.0, 0.0]]).nearest_two_within_excluding(
+        let none = g.nearest_few_within_excluding([5.0, 5.0], 0.5, 0..0);
+        assert_eq!((none.best(), none.reach2()), (None, 0.25));
+        // A tie: the one offered first comes first, and both are held.
+        let tie = EveryPoint(&[[1.0, 0.0], [-1.0, 0.0]]).nearest_few_within_excluding(
             [0.0, 0.0],
             2.0,
             0..0,
         );
-        assert_eq!((best.map(|b| b.1), second), (Some(1.0), 1.0));
+        assert_eq!(tie.held(), &[([1.0, 0.0], 1.0), ([-1.0, 0.0], 1.0)]);
+        // NaN (no return) is never held.
+        let mut few = NearestFew::new(1.0);
+        few.offer([0.0; 2], f64::NAN);
+        assert!(few.held().is_empty());
     }
 
     #[test]

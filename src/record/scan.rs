@@ -137,12 +137,11 @@ impl Scan {
             .iter()
             .zip(dirs.iter())
             .map(|(&r, d)| {
-                if r.is_finite() && r >= lo && r <= hi {
-                    let r = r as f64;
-                    [r * d[0], r * d[1]]
-                } else {
-                    [f64::NAN; 2]
-                }
+                // A select, not a branch, so the loop vectorises; NaN times
+                // the direction is NaN in both coordinates.
+                let ok = r.is_finite() & (r >= lo) & (r <= hi);
+                let r = if ok { r as f64 } else { f64::NAN };
+                [r * d[0], r * d[1]]
             })
             .collect()
     }

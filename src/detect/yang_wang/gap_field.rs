@@ -4,16 +4,19 @@
 //! registration (Sec. III-C) ask the same question of the same points: "the
 //! nearest real return to the restored point of beam k". Between questions a
 //! restored point moves only as far as the registration moves the mirror line,
-//! so the first answer is remembered with the distance of the second nearest
-//! return: while the point has moved by `delta` and the remembered nearest is
-//! still nearer than `second - delta`, no other return can have overtaken it,
-//! and the answer is the remembered return (its distance recomputed exactly).
+//! so the first answer is remembered as the [`FEW`](crate::geom::FEW) nearest returns with the
+//! distance every other return lies beyond: while the point has moved by
+//! `delta` and the nearest of those few is nearer than `beyond - delta`, no
+//! other return can have overtaken it, and it is the answer (its distance
+//! recomputed exactly). With two remembered (the nearest and the runner-up's
+//! distance) a point on a wall may move only about a beam's spacing on it
+//! before it must ask again; the registration's first step moves it farther.
 //! The plain field asks afresh every time, as the reference does.
 
 use std::cell::RefCell;
 use std::ops::Range;
 
-use crate::geom::{NearestPoint, Point2};
+use crate::geom::{NearestFew, NearestPoint, Point2};
 
 /// How much farther than asked the first question looks, metres: room for
 /// the registration to move a point before the answer must be asked again.
@@ -24,11 +27,27 @@ const REACH_MARGIN_M: f64 = 0.05;
 struct Answer {
     /// Where the question was asked.
     at: Point2,
-    /// The nearest return within `searched`, with its squared distance.
-    nearest: Option<(Point2, f64)>,
-    /// Every other return lies at least this far (squared) from `at`: the
-    /// second nearest's distance, or the radius searched when there is none.
-    second2: f64,
+    /// The few nearest returns within the radius searched, and how far every other lies.
+    few: NearestFew,
+    /// Every return not among `few` lies at least this far from `at`.
+    reach: f64,
+    /// The last point asked about, and what its answer proves near it.
+    last: Point2,
+    /// See [`Proof`].
+    proof: Proof,
+}
+
+/// What an answer proves for points near the one asked about: most questions
+/// of a registration come after a step that moved the point by far less than
+/// its distance to any other return, and are answered by one distance.
+#[derive(Debug, Clone, Copy)]
+enum Proof {
+    /// Within `keep` (squared: `keep2`) of the point, `m` is still the nearest return.
+    Nearest { m: Point2, keep2: f64 },
+    /// No return lies within `clear` of the point.
+    Empty { clear: f64 },
+    /// Nothing proved (a near tie).
+    Nothing,
 }
 
 /// The scan's returns, leaving out the gap's own beams, for questions about
@@ -72,38 +91,88 @@ impl<'a> GapField<'a> {
             return self.real.nearest_within_excluding(q, radius, self.gap());
         };
         let mut memo = memo.borrow_mut();
-        if let Some(known) = memo[slot]
-            && let Some(answer) = reuse(&known, q, radius)
-        {
-            return answer;
+        let dist2 = |a: Point2, b: Point2| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+        if let Some(known) = &mut memo[slot] {
+            // The distance as the walk computes it, so the answer is the fresh one to the bit.
+            let within = |m: Point2| {
+                let d2 = dist2(m, q);
+                (d2 <= radius * radius).then_some((m, d2))
+            };
+            let moved2 = dist2(q, known.last);
+            match known.proof {
+                Proof::Nearest { m, keep2 } if moved2 < keep2 => return within(m),
+                Proof::Empty { clear } if clear > radius && moved2 < (clear - radius).powi(2) => {
+                    return None;
+                }
+                _ => {}
+            }
+            if let Some((answer, proof)) = prove(known, q, radius) {
+                (known.last, known.proof) = (q, proof);
+                return answer;
+            }
         }
         let searched = radius + REACH_MARGIN_M;
-        let (nearest, second2) = self
+        let few = self
             .real
-            .nearest_two_within_excluding(q, searched, self.gap());
-        memo[slot] = Some(Answer {
+            .nearest_few_within_excluding(q, searched, self.gap());
+        let mut known = Answer {
             at: q,
-            nearest,
-            second2,
-        });
-        nearest.filter(|(_, d2)| *d2 <= radius * radius)
+            few,
+            reach: few.reach2().sqrt(),
+            last: q,
+            proof: Proof::Nothing,
+        };
+        let answer = match prove(&known, q, radius) {
+            Some((answer, proof)) => {
+                known.proof = proof;
+                answer
+            }
+            None => few.best().filter(|(_, d2)| *d2 <= radius * radius),
+        };
+        memo[slot] = Some(known);
+        answer
     }
 }
 
-/// The answer for `q` within `radius` that `known` proves, if it proves one.
-/// (The margins of 1e-12 m keep rounding from deciding a near tie.)
-fn reuse(known: &Answer, q: Point2, radius: f64) -> Option<Option<(Point2, f64)>> {
+/// The answer for `q` within `radius` that `known` proves, if it proves one,
+/// and what it proves for points near `q`. (The margins of 1e-12 m keep
+/// rounding from deciding a near tie.)
+fn prove(known: &Answer, q: Point2, radius: f64) -> Option<(Option<(Point2, f64)>, Proof)> {
     let delta = ((q[0] - known.at[0]).powi(2) + (q[1] - known.at[1]).powi(2)).sqrt();
-    // Every other return is at least this far from q.
-    let others = known.second2.sqrt() - delta - 1e-12;
-    match known.nearest {
-        Some((m, _)) => {
-            let d2 = (m[0] - q[0]).powi(2) + (m[1] - q[1]).powi(2);
-            // m is still the nearest when the others cannot be nearer.
-            (d2.sqrt() < others).then(|| (d2 <= radius * radius).then_some((m, d2)))
+    // Every return not remembered is at least this far from q.
+    let others = known.reach - delta - 1e-12;
+    // The nearest remembered return to q, and the distance of the next.
+    let (mut best, mut next2) = (None::<(Point2, f64)>, f64::INFINITY);
+    for &(m, _) in known.few.held() {
+        let d2 = (m[0] - q[0]).powi(2) + (m[1] - q[1]).powi(2);
+        match best {
+            Some((_, b)) if d2 >= b => next2 = next2.min(d2),
+            _ => {
+                next2 = best.map_or(next2, |(_, b)| b);
+                best = Some((m, d2));
+            }
         }
-        // Nothing within the radius searched from `at`: nothing within `radius` of q either.
-        None => (others > radius).then_some(None),
+    }
+    let within = |d2: f64| d2 <= radius * radius;
+    match best {
+        // The nearest when the others cannot be nearer and no remembered one
+        // ties it; a point moved by less than half the lead keeps it nearest.
+        Some((m, d2)) if others > 0.0 && d2 < others * others && d2 < next2 => {
+            let d = d2.sqrt();
+            let keep = 0.5 * (others.min(next2.sqrt()) - d) - 1e-12;
+            let proof = Proof::Nearest {
+                m,
+                keep2: if keep > 0.0 { keep * keep } else { 0.0 },
+            };
+            Some((within(d2).then_some((m, d2)), proof))
+        }
+        // Nothing remembered within the radius, and nothing else can be.
+        Some((_, d2)) if !within(d2) && others > radius => {
+            let clear = others.min(d2.sqrt() - 1e-12);
+            Some((None, Proof::Empty { clear }))
+        }
+        Some(_) => None,
+        None => (others > radius).then_some((None, Proof::Empty { clear: others })),
     }
 }
 

@@ -31,34 +31,79 @@ fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
     !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
 }
 
-/// The first beam from `from` on that returns while the next one lies more
-/// than `jump` beyond it or gives no return: what [`far`] decides, over the
-/// ranges alone. Most beams continue their neighbour's surface, so the pass
-/// tests blocks of beams with no early exit (which the compiler vectorises)
-/// and looks inside a block only when it holds a jump.
-fn next_jump_out(scan: &Scan, from: usize, jump: f64) -> Option<usize> {
-    const BLOCK: usize = 16;
-    let (lo, hi) = (scan.range_min, scan.range_max);
-    // NaN fails both comparisons; an infinite range fails `r < INFINITY`.
-    let ret = |r: f32| (r >= lo) & (r <= hi) & (r < f32::INFINITY);
-    let jumps_out = |a: f32, b: f32| ret(a) & (!ret(b) | ((b - a) as f64 > jump));
-    let r = scan.ranges.get(from..)?;
-    let pairs = r.len().saturating_sub(1);
-    let mut start = 0;
-    while start + BLOCK <= pairs {
-        let block = &r[start..start + BLOCK + 1];
+/// The largest `f32` at most `jump`: for every `f32` `x`, `x as f64 > jump`
+/// exactly when `x > below(jump)` (between two neighbouring `f32`s nothing
+/// else lies), so the passes below compare in `f32`, twice as many lanes wide.
+fn below(jump: f64) -> f32 {
+    let j = jump as f32;
+    if j as f64 > jump { j.next_down() } else { j }
+}
+
+/// Beams per block of the passes below.
+const BLOCK: usize = 16;
+
+/// The first `k` from `from` on for which `hit(r[k], r[k + 1])` holds,
+/// testing blocks of beams with no early exit (which the compiler vectorises)
+/// and looking inside a block only when it holds a hit: most beams continue
+/// their neighbour's surface.
+fn first_pair(r: &[f32], from: usize, hit: impl Fn(f32, f32) -> bool) -> Option<usize> {
+    let mut start = from;
+    while let Some(block) = r.get(start..start + BLOCK + 1) {
+        let block: &[f32; BLOCK + 1] = block.try_into().ok()?;
         let mut any = false;
         for k in 0..BLOCK {
-            any |= jumps_out(block[k], block[k + 1]);
+            any |= hit(block[k], block[k + 1]);
         }
         if any {
             break;
         }
         start += BLOCK;
     }
-    (start..pairs)
-        .find(|&k| jumps_out(r[k], r[k + 1]))
-        .map(|k| from + k)
+    let rest = r.get(start..)?;
+    (0..rest.len().saturating_sub(1))
+        .find(|&k| hit(rest[k], rest[k + 1]))
+        .map(|k| start + k)
+}
+
+/// The first `k` from `from` on for which `hit(r[k])` holds, block by block as
+/// [`first_pair`] does.
+fn first_one(r: &[f32], from: usize, hit: impl Fn(f32) -> bool) -> Option<usize> {
+    let mut start = from;
+    while let Some(block) = r.get(start..start + BLOCK) {
+        let block: &[f32; BLOCK] = block.try_into().ok()?;
+        if block.iter().fold(false, |any, &x| any | hit(x)) {
+            break;
+        }
+        start += BLOCK;
+    }
+    r.get(start..)?
+        .iter()
+        .position(|&x| hit(x))
+        .map(|k| start + k)
+}
+
+/// Whether a range is a return of a sweep with limits `lo..=hi`: NaN fails
+/// both comparisons, an infinite range fails `r < INFINITY`.
+fn returns(r: f32, lo: f32, hi: f32) -> bool {
+    (r >= lo) & (r <= hi) & (r < f32::INFINITY)
+}
+
+/// The first beam from `from` on that returns while the next one lies more
+/// than `jump` beyond it or gives no return: what [`far`] decides, over the
+/// ranges alone.
+fn next_jump_out(scan: &Scan, from: usize, jump: f32) -> Option<usize> {
+    let (lo, hi) = (scan.range_min, scan.range_max);
+    first_pair(&scan.ranges, from, |a, b| {
+        returns(a, lo, hi) & (!returns(b, lo, hi) | (b - a > jump))
+    })
+}
+
+/// The first beam from `from` on that is near `reference` again (not [`far`]), if any.
+fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usize> {
+    let (lo, hi) = (scan.range_min, scan.range_max);
+    first_one(&scan.ranges, from, |x| {
+        returns(x, lo, hi) & (x - reference <= jump)
+    })
 }
 
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
@@ -66,19 +111,17 @@ fn next_jump_out(scan: &Scan, from: usize, jump: f64) -> Option<usize> {
 /// range again; at least `min_beams` beams in between.
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
+    let jump32 = below(jump);
     let mut gaps = Vec::new();
     let mut i = 0;
     while i + 1 < n {
-        let Some(next) = next_jump_out(scan, i, jump) else {
+        let Some(next) = next_jump_out(scan, i, jump32) else {
             break;
         };
         i = next;
         let r_i = scan.ranges[i];
-        // Walk through the far beams to the first beam that is near again.
-        let mut j = i + 1;
-        while j < n && far(scan, j, r_i, jump) {
-            j += 1;
-        }
+        // Through the far beams to the first beam that is near again.
+        let j = next_near(scan, i + 1, r_i, jump32).unwrap_or(n);
         // j must also stand out from its own far neighbour (the jump back, Eq. 4).
         let closes = j < n && far(scan, j - 1, scan.ranges[j], jump);
         // j - i - 1 beams lie in between.
@@ -150,6 +193,26 @@ mod tests {
             range_max: 12.0,
             ranges,
             ..Default::default()
+        }
+    }
+
+    #[test]
+    fn the_f32_threshold_decides_as_the_f64_comparison_does() {
+        // 1.5 is an f32; 0.1 and 1.3 lie between two f32s; 1e300 beyond them all.
+        for jump in [1.5, 0.1, 1.3, 2.0f64.sqrt(), 1e300, 0.0] {
+            let j = below(jump);
+            assert!(j as f64 <= jump, "{jump}");
+            let near = jump as f32;
+            for x in [
+                near.next_down(),
+                near,
+                near.next_up(),
+                j,
+                j.next_up(),
+                f32::INFINITY,
+            ] {
+                assert_eq!(x as f64 > jump, x > j, "x {x} jump {jump}");
+            }
         }
     }
 

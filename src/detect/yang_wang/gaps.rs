@@ -141,28 +141,6 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// Eq. 3-5 beam by beam with [`far`]'s lookups, as first written.
-    fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<(usize, usize)> {
-        let n = scan.len();
-        let mut out = Vec::new();
-        let mut i = 0;
-        while i + 1 < n {
-            if !(scan.is_return(i) && far(scan, i + 1, scan.ranges[i], jump)) {
-                i += 1;
-                continue;
-            }
-            let mut j = i + 1;
-            while j < n && far(scan, j, scan.ranges[i], jump) {
-                j += 1;
-            }
-            if j < n && far(scan, j - 1, scan.ranges[j], jump) && j - i > min_beams {
-                out.push((i, j));
-            }
-            i = j.max(i + 1);
-        }
-        out
-    }
-
     proptest! {
         /// The block-wise pass finds the gaps the beam-by-beam definition finds,
         /// whatever the mix of surfaces, jumps, NaN, infinities and out-of-range returns.
@@ -180,8 +158,8 @@ mod tests {
             min_beams in 0usize..4,
         ) {
             let s = scan(ranges);
-            let got: Vec<_> = find_gaps(&s, jump, min_beams).iter().map(|g| (g.i, g.j)).collect();
-            prop_assert_eq!(got, gaps_beam_by_beam(&s, jump, min_beams));
+            let got = find_gaps(&s, jump, min_beams);
+            prop_assert_eq!(got, super::super::reference::gaps_beam_by_beam(&s, jump, min_beams));
         }
     }
 

@@ -89,8 +89,12 @@ pub fn predict_in_map(
     predict_with(
         scan,
         params,
-        &|by_beam| Box::new(BeamIndex::new(scan, by_beam)),
-        true,
+        &Steps {
+            gaps: find_gaps,
+            points: Scan::points_by_beam,
+            field_of: &|by_beam| Box::new(BeamIndex::new(scan, by_beam)),
+            remember: true,
+        },
         map,
     )
 }
@@ -98,24 +102,38 @@ pub fn predict_in_map(
 /// The sweep's returns indexed by beam, answering nearest-point queries.
 pub(crate) type FieldOf<'a> = dyn Fn(&[Point2]) -> Box<dyn NearestPoint + '_> + 'a;
 
-/// Sec. III-A to III-C with the nearest-point queries of `field_of`, each
-/// gap's answers remembered or not (see [`GapField`]): the sweep walked and
-/// answers remembered here, every point looked at every time in [`reference`].
+/// How [`predict_with`] takes the steps that [`predict`] speeds up and
+/// [`reference`] takes as the paper writes them.
+pub(crate) struct Steps<'a> {
+    /// The gaps of a sweep (Eq. 3-5), given `gap_jump_m` and `min_gap_beams`.
+    pub gaps: fn(&Scan, f64, usize) -> Vec<Gap>,
+    /// The sweep's end points by beam, NaN without a return.
+    pub points: fn(&Scan) -> Vec<Point2>,
+    /// The nearest-point queries over those points.
+    pub field_of: &'a FieldOf<'a>,
+    /// Whether each gap's answers are remembered (see [`GapField`]).
+    pub remember: bool,
+}
+
+/// Sec. III-A to III-C with the gaps, points and nearest-point queries of
+/// `steps`: block-wise gaps, a direction table, the sweep walked and answers
+/// remembered here; beam by beam, a sine and cosine per point and every point
+/// looked at every time in [`reference`].
 pub(crate) fn predict_with(
     scan: &Scan,
     params: &YangWangParams,
-    field_of: &FieldOf,
-    remember: bool,
+    steps: &Steps,
     map: Option<&MapContext>,
 ) -> Vec<YangWangCandidate> {
     let map = map.filter(|_| params.map_likelihood);
-    let gaps = find_gaps(scan, params.gap_jump_m, params.min_gap_beams);
+    let gaps = (steps.gaps)(scan, params.gap_jump_m, params.min_gap_beams);
     if gaps.is_empty() {
         return Vec::new();
     }
     // One field for the sweep, indexed by beam, so each gap can leave its own returns out.
-    let by_beam = scan.points_by_beam();
-    let field = field_of(&by_beam);
+    let by_beam = (steps.points)(scan);
+    let field = (steps.field_of)(&by_beam);
+    let remember = steps.remember;
     let real = field.as_ref();
     gaps.into_iter()
         .filter_map(|gap| {

@@ -1,11 +1,12 @@
 //! The plain version of Yang & Wang's per-frame step (Sec. III-A to III-C),
-//! as the paper writes it: every restored point looks at every return of the
-//! sweep for its nearest one, in the likelihood field and in each registration
-//! step. Kept for tests and benchmarks; [`super::predict`] must give the same
-//! result.
+//! as the paper writes it: the gaps found beam by beam (Eq. 3-5), each point
+//! computed from its range and bearing, and every restored point looking at
+//! every return of the sweep for its nearest one, in the likelihood field and
+//! in each registration step. Kept for tests and benchmarks; [`super::predict`]
+//! must give the same result.
 
-use super::{YangWangCandidate, YangWangParams, predict_with};
-use crate::geom::EveryPoint;
+use super::{Gap, Steps, YangWangCandidate, YangWangParams, predict_with};
+use crate::geom::{EveryPoint, Point2};
 use crate::record::Scan;
 
 /// Sec. III-A to III-C, nearest points by looking at every return.
@@ -13,8 +14,54 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
     predict_with(
         scan,
         params,
-        &|by_beam| Box::new(EveryPoint(by_beam)),
-        false,
+        &Steps {
+            gaps: gaps_beam_by_beam,
+            points: points_one_by_one,
+            field_of: &|by_beam| Box::new(EveryPoint(by_beam)),
+            remember: false,
+        },
         None,
     )
+}
+
+/// Whether beam `k` lies "far" from a surface at range `reference`: it
+/// returned more than `jump` beyond it, or not at all.
+fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
+    !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
+}
+
+/// Eq. 3-5 beam by beam: beam `i` returns and the next lies far beyond it;
+/// the far beams run to the first beam `j` near `i`'s range again, which
+/// must itself stand out from its far neighbour; more than `min_beams` beams
+/// lie in between. What [`super::find_gaps`] finds block by block.
+pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
+    let n = scan.len();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i + 1 < n {
+        if !(scan.is_return(i) && far(scan, i + 1, scan.ranges[i], jump)) {
+            i += 1;
+            continue;
+        }
+        let mut j = i + 1;
+        while j < n && far(scan, j, scan.ranges[i], jump) {
+            j += 1;
+        }
+        if j < n
+            && far(scan, j - 1, scan.ranges[j], jump)
+            && j - i > min_beams
+            && let (Some(p_i), Some(p_j)) = (scan.point(i), scan.point(j))
+        {
+            out.push(Gap { i, j, p_i, p_j });
+        }
+        i = j.max(i + 1);
+    }
+    out
+}
+
+/// Each beam's end point from its range and bearing (NaN without a return).
+fn points_one_by_one(scan: &Scan) -> Vec<Point2> {
+    (0..scan.len())
+        .map(|k| scan.point(k).unwrap_or([f64::NAN; 2]))
+        .collect()
 }

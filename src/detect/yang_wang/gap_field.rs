@@ -4,13 +4,17 @@
 //! registration (Sec. III-C) ask the same question of the same points: "the
 //! nearest real return to the restored point of beam k". Between questions a
 //! restored point moves only as far as the registration moves the mirror line,
-//! so the first answer is remembered as the [`FEW`](crate::geom::FEW) nearest returns with the
-//! distance every other return lies beyond: while the point has moved by
-//! `delta` and the nearest of those few is nearer than `beyond - delta`, no
-//! other return can have overtaken it, and it is the answer (its distance
-//! recomputed exactly). With two remembered (the nearest and the runner-up's
-//! distance) a point on a wall may move only about a beam's spacing on it
-//! before it must ask again; the registration's first step moves it farther.
+//! so the first answer is remembered as the [`FEW`](crate::geom::FEW) nearest
+//! returns with the distance `reach` every other return lies beyond. While the
+//! point has moved by `delta` and the nearest of those few is nearer than
+//! `reach - delta` (and than the next of them), no other return can have
+//! overtaken it, and it is the answer, its distance recomputed exactly. With
+//! two remembered (the nearest and the runner-up's distance) a point on a wall
+//! could move only about a beam's spacing along it before asking again; the
+//! registration's first step moves it farther. An answer also proves itself
+//! for a point moved by less than half the nearest's lead over the others:
+//! the registration's last steps (mm, then microns) are answered by one
+//! distance.
 //! The plain field asks afresh every time, as the reference does.
 
 use std::cell::RefCell;
@@ -180,6 +184,7 @@ fn prove(known: &Answer, q: Point2, radius: f64) -> Option<(Option<(Point2, f64)
 mod tests {
     use super::*;
     use crate::geom::EveryPoint;
+    use proptest::prelude::*;
 
     #[test]
     fn remembered_answers_are_the_fresh_ones() {
@@ -212,6 +217,45 @@ mod tests {
         let lone = memo.nearest(3, [2.9, 3.0], 0.2);
         assert_eq!(lone, plain.nearest(3, [2.9, 3.0], 0.2));
         assert_eq!(lone.map(|x| x.0), Some([3.0, 3.0]));
+    }
+
+    proptest! {
+        // Cheap cases, and an overtaking needs a move of just the wrong size
+        // toward just the wrong return: a bound twice too loose shows up in
+        // about one case in ten thousand.
+        #![proptest_config(ProptestConfig::with_cases(30_000))]
+        /// Whatever the surfaces and however far each step moves the points
+        /// (from rounding to several beams' spacing), the remembered answers
+        /// are the fresh ones to the bit.
+        #[test]
+        fn remembered_answers_are_fresh_at_every_scale(
+            walls in prop::collection::vec((-2.0f64..2.0, -2.0f64..2.0, -3.0f64..3.0), 1..4),
+            start in prop::collection::vec((-2.0f64..2.0, -2.0f64..2.0), 1..6),
+            steps in prop::collection::vec((-9i32..0, -1.0f64..1.0, -1.0f64..1.0, 0usize..3), 1..40),
+        ) {
+            // Walls of returns 2 cm apart, each through (x, y) at angle a.
+            let pts: Vec<Point2> = walls
+                .iter()
+                .flat_map(|&(x, y, a)| {
+                    (-40..=40).map(move |i| {
+                        let t = i as f64 * 0.02;
+                        [x + t * a.cos(), y + t * a.sin()]
+                    })
+                })
+                .collect();
+            let real = EveryPoint(&pts);
+            let memo = GapField::remembering(&real, 1000..1000 + start.len());
+            let plain = GapField::plain(&real, 1000..1000 + start.len());
+            let mut qs: Vec<Point2> = start.iter().map(|&(x, y)| [x, y]).collect();
+            for (scale, dx, dy, r) in steps {
+                let radius = [0.05, 0.3, 0.45][r];
+                for (k, q) in qs.iter_mut().enumerate() {
+                    let size = 10f64.powi(scale);
+                    *q = [q[0] + dx * size, q[1] + dy * size];
+                    prop_assert_eq!(memo.nearest(1000 + k, *q, radius), plain.nearest(1000 + k, *q, radius));
+                }
+            }
+        }
     }
 
     #[test]

@@ -183,7 +183,7 @@ impl BeamIndex<'_> {
         // reach (see [`stopping_bounds`]): no asin, no square root per step.
         let q2 = q[0] * q[0] + q[1] * q[1];
         // Each slot once: center + j for j up to turn / 2, center - j for j up
-        // to (turn - 1) / 2 (a slot offered twice would be its own second nearest).
+        // to (turn - 1) / 2 (a slot offered twice would be held twice among the few nearest).
         let (ahead, behind) = (turn / 2, (turn - 1) / 2);
         consider(center, into);
         let tabulated = (ahead as usize).min(TABULATED_SLOTS);

@@ -1,6 +1,8 @@
 //! Bad input never panics and is reported with the file, topic and problem;
 //! round trips keep every byte; truncated files load their complete prefix.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use mirrorscope::io::ros::{Header, LaserScanMsg, RosType, Time, encode_cdr, schema_text};
@@ -374,15 +376,8 @@ fn progressive_read_shows_a_prefix_first() {
             firsts.push(r)
         })
         .unwrap();
-    assert_eq!(firsts.len(), 1, "the beginning is handed over once");
-    let first = &firsts[0];
     // corridor60 has three chunks: the beginning is the first one's frames.
-    assert!(
-        !first.is_empty() && first.len() < full.len(),
-        "{} of {}",
-        first.len(),
-        full.len()
-    );
+    let first = common::the_one_beginning(&firsts, full.len());
     assert!(
         first.frames[..first.len() - 1] == full.frames[..first.len() - 1],
         "not a prefix"

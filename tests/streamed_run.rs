@@ -290,13 +290,7 @@ fn opening_paged_hands_over_the_beginning_first() {
     })
     .unwrap()
     .unwrap();
-    assert_eq!(beginnings.len(), 1, "once");
-    let first = &beginnings[0];
-    assert!(
-        !first.is_empty() && first.len() < whole.len(),
-        "{} frames",
-        first.len()
-    );
+    let first = common::the_one_beginning(&beginnings, whole.len());
     assert!(first.scans.is_none(), "the beginning holds its scans");
     for (i, f) in first.frames.iter().enumerate() {
         assert!(

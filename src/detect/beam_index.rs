@@ -9,8 +9,6 @@
 
 use crate::geom::{EveryPoint, FAST_ATAN2_MAX_ERROR, NearestFew, NearestPoint, Point2, fast_atan2};
 use crate::record::Scan;
-use std::cell::RefCell;
-use std::rc::Rc;
 
 /// A sweep's returns by beam (NaN where a beam did not return).
 pub struct BeamIndex<'a> {
@@ -25,42 +23,23 @@ pub struct BeamIndex<'a> {
     /// How far (in slots) the rounded centre slot may lie from a query's bearing.
     slack: f64,
     /// The walk's stopping bounds by slot (see [`stopping_bounds`]).
-    bounds: Rc<[f64]>,
+    bounds: [f64; TABULATED_SLOTS + 1],
 }
 
-/// How many slots from the centre [`stopping_bounds`] tabulates: far more
-/// than a walk takes on a surface, and past them the walk computes its bound.
-const TABULATED_SLOTS: usize = 64;
+/// How many slots from the centre [`stopping_bounds`] tabulates: more than
+/// nearly every walk takes on a surface; past them the walk computes its bound.
+const TABULATED_SLOTS: usize = 16;
 
 /// The stopping bounds of a walk over slots `rad_per_slot` apart, `slack` slots
 /// of rounding and bearing error: entry `j` times `|q|^2` is at most the
 /// squared distance from `q` to a return `j` slots (or more) from the
-/// rounded centre, so a walk whose entry passes its reach may stop. Sweeps of
-/// one recording share their geometry, so the table is computed once per
-/// geometry and thread.
-fn stopping_bounds(rad_per_slot: f64, slack: f64) -> Rc<[f64]> {
-    /// The geometry a table is for: the bits of `rad_per_slot` and `slack`.
-    type BoundsKey = (u64, u64);
-    thread_local! {
-        static LAST: RefCell<Option<(BoundsKey, Rc<[f64]>)>> = const { RefCell::new(None) };
-    }
-    let key = (rad_per_slot.to_bits(), slack.to_bits());
-    LAST.with(|last| {
-        let mut last = last.borrow_mut();
-        if let Some((k, table)) = last.as_ref()
-            && *k == key
-        {
-            return table.clone();
-        }
-        let mut reached: f64 = 0.0;
-        let table: Rc<[f64]> = (0..=TABULATED_SLOTS)
-            .map(|j| {
-                reached = reached.max(sine_bound(j as f64, rad_per_slot, slack).powi(2));
-                reached
-            })
-            .collect();
-        *last = Some((key, table.clone()));
-        table
+/// rounded centre (the largest bound so far, see [`sine_bound`]), so a walk
+/// whose entry passes its reach may stop.
+fn stopping_bounds(rad_per_slot: f64, slack: f64) -> [f64; TABULATED_SLOTS + 1] {
+    let mut reached: f64 = 0.0;
+    std::array::from_fn(|j| {
+        reached = reached.max(sine_bound(j as f64, rad_per_slot, slack).powi(2));
+        reached
     })
 }
 
@@ -186,22 +165,13 @@ impl BeamIndex<'_> {
         // to (turn - 1) / 2 (a slot offered twice would be held twice among the few nearest).
         let (ahead, behind) = (turn / 2, (turn - 1) / 2);
         consider(center, into);
-        let tabulated = (ahead as usize).min(TABULATED_SLOTS);
-        for j in 1..=tabulated {
-            if q2 * self.bounds[j] > into.reach2() {
-                return true;
-            }
-            let j = j as i64;
-            consider(center + j, into);
-            if j <= behind {
-                consider(center - j, into);
-            }
-        }
-        // Past the table (a sparse neighbourhood), the bound slot by slot.
-        let mut reached = self.bounds[tabulated];
-        for j in tabulated as i64 + 1..=ahead {
-            reached =
-                reached.max(sine_bound(j as f64, 1.0 / self.slots_per_rad, self.slack).powi(2));
+        let mut reached: f64 = 0.0;
+        for j in 1..=ahead {
+            reached = match self.bounds.get(j as usize) {
+                Some(&bound) => bound,
+                // Past the table (a sparse neighbourhood), the bound slot by slot.
+                None => reached.max(sine_bound(j as f64, self.rad_per_slot(), self.slack).powi(2)),
+            };
             if q2 * reached > into.reach2() {
                 break;
             }
@@ -212,9 +182,12 @@ impl BeamIndex<'_> {
         }
         true
     }
-}
 
-impl BeamIndex<'_> {
+    /// Radians of bearing per beam slot.
+    fn rad_per_slot(&self) -> f64 {
+        1.0 / self.slots_per_rad
+    }
+
     /// Offers `into` the returns of beam slot `slot` (in `-turn..2 turn`: slots
     /// centre +- j with j <= turn / 2 wrap at most once, so no division).
     /// Generic over the collector (not `dyn`) and inlined into the walk, so
@@ -236,15 +209,7 @@ impl BeamIndex<'_> {
             slot
         };
         let n = self.points.len() as i64;
-        // A sweep of at most one turn (nearly every sweep) holds one beam per slot.
-        if n <= turn {
-            if let Some(&p) = self.points.get(k as usize)
-                && !exclude.contains(&(k as usize))
-            {
-                into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
-            }
-            return;
-        }
+        // One beam per slot in a sweep of at most one turn, more in a longer one.
         while k < n {
             let p = self.points[k as usize];
             if !exclude.contains(&(k as usize)) {

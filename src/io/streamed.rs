@@ -514,27 +514,8 @@ impl PagedScans {
         }
         Ok(scans)
     }
-}
 
-impl ScanSource for PagedScans {
-    fn scan(&self, i: usize) -> Result<Scan, String> {
-        let read = self.read_scan(i);
-        if let (Err(e), Ok(mut problem)) = (&read, self.problem.lock()) {
-            *problem = Some(format!("frame {i}: {e}"));
-        }
-        read
-    }
-
-    fn has_intensities(&self) -> bool {
-        self.file.has_intensities
-    }
-
-    fn last_problem(&self) -> Option<String> {
-        self.problem.lock().ok().and_then(|p| p.clone())
-    }
-}
-
-impl PagedScans {
+    /// Scan `i`, from the chunks kept or read from the file.
     fn read_scan(&self, i: usize) -> Result<Scan, String> {
         let path = self.file.path.display();
         let &(c, k) = self
@@ -569,5 +550,23 @@ impl PagedScans {
         scans.get(k as usize).cloned().ok_or_else(|| {
             format!("{path}: frame {i} is not in its chunk any more (the file changed since it was opened?)")
         })
+    }
+}
+
+impl ScanSource for PagedScans {
+    fn scan(&self, i: usize) -> Result<Scan, String> {
+        let read = self.read_scan(i);
+        if let (Err(e), Ok(mut problem)) = (&read, self.problem.lock()) {
+            *problem = Some(format!("frame {i}: {e}"));
+        }
+        read
+    }
+
+    fn has_intensities(&self) -> bool {
+        self.file.has_intensities
+    }
+
+    fn last_problem(&self) -> Option<String> {
+        self.problem.lock().ok().and_then(|p| p.clone())
     }
 }

@@ -62,10 +62,17 @@ impl Scan {
 
     /// Whether beam `i` returned: finite and within `[range_min, range_max]`.
     pub fn is_return(&self, i: usize) -> bool {
-        match self.ranges.get(i) {
-            Some(&r) => r.is_finite() && r >= self.range_min && r <= self.range_max,
-            None => false,
-        }
+        self.ranges
+            .get(i)
+            .is_some_and(|&r| Scan::in_limits(r, self.range_min, self.range_max))
+    }
+
+    /// Whether range `r` is a return of a sweep whose limits are `lo..=hi`:
+    /// finite and within them. Branch-free, so the passes over a sweep's
+    /// ranges that ask it vectorise.
+    #[inline]
+    pub fn in_limits(r: f32, lo: f32, hi: f32) -> bool {
+        r.is_finite() & (r >= lo) & (r <= hi)
     }
 
     /// The longest range among the returned beams, metres (0 when none returned).
@@ -139,8 +146,11 @@ impl Scan {
             .map(|(&r, d)| {
                 // A select, not a branch, so the loop vectorises; NaN times
                 // the direction is NaN in both coordinates.
-                let ok = r.is_finite() & (r >= lo) & (r <= hi);
-                let r = if ok { r as f64 } else { f64::NAN };
+                let r = if Scan::in_limits(r, lo, hi) {
+                    r as f64
+                } else {
+                    f64::NAN
+                };
                 [r * d[0], r * d[1]]
             })
             .collect()

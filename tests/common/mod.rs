@@ -18,3 +18,19 @@ pub fn mirrorscope_with_env(args: &[&str], env: &[(&str, &str)]) -> std::process
         .output()
         .expect("run mirrorscope")
 }
+
+/// The one beginning an opener handed over before the rest of a recording of
+/// `whole` frames: handed over once, not empty, shorter than the whole.
+pub fn the_one_beginning(
+    handed: &[mirrorscope::record::Recording],
+    whole: usize,
+) -> &mirrorscope::record::Recording {
+    assert_eq!(handed.len(), 1, "the beginning is handed over once");
+    let first = &handed[0];
+    assert!(
+        !first.is_empty() && first.len() < whole,
+        "{} of {whole} frames",
+        first.len()
+    );
+    first
+}

@@ -33,7 +33,8 @@ struct Answer {
     at: Point2,
     /// The few nearest returns within the radius searched, and how far every other lies.
     few: NearestFew,
-    /// Every return not among `few` lies at least this far from `at`.
+    /// Every return not among `few` lies at least this far from `at` (the
+    /// root of `few.reach2()`, kept: every later question asks it).
     reach: f64,
     /// The last point asked about, and what its answer proves near it.
     last: Point2,

@@ -27,7 +27,7 @@ impl Gap {
 }
 
 /// Whether beam `k` lies "far": it returned more than `jump` beyond `reference`, or not at all.
-fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
+pub(super) fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
     !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
 }
 
@@ -82,19 +82,13 @@ fn first_one(r: &[f32], from: usize, hit: impl Fn(f32) -> bool) -> Option<usize>
         .map(|k| start + k)
 }
 
-/// Whether a range is a return of a sweep with limits `lo..=hi`: NaN fails
-/// both comparisons, an infinite range fails `r < INFINITY`.
-fn returns(r: f32, lo: f32, hi: f32) -> bool {
-    (r >= lo) & (r <= hi) & (r < f32::INFINITY)
-}
-
 /// The first beam from `from` on that returns while the next one lies more
 /// than `jump` beyond it or gives no return: what [`far`] decides, over the
 /// ranges alone.
 fn next_jump_out(scan: &Scan, from: usize, jump: f32) -> Option<usize> {
     let (lo, hi) = (scan.range_min, scan.range_max);
     first_pair(&scan.ranges, from, |a, b| {
-        returns(a, lo, hi) & (!returns(b, lo, hi) | (b - a > jump))
+        Scan::in_limits(a, lo, hi) & (!Scan::in_limits(b, lo, hi) | (b - a > jump))
     })
 }
 
@@ -102,7 +96,7 @@ fn next_jump_out(scan: &Scan, from: usize, jump: f32) -> Option<usize> {
 fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usize> {
     let (lo, hi) = (scan.range_min, scan.range_max);
     first_one(&scan.ranges, from, |x| {
-        returns(x, lo, hi) & (x - reference <= jump)
+        Scan::in_limits(x, lo, hi) & (x - reference <= jump)
     })
 }
 

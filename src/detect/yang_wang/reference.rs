@@ -5,6 +5,7 @@
 //! in each registration step. Kept for tests and benchmarks; [`super::predict`]
 //! must give the same result.
 
+use super::gaps::far;
 use super::{Gap, Steps, YangWangCandidate, YangWangParams, predict_with};
 use crate::geom::{EveryPoint, Point2};
 use crate::record::Scan;
@@ -22,12 +23,6 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
         },
         None,
     )
-}
-
-/// Whether beam `k` lies "far" from a surface at range `reference`: it
-/// returned more than `jump` beyond it, or not at all.
-fn far(scan: &Scan, k: usize, reference: f32, jump: f64) -> bool {
-    !scan.is_return(k) || (scan.ranges[k] - reference) as f64 > jump
 }
 
 /// Eq. 3-5 beam by beam: beam `i` returns and the next lies far beyond it;

@@ -180,7 +180,9 @@ mod tests {
                         // by about 1e-5 / cos(incidence) there (cross products of 8 m
                         // coordinates over the sine of the grazing angle), so where two
                         // segments cross at a grazing beam it may keep the farther one.
-                        let f32_slack = 2e-5 / near.incidence.cos().abs().max(1e-9);
+                        // Seen: 2.5e-5 / cos at 89.2 deg (fan 0.8227, BVH 0.8245, the
+                        // segments crossing 0.8245 along the beam), so twice that.
+                        let f32_slack = 5e-5 / near.incidence.cos().abs().max(1e-9);
                         prop_assert!(
                             (f.distance - o.distance).abs() < 1e-4 + f32_slack || edge_case(&tracer, near, [ox, oy], a),
                             "beam {i}: fan {} bvh {}", f.distance, o.distance
@@ -204,6 +206,13 @@ mod tests {
             let v = [p[0] - o[0], p[1] - o[1]];
             (v[0] * d[1] - v[1] * d[0]).abs() < 1e-4
         });
-        near_end || hit.incidence > 89.5f64.to_radians()
+        // An origin within a tenth of a millimetre of the segment's line may
+        // lie on its other side for the BVH's f32 test: a hit a hair ahead for
+        // one, behind the origin for the other (seen: 6.5e-7 m off it head on,
+        // 3.2e-5 m off it at 88.6 deg, the f32 hit 1.9 mm ahead).
+        let [p, q] = tracer.segments()[hit.segment];
+        let e = [q[0] - p[0], q[1] - p[1]];
+        let off_line = ((o[0] - p[0]) * e[1] - (o[1] - p[1]) * e[0]).abs() / e[0].hypot(e[1]);
+        near_end || hit.incidence > 89.5f64.to_radians() || off_line < 1e-4
     }
 }

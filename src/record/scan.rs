@@ -69,10 +69,19 @@ impl Scan {
 
     /// Whether range `r` is a return of a sweep whose limits are `lo..=hi`:
     /// finite and within them. Branch-free, so the passes over a sweep's
-    /// ranges that ask it vectorise.
+    /// ranges that ask it vectorise; two comparisons per range, as the
+    /// infinite limits become the largest finite ones (which is the same
+    /// test: NaN fails every comparison, and an infinite range then lies
+    /// outside either limit), and a pass hoists that out of its loop.
     #[inline]
     pub fn in_limits(r: f32, lo: f32, hi: f32) -> bool {
-        r.is_finite() & (r >= lo) & (r <= hi)
+        let lo = if lo == f32::NEG_INFINITY {
+            f32::MIN
+        } else {
+            lo
+        };
+        let hi = if hi == f32::INFINITY { f32::MAX } else { hi };
+        (r >= lo) & (r <= hi)
     }
 
     /// The longest range among the returned beams, metres (0 when none returned).
@@ -172,6 +181,32 @@ impl Scan {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_return_is_finite_and_within_the_limits_whatever_the_limits() {
+        let special = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+            0.0,
+            -0.0,
+            0.05,
+            1.0,
+            30.0,
+            f32::MIN_POSITIVE,
+        ];
+        for r in special {
+            for lo in special {
+                for hi in special {
+                    // The definition, spelled out.
+                    let want = r.is_finite() && r >= lo && r <= hi;
+                    assert_eq!(Scan::in_limits(r, lo, hi), want, "{r} in {lo}..={hi}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn returns_are_the_points_bit_for_bit() {

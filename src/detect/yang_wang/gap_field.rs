@@ -120,44 +120,56 @@ impl<'a> GapField<'a> {
         let few = self
             .real
             .nearest_few_within_excluding(q, searched, self.gap());
-        let mut known = Answer {
-            at: q,
-            few,
-            reach: few.reach2().sqrt(),
-            last: q,
-            proof: Proof::Nothing,
-        };
-        let answer = match prove(&known, q, radius) {
-            Some((answer, proof)) => {
-                known.proof = proof;
-                answer
-            }
+        let reach = few.reach2().sqrt();
+        // Asked where it was answered: the distances are the walk's own, nearest first.
+        let held = few.held();
+        let next2 = held.get(1).map_or(f64::INFINITY, |h| h.1);
+        let decided = decide(held.first().copied(), next2, reach - 1e-12, radius);
+        let answer = match decided {
+            Some((answer, _)) => answer,
             None => few.best().filter(|(_, d2)| *d2 <= radius * radius),
         };
-        memo[slot] = Some(known);
+        memo[slot] = Some(Answer {
+            at: q,
+            few,
+            reach,
+            last: q,
+            proof: decided.map_or(Proof::Nothing, |(_, proof)| proof),
+        });
         answer
     }
 }
 
 /// The answer for `q` within `radius` that `known` proves, if it proves one,
-/// and what it proves for points near `q`. (The margins of 1e-12 m keep
-/// rounding from deciding a near tie.)
+/// and what it proves for points near `q`.
 fn prove(known: &Answer, q: Point2, radius: f64) -> Option<(Option<(Point2, f64)>, Proof)> {
     let delta = ((q[0] - known.at[0]).powi(2) + (q[1] - known.at[1]).powi(2)).sqrt();
-    // Every return not remembered is at least this far from q.
-    let others = known.reach - delta - 1e-12;
     // The nearest remembered return to q, and the distance of the next.
     let (mut best, mut next2) = (None::<(Point2, f64)>, f64::INFINITY);
+    let mut best2 = f64::INFINITY;
     for &(m, _) in known.few.held() {
         let d2 = (m[0] - q[0]).powi(2) + (m[1] - q[1]).powi(2);
-        match best {
-            Some((_, b)) if d2 >= b => next2 = next2.min(d2),
-            _ => {
-                next2 = best.map_or(next2, |(_, b)| b);
-                best = Some((m, d2));
-            }
+        if d2 < best2 {
+            next2 = best2;
+            (best, best2) = (Some((m, d2)), d2);
+        } else {
+            next2 = next2.min(d2);
         }
     }
+    // Every return not remembered is at least `reach - delta` from q.
+    decide(best, next2, known.reach - delta - 1e-12, radius)
+}
+
+/// The answer within `radius` and the [`Proof`] for points near the query,
+/// given the nearest remembered return `best`, the squared distance `next2`
+/// of the next, and a distance `others` every return not remembered lies
+/// beyond. (The margins of 1e-12 m keep rounding from deciding a near tie.)
+fn decide(
+    best: Option<(Point2, f64)>,
+    next2: f64,
+    others: f64,
+    radius: f64,
+) -> Option<(Option<(Point2, f64)>, Proof)> {
     let within = |d2: f64| d2 <= radius * radius;
     match best {
         // The nearest when the others cannot be nearer and no remembered one

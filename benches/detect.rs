@@ -154,5 +154,48 @@ fn tracking(c: &mut Criterion) {
     eprintln!("corridor60: {} frames of {} beams", all.len(), all[0].len());
 }
 
-criterion_group!(benches, detectors, tracking);
+/// Yang & Wang's step against its reference on every 720-beam recording at
+/// hand: the speed-up depends on the scene (how many restored points a gap
+/// holds, and how far from any surface they land).
+fn yang_wang_by_recording(c: &mut Criterion) {
+    use mirrorscope::detect::yang_wang::{YangWangParams, predict, reference::predict_reference};
+    let params = YangWangParams::default();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut group = c.benchmark_group("yang_wang_by_recording");
+    group.sample_size(10);
+    for file in [
+        "../shared/data/independent/corridor60.mcap",
+        "../shared/data/independent/box4.mcap",
+        "recordings/lab.mcap",
+        "recordings/zhu_box.mcap",
+        "recordings/zhu_classroom.mcap",
+        "recordings/zhu_corridor.mcap",
+        "recordings/zhu_facing.mcap",
+    ] {
+        let rec = read_recording(&root.join(file), &TopicChoice::default(), &|_| {}).unwrap();
+        let scans: Vec<_> = rec.frames.iter().map(|f| &f.scan).collect();
+        assert!(scans.iter().all(|s| s.len() == 720), "{file}: 720 beams");
+        let name = Path::new(file).file_stem().unwrap().to_string_lossy();
+        group.bench_function(format!("{name}/fast"), |b| {
+            b.iter(|| {
+                scans
+                    .iter()
+                    .map(|s| predict(black_box(s), &params).len())
+                    .sum::<usize>()
+            })
+        });
+        group.bench_function(format!("{name}/reference"), |b| {
+            b.iter(|| {
+                scans
+                    .iter()
+                    .map(|s| predict_reference(black_box(s), &params).len())
+                    .sum::<usize>()
+            })
+        });
+        eprintln!("{file}: {} frames", scans.len());
+    }
+    group.finish();
+}
+
+criterion_group!(benches, detectors, tracking, yang_wang_by_recording);
 criterion_main!(benches);

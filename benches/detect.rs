@@ -158,7 +158,10 @@ fn tracking(c: &mut Criterion) {
 /// hand: the speed-up depends on the scene (how many restored points a gap
 /// holds, and how far from any surface they land).
 fn yang_wang_by_recording(c: &mut Criterion) {
-    use mirrorscope::detect::yang_wang::{YangWangParams, predict, reference::predict_reference};
+    use mirrorscope::detect::yang_wang::{
+        YangWangCandidate, YangWangParams, predict, reference::predict_reference,
+    };
+    type Step = fn(&mirrorscope::record::Scan, &YangWangParams) -> Vec<YangWangCandidate>;
     let params = YangWangParams::default();
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut group = c.benchmark_group("yang_wang_by_recording");
@@ -176,22 +179,17 @@ fn yang_wang_by_recording(c: &mut Criterion) {
         let scans: Vec<_> = rec.frames.iter().map(|f| &f.scan).collect();
         assert!(scans.iter().all(|s| s.len() == 720), "{file}: 720 beams");
         let name = Path::new(file).file_stem().unwrap().to_string_lossy();
-        group.bench_function(format!("{name}/fast"), |b| {
-            b.iter(|| {
-                scans
-                    .iter()
-                    .map(|s| predict(black_box(s), &params).len())
-                    .sum::<usize>()
-            })
-        });
-        group.bench_function(format!("{name}/reference"), |b| {
-            b.iter(|| {
-                scans
-                    .iter()
-                    .map(|s| predict_reference(black_box(s), &params).len())
-                    .sum::<usize>()
-            })
-        });
+        let steps: [(&str, Step); 2] = [("fast", predict), ("reference", predict_reference)];
+        for (kind, step) in steps {
+            group.bench_function(format!("{name}/{kind}"), |b| {
+                b.iter(|| {
+                    scans
+                        .iter()
+                        .map(|s| step(black_box(s), &params).len())
+                        .sum::<usize>()
+                })
+            });
+        }
         eprintln!("{file}: {} frames", scans.len());
     }
     group.finish();

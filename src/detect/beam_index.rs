@@ -7,7 +7,9 @@
 //! surfaces a restored point lands on, after a few beams. No structure is
 //! built; the sweep's order is the index.
 
-use crate::geom::{EveryPoint, FAST_ATAN2_MAX_ERROR, NearestFew, NearestPoint, Point2, fast_atan2};
+use crate::geom::{
+    EveryPoint, FAST_ATAN2_MAX_ERROR, NearestFew, NearestPoint, Point2, dist2, fast_atan2,
+};
 use crate::record::Scan;
 
 /// A sweep's returns by beam (NaN where a beam did not return).
@@ -213,7 +215,7 @@ impl BeamIndex<'_> {
         while k < n {
             let p = self.points[k as usize];
             if !exclude.contains(&(k as usize)) {
-                into.offer(p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+                into.offer(p, dist2(p, q));
             }
             k += turn;
         }

@@ -10,5 +10,5 @@ mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
 pub use fast_atan2::{FAST_ATAN2_MAX_ERROR, fast_atan2};
-pub use nearest::{EveryPoint, FEW, NearestFew, NearestPoint};
+pub use nearest::{EveryPoint, FEW, NearestFew, NearestPoint, dist2};
 pub use pose2::{Point2, Pose2};

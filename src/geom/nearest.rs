@@ -25,6 +25,14 @@ pub trait NearestPoint {
     ) -> NearestFew;
 }
 
+/// The squared distance between `a` and `b`, as every answer of a
+/// [`NearestPoint`] gives it: one expression, so that an answer remembered and
+/// recomputed elsewhere is the fresh one to the bit.
+#[inline(always)]
+pub fn dist2(a: Point2, b: Point2) -> f64 {
+    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+}
+
 /// How many nearest points [`NearestFew`] holds.
 pub const FEW: usize = 4;
 
@@ -104,7 +112,7 @@ impl NearestPoint for EveryPoint<'_> {
             if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
                 continue;
             }
-            let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+            let d2 = dist2(*p, q);
             if d2 <= radius * radius && best.is_none_or(|(_, b)| d2 < b) {
                 best = Some((*p, d2));
             }
@@ -123,7 +131,7 @@ impl NearestPoint for EveryPoint<'_> {
             if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
                 continue;
             }
-            few.offer(*p, (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2));
+            few.offer(*p, dist2(*p, q));
         }
         few
     }

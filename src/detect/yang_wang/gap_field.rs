@@ -20,7 +20,7 @@
 use std::cell::RefCell;
 use std::ops::Range;
 
-use crate::geom::{NearestFew, NearestPoint, Point2};
+use crate::geom::{NearestFew, NearestPoint, Point2, dist2};
 
 /// How much farther than asked the first question looks, metres: room for
 /// the registration to move a point before the answer must be asked again.
@@ -96,9 +96,8 @@ impl<'a> GapField<'a> {
             return self.real.nearest_within_excluding(q, radius, self.gap());
         };
         let mut memo = memo.borrow_mut();
-        let dist2 = |a: Point2, b: Point2| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
         if let Some(known) = &mut memo[slot] {
-            // The distance as the walk computes it, so the answer is the fresh one to the bit.
+            // The distance as the walk computes it ([`dist2`]), so the answer is the fresh one to the bit.
             let within = |m: Point2| {
                 let d2 = dist2(m, q);
                 (d2 <= radius * radius).then_some((m, d2))
@@ -143,19 +142,19 @@ impl<'a> GapField<'a> {
 /// The answer for `q` within `radius` that `known` proves, if it proves one,
 /// and what it proves for points near `q`.
 fn prove(known: &Answer, q: Point2, radius: f64) -> Option<(Option<(Point2, f64)>, Proof)> {
-    let delta = ((q[0] - known.at[0]).powi(2) + (q[1] - known.at[1]).powi(2)).sqrt();
-    // The nearest remembered return to q, and the distance of the next.
-    let (mut best, mut next2) = (None::<(Point2, f64)>, f64::INFINITY);
-    let mut best2 = f64::INFINITY;
+    let delta = dist2(q, known.at).sqrt();
+    // The nearest remembered return to q (an infinite distance while none), and the distance of the next.
+    let (mut best, mut next2) = (([0.0; 2], f64::INFINITY), f64::INFINITY);
     for &(m, _) in known.few.held() {
-        let d2 = (m[0] - q[0]).powi(2) + (m[1] - q[1]).powi(2);
-        if d2 < best2 {
-            next2 = best2;
-            (best, best2) = (Some((m, d2)), d2);
+        let d2 = dist2(m, q);
+        if d2 < best.1 {
+            next2 = best.1;
+            best = (m, d2);
         } else {
             next2 = next2.min(d2);
         }
     }
+    let best = (best.1 < f64::INFINITY).then_some(best);
     // Every return not remembered is at least `reach - delta` from q.
     decide(best, next2, known.reach - delta - 1e-12, radius)
 }

@@ -132,6 +132,7 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::reference::gaps_beam_by_beam;
     use super::*;
     use proptest::prelude::*;
 
@@ -153,7 +154,7 @@ mod tests {
         ) {
             let s = scan(ranges);
             let got = find_gaps(&s, jump, min_beams);
-            prop_assert_eq!(got, super::super::reference::gaps_beam_by_beam(&s, jump, min_beams));
+            prop_assert_eq!(got, gaps_beam_by_beam(&s, jump, min_beams));
         }
     }
 

@@ -18,7 +18,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use super::find_gaps;
 use crate::detect::Line2;
-use crate::geom::{Point2, Pose2};
+use crate::geom::{Point2, Pose2, dist2};
 use crate::record::Scan;
 
 /// Cells per chunk side.
@@ -251,7 +251,7 @@ impl MapField {
                             continue;
                         }
                         let c = self.centre(kx * CHUNK + cx, ky * CHUNK + cy);
-                        let d2 = (c[0] - q[0]).powi(2) + (c[1] - q[1]).powi(2);
+                        let d2 = dist2(c, q);
                         if d2 <= best && side.distance(c) < 0.0 {
                             best = d2;
                             found = true;

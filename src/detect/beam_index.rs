@@ -1,144 +1,213 @@
 //! Nearest returns of a sweep, found along the sweep itself.
 //!
-//! A return on a beam `delta` away from the bearing of a query point `q` lies
-//! at least `|q| sin(delta)` from it (at least `|q|` once `delta` passes 90
-//! deg). So walking the beams outward from `q`'s bearing, the search can stop
-//! as soon as that bound passes the nearest distance found: on the dense
-//! surfaces a restored point lands on, after a few beams. No structure is
-//! built; the sweep's order is the index.
+//! The returns of beams `a..=b` fill a wedge of the sweep; a point `q` inside
+//! that wedge lies at least as far from every other return as from the
+//! nearer of the wedge's bounding beams (`|q| sin` of the angle to it, or
+//! `|q|` past 90 deg). So looking at the returns of a few beams around `q`'s
+//! bearing, all together ([`Looking`]), proves the nearest as soon as it lies
+//! nearer than that bound: on the dense surfaces a restored point lands on,
+//! within a few beams. No structure is built; the sweep's order is the index.
+//! The bound comes from the beams' own directions, so the bearing only says
+//! where to look: its error costs time, never the answer.
 
-use crate::geom::{
-    EveryPoint, FAST_ATAN2_MAX_ERROR, NearestFew, NearestPoint, Point2, dist2, fast_atan2,
-};
-use crate::record::Scan;
+use crate::geom::{EveryPoint, Looking, NearestPoint, Point2, Survey, Window, fast_atan2};
+use crate::record::{Directions, Scan};
 
 /// A sweep's returns by beam (NaN where a beam did not return).
 pub struct BeamIndex<'a> {
     points: &'a [Point2],
+    /// Each beam's unit direction.
+    dirs: Directions,
     /// The first beam's angle in [0, 2 pi).
     angle0: f64,
     increment: f64,
-    /// Beam slots around one turn (see [`BeamIndex::walk`]).
-    turn: i64,
+    /// Beam slots around one turn.
+    turn: usize,
     /// Beam slots per radian of bearing.
     slots_per_rad: f64,
-    /// How far (in slots) the rounded centre slot may lie from a query's bearing.
-    slack: f64,
-    /// The walk's stopping bounds by slot (see [`stopping_bounds`]).
-    bounds: [f64; TABULATED_SLOTS + 1],
+    /// Whether the beams turn less than a full turn from first to last, so
+    /// that bearings outside a window of beams lie outside its wedge.
+    walkable: bool,
 }
 
-/// How many slots from the centre [`stopping_bounds`] tabulates: more than
-/// nearly every walk takes on a surface; past them the walk computes its bound.
-const TABULATED_SLOTS: usize = 16;
+/// How many beams either side of a query's bearing [`BeamIndex::survey`]
+/// looks at first: a restored point on a wall has its nearest return within
+/// a few.
+const FIRST_WINDOW: usize = 8;
 
-/// The stopping bounds of a walk over slots `rad_per_slot` apart, `slack` slots
-/// of rounding and bearing error: entry `j` times `|q|^2` is at most the
-/// squared distance from `q` to a return `j` slots (or more) from the
-/// rounded centre (the largest bound so far, see [`sine_bound`]), so a walk
-/// whose entry passes its reach may stop.
-fn stopping_bounds(rad_per_slot: f64, slack: f64) -> [f64; TABULATED_SLOTS + 1] {
-    let mut reached: f64 = 0.0;
-    std::array::from_fn(|j| {
-        reached = reached.max(sine_bound(j as f64, rad_per_slot, slack).powi(2));
-        reached
-    })
-}
+/// How much farther than the radius a survey that finds nothing proves
+/// empty, metres: room for the point to move before it is asked again.
+const EMPTY_MARGIN_M: f64 = 0.05;
 
-/// A lower bound on `sin` of the angle `j - slack` slots of `rad_per_slot` radians
-/// (at least 0; 1 past 90 deg, where the distance is at least `|q|` itself).
-fn sine_bound(j: f64, rad_per_slot: f64, slack: f64) -> f64 {
-    let x = (j - slack) * rad_per_slot;
-    if x <= 0.0 {
-        0.0
-    } else if x >= std::f64::consts::FRAC_PI_2 {
-        1.0
-    } else {
-        // Below sin(x) on (0, pi/2]; it dips from 0.943 at sqrt 2 to 0.925,
-        // still below sin, so a later slot's bound may be a hair lower: the
-        // walk tests against the largest bound so far.
-        x - x * x * x * (1.0 / 6.0)
-    }
-}
+/// Rounding of the bound from the beams' directions (cross products of
+/// rounded unit vectors, returns rounded onto their rays), metres.
+const BOUND_ROUNDING_M: f64 = 1e-12;
 
 impl<'a> BeamIndex<'a> {
     /// The index over `points` (one per beam of `scan`, NaN for no return).
     pub fn new(scan: &Scan, points: &'a [Point2]) -> BeamIndex<'a> {
         let increment = scan.angle_increment as f64;
         let inc = increment.abs();
-        // Beam slots around one turn; a partial sweep leaves slots n.. empty, a
-        // sweep of more than a turn puts several beams in one slot.
-        let turn = ((std::f64::consts::TAU / inc).round() as i64).max(1);
-        let slots_per_rad = turn as f64 / std::f64::consts::TAU;
-        // A return j slots from the rounded centre lies at least j - slack
-        // slots of bearing from q: half a slot for rounding the centre, the
-        // bearing's own error, and how far beam k's bearing drifts from slot k
-        // (beam k at k inc, slot k at 2 pi k / turn: at most n |inc turn / 2 pi - 1|
-        // slots over the sweep, under a slot for sweeps of more than one turn).
-        // The 1e-9 slot covers the rounding of angles and bearings (~1e-15 rad).
-        let drift = scan.len() as f64 * (inc * slots_per_rad - 1.0).abs();
-        let slack = 0.5 + drift + FAST_ATAN2_MAX_ERROR * slots_per_rad + 1e-9;
+        let n = points.len();
+        let turn = ((std::f64::consts::TAU / inc).round() as usize).max(1);
+        // Beam n - 1 short of a turn from beam 0: no beam outside a window
+        // comes round into its wedge from the other side. A sweep covering a
+        // small part of the turn would guess bearings poorly: it has few beams.
+        let span = (scan.beam_angle(n.saturating_sub(1)) - scan.beam_angle(0)).abs();
+        let walkable = n >= 3
+            && n == scan.len()
+            && inc.is_finite()
+            && span < std::f64::consts::TAU
+            && turn <= 4 * n;
         BeamIndex {
             points,
+            dirs: scan.directions(),
             angle0: (scan.angle_min as f64).rem_euclid(std::f64::consts::TAU),
             increment,
             turn,
-            slots_per_rad,
-            slack,
-            bounds: stopping_bounds(1.0 / slots_per_rad, slack),
+            slots_per_rad: turn as f64 / std::f64::consts::TAU,
+            walkable,
         }
     }
-}
 
-/// What a walk collects: the points it is offered, and how far it must still look.
-trait Collect {
-    fn offer(&mut self, p: Point2, d2: f64);
-    /// Squared distance past which no point changes the answer.
-    fn reach2(&self) -> f64;
-}
-
-/// The nearest point (`.0`) within the squared radius `.1`.
-struct Nearest(Option<(Point2, f64)>, f64);
-
-impl Collect for Nearest {
-    fn offer(&mut self, p: Point2, d2: f64) {
-        // NaN (no return) fails both comparisons.
-        if d2 <= self.1 && self.0.is_none_or(|(_, b)| d2 < b) {
-            self.0 = Some((p, d2));
+    /// Looks at the returns of `window` (or, without one or when it does not
+    /// hold `q`, of the beams around `q`'s bearing) and, when that proves
+    /// neither the nearest nor that none lies within `radius`, of a wider
+    /// window. See [`Survey`] for what it proves.
+    pub fn survey(
+        &self,
+        q: Point2,
+        radius: f64,
+        exclude: std::ops::Range<usize>,
+        window: Option<Window>,
+    ) -> (Survey, Window) {
+        let n = self.points.len();
+        if !(self.walkable && q[0].is_finite() && q[1].is_finite()) {
+            return EveryPoint(self.points).survey(q, radius, exclude, None);
         }
+        // A range ending before it starts excludes nothing, as `contains` says.
+        let exclude = exclude.start..exclude.end.max(exclude.start);
+        let r2 = radius * radius;
+        let mut window = window
+            .filter(|w| w.len < n)
+            .unwrap_or_else(|| self.around(q, FIRST_WINDOW));
+        let mut recentred = false;
+        loop {
+            let Some(others) = self.outside_bound(q, window) else {
+                if recentred || 2 * window.len >= n {
+                    break;
+                }
+                // q left the window's wedge (or it is too wide to bound): look around q.
+                window = self.around(q, window.len / 2);
+                recentred = true;
+                continue;
+            };
+            let mut looking = Looking::new(q);
+            let (a, b) = (window.first, window.first + window.len);
+            // In the order of the beams, so that of equally near returns the first is the nearest.
+            for (a, b) in [(0, b.saturating_sub(n)), (a, b.min(n))] {
+                // Beams a..b, less the excluded ones.
+                for (a, b) in [(a, b.min(exclude.start)), (a.max(exclude.end), b)] {
+                    if a < b {
+                        looking.look_at(&self.points[a..b], a);
+                    }
+                }
+            }
+            let c = looking.finish();
+            let others2 = others * others;
+            if c.best2 < others2 || (c.best2 > r2 && others > radius) {
+                let best = c.best2.is_finite().then(|| (self.points[c.index], c.best2));
+                let survey = Survey {
+                    best,
+                    next2: c.next2,
+                    others,
+                };
+                return (survey, window);
+            }
+            // Wider: three times, and at once as wide as proving the radius
+            // empty (with room to move) takes when the window holds nothing within it.
+            let half = window.len / 2;
+            let empty = if c.best2 > r2 {
+                let reach = (radius + EMPTY_MARGIN_M) / (q[0] * q[0] + q[1] * q[1]).sqrt();
+                if reach >= 1.0 {
+                    n
+                } else {
+                    (reach.asin() * self.slots_per_rad).ceil() as usize + 2
+                }
+            } else {
+                0
+            };
+            let half = (3 * half).max(empty).max(1);
+            if 2 * half + 1 >= n {
+                break;
+            }
+            window = self.around(q, half);
+            recentred = true;
+        }
+        EveryPoint(self.points).survey(q, radius, exclude, None)
     }
-    fn reach2(&self) -> f64 {
-        self.0.map_or(self.1, |(_, b)| b)
-    }
-}
 
-impl Collect for NearestFew {
-    fn offer(&mut self, p: Point2, d2: f64) {
-        NearestFew::offer(self, p, d2);
+    /// The `2 half + 1` beams centred on the beam nearest `q`'s bearing.
+    fn around(&self, q: Point2, half: usize) -> Window {
+        let n = self.points.len();
+        let slot = self.center_slot(q);
+        // A bearing the sweep does not cover: the end nearer to it.
+        let center = if slot < n {
+            slot
+        } else if slot - (n - 1) < self.turn - slot {
+            n - 1
+        } else {
+            0
+        };
+        let len = (2 * half + 1).min(n);
+        let half = half.min(n - 1);
+        // No division: center < n and half < n.
+        let first = if center >= half {
+            center - half
+        } else {
+            center + n - half
+        };
+        Window { first, len }
     }
-    fn reach2(&self) -> f64 {
-        NearestFew::reach2(self)
-    }
-}
 
-impl BeamIndex<'_> {
-    /// Offers `into` the returns of the beams around `q`'s bearing, walking
-    /// outward until no farther beam can hold a point within its reach.
-    /// `false` when the sweep is too sparse to walk (the caller looks at every point).
-    fn walk<C: Collect>(&self, q: Point2, exclude: &std::ops::Range<usize>, into: &mut C) -> bool {
-        let n = self.points.len() as i64;
+    /// How far every return outside `window` lies from `q` at least: the
+    /// distance to the nearer of the rays of the beams just outside it, when
+    /// `q` lies in the wedge between them and the wedge is under half a turn.
+    fn outside_bound(&self, q: Point2, window: Window) -> Option<f64> {
+        let n = self.points.len();
+        if window.len + 2 > n {
+            return None;
+        }
+        // The beams before and after it (no division: first < n, len < n).
+        let before = if window.first == 0 { n } else { window.first } - 1;
+        let after = window.first + window.len;
+        let lo = self.dirs[before];
+        let hi = self.dirs[if after >= n { after - n } else { after }];
+        // Counter-clockwise from lo to hi when the beams turn that way.
+        let turning = self.increment.signum();
+        let cross = |u: Point2, v: Point2| turning * (u[0] * v[1] - u[1] * v[0]);
+        let (from_lo, to_hi) = (cross(lo, q), cross(q, hi));
+        if !(cross(lo, hi) > 0.0 && from_lo >= 0.0 && to_hi >= 0.0) {
+            return None;
+        }
+        let norm = (q[0] * q[0] + q[1] * q[1]).sqrt();
+        // |q| sin of the angle to a ray, or |q| past 90 deg.
+        let side = |u: Point2, sine: f64| {
+            if u[0] * q[0] + u[1] * q[1] >= 0.0 {
+                sine
+            } else {
+                norm
+            }
+        };
+        Some((side(lo, from_lo).min(side(hi, to_hi)) - BOUND_ROUNDING_M).max(0.0))
+    }
+
+    /// The slot nearest `q`'s bearing, in `0..turn`.
+    fn center_slot(&self, q: Point2) -> usize {
         let tau = std::f64::consts::TAU;
-        let turn = self.turn;
-        // A sweep covering a small part of the turn (or a degenerate increment)
-        // would walk mostly empty slots: looking at its few beams is cheaper.
-        if turn > 4 * n {
-            return false;
-        }
-        // q's bearing as a fractional slot, in [0, turn).
-        let bearing = fast_atan2(q[1], q[0]);
-        // bearing in [-pi, pi], angle0 in [0, 2 pi): two turns at most bring the
-        // difference into [0, 2 pi) (no fmod per query).
-        let mut from_first = bearing - self.angle0;
+        // q's bearing in [0, 2 pi) from the first beam: bearing in [-pi, pi],
+        // angle0 in [0, 2 pi), so two turns at most (no fmod per query).
+        let mut from_first = fast_atan2(q[1], q[0]) - self.angle0;
         while from_first < 0.0 {
             from_first += tau;
         }
@@ -152,72 +221,11 @@ impl BeamIndex<'_> {
             tau - from_first
         };
         // `at` >= 0: adding a half and truncating rounds (no libm call).
-        let center = (at * self.slots_per_rad + 0.5) as i64;
-        let center = if center >= turn {
-            center - turn
+        let center = (at * self.slots_per_rad + 0.5) as usize;
+        if center >= self.turn {
+            center - self.turn
         } else {
             center
-        };
-        let consider = |slot: i64, into: &mut C| self.offer_slot(slot, q, exclude, into);
-        // A return delta from the bearing lies at least |q| sin(delta) from q,
-        // so the walk stops at the first slot whose bound, squared, passes the
-        // reach (see [`stopping_bounds`]): no asin, no square root per step.
-        let q2 = q[0] * q[0] + q[1] * q[1];
-        // Each slot once: center + j for j up to turn / 2, center - j for j up
-        // to (turn - 1) / 2 (a slot offered twice would be held twice among the few nearest).
-        let (ahead, behind) = (turn / 2, (turn - 1) / 2);
-        consider(center, into);
-        let mut reached: f64 = 0.0;
-        for j in 1..=ahead {
-            reached = match self.bounds.get(j as usize) {
-                Some(&bound) => bound,
-                // Past the table (a sparse neighbourhood), the bound slot by slot.
-                None => reached.max(sine_bound(j as f64, self.rad_per_slot(), self.slack).powi(2)),
-            };
-            if q2 * reached > into.reach2() {
-                break;
-            }
-            consider(center + j, into);
-            if j <= behind {
-                consider(center - j, into);
-            }
-        }
-        true
-    }
-
-    /// Radians of bearing per beam slot.
-    fn rad_per_slot(&self) -> f64 {
-        1.0 / self.slots_per_rad
-    }
-
-    /// Offers `into` the returns of beam slot `slot` (in `-turn..2 turn`: slots
-    /// centre +- j with j <= turn / 2 wrap at most once, so no division).
-    /// Generic over the collector (not `dyn`) and inlined into the walk, so
-    /// each offer is a few instructions.
-    #[inline(always)]
-    fn offer_slot<C: Collect>(
-        &self,
-        slot: i64,
-        q: Point2,
-        exclude: &std::ops::Range<usize>,
-        into: &mut C,
-    ) {
-        let turn = self.turn;
-        let mut k = if slot < 0 {
-            slot + turn
-        } else if slot >= turn {
-            slot - turn
-        } else {
-            slot
-        };
-        let n = self.points.len() as i64;
-        // One beam per slot in a sweep of at most one turn, more in a longer one.
-        while k < n {
-            let p = self.points[k as usize];
-            if !exclude.contains(&(k as usize)) {
-                into.offer(p, dist2(p, q));
-            }
-            k += turn;
         }
     }
 }
@@ -229,38 +237,25 @@ impl NearestPoint for BeamIndex<'_> {
         radius: f64,
         exclude: std::ops::Range<usize>,
     ) -> Option<(Point2, f64)> {
-        if self.points.is_empty() || !(q[0].is_finite() && q[1].is_finite()) {
-            return None;
-        }
-        let mut nearest = Nearest(None, radius * radius);
-        if self.walk(q, &exclude, &mut nearest) {
-            nearest.0
-        } else {
-            EveryPoint(self.points).nearest_within_excluding(q, radius, exclude)
-        }
+        let (survey, _) = self.survey(q, radius, exclude, None);
+        survey.best.filter(|b| b.1 <= radius * radius)
     }
 
-    fn nearest_few_within_excluding(
+    fn survey(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> NearestFew {
-        let mut few = NearestFew::new(radius * radius);
-        if self.points.is_empty() || !(q[0].is_finite() && q[1].is_finite()) {
-            return few;
-        }
-        if self.walk(q, &exclude, &mut few) {
-            few
-        } else {
-            EveryPoint(self.points).nearest_few_within_excluding(q, radius, exclude)
-        }
+        window: Option<Window>,
+    ) -> (Survey, Window) {
+        BeamIndex::survey(self, q, radius, exclude, window)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::dist2;
     use proptest::prelude::*;
 
     #[test]
@@ -279,7 +274,7 @@ mod tests {
 
     proptest! {
         /// Finds what looking at every return finds, on full, partial and
-        /// overlapping sweeps either way round.
+        /// overlapping sweeps either way round, and proves what its survey claims.
         #[test]
         fn matches_looking_at_every_return(
             ranges in prop::collection::vec(prop_oneof![0.2f32..6.0, Just(f32::NAN)], 10..200),
@@ -296,6 +291,7 @@ mod tests {
             q in (-7.0f64..7.0, -7.0f64..7.0),
             r in 0.05f64..3.0,
             ex in (0usize..200, 0usize..20),
+            again in (0usize..400, 0usize..60),
         ) {
             let n = ranges.len();
             let inc = if clockwise { -span / n as f32 } else { span / n as f32 };
@@ -304,15 +300,36 @@ mod tests {
             let exclude = ex.0.min(n)..(ex.0 + ex.1).min(n);
             let q = [q.0, q.1];
             let index = BeamIndex::new(&scan, &pts);
-            let got = index.nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
-            let want = EveryPoint(&pts).nearest_within_excluding(q, r, exclude.clone()).map(|x| x.1);
+            let got = index.nearest_within_excluding(q, r, exclude.clone());
+            let want = EveryPoint(&pts).nearest_within_excluding(q, r, exclude.clone());
             prop_assert_eq!(got, want);
-            // And the few nearest distances, with the bound on every other point.
-            let got = index.nearest_few_within_excluding(q, r, exclude.clone());
-            let want = EveryPoint(&pts).nearest_few_within_excluding(q, r, exclude);
-            let d2 = |f: &NearestFew| f.held().iter().map(|h| h.1).collect::<Vec<_>>();
-            prop_assert_eq!(d2(&got), d2(&want));
-            prop_assert_eq!(got.reach2(), want.reach2());
+            // What a survey claims, from a window around q's bearing and from
+            // one of an earlier query anywhere.
+            let earlier = Window { first: again.0 % n, len: again.1.min(n) };
+            for window in [None, Some(earlier)] {
+                let (survey, looked) = index.survey(q, r, exclude.clone(), window);
+                let outside = |k: usize| (k + n - looked.first) % n >= looked.len;
+                let d2 = |k: usize| dist2(pts[k], q);
+                let kept: Vec<usize> = (0..n)
+                    .filter(|&k| !exclude.contains(&k) && pts[k][0].is_finite())
+                    .collect();
+                // Every return not looked at lies at least `others` away.
+                for &k in kept.iter().filter(|&&k| outside(k)) {
+                    prop_assert!(d2(k).sqrt() >= survey.others, "beam {} at {} < {}", k, d2(k).sqrt(), survey.others);
+                }
+                // The nearest and runner-up of those looked at, the first of equals.
+                let mut inside: Vec<(f64, usize)> = kept.iter().filter(|&&k| !outside(k)).map(|&k| (d2(k), k)).collect();
+                inside.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                prop_assert_eq!(survey.best.map(|b| b.1), inside.first().map(|i| i.0));
+                prop_assert_eq!(survey.best.map(|b| b.0), inside.first().map(|i| pts[i.1]));
+                prop_assert_eq!(survey.next2, inside.get(1).map_or(f64::INFINITY, |i| i.0));
+                // Either the nearest of all, or nothing within the radius.
+                let nearest = EveryPoint(&pts).nearest_within_excluding(q, f64::INFINITY, exclude.clone());
+                match survey.best {
+                    Some((_, b2)) if b2 < survey.others * survey.others => prop_assert_eq!(survey.best, nearest),
+                    _ => prop_assert!(want.is_none() && survey.others > r),
+                }
+            }
         }
     }
 }

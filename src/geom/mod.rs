@@ -4,11 +4,13 @@
 //! trackers) build their own math on nalgebra where the literature does.
 
 mod angle;
+mod closest_two;
 mod fast_atan2;
 mod nearest;
 mod pose2;
 
 pub use angle::{normalize_angle, shortest_arc};
+pub use closest_two::{ClosestTwo, Looking};
 pub use fast_atan2::{FAST_ATAN2_MAX_ERROR, fast_atan2};
-pub use nearest::{EveryPoint, FEW, NearestFew, NearestPoint, dist2};
+pub use nearest::{EveryPoint, NearestPoint, Survey, Window, dist2};
 pub use pose2::{Point2, Pose2};

@@ -1,7 +1,7 @@
 //! "The nearest point within a radius": the one question the likelihood
 //! field, the registration and the crossing tally ask of a sweep.
 
-use super::Point2;
+use super::{ClosestTwo, Looking, Point2};
 
 /// Whoever answers "the nearest point within a radius".
 pub trait NearestPoint {
@@ -14,15 +14,17 @@ pub trait NearestPoint {
         exclude: std::ops::Range<usize>,
     ) -> Option<(Point2, f64)>;
 
-    /// The [`FEW`] nearest points to `q` within `radius` and how far every
-    /// other point lies (see [`NearestFew`]): what lets a caller whose query
-    /// moves a little reuse the answer.
-    fn nearest_few_within_excluding(
+    /// Looks around `q` for its nearest point, first at `window` (what an
+    /// earlier survey of a point nearby looked at) when given; see
+    /// [`Survey`]. What a caller whose query moves a little needs to reuse
+    /// an answer: how far the runner-up and every other point lie.
+    fn survey(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> NearestFew;
+        window: Option<Window>,
+    ) -> (Survey, Window);
 }
 
 /// The squared distance between `a` and `b`, as every answer of a
@@ -33,72 +35,70 @@ pub fn dist2(a: Point2, b: Point2) -> f64 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
 }
 
-/// How many nearest points [`NearestFew`] holds.
-pub const FEW: usize = 4;
-
-/// Keeps the [`FEW`] nearest of the points offered to it within `limit` (the
-/// squared radius), nearest first; of equally near points, the one offered
-/// first comes first.
+/// What a look around `q` found ([`NearestPoint::survey`]). Either `best` is
+/// the nearest point of all (its squared distance below `others^2`), or none
+/// lies within the radius asked (`best`, if any, and `others` beyond it).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NearestFew {
-    held: [(Point2, f64); FEW],
-    len: usize,
-    limit: f64,
-}
-
-impl NearestFew {
-    /// Nothing offered yet, within the squared radius `limit`.
-    pub fn new(limit: f64) -> Self {
-        NearestFew {
-            held: [([0.0; 2], 0.0); FEW],
-            len: 0,
-            limit,
-        }
-    }
-
-    /// Offers `p` at squared distance `d2` (NaN fails every comparison, so a
-    /// point without a return changes nothing).
-    #[inline]
-    pub fn offer(&mut self, p: Point2, d2: f64) {
-        // Full, a point no nearer than the last held changes nothing.
-        if !(d2 < self.reach2() || (self.len < FEW && d2 <= self.limit)) {
-            return;
-        }
-        self.len = (self.len + 1).min(FEW);
-        let mut k = self.len - 1;
-        while k > 0 && self.held[k - 1].1 > d2 {
-            self.held[k] = self.held[k - 1];
-            k -= 1;
-        }
-        self.held[k] = (p, d2);
-    }
-
-    /// The points held with their squared distances, nearest first.
-    pub fn held(&self) -> &[(Point2, f64)] {
-        &self.held[..self.len]
-    }
-
-    /// The nearest point held.
-    pub fn best(&self) -> Option<(Point2, f64)> {
-        self.held().first().copied()
-    }
-
-    /// Every point not held lies at least this far (squared): the last held
-    /// one's distance once [`FEW`] are held, else the squared radius. Past it
-    /// no point can change what is held.
-    pub fn reach2(&self) -> f64 {
-        if self.len == FEW {
-            self.held[FEW - 1].1
-        } else {
-            self.limit
-        }
-    }
+pub struct Survey {
+    /// The nearest point looked at, with its squared distance; of equally
+    /// near points, the one first in the input.
+    pub best: Option<(Point2, f64)>,
+    /// The squared distance of the runner-up among those looked at (infinite without one).
+    pub next2: f64,
+    /// Every point not looked at lies at least this far (infinite when all were).
+    pub others: f64,
 }
 
 /// Every point looked at, as the plain reference implementations do
 /// (non-finite points, such as beams without a return, are skipped).
 #[derive(Debug, Clone, Copy)]
 pub struct EveryPoint<'a>(pub &'a [Point2]);
+
+/// The input positions a survey looked at: `len` of them from `first`,
+/// wrapping past the last to the first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Window {
+    /// The first position looked at.
+    pub first: usize,
+    /// How many.
+    pub len: usize,
+}
+
+impl EveryPoint<'_> {
+    /// Looks at every point ([`Survey::others`] is infinite): the nearest,
+    /// its squared distance and the runner-up's, all as [`dist2`] gives them.
+    pub fn survey(
+        &self,
+        q: Point2,
+        _radius: f64,
+        exclude: std::ops::Range<usize>,
+        _window: Option<Window>,
+    ) -> (Survey, Window) {
+        let mut c = ClosestTwo::default();
+        let n = self.0.len();
+        if q[0].is_finite() && q[1].is_finite() {
+            let mut l = Looking::new(q);
+            for (a, b) in [(0, exclude.start.min(n)), (exclude.end.min(n), n)] {
+                if a < b {
+                    l.look_at(&self.0[a..b], a);
+                }
+            }
+            c = l.finish();
+        }
+        let survey = Survey {
+            best: c.best2.is_finite().then(|| (self.0[c.index], c.best2)),
+            next2: c.next2,
+            others: f64::INFINITY,
+        };
+        (
+            survey,
+            Window {
+                first: 0,
+                len: self.0.len(),
+            },
+        )
+    }
+}
 
 impl NearestPoint for EveryPoint<'_> {
     fn nearest_within_excluding(
@@ -120,20 +120,14 @@ impl NearestPoint for EveryPoint<'_> {
         best
     }
 
-    fn nearest_few_within_excluding(
+    fn survey(
         &self,
         q: Point2,
         radius: f64,
         exclude: std::ops::Range<usize>,
-    ) -> NearestFew {
-        let mut few = NearestFew::new(radius * radius);
-        for (i, p) in self.0.iter().enumerate() {
-            if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
-                continue;
-            }
-            few.offer(*p, dist2(*p, q));
-        }
-        few
+        window: Option<Window>,
+    ) -> (Survey, Window) {
+        EveryPoint::survey(self, q, radius, exclude, window)
     }
 }
 
@@ -142,38 +136,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nearest_few_by_hand() {
-        // Points on the x axis at 0.1, 0.2, ... 1.0 offered far ones first, from the origin.
-        let pts: Vec<Point2> = (1..=10).rev().map(|i| [i as f64 * 0.1, 0.0]).collect();
-        let g = EveryPoint(&pts);
-        let few = g.nearest_few_within_excluding([0.0, 0.0], 0.1 * FEW as f64 + 0.05, 0..0);
-        let xs: Vec<f64> = few.held().iter().map(|h| h.0[0]).collect();
-        assert_eq!(xs.len(), FEW);
-        for (k, x) in xs.iter().enumerate() {
-            assert!((x - 0.1 * (k + 1) as f64).abs() < 1e-12, "{xs:?}");
-        }
-        // Full: every other point lies at least as far as the last held, 0.1 FEW.
-        assert!((few.reach2() - (0.1 * FEW as f64).powi(2)).abs() < 1e-12);
-        // Within a radius holding one fewer: every other point lies beyond the radius.
-        let radius = 0.1 * (FEW as f64 - 0.5);
-        let few = g.nearest_few_within_excluding([0.0, 0.0], radius, 0..0);
-        assert_eq!(few.held().len(), FEW - 1);
-        assert!((few.reach2() - radius * radius).abs() < 1e-15);
-        assert_eq!(few.best().map(|b| b.0), Some([0.1, 0.0]));
-        // Nothing within it.
-        let none = g.nearest_few_within_excluding([5.0, 5.0], 0.5, 0..0);
-        assert_eq!((none.best(), none.reach2()), (None, 0.25));
-        // A tie: the one offered first comes first, and both are held.
-        let tie = EveryPoint(&[[1.0, 0.0], [-1.0, 0.0]]).nearest_few_within_excluding(
-            [0.0, 0.0],
-            2.0,
-            0..0,
-        );
-        assert_eq!(tie.held(), &[([1.0, 0.0], 1.0), ([-1.0, 0.0], 1.0)]);
-        // NaN (no return) is never held.
-        let mut few = NearestFew::new(1.0);
-        few.offer([0.0; 2], f64::NAN);
-        assert!(few.held().is_empty());
+    fn a_survey_of_every_point_by_hand() {
+        // From the origin: 0.3 (excluded), 0.1, NaN, 0.2 and 0.1 again (a tie, later).
+        let pts = [
+            [0.3, 0.0],
+            [0.0, 0.1],
+            [f64::NAN, 0.0],
+            [-0.2, 0.0],
+            [0.0, -0.1],
+        ];
+        let (s, w) = EveryPoint(&pts).survey([0.0, 0.0], 0.05, 0..1, None);
+        assert_eq!(s.best, Some(([0.0, 0.1], 0.1f64.powi(2))));
+        assert_eq!((s.next2, s.others), (0.1f64.powi(2), f64::INFINITY));
+        assert_eq!(w, Window { first: 0, len: 5 });
+        // Without the tie, the runner-up is 0.2 away; excluding all, nothing.
+        let (s, _) = EveryPoint(&pts[..4]).survey([0.0, 0.0], 0.5, 0..1, None);
+        assert_eq!(s.next2, 0.2f64.powi(2));
+        let (s, _) = EveryPoint(&pts).survey([0.0, 0.0], 0.5, 0..5, None);
+        assert_eq!((s.best, s.next2), (None, f64::INFINITY));
     }
 
     #[test]

@@ -3,42 +3,29 @@
 //! The likelihood field (Sec. III-B), the extent and every step of the
 //! registration (Sec. III-C) ask the same question of the same points: "the
 //! nearest real return to the restored point of beam k". Between questions a
-//! restored point moves only as far as the registration moves the mirror line,
-//! so the first answer is remembered as the [`FEW`](crate::geom::FEW) nearest
-//! returns with the distance `reach` every other return lies beyond. While the
-//! point has moved by `delta` and the nearest of those few is nearer than
-//! `reach - delta` (and than the next of them), no other return can have
-//! overtaken it, and it is the answer, its distance recomputed exactly. With
-//! two remembered (the nearest and the runner-up's distance) a point on a wall
-//! could move only about a beam's spacing along it before asking again; the
-//! registration's first step moves it farther. An answer also proves itself
-//! for a point moved by less than half the nearest's lead over the others:
-//! the registration's last steps (mm, then microns) are answered by one
-//! distance.
+//! restored point moves only as far as the registration moves the mirror line.
+//! So each answer is remembered with what proved it: the nearest return, and
+//! how far the runner-up and every other return lay. A point moved by less
+//! than half the nearest's lead keeps its nearest, which is then answered by
+//! one distance: the registration's last steps (mm, then microns) are. A point
+//! that moved farther is surveyed again over the same beams
+//! ([`NearestPoint::survey`]), which still holds it after the registration's
+//! first steps, and only one that left them is looked for afresh.
 //! The plain field asks afresh every time, as the reference does.
 
 use std::cell::RefCell;
 use std::ops::Range;
 
-use crate::geom::{NearestFew, NearestPoint, Point2, dist2};
-
-/// How much farther than asked the first question looks, metres: room for
-/// the registration to move a point before the answer must be asked again.
-const REACH_MARGIN_M: f64 = 0.05;
+use crate::geom::{NearestPoint, Point2, Survey, Window, dist2};
 
 /// A remembered answer.
 #[derive(Debug, Clone, Copy)]
 struct Answer {
-    /// Where the question was asked.
-    at: Point2,
-    /// The few nearest returns within the radius searched, and how far every other lies.
-    few: NearestFew,
-    /// Every return not among `few` lies at least this far from `at` (the
-    /// root of `few.reach2()`, kept: every later question asks it).
-    reach: f64,
-    /// The last point asked about, and what its answer proves near it.
+    /// The beams the survey that answered looked at.
+    window: Window,
+    /// The last point asked about.
     last: Point2,
-    /// See [`Proof`].
+    /// What its answer proves near it.
     proof: Proof,
 }
 
@@ -51,7 +38,7 @@ enum Proof {
     Nearest { m: Point2, keep2: f64 },
     /// No return lies within `clear` of the point.
     Empty { clear: f64 },
-    /// Nothing proved (a near tie).
+    /// Nothing proved (a tie).
     Nothing,
 }
 
@@ -96,99 +83,64 @@ impl<'a> GapField<'a> {
             return self.real.nearest_within_excluding(q, radius, self.gap());
         };
         let mut memo = memo.borrow_mut();
-        if let Some(known) = &mut memo[slot] {
-            // The distance as the walk computes it ([`dist2`]), so the answer is the fresh one to the bit.
-            let within = |m: Point2| {
-                let d2 = dist2(m, q);
-                (d2 <= radius * radius).then_some((m, d2))
-            };
+        let known = &mut memo[slot];
+        if let Some(known) = known {
             let moved2 = dist2(q, known.last);
             match known.proof {
-                Proof::Nearest { m, keep2 } if moved2 < keep2 => return within(m),
+                // The distance as every answer computes it ([`dist2`]), so it is the fresh one to the bit.
+                Proof::Nearest { m, keep2 } if moved2 < keep2 => {
+                    let d2 = dist2(m, q);
+                    return (d2 <= radius * radius).then_some((m, d2));
+                }
                 Proof::Empty { clear } if clear > radius && moved2 < (clear - radius).powi(2) => {
                     return None;
                 }
                 _ => {}
             }
-            if let Some((answer, proof)) = prove(known, q, radius) {
-                (known.last, known.proof) = (q, proof);
-                return answer;
-            }
         }
-        let searched = radius + REACH_MARGIN_M;
-        let few = self
+        let (survey, window) = self
             .real
-            .nearest_few_within_excluding(q, searched, self.gap());
-        let reach = few.reach2().sqrt();
-        // Asked where it was answered: the distances are the walk's own, nearest first.
-        let held = few.held();
-        let next2 = held.get(1).map_or(f64::INFINITY, |h| h.1);
-        let decided = decide(held.first().copied(), next2, reach - 1e-12, radius);
-        let answer = match decided {
-            Some((answer, _)) => answer,
-            None => few.best().filter(|(_, d2)| *d2 <= radius * radius),
-        };
-        memo[slot] = Some(Answer {
-            at: q,
-            few,
-            reach,
+            .survey(q, radius, self.gap(), known.map(|k| k.window));
+        let (answer, proof) = decide(&survey, radius);
+        *known = Some(Answer {
+            window,
             last: q,
-            proof: decided.map_or(Proof::Nothing, |(_, proof)| proof),
+            proof,
         });
         answer
     }
 }
 
-/// The answer for `q` within `radius` that `known` proves, if it proves one,
-/// and what it proves for points near `q`.
-fn prove(known: &Answer, q: Point2, radius: f64) -> Option<(Option<(Point2, f64)>, Proof)> {
-    let delta = dist2(q, known.at).sqrt();
-    // The nearest remembered return to q (an infinite distance while none), and the distance of the next.
-    let (mut best, mut next2) = (([0.0; 2], f64::INFINITY), f64::INFINITY);
-    for &(m, _) in known.few.held() {
-        let d2 = dist2(m, q);
-        if d2 < best.1 {
-            next2 = best.1;
-            best = (m, d2);
-        } else {
-            next2 = next2.min(d2);
-        }
-    }
-    let best = (best.1 < f64::INFINITY).then_some(best);
-    // Every return not remembered is at least `reach - delta` from q.
-    decide(best, next2, known.reach - delta - 1e-12, radius)
-}
-
-/// The answer within `radius` and the [`Proof`] for points near the query,
-/// given the nearest remembered return `best`, the squared distance `next2`
-/// of the next, and a distance `others` every return not remembered lies
-/// beyond. (The margins of 1e-12 m keep rounding from deciding a near tie.)
-fn decide(
-    best: Option<(Point2, f64)>,
-    next2: f64,
-    others: f64,
-    radius: f64,
-) -> Option<(Option<(Point2, f64)>, Proof)> {
-    let within = |d2: f64| d2 <= radius * radius;
+/// The answer within `radius` that `survey` proves, and what it proves for
+/// points near the one surveyed. (The margins of 1e-12 m keep rounding from
+/// deciding a near tie.)
+fn decide(survey: &Survey, radius: f64) -> (Option<(Point2, f64)>, Proof) {
+    let Survey {
+        best,
+        next2,
+        others,
+    } = *survey;
     match best {
-        // The nearest when the others cannot be nearer and no remembered one
-        // ties it; a point moved by less than half the lead keeps it nearest.
-        Some((m, d2)) if others > 0.0 && d2 < others * others && d2 < next2 => {
-            let d = d2.sqrt();
-            let keep = 0.5 * (others.min(next2.sqrt()) - d) - 1e-12;
-            let proof = Proof::Nearest {
-                m,
-                keep2: if keep > 0.0 { keep * keep } else { 0.0 },
+        // The nearest of all; a point moved by less than half its lead over
+        // the runner-up and every other return keeps it nearest.
+        Some((m, d2)) if d2 < others * others => {
+            let keep = 0.5 * (others.min(next2.sqrt()) - d2.sqrt()) - 1e-12;
+            let proof = if keep > 0.0 {
+                Proof::Nearest {
+                    m,
+                    keep2: keep * keep,
+                }
+            } else {
+                Proof::Nothing
             };
-            Some((within(d2).then_some((m, d2)), proof))
+            ((d2 <= radius * radius).then_some((m, d2)), proof)
         }
-        // Nothing remembered within the radius, and nothing else can be.
-        Some((_, d2)) if !within(d2) && others > radius => {
-            let clear = others.min(d2.sqrt() - 1e-12);
-            Some((None, Proof::Empty { clear }))
+        // Otherwise the survey proved nothing within the radius, nor within
+        // `others` or the nearest it saw.
+        _ => {
+            let clear = best.map_or(others, |(_, d2)| others.min(d2.sqrt() - 1e-12));
+            (None, Proof::Empty { clear })
         }
-        Some(_) => None,
-        None => (others > radius).then_some((None, Proof::Empty { clear: others })),
     }
 }
 

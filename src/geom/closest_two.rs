@@ -1,0 +1,285 @@
+//! The nearest point of a run of points and the runner-up's distance, looked
+//! at without a branch per point.
+//!
+//! A search that walks points one by one and keeps the best so far pays for
+//! every branch the predictor misses ("is this one nearer?"), about ten
+//! nanoseconds a point on a sweep's returns. Computing the squared distance of
+//! every point of a short run and keeping the two smallest by minimum and
+//! maximum costs about one: for runs of tens of points, looking at them all
+//! beats deciding which to look at.
+
+use super::{Point2, dist2};
+
+/// The nearest of the points looked at so far and the runner-up's squared
+/// distance. Of equally near points the one with the lowest index is the
+/// nearest (as looking at every point in order with `<` finds); the other
+/// then counts as the runner-up, at the same distance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClosestTwo {
+    /// Squared distance of the nearest (infinite while none).
+    pub best2: f64,
+    /// Its index (meaningless while `best2` is infinite).
+    pub index: usize,
+    /// Squared distance of the runner-up (infinite while none).
+    pub next2: f64,
+}
+
+impl Default for ClosestTwo {
+    fn default() -> Self {
+        ClosestTwo {
+            best2: f64::INFINITY,
+            index: usize::MAX,
+            next2: f64::INFINITY,
+        }
+    }
+}
+
+impl ClosestTwo {
+    /// Both looked-at sets together.
+    pub fn merge(self, other: ClosestTwo) -> ClosestTwo {
+        // Selects, not branches: which comes first is anybody's guess.
+        let other_first =
+            other.best2 < self.best2 || (other.best2 == self.best2 && other.index < self.index);
+        let (first, second) = if other_first {
+            (other, self)
+        } else {
+            (self, other)
+        };
+        ClosestTwo {
+            next2: first.next2.min(second.best2),
+            ..first
+        }
+    }
+
+    /// The nearest of `points` (the first of which has index `first`) to
+    /// `q`, and the runner-up: what [`Looking`] finds of one run.
+    pub fn of(points: &[Point2], first: usize, q: Point2) -> ClosestTwo {
+        let mut l = Looking::new(q);
+        l.look_at(points, first);
+        l.finish()
+    }
+}
+
+/// Runs of points being looked at for the two nearest to `q`.
+pub struct Looking {
+    #[cfg(target_arch = "x86_64")]
+    lanes: sse2::Lanes,
+    #[cfg(not(target_arch = "x86_64"))]
+    found: ClosestTwo,
+    #[cfg(not(target_arch = "x86_64"))]
+    q: Point2,
+}
+
+impl Looking {
+    /// Nothing looked at yet.
+    #[inline]
+    pub fn new(q: Point2) -> Self {
+        Looking {
+            #[cfg(target_arch = "x86_64")]
+            lanes: sse2::Lanes::new(q),
+            #[cfg(not(target_arch = "x86_64"))]
+            found: ClosestTwo::default(),
+            #[cfg(not(target_arch = "x86_64"))]
+            q,
+        }
+    }
+
+    /// Looks at `points`, the first of which has index `first`. Points with
+    /// a NaN coordinate (beams without a return) are skipped. Each distance
+    /// is [`dist2`] to the bit. Runs must come in the order of their indices:
+    /// of equally near points, the one looked at first is the nearest.
+    #[inline]
+    pub fn look_at(&mut self, points: &[Point2], first: usize) {
+        #[cfg(target_arch = "x86_64")]
+        self.lanes.look_at(points, first);
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self.found = self.found.merge(one_by_one(points, first, self.q));
+        }
+    }
+
+    /// The nearest of every point looked at, and the runner-up.
+    #[inline]
+    pub fn finish(self) -> ClosestTwo {
+        #[cfg(target_arch = "x86_64")]
+        return self.lanes.finish();
+        #[cfg(not(target_arch = "x86_64"))]
+        return self.found;
+    }
+}
+
+/// [`Looking`] a point at a time (the portable path, and the oracle of the
+/// SSE2 one's test).
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+pub fn one_by_one(points: &[Point2], first: usize, q: Point2) -> ClosestTwo {
+    let mut c = ClosestTwo::default();
+    for (k, &p) in points.iter().enumerate() {
+        let d2 = dist2(p, q);
+        if d2 < c.best2 {
+            c.next2 = c.best2;
+            (c.best2, c.index) = (d2, first + k);
+        } else if d2 < c.next2 {
+            c.next2 = d2;
+        }
+    }
+    c
+}
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use super::{ClosestTwo, Point2};
+    use std::arch::x86_64::*;
+
+    /// Two lanes, taking points in pairs: each keeps its own nearest (with
+    /// its index, held as a double: exact below 2^53) and runner-up.
+    pub struct Lanes {
+        qx: __m128d,
+        qy: __m128d,
+        lo: __m128d,
+        hi: __m128d,
+        idx: __m128d,
+    }
+
+    impl Lanes {
+        #[inline]
+        pub fn new(q: Point2) -> Self {
+            // SAFETY (every intrinsic here): SSE2 is part of x86_64 itself.
+            unsafe {
+                let inf = _mm_set1_pd(f64::INFINITY);
+                Lanes {
+                    qx: _mm_set1_pd(q[0]),
+                    qy: _mm_set1_pd(q[1]),
+                    lo: inf,
+                    hi: inf,
+                    idx: _mm_set1_pd(-1.0),
+                }
+            }
+        }
+
+        /// Looks at `points`, the first with index `first`.
+        #[inline]
+        pub fn look_at(&mut self, points: &[Point2], first: usize) {
+            // SAFETY: SSE2 is part of x86_64; every load reads within
+            // `points` (pairs below `pairs * 2`, then the last one).
+            unsafe {
+                let (qx, qy) = (self.qx, self.qy);
+                let (mut lo, mut hi, mut idx) = (self.lo, self.hi, self.idx);
+                let inf = _mm_set1_pd(f64::INFINITY);
+                // One pair: `p0` in the first lane, `p1` in the second, `at` their indices.
+                let mut pair = |p0: __m128d, p1: __m128d, at: __m128d| {
+                    let dx = _mm_sub_pd(_mm_unpacklo_pd(p0, p1), qx);
+                    let dy = _mm_sub_pd(_mm_unpackhi_pd(p0, p1), qy);
+                    // dist2: dx * dx + dy * dy, in that order.
+                    let d = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+                    // minpd returns its second operand when either is NaN: NaN -> inf.
+                    let d = _mm_min_pd(d, inf);
+                    let nearer = _mm_cmplt_pd(d, lo);
+                    hi = _mm_min_pd(hi, _mm_max_pd(lo, d));
+                    lo = _mm_min_pd(d, lo);
+                    idx = _mm_or_pd(_mm_and_pd(nearer, at), _mm_andnot_pd(nearer, idx));
+                };
+                let base = points.as_ptr() as *const f64;
+                let pairs = points.len() / 2;
+                let mut at = _mm_set_pd(first as f64 + 1.0, first as f64);
+                let two = _mm_set1_pd(2.0);
+                for k in 0..pairs {
+                    let p0 = _mm_loadu_pd(base.add(4 * k));
+                    let p1 = _mm_loadu_pd(base.add(4 * k + 2));
+                    pair(p0, p1, at);
+                    at = _mm_add_pd(at, two);
+                }
+                if points.len() % 2 == 1 {
+                    // The last one alone, beside a point that is not there (NaN).
+                    let p0 = _mm_loadu_pd(base.add(4 * pairs));
+                    pair(p0, _mm_set1_pd(f64::NAN), at);
+                }
+                (self.lo, self.hi, self.idx) = (lo, hi, idx);
+            }
+        }
+
+        #[inline]
+        pub fn finish(self) -> ClosestTwo {
+            let mut lanes = [[0.0; 2]; 3];
+            // SAFETY: SSE2 is part of x86_64; each store fills one [f64; 2].
+            unsafe {
+                _mm_storeu_pd(lanes[0].as_mut_ptr(), self.lo);
+                _mm_storeu_pd(lanes[1].as_mut_ptr(), self.idx);
+                _mm_storeu_pd(lanes[2].as_mut_ptr(), self.hi);
+            }
+            let lane = |l: usize| ClosestTwo {
+                best2: lanes[0][l],
+                // -1 (nothing nearer than infinity) saturates to 0; best2 is infinite then.
+                index: lanes[1][l] as usize,
+                next2: lanes[2][l],
+            };
+            lane(0).merge(lane(1))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn by_hand() {
+        // Distances from the origin: 3, NaN, 1, 2, 1 (a tie with index 2), 5.
+        let pts = [
+            [3.0, 0.0],
+            [f64::NAN, 0.0],
+            [0.0, 1.0],
+            [0.0, -2.0],
+            [-1.0, 0.0],
+            [3.0, 4.0],
+        ];
+        let c = ClosestTwo::of(&pts, 10, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index, c.next2), (1.0, 12, 1.0));
+        // Without the tie: the runner-up is 2^2.
+        let c = ClosestTwo::of(&pts[..4], 10, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index, c.next2), (1.0, 12, 4.0));
+        // One point, and none.
+        let c = ClosestTwo::of(&pts[3..4], 0, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index, c.next2), (4.0, 0, f64::INFINITY));
+        let c = ClosestTwo::of(&pts[1..2], 0, [0.0, 0.0]);
+        assert_eq!((c.best2, c.next2), (f64::INFINITY, f64::INFINITY));
+        // Two runs: the earlier index wins the tie.
+        let mut l = Looking::new([0.0, 0.0]);
+        l.look_at(&pts[..3], 0);
+        l.look_at(&pts[3..], 3);
+        let c = l.finish();
+        assert_eq!((c.best2, c.index, c.next2), (1.0, 2, 1.0));
+    }
+
+    proptest! {
+        /// The same nearest, index and runner-up as one point at a time, on
+        /// runs of every length with returns missing and ties on a grid.
+        #[test]
+        fn looks_as_one_point_at_a_time_does(
+            pts in prop::collection::vec(
+                prop_oneof![
+                    (-4i32..4, -4i32..4).prop_map(|(x, y)| [x as f64 * 0.5, y as f64 * 0.5]),
+                    (-3.0f64..3.0, -3.0f64..3.0).prop_map(|(x, y)| [x, y]),
+                    Just([f64::NAN, f64::NAN]),
+                ],
+                0..40,
+            ),
+            first in 0usize..1000,
+            q in (-3.0f64..3.0, -3.0f64..3.0),
+        ) {
+            let q = [q.0, q.1];
+            // In two runs, as a window split by an excluded gap is looked at.
+            let cut = pts.len() / 3;
+            let mut l = Looking::new(q);
+            l.look_at(&pts[..cut], first);
+            l.look_at(&pts[cut..], first + cut);
+            let c = l.finish();
+            let want = one_by_one(&pts, first, q);
+            prop_assert_eq!(c.best2.to_bits(), want.best2.to_bits());
+            prop_assert_eq!(c.next2.to_bits(), want.next2.to_bits());
+            if want.best2.is_finite() {
+                prop_assert_eq!(c.index, want.index);
+            }
+        }
+    }
+}

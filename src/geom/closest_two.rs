@@ -206,13 +206,17 @@ mod sse2 {
                 _mm_storeu_pd(lanes[1].as_mut_ptr(), self.idx);
                 _mm_storeu_pd(lanes[2].as_mut_ptr(), self.hi);
             }
-            let lane = |l: usize| ClosestTwo {
-                best2: lanes[0][l],
-                // -1 (nothing nearer than infinity) saturates to 0; best2 is infinite then.
-                index: lanes[1][l] as usize,
-                next2: lanes[2][l],
-            };
-            lane(0).merge(lane(1))
+            let ([l0, l1], [h0, h1]) = (lanes[0], lanes[2]);
+            // -1 (nothing nearer than infinity) saturates to 0; best2 is infinite then.
+            let [i0, i1] = lanes[1].map(|i| i as usize);
+            // The lanes merged by selects: which lane holds the nearest is a coin toss.
+            let second = l1 < l0 || (l1 == l0 && i1 < i0);
+            let mask = (second as usize).wrapping_neg();
+            ClosestTwo {
+                best2: if second { l1 } else { l0 },
+                index: i0 ^ ((i0 ^ i1) & mask),
+                next2: h0.min(h1).min(if second { l0 } else { l1 }),
+            }
         }
     }
 }

@@ -30,7 +30,7 @@ pub struct BeamIndex<'a> {
     walkable: bool,
 }
 
-/// How many beams either side of a query's bearing [`BeamIndex::survey`]
+/// How many beams either side of a query's bearing [`NearestPoint::survey`]
 /// looks at first: a restored point on a wall has its nearest return within
 /// a few.
 const FIRST_WINDOW: usize = 8;
@@ -68,83 +68,6 @@ impl<'a> BeamIndex<'a> {
             slots_per_rad: turn as f64 / std::f64::consts::TAU,
             walkable,
         }
-    }
-
-    /// Looks at the returns of `window` (or, without one or when it does not
-    /// hold `q`, of the beams around `q`'s bearing) and, when that proves
-    /// neither the nearest nor that none lies within `radius`, of a wider
-    /// window. See [`Survey`] for what it proves.
-    pub fn survey(
-        &self,
-        q: Point2,
-        radius: f64,
-        exclude: std::ops::Range<usize>,
-        window: Option<Window>,
-    ) -> (Survey, Window) {
-        let n = self.points.len();
-        if !(self.walkable && q[0].is_finite() && q[1].is_finite()) {
-            return EveryPoint(self.points).survey(q, radius, exclude, None);
-        }
-        // A range ending before it starts excludes nothing, as `contains` says.
-        let exclude = exclude.start..exclude.end.max(exclude.start);
-        let r2 = radius * radius;
-        let mut window = window
-            .filter(|w| w.len < n)
-            .unwrap_or_else(|| self.around(q, FIRST_WINDOW));
-        let mut recentred = false;
-        loop {
-            let Some(others) = self.outside_bound(q, window) else {
-                if recentred || 2 * window.len >= n {
-                    break;
-                }
-                // q left the window's wedge (or it is too wide to bound): look around q.
-                window = self.around(q, window.len / 2);
-                recentred = true;
-                continue;
-            };
-            let mut looking = Looking::new(q);
-            let (a, b) = (window.first, window.first + window.len);
-            // In the order of the beams, so that of equally near returns the first is the nearest.
-            for (a, b) in [(0, b.saturating_sub(n)), (a, b.min(n))] {
-                // Beams a..b, less the excluded ones.
-                for (a, b) in [(a, b.min(exclude.start)), (a.max(exclude.end), b)] {
-                    if a < b {
-                        looking.look_at(&self.points[a..b], a);
-                    }
-                }
-            }
-            let c = looking.finish();
-            let others2 = others * others;
-            if c.best2 < others2 || (c.best2 > r2 && others > radius) {
-                let best = c.best2.is_finite().then(|| (self.points[c.index], c.best2));
-                let survey = Survey {
-                    best,
-                    next2: c.next2,
-                    others,
-                };
-                return (survey, window);
-            }
-            // Wider: three times, and at once as wide as proving the radius
-            // empty (with room to move) takes when the window holds nothing within it.
-            let half = window.len / 2;
-            let empty = if c.best2 > r2 {
-                let reach = (radius + EMPTY_MARGIN_M) / (q[0] * q[0] + q[1] * q[1]).sqrt();
-                if reach >= 1.0 {
-                    n
-                } else {
-                    (reach.asin() * self.slots_per_rad).ceil() as usize + 2
-                }
-            } else {
-                0
-            };
-            let half = (3 * half).max(empty).max(1);
-            if 2 * half + 1 >= n {
-                break;
-            }
-            window = self.around(q, half);
-            recentred = true;
-        }
-        EveryPoint(self.points).survey(q, radius, exclude, None)
     }
 
     /// The `2 half + 1` beams centred on the beam nearest `q`'s bearing.
@@ -241,6 +164,10 @@ impl NearestPoint for BeamIndex<'_> {
         survey.best.filter(|b| b.1 <= radius * radius)
     }
 
+    /// Looks at the returns of `window` (or, without one or when it does not
+    /// hold `q`, of the beams around `q`'s bearing) and, when that proves
+    /// neither the nearest nor that none lies within `radius`, of a wider
+    /// window. See [`Survey`] for what it proves.
     fn survey(
         &self,
         q: Point2,
@@ -248,7 +175,64 @@ impl NearestPoint for BeamIndex<'_> {
         exclude: std::ops::Range<usize>,
         window: Option<Window>,
     ) -> (Survey, Window) {
-        BeamIndex::survey(self, q, radius, exclude, window)
+        let n = self.points.len();
+        if !(self.walkable && q[0].is_finite() && q[1].is_finite()) {
+            return EveryPoint(self.points).survey(q, radius, exclude, None);
+        }
+        // A range ending before it starts excludes nothing, as `contains` says.
+        let exclude = exclude.start..exclude.end.max(exclude.start);
+        let r2 = radius * radius;
+        let mut window = window
+            .filter(|w| w.len < n)
+            .unwrap_or_else(|| self.around(q, FIRST_WINDOW));
+        let mut recentred = false;
+        loop {
+            let Some(others) = self.outside_bound(q, window) else {
+                if recentred || 2 * window.len >= n {
+                    break;
+                }
+                // q left the window's wedge (or it is too wide to bound): look around q.
+                window = self.around(q, window.len / 2);
+                recentred = true;
+                continue;
+            };
+            let mut looking = Looking::new(q);
+            let (a, b) = (window.first, window.first + window.len);
+            // In the order of the beams, so that of equally near returns the first is the nearest.
+            for (a, b) in [(0, b.saturating_sub(n)), (a, b.min(n))] {
+                // Beams a..b, less the excluded ones.
+                for (a, b) in [(a, b.min(exclude.start)), (a.max(exclude.end), b)] {
+                    if a < b {
+                        looking.look_at(&self.points[a..b], a);
+                    }
+                }
+            }
+            let c = looking.finish();
+            let others2 = others * others;
+            if c.best2 < others2 || (c.best2 > r2 && others > radius) {
+                return (Survey::of(c, self.points, others), window);
+            }
+            // Wider: three times, and at once as wide as proving the radius
+            // empty (with room to move) takes when the window holds nothing within it.
+            let half = window.len / 2;
+            let empty = if c.best2 > r2 {
+                let reach = (radius + EMPTY_MARGIN_M) / (q[0] * q[0] + q[1] * q[1]).sqrt();
+                if reach >= 1.0 {
+                    n
+                } else {
+                    (reach.asin() * self.slots_per_rad).ceil() as usize + 2
+                }
+            } else {
+                0
+            };
+            let half = (3 * half).max(empty).max(1);
+            if 2 * half + 1 >= n {
+                break;
+            }
+            window = self.around(q, half);
+            recentred = true;
+        }
+        EveryPoint(self.points).survey(q, radius, exclude, None)
     }
 }
 

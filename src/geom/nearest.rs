@@ -54,6 +54,18 @@ pub struct Survey {
 #[derive(Debug, Clone, Copy)]
 pub struct EveryPoint<'a>(pub &'a [Point2]);
 
+impl Survey {
+    /// What looking at some of `points` found (`c`), every other lying at
+    /// least `others` away.
+    pub fn of(c: ClosestTwo, points: &[Point2], others: f64) -> Survey {
+        Survey {
+            best: c.best2.is_finite().then(|| (points[c.index], c.best2)),
+            next2: c.next2,
+            others,
+        }
+    }
+}
+
 /// The input positions a survey looked at: `len` of them from `first`,
 /// wrapping past the last to the first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,42 +74,6 @@ pub struct Window {
     pub first: usize,
     /// How many.
     pub len: usize,
-}
-
-impl EveryPoint<'_> {
-    /// Looks at every point ([`Survey::others`] is infinite): the nearest,
-    /// its squared distance and the runner-up's, all as [`dist2`] gives them.
-    pub fn survey(
-        &self,
-        q: Point2,
-        _radius: f64,
-        exclude: std::ops::Range<usize>,
-        _window: Option<Window>,
-    ) -> (Survey, Window) {
-        let mut c = ClosestTwo::default();
-        let n = self.0.len();
-        if q[0].is_finite() && q[1].is_finite() {
-            let mut l = Looking::new(q);
-            for (a, b) in [(0, exclude.start.min(n)), (exclude.end.min(n), n)] {
-                if a < b {
-                    l.look_at(&self.0[a..b], a);
-                }
-            }
-            c = l.finish();
-        }
-        let survey = Survey {
-            best: c.best2.is_finite().then(|| (self.0[c.index], c.best2)),
-            next2: c.next2,
-            others: f64::INFINITY,
-        };
-        (
-            survey,
-            Window {
-                first: 0,
-                len: self.0.len(),
-            },
-        )
-    }
 }
 
 impl NearestPoint for EveryPoint<'_> {
@@ -120,14 +96,31 @@ impl NearestPoint for EveryPoint<'_> {
         best
     }
 
+    /// Looks at every point ([`Survey::others`] is infinite): the nearest,
+    /// its squared distance and the runner-up's, all as [`dist2`] gives them.
     fn survey(
         &self,
         q: Point2,
-        radius: f64,
+        _radius: f64,
         exclude: std::ops::Range<usize>,
-        window: Option<Window>,
+        _window: Option<Window>,
     ) -> (Survey, Window) {
-        EveryPoint::survey(self, q, radius, exclude, window)
+        let mut c = ClosestTwo::default();
+        let n = self.0.len();
+        if q[0].is_finite() && q[1].is_finite() {
+            let mut l = Looking::new(q);
+            for (a, b) in [(0, exclude.start.min(n)), (exclude.end.min(n), n)] {
+                if a < b {
+                    l.look_at(&self.0[a..b], a);
+                }
+            }
+            c = l.finish();
+        }
+        let all = Window {
+            first: 0,
+            len: self.0.len(),
+        };
+        (Survey::of(c, self.0, f64::INFINITY), all)
     }
 }
 

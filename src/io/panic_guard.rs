@@ -13,7 +13,7 @@ thread_local! {
     static GUARDED: Cell<bool> = const { Cell::new(false) };
 }
 
-/// Whether this thread is inside [`guarded`] (a panic now is a corrupt file).
+/// Whether this thread is inside `guarded` (a panic now is a corrupt file).
 pub fn inside_guard() -> bool {
     GUARDED.with(Cell::get)
 }

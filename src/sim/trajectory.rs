@@ -107,7 +107,7 @@ impl Trajectory {
 
     /// Drives the unicycle through the waypoints: it turns towards the next one at
     /// most at `max_turn_rate_deg`, slows down while facing away, and stops at the
-    /// last waypoint of the last lap. Samples every [`STEP_S`].
+    /// last waypoint of the last lap. Samples every `STEP_S`.
     pub fn drive(&self) -> Vec<MotionSample> {
         let w_max = self.max_turn_rate_deg.to_radians();
         // A closed loop (last = first) goes on from the second waypoint; an open

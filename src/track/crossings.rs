@@ -25,7 +25,7 @@ pub struct CrossingTally {
     pub mean_crossing: Point2,
     /// Beams meeting the middle half of the surface's extent at least
     /// [`OBLIQUE_DEG`] off its normal whose returns lie on the line (within
-    /// [`BEYOND_M`]): what neither glass nor a mirror returns.
+    /// `BEYOND_M`): what neither glass nor a mirror returns.
     pub opaque: usize,
 }
 

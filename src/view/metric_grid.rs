@@ -71,7 +71,7 @@ pub struct ScaleBar {
     pub label: String,
 }
 
-/// The longest round scale bar that fits in [`SCALE_BAR_MAX_PX`].
+/// The longest round scale bar that fits in `SCALE_BAR_MAX_PX`.
 pub fn scale_bar(camera: &Camera) -> ScaleBar {
     let mut length_m = nice_step(camera.px_per_m, SCALE_BAR_MAX_PX);
     // nice_step rounds up; step down once to fit.

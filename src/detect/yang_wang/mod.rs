@@ -47,7 +47,7 @@ pub struct YangWangCandidate {
 /// How many beams beyond each edge must continue the edge line.
 const EDGE_BEAMS: usize = 3;
 
-/// Whether the returns just outside the gap (up to [`EDGE_BEAMS`] beams beyond
+/// Whether the returns just outside the gap (up to `EDGE_BEAMS` (3) beams beyond
 /// each edge, at least one on each side) lie within `tolerance` of the edge
 /// line: the gap is then a hole in one surface, as a mirror in a wall is. A
 /// gap between a mirror-clad pillar's edge and the background behind it is

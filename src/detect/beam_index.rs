@@ -242,6 +242,70 @@ mod tests {
     use crate::geom::dist2;
     use proptest::prelude::*;
 
+    /// A full turn of 1-degree beams, every return 2 m away: a circle.
+    fn circle() -> (Scan, Vec<Point2>) {
+        let scan = Scan {
+            angle_min: 0.0,
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.1,
+            range_max: 10.0,
+            ranges: vec![2.0; 360],
+            ..Default::default()
+        };
+        let pts = scan.points_by_beam();
+        (scan, pts)
+    }
+
+    #[test]
+    fn a_survey_bounds_the_rest_by_the_beams_beside_its_window_by_hand() {
+        let (scan, pts) = circle();
+        let index = BeamIndex::new(&scan, &pts);
+        // q = (1.9, 0): the window is beams -8..8 around bearing 0, and every
+        // other return lies beyond the rays at +-9 degrees, 1.9 sin 9 deg =
+        // 0.29723 m away; the nearest, (2, 0), is 0.1 away: proved at once.
+        let (s, looked) = index.survey([1.9, 0.0], 0.45, 0..0, None);
+        assert_eq!(
+            looked,
+            Window {
+                first: 352,
+                len: 17
+            }
+        );
+        // (1e-7: the beams' angles come from a 1-degree f32 increment.)
+        assert!(
+            (s.others - 1.9 * 9f64.to_radians().sin()).abs() < 1e-7,
+            "{s:?}"
+        );
+        let (m, d2) = s.best.unwrap();
+        assert!((m[0] - 2.0).abs() < 1e-9 && m[1].abs() < 1e-9 && (d2 - 0.01).abs() < 1e-9);
+        // The runner-up, beam 1 or 359 (a tie, beam 1 first in the input):
+        // |(2 cos 1, 2 sin 1) - (1.9, 0)|^2.
+        let a = 1f64.to_radians();
+        let next2 = (2.0 * a.cos() - 1.9).powi(2) + (2.0 * a.sin()).powi(2);
+        assert!((s.next2 - next2).abs() < 1e-7);
+        // From the centre of the circle no window proves anything short of
+        // the whole turn: every return was looked at, the first is the nearest.
+        let (s, looked) = index.survey([1e-3, 0.0], 0.45, 0..0, None);
+        assert_eq!((looked.len, s.others), (360, f64::INFINITY));
+        // (1, 0) is 1 m from the nearest return: windows of 8, 24 and 72 beams
+        // either side bound the rest by 1 sin 9, 25 and 73 deg, all short of
+        // it, and the next would pass half the turn: every return is looked
+        // at. Within 0.45 m there is nothing, and a window that bounds the
+        // rest past the radius proves it.
+        let s = index.survey([1.0, 0.0], 2.0, 0..0, None).0;
+        assert_eq!(s.others, f64::INFINITY);
+        let s = index.survey([1.0, 0.0], 0.45, 0..0, None).0;
+        assert!(s.others > 0.45 && s.others < 1.0, "{s:?}");
+        assert!(s.best.unwrap().1 > 0.45f64.powi(2));
+        // Excluding the beams around the bearing: they are skipped, not bounds.
+        let s = index.survey([1.9, 0.0], 0.45, 0..5, None).0;
+        let (m, _) = s.best.unwrap();
+        assert!(
+            m[1] < 0.0,
+            "beam 359 is nearest once 0..5 are left out: {m:?}"
+        );
+    }
+
     #[test]
     fn a_sweep_with_a_vanishing_increment_is_answered_at_once() {
         let scan = Scan {

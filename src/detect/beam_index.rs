@@ -182,8 +182,9 @@ impl NearestPoint for BeamIndex<'_> {
         // A range ending before it starts excludes nothing, as `contains` says.
         let exclude = exclude.start..exclude.end.max(exclude.start);
         let r2 = radius * radius;
+        // A window not of this sweep (past its beams) is no hint.
         let mut window = window
-            .filter(|w| w.len < n)
+            .filter(|w| w.first < n && w.len < n)
             .unwrap_or_else(|| self.around(q, FIRST_WINDOW));
         let mut recentred = false;
         loop {
@@ -353,7 +354,8 @@ mod tests {
             prop_assert_eq!(got, want);
             // What a survey claims, from a window around q's bearing and from
             // one of an earlier query anywhere.
-            let earlier = Window { first: again.0 % n, len: again.1.min(n) };
+            // Any window, even one past the sweep (as a caller could pass).
+            let earlier = Window { first: again.0, len: again.1 };
             for window in [None, Some(earlier)] {
                 let (survey, looked) = index.survey(q, r, exclude.clone(), window);
                 let outside = |k: usize| (k + n - looked.first) % n >= looked.len;

@@ -26,8 +26,9 @@ pub struct BeamIndex<'a> {
     /// Beam slots per radian of bearing.
     slots_per_rad: f64,
     /// Whether the beams turn less than a full turn from first to last, so
-    /// that bearings outside a window of beams lie outside its wedge.
-    walkable: bool,
+    /// that bearings outside a window of beams lie outside its wedge and the
+    /// window's edge beams bound every other return.
+    windows_bound: bool,
 }
 
 /// How many beams either side of a query's bearing [`NearestPoint::survey`]
@@ -54,7 +55,7 @@ impl<'a> BeamIndex<'a> {
         // comes round into its wedge from the other side. A sweep covering a
         // small part of the turn would guess bearings poorly: it has few beams.
         let span = (scan.beam_angle(n.saturating_sub(1)) - scan.beam_angle(0)).abs();
-        let walkable = n >= 3
+        let windows_bound = n >= 3
             && n == scan.len()
             && inc.is_finite()
             && span < std::f64::consts::TAU
@@ -66,7 +67,7 @@ impl<'a> BeamIndex<'a> {
             increment,
             turn,
             slots_per_rad: turn as f64 / std::f64::consts::TAU,
-            walkable,
+            windows_bound,
         }
     }
 
@@ -176,11 +177,9 @@ impl NearestPoint for BeamIndex<'_> {
         window: Option<Window>,
     ) -> (Survey, Window) {
         let n = self.points.len();
-        if !(self.walkable && q[0].is_finite() && q[1].is_finite()) {
+        if !(self.windows_bound && q[0].is_finite() && q[1].is_finite()) {
             return EveryPoint(self.points).survey(q, radius, exclude, None);
         }
-        // A range ending before it starts excludes nothing, as `contains` says.
-        let exclude = exclude.start..exclude.end.max(exclude.start);
         let r2 = radius * radius;
         // A window not of this sweep (past its beams) is no hint.
         let mut window = window
@@ -199,15 +198,10 @@ impl NearestPoint for BeamIndex<'_> {
             };
             let mut looking = Looking::new(q);
             let (a, b) = (window.first, window.first + window.len);
-            // In the order of the beams, so that of equally near returns the first is the nearest.
-            for (a, b) in [(0, b.saturating_sub(n)), (a, b.min(n))] {
-                // Beams a..b, less the excluded ones.
-                for (a, b) in [(a, b.min(exclude.start)), (a.max(exclude.end), b)] {
-                    if a < b {
-                        looking.look_at(&self.points[a..b], a);
-                    }
-                }
-            }
+            // The part wrapped past the last beam first, so that the beams come
+            // in order and of equally near returns the first is the nearest.
+            looking.look_at_except(self.points, 0..b.saturating_sub(n), &exclude);
+            looking.look_at_except(self.points, a..b, &exclude);
             let c = looking.finish();
             let others2 = others * others;
             if c.best2 < others2 || (c.best2 > r2 && others > radius) {

@@ -8,6 +8,8 @@
 //! maximum costs about one: for runs of tens of points, looking at them all
 //! beats deciding which to look at.
 
+use std::ops::Range;
+
 use super::{Point2, dist2};
 
 /// The nearest of the points looked at so far and the runner-up's squared
@@ -35,28 +37,22 @@ impl Default for ClosestTwo {
 }
 
 impl ClosestTwo {
-    /// Both looked-at sets together.
+    /// Both looked-at sets together. Selects, not branches: which set holds
+    /// the nearest is a coin toss (the SSE2 lanes' even and odd points).
+    #[inline]
     pub fn merge(self, other: ClosestTwo) -> ClosestTwo {
-        // Selects, not branches: which comes first is anybody's guess.
-        let other_first =
+        let take =
             other.best2 < self.best2 || (other.best2 == self.best2 && other.index < self.index);
-        let (first, second) = if other_first {
-            (other, self)
-        } else {
-            (self, other)
-        };
+        let mask = (take as usize).wrapping_neg();
+        // The runner-up: either set's second, or the first of the set that lost.
         ClosestTwo {
-            next2: first.next2.min(second.best2),
-            ..first
+            best2: if take { other.best2 } else { self.best2 },
+            index: self.index ^ ((self.index ^ other.index) & mask),
+            next2: self
+                .next2
+                .min(other.next2)
+                .min(if take { self.best2 } else { other.best2 }),
         }
-    }
-
-    /// The nearest of `points` (the first of which has index `first`) to
-    /// `q`, and the runner-up: what [`Looking`] finds of one run.
-    pub fn of(points: &[Point2], first: usize, q: Point2) -> ClosestTwo {
-        let mut l = Looking::new(q);
-        l.look_at(points, first);
-        l.finish()
     }
 }
 
@@ -81,6 +77,21 @@ impl Looking {
             found: ClosestTwo::default(),
             #[cfg(not(target_arch = "x86_64"))]
             q,
+        }
+    }
+
+    /// Looks at `points[run]` less the positions in `exclude` (a range
+    /// ending before it starts excludes nothing, as `contains` says), the
+    /// part of `run` past `points` left out: what a survey of a window of a
+    /// sweep less a gap's beams looks at.
+    #[inline]
+    pub fn look_at_except(&mut self, points: &[Point2], run: Range<usize>, exclude: &Range<usize>) {
+        let (a, b) = (run.start, run.end.min(points.len()));
+        let (e0, e1) = (exclude.start, exclude.end.max(exclude.start));
+        for (a, b) in [(a, b.min(e0)), (a.max(e1), b)] {
+            if a < b {
+                self.look_at(&points[a..b], a);
+            }
         }
     }
 
@@ -206,17 +217,13 @@ mod sse2 {
                 _mm_storeu_pd(lanes[1].as_mut_ptr(), self.idx);
                 _mm_storeu_pd(lanes[2].as_mut_ptr(), self.hi);
             }
-            let ([l0, l1], [h0, h1]) = (lanes[0], lanes[2]);
             // -1 (nothing nearer than infinity) saturates to 0; best2 is infinite then.
-            let [i0, i1] = lanes[1].map(|i| i as usize);
-            // The lanes merged by selects: which lane holds the nearest is a coin toss.
-            let second = l1 < l0 || (l1 == l0 && i1 < i0);
-            let mask = (second as usize).wrapping_neg();
-            ClosestTwo {
-                best2: if second { l1 } else { l0 },
-                index: i0 ^ ((i0 ^ i1) & mask),
-                next2: h0.min(h1).min(if second { l0 } else { l1 }),
-            }
+            let lane = |l: usize| ClosestTwo {
+                best2: lanes[0][l],
+                index: lanes[1][l] as usize,
+                next2: lanes[2][l],
+            };
+            lane(0).merge(lane(1))
         }
     }
 }
@@ -225,6 +232,13 @@ mod sse2 {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// The nearest of `points` (the first with index `first`) and the runner-up.
+    fn of(points: &[Point2], first: usize, q: Point2) -> ClosestTwo {
+        let mut l = Looking::new(q);
+        l.look_at(points, first);
+        l.finish()
+    }
 
     #[test]
     fn by_hand() {
@@ -237,15 +251,15 @@ mod tests {
             [-1.0, 0.0],
             [3.0, 4.0],
         ];
-        let c = ClosestTwo::of(&pts, 10, [0.0, 0.0]);
+        let c = of(&pts, 10, [0.0, 0.0]);
         assert_eq!((c.best2, c.index, c.next2), (1.0, 12, 1.0));
         // Without the tie: the runner-up is 2^2.
-        let c = ClosestTwo::of(&pts[..4], 10, [0.0, 0.0]);
+        let c = of(&pts[..4], 10, [0.0, 0.0]);
         assert_eq!((c.best2, c.index, c.next2), (1.0, 12, 4.0));
         // One point, and none.
-        let c = ClosestTwo::of(&pts[3..4], 0, [0.0, 0.0]);
+        let c = of(&pts[3..4], 0, [0.0, 0.0]);
         assert_eq!((c.best2, c.index, c.next2), (4.0, 0, f64::INFINITY));
-        let c = ClosestTwo::of(&pts[1..2], 0, [0.0, 0.0]);
+        let c = of(&pts[1..2], 0, [0.0, 0.0]);
         assert_eq!((c.best2, c.next2), (f64::INFINITY, f64::INFINITY));
         // Two runs: the earlier index wins the tie.
         let mut l = Looking::new([0.0, 0.0]);

@@ -49,11 +49,6 @@ pub struct Survey {
     pub others: f64,
 }
 
-/// Every point looked at, as the plain reference implementations do
-/// (non-finite points, such as beams without a return, are skipped).
-#[derive(Debug, Clone, Copy)]
-pub struct EveryPoint<'a>(pub &'a [Point2]);
-
 impl Survey {
     /// What looking at some of `points` found (`c`), every other lying at
     /// least `others` away.
@@ -75,6 +70,11 @@ pub struct Window {
     /// How many.
     pub len: usize,
 }
+
+/// Every point looked at, as the plain reference implementations do
+/// (non-finite points, such as beams without a return, are skipped).
+#[derive(Debug, Clone, Copy)]
+pub struct EveryPoint<'a>(pub &'a [Point2]);
 
 impl NearestPoint for EveryPoint<'_> {
     fn nearest_within_excluding(
@@ -105,17 +105,10 @@ impl NearestPoint for EveryPoint<'_> {
         exclude: std::ops::Range<usize>,
         _window: Option<Window>,
     ) -> (Survey, Window) {
-        let mut c = ClosestTwo::default();
-        let n = self.0.len();
-        if q[0].is_finite() && q[1].is_finite() {
-            let mut l = Looking::new(q);
-            for (a, b) in [(0, exclude.start.min(n)), (exclude.end.min(n), n)] {
-                if a < b {
-                    l.look_at(&self.0[a..b], a);
-                }
-            }
-            c = l.finish();
-        }
+        // A query not finite is at an infinite (or NaN) distance from every point: none is nearest.
+        let mut looking = Looking::new(q);
+        looking.look_at_except(self.0, 0..self.0.len(), &exclude);
+        let c = looking.finish();
         let all = Window {
             first: 0,
             len: self.0.len(),

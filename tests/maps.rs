@@ -75,19 +75,26 @@ fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
             if file.contains("hidden_mount_yaw") {
                 continue;
             }
-            // Reflecting phantoms back puts them where the mirror's line says:
-            // on the small mirrors of the box and the facing mirrors a line a
-            // degree off misplaces points 5 m away by a cell or two (printed).
-            let small_mirrors = file.contains("box") || file.contains("facing");
-            if mode == CorrectionMode::Reflect && small_mirrors {
-                continue;
-            }
             assert!(
                 w.before.phantom_cells > 50,
                 "{file}: a phantom room to remove"
             );
+            // Reflecting phantoms back puts them where the mirror's line and
+            // ends say. A mirror-clad pillar's seen ends overshoot its corners
+            // by millimetres (length accuracy up to 101.5%), and the beams
+            // that graze past a corner inside that overshoot are reflected
+            // onto nothing: a few cells each, far fewer than the phantoms
+            // removed (box4 116 -> 22, zhu_box 62 -> 9). Before the pillar's
+            // open edges lost the margin meant for framed ones, every beam
+            // within 5 cm of them was, and reflecting tripled the phantoms.
+            let pillar = file.contains("box");
+            let most = if mode == CorrectionMode::Reflect && pillar {
+                25.0
+            } else {
+                5.0
+            };
             assert!(
-                q.phantom_after_percent_of_before <= 5.0,
+                q.phantom_after_percent_of_before <= most,
                 "{file} {after:?}/{mode:?}: {q:?}"
             );
             // Reflected legs that run along a wall near a mirror's end clear a

@@ -30,15 +30,66 @@ pub enum CorrectionMode {
 /// mirror itself (range noise on a head-on hit), not as a phantom behind it.
 pub const ON_MIRROR_M: f64 = 0.05;
 
-/// How far past a confirmed mirror's ends a beam still counts as through it,
-/// metres: a mirror's seen extent stops a centimetre or two short of its
-/// frame, and a beam between the two would keep its phantom. Where a wall
-/// frames the mirror that beam returns from the wall, at the crossing, and
-/// is left alone (see [`ON_MIRROR_M`]).
+/// How far past a confirmed mirror's framed ends a beam still counts as
+/// through it, metres: a mirror's seen extent stops a centimetre or two short
+/// of its frame, and a beam between the two would keep its phantom. Where a
+/// wall frames the mirror that beam returns from the wall, at the crossing,
+/// and is left alone (see [`ON_MIRROR_M`]). An open end (a free-standing
+/// mirror's edge, see [`framed`]) gets no margin: a beam just past it goes by
+/// and returns from a real surface beyond.
 pub const END_MARGIN_M: f64 = 0.05;
 
-/// `segment` lengthened by [`END_MARGIN_M`] at both ends.
-pub fn widened(segment: [Point2; 2]) -> [Point2; 2] {
+/// How far along a mirror's line beyond its margin [`framed`] looks for
+/// beams that stop there, metres: a few beams at a few metres (0.5 deg apart,
+/// 3.5 cm at 4 m).
+pub const FRAME_PROBE_M: f64 = 0.1;
+
+/// How far behind a mirror's line (seen from the laser) a return past its
+/// end still counts as its frame, metres: a frame or wall a few centimetres
+/// proud of or recessed from the glass.
+pub const FRAME_DEPTH_M: f64 = 0.1;
+
+/// Whether a wall (or anything) frames the mirror from `other` to `end`
+/// (laser frame) at `end` in `scan`: some beam of `scan` that crosses the
+/// mirror's line from [`END_MARGIN_M`] to [`END_MARGIN_M`] + [`FRAME_PROBE_M`]
+/// past `end` returns from before the line or at most [`FRAME_DEPTH_M`]
+/// behind it. Then a beam between the mirror's seen end and the frame met
+/// the mirror. When the beams there pass the line and return from well
+/// beyond it (or return nothing), the end is open: a mirror-clad pillar's
+/// edge, past which a beam just beside the mirror goes by; reflecting it
+/// would put a phantom of a real surface in the map. With no beam there
+/// (outside the sweep, or the line through the laser), framed.
+pub fn framed(scan: &Scan, end: Point2, other: Point2) -> bool {
+    let Some(line) = Line2::through_points(other, end).map(Line2::facing_away_from_origin) else {
+        return true;
+    };
+    if line.offset <= 0.0 {
+        return true;
+    }
+    let u = line.tangent();
+    // The tangent's way from `other` to `end`.
+    let way = (line.along(end) - line.along(other)).signum();
+    let at = |s: f64| [end[0] + way * u[0] * s, end[1] + way * u[1] * s];
+    let (a, b) = (at(END_MARGIN_M), at(END_MARGIN_M + FRAME_PROBE_M));
+    let mut probed = false;
+    for k in mirror_beams(scan, a, b) {
+        let (sin, cos) = scan.beam_angle(k).sin_cos();
+        if ray_meets_segment([0.0, 0.0], [cos, sin], a, b).is_none() {
+            continue;
+        }
+        probed = true;
+        if scan
+            .point(k)
+            .is_some_and(|p| line.distance(p) <= FRAME_DEPTH_M)
+        {
+            return true;
+        }
+    }
+    !probed
+}
+
+/// `segment` lengthened by [`END_MARGIN_M`] at each end [`framed`] in `scan`.
+pub fn widened(scan: &Scan, segment: [Point2; 2]) -> [Point2; 2] {
     let [a, b] = segment;
     let d = [b[0] - a[0], b[1] - a[1]];
     let len = d[0].hypot(d[1]);
@@ -46,7 +97,17 @@ pub fn widened(segment: [Point2; 2]) -> [Point2; 2] {
         return segment;
     }
     let u = [d[0] / len * END_MARGIN_M, d[1] / len * END_MARGIN_M];
-    [[a[0] - u[0], a[1] - u[1]], [b[0] + u[0], b[1] + u[1]]]
+    let a = if framed(scan, a, b) {
+        [a[0] - u[0], a[1] - u[1]]
+    } else {
+        a
+    };
+    let b = if framed(scan, b, segment[0]) {
+        [b[0] + u[0], b[1] + u[1]]
+    } else {
+        b
+    };
+    [a, b]
 }
 
 /// Reflections followed at most (facing mirrors send a beam back and forth).
@@ -74,7 +135,7 @@ fn nearest_crossings(
 ) -> Vec<Option<(f64, usize)>> {
     let mut nearest: Vec<Option<(f64, usize)>> = vec![None; scan.len()];
     for (m, &segment) in mirrors.iter().enumerate() {
-        let [a, b] = widened(segment);
+        let [a, b] = widened(scan, segment);
         for k in mirror_beams(scan, a, b) {
             if let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b)
                 && nearest[k].is_none_or(|(best, _)| t < best)
@@ -88,7 +149,7 @@ fn nearest_crossings(
 
 /// Per beam, the nearest mirror (laser frame) it passed through on paper:
 /// `(distance to the crossing, mirror)` when the beam crosses a mirror
-/// (reaching [`END_MARGIN_M`] past its ends) and returned from beyond it, or
+/// (reaching [`END_MARGIN_M`] past its framed ends, see [`widened`]) and returned from beyond it, or
 /// returned nothing; `None` for every other beam (a return on the mirror
 /// itself, within [`ON_MIRROR_M`], or before it).
 pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
@@ -225,6 +286,88 @@ mod tests {
             ..Default::default()
         };
         (scan, [[[2.0, -0.5], [2.0, 0.5]]])
+    }
+
+    /// One beam per degree from -45 to 45 deg; a free-standing mirror at x = 2
+    /// over |y| <= 0.5 (a mirror-clad pillar's face) shows the wall x = -2
+    /// behind the laser as phantoms at x = 6; beams beside it meet the wall x = 5.
+    fn pillar() -> (Scan, [[Point2; 2]; 1]) {
+        let (mut scan, mirrors) = corridor();
+        for (k, r) in scan.ranges.iter_mut().enumerate() {
+            let a = -45f64.to_radians() + k as f64 * 1f64.to_radians();
+            let x = if (2.0 * a.tan()).abs() <= 0.5 {
+                6.0
+            } else {
+                5.0
+            };
+            *r = (x / a.cos()) as f32;
+        }
+        (scan, mirrors)
+    }
+
+    #[test]
+    fn a_wall_frames_a_mirror_in_it_and_a_pillars_edge_is_open_by_hand() {
+        let (scan, [[a, b]]) = corridor();
+        // Past y = 0.5: beams at 16 and 17 deg cross x = 2 at y = 0.573 and
+        // 0.611, inside the probe (0.55 to 0.65), and return from the wall on the line.
+        assert!(framed(&scan, b, a) && framed(&scan, a, b));
+        let (pillar, _) = pillar();
+        // The same beams go by and return from x = 5, 3 m behind the line.
+        assert!(!framed(&pillar, b, a) && !framed(&pillar, a, b));
+        // A frame recessed 3 cm (the wall at x = 2.03 beside the mirror) still frames it.
+        let recessed = Scan {
+            ranges: (-45..=45)
+                .map(|d| {
+                    let a = (d as f64).to_radians();
+                    (if (2.0 * a.tan()).abs() <= 0.5 {
+                        6.0
+                    } else {
+                        2.03
+                    } / a.cos()) as f32
+                })
+                .collect(),
+            ..scan.clone()
+        };
+        assert!(framed(&recessed, b, a));
+        // A mirror reaching past the sweep's last beam (45 deg): no beam
+        // probes past its end there, which keeps the margin.
+        assert!(framed(&scan, [2.0, 2.1], [2.0, 1.0]));
+    }
+
+    #[test]
+    fn a_beam_just_past_a_pillars_mirror_goes_by_and_one_short_of_a_frame_met_the_mirror() {
+        // Beams -14 .. 14 deg meet the mirror; 15 deg crosses x = 2 at y =
+        // 0.536, within the margin, but the pillar's edge is open: it went by
+        // and its return on the wall x = 5 stays as it is, in both modes.
+        let (scan, mirrors) = pillar();
+        let (cut, n) = cut_scan(&scan, &mirrors);
+        assert_eq!(n, 29);
+        let k15 = 60;
+        assert_eq!(cut.ranges[k15], scan.ranges[k15]);
+        let mut ends = Vec::new();
+        for_each_leg(
+            &scan,
+            &mirrors,
+            CorrectionMode::Reflect,
+            0.0,
+            |_, to, hit| ends.push((to, hit)),
+        );
+        // 62 beams in one leg (beside the mirror, on x = 5), 29 in two.
+        assert_eq!(ends.len(), 62 + 2 * 29);
+        assert_eq!(
+            ends.iter()
+                .filter(|(p, _)| (p[0] - 5.0).abs() < 1e-5)
+                .count(),
+            62
+        );
+        // A mirror in a wall seen 2 cm short of its ends (|y| <= 0.48): the
+        // beam at 14 deg (y = 0.4987) met the mirror beyond the seen end,
+        // and the wall frames it, so the margin cuts it too.
+        let (scan, _) = corridor();
+        let seen = [[[2.0, -0.48], [2.0, 0.48]]];
+        let (cut, n) = cut_scan(&scan, &seen);
+        assert_eq!(n, 29);
+        assert!((cut.ranges[59] as f64 - 2.0 / 14f64.to_radians().cos()).abs() < 1e-5);
     }
 
     #[test]

@@ -5,7 +5,7 @@ mod beam_paths;
 mod mirror_span;
 
 pub use beam_paths::{
-    CorrectionMode, END_MARGIN_M, ON_MIRROR_M, cut_scan, for_each_leg, ray_meets_segment,
-    through_mirrors, widened,
+    CorrectionMode, END_MARGIN_M, FRAME_DEPTH_M, FRAME_PROBE_M, ON_MIRROR_M, cut_scan,
+    for_each_leg, framed, ray_meets_segment, through_mirrors, widened,
 };
 pub use mirror_span::mirror_beams;

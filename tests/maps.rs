@@ -97,14 +97,14 @@ fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
                 q.phantom_after_percent_of_before <= most,
                 "{file} {after:?}/{mode:?}: {q:?}"
             );
-            // Reflected legs that run along a wall near a mirror's end clear a
-            // few of its cells: held for cut only.
-            if mode == CorrectionMode::Cut {
-                assert!(
-                    q.surface_cleared_percent <= 1.0,
-                    "{file} {after:?}/{mode:?}: {q:?}"
-                );
-            }
+            // Reflected legs end where the mirror's line sends them: on
+            // yw_corridor, 6 m on, its line 0.33 deg off (Zhu's runs cut by
+            // the sweep's edge) put them 7 cm past the far wall, clearing
+            // 1.87% of the wall's cells. With its line right they land on it.
+            assert!(
+                q.surface_cleared_percent <= 1.0,
+                "{file} {after:?}/{mode:?}: {q:?}"
+            );
             assert_eq!(
                 q.after.mirror_cells_occupied, q.after.mirror_cells,
                 "{file} {after:?}/{mode:?}"

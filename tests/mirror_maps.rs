@@ -43,13 +43,21 @@ fn run(file: &str, detector: DetectorKind) -> RunReport {
 }
 
 /// Holds the thresholds on `file`: every true mirror at least 98% of its length
-/// (the bound) and at most `over` longer, nothing false.
-fn hold(file: &str, detector: DetectorKind, over: f64) {
+/// (the bound) and at most `over` longer, its line within
+/// `max_angle_deg` of the true one, nothing false.
+fn hold(file: &str, detector: DetectorKind, over: f64, max_angle_deg: f64) {
     let report = run(file, detector);
     let e = report.evaluation.unwrap();
     for r in &e.true_mirrors {
         assert!(
             r.length_accuracy >= 0.98 && r.length_accuracy <= 1.0 + over,
+            "{file} {}: mirror {:?}-{:?}: {r:?}",
+            detector.name(),
+            r.from,
+            r.to
+        );
+        assert!(
+            r.angle_error_deg.is_some_and(|a| a <= max_angle_deg),
             "{file} {}: mirror {:?}-{:?}: {r:?}",
             detector.name(),
             r.from,
@@ -85,8 +93,15 @@ const MISCALIBRATED: &str = "../shared/data/independent/hidden_mount_yaw.mcap";
 fn fused_finds_every_mirror_and_nothing_else() {
     // Over: Eq. 12 keeps the farthest ends ever seen, so the noise of the
     // farthest one shows (1.2 cm on zhu_classroom's 30 cm mirror: 104%).
-    for file in HELD.iter().chain(&PILLARS) {
-        hold(file, DetectorKind::Fused, 0.05);
+    // Angle: within 0.15 deg where a mirror sits in a surface (0.09 at
+    // worst), 0.3 deg on the pillars' 40 cm faces (0.24). Before Zhu's runs
+    // cut by the sweep's edge were left out, both yw_corridor recordings had
+    // their mirror 0.33-0.36 deg off, the bias of those runs.
+    for file in HELD {
+        hold(file, DetectorKind::Fused, 0.05, 0.15);
+    }
+    for file in PILLARS {
+        hold(file, DetectorKind::Fused, 0.05, 0.3);
     }
     let r = run(MISCALIBRATED, DetectorKind::Fused);
     assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
@@ -95,7 +110,7 @@ fn fused_finds_every_mirror_and_nothing_else() {
 #[test]
 fn yang_wang_finds_every_mirror_and_nothing_else() {
     for file in HELD {
-        hold(file, DetectorKind::YangWang, 0.05);
+        hold(file, DetectorKind::YangWang, 0.05, 0.15);
     }
     // The pillars: the faces beside the box's corner pieces (horizontal, 5 cm
     // of wall on their line at each end) are holes in a surface, and found; the

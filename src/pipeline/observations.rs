@@ -67,7 +67,11 @@ fn window_seeds(
 }
 
 /// The observations the EKF gets from one frame: Yang & Wang's verified gaps,
-/// and for `fused` also Zhu's segments and head-on returns.
+/// and for `fused` also Zhu's segments and head-on returns, but not those of
+/// runs the sweep's edge may have cut ([`DetectionPoint::near_sweep_edge`]):
+/// their lines are tilted, all the same way, and would pull the track off the
+/// mirror that the gaps put right. (The window seeds keep theirs: a pane has
+/// no gaps to put its line right.)
 pub fn frame_observations(
     detector: DetectorKind,
     scan: &crate::record::Scan,
@@ -81,6 +85,7 @@ pub fn frame_observations(
         DetectorKind::YangWang => gaps.collect(),
         DetectorKind::Fused => zhu
             .iter()
+            .filter(|d| !d.detection.near_sweep_edge(scan))
             .filter_map(|d| {
                 zhu_observation(d, params)
                     .or_else(|| head_on_observation(&d.detection, scan, params))

@@ -127,15 +127,15 @@ pub fn ray_meets_segment(o: Point2, d: [f64; 2], a: Point2, b: Point2) -> Option
     (t > 1e-9 && (0.0..=1.0).contains(&u)).then_some(t)
 }
 
-/// The nearest mirror each beam crosses: `(distance, mirror)` per beam.
+/// The nearest of `spans` (mirrors lengthened where framed, see
+/// [`widened`]) each beam crosses: `(distance, mirror)` per beam.
 fn nearest_crossings(
     scan: &Scan,
     dirs: &[[f64; 2]],
-    mirrors: &[[Point2; 2]],
+    spans: &[[Point2; 2]],
 ) -> Vec<Option<(f64, usize)>> {
     let mut nearest: Vec<Option<(f64, usize)>> = vec![None; scan.len()];
-    for (m, &segment) in mirrors.iter().enumerate() {
-        let [a, b] = widened(scan, segment);
+    for (m, &[a, b]) in spans.iter().enumerate() {
         for k in mirror_beams(scan, a, b) {
             if let Some(t) = ray_meets_segment([0.0, 0.0], dirs[k], a, b)
                 && nearest[k].is_none_or(|(best, _)| t < best)
@@ -153,11 +153,17 @@ fn nearest_crossings(
 /// returned nothing; `None` for every other beam (a return on the mirror
 /// itself, within [`ON_MIRROR_M`], or before it).
 pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
-    if mirrors.is_empty() {
+    let spans: Vec<_> = mirrors.iter().map(|&m| widened(scan, m)).collect();
+    through_spans(scan, &spans)
+}
+
+/// [`through_mirrors`] with the mirrors already [`widened`].
+fn through_spans(scan: &Scan, spans: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
+    if spans.is_empty() {
         return vec![None; scan.len()];
     }
     let dirs = scan.directions();
-    let mut crossings = nearest_crossings(scan, &dirs, mirrors);
+    let mut crossings = nearest_crossings(scan, &dirs, spans);
     for (k, c) in crossings.iter_mut().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
         *c = c.filter(|&(t, _)| range.is_none_or(|r| r > t + ON_MIRROR_M));
@@ -178,7 +184,9 @@ pub fn for_each_leg(
     mut leg: impl FnMut(Point2, Point2, bool),
 ) -> usize {
     let dirs = scan.directions();
-    let through = through_mirrors(scan, mirrors);
+    // A turned beam meets the next mirror by the same spans as the first.
+    let spans: Vec<_> = mirrors.iter().map(|&m| widened(scan, m)).collect();
+    let through = through_spans(scan, &spans);
     let mut corrected = 0;
     for (k, d) in dirs.iter().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
@@ -195,7 +203,7 @@ pub fn for_each_leg(
             CorrectionMode::Cut => leg([0.0, 0.0], at, true),
             CorrectionMode::Reflect => {
                 leg([0.0, 0.0], at, false);
-                reflect_on(at, *d, reach - t, m, mirrors, range.is_some(), &mut leg);
+                reflect_on(at, *d, reach - t, m, &spans, range.is_some(), &mut leg);
             }
         }
     }
@@ -204,13 +212,15 @@ pub fn for_each_leg(
 
 /// The beam turned by mirror `m` at `at` (travelling along `d` before it),
 /// with `left` metres to go: its reflected legs, bouncing off further
-/// mirrors up to [`MAX_BOUNCES`] times; the last ends in a hit when `hit`.
+/// mirrors (their `spans`, lengthened where framed as for the first
+/// crossing, see [`widened`]) up to [`MAX_BOUNCES`] times; the last ends in a
+/// hit when `hit`.
 fn reflect_on(
     mut at: Point2,
     mut d: [f64; 2],
     mut left: f64,
     mut m: usize,
-    mirrors: &[[Point2; 2]],
+    spans: &[[Point2; 2]],
     hit: bool,
     leg: &mut impl FnMut(Point2, Point2, bool),
 ) {
@@ -218,14 +228,14 @@ fn reflect_on(
         if left <= 0.0 {
             return;
         }
-        let [a, b] = mirrors[m];
+        let [a, b] = spans[m];
         let Some(line) = Line2::through_points(a, b) else {
             return;
         };
         // Turn the direction: reflect the point one step ahead, relative to `at`.
         let ahead = line.reflect([at[0] + d[0], at[1] + d[1]]);
         d = [ahead[0] - at[0], ahead[1] - at[1]];
-        let next = mirrors
+        let next = spans
             .iter()
             .enumerate()
             .filter(|&(j, _)| j != m)
@@ -368,6 +378,51 @@ mod tests {
         let (cut, n) = cut_scan(&scan, &seen);
         assert_eq!(n, 29);
         assert!((cut.ranges[59] as f64 - 2.0 / 14f64.to_radians().cos()).abs() < 1e-5);
+    }
+
+    #[test]
+    fn a_turned_beam_meets_the_next_mirror_short_of_its_frame_by_hand() {
+        // Facing mirrors at x = 2 (|y| <= 1) and x = -2, the second seen only
+        // up to y = 0.18 though its frame, the wall x = -2, starts later (the
+        // laser sees it at 171-173 deg, y = 0.32-0.46). The beam at 2 deg
+        // meets the first mirror at y = 2 tan 2 = 0.070 and the second at
+        // 6 tan 2 = 0.210, within the margin past its seen end, and returns
+        // at 9 / cos 2: 2 to the first, 4 back, 3 out again, to x = 1.
+        let mut ranges = vec![f32::NAN; 360];
+        for k in [171usize, 172, 173] {
+            ranges[k] = (2.0 / (k as f64).to_radians().cos().abs()) as f32;
+        }
+        ranges[2] = (9.0 / 2f64.to_radians().cos()) as f32;
+        let scan = Scan {
+            angle_min: 0.0,
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 20.0,
+            ranges,
+            ..Default::default()
+        };
+        let mirrors = [[[2.0, -1.0], [2.0, 1.0]], [[-2.0, -1.0], [-2.0, 0.18]]];
+        let mut turned_hits = Vec::new();
+        for_each_leg(
+            &scan,
+            &mirrors,
+            CorrectionMode::Reflect,
+            0.0,
+            |f, t, hit| {
+                if hit && (f[0] != 0.0 || f[1] != 0.0) {
+                    turned_hits.push((f, t));
+                }
+            },
+        );
+        // One turned leg ends in a hit: from the second mirror out to x = 1
+        // (y = 9 tan 2 = 0.314), not past the second mirror to x = -5.
+        assert_eq!(turned_hits.len(), 1, "{turned_hits:?}");
+        let (from, to) = turned_hits[0];
+        assert!((from[0] + 2.0).abs() < 1e-9, "{from:?}");
+        assert!(
+            (to[0] - 1.0).abs() < 1e-5 && (to[1] - 9.0 * 2f64.to_radians().tan()).abs() < 1e-5,
+            "{to:?}"
+        );
     }
 
     #[test]

@@ -316,6 +316,37 @@ fn simulate_a_new_run_opens_it() {
     assert!(p.recording().world.is_some());
 }
 
+/// The colours of the Zhu segments drawn in `list`.
+fn segment_colors(list: &mirrorscope::view::DrawList) -> Vec<mirrorscope::view::Color> {
+    use mirrorscope::view::{LayerKind, Shape};
+    match list.layer(LayerKind::ZhuSegments).map(|l| &l.shapes[0]) {
+        Some(Shape::Segments { colors, .. }) => colors.clone(),
+        _ => Vec::new(),
+    }
+}
+
+#[test]
+fn a_zhu_segment_the_sweeps_edge_may_have_cut_is_drawn_dimmed() {
+    let mut h = harness();
+    open(
+        &mut h,
+        Path::new(&format!(
+            "{}/recordings/yw_corridor.mcap",
+            env!("CARGO_MANIFEST_DIR")
+        )),
+    );
+    // Frame 260: the robot drives past the mirror, which lies at the first
+    // beam of its 180-degree sweep (-90 deg): the strong beams are 0..3, cut
+    // by the sweep's edge, and the fused tracker leaves the segment out.
+    h.state_mut().timeline.frame = 260;
+    h.run();
+    let list = h.state().map.last_list.clone();
+    assert_eq!(
+        segment_colors(&list),
+        [mirrorscope::view::Color::ZHU_SEGMENT_AT_EDGE]
+    );
+}
+
 #[test]
 fn zhu_steps_are_drawn_as_layers_on_a_mirror_frame() {
     use mirrorscope::view::{LayerKind, Shape};
@@ -340,6 +371,12 @@ fn zhu_steps_are_drawn_as_layers_on_a_mirror_frame() {
     assert!(points(LayerKind::ZhuIntersections).len() > 10);
     assert!(
         list.layer(LayerKind::ZhuSegments).is_some() && list.layer(LayerKind::ZhuLines).is_some()
+    );
+    // Its run of strong beams (178..182 of 720) lies far from the sweep's
+    // edges: the segment is drawn as a tracker observation.
+    assert_eq!(
+        segment_colors(&list),
+        [mirrorscope::view::Color::ZHU_SEGMENT]
     );
     assert!(
         list.layer(LayerKind::ZhuPairs).is_none(),

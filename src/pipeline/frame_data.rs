@@ -39,6 +39,10 @@ pub struct FrameData {
     pub beam_count: usize,
     /// Zhu et al.'s per-frame detections (laser frame).
     pub zhu: Vec<ZhuDetection>,
+    /// Per Zhu detection, whether the sweep's edge may have cut its run
+    /// ([`DetectionPoint::near_sweep_edge`](crate::detect::zhu::DetectionPoint::near_sweep_edge)):
+    /// the fused tracker leaves those out.
+    pub zhu_near_sweep_edge: Vec<bool>,
     /// Yang & Wang's gaps with their restoration and verdict (laser frame).
     pub yang_wang: Vec<YangWangCandidate>,
     /// Whether Yang & Wang's likelihood asked the map built so far (the
@@ -74,6 +78,11 @@ impl FrameData {
             .collect();
         let map =
             MapContext::of_frame(map, laser_pose, i).filter(|_| params.yang_wang.map_likelihood);
+        let zhu = detect(&scan, &params.zhu);
+        let zhu_near_sweep_edge = zhu
+            .iter()
+            .map(|d| d.detection.near_sweep_edge(&scan))
+            .collect();
         FrameData {
             frame: i,
             stamp_ns: frame.stamp_ns,
@@ -81,7 +90,8 @@ impl FrameData {
             laser_pose,
             beams,
             beam_count: scan.len(),
-            zhu: detect(&scan, &params.zhu),
+            zhu,
+            zhu_near_sweep_edge,
             yang_wang: predict_in_map(&scan, &params.yang_wang, map.as_ref()),
             asked_map: map.is_some(),
         }

@@ -43,6 +43,8 @@ impl Color {
     pub const ZHU_OUT_OF_CLUSTER: Color = Color::rgb(255, 130, 60);
     /// Zhu: the per-frame mirror segment.
     pub const ZHU_SEGMENT: Color = Color::rgb(40, 220, 40);
+    /// A Zhu segment whose run the sweep's edge may have cut (the fused tracker leaves it out).
+    pub const ZHU_SEGMENT_AT_EDGE: Color = Color::rgb(50, 120, 50);
     /// A free cell of an occupancy grid.
     pub const CELL_FREE: Color = Color([70, 74, 84, 210]);
     /// An occupied cell.

@@ -143,7 +143,9 @@ impl LayerKind {
             LayerKind::ZhuIntersections => {
                 "Zhu: reflection points on the line; green in the mirror's cluster (d_limit), orange outside"
             }
-            LayerKind::ZhuSegments => "Zhu: the mirror segment found in this frame",
+            LayerKind::ZhuSegments => {
+                "Zhu: the mirror segment found in this frame; dimmed where the sweep's edge may have cut its run of strong beams (the fused tracker leaves those out)"
+            }
             LayerKind::ZhuBeams => "Zhu: beams above the intensity threshold (detection points)",
             LayerKind::YwGaps => {
                 "Yang & Wang: gaps from range jumps (Eq. 3-5), the line through their edges; blue verified, red rejected"

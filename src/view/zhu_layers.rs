@@ -112,17 +112,32 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
         ));
     }
     if layers.shows(LayerKind::ZhuSegments) {
-        let segments = dets
+        // Dimmed where the sweep's edge may have cut the run: the fused tracker leaves those out.
+        let (segments, colors) = dets
             .iter()
-            .filter_map(|d| d.segment)
-            .map(|[a, b]| [at(a), at(b)])
-            .collect();
-        out.push(segments_layer(
-            LayerKind::ZhuSegments,
-            segments,
-            Color::ZHU_SEGMENT,
-            4.0,
-        ));
+            .zip(
+                data.zhu_near_sweep_edge
+                    .iter()
+                    .chain(std::iter::repeat(&false)),
+            )
+            .filter_map(|(d, &edge)| Some((d.segment?, edge)))
+            .map(|([a, b], edge)| {
+                let color = if edge {
+                    Color::ZHU_SEGMENT_AT_EDGE
+                } else {
+                    Color::ZHU_SEGMENT
+                };
+                ([at(a), at(b)], color)
+            })
+            .unzip();
+        out.push(Layer {
+            kind: LayerKind::ZhuSegments,
+            shapes: vec![Shape::Segments {
+                segments,
+                colors,
+                width_px: 4.0,
+            }],
+        });
     }
     if layers.shows(LayerKind::ZhuBeams) {
         let positions: Vec<[f32; 2]> = dets.iter().map(|d| at(d.detection.point)).collect();

@@ -149,12 +149,16 @@ fn nearest_crossings(
 
 /// Per beam, the nearest mirror (laser frame) it passed through on paper:
 /// `(distance to the crossing, mirror)` when the beam crosses a mirror
-/// (reaching [`END_MARGIN_M`] past its framed ends, see [`widened`]) and returned from beyond it, or
-/// returned nothing; `None` for every other beam (a return on the mirror
-/// itself, within [`ON_MIRROR_M`], or before it).
+/// (reaching [`END_MARGIN_M`] past its framed ends, see [`widened`]) and
+/// returned from beyond it, or returned nothing; `None` for every other beam
+/// (a return on the mirror itself, within [`ON_MIRROR_M`], or before it).
 pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
-    let spans: Vec<_> = mirrors.iter().map(|&m| widened(scan, m)).collect();
-    through_spans(scan, &spans)
+    through_spans(scan, &spans(scan, mirrors))
+}
+
+/// Each of `mirrors` [`widened`] for `scan`.
+fn spans(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<[Point2; 2]> {
+    mirrors.iter().map(|&m| widened(scan, m)).collect()
 }
 
 /// [`through_mirrors`] with the mirrors already [`widened`].
@@ -185,7 +189,7 @@ pub fn for_each_leg(
 ) -> usize {
     let dirs = scan.directions();
     // A turned beam meets the next mirror by the same spans as the first.
-    let spans: Vec<_> = mirrors.iter().map(|&m| widened(scan, m)).collect();
+    let spans = spans(scan, mirrors);
     let through = through_spans(scan, &spans);
     let mut corrected = 0;
     for (k, d) in dirs.iter().enumerate() {

@@ -64,7 +64,7 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
 impl DetectionPoint {
     /// Whether the sweep's edge may have cut the run: it starts or ends
     /// closer to the first or last beam of `scan` (a sweep of less than a
-    /// full turn) than its own length, with [`EDGE_SLACK_BEAMS`] more for
+    /// full turn) than its own length, with `EDGE_SLACK_BEAMS` (2) more for
     /// beams that noise pushed below the threshold. The beams that would have
     /// continued a cut run do not exist, so its middle beam is not the
     /// mirror's normal: a mirror beside a robot that drives along it, at the
@@ -132,7 +132,7 @@ mod tests {
     #[test]
     fn runs_the_sweeps_edge_may_have_cut_by_hand() {
         // Touching beam 0; two beams short of it (one strong beam: 2 < 1 + 2);
-        // mid-sweep; 5 beams of 5 ending 4 short of the last (176 + 5 >= 181).
+        // mid-sweep; 5 beams ending 4 short of the last (176 + 5 + 2 >= 181).
         let scan = sweep(&[0, 1, 2, 3, 90, 91, 92, 172, 173, 174, 175, 176], false);
         assert_eq!(
             runs(&scan),

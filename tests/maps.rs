@@ -80,21 +80,13 @@ fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
                 "{file}: a phantom room to remove"
             );
             // Reflecting phantoms back puts them where the mirror's line and
-            // ends say. A mirror-clad pillar's seen ends overshoot its corners
-            // by millimetres (length accuracy up to 101.5%), and the beams
-            // that graze past a corner inside that overshoot are reflected
-            // onto nothing: a few cells each, far fewer than the phantoms
-            // removed (box4 116 -> 22, zhu_box 62 -> 9). Before the pillar's
-            // open edges lost the margin meant for framed ones, every beam
-            // within 5 cm of them was, and reflecting tripled the phantoms.
-            let pillar = file.contains("box");
-            let most = if mode == CorrectionMode::Reflect && pillar {
-                25.0
-            } else {
-                5.0
-            };
+            // ends say. On the mirror-clad pillars a beam just past a corner
+            // goes by: with the 5 cm margin at their open ends, reflect
+            // tripled the phantoms there (box4 116 -> 319); without it, the
+            // few beams that graze a corner inside its seen end (overshot by
+            // millimetres) still left 22; told apart by their neighbours, 4.
             assert!(
-                q.phantom_after_percent_of_before <= most,
+                q.phantom_after_percent_of_before <= 5.0,
                 "{file} {after:?}/{mode:?}: {q:?}"
             );
             // Reflected legs end where the mirror's line sends them: on

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use super::mirror_span::mirror_beams;
 use crate::detect::Line2;
-use crate::geom::Point2;
+use crate::geom::{Point2, dist2};
 use crate::record::Scan;
 
 /// How beams through a mirror are corrected.
@@ -153,7 +153,7 @@ fn nearest_crossings(
 /// returned from beyond it, or returned nothing; `None` for every other beam
 /// (a return on the mirror itself, within [`ON_MIRROR_M`], or before it).
 pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
-    through_spans(scan, &spans(scan, mirrors))
+    through_spans(scan, mirrors, &spans(scan, mirrors))
 }
 
 /// Each of `mirrors` [`widened`] for `scan`.
@@ -161,18 +161,103 @@ fn spans(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<[Point2; 2]> {
     mirrors.iter().map(|&m| widened(scan, m)).collect()
 }
 
-/// [`through_mirrors`] with the mirrors already [`widened`].
-fn through_spans(scan: &Scan, spans: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
+/// [`through_mirrors`] with `mirrors` already [`widened`] into `spans`.
+fn through_spans(
+    scan: &Scan,
+    mirrors: &[[Point2; 2]],
+    spans: &[[Point2; 2]],
+) -> Vec<Option<(f64, usize)>> {
     if spans.is_empty() {
         return vec![None; scan.len()];
     }
     let dirs = scan.directions();
-    let mut crossings = nearest_crossings(scan, &dirs, spans);
-    for (k, c) in crossings.iter_mut().enumerate() {
+    let crossings = nearest_crossings(scan, &dirs, spans);
+    let mut through = crossings.clone();
+    for (k, c) in through.iter_mut().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
         *c = c.filter(|&(t, _)| range.is_none_or(|r| r > t + ON_MIRROR_M));
     }
-    crossings
+    let went_by: Vec<usize> = (0..scan.len())
+        .filter(|&k| {
+            through[k].is_some_and(|(t, m)| {
+                let at = [dirs[k][0] * t, dirs[k][1] * t];
+                near_seen_end(mirrors[m], at) && went_by(scan, &crossings, &through, k, m)
+            })
+        })
+        .collect();
+    for k in went_by {
+        through[k] = None;
+    }
+    through
+}
+
+/// How far inside a mirror's seen end a beam through it on paper is checked
+/// against its neighbours ([`went_by`]), metres; beams in the margin past a
+/// framed end are checked too. A mirror-clad pillar's seen ends overshoot its
+/// corners by millimetres, and a beam that grazes a corner there went by.
+pub const END_ZONE_M: f64 = 0.03;
+
+/// How near a neighbour's return a beam's must lie to be on the same
+/// surface, metres: a few beams apart on a wall met obliquely.
+pub const SAME_SURFACE_M: f64 = 0.3;
+
+/// How many times nearer the neighbour that went by a beam's return must lie
+/// than the one through the mirror for [`went_by`] to say it went by: where
+/// the phantom and the surface past the mirror's end lie at about the same
+/// range, the two cannot be told apart and the beam stays through.
+const CLEARLY_NEARER: f64 = 3.0;
+
+/// How many beams either side [`went_by`] looks for neighbours.
+const NEIGHBOUR_BEAMS: usize = 3;
+
+/// Whether `at`, on the line of `mirror`, lies within [`END_ZONE_M`] of one
+/// of its ends or past it.
+fn near_seen_end(mirror: [Point2; 2], at: Point2) -> bool {
+    let Some(line) = Line2::through_points(mirror[0], mirror[1]) else {
+        return false;
+    };
+    let (a, b) = (line.along(mirror[0]), line.along(mirror[1]));
+    let s = line.along(at);
+    s < a.min(b) + END_ZONE_M || s > a.max(b) - END_ZONE_M
+}
+
+/// Whether beam `k`, through mirror `m` on paper near one of its ends
+/// (`crossings`: each beam's nearest mirror crossed; `through`: those that
+/// returned from beyond it), went by the mirror instead: its return lies on
+/// the surface of the nearest beam that does not cross the mirror (which went
+/// by it, or met its frame), within [`SAME_SURFACE_M`], and
+/// [`CLEARLY_NEARER`] times nearer it than the return of the nearest other
+/// beam through the mirror (a phantom). The surface a beam meets continues
+/// into its neighbours': the far wall for one that went by a pillar's
+/// corner, the phantom room for one that met the mirror. Without both
+/// neighbours within [`NEIGHBOUR_BEAMS`] beams, through.
+fn went_by(
+    scan: &Scan,
+    crossings: &[Option<(f64, usize)>],
+    through: &[Option<(f64, usize)>],
+    k: usize,
+    m: usize,
+) -> bool {
+    let Some(p) = scan.point(k) else {
+        return false;
+    };
+    let nearest = |wanted: &dyn Fn(usize) -> bool| {
+        (1..=NEIGHBOUR_BEAMS)
+            .flat_map(|d| [k.checked_sub(d), Some(k + d)])
+            .flatten()
+            .filter(|&j| j < scan.len() && wanted(j))
+            .find_map(|j| scan.point(j))
+    };
+    let outside = nearest(&|j| crossings[j].is_none_or(|(_, n)| n != m));
+    let inside = nearest(&|j| through[j].is_some_and(|(_, n)| n == m));
+    match (outside, inside) {
+        (Some(o), Some(i)) => {
+            let near = dist2(p, o);
+            near < SAME_SURFACE_M * SAME_SURFACE_M
+                && near * CLEARLY_NEARER * CLEARLY_NEARER < dist2(p, i)
+        }
+        _ => false,
+    }
 }
 
 /// Calls `leg(from, to, hit)` for every straight leg of every beam of `scan`
@@ -190,7 +275,7 @@ pub fn for_each_leg(
     let dirs = scan.directions();
     // A turned beam meets the next mirror by the same spans as the first.
     let spans = spans(scan, mirrors);
-    let through = through_spans(scan, &spans);
+    let through = through_spans(scan, mirrors, &spans);
     let mut corrected = 0;
     for (k, d) in dirs.iter().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
@@ -426,6 +511,39 @@ mod tests {
         assert!(
             (to[0] - 1.0).abs() < 1e-5 && (to[1] - 9.0 * 2f64.to_radians().tan()).abs() < 1e-5,
             "{to:?}"
+        );
+    }
+
+    #[test]
+    fn a_beam_grazing_a_pillars_corner_inside_its_seen_end_went_by_by_hand() {
+        // The pillar's face seen 4 cm too long (y up to 0.54, an open end):
+        // the beam at 15 deg crosses x = 2 at y = 0.536, inside the seen
+        // extent, but returns at (5, 5 tan 15) = (5, 1.340): 9.4 cm from
+        // its outer neighbour's return on the same wall (16 deg, (5, 1.434))
+        // and 1.01 m from its inner neighbour's phantom (14 deg, (6, 1.496)).
+        let (scan, _) = pillar();
+        let seen = [[[2.0, -0.5], [2.0, 0.54]]];
+        let (cut, n) = cut_scan(&scan, &seen);
+        assert_eq!(n, 29);
+        assert_eq!(cut.ranges[60], scan.ranges[60]);
+        // The phantom at 14 deg, inside the checked zone too, stays through:
+        // 1.01 m from the wall past the corner, 11 cm from the phantom at 13 deg.
+        assert!((cut.ranges[59] as f64 - 2.0 / 14f64.to_radians().cos()).abs() < 1e-5);
+        // Its reflection comes back to the real wall x = -2; the beam that
+        // went by ends on x = 5, as measured.
+        let mut ends = Vec::new();
+        for_each_leg(&scan, &seen, CorrectionMode::Reflect, 0.0, |_, to, hit| {
+            if hit {
+                ends.push(to)
+            }
+        });
+        assert_eq!(
+            ends.iter().filter(|p| (p[0] + 2.0).abs() < 1e-5).count(),
+            29
+        );
+        assert_eq!(
+            ends.iter().filter(|p| (p[0] - 5.0).abs() < 1e-5).count(),
+            62
         );
     }
 

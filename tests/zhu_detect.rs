@@ -101,6 +101,24 @@ fn the_mirror_map_recovers_the_true_mirrors() {
                 r.from,
                 r.to
             );
+            // The line is perpendicular to the head-on beam (Eq. 1-5): within
+            // 0.35 deg (0.28 at worst, zhu_box's small faces). On yw_corridor
+            // the mirror lies at the first beam of the 180-degree sweep as the
+            // robot drives along it, so every run of strong beams is cut by
+            // the sweep's edge and its middle beam misses the normal: 0.53-0.56
+            // deg, the paper's method where the sweep hides the normal (the
+            // fused detector leaves those runs out, see tests/mirror_maps.rs).
+            let most = if file.contains("yw_corridor") {
+                0.75
+            } else {
+                0.35
+            };
+            assert!(
+                r.angle_error_deg.is_some_and(|a| a <= most),
+                "{file}: mirror {:?}-{:?}: {r:?}",
+                r.from,
+                r.to
+            );
         }
         eprintln!(
             "{file}: {} false mirrors, {} panes taken for mirrors",

@@ -328,13 +328,7 @@ fn segment_colors(list: &mirrorscope::view::DrawList) -> Vec<mirrorscope::view::
 #[test]
 fn a_zhu_segment_the_sweeps_edge_may_have_cut_is_drawn_dimmed() {
     let mut h = harness();
-    open(
-        &mut h,
-        Path::new(&format!(
-            "{}/recordings/yw_corridor.mcap",
-            env!("CARGO_MANIFEST_DIR")
-        )),
-    );
+    open(&mut h, Path::new("recordings/yw_corridor.mcap"));
     // Frame 260: the robot drives past the mirror, which lies at the first
     // beam of its 180-degree sweep (-90 deg): the strong beams are 0..3, cut
     // by the sweep's edge, and the fused tracker leaves the segment out.

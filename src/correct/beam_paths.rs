@@ -66,23 +66,23 @@ pub fn framed(scan: &Scan, end: Point2, other: Point2) -> bool {
     if line.offset <= 0.0 {
         return true;
     }
-    let u = line.tangent();
-    // The tangent's way from `other` to `end`.
-    let way = (line.along(end) - line.along(other)).signum();
-    let at = |s: f64| [end[0] + way * u[0] * s, end[1] + way * u[1] * s];
+    // Along the line from `other` through `end` (through_points: not degenerate).
+    let d = [end[0] - other[0], end[1] - other[1]];
+    let len = d[0].hypot(d[1]);
+    let at = |s: f64| [end[0] + d[0] / len * s, end[1] + d[1] / len * s];
     let (a, b) = (at(END_MARGIN_M), at(END_MARGIN_M + FRAME_PROBE_M));
+    let dirs = scan.directions();
     let mut probed = false;
     for k in mirror_beams(scan, a, b) {
-        let (sin, cos) = scan.beam_angle(k).sin_cos();
-        if ray_meets_segment([0.0, 0.0], [cos, sin], a, b).is_none() {
+        if ray_meets_segment([0.0, 0.0], dirs[k], a, b).is_none() {
             continue;
         }
         probed = true;
-        if scan
-            .point(k)
-            .is_some_and(|p| line.distance(p) <= FRAME_DEPTH_M)
-        {
-            return true;
+        if scan.is_return(k) {
+            let r = scan.ranges[k] as f64;
+            if line.distance([dirs[k][0] * r, dirs[k][1] * r]) <= FRAME_DEPTH_M {
+                return true;
+            }
         }
     }
     !probed

@@ -50,6 +50,13 @@ impl Scan {
         self.ranges.is_empty()
     }
 
+    /// Whether the beams go once round, to within half a beam: beam 0 then
+    /// continues the last beam, and the sweep has no edge.
+    pub fn covers_full_turn(&self) -> bool {
+        let inc = (self.angle_increment as f64).abs();
+        self.len() as f64 * inc >= std::f64::consts::TAU - 0.5 * inc
+    }
+
     /// Angle of beam `i` in the laser frame, radians.
     pub fn beam_angle(&self, i: usize) -> f64 {
         self.angle_min as f64 + i as f64 * self.angle_increment as f64

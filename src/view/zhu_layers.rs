@@ -115,11 +115,7 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
         // Dimmed where the sweep's edge may have cut the run: the fused tracker leaves those out.
         let (segments, colors) = dets
             .iter()
-            .zip(
-                data.zhu_near_sweep_edge
-                    .iter()
-                    .chain(std::iter::repeat(&false)),
-            )
+            .zip(&data.zhu_near_sweep_edge)
             .filter_map(|(d, &edge)| Some((d.segment?, edge)))
             .map(|([a, b], edge)| {
                 let color = if edge {

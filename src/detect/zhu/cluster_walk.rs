@@ -183,8 +183,7 @@ pub fn walk_cluster(
     params: &ZhuParams,
 ) -> (Option<Point2Pair>, Vec<Intersection>) {
     let n = scan.len();
-    let full_circle = (n as f64 * scan.angle_increment as f64).abs()
-        >= std::f64::consts::TAU - 0.5 * (scan.angle_increment as f64).abs();
+    let full_circle = scan.covers_full_turn();
     let sweep = Sweep {
         scan,
         dirs,

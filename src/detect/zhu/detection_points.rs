@@ -71,11 +71,10 @@ impl DetectionPoint {
     /// edge of a 180-degree sweep, gives such runs frame after frame, all
     /// tilted the same way by half the missing part, half a degree and more.
     pub fn near_sweep_edge(&self, scan: &Scan) -> bool {
-        let n = scan.len();
-        let inc = (scan.angle_increment as f64).abs();
-        if n as f64 * inc >= std::f64::consts::TAU - 0.5 * inc {
+        if scan.covers_full_turn() {
             return false;
         }
+        let n = scan.len();
         let (a, b) = self.run;
         let reach = (b - a + 1) + EDGE_SLACK_BEAMS;
         a < reach || b + reach >= n

@@ -368,12 +368,28 @@ mod tests {
     /// One beam per degree from -45 to 45 deg; a mirror at x = 2 over |y| <= 0.5
     /// shows the wall x = -2 behind the laser as phantoms at x = 6.
     fn corridor() -> (Scan, [[Point2; 2]; 1]) {
-        let angles: Vec<f64> = (-45..=45).map(|d| (d as f64).to_radians()).collect();
-        let ranges = angles
-            .iter()
-            .map(|a| {
-                let y = 2.0 * a.tan();
-                (if y.abs() <= 0.5 { 6.0 } else { 2.0 } / a.cos()) as f32
+        mirror_at_2_beside(2.0)
+    }
+
+    /// One beam per degree from -45 to 45 deg; a free-standing mirror at x = 2
+    /// over |y| <= 0.5 (a mirror-clad pillar's face) shows the wall x = -2
+    /// behind the laser as phantoms at x = 6; beams beside it meet the wall x = 5.
+    fn pillar() -> (Scan, [[Point2; 2]; 1]) {
+        mirror_at_2_beside(5.0)
+    }
+
+    /// One beam per degree from -45 to 45 deg, a mirror at x = 2 over
+    /// |y| <= 0.5 showing phantoms at x = 6, and beside it the surface x = `beside`.
+    fn mirror_at_2_beside(beside: f64) -> (Scan, [[Point2; 2]; 1]) {
+        let ranges = (-45..=45)
+            .map(|d| {
+                let a = (d as f64).to_radians();
+                let x = if (2.0 * a.tan()).abs() <= 0.5 {
+                    6.0
+                } else {
+                    beside
+                };
+                (x / a.cos()) as f32
             })
             .collect();
         let scan = Scan {
@@ -387,23 +403,6 @@ mod tests {
         (scan, [[[2.0, -0.5], [2.0, 0.5]]])
     }
 
-    /// One beam per degree from -45 to 45 deg; a free-standing mirror at x = 2
-    /// over |y| <= 0.5 (a mirror-clad pillar's face) shows the wall x = -2
-    /// behind the laser as phantoms at x = 6; beams beside it meet the wall x = 5.
-    fn pillar() -> (Scan, [[Point2; 2]; 1]) {
-        let (mut scan, mirrors) = corridor();
-        for (k, r) in scan.ranges.iter_mut().enumerate() {
-            let a = -45f64.to_radians() + k as f64 * 1f64.to_radians();
-            let x = if (2.0 * a.tan()).abs() <= 0.5 {
-                6.0
-            } else {
-                5.0
-            };
-            *r = (x / a.cos()) as f32;
-        }
-        (scan, mirrors)
-    }
-
     #[test]
     fn a_wall_frames_a_mirror_in_it_and_a_pillars_edge_is_open_by_hand() {
         let (scan, [[a, b]]) = corridor();
@@ -414,19 +413,7 @@ mod tests {
         // The same beams go by and return from x = 5, 3 m behind the line.
         assert!(!framed(&pillar, b, a) && !framed(&pillar, a, b));
         // A frame recessed 3 cm (the wall at x = 2.03 beside the mirror) still frames it.
-        let recessed = Scan {
-            ranges: (-45..=45)
-                .map(|d| {
-                    let a = (d as f64).to_radians();
-                    (if (2.0 * a.tan()).abs() <= 0.5 {
-                        6.0
-                    } else {
-                        2.03
-                    } / a.cos()) as f32
-                })
-                .collect(),
-            ..scan.clone()
-        };
+        let (recessed, _) = mirror_at_2_beside(2.03);
         assert!(framed(&recessed, b, a));
         // A mirror reaching past the sweep's last beam (45 deg): no beam
         // probes past its end there, which keeps the margin.

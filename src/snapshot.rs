@@ -13,7 +13,7 @@ use serde_json::json;
 use crate::app::{MapShown, Viewer, headless_wgpu_setup};
 use crate::pipeline::{Params, Pipeline};
 use crate::record::Recording;
-use crate::view::{LayerKind, LayerSet};
+use crate::view::{Camera, LayerKind, LayerSet};
 
 /// What to render.
 #[derive(Debug, Clone)]
@@ -28,6 +28,10 @@ pub struct SnapshotRequest {
     pub params: Params,
     /// The occupancy map under the view.
     pub map: MapShown,
+    /// Where the view looks: `None` fits the world and the trajectory at each
+    /// frame, as the GUI's Fit does; a camera shows exactly what the GUI shows
+    /// with it in a view of `size` (its "Export view as PNG" passes its own).
+    pub view: Option<Camera>,
 }
 
 /// A rendered frame with what is in it.
@@ -86,8 +90,9 @@ impl Renderer {
         })
     }
 
-    /// Frame `frame`, as the GUI's main view shows it when fitted to it (each
-    /// frame is fitted afresh, so an image does not depend on the ones before).
+    /// Frame `frame`, as the GUI's main view shows it with the request's
+    /// camera, or fitted to it (each frame afresh, so an image does not depend
+    /// on the ones before).
     pub fn render(&mut self, frame: usize) -> Result<Snapshot, String> {
         let n = self.recording.len();
         if frame >= n {
@@ -98,9 +103,17 @@ impl Renderer {
         }
         let v = self.harness.state_mut();
         v.timeline.frame = frame;
-        v.map.fit_requested = true;
+        match self.request.view {
+            Some(camera) => {
+                v.map.camera = camera;
+                v.map.fit_requested = false;
+            }
+            None => v.map.fit_requested = true,
+        }
         self.harness.run();
         let image = self.harness.render()?;
+        let camera = self.harness.state().map.camera;
+        let size = self.request.size.map(f64::from);
         let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
             list.iter()
                 .filter(|m| m.first_frame <= frame)
@@ -115,6 +128,11 @@ impl Renderer {
             "size": self.request.size,
             "layers": self.harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
             "map": format!("{:?}", self.request.map).to_lowercase(),
+            "view": {
+                "center": camera.center,
+                "px_per_m": camera.px_per_m,
+                "visible": camera.visible(size),
+            },
             "detector": p.detector.name(),
             "params": serde_json::to_value(p).unwrap_or_default(),
             "mirrors": known(&self.report.mirrors),

@@ -26,6 +26,7 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         layers: Some(layers.to_vec()),
         params: Params::default(),
         map,
+        view: None,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()
 }

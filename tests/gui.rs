@@ -811,7 +811,7 @@ fn the_cell_slider_rebuilds_the_maps() {
 }
 
 /// "Export view as PNG" and "Copy snapshot command" agree: the copied
-/// command, run, writes the very bytes the export wrote.
+/// command, run, writes the very bytes the export wrote, fitted and zoomed.
 #[test]
 fn export_and_the_copied_snapshot_command_give_the_same_image() {
     let mut h = harness();
@@ -847,6 +847,41 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read(&png).unwrap(), exported);
+    // Zoomed in 4x about the mirror, as a user looking at why it was missed:
+    // the export is what the view shows now, and so is the command's image.
+    let known = h.state().params.known_mirrors(180);
+    let (_, [a, b]) = known[0];
+    let mid = h
+        .state()
+        .map
+        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+    let fitted_zoom = h.state().map.camera.px_per_m;
+    h.hover_at(mid);
+    h.run();
+    h.input_mut().events.push(egui::Event::Zoom(4.0));
+    h.run();
+    let zoom = h.state().map.camera.px_per_m;
+    assert!(
+        (zoom / fitted_zoom - 4.0).abs() < 1e-6,
+        "{fitted_zoom} -> {zoom}"
+    );
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    assert!(cmd.contains(&format!(",{zoom}")), "{cmd}");
+    h.get_by_label("Export view as PNG").click();
+    h.run();
+    let zoomed = std::fs::read(&png).expect("the export");
+    assert_ne!(zoomed, exported, "the export follows the zoom");
+    std::fs::remove_file(&png).unwrap();
+    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(&args)
+        .env("XDG_RUNTIME_DIR", dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&png).unwrap(), zoomed);
     // Parameters other than the defaults go into a file the command names.
     h.state_mut().params.params.zhu.intensity_threshold = 240.0;
     h.get_by_label("Copy snapshot command").click();

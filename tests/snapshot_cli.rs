@@ -201,3 +201,80 @@ fn a_series_is_the_single_frames() {
         assert!(stderr(&o).contains("--frames"), "{bad}: {}", stderr(&o));
     }
 }
+
+/// `--view` and `--region` frame the map by hand: corridor60's mirror lies on
+/// y = 0 from x = 6.0 to 6.6 between walls. Centred on (6.3, 0) at 100 px/m
+/// in a 200x100 image, the mirror spans pixels x = 70..130 on row 50, the
+/// walls continue beyond, and rows 20 and 80 (0.3 m off the wall, inside
+/// and outside the corridor) hold no segment.
+#[test]
+fn a_view_and_a_region_frame_the_map_by_hand() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let shot = |out: &str, how: &[&str]| {
+        let mut a = vec![
+            "snapshot", CORRIDOR, "--frame", "0", "--out", out, "--size", "200x100", "--layers",
+            "world",
+        ];
+        a.extend_from_slice(how);
+        let o = mirrorscope(&a);
+        assert!(o.status.success(), "{}", stderr(&o));
+        image::open(out).unwrap().to_rgba8()
+    };
+    let img = shot(&p("view.png"), &["--view", "6.3,0,100"]);
+    let rgb = |x: u32, y: u32| {
+        let px = img.get_pixel(x, y).0;
+        [px[0], px[1], px[2]]
+    };
+    // The mirror's magenta (255, 60, 200) and the wall's grey (150, 150, 150).
+    let mirror = |c: [u8; 3]| c[0] > 200 && c[1] < 120 && c[2] > 150;
+    let wall = |c: [u8; 3]| c.iter().all(|&v| (120..=180).contains(&v));
+    for x in [75, 100, 125] {
+        assert!(mirror(rgb(x, 50)), "x {x}: {:?}", rgb(x, 50));
+    }
+    for x in [10, 60, 140, 190] {
+        assert!(wall(rgb(x, 50)), "x {x}: {:?}", rgb(x, 50));
+    }
+    for (x, y) in [(100, 20), (100, 80), (10, 20)] {
+        assert!(
+            rgb(x, y).iter().all(|&v| v < 40),
+            "({x}, {y}): {:?}",
+            rgb(x, y)
+        );
+    }
+    // The sidecar says where the view looked: 2 m by 1 m about (6.3, 0).
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("view.json")).unwrap()).unwrap();
+    assert_eq!(side["view"]["px_per_m"], 100.0);
+    let visible: Vec<Vec<f64>> = serde_json::from_value(side["view"]["visible"].clone()).unwrap();
+    for (got, want) in visible.iter().flatten().zip([5.3, -0.5, 7.3, 0.5]) {
+        assert!((got - want).abs() < 1e-9, "{visible:?}");
+    }
+    // The same rectangle as a region gives the same image.
+    let region = shot(&p("region.png"), &["--region", "5.3,-0.5,7.3,0.5"]);
+    assert!(
+        region == img,
+        "--region 5.3,-0.5,7.3,0.5 is --view 6.3,0,100 at 200x100"
+    );
+    // Without either, the view is fitted: the whole 14 m corridor.
+    let fitted = shot(&p("fit.png"), &[]);
+    assert!(fitted != img);
+    // Bad views are named.
+    for (how, says) in [
+        (["--view", "6.3,0"], "expected X,Y,PX_PER_M"),
+        (["--view", "6.3,0,nan"], "finite numbers"),
+        (["--view", "6.3,0,0"], "the zoom must be"),
+        (["--region", "7,0,5,1"], "XMIN must be below XMAX"),
+        (["--region", "0,0,1e9,1"], "pixels per metre, outside"),
+    ] {
+        let bad = p("bad.png");
+        let mut a = vec!["snapshot", CORRIDOR, "--frame", "0", "--out", &bad];
+        a.extend_from_slice(&how);
+        let o = mirrorscope(&a);
+        assert!(
+            !o.status.success() && stderr(&o).contains(says),
+            "{how:?}: {}",
+            stderr(&o)
+        );
+    }
+}

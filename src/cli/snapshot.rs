@@ -11,7 +11,7 @@ use crate::app::MapShown;
 use crate::io::{TopicChoice, read_params_file, write_atomic};
 use crate::pipeline::Params;
 use crate::snapshot::{Renderer, SnapshotRequest, compare, render};
-use crate::view::LayerKind;
+use crate::view::{Camera, LayerKind};
 
 /// Which occupancy map to draw under the view.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -55,6 +55,19 @@ pub struct SnapshotArgs {
     /// The occupancy map under the view.
     #[arg(long, value_enum, default_value = "off")]
     pub map: MapArg,
+    /// Where the view looks: the map point at the image's centre (metres) and
+    /// the zoom (pixels per metre), as the GUI's "Copy snapshot command" writes
+    /// them; fitted to the world and trajectory at each frame when omitted.
+    #[arg(
+        long,
+        value_name = "X,Y,PX_PER_M",
+        conflicts_with = "region",
+        allow_hyphen_values = true
+    )]
+    pub view: Option<String>,
+    /// Where the view looks: this map rectangle (metres), shown whole and centred.
+    #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", allow_hyphen_values = true)]
+    pub region: Option<String>,
     /// Compare with this golden image: exit 2 on a mismatch, with IMG.diff.png and IMG.new.png beside it.
     #[arg(long, value_name = "GOLDEN.png")]
     pub compare: Option<PathBuf>,
@@ -90,6 +103,55 @@ fn parse_layers(text: &str) -> anyhow::Result<Vec<LayerKind>> {
             })
         })
         .collect()
+}
+
+/// `N` comma-separated finite numbers.
+fn parse_numbers<const N: usize>(option: &str, text: &str, form: &str) -> anyhow::Result<[f64; N]> {
+    let bad = || anyhow::anyhow!("{option} {text}: expected {form} (finite numbers)");
+    let numbers: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(bad)?;
+    numbers.try_into().map_err(|_| bad())
+}
+
+/// `--view X,Y,PX_PER_M` or `--region XMIN,YMIN,XMAX,YMAX` as a camera for a view of `size`.
+fn parse_view(
+    view: Option<&str>,
+    region: Option<&str>,
+    size: [u32; 2],
+) -> anyhow::Result<Option<Camera>> {
+    let (lo, hi) = Camera::ZOOM_RANGE;
+    if let Some(text) = view {
+        let [x, y, zoom] = parse_numbers("--view", text, "X,Y,PX_PER_M")?;
+        if !(lo..=hi).contains(&zoom) {
+            bail!("--view {text}: the zoom must be {lo} to {hi} pixels per metre");
+        }
+        return Ok(Some(Camera {
+            center: [x, y],
+            px_per_m: zoom,
+        }));
+    }
+    let Some(text) = region else {
+        return Ok(None);
+    };
+    let [x0, y0, x1, y1] = parse_numbers("--region", text, "XMIN,YMIN,XMAX,YMAX")?;
+    if !(x0 < x1 && y0 < y1) {
+        bail!("--region {text}: XMIN must be below XMAX and YMIN below YMAX");
+    }
+    let zoom = (size[0] as f64 / (x1 - x0)).min(size[1] as f64 / (y1 - y0));
+    if !(lo..=hi).contains(&zoom) {
+        bail!(
+            "--region {text}: at --size {}x{} that is {zoom:.3} pixels per metre, outside {lo} to {hi}",
+            size[0],
+            size[1]
+        );
+    }
+    Ok(Some(Camera {
+        center: [(x0 + x1) / 2.0, (y0 + y1) / 2.0],
+        px_per_m: zoom,
+    }))
 }
 
 /// `A..B` or `A..=B` as the half-open range `[A, B)`, within `0..len`.
@@ -145,6 +207,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     };
     let size = parse_size(&args.size)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
+    let view = parse_view(args.view.as_deref(), args.region.as_deref(), size)?;
     let params = match &args.params {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
@@ -161,6 +224,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
             MapArg::After => MapShown::After,
             MapArg::Difference => MapShown::Difference,
         },
+        view,
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
     if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {

@@ -22,6 +22,7 @@ impl Viewer {
             layers: Some(self.layers.0.iter().copied().collect()),
             params: self.params.params.clone(),
             map: self.maps.shown,
+            view: Some(self.map.camera),
         }
     }
 
@@ -85,8 +86,13 @@ impl Viewer {
             MapShown::After => "after",
             MapShown::Difference => "difference",
         };
+        // `{}` writes the shortest text that reads back to the same f64.
+        let view = request
+            .view
+            .map(|c| format!(" --view {},{},{}", c.center[0], c.center[1], c.px_per_m))
+            .unwrap_or_default();
         let mut cmd = format!(
-            "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}",
+            "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}{view}",
             quote(&path.display().to_string()),
             request.frame,
             quote(

@@ -32,6 +32,9 @@ pub struct SnapshotRequest {
     /// frame, as the GUI's Fit does; a camera shows exactly what the GUI shows
     /// with it in a view of `size` (its "Export view as PNG" passes its own).
     pub view: Option<Camera>,
+    /// With `view`: each frame's camera moved by as far as the robot moved
+    /// from `frame` (the first of a series), as the GUI's "follow robot" does.
+    pub follow: bool,
 }
 
 /// A rendered frame with what is in it.
@@ -48,6 +51,7 @@ pub struct Snapshot {
 /// view shows the mirrors known by its frame.
 pub struct Renderer {
     recording: Arc<Recording>,
+    pipeline: Arc<Pipeline>,
     request: SnapshotRequest,
     report: crate::pipeline::RunReport,
     harness: Harness<'static, Viewer>,
@@ -78,12 +82,14 @@ impl Renderer {
             .as_ref()
             .map(|r| r.report.clone())
             .ok_or("no run")?;
+        let shown = pipeline.clone();
         let harness = Harness::builder()
             .with_size((w as f32, h as f32))
             .wgpu_setup(headless_wgpu_setup())
-            .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &pipeline), viewer);
+            .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &shown), viewer);
         Ok(Renderer {
             recording,
+            pipeline,
             request: request.clone(),
             report,
             harness,
@@ -101,11 +107,22 @@ impl Renderer {
                 n - 1
             ));
         }
+        let moved = match (
+            self.request.follow,
+            self.pipeline.robot_position(frame),
+            self.pipeline.robot_position(self.request.frame),
+        ) {
+            (true, Some(now), Some(then)) => [now[0] - then[0], now[1] - then[1]],
+            _ => [0.0, 0.0],
+        };
         let v = self.harness.state_mut();
         v.timeline.frame = frame;
         match self.request.view {
             Some(camera) => {
-                v.map.camera = camera;
+                v.map.camera = Camera {
+                    center: [camera.center[0] + moved[0], camera.center[1] + moved[1]],
+                    ..camera
+                };
                 v.map.fit_requested = false;
             }
             None => v.map.fit_requested = true,
@@ -132,6 +149,7 @@ impl Renderer {
                 "center": camera.center,
                 "px_per_m": camera.px_per_m,
                 "visible": camera.visible(size),
+                "follows_robot": self.request.follow && self.request.view.is_some(),
             },
             "detector": p.detector.name(),
             "params": serde_json::to_value(p).unwrap_or_default(),

@@ -27,6 +27,7 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         params: Params::default(),
         map,
         view: None,
+        follow: false,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()
 }

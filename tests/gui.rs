@@ -1095,6 +1095,9 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     h.state_mut().timeline.frame = 0;
     h.run();
     h.get_by_label_contains(&format!("#{} ", a_mirror.id))
+        .scroll_to_me();
+    h.run();
+    h.get_by_label_contains(&format!("#{} ", a_mirror.id))
         .click();
     h.run();
     assert_eq!(frame(&h), a_mirror.first_frame);
@@ -1295,4 +1298,72 @@ fn a_paged_recording_shows_its_scans_and_runs_as_held_whole() {
     };
     assert_eq!(ends(&got.report), ends(&want));
     assert_eq!(got.report.mirrors.len(), 2);
+}
+
+/// "follow robot": zoomed in on the robot, stepping on keeps it where it was
+/// on screen (the camera moves by as far as the recording's poses say it
+/// drove); switched off, the view stays and the robot drives out of it.
+#[test]
+fn a_followed_robot_stays_put_on_screen() {
+    let path = shared("independent/corridor60.mcap");
+    let rec =
+        mirrorscope::io::read_recording(&path, &mirrorscope::io::TopicChoice::default(), &|_| {})
+            .unwrap();
+    let at = |k: usize| {
+        let p = rec.frames[k].pose.expect("corridor60 has poses");
+        [p.x, p.y]
+    };
+    let mut h = harness();
+    open(&mut h, &path);
+    h.state_mut().timeline.frame = 100;
+    h.run();
+    let robot = h.state().map.screen_pos(at(100));
+    h.hover_at(robot);
+    h.run();
+    h.input_mut().events.push(egui::Event::Zoom(4.0));
+    h.run();
+    let zoom = h.state().map.camera.px_per_m;
+    let start = h.state().map.screen_pos(at(100));
+    let before = h.state().map.camera.center;
+    h.get_by_label("follow robot").click();
+    h.run();
+    for _ in 0..2 {
+        h.get_by_label("+10").click();
+        h.run();
+    }
+    assert_eq!(frame(&h), 120);
+    let (a, b) = (at(100), at(120));
+    let drove = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+    assert!(drove > 0.3, "the robot drives {drove} m in 20 frames");
+    let now = h.state().map.screen_pos(b);
+    assert!(now.distance(start) < 0.01, "{start:?} -> {now:?}");
+    let c = h.state().map.camera.center;
+    let moved = [c[0] - before[0], c[1] - before[1]];
+    assert!(
+        (moved[0] - (b[0] - a[0])).abs() < 1e-9 && (moved[1] - (b[1] - a[1])).abs() < 1e-9,
+        "the camera moved {moved:?}, the robot {:?}",
+        [b[0] - a[0], b[1] - a[1]]
+    );
+    // Off again: ten frames on, the robot has moved on screen as far as it drove, zoomed.
+    h.get_by_label("follow robot").click();
+    h.run();
+    h.get_by_label("+10").click();
+    h.run();
+    let c = at(130);
+    let moved = h.state().map.screen_pos(c).distance(now) as f64;
+    let drove = ((c[0] - b[0]).powi(2) + (c[1] - b[1]).powi(2)).sqrt();
+    assert!(
+        (moved - drove * zoom).abs() < 0.5,
+        "{moved} px for {drove} m at {zoom} px/m"
+    );
+    // The copied command says the view follows.
+    h.get_by_label("follow robot").click();
+    h.run();
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    assert!(
+        cmd.contains(" --view ") && cmd.ends_with(" --follow"),
+        "{cmd}"
+    );
 }

@@ -278,3 +278,95 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
         );
     }
 }
+
+/// `--follow` in a series: a view centred on the robot at the first frame
+/// stays on it (its pose from the recording, read here by the library), as
+/// the GUI's "follow robot" keeps it; without, the robot drives out of it.
+#[test]
+fn a_followed_series_keeps_the_robot_in_view() {
+    let rec = mirrorscope::io::read_recording(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join(CORRIDOR),
+        &mirrorscope::io::TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let pose = |k: usize| rec.frames[k].pose.expect("corridor60 has poses");
+    let (first, last) = (pose(120), pose(140));
+    assert!(
+        (last.x - first.x).hypot(last.y - first.y) > 0.6,
+        "it drives past its own length"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let view = format!("{},{},100", first.x, first.y);
+    let series = |name: &str, follow: bool| {
+        let out = dir.path().join(name);
+        let mut a = vec![
+            "snapshot",
+            CORRIDOR,
+            "--frames",
+            "120..=140",
+            "--out-dir",
+            out.to_str().unwrap(),
+            "--size",
+            "200x100",
+            "--layers",
+            "robot",
+            "--view",
+            &view,
+        ];
+        if follow {
+            a.push("--follow");
+        }
+        let o = mirrorscope(&a);
+        assert!(o.status.success(), "{}", stderr(&o));
+        out
+    };
+    // 10 cm behind the robot's origin, inside its 0.5 m triangle (ahead of the
+    // origin the laser's dot may sit): where that is on screen at frame k in
+    // a view centred on the robot's frame-k position, at 100 px/m.
+    let behind = |k: usize| {
+        let p = pose(k);
+        let q = p.transform_point([-0.1, 0.0]);
+        let (dx, dy) = (q[0] - p.x, q[1] - p.y);
+        ((100.0 + dx * 100.0) as u32, (50.0 - dy * 100.0) as u32)
+    };
+    let robot_fill = |dir: &Path, k: usize, at: (u32, u32)| {
+        let img = image::open(dir.join(format!("frame_{k:06}.png")))
+            .unwrap()
+            .to_rgba8();
+        img.get_pixel(at.0, at.1).0[..3].iter().all(|&v| v > 200)
+    };
+    let followed = series("followed", true);
+    for k in [120, 130, 140] {
+        assert!(robot_fill(&followed, k, behind(k)), "frame {k}");
+    }
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(followed.join("frame_000140.json")).unwrap())
+            .unwrap();
+    assert_eq!(side["view"]["follows_robot"], true);
+    let center: Vec<f64> = serde_json::from_value(side["view"]["center"].clone()).unwrap();
+    assert!((center[0] - last.x).abs() < 1e-9 && (center[1] - last.y).abs() < 1e-9);
+    // A fixed view: frame 120 the same, and by frame 140 the robot has left the spot.
+    let fixed = series("fixed", false);
+    assert!(robot_fill(&fixed, 120, behind(120)));
+    assert!(!robot_fill(&fixed, 140, behind(120)));
+    assert_eq!(
+        std::fs::read(fixed.join("frame_000120.png")).unwrap(),
+        std::fs::read(followed.join("frame_000120.png")).unwrap()
+    );
+    // --follow needs a view to move.
+    let o = mirrorscope(&[
+        "snapshot",
+        CORRIDOR,
+        "--frame",
+        "1",
+        "--out",
+        "/dev/null",
+        "--follow",
+    ]);
+    assert!(
+        stderr(&o).contains("--follow moves a view"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -1,5 +1,5 @@
 //! The 2D map view: pan (drag), zoom (wheel or pinch, about the mouse), fit,
-//! metric grid, scale bar, and the beam under the mouse.
+//! following the robot, metric grid, scale bar, and the beam under the mouse.
 
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
@@ -37,6 +37,11 @@ pub struct MapView {
     pub camera: Camera,
     /// Fit the camera to the content at the next paint.
     pub fit_requested: bool,
+    /// Move the camera with the robot from frame to frame, so that it stays
+    /// where it is on screen (panning and zooming still work while it does).
+    pub follow: bool,
+    /// The robot's position at the last paint while following.
+    followed: Option<[f64; 2]>,
     /// The beam under the mouse at the last paint.
     pub hover: Option<Hover>,
     /// The draw list of the last paint (what the headless renderer would draw).
@@ -54,6 +59,8 @@ impl Default for MapView {
         Self {
             camera: Camera::default(),
             fit_requested: true,
+            follow: false,
+            followed: None,
             hover: None,
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
@@ -87,6 +94,7 @@ impl MapView {
             }
             self.fit_requested = false;
         }
+        self.follow_robot(pipeline.robot_position(frame));
         if response.dragged() {
             let d = response.drag_delta();
             self.camera.pan([d.x as f64, d.y as f64]);
@@ -136,6 +144,22 @@ impl MapView {
         }
         self.last_list = list;
         self.last_rect = rect;
+    }
+
+    /// With `follow`, moves the camera by as far as the robot moved since the
+    /// last paint (to `robot`; a frame without a pose moves nothing).
+    fn follow_robot(&mut self, robot: Option<[f64; 2]>) {
+        if !self.follow {
+            self.followed = None;
+            return;
+        }
+        if let (Some(now), Some(last)) = (robot, self.followed) {
+            self.camera.center[0] += now[0] - last[0];
+            self.camera.center[1] += now[1] - last[1];
+        }
+        if robot.is_some() {
+            self.followed = robot;
+        }
     }
 
     /// The mirror of `mirrors` (id, ends in the map) within 8 pixels of the last

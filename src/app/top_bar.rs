@@ -25,16 +25,19 @@ pub struct TopBar {
 }
 
 impl TopBar {
-    /// Draws the bar (with the theme switch, `light`, and the panel switches,
-    /// `layout`); returns what was asked for.
+    /// Draws the bar (with the theme switch, `light`, the view's "follow
+    /// robot" switch, `follow`, and the panel switches, `layout`); returns
+    /// what was asked for.
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
         light: &mut bool,
+        follow: &mut bool,
         layout: &mut super::panel_layout::PanelLayout,
     ) -> Option<TopBarAction> {
         let mut action = None;
-        ui.horizontal(|ui| {
+        // Wrapped: a narrow window gets a second row rather than losing the last controls.
+        ui.horizontal_wrapped(|ui| {
             ui.strong("mirrorscope");
             ui.separator();
             if ui
@@ -75,6 +78,9 @@ impl TopBar {
             {
                 action = Some(TopBarAction::Fit);
             }
+            ui.checkbox(follow, "follow robot").on_hover_text(
+                "Move the view with the robot from frame to frame (zoom in, then step through)",
+            );
             ui.menu_button("Panels", |ui| layout.ui(ui))
                 .response
                 .on_hover_text("Show or hide the side panels");

@@ -405,7 +405,11 @@ impl Viewer {
         let mut sim_action = None;
         let mut gap_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| {
-            match self.top_bar.ui(ui, &mut self.light_theme, &mut self.layout) {
+            let follow = &mut self.map.follow;
+            match self
+                .top_bar
+                .ui(ui, &mut self.light_theme, follow, &mut self.layout)
+            {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
                 Some(TopBarAction::Fit) => self.map.fit_requested = true,
                 Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),

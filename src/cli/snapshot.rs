@@ -68,6 +68,10 @@ pub struct SnapshotArgs {
     /// Where the view looks: this map rectangle (metres), shown whole and centred.
     #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", allow_hyphen_values = true)]
     pub region: Option<String>,
+    /// With --view or --region: move the view with the robot from the first
+    /// frame on, as the GUI's "follow robot" does (for a series).
+    #[arg(long)]
+    pub follow: bool,
     /// Compare with this golden image: exit 2 on a mismatch, with IMG.diff.png and IMG.new.png beside it.
     #[arg(long, value_name = "GOLDEN.png")]
     pub compare: Option<PathBuf>,
@@ -208,6 +212,9 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     let size = parse_size(&args.size)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
     let view = parse_view(args.view.as_deref(), args.region.as_deref(), size)?;
+    if args.follow && view.is_none() {
+        bail!("--follow moves a view with the robot: give the view with --view or --region");
+    }
     let params = match &args.params {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
@@ -225,12 +232,18 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
             MapArg::Difference => MapShown::Difference,
         },
         view,
+        follow: args.follow,
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
     if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {
         let (a, b) = parse_frames(range, rec.len())?;
         std::fs::create_dir_all(dir)
             .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
+        // The series' first frame is where a followed view starts.
+        let request = SnapshotRequest {
+            frame: a,
+            ..request
+        };
         let mut renderer = Renderer::new(Arc::new(rec), &request).map_err(named)?;
         for frame in a..b {
             let shot = renderer.render(frame).map_err(named)?;

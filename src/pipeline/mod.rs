@@ -165,6 +165,11 @@ impl Pipeline {
         Some(data)
     }
 
+    /// The robot's position at frame `i`, when the frame has a pose.
+    pub fn robot_position(&self, i: usize) -> Option<Point2> {
+        self.positions.get(i).copied().flatten()
+    }
+
     /// Robot positions of frames `0..=i` that have a pose, in order.
     pub fn trajectory_until(&self, i: usize) -> impl Iterator<Item = Point2> + '_ {
         let end = i.saturating_add(1).min(self.positions.len());

@@ -23,6 +23,7 @@ impl Viewer {
             params: self.params.params.clone(),
             map: self.maps.shown,
             view: Some(self.map.camera),
+            follow: self.map.follow,
         }
     }
 
@@ -90,7 +91,8 @@ impl Viewer {
         let view = request
             .view
             .map(|c| format!(" --view {},{},{}", c.center[0], c.center[1], c.px_per_m))
-            .unwrap_or_default();
+            .unwrap_or_default()
+            + if request.follow { " --follow" } else { "" };
         let mut cmd = format!(
             "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}{view}",
             quote(&path.display().to_string()),

@@ -24,9 +24,11 @@ pub struct LineRegistration {
     pub rms_m: f64,
 }
 
-/// `d p / d alpha` and `d p / d rho` for the phantom `q` restored across the line (alpha, rho).
-fn jacobian(alpha: f64, rho: f64, q: Point2) -> [[f64; 2]; 2] {
-    let (n, dn) = ([alpha.cos(), alpha.sin()], [-alpha.sin(), alpha.cos()]);
+/// `d p / d alpha` and `d p / d rho` for the phantom `q` restored across the
+/// line with normal `n = (cos alpha, sin alpha)` and offset `rho`
+/// (`dn = d n / d alpha = (-sin alpha, cos alpha)`).
+fn jacobian(n: Point2, rho: f64, q: Point2) -> [[f64; 2]; 2] {
+    let dn = [-n[1], n[0]];
     let nq = n[0] * q[0] + n[1] * q[1];
     let dnq = dn[0] * q[0] + dn[1] * q[1];
     // Columns: d/d alpha, d/d rho; rows: x, y.
@@ -76,7 +78,7 @@ pub fn register_line(
                 continue;
             };
             let e = [p[0] - m[0], p[1] - m[1]];
-            let j = jacobian(alpha, rho, q);
+            let j = jacobian(line.normal, rho, q);
             for a in 0..2 {
                 for b in 0..2 {
                     h[a][b] += j[0][a] * j[0][b] + j[1][a] * j[1][b];

@@ -810,6 +810,21 @@ fn the_cell_slider_rebuilds_the_maps() {
     assert_eq!(cell(&h), Some(0.1));
 }
 
+/// Runs a copied `mirrorscope snapshot` command (its `--out` is `png`, which
+/// is removed first) and returns the bytes it wrote.
+fn run_copied(cmd: &str, png: &Path) -> Vec<u8> {
+    std::fs::remove_file(png).unwrap();
+    let runtime = tempfile::tempdir().unwrap();
+    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(&args)
+        .env("XDG_RUNTIME_DIR", runtime.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::read(png).unwrap()
+}
+
 /// "Export view as PNG" and "Copy snapshot command" agree: the copied
 /// command, run, writes the very bytes the export wrote, fitted and zoomed.
 #[test]
@@ -838,15 +853,7 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
     h.run();
     let png = dir.path().join("corridor60_frame000180.png");
     let exported = std::fs::read(&png).expect("the export");
-    std::fs::remove_file(&png).unwrap();
-    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
-        .args(&args)
-        .env("XDG_RUNTIME_DIR", dir.path())
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(std::fs::read(&png).unwrap(), exported);
+    assert_eq!(run_copied(&cmd, &png), exported);
     // Zoomed in 4x about the mirror, as a user looking at why it was missed:
     // the export is what the view shows now, and so is the command's image.
     let known = h.state().params.known_mirrors(180);
@@ -873,15 +880,7 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
     h.run();
     let zoomed = std::fs::read(&png).expect("the export");
     assert_ne!(zoomed, exported, "the export follows the zoom");
-    std::fs::remove_file(&png).unwrap();
-    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
-        .args(&args)
-        .env("XDG_RUNTIME_DIR", dir.path())
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(std::fs::read(&png).unwrap(), zoomed);
+    assert_eq!(run_copied(&cmd, &png), zoomed);
     // Parameters other than the defaults go into a file the command names.
     h.state_mut().params.params.zhu.intensity_threshold = 240.0;
     h.get_by_label("Copy snapshot command").click();

@@ -939,8 +939,8 @@ fn bookmarks_and_next_change_jump_to_frames() {
     assert_eq!(frame(&h), mirror.confirmed_frame);
 }
 
-/// The session keeps layers, parameters, map choices, the theme and each
-/// recording's bookmarks across runs (written at exit, read at start).
+/// The session keeps layers, parameters, map choices, the theme, following
+/// the robot and each recording's bookmarks across runs (written at exit, read at start).
 #[test]
 fn the_session_round_trips_through_its_file() {
     use mirrorscope::app::{MapShown, Session};
@@ -953,6 +953,7 @@ fn the_session_round_trips_through_its_file() {
     v.maps.shown = MapShown::Difference;
     v.maps.side_by_side = true;
     v.light_theme = true;
+    v.map.follow = true;
     v.bookmarks.mark(42, "phantom room");
     v.layout.params = false;
     v.layout.side_width = 333.0;
@@ -976,8 +977,13 @@ fn the_session_round_trips_through_its_file() {
     assert_eq!(w.layers, v.layers);
     assert_eq!(w.params.params, v.params.params);
     assert_eq!(
-        (w.maps.shown, w.maps.side_by_side, w.light_theme),
-        (MapShown::Difference, true, true)
+        (
+            w.maps.shown,
+            w.maps.side_by_side,
+            w.light_theme,
+            w.map.follow
+        ),
+        (MapShown::Difference, true, true, true)
     );
     assert_eq!(w.bookmarks.marks, v.bookmarks.marks);
     assert_eq!(w.layout, v.layout);

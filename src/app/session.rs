@@ -1,6 +1,6 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
-//! theme, the last file opened and each recording's bookmarks, in a TOML file
+//! theme, whether the view follows the robot, the last file opened and each recording's bookmarks, in a TOML file
 //! (`$MIRRORSCOPE_SESSION`, else `$XDG_CONFIG_HOME/mirrorscope/session.toml`,
 //! else `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
@@ -33,6 +33,8 @@ pub struct Session {
     pub side_by_side: bool,
     /// The light theme instead of the dark one.
     pub light: bool,
+    /// The view follows the robot ("follow robot").
+    pub follow: bool,
     /// Bookmarks per recording path: (frame, note).
     pub bookmarks: BTreeMap<String, Vec<(usize, String)>>,
     /// The panels open and their sizes.
@@ -80,6 +82,7 @@ impl Session {
         .into();
         self.side_by_side = v.maps.side_by_side;
         self.light = v.light_theme;
+        self.follow = v.map.follow;
         self.layout = v.layout;
         self.compare = v.compare.enabled;
         self.params_b = v.compare.b.params.clone();
@@ -130,6 +133,7 @@ impl Session {
         };
         v.maps.side_by_side = self.side_by_side;
         v.light_theme = self.light;
+        v.map.follow = self.follow;
         v.layout = self.layout.sanitized();
         v.compare.enabled = self.compare;
         if self.params_b.validate().is_ok() {

@@ -1361,9 +1361,10 @@ fn a_followed_robot_stays_put_on_screen() {
         (moved - drove * zoom).abs() < 0.5,
         "{moved} px for {drove} m at {zoom} px/m"
     );
-    // The copied command says the view follows.
-    h.get_by_label("follow robot").click();
+    // The copied command says the view follows (switched on by its key, F).
+    h.key_press(Key::F);
     h.run();
+    assert!(h.state().map.follow);
     h.get_by_label("Copy snapshot command").click();
     h.run();
     let cmd = h.state().last_snapshot_command.clone().unwrap();

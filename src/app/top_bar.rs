@@ -79,7 +79,7 @@ impl TopBar {
                 action = Some(TopBarAction::Fit);
             }
             ui.checkbox(follow, "follow robot").on_hover_text(
-                "Move the view with the robot from frame to frame (zoom in, then step through)",
+                "Move the view with the robot from frame to frame (zoom in, then step through); key F",
             );
             ui.menu_button("Panels", |ui| layout.ui(ui))
                 .response

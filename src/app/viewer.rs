@@ -431,6 +431,12 @@ impl Viewer {
             // A frame set from outside (or kept from a longer recording) stays in range.
             self.timeline.frame = self.timeline.frame.min(len.saturating_sub(1));
             self.timeline.handle_keys(&ctx, len);
+            // F switches "follow robot" (not while typing in a field).
+            if !ctx.egui_wants_keyboard_input()
+                && ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, egui::Key::F))
+            {
+                self.map.follow = !self.map.follow;
+            }
             let dt = ctx.input(|i| i.stable_dt) as f64;
             self.timeline.advance(dt, &self.times);
             if self.timeline.playing {

@@ -32,8 +32,14 @@ pub struct SnapshotRequest {
     /// frame, as the GUI's Fit does; a camera shows exactly what the GUI shows
     /// with it in a view of `size` (its "Export view as PNG" passes its own).
     pub view: Option<Camera>,
-    /// With `view`: each frame's camera moved by as far as the robot moved
-    /// from `frame` (the first of a series), as the GUI's "follow robot" does.
+    /// The raw and the corrected map side by side, one camera, as the GUI's
+    /// "before | after side by side" shows them (`map` is then not used).
+    pub side_by_side: bool,
+    /// Instead of `view`: a map rectangle (`[min, max]`, metres) the view is
+    /// fitted to, shown whole with the margin of the GUI's Fit.
+    pub region: Option<[[f64; 2]; 2]>,
+    /// With `view` or `region`: each frame's view moved by as far as the robot
+    /// moved from `frame` (the first of a series), as the GUI's "follow robot" does.
     pub follow: bool,
 }
 
@@ -76,6 +82,7 @@ impl Renderer {
             viewer.layers = LayerSet(layers.iter().copied().collect());
         }
         viewer.maps.shown = request.map;
+        viewer.maps.side_by_side = request.side_by_side;
         let report = viewer
             .params
             .last_run
@@ -117,20 +124,34 @@ impl Renderer {
         };
         let v = self.harness.state_mut();
         v.timeline.frame = frame;
-        match self.request.view {
-            Some(camera) => {
+        let shift = |p: [f64; 2]| [p[0] + moved[0], p[1] + moved[1]];
+        v.map.fit_region = None;
+        match (self.request.view, self.request.region) {
+            (Some(camera), _) => {
                 v.map.camera = Camera {
-                    center: [camera.center[0] + moved[0], camera.center[1] + moved[1]],
+                    center: shift(camera.center),
                     ..camera
                 };
                 v.map.fit_requested = false;
+                // Side by side, the right map shares the camera (the GUI keeps them in step).
+                v.map_right.camera = v.map.camera;
             }
-            None => v.map.fit_requested = true,
+            (None, Some([lo, hi])) => {
+                let (lo, hi) = (shift(lo), shift(hi));
+                v.map.fit_region =
+                    Some([[lo[0] as f32, lo[1] as f32], [hi[0] as f32, hi[1] as f32]]);
+                v.map.fit_requested = true;
+            }
+            (None, None) => v.map.fit_requested = true,
         }
         self.harness.run();
         let image = self.harness.render()?;
-        let camera = self.harness.state().map.camera;
-        let size = self.request.size.map(f64::from);
+        // What the (left, side by side) map shows: its own rect, not the image's.
+        let (camera, rect) = {
+            let map = &self.harness.state().map;
+            (map.camera, map.last_rect)
+        };
+        let size = [rect.width() as f64, rect.height() as f64];
         let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
             list.iter()
                 .filter(|m| m.first_frame <= frame)
@@ -145,11 +166,13 @@ impl Renderer {
             "size": self.request.size,
             "layers": self.harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
             "map": format!("{:?}", self.request.map).to_lowercase(),
+            "side_by_side": self.request.side_by_side,
             "view": {
                 "center": camera.center,
                 "px_per_m": camera.px_per_m,
                 "visible": camera.visible(size),
-                "follows_robot": self.request.follow && self.request.view.is_some(),
+                "follows_robot": self.request.follow
+                    && (self.request.view.is_some() || self.request.region.is_some()),
             },
             "detector": p.detector.name(),
             "params": serde_json::to_value(p).unwrap_or_default(),

@@ -26,7 +26,9 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         layers: Some(layers.to_vec()),
         params: Params::default(),
         map,
+        side_by_side: false,
         view: None,
+        region: None,
         follow: false,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()

@@ -1373,3 +1373,33 @@ fn a_followed_robot_stays_put_on_screen() {
         "{cmd}"
     );
 }
+
+/// Side by side, "Export view as PNG" is both maps, and the copied command
+/// (with `--side-by-side`) gives the same bytes.
+#[test]
+fn a_side_by_side_view_exports_both_maps() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.state_mut().timeline.frame = 300;
+    h.get_by_label("before | after side by side").click();
+    h.run();
+    let (left, right) = (h.state().map.last_rect, h.state().map_right.last_rect);
+    assert!(right.left() > left.right(), "{left:?} {right:?}");
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    assert!(cmd.ends_with(" --side-by-side"), "{cmd}");
+    h.get_by_label("Export view as PNG").click();
+    h.run();
+    let png = dir.path().join("corridor60_frame000300.png");
+    let exported = std::fs::read(&png).expect("the export");
+    let img = image::load_from_memory(&exported).unwrap();
+    let both = left.union(right);
+    assert_eq!(
+        (img.width(), img.height()),
+        (both.width().round() as u32, both.height().round() as u32)
+    );
+    assert_eq!(run_copied(&cmd, &png), exported);
+}

@@ -213,9 +213,11 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
     let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
     let shot = |out: &str, how: &[&str]| {
         let mut a = vec![
-            "snapshot", CORRIDOR, "--frame", "0", "--out", out, "--size", "200x100", "--layers",
-            "world",
+            "snapshot", CORRIDOR, "--frame", "0", "--out", out, "--layers", "world",
         ];
+        if !how.contains(&"--size") {
+            a.extend(["--size", "200x100"]);
+        }
         a.extend_from_slice(how);
         let o = mirrorscope(&a);
         assert!(o.status.success(), "{}", stderr(&o));
@@ -242,23 +244,48 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
             rgb(x, y)
         );
     }
-    // The sidecar says where the view looked: 2 m by 1 m about (6.3, 0).
+    // The sidecar says where the view looked: the map fills the image but
+    // for the panel's 8 px margin, so 184 x 84 px about (6.3, 0) at 100 px/m.
     let side: serde_json::Value =
         serde_json::from_slice(&std::fs::read(p("view.json")).unwrap()).unwrap();
     assert_eq!(side["view"]["px_per_m"], 100.0);
-    let visible: Vec<Vec<f64>> = serde_json::from_value(side["view"]["visible"].clone()).unwrap();
-    for (got, want) in visible.iter().flatten().zip([5.3, -0.5, 7.3, 0.5]) {
-        assert!((got - want).abs() < 1e-9, "{visible:?}");
+    let visible = |side: &serde_json::Value| -> Vec<f64> {
+        serde_json::from_value::<Vec<Vec<f64>>>(side["view"]["visible"].clone())
+            .unwrap()
+            .concat()
+    };
+    for (got, want) in visible(&side).iter().zip([5.38, -0.42, 7.22, 0.42]) {
+        assert!((got - want).abs() < 1e-9, "{:?}", visible(&side));
     }
-    // The same rectangle as a region gives the same image.
+    // A region is fitted as the GUI's Fit fits: whole, at 90% of the zoom
+    // that just holds it (min(184 / 2, 84 / 1) * 0.9 = 75.6 px/m), centred.
     let region = shot(&p("region.png"), &["--region", "5.3,-0.5,7.3,0.5"]);
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("region.json")).unwrap()).unwrap();
+    assert!((side["view"]["px_per_m"].as_f64().unwrap() - 75.6).abs() < 1e-9);
+    let v = visible(&side);
     assert!(
-        region == img,
-        "--region 5.3,-0.5,7.3,0.5 is --view 6.3,0,100 at 200x100"
+        v[0] < 5.3 && v[1] < -0.5 && v[2] > 7.3 && v[3] > 0.5,
+        "{v:?}"
     );
+    assert!(mirror(region.get_pixel(100, 50).0[..3].try_into().unwrap()));
+    assert!(region != img);
     // Without either, the view is fitted: the whole 14 m corridor.
     let fitted = shot(&p("fit.png"), &[]);
     assert!(fitted != img);
+    // Side by side, both maps share the view: with the 8 px margin and
+    // spacing, two 188 px maps whose centres are pixels 102 and 298.
+    let both = shot(
+        &p("both.png"),
+        &["--view", "6.3,0,100", "--side-by-side", "--size", "400x100"],
+    );
+    let at = |x: u32| -> [u8; 3] { both.get_pixel(x, 50).0[..3].try_into().unwrap() };
+    for centre in [102, 298] {
+        assert!(
+            mirror(at(centre)) && wall(at(centre - 60)) && wall(at(centre + 60)),
+            "{centre}"
+        );
+    }
     // Bad views are named.
     for (how, says) in [
         (["--view", "6.3,0"], "expected X,Y,PX_PER_M"),

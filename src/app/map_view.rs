@@ -37,6 +37,9 @@ pub struct MapView {
     pub camera: Camera,
     /// Fit the camera to the content at the next paint.
     pub fit_requested: bool,
+    /// What a fit shows whole (`[min, max]`, metres): the world and the
+    /// trajectory when `None`.
+    pub fit_region: Option<[[f32; 2]; 2]>,
     /// Move the camera with the robot from frame to frame, so that it stays
     /// where it is on screen (panning and zooming still work while it does).
     pub follow: bool,
@@ -59,6 +62,7 @@ impl Default for MapView {
         Self {
             camera: Camera::default(),
             fit_requested: true,
+            fit_region: None,
             follow: false,
             followed: None,
             hover: None,
@@ -89,7 +93,7 @@ impl MapView {
         let list = build_frame_view(pipeline, frame, layers, extras);
 
         if self.fit_requested {
-            if let Some(b) = fit_bounds(pipeline, &list) {
+            if let Some(b) = self.fit_region.or_else(|| fit_bounds(pipeline, &list)) {
                 self.camera = Camera::fit(b, size);
             }
             self.fit_requested = false;

@@ -55,6 +55,10 @@ pub struct SnapshotArgs {
     /// The occupancy map under the view.
     #[arg(long, value_enum, default_value = "off")]
     pub map: MapArg,
+    /// The raw and the corrected map side by side with one camera, as the GUI's
+    /// "before | after side by side" shows them (--map then chooses nothing).
+    #[arg(long)]
+    pub side_by_side: bool,
     /// Where the view looks: the map point at the image's centre (metres) and
     /// the zoom (pixels per metre), as the GUI's "Copy snapshot command" writes
     /// them; fitted to the world and trajectory at each frame when omitted.
@@ -65,7 +69,8 @@ pub struct SnapshotArgs {
         allow_hyphen_values = true
     )]
     pub view: Option<String>,
-    /// Where the view looks: this map rectangle (metres), shown whole and centred.
+    /// Where the view looks: this map rectangle (metres), shown whole and centred
+    /// with the margin of the GUI's Fit.
     #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", allow_hyphen_values = true)]
     pub region: Option<String>,
     /// With --view or --region: move the view with the robot from the first
@@ -120,26 +125,23 @@ fn parse_numbers<const N: usize>(option: &str, text: &str, form: &str) -> anyhow
     numbers.try_into().map_err(|_| bad())
 }
 
-/// `--view X,Y,PX_PER_M` or `--region XMIN,YMIN,XMAX,YMAX` as a camera for a view of `size`.
-fn parse_view(
-    view: Option<&str>,
-    region: Option<&str>,
-    size: [u32; 2],
-) -> anyhow::Result<Option<Camera>> {
+/// `--view X,Y,PX_PER_M` as a camera.
+fn parse_view(text: &str) -> anyhow::Result<Camera> {
     let (lo, hi) = Camera::ZOOM_RANGE;
-    if let Some(text) = view {
-        let [x, y, zoom] = parse_numbers("--view", text, "X,Y,PX_PER_M")?;
-        if !(lo..=hi).contains(&zoom) {
-            bail!("--view {text}: the zoom must be {lo} to {hi} pixels per metre");
-        }
-        return Ok(Some(Camera {
-            center: [x, y],
-            px_per_m: zoom,
-        }));
+    let [x, y, zoom] = parse_numbers("--view", text, "X,Y,PX_PER_M")?;
+    if !(lo..=hi).contains(&zoom) {
+        bail!("--view {text}: the zoom must be {lo} to {hi} pixels per metre");
     }
-    let Some(text) = region else {
-        return Ok(None);
-    };
+    Ok(Camera {
+        center: [x, y],
+        px_per_m: zoom,
+    })
+}
+
+/// `--region XMIN,YMIN,XMAX,YMAX` as `[min, max]`, when an image of `size`
+/// can show it whole at a zoom the view allows.
+fn parse_region(text: &str, size: [u32; 2]) -> anyhow::Result<[[f64; 2]; 2]> {
+    let (lo, hi) = Camera::ZOOM_RANGE;
     let [x0, y0, x1, y1] = parse_numbers("--region", text, "XMIN,YMIN,XMAX,YMAX")?;
     if !(x0 < x1 && y0 < y1) {
         bail!("--region {text}: XMIN must be below XMAX and YMIN below YMAX");
@@ -152,10 +154,7 @@ fn parse_view(
             size[1]
         );
     }
-    Ok(Some(Camera {
-        center: [(x0 + x1) / 2.0, (y0 + y1) / 2.0],
-        px_per_m: zoom,
-    }))
+    Ok([[x0, y0], [x1, y1]])
 }
 
 /// `A..B` or `A..=B` as the half-open range `[A, B)`, within `0..len`.
@@ -211,8 +210,13 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     };
     let size = parse_size(&args.size)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
-    let view = parse_view(args.view.as_deref(), args.region.as_deref(), size)?;
-    if args.follow && view.is_none() {
+    let view = args.view.as_deref().map(parse_view).transpose()?;
+    let region = args
+        .region
+        .as_deref()
+        .map(|r| parse_region(r, size))
+        .transpose()?;
+    if args.follow && view.is_none() && region.is_none() {
         bail!("--follow moves a view with the robot: give the view with --view or --region");
     }
     let params = match &args.params {
@@ -231,7 +235,9 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
             MapArg::After => MapShown::After,
             MapArg::Difference => MapShown::Difference,
         },
+        side_by_side: args.side_by_side,
         view,
+        region,
         follow: args.follow,
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());

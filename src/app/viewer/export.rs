@@ -7,7 +7,13 @@ use super::Viewer;
 impl Viewer {
     /// What `mirrorscope snapshot` needs to render the current view.
     pub(super) fn snapshot_request(&self) -> crate::snapshot::SnapshotRequest {
-        let r = self.map.last_rect;
+        // Side by side, the view is both maps (the comparison's B is not exported).
+        let side_by_side = self.maps.side_by_side && !self.compare.enabled;
+        let r = if side_by_side {
+            self.map.last_rect.union(self.map_right.last_rect)
+        } else {
+            self.map.last_rect
+        };
         let size = if r.is_positive() {
             [
                 r.width().round().max(16.0) as u32,
@@ -22,7 +28,9 @@ impl Viewer {
             layers: Some(self.layers.0.iter().copied().collect()),
             params: self.params.params.clone(),
             map: self.maps.shown,
+            side_by_side,
             view: Some(self.map.camera),
+            region: None,
             follow: self.map.follow,
         }
     }
@@ -57,8 +65,13 @@ impl Viewer {
         {
             return format!("export failed: {e}");
         }
+        let only_a = if self.compare.enabled {
+            " (A's view: B is not exported)"
+        } else {
+            ""
+        };
         match crate::io::write_atomic(&out, &png) {
-            Ok(()) => format!("exported {}", out.display()),
+            Ok(()) => format!("exported {}{only_a}", out.display()),
             Err(e) => e.to_string(),
         }
     }
@@ -92,7 +105,12 @@ impl Viewer {
             .view
             .map(|c| format!(" --view {},{},{}", c.center[0], c.center[1], c.px_per_m))
             .unwrap_or_default()
-            + if request.follow { " --follow" } else { "" };
+            + if request.follow { " --follow" } else { "" }
+            + if request.side_by_side {
+                " --side-by-side"
+            } else {
+                ""
+            };
         let mut cmd = format!(
             "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}{view}",
             quote(&path.display().to_string()),

@@ -28,19 +28,28 @@ pub struct SnapshotRequest {
     pub params: Params,
     /// The occupancy map under the view.
     pub map: MapShown,
-    /// Where the view looks: `None` fits the world and the trajectory at each
-    /// frame, as the GUI's Fit does; a camera shows exactly what the GUI shows
-    /// with it in a view of `size` (its "Export view as PNG" passes its own).
-    pub view: Option<Camera>,
+    /// Where the view looks.
+    pub view: ViewChoice,
     /// The raw and the corrected map side by side, one camera, as the GUI's
     /// "before | after side by side" shows them (`map` is then not used).
     pub side_by_side: bool,
-    /// Instead of `view`: a map rectangle (`[min, max]`, metres) the view is
-    /// fitted to, shown whole with the margin of the GUI's Fit.
-    pub region: Option<[[f64; 2]; 2]>,
-    /// With `view` or `region`: each frame's view moved by as far as the robot
-    /// moved from `frame` (the first of a series), as the GUI's "follow robot" does.
+    /// With a camera or a region: each frame's view moved by as far as the
+    /// robot moved from `frame` (the first of a series), as the GUI's "follow
+    /// robot" does.
     pub follow: bool,
+}
+
+/// Where a snapshot's view looks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ViewChoice {
+    /// Fitted to the world and the trajectory at each frame, as the GUI's Fit does.
+    Fitted,
+    /// Exactly what the GUI shows with this camera in a view of the request's
+    /// size (its "Export view as PNG" passes its own).
+    Camera(Camera),
+    /// Fitted to this map rectangle (`[min, max]`, metres), shown whole with
+    /// the margin of the GUI's Fit.
+    Region([[f64; 2]; 2]),
 }
 
 /// A rendered frame with what is in it.
@@ -56,7 +65,6 @@ pub struct Snapshot {
 /// recording is run once first (as the GUI's background run does), so every
 /// view shows the mirrors known by its frame.
 pub struct Renderer {
-    recording: Arc<Recording>,
     pipeline: Arc<Pipeline>,
     request: SnapshotRequest,
     report: crate::pipeline::RunReport,
@@ -95,7 +103,6 @@ impl Renderer {
             .wgpu_setup(headless_wgpu_setup())
             .build_ui_state(move |ui, v: &mut Viewer| v.main_view(ui, &shown), viewer);
         Ok(Renderer {
-            recording,
             pipeline,
             request: request.clone(),
             report,
@@ -107,7 +114,7 @@ impl Renderer {
     /// camera, or fitted to it (each frame afresh, so an image does not depend
     /// on the ones before).
     pub fn render(&mut self, frame: usize) -> Result<Snapshot, String> {
-        let n = self.recording.len();
+        let n = self.pipeline.len();
         if frame >= n {
             return Err(format!(
                 "frame {frame} is past the end: the recording has {n} frames (0..{})",
@@ -126,8 +133,10 @@ impl Renderer {
         v.timeline.frame = frame;
         let shift = |p: [f64; 2]| [p[0] + moved[0], p[1] + moved[1]];
         v.map.fit_region = None;
-        match (self.request.view, self.request.region) {
-            (Some(camera), _) => {
+        v.map.fit_requested = true;
+        match self.request.view {
+            ViewChoice::Fitted => {}
+            ViewChoice::Camera(camera) => {
                 v.map.camera = Camera {
                     center: shift(camera.center),
                     ..camera
@@ -136,13 +145,11 @@ impl Renderer {
                 // Side by side, the right map shares the camera (the GUI keeps them in step).
                 v.map_right.camera = v.map.camera;
             }
-            (None, Some([lo, hi])) => {
+            ViewChoice::Region([lo, hi]) => {
                 let (lo, hi) = (shift(lo), shift(hi));
                 v.map.fit_region =
                     Some([[lo[0] as f32, lo[1] as f32], [hi[0] as f32, hi[1] as f32]]);
-                v.map.fit_requested = true;
             }
-            (None, None) => v.map.fit_requested = true,
         }
         self.harness.run();
         let image = self.harness.render()?;
@@ -160,9 +167,9 @@ impl Renderer {
         };
         let p = &self.request.params;
         let sidecar = json!({
-            "recording": self.recording.file_name(),
+            "recording": self.pipeline.recording().file_name(),
             "frame": frame,
-            "time_s": self.recording.seconds_since_start(frame),
+            "time_s": self.pipeline.recording().seconds_since_start(frame),
             "size": self.request.size,
             "layers": self.harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
             "map": format!("{:?}", self.request.map).to_lowercase(),
@@ -171,8 +178,7 @@ impl Renderer {
                 "center": camera.center,
                 "px_per_m": camera.px_per_m,
                 "visible": camera.visible(size),
-                "follows_robot": self.request.follow
-                    && (self.request.view.is_some() || self.request.region.is_some()),
+                "follows_robot": self.request.follow && self.request.view != ViewChoice::Fitted,
             },
             "detector": p.detector.name(),
             "params": serde_json::to_value(p).unwrap_or_default(),

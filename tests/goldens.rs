@@ -10,7 +10,7 @@ use std::sync::Arc;
 use mirrorscope::app::MapShown;
 use mirrorscope::io::{TopicChoice, read_recording};
 use mirrorscope::pipeline::Params;
-use mirrorscope::snapshot::{Renderer, SnapshotRequest};
+use mirrorscope::snapshot::{Renderer, SnapshotRequest, ViewChoice};
 use mirrorscope::view::LayerKind;
 
 fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
@@ -27,8 +27,7 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         params: Params::default(),
         map,
         side_by_side: false,
-        view: None,
-        region: None,
+        view: ViewChoice::Fitted,
         follow: false,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()

@@ -17,6 +17,11 @@ fn mirrorscope(args: &[&str]) -> Output {
         .expect("run mirrorscope")
 }
 
+/// `mirrorscope` with a test's fixed arguments, then this call's.
+fn mirrorscope_with(fixed: &[&str], extra: &[&str]) -> Output {
+    mirrorscope(&[fixed, extra].concat())
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -28,11 +33,10 @@ fn snapshots_are_deterministic_and_compare_against_goldens() {
     let dir = tempfile::tempdir().unwrap();
     let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
     let shot = |out: &str, extra: &[&str]| {
-        let mut a = vec![
+        let fixed = [
             "snapshot", CORRIDOR, "--frame", "180", "--out", out, "--size", "320x240",
         ];
-        a.extend_from_slice(extra);
-        mirrorscope(&a)
+        mirrorscope_with(&fixed, extra)
     };
     let (a, b) = (p("a.png"), p("b.png"));
     let o = shot(&a, &[]);
@@ -211,18 +215,15 @@ fn a_series_is_the_single_frames() {
 fn a_view_and_a_region_frame_the_map_by_hand() {
     let dir = tempfile::tempdir().unwrap();
     let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
-    let shot = |out: &str, how: &[&str]| {
-        let mut a = vec![
-            "snapshot", CORRIDOR, "--frame", "0", "--out", out, "--layers", "world",
+    let sized = |out: &str, size: &str, how: &[&str]| {
+        let fixed = [
+            "snapshot", CORRIDOR, "--frame", "0", "--out", out, "--layers", "world", "--size", size,
         ];
-        if !how.contains(&"--size") {
-            a.extend(["--size", "200x100"]);
-        }
-        a.extend_from_slice(how);
-        let o = mirrorscope(&a);
+        let o = mirrorscope_with(&fixed, how);
         assert!(o.status.success(), "{}", stderr(&o));
         image::open(out).unwrap().to_rgba8()
     };
+    let shot = |out: &str, how: &[&str]| sized(out, "200x100", how);
     let img = shot(&p("view.png"), &["--view", "6.3,0,100"]);
     let rgb = |x: u32, y: u32| {
         let px = img.get_pixel(x, y).0;
@@ -275,9 +276,10 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
     assert!(fitted != img);
     // Side by side, both maps share the view: with the 8 px margin and
     // spacing, two 188 px maps whose centres are pixels 102 and 298.
-    let both = shot(
+    let both = sized(
         &p("both.png"),
-        &["--view", "6.3,0,100", "--side-by-side", "--size", "400x100"],
+        "400x100",
+        &["--view", "6.3,0,100", "--side-by-side"],
     );
     let at = |x: u32| -> [u8; 3] { both.get_pixel(x, 50).0[..3].try_into().unwrap() };
     for centre in [102, 298] {

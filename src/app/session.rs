@@ -1,8 +1,9 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
-//! theme, whether the view follows the robot, the last file opened and each recording's bookmarks, in a TOML file
-//! (`$MIRRORSCOPE_SESSION`, else `$XDG_CONFIG_HOME/mirrorscope/session.toml`,
-//! else `~/.config/mirrorscope/session.toml`). Which file opens stays the
+//! theme, whether the view follows the robot, the last file opened and each
+//! recording's bookmarks, in a TOML file (`$MIRRORSCOPE_SESSION`, else
+//! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
+//! `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
 //! `mirrorscope view --last` reopens `last_file`).
 

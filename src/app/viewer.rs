@@ -405,11 +405,12 @@ impl Viewer {
         let mut sim_action = None;
         let mut gap_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| {
-            let follow = &mut self.map.follow;
-            match self
-                .top_bar
-                .ui(ui, &mut self.light_theme, follow, &mut self.layout)
-            {
+            match self.top_bar.ui(
+                ui,
+                &mut self.light_theme,
+                &mut self.map.follow,
+                &mut self.layout,
+            ) {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
                 Some(TopBarAction::Fit) => self.map.fit_requested = true,
                 Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),

@@ -10,7 +10,7 @@ use anyhow::{Context, bail};
 use crate::app::MapShown;
 use crate::io::{TopicChoice, read_params_file, write_atomic};
 use crate::pipeline::Params;
-use crate::snapshot::{Renderer, SnapshotRequest, compare, render};
+use crate::snapshot::{Renderer, SnapshotRequest, ViewChoice, compare, render};
 use crate::view::{Camera, LayerKind};
 
 /// Which occupancy map to draw under the view.
@@ -210,13 +210,12 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     };
     let size = parse_size(&args.size)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
-    let view = args.view.as_deref().map(parse_view).transpose()?;
-    let region = args
-        .region
-        .as_deref()
-        .map(|r| parse_region(r, size))
-        .transpose()?;
-    if args.follow && view.is_none() && region.is_none() {
+    let view = match (&args.view, &args.region) {
+        (Some(text), _) => ViewChoice::Camera(parse_view(text)?),
+        (None, Some(text)) => ViewChoice::Region(parse_region(text, size)?),
+        (None, None) => ViewChoice::Fitted,
+    };
+    if args.follow && view == ViewChoice::Fitted {
         bail!("--follow moves a view with the robot: give the view with --view or --region");
     }
     let params = match &args.params {
@@ -237,7 +236,6 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         },
         side_by_side: args.side_by_side,
         view,
-        region,
         follow: args.follow,
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());

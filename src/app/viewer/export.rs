@@ -29,8 +29,7 @@ impl Viewer {
             params: self.params.params.clone(),
             map: self.maps.shown,
             side_by_side,
-            view: Some(self.map.camera),
-            region: None,
+            view: crate::snapshot::ViewChoice::Camera(self.map.camera),
             follow: self.map.follow,
         }
     }
@@ -100,19 +99,8 @@ impl Viewer {
             MapShown::After => "after",
             MapShown::Difference => "difference",
         };
-        // `{}` writes the shortest text that reads back to the same f64.
-        let view = request
-            .view
-            .map(|c| format!(" --view {},{},{}", c.center[0], c.center[1], c.px_per_m))
-            .unwrap_or_default()
-            + if request.follow { " --follow" } else { "" }
-            + if request.side_by_side {
-                " --side-by-side"
-            } else {
-                ""
-            };
         let mut cmd = format!(
-            "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}{view}",
+            "mirrorscope snapshot {} --frame {} --out {} --size {}x{} --layers {} --map {map}",
             quote(&path.display().to_string()),
             request.frame,
             quote(
@@ -126,6 +114,20 @@ impl Viewer {
             request.size[1],
             layers.join(","),
         );
+        // The GUI's view is always its camera; `{}` writes the shortest text
+        // that reads back to the same f64.
+        if let crate::snapshot::ViewChoice::Camera(c) = request.view {
+            cmd.push_str(&format!(
+                " --view {},{},{}",
+                c.center[0], c.center[1], c.px_per_m
+            ));
+        }
+        if request.follow {
+            cmd.push_str(" --follow");
+        }
+        if request.side_by_side {
+            cmd.push_str(" --side-by-side");
+        }
         if self.params.params != crate::pipeline::Params::default() {
             let file = self.export_dir.join(format!("{stem}_params.toml"));
             crate::io::write_params_file(&self.params.params, &file).map_err(|e| e.to_string())?;

@@ -33,6 +33,10 @@ pub struct SnapshotRequest {
     /// The raw and the corrected map side by side, one camera, as the GUI's
     /// "before | after side by side" shows them (`map` is then not used).
     pub side_by_side: bool,
+    /// B's parameters: A (`params`) and B side by side with one camera, each
+    /// with its own run, as the GUI's "compare with B" shows them (`side_by_side`
+    /// must then be off: both show two maps).
+    pub params_b: Option<Params>,
     /// With a camera or a region: each frame's view moved by as far as the
     /// robot moved from `frame` (the first of a series), as the GUI's "follow
     /// robot" does.
@@ -68,6 +72,8 @@ pub struct Renderer {
     pipeline: Arc<Pipeline>,
     request: SnapshotRequest,
     report: crate::pipeline::RunReport,
+    /// B's report, when comparing.
+    report_b: Option<crate::pipeline::RunReport>,
     harness: Harness<'static, Viewer>,
 }
 
@@ -81,6 +87,11 @@ impl Renderer {
         if recording.is_empty() {
             return Err("the recording has no frames".into());
         }
+        if request.side_by_side && request.params_b.is_some() {
+            return Err(
+                "before | after side by side and A | B each show two maps: choose one".into(),
+            );
+        }
         let pipeline = Arc::new(Pipeline::with_params(
             recording.clone(),
             request.params.clone(),
@@ -91,6 +102,16 @@ impl Renderer {
         }
         viewer.maps.shown = request.map;
         viewer.maps.side_by_side = request.side_by_side;
+        if let Some(b) = &request.params_b {
+            viewer.compare.show_finished(&recording, b.clone());
+        }
+        let report_b = viewer
+            .compare
+            .b
+            .last_run
+            .as_ref()
+            .filter(|_| viewer.compare.enabled)
+            .map(|r| r.report.clone());
         let report = viewer
             .params
             .last_run
@@ -106,6 +127,7 @@ impl Renderer {
             pipeline,
             request: request.clone(),
             report,
+            report_b,
             harness,
         })
     }
@@ -166,7 +188,7 @@ impl Renderer {
                 .collect()
         };
         let p = &self.request.params;
-        let sidecar = json!({
+        let mut sidecar = json!({
             "recording": self.pipeline.recording().file_name(),
             "frame": frame,
             "time_s": self.pipeline.recording().seconds_since_start(frame),
@@ -185,6 +207,15 @@ impl Renderer {
             "mirrors": known(&self.report.mirrors),
             "windows": known(&self.report.windows),
         });
+        // B beside A: what B's view shows, as the top-level keys say A's.
+        if let (Some(b), Some(report)) = (&self.request.params_b, &self.report_b) {
+            sidecar["b"] = json!({
+                "detector": b.detector.name(),
+                "params": serde_json::to_value(b).unwrap_or_default(),
+                "mirrors": known(&report.mirrors),
+                "windows": known(&report.windows),
+            });
+        }
         Ok(Snapshot { image, sidecar })
     }
 }

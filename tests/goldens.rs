@@ -27,6 +27,7 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         params: Params::default(),
         map,
         side_by_side: false,
+        params_b: None,
         view: ViewChoice::Fitted,
         follow: false,
     };

@@ -1119,6 +1119,40 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     assert!(drawn(&h.state().map));
     assert!(!drawn(&h.state().compare.view));
     h.snapshot("viewer_corridor60_compare_a_b");
+
+    // The export is A | B as shown: both views and their titles, B's
+    // parameters written beside it for the copied command, which gives the
+    // export's bytes.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let stem = format!("corridor60_frame{:06}", a_mirror.first_frame);
+    let b_file = dir.path().join(format!("{stem}_params_b.toml"));
+    assert!(
+        cmd.ends_with(&format!(" --params-b {}", b_file.display())),
+        "{cmd}"
+    );
+    assert!(!cmd.contains("--side-by-side"), "{cmd}");
+    let b_params = mirrorscope::io::read_params_file(&b_file).unwrap();
+    assert_eq!(b_params, h.state().compare.b.params);
+    assert_eq!(b_params.zhu.intensity_threshold, 255.0);
+    h.get_by_label("Export view as PNG").click();
+    h.run();
+    let png = dir.path().join(format!("{stem}.png"));
+    let exported = std::fs::read(&png).expect("the export");
+    let img = image::load_from_memory(&exported).unwrap();
+    let v = h.state();
+    let title = v.compare.title_rect.expect("A's title was drawn");
+    let shown = v.map.last_rect.union(v.compare.view.last_rect);
+    assert!(title.bottom() <= shown.top(), "{title:?} above {shown:?}");
+    let all = shown.union(title);
+    assert_eq!(
+        (img.width(), img.height()),
+        (all.width().round() as u32, all.height().round() as u32)
+    );
+    assert_eq!(run_copied(&cmd, &png), exported);
 }
 
 #[test]

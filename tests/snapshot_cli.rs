@@ -308,6 +308,91 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
     }
 }
 
+/// `--params-b`: A (the defaults: fused) and B (Zhu with a threshold no beam
+/// passes, so no mirror) side by side with one camera, as the GUI's "compare
+/// with B" shows them. At 400x200 centred on corridor60's mirror (x = 6.0 to
+/// 6.6 on y = 0) at 100 px/m, each map is 188 px wide with its centre at
+/// pixel 102 (A) and 298 (B), as side by side: A's confirmed mirror (white)
+/// runs 30 px either side of its centre and stops before 45 px; B draws none.
+#[test]
+fn an_a_b_comparison_shows_each_parameter_set_with_one_camera() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    std::fs::write(
+        p("b.toml"),
+        "detector = \"zhu\"\n[zhu]\nintensity_threshold = 255.0\n",
+    )
+    .unwrap();
+    let fixed = [
+        "snapshot",
+        CORRIDOR,
+        "--frame",
+        "398",
+        "--layers",
+        "mirror_map",
+        "--size",
+        "400x200",
+        "--view",
+        "6.3,0,100",
+    ];
+    let out = p("ab.png");
+    let o = mirrorscope_with(&fixed, &["--out", &out, "--params-b", &p("b.toml")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&out).unwrap().to_rgba8();
+    let white = |x: u32, y: u32| img.get_pixel(x, y).0[..3].iter().all(|&v| v > 230);
+    let rows: Vec<u32> = (0..200).filter(|&y| white(102, y)).collect();
+    assert!(!rows.is_empty(), "A shows its mirror");
+    assert!(
+        rows.iter()
+            .any(|&y| white(72, y) && white(132, y) && !white(57, y) && !white(147, y)),
+        "A's mirror spans 6.0 to 6.6 m: rows {rows:?}"
+    );
+    for x in [268, 298, 328] {
+        assert!(!(0..200).any(|y| white(x, y)), "B shows no mirror at {x}");
+    }
+    // The sidecar says what each shows.
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("ab.json")).unwrap()).unwrap();
+    assert_eq!(side["detector"], "fused");
+    assert_eq!(side["b"]["detector"], "zhu");
+    assert_eq!(side["b"]["params"]["zhu"]["intensity_threshold"], 255.0);
+    assert_eq!(side["b"]["mirrors"].as_array().unwrap().len(), 0);
+    let a = &side["mirrors"].as_array().unwrap()[0];
+    for (end, x) in [("start", 6.0), ("end", 6.6)] {
+        assert!((a[end][0].as_f64().unwrap() - x).abs() < 0.03, "{a}");
+        assert!(a[end][1].as_f64().unwrap().abs() < 0.03, "{a}");
+    }
+    // A alone has no "b"; both at once, a bad B file and side by side are refused.
+    let alone = p("a.png");
+    assert!(
+        mirrorscope_with(&fixed, &["--out", &alone])
+            .status
+            .success()
+    );
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("a.json")).unwrap()).unwrap();
+    assert!(side.get("b").is_none());
+    std::fs::write(p("bad.toml"), "[zhu]\nintensity_threshold = 999.0\n").unwrap();
+    for (extra, says) in [
+        (vec!["--params-b", &p("bad.toml")], "bad.toml"),
+        (
+            vec!["--params-b", &p("b.toml"), "--side-by-side"],
+            "cannot be used with",
+        ),
+    ] {
+        let bad = p("bad.png");
+        let mut args = vec!["--out", &bad];
+        args.extend(extra);
+        let o = mirrorscope_with(&fixed, &args);
+        assert!(
+            !o.status.success() && stderr(&o).contains(says),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+        assert!(!std::path::Path::new(&bad).exists());
+    }
+}
+
 /// `--follow` in a series: a view centred on the robot at the first frame
 /// stays on it (its pose from the recording, read here by the library), as
 /// the GUI's "follow robot" keeps it; without, the robot drives out of it.

@@ -24,6 +24,8 @@ pub struct ComparePanel {
     pub view: MapView,
     /// B's maps, grown from B's run.
     pub maps: MapsPanel,
+    /// Where A's title was last drawn above A's view (with both views: what an export of A | B shows).
+    pub title_rect: Option<egui::Rect>,
     /// B's pipeline: the recording with B's parameters.
     pipeline: Option<Arc<Pipeline>>,
     /// The differences of the last pair of finished runs, by the runs' pointers.
@@ -74,6 +76,16 @@ impl ComparePanel {
         self.diff = None;
         self.ran_on = Some(Arc::as_ptr(&recording) as usize);
         self.b.start_run(recording, repaint);
+    }
+
+    /// Switches the comparison on with B = `params`, its run over `recording`
+    /// computed here and now (headless rendering: `mirrorscope snapshot --params-b`).
+    pub fn show_finished(&mut self, recording: &Arc<Recording>, params: crate::pipeline::Params) {
+        self.enabled = true;
+        self.diff = None;
+        self.ran_on = Some(Arc::as_ptr(recording) as usize);
+        self.b.last_run = Some(super::RecordingRun::finished(recording, &params));
+        self.b.params = params;
     }
 
     /// Whether B's last run was over another recording than `recording` (or none).

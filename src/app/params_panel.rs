@@ -25,6 +25,23 @@ pub struct RecordingRun {
     pub events: Vec<crate::pipeline::FrameEvent>,
 }
 
+impl RecordingRun {
+    /// `recording` run whole with `params` here and now, as the background run
+    /// would finish it (headless rendering and tests).
+    pub fn finished(recording: &Recording, params: &Params) -> Arc<RecordingRun> {
+        let run = crate::pipeline::run_mirrors(recording, params);
+        let report = run_report(&recording.file_name(), recording, &run, params);
+        let events =
+            crate::pipeline::frame_events(recording, &report, params, run.map_field.as_deref());
+        Arc::new(RecordingRun {
+            run,
+            report,
+            params: params.clone(),
+            events,
+        })
+    }
+}
+
 /// Panel state.
 pub struct ParamsPanel {
     /// The parameters being edited.

@@ -105,18 +105,10 @@ impl Viewer {
     /// has already finished, computed here rather than in the background:
     /// what headless rendering shows.
     pub fn with_finished_run(pipeline: Arc<Pipeline>) -> Self {
-        let rec = pipeline.recording().clone();
         let params = pipeline.params().clone();
-        let run = crate::pipeline::run_mirrors(&rec, &params);
-        let report = crate::pipeline::run_report(&rec.file_name(), &rec, &run, &params);
         let mut v = Self::new();
         v.params.params = params.clone();
-        v.params.last_run = Some(Arc::new(super::RecordingRun {
-            run,
-            report,
-            params,
-            events: Vec::new(),
-        }));
+        v.params.last_run = Some(super::RecordingRun::finished(pipeline.recording(), &params));
         v.give_map_field(&pipeline);
         v.show(pipeline);
         v
@@ -339,7 +331,7 @@ impl Viewer {
         // One camera: B starts each frame where A is; whichever moves it, the other follows.
         self.compare.view.camera = self.map.camera;
         ui.columns(2, |cols| {
-            cols[0].label(a_title);
+            self.compare.title_rect = Some(cols[0].label(a_title).rect);
             self.map.ui(&mut cols[0], p, frame, &self.layers, a_extras);
             self.compare.view.camera = self.map.camera;
             self.compare.view.fit_requested = false;

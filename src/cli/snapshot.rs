@@ -46,6 +46,10 @@ pub struct SnapshotArgs {
     /// Parameters (TOML, as `run --params` and the GUI's Save write them).
     #[arg(long, value_name = "P.toml")]
     pub params: Option<PathBuf>,
+    /// B's parameters (TOML): A (--params, or the defaults) and B side by side
+    /// with one camera, each with its own run, as the GUI's "compare with B" shows them.
+    #[arg(long, value_name = "B.toml", conflicts_with = "side_by_side")]
+    pub params_b: Option<PathBuf>,
     /// Layers to show, comma separated (`--layers help` lists them); the GUI's defaults when omitted.
     #[arg(long, value_name = "L,...")]
     pub layers: Option<String>,
@@ -222,6 +226,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
     };
+    let params_b = args.params_b.as_deref().map(read_params_file).transpose()?;
     let rec = super::load_to_show(&file, &TopicChoice::default())?;
     let request = SnapshotRequest {
         frame: args.frame.unwrap_or(0),
@@ -235,6 +240,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
             MapArg::Difference => MapShown::Difference,
         },
         side_by_side: args.side_by_side,
+        params_b,
         view,
         follow: args.follow,
     };

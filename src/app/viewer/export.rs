@@ -7,9 +7,15 @@ use super::Viewer;
 impl Viewer {
     /// What `mirrorscope snapshot` needs to render the current view.
     pub(super) fn snapshot_request(&self) -> crate::snapshot::SnapshotRequest {
-        // Side by side, the view is both maps (the comparison's B is not exported).
-        let side_by_side = self.maps.side_by_side && !self.compare.enabled;
-        let r = if side_by_side {
+        // Side by side, the view is both maps; comparing, both views and their titles.
+        let comparing = self.compare.enabled;
+        let side_by_side = self.maps.side_by_side && !comparing;
+        let r = if comparing {
+            self.map
+                .last_rect
+                .union(self.compare.view.last_rect)
+                .union(self.compare.title_rect.unwrap_or(egui::Rect::NOTHING))
+        } else if side_by_side {
             self.map.last_rect.union(self.map_right.last_rect)
         } else {
             self.map.last_rect
@@ -29,6 +35,7 @@ impl Viewer {
             params: self.params.params.clone(),
             map: self.maps.shown,
             side_by_side,
+            params_b: comparing.then(|| self.compare.b.params.clone()),
             view: crate::snapshot::ViewChoice::Camera(self.map.camera),
             follow: self.map.follow,
         }
@@ -64,13 +71,8 @@ impl Viewer {
         {
             return format!("export failed: {e}");
         }
-        let only_a = if self.compare.enabled {
-            " (A's view: B is not exported)"
-        } else {
-            ""
-        };
         match crate::io::write_atomic(&out, &png) {
-            Ok(()) => format!("exported {}{only_a}", out.display()),
+            Ok(()) => format!("exported {}", out.display()),
             Err(e) => e.to_string(),
         }
     }
@@ -132,6 +134,15 @@ impl Viewer {
             let file = self.export_dir.join(format!("{stem}_params.toml"));
             crate::io::write_params_file(&self.params.params, &file).map_err(|e| e.to_string())?;
             cmd.push_str(&format!(" --params {}", quote(&file.display().to_string())));
+        }
+        // B is always written out: its file says what B is even when it is the defaults.
+        if let Some(b) = &request.params_b {
+            let file = self.export_dir.join(format!("{stem}_params_b.toml"));
+            crate::io::write_params_file(b, &file).map_err(|e| e.to_string())?;
+            cmd.push_str(&format!(
+                " --params-b {}",
+                quote(&file.display().to_string())
+            ));
         }
         Ok(cmd)
     }

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use egui::Key;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use mirrorscope::app::{Viewer, headless_wgpu_setup};
 
 /// Relative to the package root (cargo's working directory for tests), so the
@@ -1057,6 +1057,12 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     assert_eq!(a.report.mirrors.len(), 1);
     let a_mirror = a.report.mirrors[0].clone();
 
+    let side_by_side_off_limits = |h: &Harness<'_, Viewer>| {
+        h.get_by_label("before | after side by side")
+            .accesskit_node()
+            .is_disabled()
+    };
+    assert!(!side_by_side_off_limits(&h));
     h.get_by_label("Compare").click();
     h.run();
     h.get_by_label("compare with B").click();
@@ -1067,7 +1073,9 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     // B starts as A's defaults: nothing differs.
     h.get_by_label("A and B have the same parameters");
     h.get_by_label("same mirrors and windows (1 mirrors, 0 windows)");
-    // Two views side by side, one camera.
+    // Two views side by side, one camera; before | after side by side is
+    // then off limits (the comparison already shows two views).
+    assert!(side_by_side_off_limits(&h));
     let (ra, rb) = (h.state().map.last_rect, h.state().compare.view.last_rect);
     assert!(ra.is_positive() && rb.is_positive());
     assert!(rb.left() >= ra.right() - 1.0, "B beside A: {ra:?} {rb:?}");

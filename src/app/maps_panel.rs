@@ -69,8 +69,9 @@ impl Default for MapsPanel {
 }
 
 impl MapsPanel {
-    /// The controls; true when something changed.
-    pub fn ui(&mut self, ui: &mut egui::Ui, has_sonar: bool) -> bool {
+    /// The controls; true when something changed. While `comparing` (A | B
+    /// already shows two views) "side by side" cannot be switched on.
+    pub fn ui(&mut self, ui: &mut egui::Ui, has_sonar: bool, comparing: bool) -> bool {
         let mut changed = false;
         ui.horizontal_wrapped(|ui| {
             ui.label("map");
@@ -108,10 +109,15 @@ impl MapsPanel {
                     .changed();
             });
         });
-        changed |= ui
-            .checkbox(&mut self.side_by_side, "before | after side by side")
-            .on_hover_text("two views with one camera and one time cursor")
-            .changed();
+        ui.add_enabled_ui(!comparing, |ui| {
+            changed |= ui
+                .checkbox(&mut self.side_by_side, "before | after side by side")
+                .on_hover_text("two views with one camera and one time cursor")
+                .on_disabled_hover_text(
+                    "the A | B comparison shows two views: switch it off to see before | after",
+                )
+                .changed();
+        });
         changed
     }
 

@@ -521,9 +521,10 @@ impl Viewer {
                     // One scroll area for every section, so none is ever out of reach.
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
+                        let comparing = self.compare.enabled;
                         egui::CollapsingHeader::new("Maps")
                             .default_open(true)
-                            .show(ui, |ui| self.maps.ui(ui, has_sonar));
+                            .show(ui, |ui| self.maps.ui(ui, has_sonar, comparing));
                         let events = self.params.last_run.clone();
                         let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
                         let frame = self.timeline.frame;

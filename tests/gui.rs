@@ -1193,6 +1193,33 @@ fn panels_hide_from_the_menu_and_reopen_at_their_saved_size() {
     assert_eq!(h.state().layout.params_width, width);
 }
 
+/// A tab with little to show (intel.mcap's scans carry no intensities: one
+/// line of text) leaves the plots panel at its size, so the other tabs' plots
+/// are not squashed and the session does not keep a sliver.
+#[test]
+fn the_plots_panel_keeps_its_size_whatever_its_tab_shows() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/intel.mcap"));
+    h.get_by_label("this scan carries no intensities");
+    let default = mirrorscope::app::PanelLayout::default().plots_height;
+    for tab in [
+        "intensity by beam",
+        "per frame",
+        "evaluation",
+        "mirror history",
+    ] {
+        h.get_by_label(tab).click();
+        for _ in 0..3 {
+            h.run();
+        }
+        let height = h.state().layout.plots_height;
+        assert!(
+            (height - default).abs() < 1.0,
+            "{tab}: {height} (was {default})"
+        );
+    }
+}
+
 #[test]
 fn the_legend_follows_the_layers_and_the_per_frame_tab_marks_the_frame() {
     let mut h = harness();

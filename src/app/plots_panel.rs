@@ -45,6 +45,10 @@ impl PlotsPanel {
         run: Option<&RecordingRun>,
         gap: Option<&crate::gap::GapOutcome>,
     ) {
+        // A panel is as tall as what it holds: a tab with one line to show
+        // (a scan without intensities) would shrink it, and the session would
+        // keep the sliver. Fill it instead.
+        ui.set_min_height(ui.available_height());
         ui.horizontal(|ui| {
             for (tab, name) in [
                 (PlotTab::Intensity, "intensity by beam"),

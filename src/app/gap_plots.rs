@@ -5,6 +5,8 @@
 
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 
+use super::plot_grid::NiceGrid;
+
 use crate::gap::{Curve, GapReport};
 
 /// The points of `y` against `x`, NaN bins left out.
@@ -20,6 +22,7 @@ fn points(x: &[f64], y: &[f64]) -> Vec<[f64; 2]> {
 pub fn curve_plot(ui: &mut egui::Ui, id: &str, curve: &Curve) {
     ui.label(&curve.title);
     Plot::new(id)
+        .nice_grid()
         .legend(Legend::default())
         .x_axis_label(curve.x_label.as_str())
         .y_axis_label(curve.y_label.as_str())
@@ -43,6 +46,7 @@ pub fn gap_per_iteration_plot(ui: &mut egui::Ui, id: &str, report: &GapReport) {
         pts.push([(k + 1) as f64, it.gap_after]);
     }
     Plot::new(id)
+        .nice_grid()
         .legend(Legend::default())
         .x_axis_label("effects added")
         .y_axis_label("gap (excess surprise, nats per beam)")

@@ -3,6 +3,7 @@
 use egui_plot::{HLine, Legend, Plot, Points};
 
 use super::paint::to_color32;
+use super::plot_grid::NiceGrid;
 use crate::pipeline::FrameData;
 use crate::view::Color;
 
@@ -29,6 +30,7 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
         above.len()
     ));
     Plot::new("intensity_by_beam")
+        .nice_grid()
         .legend(Legend::default())
         .x_axis_label("beam")
         .y_axis_label("intensity")

@@ -4,6 +4,7 @@
 use egui_plot::{Legend, Line, Plot, Points};
 
 use super::paint::to_color32;
+use super::plot_grid::NiceGrid;
 use crate::pipeline::{MirrorRun, ReportMirror, RunMap, SurfaceKind};
 use crate::track::uncertainty::ellipse;
 use crate::view::Color;
@@ -43,6 +44,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
     let Some(track) = track else {
         ui.label("Zhu's map keeps no per-observation history: the fit's 2-sigma ellipse only");
         Plot::new("alpha_rho")
+            .nice_grid()
             .x_axis_label("alpha (deg)")
             .y_axis_label("rho (m)")
             .show(ui, |p| {
@@ -93,6 +95,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         .collect();
     ui.columns(2, |cols| {
         Plot::new("mirror_sigma")
+            .nice_grid()
             .legend(Legend::default())
             .x_axis_label("frame")
             .include_y(0.0)
@@ -101,6 +104,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
                 p.line(Line::new("sigma rho (cm)", sigma_r));
             });
         Plot::new("alpha_rho")
+            .nice_grid()
             .legend(Legend::default())
             .x_axis_label("alpha (deg)")
             .y_axis_label("rho (m)")

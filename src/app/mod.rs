@@ -18,6 +18,7 @@ mod paint;
 mod panel_layout;
 mod params_panel;
 mod per_frame_plot;
+mod plot_grid;
 mod plots_panel;
 mod session;
 mod side_panel;

@@ -3,6 +3,8 @@
 
 use egui_plot::{Legend, Line, Plot, VLine};
 
+use super::plot_grid::NiceGrid;
+
 use crate::pipeline::MirrorRun;
 
 /// Draws both plots, side by side.
@@ -22,6 +24,7 @@ pub fn ui(ui: &mut egui::Ui, run: &MirrorRun, frame: usize) {
     let now = frame as f64;
     ui.columns(2, |cols| {
         Plot::new("detections_per_frame")
+            .nice_grid()
             .legend(Legend::default())
             .x_axis_label("frame")
             .y_axis_label("observations")
@@ -34,6 +37,7 @@ pub fn ui(ui: &mut egui::Ui, run: &MirrorRun, frame: usize) {
                 p.vline(VLine::new("current frame", now));
             });
         Plot::new("timing_per_frame")
+            .nice_grid()
             .legend(Legend::default())
             .x_axis_label("frame")
             .y_axis_label("us")

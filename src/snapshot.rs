@@ -71,9 +71,6 @@ pub struct Snapshot {
 pub struct Renderer {
     pipeline: Arc<Pipeline>,
     request: SnapshotRequest,
-    report: crate::pipeline::RunReport,
-    /// B's report, when comparing.
-    report_b: Option<crate::pipeline::RunReport>,
     harness: Harness<'static, Viewer>,
 }
 
@@ -105,19 +102,6 @@ impl Renderer {
         if let Some(b) = &request.params_b {
             viewer.compare.show_finished(&recording, b.clone());
         }
-        let report_b = viewer
-            .compare
-            .b
-            .last_run
-            .as_ref()
-            .filter(|_| viewer.compare.enabled)
-            .map(|r| r.report.clone());
-        let report = viewer
-            .params
-            .last_run
-            .as_ref()
-            .map(|r| r.report.clone())
-            .ok_or("no run")?;
         let shown = pipeline.clone();
         let harness = Harness::builder()
             .with_size((w as f32, h as f32))
@@ -126,8 +110,6 @@ impl Renderer {
         Ok(Renderer {
             pipeline,
             request: request.clone(),
-            report,
-            report_b,
             harness,
         })
     }
@@ -181,19 +163,22 @@ impl Renderer {
             (map.camera, map.last_rect)
         };
         let size = [rect.width() as f64, rect.height() as f64];
+        // The runs the viewer shows (A's always, B's when comparing): what is known by the frame.
+        let viewer = self.harness.state();
         let known = |list: &[crate::pipeline::ReportMirror]| -> Vec<serde_json::Value> {
             list.iter()
                 .filter(|m| m.first_frame <= frame)
                 .map(|m| json!({"id": m.id, "start": m.start, "end": m.end}))
                 .collect()
         };
+        let a = &viewer.params.last_run.as_ref().ok_or("no run")?.report;
         let p = &self.request.params;
         let mut sidecar = json!({
             "recording": self.pipeline.recording().file_name(),
             "frame": frame,
             "time_s": self.pipeline.recording().seconds_since_start(frame),
             "size": self.request.size,
-            "layers": self.harness.state().layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
+            "layers": viewer.layers.0.iter().map(|k| k.name()).collect::<Vec<_>>(),
             "map": format!("{:?}", self.request.map).to_lowercase(),
             "side_by_side": self.request.side_by_side,
             "view": {
@@ -204,16 +189,16 @@ impl Renderer {
             },
             "detector": p.detector.name(),
             "params": serde_json::to_value(p).unwrap_or_default(),
-            "mirrors": known(&self.report.mirrors),
-            "windows": known(&self.report.windows),
+            "mirrors": known(&a.mirrors),
+            "windows": known(&a.windows),
         });
         // B beside A: what B's view shows, as the top-level keys say A's.
-        if let (Some(b), Some(report)) = (&self.request.params_b, &self.report_b) {
+        if let (Some(b), Some(run)) = (&self.request.params_b, &viewer.compare.b.last_run) {
             sidecar["b"] = json!({
                 "detector": b.detector.name(),
                 "params": serde_json::to_value(b).unwrap_or_default(),
-                "mirrors": known(&report.mirrors),
-                "windows": known(&report.windows),
+                "mirrors": known(&run.report.mirrors),
+                "windows": known(&run.report.windows),
             });
         }
         Ok(Snapshot { image, sidecar })

@@ -810,6 +810,32 @@ fn the_cell_slider_rebuilds_the_maps() {
     assert_eq!(cell(&h), Some(0.1));
 }
 
+/// Clicks "Copy snapshot command" and gives the command it copied.
+fn copy_snapshot_command(h: &mut Harness<'static, Viewer>) -> String {
+    h.get_by_label("Copy snapshot command").click();
+    h.run();
+    h.state()
+        .last_snapshot_command
+        .clone()
+        .expect("a copied command")
+}
+
+/// Clicks "Export view as PNG" and gives the bytes it wrote to `png`.
+fn export_view(h: &mut Harness<'static, Viewer>, png: &Path) -> Vec<u8> {
+    h.get_by_label("Export view as PNG").click();
+    h.run();
+    std::fs::read(png).expect("the export")
+}
+
+/// Asserts that the PNG `bytes` is as large as `rect`, rounded to pixels.
+fn assert_sized_as(bytes: &[u8], rect: egui::Rect) {
+    let img = image::load_from_memory(bytes).unwrap();
+    assert_eq!(
+        (img.width(), img.height()),
+        (rect.width().round() as u32, rect.height().round() as u32)
+    );
+}
+
 /// Runs a copied `mirrorscope snapshot` command (its `--out` is `png`, which
 /// is removed first) and returns the bytes it wrote.
 fn run_copied(cmd: &str, png: &Path) -> Vec<u8> {
@@ -836,9 +862,7 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
     h.state_mut().timeline.frame = 180;
     h.get_by_label("after").click();
     h.run();
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().expect("a command");
+    let cmd = copy_snapshot_command(&mut h);
     assert!(
         cmd.starts_with(
             "mirrorscope snapshot ../shared/data/independent/corridor60.mcap --frame 180 "
@@ -849,10 +873,8 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
         cmd.contains("--map after") && !cmd.contains("--params"),
         "{cmd}"
     );
-    h.get_by_label("Export view as PNG").click();
-    h.run();
     let png = dir.path().join("corridor60_frame000180.png");
-    let exported = std::fs::read(&png).expect("the export");
+    let exported = export_view(&mut h, &png);
     assert_eq!(run_copied(&cmd, &png), exported);
     // Zoomed in 4x about the mirror, as a user looking at why it was missed:
     // the export is what the view shows now, and so is the command's image.
@@ -872,20 +894,14 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
         (zoom / fitted_zoom - 4.0).abs() < 1e-6,
         "{fitted_zoom} -> {zoom}"
     );
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let cmd = copy_snapshot_command(&mut h);
     assert!(cmd.contains(&format!(",{zoom}")), "{cmd}");
-    h.get_by_label("Export view as PNG").click();
-    h.run();
-    let zoomed = std::fs::read(&png).expect("the export");
+    let zoomed = export_view(&mut h, &png);
     assert_ne!(zoomed, exported, "the export follows the zoom");
     assert_eq!(run_copied(&cmd, &png), zoomed);
     // Parameters other than the defaults go into a file the command names.
     h.state_mut().params.params.zhu.intensity_threshold = 240.0;
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let cmd = copy_snapshot_command(&mut h);
     assert!(
         cmd.contains("--params")
             && dir
@@ -1133,9 +1149,7 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     // export's bytes.
     let dir = tempfile::tempdir().unwrap();
     h.state_mut().export_dir = dir.path().to_path_buf();
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let cmd = copy_snapshot_command(&mut h);
     let stem = format!("corridor60_frame{:06}", a_mirror.first_frame);
     let b_file = dir.path().join(format!("{stem}_params_b.toml"));
     assert!(
@@ -1146,20 +1160,13 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     let b_params = mirrorscope::io::read_params_file(&b_file).unwrap();
     assert_eq!(b_params, h.state().compare.b.params);
     assert_eq!(b_params.zhu.intensity_threshold, 255.0);
-    h.get_by_label("Export view as PNG").click();
-    h.run();
     let png = dir.path().join(format!("{stem}.png"));
-    let exported = std::fs::read(&png).expect("the export");
-    let img = image::load_from_memory(&exported).unwrap();
+    let exported = export_view(&mut h, &png);
     let v = h.state();
     let title = v.compare.title_rect.expect("A's title was drawn");
     let shown = v.map.last_rect.union(v.compare.view.last_rect);
     assert!(title.bottom() <= shown.top(), "{title:?} above {shown:?}");
-    let all = shown.union(title);
-    assert_eq!(
-        (img.width(), img.height()),
-        (all.width().round() as u32, all.height().round() as u32)
-    );
+    assert_sized_as(&exported, shown.union(title));
     assert_eq!(run_copied(&cmd, &png), exported);
 }
 
@@ -1434,9 +1441,7 @@ fn a_followed_robot_stays_put_on_screen() {
     h.key_press(Key::F);
     h.run();
     assert!(h.state().map.follow);
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let cmd = copy_snapshot_command(&mut h);
     assert!(
         cmd.contains(" --view ") && cmd.ends_with(" --follow"),
         "{cmd}"
@@ -1456,19 +1461,10 @@ fn a_side_by_side_view_exports_both_maps() {
     h.run();
     let (left, right) = (h.state().map.last_rect, h.state().map_right.last_rect);
     assert!(right.left() > left.right(), "{left:?} {right:?}");
-    h.get_by_label("Copy snapshot command").click();
-    h.run();
-    let cmd = h.state().last_snapshot_command.clone().unwrap();
+    let cmd = copy_snapshot_command(&mut h);
     assert!(cmd.ends_with(" --side-by-side"), "{cmd}");
-    h.get_by_label("Export view as PNG").click();
-    h.run();
     let png = dir.path().join("corridor60_frame000300.png");
-    let exported = std::fs::read(&png).expect("the export");
-    let img = image::load_from_memory(&exported).unwrap();
-    let both = left.union(right);
-    assert_eq!(
-        (img.width(), img.height()),
-        (both.width().round() as u32, both.height().round() as u32)
-    );
+    let exported = export_view(&mut h, &png);
+    assert_sized_as(&exported, left.union(right));
     assert_eq!(run_copied(&cmd, &png), exported);
 }

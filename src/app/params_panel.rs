@@ -26,18 +26,18 @@ pub struct RecordingRun {
 }
 
 impl RecordingRun {
-    /// `recording` run whole with `params` here and now, as the background run
-    /// would finish it (headless rendering and tests).
+    /// `recording` run whole with `params` here and now, for headless
+    /// rendering: the run and its report, without the "next change" events
+    /// (only the bookmarks panel shows them, and finding them runs both
+    /// detectors over the recording once more).
     pub fn finished(recording: &Recording, params: &Params) -> Arc<RecordingRun> {
         let run = crate::pipeline::run_mirrors(recording, params);
         let report = run_report(&recording.file_name(), recording, &run, params);
-        let events =
-            crate::pipeline::frame_events(recording, &report, params, run.map_field.as_deref());
         Arc::new(RecordingRun {
             run,
             report,
             params: params.clone(),
-            events,
+            events: Vec::new(),
         })
     }
 }

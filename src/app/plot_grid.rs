@@ -43,9 +43,9 @@ pub fn steps(base: f64) -> [f64; 3] {
     [coarse / 10.0, middle, coarse]
 }
 
-/// The grid of [`steps`] for one axis.
-fn spacer(input: GridInput) -> Vec<GridMark> {
-    uniform_grid_spacer(|i: GridInput| steps(i.base_step_size))(input)
+/// [`steps`] for one axis's input.
+fn one_two_five(input: GridInput) -> [f64; 3] {
+    steps(input.base_step_size)
 }
 
 /// A tick's label with the decimals its step needs: a step of 0.5 needs one.
@@ -70,8 +70,8 @@ pub trait NiceGrid {
 
 impl NiceGrid for Plot<'_> {
     fn nice_grid(self) -> Self {
-        self.x_grid_spacer(spacer)
-            .y_grid_spacer(spacer)
+        self.x_grid_spacer(uniform_grid_spacer(one_two_five))
+            .y_grid_spacer(uniform_grid_spacer(one_two_five))
             .x_axis_formatter(tick_label)
             .y_axis_formatter(tick_label)
     }

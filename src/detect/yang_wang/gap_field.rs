@@ -5,10 +5,12 @@
 //! nearest real return to the restored point of beam k". Between questions a
 //! restored point moves only as far as the registration moves the mirror line.
 //! So each answer is remembered with what proved it: the nearest return, and
-//! how far the runner-up and every other return lay. A point moved by less
-//! than half the nearest's lead keeps its nearest, which is then answered by
-//! one distance: the registration's last steps (mm, then microns) are. A point
-//! that moved farther is surveyed again over the same beams
+//! how far the runner-up and every other return lay (the nearest's lead). A
+//! point moved by `s` finds every other return at least `lead - s` away, so
+//! the nearest stays nearest while its own distance is under that: answered by
+//! one distance, as the registration's steps mostly are (cm, then mm, then
+//! microns, along the wall as often as toward it). A point that moved farther
+//! is surveyed again over the same beams
 //! ([`NearestPoint::survey`]), which still holds it after the registration's
 //! first steps, and only one that left them is looked for afresh.
 //! The plain field asks afresh every time, as the reference does.
@@ -34,8 +36,10 @@ struct Answer {
 /// its distance to any other return, and are answered by one distance.
 #[derive(Debug, Clone, Copy)]
 enum Proof {
-    /// Within `keep` (squared: `keep2`) of the point, `m` is still the nearest return.
-    Nearest { m: Point2, keep2: f64 },
+    /// Within `keep` (squared: `keep2`) of the point, `m` is still the nearest
+    /// return; farther, it still is while it lies nearer than `lead` (every
+    /// other return's least distance from the point) less the move.
+    Nearest { m: Point2, keep2: f64, lead: f64 },
     /// No return lies within `clear` of the point.
     Empty { clear: f64 },
     /// Nothing proved (a tie).
@@ -88,9 +92,17 @@ impl<'a> GapField<'a> {
             let moved2 = dist2(q, known.last);
             match known.proof {
                 // The distance as every answer computes it ([`dist2`]), so it is the fresh one to the bit.
-                Proof::Nearest { m, keep2 } if moved2 < keep2 => {
+                Proof::Nearest { m, keep2, lead } => {
                     let d2 = dist2(m, q);
-                    return (d2 <= radius * radius).then_some((m, d2));
+                    // Every other return lies at least `lead - moved` from q
+                    // (the triangle inequality), so m, nearer than that, is
+                    // the nearest; within `keep` it always is.
+                    if moved2 < keep2 || {
+                        let rest = lead - moved2.sqrt() - 1e-12;
+                        rest > 0.0 && d2 < rest * rest
+                    } {
+                        return (d2 <= radius * radius).then_some((m, d2));
+                    }
                 }
                 Proof::Empty { clear } if clear > radius && moved2 < (clear - radius).powi(2) => {
                     return None;
@@ -124,11 +136,13 @@ fn decide(survey: &Survey, radius: f64) -> (Option<(Point2, f64)>, Proof) {
         // The nearest of all; a point moved by less than half its lead over
         // the runner-up and every other return keeps it nearest.
         Some((m, d2)) if d2 < others * others => {
-            let keep = 0.5 * (others.min(next2.sqrt()) - d2.sqrt()) - 1e-12;
+            let lead = others.min(next2.sqrt());
+            let keep = 0.5 * (lead - d2.sqrt()) - 1e-12;
             let proof = if keep > 0.0 {
                 Proof::Nearest {
                     m,
                     keep2: keep * keep,
+                    lead,
                 }
             } else {
                 Proof::Nothing
@@ -220,6 +234,51 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Counts the surveys asked of `EveryPoint`.
+    struct Counting<'a>(EveryPoint<'a>, std::cell::Cell<usize>);
+
+    impl NearestPoint for Counting<'_> {
+        fn nearest_within_excluding(
+            &self,
+            q: Point2,
+            radius: f64,
+            exclude: Range<usize>,
+        ) -> Option<(Point2, f64)> {
+            self.0.nearest_within_excluding(q, radius, exclude)
+        }
+
+        fn survey(
+            &self,
+            q: Point2,
+            radius: f64,
+            exclude: Range<usize>,
+            window: Option<Window>,
+        ) -> (Survey, Window) {
+            self.1.set(self.1.get() + 1);
+            self.0.survey(q, radius, exclude, window)
+        }
+    }
+
+    #[test]
+    fn a_point_moved_past_half_the_lead_keeps_its_nearest_while_it_stays_nearer_by_hand() {
+        // Returns at x = 0 and x = 0.1. From (0.04, 0) the nearest is 0.04
+        // away, the runner-up 0.06: the lead is 0.06, half of it over the
+        // nearest's distance 0.01.
+        let pts = [[0.0, 0.0], [0.1, 0.0]];
+        let real = Counting(EveryPoint(&pts), Default::default());
+        let field = GapField::remembering(&real, 10..11);
+        assert_eq!(field.nearest(10, [0.04, 0.0], 0.3).unwrap().0, [0.0, 0.0]);
+        assert_eq!(real.1.get(), 1);
+        // Moved 0.02 toward it: the other lies at least 0.06 - 0.02 = 0.04
+        // away, the nearest 0.02: answered without a survey.
+        let (m, d2) = field.nearest(10, [0.02, 0.0], 0.3).unwrap();
+        assert_eq!((m, real.1.get()), ([0.0, 0.0], 1));
+        assert!((d2 - 0.0004).abs() < 1e-15);
+        // Moved 0.02 along the wall: 0.0447 from it, over 0.04: surveyed again.
+        assert_eq!(field.nearest(10, [0.04, 0.02], 0.3).unwrap().0, [0.0, 0.0]);
+        assert_eq!(real.1.get(), 2);
     }
 
     #[test]

@@ -107,8 +107,8 @@ impl Viewer {
     pub fn with_finished_run(pipeline: Arc<Pipeline>) -> Self {
         let params = pipeline.params().clone();
         let mut v = Self::new();
-        v.params.params = params.clone();
         v.params.last_run = Some(super::RecordingRun::finished(pipeline.recording(), &params));
+        v.params.params = params;
         v.give_map_field(&pipeline);
         v.show(pipeline);
         v

@@ -36,9 +36,10 @@ struct Answer {
 /// its distance to any other return, and are answered by one distance.
 #[derive(Debug, Clone, Copy)]
 enum Proof {
-    /// Within `keep` (squared: `keep2`) of the point, `m` is still the nearest
-    /// return; farther, it still is while it lies nearer than `lead` (every
-    /// other return's least distance from the point) less the move.
+    /// `m` is still the nearest return while it lies nearer than `lead` (every
+    /// other return's least distance from the point) less the move. Within
+    /// `keep` (squared: `keep2`: half of what the lead exceeds m's distance by) it always
+    /// is: the same test for the short moves, with no square root.
     Nearest { m: Point2, keep2: f64, lead: f64 },
     /// No return lies within `clear` of the point.
     Empty { clear: f64 },
@@ -133,8 +134,9 @@ fn decide(survey: &Survey, radius: f64) -> (Option<(Point2, f64)>, Proof) {
         others,
     } = *survey;
     match best {
-        // The nearest of all; a point moved by less than half its lead over
-        // the runner-up and every other return keeps it nearest.
+        // The nearest of all; it stays nearest for a point that moves while
+        // it lies nearer than its lead (over the runner-up and every other
+        // return) less the move, and always within half the lead less its distance.
         Some((m, d2)) if d2 < others * others => {
             let lead = others.min(next2.sqrt());
             let keep = 0.5 * (lead - d2.sqrt()) - 1e-12;

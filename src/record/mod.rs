@@ -3,6 +3,7 @@
 //! sonar readings, the world when one travels with the data, and every raw
 //! message so that a writer can pass untouched channels through byte for byte.
 
+mod end_points;
 mod pose_track;
 mod raw;
 mod scan;

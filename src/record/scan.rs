@@ -3,6 +3,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use super::end_points::end_points;
 use crate::geom::Point2;
 
 /// What fixes a sweep's beam directions: angle_min and angle_increment (as
@@ -153,23 +154,19 @@ impl Scan {
     /// Every beam's end point by beam index, NaN where a beam did not return
     /// (what the nearest-return searches index).
     pub fn points_by_beam(&self) -> Vec<Point2> {
-        let dirs = self.directions();
-        let (lo, hi) = (self.range_min, self.range_max);
-        // What `is_return` decides, without its lookup per beam.
-        self.ranges
-            .iter()
-            .zip(dirs.iter())
-            .map(|(&r, d)| {
-                // A select, not a branch, so the loop vectorises; NaN times
-                // the direction is NaN in both coordinates.
-                let r = if Scan::in_limits(r, lo, hi) {
-                    r as f64
-                } else {
-                    f64::NAN
-                };
-                [r * d[0], r * d[1]]
-            })
-            .collect()
+        // What `is_return` decides, with the infinite limits made the
+        // largest finite ones once for the whole sweep.
+        let lo = if self.range_min == f32::NEG_INFINITY {
+            f32::MIN
+        } else {
+            self.range_min
+        };
+        let hi = if self.range_max == f32::INFINITY {
+            f32::MAX
+        } else {
+            self.range_max
+        };
+        end_points(&self.ranges, &self.directions(), lo, hi)
     }
 
     /// The returned beams with their end points (as [`Scan::point`] gives them).

@@ -3,6 +3,9 @@
 //! between two nearer points, the mirror's edges. The line through those two
 //! edge points is a potential mirror.
 
+#[cfg(target_arch = "x86_64")]
+mod jump_scan;
+
 use crate::geom::Point2;
 use crate::record::Scan;
 
@@ -43,18 +46,19 @@ fn below(jump: f64) -> f32 {
 const BLOCK: usize = 16;
 
 /// The first `k` from `from` on for which `hit(r[k], r[k + 1])` holds,
-/// testing blocks of beams with no early exit (which the compiler vectorises)
-/// and looking inside a block only when it holds a hit: most beams continue
-/// their neighbour's surface.
-fn first_pair(r: &[f32], from: usize, hit: impl Fn(f32, f32) -> bool) -> Option<usize> {
+/// testing blocks of beams with `in_block` (which must hold exactly when
+/// `hit` holds for one of a block's pairs) and looking inside a block only
+/// when it holds a hit: most beams continue their neighbour's surface.
+fn first_pair(
+    r: &[f32],
+    from: usize,
+    in_block: impl Fn(&[f32; BLOCK + 1]) -> bool,
+    hit: impl Fn(f32, f32) -> bool,
+) -> Option<usize> {
     let mut start = from;
     while let Some(block) = r.get(start..start + BLOCK + 1) {
         let block: &[f32; BLOCK + 1] = block.try_into().ok()?;
-        let mut any = false;
-        for k in 0..BLOCK {
-            any |= hit(block[k], block[k + 1]);
-        }
-        if any {
+        if in_block(block) {
             break;
         }
         start += BLOCK;
@@ -63,6 +67,17 @@ fn first_pair(r: &[f32], from: usize, hit: impl Fn(f32, f32) -> bool) -> Option<
     (0..rest.len().saturating_sub(1))
         .find(|&k| hit(rest[k], rest[k + 1]))
         .map(|k| start + k)
+}
+
+/// Whether `hit` holds for one of a block's pairs, with no early exit (which
+/// the compiler vectorises): the portable path, and the oracle of the SSE2 one.
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+fn any_pair(block: &[f32; BLOCK + 1], hit: impl Fn(f32, f32) -> bool) -> bool {
+    let mut any = false;
+    for k in 0..BLOCK {
+        any |= hit(block[k], block[k + 1]);
+    }
+    any
 }
 
 /// The first `k` from `from` on for which `hit(r[k])` holds, block by block as
@@ -82,14 +97,25 @@ fn first_one(r: &[f32], from: usize, hit: impl Fn(f32) -> bool) -> Option<usize>
         .map(|k| start + k)
 }
 
+/// Whether a beam of range `a` returns (within `lo..=hi`) while the next,
+/// of range `b`, does not or lies more than `jump` beyond it.
+fn jumps_out(lo: f32, hi: f32, jump: f32) -> impl Fn(f32, f32) -> bool + Copy {
+    move |a, b| Scan::in_limits(a, lo, hi) & (!Scan::in_limits(b, lo, hi) | (b - a > jump))
+}
+
 /// The first beam from `from` on that returns while the next one lies more
 /// than `jump` beyond it or gives no return: what [`far`] decides, over the
 /// ranges alone.
 fn next_jump_out(scan: &Scan, from: usize, jump: f32) -> Option<usize> {
     let (lo, hi) = (scan.range_min, scan.range_max);
-    first_pair(&scan.ranges, from, |a, b| {
-        Scan::in_limits(a, lo, hi) & (!Scan::in_limits(b, lo, hi) | (b - a > jump))
-    })
+    let hit = jumps_out(lo, hi, jump);
+    #[cfg(target_arch = "x86_64")]
+    let in_block = jump_scan::JumpOut::new(lo, hi, jump);
+    #[cfg(target_arch = "x86_64")]
+    let in_block = |block: &[f32; BLOCK + 1]| in_block.any(block);
+    #[cfg(not(target_arch = "x86_64"))]
+    let in_block = |block: &[f32; BLOCK + 1]| any_pair(block, hit);
+    first_pair(&scan.ranges, from, in_block, hit)
 }
 
 /// The first beam from `from` on that is near `reference` again (not [`far`]), if any.

@@ -55,13 +55,31 @@ const EDGE_BEAMS: usize = 3;
 ///
 /// `points` are the sweep's end points by beam ([`Scan::points_by_beam`]).
 pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64) -> bool {
+    edges_on_line_by(
+        &|k| restore::returned(points, k),
+        points.len(),
+        gap,
+        line,
+        tolerance,
+    )
+}
+
+/// [`edges_on_line`] with beam `k`'s end point (if it returned) from
+/// `point`, of a sweep of `beams` beams.
+fn edges_on_line_by(
+    point: &dyn Fn(usize) -> Option<Point2>,
+    beams: usize,
+    gap: &Gap,
+    line: &Line2,
+    tolerance: f64,
+) -> bool {
     if tolerance.is_infinite() {
         return true;
     }
     let side = |beams: &mut dyn Iterator<Item = usize>| {
         let mut seen = false;
         for k in beams {
-            if let Some(p) = restore::returned(points, k) {
+            if let Some(p) = point(k) {
                 if line.distance(p).abs() > tolerance {
                     return false;
                 }
@@ -71,7 +89,7 @@ pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64)
         seen
     };
     side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
-        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(points.len())))
+        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(beams)))
 }
 
 /// Sec. III-A to III-C on one sweep, against the scan alone.
@@ -126,8 +144,26 @@ pub(crate) fn predict_with(
     map: Option<&MapContext>,
 ) -> Vec<YangWangCandidate> {
     let map = map.filter(|_| params.map_likelihood);
-    let gaps = (steps.gaps)(scan, params.gap_jump_m, params.min_gap_beams);
-    if gaps.is_empty() {
+    // The potential mirrors whose edges continue one surface. Their few
+    // returns beside the edges come from the sweep itself (the direction
+    // table's values are those of `Scan::point`): a sweep none of whose gaps
+    // passes needs none of its points.
+    let dirs = scan.directions();
+    let point = |k: usize| {
+        scan.is_return(k).then(|| {
+            let r = scan.ranges[k] as f64;
+            [r * dirs[k][0], r * dirs[k][1]]
+        })
+    };
+    let candidates: Vec<(Gap, Line2)> = (steps.gaps)(scan, params.gap_jump_m, params.min_gap_beams)
+        .into_iter()
+        .filter_map(|gap| {
+            let line = gap_line(&gap)?;
+            edges_on_line_by(&point, scan.len(), &gap, &line, params.edge_collinearity_m)
+                .then_some((gap, line))
+        })
+        .collect();
+    if candidates.is_empty() {
         return Vec::new();
     }
     // One field for the sweep, indexed by beam, so each gap can leave its own returns out.
@@ -135,12 +171,9 @@ pub(crate) fn predict_with(
     let field = (steps.field_of)(&by_beam);
     let remember = steps.remember;
     let real = field.as_ref();
-    gaps.into_iter()
-        .filter_map(|gap| {
-            let line = gap_line(&gap)?;
-            if !edges_on_line(&by_beam, &gap, &line, params.edge_collinearity_m) {
-                return None;
-            }
+    candidates
+        .into_iter()
+        .map(|(gap, line)| {
             let restored = restore(&by_beam, &gap, &line);
             let field = if remember {
                 GapField::remembering(real, gap.inner())
@@ -159,7 +192,7 @@ pub(crate) fn predict_with(
             } else {
                 None
             };
-            Some(YangWangCandidate {
+            YangWangCandidate {
                 is_mirror,
                 gap,
                 line,
@@ -167,7 +200,7 @@ pub(crate) fn predict_with(
                 likelihood: l,
                 scan_likelihood,
                 observation,
-            })
+            }
         })
         .collect()
 }
@@ -297,5 +330,15 @@ pub(crate) mod tests {
             &line,
             f64::INFINITY
         ));
+        // And so does the step: the flush gap is its one candidate, the
+        // stepped one none (unless the check is off).
+        let params = YangWangParams::default();
+        assert_eq!(predict(&flush, &params).len(), 1);
+        assert!(predict(&step, &params).is_empty());
+        let unchecked = YangWangParams {
+            edge_collinearity_m: f64::INFINITY,
+            ..params
+        };
+        assert_eq!(predict(&step, &unchecked).len(), 1);
     }
 }

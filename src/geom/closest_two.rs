@@ -142,7 +142,8 @@ mod sse2 {
     use std::arch::x86_64::*;
 
     /// Two lanes, taking points in pairs: each keeps its own nearest (with
-    /// its index, held as a double: exact below 2^53) and runner-up.
+    /// its index, held as a double: exact below 2^53, read back as an i32
+    /// when both fit one) and runner-up.
     pub struct Lanes {
         qx: __m128d,
         qy: __m128d,
@@ -211,17 +212,31 @@ mod sse2 {
         #[inline]
         pub fn finish(self) -> ClosestTwo {
             let mut lanes = [[0.0; 2]; 3];
-            // SAFETY: SSE2 is part of x86_64; each store fills one [f64; 2].
-            unsafe {
+            let mut index = [0i32; 4];
+            // SAFETY: SSE2 is part of x86_64; each store fills one [f64; 2]
+            // or the [i32; 4].
+            let small = unsafe {
                 _mm_storeu_pd(lanes[0].as_mut_ptr(), self.lo);
-                _mm_storeu_pd(lanes[1].as_mut_ptr(), self.idx);
-                _mm_storeu_pd(lanes[2].as_mut_ptr(), self.hi);
-            }
-            // -1 (nothing nearer than infinity) saturates to 0; best2 is infinite then.
+                _mm_storeu_pd(lanes[1].as_mut_ptr(), self.hi);
+                _mm_storeu_pd(lanes[2].as_mut_ptr(), self.idx);
+                // Both indices at once, truncated (they are whole numbers):
+                // one instruction where `as usize` takes a saturating
+                // sequence per lane, when both fit an i32 (a sweep's beams do).
+                _mm_storeu_si128(
+                    index.as_mut_ptr() as *mut __m128i,
+                    _mm_cvttpd_epi32(self.idx),
+                );
+                _mm_movemask_pd(_mm_cmpge_pd(self.idx, _mm_set1_pd(i32::MAX as f64))) == 0
+            };
+            // -1 (nothing nearer than infinity) becomes 0; best2 is infinite then.
             let lane = |l: usize| ClosestTwo {
                 best2: lanes[0][l],
-                index: lanes[1][l] as usize,
-                next2: lanes[2][l],
+                index: if small {
+                    index[l].max(0) as usize
+                } else {
+                    lanes[2][l] as usize
+                },
+                next2: lanes[1][l],
             };
             lane(0).merge(lane(1))
         }
@@ -267,6 +282,14 @@ mod tests {
         l.look_at(&pts[3..], 3);
         let c = l.finish();
         assert_eq!((c.best2, c.index, c.next2), (1.0, 2, 1.0));
+        // Indices past an i32 (numbered from 3e9): the nearest's is still exact.
+        let c = of(&pts, 3_000_000_000, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index), (1.0, 3_000_000_002));
+        // The first past it, 2^31 (an i32 would wrap it), and the last within it.
+        let c = of(&pts[..3], (1 << 31) - 2, [0.0, 0.0]);
+        assert_eq!(c.index, 1 << 31);
+        let c = of(&pts[..4], (1 << 31) - 3, [0.0, 0.0]);
+        assert_eq!(c.index, (1 << 31) - 1);
     }
 
     proptest! {

@@ -292,6 +292,34 @@ mod tests {
         assert_eq!(c.index, (1 << 31) - 1);
     }
 
+    #[test]
+    fn long_runs_by_hand() {
+        // Twelve points from the origin: distances 9 - k for k = 0..12 but
+        // for a NaN at 4 and the nearest, 0.5, twice: at 6 (one lane) and at
+        // 9 (the other).
+        let mut pts: Vec<Point2> = (0..12).map(|k| [9.0 - k as f64, 0.0]).collect();
+        pts[4] = [f64::NAN, 0.0];
+        pts[6] = [0.0, 0.5];
+        pts[9] = [-0.5, 0.0];
+        pts[11] = [0.0, -3.0];
+        // The first of the two equally near is the nearest, the other the runner-up.
+        let c = of(&pts, 100, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index, c.next2), (0.25, 106, 0.25));
+        // Without the tie, and with a point 0.7 away added at 12, the
+        // runner-up is 0.49; numbered past 2^31.
+        pts[9] = [3.0, 3.0];
+        pts.extend([[0.0, 0.7], [f64::NAN, 1.0]]);
+        let c = of(&pts, 1 << 31, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index), (0.25, (1 << 31) + 6));
+        assert!((c.next2 - 0.49).abs() < 1e-15, "{}", c.next2);
+        // A tie within one lane: points 1 and 5.
+        let mut pts = vec![[5.0, 5.0]; 8];
+        pts[1] = [0.5, 0.0];
+        pts[5] = [0.0, 0.5];
+        let c = of(&pts, 0, [0.0, 0.0]);
+        assert_eq!((c.best2, c.index, c.next2), (0.25, 1, 0.25));
+    }
+
     proptest! {
         /// The same nearest, index and runner-up as one point at a time, on
         /// runs of every length with returns missing and ties on a grid.
@@ -306,7 +334,11 @@ mod tests {
                 0..40,
             ),
             first in 0usize..1000,
-            q in (-3.0f64..3.0, -3.0f64..3.0),
+            // From the grid too, where equally near points abound.
+            q in prop_oneof![
+                (-3.0f64..3.0, -3.0f64..3.0),
+                (-4i32..4, -4i32..4).prop_map(|(x, y)| (x as f64 * 0.5, y as f64 * 0.5)),
+            ],
         ) {
             let q = [q.0, q.1];
             // In two runs, as a window split by an excluded gap is looked at.

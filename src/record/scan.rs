@@ -83,13 +83,22 @@ impl Scan {
     /// outside either limit), and a pass hoists that out of its loop.
     #[inline]
     pub fn in_limits(r: f32, lo: f32, hi: f32) -> bool {
+        let (lo, hi) = Scan::finite_limits(lo, hi);
+        (r >= lo) & (r <= hi)
+    }
+
+    /// The limits `lo..=hi` with an infinite one made the largest finite
+    /// `f32` of its sign: what [`Scan::in_limits`] compares against, for the
+    /// passes that compare many ranges at once.
+    #[inline]
+    pub fn finite_limits(lo: f32, hi: f32) -> (f32, f32) {
         let lo = if lo == f32::NEG_INFINITY {
             f32::MIN
         } else {
             lo
         };
         let hi = if hi == f32::INFINITY { f32::MAX } else { hi };
-        (r >= lo) & (r <= hi)
+        (lo, hi)
     }
 
     /// The longest range among the returned beams, metres (0 when none returned).
@@ -154,18 +163,8 @@ impl Scan {
     /// Every beam's end point by beam index, NaN where a beam did not return
     /// (what the nearest-return searches index).
     pub fn points_by_beam(&self) -> Vec<Point2> {
-        // What `is_return` decides, with the infinite limits made the
-        // largest finite ones once for the whole sweep.
-        let lo = if self.range_min == f32::NEG_INFINITY {
-            f32::MIN
-        } else {
-            self.range_min
-        };
-        let hi = if self.range_max == f32::INFINITY {
-            f32::MAX
-        } else {
-            self.range_max
-        };
+        // What `is_return` decides, the limits made finite once for the whole sweep.
+        let (lo, hi) = Scan::finite_limits(self.range_min, self.range_max);
         end_points(&self.ranges, &self.directions(), lo, hi)
     }
 
@@ -173,12 +172,18 @@ impl Scan {
     pub fn returns(&self) -> Vec<(usize, Point2)> {
         let dirs = self.directions();
         (0..self.len())
-            .filter(|&i| self.is_return(i))
-            .map(|i| {
-                let r = self.ranges[i] as f64;
-                (i, [r * dirs[i][0], r * dirs[i][1]])
-            })
+            .filter_map(|i| self.point_along(&dirs, i).map(|p| (i, p)))
             .collect()
+    }
+
+    /// [`Scan::point`] with the beam's direction from `dirs`
+    /// ([`Scan::directions`]): the same point, without a sine and cosine.
+    #[inline]
+    pub fn point_along(&self, dirs: &[Point2], i: usize) -> Option<Point2> {
+        self.is_return(i).then(|| {
+            let r = self.ranges[i] as f64;
+            [r * dirs[i][0], r * dirs[i][1]]
+        })
     }
 }
 

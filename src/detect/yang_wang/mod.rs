@@ -145,16 +145,10 @@ pub(crate) fn predict_with(
 ) -> Vec<YangWangCandidate> {
     let map = map.filter(|_| params.map_likelihood);
     // The potential mirrors whose edges continue one surface. Their few
-    // returns beside the edges come from the sweep itself (the direction
-    // table's values are those of `Scan::point`): a sweep none of whose gaps
-    // passes needs none of its points.
+    // returns beside the edges come from the sweep itself: a sweep none of
+    // whose gaps passes needs none of its points.
     let dirs = scan.directions();
-    let point = |k: usize| {
-        scan.is_return(k).then(|| {
-            let r = scan.ranges[k] as f64;
-            [r * dirs[k][0], r * dirs[k][1]]
-        })
-    };
+    let point = |k: usize| scan.point_along(&dirs, k);
     let candidates: Vec<(Gap, Line2)> = (steps.gaps)(scan, params.gap_jump_m, params.min_gap_beams)
         .into_iter()
         .filter_map(|gap| {

@@ -8,6 +8,7 @@
 use std::arch::x86_64::*;
 
 use super::BLOCK;
+use crate::record::Scan;
 
 /// The test of [`super::next_jump_out`] for whole blocks: some beam `k`
 /// returns (within `lo..=hi`) while beam `k + 1` does not or lies more than
@@ -22,15 +23,10 @@ pub(super) struct JumpOut {
 const _: () = assert!(BLOCK.is_multiple_of(4));
 
 impl JumpOut {
-    /// The test for a sweep's limits `lo..=hi` (infinite ones made the
-    /// largest finite ones, as `Scan::in_limits` does) and `jump`.
+    /// The test for a sweep's limits `lo..=hi` (made finite as
+    /// `Scan::in_limits` makes them) and `jump`.
     pub(super) fn new(lo: f32, hi: f32, jump: f32) -> Self {
-        let lo = if lo == f32::NEG_INFINITY {
-            f32::MIN
-        } else {
-            lo
-        };
-        let hi = if hi == f32::INFINITY { f32::MAX } else { hi };
+        let (lo, hi) = Scan::finite_limits(lo, hi);
         // SAFETY: SSE2 is part of x86_64.
         unsafe {
             JumpOut {

@@ -14,7 +14,18 @@ fn main() -> ExitCode {
             default_hook(info);
         }
     }));
-    let cli = mirrorscope::cli::Cli::parse();
+    // A mistyped command line is a user error: exit 1 (clap's own exit is 2,
+    // which ../shared/spec/cli.md keeps for a failed `--compare`). Help and
+    // the version are printed to stdout with 0.
+    let cli = match mirrorscope::cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 1 } else { 0 };
+            // Printing can only fail on a closed stream; the exit code still says what happened.
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
     match mirrorscope::cli::run(cli) {
         Ok(code) => code,
         Err(e) => {

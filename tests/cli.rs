@@ -82,6 +82,52 @@ fn user_errors_exit_1_and_name_the_file() {
 }
 
 #[test]
+fn a_mistyped_command_line_exits_1_not_the_compare_failures_2() {
+    // cli.md: 1 on a user error, 2 only on a failed `--compare`; clap's own
+    // usage errors would exit 2 and read as a golden mismatch.
+    let rec = independent("corridor60.mcap");
+    for (args, says) in [
+        (
+            vec![
+                "run",
+                rec.as_str(),
+                "--report",
+                "/tmp/r.json",
+                "--detector",
+                "nope",
+            ],
+            "nope",
+        ),
+        (
+            vec!["run", rec.as_str(), "--reprot", "/tmp/r.json"],
+            "--reprot",
+        ),
+        (vec!["run", rec.as_str()], "--report"),
+        (
+            vec![
+                "snapshot",
+                rec.as_str(),
+                "--frame",
+                "ten",
+                "--out",
+                "/tmp/x.png",
+            ],
+            "ten",
+        ),
+        (vec!["frobnicate"], "frobnicate"),
+    ] {
+        let o = mirrorscope(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+    // Help is not an error: printed to stdout, exit 0.
+    let o = mirrorscope(&["run", "--help"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("--report"));
+}
+
+#[test]
 fn import_writes_a_recording_that_reads_back() {
     let dir = tempfile::tempdir().unwrap();
     let out: PathBuf = dir.path().join("aces.mcap");

@@ -425,5 +425,8 @@ fn models_save_and_load_through_files() {
     let e = mirrorscope::io::read_world_file(&world)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("w.toml") && e.contains("segment 0"), "{e}");
+    assert!(
+        e.contains("w.toml") && e.contains("segments[0] (the 1st segment)"),
+        "{e}"
+    );
 }

@@ -127,14 +127,28 @@ pub enum WorldError {
     /// The text does not parse (includes unknown materials).
     #[error("cannot parse world: {0}")]
     Parse(String),
-    /// A segment is not usable.
-    #[error("segment {index}: {problem}")]
+    /// A segment is not usable. Named both ways, as the file's array index
+    /// and as a person counts (`segments[1] (the 2nd segment)`), so the
+    /// index from 0 is not read as a count from 1.
+    #[error("segments[{index}] (the {} segment): {problem}", ordinal(*index + 1))]
     Segment {
         /// Index of the segment, from 0.
         index: usize,
         /// What is wrong.
         problem: String,
     },
+}
+
+/// `n` as an English ordinal: 1st, 2nd, 3rd, 4th, ..., 11th, 12th, 13th, 21st.
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
 }
 
 impl World {
@@ -211,11 +225,30 @@ mod tests {
     }
 
     #[test]
+    fn ordinals_by_hand() {
+        let got: Vec<String> = [1, 2, 3, 4, 10, 11, 12, 13, 21, 22, 23, 101, 111, 112]
+            .map(ordinal)
+            .into();
+        assert_eq!(
+            got,
+            [
+                "1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd",
+                "101st", "111th", "112th"
+            ]
+        );
+    }
+
+    #[test]
     fn names_the_bad_segment() {
         let zero = "[[segments]]\nfrom = [0.0, 0.0]\nto = [1.0, 0.0]\nmaterial = \"wall\"\n\
                     [[segments]]\nfrom = [1.0, 1.0]\nto = [1.0, 1.0]\nmaterial = \"wall\"\n";
         match World::from_toml_str(zero) {
-            Err(WorldError::Segment { index: 1, problem }) => assert!(problem.contains("zero")),
+            Err(e @ WorldError::Segment { index: 1, .. }) => {
+                assert_eq!(
+                    e.to_string(),
+                    "segments[1] (the 2nd segment): zero length at [1.0, 1.0]"
+                )
+            }
             other => panic!("expected segment 1 error, got {other:?}"),
         }
         let unknown = "[[segments]]\nfrom = [0.0, 0.0]\nto = [1.0, 0.0]\nmaterial = \"cheese\"\n";

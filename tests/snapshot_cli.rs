@@ -70,6 +70,31 @@ fn snapshots_are_deterministic_and_compare_against_goldens() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("pixels differ"), "{}", stderr(&o));
     assert!(Path::new(&p("a.diff.png")).exists() && Path::new(&p("a.new.png")).exists());
+    // A golden of another size fails too, saying so and how to match it
+    // (and writing the new image, but no all-red diff).
+    std::fs::remove_file(p("a.diff.png")).unwrap();
+    let o = mirrorscope(&[
+        "snapshot",
+        CORRIDOR,
+        "--frame",
+        "180",
+        "--out",
+        &p("s.png"),
+        "--size",
+        "200x100",
+        "--compare",
+        &a,
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("is 200x100, the golden")
+            && stderr(&o).contains("is 320x240: the sizes differ (render it with --size 320x240)"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!Path::new(&p("a.diff.png")).exists());
+    let written = image::open(p("a.new.png")).unwrap().to_rgba8();
+    assert_eq!(written.dimensions(), (200, 100));
     // --update rewrites the golden, which then passes.
     let o = shot(
         &p("e.png"),

@@ -302,8 +302,23 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let (diff, new) = (beside(&golden, "diff"), beside(&golden, "new"));
-    write_atomic(&diff, &png_bytes(&c.diff)?)?;
     write_atomic(&new, &png)?;
+    // Every pixel "differs" when the sizes do: say why and how to match, with
+    // no diff image (it would be all red).
+    if shot.image.dimensions() != want.dimensions() {
+        let size = |(w, h): (u32, u32)| format!("{w}x{h}");
+        eprintln!(
+            "{} is {}, the golden {} is {}: the sizes differ (render it with --size {}); wrote {}",
+            out.display(),
+            size(shot.image.dimensions()),
+            golden.display(),
+            size(want.dimensions()),
+            size(want.dimensions()),
+            new.display()
+        );
+        return Ok(ExitCode::from(2));
+    }
+    write_atomic(&diff, &png_bytes(&c.diff)?)?;
     eprintln!(
         "{}: {} pixels differ from {} (threshold {}, {} allowed); wrote {} and {}",
         out.display(),

@@ -248,7 +248,38 @@ fn run_writes_the_report_of_the_spec() {
             "timing key {key}"
         );
     }
-    assert!(String::from_utf8_lossy(&o.stdout).contains("length acc."));
+    // The printed table names the detected mirror each true one was found as,
+    // the one the report's evaluation names.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("found as  length acc."), "{stdout}");
+    let found = &v["evaluation"]["true_mirrors"][0]["detected_id"];
+    let row = stdout
+        .lines()
+        .find(|l| l.contains("(  6.00,   0.00)-(  6.60,   0.00)"))
+        .unwrap_or_else(|| panic!("no row for the true mirror: {stdout}"));
+    assert!(
+        row.contains(&format!(" #{found} ")),
+        "{row} (found as {found})"
+    );
+    // With no beam above the threshold nothing is found, and the row says so.
+    let blind = dir.path().join("blind.toml");
+    std::fs::write(&blind, "[zhu]\nintensity_threshold = 255.0\n").unwrap();
+    let o = mirrorscope(&[
+        "run",
+        &independent("corridor60.mcap"),
+        "--report",
+        dir.path().join("blind.json").to_str().unwrap(),
+        "--detector",
+        "zhu",
+        "--params",
+        blind.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("(  6.00,   0.00)-(  6.60,   0.00)  not found        0.0%"),
+        "{stdout}"
+    );
     // The defaults print as a parameter file that loads back.
     let p = mirrorscope(&["run", "--print-params"]);
     let text = String::from_utf8_lossy(&p.stdout);

@@ -311,18 +311,20 @@ fn print_table(report: &RunReport) {
     }
     if let Some(e) = &report.evaluation {
         println!(
-            "true mirror                        length acc.  coverage  end err.  angle err.  offset err."
+            "true mirror                         found as  length acc.  coverage  end err.  angle err.  offset err."
         );
         for r in &e.true_mirrors {
             let opt = |v: Option<f64>, unit: &str| {
                 v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"))
             };
             println!(
-                "  ({:6.2}, {:6.2})-({:6.2}, {:6.2})  {:9.1}%  {:7.1}%  {:>9}  {:>10}  {:>10}",
+                "  ({:6.2}, {:6.2})-({:6.2}, {:6.2})  {:>9}  {:9.1}%  {:7.1}%  {:>9}  {:>10}  {:>10}",
                 r.from[0],
                 r.from[1],
                 r.to[0],
                 r.to[1],
+                r.detected_id
+                    .map_or("not found".into(), |id| format!("#{id}")),
                 100.0 * r.length_accuracy,
                 100.0 * r.coverage,
                 opt(r.endpoint_error_m, "m"),

@@ -56,4 +56,6 @@ tmp = os.path.join(out, "summary.json.tmp")
 json.dump(summary, open(tmp, "w"), indent=1)
 os.replace(tmp, os.path.join(out, "summary.json"))
 print(f'{summary["ok"]} ran, {summary["failed"]} failed; {summary["mirrors"]} mirror(s) over {summary["frames"]} frames -> {out}/summary.json')
+# As `mirrorscope run DIR|LIST`: a failed recording makes the whole run exit 1.
+sys.exit(1 if summary["failed"] else 0)
 PY

@@ -469,7 +469,17 @@ fn run_over_a_directory_or_a_list_writes_one_summary() {
         "--detector",
         "zhu",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    // The summary is written with every recording, and the failure still
+    // exits 1 (a user error naming the directory and the count), so that a
+    // script does not take a damaged fleet for a clean one.
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("c_broken.mcap: failed: ")
+            && stderr(&o).contains("1 of 3 recording(s) failed"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("c_broken"));
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
     assert_eq!(

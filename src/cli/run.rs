@@ -437,7 +437,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
                     r.windows.len(),
                     r.frames
                 ),
-                (None, Some(err)) => println!("{}: failed: {err}", e.path),
+                (None, Some(err)) => eprintln!("{}: failed: {err}", e.path),
                 _ => {}
             }
         }
@@ -445,6 +445,17 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             "{} recording(s) ran, {} failed; {} mirror(s), {} window(s) over {} frames",
             summary.ok, summary.failed, summary.mirrors, summary.windows, summary.frames
         );
+        // The others ran and the summary holds them all, but a script must not
+        // read a damaged fleet as a clean one: a user error, after the fact.
+        if summary.failed > 0 {
+            bail!(
+                "{}: {} of {} recording(s) failed (each with its error in {})",
+                file.display(),
+                summary.failed,
+                summary.recordings.len(),
+                report_path.display()
+            );
+        }
         return Ok(());
     }
     let Analysed {

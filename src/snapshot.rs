@@ -74,13 +74,28 @@ pub struct Renderer {
     harness: Harness<'static, Viewer>,
 }
 
+/// The sides an image may have, pixels: large enough for the legend, small
+/// enough for the GL backend's textures.
+pub const SIDE_PX: std::ops::RangeInclusive<u32> = 16..=8192;
+
+/// Whether `[w, h]` is a size [`Renderer`] and [`render_ui`] can render.
+pub fn check_size([w, h]: [u32; 2]) -> Result<(), String> {
+    if SIDE_PX.contains(&w) && SIDE_PX.contains(&h) {
+        Ok(())
+    } else {
+        Err(format!(
+            "size {w}x{h}: each side must be {} to {} pixels",
+            SIDE_PX.start(),
+            SIDE_PX.end()
+        ))
+    }
+}
+
 impl Renderer {
     /// Sets up the run and the headless viewer. Errors name the problem.
     pub fn new(recording: Arc<Recording>, request: &SnapshotRequest) -> Result<Renderer, String> {
+        check_size(request.size)?;
         let [w, h] = request.size;
-        if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
-            return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
-        }
         if recording.is_empty() {
             return Err("the recording has no frames".into());
         }
@@ -208,10 +223,8 @@ impl Renderer {
 /// Renders whatever `draw` puts in a `size` (w, h) panel headless, with the
 /// GUI's renderer (GL pinned, as for the views): the plots of `mirrorscope gap --plots`.
 pub fn render_ui(size: [u32; 2], mut draw: impl FnMut(&mut egui::Ui)) -> Result<RgbaImage, String> {
+    check_size(size)?;
     let [w, h] = size;
-    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
-        return Err(format!("size {w}x{h}: each side must be 16 to 8192 pixels"));
-    }
     let mut harness = Harness::builder()
         .with_size((w as f32, h as f32))
         .wgpu_setup(headless_wgpu_setup())

@@ -166,6 +166,30 @@ fn every_layer_name_renders_and_bad_requests_are_named() {
     ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--size"), "{}", stderr(&o));
+    // A size out of range names the flag and the range, not the recording
+    // (which is never read: a missing one does not change the message).
+    for size in ["0x0", "15x100", "100x8193", "100000x100000"] {
+        let o = mirrorscope(&[
+            "snapshot",
+            "no/such.mcap",
+            "--frame",
+            "1",
+            "--out",
+            out,
+            "--size",
+            size,
+        ]);
+        assert_eq!(o.status.code(), Some(1));
+        assert_eq!(
+            stderr(&o).trim(),
+            format!("mirrorscope: --size {size}: each side must be 16 to 8192 pixels"),
+        );
+    }
+    // The bounds themselves render.
+    let o = mirrorscope(&[
+        "snapshot", CORRIDOR, "--frame", "1", "--out", out, "--size", "16x16",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 /// A series renders each frame as the single-frame command does, byte for byte.

@@ -99,7 +99,11 @@ fn parse_size(text: &str) -> anyhow::Result<[u32; 2]> {
     let parsed = text
         .split_once(['x', 'X'])
         .and_then(|(w, h)| Some([w.trim().parse().ok()?, h.trim().parse().ok()?]));
-    parsed.with_context(|| format!("--size {text}: expected WxH in pixels, e.g. 1024x768"))
+    let size =
+        parsed.with_context(|| format!("--size {text}: expected WxH in pixels, e.g. 1024x768"))?;
+    // Before the recording is read: the flag is what is wrong, not the file.
+    crate::snapshot::check_size(size).map_err(|e| anyhow::anyhow!("--{e}"))?;
+    Ok(size)
 }
 
 fn parse_layers(text: &str) -> anyhow::Result<Vec<LayerKind>> {

@@ -73,18 +73,10 @@ fn snapshots_are_deterministic_and_compare_against_goldens() {
     // A golden of another size fails too, saying so and how to match it
     // (and writing the new image, but no all-red diff).
     std::fs::remove_file(p("a.diff.png")).unwrap();
-    let o = mirrorscope(&[
-        "snapshot",
-        CORRIDOR,
-        "--frame",
-        "180",
-        "--out",
-        &p("s.png"),
-        "--size",
-        "200x100",
-        "--compare",
-        &a,
-    ]);
+    let o = mirrorscope_with(
+        &["snapshot", CORRIDOR, "--frame", "180", "--size", "200x100"],
+        &["--out", &p("s.png"), "--compare", &a],
+    );
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("is 200x100, the golden")

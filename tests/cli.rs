@@ -49,6 +49,14 @@ fn user_errors_exit_1_and_name_the_file() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("no/such/file.mcap"), "{}", stderr(&o));
     assert!(!stderr(&o).contains("panicked"));
+    // A directory where a recording was expected (its memory map would fail
+    // with "No such device").
+    let o = mirrorscope(&["info", "recordings"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stderr(&o).trim(),
+        "mirrorscope: recordings: is a directory, not a file"
+    );
     let o = mirrorscope(&["info", &independent("corridor60.world.toml")]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("not an MCAP file"), "{}", stderr(&o));

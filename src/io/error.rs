@@ -15,6 +15,13 @@ pub enum IoError {
         /// What the OS said (part of the message, so not chained again).
         cause: std::io::Error,
     },
+    /// A directory where a file was expected (a memory map of one fails
+    /// with "No such device", which says nothing useful).
+    #[error("{path}: is a directory, not a file")]
+    Directory {
+        /// The directory.
+        path: PathBuf,
+    },
     /// The bytes are not an MCAP file.
     #[error("{path}: not an MCAP file (no MCAP magic at the start)")]
     NotMcap {
@@ -91,6 +98,17 @@ pub enum IoError {
         /// What went wrong.
         what: String,
     },
+}
+
+/// Opens `path` to read it, refusing a directory.
+pub(crate) fn open_file(path: &std::path::Path) -> Result<std::fs::File, IoError> {
+    let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(IoError::Directory {
+            path: path.to_path_buf(),
+        });
+    }
+    Ok(file)
 }
 
 impl IoError {

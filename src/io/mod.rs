@@ -96,7 +96,7 @@ fn read_raw_with(
             })
         }
         FileKind::Mcap => {
-            let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
+            let file = error::open_file(path)?;
             // SAFETY: the map is only read; a file changed underneath us by another
             // process could give garbage bytes, which the reader treats as corrupt
             // data (every length is checked), never as memory to trust.

@@ -550,3 +550,94 @@ fn run_over_a_directory_or_a_list_writes_one_summary() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("summary report only"), "{}", stderr(&o));
 }
+
+#[test]
+fn an_output_never_replaces_an_input_nor_another_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let (rec, log, world) = (p("rec.mcap"), p("intel.log.gz"), p("lab.toml"));
+    std::fs::copy("recordings/zhu_box.mcap", &rec).unwrap();
+    std::fs::copy("../shared/data/carmen/intel-corrected.log.gz", &log).unwrap();
+    std::fs::copy("assets/worlds/lab.toml", &world).unwrap();
+    // A recording named like the sidecar of the image it would be drawn to.
+    let (rec_json, rec_png) = (p("rec.json"), p("rec.png"));
+    std::fs::copy(&rec, &rec_json).unwrap();
+    let inputs = [&rec, &log, &world, &rec_json];
+    let before: Vec<Vec<u8>> = inputs.iter().map(|f| std::fs::read(f).unwrap()).collect();
+    let (r_json, m_pgm, m_yaml, g_json) = (p("r.json"), p("m.pgm"), p("m.yaml"), p("g.json"));
+    let here = dir.path().to_str().unwrap();
+    // (arguments, the output named, what it would replace)
+    let cases: Vec<(Vec<&str>, &str, &str)> = vec![
+        (vec!["run", &rec, "--report", &rec], &rec, "it is the input"),
+        (
+            vec!["run", &rec, "--report", &r_json, "--map-before", &rec],
+            &rec,
+            "it is the input",
+        ),
+        (
+            vec!["run", &rec, "--report", &m_yaml, "--map-after", &m_pgm],
+            &m_yaml,
+            "is written there too",
+        ),
+        (
+            vec![
+                "run",
+                &rec,
+                "--report",
+                &r_json,
+                "--map-before",
+                &m_pgm,
+                "--map-after",
+                &m_pgm,
+            ],
+            &m_pgm,
+            "is written there too",
+        ),
+        (vec!["run", here, "--report", &rec], &rec, "it is the input"),
+        (
+            vec!["snapshot", &rec, "--frame", "1", "--out", &rec],
+            &rec,
+            "it is the input",
+        ),
+        (
+            vec!["snapshot", &rec_json, "--frame", "1", "--out", &rec_png],
+            &rec_json,
+            "it is the input",
+        ),
+        (vec!["import", &log, "--out", &log], &log, "it is the input"),
+        (
+            vec!["sim", &world, "--out", &world],
+            &world,
+            "it is the input",
+        ),
+        (
+            vec![
+                "gap",
+                &rec,
+                "--world",
+                &world,
+                "--out-model",
+                &world,
+                "--report",
+                &g_json,
+            ],
+            &world,
+            "it is the input",
+        ),
+    ];
+    for (args, named, says) in &cases {
+        let o = mirrorscope(args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(
+            e.contains(&format!("{named}: cannot write: ")) && e.contains(says),
+            "{args:?}: {e}"
+        );
+    }
+    for (f, bytes) in inputs.iter().zip(&before) {
+        assert_eq!(&std::fs::read(f).unwrap(), bytes, "{f} changed");
+    }
+    for never in [&r_json, &m_pgm, &m_yaml, &g_json, &rec_png] {
+        assert!(!Path::new(never).exists(), "{never} was written");
+    }
+}

@@ -6,7 +6,8 @@ use anyhow::{Context, bail};
 
 use crate::gap::{GapOptions, GapReport, run_gap};
 use crate::io::{
-    TopicChoice, read_model_file, read_world_file, write_atomic, write_json_file, write_model_file,
+    TopicChoice, read_model_file, read_world_file, refuse_overwriting, write_atomic,
+    write_json_file, write_model_file,
 };
 use crate::sim::SensorModel;
 
@@ -43,6 +44,9 @@ pub struct GapArgs {
 
 /// Runs `gap`.
 pub fn run(args: GapArgs) -> anyhow::Result<()> {
+    let mut inputs: Vec<&Path> = vec![&args.measured, &args.world];
+    inputs.extend(args.model.as_deref());
+    refuse_overwriting(&inputs, &[&args.out_model, &args.report])?;
     let rec = super::load_to_show(&args.measured, &TopicChoice::default())?;
     if rec.frames_with_pose() == 0 {
         bail!(

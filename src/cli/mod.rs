@@ -14,7 +14,7 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 use clap::{Parser, Subcommand};
 
-use crate::io::{FileKind, TopicChoice, read_recording, write_mcap};
+use crate::io::{FileKind, TopicChoice, read_recording, refuse_overwriting, write_mcap};
 
 /// See and fix what mirrors and windows do to a 2D LiDAR.
 ///
@@ -138,6 +138,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     file.display()
                 );
             }
+            refuse_overwriting(&[&file], &[&out])?;
             let rec = load(&file, &TopicChoice::default())?;
             write_mcap(&rec.raw, &out)?;
             eprintln!(

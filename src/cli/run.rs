@@ -7,7 +7,7 @@ use anyhow::bail;
 
 use crate::io::{
     PassError, PassThrough, ScanFile, TopicChoice, open_streamed, read_params_file,
-    write_json_file, write_map_files, write_run_mcap,
+    refuse_overwriting, write_json_file, write_map_files, write_run_mcap, yaml_beside,
 };
 use crate::pipeline::{
     DetectorKind, FrameScans, GridBounds, IncrementalMaps, MAP_METHODS, MapInputs, MirrorRunner,
@@ -457,6 +457,26 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             );
         }
         return Ok(());
+    }
+    // `--out` may replace the input: it passes every message through. The
+    // report and the maps (with their YAML) would lose it.
+    let yamls: Vec<PathBuf> = [&args.map_before, &args.map_after]
+        .into_iter()
+        .flatten()
+        .map(|p| yaml_beside(p))
+        .collect();
+    let mut outputs: Vec<&Path> = vec![report_path.as_path()];
+    outputs.extend(args.map_before.as_deref());
+    outputs.extend(args.map_after.as_deref());
+    outputs.extend(yamls.iter().map(PathBuf::as_path));
+    let mut inputs: Vec<&Path> = vec![file.as_path()];
+    inputs.extend(args.params.as_deref());
+    refuse_overwriting(&inputs, &outputs)?;
+    if let Some(out) = &args.out {
+        refuse_overwriting(
+            &inputs[1..],
+            &[outputs.as_slice(), &[out.as_path()]].concat(),
+        )?;
     }
     let Analysed {
         rec,

@@ -9,7 +9,7 @@ use anyhow::{Context, bail};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::io::write_json_file;
+use crate::io::{refuse_overwriting, write_json_file};
 use crate::pipeline::{Params, RunReport};
 
 /// One recording's line of the summary.
@@ -101,6 +101,10 @@ pub fn run_many(
             file.display()
         );
     }
+    // The summary over a recording, or over the list that names them.
+    let mut inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    inputs.push(file);
+    refuse_overwriting(&inputs, &[report_path])?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
         .build()

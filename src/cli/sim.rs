@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 
 use crate::io::{
-    TopicChoice, read_model_file, read_trajectory_file, read_world_file, replay_to_store,
-    sim_run_to_store, write_mcap,
+    TopicChoice, read_model_file, read_trajectory_file, read_world_file, refuse_overwriting,
+    replay_to_store, sim_run_to_store, write_mcap,
 };
 use crate::sim::{SensorModel, Trajectory, agreement, replay, simulate_run};
 
@@ -48,6 +48,15 @@ pub fn default_trajectory(world: &Path) -> Option<PathBuf> {
 
 /// Runs `sim`.
 pub fn run(args: SimArgs) -> anyhow::Result<()> {
+    let trajectory = args
+        .trajectory
+        .clone()
+        .or_else(|| default_trajectory(&args.world));
+    let mut inputs: Vec<&Path> = vec![&args.world];
+    inputs.extend(args.model.as_deref());
+    inputs.extend(trajectory.as_deref());
+    inputs.extend(args.replay.as_deref());
+    refuse_overwriting(&inputs, &[&args.out])?;
     let world = read_world_file(&args.world)?;
     let model = match &args.model {
         Some(p) => read_model_file(p)?,

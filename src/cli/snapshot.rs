@@ -8,7 +8,7 @@ use std::sync::Arc;
 use anyhow::{Context, bail};
 
 use crate::app::MapShown;
-use crate::io::{TopicChoice, read_params_file, write_atomic};
+use crate::io::{TopicChoice, read_params_file, refuse_overwriting, write_atomic};
 use crate::pipeline::Params;
 use crate::snapshot::{Renderer, SnapshotRequest, ViewChoice, compare, render};
 use crate::view::{Camera, LayerKind};
@@ -104,6 +104,29 @@ fn parse_size(text: &str) -> anyhow::Result<[u32; 2]> {
     // Before the recording is read: the flag is what is wrong, not the file.
     crate::snapshot::check_size(size).map_err(|e| anyhow::anyhow!("--{e}"))?;
     Ok(size)
+}
+
+/// Refuses a single snapshot whose image, sidecar, diff or new image (or
+/// golden, with --update) would replace the recording, a parameter file or
+/// the golden it is compared with.
+fn refuse_overwriting_inputs(file: &Path, args: &SnapshotArgs) -> anyhow::Result<()> {
+    let Some(out) = &args.out else {
+        return Ok(());
+    };
+    let mut inputs: Vec<&Path> = vec![file];
+    inputs.extend(args.params.as_deref());
+    inputs.extend(args.params_b.as_deref());
+    let mut outputs = vec![out.clone(), out.with_extension("json")];
+    if let Some(golden) = &args.compare {
+        if args.update {
+            outputs.push(golden.clone());
+        } else {
+            inputs.push(golden);
+            outputs.extend([beside(golden, "diff"), beside(golden, "new")]);
+        }
+    }
+    let outputs: Vec<&Path> = outputs.iter().map(PathBuf::as_path).collect();
+    Ok(refuse_overwriting(&inputs, &outputs)?)
 }
 
 fn parse_layers(text: &str) -> anyhow::Result<Vec<LayerKind>> {
@@ -211,12 +234,13 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         }
         return Ok(ExitCode::SUCCESS);
     }
-    let Some(file) = args.file else {
+    let Some(file) = args.file.clone() else {
         bail!(
             "snapshot needs FILE, and --frame N --out IMG.png or --frames A..B --out-dir DIR (or --layers help)"
         );
     };
     let size = parse_size(&args.size)?;
+    refuse_overwriting_inputs(&file, &args)?;
     let layers = args.layers.as_deref().map(parse_layers).transpose()?;
     let view = match (&args.view, &args.region) {
         (Some(text), _) => ViewChoice::Camera(parse_view(text)?),

@@ -681,6 +681,24 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
         status.contains("p.toml") && status.contains("intensity_threshold"),
         "{status}"
     );
+    // Saving over a file that is not a parameter file (a recording's path
+    // typed by mistake) leaves it as it was and says why.
+    let rec = file.with_file_name("rec.mcap");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/zhu_box.mcap"),
+        &rec,
+    )
+    .unwrap();
+    let before = std::fs::read(&rec).unwrap();
+    h.state_mut().params.file_text = rec.display().to_string();
+    h.get_by_label("Save params").click();
+    h.run();
+    assert_eq!(std::fs::read(&rec).unwrap(), before);
+    let status = h.state().params.file_status.clone().unwrap();
+    assert!(
+        status.contains("rec.mcap") && status.contains("not a TOML file: not replaced"),
+        "{status}"
+    );
 }
 
 #[test]

@@ -188,8 +188,10 @@ pub fn read_model_file(path: &Path) -> Result<crate::sim::SensorModel, IoError> 
     })
 }
 
-/// Writes a sensor model file (TOML), to a temporary file renamed when complete.
+/// Writes a sensor model file (TOML), to a temporary file renamed when complete;
+/// refuses to replace a file that is not TOML (a mistyped path).
 pub fn write_model_file(model: &crate::sim::SensorModel, path: &Path) -> Result<(), IoError> {
+    overwrite::refuse_replacing_non_toml(path)?;
     atomic::write_atomic(path, model.to_toml_string().as_bytes())
 }
 
@@ -202,8 +204,10 @@ pub fn write_json_file(value: &impl serde::Serialize, path: &Path) -> Result<(),
     atomic::write_atomic(path, &text)
 }
 
-/// Writes a parameter file (TOML), atomically.
+/// Writes a parameter file (TOML), atomically; refuses to replace a file that
+/// is not TOML (a mistyped path).
 pub fn write_params_file(params: &crate::pipeline::Params, path: &Path) -> Result<(), IoError> {
+    overwrite::refuse_replacing_non_toml(path)?;
     atomic::write_atomic(path, params.to_toml_string().as_bytes())
 }
 

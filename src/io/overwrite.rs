@@ -73,9 +73,52 @@ pub fn refuse_overwriting(inputs: &[&Path], outputs: &[&Path]) -> Result<(), IoE
     Ok(())
 }
 
+/// Refuses to replace an existing `path` that is not a TOML document: a
+/// parameter or model file is saved over another one, never over a
+/// recording or an image whose path was typed by mistake (the GUI's save
+/// field, `gap --out-model`).
+pub(crate) fn refuse_replacing_non_toml(path: &Path) -> Result<(), IoError> {
+    let Ok(bytes) = std::fs::read(path) else {
+        // Not there (or not readable: the write will say so).
+        return Ok(());
+    };
+    let is_toml = std::str::from_utf8(&bytes).is_ok_and(|t| t.parse::<toml::Table>().is_ok());
+    if is_toml {
+        return Ok(());
+    }
+    Err(IoError::Write {
+        path: path.to_path_buf(),
+        what: "it exists and is not a TOML file: not replaced (a mistyped path?)".into(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_toml_file_is_replaced_and_anything_else_is_not_by_hand() {
+        let dir = tempfile::tempdir().unwrap();
+        let at = |name: &str, bytes: &[u8]| {
+            let p = dir.path().join(name);
+            std::fs::write(&p, bytes).unwrap();
+            p
+        };
+        for ok in [
+            at("p.toml", b"[zhu]\nk_min = -1.0\n"),
+            at("empty.toml", b""),
+        ] {
+            refuse_replacing_non_toml(&ok).unwrap();
+        }
+        refuse_replacing_non_toml(&dir.path().join("new.toml")).unwrap();
+        for bad in [
+            at("rec.mcap", b"\x89MCAP0\r\n\x00\x01"),
+            at("notes.md", b"# notes\n\nsome text"),
+        ] {
+            let e = refuse_replacing_non_toml(&bad).unwrap_err().to_string();
+            assert!(e.contains("is not a TOML file: not replaced"), "{e}");
+        }
+    }
 
     #[test]
     fn outputs_over_inputs_or_each_other_are_refused_by_hand() {

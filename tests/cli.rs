@@ -269,6 +269,24 @@ fn run_writes_the_report_of_the_spec() {
         row.contains(&format!(" #{found} ")),
         "{row} (found as {found})"
     );
+    // Its scans carry intensities: no warning that Zhu's detector has none.
+    assert!(!stderr(&o).contains("intensities"), "{}", stderr(&o));
+    let o = mirrorscope(&[
+        "run",
+        "recordings/intel.mcap",
+        "--report",
+        dir.path().join("intel.json").to_str().unwrap(),
+        "--detector",
+        "zhu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains(
+            "warning: recordings/intel.mcap: no scan carries intensities, and Zhu et al.'s detector starts from them"
+        ),
+        "{}",
+        stderr(&o)
+    );
     // With no beam above the threshold nothing is found, and the row says so.
     let blind = dir.path().join("blind.toml");
     std::fs::write(&blind, "[zhu]\nintensity_threshold = 255.0\n").unwrap();

@@ -180,14 +180,22 @@ fn analyse(
     let mut runner = MirrorRunner::new(params, rec.len());
     let mut bounds = GridBounds::default();
     let (pass, check) = scan_pass(&rec, scans.as_ref());
+    let mut intensities = false;
     for (i, scan) in pass {
         if i.is_multiple_of(64) {
             bar.set_position((i * 1000 / frames) as u64);
         }
+        intensities |= scan.has_intensities();
         runner.step(&rec, i, &scan);
         bounds.add(rec.laser_pose(i), &scan, &params.grid);
     }
     check.check()?;
+    if !intensities && params.detector == DetectorKind::Zhu {
+        eprintln!(
+            "warning: {}: no scan carries intensities, and Zhu et al.'s detector starts from them: it can find nothing here (yang-wang and fused use the range gaps)",
+            file.display()
+        );
+    }
     let result = runner.finish(&rec);
     bar.finish_and_clear();
     let mut report = run_report(&rec.file_name(), &rec, &result, params);

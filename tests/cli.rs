@@ -659,3 +659,96 @@ fn an_output_never_replaces_an_input_nor_another_output() {
         assert!(!Path::new(never).exists(), "{never} was written");
     }
 }
+
+/// A recording of `n` three-beam scans with 16-bit intensities (as some
+/// sensors report them), no poses.
+fn sixteen_bit_intensities(path: &Path, n: usize) {
+    use mirrorscope::io::ros::{Header, LaserScanMsg, RosType, Time, encode_cdr, schema_text};
+    use mirrorscope::record::{RawChannel, RawMessage, RawStore};
+    let mut store = RawStore::default();
+    store.channels.push(RawChannel {
+        topic: "/scan".into(),
+        schema_name: RosType::LaserScan.schema_name().into(),
+        schema_encoding: "ros2msg".into(),
+        schema_data: schema_text(RosType::LaserScan).as_bytes().to_vec(),
+        message_encoding: "cdr".into(),
+        metadata: Default::default(),
+    });
+    for i in 0..n {
+        let scan = LaserScanMsg {
+            header: Header {
+                stamp: Time {
+                    sec: i as i32,
+                    nanosec: 0,
+                },
+                frame_id: "laser".into(),
+            },
+            angle_min: -0.1,
+            angle_max: 0.1,
+            angle_increment: 0.1,
+            range_min: 0.1,
+            range_max: 10.0,
+            ranges: vec![2.0, 2.0, 2.0],
+            intensities: vec![100.0, 4000.0, 30.0],
+            ..Default::default()
+        };
+        store.messages.push(RawMessage {
+            channel: 0,
+            sequence: i as u32,
+            log_time: i as u64 * 1_000_000_000,
+            publish_time: 0,
+            data: encode_cdr(&scan).unwrap(),
+        });
+    }
+    mirrorscope::io::write_mcap(&store, path).unwrap();
+}
+
+#[test]
+fn intensities_beyond_the_8_bit_scale_are_pointed_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bright.mcap");
+    sixteen_bit_intensities(&rec, 5);
+    let rec = rec.to_str().unwrap();
+    let o = mirrorscope(&["info", rec]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("intensities yes, 30 to 4000: beyond the 8-bit scale (0-255)"),
+        "{text}"
+    );
+    let o = mirrorscope(&["info", rec, "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["intensities"], true);
+    assert_eq!(v["intensity_range"], serde_json::json!([30.0, 4000.0]));
+    // On the 8-bit scale nothing is said.
+    let o = mirrorscope(&["info", &independent("corridor60.mcap"), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let hi = v["intensity_range"][1].as_f64().unwrap();
+    assert!(hi > 250.0 && hi <= 255.0, "{hi}");
+    // Zhu's detector (and the fused one) would take most returns for mirror
+    // hits: run says so (the recording has no poses, so the run then stops).
+    for detector in ["zhu", "fused"] {
+        let o = mirrorscope(&[
+            "run",
+            rec,
+            "--report",
+            dir.path().join("r.json").to_str().unwrap(),
+            "--detector",
+            detector,
+        ]);
+        assert!(
+            stderr(&o).contains("intensities reach 4000, beyond the 8-bit scale (0-255)"),
+            "{detector}: {}",
+            stderr(&o)
+        );
+    }
+    let o = mirrorscope(&[
+        "run",
+        rec,
+        "--report",
+        dir.path().join("r.json").to_str().unwrap(),
+        "--detector",
+        "yang-wang",
+    ]);
+    assert!(!stderr(&o).contains("intensities"), "{}", stderr(&o));
+}

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::record::Recording;
+use crate::record::{INTENSITY_SCALE_MAX, Recording};
 
 /// One topic's line.
 #[derive(Debug, Serialize)]
@@ -41,6 +41,8 @@ pub struct InfoSummary {
     pub beams_per_scan: BTreeMap<usize, usize>,
     /// Whether the scans carry intensities.
     pub intensities: bool,
+    /// The least and greatest finite intensity over all scans (null without).
+    pub intensity_range: Option<[f32; 2]>,
     /// Whether the recording carries a world.
     pub world: bool,
     /// Warnings while reading.
@@ -62,9 +64,15 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         })
         .collect();
     let mut beams_per_scan = BTreeMap::new();
+    let mut intensity_range: Option<[f32; 2]> = None;
     // A paged recording's scans are read from the file here, one at a time.
     for i in 0..rec.len() {
-        *beams_per_scan.entry(rec.scan(i).len()).or_insert(0) += 1;
+        let scan = rec.scan(i);
+        *beams_per_scan.entry(scan.len()).or_insert(0) += 1;
+        if let Some([lo, hi]) = scan.intensity_range() {
+            let [a, b] = intensity_range.unwrap_or([lo, hi]);
+            intensity_range = Some([a.min(lo), b.max(hi)]);
+        }
     }
     InfoSummary {
         recording: rec.source.clone(),
@@ -76,6 +84,7 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         pose_topic: rec.pose_topic.clone(),
         beams_per_scan,
         intensities: rec.has_intensities(),
+        intensity_range,
         world: rec.world.is_some(),
         warnings: rec.warnings.clone(),
     }
@@ -101,7 +110,17 @@ pub fn text(rec: &Recording) -> String {
         .map(|(b, n)| format!("{b} beams x {n}"))
         .collect();
     out += &format!("beams/scan  {}\n", beams.join(", "));
-    out += &format!("intensities {}\n", if s.intensities { "yes" } else { "no" });
+    out += &format!(
+        "intensities {}\n",
+        match (s.intensities, s.intensity_range) {
+            (false, _) => "no".to_string(),
+            (true, None) => "yes (none finite)".to_string(),
+            (true, Some([lo, hi])) if hi > INTENSITY_SCALE_MAX => format!(
+                "yes, {lo} to {hi}: beyond the 8-bit scale (0-255) Zhu et al.'s threshold is on"
+            ),
+            (true, Some([lo, hi])) => format!("yes, {lo} to {hi}"),
+        }
+    );
     out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
     out += "topics\n";
     let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);

@@ -14,7 +14,7 @@ use crate::pipeline::{
     Params, RecordingMaps, RunReport, is_configured_method, maps_report_with, own_scans,
     run_outputs, run_report,
 };
-use crate::record::{Recording, Scan};
+use crate::record::{INTENSITY_SCALE_MAX, Recording, Scan};
 
 /// Which detector `run` uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -180,12 +180,15 @@ fn analyse(
     let mut runner = MirrorRunner::new(params, rec.len());
     let mut bounds = GridBounds::default();
     let (pass, check) = scan_pass(&rec, scans.as_ref());
-    let mut intensities = false;
+    let (mut intensities, mut brightest) = (false, f32::NEG_INFINITY);
     for (i, scan) in pass {
         if i.is_multiple_of(64) {
             bar.set_position((i * 1000 / frames) as u64);
         }
         intensities |= scan.has_intensities();
+        if let Some([_, hi]) = scan.intensity_range() {
+            brightest = brightest.max(hi);
+        }
         runner.step(&rec, i, &scan);
         bounds.add(rec.laser_pose(i), &scan, &params.grid);
     }
@@ -194,6 +197,13 @@ fn analyse(
         eprintln!(
             "warning: {}: no scan carries intensities, and Zhu et al.'s detector starts from them: it can find nothing here (yang-wang and fused use the range gaps)",
             file.display()
+        );
+    }
+    if brightest > INTENSITY_SCALE_MAX && params.detector != DetectorKind::YangWang {
+        eprintln!(
+            "warning: {}: intensities reach {brightest}, beyond the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: most returns will look like head-on mirror hits; rescale the intensities to 0-255",
+            file.display(),
+            params.zhu.intensity_threshold
         );
     }
     let result = runner.finish(&rec);

@@ -12,7 +12,7 @@ mod world;
 
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
-pub use scan::{Directions, Scan};
+pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan};
 pub use sonar::{SonarMount, SonarReading};
 pub use world::{Material, Segment, SonarRing, World, WorldError};
 

@@ -13,6 +13,10 @@ type GeometryKey = (u32, u32, usize);
 /// Unit beam directions `(cos, sin)`, shared between sweeps of one geometry.
 pub type Directions = Rc<[[f64; 2]]>;
 
+/// The top of the intensity scale the recording contract expects (8 bits;
+/// ../shared/spec/recording.md): Zhu et al.'s threshold (250) is on it.
+pub const INTENSITY_SCALE_MAX: f32 = 255.0;
+
 /// A laser sweep in the laser frame.
 ///
 /// Beam `i` points at `angle_min + i * angle_increment` and was measured at
@@ -119,6 +123,19 @@ impl Scan {
         !self.intensities.is_empty()
     }
 
+    /// The least and greatest finite intensity, if any: whether the sensor
+    /// reports on the 8-bit scale Zhu et al.'s threshold is on
+    /// ([`INTENSITY_SCALE_MAX`]).
+    pub fn intensity_range(&self) -> Option<[f32; 2]> {
+        self.intensities
+            .iter()
+            .filter(|x| x.is_finite())
+            .fold(None, |r, &x| match r {
+                None => Some([x, x]),
+                Some([lo, hi]) => Some([lo.min(x), hi.max(x)]),
+            })
+    }
+
     /// The end point of beam `i` in the laser frame, when it returned.
     pub fn point(&self, i: usize) -> Option<Point2> {
         if !self.is_return(i) {
@@ -190,6 +207,21 @@ impl Scan {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_intensity_range_skips_what_is_not_finite_by_hand() {
+        let scan = |intensities: Vec<f32>| Scan {
+            ranges: vec![1.0; intensities.len()],
+            intensities,
+            ..Default::default()
+        };
+        assert_eq!(scan(vec![]).intensity_range(), None);
+        assert_eq!(scan(vec![f32::NAN, f32::INFINITY]).intensity_range(), None);
+        assert_eq!(
+            scan(vec![7.0, f32::NAN, 3.0, 4000.0, f32::NEG_INFINITY]).intensity_range(),
+            Some([3.0, 4000.0])
+        );
+    }
 
     #[test]
     fn a_return_is_finite_and_within_the_limits_whatever_the_limits() {

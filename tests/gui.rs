@@ -641,6 +641,41 @@ fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
 }
 
 #[test]
+fn a_loaded_value_beyond_a_sliders_range_is_kept_as_loaded() {
+    use egui::accesskit::Role;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.toml");
+    // Valid (validate() allows them) but past what the sliders drag over
+    // (cell 0.02..0.5 m, no-return clearing 0..20 m).
+    std::fs::write(
+        &file,
+        "[grid]\nresolution_m = 1.0\nno_return_free_m = 50.0\n",
+    )
+    .unwrap();
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    h.state_mut().params.file_text = file.display().to_string();
+    h.get_by_label("Load params").scroll_to_me();
+    h.run();
+    h.get_by_label("Load params").click();
+    h.run();
+    // The sliders are drawn (scrolled to), and the values stay.
+    h.get_by_role_and_label(Role::Slider, "cell (m)")
+        .scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "no-return clears (m)");
+    for _ in 0..3 {
+        h.run();
+    }
+    let g = &h.state().params.params.grid;
+    assert_eq!((g.resolution_m, g.no_return_free_m), (1.0, 50.0));
+    wait_while(&mut h, |v| v.params.is_running());
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.params.grid.resolution_m, 1.0);
+}
+
+#[test]
 fn parameters_save_and_load_as_the_run_commands_params_file() {
     use egui::accesskit::Role;
     let dir = tempfile::tempdir().unwrap();

@@ -87,9 +87,17 @@ fn slider<T: egui::emath::Numeric>(
     label: &str,
     tip: &str,
 ) -> bool {
-    ui.add(egui::Slider::new(value, range).text(label))
-        .on_hover_text(tip)
-        .changed()
+    // The range is what dragging covers, not what is valid (`validate()` says
+    // that): a loaded value outside it stays as it is until the user moves
+    // the slider (egui's default clamps it, silently changing a loaded file's
+    // parameter and rerunning).
+    ui.add(
+        egui::Slider::new(value, range)
+            .text(label)
+            .clamping(egui::SliderClamping::Edits),
+    )
+    .on_hover_text(tip)
+    .changed()
 }
 
 impl ParamsPanel {

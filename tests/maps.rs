@@ -325,3 +325,67 @@ fn every_carmen_log_maps() {
         assert!(changed * 50 <= m.before.occupied, "{name}: {changed}");
     }
 }
+
+/// A laser at the origin reporting `range_max` = inf: three beams at -10, 0
+/// and +10 deg, the middle one `middle` metres out, the others on a wall 2 m
+/// ahead.
+fn far_return(middle: f32) -> Recording {
+    use mirrorscope::geom::Pose2;
+    use mirrorscope::record::{Frame, Scan};
+    let a = 10f32.to_radians();
+    let wall = 2.0 / a.cos();
+    let scan = Scan {
+        angle_min: -a,
+        angle_increment: a,
+        range_min: 0.05,
+        range_max: f32::INFINITY,
+        ranges: vec![wall, middle, wall],
+        ..Default::default()
+    };
+    Recording {
+        source: "far.mcap".into(),
+        frames: vec![Frame {
+            stamp_ns: 0,
+            scan,
+            pose: Some(Pose2::new(0.0, 0.0, 0.0)),
+            sonar: vec![],
+        }],
+        ..Default::default()
+    }
+}
+
+#[test]
+fn a_return_beyond_the_maps_reach_is_mapped_as_no_return() {
+    let params = GridParams::default();
+    assert_eq!(params.max_range_m, 100.0);
+    // One corrupt range (1e30 m from a sensor with range_max = inf) used to
+    // span the grid past max_cells: no map at all.
+    let rec = far_return(1e30);
+    let g = recording_geometry(&rec, &params).expect("a map");
+    // The pose and the two wall returns (2 m ahead, +-0.35 m) with 1 m of
+    // margin all round: 4 x 2.7 m, 80 x 54 cells at 0.05 m (and one for the edges).
+    assert!(
+        g.width <= 81 && g.height <= 55,
+        "{} x {}",
+        g.width,
+        g.height
+    );
+    let map = map_before(&rec, g, 1, &params);
+    let wall = g.cell_of([2.0, 2.0 * 10f64.to_radians().tan()]);
+    assert_eq!(map.occupancy(wall, &params), Occupancy::Occupied);
+    // Within reach, a far return is mapped: 60 m is, with a reach of 100.
+    let rec = far_return(60.0);
+    let g = recording_geometry(&rec, &params).unwrap();
+    let map = map_before(&rec, g, 1, &params);
+    assert_eq!(
+        map.occupancy(g.cell_of([60.0, 0.0]), &params),
+        Occupancy::Occupied
+    );
+    // And with the reach set below it, it is not (nor is the grid sized for it).
+    let near = GridParams {
+        max_range_m: 50.0,
+        ..GridParams::default()
+    };
+    let g = recording_geometry(&rec, &near).unwrap();
+    assert!(g.width <= 81, "{}", g.width);
+}

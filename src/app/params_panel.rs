@@ -323,6 +323,13 @@ impl ParamsPanel {
             "no-return clears (m)",
             "How far a beam that returned nothing clears (0: it says nothing). Default 0.",
         );
+        changed |= slider(
+            ui,
+            &mut g.max_range_m,
+            1.0..=200.0,
+            "map reach (m)",
+            "Returns farther than this are mapped as no return (a corrupt range must not span the map). Default 100.",
+        );
         changed
     }
 

@@ -221,8 +221,9 @@ fn analyse(
             );
         }
         bail!(
-            "{}: no map: the poses and returns span more than grid.max_cells = {} cells at {} m",
+            "{}: no map: the poses and the returns within grid.max_range_m = {} m span more than grid.max_cells = {} cells at {} m (a pose far away?)",
             file.display(),
+            params.grid.max_range_m,
             params.grid.max_cells,
             params.grid.resolution_m
         );

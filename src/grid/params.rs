@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::record::Scan;
 use crate::validate::require;
 
 /// Occupancy grid parameters (log-odds as in Thrun et al., Probabilistic
@@ -40,6 +41,11 @@ pub struct GridParams {
     pub margin_m: f64,
     /// Largest grid accepted, cells (a corrupt pose far away must not allocate gigabytes).
     pub max_cells: usize,
+    /// Returns farther than this are mapped as no return, metres, as ranges
+    /// above the sensor's `range_max` are: a sensor that reports `range_max`
+    /// = inf, and one corrupt range (1e30 m) would otherwise span the grid
+    /// past `max_cells`. The default is beyond any 2D laser's reach.
+    pub max_range_m: f64,
 }
 
 impl Default for GridParams {
@@ -58,6 +64,7 @@ impl Default for GridParams {
             sonar_arc_m: 0.1,
             margin_m: 1.0,
             max_cells: 1 << 26,
+            max_range_m: 100.0,
         }
     }
 }
@@ -97,6 +104,10 @@ impl GridParams {
             "no_return_free_m must be in 0..100 m",
         )?;
         check(
+            self.max_range_m >= 1.0 && self.max_range_m <= 10_000.0,
+            "max_range_m must be in 1..10000 m",
+        )?;
+        check(
             self.sonar_hit_log_odds > 0.0
                 && self.sonar_hit_log_odds < 20.0
                 && self.sonar_miss_log_odds < 0.0
@@ -123,6 +134,41 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_scan_is_read_within_the_maps_reach_by_hand() {
+        let scan = |range_max: f32| Scan {
+            range_min: 0.1,
+            range_max,
+            ranges: vec![2.0, 150.0, 1e30, f32::INFINITY],
+            ..Default::default()
+        };
+        let params = GridParams::default();
+        // A sensor's own limit under the reach: the scan itself, borrowed.
+        let own = scan(30.0);
+        assert!(matches!(
+            params.within_reach(&own),
+            std::borrow::Cow::Borrowed(_)
+        ));
+        // range_max = inf: everything past 100 m is no return, the rest kept.
+        let wide = scan(f32::INFINITY);
+        let read = params.within_reach(&wide);
+        let returns: Vec<bool> = (0..4).map(|k| read.is_return(k)).collect();
+        assert_eq!(returns, [true, false, false, false]);
+        assert_eq!(read.ranges, wide.ranges);
+        // A reach of 200 m keeps the 150 m return.
+        let far = GridParams {
+            max_range_m: 200.0,
+            ..GridParams::default()
+        };
+        assert!(far.within_reach(&wide).is_return(1));
+        // Out of its range, the reach is refused by name.
+        let bad = GridParams {
+            max_range_m: 0.5,
+            ..GridParams::default()
+        };
+        assert!(bad.validate().unwrap_err().contains("max_range_m"));
+    }
+
+    #[test]
     fn defaults_pass_and_bad_values_are_named() {
         assert_eq!(GridParams::default().validate(), Ok(()));
         let bad = GridParams {
@@ -140,5 +186,19 @@ mod tests {
             ..GridParams::default()
         };
         assert!(bad.validate().unwrap_err().contains("occupied_probability"));
+    }
+}
+
+impl GridParams {
+    /// `scan` as the grid reads it: its returns beyond [`GridParams::max_range_m`]
+    /// taken as no return (borrowed when none can be).
+    pub fn within_reach<'a>(&self, scan: &'a Scan) -> std::borrow::Cow<'a, Scan> {
+        let reach = self.max_range_m as f32;
+        if scan.range_max <= reach || scan.range_max.is_nan() {
+            return std::borrow::Cow::Borrowed(scan);
+        }
+        let mut capped = scan.clone();
+        capped.range_max = reach;
+        std::borrow::Cow::Owned(capped)
     }
 }

@@ -114,7 +114,7 @@ impl GridBounds {
             return;
         };
         self.grow([laser.x, laser.y]);
-        for (_, p) in scan.returns() {
+        for (_, p) in params.within_reach(scan).returns() {
             self.grow(laser.transform_point(p));
         }
         if params.no_return_free_m > 0.0 {
@@ -160,7 +160,7 @@ fn insert_frame(
     let local = in_laser_frame(mirrors, &laser);
     let mut cells = 0;
     for_each_leg(
-        scan,
+        &params.within_reach(scan),
         &local,
         mode,
         params.no_return_free_m,

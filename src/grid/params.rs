@@ -129,6 +129,20 @@ impl GridParams {
     }
 }
 
+impl GridParams {
+    /// `scan` as the grid reads it: its returns beyond [`GridParams::max_range_m`]
+    /// taken as no return (borrowed when none can be).
+    pub fn within_reach<'a>(&self, scan: &'a Scan) -> std::borrow::Cow<'a, Scan> {
+        let reach = self.max_range_m as f32;
+        if scan.range_max <= reach || scan.range_max.is_nan() {
+            return std::borrow::Cow::Borrowed(scan);
+        }
+        let mut capped = scan.clone();
+        capped.range_max = reach;
+        std::borrow::Cow::Owned(capped)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -186,19 +200,5 @@ mod tests {
             ..GridParams::default()
         };
         assert!(bad.validate().unwrap_err().contains("occupied_probability"));
-    }
-}
-
-impl GridParams {
-    /// `scan` as the grid reads it: its returns beyond [`GridParams::max_range_m`]
-    /// taken as no return (borrowed when none can be).
-    pub fn within_reach<'a>(&self, scan: &'a Scan) -> std::borrow::Cow<'a, Scan> {
-        let reach = self.max_range_m as f32;
-        if scan.range_max <= reach || scan.range_max.is_nan() {
-            return std::borrow::Cow::Borrowed(scan);
-        }
-        let mut capped = scan.clone();
-        capped.range_max = reach;
-        std::borrow::Cow::Owned(capped)
     }
 }

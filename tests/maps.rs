@@ -389,3 +389,51 @@ fn a_return_beyond_the_maps_reach_is_mapped_as_no_return() {
     let g = recording_geometry(&rec, &near).unwrap();
     assert!(g.width <= 81, "{}", g.width);
 }
+
+/// Runs `mirrorscope` with `args`, killed after `limit`: `None` when it did
+/// not finish in time (a test of a hang must fail, not hang).
+fn mirrorscope_within(args: &[&str], limit: std::time::Duration) -> Option<std::process::Output> {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while start.elapsed() < limit {
+        if child.try_wait().unwrap().is_some() {
+            return Some(child.wait_with_output().unwrap());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    child.kill().unwrap();
+    None
+}
+
+#[test]
+fn a_far_return_through_a_mirror_is_not_walked_to() {
+    // Found by a fuzz of wild recordings: range_max = inf, returns at 1e30 m
+    // among 1081-beam sweeps, a mirror Zhu's detector confirms (every 30th
+    // beam saturated). The online map forgets what the beams through a
+    // pending mirror saw; it walked the cells out to the raw 1e30 m end.
+    let dir = tempfile::tempdir().unwrap();
+    let (out, report) = (dir.path().join("o.mcap"), dir.path().join("r.json"));
+    let args = [
+        "run",
+        "tests/data/fuzz-finds/far_return_through_a_mirror.mcap",
+        "--report",
+        report.to_str().unwrap(),
+        "--detector",
+        "zhu",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let o = mirrorscope_within(&args, std::time::Duration::from_secs(120))
+        .expect("the run finishes (it took hours)");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert_eq!(report["frames"], 52);
+    assert_eq!(report["mirrors"].as_array().unwrap().len(), 1);
+}

@@ -340,7 +340,8 @@ impl IncrementalMaps {
                         AfterMethod::Offline => inputs.mode,
                         AfterMethod::Online => {
                             confirm_pending(after, pending, active, i);
-                            remember_seen_through(after.geometry, pending, (rec, i, scan));
+                            let scan = params.within_reach(scan);
+                            remember_seen_through(after.geometry, pending, (rec, i, &scan));
                             CorrectionMode::Cut
                         }
                     };
@@ -401,8 +402,10 @@ fn confirm_pending(
 }
 
 /// Adds to each pending mirror the cells past it along the beams of frame
-/// `i` (with its `scan`) that crossed it and returned beyond it, from one
-/// cell past the crossing (so the mirror's own cell stays) to the phantom end.
+/// `i` (with its `scan`, read within the map's reach as every insertion
+/// reads it: a phantom end 1e30 m out would walk that far) that crossed it
+/// and returned beyond it, from one cell past the crossing (so the mirror's
+/// own cell stays) to the phantom end.
 fn remember_seen_through(
     geometry: GridGeometry,
     pending: &mut [PendingMirror],

@@ -408,6 +408,7 @@ fn mirrorscope_within(args: &[&str], limit: std::time::Duration) -> Option<std::
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
     child.kill().unwrap();
+    child.wait().unwrap();
     None
 }
 

@@ -726,29 +726,23 @@ fn intensities_beyond_the_8_bit_scale_are_pointed_out() {
     let hi = v["intensity_range"][1].as_f64().unwrap();
     assert!(hi > 250.0 && hi <= 255.0, "{hi}");
     // Zhu's detector (and the fused one) would take most returns for mirror
-    // hits: run says so (the recording has no poses, so the run then stops).
-    for detector in ["zhu", "fused"] {
+    // hits: run says so (the recording has no poses, so the run then stops);
+    // Yang & Wang's reads no intensities and says nothing.
+    let report = dir.path().join("r.json");
+    for (detector, warned) in [("zhu", true), ("fused", true), ("yang-wang", false)] {
         let o = mirrorscope(&[
             "run",
             rec,
             "--report",
-            dir.path().join("r.json").to_str().unwrap(),
+            report.to_str().unwrap(),
             "--detector",
             detector,
         ]);
-        assert!(
-            stderr(&o).contains("intensities reach 4000, beyond the 8-bit scale (0-255)"),
-            "{detector}: {}",
-            stderr(&o)
+        let said = stderr(&o);
+        assert_eq!(
+            said.contains("intensities reach 4000, beyond the 8-bit scale (0-255)"),
+            warned,
+            "{detector}: {said}"
         );
     }
-    let o = mirrorscope(&[
-        "run",
-        rec,
-        "--report",
-        dir.path().join("r.json").to_str().unwrap(),
-        "--detector",
-        "yang-wang",
-    ]);
-    assert!(!stderr(&o).contains("intensities"), "{}", stderr(&o));
 }

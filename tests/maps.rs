@@ -438,3 +438,30 @@ fn a_far_return_through_a_mirror_is_not_walked_to() {
     assert_eq!(report["frames"], 52);
     assert_eq!(report["mirrors"].as_array().unwrap().len(), 1);
 }
+
+#[test]
+fn a_surface_or_beam_ending_far_away_is_drawn_only_over_the_grid() {
+    use mirrorscope::grid::{GridGeometry, OccupancyGrid};
+    use mirrorscope::pipeline::mark_surfaces;
+    // Found by the fuzz: Zhu's detector, fed returns at 1e30 m, confirmed a
+    // mirror ending there, and marking it walked Bresenham's line cell by
+    // cell toward it (the run did not finish). Run on a thread, so that a
+    // return of the walk fails the test instead of hanging it.
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let params = GridParams::default();
+        let g = GridGeometry::covering([0.0, 0.0], [1.0, 1.0], 0.05, 0.0, 10_000).unwrap();
+        let mut grid = OccupancyGrid::new(g);
+        mark_surfaces(&mut grid, &[[[0.5, 0.5], [1e30, 0.5]]], &params);
+        let marked = grid.count(Occupancy::Occupied, &params);
+        let mut beam = OccupancyGrid::new(g);
+        let cells = beam.insert_beam([0.5, 0.5], [0.5, -1e30], true, &params);
+        tx.send((g.width, marked, cells)).unwrap();
+    });
+    let (width, marked, cells) = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("drawn in time");
+    // The row from x = 0.5 to the grid's right edge: 10 of its 20 cells; the
+    // beam clears the 11 cells of its column from y = 0.5 down to the edge.
+    assert_eq!((width, marked, cells), (20, 10, 11));
+}

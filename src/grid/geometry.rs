@@ -104,9 +104,99 @@ impl GridGeometry {
     }
 }
 
+impl GridGeometry {
+    /// The part of the segment `a`-`b` (map frame) over the grid and one
+    /// cell around it, by Liang and Barsky's clipping; the segment itself,
+    /// unchanged to the bit, when both ends lie there. `None` when none of it
+    /// does, or an end is not finite.
+    pub fn clip(&self, a: Point2, b: Point2) -> Option<(Point2, Point2)> {
+        if !(a.iter().chain(&b).all(|v| v.is_finite())) {
+            return None;
+        }
+        let r = self.resolution;
+        let lo = [self.origin[0] - r, self.origin[1] - r];
+        let hi = [
+            self.origin[0] + (self.width + 1) as f64 * r,
+            self.origin[1] + (self.height + 1) as f64 * r,
+        ];
+        let inside = |p: Point2| (0..2).all(|k| p[k] >= lo[k] && p[k] <= hi[k]);
+        if inside(a) && inside(b) {
+            return Some((a, b));
+        }
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for k in 0..2 {
+            // The entering and leaving parameters along axis k: p t <= q.
+            for (p, q) in [(-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])] {
+                if p == 0.0 {
+                    if q < 0.0 {
+                        return None;
+                    }
+                } else if p < 0.0 {
+                    t0 = t0.max(q / p);
+                } else {
+                    t1 = t1.min(q / p);
+                }
+            }
+        }
+        (t0 <= t1).then(|| {
+            let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
+            (at(t0), at(t1))
+        })
+    }
+
+    /// Calls `visit` for the cells of Bresenham's line from the cell of `a`
+    /// to that of `b` ([`line_cells`](super::line_cells)), over the grid and
+    /// one cell around it only: a segment ending far away (a corrupt range, a
+    /// mirror estimated from one) is walked only where it can touch the grid.
+    pub fn line_cells(&self, a: Point2, b: Point2, visit: impl FnMut(Cell)) {
+        if let Some((a, b)) = self.clip(a, b) {
+            super::line_cells(self.cell_of(a), self.cell_of(b), visit);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn segments_are_clipped_to_the_grid_and_one_cell_around_it_by_hand() {
+        // 1 m cells over 0..4 x 0..2: the clip box is -1..5 x -1..3.
+        let g = GridGeometry {
+            resolution: 1.0,
+            origin: [0.0, 0.0],
+            width: 4,
+            height: 2,
+        };
+        // Inside: returned as given, to the bit.
+        let (a, b) = ([0.3, 0.1], [3.7, 1.9]);
+        assert_eq!(g.clip(a, b), Some((a, b)));
+        // Out to the right along y = 1: cut at x = 5.
+        assert_eq!(
+            g.clip([1.0, 1.0], [1e30, 1.0]),
+            Some(([1.0, 1.0], [5.0, 1.0]))
+        );
+        // Through the box from far left to far right, diagonally: y = x / 2
+        // enters at x = -1 (y = -0.5) and leaves at x = 5 (y = 2.5).
+        let (p, q) = g.clip([-9.0, -4.5], [11.0, 5.5]).unwrap();
+        assert!(
+            (p[0] + 1.0).abs() < 1e-12 && (p[1] + 0.5).abs() < 1e-12,
+            "{p:?}"
+        );
+        assert!(
+            (q[0] - 5.0).abs() < 1e-12 && (q[1] - 2.5).abs() < 1e-12,
+            "{q:?}"
+        );
+        // Missing it, and not finite.
+        assert_eq!(g.clip([-9.0, 8.0], [11.0, 9.0]), None);
+        assert_eq!(g.clip([0.0, 0.0], [f64::NAN, 1.0]), None);
+        assert_eq!(g.clip([0.0, 0.0], [f64::INFINITY, 1.0]), None);
+        // The cells of a line to 1e30 m: the grid's row and the cell around it.
+        let mut cells = Vec::new();
+        g.line_cells([0.5, 1.5], [1e30, 1.5], |c| cells.push(c));
+        assert_eq!(cells, vec![(0, 1), (1, 1), (2, 1), (3, 1), (4, 1), (5, 1)]);
+    }
 
     #[test]
     fn cells_and_points_by_hand() {

@@ -1,6 +1,5 @@
 //! A log-odds occupancy grid and the insertion of beams into it.
 
-use super::bresenham::line_cells;
 use super::geometry::{Cell, GridGeometry};
 use super::params::GridParams;
 use crate::geom::Point2;
@@ -81,7 +80,7 @@ impl OccupancyGrid {
         hit: bool,
         params: &GridParams,
     ) -> usize {
-        let (from, to) = (self.geometry.cell_of(origin), self.geometry.cell_of(end));
+        let to = self.geometry.cell_of(end);
         let (miss, last) = (
             params.miss_log_odds,
             if hit {
@@ -94,7 +93,9 @@ impl OccupancyGrid {
         let (w, h) = (self.geometry.width as i64, self.geometry.height as i64);
         let cells = &mut self.log_odds;
         let mut updated = 0;
-        line_cells(from, to, |c| {
+        // Clipped to the grid: an end far out (a corrupt range) is not walked to.
+        let geometry = self.geometry;
+        geometry.line_cells(origin, end, |c| {
             if c.0 >= 0 && c.1 >= 0 && c.0 < w && c.1 < h {
                 let v = &mut cells[(c.1 * w + c.0) as usize];
                 *v = (*v + if c == to { last } else { miss }).clamp(lo, hi);

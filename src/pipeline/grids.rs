@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::report::ReportMirror;
 use crate::correct::{CorrectionMode, for_each_leg, through_mirrors};
 use crate::geom::{Point2, Pose2};
-use crate::grid::{GridGeometry, GridParams, OccupancyGrid, fuse, insert_sonar, line_cells};
+use crate::grid::{GridGeometry, GridParams, OccupancyGrid, fuse, insert_sonar};
 use crate::record::{Recording, Scan};
 use crate::validate::require;
 
@@ -178,9 +178,9 @@ fn insert_frame(
 
 /// Marks the cells of each segment (map frame) occupied (the upper clamp).
 pub fn mark_surfaces(grid: &mut OccupancyGrid, surfaces: &[[Point2; 2]], params: &GridParams) {
+    let geometry = grid.geometry;
     for &[a, b] in surfaces {
-        let (ca, cb) = (grid.geometry.cell_of(a), grid.geometry.cell_of(b));
-        line_cells(ca, cb, |c| grid.set(c, params.max_log_odds));
+        geometry.line_cells(a, b, |c| grid.set(c, params.max_log_odds));
     }
 }
 
@@ -431,9 +431,9 @@ fn remember_seen_through(
             if past >= r {
                 continue;
             }
-            let from = geometry.cell_of(laser.transform_point([d[0] * past, d[1] * past]));
-            let to = geometry.cell_of(laser.transform_point([d[0] * r, d[1] * r]));
-            line_cells(from, to, |c| {
+            let from = laser.transform_point([d[0] * past, d[1] * past]);
+            let to = laser.transform_point([d[0] * r, d[1] * r]);
+            geometry.line_cells(from, to, |c| {
                 if let Some(n) = geometry.index(c) {
                     m.seen_through[n / 64] |= 1 << (n % 64);
                 }

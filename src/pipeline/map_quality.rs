@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::geom::Point2;
-use crate::grid::{GridGeometry, GridParams, Occupancy, OccupancyGrid, line_cells};
+use crate::grid::{GridGeometry, GridParams, Occupancy, OccupancyGrid};
 use crate::record::{Material, Recording, World};
 
 /// Cells around a true surface that still count as on it (range noise and
@@ -42,7 +42,7 @@ pub struct WorldMasks {
 
 fn raster(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<usize> {
     let mut cells = Vec::new();
-    line_cells(geometry.cell_of(a), geometry.cell_of(b), |c| {
+    geometry.line_cells(a, b, |c| {
         if let Some(i) = geometry.index(c) {
             cells.push(i);
         }

@@ -477,23 +477,22 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    // `--out` may replace the input: it passes every message through. The
-    // report and the maps (with their YAML) would lose it.
-    let yamls: Vec<PathBuf> = [&args.map_before, &args.map_after]
-        .into_iter()
-        .flatten()
-        .map(|p| yaml_beside(p))
-        .collect();
-    let mut outputs: Vec<&Path> = vec![report_path.as_path()];
-    outputs.extend(args.map_before.as_deref());
-    outputs.extend(args.map_after.as_deref());
-    outputs.extend(yamls.iter().map(PathBuf::as_path));
-    let mut inputs: Vec<&Path> = vec![file.as_path()];
-    inputs.extend(args.params.as_deref());
-    refuse_overwriting(&inputs, &outputs)?;
+    // The report and the maps (each with its YAML) must replace neither the
+    // recording nor the parameters; `--out` may replace the recording (it
+    // passes every message through), nothing else.
+    let mut outputs: Vec<PathBuf> = vec![report_path.clone()];
+    for map in [&args.map_before, &args.map_after].into_iter().flatten() {
+        outputs.extend([map.clone(), yaml_beside(map)]);
+    }
+    let outputs: Vec<&Path> = outputs.iter().map(PathBuf::as_path).collect();
+    let params_file: Vec<&Path> = args.params.as_deref().into_iter().collect();
+    refuse_overwriting(
+        &[&[file.as_path()], params_file.as_slice()].concat(),
+        &outputs,
+    )?;
     if let Some(out) = &args.out {
         refuse_overwriting(
-            &inputs[1..],
+            &params_file,
             &[outputs.as_slice(), &[out.as_path()]].concat(),
         )?;
     }

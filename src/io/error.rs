@@ -100,17 +100,6 @@ pub enum IoError {
     },
 }
 
-/// Opens `path` to read it, refusing a directory.
-pub(crate) fn open_file(path: &std::path::Path) -> Result<std::fs::File, IoError> {
-    let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
-    if file.metadata().is_ok_and(|m| m.is_dir()) {
-        return Err(IoError::Directory {
-            path: path.to_path_buf(),
-        });
-    }
-    Ok(file)
-}
-
 impl IoError {
     pub(crate) fn os(path: &std::path::Path, cause: std::io::Error) -> Self {
         IoError::Os {

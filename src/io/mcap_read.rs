@@ -99,7 +99,7 @@ pub(crate) struct FileSource {
 impl FileSource {
     /// Opens `path`.
     pub(crate) fn open(path: &Path) -> Result<FileSource, IoError> {
-        let file = super::error::open_file(path)?;
+        let file = super::open_file(path)?;
         let len = file.metadata().map_err(|e| IoError::os(path, e))?.len();
         let len = usize::try_from(len).map_err(|_| IoError::Mcap {
             path: path.to_path_buf(),

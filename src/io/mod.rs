@@ -77,6 +77,17 @@ impl FileKind {
     }
 }
 
+/// Opens `path` to read it, refusing a directory.
+pub(crate) fn open_file(path: &Path) -> Result<std::fs::File, IoError> {
+    let file = std::fs::File::open(path).map_err(|e| IoError::os(path, e))?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(IoError::Directory {
+            path: path.to_path_buf(),
+        });
+    }
+    Ok(file)
+}
+
 /// Reads the raw messages of a file of either kind (memory-mapped for MCAP).
 pub fn read_raw(path: &Path, progress: &dyn Fn(f32)) -> Result<RawRead, IoError> {
     read_raw_with(path, progress, &mut |_| {})
@@ -98,7 +109,7 @@ fn read_raw_with(
             })
         }
         FileKind::Mcap => {
-            let file = error::open_file(path)?;
+            let file = open_file(path)?;
             // SAFETY: the map is only read; a file changed underneath us by another
             // process could give garbage bytes, which the reader treats as corrupt
             // data (every length is checked), never as memory to trust.

@@ -1,7 +1,8 @@
 //! The model-gap workflow on the independent recordings (another simulator,
 //! the same spec) with their answer keys: `hidden_mount_yaw` must name
-//! `mount_yaw` within 0.3 degrees of the truth file's yaw; `hidden_none`
-//! must give `no missing effect`.
+//! `mount_yaw` within 0.3 degrees of the truth file's yaw; every recording
+//! whose key hides no effect must give `no missing effect`; a world must fit
+//! its own recording and not another's.
 
 use std::path::{Path, PathBuf};
 
@@ -21,21 +22,19 @@ fn truth(name: &str) -> serde_json::Value {
 }
 
 fn gap_of(name: &str) -> mirrorscope::gap::GapOutcome {
+    gap_in(name, name, GapOptions::default())
+}
+
+/// The workflow on recording `name` in the world of `world`.
+fn gap_in(name: &str, world: &str, opts: GapOptions) -> mirrorscope::gap::GapOutcome {
     let rec = read_recording(
         &shared(&format!("{name}.mcap")),
         &TopicChoice::default(),
         &|_| {},
     )
     .unwrap();
-    let world = read_world_file(&shared(&format!("{name}.world.toml"))).unwrap();
-    run_gap(
-        &rec,
-        &world,
-        &SensorModel::default(),
-        &GapOptions::default(),
-        &|_| {},
-    )
-    .unwrap()
+    let world = read_world_file(&shared(&format!("{world}.world.toml"))).unwrap();
+    run_gap(&rec, &world, &SensorModel::default(), &opts, &|_| {}).unwrap()
 }
 
 #[test]
@@ -54,19 +53,70 @@ fn hidden_mount_yaw_names_mount_yaw_within_a_third_of_a_degree() {
     println!("yaw {got:.4} deg (truth {want})");
     assert!((got - want).abs() < 0.3, "{got} vs {want}");
     assert!(r.iterations[0].gap_after < 0.4 * r.iterations[0].gap_before);
+    // With the yaw found, the world explains nearly every beam.
+    assert!(!r.world_fit.world_mismatch);
+    assert!(r.world_fit.disagreeing_share < 0.02, "{:?}", r.world_fit);
+}
+
+/// The recordings whose answer key hides no effect.
+fn without_hidden_effect() -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(shared(""))
+        .unwrap()
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            Some(name.strip_suffix(".truth.json")?.to_string())
+        })
+        .filter(|n| truth(n)["hidden_effect"].is_null())
+        .collect();
+    names.sort();
+    names
 }
 
 #[test]
-fn hidden_none_gives_no_missing_effect() {
-    assert!(truth("hidden_none")["hidden_effect"].is_null());
-    let out = gap_of("hidden_none");
-    let r = &out.report;
-    println!(
-        "hidden_none: {}, gap {:.4}, best candidate {:?}",
-        r.verdict,
-        r.gap_initial,
-        r.last_candidates.first()
+fn every_recording_without_a_hidden_effect_gives_no_missing_effect() {
+    let names = without_hidden_effect();
+    assert!(names.len() >= 4, "{names:?}");
+    for name in names {
+        let r = gap_of(&name).report;
+        println!(
+            "{name}: {}, gap {:.4}, {:.2}% of beams disagree, best candidate {:?}",
+            r.verdict,
+            r.gap_initial,
+            100.0 * r.world_fit.disagreeing_share,
+            r.last_candidates.first().map(|c| (&c.effect, c.z))
+        );
+        // yw_corridor named mount_yaw (0.0004 deg) when the tracer let the
+        // f32 rounding of the beam angles decide beams meant to meet the
+        // glass and mirror windows' edges (WINDOW_EDGE_TOLERANCE_RAD).
+        assert_eq!(r.verdict, "no missing effect", "{name}: {:?}", r.found);
+        assert!(r.found.is_empty(), "{name}");
+        assert!(!r.world_fit.world_mismatch, "{name}");
+        assert!(
+            r.world_fit.disagreeing_share < 0.02,
+            "{name}: {:?}",
+            r.world_fit
+        );
+    }
+}
+
+#[test]
+fn a_world_the_recording_was_not_made_in_is_reported_as_not_fitting() {
+    // hidden_none (a house with two mirrors) replayed in Yang & Wang's corridor.
+    let opts = GapOptions {
+        max_frames: 120,
+        ..GapOptions::default()
+    };
+    let r = gap_in("hidden_none", "yw_corridor", opts).report;
+    println!("{:?}", r.world_fit);
+    assert!(r.world_fit.world_mismatch);
+    assert!(r.world_fit.disagreeing_share > 0.5, "{:?}", r.world_fit);
+    let w = &r.world_fit;
+    assert_eq!(
+        w.only_measured + w.only_model + w.range_off,
+        (w.disagreeing_share * w.beams as f64).round() as usize
     );
-    assert_eq!(r.verdict, "no missing effect");
-    assert!(r.found.is_empty());
+    let warning = w
+        .warning("yw_corridor.world.toml", "hidden_none.mcap")
+        .unwrap();
+    assert!(warning.starts_with("yw_corridor.world.toml does not explain hidden_none.mcap"));
 }

@@ -132,6 +132,18 @@ impl GapPanel {
             r.verdict, r.gap_initial, r.gap_final
         ))
         .on_hover_text(r.gap_metric.as_str());
+        let fit = &r.world_fit;
+        ui.label(format!(
+            "beams the model still disagrees with: {:.1}%",
+            100.0 * fit.disagreeing_share
+        ))
+        .on_hover_text(format!(
+            "of {} held-out beams: {} returns it does not expect, {} missing returns, {} ranges off",
+            fit.beams, fit.only_measured, fit.only_model, fit.range_off
+        ));
+        if let Some(w) = fit.warning("the recording's world", &recording.file_name()) {
+            ui.colored_label(ui.visuals().warn_fg_color, w);
+        }
         for (k, it) in r.iterations.iter().enumerate() {
             ui.label(format!(
                 "{}. {} {}: {:.4} -> {:.4}",

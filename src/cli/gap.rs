@@ -77,6 +77,14 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
         write_plots(&out.report, dir)?;
     }
     print!("{}", summary(&out.report));
+    let world = args.world.display().to_string();
+    if let Some(w) = out
+        .report
+        .world_fit
+        .warning(&world, &args.measured.display().to_string())
+    {
+        eprintln!("warning: {w}");
+    }
     eprintln!(
         "wrote {} and {}{}",
         args.out_model.display(),
@@ -117,6 +125,15 @@ pub fn summary(r: &GapReport) -> String {
             best.effect, best.params, best.z, best.heldout_gain_per_beam
         );
     }
+    let fit = &r.world_fit;
+    s += &format!(
+        "beams the final model disagrees with: {:.1}% of {} held out ({} returns it does not expect, {} missing returns, {} ranges off)\n",
+        100.0 * fit.disagreeing_share,
+        fit.beams,
+        fit.only_measured,
+        fit.only_model,
+        fit.range_off
+    );
     s += &format!("verdict: {}", r.verdict);
     if !r.found.is_empty() {
         s += &format!(" ({})", r.found.join(", "));

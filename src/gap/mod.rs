@@ -16,6 +16,7 @@ mod score;
 mod search;
 mod slices;
 mod workflow;
+mod world_fit;
 
 pub use disagreement::{Disagreement, disagreement};
 pub use fit::Fitter;
@@ -25,3 +26,4 @@ pub use score::{GAP_METRIC, excess_surprise, gap};
 pub use search::{golden, grid_then_golden};
 pub use slices::{Slice, describe, rank_slices};
 pub use workflow::{GapError, GapOptions, GapOutcome, run_gap};
+pub use world_fit::{WORLD_MISMATCH_SHARE, WorldFit, world_fit};

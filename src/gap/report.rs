@@ -98,6 +98,8 @@ pub struct GapReport {
     pub gap_final: f64,
     /// Where the initial gap lived: slices ranked by their share of it.
     pub where_initial: Vec<Slice>,
+    /// How many held-out beams the final model still disagrees with: whether the world fits at all.
+    pub world_fit: super::world_fit::WorldFit,
     /// The candidates of the last round, when none was significant.
     pub last_candidates: Vec<CandidateScore>,
     /// Frames fitted on and held out.

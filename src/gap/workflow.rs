@@ -16,6 +16,7 @@ use super::replayed::{ReplayedFrame, replay_frames};
 use super::report::{Calibration, CandidateScore, GapReport, Iteration, effect_params};
 use super::score::{GAP_METRIC, excess_by_frame, frame_log_likelihood, mean_excess, predictions};
 use super::slices::{describe, rank_slices};
+use super::world_fit::world_fit;
 use crate::record::{Recording, World};
 use crate::sim::{Effect, SensorModel, Tracer};
 
@@ -171,6 +172,7 @@ pub fn run_gap(
         gap_initial,
         gap_final: gap_initial,
         where_initial,
+        world_fit: Default::default(),
         last_candidates: Vec::new(),
         train_frames: train.len(),
         heldout_frames: test.len(),
@@ -246,6 +248,7 @@ pub fn run_gap(
         test = new_test;
         test_excess = new_excess;
     }
+    report.world_fit = world_fit(&model, &test);
     report.verdict = if report.found.is_empty() {
         "no missing effect"
     } else {

@@ -9,6 +9,23 @@ use crate::record::Material;
 /// same surface again (metres; added to the path).
 const RESTART_M: f64 = 1e-5;
 
+/// How near a normal-incidence window's edge (rad) an incidence counts as on
+/// the edge, which is outside: the spec's windows hold incidences *below*
+/// their angle. A beam meant to meet a pane at exactly the window's angle (a
+/// beam at a whole multiple of a round increment, the robot's yaw exactly 0)
+/// comes out a few 1e-8 rad either side of it from the f32 rounding of the
+/// scan's `angle_min` alone; without the tolerance that rounding, not the
+/// physics, decides whether the pane returns the beam or lets it through.
+/// 1e-6 rad (0.00006 deg) is far above the rounding and far below anything
+/// a real sensor resolves.
+pub const WINDOW_EDGE_TOLERANCE_RAD: f64 = 1e-6;
+
+/// Whether `incidence` lies inside the normal-incidence `window` (both rad):
+/// below it by more than [`WINDOW_EDGE_TOLERANCE_RAD`].
+pub fn inside_window(incidence: f64, window: f64) -> bool {
+    incidence < window - WINDOW_EDGE_TOLERANCE_RAD
+}
+
 /// The specular and transparent behaviour the model asks for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Physics {
@@ -151,7 +168,10 @@ pub fn trace_beam_from(
         };
         match hit.material {
             Material::Mirror if physics.mirrors_reflect => {
-                if physics.mirror_window.is_some_and(|w| hit.incidence < w) {
+                if physics
+                    .mirror_window
+                    .is_some_and(|w| inside_window(hit.incidence, w))
+                {
                     trace.outcome = Outcome::MirrorNormal;
                     return trace;
                 }
@@ -164,7 +184,10 @@ pub fn trace_beam_from(
                 d = reflect(d, hit.normal);
             }
             Material::Glass if physics.glass_transmits => {
-                if physics.glass_window.is_some_and(|w| hit.incidence < w) {
+                if physics
+                    .glass_window
+                    .is_some_and(|w| inside_window(hit.incidence, w))
+                {
                     trace.outcome = Outcome::GlassNormal;
                     return trace;
                 }
@@ -285,6 +308,45 @@ mod tests {
         let t = trace_beam(&tracer, [0.0, 1.0], unit(-89.0), 20.0, &physics());
         assert_eq!(t.outcome, Outcome::GlassNormal);
         assert!((t.path - 1.0 / 1f64.to_radians().cos()).abs() < 1e-5);
+    }
+
+    #[test]
+    fn a_beam_meant_to_meet_the_window_edge_is_outside_whatever_the_f32_rounding() {
+        // A pane on y = 0 and a mirror on y = 0 further along; a wall below both.
+        let world = World {
+            sonar: None,
+            name: String::new(),
+            segments: vec![
+                seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
+                seg([5.0, 0.0], [50.0, 0.0], Material::Mirror),
+                seg([-20.0, -4.0], [60.0, -4.0], Material::Wall),
+                seg([-20.0, 4.0], [60.0, 4.0], Material::Wall),
+            ],
+        };
+        let tracer = Tracer::new(&world);
+        // A scan from -90 deg in steps of 0.5 deg, as a LaserScan stores them
+        // (f32): beam 6 is meant at -87 deg, 3 deg off the pane's normal, the
+        // glass window's edge; f32(-pi/2) lies 4.4e-8 rad beyond -pi/2, so
+        // the beam is 2.9999975 deg off.
+        let (min, inc) = (
+            -std::f32::consts::FRAC_PI_2 as f64,
+            0.5f32.to_radians() as f64,
+        );
+        let at = |beam: f64| [(min + beam * inc).cos(), (min + beam * inc).sin()];
+        let glass = trace_beam(&tracer, [0.0, 1.0], at(6.0), 20.0, &physics());
+        assert!(glass.first.unwrap().incidence < 3f64.to_radians());
+        assert_eq!((glass.outcome, glass.transmissions), (Outcome::Diffuse, 1));
+        // A hundredth of a degree inside the window: the pane returns it.
+        let inside = trace_beam(&tracer, [0.0, 1.0], unit(-87.01), 20.0, &physics());
+        assert_eq!(inside.outcome, Outcome::GlassNormal);
+        // Beam 3, meant at 1.5 deg off the mirror's normal (its window's
+        // edge), from x = 10: reflected to the wall at y = 4 (path 5/cos 1.5);
+        // a hundredth of a degree inside, the mirror returns it.
+        let mirror = trace_beam(&tracer, [10.0, 1.0], at(3.0), 20.0, &physics());
+        assert_eq!((mirror.outcome, mirror.bounces), (Outcome::Diffuse, 1));
+        assert!((mirror.path - 5.0 / 1.5f64.to_radians().cos()).abs() < 1e-4);
+        let inside = trace_beam(&tracer, [10.0, 1.0], unit(-88.51), 20.0, &physics());
+        assert_eq!(inside.outcome, Outcome::MirrorNormal);
     }
 
     #[test]

@@ -419,7 +419,8 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
         "240",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let text = String::from_utf8_lossy(&o.stdout);
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    let stderr_of_first = stderr(&o);
     assert!(
         text.contains("verdict: effects found (mount_yaw)"),
         "{text}"
@@ -463,6 +464,45 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("no/such/world.toml"), "{}", stderr(&o));
     assert!(!dir.path().join("m3.toml").exists() && !dir.path().join("g3.json").exists());
+    // The world fits once the yaw is found: the summary says how few beams disagree, no warning.
+    assert!(
+        text.contains("beams the final model disagrees with: 0."),
+        "{text}"
+    );
+    assert!(!stderr_of_first.contains("warning"), "{stderr_of_first}");
+    assert_eq!(r["world_fit"]["world_mismatch"], false);
+}
+
+#[test]
+fn gap_in_a_world_the_recording_was_not_made_in_warns_and_says_so_in_the_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |n: &str| dir.path().join(n).display().to_string();
+    let world = independent("yw_corridor.world.toml");
+    let o = mirrorscope(&[
+        "gap",
+        &independent("hidden_none.mcap"),
+        "--world",
+        &world,
+        "--out-model",
+        &out("m2.toml"),
+        "--report",
+        &out("g.json"),
+        "--max-frames",
+        "60",
+    ]);
+    // The outputs are still written (the workflow ran); the warning names both files.
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains(&format!("warning: {world} does not explain"))
+            && err.contains("hidden_none.mcap"),
+        "{err}"
+    );
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out("g.json")).unwrap()).unwrap();
+    let fit = &r["world_fit"];
+    assert_eq!(fit["world_mismatch"], true);
+    assert!(fit["disagreeing_share"].as_f64().unwrap() > 0.5, "{fit}");
 }
 
 #[test]

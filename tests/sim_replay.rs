@@ -158,3 +158,33 @@ fn sonar_echoes_agree_with_the_independent_recording() {
         "{one_side} of {total}"
     );
 }
+
+#[test]
+fn a_replay_in_another_world_or_without_a_large_effect_warns_and_a_fitting_one_does_not() {
+    let fits = replay_agreement("hidden_none", &SensorModel::default());
+    let rec = read_recording(
+        &shared("hidden_none.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let elsewhere = read_world_file(&shared("yw_corridor.world.toml")).unwrap();
+    let sims = replay(&rec, &elsewhere, &SensorModel::default(), 7);
+    let other = agreement(
+        sims.iter()
+            .zip(&rec.frames)
+            .filter_map(|(s, f)| s.as_ref().map(|s| (&s.scan, &f.scan))),
+    );
+    let yaw = replay_agreement("hidden_mount_yaw", &SensorModel::default());
+    eprintln!(
+        "off: fits {:.4}, another world {:.4}, 2 deg yaw {:.4}",
+        fits.off_share(),
+        other.off_share(),
+        yaw.off_share()
+    );
+    assert!(fits.off_share() < 0.01, "{fits:?}");
+    assert_eq!(fits.warning("w", "r"), None);
+    assert!(other.off_share() > 0.5, "{other:?}");
+    assert!(other.warning("w", "r").is_some());
+    assert!(yaw.warning("w", "r").is_some(), "{yaw:?}");
+}

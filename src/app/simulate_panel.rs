@@ -273,6 +273,9 @@ impl SimulatePanel {
                 "{:.2}% of beams return on one side only",
                 100.0 * a.mismatch_rate()
             ));
+            if let Some(w) = a.warning("the world", "the recording") {
+                ui.colored_label(ui.visuals().warn_fg_color, w);
+            }
         }
         if let Some(m) = &self.message {
             ui.colored_label(ui.visuals().error_fg_color, m);

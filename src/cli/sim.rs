@@ -90,6 +90,10 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
             100.0 * a.within_5cm,
             100.0 * a.mismatch_rate()
         );
+        let (world, recording) = (args.world.display(), rec_path.display());
+        if let Some(w) = a.warning(&world.to_string(), &recording.to_string()) {
+            eprintln!("warning: {w}");
+        }
         return Ok(());
     }
     let trajectory_path = match &args.trajectory {

@@ -14,7 +14,7 @@ pub mod sonar;
 mod tracer;
 mod trajectory;
 
-pub use agreement::{Agreement, agreement};
+pub use agreement::{Agreement, OFF_SHARE_WARNING, agreement};
 pub use beam_trace::{BeamTrace, Outcome, Physics, trace_beam};
 pub use fan_cast::{fan_directions, first_hits_fan, first_hits_fan_dirs};
 pub use model::{Effect, SensorModel};

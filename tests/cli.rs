@@ -374,19 +374,26 @@ fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
         .map(|e| e.unwrap().file_name())
         .collect();
     assert_eq!(left.len(), 2, "{left:?}");
-    // A map interval that is not a positive number of seconds.
-    let o = mirrorscope(&[
-        "run",
-        &corridor,
-        "--report",
-        r,
-        "--out",
-        o_path,
-        "--map-interval",
-        "0",
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("--map-interval"), "{}", stderr(&o));
+    // A map interval that is not a positive number of seconds, negative ones
+    // included (read as the number they are, not as a flag).
+    for interval in ["0", "-5"] {
+        let o = mirrorscope(&[
+            "run",
+            &corridor,
+            "--report",
+            r,
+            "--out",
+            o_path,
+            "--map-interval",
+            interval,
+        ]);
+        assert_eq!(o.status.code(), Some(1));
+        let err = stderr(&o);
+        assert!(
+            err.contains("--map-interval must be a positive number"),
+            "{err}"
+        );
+    }
     // A map file in a directory that does not exist: the error names it.
     let o = mirrorscope(&[
         "run",
@@ -464,6 +471,42 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("no/such/world.toml"), "{}", stderr(&o));
     assert!(!dir.path().join("m3.toml").exists() && !dir.path().join("g3.json").exists());
+    // A negative --min-z is read as a number and refused by the options' check.
+    let o = mirrorscope(&[
+        "gap",
+        &independent("hidden_none.mcap"),
+        "--world",
+        &independent("hidden_none.world.toml"),
+        "--out-model",
+        &out("m3.toml"),
+        "--report",
+        &out("g3.json"),
+        "--min-z",
+        "-1",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("min_z must be a number >= 0"),
+        "{}",
+        stderr(&o)
+    );
+    // Too few frames to fit and hold out: the file named once, with the count.
+    let o = mirrorscope(&[
+        "gap",
+        &independent("hidden_none.mcap"),
+        "--world",
+        &independent("hidden_none.world.toml"),
+        "--out-model",
+        &out("m3.toml"),
+        "--report",
+        &out("g3.json"),
+        "--max-frames",
+        "3",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("hidden_none.mcap: only 3 frames"), "{err}");
+    assert_eq!(err.matches("hidden_none.mcap").count(), 1, "{err}");
     // The world fits once the yaw is found: the summary says how few beams disagree, no warning.
     assert!(
         text.contains("beams the final model disagrees with: 0."),

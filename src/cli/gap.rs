@@ -38,7 +38,7 @@ pub struct GapArgs {
     #[arg(long, default_value_t = 0)]
     pub max_frames: usize,
     /// A candidate's held-out gain must reach this many standard errors.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     pub min_z: f64,
 }
 

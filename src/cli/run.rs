@@ -66,7 +66,12 @@ pub struct RunArgs {
     #[arg(long, value_name = "OUT.mcap")]
     pub out: Option<PathBuf>,
     /// Seconds of recording between the maps latched on /map_before and /map_after.
-    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
     pub map_interval: f64,
     /// With a directory or a list file (.txt/.list, one path per line) as FILE:
     /// recordings run at once (each independent; --report is then the summary).

@@ -78,9 +78,9 @@ pub enum GapError {
     Model(String),
     /// Too few frames with a pose to fit and hold out.
     #[error(
-        "{0}: only {1} frames with a pose and a scan the world can be traced for (the workflow needs at least 4)"
+        "only {0} frames with a pose and a scan the world can be traced for (the workflow needs at least 4)"
     )]
-    TooFewFrames(String, usize),
+    TooFewFrames(usize),
 }
 
 /// The report and the final model.
@@ -149,10 +149,7 @@ pub fn run_gap(
     let mut train = replay_frames(rec, &tracer, &model, &train_idx);
     let mut test = replay_frames(rec, &tracer, &model, &test_idx);
     if train.len() < 2 || test.len() < 2 {
-        return Err(GapError::TooFewFrames(
-            rec.file_name(),
-            train.len() + test.len(),
-        ));
+        return Err(GapError::TooFewFrames(train.len() + test.len()));
     }
     // The held-out frames' per-beam excess under the current model, kept from
     // round to round (the gap, where it lives, and what an effect removed).

@@ -181,6 +181,7 @@ fn sim_and_replay_write_recordings() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("816 scans simulated"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
     let measured = read_recording(
         Path::new(&format!(
             "{}/{}",
@@ -208,6 +209,23 @@ fn sim_and_replay_write_recordings() {
             .collect::<Vec<_>>()
     };
     assert_eq!(odom(&sim), odom(&measured));
+
+    // A world with no surface: nothing returns on both sides, and the replay says so and warns.
+    let empty = dir.path().join("empty.toml");
+    std::fs::write(&empty, "name = \"empty\"\n").unwrap();
+    let o = mirrorscope(&[
+        "sim",
+        empty.to_str().unwrap(),
+        "--replay",
+        &independent("hidden_none.mcap"),
+        "--out",
+        replayed.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("no beam returned on both sides"), "{err}");
+    assert!(!err.contains("median"), "{err}");
+    assert!(err.contains("warning: the replay in"), "{err}");
 }
 
 #[test]

@@ -261,14 +261,18 @@ impl SimulatePanel {
         if let Some(r) = &self.replay {
             let a = &r.agreement;
             ui.label(format!("replay: {}", r.label));
-            ui.label(format!(
-                "median |range difference| {:.4} m",
-                a.median_abs_range_m
-            ));
-            ui.label(format!(
-                "{:.1}% of both-return beams within 5 cm",
-                100.0 * a.within_5cm
-            ));
+            if a.both_return == 0 {
+                ui.label("no beam returned on both sides");
+            } else {
+                ui.label(format!(
+                    "median |range difference| {:.4} m",
+                    a.median_abs_range_m
+                ));
+                ui.label(format!(
+                    "{:.1}% of both-return beams within 5 cm",
+                    100.0 * a.within_5cm
+                ));
+            }
             ui.label(format!(
                 "{:.2}% of beams return on one side only",
                 100.0 * a.mismatch_rate()

@@ -84,10 +84,17 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
             summary.replaced,
             summary.dropped
         );
+        let ranges = if a.both_return == 0 {
+            "no beam returned on both sides".to_string()
+        } else {
+            format!(
+                "median |range difference| {:.4} m, {:.1}% of both-return beams within 5 cm",
+                a.median_abs_range_m,
+                100.0 * a.within_5cm
+            )
+        };
         eprintln!(
-            "agreement with the measured scans: median |range difference| {:.4} m, {:.1}% of both-return beams within 5 cm, {:.2}% of beams return on one side only",
-            a.median_abs_range_m,
-            100.0 * a.within_5cm,
+            "agreement with the measured scans: {ranges}, {:.2}% of beams return on one side only",
             100.0 * a.mismatch_rate()
         );
         let (world, recording) = (args.world.display(), rec_path.display());

@@ -475,33 +475,31 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
         let img = image::open(dir.path().join("plots").join(png)).unwrap();
         assert_eq!((img.width(), img.height()), (900, 560), "{png}");
     }
+    // hidden_none in `world` with `more` flags, writing m3.toml and g3.json.
+    let hidden_none_in = |world: &str, more: &[&str]| {
+        let (model, report) = (out("m3.toml"), out("g3.json"));
+        let mut args = vec![
+            "gap",
+            "--world",
+            world,
+            "--out-model",
+            &model,
+            "--report",
+            &report,
+        ];
+        args.extend_from_slice(more);
+        let rec = independent("hidden_none.mcap");
+        args.push(&rec);
+        mirrorscope(&args)
+    };
     // A missing world is a user error naming it; nothing is written.
-    let o = mirrorscope(&[
-        "gap",
-        &independent("hidden_none.mcap"),
-        "--world",
-        "no/such/world.toml",
-        "--out-model",
-        &out("m3.toml"),
-        "--report",
-        &out("g3.json"),
-    ]);
+    let o = hidden_none_in("no/such/world.toml", &[]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("no/such/world.toml"), "{}", stderr(&o));
     assert!(!dir.path().join("m3.toml").exists() && !dir.path().join("g3.json").exists());
     // A negative --min-z is read as a number and refused by the options' check.
-    let o = mirrorscope(&[
-        "gap",
-        &independent("hidden_none.mcap"),
-        "--world",
-        &independent("hidden_none.world.toml"),
-        "--out-model",
-        &out("m3.toml"),
-        "--report",
-        &out("g3.json"),
-        "--min-z",
-        "-1",
-    ]);
+    let world = independent("hidden_none.world.toml");
+    let o = hidden_none_in(&world, &["--min-z", "-1"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
         stderr(&o).contains("min_z must be a number >= 0"),
@@ -509,18 +507,7 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
         stderr(&o)
     );
     // Too few frames to fit and hold out: the file named once, with the count.
-    let o = mirrorscope(&[
-        "gap",
-        &independent("hidden_none.mcap"),
-        "--world",
-        &independent("hidden_none.world.toml"),
-        "--out-model",
-        &out("m3.toml"),
-        "--report",
-        &out("g3.json"),
-        "--max-frames",
-        "3",
-    ]);
+    let o = hidden_none_in(&world, &["--max-frames", "3"]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
     assert!(err.contains("hidden_none.mcap: only 3 frames"), "{err}");

@@ -14,13 +14,18 @@ fn shared(rel: &str) -> PathBuf {
 }
 
 fn replay_agreement(name: &str, model: &SensorModel) -> Agreement {
+    replay_agreement_in(name, name, model)
+}
+
+/// The agreement of recording `name` replayed in the world of `world`.
+fn replay_agreement_in(name: &str, world: &str, model: &SensorModel) -> Agreement {
     let rec = read_recording(
         &shared(&format!("{name}.mcap")),
         &TopicChoice::default(),
         &|_| {},
     )
     .unwrap();
-    let world = read_world_file(&shared(&format!("{name}.world.toml"))).unwrap();
+    let world = read_world_file(&shared(&format!("{world}.world.toml"))).unwrap();
     let sims = replay(&rec, &world, model, 7);
     let pairs = sims
         .iter()
@@ -162,19 +167,7 @@ fn sonar_echoes_agree_with_the_independent_recording() {
 #[test]
 fn a_replay_in_another_world_or_without_a_large_effect_warns_and_a_fitting_one_does_not() {
     let fits = replay_agreement("hidden_none", &SensorModel::default());
-    let rec = read_recording(
-        &shared("hidden_none.mcap"),
-        &TopicChoice::default(),
-        &|_| {},
-    )
-    .unwrap();
-    let elsewhere = read_world_file(&shared("yw_corridor.world.toml")).unwrap();
-    let sims = replay(&rec, &elsewhere, &SensorModel::default(), 7);
-    let other = agreement(
-        sims.iter()
-            .zip(&rec.frames)
-            .filter_map(|(s, f)| s.as_ref().map(|s| (&s.scan, &f.scan))),
-    );
+    let other = replay_agreement_in("hidden_none", "yw_corridor", &SensorModel::default());
     let yaw = replay_agreement("hidden_mount_yaw", &SensorModel::default());
     eprintln!(
         "off: fits {:.4}, another world {:.4}, 2 deg yaw {:.4}",

@@ -1350,6 +1350,8 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
         before > 30,
         "{before} disagreeing beams with the default model"
     );
+    // Half the beams are off: the Simulate panel warns that world, poses or model do not fit.
+    h.get_by_label_contains("the replay in the world is off on");
     h.get_by_label("Model-gap workflow").scroll_to_me();
     h.run();
     h.get_by_label("Model-gap workflow").click();
@@ -1381,6 +1383,10 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     assert!(model.has("mount_yaw"), "{path}");
     let after = gap_beams(&h);
     assert!(after * 5 < before, "{before} -> {after} disagreeing beams");
+    assert!(
+        h.query_by_label_contains("the replay in the world is off on")
+            .is_none()
+    );
     h.get_by_label_contains("applied: ");
     // The message names a temporary directory: not in the image.
     h.state_mut().gap.message = None;

@@ -181,3 +181,38 @@ fn a_replay_in_another_world_or_without_a_large_effect_warns_and_a_fitting_one_d
     assert!(other.warning("w", "r").is_some());
     assert!(yaw.warning("w", "r").is_some(), "{yaw:?}");
 }
+
+/// Every independent recording whose key hides no effect, replayed in its
+/// world: no beam far off. The beams meant to meet a glass or mirror
+/// window's edge (yw_corridor: 134 of 168k, 1.5 m off) were put inside the
+/// window by the f32 rounding of the beam angles until the tracer counted
+/// the edge as outside (`WINDOW_EDGE_TOLERANCE_RAD`).
+#[test]
+fn replays_without_a_hidden_effect_have_no_beam_far_off() {
+    for name in ["box4", "corridor60", "hidden_none", "yw_corridor"] {
+        let rec = read_recording(
+            &shared(&format!("{name}.mcap")),
+            &TopicChoice::default(),
+            &|_| {},
+        )
+        .unwrap();
+        let world = read_world_file(&shared(&format!("{name}.world.toml"))).unwrap();
+        let sims = replay(&rec, &world, &SensorModel::default(), 7);
+        let (mut beams, mut far_off) = (0usize, 0usize);
+        for (sim, frame) in sims.iter().zip(&rec.frames) {
+            let Some(sim) = sim else { continue };
+            for k in 0..frame.scan.len() {
+                beams += 1;
+                // Range noise is 1 cm on each side: 0.5 m is 35 sigma of their difference.
+                let off = match (sim.scan.is_return(k), frame.scan.is_return(k)) {
+                    (true, true) => (sim.scan.ranges[k] - frame.scan.ranges[k]).abs() > 0.5,
+                    (a, b) => a != b,
+                };
+                far_off += off as usize;
+            }
+        }
+        eprintln!("{name}: {far_off} of {beams} beams far off");
+        assert!(beams > 100_000, "{name}: {beams}");
+        assert!(far_off * 10_000 <= beams, "{name}: {far_off} of {beams}");
+    }
+}

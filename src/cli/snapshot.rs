@@ -202,7 +202,7 @@ fn parse_frames(text: &str, len: usize) -> anyhow::Result<(usize, usize)> {
     let b: usize = b.trim().parse::<usize>().map_err(|_| bad())? + usize::from(inclusive);
     if a >= b || b > len {
         bail!(
-            "--frames {text}: the recording has {len} frames (0..{}); the range must lie within and hold one",
+            "--frames {text}: the recording has {len} frames (0..{}); the range must lie within them and hold at least one frame",
             len.saturating_sub(1)
         );
     }

@@ -47,7 +47,7 @@ impl Agreement {
                  returns only, or both over 5 cm apart), where the right world and a model that \
                  fits leave well under 1%: check that the recording was made in this world and \
                  that its poses are in the world's frame, or look for what the model lacks with \
-                 `mirrorscope gap`",
+                 the model-gap workflow (`mirrorscope gap`)",
                 100.0 * self.off_share()
             )
         })

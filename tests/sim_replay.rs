@@ -5,7 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use mirrorscope::io::{TopicChoice, read_recording, read_world_file};
-use mirrorscope::sim::{Agreement, SensorModel, agreement, replay};
+use mirrorscope::record::Recording;
+use mirrorscope::sim::{Agreement, SensorModel, SimulatedScan, agreement, replay};
 
 fn shared(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -17,8 +18,12 @@ fn replay_agreement(name: &str, model: &SensorModel) -> Agreement {
     replay_agreement_in(name, name, model)
 }
 
-/// The agreement of recording `name` replayed in the world of `world`.
-fn replay_agreement_in(name: &str, world: &str, model: &SensorModel) -> Agreement {
+/// Recording `name` and its scans replayed in the world of `world` (seed 7).
+fn replayed(
+    name: &str,
+    world: &str,
+    model: &SensorModel,
+) -> (Recording, Vec<Option<SimulatedScan>>) {
     let rec = read_recording(
         &shared(&format!("{name}.mcap")),
         &TopicChoice::default(),
@@ -27,6 +32,12 @@ fn replay_agreement_in(name: &str, world: &str, model: &SensorModel) -> Agreemen
     .unwrap();
     let world = read_world_file(&shared(&format!("{world}.world.toml"))).unwrap();
     let sims = replay(&rec, &world, model, 7);
+    (rec, sims)
+}
+
+/// The agreement of recording `name` replayed in the world of `world`.
+fn replay_agreement_in(name: &str, world: &str, model: &SensorModel) -> Agreement {
+    let (rec, sims) = replayed(name, world, model);
     let pairs = sims
         .iter()
         .zip(&rec.frames)
@@ -190,14 +201,7 @@ fn a_replay_in_another_world_or_without_a_large_effect_warns_and_a_fitting_one_d
 #[test]
 fn replays_without_a_hidden_effect_have_no_beam_far_off() {
     for name in ["box4", "corridor60", "hidden_none", "yw_corridor"] {
-        let rec = read_recording(
-            &shared(&format!("{name}.mcap")),
-            &TopicChoice::default(),
-            &|_| {},
-        )
-        .unwrap();
-        let world = read_world_file(&shared(&format!("{name}.world.toml"))).unwrap();
-        let sims = replay(&rec, &world, &SensorModel::default(), 7);
+        let (rec, sims) = replayed(name, name, &SensorModel::default());
         let (mut beams, mut far_off) = (0usize, 0usize);
         for (sim, frame) in sims.iter().zip(&rec.frames) {
             let Some(sim) = sim else { continue };

@@ -21,8 +21,10 @@ use crate::sim::SensorModel;
 /// yaw is found); a world from elsewhere leaves 80% (hidden_none in
 /// yw_corridor's world) to 99% (the Intel log in hidden_none's). A large
 /// effect the model lacks disagrees as much (a 2 deg mount yaw: 64%), which
-/// is why the share is judged only after the catalog has been tried.
-pub const WORLD_MISMATCH_SHARE: f64 = 0.25;
+/// is why the share is judged only after the catalog has been tried. One
+/// value with the replay's warning, so that the two never tell a user
+/// different things about one recording.
+pub const WORLD_MISMATCH_SHARE: f64 = crate::sim::OFF_SHARE_WARNING;
 
 /// The beams of the held-out frames by how the final model sees them.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]

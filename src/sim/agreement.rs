@@ -24,7 +24,7 @@ pub struct Agreement {
 /// `tests/sim_replay.rs`: hidden_none in its own world under the default
 /// model is off on 0.05% of the beams; in yw_corridor's world on 83%;
 /// hidden_mount_yaw, whose laser is turned 2 deg, on 50% under the
-/// default model. The model-gap workflow's `WORLD_MISMATCH_SHARE` is the same.
+/// default model. The model-gap workflow's `WORLD_MISMATCH_SHARE` is this value.
 pub const OFF_SHARE_WARNING: f64 = 0.25;
 
 impl Agreement {

@@ -237,20 +237,25 @@ mod tests {
         }
     }
 
+    /// A tracer over a world of `segments` alone.
+    fn tracer_of(segments: Vec<Segment>) -> Tracer {
+        Tracer::new(&World {
+            sonar: None,
+            name: String::new(),
+            segments,
+        })
+    }
+
     fn unit(deg: f64) -> [f64; 2] {
         [deg.to_radians().cos(), deg.to_radians().sin()]
     }
 
     /// A mirror on y = 0 from x = -5 to 5, a wall on y = 3 (the room the mirror shows).
     fn mirror_room() -> Tracer {
-        Tracer::new(&World {
-            sonar: None,
-            name: String::new(),
-            segments: vec![
-                seg([-5.0, 0.0], [5.0, 0.0], Material::Mirror),
-                seg([-10.0, 3.0], [10.0, 3.0], Material::Wall),
-            ],
-        })
+        tracer_of(vec![
+            seg([-5.0, 0.0], [5.0, 0.0], Material::Mirror),
+            seg([-10.0, 3.0], [10.0, 3.0], Material::Wall),
+        ])
     }
 
     #[test]
@@ -287,15 +292,10 @@ mod tests {
 
     #[test]
     fn glass_transmits_at_thirty_and_returns_at_one_degree() {
-        let world = World {
-            sonar: None,
-            name: String::new(),
-            segments: vec![
-                seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
-                seg([-20.0, -4.0], [20.0, -4.0], Material::Wall),
-            ],
-        };
-        let tracer = Tracer::new(&world);
+        let tracer = tracer_of(vec![
+            seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
+            seg([-20.0, -4.0], [20.0, -4.0], Material::Wall),
+        ]);
         let t = trace_beam(&tracer, [0.0, 1.0], unit(-60.0), 20.0, &physics());
         assert_eq!((t.outcome, t.transmissions), (Outcome::Diffuse, 1));
         let c = 30f64.to_radians().cos();
@@ -313,17 +313,12 @@ mod tests {
     #[test]
     fn a_beam_meant_to_meet_the_window_edge_is_outside_whatever_the_f32_rounding() {
         // A pane on y = 0 and a mirror on y = 0 further along; a wall below both.
-        let world = World {
-            sonar: None,
-            name: String::new(),
-            segments: vec![
-                seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
-                seg([5.0, 0.0], [50.0, 0.0], Material::Mirror),
-                seg([-20.0, -4.0], [60.0, -4.0], Material::Wall),
-                seg([-20.0, 4.0], [60.0, 4.0], Material::Wall),
-            ],
-        };
-        let tracer = Tracer::new(&world);
+        let tracer = tracer_of(vec![
+            seg([-5.0, 0.0], [5.0, 0.0], Material::Glass),
+            seg([5.0, 0.0], [50.0, 0.0], Material::Mirror),
+            seg([-20.0, -4.0], [60.0, -4.0], Material::Wall),
+            seg([-20.0, 4.0], [60.0, 4.0], Material::Wall),
+        ]);
         // A scan from -90 deg in steps of 0.5 deg, as a LaserScan stores them
         // (f32): beam 6 is meant at -87 deg, 3 deg off the pane's normal, the
         // glass window's edge; f32(-pi/2) lies 4.4e-8 rad beyond -pi/2, so
@@ -352,16 +347,11 @@ mod tests {
     #[test]
     fn facing_mirrors_bounce_until_max_bounces() {
         // Mirrors on x = 0 and x = 2; a beam from (1, 0) at 45 deg goes up 2 m per crossing.
-        let world = World {
-            sonar: None,
-            name: String::new(),
-            segments: vec![
-                seg([0.0, -1.0], [0.0, 100.0], Material::Mirror),
-                seg([2.0, -1.0], [2.0, 100.0], Material::Mirror),
-                seg([-1.0, 5.0], [3.0, 5.0], Material::Wall),
-            ],
-        };
-        let tracer = Tracer::new(&world);
+        let tracer = tracer_of(vec![
+            seg([0.0, -1.0], [0.0, 100.0], Material::Mirror),
+            seg([2.0, -1.0], [2.0, 100.0], Material::Mirror),
+            seg([-1.0, 5.0], [3.0, 5.0], Material::Wall),
+        ]);
         // From (1, 0) at 45 deg: x = 2 at y = 1, x = 0 at y = 3, then y = 5 at x = 2: the wall
         // after two bounces, path 5 * sqrt 2.
         let t = trace_beam(&tracer, [1.0, 0.0], unit(45.0), 50.0, &physics());

@@ -519,6 +519,38 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     );
     assert!(!stderr_of_first.contains("warning"), "{stderr_of_first}");
     assert_eq!(r["world_fit"]["world_mismatch"], false);
+    // The found turn is printed as the parameter section that gives it to
+    // the detectors; `run` with that section finds the mirrors where they are.
+    let section: String = text
+        .lines()
+        .skip_while(|l| !l.starts_with("the laser is turned "))
+        .skip(1)
+        .take(2)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(section.starts_with("[laser]\nmount_yaw_deg = "), "{text}");
+    std::fs::write(out("turned.toml"), &section).unwrap();
+    let o = mirrorscope(&[
+        "run",
+        &independent("hidden_mount_yaw.mcap"),
+        "--params",
+        &out("turned.toml"),
+        "--report",
+        &out("r.json"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(printed.contains("the laser taken as turned "), "{printed}");
+    let run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out("r.json")).unwrap()).unwrap();
+    let yaw = run["laser"]["mount_yaw_deg"].as_f64().unwrap();
+    assert_eq!(yaw, it["params"]["yaw_deg"].as_f64().unwrap());
+    let mirrors = run["evaluation"]["true_mirrors"].as_array().unwrap();
+    assert_eq!(mirrors.len(), 2);
+    for m in mirrors {
+        let angle = m["angle_error_deg"].as_f64().unwrap();
+        assert!(angle < 0.3, "{m}");
+    }
 }
 
 #[test]

@@ -1388,7 +1388,41 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
             .is_none()
     );
     h.get_by_label_contains("applied: ");
-    // The message names a temporary directory: not in the image.
+    // The model turns the laser; the detectors do not know it yet, so every
+    // mirror of their run lies turned.
+    wait_while(&mut h, |v| v.params.is_running());
+    let angles = |h: &Harness<'static, Viewer>| -> Vec<f64> {
+        let run = h.state().params.last_run.clone().expect("a finished run");
+        let e = run
+            .report
+            .evaluation
+            .clone()
+            .expect("the recording has a world");
+        e.true_mirrors
+            .iter()
+            .map(|r| r.angle_error_deg.unwrap_or(f64::INFINITY))
+            .collect()
+    };
+    assert!(angles(&h).iter().all(|a| *a > 1.0), "{:?}", angles(&h));
+    // "Detect with this turn": the parameters take it, the rerun's mirrors lie true.
+    h.get_by_label("Detect with this turn").scroll_to_me();
+    h.run();
+    h.get_by_label("Detect with this turn").click();
+    h.run();
+    let yaw = h.state().params.params.laser.mount_yaw_deg;
+    assert!((yaw - 2.0).abs() < 0.05, "laser yaw {yaw}");
+    h.get_by_label_contains("detecting with the laser turned 2.0");
+    h.get_by_label_contains("the laser is taken as turned 2.0");
+    wait_while(&mut h, |v| v.params.is_running());
+    assert!(angles(&h).iter().all(|a| *a <= 0.15), "{:?}", angles(&h));
+    // The replay is the sensor model's: it turns the laser by the model's yaw
+    // alone, so it disagrees no more than before the detectors took the turn.
+    h.get_by_label("Replay through the model").scroll_to_me();
+    h.run();
+    h.get_by_label("Replay through the model").click();
+    wait_for_simulation(&mut h);
+    assert_eq!(gap_beams(&h), after);
+    // The messages name a temporary directory and the turn: not in the image.
     h.state_mut().gap.message = None;
     h.get_by_label("Model-gap workflow").scroll_to_me();
     h.run();

@@ -16,12 +16,20 @@ fn path(rel: &str) -> PathBuf {
 
 /// Runs `detector` on `file` and prints its evaluation.
 fn run(file: &str, detector: DetectorKind) -> RunReport {
+    run_with(
+        file,
+        &Params {
+            detector,
+            ..Params::default()
+        },
+    )
+}
+
+/// Runs `params` on `file` and prints its evaluation.
+fn run_with(file: &str, params: &Params) -> RunReport {
+    let (params, detector) = (params, params.detector);
     let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-    let params = Params {
-        detector,
-        ..Params::default()
-    };
-    let report = run_report(file, &rec, &run_mirrors(&rec, &params), &params);
+    let report = run_report(file, &rec, &run_mirrors(&rec, params), params);
     let e = report
         .evaluation
         .as_ref()
@@ -46,7 +54,16 @@ fn run(file: &str, detector: DetectorKind) -> RunReport {
 /// (the bound) and at most `over` longer, its line within
 /// `max_angle_deg` of the true one, nothing false.
 fn hold(file: &str, detector: DetectorKind, over: f64, max_angle_deg: f64) {
-    let report = run(file, detector);
+    let params = Params {
+        detector,
+        ..Params::default()
+    };
+    hold_with(file, &params, over, max_angle_deg);
+}
+
+/// [`hold`] with `params`.
+fn hold_with(file: &str, params: &Params, over: f64, max_angle_deg: f64) {
+    let (report, detector) = (run_with(file, params), params.detector);
     let e = report.evaluation.unwrap();
     for r in &e.true_mirrors {
         assert!(
@@ -130,6 +147,55 @@ fn yang_wang_finds_every_mirror_and_nothing_else() {
     }
     let r = run(MISCALIBRATED, DetectorKind::YangWang);
     assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
+}
+
+/// hidden_mount_yaw's laser is turned 2 deg from its recorded mount (its
+/// answer key says so). Uncalibrated, every line lands turned; with the
+/// key's turn as the parameters' `[laser]` calibration both track-based
+/// detectors meet the thresholds the well-mounted recordings meet, and the
+/// fused one finds the pane whole.
+#[test]
+fn a_miscalibrated_laser_given_its_turn_meets_the_thresholds() {
+    let key: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(path(
+            "../shared/data/independent/hidden_mount_yaw.truth.json",
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(key["hidden_effect"], "mount_yaw");
+    let yaw_deg = key["hidden_params"]["yaw_deg"].as_f64().unwrap();
+    let plain = run(MISCALIBRATED, DetectorKind::Fused);
+    assert_eq!(plain.laser, None, "no calibration, none reported");
+    let uncalibrated = plain.evaluation.unwrap();
+    assert!(
+        uncalibrated
+            .true_mirrors
+            .iter()
+            .all(|r| r.angle_error_deg.is_some_and(|a| a > 1.0)),
+        "{uncalibrated:?}"
+    );
+    for detector in [DetectorKind::Fused, DetectorKind::YangWang] {
+        let mut params = Params {
+            detector,
+            ..Params::default()
+        };
+        params.laser.mount_yaw_deg = yaw_deg;
+        hold_with(MISCALIBRATED, &params, 0.05, 0.15);
+        let report = run_with(MISCALIBRATED, &params);
+        assert_eq!(report.laser, Some(params.laser));
+        if detector == DetectorKind::Fused {
+            let w = report.evaluation.unwrap().windows.unwrap();
+            assert!(
+                w.false_windows == 0
+                    && !w.true_windows.is_empty()
+                    && w.true_windows
+                        .iter()
+                        .all(|r| (r.length_accuracy - 1.0).abs() <= 0.02),
+                "{w:?}"
+            );
+        }
+    }
 }
 
 /// The fused detector reports each glass pane as a window (head-on returns

@@ -72,6 +72,33 @@ fn hidden_mount_yaw_agrees_once_the_model_has_its_effect() {
     assert!(a.median_abs_range_m < 0.015 && a.within_5cm > 0.98, "{a:?}");
 }
 
+/// The detectors' laser calibration is not the sensor model's: a recording
+/// whose laser the parameters turn (the pipeline's copy) replays as the file
+/// does, so the turn is never counted twice.
+#[test]
+fn a_replay_ignores_the_detectors_laser_calibration() {
+    use mirrorscope::record::LaserCalibration;
+    let (rec, sims) = replayed(
+        "hidden_mount_yaw",
+        "hidden_mount_yaw",
+        &SensorModel::default(),
+    );
+    let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
+    let turned = rec.calibrated(&LaserCalibration { mount_yaw_deg: 2.0 });
+    assert!(turned.laser_pose(300) != rec.laser_pose(300));
+    assert_eq!(turned.laser_mount, rec.laser_mount);
+    let again = replay(&turned, &world, &SensorModel::default(), 7);
+    let scans = |s: &[Option<SimulatedScan>]| -> Vec<Option<mirrorscope::record::Scan>> {
+        s.iter()
+            .map(|s| s.as_ref().map(|s| s.scan.clone()))
+            .collect()
+    };
+    assert!(
+        scans(&sims) == scans(&again),
+        "the replay moved with the detectors' calibration"
+    );
+}
+
 #[test]
 fn hidden_mount_yaw_clearly_disagrees() {
     let none = replay_agreement("hidden_none", &SensorModel::default());

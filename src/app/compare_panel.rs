@@ -26,8 +26,10 @@ pub struct ComparePanel {
     pub maps: MapsPanel,
     /// Where A's title was last drawn above A's view (with both views: what an export of A | B shows).
     pub title_rect: Option<egui::Rect>,
-    /// B's pipeline: the recording with B's parameters.
-    pipeline: Option<Arc<Pipeline>>,
+    /// B's pipeline: the recording with B's parameters, and the recording it
+    /// was built on (B's own is a copy when B calibrates the laser
+    /// differently; held, so that its address is never another's).
+    pipeline: Option<(Arc<Pipeline>, Arc<Recording>)>,
     /// The differences of the last pair of finished runs, by the runs' pointers.
     diff: Option<((usize, usize), RunDiff)>,
     /// The recording B's last run was started on (by pointer).
@@ -47,18 +49,16 @@ impl ComparePanel {
     /// B's pipeline over `recording`, rebuilt when the recording or B's
     /// parameters changed (the per-frame layers of B's view come from it).
     pub fn pipeline(&mut self, recording: &Arc<Recording>) -> Arc<Pipeline> {
-        let fresh = self
-            .pipeline
-            .as_ref()
-            .is_none_or(|p| !Arc::ptr_eq(p.recording(), recording) || p.params() != &self.b.params);
         let p = match &self.pipeline {
-            Some(p) if !fresh => p.clone(),
+            Some((p, on)) if Arc::ptr_eq(on, recording) && p.params() == &self.b.params => {
+                p.clone()
+            }
             _ => {
                 let p = Arc::new(Pipeline::with_params(
                     recording.clone(),
                     self.b.params.clone(),
                 ));
-                self.pipeline = Some(p.clone());
+                self.pipeline = Some((p.clone(), recording.clone()));
                 p
             }
         };

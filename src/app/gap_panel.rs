@@ -3,14 +3,16 @@
 //! the gap lives, each named effect with its parameters and gaps, and
 //! "Apply" the new model (the Simulate panel then replays the recording
 //! through it, so the view shows the simulated scan and the disagreeing
-//! beams with it). The plots are in the plots panel's "model gap" tab.
+//! beams with it). When the model turns the laser (`mount_yaw`), "Detect
+//! with this turn" gives the detectors that calibration. The plots are in
+//! the plots panel's "model gap" tab.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::gap::{GapOptions, GapOutcome, run_gap};
-use crate::record::Recording;
+use crate::gap::{GapOptions, GapOutcome, detection_calibration, run_gap};
+use crate::record::{LaserCalibration, Recording};
 use crate::sim::SensorModel;
 
 /// What the panel asks the viewer to do.
@@ -18,6 +20,8 @@ use crate::sim::SensorModel;
 pub enum GapAction {
     /// Make this model the current one (and replay through it).
     Apply(SensorModel),
+    /// Detect with the laser calibrated so (the parameters' `[laser]`).
+    Calibrate(LaserCalibration),
 }
 
 /// Panel state.
@@ -177,6 +181,17 @@ impl GapPanel {
                 .clicked()
         {
             action = Some(GapAction::Apply(out.model.clone()));
+        }
+        if let Some(c) = detection_calibration(&out.model)
+            && ui
+                .button("Detect with this turn")
+                .on_hover_text(format!(
+                    "The laser is turned {:.4} deg from its mount: set the parameters' laser mount yaw to it, and rerun the detectors",
+                    c.mount_yaw_deg
+                ))
+                .clicked()
+        {
+            action = Some(GapAction::Calibrate(c));
         }
         action
     }

@@ -31,6 +31,7 @@ impl RecordingRun {
     /// (only the bookmarks panel shows them, and finding them runs both
     /// detectors over the recording once more).
     pub fn finished(recording: &Recording, params: &Params) -> Arc<RecordingRun> {
+        let recording = &*recording.calibrated(&params.laser);
         let run = crate::pipeline::run_mirrors(recording, params);
         let report = run_report(&recording.file_name(), recording, &run, params);
         Arc::new(RecordingRun {
@@ -215,6 +216,8 @@ impl ParamsPanel {
         progress.store(0, Ordering::Relaxed);
         let frames = recording.len();
         std::thread::spawn(move || {
+            // The report's and the events' frames must stand where the run's did.
+            let recording = recording.calibrated_arc(&params.laser);
             let mut keep_going = |i: usize| {
                 progress.store(i, Ordering::Relaxed);
                 current.load(Ordering::SeqCst) == generation
@@ -585,6 +588,25 @@ impl ParamsPanel {
             "min window frames",
             "Frames of see-through crossings before a track is judged a window. Default 20.",
         );
+        ui.label("Laser");
+        changed |= slider(
+            ui,
+            &mut self.params.laser.mount_yaw_deg,
+            -10.0..=10.0,
+            "mount yaw (deg)",
+            "How far the laser is turned from its /tf_static mount, counter-clockwise: what the model-gap workflow reports as mount_yaw. Default 0 (the mount is right).",
+        );
+        // A turn is the sensor's, not the recording's: kept with the other
+        // parameters across recordings and sessions, so it must not go unseen.
+        if !self.params.laser.is_none() {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!(
+                    "the laser is taken as turned {:.4} deg from its mount",
+                    self.params.laser.mount_yaw_deg
+                ),
+            );
+        }
         ui.label("Mirror map");
         changed |= slider(
             ui,

@@ -145,13 +145,11 @@ impl Viewer {
         } else {
             let next =
                 Pipeline::with_params(pipeline.recording().clone(), self.params.params.clone());
-            // The map so far depends on few parameters: keep it while they hold,
-            // so the frame rerun at once is checked as the coming run will check it.
-            if pipeline
-                .params()
-                .yang_wang
-                .same_map_as(&next.params().yang_wang)
-            {
+            // The map so far depends on few parameters (and on where the laser
+            // stood): keep it while they hold, so the frame rerun at once is
+            // checked as the coming run will check it.
+            let (old, new) = (pipeline.params(), next.params());
+            if old.yang_wang.same_map_as(&new.yang_wang) && old.laser == new.laser {
                 next.set_map_field(pipeline.map_field());
             }
             Arc::new(next)
@@ -361,6 +359,19 @@ impl Viewer {
         if let (Some(p), Some(ctx)) = (self.pipeline().cloned(), self.repaint_ctx.clone()) {
             self.simulate
                 .start_replay(p.recording().clone(), move || ctx.request_repaint());
+        }
+    }
+
+    /// Detects with the laser calibrated by `c` (what the model-gap workflow
+    /// found): the parameter panel's laser section, then a rerun.
+    pub fn calibrate_laser(&mut self, c: crate::record::LaserCalibration) {
+        self.params.params.laser = c;
+        self.gap.message = Some(format!(
+            "detecting with the laser turned {:.4} deg (Parameters, Laser)",
+            c.mount_yaw_deg
+        ));
+        if let Some(p) = self.pipeline().cloned() {
+            self.replace(p);
         }
     }
 
@@ -577,8 +588,10 @@ impl Viewer {
                 self.layout.side_width = r.response.rect.width();
             }
         }
-        if let Some(GapAction::Apply(model)) = gap_action {
-            self.apply_model(model);
+        match gap_action {
+            Some(GapAction::Apply(model)) => self.apply_model(model),
+            Some(GapAction::Calibrate(c)) => self.calibrate_laser(c),
+            None => {}
         }
         if let Some(SimulateAction::Open(p)) = sim_action {
             let name = p.recording().source.clone();

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::gap::{GapOptions, GapReport, run_gap};
+use crate::gap::{GapOptions, GapReport, detection_calibration, params_lines, run_gap};
 use crate::io::{
     TopicChoice, read_model_file, read_world_file, refuse_overwriting, write_atomic,
     write_json_file, write_model_file,
@@ -77,6 +77,13 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
         write_plots(&out.report, dir)?;
     }
     print!("{}", summary(&out.report));
+    if let Some(c) = detection_calibration(&out.model) {
+        println!(
+            "the laser is turned {:.4} deg from its mount: to detect with that turn, give `mirrorscope run --params` (or the GUI's Laser slider) this section:\n{}",
+            c.mount_yaw_deg,
+            params_lines(&c).trim_end()
+        );
+    }
     let world = args.world.display().to_string();
     if let Some(w) = out
         .report

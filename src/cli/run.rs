@@ -168,7 +168,8 @@ fn analyse(
     progress: bool,
     in_memory: bool,
 ) -> anyhow::Result<Analysed> {
-    let (rec, scans) = load_for_run(file, progress, in_memory)?;
+    let (mut rec, scans) = load_for_run(file, progress, in_memory)?;
+    rec.laser_calibration = params.laser;
     if rec.frames_with_pose() == 0 {
         eprintln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
@@ -315,6 +316,12 @@ fn print_table(report: &RunReport) {
         report.windows.len(),
         report.frames
     );
+    if let Some(laser) = &report.laser {
+        println!(
+            "  the laser taken as turned {:.4} deg from its /tf_static mount ([laser] of --params)",
+            laser.mount_yaw_deg
+        );
+    }
     for (what, m) in report
         .mirrors
         .iter()

@@ -212,6 +212,7 @@ pub(crate) fn assemble_with(
         pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
         poses: track,
         laser_mount,
+        laser_calibration: Default::default(),
         sonar_mounts,
         world,
         raw,

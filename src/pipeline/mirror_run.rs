@@ -189,6 +189,7 @@ pub fn run_mirrors_until(
     params: &Params,
     keep_going: &mut dyn FnMut(usize) -> bool,
 ) -> Option<MirrorRun> {
+    let recording = &*recording.calibrated(&params.laser);
     let mut runner = MirrorRunner::new(params, recording.len());
     for i in 0..recording.len() {
         if !keep_going(i) {
@@ -231,9 +232,14 @@ impl<'p> MirrorRunner<'p> {
     }
 
     /// Frame `i` of `recording` (its pose and sonar; `scan` is its sweep,
-    /// which `recording` need not hold).
+    /// which `recording` need not hold). The recording's laser must be
+    /// calibrated by the parameters ([`Recording::calibrated`]).
     pub fn step(&mut self, recording: &Recording, i: usize, scan: &Scan) {
         let (params, detector) = (self.params, self.params.detector);
+        debug_assert_eq!(
+            recording.laser_calibration, params.laser,
+            "the recording's laser is not calibrated by the run's parameters"
+        );
         let start = Instant::now();
         let laser = recording.laser_pose(i);
         let zhu = match detector {

@@ -70,8 +70,11 @@ impl Pipeline {
         Self::with_params(recording, Params::default())
     }
 
-    /// A pipeline over `recording` with `params`.
+    /// A pipeline over `recording` with `params`; the recording's laser
+    /// calibrated by `params.laser` ([`Recording::calibrated`]: a copy only
+    /// when that changes it).
     pub fn with_params(recording: Arc<Recording>, params: Params) -> Self {
+        let recording = recording.calibrated_arc(&params.laser);
         let positions = recording
             .frames
             .iter()
@@ -126,7 +129,7 @@ impl Pipeline {
         &self.params
     }
 
-    /// The recording.
+    /// The recording, its laser calibrated by the parameters.
     pub fn recording(&self) -> &Arc<Recording> {
         &self.recording
     }

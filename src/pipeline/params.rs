@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::detect::yang_wang::YangWangParams;
 use crate::detect::zhu::ZhuParams;
 use crate::grid::GridParams;
+use crate::record::LaserCalibration;
 use crate::track::TrackParams;
 
 use super::grids::CorrectionParams;
@@ -45,6 +46,9 @@ pub struct Params {
     pub grid: GridParams,
     /// Scan correction and the "after" map.
     pub correction: CorrectionParams,
+    /// The laser's calibration against its `/tf_static` mount (a turn the
+    /// model-gap workflow found), applied before anything is detected.
+    pub laser: LaserCalibration,
 }
 
 impl Params {
@@ -67,6 +71,7 @@ impl Params {
         self.track.validate()?;
         self.grid.validate()?;
         self.correction.validate()?;
+        self.laser.validate()?;
         if !(1..=1000).contains(&self.map.min_observations) {
             return Err("map.min_observations must be in 1..1000".into());
         }
@@ -94,6 +99,22 @@ mod tests {
             Params::from_toml_str("[zhu]\nd_limit = -1.0\n")
                 .unwrap_err()
                 .contains("d_limit")
+        );
+        let turned = Params::from_toml_str("[laser]\nmount_yaw_deg = 2.0\n").unwrap();
+        assert_eq!(turned.laser.mount_yaw_deg, 2.0);
+        assert_eq!(
+            Params::from_toml_str(&turned.to_toml_string()).unwrap(),
+            turned
+        );
+        assert!(
+            Params::from_toml_str("[laser]\nmount_yaw_deg = 90.0\n")
+                .unwrap_err()
+                .contains("laser.mount_yaw_deg")
+        );
+        assert!(
+            Params::from_toml_str("[laser]\nyaw = 2.0\n")
+                .unwrap_err()
+                .contains("yaw")
         );
     }
 }

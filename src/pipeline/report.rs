@@ -8,7 +8,7 @@ use super::mirror_run::{MirrorRun, RunMap, SurfaceKind, surface_kind};
 use super::params::Params;
 use crate::detect::Evidence;
 use crate::geom::Point2;
-use crate::record::Recording;
+use crate::record::{LaserCalibration, Recording};
 use crate::track::{MapLine, MirrorTrack, ZhuMirrorMap};
 
 /// One confirmed mirror.
@@ -98,6 +98,10 @@ pub struct RunReport {
     /// The occupancy maps before and after correction (`run` builds them).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub maps: Option<super::MapsReport>,
+    /// The laser calibration the run applied (`[laser]` of `--params`;
+    /// absent when none was).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub laser: Option<LaserCalibration>,
 }
 
 impl ReportMirror {
@@ -251,5 +255,6 @@ pub fn run_report(
         timing_us: timing(&run.detect_us, &run.frame_us),
         evaluation,
         maps: None,
+        laser: (!params.laser.is_none()).then_some(params.laser),
     }
 }

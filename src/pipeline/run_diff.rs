@@ -158,6 +158,7 @@ mod tests {
             timing_us: Timing::default(),
             evaluation: None,
             maps: None,
+            laser: None,
         }
     }
 

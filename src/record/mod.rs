@@ -4,12 +4,14 @@
 //! message so that a writer can pass untouched channels through byte for byte.
 
 mod end_points;
+mod laser_calibration;
 mod pose_track;
 mod raw;
 mod scan;
 mod sonar;
 mod world;
 
+pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
 pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan};
@@ -60,8 +62,13 @@ pub struct Recording {
     pub pose_topic: Option<String>,
     /// The pose stream itself (for poses between scans, e.g. per beam).
     pub poses: PoseTrack,
-    /// `base_link` -> laser, from `/tf_static` (identity when absent).
+    /// `base_link` -> laser, from `/tf_static` (identity when absent), as
+    /// the file says it: [`Recording::laser_pose`] applies
+    /// [`Recording::laser_calibration`] to it.
     pub laser_mount: Pose2,
+    /// What the mount gets wrong, as detection should undo it (none unless
+    /// the parameters say so: see [`Recording::calibrated`]).
+    pub laser_calibration: LaserCalibration,
     /// `base_link` -> `sonar_<k>` mounts, from `/tf_static`.
     pub sonar_mounts: Vec<SonarMount>,
     /// The world, when the recording carries one.
@@ -115,10 +122,32 @@ impl Recording {
         }
     }
 
-    /// Pose of the laser in `map` for frame `i` (robot pose composed with the mount).
+    /// Pose of the laser in `map` for frame `i`: the robot's pose composed
+    /// with the mount, corrected by [`Recording::laser_calibration`].
     pub fn laser_pose(&self, i: usize) -> Option<Pose2> {
         let pose = self.frames.get(i)?.pose?;
-        Some(pose.compose(&self.laser_mount))
+        Some(pose.compose(&self.laser_calibration.corrected_mount(self.laser_mount)))
+    }
+
+    /// This recording with its laser calibrated by `calibration` (borrowed
+    /// when it already is; else a copy, whose mount is still the file's).
+    pub fn calibrated(&self, calibration: &LaserCalibration) -> Cow<'_, Recording> {
+        if self.laser_calibration == *calibration {
+            return Cow::Borrowed(self);
+        }
+        Cow::Owned(Recording {
+            laser_calibration: *calibration,
+            ..self.clone()
+        })
+    }
+
+    /// [`Recording::calibrated`] for a shared recording: the same one when
+    /// nothing changes.
+    pub fn calibrated_arc(self: &Arc<Self>, calibration: &LaserCalibration) -> Arc<Recording> {
+        match self.calibrated(calibration) {
+            Cow::Borrowed(_) => Arc::clone(self),
+            Cow::Owned(r) => Arc::new(r),
+        }
     }
 
     /// Frame `i`'s valid sonar readings (a range within the reading's own

@@ -1413,6 +1413,7 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     assert!((yaw - 2.0).abs() < 0.05, "laser yaw {yaw}");
     h.get_by_label_contains("detecting with the laser turned 2.0");
     h.get_by_label_contains("the laser is taken as turned 2.0");
+    h.get_by_label_contains("detected with the laser turned 2.0");
     wait_while(&mut h, |v| v.params.is_running());
     assert!(angles(&h).iter().all(|a| *a <= 0.15), "{:?}", angles(&h));
     // The replay is the sensor model's: it turns the laser by the model's yaw

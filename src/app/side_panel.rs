@@ -34,6 +34,23 @@ impl SidePanel {
                     "pose source {}",
                     rec.pose_topic.as_deref().unwrap_or("none (sensor frame)")
                 ));
+                let m = rec.laser_mount;
+                ui.label(format!(
+                    "laser mount {:.3}, {:.3} m, {:.1} deg",
+                    m.x,
+                    m.y,
+                    m.yaw.to_degrees()
+                ))
+                .on_hover_text("base_link -> laser, as /tf_static gives it");
+                if !rec.laser_calibration.is_none() {
+                    ui.colored_label(
+                        ui.visuals().warn_fg_color,
+                        format!(
+                            "detected with the laser turned {:.4} deg more (Parameters, Laser)",
+                            rec.laser_calibration.mount_yaw_deg
+                        ),
+                    );
+                }
                 if let Some(d) = pipeline.frame(frame) {
                     ui.label(format!(
                         "beams {} ({} returns)",

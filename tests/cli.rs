@@ -525,7 +525,7 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
         .lines()
         .skip_while(|l| !l.starts_with("the laser is turned "))
         .skip(1)
-        .take(2)
+        .take_while(|l| *l == "[laser]" || l.contains(" = "))
         .map(|l| format!("{l}\n"))
         .collect();
     assert!(section.starts_with("[laser]\nmount_yaw_deg = "), "{text}");

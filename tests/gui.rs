@@ -1404,16 +1404,19 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
             .collect()
     };
     assert!(angles(&h).iter().all(|a| *a > 1.0), "{:?}", angles(&h));
-    // "Detect with this turn": the parameters take it, the rerun's mirrors lie true.
-    h.get_by_label("Detect with this turn").scroll_to_me();
+    // "Detect with this calibration": the parameters take the turn, the
+    // rerun's mirrors lie true.
+    h.get_by_label("Detect with this calibration")
+        .scroll_to_me();
     h.run();
-    h.get_by_label("Detect with this turn").click();
+    h.get_by_label("Detect with this calibration").click();
     h.run();
     let yaw = h.state().params.params.laser.mount_yaw_deg;
     assert!((yaw - 2.0).abs() < 0.05, "laser yaw {yaw}");
     h.get_by_label_contains("detecting with the laser turned 2.0");
     h.get_by_label_contains("the laser is taken as turned 2.0");
     h.get_by_label_contains("detected with the laser turned 2.0");
+    assert!(!h.state().params.params.laser.corrects_ranges());
     wait_while(&mut h, |v| v.params.is_running());
     assert!(angles(&h).iter().all(|a| *a <= 0.15), "{:?}", angles(&h));
     // The replay is the sensor model's: it turns the laser by the model's yaw

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use mirrorscope::io::{TopicChoice, read_recording};
 use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::record::Recording;
 
 fn path(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
@@ -27,9 +28,13 @@ fn run(file: &str, detector: DetectorKind) -> RunReport {
 
 /// Runs `params` on `file` and prints its evaluation.
 fn run_with(file: &str, params: &Params) -> RunReport {
-    let (params, detector) = (params, params.detector);
     let rec = read_recording(&path(file), &TopicChoice::default(), &|_| {}).unwrap();
-    let report = run_report(file, &rec, &run_mirrors(&rec, params), params);
+    run_on(file, &rec, params)
+}
+
+/// Runs `params` on `rec` (named `name`) and prints its evaluation.
+fn run_on(name: &str, rec: &Recording, params: &Params) -> RunReport {
+    let report = run_report(name, rec, &run_mirrors(rec, params), params);
     let e = report
         .evaluation
         .as_ref()
@@ -40,8 +45,8 @@ fn run_with(file: &str, params: &Params) -> RunReport {
         .map(|r| format!("{:.1}%", 100.0 * r.length_accuracy))
         .collect();
     eprintln!(
-        "{file} {}: length accuracy [{}], {} false, {} glass as mirror, {} windows",
-        detector.name(),
+        "{name} {}: length accuracy [{}], {} false, {} glass as mirror, {} windows",
+        params.detector.name(),
         acc.join(" "),
         e.false_mirrors,
         e.glass_as_mirror,
@@ -63,26 +68,31 @@ fn hold(file: &str, detector: DetectorKind, over: f64, max_angle_deg: f64) {
 
 /// [`hold`] with `params`.
 fn hold_with(file: &str, params: &Params, over: f64, max_angle_deg: f64) {
-    let (report, detector) = (run_with(file, params), params.detector);
-    let e = report.evaluation.unwrap();
+    hold_report(file, &run_with(file, params), params, over, max_angle_deg);
+}
+
+/// [`hold`] on a report of `params` on `name`.
+fn hold_report(name: &str, report: &RunReport, params: &Params, over: f64, max_angle_deg: f64) {
+    let detector = params.detector;
+    let e = report.evaluation.as_ref().unwrap();
     for r in &e.true_mirrors {
         assert!(
             r.length_accuracy >= 0.98 && r.length_accuracy <= 1.0 + over,
-            "{file} {}: mirror {:?}-{:?}: {r:?}",
+            "{name} {}: mirror {:?}-{:?}: {r:?}",
             detector.name(),
             r.from,
             r.to
         );
         assert!(
             r.angle_error_deg.is_some_and(|a| a <= max_angle_deg),
-            "{file} {}: mirror {:?}-{:?}: {r:?}",
+            "{name} {}: mirror {:?}-{:?}: {r:?}",
             detector.name(),
             r.from,
             r.to
         );
     }
-    assert_eq!(e.false_mirrors, 0, "{file} {}", detector.name());
-    assert_eq!(e.glass_as_mirror, 0, "{file} {}", detector.name());
+    assert_eq!(e.false_mirrors, 0, "{name} {}", detector.name());
+    assert_eq!(e.glass_as_mirror, 0, "{name} {}", detector.name());
 }
 
 const HELD: [&str; 8] = [
@@ -196,6 +206,58 @@ fn a_miscalibrated_laser_given_its_turn_meets_the_thresholds() {
             );
         }
     }
+}
+
+/// The lab run simulated with the default model and a laser that scales
+/// its ranges by 1.01 and then adds 5 cm (hidden, as hidden_mount_yaw hides
+/// its turn). Uncalibrated, the mirrors are missed; with that calibration as the parameters' `[laser]`, the fused
+/// detector meets the thresholds of the well-calibrated recordings.
+#[test]
+fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
+    use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
+    use mirrorscope::sim::effects::{RangeBias, RangeScale};
+    use mirrorscope::sim::{Effect, SensorModel, simulate_run};
+    let mut model = SensorModel::default();
+    model
+        .effects
+        .push(Effect::RangeScale(RangeScale { scale: 1.01 }));
+    model
+        .effects
+        .push(Effect::RangeBias(RangeBias { bias_m: 0.05 }));
+    let world = read_world_file(&path("assets/worlds/lab.toml")).unwrap();
+    let trajectory = read_trajectory_file(&path("assets/trajectories/lab.toml")).unwrap();
+    let run = simulate_run(&world, &model, &trajectory, 11);
+    let rec = assemble(
+        sim_run_to_store(&run),
+        Path::new("lab-ranges.mcap"),
+        &TopicChoice::default(),
+        Vec::new(),
+    )
+    .unwrap();
+    let mut params = Params::default();
+    let plain = run_on("lab-ranges", &rec, &params);
+    // Uncalibrated (seen: both mirrors placed 7-8 cm off their lines, so
+    // neither counts as found and both count as false).
+    let e = plain.evaluation.as_ref().unwrap();
+    let held = e
+        .true_mirrors
+        .iter()
+        .all(|r| (0.98..=1.05).contains(&r.length_accuracy))
+        && e.false_mirrors == 0;
+    assert!(!held, "uncalibrated, the run should miss: {e:?}");
+    params.laser.range_scale = 1.01;
+    params.laser.range_bias_m = 0.05;
+    let fixed = run_on("lab-ranges", &rec, &params);
+    hold_report("lab-ranges", &fixed, &params, 0.05, 0.15);
+    let w = fixed.evaluation.unwrap().windows.unwrap();
+    assert!(
+        w.false_windows == 0
+            && !w.true_windows.is_empty()
+            && w.true_windows
+                .iter()
+                .all(|r| (r.length_accuracy - 1.0).abs() <= 0.02),
+        "{w:?}"
+    );
 }
 
 /// The fused detector reports each glass pane as a window (head-on returns

@@ -73,8 +73,8 @@ fn hidden_mount_yaw_agrees_once_the_model_has_its_effect() {
 }
 
 /// The detectors' laser calibration is not the sensor model's: a recording
-/// whose laser the parameters turn (the pipeline's copy) replays as the file
-/// does, so the turn is never counted twice.
+/// whose laser the parameters turn and whose ranges they correct (the
+/// pipeline's copy) replays as the file does, so no error is counted twice.
 #[test]
 fn a_replay_ignores_the_detectors_laser_calibration() {
     use mirrorscope::record::LaserCalibration;
@@ -84,8 +84,13 @@ fn a_replay_ignores_the_detectors_laser_calibration() {
         &SensorModel::default(),
     );
     let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
-    let turned = rec.calibrated(&LaserCalibration { mount_yaw_deg: 2.0 });
+    let turned = rec.calibrated(&LaserCalibration {
+        mount_yaw_deg: 2.0,
+        range_bias_m: 0.05,
+        range_scale: 1.01,
+    });
     assert!(turned.laser_pose(300) != rec.laser_pose(300));
+    assert!(turned.scan(300).ranges != rec.scan(300).ranges);
     assert_eq!(turned.laser_mount, rec.laser_mount);
     let again = replay(&turned, &world, &SensorModel::default(), 7);
     let scans = |s: &[Option<SimulatedScan>]| -> Vec<Option<mirrorscope::record::Scan>> {

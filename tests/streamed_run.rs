@@ -24,14 +24,21 @@ fn report_without_timing(file: &Path) -> serde_json::Value {
 
 #[test]
 fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
-    // A world (every method's map measured), sonar (the fused maps), and a
-    // recording from the independent simulator.
-    for rec in [
-        "recordings/lab.mcap",
-        "recordings/yw_corridor.mcap",
-        "../shared/data/independent/corridor60.mcap",
+    // A world (every method's map measured), sonar (the fused maps), a
+    // recording from the independent simulator, and a laser calibration
+    // (turned, its ranges offset and scaled: each pass's scans corrected as
+    // the held ones are).
+    let calibration = "[laser]\nmount_yaw_deg = 0.5\nrange_bias_m = 0.03\nrange_scale = 1.005\n";
+    let mut reports = Vec::new();
+    for (rec, params) in [
+        ("recordings/lab.mcap", None),
+        ("recordings/yw_corridor.mcap", None),
+        ("../shared/data/independent/corridor60.mcap", None),
+        ("recordings/lab.mcap", Some(calibration)),
     ] {
         let dir = tempfile::tempdir().unwrap();
+        let params_file = dir.path().join("p.toml").display().to_string();
+        std::fs::write(&params_file, params.unwrap_or("")).unwrap();
         let run = |name: &str, extra: &[&str]| {
             let d = dir.path().join(name);
             std::fs::create_dir(&d).unwrap();
@@ -48,6 +55,7 @@ fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
                 &a,
             ]);
             args.extend(extra);
+            args.extend(["--params", &params_file]);
             let out = mirrorscope(&args);
             assert!(
                 out.status.success(),
@@ -57,11 +65,13 @@ fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
             d
         };
         let (passes, whole) = (run("passes", &[]), run("whole", &["--in-memory"]));
+        let report = report_without_timing(&passes.join("r.json"));
         assert_eq!(
-            report_without_timing(&passes.join("r.json")),
+            report,
             report_without_timing(&whole.join("r.json")),
             "{rec}"
         );
+        reports.push(report);
         for f in ["o.mcap", "b.pgm", "a.pgm", "b.yaml", "a.yaml"] {
             let (x, y) = (
                 std::fs::read(passes.join(f)).unwrap(),
@@ -75,6 +85,10 @@ fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
             );
         }
     }
+    // The calibration did change the run, and says so.
+    assert_ne!(reports[0]["mirrors"], reports[3]["mirrors"]);
+    assert_eq!(reports[0].get("laser"), None);
+    assert_eq!(reports[3]["laser"]["range_bias_m"], 0.03);
 }
 
 #[test]

@@ -3,8 +3,9 @@
 //! the gap lives, each named effect with its parameters and gaps, and
 //! "Apply" the new model (the Simulate panel then replays the recording
 //! through it, so the view shows the simulated scan and the disagreeing
-//! beams with it). When the model turns the laser (`mount_yaw`), "Detect
-//! with this turn" gives the detectors that calibration. The plots are in
+//! beams with it). When the model turns the laser (`mount_yaw`) or offsets
+//! or scales its ranges (`range_bias`, `range_scale`), "Detect with this
+//! calibration" gives the detectors that calibration. The plots are in
 //! the plots panel's "model gap" tab.
 
 use std::sync::Arc;
@@ -184,10 +185,10 @@ impl GapPanel {
         }
         if let Some(c) = detection_calibration(&out.model)
             && ui
-                .button("Detect with this turn")
+                .button("Detect with this calibration")
                 .on_hover_text(format!(
-                    "The laser is turned {:.4} deg from its mount: set the parameters' laser mount yaw to it, and rerun the detectors",
-                    c.mount_yaw_deg
+                    "The laser is {}: set the parameters' Laser section so, and rerun the detectors",
+                    crate::gap::describe_calibration(&c)
                 ))
                 .clicked()
         {

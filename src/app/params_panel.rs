@@ -596,14 +596,28 @@ impl ParamsPanel {
             "mount yaw (deg)",
             "How far the laser is turned from its /tf_static mount, counter-clockwise: what the model-gap workflow reports as mount_yaw. Default 0 (the mount is right).",
         );
-        // A turn is the sensor's, not the recording's: kept with the other
-        // parameters across recordings and sessions, so it must not go unseen.
+        changed |= slider(
+            ui,
+            &mut self.params.laser.range_bias_m,
+            -0.2..=0.2,
+            "range bias (m)",
+            "What the laser adds to every range (after its scale): what the model-gap workflow reports as range_bias. Default 0.",
+        );
+        changed |= slider(
+            ui,
+            &mut self.params.laser.range_scale,
+            0.95..=1.05,
+            "range scale",
+            "The factor the laser puts on every range: what the model-gap workflow reports as range_scale. Default 1.",
+        );
+        // A calibration is the sensor's, not the recording's: kept with the
+        // other parameters across recordings and sessions, so it must not go unseen.
         if !self.params.laser.is_none() {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
                 format!(
-                    "the laser is taken as turned {:.4} deg from its mount",
-                    self.params.laser.mount_yaw_deg
+                    "the laser is taken as {}",
+                    crate::gap::describe_calibration(&self.params.laser)
                 ),
             );
         }

@@ -46,8 +46,8 @@ impl SidePanel {
                     ui.colored_label(
                         ui.visuals().warn_fg_color,
                         format!(
-                            "detected with the laser turned {:.4} deg more (Parameters, Laser)",
-                            rec.laser_calibration.mount_yaw_deg
+                            "detected with the laser {} (Parameters, Laser)",
+                            crate::gap::describe_calibration(&rec.laser_calibration)
                         ),
                     );
                 }

@@ -129,7 +129,9 @@ impl SimulatePanel {
             move || {
                 let (world, model, name) = world_and_model(&recording, &model_path)?;
                 let sims = replay(&recording, world, &model, seed);
-                let measured: Vec<_> = (0..recording.len()).map(|i| recording.scan(i)).collect();
+                let measured: Vec<_> = (0..recording.len())
+                    .map(|i| recording.file_scan(i))
+                    .collect();
                 let pairs = sims
                     .iter()
                     .zip(&measured)

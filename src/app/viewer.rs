@@ -367,8 +367,8 @@ impl Viewer {
     pub fn calibrate_laser(&mut self, c: crate::record::LaserCalibration) {
         self.params.params.laser = c;
         self.gap.message = Some(format!(
-            "detecting with the laser turned {:.4} deg (Parameters, Laser)",
-            c.mount_yaw_deg
+            "detecting with the laser {} (Parameters, Laser)",
+            crate::gap::describe_calibration(&c)
         ));
         if let Some(p) = self.pipeline().cloned() {
             self.replace(p);

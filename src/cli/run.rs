@@ -136,8 +136,17 @@ fn scan_pass<'a>(rec: &'a Recording, scans: Option<&ScanFile>) -> (FrameScans<'a
         Some(file) => {
             let pass = file.pass();
             let slot = pass.error_slot();
+            // As `Recording::scan` gives a held recording's scans: calibrated.
+            let calibration = rec.laser_calibration;
+            let calibrated = move |s: Scan| {
+                if calibration.corrects_ranges() {
+                    calibration.corrected_scan(&s)
+                } else {
+                    s
+                }
+            };
             (
-                Box::new(pass.map(|(i, s)| (i, Cow::Owned(s)))),
+                Box::new(pass.map(move |(i, s)| (i, Cow::Owned(calibrated(s))))),
                 ScanPassCheck(Some(slot)),
             )
         }
@@ -318,8 +327,8 @@ fn print_table(report: &RunReport) {
     );
     if let Some(laser) = &report.laser {
         println!(
-            "  the laser taken as turned {:.4} deg from its /tf_static mount ([laser] of --params)",
-            laser.mount_yaw_deg
+            "  the laser taken as {} ([laser] of --params)",
+            crate::gap::describe_calibration(laser)
         );
     }
     for (what, m) in report

@@ -1,60 +1,138 @@
 //! What a found sensor model tells detection: a laser turned from its mount
-//! (`mount_yaw`) is a calibration the detectors can undo
-//! ([`crate::record::LaserCalibration`], `[laser]` of the parameters). The
-//! other catalog effects are the sensor's noise and losses, which detection
-//! already tolerates.
+//! (`mount_yaw`) and ranges offset or scaled (`range_bias`, `range_scale`)
+//! are calibrations the detectors can undo ([`LaserCalibration`], `[laser]`
+//! of the parameters). The other catalog effects are the sensor's noise and
+//! losses, which detection already tolerates.
 
 use crate::record::LaserCalibration;
 use crate::sim::{Effect, SensorModel};
 
-/// The laser calibration `model` implies, when it has a `mount_yaw` that a
-/// calibration can hold (`None`: no turn, or one beyond
-/// [`crate::record::MAX_MOUNT_YAW_DEG`], which is a different mount).
+/// The laser calibration `model` implies (`None`: it has no such effect, or
+/// one a calibration cannot hold, like a turn beyond
+/// [`crate::record::MAX_MOUNT_YAW_DEG`], which is a different mount). The
+/// model applies its effects in order, so its range effects compose in
+/// order: a bias then a scale reports `s (r + b)`, a scale then a bias
+/// `s r + b`; the calibration holds the sum as `range_scale r + range_bias_m`.
 pub fn detection_calibration(model: &SensorModel) -> Option<LaserCalibration> {
-    let yaw_deg = model.effects.iter().find_map(|e| match e {
-        Effect::MountYaw(m) => Some(m.yaw_deg),
-        _ => None,
-    })?;
-    let c = LaserCalibration {
-        mount_yaw_deg: yaw_deg,
-    };
+    let mut c = LaserCalibration::default();
+    for e in &model.effects {
+        match e {
+            Effect::MountYaw(m) => c.mount_yaw_deg = m.yaw_deg,
+            Effect::RangeBias(b) => c.range_bias_m += b.bias_m,
+            Effect::RangeScale(s) => {
+                c.range_scale *= s.scale;
+                c.range_bias_m *= s.scale;
+            }
+            _ => {}
+        }
+    }
     (!c.is_none() && c.validate().is_ok()).then_some(c)
 }
 
 /// The lines of a parameter file that give detection `c`, to paste under
-/// `--params` (a `[laser]` section).
+/// `--params` (a `[laser]` section; fields at their default left out).
 pub fn params_lines(c: &LaserCalibration) -> String {
-    format!("[laser]\nmount_yaw_deg = {:?}\n", c.mount_yaw_deg)
+    let none = LaserCalibration::default();
+    let mut s = String::from("[laser]\n");
+    // `{:?}` writes whole numbers as floats (2.0), which TOML reads back as such.
+    if c.mount_yaw_deg != none.mount_yaw_deg {
+        s += &format!("mount_yaw_deg = {:?}\n", c.mount_yaw_deg);
+    }
+    if c.range_bias_m != none.range_bias_m {
+        s += &format!("range_bias_m = {:?}\n", c.range_bias_m);
+    }
+    if c.range_scale != none.range_scale {
+        s += &format!("range_scale = {:?}\n", c.range_scale);
+    }
+    s
+}
+
+/// `c` in words, for messages: "turned 2.0000 deg, ranges 1.0100 r + 0.0500 m".
+pub fn describe(c: &LaserCalibration) -> String {
+    let mut parts = Vec::new();
+    if c.mount_yaw_deg != 0.0 {
+        parts.push(format!("turned {:.4} deg from its mount", c.mount_yaw_deg));
+    }
+    if c.corrects_ranges() {
+        parts.push(format!(
+            "reporting {:.4} r {} {:.4} m for a true range r",
+            c.range_scale,
+            if c.range_bias_m < 0.0 { "-" } else { "+" },
+            c.range_bias_m.abs()
+        ));
+    }
+    if parts.is_empty() {
+        "calibrated as it is".into()
+    } else {
+        parts.join(", ")
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::pipeline::Params;
-    use crate::sim::effects::MountYaw;
+    use crate::sim::effects::{MountYaw, RangeBias, RangeScale};
 
-    fn with_yaw(yaw_deg: f64) -> SensorModel {
+    fn with(effects: &[Effect]) -> SensorModel {
         let mut m = SensorModel::default();
-        m.effects.push(Effect::MountYaw(MountYaw { yaw_deg }));
+        m.effects.extend(effects.iter().cloned());
         m
+    }
+
+    fn yaw(yaw_deg: f64) -> Effect {
+        Effect::MountYaw(MountYaw { yaw_deg })
+    }
+
+    fn bias(bias_m: f64) -> Effect {
+        Effect::RangeBias(RangeBias { bias_m })
+    }
+
+    fn scale(scale: f64) -> Effect {
+        Effect::RangeScale(RangeScale { scale })
     }
 
     #[test]
     fn a_turned_mount_becomes_the_parameters_laser_section() {
         assert_eq!(detection_calibration(&SensorModel::default()), None);
-        assert_eq!(detection_calibration(&with_yaw(0.0)), None);
-        assert_eq!(detection_calibration(&with_yaw(120.0)), None);
-        let c = detection_calibration(&with_yaw(-2.25)).unwrap();
+        assert_eq!(detection_calibration(&with(&[yaw(0.0)])), None);
+        assert_eq!(detection_calibration(&with(&[yaw(120.0)])), None);
+        let c = detection_calibration(&with(&[yaw(-2.25)])).unwrap();
         assert_eq!(c.mount_yaw_deg, -2.25);
+        assert!(!c.corrects_ranges());
         // The printed lines are a parameter file that gives the same turn.
         let p = Params::from_toml_str(&params_lines(&c)).unwrap();
         assert_eq!(p.laser, c);
         // A whole number of degrees is still written as a float TOML reads back.
-        let two = detection_calibration(&with_yaw(2.0)).unwrap();
+        let two = detection_calibration(&with(&[yaw(2.0)])).unwrap();
         assert_eq!(params_lines(&two), "[laser]\nmount_yaw_deg = 2.0\n");
         assert_eq!(
             Params::from_toml_str(&params_lines(&two)).unwrap().laser,
             two
         );
+        assert_eq!(describe(&two), "turned 2.0000 deg from its mount");
+    }
+
+    #[test]
+    fn range_effects_compose_in_the_models_order() {
+        // By hand: a bias of 5 cm then a scale of 1.02 reports
+        // 1.02 (r + 0.05) = 1.02 r + 0.051; the other order 1.02 r + 0.05.
+        let bias_first = detection_calibration(&with(&[bias(0.05), scale(1.02)])).unwrap();
+        assert!((bias_first.range_scale - 1.02).abs() < 1e-12);
+        assert!((bias_first.range_bias_m - 0.051).abs() < 1e-12);
+        let scale_first = detection_calibration(&with(&[scale(1.02), bias(0.05)])).unwrap();
+        assert!((scale_first.range_bias_m - 0.05).abs() < 1e-12);
+        // Corrected, a reported 2.0 m is the true range either way.
+        let true_range = |c: &LaserCalibration| (2.0 - c.range_bias_m) / c.range_scale;
+        assert!((true_range(&bias_first) - (2.0 / 1.02 - 0.05)).abs() < 1e-12);
+        assert!((true_range(&scale_first) - (1.95 / 1.02)).abs() < 1e-12);
+        let p = Params::from_toml_str(&params_lines(&bias_first)).unwrap();
+        assert_eq!(p.laser, bias_first);
+        assert_eq!(
+            describe(&scale_first),
+            "reporting 1.0200 r + 0.0500 m for a true range r"
+        );
+        // A bias no calibration holds gives none.
+        assert_eq!(detection_calibration(&with(&[bias(5.0)])), None);
     }
 }

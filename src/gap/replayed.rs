@@ -72,7 +72,7 @@ pub fn replay_frames(
         .filter_map(|&i| {
             let f = rec.frames.get(i)?;
             f.pose?;
-            let scan = rec.scan(i);
+            let scan = rec.file_scan(i);
             let geometry = ScanGeometry::of(&scan);
             let traces = trace_scan(
                 tracer,

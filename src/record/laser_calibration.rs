@@ -1,30 +1,57 @@
-//! What the laser's mount in `/tf_static` gets wrong, as detection should
-//! undo it: the turn the model-gap workflow names `mount_yaw`.
+//! What the laser's mount in `/tf_static` and its ranges get wrong, as
+//! detection should undo it: the turn the model-gap workflow names
+//! `mount_yaw`, and the range errors it names `range_bias` and `range_scale`.
 //!
-//! The mount a recording carries stays what the file says
-//! ([`super::Recording::laser_mount`]); the calibration is applied where the
-//! laser's pose in the map is asked for ([`super::Recording::laser_pose`]),
-//! so the simulator and the model-gap workflow, which model the turn as a
-//! sensor effect of their own, still see the file's mount.
+//! What the recording holds stays what the file says
+//! ([`super::Recording::laser_mount`], [`super::Recording::file_scan`]); the
+//! calibration is applied where the laser's pose in the map and its scans are
+//! asked for ([`super::Recording::laser_pose`], [`super::Recording::scan`]),
+//! so the simulator and the model-gap workflow, which model these errors as
+//! sensor effects of their own, still see the file's mount and ranges.
 
 use serde::{Deserialize, Serialize};
 
 use crate::geom::Pose2;
 
-/// The laser's calibration relative to its `/tf_static` mount; `Default` is
-/// none (the mount is right).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+use super::Scan;
+
+/// The laser's calibration relative to its `/tf_static` mount and its
+/// reported ranges; `Default` is none (mount and ranges are right).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LaserCalibration {
     /// How far the laser is turned from its `/tf_static` mount, degrees
     /// (counter-clockwise, about the mount's origin): what `mirrorscope gap`
     /// reports as `mount_yaw`. Added to the mount's yaw.
     pub mount_yaw_deg: f64,
+    /// Metres the laser adds to every range after scaling it: a return
+    /// reported at `r` lies at `(r - range_bias_m) / range_scale` (what
+    /// `mirrorscope gap` reports as `range_bias`).
+    pub range_bias_m: f64,
+    /// Factor the laser puts on every true range (`range_scale` of
+    /// `mirrorscope gap`; 1: none).
+    pub range_scale: f64,
+}
+
+impl Default for LaserCalibration {
+    fn default() -> Self {
+        Self {
+            mount_yaw_deg: 0.0,
+            range_bias_m: 0.0,
+            range_scale: 1.0,
+        }
+    }
 }
 
 /// The largest turn [`LaserCalibration::validate`] accepts, degrees: a laser
 /// turned further than this is mounted differently, not miscalibrated.
 pub const MAX_MOUNT_YAW_DEG: f64 = 45.0;
+
+/// The largest range bias accepted, metres (a laser off by more is broken).
+pub const MAX_RANGE_BIAS_M: f64 = 1.0;
+
+/// The range factors accepted (the simulator's `range_scale` range).
+pub const RANGE_SCALES: std::ops::RangeInclusive<f64> = 0.5..=2.0;
 
 impl LaserCalibration {
     /// Checks every field.
@@ -35,21 +62,69 @@ impl LaserCalibration {
                 self.mount_yaw_deg
             ));
         }
+        if !(self.range_bias_m.is_finite() && self.range_bias_m.abs() <= MAX_RANGE_BIAS_M) {
+            return Err(format!(
+                "laser.range_bias_m must be in -{MAX_RANGE_BIAS_M}..{MAX_RANGE_BIAS_M} m (got {})",
+                self.range_bias_m
+            ));
+        }
+        if !RANGE_SCALES.contains(&self.range_scale) {
+            return Err(format!(
+                "laser.range_scale must be in {}..{} (got {})",
+                RANGE_SCALES.start(),
+                RANGE_SCALES.end(),
+                self.range_scale
+            ));
+        }
         Ok(())
     }
 
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
-        self.mount_yaw_deg == 0.0
+        self.mount_yaw_deg == 0.0 && !self.corrects_ranges()
+    }
+
+    /// Whether it changes the ranges.
+    pub fn corrects_ranges(&self) -> bool {
+        self.range_bias_m != 0.0 || self.range_scale != 1.0
     }
 
     /// `base_link` -> laser once `mount` (from `/tf_static`) is corrected:
     /// the laser turned about its own origin, so its position stays.
     pub fn corrected_mount(&self, mount: Pose2) -> Pose2 {
-        if self.is_none() {
+        if self.mount_yaw_deg == 0.0 {
             return mount;
         }
         mount.compose(&Pose2::new(0.0, 0.0, self.mount_yaw_deg.to_radians()))
+    }
+
+    /// The true range of a return reported at `r`.
+    fn true_range(&self, r: f64) -> f64 {
+        (r - self.range_bias_m) / self.range_scale
+    }
+
+    /// `scan` with its ranges corrected. Its limits are corrected alike, so a
+    /// beam is a return exactly when it was one (the map is monotone);
+    /// infinite and NaN ranges stay what they were. A near limit that would
+    /// fall below zero is zero: a return that would then lie behind the laser
+    /// is none.
+    pub fn corrected_scan(&self, scan: &Scan) -> Scan {
+        if !self.corrects_ranges() {
+            return scan.clone();
+        }
+        let fix = |r: f32| {
+            if r.is_finite() {
+                self.true_range(r as f64) as f32
+            } else {
+                r
+            }
+        };
+        Scan {
+            ranges: scan.ranges.iter().map(|&r| fix(r)).collect(),
+            range_min: fix(scan.range_min).max(0.0),
+            range_max: fix(scan.range_max),
+            ..scan.clone()
+        }
     }
 }
 
@@ -64,11 +139,56 @@ mod tests {
         let mount = Pose2::new(0.2, 0.1, 90f64.to_radians());
         let c = LaserCalibration {
             mount_yaw_deg: 30.0,
+            ..Default::default()
         };
         let m = c.corrected_mount(mount);
         assert!((m.x - 0.2).abs() < 1e-12 && (m.y - 0.1).abs() < 1e-12);
         assert!((m.yaw - 120f64.to_radians()).abs() < 1e-12);
         assert_eq!(LaserCalibration::default().corrected_mount(mount), mount);
+    }
+
+    #[test]
+    fn corrected_ranges_by_hand_keep_which_beams_return() {
+        // A laser that scales by 1.02 and adds 5 cm reports 2.0 m for
+        // (2.0 - 0.05) / 1.02 = 1.911765 m.
+        let c = LaserCalibration {
+            range_bias_m: 0.05,
+            range_scale: 1.02,
+            ..Default::default()
+        };
+        let scan = Scan {
+            angle_min: -0.1,
+            angle_increment: 0.1,
+            range_min: 0.1,
+            range_max: 10.0,
+            ranges: vec![2.0, 0.05, 10.5, f32::INFINITY, f32::NAN],
+            intensities: vec![1.0, 2.0, 3.0, 4.0, 5.0],
+            ..Default::default()
+        };
+        let fixed = c.corrected_scan(&scan);
+        assert!(
+            (fixed.ranges[0] - 1.911_765).abs() < 1e-6,
+            "{:?}",
+            fixed.ranges
+        );
+        assert!((fixed.range_min - 0.049_019_6).abs() < 1e-6);
+        assert!((fixed.range_max - 9.754_902).abs() < 1e-5);
+        assert!(fixed.ranges[3].is_infinite() && fixed.ranges[4].is_nan());
+        assert_eq!(fixed.intensities, scan.intensities);
+        assert_eq!(fixed.angle_min, scan.angle_min);
+        for k in 0..scan.len() {
+            assert_eq!(fixed.is_return(k), scan.is_return(k), "beam {k}");
+        }
+        // A bias past the near limit: the limit stops at zero.
+        let far = LaserCalibration {
+            range_bias_m: 0.2,
+            ..Default::default()
+        };
+        assert_eq!(far.corrected_scan(&scan).range_min, 0.0);
+        assert_eq!(
+            LaserCalibration::default().corrected_scan(&scan).ranges[0],
+            2.0
+        );
     }
 
     #[test]
@@ -78,7 +198,11 @@ mod tests {
         let rec = Recording {
             frames: vec![Frame {
                 stamp_ns: 0,
-                scan: Default::default(),
+                scan: Scan {
+                    range_max: 10.0,
+                    ranges: vec![3.0],
+                    ..Default::default()
+                },
                 pose: Some(Pose2::new(1.0, 2.0, 0.0)),
                 sonar: Vec::new(),
             }],
@@ -89,39 +213,61 @@ mod tests {
             rec.calibrated(&LaserCalibration::default()),
             Cow::Borrowed(_)
         ));
-        let turned = rec.calibrated(&LaserCalibration {
+        let c = LaserCalibration {
             mount_yaw_deg: 90.0,
-        });
+            range_bias_m: 0.5,
+            ..Default::default()
+        };
+        let turned = rec.calibrated(&c);
         // By hand: the laser stays 0.5 m ahead of the robot, now facing +y.
         let p = turned.laser_pose(0).unwrap();
         assert!((p.x - 1.5).abs() < 1e-12 && (p.y - 2.0).abs() < 1e-12);
         assert!((p.yaw - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         assert_eq!(turned.laser_mount, rec.laser_mount);
-        // Calibrating again starts from the file's mount: the turn is not added twice.
-        let again = turned.calibrated(&LaserCalibration {
-            mount_yaw_deg: 90.0,
-        });
-        assert!(matches!(again, Cow::Borrowed(_)));
+        // The scan the pipeline reads is corrected; the file's is not.
+        assert_eq!(turned.scan(0).ranges, [2.5]);
+        assert_eq!(turned.file_scan(0).ranges, [3.0]);
+        assert_eq!(rec.scan(0).ranges, [3.0]);
+        // Calibrating again starts from the file's: nothing is applied twice.
+        assert!(matches!(turned.calibrated(&c), Cow::Borrowed(_)));
         let back = turned.calibrated(&LaserCalibration::default());
         assert_eq!(back.laser_pose(0), rec.laser_pose(0));
+        assert_eq!(back.scan(0).ranges, [3.0]);
     }
 
     #[test]
     fn validate_refuses_what_no_calibration_means() {
-        for bad in [f64::NAN, f64::INFINITY, 45.5, -90.0] {
-            let e = LaserCalibration { mount_yaw_deg: bad }
-                .validate()
-                .unwrap_err();
-            assert!(e.contains("laser.mount_yaw_deg"), "{e}");
+        let yaw = |mount_yaw_deg| LaserCalibration {
+            mount_yaw_deg,
+            ..Default::default()
+        };
+        let bias = |range_bias_m| LaserCalibration {
+            range_bias_m,
+            ..Default::default()
+        };
+        let scale = |range_scale| LaserCalibration {
+            range_scale,
+            ..Default::default()
+        };
+        for (bad, field) in [
+            (yaw(f64::NAN), "mount_yaw_deg"),
+            (yaw(f64::INFINITY), "mount_yaw_deg"),
+            (yaw(45.5), "mount_yaw_deg"),
+            (yaw(-90.0), "mount_yaw_deg"),
+            (bias(f64::NAN), "range_bias_m"),
+            (bias(1.5), "range_bias_m"),
+            (scale(0.0), "range_scale"),
+            (scale(-1.0), "range_scale"),
+            (scale(f64::NAN), "range_scale"),
+            (scale(2.5), "range_scale"),
+        ] {
+            let e = bad.validate().unwrap_err();
+            assert!(e.contains(&format!("laser.{field}")), "{e}");
         }
-        for good in [0.0, -2.0, 45.0] {
-            assert!(
-                LaserCalibration {
-                    mount_yaw_deg: good
-                }
-                .validate()
-                .is_ok()
-            );
+        for good in [yaw(0.0), yaw(-2.0), yaw(45.0), bias(-0.05), scale(0.98)] {
+            assert!(good.validate().is_ok(), "{good:?}");
         }
+        assert!(LaserCalibration::default().is_none());
+        assert!(!scale(1.01).is_none() && !bias(0.01).is_none() && !yaw(1.0).is_none());
     }
 }

@@ -11,7 +11,7 @@ mod scan;
 mod sonar;
 mod world;
 
-pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG};
+pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
 pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan};
@@ -66,8 +66,8 @@ pub struct Recording {
     /// the file says it: [`Recording::laser_pose`] applies
     /// [`Recording::laser_calibration`] to it.
     pub laser_mount: Pose2,
-    /// What the mount gets wrong, as detection should undo it (none unless
-    /// the parameters say so: see [`Recording::calibrated`]).
+    /// What the mount and the ranges get wrong, as detection should undo it
+    /// (none unless the parameters say so: see [`Recording::calibrated`]).
     pub laser_calibration: LaserCalibration,
     /// `base_link` -> `sonar_<k>` mounts, from `/tf_static`.
     pub sonar_mounts: Vec<SonarMount>,
@@ -104,9 +104,22 @@ impl Recording {
             .map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())
     }
 
-    /// Frame `i`'s scan: the frame's own, or read from [`Recording::scans`]
-    /// (a sweep with no beams when that fails: the frame then shows nothing).
+    /// Frame `i`'s scan as the pipeline reads it: [`Recording::file_scan`]
+    /// with its ranges corrected by [`Recording::laser_calibration`].
     pub fn scan(&self, i: usize) -> Cow<'_, Scan> {
+        let scan = self.file_scan(i);
+        if self.laser_calibration.corrects_ranges() {
+            Cow::Owned(self.laser_calibration.corrected_scan(&scan))
+        } else {
+            scan
+        }
+    }
+
+    /// Frame `i`'s scan as the file holds it (what the simulator's replay
+    /// and the model-gap workflow compare with): the frame's own, or read
+    /// from [`Recording::scans`] (a sweep with no beams when that fails: the
+    /// frame then shows nothing).
+    pub fn file_scan(&self, i: usize) -> Cow<'_, Scan> {
         let own = &self.frames[i].scan;
         match &self.scans {
             None => Cow::Borrowed(own),

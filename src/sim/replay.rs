@@ -25,7 +25,7 @@ pub fn replay(
         .par_iter()
         .enumerate()
         .map(|(i, f)| {
-            let geometry = ScanGeometry::of(&recording.scan(i));
+            let geometry = ScanGeometry::of(&recording.file_scan(i));
             let mut rng = frame_rng(seed, i as u64);
             simulate_scan(
                 &tracer,

@@ -307,7 +307,7 @@ pub fn build_frame_view(
         layers.shows(LayerKind::ModelGap),
         extras.predictions,
         data.laser_pose,
-        (frame < pipeline.recording().len()).then(|| pipeline.recording().scan(frame)),
+        (frame < pipeline.recording().len()).then(|| pipeline.recording().file_scan(frame)),
     ) {
         list.layers
             .push(super::model_gap_layer::build(&f, predictions, laser));

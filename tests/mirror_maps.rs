@@ -195,23 +195,16 @@ fn a_miscalibrated_laser_given_its_turn_meets_the_thresholds() {
         let report = run_with(MISCALIBRATED, &params);
         assert_eq!(report.laser, Some(params.laser));
         if detector == DetectorKind::Fused {
-            let w = report.evaluation.unwrap().windows.unwrap();
-            assert!(
-                w.false_windows == 0
-                    && !w.true_windows.is_empty()
-                    && w.true_windows
-                        .iter()
-                        .all(|r| (r.length_accuracy - 1.0).abs() <= 0.02),
-                "{w:?}"
-            );
+            hold_panes_whole(&report);
         }
     }
 }
 
 /// The lab run simulated with the default model and a laser that scales
 /// its ranges by 1.01 and then adds 5 cm (hidden, as hidden_mount_yaw hides
-/// its turn). Uncalibrated, the mirrors are missed; with that calibration as the parameters' `[laser]`, the fused
-/// detector meets the thresholds of the well-calibrated recordings.
+/// its turn). Uncalibrated, the mirrors are missed; with that calibration
+/// as the parameters' `[laser]`, the fused detector meets the thresholds of
+/// the well-calibrated recordings.
 #[test]
 fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
@@ -249,7 +242,19 @@ fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     params.laser.range_bias_m = 0.05;
     let fixed = run_on("lab-ranges", &rec, &params);
     hold_report("lab-ranges", &fixed, &params, 0.05, 0.15);
-    let w = fixed.evaluation.unwrap().windows.unwrap();
+    hold_panes_whole(&fixed);
+}
+
+/// Every pane of a fused run's recording found as a window within 2% of its
+/// length, and no window where there is no pane.
+fn hold_panes_whole(report: &RunReport) {
+    let w = report
+        .evaluation
+        .as_ref()
+        .unwrap()
+        .windows
+        .as_ref()
+        .unwrap();
     assert!(
         w.false_windows == 0
             && !w.true_windows.is_empty()

@@ -37,6 +37,42 @@ fn gap_in(name: &str, world: &str, opts: GapOptions) -> mirrorscope::gap::GapOut
     run_gap(&rec, &world, &SensorModel::default(), &opts, &|_| {}).unwrap()
 }
 
+/// The detectors' calibration is not the workflow's business: on a
+/// recording whose laser the parameters turn and whose ranges they correct
+/// (the copy the GUI's pipeline holds), the workflow still compares the
+/// file's scans from the file's mount, and finds what it finds without.
+#[test]
+fn the_workflow_ignores_the_detectors_laser_calibration() {
+    use mirrorscope::record::LaserCalibration;
+    let rec = read_recording(
+        &shared("hidden_mount_yaw.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
+    let opts = GapOptions {
+        max_frames: 120,
+        ..GapOptions::default()
+    };
+    let gap = |rec: &mirrorscope::record::Recording| {
+        run_gap(rec, &world, &SensorModel::default(), &opts, &|_| {})
+            .unwrap()
+            .report
+    };
+    let calibrated = rec.calibrated(&LaserCalibration {
+        mount_yaw_deg: 2.0,
+        range_bias_m: 0.05,
+        range_scale: 1.01,
+    });
+    let (plain, other) = (gap(&rec), gap(&calibrated));
+    assert_eq!(plain.found, ["mount_yaw"]);
+    assert_eq!(
+        (plain.found, plain.gap_initial, plain.gap_final),
+        (other.found, other.gap_initial, other.gap_final)
+    );
+}
+
 #[test]
 fn hidden_mount_yaw_names_mount_yaw_within_a_third_of_a_degree() {
     let key = truth("hidden_mount_yaw");

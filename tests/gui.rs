@@ -1334,6 +1334,71 @@ fn gap_beams(h: &Harness<'static, Viewer>) -> usize {
     }
 }
 
+/// How far each true mirror's line lies from the last whole-recording run's, degrees.
+fn true_mirror_angles(h: &Harness<'static, Viewer>) -> Vec<f64> {
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let e = run
+        .report
+        .evaluation
+        .clone()
+        .expect("the recording has a world");
+    e.true_mirrors
+        .iter()
+        .map(|r| r.angle_error_deg.unwrap_or(f64::INFINITY))
+        .collect()
+}
+
+/// The Laser sliders: the mount yaw moved to hidden_mount_yaw's 2 deg reruns
+/// the recording with its mirrors true and warns while it is set; a range
+/// bias leaves which beams return as they were; reset clears both.
+#[test]
+fn the_laser_sliders_calibrate_the_detectors_and_warn_while_set() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, &shared("independent/hidden_mount_yaw.mcap"));
+    h.state_mut().timeline.frame = 300;
+    wait_while(&mut h, |v| v.params.is_running());
+    assert!(true_mirror_angles(&h).iter().all(|a| *a > 1.0));
+    assert!(h.query_by_label_contains("the laser is taken as").is_none());
+    let returns = |h: &Harness<'static, Viewer>| {
+        let p = h.state().pipeline().unwrap().clone();
+        p.frame(300).unwrap().beams.len()
+    };
+    let before = returns(&h);
+    h.get_by_role_and_label(Role::Slider, "mount yaw (deg)")
+        .set_value_accesskit(2.0);
+    h.run();
+    assert_eq!(h.state().params.params.laser.mount_yaw_deg, 2.0);
+    h.get_by_label_contains("the laser is taken as turned 2.0000 deg");
+    h.get_by_label_contains("detected with the laser turned 2.0000 deg");
+    wait_while(&mut h, |v| v.params.is_running());
+    assert!(
+        true_mirror_angles(&h).iter().all(|a| *a <= 0.15),
+        "{:?}",
+        true_mirror_angles(&h)
+    );
+    h.get_by_role_and_label(Role::Slider, "range bias (m)")
+        .set_value_accesskit(0.02);
+    h.run();
+    assert_eq!(h.state().params.params.laser.range_bias_m, 0.02);
+    h.get_by_label_contains(
+        "taken as turned 2.0000 deg from its mount, reporting 1.0000 r + 0.0200 m",
+    );
+    assert_eq!(returns(&h), before);
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("Reset to the papers' values").scroll_to_me();
+    h.run();
+    h.get_by_label("Reset to the papers' values").click();
+    h.run();
+    assert!(h.state().params.params.laser.is_none());
+    assert!(h.query_by_label_contains("the laser is taken as").is_none());
+    assert!(
+        h.query_by_label_contains("detected with the laser")
+            .is_none()
+    );
+    wait_while(&mut h, |v| v.params.is_running());
+}
+
 #[test]
 fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view() {
     let mut h = harness();
@@ -1391,18 +1456,7 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     // The model turns the laser; the detectors do not know it yet, so every
     // mirror of their run lies turned.
     wait_while(&mut h, |v| v.params.is_running());
-    let angles = |h: &Harness<'static, Viewer>| -> Vec<f64> {
-        let run = h.state().params.last_run.clone().expect("a finished run");
-        let e = run
-            .report
-            .evaluation
-            .clone()
-            .expect("the recording has a world");
-        e.true_mirrors
-            .iter()
-            .map(|r| r.angle_error_deg.unwrap_or(f64::INFINITY))
-            .collect()
-    };
+    let angles = true_mirror_angles;
     assert!(angles(&h).iter().all(|a| *a > 1.0), "{:?}", angles(&h));
     // "Detect with this calibration": the parameters take the turn, the
     // rerun's mirrors lie true.

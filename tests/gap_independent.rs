@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use mirrorscope::gap::{GapOptions, run_gap};
 use mirrorscope::io::{TopicChoice, read_recording, read_world_file};
+use mirrorscope::record::{Recording, World};
 use mirrorscope::sim::SensorModel;
 
 fn shared(rel: &str) -> PathBuf {
@@ -25,16 +26,32 @@ fn gap_of(name: &str) -> mirrorscope::gap::GapOutcome {
     gap_in(name, name, GapOptions::default())
 }
 
-/// The workflow on recording `name` in the world of `world`.
-fn gap_in(name: &str, world: &str, opts: GapOptions) -> mirrorscope::gap::GapOutcome {
-    let rec = read_recording(
+/// Independent recording `name`.
+fn recording(name: &str) -> Recording {
+    read_recording(
         &shared(&format!("{name}.mcap")),
         &TopicChoice::default(),
         &|_| {},
     )
-    .unwrap();
-    let world = read_world_file(&shared(&format!("{world}.world.toml"))).unwrap();
-    run_gap(&rec, &world, &SensorModel::default(), &opts, &|_| {}).unwrap()
+    .unwrap()
+}
+
+/// The world of independent recording `name`.
+fn world_of(name: &str) -> World {
+    read_world_file(&shared(&format!("{name}.world.toml"))).unwrap()
+}
+
+/// The workflow on recording `name` in the world of `world`.
+fn gap_in(name: &str, world: &str, opts: GapOptions) -> mirrorscope::gap::GapOutcome {
+    let rec = recording(name);
+    run_gap(
+        &rec,
+        &world_of(world),
+        &SensorModel::default(),
+        &opts,
+        &|_| {},
+    )
+    .unwrap()
 }
 
 /// The detectors' calibration is not the workflow's business: on a
@@ -44,18 +61,12 @@ fn gap_in(name: &str, world: &str, opts: GapOptions) -> mirrorscope::gap::GapOut
 #[test]
 fn the_workflow_ignores_the_detectors_laser_calibration() {
     use mirrorscope::record::LaserCalibration;
-    let rec = read_recording(
-        &shared("hidden_mount_yaw.mcap"),
-        &TopicChoice::default(),
-        &|_| {},
-    )
-    .unwrap();
-    let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
+    let (rec, world) = (recording("hidden_mount_yaw"), world_of("hidden_mount_yaw"));
     let opts = GapOptions {
         max_frames: 120,
         ..GapOptions::default()
     };
-    let gap = |rec: &mirrorscope::record::Recording| {
+    let gap = |rec: &Recording| {
         run_gap(rec, &world, &SensorModel::default(), &opts, &|_| {})
             .unwrap()
             .report

@@ -188,7 +188,7 @@ impl GapPanel {
                 .button("Detect with this calibration")
                 .on_hover_text(format!(
                     "The laser is {}: set the parameters' Laser section so, and rerun the detectors",
-                    crate::gap::describe_calibration(&c)
+                    c.describe()
                 ))
                 .clicked()
         {

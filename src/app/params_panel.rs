@@ -615,10 +615,7 @@ impl ParamsPanel {
         if !self.params.laser.is_none() {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                format!(
-                    "the laser is taken as {}",
-                    crate::gap::describe_calibration(&self.params.laser)
-                ),
+                format!("the laser is taken as {}", self.params.laser.describe()),
             );
         }
         ui.label("Mirror map");

@@ -47,7 +47,7 @@ impl SidePanel {
                         ui.visuals().warn_fg_color,
                         format!(
                             "detected with the laser {} (Parameters, Laser)",
-                            crate::gap::describe_calibration(&rec.laser_calibration)
+                            rec.laser_calibration.describe()
                         ),
                     );
                 }

@@ -368,7 +368,7 @@ impl Viewer {
         self.params.params.laser = c;
         self.gap.message = Some(format!(
             "detecting with the laser {} (Parameters, Laser)",
-            crate::gap::describe_calibration(&c)
+            c.describe()
         ));
         if let Some(p) = self.pipeline().cloned() {
             self.replace(p);

@@ -4,9 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::gap::{
-    GapOptions, GapReport, describe_calibration, detection_calibration, params_lines, run_gap,
-};
+use crate::gap::{GapOptions, GapReport, detection_calibration, params_lines, run_gap};
 use crate::io::{
     TopicChoice, read_model_file, read_world_file, refuse_overwriting, write_atomic,
     write_json_file, write_model_file,
@@ -82,7 +80,7 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
     if let Some(c) = detection_calibration(&out.model) {
         println!(
             "the laser is {}: to detect with that calibration, give `mirrorscope run --params` (or the GUI's Laser sliders) this section:\n{}",
-            describe_calibration(&c),
+            c.describe(),
             params_lines(&c).trim_end()
         );
     }

@@ -138,15 +138,8 @@ fn scan_pass<'a>(rec: &'a Recording, scans: Option<&ScanFile>) -> (FrameScans<'a
             let slot = pass.error_slot();
             // As `Recording::scan` gives a held recording's scans: calibrated.
             let calibration = rec.laser_calibration;
-            let calibrated = move |s: Scan| {
-                if calibration.corrects_ranges() {
-                    calibration.corrected_scan(&s)
-                } else {
-                    s
-                }
-            };
             (
-                Box::new(pass.map(move |(i, s)| (i, Cow::Owned(calibrated(s))))),
+                Box::new(pass.map(move |(i, s)| (i, calibration.corrected(Cow::Owned(s))))),
                 ScanPassCheck(Some(slot)),
             )
         }
@@ -328,7 +321,7 @@ fn print_table(report: &RunReport) {
     if let Some(laser) = &report.laser {
         println!(
             "  the laser taken as {} ([laser] of --params)",
-            crate::gap::describe_calibration(laser)
+            laser.describe()
         );
     }
     for (what, m) in report

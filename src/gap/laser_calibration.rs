@@ -47,27 +47,6 @@ pub fn params_lines(c: &LaserCalibration) -> String {
     s
 }
 
-/// `c` in words, for messages: "turned 2.0000 deg, ranges 1.0100 r + 0.0500 m".
-pub fn describe(c: &LaserCalibration) -> String {
-    let mut parts = Vec::new();
-    if c.mount_yaw_deg != 0.0 {
-        parts.push(format!("turned {:.4} deg from its mount", c.mount_yaw_deg));
-    }
-    if c.corrects_ranges() {
-        parts.push(format!(
-            "reporting {:.4} r {} {:.4} m for a true range r",
-            c.range_scale,
-            if c.range_bias_m < 0.0 { "-" } else { "+" },
-            c.range_bias_m.abs()
-        ));
-    }
-    if parts.is_empty() {
-        "calibrated as it is".into()
-    } else {
-        parts.join(", ")
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,7 +89,7 @@ mod tests {
             Params::from_toml_str(&params_lines(&two)).unwrap().laser,
             two
         );
-        assert_eq!(describe(&two), "turned 2.0000 deg from its mount");
+        assert_eq!(two.describe(), "turned 2.0000 deg from its mount");
     }
 
     #[test]
@@ -129,7 +108,7 @@ mod tests {
         let p = Params::from_toml_str(&params_lines(&bias_first)).unwrap();
         assert_eq!(p.laser, bias_first);
         assert_eq!(
-            describe(&scale_first),
+            scale_first.describe(),
             "reporting 1.0200 r + 0.0500 m for a true range r"
         );
         // A bias no calibration holds gives none.

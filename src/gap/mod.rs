@@ -21,9 +21,7 @@ mod world_fit;
 
 pub use disagreement::{Disagreement, disagreement};
 pub use fit::Fitter;
-pub use laser_calibration::{
-    describe as describe_calibration, detection_calibration, params_lines,
-};
+pub use laser_calibration::{detection_calibration, params_lines};
 pub use replayed::{ReplayedFrame, replay_frames};
 pub use report::{Calibration, CandidateScore, Curve, GapReport, Iteration, effect_params};
 pub use score::{GAP_METRIC, excess_surprise, gap};

@@ -46,8 +46,9 @@ pub struct Params {
     pub grid: GridParams,
     /// Scan correction and the "after" map.
     pub correction: CorrectionParams,
-    /// The laser's calibration against its `/tf_static` mount (a turn the
-    /// model-gap workflow found), applied before anything is detected.
+    /// The laser's calibration against its `/tf_static` mount and its
+    /// ranges (what the model-gap workflow found), applied before anything
+    /// is detected.
     pub laser: LaserCalibration,
 }
 

@@ -9,6 +9,8 @@
 //! so the simulator and the model-gap workflow, which model these errors as
 //! sensor effects of their own, still see the file's mount and ranges.
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 use crate::geom::Pose2;
@@ -98,9 +100,44 @@ impl LaserCalibration {
         mount.compose(&Pose2::new(0.0, 0.0, self.mount_yaw_deg.to_radians()))
     }
 
+    /// In words, for messages: "turned 2.0000 deg from its mount, reporting
+    /// 1.0100 r + 0.0500 m for a true range r".
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        if self.mount_yaw_deg != 0.0 {
+            parts.push(format!(
+                "turned {:.4} deg from its mount",
+                self.mount_yaw_deg
+            ));
+        }
+        if self.corrects_ranges() {
+            parts.push(format!(
+                "reporting {:.4} r {} {:.4} m for a true range r",
+                self.range_scale,
+                if self.range_bias_m < 0.0 { "-" } else { "+" },
+                self.range_bias_m.abs()
+            ));
+        }
+        if parts.is_empty() {
+            "calibrated as it is".into()
+        } else {
+            parts.join(", ")
+        }
+    }
+
     /// The true range of a return reported at `r`.
     fn true_range(&self, r: f64) -> f64 {
         (r - self.range_bias_m) / self.range_scale
+    }
+
+    /// [`LaserCalibration::corrected_scan`] of `scan`, which is passed on
+    /// as it is when the ranges need no correction.
+    pub fn corrected<'a>(&self, scan: Cow<'a, Scan>) -> Cow<'a, Scan> {
+        if self.corrects_ranges() {
+            Cow::Owned(self.corrected_scan(&scan))
+        } else {
+            scan
+        }
     }
 
     /// `scan` with its ranges corrected. Its limits are corrected alike, so a
@@ -194,7 +231,6 @@ mod tests {
     #[test]
     fn a_recording_places_its_laser_by_the_calibration_and_keeps_the_files_mount() {
         use super::super::{Frame, Recording};
-        use std::borrow::Cow;
         let rec = Recording {
             frames: vec![Frame {
                 stamp_ns: 0,

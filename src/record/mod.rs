@@ -107,12 +107,7 @@ impl Recording {
     /// Frame `i`'s scan as the pipeline reads it: [`Recording::file_scan`]
     /// with its ranges corrected by [`Recording::laser_calibration`].
     pub fn scan(&self, i: usize) -> Cow<'_, Scan> {
-        let scan = self.file_scan(i);
-        if self.laser_calibration.corrects_ranges() {
-            Cow::Owned(self.laser_calibration.corrected_scan(&scan))
-        } else {
-            scan
-        }
+        self.laser_calibration.corrected(self.file_scan(i))
     }
 
     /// Frame `i`'s scan as the file holds it (what the simulator's replay

@@ -14,6 +14,10 @@ use mirrorscope::snapshot::{Renderer, SnapshotRequest, ViewChoice};
 use mirrorscope::view::LayerKind;
 
 fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
+    renderer_with(file, layers, map, Params::default())
+}
+
+fn renderer_with(file: &str, layers: &[LayerKind], map: MapShown, params: Params) -> Renderer {
     let rec = read_recording(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join(file),
         &TopicChoice::default(),
@@ -24,7 +28,7 @@ fn renderer(file: &str, layers: &[LayerKind], map: MapShown) -> Renderer {
         frame: 0,
         size: [640, 400],
         layers: Some(layers.to_vec()),
-        params: Params::default(),
+        params,
         map,
         side_by_side: false,
         params_b: None,
@@ -98,4 +102,20 @@ fn grids_before_after_and_their_difference() {
         let mut r = renderer("recordings/yw_corridor.mcap", &layers, map);
         golden(&mut r, 1346, &format!("yw_corridor_grid_{name}"));
     }
+}
+
+#[test]
+fn a_turned_laser_mapped_as_it_is_and_calibrated() {
+    use LayerKind::*;
+    // hidden_mount_yaw's laser is turned 2 deg from its mount: mapped as the
+    // file says, the walls smear and the rooms behind the mirrors stay; with the turn
+    // the model-gap workflow finds as `[laser]`, the map is the world's.
+    let layers = [Grid, Occupancy, MirrorMap, Robot];
+    let file = "../shared/data/independent/hidden_mount_yaw.mcap";
+    let mut r = renderer(file, &layers, MapShown::After);
+    golden(&mut r, 815, "hidden_mount_yaw_after_uncalibrated");
+    let mut params = Params::default();
+    params.laser.mount_yaw_deg = 2.0;
+    let mut r = renderer_with(file, &layers, MapShown::After, params);
+    golden(&mut r, 815, "hidden_mount_yaw_after_calibrated");
 }

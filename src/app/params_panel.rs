@@ -31,7 +31,7 @@ impl RecordingRun {
     /// (only the bookmarks panel shows them, and finding them runs both
     /// detectors over the recording once more).
     pub fn finished(recording: &Recording, params: &Params) -> Arc<RecordingRun> {
-        let recording = &*recording.calibrated(&params.laser);
+        // `run_mirrors` calibrates the laser itself; the report reads no pose.
         let run = crate::pipeline::run_mirrors(recording, params);
         let report = run_report(&recording.file_name(), recording, &run, params);
         Arc::new(RecordingRun {

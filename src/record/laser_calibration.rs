@@ -52,7 +52,9 @@ pub const MAX_MOUNT_YAW_DEG: f64 = 45.0;
 /// The largest range bias accepted, metres (a laser off by more is broken).
 pub const MAX_RANGE_BIAS_M: f64 = 1.0;
 
-/// The range factors accepted (the simulator's `range_scale` range).
+/// The range factors accepted, by the calibration and by the simulator's
+/// `range_scale` alike (so every scale the model-gap workflow fits can be
+/// given to the detectors).
 pub const RANGE_SCALES: std::ops::RangeInclusive<f64> = 0.5..=2.0;
 
 impl LaserCalibration {

@@ -23,7 +23,7 @@ impl RangeScale {
     /// Checks the parameters.
     pub fn validate(&self) -> Result<(), String> {
         check(
-            self.scale.is_finite() && (0.5..=2.0).contains(&self.scale),
+            crate::record::RANGE_SCALES.contains(&self.scale),
             "range_scale",
             "scale must be in 0.5..2",
         )

@@ -137,9 +137,8 @@ fn scan_pass<'a>(rec: &'a Recording, scans: Option<&ScanFile>) -> (FrameScans<'a
             let pass = file.pass();
             let slot = pass.error_slot();
             // As `Recording::scan` gives a held recording's scans: calibrated.
-            let calibration = rec.laser_calibration;
             (
-                Box::new(pass.map(move |(i, s)| (i, calibration.corrected(Cow::Owned(s))))),
+                Box::new(pass.map(move |(i, s)| (i, rec.calibrate_scan(i, Cow::Owned(s))))),
                 ScanPassCheck(Some(slot)),
             )
         }

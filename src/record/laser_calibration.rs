@@ -1,6 +1,7 @@
 //! What the laser's mount in `/tf_static` and its ranges get wrong, as
 //! detection should undo it: the turn the model-gap workflow names
-//! `mount_yaw`, and the range errors it names `range_bias` and `range_scale`.
+//! `mount_yaw`, the range errors it names `range_bias` and `range_scale`, and
+//! the sweep's own motion it names `motion_distortion` ([`super::deskewed_scan`]).
 //!
 //! What the recording holds stays what the file says
 //! ([`super::Recording::laser_mount`], [`super::Recording::file_scan`]); the
@@ -33,6 +34,12 @@ pub struct LaserCalibration {
     /// Factor the laser puts on every true range (`range_scale` of
     /// `mirrorscope gap`; 1: none).
     pub range_scale: f64,
+    /// Whether each beam is placed by the pose at its own moment,
+    /// `stamp + i * time_increment`, instead of the scan's stamp: what
+    /// `mirrorscope gap` reports as `motion_distortion` (a sweep that takes
+    /// 0.1 s while the robot turns at 60 deg/s ends 6 deg off). Sweeps with
+    /// no `time_increment` and frames without a pose are left as they are.
+    pub deskew: bool,
 }
 
 impl Default for LaserCalibration {
@@ -41,6 +48,7 @@ impl Default for LaserCalibration {
             mount_yaw_deg: 0.0,
             range_bias_m: 0.0,
             range_scale: 1.0,
+            deskew: false,
         }
     }
 }
@@ -85,7 +93,7 @@ impl LaserCalibration {
 
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
-        self.mount_yaw_deg == 0.0 && !self.corrects_ranges()
+        self.mount_yaw_deg == 0.0 && !self.corrects_ranges() && !self.deskew
     }
 
     /// Whether it changes the ranges.
@@ -119,6 +127,9 @@ impl LaserCalibration {
                 if self.range_bias_m < 0.0 { "-" } else { "+" },
                 self.range_bias_m.abs()
             ));
+        }
+        if self.deskew {
+            parts.push("each beam placed by the pose at its own time".into());
         }
         if parts.is_empty() {
             "calibrated as it is".into()

@@ -3,6 +3,7 @@
 //! sonar readings, the world when one travels with the data, and every raw
 //! message so that a writer can pass untouched channels through byte for byte.
 
+mod deskew;
 mod end_points;
 mod laser_calibration;
 mod pose_track;
@@ -11,6 +12,7 @@ mod scan;
 mod sonar;
 mod world;
 
+pub use deskew::deskewed_scan;
 pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
@@ -22,6 +24,45 @@ use std::borrow::Cow;
 use std::sync::Arc;
 
 use crate::geom::Pose2;
+
+/// The laser at each of a sweep's `beams` moments, `stamp_ns + i * dt`
+/// (seconds), in the frame of the laser at the stamp: the robot moving along
+/// `track` from `robot` (its pose at the stamp), the laser at `mount` on it.
+/// `None` where the track has no pose.
+fn laser_motion(
+    track: &PoseTrack,
+    stamp_ns: i64,
+    dt: f64,
+    beams: usize,
+    robot: Pose2,
+    mount: Pose2,
+) -> Vec<Option<Pose2>> {
+    // The simulator's stamps for `motion_distortion`, to the nanosecond.
+    let times: Vec<i64> = (0..beams)
+        .map(|k| stamp_ns + (k as f64 * dt * 1e9).round() as i64)
+        .collect();
+    let at_stamp = robot.compose(&mount);
+    let (s0, c0) = at_stamp.yaw.sin_cos();
+    track
+        .along(&times, robot.yaw)
+        .into_iter()
+        .map(|p| {
+            let [x, y, yaw] = p?;
+            // The laser's place at the moment, then seen from the stamp's.
+            let (s, c) = yaw.sin_cos();
+            let at = [
+                x + c * mount.x - s * mount.y - at_stamp.x,
+                y + s * mount.x + c * mount.y - at_stamp.y,
+            ];
+            Some(Pose2 {
+                x: c0 * at[0] + s0 * at[1],
+                y: -s0 * at[0] + c0 * at[1],
+                // The robot's turn since the stamp, small: within (-pi, pi].
+                yaw: yaw - robot.yaw,
+            })
+        })
+        .collect()
+}
 
 /// One laser sweep and what was known at its moment.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,9 +146,33 @@ impl Recording {
     }
 
     /// Frame `i`'s scan as the pipeline reads it: [`Recording::file_scan`]
-    /// with its ranges corrected by [`Recording::laser_calibration`].
+    /// calibrated by [`Recording::calibrate_scan`].
     pub fn scan(&self, i: usize) -> Cow<'_, Scan> {
-        self.laser_calibration.corrected(self.file_scan(i))
+        self.calibrate_scan(i, self.file_scan(i))
+    }
+
+    /// `scan`, frame `i`'s as the file holds it, calibrated by
+    /// [`Recording::laser_calibration`]: its ranges corrected first (they are
+    /// each beam's own), then, when it deskews, each beam placed by the
+    /// laser's pose at its own moment ([`deskewed_scan`]; the same stamps as
+    /// the simulator's `motion_distortion`). A beam whose moment lies past
+    /// the pose stream keeps the stamp's pose, as the simulator's does.
+    pub fn calibrate_scan<'a>(&self, i: usize, scan: Cow<'a, Scan>) -> Cow<'a, Scan> {
+        let scan = self.laser_calibration.corrected(scan);
+        let dt = scan.time_increment as f64;
+        let frame = self.frames.get(i);
+        let at_stamp = frame.and_then(|f| f.pose);
+        let (Some(frame), Some(robot), true) = (frame, at_stamp, self.laser_calibration.deskew)
+        else {
+            return scan;
+        };
+        if !dt.is_finite() || dt == 0.0 {
+            return scan;
+        }
+        let mount = self.laser_calibration.corrected_mount(self.laser_mount);
+        let moved = laser_motion(&self.poses, frame.stamp_ns, dt, scan.len(), robot, mount);
+        let moved = |k: usize| moved[k];
+        Cow::Owned(deskewed_scan(&scan, moved))
     }
 
     /// Frame `i`'s scan as the file holds it (what the simulator's replay

@@ -1,6 +1,6 @@
 //! A time series of poses and interpolation into it.
 
-use crate::geom::Pose2;
+use crate::geom::{Pose2, shortest_arc};
 
 /// Stamped poses sorted by time, queried by interpolation.
 #[derive(Debug, Clone, Default)]
@@ -47,6 +47,49 @@ impl PoseTrack {
         let (t0, t1) = (self.stamps[i], self.stamps[i + 1]);
         let u = (t - t0) as f64 / (t1 - t0) as f64;
         Some(self.poses[i].interpolate(&self.poses[i + 1], u))
+    }
+
+    /// [`PoseTrack::at`] at each of `times` (ns; fastest ascending, as a
+    /// sweep's beams are) as `[x, y, yaw]`, the yaw not wrapped but within
+    /// pi of `yaw_near` (radians), so that a sweep's yaws can be subtracted;
+    /// `None` outside the track.
+    pub fn along(&self, times: &[i64], yaw_near: f64) -> Vec<Option<[f64; 3]>> {
+        let (Some(&first), Some(&last)) = (self.stamps.first(), self.stamps.last()) else {
+            return vec![None; times.len()];
+        };
+        // The segment from sample i the last time lay in, with sample i's
+        // yaw unwrapped and the turn to sample i + 1.
+        let mut segment: Option<(usize, f64, f64)> = None;
+        times
+            .iter()
+            .map(|&t| {
+                if t < first || t > last {
+                    return None;
+                }
+                let inside = |&(i, _, _): &(usize, f64, f64)| {
+                    self.stamps[i] <= t && self.stamps.get(i + 1).is_none_or(|&s| t < s)
+                };
+                let (i, yaw, turn) = match segment.filter(inside) {
+                    Some(s) => s,
+                    None => {
+                        // stamps[i] <= t, and i is valid because t >= first.
+                        let i = self.stamps.partition_point(|&s| s <= t) - 1;
+                        let yaw = yaw_near + shortest_arc(yaw_near, self.poses[i].yaw);
+                        let turn = self
+                            .poses
+                            .get(i + 1)
+                            .map_or(0.0, |q| shortest_arc(self.poses[i].yaw, q.yaw));
+                        *segment.insert((i, yaw, turn))
+                    }
+                };
+                let p = self.poses[i];
+                let Some(q) = self.poses.get(i + 1).filter(|_| self.stamps[i] != t) else {
+                    return Some([p.x, p.y, yaw]);
+                };
+                let u = (t - self.stamps[i]) as f64 / (self.stamps[i + 1] - self.stamps[i]) as f64;
+                Some([p.x + (q.x - p.x) * u, p.y + (q.y - p.y) * u, yaw + turn * u])
+            })
+            .collect()
     }
 }
 

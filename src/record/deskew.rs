@@ -1,0 +1,361 @@
+//! Undoing what the model-gap workflow names `motion_distortion`: a laser
+//! that sweeps while the robot moves measures beam `i` at
+//! `stamp + i * time_increment`, from wherever it was then
+//! (../shared/spec/recording.md), but a scan is placed in the map by the
+//! pose at its stamp. Each return is brought into the frame of the laser at
+//! the stamp, then the sweep is sampled again on its own bearings, so every
+//! stage downstream still reads a regular sweep.
+//!
+//! A bearing of the new sweep lies between two neighbouring beams (their
+//! bearings, once moved, as fractions of a beam index). It gets:
+//! - when both returned from one surface, the point where its ray meets the
+//!   segment joining them (exact on a flat surface: walls, mirrors, and the
+//!   phantom walls behind mirrors);
+//! - else the nearer beam, counting the nearer surface (or the one that
+//!   returned) as [`FOREGROUND_BIAS_BEAMS`] closer. Where the laser moved
+//!   sideways it uncovered part of a surface between two beams that no beam
+//!   measured; the near surface is taken to go on there. Else a phantom seen
+//!   through a mirror spreads over the wall beside it, and the mirror looks
+//!   longer than any sweep shows it (a tracker keeps the longest extent).
+//! - where beams overlap (the laser's move turned a near surface over a far
+//!   one), the nearest surface: it hides the others.
+//!
+//! A bearing no beam covers is no return: the beam's own value when it was
+//! none, else `+inf`.
+
+use crate::geom::{Point2, Pose2, fast_atan2};
+
+use super::Scan;
+
+/// Two neighbouring returns are taken as one surface when they lie closer
+/// than this plus [`SAME_SURFACE_BEAMS`] beam spacings at their range:
+/// 5 cm covers the range noise, and the spacings a wall seen at up to about
+/// 70 deg incidence.
+const SAME_SURFACE_M: f64 = 0.05;
+
+/// See [`SAME_SURFACE_M`].
+const SAME_SURFACE_BEAMS: f64 = 3.0;
+
+/// Between two beams on different surfaces, how much nearer (in beams) the
+/// nearer surface counts. Between beams a beam apart, the farther keeps only
+/// a bearing it lies within a twentieth of a beam of. Not a whole beam, so
+/// a laser that moved less than that leaves every beam where it was. Half a
+/// beam left phantoms over the wall beside a mirror: on
+/// `zhu_classroom` simulated with `motion_distortion`, mirrors of 107-109%
+/// of their length against 102-104% with this.
+const FOREGROUND_BIAS_BEAMS: f64 = 0.9;
+
+/// `scan` as the laser would have measured it at once from where it was at
+/// the scan's stamp. `moved(i)` is the laser at beam `i`'s moment in the
+/// frame of the laser at the stamp (`None`: where it was at the stamp). When
+/// no beam moved, the scan comes back as it is.
+pub fn deskewed_scan(scan: &Scan, moved: impl Fn(usize) -> Option<Pose2>) -> Scan {
+    let inc = scan.angle_increment as f64;
+    if scan.is_empty() || !inc.is_finite() || inc == 0.0 {
+        return scan.clone();
+    }
+    let dirs = scan.directions();
+    let placed: Vec<Placed> = (0..scan.len())
+        .map(|i| Placed::of_beam(scan, &dirs, i, moved(i)))
+        .collect();
+    if placed.iter().all(|p| !p.moved) {
+        return scan.clone();
+    }
+    let mut slots = Slots::new(scan);
+    let n = scan.len();
+    let pairs = n - 1 + usize::from(scan.covers_full_turn() && n > 1);
+    let neighbour = |i: usize, step: isize| {
+        let k = i as isize + step;
+        let k = match scan.covers_full_turn() {
+            true => k.rem_euclid(n as isize),
+            false => k,
+        };
+        usize::try_from(k).ok().and_then(|k| placed.get(k))
+    };
+    for i in 0..pairs {
+        let j = (i + 1) % n;
+        let mut b = placed[j];
+        if j == 0 {
+            b.slot += n as f64; // beam 0 continues the last beam of a full turn
+        }
+        let pair = Pair {
+            before: neighbour(i, -1),
+            a: &placed[i],
+            b: &b,
+            after: neighbour(j, 1),
+        };
+        slots.offer_between(&dirs, &pair);
+    }
+    // A sweep's first and last beams, which have a neighbour on one side
+    // only, still reach the bearing they round to.
+    for p in &placed {
+        let k = p.slot.round();
+        if let Some(c) = p.candidate(k) {
+            slots.offer(k, c);
+        }
+    }
+    slots.into_scan(scan)
+}
+
+/// A beam brought into the frame of the laser at the stamp.
+#[derive(Debug, Clone, Copy)]
+struct Placed {
+    /// The beam it came from.
+    beam: usize,
+    /// Where its return lies, and its range from the laser at the stamp in
+    /// metres (as the file has it when the beam did not move); `None`: it
+    /// returned nothing.
+    hit: Option<(Point2, f64)>,
+    /// Its bearing as a fractional beam index: `i` when it did not move. A
+    /// beam that returned nothing turns with the laser (a point at infinity
+    /// does not see the laser's shift).
+    slot: f64,
+    /// Whether the laser had moved when it was measured.
+    moved: bool,
+}
+
+impl Placed {
+    fn of_beam(scan: &Scan, dirs: &[[f64; 2]], i: usize, moved: Option<Pose2>) -> Placed {
+        let moved = moved.filter(|m| *m != Pose2::IDENTITY && m.is_finite());
+        let inc = scan.angle_increment as f64;
+        let d = dirs[i];
+        let returned = scan.is_return(i).then(|| scan.ranges[i] as f64);
+        let (hit, slot) = match (moved, returned) {
+            (None, Some(r)) => (Some(([r * d[0], r * d[1]], r)), i as f64),
+            (None, None) => (None, i as f64),
+            (Some(m), None) => (None, i as f64 + m.yaw / inc),
+            (Some(m), Some(r)) => {
+                let p = m.transform_point([r * d[0], r * d[1]]);
+                // The angle from the beam's own direction to the point.
+                // (Within 1.2e-5 rad, a thousandth of a beam's spacing: it
+                // decides which bearings the return reaches, not its range.)
+                let off = fast_atan2(d[0] * p[1] - d[1] * p[0], d[0] * p[0] + d[1] * p[1]);
+                (
+                    Some((p, (p[0] * p[0] + p[1] * p[1]).sqrt())),
+                    i as f64 + off / inc,
+                )
+            }
+        };
+        Placed {
+            beam: i,
+            hit,
+            slot,
+            moved: moved.is_some(),
+        }
+    }
+
+    /// What it offers bearing `k`, when it returned.
+    fn candidate(&self, k: f64) -> Option<Candidate> {
+        let (_, range) = self.hit?;
+        Some(Candidate {
+            range,
+            error: (self.slot - k).abs(),
+            beam: self.beam,
+        })
+    }
+}
+
+/// Two neighbouring beams, `a` then `b` along the sweep, with the beam
+/// before `a` and the one after `b` when the sweep has them.
+struct Pair<'a> {
+    before: Option<&'a Placed>,
+    a: &'a Placed,
+    b: &'a Placed,
+    after: Option<&'a Placed>,
+}
+
+/// Where the ray from the laser along `dir` meets the line from `a`'s return
+/// through `b`'s: `(u, range)` with the point `a + u (b - a)`, when the ray
+/// meets it in front of the laser.
+fn crossing(dir: [f64; 2], a: &Placed, b: &Placed) -> Option<(f64, f64)> {
+    let ((pa, _), (pb, _)) = (a.hit?, b.hit?);
+    let [cos, sin] = dir;
+    let [dx, dy] = [pb[0] - pa[0], pb[1] - pa[1]];
+    // pa + u (pb - pa) on the ray: their cross product is 0.
+    let across = cos * dy - sin * dx;
+    if across == 0.0 {
+        return None;
+    }
+    let u = (sin * pa[0] - cos * pa[1]) / across;
+    let range = cos * (pa[0] + u * dx) + sin * (pa[1] + u * dy);
+    (range > 0.0).then_some((u, range))
+}
+
+/// What a bearing of the new sweep is offered.
+#[derive(Debug, Clone, Copy)]
+struct Candidate {
+    /// Metres from the laser at the stamp.
+    range: f64,
+    /// How far, in beams, the return it stands for lies off the bearing
+    /// (0 on a segment between two returns).
+    error: f64,
+    /// The beam whose intensity it takes.
+    beam: usize,
+}
+
+/// The new sweep's bearings and the best each was offered.
+struct Slots {
+    best: Vec<Option<Candidate>>,
+    full_turn: bool,
+    spacing: f64,
+}
+
+impl Slots {
+    fn new(scan: &Scan) -> Self {
+        Self {
+            best: vec![None; scan.len()],
+            full_turn: scan.covers_full_turn(),
+            spacing: (scan.angle_increment as f64).abs(),
+        }
+    }
+
+    /// Beam `k` of the sweep for a whole number `k` of beams from beam 0
+    /// (a full turn wraps), if the sweep has it.
+    fn wrap(&self, k: f64) -> Option<usize> {
+        let n = self.best.len() as f64;
+        // Once round at most: no sweep turns a full turn more while it lasts.
+        let k = match self.full_turn {
+            true if k < 0.0 => k + n,
+            true if k >= n => k - n,
+            _ => k,
+        };
+        (0.0..n).contains(&k).then_some(k as usize)
+    }
+
+    /// Bearing `k` (see [`Slots::wrap`]) is offered `c`; off the sweep's
+    /// edge, nothing is.
+    fn offer(&mut self, k: f64, c: Candidate) {
+        let Some(k) = self.wrap(k) else { return };
+        let keep = matches!(&self.best[k], Some(old) if !self.better(&c, old));
+        if !keep {
+            self.best[k] = Some(c);
+        }
+    }
+
+    /// Whether `c` should replace `old`: a nearer surface hides a farther
+    /// one; on one surface the more exact wins.
+    fn better(&self, c: &Candidate, old: &Candidate) -> bool {
+        let tolerance = self.same_surface(c.range.min(old.range));
+        if c.range < old.range - tolerance {
+            true
+        } else if old.range < c.range - tolerance {
+            false
+        } else {
+            (c.error, c.range) < (old.error, old.range)
+        }
+    }
+
+    /// How far apart two returns at about range `r` may lie on one surface.
+    fn same_surface(&self, r: f64) -> f64 {
+        SAME_SURFACE_M + SAME_SURFACE_BEAMS * r * self.spacing
+    }
+
+    /// The bearings from neighbouring beam `a` to `b`, ends included (see
+    /// the module's documentation).
+    fn offer_between(&mut self, dirs: &[[f64; 2]], pair: &Pair) {
+        let (a, b) = (pair.a, pair.b);
+        let (lo, hi) = (a.slot.min(b.slot), a.slot.max(b.slot));
+        let mut k = lo.ceil();
+        while k <= hi {
+            if let Some(c) = self.wrap(k).and_then(|beam| self.between(dirs[beam], pair, k)) {
+                self.offer(k, c);
+            }
+            k += 1.0;
+        }
+    }
+
+    /// Whether `a` and `b` returned from one surface.
+    fn one_surface(&self, a: &Placed, b: &Placed) -> bool {
+        let (Some((pa, ra)), Some((pb, rb))) = (a.hit, b.hit) else {
+            return false;
+        };
+        let [dx, dy] = [pb[0] - pa[0], pb[1] - pa[1]];
+        let limit = self.same_surface(ra.max(rb));
+        dx * dx + dy * dy <= limit * limit
+    }
+
+    /// What bearing `k` (direction `dir`), which lies from `pair.a` to
+    /// `pair.b`, gets from them.
+    fn between(&self, dir: [f64; 2], pair: &Pair, k: f64) -> Option<Candidate> {
+        let (a, b) = (pair.a, pair.b);
+        // A beam on the bearing is what the bearing saw (as the file has it
+        // when the beam did not move).
+        for end in [a, b] {
+            if end.slot == k {
+                return end.candidate(k);
+            }
+        }
+        let nearer_beam = |c: Candidate| Candidate {
+            beam: if (k - a.slot).abs() <= (b.slot - k).abs() {
+                a.beam
+            } else {
+                b.beam
+            },
+            ..c
+        };
+        if self.one_surface(a, b) {
+            let on = crossing(dir, a, b).filter(|&(u, _)| (0.0..=1.0).contains(&u));
+            return match on {
+                Some((_, range)) => Some(nearer_beam(Candidate {
+                    range,
+                    error: 0.0,
+                    beam: a.beam,
+                })),
+                // Rounding at an end of the segment: the nearer end.
+                None if (a.slot - k).abs() <= (b.slot - k).abs() => a.candidate(k),
+                None => b.candidate(k),
+            };
+        }
+        let near_first = match (a.hit, b.hit) {
+            (Some((_, ra)), Some((_, rb))) => ra <= rb,
+            (a_hit, _) => a_hit.is_some(),
+        };
+        let (near, far, beyond) = if near_first {
+            (a, b, pair.before)
+        } else {
+            (b, a, pair.after)
+        };
+        if (near.slot - k).abs() >= (far.slot - k).abs() + FOREGROUND_BIAS_BEAMS {
+            return far.candidate(k);
+        }
+        // The near surface goes on: along the line from its other
+        // neighbour on it, at most one spacing on; else at its range.
+        let on = beyond
+            .filter(|o| self.one_surface(o, near))
+            .and_then(|o| crossing(dir, o, near))
+            .filter(|&(u, _)| (1.0..=2.0).contains(&u));
+        match on {
+            Some((_, range)) => Some(Candidate {
+                range,
+                error: 0.0,
+                beam: near.beam,
+            }),
+            None => near.candidate(k),
+        }
+    }
+
+    /// The new sweep: limits, geometry and times as `scan`'s.
+    fn into_scan(self, scan: &Scan) -> Scan {
+        let mut out = scan.clone();
+        for (k, best) in self.best.iter().enumerate() {
+            match best {
+                Some(c) => {
+                    out.ranges[k] = c.range as f32;
+                    if let (Some(i), Some(slot)) =
+                        (scan.intensity(c.beam), out.intensities.get_mut(k))
+                    {
+                        *slot = i;
+                    }
+                }
+                None if scan.is_return(k) => {
+                    out.ranges[k] = f32::INFINITY;
+                    if let Some(slot) = out.intensities.get_mut(k) {
+                        *slot = 0.0;
+                    }
+                }
+                None => {} // it returned nothing, and nothing came to it
+            }
+        }
+        out
+    }
+}

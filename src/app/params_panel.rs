@@ -610,6 +610,17 @@ impl ParamsPanel {
             "range scale",
             "The factor the laser puts on every range: what the model-gap workflow reports as range_scale. Default 1.",
         );
+        changed |= ui
+            .checkbox(
+                &mut self.params.laser.deskew,
+                "deskew: each beam at its own time",
+            )
+            .on_hover_text(
+                "Place each beam by the pose at its own moment (stamp + i * time_increment) \
+                 instead of the scan's stamp: what the model-gap workflow reports as \
+                 motion_distortion. Off by default; sweeps without a time_increment are unchanged.",
+            )
+            .changed();
         // A calibration is the sensor's, not the recording's: kept with the
         // other parameters across recordings and sessions, so it must not go unseen.
         if !self.params.laser.is_none() {

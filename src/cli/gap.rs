@@ -79,7 +79,7 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
     print!("{}", summary(&out.report));
     if let Some(c) = detection_calibration(&out.model) {
         println!(
-            "the laser is {}: to detect with that calibration, give `mirrorscope run --params` (or the GUI's Laser sliders) this section:\n{}",
+            "the laser is {}: to detect with that calibration, give `mirrorscope run --params` (or the GUI's Laser section) this section:\n{}",
             c.describe(),
             params_lines(&c).trim_end()
         );

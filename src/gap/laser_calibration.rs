@@ -1,8 +1,9 @@
 //! What a found sensor model tells detection: a laser turned from its mount
-//! (`mount_yaw`) and ranges offset or scaled (`range_bias`, `range_scale`)
-//! are calibrations the detectors can undo ([`LaserCalibration`], `[laser]`
-//! of the parameters). The other catalog effects are the sensor's noise and
-//! losses, which detection already tolerates.
+//! (`mount_yaw`), ranges offset or scaled (`range_bias`, `range_scale`) and
+//! beams measured over the sweep's time (`motion_distortion`) are what the
+//! detectors can undo ([`LaserCalibration`], `[laser]` of the parameters).
+//! The other catalog effects are the sensor's noise and losses, which
+//! detection already tolerates.
 
 use crate::record::LaserCalibration;
 use crate::sim::{Effect, SensorModel};
@@ -23,6 +24,7 @@ pub fn detection_calibration(model: &SensorModel) -> Option<LaserCalibration> {
                 c.range_scale *= s.scale;
                 c.range_bias_m *= s.scale;
             }
+            Effect::MotionDistortion(_) => c.deskew = true,
             _ => {}
         }
     }
@@ -43,6 +45,9 @@ pub fn params_lines(c: &LaserCalibration) -> String {
     }
     if c.range_scale != none.range_scale {
         s += &format!("range_scale = {:?}\n", c.range_scale);
+    }
+    if c.deskew != none.deskew {
+        s += &format!("deskew = {}\n", c.deskew);
     }
     s
 }
@@ -113,5 +118,25 @@ mod tests {
         );
         // A bias no calibration holds gives none.
         assert_eq!(detection_calibration(&with(&[bias(5.0)])), None);
+    }
+
+    #[test]
+    fn beams_measured_over_the_sweep_ask_for_deskewing() {
+        let distorted = Effect::MotionDistortion(Default::default());
+        let c = detection_calibration(&with(std::slice::from_ref(&distorted))).unwrap();
+        assert!(c.deskew && c.mount_yaw_deg == 0.0 && !c.corrects_ranges());
+        assert_eq!(params_lines(&c), "[laser]\ndeskew = true\n");
+        assert_eq!(Params::from_toml_str(&params_lines(&c)).unwrap().laser, c);
+        assert_eq!(
+            c.describe(),
+            "sweeping while the robot moves (each beam placed by the pose at its own time)"
+        );
+        // With a turn as well, both are given.
+        let both = detection_calibration(&with(&[yaw(1.5), distorted])).unwrap();
+        assert!(both.deskew && both.mount_yaw_deg == 1.5);
+        assert_eq!(
+            Params::from_toml_str(&params_lines(&both)).unwrap().laser,
+            both
+        );
     }
 }

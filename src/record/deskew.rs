@@ -257,7 +257,10 @@ impl Slots {
         let (lo, hi) = (a.slot.min(b.slot), a.slot.max(b.slot));
         let mut k = lo.ceil();
         while k <= hi {
-            if let Some(c) = self.wrap(k).and_then(|beam| self.between(dirs[beam], pair, k)) {
+            if let Some(c) = self
+                .wrap(k)
+                .and_then(|beam| self.between(dirs[beam], pair, k))
+            {
                 self.offer(k, c);
             }
             k += 1.0;
@@ -319,11 +322,15 @@ impl Slots {
             return far.candidate(k);
         }
         // The near surface goes on: along the line from its other
-        // neighbour on it, at most one spacing on; else at its range.
+        // neighbour on it (past the near return, and still about as far);
+        // else at its range.
         let on = beyond
             .filter(|o| self.one_surface(o, near))
             .and_then(|o| crossing(dir, o, near))
-            .filter(|&(u, _)| (1.0..=2.0).contains(&u));
+            .filter(|&(u, range)| {
+                let r = near.hit.map_or(0.0, |(_, r)| r);
+                u >= 1.0 && (range - r).abs() <= self.same_surface(r)
+            });
         match on {
             Some((_, range)) => Some(Candidate {
                 range,
@@ -357,5 +364,195 @@ impl Slots {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEG: f64 = std::f64::consts::PI / 180.0;
+
+    /// A sweep of `n` beams 1 deg apart from `first_deg`, ranges `range(i)`,
+    /// intensities the beam's index.
+    fn sweep(n: usize, first_deg: f64, range: impl Fn(usize) -> f64) -> Scan {
+        Scan {
+            angle_min: (first_deg * DEG) as f32,
+            angle_increment: DEG as f32,
+            range_min: 0.1,
+            range_max: 20.0,
+            ranges: (0..n).map(|i| range(i) as f32).collect(),
+            intensities: (0..n).map(|i| i as f32).collect(),
+            ..Default::default()
+        }
+    }
+
+    fn turned(yaw: f64) -> Pose2 {
+        Pose2 {
+            x: 0.0,
+            y: 0.0,
+            yaw,
+        }
+    }
+
+    /// Range of the wall y = 2 (laser frame at the stamp) along `bearing`.
+    fn wall(bearing: f64) -> f64 {
+        2.0 / bearing.sin()
+    }
+
+    #[test]
+    fn a_laser_that_did_not_move_keeps_its_sweep() {
+        let scan = sweep(40, 30.0, |i| if i == 7 { f64::INFINITY } else { 3.0 });
+        assert_eq!(deskewed_scan(&scan, |_| None), scan);
+        assert_eq!(deskewed_scan(&scan, |_| Some(Pose2::IDENTITY)), scan);
+        assert_eq!(deskewed_scan(&scan, |_| Some(turned(f64::NAN))), scan);
+        let empty = Scan::default();
+        assert_eq!(deskewed_scan(&empty, |_| Some(turned(0.1))), empty);
+    }
+
+    #[test]
+    fn a_laser_turning_over_a_wall_sees_it_from_the_stamp() {
+        // Beam i is measured with the laser turned 0.3 deg * i, so along
+        // 30 + 1.3 i deg from the stamp's frame: 2 / sin of that. Seen from
+        // the stamp, every bearing of the sweep the turned beams reach is
+        // the wall along it (the points lie on the wall, so between two of
+        // them the wall is exact).
+        let turn = |i: usize| 0.3 * DEG * i as f64;
+        let scan = sweep(40, 30.0, |i| wall((30.0 + i as f64) * DEG + turn(i)));
+        let out = deskewed_scan(&scan, |i| Some(turned(turn(i))));
+        for k in 0..40 {
+            let want = wall(scan.beam_angle(k));
+            assert!(
+                (out.ranges[k] as f64 - want).abs() < 1e-5,
+                "beam {k}: {} against {want}",
+                out.ranges[k]
+            );
+        }
+    }
+
+    #[test]
+    fn a_laser_driving_at_a_wall_sees_it_from_the_stamp() {
+        // Beam i is measured 1 cm * i nearer the wall y = 2: (2 - 0.01 i) /
+        // sin of its bearing. From the stamp each bearing sees 2 / sin; the
+        // first bearings (30 deg and up) are reached, the last ones may lie
+        // past the moved beams' reach.
+        let scan = sweep(40, 30.0, |i| {
+            (2.0 - 0.01 * i as f64) / ((30.0 + i as f64) * DEG).sin()
+        });
+        let moved = |i: usize| {
+            Some(Pose2 {
+                x: 0.0,
+                y: 0.01 * i as f64,
+                yaw: 0.0,
+            })
+        };
+        let out = deskewed_scan(&scan, moved);
+        let mut reached = 0;
+        for k in 0..40 {
+            if out.is_return(k) {
+                let want = wall(scan.beam_angle(k));
+                assert!((out.ranges[k] as f64 - want).abs() < 1e-5, "beam {k}");
+                reached += 1;
+            }
+        }
+        // By hand: beam 39's point, (2 - 0.39) cot 69 deg = 0.618 m along x
+        // at y = 2 from the stamp, lies at 72.8 deg: every bearing is reached.
+        assert_eq!(reached, 40);
+    }
+
+    #[test]
+    fn the_nearer_surface_takes_what_no_beam_measured() {
+        // Far returns at 5 m then near ones at 1 m; each beam turned so it
+        // lies at the fractional index `slots[i]` (a turn of (slot - i) beams
+        // keeps the range and moves the bearing).
+        let deskew = |slots: [f64; 4], ranges: [f64; 4]| {
+            let scan = sweep(4, 0.0, |i| ranges[i]);
+            deskewed_scan(&scan, |i| Some(turned((slots[i] - i as f64) * DEG)))
+        };
+        // Bearing 2 lies 0.1 beam after the far beam 1 and 0.6 before the
+        // near beam 2: nobody measured it, and the near surface takes it,
+        // going on along the line through beams 3 and 2 (1 m along 3.6 and
+        // 2.6 deg): its normal at 3.1 deg, cos 0.5 deg from the laser, so
+        // along 2 deg it lies cos 0.5 deg / cos 1.1 deg away.
+        let near = (0.5 * DEG).cos() / (1.1 * DEG).cos();
+        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, 5.0, 1.0, 1.0]);
+        assert!(
+            (out.ranges[2] as f64 - near).abs() < 1e-6,
+            "{:?}",
+            out.ranges
+        );
+        assert_eq!(out.intensities[2], 2.0);
+        // Within a twentieth of a beam (0.01 here), the far beam keeps it.
+        let out = deskew([0.0, 1.99, 2.99, 3.99], [5.0, 5.0, 1.0, 1.0]);
+        assert_eq!((out.ranges[2], out.intensities[2]), (5.0, 1.0));
+        // A beam that returned nothing is the farthest of all.
+        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, f64::INFINITY, 1.0, 1.0]);
+        assert!((out.ranges[2] as f64 - near).abs() < 1e-6);
+        // Without a neighbour on its surface, the near return's own range.
+        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, 5.0, 1.0, 3.0]);
+        assert_eq!((out.ranges[2], out.intensities[2]), (1.0, 2.0));
+        // Bearing 0: beam 0 lies on it. Nothing reaches past beam 3.
+        assert_eq!(out.ranges[0], 5.0);
+    }
+
+    #[test]
+    fn the_near_surface_goes_on_along_its_own_line() {
+        // The wall y = 2, then a far return at 8 m; beam 2 measured with the
+        // laser turned 0.7 deg back, so it saw the wall along 61.3 deg
+        // (index 1.3). Bearing 2 lies between it and beam 3, nearer the
+        // wall, so the wall goes on there along the line through beams 1
+        // and 2: the wall itself, 2 / sin 62 deg.
+        let back = -0.7 * DEG;
+        let scan = sweep(4, 60.0, |i| match i {
+            3 => 8.0,
+            2 => wall(62.0 * DEG + back),
+            _ => wall((60.0 + i as f64) * DEG),
+        });
+        let out = deskewed_scan(&scan, |i| (i == 2).then(|| turned(back)));
+        assert!(
+            (out.ranges[2] as f64 - wall(62.0 * DEG)).abs() < 1e-5,
+            "{:?}",
+            out.ranges
+        );
+        assert_eq!(out.intensities[2], 2.0);
+        // Bearing 1 lies between beam 1 and beam 2 on the wall.
+        assert!((out.ranges[1] as f64 - wall(61.0 * DEG)).abs() < 1e-5);
+        assert_eq!(out.ranges[3], 8.0);
+    }
+
+    #[test]
+    fn a_full_turn_wraps_and_an_edge_loses_what_left_it() {
+        // A round room of radius 3 about the laser, the laser turned 1.7
+        // beams for every beam: each return keeps its range and every
+        // bearing is reached again, 0 and 1 by the last beams of the turn.
+        let round = sweep(360, -180.0, |_| 3.0);
+        let out = deskewed_scan(&round, |_| Some(turned(1.7 * DEG)));
+        for k in 0..360 {
+            // Between two points of the circle: at most its sagitta off,
+            // 3 (1 - cos 0.5 deg) = 0.11 mm.
+            assert!(
+                (out.ranges[k] - 3.0).abs() < 2e-4,
+                "beam {k}: {}",
+                out.ranges[k]
+            );
+        }
+        // Bearing 0 (360) lies from beam 358 (at 359.7) to beam 359: the
+        // nearer beam's intensity.
+        assert_eq!((out.intensities[0], out.intensities[1]), (358.0, 359.0));
+        // The same half turn is no turn round: its first bearings are left
+        // with no return (nothing was measured there), with intensity 0.
+        let half = sweep(180, 0.0, |_| 3.0);
+        let out = deskewed_scan(&half, |_| Some(turned(1.7 * DEG)));
+        assert!(out.ranges[0].is_infinite() && out.intensities[0] == 0.0);
+        assert!(out.ranges[1].is_infinite());
+        assert!((out.ranges[2] - 3.0).abs() < 2e-4);
+        // An intensity follows its beam: bearing 10 lies from beam 8 (at
+        // 9.7) to beam 9, nearer beam 8.
+        assert_eq!(out.intensities[10], 8.0);
+        // The limits and times are the scan's.
+        assert_eq!(
+            (out.range_min, out.range_max),
+            (half.range_min, half.range_max)
+        );
     }
 }

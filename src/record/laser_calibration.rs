@@ -129,7 +129,10 @@ impl LaserCalibration {
             ));
         }
         if self.deskew {
-            parts.push("each beam placed by the pose at its own time".into());
+            parts.push(
+                "sweeping while the robot moves (each beam placed by the pose at its own time)"
+                    .into(),
+            );
         }
         if parts.is_empty() {
             "calibrated as it is".into()
@@ -285,6 +288,63 @@ mod tests {
     }
 
     #[test]
+    fn a_deskewed_recording_sees_a_wall_from_where_the_laser_was_at_the_stamp() {
+        use super::super::{Frame, PoseTrack, Recording};
+        // Worked by hand: the robot turns in place at 1 rad/s, its laser
+        // 0.5 m ahead of it, while a sweep of 11 beams 1 deg apart from 60
+        // deg takes 5 ms a beam. Beam i is measured at yaw psi = 0.005 i
+        // rad from (0.5 cos psi, 0.5 sin psi), so it reports the wall y = 2
+        // at (2 - 0.5 sin psi) / sin(60 deg + i deg + psi). From the
+        // laser at the stamp, (0.5, 0) facing +x, bearing k sees 2 / sin
+        // of it.
+        let deg = std::f64::consts::PI / 180.0;
+        let bearing = |i: usize| (60.0 + i as f64) * deg;
+        let psi = |i: usize| 0.005 * i as f64;
+        let scan = Scan {
+            angle_min: (60.0 * deg) as f32,
+            angle_increment: deg as f32,
+            time_increment: 0.005,
+            range_max: 10.0,
+            ranges: (0..11)
+                .map(|i| ((2.0 - 0.5 * psi(i).sin()) / (bearing(i) + psi(i)).sin()) as f32)
+                .collect(),
+            ..Default::default()
+        };
+        let still = Pose2::new(0.0, 0.0, 0.0);
+        let mut rec = Recording {
+            frames: vec![Frame {
+                stamp_ns: 0,
+                scan: scan.clone(),
+                pose: Some(still),
+                sonar: Vec::new(),
+            }],
+            poses: PoseTrack::new(vec![(0, still), (100_000_000, Pose2::new(0.0, 0.0, 0.1))]),
+            laser_mount: Pose2::new(0.5, 0.0, 0.0),
+            ..Default::default()
+        };
+        assert_eq!(*rec.scan(0), scan, "not deskewed unless asked");
+        rec.laser_calibration.deskew = true;
+        let fixed = rec.scan(0);
+        for k in 0..11 {
+            let want = 2.0 / bearing(k).sin();
+            assert!(
+                (fixed.ranges[k] as f64 - want).abs() < 1e-5,
+                "beam {k}: {} against {want}",
+                fixed.ranges[k]
+            );
+        }
+        // The laser is placed where it was at the stamp.
+        assert_eq!(rec.laser_pose(0), Some(Pose2::new(0.5, 0.0, 0.0)));
+        // A sweep with no time between its beams, or a frame with no pose,
+        // is left as it is.
+        rec.frames[0].scan.time_increment = 0.0;
+        assert_eq!(rec.scan(0).ranges, scan.ranges);
+        rec.frames[0].scan.time_increment = 0.005;
+        rec.frames[0].pose = None;
+        assert_eq!(*rec.scan(0), scan);
+    }
+
+    #[test]
     fn validate_refuses_what_no_calibration_means() {
         let yaw = |mount_yaw_deg| LaserCalibration {
             mount_yaw_deg,
@@ -318,5 +378,10 @@ mod tests {
         }
         assert!(LaserCalibration::default().is_none());
         assert!(!scale(1.01).is_none() && !bias(0.01).is_none() && !yaw(1.0).is_none());
+        let deskew = LaserCalibration {
+            deskew: true,
+            ..Default::default()
+        };
+        assert!(!deskew.is_none() && !deskew.corrects_ranges() && deskew.validate().is_ok());
     }
 }

@@ -121,4 +121,35 @@ mod tests {
         assert_eq!(track.len(), 1);
         assert_eq!(track.at(0).unwrap().x, 0.0);
     }
+
+    #[test]
+    fn along_is_at_with_the_yaw_unwrapped() {
+        // Turning from 3.0 rad to -3.0 rad the short way: through pi, 0.2832
+        // rad in all, while x goes 0 -> 1.
+        let track = PoseTrack::new(vec![
+            (0, Pose2::new(0.0, 0.0, 3.0)),
+            (1_000, Pose2::new(1.0, 0.0, -3.0)),
+        ]);
+        let turn = std::f64::consts::TAU - 6.0;
+        let times = [0, 250, 500, 1_000, 1_001, -1, 400];
+        let got = track.along(&times, 3.0);
+        for (k, (&t, g)) in times.iter().zip(&got).enumerate() {
+            match (track.at(t), g) {
+                (None, None) => {}
+                (Some(p), Some([x, y, yaw])) => {
+                    assert!((p.x - x).abs() < 1e-12 && (p.y - y).abs() < 1e-12, "{k}");
+                    assert!(
+                        (crate::geom::normalize_angle(*yaw) - p.yaw).abs() < 1e-12,
+                        "{k}"
+                    );
+                }
+                other => panic!("time {t}: {other:?}"),
+            }
+        }
+        // Unwrapped: 3.0 + a quarter, a half and all of the turn, past pi.
+        for (k, quarter) in [(1, 0.25), (2, 0.5), (3, 1.0)] {
+            assert!((got[k].unwrap()[2] - (3.0 + turn * quarter)).abs() < 1e-12);
+        }
+        assert_eq!(PoseTrack::default().along(&[0, 1], 0.0), vec![None, None]);
+    }
 }

@@ -3,6 +3,8 @@
 //! thresholds): phantom cells after <= 5% of before, true surfaces wrongly
 //! cleared <= 1%, every mirror's cells occupied.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use mirrorscope::correct::CorrectionMode;
@@ -35,6 +37,7 @@ const SCENES: [&str; 11] = [
 ];
 
 fn maps_of(rec: &Recording, file: &str, params: &Params) -> MapsAgainstWorld {
+    let rec = &*rec.calibrated(&params.laser);
     let run = run_mirrors(rec, params);
     let report = run_report(file, rec, &run, params);
     let geometry = recording_geometry(rec, &params.grid).unwrap();
@@ -110,6 +113,40 @@ fn corrected_maps_lose_the_phantom_rooms_and_keep_the_walls() {
         // The configured method (offline, cut) is the one reported on its own.
         let configured = &w.methods[1];
         assert_eq!(configured.after, w.after);
+    }
+}
+
+/// The lab simulated with a laser that sweeps while the robot moves
+/// (`motion_distortion`). Placed by the scan's stamp, the phantom rooms
+/// stay (a third of their cells, seen) and every wall smears; deskewed
+/// (`[laser] deskew`), the maps meet the thresholds of the recordings
+/// measured at once.
+#[test]
+fn a_sweep_measured_while_moving_maps_cleanly_once_deskewed() {
+    let model = common::default_model_with(mirrorscope::sim::Effect::MotionDistortion(
+        Default::default(),
+    ));
+    let rec = common::simulated("lab", &model, 11);
+    let mut params = Params::default();
+    let smeared = maps_of(&rec, "lab-sweeping", &params);
+    assert!(
+        smeared.phantom_after_percent_of_before > 20.0,
+        "{smeared:?}"
+    );
+    params.laser.deskew = true;
+    let w = maps_of(&rec, "lab-sweeping", &params);
+    eprintln!(
+        "lab-sweeping: phantom {} -> {} placed by the stamp, {} -> {} deskewed",
+        smeared.before.phantom_cells,
+        smeared.after.phantom_cells,
+        w.before.phantom_cells,
+        w.after.phantom_cells
+    );
+    for q in &w.methods {
+        assert!(q.phantom_after_percent_of_before <= 5.0, "{q:?}");
+        assert!(q.surface_cleared_percent <= 1.0, "{q:?}");
+        assert_eq!(q.after.mirror_cells_occupied, q.after.mirror_cells, "{q:?}");
+        assert_eq!(q.after.window_cells_occupied, q.after.window_cells, "{q:?}");
     }
 }
 

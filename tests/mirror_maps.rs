@@ -5,6 +5,8 @@
 //! printed, not held (issue 4's closing note lists it with its numbers). Zhu's
 //! detector is held in `zhu_detect.rs`.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use mirrorscope::io::{TopicChoice, read_recording};
@@ -207,9 +209,8 @@ fn a_miscalibrated_laser_given_its_turn_meets_the_thresholds() {
 /// the well-calibrated recordings.
 #[test]
 fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
-    use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
     use mirrorscope::sim::effects::{RangeBias, RangeScale};
-    use mirrorscope::sim::{Effect, SensorModel, simulate_run};
+    use mirrorscope::sim::{Effect, SensorModel};
     let mut model = SensorModel::default();
     model
         .effects
@@ -217,16 +218,7 @@ fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     model
         .effects
         .push(Effect::RangeBias(RangeBias { bias_m: 0.05 }));
-    let world = read_world_file(&path("assets/worlds/lab.toml")).unwrap();
-    let trajectory = read_trajectory_file(&path("assets/trajectories/lab.toml")).unwrap();
-    let run = simulate_run(&world, &model, &trajectory, 11);
-    let rec = assemble(
-        sim_run_to_store(&run),
-        Path::new("lab-ranges.mcap"),
-        &TopicChoice::default(),
-        Vec::new(),
-    )
-    .unwrap();
+    let rec = common::simulated("lab", &model, 11);
     let mut params = Params::default();
     let plain = run_on("lab-ranges", &rec, &params);
     // Uncalibrated (seen: both mirrors placed 7-8 cm off their lines, so
@@ -243,6 +235,36 @@ fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     let fixed = run_on("lab-ranges", &rec, &params);
     hold_report("lab-ranges", &fixed, &params, 0.05, 0.15);
     hold_panes_whole(&fixed);
+}
+
+/// The lab run simulated with the default model and a laser that sweeps
+/// while the robot moves (`motion_distortion`: beam i measured at its own
+/// moment, 0.1 s a sweep, turns at up to 60 deg/s). Placed by the scan's
+/// stamp, the mirrors come out 115-120% of their length and a false window
+/// shows; with `[laser] deskew` the fused detector meets the thresholds of
+/// the recordings measured at once.
+#[test]
+fn a_laser_sweeping_while_it_moves_meets_the_thresholds_once_deskewed() {
+    use mirrorscope::sim::Effect;
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    let rec = common::simulated("lab", &model, 11);
+    let mut params = Params::default();
+    let plain = run_on("lab-sweeping", &rec, &params);
+    let e = plain.evaluation.as_ref().unwrap();
+    assert!(
+        e.true_mirrors.iter().any(|r| r.length_accuracy > 1.1),
+        "placed by the stamp, the mirrors should smear: {e:?}"
+    );
+    params.laser.deskew = true;
+    let fixed = run_on("lab-sweeping", &rec, &params);
+    // Angle: within 0.3 deg, not the 0.15 of a sweep measured at once
+    // (seen: 0.18). A resampled sweep keeps where each return lies, not the
+    // direction its beam pointed, and Zhu's line is perpendicular to the
+    // beam of a head-on return: seen from the stamp, that bearing is off by
+    // the parallax of the laser's move.
+    hold_report("lab-sweeping", &fixed, &params, 0.05, 0.3);
+    hold_panes_whole(&fixed);
+    assert_eq!(fixed.laser, Some(params.laser));
 }
 
 /// Every pane of a fused run's recording found as a window within 2% of its

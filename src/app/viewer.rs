@@ -297,10 +297,12 @@ impl Viewer {
         let b_params = self.compare.b.params.clone();
         self.compare.maps.shown = self.maps.shown;
         self.compare.maps.source = self.maps.source;
+        // B's map from B's recording: calibrated by B's laser, which may not be A's.
+        let b_rec = b_pipeline.recording().clone();
         let b_image =
             self.compare
                 .maps
-                .image(&rec, b_run.as_ref(), &b_params, frame, self.maps.shown);
+                .image(&b_rec, b_run.as_ref(), &b_params, frame, self.maps.shown);
         let b = &self.compare.b;
         let (mirrors, bands, windows) = (
             b.mirrors_known_by(frame),

@@ -34,3 +34,35 @@ pub fn the_one_beginning(
     );
     first
 }
+
+/// The bundled scene `name` (`assets/worlds/NAME.toml` driven along
+/// `assets/trajectories/NAME.toml`) simulated with `model` and `seed`, read
+/// back as a recording (as `mirrorscope sim` would write it).
+pub fn simulated(
+    name: &str,
+    model: &mirrorscope::sim::SensorModel,
+    seed: u64,
+) -> mirrorscope::record::Recording {
+    use mirrorscope::io::{
+        TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store,
+    };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let world = read_world_file(&root.join(format!("assets/worlds/{name}.toml"))).unwrap();
+    let trajectory =
+        read_trajectory_file(&root.join(format!("assets/trajectories/{name}.toml"))).unwrap();
+    let run = mirrorscope::sim::simulate_run(&world, model, &trajectory, seed);
+    assemble(
+        sim_run_to_store(&run),
+        std::path::Path::new(&format!("{name}-simulated.mcap")),
+        &TopicChoice::default(),
+        Vec::new(),
+    )
+    .unwrap()
+}
+
+/// The simulator's default model with `effect` added last.
+pub fn default_model_with(effect: mirrorscope::sim::Effect) -> mirrorscope::sim::SensorModel {
+    let mut model = mirrorscope::sim::SensorModel::default();
+    model.effects.push(effect);
+    model
+}

@@ -553,6 +553,85 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     }
 }
 
+/// A laser that sweeps while the robot moves: `gap` names
+/// `motion_distortion` and prints `deskew = true` as the parameter section
+/// that gives it to the detectors; `run` with it finds the lab's mirrors at
+/// their length (placed by the stamp: 115-120%).
+#[test]
+fn gap_on_a_sweeping_laser_prints_the_deskew_that_run_then_applies() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |n: &str| dir.path().join(n).display().to_string();
+    let model = format!(
+        "{}\n[[effects]]\nname = \"motion_distortion\"\n",
+        std::fs::read_to_string("assets/models/default.toml").unwrap()
+    );
+    std::fs::write(out("sweeping.toml"), model).unwrap();
+    let o = mirrorscope(&[
+        "sim",
+        "assets/worlds/lab.toml",
+        "--trajectory",
+        "assets/trajectories/lab.toml",
+        "--model",
+        &out("sweeping.toml"),
+        "--seed",
+        "5",
+        "--out",
+        &out("lab.mcap"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = mirrorscope(&[
+        "gap",
+        &out("lab.mcap"),
+        "--world",
+        "assets/worlds/lab.toml",
+        "--out-model",
+        &out("m2.toml"),
+        "--report",
+        &out("g.json"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(text.contains("1. motion_distortion"), "{text}");
+    let section: String = text
+        .lines()
+        .skip_while(|l| !l.starts_with("the laser is sweeping while the robot moves"))
+        .skip(1)
+        .take_while(|l| *l == "[laser]" || l.contains(" = "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(section, "[laser]\ndeskew = true\n", "{text}");
+    std::fs::write(out("deskew.toml"), &section).unwrap();
+    let lengths = |params: Option<&str>| {
+        let mut args = vec![
+            "run".to_string(),
+            out("lab.mcap"),
+            "--report".into(),
+            out("r.json"),
+        ];
+        if let Some(p) = params {
+            args.extend(["--params".to_string(), out(p)]);
+        }
+        let o = mirrorscope(&args.iter().map(String::as_str).collect::<Vec<&str>>());
+        assert!(o.status.success(), "{}", stderr(&o));
+        let run: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out("r.json")).unwrap()).unwrap();
+        let lengths: Vec<f64> = run["evaluation"]["true_mirrors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["length_accuracy"].as_f64().unwrap())
+            .collect();
+        (lengths, run["laser"]["deskew"].as_bool())
+    };
+    let (smeared, none) = lengths(None);
+    assert_eq!(none, None, "no calibration, none reported");
+    assert!(smeared.iter().any(|&l| l > 1.1), "{smeared:?}");
+    let (fixed, deskew) = lengths(Some("deskew.toml"));
+    assert_eq!(deskew, Some(true));
+    assert_eq!(fixed.len(), 2);
+    assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
+}
+
 #[test]
 fn gap_in_a_world_the_recording_was_not_made_in_warns_and_says_so_in_the_report() {
     let dir = tempfile::tempdir().unwrap();

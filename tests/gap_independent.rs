@@ -75,6 +75,7 @@ fn the_workflow_ignores_the_detectors_laser_calibration() {
         mount_yaw_deg: 2.0,
         range_bias_m: 0.05,
         range_scale: 1.01,
+        deskew: true,
     });
     let (plain, other) = (gap(&rec), gap(&calibrated));
     assert_eq!(plain.found, ["mount_yaw"]);

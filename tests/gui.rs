@@ -1399,6 +1399,52 @@ fn the_laser_sliders_calibrate_the_detectors_and_warn_while_set() {
     wait_while(&mut h, |v| v.params.is_running());
 }
 
+/// Each true mirror's length in the last whole-recording run, over its true length.
+fn true_mirror_lengths(h: &Harness<'static, Viewer>) -> Vec<f64> {
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let e = run.report.evaluation.clone().expect("a world");
+    e.true_mirrors.iter().map(|r| r.length_accuracy).collect()
+}
+
+/// The Laser section's deskew box on the lab simulated with a laser that
+/// sweeps while the robot moves: set, the frame's beams move onto the walls
+/// seen from the stamp, the recording reruns with its mirrors at their
+/// length, and the panel warns while it is set.
+#[test]
+fn the_deskew_box_places_each_beam_by_its_own_time() {
+    use mirrorscope::sim::Effect;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lab-sweeping.mcap");
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    mirrorscope::io::write_mcap(&common::simulated_store("lab", &model, 5), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    assert!(
+        true_mirror_lengths(&h).iter().any(|l| *l > 1.1),
+        "{:?}",
+        true_mirror_lengths(&h)
+    );
+    // Frame 212 drives at 0.5 m/s: 5 cm over its sweep.
+    h.state_mut().timeline.frame = 212;
+    h.run();
+    let points = |h: &Harness<'static, Viewer>| {
+        let p = h.state().pipeline().unwrap().clone();
+        p.frame(212).unwrap().beams.clone()
+    };
+    let smeared = points(&h);
+    let deskew = "deskew: each beam at its own time";
+    h.get_by_label(deskew).scroll_to_me();
+    h.run();
+    h.get_by_label(deskew).click();
+    h.run();
+    assert!(h.state().params.params.laser.deskew);
+    h.get_by_label_contains("the laser is taken as sweeping while the robot moves");
+    assert_ne!(points(&h), smeared, "the frame's beams move at once");
+    wait_while(&mut h, |v| v.params.is_running());
+    let fixed = true_mirror_lengths(&h);
+    assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
+}
+
 #[test]
 fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view() {
     let mut h = harness();

@@ -73,8 +73,9 @@ fn hidden_mount_yaw_agrees_once_the_model_has_its_effect() {
 }
 
 /// The detectors' laser calibration is not the sensor model's: a recording
-/// whose laser the parameters turn and whose ranges they correct (the
-/// pipeline's copy) replays as the file does, so no error is counted twice.
+/// whose laser the parameters turn, whose ranges they correct and whose
+/// beams they deskew (the pipeline's copy) replays as the file does, so no
+/// error is counted twice.
 #[test]
 fn a_replay_ignores_the_detectors_laser_calibration() {
     use mirrorscope::record::LaserCalibration;
@@ -88,6 +89,7 @@ fn a_replay_ignores_the_detectors_laser_calibration() {
         mount_yaw_deg: 2.0,
         range_bias_m: 0.05,
         range_scale: 1.01,
+        deskew: true,
     });
     assert!(turned.laser_pose(300) != rec.laser_pose(300));
     assert!(turned.scan(300).ranges != rec.scan(300).ranges);

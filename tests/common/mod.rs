@@ -43,21 +43,32 @@ pub fn simulated(
     model: &mirrorscope::sim::SensorModel,
     seed: u64,
 ) -> mirrorscope::record::Recording {
-    use mirrorscope::io::{
-        TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store,
-    };
+    mirrorscope::io::assemble(
+        simulated_store(name, model, seed),
+        std::path::Path::new(&format!("{name}-simulated.mcap")),
+        &mirrorscope::io::TopicChoice::default(),
+        Vec::new(),
+    )
+    .unwrap()
+}
+
+/// The messages of [`simulated`], as `mirrorscope sim` writes them.
+pub fn simulated_store(
+    name: &str,
+    model: &mirrorscope::sim::SensorModel,
+    seed: u64,
+) -> mirrorscope::record::RawStore {
+    use mirrorscope::io::{read_trajectory_file, read_world_file, sim_run_to_store};
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let world = read_world_file(&root.join(format!("assets/worlds/{name}.toml"))).unwrap();
     let trajectory =
         read_trajectory_file(&root.join(format!("assets/trajectories/{name}.toml"))).unwrap();
-    let run = mirrorscope::sim::simulate_run(&world, model, &trajectory, seed);
-    assemble(
-        sim_run_to_store(&run),
-        std::path::Path::new(&format!("{name}-simulated.mcap")),
-        &TopicChoice::default(),
-        Vec::new(),
-    )
-    .unwrap()
+    sim_run_to_store(&mirrorscope::sim::simulate_run(
+        &world,
+        model,
+        &trajectory,
+        seed,
+    ))
 }
 
 /// The simulator's default model with `effect` added last.

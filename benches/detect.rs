@@ -150,6 +150,24 @@ fn tracking(c: &mut Criterion) {
             b.iter(|| run_mirrors(black_box(&long), &p).detections.len())
         });
     }
+    // The same with every sweep deskewed first (`[laser] deskew`).
+    let mut p = Params::default();
+    p.laser.deskew = true;
+    group.bench_function("fused_deskewed", |b| {
+        b.iter(|| run_mirrors(black_box(&long), &p).detections.len())
+    });
+    group.finish();
+    // Deskewing alone: every corridor60 sweep placed by the poses at its beams' moments.
+    let deskewed = rec.calibrated(&p.laser);
+    assert!(all[0].time_increment > 0.0, "corridor60's beams have their times");
+    let mut group = c.benchmark_group("deskew");
+    group.bench_function("corridor60_all_frames", |b| {
+        b.iter(|| {
+            (0..deskewed.len())
+                .map(|i| deskewed.scan(black_box(i)).ranges.len())
+                .sum::<usize>()
+        })
+    });
     group.finish();
     eprintln!("corridor60: {} frames of {} beams", all.len(), all[0].len());
 }

@@ -159,7 +159,10 @@ fn tracking(c: &mut Criterion) {
     group.finish();
     // Deskewing alone: every corridor60 sweep placed by the poses at its beams' moments.
     let deskewed = rec.calibrated(&p.laser);
-    assert!(all[0].time_increment > 0.0, "corridor60's beams have their times");
+    assert!(
+        all[0].time_increment > 0.0,
+        "corridor60's beams have their times"
+    );
     let mut group = c.benchmark_group("deskew");
     group.bench_function("corridor60_all_frames", |b| {
         b.iter(|| {

@@ -1445,6 +1445,53 @@ fn the_deskew_box_places_each_beam_by_its_own_time() {
     assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
 }
 
+/// Comparing with a B that deskews (A does not): B's map is drawn from B's
+/// recording, calibrated by B's laser; it is the map A draws once A deskews
+/// too. (It was drawn from A's recording with B's parameters.)
+#[test]
+fn compare_draws_bs_map_with_bs_laser() {
+    use mirrorscope::app::MapShown;
+    use mirrorscope::sim::Effect;
+    use mirrorscope::view::{LayerKind, Shape};
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lab-sweeping.mcap");
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    mirrorscope::io::write_mcap(&common::simulated_store("lab", &model, 5), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    let last = h.state().pipeline().unwrap().len() - 1;
+    {
+        let v = h.state_mut();
+        v.maps.shown = MapShown::Before;
+        v.timeline.frame = last;
+        v.compare.enabled = true;
+        v.compare.b.params.laser.deskew = true;
+    }
+    let busy = |v: &Viewer| v.compare.b.is_running() || v.params.is_running();
+    wait_while(&mut h, busy);
+    // The map's pixels where they lie (its key only names the texture).
+    let occupancy = |v: &mirrorscope::app::MapView| {
+        let layer = v
+            .last_list
+            .layer(LayerKind::Occupancy)
+            .expect("a map is shown");
+        match &layer.shapes[0] {
+            Shape::Image(i) => (i.min, i.cell, i.width, i.pixels.clone()),
+            other => panic!("{other:?}"),
+        }
+    };
+    let (a, b) = (
+        occupancy(&h.state().map),
+        occupancy(&h.state().compare.view),
+    );
+    assert_ne!(a, b, "B's map is deskewed, A's is not");
+    let mut laser = h.state().params.params.laser;
+    laser.deskew = true;
+    h.state_mut().calibrate_laser(laser);
+    wait_while(&mut h, busy);
+    assert!(occupancy(&h.state().map) == b, "A deskewed draws B's map");
+}
+
 #[test]
 fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view() {
     let mut h = harness();

@@ -26,9 +26,10 @@ fn report_without_timing(file: &Path) -> serde_json::Value {
 fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
     // A world (every method's map measured), sonar (the fused maps), a
     // recording from the independent simulator, and a laser calibration
-    // (turned, its ranges offset and scaled: each pass's scans corrected as
-    // the held ones are).
-    let calibration = "[laser]\nmount_yaw_deg = 0.5\nrange_bias_m = 0.03\nrange_scale = 1.005\n";
+    // (turned, its ranges offset and scaled, its beams deskewed: each pass's
+    // scans corrected as the held ones are).
+    let calibration =
+        "[laser]\nmount_yaw_deg = 0.5\nrange_bias_m = 0.03\nrange_scale = 1.005\ndeskew = true\n";
     let mut reports = Vec::new();
     for (rec, params) in [
         ("recordings/lab.mcap", None),
@@ -89,6 +90,7 @@ fn a_recording_read_a_pass_at_a_time_gives_what_it_gives_held_whole() {
     assert_ne!(reports[0]["mirrors"], reports[3]["mirrors"]);
     assert_eq!(reports[0].get("laser"), None);
     assert_eq!(reports[3]["laser"]["range_bias_m"], 0.03);
+    assert_eq!(reports[3]["laser"]["deskew"], true);
 }
 
 #[test]

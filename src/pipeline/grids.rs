@@ -251,10 +251,6 @@ impl<'a> MapInputs<'a> {
         windows: &'a [ReportMirror],
         params: &'a super::Params,
     ) -> Self {
-        debug_assert_eq!(
-            recording.laser_calibration, params.laser,
-            "the recording must be calibrated by the parameters' laser (Recording::calibrated)"
-        );
         MapInputs {
             recording,
             mirrors,

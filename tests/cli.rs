@@ -425,6 +425,16 @@ fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
     assert!(stderr(&o).contains("/nonexistent/dir"), "{}", stderr(&o));
 }
 
+/// The `[laser]` section `gap` printed after the line starting `intro`.
+fn laser_section(text: &str, intro: &str) -> String {
+    text.lines()
+        .skip_while(|l| !l.starts_with(intro))
+        .skip(1)
+        .take_while(|l| *l == "[laser]" || l.contains(" = "))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
 #[test]
 fn gap_writes_the_report_model_and_plots_of_the_spec() {
     let dir = tempfile::tempdir().unwrap();
@@ -521,13 +531,7 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
     assert_eq!(r["world_fit"]["world_mismatch"], false);
     // The found turn is printed as the parameter section that gives it to
     // the detectors; `run` with that section finds the mirrors where they are.
-    let section: String = text
-        .lines()
-        .skip_while(|l| !l.starts_with("the laser is turned "))
-        .skip(1)
-        .take_while(|l| *l == "[laser]" || l.contains(" = "))
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let section = laser_section(&text, "the laser is turned ");
     assert!(section.starts_with("[laser]\nmount_yaw_deg = "), "{text}");
     std::fs::write(out("turned.toml"), &section).unwrap();
     let o = mirrorscope(&[
@@ -592,13 +596,7 @@ fn gap_on_a_sweeping_laser_prints_the_deskew_that_run_then_applies() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8_lossy(&o.stdout).to_string();
     assert!(text.contains("1. motion_distortion"), "{text}");
-    let section: String = text
-        .lines()
-        .skip_while(|l| !l.starts_with("the laser is sweeping while the robot moves"))
-        .skip(1)
-        .take_while(|l| *l == "[laser]" || l.contains(" = "))
-        .map(|l| format!("{l}\n"))
-        .collect();
+    let section = laser_section(&text, "the laser is sweeping while the robot moves");
     assert_eq!(section, "[laser]\ndeskew = true\n", "{text}");
     std::fs::write(out("deskew.toml"), &section).unwrap();
     let lengths = |params: Option<&str>| {

@@ -1406,19 +1406,27 @@ fn true_mirror_lengths(h: &Harness<'static, Viewer>) -> Vec<f64> {
     e.true_mirrors.iter().map(|r| r.length_accuracy).collect()
 }
 
+/// Opens the lab simulated with a laser that sweeps while the robot moves
+/// (`motion_distortion`), written to a directory that lives as long as the
+/// returned guard.
+fn open_sweeping_lab(h: &mut Harness<'static, Viewer>) -> tempfile::TempDir {
+    use mirrorscope::sim::Effect;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lab-sweeping.mcap");
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    mirrorscope::io::write_mcap(&common::simulated_store("lab", &model, 5), &file).unwrap();
+    open(h, &file);
+    dir
+}
+
 /// The Laser section's deskew box on the lab simulated with a laser that
 /// sweeps while the robot moves: set, the frame's beams move onto the walls
 /// seen from the stamp, the recording reruns with its mirrors at their
 /// length, and the panel warns while it is set.
 #[test]
 fn the_deskew_box_places_each_beam_by_its_own_time() {
-    use mirrorscope::sim::Effect;
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("lab-sweeping.mcap");
-    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
-    mirrorscope::io::write_mcap(&common::simulated_store("lab", &model, 5), &file).unwrap();
     let mut h = harness();
-    open(&mut h, &file);
+    let _dir = open_sweeping_lab(&mut h);
     assert!(
         true_mirror_lengths(&h).iter().any(|l| *l > 1.1),
         "{:?}",
@@ -1451,14 +1459,9 @@ fn the_deskew_box_places_each_beam_by_its_own_time() {
 #[test]
 fn compare_draws_bs_map_with_bs_laser() {
     use mirrorscope::app::MapShown;
-    use mirrorscope::sim::Effect;
     use mirrorscope::view::{LayerKind, Shape};
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("lab-sweeping.mcap");
-    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
-    mirrorscope::io::write_mcap(&common::simulated_store("lab", &model, 5), &file).unwrap();
     let mut h = harness();
-    open(&mut h, &file);
+    let _dir = open_sweeping_lab(&mut h);
     let last = h.state().pipeline().unwrap().len() - 1;
     {
         let v = h.state_mut();

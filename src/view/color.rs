@@ -23,6 +23,8 @@ impl Color {
     pub const ROBOT_OUTLINE: Color = Color::rgb(20, 20, 20);
     /// Simulated scan points.
     pub const SIMULATED: Color = Color::rgb(255, 70, 70);
+    /// The scan as the file holds it, under a calibrated one: grey.
+    pub const SCAN_RECORDED: Color = Color([175, 175, 175, 200]);
     /// Model gap: a measured return the model does not expect.
     pub const GAP_ONLY_MEASURED: Color = Color::rgb(255, 220, 0);
     /// Model gap: a return the model expects and the laser did not give.

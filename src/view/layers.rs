@@ -3,9 +3,9 @@
 use std::collections::BTreeSet;
 
 use super::{
-    DrawList, GridImage, corrected_scan_layer, occupancy_layer, robot_layer, scan_layer,
-    simulated_layer, trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers,
-    zhu_layers,
+    DrawList, GridImage, corrected_scan_layer, occupancy_layer, recorded_scan_layer, robot_layer,
+    scan_layer, simulated_layer, trajectory_layer, true_mirror_layer, world_layer,
+    yang_wang_layers, zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -43,6 +43,9 @@ pub enum LayerKind {
     World,
     /// The robot's path up to the current frame.
     Trajectory,
+    /// The current scan as the file holds it, placed by the file's mount
+    /// and the scan's stamp (shown while a laser calibration changes it).
+    RecordedScan,
     /// The current scan's returns, coloured by intensity.
     Scan,
     /// The current scan corrected by the mirrors known so far.
@@ -73,12 +76,13 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 18] = [
+    pub const ALL: [LayerKind; 19] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
         LayerKind::World,
         LayerKind::Trajectory,
+        LayerKind::RecordedScan,
         LayerKind::Scan,
         LayerKind::CorrectedScan,
         LayerKind::ZhuPairs,
@@ -104,6 +108,7 @@ impl LayerKind {
             LayerKind::World => "world",
             LayerKind::Trajectory => "trajectory",
             LayerKind::Scan => "scan",
+            LayerKind::RecordedScan => "scan_recorded",
             LayerKind::ZhuPairs => "zhu_pairs",
             LayerKind::ZhuLines => "zhu_lines",
             LayerKind::ZhuIntersections => "zhu_intersections",
@@ -134,6 +139,9 @@ impl LayerKind {
             LayerKind::World => "world segments coloured by material",
             LayerKind::Trajectory => "robot path up to the current frame",
             LayerKind::Scan => "current scan returns, coloured by intensity",
+            LayerKind::RecordedScan => {
+                "while a [laser] calibration changes the scan: the scan as the file holds it, placed by the file's mount and the scan's stamp (grey)"
+            }
             LayerKind::ZhuPairs => {
                 "Zhu: symmetric point pairs about a candidate line (Eq. 6-8), joined"
             }
@@ -243,6 +251,15 @@ pub fn build_frame_view(
         list.layers
             .push(trajectory_layer::build(pipeline.trajectory_until(frame)));
     }
+    if let (true, false, Some(robot)) = (
+        layers.shows(LayerKind::RecordedScan),
+        rec.laser_calibration.is_none(),
+        rec.frames.get(frame).and_then(|f| f.pose),
+    ) {
+        let laser = robot.compose(&rec.laser_mount);
+        list.layers
+            .push(recorded_scan_layer::build(&rec.file_scan(frame), laser));
+    }
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));
     }
@@ -318,4 +335,72 @@ pub fn build_frame_view(
         list.layers.push(l);
     }
     list
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::geom::Pose2;
+    use crate::pipeline::Params;
+    use crate::record::{Frame, Recording};
+
+    fn points(list: &DrawList, kind: LayerKind) -> Option<Vec<[f32; 2]>> {
+        match &list.layer(kind)?.shapes[0] {
+            super::super::Shape::Points { positions, .. } => Some(positions.clone()),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn the_recorded_scan_shows_where_the_file_puts_it_while_a_calibration_moves_it() {
+        // By hand: the robot at (1, 2) facing +x, the laser on it at the
+        // origin; one beam straight ahead returns at 3 m: (4, 2) as the file
+        // has it. Turned 45 deg by the calibration (the most it holds), the
+        // same return lies at (1 + 3 cos 45, 2 + 3 sin 45).
+        let rec = Arc::new(Recording {
+            frames: vec![Frame {
+                stamp_ns: 0,
+                scan: Scan {
+                    angle_increment: 0.01,
+                    range_max: 10.0,
+                    ranges: vec![3.0],
+                    ..Default::default()
+                },
+                pose: Some(Pose2::new(1.0, 2.0, 0.0)),
+                sonar: Vec::new(),
+            }],
+            ..Default::default()
+        });
+        let view = |params: Params| {
+            let p = Pipeline::with_params(rec.clone(), params);
+            build_frame_view(&p, 0, &LayerSet::default(), FrameExtras::default())
+        };
+        let plain = view(Params::default());
+        assert_eq!(points(&plain, LayerKind::Scan), Some(vec![[4.0, 2.0]]));
+        assert_eq!(
+            points(&plain, LayerKind::RecordedScan),
+            None,
+            "nothing to compare"
+        );
+        let mut turned = Params::default();
+        turned.laser.mount_yaw_deg = 45.0;
+        let list = view(turned.clone());
+        assert_eq!(
+            points(&list, LayerKind::RecordedScan),
+            Some(vec![[4.0, 2.0]])
+        );
+        let [[x, y]] = points(&list, LayerKind::Scan).unwrap()[..] else {
+            panic!("one return")
+        };
+        let d = 3.0 * std::f32::consts::FRAC_1_SQRT_2;
+        assert!((x - (1.0 + d)).abs() < 1e-5 && (y - (2.0 + d)).abs() < 1e-5);
+        // Hidden with its layer.
+        let mut layers = LayerSet::default();
+        layers.set(LayerKind::RecordedScan, false);
+        let p = Pipeline::with_params(rec.clone(), turned);
+        let hidden = build_frame_view(&p, 0, &layers, FrameExtras::default());
+        assert_eq!(points(&hidden, LayerKind::RecordedScan), None);
+    }
 }

@@ -56,6 +56,12 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             });
         }
     }
+    if layers.shows(LayerKind::RecordedScan) && !recording.laser_calibration.is_none() {
+        legend.entries.push(LegendEntry {
+            color: Color::SCAN_RECORDED,
+            label: "scan as the file holds it (before the laser calibration)".into(),
+        });
+    }
     let zhu = [
         (
             LayerKind::ZhuBeams,

@@ -11,6 +11,7 @@ mod legend;
 mod metric_grid;
 mod model_gap_layer;
 mod occupancy_layer;
+mod recorded_scan_layer;
 mod robot_layer;
 mod scan_layer;
 mod simulated_layer;

@@ -4,6 +4,8 @@
 //! After an intended change of a view: `UPDATE_SNAPSHOTS=1 cargo test --test goldens`,
 //! then look at the new PNGs before committing them.
 
+mod common;
+
 use std::path::Path;
 use std::sync::Arc;
 
@@ -24,6 +26,15 @@ fn renderer_with(file: &str, layers: &[LayerKind], map: MapShown, params: Params
         &|_| {},
     )
     .unwrap();
+    renderer_on(rec, layers, map, params)
+}
+
+fn renderer_on(
+    rec: mirrorscope::record::Recording,
+    layers: &[LayerKind],
+    map: MapShown,
+    params: Params,
+) -> Renderer {
     let request = SnapshotRequest {
         frame: 0,
         size: [640, 400],
@@ -118,4 +129,29 @@ fn a_turned_laser_mapped_as_it_is_and_calibrated() {
     params.laser.mount_yaw_deg = 2.0;
     let mut r = renderer_with(file, &layers, MapShown::After, params);
     golden(&mut r, 815, "hidden_mount_yaw_after_calibrated");
+}
+
+#[test]
+fn a_sweeping_laser_mapped_by_its_stamps_and_deskewed() {
+    use LayerKind::*;
+    // The lab simulated with a laser that sweeps while the robot moves
+    // (`motion_distortion`). Placed by the scans' stamps the walls smear and
+    // the rooms behind the mirrors stay; deskewed (`[laser] deskew`), the
+    // map is the world's. At frame 306, turning, the scan as recorded (grey)
+    // lies off the walls and the deskewed one on them.
+    let model = common::default_model_with(mirrorscope::sim::Effect::MotionDistortion(
+        Default::default(),
+    ));
+    let rec = common::simulated("lab", &model, 1);
+    let last = rec.len() - 1;
+    let map = [Grid, Occupancy, MirrorMap, Robot];
+    let mut r = renderer_on(rec.clone(), &map, MapShown::After, Params::default());
+    golden(&mut r, last, "lab_sweeping_after_by_stamps");
+    let mut deskew = Params::default();
+    deskew.laser.deskew = true;
+    let mut r = renderer_on(rec.clone(), &map, MapShown::After, deskew.clone());
+    golden(&mut r, last, "lab_sweeping_after_deskewed");
+    let scans = [Grid, World, RecordedScan, Scan, Robot];
+    let mut r = renderer_on(rec, &scans, MapShown::Off, deskew);
+    golden(&mut r, 306, "lab_sweeping_scan_deskewed");
 }

@@ -35,12 +35,17 @@ fn info_reports_topics_frames_and_intensities() {
         .unwrap();
     assert_eq!(scan["type"], "sensor_msgs/msg/LaserScan");
     assert_eq!(scan["messages"], 399);
+    // 720 beams over a tenth of a second: the last 719 / 7200 s after the first.
+    let sweep = v["sweep_duration_s"].as_f64().unwrap();
+    assert!((sweep - 719.0 / 7200.0).abs() < 1e-6, "{sweep}");
     let text = mirrorscope(&["info", "recordings/intel.mcap"]);
     let out = String::from_utf8_lossy(&text.stdout);
     assert!(
         out.contains("910 (910 with a pose)") && out.contains("intensities no"),
         "{out}"
     );
+    // A CARMEN log gives no beam times: deskewing leaves it as it is.
+    assert!(out.contains("sweep       no beam times"), "{out}");
 }
 
 #[test]

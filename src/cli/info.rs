@@ -43,6 +43,10 @@ pub struct InfoSummary {
     pub intensities: bool,
     /// The least and greatest finite intensity over all scans (null without).
     pub intensity_range: Option<[f32; 2]>,
+    /// The longest time from a sweep's first beam to its last, seconds
+    /// (`(beams - 1) * time_increment`; 0 when the scans give no beam times):
+    /// how far the robot moves while it sweeps, what `[laser] deskew` undoes.
+    pub sweep_duration_s: f64,
     /// Whether the recording carries a world.
     pub world: bool,
     /// Warnings while reading.
@@ -65,9 +69,14 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         .collect();
     let mut beams_per_scan = BTreeMap::new();
     let mut intensity_range: Option<[f32; 2]> = None;
+    let mut sweep_duration_s: f64 = 0.0;
     // A paged recording's scans are read from the file here, one at a time.
     for i in 0..rec.len() {
         let scan = rec.scan(i);
+        let sweep = scan.beam_time(scan.len().saturating_sub(1)).abs();
+        if sweep.is_finite() {
+            sweep_duration_s = sweep_duration_s.max(sweep);
+        }
         *beams_per_scan.entry(scan.len()).or_insert(0) += 1;
         if let Some([lo, hi]) = scan.intensity_range() {
             let [a, b] = intensity_range.unwrap_or([lo, hi]);
@@ -85,6 +94,7 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         beams_per_scan,
         intensities: rec.has_intensities(),
         intensity_range,
+        sweep_duration_s,
         world: rec.world.is_some(),
         warnings: rec.warnings.clone(),
     }
@@ -121,6 +131,14 @@ pub fn text(rec: &Recording) -> String {
             (true, Some([lo, hi])) => format!("yes, {lo} to {hi}"),
         }
     );
+    out += &if s.sweep_duration_s > 0.0 {
+        format!(
+            "sweep       {:.4} s from first to last beam (placed by the pose at each beam's time with [laser] deskew)\n",
+            s.sweep_duration_s
+        )
+    } else {
+        "sweep       no beam times (time_increment 0): placed by the scan's stamp\n".to_string()
+    };
     out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
     out += "topics\n";
     let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);

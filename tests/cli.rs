@@ -633,6 +633,21 @@ fn gap_on_a_sweeping_laser_prints_the_deskew_that_run_then_applies() {
     assert_eq!(deskew, Some(true));
     assert_eq!(fixed.len(), 2);
     assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
+    // Asked of scans that give no beam times (a CARMEN log), it warns.
+    let o = mirrorscope(&[
+        "run",
+        "recordings/intel.mcap",
+        "--params",
+        &out("deskew.toml"),
+        "--report",
+        &out("intel.json"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("intel.mcap: [laser] deskew, but no scan gives its beams' times"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

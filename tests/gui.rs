@@ -1451,6 +1451,13 @@ fn the_deskew_box_places_each_beam_by_its_own_time() {
     wait_while(&mut h, |v| v.params.is_running());
     let fixed = true_mirror_lengths(&h);
     assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
+    let no_times = "no scan gives its beams' times";
+    assert!(h.query_by_label_contains(no_times).is_none());
+    // Kept for the next recording: a CARMEN log, which gives no beam times,
+    // says it has nothing to deskew.
+    open(&mut h, Path::new("recordings/intel.mcap"));
+    assert!(h.state().params.params.laser.deskew);
+    h.get_by_label_contains(no_times);
 }
 
 /// Comparing with a B that deskews (A does not): B's map is drawn from B's

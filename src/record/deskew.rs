@@ -469,13 +469,14 @@ mod tests {
             let scan = sweep(4, 0.0, |i| ranges[i]);
             deskewed_scan(&scan, |i| Some(turned((slots[i] - i as f64) * DEG)))
         };
-        // Bearing 2 lies 0.1 beam after the far beam 1 and 0.6 before the
-        // near beam 2: nobody measured it, and the near surface takes it,
-        // going on along the line through beams 3 and 2 (1 m along 3.6 and
-        // 2.6 deg): its normal at 3.1 deg, cos 0.5 deg from the laser, so
-        // along 2 deg it lies cos 0.5 deg / cos 1.1 deg away.
-        let near = (0.5 * DEG).cos() / (1.1 * DEG).cos();
-        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, 5.0, 1.0, 1.0]);
+        // Bearing 2 lies 0.1 beam after the far beam 1 and 0.75 before the
+        // near beam 2: nobody measured it, and the near surface takes it
+        // (counted 0.9 beam nearer; at 0.5 the far beam would), going on
+        // along the line through beams 3 and 2 (1 m along 3.75 and 2.75
+        // deg): its normal at 3.25 deg, cos 0.5 deg from the laser, so along
+        // 2 deg it lies cos 0.5 deg / cos 1.25 deg away.
+        let near = (0.5 * DEG).cos() / (1.25 * DEG).cos();
+        let out = deskew([0.0, 1.9, 2.75, 3.75], [5.0, 5.0, 1.0, 1.0]);
         assert!(
             (out.ranges[2] as f64 - near).abs() < 1e-6,
             "{:?}",
@@ -486,10 +487,10 @@ mod tests {
         let out = deskew([0.0, 1.99, 2.99, 3.99], [5.0, 5.0, 1.0, 1.0]);
         assert_eq!((out.ranges[2], out.intensities[2]), (5.0, 1.0));
         // A beam that returned nothing is the farthest of all.
-        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, f64::INFINITY, 1.0, 1.0]);
+        let out = deskew([0.0, 1.9, 2.75, 3.75], [5.0, f64::INFINITY, 1.0, 1.0]);
         assert!((out.ranges[2] as f64 - near).abs() < 1e-6);
         // Without a neighbour on its surface, the near return's own range.
-        let out = deskew([0.0, 1.9, 2.6, 3.6], [5.0, 5.0, 1.0, 3.0]);
+        let out = deskew([0.0, 1.9, 2.75, 3.75], [5.0, 5.0, 1.0, 3.0]);
         assert_eq!((out.ranges[2], out.intensities[2]), (1.0, 2.0));
         // Bearing 0: beam 0 lies on it. Nothing reaches past beam 3.
         assert_eq!(out.ranges[0], 5.0);

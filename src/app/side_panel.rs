@@ -51,9 +51,7 @@ impl SidePanel {
                         ),
                     );
                 }
-                if rec.laser_calibration.deskew
-                    && rec.frames.iter().all(|f| f.scan.time_increment == 0.0)
-                {
+                if rec.laser_calibration.deskew && !rec.has_beam_times() {
                     ui.label("(no scan gives its beams' times: each sweep is placed by its stamp)");
                 }
                 if let Some(d) = pipeline.frame(frame) {

@@ -171,8 +171,7 @@ fn analyse(
 ) -> anyhow::Result<Analysed> {
     let (mut rec, scans) = load_for_run(file, progress, in_memory)?;
     rec.laser_calibration = params.laser;
-    // (A streamed recording's frames hold their scans' metadata, times included.)
-    if params.laser.deskew && rec.frames.iter().all(|f| f.scan.time_increment == 0.0) {
+    if params.laser.deskew && !rec.has_beam_times() {
         eprintln!(
             "warning: {}: [laser] deskew, but no scan gives its beams' times (time_increment 0): each sweep is placed by its stamp",
             file.display()

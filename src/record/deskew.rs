@@ -25,7 +25,7 @@
 
 use crate::geom::{Point2, Pose2, fast_atan2};
 
-use super::Scan;
+use super::{PoseTrack, Scan};
 
 /// Two neighbouring returns are taken as one surface when they lie closer
 /// than this plus [`SAME_SURFACE_BEAMS`] beam spacings at their range:
@@ -63,26 +63,20 @@ pub fn deskewed_scan(scan: &Scan, moved: impl Fn(usize) -> Option<Pose2>) -> Sca
     }
     let mut slots = Slots::new(scan);
     let n = scan.len();
-    let pairs = n - 1 + usize::from(scan.covers_full_turn() && n > 1);
-    let neighbour = |i: usize, step: isize| {
-        let k = i as isize + step;
-        let k = match scan.covers_full_turn() {
-            true => k.rem_euclid(n as isize),
-            false => k,
-        };
-        usize::try_from(k).ok().and_then(|k| placed.get(k))
-    };
+    let pairs = n - 1 + usize::from(slots.full_turn && n > 1);
     for i in 0..pairs {
         let j = (i + 1) % n;
         let mut b = placed[j];
         if j == 0 {
             b.slot += n as f64; // beam 0 continues the last beam of a full turn
         }
+        // The beams beyond the pair, wrapped as the bearings are.
+        let (before, after) = (slots.wrap(i as f64 - 1.0), slots.wrap(j as f64 + 1.0));
         let pair = Pair {
-            before: neighbour(i, -1),
+            before: before.map(|k| &placed[k]),
             a: &placed[i],
             b: &b,
-            after: neighbour(j, 1),
+            after: after.map(|k| &placed[k]),
         };
         slots.offer_between(&dirs, &pair);
     }
@@ -95,6 +89,45 @@ pub fn deskewed_scan(scan: &Scan, moved: impl Fn(usize) -> Option<Pose2>) -> Sca
         }
     }
     slots.into_scan(scan)
+}
+
+/// The laser at each of a sweep's `beams` moments, `stamp_ns + i * dt`
+/// (seconds), in the frame of the laser at the stamp: the robot moving along
+/// `track` from `robot` (its pose at the stamp), the laser at `mount` on it.
+/// `None` where the track has no pose.
+pub(super) fn laser_motion(
+    track: &PoseTrack,
+    stamp_ns: i64,
+    dt: f64,
+    beams: usize,
+    robot: Pose2,
+    mount: Pose2,
+) -> Vec<Option<Pose2>> {
+    // The simulator's stamps for `motion_distortion`, to the nanosecond.
+    let times: Vec<i64> = (0..beams)
+        .map(|k| stamp_ns + (k as f64 * dt * 1e9).round() as i64)
+        .collect();
+    let at_stamp = robot.compose(&mount);
+    let (s0, c0) = at_stamp.yaw.sin_cos();
+    track
+        .along(&times, robot.yaw)
+        .into_iter()
+        .map(|p| {
+            let [x, y, yaw] = p?;
+            // The laser's place at the moment, then seen from the stamp's.
+            let (s, c) = yaw.sin_cos();
+            let at = [
+                x + c * mount.x - s * mount.y - at_stamp.x,
+                y + s * mount.x + c * mount.y - at_stamp.y,
+            ];
+            Some(Pose2 {
+                x: c0 * at[0] + s0 * at[1],
+                y: -s0 * at[0] + c0 * at[1],
+                // The robot's turn since the stamp, small: within (-pi, pi].
+                yaw: yaw - robot.yaw,
+            })
+        })
+        .collect()
 }
 
 /// A beam brought into the frame of the laser at the stamp.
@@ -288,25 +321,21 @@ impl Slots {
                 return end.candidate(k);
             }
         }
-        let nearer_beam = |c: Candidate| Candidate {
-            beam: if (k - a.slot).abs() <= (b.slot - k).abs() {
-                a.beam
-            } else {
-                b.beam
-            },
-            ..c
-        };
         if self.one_surface(a, b) {
+            let nearer = if (k - a.slot).abs() <= (b.slot - k).abs() {
+                a
+            } else {
+                b
+            };
             let on = crossing(dir, a, b).filter(|&(u, _)| (0.0..=1.0).contains(&u));
             return match on {
-                Some((_, range)) => Some(nearer_beam(Candidate {
+                Some((_, range)) => Some(Candidate {
                     range,
                     error: 0.0,
-                    beam: a.beam,
-                })),
-                // Rounding at an end of the segment: the nearer end.
-                None if (a.slot - k).abs() <= (b.slot - k).abs() => a.candidate(k),
-                None => b.candidate(k),
+                    beam: nearer.beam,
+                }),
+                // Rounding at an end of the segment: the nearer end itself.
+                None => nearer.candidate(k),
             };
         }
         let near_first = match (a.hit, b.hit) {

@@ -13,6 +13,7 @@ mod sonar;
 mod world;
 
 pub use deskew::deskewed_scan;
+use deskew::laser_motion;
 pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
@@ -24,45 +25,6 @@ use std::borrow::Cow;
 use std::sync::Arc;
 
 use crate::geom::Pose2;
-
-/// The laser at each of a sweep's `beams` moments, `stamp_ns + i * dt`
-/// (seconds), in the frame of the laser at the stamp: the robot moving along
-/// `track` from `robot` (its pose at the stamp), the laser at `mount` on it.
-/// `None` where the track has no pose.
-fn laser_motion(
-    track: &PoseTrack,
-    stamp_ns: i64,
-    dt: f64,
-    beams: usize,
-    robot: Pose2,
-    mount: Pose2,
-) -> Vec<Option<Pose2>> {
-    // The simulator's stamps for `motion_distortion`, to the nanosecond.
-    let times: Vec<i64> = (0..beams)
-        .map(|k| stamp_ns + (k as f64 * dt * 1e9).round() as i64)
-        .collect();
-    let at_stamp = robot.compose(&mount);
-    let (s0, c0) = at_stamp.yaw.sin_cos();
-    track
-        .along(&times, robot.yaw)
-        .into_iter()
-        .map(|p| {
-            let [x, y, yaw] = p?;
-            // The laser's place at the moment, then seen from the stamp's.
-            let (s, c) = yaw.sin_cos();
-            let at = [
-                x + c * mount.x - s * mount.y - at_stamp.x,
-                y + s * mount.x + c * mount.y - at_stamp.y,
-            ];
-            Some(Pose2 {
-                x: c0 * at[0] + s0 * at[1],
-                y: -s0 * at[0] + c0 * at[1],
-                // The robot's turn since the stamp, small: within (-pi, pi].
-                yaw: yaw - robot.yaw,
-            })
-        })
-        .collect()
-}
 
 /// One laser sweep and what was known at its moment.
 #[derive(Debug, Clone, PartialEq)]
@@ -185,6 +147,13 @@ impl Recording {
             None => Cow::Borrowed(own),
             Some(source) => source.scan(i).map_or(Cow::Borrowed(own), Cow::Owned),
         }
+    }
+
+    /// Whether any scan gives its beams' times (a `time_increment`), so that
+    /// `[laser] deskew` has something to undo (CARMEN logs give none).
+    pub fn has_beam_times(&self) -> bool {
+        // A streamed recording's frames hold their scans' metadata, times included.
+        self.frames.iter().any(|f| f.scan.time_increment != 0.0)
     }
 
     /// Whether any scan carries intensities.

@@ -13,7 +13,7 @@ const POINT_RADIUS_PX: f32 = 1.3;
 /// The returns of `scan`, the file's, placed from `laser`, the laser pose the
 /// file's mount gives (map frame).
 pub fn build(scan: &Scan, laser: Pose2) -> Layer {
-    let positions = super::simulated_layer::returns_from(scan, laser);
+    let positions = super::scan_layer::returns_from(scan, laser);
     let colors = vec![Color::SCAN_RECORDED; positions.len()];
     Layer {
         kind: LayerKind::RecordedScan,

@@ -1,7 +1,9 @@
 //! The current scan's returns, coloured by intensity (a fixed colour without intensities).
 
 use super::{Color, Layer, LayerKind, Shape, intensity_color};
+use crate::geom::Pose2;
 use crate::pipeline::FrameData;
+use crate::record::Scan;
 
 /// Screen radius of a scan point.
 pub const POINT_RADIUS_PX: f32 = 2.0;
@@ -26,4 +28,15 @@ pub fn build(data: &FrameData) -> Layer {
             radius_px: POINT_RADIUS_PX,
         }],
     }
+}
+
+/// Where the returns of `scan` lie seen from the laser at `laser` (map frame).
+pub fn returns_from(scan: &Scan, laser: Pose2) -> Vec<[f32; 2]> {
+    (0..scan.len())
+        .filter_map(|i| scan.point(i))
+        .map(|p| {
+            let m = laser.transform_point(p);
+            [m[0] as f32, m[1] as f32]
+        })
+        .collect()
 }

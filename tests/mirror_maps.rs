@@ -257,12 +257,12 @@ fn a_laser_sweeping_while_it_moves_meets_the_thresholds_once_deskewed() {
     );
     params.laser.deskew = true;
     let fixed = run_on("lab-sweeping", &rec, &params);
-    // Angle: within 0.3 deg, not the 0.15 of a sweep measured at once
-    // (seen: 0.18). A resampled sweep keeps where each return lies, not the
-    // direction its beam pointed, and Zhu's line is perpendicular to the
-    // beam of a head-on return: seen from the stamp, that bearing is off by
-    // the parallax of the laser's move.
-    hold_report("lab-sweeping", &fixed, &params, 0.05, 0.3);
+    // Angle: within the 0.15 deg of a sweep measured at once. Zhu's line is
+    // perpendicular to the direction the head-on beams were measured along
+    // (the deskewed sweep's headings); perpendicular to their bearing seen
+    // from the stamp, it is off by the parallax of the laser's move (seen:
+    // 0.18 deg here, and 0.46 on zhu_classroom).
+    hold_report("lab-sweeping", &fixed, &params, 0.05, 0.15);
     hold_panes_whole(&fixed);
     assert_eq!(fixed.laser, Some(params.laser));
 }

@@ -1,5 +1,7 @@
 //! Zhu et al.'s per-frame detector on recordings whose mirrors are known.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use mirrorscope::detect::zhu::{ZhuParams, detect, reference::detect_reference};
@@ -126,6 +128,53 @@ fn the_mirror_map_recovers_the_true_mirrors() {
         );
         assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0), "{file}");
     }
+}
+
+/// Zhu's classroom simulated with a laser that sweeps while the robot moves
+/// (`motion_distortion`: beam i measured at its own moment, 0.1 s a sweep).
+/// Placed by the scan's stamp the mirrors smear (113-142% of their length);
+/// deskewed (`[laser] deskew`), Zhu's map meets the thresholds of the
+/// recordings measured at once. Its lines are perpendicular to the
+/// directions the head-on beams were measured along: perpendicular to their
+/// bearings seen from the stamp they were off by the parallax of the
+/// laser's move (seen: 0.59, 0.21 and 0.42 deg).
+#[test]
+fn a_laser_sweeping_while_it_moves_is_deskewed_to_the_thresholds() {
+    use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors, run_report};
+    use mirrorscope::sim::Effect;
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    let rec = common::simulated("zhu_classroom", &model, 1);
+    let mut params = Params {
+        detector: DetectorKind::Zhu,
+        ..Params::default()
+    };
+    let evaluate = |params: &Params| {
+        let report = run_report("sweeping", &rec, &run_mirrors(&rec, params), params);
+        report.evaluation.expect("the recording has a world")
+    };
+    let plain = evaluate(&params);
+    assert!(
+        plain.true_mirrors.iter().any(|r| r.length_accuracy > 1.1),
+        "placed by the stamp, the mirrors should smear: {plain:?}"
+    );
+    params.laser.deskew = true;
+    let e = evaluate(&params);
+    assert_eq!(e.true_mirrors.len(), 3);
+    for r in &e.true_mirrors {
+        eprintln!(
+            "mirror {:?}-{:?}: length accuracy {:.1}%, angle {:?} deg",
+            r.from,
+            r.to,
+            100.0 * r.length_accuracy,
+            r.angle_error_deg
+        );
+        assert!(
+            (0.98..=1.03).contains(&r.length_accuracy)
+                && r.angle_error_deg.is_some_and(|a| a <= 0.15),
+            "{r:?}"
+        );
+    }
+    assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
 }
 
 /// The tracker's walk gives the reference's segments on every frame of

@@ -516,6 +516,8 @@ fn scan_from_msg(msg: LaserScanMsg) -> Result<(Option<String>, i64, Scan), Strin
             range_max: msg.range_max,
             ranges: msg.ranges,
             intensities: msg.intensities,
+            // LaserScan has none: each return along its bearing.
+            headings: Vec::new(),
         },
     ))
 }

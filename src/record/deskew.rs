@@ -139,6 +139,9 @@ struct Placed {
     /// metres (as the file has it when the beam did not move); `None`: it
     /// returned nothing.
     hit: Option<(Point2, f64)>,
+    /// The direction it was measured along, radians in the frame of the
+    /// laser at the stamp: its bearing turned by the laser's turn.
+    heading: f64,
     /// Its bearing as a fractional beam index: `i` when it did not move. A
     /// beam that returned nothing turns with the laser (a point at infinity
     /// does not see the laser's shift).
@@ -153,6 +156,7 @@ impl Placed {
         let inc = scan.angle_increment as f64;
         let d = dirs[i];
         let returned = scan.is_return(i).then(|| scan.ranges[i] as f64);
+        let heading = scan.beam_angle(i) + moved.map_or(0.0, |m| m.yaw);
         let (hit, slot) = match (moved, returned) {
             (None, Some(r)) => (Some(([r * d[0], r * d[1]], r)), i as f64),
             (None, None) => (None, i as f64),
@@ -172,6 +176,7 @@ impl Placed {
         Placed {
             beam: i,
             hit,
+            heading,
             slot,
             moved: moved.is_some(),
         }
@@ -184,6 +189,7 @@ impl Placed {
             range,
             error: (self.slot - k).abs(),
             beam: self.beam,
+            heading: self.heading,
         })
     }
 }
@@ -224,6 +230,8 @@ struct Candidate {
     error: f64,
     /// The beam whose intensity it takes.
     beam: usize,
+    /// The direction that beam was measured along (see [`Placed::heading`]).
+    heading: f64,
 }
 
 /// The new sweep's bearings and the best each was offered.
@@ -333,6 +341,7 @@ impl Slots {
                     range,
                     error: 0.0,
                     beam: nearer.beam,
+                    heading: nearer.heading,
                 }),
                 // Rounding at an end of the segment: the nearer end itself.
                 None => nearer.candidate(k),
@@ -365,18 +374,25 @@ impl Slots {
                 range,
                 error: 0.0,
                 beam: near.beam,
+                heading: near.heading,
             }),
             None => near.candidate(k),
         }
     }
 
-    /// The new sweep: limits, geometry and times as `scan`'s.
+    /// The new sweep: limits, geometry and times as `scan`'s, with the
+    /// direction each bearing's beam (the one whose intensity it takes) was
+    /// measured along ([`Scan::headings`]; a bearing with no return keeps
+    /// its own). Its own beam's, not one between two beams: the intensity
+    /// is that beam's, and Zhu et al.'s head-on runs are runs of intensity.
     fn into_scan(self, scan: &Scan) -> Scan {
         let mut out = scan.clone();
+        out.headings = (0..scan.len()).map(|k| scan.beam_angle(k) as f32).collect();
         for (k, best) in self.best.iter().enumerate() {
             match best {
                 Some(c) => {
                     out.ranges[k] = c.range as f32;
+                    out.headings[k] = c.heading as f32;
                     if let (Some(i), Some(slot)) =
                         (scan.intensity(c.beam), out.intensities.get_mut(k))
                     {
@@ -457,6 +473,42 @@ mod tests {
                 out.ranges[k]
             );
         }
+    }
+
+    #[test]
+    fn each_bearing_keeps_the_direction_its_beam_was_measured_along() {
+        // Beam i turned 0.3 deg * i: measured along 30 + 1.3 i deg. Each
+        // bearing of the new sweep takes the intensity of one of them, and
+        // its heading is that beam's: a multiple of 1.3 deg from 30, within
+        // 0.65 deg (half the turned beams' spacing) of the bearing.
+        let turn = |i: usize| 0.3 * DEG * i as f64;
+        let scan = sweep(40, 30.0, |i| wall((30.0 + i as f64) * DEG + turn(i)));
+        let out = deskewed_scan(&scan, |i| Some(turned(turn(i))));
+        assert_eq!(out.headings.len(), 40);
+        for k in (0..40).filter(|&k| out.is_return(k)) {
+            let heading = out.headings[k] as f64 / DEG;
+            let beam = out.intensities[k] as f64; // the beam's index (see `sweep`)
+            assert!(
+                (heading - (30.0 + 1.3 * beam)).abs() < 1e-4,
+                "bearing {k}: heading {heading} deg from beam {beam}"
+            );
+            assert!((heading - scan.beam_angle(k) / DEG).abs() <= 0.65 + 1e-4);
+        }
+        // A laser that only drove keeps every beam's direction: the heading
+        // of the beam each bearing took, whatever bearing it now lies at.
+        let drove = deskewed_scan(&scan, |i| {
+            Some(Pose2 {
+                x: 0.01 * i as f64,
+                y: 0.0,
+                yaw: 0.0,
+            })
+        });
+        for k in (0..40).filter(|&k| drove.is_return(k)) {
+            let beam = drove.intensities[k] as usize;
+            assert_eq!(drove.headings[k], scan.beam_angle(beam) as f32);
+        }
+        // A sweep that did not move has none: each return along its bearing.
+        assert!(deskewed_scan(&scan, |_| None).headings.is_empty());
     }
 
     #[test]

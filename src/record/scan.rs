@@ -42,6 +42,14 @@ pub struct Scan {
     pub ranges: Vec<f32>,
     /// Intensities (8-bit scale expected, 0-255), or empty.
     pub intensities: Vec<f32>,
+    /// The direction each beam's return (and intensity) was measured along,
+    /// radians in the laser frame at the stamp, or empty: along its bearing.
+    /// Only a deskewed sweep has them ([`super::deskewed_scan`]): a laser
+    /// that moved while it swept measured the return now at bearing `k`
+    /// along another direction (turned by the laser's turn, and from where
+    /// it was then), and Zhu et al.'s mirror line is perpendicular to that
+    /// one (Eq. 2-5). No file holds them.
+    pub headings: Vec<f32>,
 }
 
 impl Scan {

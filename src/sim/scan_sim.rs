@@ -191,6 +191,8 @@ pub fn simulate_scan(
             .map(|m| m.range.map_or(f32::INFINITY, |r| r as f32))
             .collect(),
         intensities: measurements.iter().map(|m| m.intensity as f32).collect(),
+        // As a file holds it: `motion_distortion` moves the returns, not the bearings.
+        headings: Vec::new(),
     };
     Some(SimulatedScan {
         scan,

@@ -17,6 +17,10 @@ pub struct DetectionPoint {
     pub beam: usize,
     /// Its end point, laser frame.
     pub point: Point2,
+    /// The unit direction it was measured along, laser frame: from the
+    /// laser to `point`, unless the sweep says otherwise (a deskewed sweep,
+    /// [`Scan::headings`]).
+    pub direction: Point2,
     /// Its intensity.
     pub intensity: f32,
     /// First and last beam of the run.
@@ -49,9 +53,11 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         }
         let best = start + (i - start) / 2;
         if let Some(point) = scan.point(best) {
+            let r = point[0].hypot(point[1]);
             out.push(DetectionPoint {
                 beam: best,
                 point,
+                direction: run_heading(scan, (start, i)).unwrap_or([point[0] / r, point[1] / r]),
                 intensity: scan.intensities[best],
                 run: (start, i),
             });
@@ -59,6 +65,35 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         i += 1;
     }
     out
+}
+
+/// The direction a deskewed sweep's run of strong returns
+/// ([`Scan::headings`]) was measured from: the unit direction halfway
+/// between the directions its first and last returns were measured along.
+/// The headings, not the bearings, are symmetric about the mirror's normal,
+/// and not the middle return's either: where the laser moved away from part
+/// of the mirror, the deskew continues the mirror over the bearings it
+/// uncovered (the nearer surface), so the run grows on that side. Measured
+/// with `zhu` on sweeps simulated with `motion_distortion` and deskewed,
+/// each frame's line against the world's mirror (mean error):
+///
+/// | the line perpendicular to | lab, mirror 1 m beside the path | `zhu_classroom`'s three mirrors |
+/// |---|---|---|
+/// | the middle return's bearing | 0.07 deg | 0.74, 1.11, 1.28 deg |
+/// | the middle return's heading | 0.50 | 0.46, 0.49, 0.39 |
+/// | halfway between the ends' headings | 0.06 | 0.35, 0.18, 0.19 |
+///
+/// (Measured at once, the same recordings give 0.05 and 0.24, 0.37, 0.29.)
+fn run_heading(scan: &Scan, (first, last): (usize, usize)) -> Option<Point2> {
+    if scan.headings.len() != scan.len() {
+        return None;
+    }
+    let (a, b) = (scan.headings[first] as f64, scan.headings[last] as f64);
+    // Half the turn from the first to the last, the short way round.
+    let half = 0.5 * (b - a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+        - 0.5 * std::f64::consts::PI;
+    let (s, c) = (a + half).sin_cos();
+    Some([c, s])
 }
 
 impl DetectionPoint {
@@ -95,9 +130,14 @@ impl DetectionPoint {
 /// The candidate mirror line (Eq. 2-5): perpendicular to the beam through its
 /// end point. The normal points away from the laser, so the laser is on the
 /// negative side and reflections appear on the positive side.
+///
+/// The beam is the direction the return was measured along
+/// ([`DetectionPoint::direction`]). In a sweep measured at once that is
+/// the bearing. In a deskewed one it is not: the return of a laser that
+/// moved 4 cm along a mirror 1 m away lies 2.3 deg off the head-on
+/// direction, seen from where the laser was at the stamp.
 pub fn candidate_line(p: &DetectionPoint) -> Line2 {
-    let r = p.point[0].hypot(p.point[1]);
-    Line2::through(p.point, [p.point[0] / r, p.point[1] / r])
+    Line2::through(p.point, p.direction)
 }
 
 #[cfg(test)]
@@ -126,6 +166,73 @@ mod tests {
             .iter()
             .map(|d| (d.run, d.near_sweep_edge(scan)))
             .collect()
+    }
+
+    #[test]
+    fn a_deskewed_run_is_perpendicular_to_the_beams_that_met_the_mirror_head_on() {
+        use crate::geom::Pose2;
+        use crate::record::deskewed_scan;
+        // A mirror along y = -1 (laser frame at the stamp); beams from -100 to
+        // -80 deg, 0.5 deg apart, beam i measured with the laser 2 mm * i
+        // along x (driving past it). The beams within 1.5 deg of its normal
+        // (-90 deg: beams 17..=23) meet it 1 / sin of their bearing away and
+        // return saturated; the others see the room behind it at y = -5.
+        // Seen from the stamp, the mirror covers bearings no beam measured
+        // between it and the room on one side (the deskew gives them to the
+        // mirror, the nearer surface), and the room hides it on the other.
+        let moved = |i: usize| Pose2 {
+            x: 0.002 * i as f64,
+            y: 0.0,
+            yaw: 0.0,
+        };
+        let bearing = |i: usize| (-100.0 + 0.5 * i as f64).to_radians();
+        let scan = Scan {
+            angle_min: bearing(0) as f32,
+            angle_increment: 0.5f32.to_radians(),
+            range_min: 0.05,
+            range_max: 10.0,
+            ranges: (0..41)
+                .map(|i| {
+                    let depth = if (17..=23).contains(&i) { 1.0 } else { 5.0 };
+                    (-depth / bearing(i).sin()) as f32
+                })
+                .collect(),
+            intensities: (0..41)
+                .map(|i| if (17..=23).contains(&i) { 255.0 } else { 100.0 })
+                .collect(),
+            ..Default::default()
+        };
+        let deskewed = deskewed_scan(&scan, |i| Some(moved(i)));
+        let found = detection_points(&deskewed, 250.0);
+        assert_eq!(found.len(), 1, "{found:?}");
+        let d = &found[0];
+        // Seen from the stamp the run covers bearings -90.5..=-86 deg, the
+        // first three taken by the nearer surface, all measured along -91.5
+        // deg. Its middle bearing, -88.5, is 1.5 deg off the normal, and its
+        // middle return was measured along -90.5.
+        assert_eq!(d.run, (19, 28));
+        let middle = deskewed.beam_angle(d.beam).to_degrees();
+        assert!((middle + 88.5).abs() < 1e-4, "{middle} deg");
+        assert!(((deskewed.headings[d.beam] as f64).to_degrees() + 90.5).abs() < 1e-4);
+        // The beams that met it head on were measured along -91.5..=-88.5
+        // deg: halfway, the normal; the line is the mirror's.
+        let line = candidate_line(d);
+        assert!(
+            (line.normal[0]).abs() < 1e-6 && (line.normal[1] + 1.0).abs() < 1e-9,
+            "{line:?}"
+        );
+        assert!((line.offset - 1.0).abs() < 1e-6, "{line:?}");
+        // The sweep as the file has it, placed by the stamp: the middle beam
+        // (20, at -90 deg) points at the normal too.
+        let raw = &detection_points(&scan, 250.0)[0];
+        assert_eq!((raw.run, raw.beam), ((17, 23), 20));
+        assert_eq!(
+            raw.direction,
+            [
+                raw.point[0] / 1.0f64.hypot(raw.point[0]),
+                -1.0 / 1.0f64.hypot(raw.point[0])
+            ]
+        );
     }
 
     #[test]

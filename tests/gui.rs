@@ -1453,11 +1453,98 @@ fn the_deskew_box_places_each_beam_by_its_own_time() {
     assert!(fixed.iter().all(|l| (0.98..=1.05).contains(l)), "{fixed:?}");
     let no_times = "no scan gives its beams' times";
     assert!(h.query_by_label_contains(no_times).is_none());
-    // Kept for the next recording: a CARMEN log, which gives no beam times,
-    // says it has nothing to deskew.
+    // The deskew is the sweeping lab's: the next recording opens without it.
+    // A CARMEN log, which gives no beam times, says it has nothing to deskew.
     open(&mut h, Path::new("recordings/intel.mcap"));
+    assert!(h.state().params.params.laser.is_none());
+    assert!(h.query_by_label_contains(no_times).is_none());
+    h.get_by_label(deskew).scroll_to_me();
+    h.run();
+    h.get_by_label(deskew).click();
+    h.run();
     assert!(h.state().params.params.laser.deskew);
     h.get_by_label_contains(no_times);
+}
+
+/// Bookmarks and laser calibrations belong to their recording: opening
+/// another file shows its own (none for one not seen before), opening the
+/// first again gives its back, and the session keeps them per file. (The
+/// bookmarks of the file shown went over to the next file opened, and a
+/// calibration set for one file turned every other.)
+#[test]
+fn each_recording_keeps_its_own_bookmarks_and_calibration() {
+    use mirrorscope::app::{RecordingLasers, Session};
+    let corridor = shared("independent/corridor60.mcap");
+    let intel = PathBuf::from("recordings/intel.mcap");
+    let mut h = harness();
+    open(&mut h, &corridor);
+    h.state_mut().bookmarks.mark(5, "phantom");
+    let mut turned = h.state().params.params.laser;
+    turned.mount_yaw_deg = 1.0;
+    h.state_mut().calibrate_laser(turned);
+    wait_while(&mut h, |v| v.params.is_running());
+    open(&mut h, &intel);
+    assert!(h.state().bookmarks.marks.is_empty());
+    assert!(h.state().params.params.laser.is_none());
+    assert!(h.query_by_label_contains("the laser is taken as").is_none());
+    h.state_mut().bookmarks.mark(2, "door");
+    open(&mut h, &corridor);
+    let marks = |h: &Harness<'static, Viewer>| -> Vec<(usize, String)> {
+        let v = h.state();
+        v.bookmarks
+            .marks
+            .iter()
+            .map(|m| (m.frame, m.note.clone()))
+            .collect()
+    };
+    assert_eq!(marks(&h), [(5, "phantom".to_string())]);
+    assert_eq!(h.state().params.params.laser, turned);
+    h.get_by_label_contains("the laser is taken as turned 1.0000 deg");
+    // Through the session's file, each file gets its own at the next start.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("session.toml");
+    let session = Session::default().capture(h.state());
+    mirrorscope::io::write_toml_file(&session, &file).unwrap();
+    let back: Session = mirrorscope::io::read_toml_file(&file).unwrap();
+    assert_eq!(back, session);
+    let key = |p: &Path| p.display().to_string();
+    assert_eq!(
+        back.lasers.get(&key(&corridor)),
+        Some(&RecordingLasers {
+            a: turned,
+            b: Default::default()
+        })
+    );
+    assert!(!back.lasers.contains_key(&key(&intel)), "nothing to keep");
+    let started_on = |path: &Path, session: &Session| {
+        let mut v = Viewer::new();
+        v.path = Some(path.to_path_buf());
+        session.apply(&mut v);
+        let marks: Vec<(usize, String)> = v
+            .bookmarks
+            .marks
+            .iter()
+            .map(|m| (m.frame, m.note.clone()))
+            .collect();
+        (marks, v.params.params.laser)
+    };
+    assert_eq!(
+        started_on(&intel, &back),
+        (vec![(2, "door".into())], Default::default())
+    );
+    assert_eq!(
+        started_on(&corridor, &back),
+        (vec![(5, "phantom".into())], turned)
+    );
+    // A session written before calibrations were kept per file held one
+    // for all, in its parameters: only its last file keeps it.
+    let mut older = Session {
+        last_file: Some(intel.clone()),
+        ..Session::default()
+    };
+    older.params.laser.mount_yaw_deg = 1.5;
+    assert_eq!(started_on(&intel, &older).1.mount_yaw_deg, 1.5);
+    assert!(started_on(&corridor, &older).1.is_none());
 }
 
 /// Comparing with a B that deskews (A does not): B's map is drawn from B's

@@ -1,7 +1,7 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
 //! theme, whether the view follows the robot, the last file opened and each
-//! recording's bookmarks, in a TOML file (`$MIRRORSCOPE_SESSION`, else
+//! recording's bookmarks and laser calibrations ([`RecordingMemory`]), in a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
@@ -14,8 +14,10 @@ use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
+use super::recording_memory::RecordingMemory;
 use super::viewer::Viewer;
 use crate::pipeline::Params;
+use crate::record::LaserCalibration;
 use crate::view::{LayerKind, LayerSet};
 
 /// The saved state.
@@ -46,6 +48,20 @@ pub struct Session {
     pub params_b: Params,
     /// The last recording file shown (what `mirrorscope view --last` opens).
     pub last_file: Option<PathBuf>,
+    /// Laser calibrations per recording path, where any is set. (`params`
+    /// and `params_b` hold the last file's too, as sessions written before
+    /// this existed held them for every file.)
+    pub lasers: BTreeMap<String, RecordingLasers>,
+}
+
+/// One recording's laser calibrations in the session file.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RecordingLasers {
+    /// The parameters' (A's).
+    pub a: LaserCalibration,
+    /// The comparison's second set's (B's).
+    pub b: LaserCalibration,
 }
 
 /// Where the session lives.
@@ -57,10 +73,6 @@ pub fn session_path() -> Option<PathBuf> {
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".config")))?;
     Some(base.join("mirrorscope").join("session.toml"))
-}
-
-fn recording_key(v: &Viewer) -> Option<String> {
-    v.path.as_ref().map(|p| p.display().to_string())
 }
 
 impl Session {
@@ -90,17 +102,20 @@ impl Session {
         if v.path.is_some() {
             self.last_file = v.path.clone();
         }
-        if let Some(key) = recording_key(v) {
-            let marks: Vec<(usize, String)> = v
-                .bookmarks
-                .marks
-                .iter()
-                .map(|m| (m.frame, m.note.clone()))
-                .collect();
-            if marks.is_empty() {
+        for (key, memory) in v.recording_memories() {
+            if memory.bookmarks.is_empty() {
                 self.bookmarks.remove(&key);
             } else {
-                self.bookmarks.insert(key, marks);
+                self.bookmarks.insert(key.clone(), memory.bookmarks);
+            }
+            let lasers = RecordingLasers {
+                a: memory.laser,
+                b: memory.laser_b,
+            };
+            if lasers == RecordingLasers::default() {
+                self.lasers.remove(&key);
+            } else {
+                self.lasers.insert(key, lasers);
             }
         }
         self
@@ -140,10 +155,38 @@ impl Session {
         if self.params_b.validate().is_ok() {
             v.compare.b.params = self.params_b.clone();
         }
-        if let Some(marks) = recording_key(v).and_then(|k| self.bookmarks.get(&k)) {
-            for (frame, note) in marks {
-                v.bookmarks.mark(*frame, note);
-            }
+        v.recordings = self.recordings(v);
+        v.recall_recording();
+    }
+
+    /// Each recording's bookmarks and (valid) calibrations. A session from
+    /// before calibrations were kept per recording had one for all, in the
+    /// parameters: it was the last file's, so only that file keeps it.
+    fn recordings(&self, v: &Viewer) -> super::RecordingMemories {
+        let mut all = super::RecordingMemories::new();
+        for (key, marks) in &self.bookmarks {
+            all.entry(key.clone()).or_default().bookmarks = marks.clone();
         }
+        let valid = |l: LaserCalibration| {
+            if l.validate().is_ok() {
+                l
+            } else {
+                LaserCalibration::default()
+            }
+        };
+        for (key, lasers) in &self.lasers {
+            let memory = all.entry(key.clone()).or_default();
+            memory.laser = valid(lasers.a);
+            memory.laser_b = valid(lasers.b);
+        }
+        if let Some(key) = v.recording_key()
+            && !self.lasers.contains_key(&key)
+            && self.last_file == v.path
+        {
+            let memory: &mut RecordingMemory = all.entry(key).or_default();
+            memory.laser = v.params.params.laser;
+            memory.laser_b = v.compare.b.params.laser;
+        }
+        all
     }
 }

@@ -12,6 +12,7 @@ use super::maps_panel::{MapShown, MapsPanel};
 use super::panel_layout::PanelLayout;
 use super::params_panel::ParamsPanel;
 use super::plots_panel::PlotsPanel;
+use super::recording_memory::{RecordingMemories, RecordingMemory};
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
@@ -61,6 +62,10 @@ pub struct Viewer {
     pub last_snapshot_command: Option<String>,
     /// The light theme (the map view keeps its dark canvas either way).
     pub light_theme: bool,
+    /// What was kept of the recordings shown before (and, from the session,
+    /// in earlier runs): given back when one opens again. The one shown
+    /// keeps its own in the panels until another opens.
+    pub recordings: RecordingMemories,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
     /// The context to wake when background work finishes (known after the first frame).
@@ -96,6 +101,7 @@ impl Viewer {
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
             light_theme: false,
+            recordings: RecordingMemories::new(),
             times: Vec::new(),
             repaint_ctx: None,
         }
@@ -121,13 +127,58 @@ impl Viewer {
         v
     }
 
-    /// Starts loading `path` in the background.
+    /// Starts loading `path` in the background, with its own bookmarks and
+    /// laser calibrations ([`RecordingMemory`]; none for a recording not
+    /// shown before), the shown one's kept for when it opens again.
     pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
+        self.recordings = self.recording_memories();
+        self.path = Some(path.clone());
+        self.recall_recording();
         let ctx = ctx.clone();
         self.loader = Some(Loader::start(&path, move || ctx.request_repaint()));
         self.top_bar.path_text = path.display().to_string();
-        self.path = Some(path);
         self.state = LoadState::Loading;
+    }
+
+    /// The key the recording shown is kept under: its path.
+    pub fn recording_key(&self) -> Option<String> {
+        self.path.as_ref().map(|p| p.display().to_string())
+    }
+
+    /// [`Viewer::recordings`] with the one shown as the panels hold it.
+    pub fn recording_memories(&self) -> RecordingMemories {
+        let mut all = self.recordings.clone();
+        if let Some(key) = self.recording_key() {
+            let shown = RecordingMemory {
+                bookmarks: self
+                    .bookmarks
+                    .marks
+                    .iter()
+                    .map(|m| (m.frame, m.note.clone()))
+                    .collect(),
+                laser: self.params.params.laser,
+                laser_b: self.compare.b.params.laser,
+            };
+            // Kept even when empty: it tells the session to forget what it had.
+            all.insert(key, shown);
+        }
+        all
+    }
+
+    /// Gives the panels what was kept of the recording at `path`: its
+    /// bookmarks and calibrations, or none.
+    pub fn recall_recording(&mut self) {
+        let memory = self
+            .recording_key()
+            .and_then(|k| self.recordings.get(&k))
+            .cloned()
+            .unwrap_or_default();
+        self.bookmarks.marks.clear();
+        for (frame, note) in &memory.bookmarks {
+            self.bookmarks.mark(*frame, note);
+        }
+        self.params.params.laser = memory.laser;
+        self.compare.b.params.laser = memory.laser_b;
     }
 
     fn show(&mut self, pipeline: Arc<Pipeline>) {

@@ -1,0 +1,24 @@
+//! What the viewer keeps of each recording it has shown, by path: its
+//! bookmarks and the laser calibrations of A and B. A calibration belongs to
+//! a recording's laser, not to the detectors: opening another file must not
+//! turn its mount or deskew its sweeps by what the last file needed. Given
+//! back when the recording opens again, in this run or the next (the
+//! session keeps it).
+
+use std::collections::BTreeMap;
+
+use crate::record::LaserCalibration;
+
+/// One recording's bookmarks and calibrations.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RecordingMemory {
+    /// Bookmarks: (frame, note), in frame order.
+    pub bookmarks: Vec<(usize, String)>,
+    /// The parameters' laser calibration (A's).
+    pub laser: LaserCalibration,
+    /// The comparison's second parameter set's (B's).
+    pub laser_b: LaserCalibration,
+}
+
+/// Each recording's memory, by its path as shown.
+pub type RecordingMemories = BTreeMap<String, RecordingMemory>;

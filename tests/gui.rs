@@ -550,19 +550,68 @@ fn clicking_a_confirmed_mirror_shows_its_history() {
     // Half a metre off the mirror nothing is selected; on its middle it is.
     let off = h.state().map.screen_pos([(a[0] + b[0]) / 2.0, a[1] + 0.5]);
     click_at(&mut h, off);
-    assert_eq!(h.state().plots.selected_mirror, None);
+    assert_eq!(h.state().plots.selected, None);
     let mid = h
         .state()
         .map
         .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
     click_at(&mut h, mid);
-    assert_eq!(h.state().plots.selected_mirror, Some(id));
+    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
     assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
     // The fused track's history: its observations by evidence, judged a mirror.
     h.get_by_label_contains(&format!("mirror #{id}:"));
     let evidence = h.get_by_label_contains("evidence:");
     let text = format!("{evidence:?}");
     assert!(text.contains("Mirror"), "{text}");
+}
+
+/// The history shown is of the mirror lying where the clicked one lay: a
+/// rerun numbers its mirrors afresh, so the clicked id may name another
+/// mirror (or none) in it. Another recording drops the selection.
+#[test]
+fn the_mirror_history_follows_the_mirror_clicked_not_its_old_id() {
+    use mirrorscope::app::SelectedMirror;
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let known = h.state().params.known_mirrors(last);
+    assert_eq!(known.len(), 2, "the lab's two mirrors: {known:?}");
+    let [(a, a_ends), (b, _)] = [known[0], known[1]];
+    let mid = |e: [[f64; 2]; 2]| [(e[0][0] + e[1][0]) / 2.0, (e[0][1] + e[1][1]) / 2.0];
+    let at = h.state().map.screen_pos(mid(a_ends));
+    click_at(&mut h, at);
+    assert_eq!(
+        h.state().plots.selected,
+        Some(SelectedMirror {
+            id: a,
+            ends: a_ends
+        })
+    );
+    h.get_by_label_contains(&format!("mirror #{a}:"));
+    // As after a rerun that gave the clicked mirror's id to the other one:
+    // the history is still the clicked mirror's, under its id in this run.
+    h.state_mut().plots.selected = Some(SelectedMirror {
+        id: b,
+        ends: a_ends,
+    });
+    h.run();
+    h.get_by_label_contains(&format!("mirror #{a}:"));
+    assert!(
+        h.query_by_label_contains(&format!("mirror #{b}:"))
+            .is_none()
+    );
+    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(a));
+    // And one no mirror of the run lies under: said so.
+    let away = a_ends.map(|p| [p[0], p[1] + 2.0]);
+    h.state_mut().plots.selected = Some(SelectedMirror { id: a, ends: away });
+    h.run();
+    h.get_by_label_contains("no mirror of this run lies where the one clicked did");
+    // Another recording: nothing selected.
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    assert_eq!(h.state().plots.selected, None);
+    h.get_by_label_contains("click a confirmed mirror on the map");
 }
 
 #[test]

@@ -168,19 +168,22 @@ impl MapView {
 
     /// The mirror of `mirrors` (id, ends in the map) within 8 pixels of the last
     /// click, nearest first.
-    pub fn clicked_mirror(&self, mirrors: &[(usize, [[f64; 2]; 2])]) -> Option<usize> {
+    pub fn clicked_mirror(
+        &self,
+        mirrors: &[(usize, [[f64; 2]; 2])],
+    ) -> Option<(usize, [[f64; 2]; 2])> {
         let at = self.clicked_at?;
         mirrors
             .iter()
-            .map(|(id, [a, b])| {
-                let (a, b) = (self.screen_pos(*a), self.screen_pos(*b));
+            .map(|&(id, ends)| {
+                let (a, b) = (self.screen_pos(ends[0]), self.screen_pos(ends[1]));
                 let ab = b - a;
                 let t = ((at - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
-                (*id, (a + ab * t).distance(at))
+                ((id, ends), (a + ab * t).distance(at))
             })
             .filter(|(_, d)| *d <= 8.0)
             .min_by(|x, y| x.1.total_cmp(&y.1))
-            .map(|(id, _)| id)
+            .map(|(mirror, _)| mirror)
     }
 
     /// Screen position of a map point at the last paint.

@@ -2,7 +2,8 @@
 //! frame, the evaluation table, and the selected mirror's history.
 
 use super::params_panel::RecordingRun;
-use crate::pipeline::Pipeline;
+use crate::geom::Point2;
+use crate::pipeline::{Pipeline, ReportMirror, RunReport, SurfaceKind, segment_coverage};
 
 /// Which plot is shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -25,15 +26,58 @@ pub enum PlotTab {
 pub struct PlotsPanel {
     /// The tab shown.
     pub tab: PlotTab,
-    /// The mirror clicked on the map (its id in the last run's report).
-    pub selected_mirror: Option<usize>,
+    /// The mirror (or window) clicked on the map, followed from run to run.
+    pub selected: Option<SelectedMirror>,
+}
+
+/// A mirror clicked on the map: its id in the run it was last found in, and
+/// where it lay then (map frame). A rerun with other parameters numbers its
+/// tracks afresh (one tentative track more or fewer early on moves every
+/// later id), so the history shown is of the mirror lying where the clicked
+/// one lay, not of its old id.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelectedMirror {
+    /// Its id in the run it was last found in.
+    pub id: usize,
+    /// Its end points then.
+    pub ends: [Point2; 2],
 }
 
 impl PlotsPanel {
-    /// Selects mirror `id` and shows its history.
-    pub fn select(&mut self, id: usize) {
-        self.selected_mirror = Some(id);
+    /// Selects mirror `id`, lying at `ends`, and shows its history.
+    pub fn select(&mut self, id: usize, ends: [Point2; 2]) {
+        self.selected = Some(SelectedMirror { id, ends });
         self.tab = PlotTab::Mirror;
+    }
+
+    /// The selected mirror in `report`: the one with its id where it lay,
+    /// else the one that covers most of where it lay (on its line, see
+    /// [`segment_coverage`]), which it then is. `None` when no mirror or
+    /// window of the run lies there.
+    pub fn selected_in<'r>(
+        &mut self,
+        report: &'r RunReport,
+    ) -> Option<(&'r ReportMirror, SurfaceKind)> {
+        let sel = self.selected?;
+        if let Some(found) = report.find(sel.id)
+            && [found.0.start, found.0.end] == sel.ends
+        {
+            return Some(found);
+        }
+        let covers = |m: &ReportMirror| segment_coverage(sel.ends, [m.start, m.end]);
+        let (m, kind) = report
+            .mirrors
+            .iter()
+            .map(|m| (m, SurfaceKind::Mirror))
+            .chain(report.windows.iter().map(|m| (m, SurfaceKind::Window)))
+            .filter_map(|(m, kind)| Some((covers(m)?, m, kind)))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, m, kind)| (m, kind))?;
+        self.selected = Some(SelectedMirror {
+            id: m.id,
+            ends: [m.start, m.end],
+        });
+        Some((m, kind))
     }
 
     /// Draws the tabs and the chosen plot for `frame`.
@@ -88,13 +132,15 @@ impl PlotsPanel {
                 }
             },
             PlotTab::Mirror => {
-                let found = run.and_then(|r| {
-                    let id = self.selected_mirror?;
-                    let (m, judged) = r.report.find(id)?;
-                    Some((r, m, judged))
-                });
+                let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
-                    Some((r, m, judged)) => super::mirror_history::ui(ui, m, judged, &r.run),
+                    Some((r, (m, judged))) => super::mirror_history::ui(ui, m, judged, &r.run),
+                    None if self.selected.is_some() && run.is_some() => {
+                        ui.label(
+                            "no mirror of this run lies where the one clicked did: \
+                             click a confirmed mirror on the map to see its history",
+                        );
+                    }
                     None => {
                         ui.label("click a confirmed mirror on the map to see its history");
                     }

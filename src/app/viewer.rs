@@ -183,6 +183,7 @@ impl Viewer {
 
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
+        self.plots.selected = None;
         self.map.fit_requested = true;
         self.simulate.clear();
         self.gap.clear();
@@ -333,8 +334,8 @@ impl Viewer {
             self.map.ui(ui, &p, frame, &self.layers, extras);
             self.map_right.camera = self.map.camera;
         }
-        if let Some(id) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
-            self.plots.select(id);
+        if let Some((id, ends)) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
+            self.plots.select(id, ends);
         }
     }
 

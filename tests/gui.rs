@@ -886,6 +886,39 @@ fn maps_show_before_after_and_the_difference_as_they_stood() {
 }
 
 /// The map sliders rerun the maps: a coarser cell gives a coarser image.
+/// The maps grown while a recording's first run has not finished are that
+/// recording's: opening another before it does shows the other's own maps,
+/// not the first one's grown on with the second's scans.
+#[test]
+fn maps_grown_for_one_recording_are_not_drawn_for_the_next() {
+    use mirrorscope::app::{MapShown, MapsPanel};
+    use mirrorscope::io::{TopicChoice, read_recording};
+    let read =
+        |p: &str| Arc::new(read_recording(Path::new(p), &TopicChoice::default(), &|_| {}).unwrap());
+    let (a, b) = (
+        read("recordings/lab.mcap"),
+        read("recordings/zhu_corridor.mcap"),
+    );
+    let params = mirrorscope::pipeline::Params::default();
+    let image = |panel: &mut MapsPanel, rec| {
+        let i = panel
+            .image(rec, None, &params, 20, MapShown::Before)
+            .unwrap();
+        (i.min, i.width, i.height, i.pixels.clone(), i.key)
+    };
+    let mut panel = MapsPanel::default();
+    let of_a = image(&mut panel, &a);
+    let of_b = image(&mut panel, &b);
+    let fresh = image(&mut MapsPanel::default(), &b);
+    assert_eq!(
+        (of_b.0, of_b.1, of_b.2),
+        (fresh.0, fresh.1, fresh.2),
+        "the second recording's extent"
+    );
+    assert!(of_b.3 == fresh.3, "the second recording's cells");
+    assert_ne!(of_b.4, of_a.4, "a new texture, not the first recording's");
+}
+
 #[test]
 fn the_cell_slider_rebuilds_the_maps() {
     use mirrorscope::view::{LayerKind, Shape};

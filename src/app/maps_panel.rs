@@ -40,8 +40,15 @@ pub enum MapSource {
 
 /// The maps of one run, grown to some frame.
 struct Grown {
-    /// The run they were built with (by pointer), `None` before any run.
-    run: Option<usize>,
+    /// The recording they were grown over. Held, not remembered by address:
+    /// a recording opened after this one was dropped could be given its
+    /// address.
+    recording: Arc<Recording>,
+    /// The run they were built with, `None` before any run (held likewise).
+    run: Option<Arc<RecordingRun>>,
+    /// Which maps these are, counted over the program's life: the painters
+    /// cache a texture by the image's key, so no two maps may share one.
+    generation: u64,
     maps: IncrementalMaps,
     checkpoints: Vec<IncrementalMaps>,
 }
@@ -56,6 +63,9 @@ pub struct MapsPanel {
     pub side_by_side: bool,
     grown: Option<Grown>,
 }
+
+/// Maps built so far, by every panel (see [`Grown::generation`]).
+static BUILT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 impl Default for MapsPanel {
     fn default() -> Self {
@@ -125,22 +135,30 @@ impl MapsPanel {
     /// `recording` to include frame `frame`.
     fn grow(
         &mut self,
-        recording: &Recording,
+        recording: &Arc<Recording>,
         run: Option<&Arc<RecordingRun>>,
         params: &Params,
         frame: usize,
     ) -> Option<&Grown> {
-        let key = run.map(|r| Arc::as_ptr(r) as usize);
         let (mirrors, windows, params) = match run {
             Some(r) => (&r.report.mirrors[..], &r.report.windows[..], &r.params),
             None => (&[][..], &[][..], params),
         };
         let inputs = MapInputs::new(recording, mirrors, windows, params);
-        if self.grown.as_ref().is_none_or(|g| g.run != key) {
+        let same = |g: &Grown| {
+            Arc::ptr_eq(&g.recording, recording)
+                && match (&g.run, run) {
+                    (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+                    (a, b) => a.is_none() && b.is_none(),
+                }
+        };
+        if !self.grown.as_ref().is_some_and(same) {
             let geometry = recording_geometry(recording, &params.grid)?;
             let maps = IncrementalMaps::new(geometry, &inputs);
             self.grown = Some(Grown {
-                run: key,
+                recording: recording.clone(),
+                run: run.cloned(),
+                generation: BUILT.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
                 checkpoints: vec![maps.clone()],
                 maps,
             });
@@ -167,7 +185,7 @@ impl MapsPanel {
     /// The image of `shown` at `frame` (the maps as they stood after it).
     pub fn image(
         &mut self,
-        recording: &Recording,
+        recording: &Arc<Recording>,
         run: Option<&Arc<RecordingRun>>,
         params: &Params,
         frame: usize,
@@ -194,7 +212,7 @@ impl MapsPanel {
         let key = {
             use std::hash::{Hash, Hasher};
             let mut h = std::collections::hash_map::DefaultHasher::new();
-            (g.run, g.maps.frames, shown as u8, source as u8).hash(&mut h);
+            (g.generation, g.maps.frames, shown as u8, source as u8).hash(&mut h);
             h.finish()
         };
         let (before, after) = (pick(&g.maps.before)?, pick(&g.maps.after)?);

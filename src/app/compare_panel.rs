@@ -3,7 +3,7 @@
 //! one camera); the panel lists the parameters that differ and the confirmed
 //! mirrors and windows only one of the two reports.
 
-use std::sync::Arc;
+use std::sync::{Arc, Weak};
 
 use super::map_view::{MapView, format_length};
 use super::maps_panel::MapsPanel;
@@ -30,11 +30,16 @@ pub struct ComparePanel {
     /// was built on (B's own is a copy when B calibrates the laser
     /// differently; held, so that its address is never another's).
     pipeline: Option<(Arc<Pipeline>, Arc<Recording>)>,
-    /// The differences of the last pair of finished runs, by the runs' pointers.
-    diff: Option<((usize, usize), RunDiff)>,
-    /// The recording B's last run was started on (by pointer).
-    ran_on: Option<usize>,
+    /// The differences of the last pair of finished runs (A's, B's). The
+    /// runs are known by weak references, not by address: no later run can
+    /// be given the address of one still referred to.
+    diff: Option<(RunPair, RunDiff)>,
+    /// The recording B's last run was started on (weakly held, likewise).
+    ran_on: Option<Weak<Recording>>,
 }
+
+/// A's run and B's, weakly held.
+type RunPair = (Weak<super::RecordingRun>, Weak<super::RecordingRun>);
 
 /// What the panel asks the viewer to do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,7 +79,7 @@ impl ComparePanel {
     /// Starts B's whole-recording run over `recording` (superseding an older one).
     pub fn rerun(&mut self, recording: Arc<Recording>, repaint: impl Fn() + Send + 'static) {
         self.diff = None;
-        self.ran_on = Some(Arc::as_ptr(&recording) as usize);
+        self.ran_on = Some(Arc::downgrade(&recording));
         self.b.start_run(recording, repaint);
     }
 
@@ -83,14 +88,17 @@ impl ComparePanel {
     pub fn show_finished(&mut self, recording: &Arc<Recording>, params: crate::pipeline::Params) {
         self.enabled = true;
         self.diff = None;
-        self.ran_on = Some(Arc::as_ptr(recording) as usize);
+        self.ran_on = Some(Arc::downgrade(recording));
         self.b.last_run = Some(super::RecordingRun::finished(recording, &params));
         self.b.params = params;
     }
 
     /// Whether B's last run was over another recording than `recording` (or none).
     pub fn needs_run(&self, recording: &Arc<Recording>) -> bool {
-        self.ran_on != Some(Arc::as_ptr(recording) as usize)
+        !self
+            .ran_on
+            .as_ref()
+            .is_some_and(|on| std::ptr::eq(on.as_ptr(), Arc::as_ptr(recording)))
     }
 
     /// How B's finished run differs from A's (`a`), when both have finished
@@ -98,8 +106,11 @@ impl ComparePanel {
     pub fn diff(&mut self, a: Option<&Arc<super::RecordingRun>>) -> Option<&RunDiff> {
         self.b.poll();
         let (a, b) = (a?, self.b.last_run.as_ref()?);
-        let key = (Arc::as_ptr(a) as usize, Arc::as_ptr(b) as usize);
-        if self.diff.as_ref().is_none_or(|(k, _)| *k != key) {
+        let same = |(ka, kb): &RunPair| {
+            std::ptr::eq(ka.as_ptr(), Arc::as_ptr(a)) && std::ptr::eq(kb.as_ptr(), Arc::as_ptr(b))
+        };
+        if self.diff.as_ref().is_none_or(|(k, _)| !same(k)) {
+            let key = (Arc::downgrade(a), Arc::downgrade(b));
             self.diff = Some((key, diff_runs(&a.report, &b.report)));
         }
         self.diff.as_ref().map(|(_, d)| d)

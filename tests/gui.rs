@@ -886,6 +886,56 @@ fn maps_show_before_after_and_the_difference_as_they_stood() {
 }
 
 /// The map sliders rerun the maps: a coarser cell gives a coarser image.
+/// Opening another recording drops the last one's results: until its own
+/// run finishes, the view shows no mirrors, windows or evaluation rather
+/// than the last file's (A's and B's alike).
+#[test]
+fn another_recording_shows_none_of_the_last_ones_results() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    h.get_by_label("Compare").click();
+    h.run();
+    h.get_by_label("compare with B").click();
+    h.run();
+    wait_while(&mut h, |v| {
+        v.params.is_running() || v.compare.b.is_running()
+    });
+    let ran = |r: &Option<Arc<mirrorscope::app::RecordingRun>>| {
+        r.as_ref().map(|r| r.report.recording.clone())
+    };
+    assert_eq!(ran(&h.state().params.last_run).as_deref(), Some("lab.mcap"));
+    assert_eq!(
+        ran(&h.state().compare.b.last_run).as_deref(),
+        Some("lab.mcap")
+    );
+    let ctx = h.ctx.clone();
+    h.state_mut()
+        .open(PathBuf::from("recordings/zhu_corridor.mcap"), &ctx);
+    // The first step after the load: the new run has only just started.
+    let start = Instant::now();
+    while h.state().is_loading() {
+        assert!(start.elapsed() < Duration::from_secs(60));
+        std::thread::sleep(Duration::from_millis(5));
+        h.step();
+    }
+    for run in [&h.state().params.last_run, &h.state().compare.b.last_run] {
+        assert_ne!(ran(run).as_deref(), Some("lab.mcap"));
+    }
+    let last = h.state().pipeline().unwrap().len() - 1;
+    let lab_mirrors = h.state().params.known_mirrors(last);
+    assert!(
+        lab_mirrors.is_empty() || ran(&h.state().params.last_run).is_some(),
+        "{lab_mirrors:?}"
+    );
+    // And once it has, the new file's.
+    wait_while(&mut h, |v| {
+        v.params.is_running() || v.compare.b.is_running()
+    });
+    for run in [&h.state().params.last_run, &h.state().compare.b.last_run] {
+        assert_eq!(ran(run).as_deref(), Some("zhu_corridor.mcap"));
+    }
+}
+
 /// The maps grown while a recording's first run has not finished are that
 /// recording's: opening another before it does shows the other's own maps,
 /// not the first one's grown on with the second's scans.

@@ -113,10 +113,10 @@ impl Viewer {
     pub fn with_finished_run(pipeline: Arc<Pipeline>) -> Self {
         let params = pipeline.params().clone();
         let mut v = Self::new();
+        v.params.params = params.clone();
+        v.show(pipeline.clone());
         v.params.last_run = Some(super::RecordingRun::finished(pipeline.recording(), &params));
-        v.params.params = params;
         v.give_map_field(&pipeline);
-        v.show(pipeline);
         v
     }
 
@@ -181,9 +181,15 @@ impl Viewer {
         self.compare.b.params.laser = memory.laser_b;
     }
 
+    /// Shows a recording other than the one shown: from its first frame,
+    /// with none of the last one's results (its runs, A's and B's, the
+    /// mirror selected, the simulation and the model gap), until its own run
+    /// finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
         self.plots.selected = None;
+        self.params.last_run = None;
+        self.compare.b.last_run = None;
         self.map.fit_requested = true;
         self.simulate.clear();
         self.gap.clear();

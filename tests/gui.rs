@@ -1610,12 +1610,14 @@ fn each_recording_keeps_its_own_bookmarks_and_calibration() {
     let intel = PathBuf::from("recordings/intel.mcap");
     let mut h = harness();
     open(&mut h, &corridor);
+    h.state_mut().timeline.frame = 123;
     h.state_mut().bookmarks.mark(5, "phantom");
     let mut turned = h.state().params.params.laser;
     turned.mount_yaw_deg = 1.0;
     h.state_mut().calibrate_laser(turned);
     wait_while(&mut h, |v| v.params.is_running());
     open(&mut h, &intel);
+    assert_eq!(frame(&h), 0);
     assert!(h.state().bookmarks.marks.is_empty());
     assert!(h.state().params.params.laser.is_none());
     assert!(h.query_by_label_contains("the laser is taken as").is_none());
@@ -1630,6 +1632,7 @@ fn each_recording_keeps_its_own_bookmarks_and_calibration() {
             .collect()
     };
     assert_eq!(marks(&h), [(5, "phantom".to_string())]);
+    assert_eq!(frame(&h), 123, "where it was left");
     assert_eq!(h.state().params.params.laser, turned);
     h.get_by_label_contains("the laser is taken as turned 1.0000 deg");
     // Through the session's file, each file gets its own at the next start.
@@ -1648,6 +1651,11 @@ fn each_recording_keeps_its_own_bookmarks_and_calibration() {
         })
     );
     assert!(!back.lasers.contains_key(&key(&intel)), "nothing to keep");
+    assert_eq!(back.frames.get(&key(&corridor)), Some(&123));
+    assert!(
+        !back.frames.contains_key(&key(&intel)),
+        "left at its first frame"
+    );
     let started_on = |path: &Path, session: &Session| {
         let mut v = Viewer::new();
         v.path = Some(path.to_path_buf());
@@ -1668,6 +1676,12 @@ fn each_recording_keeps_its_own_bookmarks_and_calibration() {
         started_on(&corridor, &back),
         (vec![(5, "phantom".into())], turned)
     );
+    // And the next start's window opens it where it was left.
+    let mut next = harness();
+    next.state_mut().path = Some(corridor.clone());
+    back.apply(next.state_mut());
+    open(&mut next, &corridor);
+    assert_eq!(frame(&next), 123);
     // A session written before calibrations were kept per file held one
     // for all, in its parameters: only its last file keeps it.
     let mut older = Session {

@@ -1,5 +1,5 @@
-//! What the viewer keeps of each recording it has shown, by path: its
-//! bookmarks and the laser calibrations of A and B. A calibration belongs to
+//! What the viewer keeps of each recording it has shown, by path: the frame
+//! it was left at, its bookmarks and the laser calibrations of A and B. A calibration belongs to
 //! a recording's laser, not to the detectors: opening another file must not
 //! turn its mount or deskew its sweeps by what the last file needed. Given
 //! back when the recording opens again, in this run or the next (the
@@ -12,6 +12,8 @@ use crate::record::LaserCalibration;
 /// One recording's bookmarks and calibrations.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RecordingMemory {
+    /// The frame shown when another recording opened (it opens there again).
+    pub frame: usize,
     /// Bookmarks: (frame, note), in frame order.
     pub bookmarks: Vec<(usize, String)>,
     /// The parameters' laser calibration (A's).

@@ -1,7 +1,8 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
 //! theme, whether the view follows the robot, the last file opened and each
-//! recording's bookmarks and laser calibrations ([`RecordingMemory`]), in a TOML file (`$MIRRORSCOPE_SESSION`, else
+//! recording's frame, bookmarks and laser calibrations ([`RecordingMemory`]),
+//! in a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
@@ -52,6 +53,8 @@ pub struct Session {
     /// and `params_b` hold the last file's too, as sessions written before
     /// this existed held them for every file.)
     pub lasers: BTreeMap<String, RecordingLasers>,
+    /// The frame each recording was left at, where it is not the first.
+    pub frames: BTreeMap<String, usize>,
 }
 
 /// One recording's laser calibrations in the session file.
@@ -107,6 +110,11 @@ impl Session {
                 self.bookmarks.remove(&key);
             } else {
                 self.bookmarks.insert(key.clone(), memory.bookmarks);
+            }
+            if memory.frame == 0 {
+                self.frames.remove(&key);
+            } else {
+                self.frames.insert(key.clone(), memory.frame);
             }
             let lasers = RecordingLasers {
                 a: memory.laser,
@@ -174,6 +182,9 @@ impl Session {
                 LaserCalibration::default()
             }
         };
+        for (key, frame) in &self.frames {
+            all.entry(key.clone()).or_default().frame = *frame;
+        }
         for (key, lasers) in &self.lasers {
             let memory = all.entry(key.clone()).or_default();
             memory.laser = valid(lasers.a);

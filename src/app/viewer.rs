@@ -66,6 +66,9 @@ pub struct Viewer {
     /// in earlier runs): given back when one opens again. The one shown
     /// keeps its own in the panels until another opens.
     pub recordings: RecordingMemories,
+    /// The file whose frames the timeline steps through (`path` while it
+    /// loads is the next one).
+    shown_path: Option<PathBuf>,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
     /// The context to wake when background work finishes (known after the first frame).
@@ -102,6 +105,7 @@ impl Viewer {
             last_snapshot_command: None,
             light_theme: false,
             recordings: RecordingMemories::new(),
+            shown_path: None,
             times: Vec::new(),
             repaint_ctx: None,
         }
@@ -149,7 +153,14 @@ impl Viewer {
     pub fn recording_memories(&self) -> RecordingMemories {
         let mut all = self.recordings.clone();
         if let Some(key) = self.recording_key() {
+            // The timeline's frame is another file's while this one loads.
+            let frame = if self.shown_path == self.path {
+                self.timeline.frame
+            } else {
+                all.get(&key).map_or(0, |m| m.frame)
+            };
             let shown = RecordingMemory {
+                frame,
                 bookmarks: self
                     .bookmarks
                     .marks
@@ -181,12 +192,18 @@ impl Viewer {
         self.compare.b.params.laser = memory.laser_b;
     }
 
-    /// Shows a recording other than the one shown: from its first frame,
-    /// with none of the last one's results (its runs, A's and B's, the
+    /// Shows a recording other than the one shown: from its first frame (or
+    /// the one it was left at, [`RecordingMemory::frame`]), with none of the last one's results (its runs, A's and B's, the
     /// mirror selected, the simulation and the model gap), until its own run
     /// finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
+        self.shown_path = self.path.clone();
+        // At the frame it was left at, if it was shown before.
+        self.timeline.frame = self
+            .recording_key()
+            .and_then(|k| self.recordings.get(&k))
+            .map_or(0, |m| m.frame);
         self.plots.selected = None;
         self.params.last_run = None;
         self.compare.b.last_run = None;

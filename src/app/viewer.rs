@@ -131,9 +131,10 @@ impl Viewer {
         v
     }
 
-    /// Starts loading `path` in the background, with its own bookmarks and
-    /// laser calibrations ([`RecordingMemory`]; none for a recording not
-    /// shown before), the shown one's kept for when it opens again.
+    /// Starts loading `path` in the background, with its own frame,
+    /// bookmarks and laser calibrations ([`RecordingMemory`]; none for a
+    /// recording not shown before), the shown one's kept for when it opens
+    /// again.
     pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
         self.recordings = self.recording_memories();
         self.path = Some(path.clone());
@@ -177,7 +178,8 @@ impl Viewer {
     }
 
     /// Gives the panels what was kept of the recording at `path`: its
-    /// bookmarks and calibrations, or none.
+    /// bookmarks and calibrations, or none (its frame waits for its frames:
+    /// see [`Viewer::open`]).
     pub fn recall_recording(&mut self) {
         let memory = self
             .recording_key()
@@ -193,9 +195,9 @@ impl Viewer {
     }
 
     /// Shows a recording other than the one shown: from its first frame (or
-    /// the one it was left at, [`RecordingMemory::frame`]), with none of the last one's results (its runs, A's and B's, the
-    /// mirror selected, the simulation and the model gap), until its own run
-    /// finishes.
+    /// the one it was left at, [`RecordingMemory::frame`]), with none of the
+    /// last one's results (its runs, A's and B's, the mirror selected, the
+    /// simulation and the model gap) until its own run finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
         self.shown_path = self.path.clone();

@@ -217,6 +217,39 @@ fn the_cluster_walk_gives_the_references_segments() {
     }
 }
 
+/// The same on deskewed sweeps, whose lines are perpendicular to the head-on
+/// beams' headings rather than to their bearings: Zhu's classroom simulated
+/// with a laser that sweeps while the robot moves.
+#[test]
+fn the_cluster_walk_gives_the_references_segments_on_deskewed_sweeps() {
+    use mirrorscope::detect::zhu::detect_segments;
+    use mirrorscope::sim::Effect;
+    let model = common::default_model_with(Effect::MotionDistortion(Default::default()));
+    let mut rec = common::simulated("zhu_classroom", &model, 1);
+    rec.laser_calibration.deskew = true;
+    let params = ZhuParams::default();
+    let (mut segments, mut turned) = (0, 0);
+    for i in 0..rec.len() {
+        let scan = rec.scan(i);
+        let walk = detect_segments(&scan, &params);
+        let reference = detect_reference(&scan, &params);
+        assert_eq!(walk.len(), reference.len(), "frame {i}");
+        for (w, r) in walk.iter().zip(&reference) {
+            assert_eq!(w.detection, r.detection, "frame {i}");
+            assert_eq!(w.segment, r.segment, "frame {i}");
+            segments += w.segment.is_some() as usize;
+            // The line is not the one perpendicular to the beam's bearing.
+            let p = w.detection.point;
+            let range = p[0].hypot(p[1]);
+            let bearing = [p[0] / range, p[1] / range];
+            let off = (w.line.normal[0] - bearing[0]).hypot(w.line.normal[1] - bearing[1]);
+            turned += (off > 1e-4) as usize;
+        }
+    }
+    eprintln!("{segments} segments agree, {turned} lines off their bearings");
+    assert!(segments > 30 && turned > 30, "{segments} {turned}");
+}
+
 /// The same on partial sweeps turned so that they cross the +-pi seam, and on
 /// sweeps running clockwise (negative angle increment).
 #[test]

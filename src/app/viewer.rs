@@ -12,7 +12,7 @@ use super::maps_panel::{MapShown, MapsPanel};
 use super::panel_layout::PanelLayout;
 use super::params_panel::ParamsPanel;
 use super::plots_panel::PlotsPanel;
-use super::recording_memory::{RecordingMemories, RecordingMemory};
+use super::recording_memory::RecordingMemories;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
@@ -21,6 +21,7 @@ use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
 
 mod export;
+mod memory;
 
 /// The viewer's state; `ui` draws it and handles input.
 pub struct Viewer {
@@ -132,7 +133,7 @@ impl Viewer {
     }
 
     /// Starts loading `path` in the background, with its own frame,
-    /// bookmarks and laser calibrations ([`RecordingMemory`]; none for a
+    /// bookmarks and laser calibrations ([`super::RecordingMemory`]; none for a
     /// recording not shown before), the shown one's kept for when it opens
     /// again.
     pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
@@ -145,57 +146,8 @@ impl Viewer {
         self.state = LoadState::Loading;
     }
 
-    /// The key the recording shown is kept under: its path.
-    pub fn recording_key(&self) -> Option<String> {
-        self.path.as_ref().map(|p| p.display().to_string())
-    }
-
-    /// [`Viewer::recordings`] with the one shown as the panels hold it.
-    pub fn recording_memories(&self) -> RecordingMemories {
-        let mut all = self.recordings.clone();
-        if let Some(key) = self.recording_key() {
-            // The timeline's frame is another file's while this one loads.
-            let frame = if self.shown_path == self.path {
-                self.timeline.frame
-            } else {
-                all.get(&key).map_or(0, |m| m.frame)
-            };
-            let shown = RecordingMemory {
-                frame,
-                bookmarks: self
-                    .bookmarks
-                    .marks
-                    .iter()
-                    .map(|m| (m.frame, m.note.clone()))
-                    .collect(),
-                laser: self.params.params.laser,
-                laser_b: self.compare.b.params.laser,
-            };
-            // Kept even when empty: it tells the session to forget what it had.
-            all.insert(key, shown);
-        }
-        all
-    }
-
-    /// Gives the panels what was kept of the recording at `path`: its
-    /// bookmarks and calibrations, or none (its frame waits for its frames:
-    /// see [`Viewer::open`]).
-    pub fn recall_recording(&mut self) {
-        let memory = self
-            .recording_key()
-            .and_then(|k| self.recordings.get(&k))
-            .cloned()
-            .unwrap_or_default();
-        self.bookmarks.marks.clear();
-        for (frame, note) in &memory.bookmarks {
-            self.bookmarks.mark(*frame, note);
-        }
-        self.params.params.laser = memory.laser;
-        self.compare.b.params.laser = memory.laser_b;
-    }
-
     /// Shows a recording other than the one shown: from its first frame (or
-    /// the one it was left at, [`RecordingMemory::frame`]), with none of the
+    /// the one it was left at, [`super::RecordingMemory::frame`]), with none of the
     /// last one's results (its runs, A's and B's, the mirror selected, the
     /// simulation and the model gap) until its own run finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {

@@ -1,0 +1,56 @@
+//! What the viewer keeps of each recording it shows, and gives back when
+//! the recording opens again ([`RecordingMemory`]).
+
+use super::super::recording_memory::{RecordingMemories, RecordingMemory};
+use super::Viewer;
+
+impl Viewer {
+    /// The key the recording shown is kept under: its path.
+    pub fn recording_key(&self) -> Option<String> {
+        self.path.as_ref().map(|p| p.display().to_string())
+    }
+
+    /// [`Viewer::recordings`] with the one shown as the panels hold it.
+    pub fn recording_memories(&self) -> RecordingMemories {
+        let mut all = self.recordings.clone();
+        if let Some(key) = self.recording_key() {
+            // The timeline's frame is another file's while this one loads.
+            let frame = if self.shown_path == self.path {
+                self.timeline.frame
+            } else {
+                all.get(&key).map_or(0, |m| m.frame)
+            };
+            let shown = RecordingMemory {
+                frame,
+                bookmarks: self
+                    .bookmarks
+                    .marks
+                    .iter()
+                    .map(|m| (m.frame, m.note.clone()))
+                    .collect(),
+                laser: self.params.params.laser,
+                laser_b: self.compare.b.params.laser,
+            };
+            // Kept even when empty: it tells the session to forget what it had.
+            all.insert(key, shown);
+        }
+        all
+    }
+
+    /// Gives the panels what was kept of the recording at `path`: its
+    /// bookmarks and calibrations, or none (its frame waits for its frames:
+    /// see [`Viewer::open`]).
+    pub fn recall_recording(&mut self) {
+        let memory = self
+            .recording_key()
+            .and_then(|k| self.recordings.get(&k))
+            .cloned()
+            .unwrap_or_default();
+        self.bookmarks.marks.clear();
+        for (frame, note) in &memory.bookmarks {
+            self.bookmarks.mark(*frame, note);
+        }
+        self.params.params.laser = memory.laser;
+        self.compare.b.params.laser = memory.laser_b;
+    }
+}

@@ -167,7 +167,7 @@ impl Session {
         v.recall_recording();
     }
 
-    /// Each recording's bookmarks and (valid) calibrations. A session from
+    /// Each recording's frame, bookmarks and (valid) calibrations. A session from
     /// before calibrations were kept per recording had one for all, in the
     /// parameters: it was the last file's, so only that file keeps it.
     fn recordings(&self, v: &Viewer) -> super::RecordingMemories {

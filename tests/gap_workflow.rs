@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use mirrorscope::gap::{GapOptions, GapOutcome, run_gap};
+use mirrorscope::gap::{GapError, GapOptions, GapOutcome, run_gap, run_gap_until};
 use mirrorscope::io::{
     TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store,
 };
@@ -304,4 +304,36 @@ fn a_wrong_effect_already_in_the_model_is_calibrated_not_named() {
         panic!("the model keeps its grazing dropout")
     };
     assert!((g.onset_deg - onset).abs() < 1e-9);
+}
+
+/// Stopped by its caller (a viewer that opened another recording), the
+/// workflow ends at its next candidate fit with `Stopped`, not after every
+/// round: asked to stop before it starts, it fits nothing; after three fits,
+/// it reports no more progress than three fits make.
+#[test]
+fn a_stopped_workflow_ends_at_its_next_fit() {
+    use std::cell::{Cell, RefCell};
+    let rec = recording_with(&[], 3);
+    let opts = GapOptions::default();
+    let model = SensorModel::default();
+    let steps = RefCell::new(Vec::new());
+    let record = |f: f32| steps.borrow_mut().push(f);
+    let stopped = run_gap_until(&rec, &lab(), &model, &opts, &record, &|| false);
+    assert!(matches!(stopped, Err(GapError::Stopped)), "{stopped:?}");
+    assert!(steps.borrow().is_empty(), "{:?}", steps.borrow());
+    // Three fits allowed: asked before the replay, before the first round,
+    // then before each fit; the fourth is refused, and the round after it.
+    let asked = Cell::new(0);
+    let three = || {
+        asked.set(asked.get() + 1);
+        asked.get() <= 5
+    };
+    let stopped = run_gap_until(&rec, &lab(), &model, &opts, &record, &three);
+    assert!(matches!(stopped, Err(GapError::Stopped)), "{stopped:?}");
+    let reached = steps.borrow().iter().copied().fold(0.0, f32::max);
+    assert!(reached < 0.5, "stopped after three fits, not at {reached}");
+    assert_eq!(asked.get(), 7);
+    // And the error says what happened.
+    let message = GapError::Stopped.to_string();
+    assert!(message.contains("stopped"), "{message}");
 }

@@ -9,10 +9,10 @@
 //! the plots panel's "model gap" tab.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-use crate::gap::{GapOptions, GapOutcome, detection_calibration, run_gap};
+use crate::gap::{GapOptions, GapOutcome, detection_calibration, run_gap_until};
 use crate::record::{LaserCalibration, Recording};
 use crate::sim::SensorModel;
 
@@ -35,8 +35,23 @@ pub struct GapPanel {
     job: Option<Job>,
 }
 
-/// A workflow in flight: its result to come, and its progress (f32 bits).
-type Job = (Receiver<Result<GapOutcome, String>>, Arc<AtomicU32>);
+/// A workflow in flight. Dropped (the panel cleared for another recording,
+/// or a newer workflow started), it stops the workflow at its next candidate
+/// fit rather than leave it running for nobody.
+struct Job {
+    /// Its result to come.
+    result: Receiver<Result<GapOutcome, String>>,
+    /// Its progress (f32 bits).
+    progress: Arc<AtomicU32>,
+    /// Set when nobody waits for it any more.
+    stop: Arc<AtomicBool>,
+}
+
+impl Drop for Job {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+    }
+}
 
 impl GapPanel {
     /// Whether a workflow is running.
@@ -58,31 +73,39 @@ impl GapPanel {
     ) {
         let (tx, rx) = channel();
         let progress = Arc::new(AtomicU32::new(0));
-        let p = progress.clone();
+        let stop = Arc::new(AtomicBool::new(false));
+        let (p, stopped) = (progress.clone(), stop.clone());
         std::thread::spawn(move || {
+            let step = |f: f32| {
+                p.store(f.to_bits(), Ordering::Relaxed);
+                repaint();
+            };
+            let keep_going = || !stopped.load(Ordering::Relaxed);
+            let opts = GapOptions::default();
             let result = match &recording.world {
                 None => Err(
                     "the recording carries no world: the workflow replays it through one".into(),
                 ),
-                Some(world) => run_gap(&recording, world, &model, &GapOptions::default(), &|f| {
-                    p.store(f.to_bits(), Ordering::Relaxed);
-                    repaint();
-                })
-                .map_err(|e| e.to_string()),
+                Some(world) => run_gap_until(&recording, world, &model, &opts, &step, &keep_going)
+                    .map_err(|e| e.to_string()),
             };
             // The receiver is gone only when the panel was cleared meanwhile.
             let _ = tx.send(result);
             repaint();
         });
-        self.job = Some((rx, progress));
+        self.job = Some(Job {
+            result: rx,
+            progress,
+            stop,
+        });
         self.message = None;
     }
 
     fn poll(&mut self) {
-        let Some((rx, _)) = &self.job else {
+        let Some(job) = &self.job else {
             return;
         };
-        let done = match rx.try_recv() {
+        let done = match job.result.try_recv() {
             Ok(r) => r,
             Err(TryRecvError::Empty) => return,
             Err(TryRecvError::Disconnected) => Err("the workflow stopped".into()),
@@ -107,7 +130,7 @@ impl GapPanel {
             return None;
         }
         let mut action = None;
-        if let Some((_, progress)) = &self.job {
+        if let Some(Job { progress, .. }) = &self.job {
             let f = f32::from_bits(progress.load(Ordering::Relaxed));
             ui.add(egui::ProgressBar::new(f).text(format!("fitting the catalog: {:.0}%", 100.0 * f)));
         } else if ui
@@ -195,5 +218,37 @@ impl GapPanel {
             action = Some(GapAction::Calibrate(c));
         }
         action
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Clearing the panel (another recording opened) or starting anew tells
+    /// the workflow in flight to stop: nobody waits for its result.
+    #[test]
+    fn a_job_nobody_waits_for_stops_its_workflow() {
+        let job = |stop: &Arc<AtomicBool>| Job {
+            result: channel().1,
+            progress: Arc::new(AtomicU32::new(0)),
+            stop: stop.clone(),
+        };
+        let stop = Arc::new(AtomicBool::new(false));
+        let mut panel = GapPanel {
+            job: Some(job(&stop)),
+            ..GapPanel::default()
+        };
+        assert!(panel.is_running() && !stop.load(Ordering::Relaxed));
+        panel.clear();
+        assert!(!panel.is_running() && stop.load(Ordering::Relaxed));
+        // A newer job replacing an older one stops the older.
+        let (older, newer) = (
+            Arc::new(AtomicBool::new(false)),
+            Arc::new(AtomicBool::new(false)),
+        );
+        panel.job = Some(job(&older));
+        panel.job = Some(job(&newer));
+        assert!(older.load(Ordering::Relaxed) && !newer.load(Ordering::Relaxed));
     }
 }

@@ -81,6 +81,10 @@ pub enum GapError {
         "only {0} frames with a pose and a scan the world can be traced for (the workflow needs at least 4)"
     )]
     TooFewFrames(usize),
+    /// Its caller stopped it (`keep_going` said no): a viewer that opened
+    /// another recording meanwhile.
+    #[error("the workflow was stopped before it finished")]
+    Stopped,
 }
 
 /// The report and the final model.
@@ -122,6 +126,14 @@ fn frame_lls(model: &SensorModel, frames: &[ReplayedFrame]) -> Vec<f64> {
         .collect()
 }
 
+/// What the caller of a round of fits is told (the fraction done) and asks
+/// (whether to go on).
+#[derive(Clone, Copy)]
+struct Caller<'a> {
+    progress: &'a dyn Fn(f32),
+    keep_going: &'a dyn Fn() -> bool,
+}
+
 /// How a fitted candidate model does against the current one.
 struct Trial {
     name: String,
@@ -140,12 +152,28 @@ pub fn run_gap(
     opts: &GapOptions,
     progress: &dyn Fn(f32),
 ) -> Result<GapOutcome, GapError> {
+    run_gap_until(rec, world, model, opts, progress, &|| true)
+}
+
+/// [`run_gap`], asking `keep_going` before each candidate fit (the bulk of
+/// the work: a few hundred milliseconds each on the bundled recordings) and
+/// each replay, and stopping with [`GapError::Stopped`] once it says no.
+pub fn run_gap_until(
+    rec: &Recording,
+    world: &World,
+    model: &SensorModel,
+    opts: &GapOptions,
+    progress: &dyn Fn(f32),
+    keep_going: &dyn Fn() -> bool,
+) -> Result<GapOutcome, GapError> {
+    let go_on = || keep_going().then_some(()).ok_or(GapError::Stopped);
     opts.validate().map_err(GapError::Options)?;
     model.validate().map_err(GapError::Model)?;
     let started = Instant::now();
     let tracer = Tracer::new(world);
     let (train_idx, test_idx) = split(rec, opts);
     let mut model = model.clone();
+    go_on()?;
     let mut train = replay_frames(rec, &tracer, &model, &train_idx);
     let mut test = replay_frames(rec, &tracer, &model, &test_idx);
     if train.len() < 2 || test.len() < 2 {
@@ -178,9 +206,14 @@ pub fn run_gap(
     let rounds = opts.max_effects + 2;
     for round in 0..rounds {
         let gap_before = report.gap_final;
-        let trials = trials(rec, &tracer, &model, &train, &test, opts, &|f| {
-            progress((round as f32 + f) / rounds as f32)
-        });
+        go_on()?;
+        let step = |f| progress((round as f32 + f) / rounds as f32);
+        let caller = Caller {
+            progress: &step,
+            keep_going,
+        };
+        let trials = trials(rec, &tracer, &model, (&train, &test), opts, &caller);
+        go_on()?;
         let Some(best) = trials.iter().find(|t| t.score.significant) else {
             report.last_candidates = trials.into_iter().map(|t| t.score).collect();
             break;
@@ -269,11 +302,14 @@ fn trials(
     rec: &Recording,
     tracer: &Tracer,
     model: &SensorModel,
-    train: &[ReplayedFrame],
-    test: &[ReplayedFrame],
+    (train, test): (&[ReplayedFrame], &[ReplayedFrame]),
     opts: &GapOptions,
-    progress: &dyn Fn(f32),
+    caller: &Caller,
 ) -> Vec<Trial> {
+    let Caller {
+        progress,
+        keep_going,
+    } = *caller;
     let fitter = Fitter::new(rec, tracer, model, train);
     let base_train = fitter.base_log_likelihood();
     let base_test = frame_lls(model, test);
@@ -332,6 +368,10 @@ fn trials(
             });
         };
     for (k, c) in missing.iter().enumerate() {
+        // Stopped: what was tried so far (the caller stops too).
+        if !keep_going() {
+            return out;
+        }
         progress(k as f32 / total as f32);
         let fitted = fitter.fit(c);
         let params = effect_params(&fitted).as_object().map_or(0, |m| m.len());

@@ -50,6 +50,14 @@ fn wait_while(h: &mut Harness<'static, Viewer>, busy: impl Fn(&Viewer) -> bool) 
     h.run();
 }
 
+/// Opens the Compare section and switches B on, as a user would.
+fn compare_with_b(h: &mut Harness<'static, Viewer>) {
+    h.get_by_label("Compare").click();
+    h.run();
+    h.get_by_label("compare with B").click();
+    h.run();
+}
+
 fn frame(h: &Harness<'static, Viewer>) -> usize {
     h.state().timeline.frame
 }
@@ -885,7 +893,6 @@ fn maps_show_before_after_and_the_difference_as_they_stood() {
     assert_eq!(h.state().map.camera, h.state().map_right.camera);
 }
 
-/// The map sliders rerun the maps: a coarser cell gives a coarser image.
 /// Opening another recording drops the last one's results: until its own
 /// run finishes, the view shows no mirrors, windows or evaluation rather
 /// than the last file's (A's and B's alike).
@@ -893,10 +900,7 @@ fn maps_show_before_after_and_the_difference_as_they_stood() {
 fn another_recording_shows_none_of_the_last_ones_results() {
     let mut h = harness();
     open(&mut h, Path::new("recordings/lab.mcap"));
-    h.get_by_label("Compare").click();
-    h.run();
-    h.get_by_label("compare with B").click();
-    h.run();
+    compare_with_b(&mut h);
     wait_while(&mut h, |v| {
         v.params.is_running() || v.compare.b.is_running()
     });
@@ -969,6 +973,7 @@ fn maps_grown_for_one_recording_are_not_drawn_for_the_next() {
     assert_ne!(of_b.4, of_a.4, "a new texture, not the first recording's");
 }
 
+/// The map sliders rerun the maps: a coarser cell gives a coarser image.
 #[test]
 fn the_cell_slider_rebuilds_the_maps() {
     use mirrorscope::view::{LayerKind, Shape};
@@ -1264,10 +1269,7 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
             .is_disabled()
     };
     assert!(!side_by_side_off_limits(&h));
-    h.get_by_label("Compare").click();
-    h.run();
-    h.get_by_label("compare with B").click();
-    h.run();
+    compare_with_b(&mut h);
     wait_while(&mut h, |v| {
         v.compare.b.is_running() || v.params.is_running()
     });

@@ -41,6 +41,11 @@ pub struct ComparePanel {
 /// A's run and B's, weakly held.
 type RunPair = (Weak<super::RecordingRun>, Weak<super::RecordingRun>);
 
+/// Whether `weak` refers to what `arc` holds.
+fn refers_to<T>(weak: &Weak<T>, arc: &Arc<T>) -> bool {
+    std::ptr::eq(weak.as_ptr(), Arc::as_ptr(arc))
+}
+
 /// What the panel asks the viewer to do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CompareAction {
@@ -98,7 +103,7 @@ impl ComparePanel {
         !self
             .ran_on
             .as_ref()
-            .is_some_and(|on| std::ptr::eq(on.as_ptr(), Arc::as_ptr(recording)))
+            .is_some_and(|on| refers_to(on, recording))
     }
 
     /// How B's finished run differs from A's (`a`), when both have finished
@@ -106,9 +111,7 @@ impl ComparePanel {
     pub fn diff(&mut self, a: Option<&Arc<super::RecordingRun>>) -> Option<&RunDiff> {
         self.b.poll();
         let (a, b) = (a?, self.b.last_run.as_ref()?);
-        let same = |(ka, kb): &RunPair| {
-            std::ptr::eq(ka.as_ptr(), Arc::as_ptr(a)) && std::ptr::eq(kb.as_ptr(), Arc::as_ptr(b))
-        };
+        let same = |(ka, kb): &RunPair| refers_to(ka, a) && refers_to(kb, b);
         if self.diff.as_ref().is_none_or(|(k, _)| !same(k)) {
             let key = (Arc::downgrade(a), Arc::downgrade(b));
             self.diff = Some((key, diff_runs(&a.report, &b.report)));

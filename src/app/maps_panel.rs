@@ -149,7 +149,8 @@ impl MapsPanel {
             Arc::ptr_eq(&g.recording, recording)
                 && match (&g.run, run) {
                     (Some(a), Some(b)) => Arc::ptr_eq(a, b),
-                    (a, b) => a.is_none() && b.is_none(),
+                    (None, None) => true,
+                    _ => false,
                 }
         };
         if !self.grown.as_ref().is_some_and(same) {

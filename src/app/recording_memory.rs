@@ -1,15 +1,15 @@
 //! What the viewer keeps of each recording it has shown, by path: the frame
-//! it was left at, its bookmarks and the laser calibrations of A and B. A calibration belongs to
-//! a recording's laser, not to the detectors: opening another file must not
-//! turn its mount or deskew its sweeps by what the last file needed. Given
-//! back when the recording opens again, in this run or the next (the
-//! session keeps it).
+//! it was left at, its bookmarks and the laser calibrations of A and B. A
+//! calibration belongs to a recording's laser, not to the detectors: opening
+//! another file must not turn its mount or deskew its sweeps by what the last
+//! file needed. Given back when the recording opens again, in this run or the
+//! next (the session keeps it).
 
 use std::collections::BTreeMap;
 
 use crate::record::LaserCalibration;
 
-/// One recording's bookmarks and calibrations.
+/// One recording's frame, bookmarks and calibrations.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RecordingMemory {
     /// The frame shown when another recording opened (it opens there again).

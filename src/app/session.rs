@@ -1,8 +1,8 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
 //! theme, whether the view follows the robot, the last file opened and each
-//! recording's frame, bookmarks and laser calibrations ([`RecordingMemory`]),
-//! in a TOML file (`$MIRRORSCOPE_SESSION`, else
+//! recording's frame, bookmarks and laser calibrations
+//! ([`super::RecordingMemory`]), in a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
@@ -15,7 +15,6 @@ use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
-use super::recording_memory::RecordingMemory;
 use super::viewer::Viewer;
 use crate::pipeline::Params;
 use crate::record::LaserCalibration;
@@ -167,9 +166,9 @@ impl Session {
         v.recall_recording();
     }
 
-    /// Each recording's frame, bookmarks and (valid) calibrations. A session from
-    /// before calibrations were kept per recording had one for all, in the
-    /// parameters: it was the last file's, so only that file keeps it.
+    /// Each recording's frame, bookmarks and (valid) calibrations. A session
+    /// from before calibrations were kept per recording had one for all, in
+    /// the parameters: it was the last file's, so only that file keeps it.
     fn recordings(&self, v: &Viewer) -> super::RecordingMemories {
         let mut all = super::RecordingMemories::new();
         for (key, marks) in &self.bookmarks {
@@ -194,7 +193,7 @@ impl Session {
             && !self.lasers.contains_key(&key)
             && self.last_file == v.path
         {
-            let memory: &mut RecordingMemory = all.entry(key).or_default();
+            let memory = all.entry(key).or_default();
             memory.laser = v.params.params.laser;
             memory.laser_b = v.compare.b.params.laser;
         }

@@ -147,17 +147,15 @@ impl Viewer {
     }
 
     /// Shows a recording other than the one shown: from its first frame (or
-    /// the one it was left at, [`super::RecordingMemory::frame`]), with none of the
-    /// last one's results (its runs, A's and B's, the mirror selected, the
-    /// simulation and the model gap) until its own run finishes.
+    /// the one it was left at, [`super::RecordingMemory::frame`]), with none
+    /// of the last one's results (its runs, A's and B's, the mirror
+    /// selected, the simulation and the model gap) until its own run
+    /// finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
         self.shown_path = self.path.clone();
         // At the frame it was left at, if it was shown before.
-        self.timeline.frame = self
-            .recording_key()
-            .and_then(|k| self.recordings.get(&k))
-            .map_or(0, |m| m.frame);
+        self.timeline.frame = self.remembered().map_or(0, |m| m.frame);
         self.plots.selected = None;
         self.params.last_run = None;
         self.compare.b.last_run = None;

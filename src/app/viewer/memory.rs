@@ -10,6 +10,11 @@ impl Viewer {
         self.path.as_ref().map(|p| p.display().to_string())
     }
 
+    /// What was kept of the recording at `path`, if it was shown before.
+    pub(super) fn remembered(&self) -> Option<&RecordingMemory> {
+        self.recordings.get(&self.recording_key()?)
+    }
+
     /// [`Viewer::recordings`] with the one shown as the panels hold it.
     pub fn recording_memories(&self) -> RecordingMemories {
         let mut all = self.recordings.clone();
@@ -18,7 +23,7 @@ impl Viewer {
             let frame = if self.shown_path == self.path {
                 self.timeline.frame
             } else {
-                all.get(&key).map_or(0, |m| m.frame)
+                self.remembered().map_or(0, |m| m.frame)
             };
             let shown = RecordingMemory {
                 frame,
@@ -38,14 +43,10 @@ impl Viewer {
     }
 
     /// Gives the panels what was kept of the recording at `path`: its
-    /// bookmarks and calibrations, or none (its frame waits for its frames:
-    /// see [`Viewer::open`]).
+    /// bookmarks and calibrations, or none. (Its frame is given to the
+    /// timeline when its frames arrive.)
     pub fn recall_recording(&mut self) {
-        let memory = self
-            .recording_key()
-            .and_then(|k| self.recordings.get(&k))
-            .cloned()
-            .unwrap_or_default();
+        let memory = self.remembered().cloned().unwrap_or_default();
         self.bookmarks.marks.clear();
         for (frame, note) in &memory.bookmarks {
             self.bookmarks.mark(*frame, note);

@@ -53,11 +53,14 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         }
         let best = start + (i - start) / 2;
         if let Some(point) = scan.point(best) {
-            let r = point[0].hypot(point[1]);
+            let bearing = || {
+                let r = point[0].hypot(point[1]);
+                [point[0] / r, point[1] / r]
+            };
             out.push(DetectionPoint {
                 beam: best,
                 point,
-                direction: run_heading(scan, (start, i)).unwrap_or([point[0] / r, point[1] / r]),
+                direction: run_heading(scan, (start, i)).unwrap_or_else(bearing),
                 intensity: scan.intensities[best],
                 run: (start, i),
             });
@@ -218,7 +221,7 @@ mod tests {
         // deg: halfway, the normal; the line is the mirror's.
         let line = candidate_line(d);
         assert!(
-            (line.normal[0]).abs() < 1e-6 && (line.normal[1] + 1.0).abs() < 1e-9,
+            line.normal[0].abs() < 1e-6 && (line.normal[1] + 1.0).abs() < 1e-9,
             "{line:?}"
         );
         assert!((line.offset - 1.0).abs() < 1e-6, "{line:?}");

@@ -190,6 +190,62 @@ fn unreadable_file_shows_its_error_in_the_window() {
     h.get_by_label_contains("not an MCAP file");
 }
 
+/// A mistyped path, then a file that is no recording, typed over the lab at
+/// frame 7 with a bookmark: the lab stays as it was (frame, bookmark, its
+/// run, the session's last file), the error above it names the file, the
+/// path field keeps the typo to correct, and "Dismiss" takes the error away.
+#[test]
+fn a_file_that_cannot_be_opened_leaves_the_recording_shown() {
+    let mut h = harness();
+    let lab = PathBuf::from("recordings/lab.mcap");
+    open(&mut h, &lab);
+    let shown = h.state().pipeline().unwrap().recording().clone();
+    let run = h.state().params.last_run.clone().unwrap();
+    h.state_mut().timeline.frame = 7;
+    h.run();
+    h.get_by_label("Bookmark this frame").click();
+    h.run();
+    assert_eq!(h.state().bookmarks.marks.len(), 1);
+    for (typed, problem) in [
+        ("recordings/lab.mcpa", "No such file"),
+        (
+            "../shared/data/independent/box4.world.toml",
+            "not an MCAP file",
+        ),
+    ] {
+        h.state_mut().top_bar.path_text = typed.into();
+        h.get_by_label("Load path").click();
+        wait_while(&mut h, |v| v.is_loading());
+        let v = h.state();
+        let p = v.pipeline().expect("the lab still shown");
+        assert!(Arc::ptr_eq(p.recording(), &shown), "{typed}: not the lab");
+        assert!(Arc::ptr_eq(v.params.last_run.as_ref().unwrap(), &run));
+        assert_eq!(v.path.as_deref(), Some(lab.as_path()), "{typed}");
+        assert_eq!(frame(&h), 7, "{typed}");
+        let marks: Vec<usize> = v.bookmarks.marks.iter().map(|m| m.frame).collect();
+        assert_eq!(marks, [7], "{typed}");
+        assert_eq!(v.top_bar.path_text, typed);
+        h.get_by_label("Could not open the recording:");
+        h.get_by_label_contains(&format!("{typed}: {problem}"));
+        h.get_by_label("(still showing recordings/lab.mcap)");
+        let session = mirrorscope::app::Session::default().capture(h.state());
+        assert_eq!(session.last_file.as_deref(), Some(lab.as_path()));
+    }
+    h.get_by_label("Dismiss").click();
+    h.run();
+    assert!(h.query_by_label("Could not open the recording:").is_none());
+    assert!(h.state().load_error.is_none());
+    // The map is still drawn.
+    assert!(
+        h.state()
+            .map
+            .last_list
+            .layers
+            .iter()
+            .any(|l| !l.shapes.is_empty())
+    );
+}
+
 #[test]
 fn main_view_snapshot() {
     let mut h = harness();

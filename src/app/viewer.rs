@@ -1,6 +1,6 @@
 //! The whole viewer: top bar, side panel, timeline, map view.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use super::bookmarks_panel::BookmarksPanel;
@@ -21,6 +21,7 @@ use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
 
 mod export;
+mod load_status;
 mod memory;
 
 /// The viewer's state; `ui` draws it and handles input.
@@ -72,6 +73,10 @@ pub struct Viewer {
     shown_path: Option<PathBuf>,
     /// Frame times, seconds since the first frame (for playback).
     times: Vec<f64>,
+    /// The recording shown when the load in flight began, given back if it fails.
+    before_open: Option<load_status::BeforeOpen>,
+    /// Why the last file could not be opened, shown above the recording that stayed.
+    pub load_error: Option<String>,
     /// The context to wake when background work finishes (known after the first frame).
     repaint_ctx: Option<egui::Context>,
 }
@@ -108,6 +113,8 @@ impl Viewer {
             recordings: RecordingMemories::new(),
             shown_path: None,
             times: Vec::new(),
+            before_open: None,
+            load_error: None,
             repaint_ctx: None,
         }
     }
@@ -135,8 +142,9 @@ impl Viewer {
     /// Starts loading `path` in the background, with its own frame,
     /// bookmarks and laser calibrations ([`super::RecordingMemory`]; none for a
     /// recording not shown before), the shown one's kept for when it opens
-    /// again.
+    /// again, and shown again if this one cannot be opened.
     pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
+        self.keep_before_open();
         self.recordings = self.recording_memories();
         self.path = Some(path.clone());
         self.recall_recording();
@@ -153,6 +161,7 @@ impl Viewer {
     /// finishes.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
+        self.shown_other();
         self.shown_path = self.path.clone();
         // At the frame it was left at, if it was shown before.
         self.timeline.frame = self.remembered().map_or(0, |m| m.frame);
@@ -212,11 +221,14 @@ impl Viewer {
                 LoadEvent::Done(result) => {
                     let was_showing = self.pipeline().is_some();
                     self.loader = None;
+                    if result.is_ok() {
+                        self.before_open = None;
+                    }
                     match result {
                         // Keep the frame and camera the user may have moved to meanwhile.
                         Ok(p) if was_showing => self.replace(Arc::new(p)),
                         Ok(p) => self.show(Arc::new(p)),
-                        Err(e) => self.state = LoadState::Failed(e),
+                        Err(e) => self.fail_load(e),
                     }
                 }
             }
@@ -625,6 +637,7 @@ impl Viewer {
         if let Some(SimulateAction::Open(p)) = sim_action {
             let name = p.recording().source.clone();
             self.loader = None;
+            self.before_open = None;
             self.path = None;
             self.top_bar.path_text = name;
             self.show(Arc::new(p));
@@ -632,30 +645,10 @@ impl Viewer {
         egui::CentralPanel::default().show(ui, |ui| match &self.state {
             LoadState::Loaded(p) => {
                 let p = p.clone();
+                self.load_error_ui(ui);
                 self.main_view(ui, &p);
             }
-            LoadState::Loading => {
-                let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());
-                ui.vertical_centered(|ui| {
-                    ui.add_space(ui.available_height() / 3.0);
-                    ui.label(format!("Loading {}", self.path.as_deref().map_or("".into(), |p: &Path| p.display().to_string())));
-                    ui.add(egui::ProgressBar::new(progress).show_percentage().desired_width(400.0));
-                });
-            }
-            LoadState::Failed(e) => {
-                ui.vertical_centered(|ui| {
-                    ui.add_space(ui.available_height() / 3.0);
-                    ui.colored_label(ui.visuals().error_fg_color, "Could not open the recording");
-                    ui.label(e);
-                    ui.label("Open another file above, or drop one on the window.");
-                });
-            }
-            LoadState::Empty => {
-                ui.vertical_centered(|ui| {
-                    ui.add_space(ui.available_height() / 3.0);
-                    ui.label("Open a recording (MCAP or CARMEN .log/.log.gz) above, or drop one on the window.");
-                });
-            }
+            _ => self.no_recording_ui(ui),
         });
     }
 }

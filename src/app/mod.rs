@@ -4,6 +4,7 @@
 mod bookmarks_panel;
 mod compare_panel;
 mod evaluation_table;
+mod file_picker;
 mod frame_gaps;
 mod gap_panel;
 pub mod gap_plots;
@@ -30,6 +31,7 @@ mod viewer;
 
 pub use bookmarks_panel::{Bookmark, BookmarksPanel};
 pub use compare_panel::{CompareAction, ComparePanel};
+pub use file_picker::FilePicker;
 pub use gap_panel::{GapAction, GapPanel};
 pub use headless::headless_wgpu_setup;
 pub use loader::{LoadEvent, LoadState, Loader};

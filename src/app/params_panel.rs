@@ -2,10 +2,12 @@
 //! current frame at once (the pipeline recomputes it) and the whole recording
 //! in the background; a newer change cancels an older run.
 
+use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
+use super::file_picker::FilePicker;
 use crate::geom::Point2;
 use crate::pipeline::{
     DetectorKind, MirrorRun, Params, ReportMirror, RunReport, run_mirrors_until, run_report,
@@ -56,6 +58,8 @@ pub struct ParamsPanel {
     generation: Arc<AtomicU64>,
     progress: Arc<AtomicUsize>,
     pending: Option<(u64, usize, Receiver<RecordingRun>)>,
+    /// "..."'s chooser of parameter files.
+    pub picker: FilePicker,
 }
 
 impl Default for ParamsPanel {
@@ -68,6 +72,7 @@ impl Default for ParamsPanel {
             generation: Arc::new(AtomicU64::new(0)),
             progress: Arc::new(AtomicUsize::new(0)),
             pending: None,
+            picker: FilePicker::new("parameters", &["toml"]),
         }
     }
 }
@@ -185,13 +190,14 @@ impl ParamsPanel {
                 changed = self.load(&path);
             }
             if ui.button("...").on_hover_text("Choose the file").clicked()
-                && let Some(p) = rfd::FileDialog::new()
-                    .add_filter("parameters", &["toml"])
-                    .pick_file()
+                && let Some(p) = self.picker.start(Some(Path::new(self.file_text.trim())))
             {
                 self.file_text = p.display().to_string();
             }
         });
+        if let Some(p) = self.picker.show(ui.ctx()) {
+            self.file_text = p.display().to_string();
+        }
         if let Some(s) = &self.file_status {
             ui.label(s.as_str());
         }

@@ -1,6 +1,8 @@
 //! The top bar: open by dialog or by path, fit the view.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+use super::file_picker::FilePicker;
 
 /// What the user asked for in the top bar.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,12 +18,24 @@ pub enum TopBarAction {
 }
 
 /// Top bar state.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug)]
 pub struct TopBar {
     /// The path field's text.
     pub path_text: String,
     /// What the last export or copy did (or why it failed).
     pub status: Option<String>,
+    /// "Open…"'s chooser of recordings.
+    pub picker: FilePicker,
+}
+
+impl Default for TopBar {
+    fn default() -> Self {
+        Self {
+            path_text: String::new(),
+            status: None,
+            picker: FilePicker::new("recordings", &["mcap", "log", "gz"]),
+        }
+    }
 }
 
 impl TopBar {
@@ -45,11 +59,9 @@ impl TopBar {
                 .on_hover_text("Choose a recording (MCAP, CARMEN .log/.log.gz)")
                 .clicked()
             {
-                // Without a desktop portal the dialog returns None; the path field still works.
-                if let Some(p) = rfd::FileDialog::new()
-                    .add_filter("recordings", &["mcap", "log", "gz"])
-                    .pick_file()
-                {
+                // Starting beside the file in the field (the one shown, or a typo of it).
+                let near = Path::new(self.path_text.trim());
+                if let Some(p) = self.picker.start(Some(near)) {
                     action = Some(TopBarAction::Open(p));
                 }
             }
@@ -109,6 +121,9 @@ impl TopBar {
                 ui.label(s);
             }
         });
+        if let Some(p) = self.picker.show(ui.ctx()) {
+            action = Some(TopBarAction::Open(p));
+        }
         action
     }
 }

@@ -19,12 +19,24 @@ fn shared(rel: &str) -> PathBuf {
 }
 
 fn harness() -> Harness<'static, Viewer> {
+    harness_checking_accessibility(true)
+}
+
+/// The viewer's harness; `accessible`: fail on widgets without an accessible name.
+fn harness_checking_accessibility(accessible: bool) -> Harness<'static, Viewer> {
     Harness::builder()
         .with_size((1100.0, 700.0))
         // A background run that finishes asks for repaints: a few more steps settle it.
         .with_max_steps(16)
+        .with_accessibility_check(accessible)
         .wgpu_setup(headless_wgpu_setup())
         .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new())
+}
+
+/// Whether the main view's last draw list holds any shape.
+fn drew_something(h: &Harness<'static, Viewer>) -> bool {
+    let layers = &h.state().map.last_list.layers;
+    layers.iter().any(|l| !l.shapes.is_empty())
 }
 
 /// Opens `path` through the background loader and waits for it and for the
@@ -167,13 +179,7 @@ fn broken_files_show_their_problem_or_what_could_be_read() {
                     h.state_mut().timeline.frame = f;
                     h.run();
                     assert!(
-                        h.state()
-                            .map
-                            .last_list
-                            .layers
-                            .iter()
-                            .any(|l| !l.shapes.is_empty())
-                            || p.frame(f).unwrap().beams.is_empty(),
+                        drew_something(&h) || p.frame(f).unwrap().beams.is_empty(),
                         "{name} frame {f}: nothing drawn"
                     );
                 }
@@ -235,15 +241,21 @@ fn a_file_that_cannot_be_opened_leaves_the_recording_shown() {
     h.run();
     assert!(h.query_by_label("Could not open the recording:").is_none());
     assert!(h.state().load_error.is_none());
-    // The map is still drawn.
+    assert!(drew_something(&h), "the map is no longer drawn");
+}
+
+/// In the dialog the window draws (titled `title`, just asked for): `hidden`
+/// is not offered, `file` is chosen and opened.
+fn choose_in_dialog(h: &mut Harness<'static, Viewer>, title: &str, hidden: &str, file: &str) {
+    h.run();
+    h.get_by_label_contains(title);
     assert!(
-        h.state()
-            .map
-            .last_list
-            .layers
-            .iter()
-            .any(|l| !l.shapes.is_empty())
+        h.query_by_label_contains(hidden).is_none(),
+        "{hidden} offered"
     );
+    h.get_by_label_contains(file).click();
+    h.run();
+    h.get_by_label("Open").click();
 }
 
 /// Without a desktop dialog (as on CI, a minimal desktop or Xvfb) "Open…"
@@ -252,24 +264,19 @@ fn a_file_that_cannot_be_opened_leaves_the_recording_shown() {
 /// TOML files.
 #[test]
 fn open_chooses_a_recording_in_the_windows_own_dialog() {
-    // egui_file's path and name fields carry no accessible name: the one
-    // check of kittest's this dialog fails, and only this test shows it.
-    let mut h = Harness::builder()
-        .with_size((1100.0, 700.0))
-        .with_max_steps(16)
-        .with_accessibility_check(false)
-        .wgpu_setup(headless_wgpu_setup())
-        .build_ui_state(|ui, v: &mut Viewer| v.ui(ui), Viewer::new());
+    // egui_file's path and name fields carry no accessible name, so kittest's
+    // accessibility check fails on its dialog; only this test shows it.
+    let mut h = harness_checking_accessibility(false);
     open(&mut h, Path::new("recordings/lab.mcap"));
     h.state_mut().top_bar.picker.native = false;
     h.state_mut().params.picker.native = false;
     h.get_by_label("Open…").click();
-    h.run();
-    h.get_by_label_contains("Open recordings");
-    assert!(h.query_by_label_contains("fleet-example.txt").is_none());
-    h.get_by_label_contains("zhu_corridor.mcap").click();
-    h.run();
-    h.get_by_label("Open").click();
+    choose_in_dialog(
+        &mut h,
+        "Open recordings",
+        "fleet-example.txt",
+        "zhu_corridor.mcap",
+    );
     wait_while(&mut h, |v| v.is_loading() || v.params.is_running());
     let shown = h.state().pipeline().unwrap().recording().source.clone();
     assert!(shown.ends_with("zhu_corridor.mcap"), "{shown}");
@@ -278,12 +285,7 @@ fn open_chooses_a_recording_in_the_windows_own_dialog() {
     h.get_by_label("...").scroll_to_me();
     h.run();
     h.get_by_label("...").click();
-    h.run();
-    h.get_by_label_contains("Open parameters");
-    assert!(h.query_by_label_contains("README.md").is_none());
-    h.get_by_label_contains("Cargo.toml").click();
-    h.run();
-    h.get_by_label("Open").click();
+    choose_in_dialog(&mut h, "Open parameters", "README.md", "Cargo.toml");
     h.run();
     let chosen = PathBuf::from(&h.state().params.file_text);
     assert_eq!(chosen.file_name().unwrap(), "Cargo.toml");

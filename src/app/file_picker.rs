@@ -60,11 +60,12 @@ impl FilePicker {
     }
 
     /// Asks for a file, starting in the folder of `near` (or the working
-    /// folder): the desktop's choice at once, or none while the dialog
-    /// drawn in the window is open ([`FilePicker::show`] gives its choice).
-    pub fn start(&mut self, near: Option<&Path>) -> Option<PathBuf> {
+    /// folder when that is none): the desktop's choice at once, or none while
+    /// the dialog drawn in the window is open ([`FilePicker::show`] gives its
+    /// choice).
+    pub fn start(&mut self, near: &Path) -> Option<PathBuf> {
         let folder = near
-            .and_then(Path::parent)
+            .parent()
             .filter(|d| d.is_dir())
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
         if self.native {

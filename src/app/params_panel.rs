@@ -190,7 +190,7 @@ impl ParamsPanel {
                 changed = self.load(&path);
             }
             if ui.button("...").on_hover_text("Choose the file").clicked()
-                && let Some(p) = self.picker.start(Some(Path::new(self.file_text.trim())))
+                && let Some(p) = self.picker.start(Path::new(self.file_text.trim()))
             {
                 self.file_text = p.display().to_string();
             }

@@ -60,8 +60,7 @@ impl TopBar {
                 .clicked()
             {
                 // Starting beside the file in the field (the one shown, or a typo of it).
-                let near = Path::new(self.path_text.trim());
-                if let Some(p) = self.picker.start(Some(near)) {
+                if let Some(p) = self.picker.start(Path::new(self.path_text.trim())) {
                     action = Some(TopBarAction::Open(p));
                 }
             }

@@ -221,13 +221,16 @@ impl Viewer {
                 LoadEvent::Done(result) => {
                     let was_showing = self.pipeline().is_some();
                     self.loader = None;
-                    if result.is_ok() {
-                        self.before_open = None;
-                    }
                     match result {
-                        // Keep the frame and camera the user may have moved to meanwhile.
-                        Ok(p) if was_showing => self.replace(Arc::new(p)),
-                        Ok(p) => self.show(Arc::new(p)),
+                        Ok(p) => {
+                            self.before_open = None;
+                            if was_showing {
+                                // Keep the frame and camera the user may have moved to meanwhile.
+                                self.replace(Arc::new(p));
+                            } else {
+                                self.show(Arc::new(p));
+                            }
+                        }
                         Err(e) => self.fail_load(e),
                     }
                 }

@@ -4,7 +4,7 @@
 //! nothing but a message above the view (the path field keeps what they
 //! typed, to correct it).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use super::super::loader::LoadState;
@@ -94,8 +94,8 @@ impl Viewer {
             match &self.state {
                 LoadState::Loading => {
                     let progress = self.loader.as_ref().map_or(0.0, |l| l.progress());
-                    let path = self.path.as_deref().map(Path::display);
-                    ui.label(format!("Loading {}", path.map_or(String::new(), |p| p.to_string())));
+                    let path = self.path.as_ref().map(|p| p.display().to_string());
+                    ui.label(format!("Loading {}", path.unwrap_or_default()));
                     ui.add(
                         egui::ProgressBar::new(progress)
                             .show_percentage()

@@ -400,10 +400,32 @@ fn replay_through_the_model_draws_the_simulated_scan() {
     );
 }
 
+/// The frames of the bookmarks shown.
+fn bookmarked(h: &Harness<'static, Viewer>) -> Vec<usize> {
+    h.state().bookmarks.marks.iter().map(|m| m.frame).collect()
+}
+
+/// Bookmarks frame `frame` as a user would.
+fn bookmark(h: &mut Harness<'static, Viewer>, frame: usize) {
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    h.get_by_label("Bookmark this frame").scroll_to_me();
+    h.run();
+    h.get_by_label("Bookmark this frame").click();
+    h.run();
+}
+
+/// A simulated run is another recording: it opens with none of the file's
+/// bookmarks or laser calibration, keeps its own when a file then fails to
+/// open, and the file gets its own back when it opens again.
 #[test]
 fn simulate_a_new_run_opens_it() {
     let mut h = harness();
-    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    let corridor = Path::new("recordings/zhu_corridor.mcap");
+    open(&mut h, corridor);
+    bookmark(&mut h, 7);
+    h.state_mut().params.params.laser.mount_yaw_deg = 1.5;
+    h.run();
     // The button sits low in the side panel: scroll to it as a user would.
     h.get_by_label("Simulate a new run").scroll_to_me();
     h.run();
@@ -423,6 +445,22 @@ fn simulate_a_new_run_opens_it() {
     // The scene's own trajectory: the same number of sweeps as the bundled recording.
     assert_eq!(p.len(), 508);
     assert!(p.recording().world.is_some());
+    assert!(bookmarked(&h).is_empty(), "{:?}", bookmarked(&h));
+    assert_eq!(h.state().params.params.laser.mount_yaw_deg, 0.0);
+
+    bookmark(&mut h, 3);
+    h.state_mut().top_bar.path_text = "recordings/zhu_corridor.mcpa".into();
+    h.get_by_label("Load path").click();
+    wait_while(&mut h, |v| v.is_loading());
+    let shown = h.state().pipeline().expect("the run still shown").clone();
+    assert!(Arc::ptr_eq(shown.recording(), p.recording()), "not the run");
+    assert_eq!(bookmarked(&h), [3]);
+    h.get_by_label("(still showing the simulated run)");
+
+    open(&mut h, corridor);
+    assert_eq!(bookmarked(&h), [7]);
+    assert_eq!(frame(&h), 7);
+    assert_eq!(h.state().params.params.laser.mount_yaw_deg, 1.5);
 }
 
 /// The colours of the Zhu segments drawn in `list`.

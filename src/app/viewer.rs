@@ -641,7 +641,12 @@ impl Viewer {
             let name = p.recording().source.clone();
             self.loader = None;
             self.before_open = None;
+            // Another recording: the shown one's frame, bookmarks and
+            // calibrations are kept for when it opens again, and the new run
+            // starts with none of them.
+            self.recordings = self.recording_memories();
             self.path = None;
+            self.recall_recording();
             self.top_bar.path_text = name;
             self.show(Arc::new(p));
         }

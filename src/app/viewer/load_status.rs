@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use super::super::loader::LoadState;
+use super::super::recording_memory::RecordingMemory;
 use super::Viewer;
 use crate::pipeline::Pipeline;
 
@@ -17,6 +18,9 @@ pub(super) struct BeforeOpen {
     pipeline: Arc<Pipeline>,
     /// Its file (none for a simulated run).
     path: Option<PathBuf>,
+    /// Its frame, bookmarks and calibrations as the panels held them: kept
+    /// here, not only under its path, since a simulated run has none.
+    memory: RecordingMemory,
     /// Whether the view still holds it: nothing else was shown since (the
     /// beginning of another file shown while it loads drops its runs and
     /// its frame).
@@ -35,6 +39,7 @@ impl Viewer {
         self.before_open = self.pipeline().cloned().map(|pipeline| BeforeOpen {
             pipeline,
             path: self.path.clone(),
+            memory: self.shown_memory(),
             untouched: true,
         });
     }
@@ -55,12 +60,13 @@ impl Viewer {
             return;
         };
         self.path = before.path;
-        self.recall_recording();
+        self.recall(&before.memory);
         if before.untouched {
             // Frame, camera and runs are as they were.
             self.state = LoadState::Loaded(before.pipeline);
         } else {
             self.show(before.pipeline);
+            self.timeline.frame = before.memory.frame;
         }
         self.load_error = Some(error);
     }

@@ -19,27 +19,32 @@ impl Viewer {
     pub fn recording_memories(&self) -> RecordingMemories {
         let mut all = self.recordings.clone();
         if let Some(key) = self.recording_key() {
-            // The timeline's frame is another file's while this one loads.
-            let frame = if self.shown_path == self.path {
-                self.timeline.frame
-            } else {
-                self.remembered().map_or(0, |m| m.frame)
-            };
-            let shown = RecordingMemory {
-                frame,
-                bookmarks: self
-                    .bookmarks
-                    .marks
-                    .iter()
-                    .map(|m| (m.frame, m.note.clone()))
-                    .collect(),
-                laser: self.params.params.laser,
-                laser_b: self.compare.b.params.laser,
-            };
             // Kept even when empty: it tells the session to forget what it had.
-            all.insert(key, shown);
+            all.insert(key, self.shown_memory());
         }
         all
+    }
+
+    /// What the panels hold of the recording shown: its frame, bookmarks and
+    /// calibrations.
+    pub(super) fn shown_memory(&self) -> RecordingMemory {
+        // The timeline's frame is another file's while this one loads.
+        let frame = if self.shown_path == self.path {
+            self.timeline.frame
+        } else {
+            self.remembered().map_or(0, |m| m.frame)
+        };
+        RecordingMemory {
+            frame,
+            bookmarks: self
+                .bookmarks
+                .marks
+                .iter()
+                .map(|m| (m.frame, m.note.clone()))
+                .collect(),
+            laser: self.params.params.laser,
+            laser_b: self.compare.b.params.laser,
+        }
     }
 
     /// Gives the panels what was kept of the recording at `path`: its
@@ -47,6 +52,11 @@ impl Viewer {
     /// timeline when its frames arrive.)
     pub fn recall_recording(&mut self) {
         let memory = self.remembered().cloned().unwrap_or_default();
+        self.recall(&memory);
+    }
+
+    /// Gives the panels `memory`'s bookmarks and calibrations.
+    pub(super) fn recall(&mut self, memory: &RecordingMemory) {
         self.bookmarks.marks.clear();
         for (frame, note) in &memory.bookmarks {
             self.bookmarks.mark(*frame, note);

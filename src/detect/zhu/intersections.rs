@@ -19,6 +19,16 @@ pub struct Intersection {
 
 /// The reflection points of `pairs`. A pair whose farther point is not behind
 /// the line (so the ray from the laser does not cross it) gives none.
+///
+/// The ray starts at the laser at the stamp, also on a deskewed sweep
+/// ([`crate::record::deskewed_scan`]), though its laser stood elsewhere for
+/// each beam: the deskew samples the sweep again on rays from the stamp's
+/// place, so each point lies on that ray, and a phantom behind a mirror is
+/// where it is whatever the viewpoint. Rays from where each point's beam
+/// was measured ([`crate::record::Scan::headings`]'s beam) were tried on
+/// `motion_distortion` sweeps, deskewed: on `zhu_corridor` 11 reflection
+/// points fell over a centimetre past the mirror's end against none, and
+/// Zhu's tracked mirrors did not change.
 pub fn intersections(
     points: &[LinePoint],
     pairs: &[(usize, usize)],

@@ -2096,3 +2096,32 @@ fn a_side_by_side_view_exports_both_maps() {
     assert_sized_as(&exported, left.union(right));
     assert_eq!(run_copied(&cmd, &png), exported);
 }
+
+/// A window made narrower wraps the top bar onto a second row, drawn in the
+/// same frame: the pass that wrapped it drew that row clipped to the bar's
+/// old height, blank until the next input.
+#[test]
+fn a_narrowed_window_draws_the_top_bars_second_row_at_once() {
+    let mut h = harness();
+    h.set_size(egui::vec2(1300.0, 700.0));
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    let row = |h: &Harness<'static, Viewer>| h.get_by_label("light theme").rect();
+    let one_row = row(&h);
+    // One frame, as a window manager's resize gives one.
+    h.set_size(egui::vec2(1000.0, 700.0));
+    h.step();
+    let wrapped = row(&h);
+    assert!(
+        wrapped.top() > one_row.bottom(),
+        "{wrapped:?} not below {one_row:?}"
+    );
+    let image = h.render().expect("rendered");
+    // The checkbox's label is drawn: some pixel of it differs from the bar's fill.
+    let ppp = h.ctx.pixels_per_point();
+    let px = |x: f32, y: f32| *image.get_pixel((x * ppp) as u32, (y * ppp) as u32);
+    let fill = px(wrapped.right() + 20.0, wrapped.center().y);
+    let drawn = (wrapped.left() as u32..wrapped.right() as u32)
+        .filter(|&x| px(x as f32, wrapped.center().y) != fill)
+        .count();
+    assert!(drawn > 10, "{drawn} pixels of the second row drawn");
+}

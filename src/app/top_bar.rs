@@ -26,6 +26,8 @@ pub struct TopBar {
     pub status: Option<String>,
     /// "Open…"'s chooser of recordings.
     pub picker: FilePicker,
+    /// How tall the bar's rows were last drawn, points.
+    height: f32,
 }
 
 impl Default for TopBar {
@@ -34,6 +36,7 @@ impl Default for TopBar {
             path_text: String::new(),
             status: None,
             picker: FilePicker::new("recordings", &["mcap", "log", "gz"]),
+            height: 0.0,
         }
     }
 }
@@ -51,7 +54,7 @@ impl TopBar {
     ) -> Option<TopBarAction> {
         let mut action = None;
         // Wrapped: a narrow window gets a second row rather than losing the last controls.
-        ui.horizontal_wrapped(|ui| {
+        let rows = ui.horizontal_wrapped(|ui| {
             ui.strong("mirrorscope");
             ui.separator();
             if ui
@@ -120,6 +123,14 @@ impl TopBar {
                 ui.label(s);
             }
         });
+        // A window made narrower wraps the bar onto another row, which the
+        // pass that found it drew clipped to the panel's old height: blank
+        // until the next input. Such a pass is drawn again at once.
+        let height = rows.response.rect.height();
+        if height != self.height {
+            ui.ctx().request_discard("the top bar's rows changed");
+            self.height = height;
+        }
         if let Some(p) = self.picker.show(ui.ctx()) {
             action = Some(TopBarAction::Open(p));
         }

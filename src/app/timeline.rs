@@ -17,6 +17,9 @@ pub struct Timeline {
     pub speed: f64,
     /// Recording time reached by playback, seconds since the first frame.
     play_time: f64,
+    /// The wall time playback last advanced at (egui's input time, seconds);
+    /// none while paused, so playing starts from where it stands.
+    played_at: Option<f64>,
 }
 
 impl Default for Timeline {
@@ -26,9 +29,15 @@ impl Default for Timeline {
             playing: false,
             speed: 1.0,
             play_time: 0.0,
+            played_at: None,
         }
     }
 }
+
+/// The most wall time one step of playback counts, seconds: after a stall
+/// (a suspended laptop, a blocked window) playback goes on from where it was
+/// instead of jumping ahead.
+const MAX_PLAY_STEP_S: f64 = 1.0;
 
 impl Timeline {
     /// Moves by `delta` frames, clamped to `0..len`.
@@ -78,20 +87,32 @@ impl Timeline {
         }
     }
 
-    /// Advances playback by `dt` seconds of wall time; `times` are the frames'
-    /// seconds since the first frame (sorted).
-    pub fn advance(&mut self, dt: f64, times: &[f64]) {
+    /// Advances playback to wall time `now` (seconds, egui's input time);
+    /// `times` are the frames' seconds since the first frame (sorted).
+    /// Returns, while it plays, the wall time until the next frame is due,
+    /// seconds: the window need not be drawn again before then (a 10 Hz
+    /// recording played at 1x is drawn 10 times a second, not at the
+    /// display's rate).
+    pub fn advance(&mut self, now: f64, times: &[f64]) -> Option<f64> {
+        let last_time = self.played_at.replace(now);
         if !self.playing || times.is_empty() {
-            return;
+            self.played_at = None;
+            return None;
         }
+        let dt = last_time.map_or(0.0, |t| (now - t).clamp(0.0, MAX_PLAY_STEP_S));
         let current = times[self.frame.min(times.len() - 1)];
         self.play_time = self.play_time.max(current) + dt * self.speed;
         let next = times
             .partition_point(|&t| t <= self.play_time)
             .saturating_sub(1);
         self.frame = next.max(self.frame);
-        if self.frame + 1 >= times.len() {
-            self.playing = false;
+        match times.get(self.frame + 1) {
+            Some(t) => Some(((t - self.play_time) / self.speed).max(0.0)),
+            None => {
+                self.playing = false;
+                self.played_at = None;
+                None
+            }
         }
     }
 
@@ -182,10 +203,38 @@ mod tests {
             speed: 2.0,
             ..Default::default()
         };
-        t.advance(0.25, &times); // 0.5 s of recording
+        // The first step starts the clock: nothing has played yet, and the
+        // next frame, 0.1 s of recording on, is due in 0.05 s at 2x.
+        assert_eq!(t.advance(3.0, &times), Some(0.05));
+        assert_eq!(t.frame, 0);
+        // 0.25 s later: 0.5 s of recording, frame 5; frame 6 in 0.05 s.
+        let wait = t.advance(3.25, &times).expect("still playing");
         assert_eq!(t.frame, 5);
-        t.advance(10.0, &times);
+        assert!((wait - 0.05).abs() < 1e-9, "{wait}");
+        // A stall of 10 s counts as one second: 2 s of recording, to the
+        // last frame (1.9 s), where playback stops.
+        assert_eq!(t.advance(13.25, &times), None);
         assert_eq!(t.frame, 19);
         assert!(!t.playing, "stops at the end");
+    }
+
+    #[test]
+    fn a_stall_counts_as_a_second_and_a_pause_stops_the_clock() {
+        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
+        let mut t = Timeline {
+            playing: true,
+            ..Default::default()
+        };
+        t.advance(0.0, &times);
+        t.advance(30.0, &times); // 30 s without a frame: one second plays
+        assert_eq!(t.frame, 10);
+        t.playing = false;
+        assert_eq!(t.advance(31.0, &times), None);
+        // Paused for 60 s, then played: from frame 10, not 60 s on.
+        t.playing = true;
+        t.advance(91.0, &times);
+        assert_eq!(t.frame, 10);
+        t.advance(91.35, &times);
+        assert_eq!(t.frame, 13);
     }
 }

@@ -485,10 +485,9 @@ impl Viewer {
             {
                 self.map.follow = !self.map.follow;
             }
-            let dt = ctx.input(|i| i.stable_dt) as f64;
-            self.timeline.advance(dt, &self.times);
-            if self.timeline.playing {
-                ctx.request_repaint();
+            let now = ctx.input(|i| i.time);
+            if let Some(wait) = self.timeline.advance(now, &self.times) {
+                ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
             }
             let time_s = self.times.get(self.timeline.frame).copied().unwrap_or(0.0);
             let still_loading = self.loader.as_ref().map(|l| l.progress());

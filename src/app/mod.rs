@@ -41,7 +41,7 @@ pub use panel_layout::PanelLayout;
 pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotTab, PlotsPanel, SelectedMirror};
 pub use recording_memory::{RecordingMemories, RecordingMemory};
-pub use session::{RecordingLasers, Session, session_path};
+pub use session::{RecordingLasers, Session, load_session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use viewer::Viewer;
@@ -66,14 +66,18 @@ pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
         Box::new(move |cc| {
             let mut viewer = Viewer::new();
             // The last session: layers, parameters, maps, theme, this file's bookmarks.
-            // A missing or unreadable one starts afresh.
-            let session: Session = session_path()
-                .and_then(|p| crate::io::read_toml_file(&p).ok())
-                .unwrap_or_default();
+            // A missing or unreadable one starts afresh (the unreadable one kept).
+            let (session, problem, save) =
+                session_path().map_or((Session::default(), None, true), |p| load_session(&p));
             viewer.path = Some(path.clone());
             session.apply(&mut viewer);
             viewer.open(path, &cc.egui_ctx);
-            Ok(Box::new(MirrorscopeApp { viewer, session }))
+            viewer.top_bar.status = problem;
+            Ok(Box::new(MirrorscopeApp {
+                viewer,
+                session,
+                save,
+            }))
         }),
     )
 }
@@ -81,6 +85,9 @@ pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
 struct MirrorscopeApp {
     viewer: Viewer,
     session: Session,
+    /// Whether the session is written at exit (not over a file that could
+    /// not be read nor set aside).
+    save: bool,
 }
 
 impl eframe::App for MirrorscopeApp {
@@ -90,7 +97,7 @@ impl eframe::App for MirrorscopeApp {
 
     fn on_exit(&mut self) {
         let session = std::mem::take(&mut self.session).capture(&self.viewer);
-        if let Some(path) = session_path() {
+        if let Some(path) = session_path().filter(|_| self.save) {
             // At exit there is no one left to tell: a session not saved (a
             // read-only home, say) only means the next start uses the defaults.
             let _ = crate::io::write_toml_file(&session, &path);

@@ -9,13 +9,14 @@
 //! `mirrorscope view --last` reopens `last_file`).
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
 use super::viewer::Viewer;
+use crate::io::IoError;
 use crate::pipeline::Params;
 use crate::record::LaserCalibration;
 use crate::view::{LayerKind, LayerSet};
@@ -75,6 +76,49 @@ pub fn session_path() -> Option<PathBuf> {
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".config")))?;
     Some(base.join("mirrorscope").join("session.toml"))
+}
+
+/// The session in the file at `path`, and what to tell the user about it.
+/// No file: the defaults, silently (a first start). A file that cannot be
+/// read (a hand edit gone wrong, a field of another type): the defaults too,
+/// the file set aside ([`crate::io::set_aside`]) so that the session written
+/// at exit does not overwrite what the user may want back, and a line
+/// saying so. The flag says whether the session may be written at exit: not
+/// when the unreadable file could not be moved.
+pub fn load_session(path: &Path) -> (Session, Option<String>, bool) {
+    let e = match crate::io::read_toml_file::<Session>(path) {
+        Ok(session) => return (session, None, true),
+        Err(IoError::Os { cause, .. }) if cause.kind() == std::io::ErrorKind::NotFound => {
+            return (Session::default(), None, true);
+        }
+        Err(e) => one_line(&e.to_string()),
+    };
+    let (kept, save) = match crate::io::set_aside(path) {
+        Ok(to) => (format!("it was kept as {}", to.display()), true),
+        Err(why) => (
+            format!("it could not be set aside ({why}), so this session will not be saved"),
+            false,
+        ),
+    };
+    let message = format!("The last session could not be read ({e}): started afresh; {kept}.");
+    (Session::default(), Some(message), save)
+}
+
+/// A TOML error on one line: its message without the lines that draw the
+/// place in the file (`1 | light = yes`, `  |   ^^^`).
+fn one_line(error: &str) -> String {
+    let draws = |l: &str| {
+        let rest = l
+            .trim_start()
+            .trim_start_matches(|c: char| c.is_ascii_digit());
+        rest.trim_start().starts_with('|')
+    };
+    let lines: Vec<&str> = error
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !draws(l))
+        .collect();
+    lines.join(": ")
 }
 
 impl Session {
@@ -198,5 +242,70 @@ impl Session {
             memory.laser_b = v.compare.b.params.laser;
         }
         all
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unreadable_session_starts_afresh_and_is_kept() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("session.toml");
+        // No file: the defaults, nothing to say.
+        assert_eq!(load_session(&path), (Session::default(), None, true));
+        // A readable one is read.
+        std::fs::write(&path, "light = true\nfollow = true\n").unwrap();
+        let (session, problem, save) = load_session(&path);
+        assert!(session.light && session.follow && problem.is_none() && save);
+        // A hand edit gone wrong: the defaults, the file moved aside with its
+        // bytes, and one line naming the file, the place and the problem.
+        let typo = "light = yes\nlast_file = \"recordings/lab.mcap\"\n";
+        std::fs::write(&path, typo).unwrap();
+        let (session, problem, save) = load_session(&path);
+        assert_eq!(session, Session::default());
+        assert!(save);
+        let kept = dir.path().join("session.toml.unreadable");
+        assert_eq!(std::fs::read_to_string(&kept).unwrap(), typo);
+        assert!(
+            !path.exists(),
+            "left where the exit's session would overwrite it"
+        );
+        let problem = problem.expect("the user is told");
+        assert!(!problem.contains('\n'), "{problem}");
+        for part in [
+            &path.display().to_string(),
+            "line 1, column 9",
+            "string values must be quoted",
+            &format!("kept as {}", kept.display()),
+        ] {
+            assert!(problem.contains(part), "{part:?} not in {problem:?}");
+        }
+        assert!(!problem.contains("light = yes"), "{problem}");
+    }
+
+    #[test]
+    fn a_session_that_cannot_be_set_aside_is_not_saved_over() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("session.toml");
+        std::fs::write(&path, "light = 3\n").unwrap();
+        // Every name it could go to is taken (by earlier unreadable ones).
+        let mut taken = vec![dir.path().join("session.toml.unreadable")];
+        taken.extend((2..=100).map(|k| dir.path().join(format!("session.toml.unreadable-{k}"))));
+        for t in &taken {
+            std::fs::write(t, "older").unwrap();
+        }
+        let (session, problem, save) = load_session(&path);
+        assert_eq!(session, Session::default());
+        assert!(!save, "the exit would write over it");
+        let problem = problem.unwrap();
+        assert!(problem.contains("will not be saved"), "{problem}");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "light = 3\n");
+        assert!(
+            taken
+                .iter()
+                .all(|t| std::fs::read_to_string(t).unwrap() == "older")
+        );
     }
 }

@@ -12,6 +12,7 @@ mod overwrite;
 mod panic_guard;
 pub mod ros;
 mod run_mcap;
+mod set_aside;
 mod sim_encode;
 mod streamed;
 
@@ -25,6 +26,7 @@ pub use mcap_write::write_mcap;
 pub use overwrite::{refuse_overwriting, same_file};
 pub use panic_guard::inside_guard;
 pub use run_mcap::{MAP_FRAME, PassThrough, occupancy_grid_msg, scene_update, write_run_mcap};
+pub use set_aside::set_aside;
 pub use sim_encode::{ReplaySummary, replay_to_store, sim_run_to_store};
 pub use streamed::{
     PassError, ScanFile, ScanPass, open_paged, open_paged_with, open_streamed, paged_from_bytes,

@@ -17,9 +17,11 @@ pub struct Timeline {
     pub speed: f64,
     /// Recording time reached by playback, seconds since the first frame.
     play_time: f64,
-    /// The wall time playback last advanced at (egui's input time, seconds);
-    /// none while paused, so playing starts from where it stands.
-    played_at: Option<f64>,
+    /// The wall time playback last advanced at (egui's input time, seconds)
+    /// and the frame it left shown; none while paused. Playing starts from
+    /// the frame shown, and a frame the user moved to while it played
+    /// (a bookmark, a key) is played on from, not snapped back from.
+    played_at: Option<(f64, usize)>,
 }
 
 impl Default for Timeline {
@@ -94,26 +96,30 @@ impl Timeline {
     /// recording played at 1x is drawn 10 times a second, not at the
     /// display's rate).
     pub fn advance(&mut self, now: f64, times: &[f64]) -> Option<f64> {
-        let last_time = self.played_at.replace(now);
+        let last = self.played_at.take();
         if !self.playing || times.is_empty() {
-            self.played_at = None;
             return None;
         }
-        let dt = last_time.map_or(0.0, |t| (now - t).clamp(0.0, MAX_PLAY_STEP_S));
         let current = times[self.frame.min(times.len() - 1)];
+        let dt = match last {
+            Some((t, frame)) if frame == self.frame => (now - t).clamp(0.0, MAX_PLAY_STEP_S),
+            // Just started, or moved by the user: from the frame shown.
+            _ => {
+                self.play_time = current;
+                0.0
+            }
+        };
         self.play_time = self.play_time.max(current) + dt * self.speed;
         let next = times
             .partition_point(|&t| t <= self.play_time)
             .saturating_sub(1);
         self.frame = next.max(self.frame);
-        match times.get(self.frame + 1) {
-            Some(t) => Some(((t - self.play_time) / self.speed).max(0.0)),
-            None => {
-                self.playing = false;
-                self.played_at = None;
-                None
-            }
-        }
+        let Some(t) = times.get(self.frame + 1) else {
+            self.playing = false;
+            return None;
+        };
+        self.played_at = Some((now, self.frame));
+        Some(((t - self.play_time) / self.speed).max(0.0))
     }
 
     /// The timeline bar.
@@ -137,7 +143,6 @@ impl Timeline {
                 .clicked()
             {
                 self.playing = !self.playing;
-                self.play_time = 0.0;
             }
             for (label, delta, tip) in [
                 ("+1", 1, "Next frame (Right)"),
@@ -236,5 +241,36 @@ mod tests {
         assert_eq!(t.frame, 10);
         t.advance(91.35, &times);
         assert_eq!(t.frame, 13);
+    }
+
+    #[test]
+    fn playback_goes_on_from_the_frame_the_user_moved_to() {
+        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
+        let mut t = Timeline {
+            playing: true,
+            ..Default::default()
+        };
+        t.advance(0.0, &times);
+        t.advance(0.55, &times);
+        assert_eq!(t.frame, 5);
+        // Paused (Space), back to the first frame (Home), played again (Space):
+        // from frame 0, not from where playback had got to.
+        t.playing = false;
+        t.advance(0.6, &times);
+        t.frame = 0;
+        t.playing = true;
+        t.advance(0.7, &times);
+        assert_eq!(t.frame, 0);
+        t.advance(0.95, &times);
+        assert_eq!(t.frame, 2);
+        // A bookmark clicked while it plays: on from there.
+        t.frame = 40;
+        t.advance(1.0, &times);
+        assert_eq!(t.frame, 40);
+        t.advance(1.2, &times);
+        assert_eq!(t.frame, 42);
+        t.frame = 20;
+        t.advance(1.3, &times);
+        assert_eq!(t.frame, 20, "snapped back to where it had played to");
     }
 }

@@ -100,15 +100,25 @@ impl Timeline {
         if !self.playing || times.is_empty() {
             return None;
         }
-        let current = times[self.frame.min(times.len() - 1)];
+        let last_frame = times.len() - 1;
         let dt = match last {
             Some((t, frame)) if frame == self.frame => (now - t).clamp(0.0, MAX_PLAY_STEP_S),
-            // Just started, or moved by the user: from the frame shown.
-            _ => {
-                self.play_time = current;
+            // Moved by the user while it plays: on from the frame shown.
+            Some(_) => {
+                self.play_time = times[self.frame.min(last_frame)];
+                0.0
+            }
+            // Just started: from the frame shown, or from the first when the
+            // last is shown (played to the end, it plays again).
+            None => {
+                if self.frame >= last_frame {
+                    self.frame = 0;
+                }
+                self.play_time = times[self.frame];
                 0.0
             }
         };
+        let current = times[self.frame.min(last_frame)];
         self.play_time = self.play_time.max(current) + dt * self.speed;
         let next = times
             .partition_point(|&t| t <= self.play_time)
@@ -272,5 +282,13 @@ mod tests {
         t.frame = 20;
         t.advance(1.3, &times);
         assert_eq!(t.frame, 20, "snapped back to where it had played to");
+        // Played to the end, it stops; played again, it starts over.
+        t.frame = 99;
+        assert_eq!(t.advance(1.4, &times), None);
+        assert!(!t.playing);
+        t.playing = true;
+        assert!(t.advance(1.5, &times).is_some());
+        assert_eq!(t.frame, 0);
+        assert!(t.playing);
     }
 }

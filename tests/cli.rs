@@ -963,3 +963,51 @@ fn intensities_beyond_the_8_bit_scale_are_pointed_out() {
         );
     }
 }
+
+/// `view --last` without a display (the window cannot open: exit 1), with
+/// the session at `session`; its standard error.
+fn view_last(session: &Path) -> String {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(["view", "--last"])
+        .env("MIRRORSCOPE_SESSION", session)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run mirrorscope");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    stderr(&o)
+}
+
+/// `view --last` that cannot reopen the last file says why before it opens
+/// the bundled recording instead; one that can says nothing of it.
+#[test]
+fn view_last_says_why_it_opens_the_bundled_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let session = dir.path().join("session.toml");
+    let said = view_last(&session);
+    assert!(
+        said.contains(&format!(
+            "--last: no session yet ({} does not exist); opening the bundled recording",
+            session.display()
+        )),
+        "{said}"
+    );
+    std::fs::write(&session, "last_file = \"/nowhere/gone.mcap\"\n").unwrap();
+    let said = view_last(&session);
+    assert!(
+        said.contains("--last: the last file, /nowhere/gone.mcap, is gone; opening the bundled"),
+        "{said}"
+    );
+    std::fs::write(&session, "light = yes\n").unwrap();
+    let said = view_last(&session);
+    assert!(
+        said.contains("--last: the session cannot be read: "),
+        "{said}"
+    );
+    std::fs::write(&session, "last_file = \"recordings/lab.mcap\"\n").unwrap();
+    let said = view_last(&session);
+    assert!(!said.contains("--last"), "{said}");
+    assert!(said.contains("the GUI could not start"), "{said}");
+}

@@ -108,7 +108,9 @@ pub fn bundled_recording() -> PathBuf {
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         None => view(None),
-        Some(Command::View { file, last }) => view(file.or_else(|| last.then(last_file).flatten())),
+        Some(Command::View { file, last }) => {
+            view(file.or_else(|| last.then(last_or_say).flatten()))
+        }
         Some(Command::Info { file, json, topics }) => {
             let rec = load_to_show(&file, &topics.choice())?;
             if json {
@@ -189,11 +191,31 @@ fn load_as(
     Ok(rec)
 }
 
-/// The session's last file, when it still exists.
-fn last_file() -> Option<PathBuf> {
+/// `view --last`'s file: the session's last file, or none (the bundled
+/// recording opens) with a line saying why, since the user asked for another.
+fn last_or_say() -> Option<PathBuf> {
+    last_file()
+        .map_err(|why| eprintln!("mirrorscope: --last: {why}; opening the bundled recording"))
+        .ok()
+}
+
+/// The session's last file, when it still exists; else why not.
+fn last_file() -> Result<PathBuf, String> {
+    let path = crate::app::session_path()
+        .ok_or("no session file (none of $MIRRORSCOPE_SESSION, $XDG_CONFIG_HOME, $HOME is set)")?;
+    if !path.exists() {
+        return Err(format!(
+            "no session yet ({} does not exist)",
+            path.display()
+        ));
+    }
     let session: crate::app::Session =
-        crate::io::read_toml_file(&crate::app::session_path()?).ok()?;
-    session.last_file.filter(|p| p.exists())
+        crate::io::read_toml_file(&path).map_err(|e| format!("the session cannot be read: {e}"))?;
+    match session.last_file {
+        None => Err(format!("{}: no file opened yet", path.display())),
+        Some(p) if !p.exists() => Err(format!("the last file, {}, is gone", p.display())),
+        Some(p) => Ok(p),
+    }
 }
 
 fn view(file: Option<PathBuf>) -> anyhow::Result<ExitCode> {

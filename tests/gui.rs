@@ -1149,11 +1149,20 @@ fn copy_snapshot_command(h: &mut Harness<'static, Viewer>) -> String {
         .expect("a copied command")
 }
 
-/// Clicks "Export view as PNG" and gives the bytes it wrote to `png`.
+/// Clicks "Export view as PNG" and gives the bytes it wrote: to `png`, or
+/// beside it when a file is there (`STEM-2.png`, ...), as its status says.
 fn export_view(h: &mut Harness<'static, Viewer>, png: &Path) -> Vec<u8> {
     h.get_by_label("Export view as PNG").click();
     h.run();
-    std::fs::read(png).expect("the export")
+    let status = h.state().top_bar.status.clone().unwrap_or_default();
+    let written = Path::new(status.strip_prefix("exported ").expect(&status));
+    let stem = png.file_stem().unwrap().to_string_lossy();
+    let name = written.file_name().unwrap().to_string_lossy();
+    assert!(
+        written.parent() == png.parent() && name.starts_with(&*stem),
+        "{status}"
+    );
+    std::fs::read(written).expect("the export")
 }
 
 /// Asserts that the PNG `bytes` is as large as `rect`, rounded to pixels.
@@ -1227,6 +1236,10 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
     assert!(cmd.contains(&format!(",{zoom}")), "{cmd}");
     let zoomed = export_view(&mut h, &png);
     assert_ne!(zoomed, exported, "the export follows the zoom");
+    // Exported again: beside the last one, not over it.
+    let again = dir.path().join("corridor60_frame000180-2.png");
+    assert_eq!(std::fs::read(&again).unwrap(), zoomed);
+    assert_eq!(std::fs::read(&png).unwrap(), exported);
     assert_eq!(run_copied(&cmd, &png), zoomed);
     // Parameters other than the defaults go into a file the command names.
     h.state_mut().params.params.zhu.intensity_threshold = 240.0;

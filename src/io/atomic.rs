@@ -1,7 +1,7 @@
 //! Writes that never leave a half-written file: into a temporary file beside
 //! the destination, renamed over it once complete.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use tempfile::NamedTempFile;
 
@@ -29,6 +29,13 @@ pub fn temp_beside(path: &Path) -> Result<NamedTempFile, IoError> {
 
 /// Flushes `tmp` to disk, gives it ordinary permissions and renames it to `path`.
 pub fn persist(tmp: NamedTempFile, path: &Path) -> Result<(), IoError> {
+    finish(&tmp, path)?;
+    tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
+    Ok(())
+}
+
+/// Flushes `tmp`, to become `path`, to disk and gives it ordinary permissions.
+fn finish(tmp: &NamedTempFile, path: &Path) -> Result<(), IoError> {
     let os = |e: std::io::Error| IoError::os(path, e);
     tmp.as_file().sync_all().map_err(os)?;
     // Temporary files are private (0600); outputs are ordinary files.
@@ -39,8 +46,48 @@ pub fn persist(tmp: NamedTempFile, path: &Path) -> Result<(), IoError> {
             .set_permissions(std::fs::Permissions::from_mode(0o644))
             .map_err(os)?;
     }
-    tmp.persist(path).map_err(|e| os(e.error))?;
     Ok(())
+}
+
+/// How many names [`write_new`] tries.
+const NEW_NAMES: usize = 1000;
+
+/// Writes `bytes` atomically to `path`, or, when a file is there already, to
+/// the first free `STEM-2.EXT`, `STEM-3.EXT`, ...: never over a file (for
+/// exports a user makes again after changing something, to compare).
+/// Returns the path written.
+pub fn write_new(path: &Path, bytes: &[u8]) -> Result<PathBuf, IoError> {
+    let mut tmp = temp_beside(path)?;
+    std::io::Write::write_all(&mut tmp, bytes).map_err(|e| IoError::os(path, e))?;
+    finish(&tmp, path)?;
+    for k in 1..=NEW_NAMES {
+        let to = numbered(path, k);
+        match tmp.persist_noclobber(&to) {
+            Ok(_) => return Ok(to),
+            Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => tmp = e.file,
+            Err(e) => return Err(IoError::os(&to, e.error)),
+        }
+    }
+    Err(IoError::Write {
+        path: path.to_path_buf(),
+        what: format!(
+            "it and {} numbered names beside it are taken",
+            NEW_NAMES - 1
+        ),
+    })
+}
+
+/// `path` for `k` 1, else with `-k` after its stem.
+fn numbered(path: &Path, k: usize) -> PathBuf {
+    if k == 1 {
+        return path.to_path_buf();
+    }
+    let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}-{k}.{}", ext.to_string_lossy()),
+        None => format!("{stem}-{k}"),
+    };
+    path.with_file_name(name)
 }
 
 /// Writes `bytes` to `path` atomically.
@@ -48,4 +95,28 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     let mut tmp = temp_beside(path)?;
     std::io::Write::write_all(&mut tmp, bytes).map_err(|e| IoError::os(path, e))?;
     persist(tmp, path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_file_never_replaces_one_and_takes_the_next_free_number() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("lab_frame000007.png");
+        assert_eq!(write_new(&path, b"one").unwrap(), path);
+        let second = write_new(&path, b"two").unwrap();
+        assert_eq!(second, dir.path().join("lab_frame000007-2.png"));
+        std::fs::write(dir.path().join("lab_frame000007-3.png"), "mine").unwrap();
+        let fourth = write_new(&path, b"four").unwrap();
+        assert_eq!(fourth, dir.path().join("lab_frame000007-4.png"));
+        let read = |p: &Path| std::fs::read_to_string(p).unwrap();
+        assert_eq!(read(&path), "one");
+        assert_eq!(read(&second), "two");
+        assert_eq!(read(&dir.path().join("lab_frame000007-3.png")), "mine");
+        assert_eq!(read(&fourth), "four");
+        // No temporary file is left beside them.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
+    }
 }

@@ -17,7 +17,7 @@ mod sim_encode;
 mod streamed;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
-pub use atomic::write_atomic;
+pub use atomic::{write_atomic, write_new};
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;
 pub use map_file::{map_pgm, map_yaml, write_map_files, yaml_beside};

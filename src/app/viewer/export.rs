@@ -71,8 +71,9 @@ impl Viewer {
         {
             return format!("export failed: {e}");
         }
-        match crate::io::write_atomic(&out, &png) {
-            Ok(()) => format!("exported {}", out.display()),
+        // Exported again (after a slider moved, say): beside the last one, not over it.
+        match crate::io::write_new(&out, &png) {
+            Ok(written) => format!("exported {}", written.display()),
             Err(e) => e.to_string(),
         }
     }

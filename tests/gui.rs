@@ -1242,16 +1242,36 @@ fn export_and_the_copied_snapshot_command_give_the_same_image() {
     assert_eq!(std::fs::read(&png).unwrap(), exported);
     assert_eq!(run_copied(&cmd, &png), zoomed);
     // Parameters other than the defaults go into a file the command names.
+    let threshold = |file: &str| {
+        let file = dir.path().join(file);
+        mirrorscope::io::read_params_file(&file).map(|p| p.zhu.intensity_threshold)
+    };
     h.state_mut().params.params.zhu.intensity_threshold = 240.0;
     let cmd = copy_snapshot_command(&mut h);
+    let first = dir.path().join("corridor60_frame000180_params.toml");
     assert!(
-        cmd.contains("--params")
-            && dir
-                .path()
-                .join("corridor60_frame000180_params.toml")
-                .exists(),
+        cmd.ends_with(&format!(" --params {}", first.display())),
         "{cmd}"
     );
+    assert_eq!(
+        threshold("corridor60_frame000180_params.toml").unwrap(),
+        240.0
+    );
+    // Copied again with other parameters: a file of its own, the first
+    // command's left as it was; with the first ones again, the first file.
+    h.state_mut().params.params.zhu.intensity_threshold = 230.0;
+    let cmd = copy_snapshot_command(&mut h);
+    assert!(cmd.ends_with("_params-2.toml"), "{cmd}");
+    assert_eq!(
+        threshold("corridor60_frame000180_params-2.toml").unwrap(),
+        230.0
+    );
+    assert_eq!(
+        threshold("corridor60_frame000180_params.toml").unwrap(),
+        240.0
+    );
+    h.state_mut().params.params.zhu.intensity_threshold = 240.0;
+    assert!(copy_snapshot_command(&mut h).ends_with(&first.display().to_string()));
 }
 
 /// Bookmarks and "next change": a bookmarked frame is one click away, and

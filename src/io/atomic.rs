@@ -57,11 +57,27 @@ const NEW_NAMES: usize = 1000;
 /// exports a user makes again after changing something, to compare).
 /// Returns the path written.
 pub fn write_new(path: &Path, bytes: &[u8]) -> Result<PathBuf, IoError> {
+    write_numbered(path, bytes, false)
+}
+
+/// [`write_new`], except that a file holding `bytes` already, at `path` or
+/// at one of its numbered names, is kept and named instead: for a file a
+/// copied command line names, which must go on holding what it held when
+/// the command was copied.
+pub fn write_new_or_same(path: &Path, bytes: &[u8]) -> Result<PathBuf, IoError> {
+    write_numbered(path, bytes, true)
+}
+
+/// [`write_new`], or [`write_new_or_same`] when `same_will_do`.
+fn write_numbered(path: &Path, bytes: &[u8], same_will_do: bool) -> Result<PathBuf, IoError> {
     let mut tmp = temp_beside(path)?;
     std::io::Write::write_all(&mut tmp, bytes).map_err(|e| IoError::os(path, e))?;
     finish(&tmp, path)?;
     for k in 1..=NEW_NAMES {
         let to = numbered(path, k);
+        if same_will_do && std::fs::read(&to).is_ok_and(|there| there == bytes) {
+            return Ok(to);
+        }
         match tmp.persist_noclobber(&to) {
             Ok(_) => return Ok(to),
             Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => tmp = e.file,
@@ -118,5 +134,19 @@ mod tests {
         assert_eq!(read(&fourth), "four");
         // No temporary file is left beside them.
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
+    }
+
+    #[test]
+    fn a_file_of_the_same_bytes_is_kept_and_named_instead() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("lab_frame000007_params.toml");
+        assert_eq!(write_new_or_same(&path, b"a = 1").unwrap(), path);
+        let b = write_new_or_same(&path, b"a = 2").unwrap();
+        assert_eq!(b, dir.path().join("lab_frame000007_params-2.toml"));
+        // Each set again: the file that holds it.
+        assert_eq!(write_new_or_same(&path, b"a = 1").unwrap(), path);
+        assert_eq!(write_new_or_same(&path, b"a = 2").unwrap(), b);
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "a = 1");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
     }
 }

@@ -17,7 +17,7 @@ mod sim_encode;
 mod streamed;
 
 pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
-pub use atomic::{write_atomic, write_new};
+pub use atomic::{write_atomic, write_new, write_new_or_same};
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;
 pub use map_file::{map_pgm, map_yaml, write_map_files, yaml_beside};
@@ -32,7 +32,7 @@ pub use streamed::{
     PassError, ScanFile, ScanPass, open_paged, open_paged_with, open_streamed, paged_from_bytes,
 };
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::record::{RawStore, Recording, World};
 
@@ -222,6 +222,17 @@ pub fn write_json_file(value: &impl serde::Serialize, path: &Path) -> Result<(),
 pub fn write_params_file(params: &crate::pipeline::Params, path: &Path) -> Result<(), IoError> {
     overwrite::refuse_replacing_non_toml(path)?;
     atomic::write_atomic(path, params.to_toml_string().as_bytes())
+}
+
+/// Writes a parameter file that a copied command line names: at `path`, or
+/// where a file of the same parameters is, or at the next free numbered
+/// name ([`write_new_or_same`]); returns where. A command copied earlier
+/// with other parameters keeps rendering what it rendered then.
+pub fn write_params_file_for_command(
+    params: &crate::pipeline::Params,
+    path: &Path,
+) -> Result<PathBuf, IoError> {
+    atomic::write_new_or_same(path, params.to_toml_string().as_bytes())
 }
 
 /// Writes any serde value as TOML to `path`, atomically (the GUI's session).

@@ -79,7 +79,8 @@ impl Viewer {
     }
 
     /// The `mirrorscope snapshot` command line that renders the current view
-    /// (parameters other than the defaults are saved beside the export first).
+    /// (parameters other than the defaults are saved beside the export first,
+    /// never over the file an earlier command names).
     pub fn snapshot_command(&mut self) -> Result<String, String> {
         let Some(path) = self.path.clone() else {
             return Err("this recording is not a file (simulated here): save it first".into());
@@ -133,13 +134,15 @@ impl Viewer {
         }
         if self.params.params != crate::pipeline::Params::default() {
             let file = self.export_dir.join(format!("{stem}_params.toml"));
-            crate::io::write_params_file(&self.params.params, &file).map_err(|e| e.to_string())?;
+            let file = crate::io::write_params_file_for_command(&self.params.params, &file)
+                .map_err(|e| e.to_string())?;
             cmd.push_str(&format!(" --params {}", quote(&file.display().to_string())));
         }
         // B is always written out: its file says what B is even when it is the defaults.
         if let Some(b) = &request.params_b {
             let file = self.export_dir.join(format!("{stem}_params_b.toml"));
-            crate::io::write_params_file(b, &file).map_err(|e| e.to_string())?;
+            let file =
+                crate::io::write_params_file_for_command(b, &file).map_err(|e| e.to_string())?;
             cmd.push_str(&format!(
                 " --params-b {}",
                 quote(&file.display().to_string())

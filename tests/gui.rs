@@ -353,6 +353,70 @@ fn dropping_a_file_on_the_window_opens_it() {
     assert_eq!(frame(&h), 0);
 }
 
+/// Drops the file at `path` on the window and waits for what it started.
+fn drop_file(h: &mut Harness<'static, Viewer>, path: &Path) {
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(path.to_path_buf())));
+    h.step();
+    wait_while(h, |v| {
+        v.is_loading() || v.params.is_running() || v.compare.b.is_running()
+    });
+}
+
+/// A parameter file dropped on the window loads into the set the sliders
+/// edit and reruns it, the recording shown staying; a TOML file that holds
+/// no parameters says so under the parameter file's field and changes
+/// nothing. (It was opened as a recording: "not an MCAP file".)
+#[test]
+fn dropping_a_parameter_file_loads_it() {
+    let mut h = harness();
+    let lab = PathBuf::from("recordings/lab.mcap");
+    open(&mut h, &lab);
+    let shown = h.state().pipeline().unwrap().recording().clone();
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, threshold: f32| {
+        let mut p = mirrorscope::pipeline::Params::default();
+        p.zhu.intensity_threshold = threshold;
+        let file = dir.path().join(name);
+        mirrorscope::io::write_params_file(&p, &file).unwrap();
+        file
+    };
+    let a_file = write("a.toml", 240.0);
+    drop_file(&mut h, &a_file);
+    let v = h.state();
+    assert_eq!(v.params.params.zhu.intensity_threshold, 240.0);
+    let run = v.params.last_run.as_ref().expect("a run");
+    assert_eq!(
+        run.params, v.params.params,
+        "not rerun with the file's parameters"
+    );
+    assert!(Arc::ptr_eq(v.pipeline().unwrap().recording(), &shown));
+    assert_eq!(v.path.as_deref(), Some(lab.as_path()));
+    assert!(v.load_error.is_none(), "{:?}", v.load_error);
+    assert_eq!(v.params.file_text, a_file.display().to_string());
+    h.get_by_label(&format!("loaded {}", a_file.display()));
+
+    // A world file is no parameter file.
+    let world = Path::new("assets/worlds/lab.toml");
+    drop_file(&mut h, world);
+    let v = h.state();
+    assert_eq!(v.params.params.zhu.intensity_threshold, 240.0);
+    assert!(Arc::ptr_eq(v.pipeline().unwrap().recording(), &shown));
+    assert!(v.load_error.is_none(), "{:?}", v.load_error);
+    let status = v.params.file_status.clone().unwrap();
+    assert!(status.starts_with("assets/worlds/lab.toml: "), "{status}");
+
+    // While the sliders edit B, B takes it.
+    h.state_mut().compare.enabled = true;
+    h.state_mut().compare.editing_b = true;
+    h.run();
+    drop_file(&mut h, &write("b.toml", 230.0));
+    let v = h.state();
+    assert_eq!(v.compare.b.params.zhu.intensity_threshold, 230.0);
+    assert_eq!(v.params.params.zhu.intensity_threshold, 240.0);
+}
+
 /// Steps the harness until the simulate panel's background work is done.
 fn wait_for_simulation(h: &mut Harness<'static, Viewer>) {
     wait_while(h, |v| v.simulate.is_busy());

@@ -20,6 +20,7 @@ use super::top_bar::{TopBar, TopBarAction};
 use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
 
+mod dropped;
 mod export;
 mod load_status;
 mod memory;
@@ -438,15 +439,7 @@ impl Viewer {
         if ctx.theme() != theme {
             ctx.set_theme(theme);
         }
-        let dropped: Option<PathBuf> = ctx.input(|i| {
-            i.raw.dropped_files.iter().find_map(|f| {
-                let p = f.path();
-                (!p.as_os_str().is_empty()).then(|| p.to_path_buf())
-            })
-        });
-        if let Some(p) = dropped {
-            self.open(p, &ctx);
-        }
+        self.take_dropped(&ctx);
 
         let loaded = self.pipeline().cloned();
         let mut sim_action = None;

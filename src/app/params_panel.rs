@@ -199,7 +199,14 @@ impl ParamsPanel {
             self.file_text = p.display().to_string();
         }
         if let Some(s) = &self.file_status {
-            ui.label(s.as_str());
+            // A TOML error draws the place in the file under its line (a caret
+            // under the column): only a fixed-width font keeps them aligned.
+            let text = egui::RichText::new(s.as_str());
+            ui.label(if s.contains('\n') {
+                text.monospace()
+            } else {
+                text
+            });
         }
         changed
     }

@@ -149,7 +149,7 @@ impl GapPanel {
             }
         }
         if let Some(m) = &self.message {
-            ui.label(m.as_str());
+            ui.label(super::file_error::file_error_text(m));
         }
         let Some(out) = self.outcome.clone() else {
             return action;

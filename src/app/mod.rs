@@ -4,6 +4,7 @@
 mod bookmarks_panel;
 mod compare_panel;
 mod evaluation_table;
+mod file_error;
 mod file_picker;
 mod frame_gaps;
 mod gap_panel;

@@ -199,14 +199,7 @@ impl ParamsPanel {
             self.file_text = p.display().to_string();
         }
         if let Some(s) = &self.file_status {
-            // A TOML error draws the place in the file under its line (a caret
-            // under the column): only a fixed-width font keeps them aligned.
-            let text = egui::RichText::new(s.as_str());
-            ui.label(if s.contains('\n') {
-                text.monospace()
-            } else {
-                text
-            });
+            ui.label(super::file_error::file_error_text(s));
         }
         changed
     }

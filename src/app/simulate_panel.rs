@@ -284,7 +284,8 @@ impl SimulatePanel {
             }
         }
         if let Some(m) = &self.message {
-            ui.colored_label(ui.visuals().error_fg_color, m);
+            let text = super::file_error::file_error_text(m);
+            ui.label(text.color(ui.visuals().error_fg_color));
         }
         action
     }

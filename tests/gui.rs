@@ -1601,7 +1601,7 @@ fn panels_hide_from_the_menu_and_reopen_at_their_saved_size() {
     open(&mut h, &shared("independent/corridor60.mcap"));
     let left = h.state().map.last_rect.left();
     assert!(
-        (left - 333.0).abs() < 4.0,
+        (left - 333.0 - MAP_OFFSET).abs() < 1.0,
         "the map starts at the left panel's saved width: {left}"
     );
     h.get_by_label("Parameters");
@@ -1621,6 +1621,84 @@ fn panels_hide_from_the_menu_and_reopen_at_their_saved_size() {
     h.run();
     h.get_by_label("Parameters");
     assert_eq!(h.state().layout.params_width, width);
+}
+
+/// Where the map starts right of the left panel's outer edge (the central
+/// panel's margin).
+const MAP_OFFSET: f32 = 16.0;
+
+/// A window made small for a moment (a tiling window manager, a laptop
+/// undocked) gives the panels back their sizes when it grows again; egui kept
+/// the sizes the small window forced, and the session kept them too. The
+/// width a user drags a panel's edge to is kept, also on the next frame,
+/// whose rows differ (the panel took the width of its widest row again).
+#[test]
+fn a_window_made_small_for_a_moment_gives_the_panels_their_sizes_back() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let layout = h.state().layout;
+    let map = h.state().map.last_rect;
+    assert!((map.left() - layout.side_width - MAP_OFFSET).abs() < 1.0);
+    h.set_size(egui::vec2(640.0, 300.0));
+    h.run();
+    h.set_size(egui::vec2(1100.0, 700.0));
+    for _ in 0..3 {
+        h.run();
+    }
+    assert_eq!(h.state().layout, layout);
+    let back = h.state().map.last_rect;
+    assert!(
+        (back.bottom() - map.bottom()).abs() < 1.0 && (back.left() - map.left()).abs() < 1.0,
+        "the map was {map:?}, now {back:?}"
+    );
+    // Dragging the left panel's edge (its handle lies just outside it) 60
+    // points right.
+    let edge = egui::pos2(layout.side_width + 2.0, 300.0);
+    h.hover_at(edge);
+    h.run();
+    h.drag_at(edge);
+    h.run();
+    for x in [10.0, 30.0, 60.0] {
+        h.hover_at(edge + egui::vec2(x, 0.0));
+        h.run();
+    }
+    h.drop_at(edge + egui::vec2(60.0, 0.0));
+    h.run();
+    let wide = h.state().layout.side_width;
+    assert!(
+        wide > layout.side_width + 40.0,
+        "{} -> {wide}",
+        layout.side_width
+    );
+    let left = h.state().map.last_rect.left();
+    assert!((left - wide - MAP_OFFSET).abs() < 1.0, "{left}");
+    h.get_by_label("+1").click();
+    h.run();
+    assert_eq!(h.state().layout.side_width, wide);
+    assert_eq!(h.state().map.last_rect.left(), left);
+}
+
+/// "reset layout" gives the panels their default sizes, not only their
+/// switches: egui kept the sizes it had, and the layout took them back.
+#[test]
+fn reset_layout_gives_the_panels_their_default_sizes() {
+    let mut h = harness();
+    h.state_mut().layout.side_width = 400.0;
+    h.state_mut().layout.plots_height = 300.0;
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let left = h.state().map.last_rect.left();
+    assert!((left - 400.0 - MAP_OFFSET).abs() < 1.0, "{left}");
+    h.get_by_label("Panels").click();
+    h.run();
+    h.get_by_label("reset layout").click();
+    for _ in 0..3 {
+        h.run();
+    }
+    let d = mirrorscope::app::PanelLayout::default();
+    let v = h.state();
+    assert_eq!(v.layout, d);
+    let left = v.map.last_rect.left();
+    assert!((left - d.side_width - MAP_OFFSET).abs() < 1.0, "{left}");
 }
 
 /// A tab with little to show (intel.mcap's scans carry no intensities: one

@@ -25,9 +25,11 @@ impl Default for PanelLayout {
     fn default() -> Self {
         PanelLayout {
             side: true,
-            side_width: 260.0,
+            // As wide as their widest rows: the panels keep the width set
+            // here or dragged to, whatever a frame shows in them.
+            side_width: 315.0,
             params: true,
-            params_width: 280.0,
+            params_width: 364.4375,
             plots: true,
             plots_height: 220.0,
         }
@@ -51,17 +53,91 @@ impl PanelLayout {
         }
     }
 
-    /// The "Panels" menu's contents: one switch per panel.
-    pub fn ui(&mut self, ui: &mut egui::Ui) {
+    /// The "Panels" menu's contents: one switch per panel; returns whether
+    /// "reset layout" was clicked (the panels then take the default sizes,
+    /// the viewer then forgets the sizes egui kept).
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         ui.checkbox(&mut self.side, "left panel")
             .on_hover_text("Maps, bookmarks, compare, layers and the simulator");
         ui.checkbox(&mut self.params, "parameter panel")
             .on_hover_text("Every threshold of both papers, the tracker and the maps");
         ui.checkbox(&mut self.plots, "plots panel")
             .on_hover_text("Intensity by beam, per frame, evaluation, mirror history");
-        if ui.button("reset layout").clicked() {
+        let reset = ui.button("reset layout").clicked();
+        if reset {
             *self = PanelLayout::default();
         }
+        reset
+    }
+}
+
+/// The panels.
+#[derive(Debug, Clone, Copy)]
+pub enum PanelKind {
+    /// The left panel.
+    Side,
+    /// The parameter panel.
+    Params,
+    /// The plots panel.
+    Plots,
+}
+
+/// Keeps the panels at the sizes the user gave them ([`PanelLayout`]'s). egui
+/// remembers a panel's last size, clamped to the window: a window made small
+/// for a moment left the plots panel a sliver when it grew again, and the
+/// session kept the sliver. Here a size counts as the user's only when it
+/// changes while the window keeps its size (a drag of the panel's edge);
+/// when the window changes size and a panel is smaller than its size, the
+/// panels are shown afresh (new ids) at their sizes, which egui fits into the
+/// window.
+#[derive(Debug, Clone, Default)]
+pub struct PanelSizes {
+    /// Salts the panels' ids: a new one forgets egui's sizes.
+    generation: u64,
+    /// The window's size this pass.
+    screen: Option<egui::Vec2>,
+    /// Whether the window changed size since the last pass.
+    resized: bool,
+    /// Whether a panel was smaller than its size in the last pass.
+    short: bool,
+    /// Each panel's size last pass.
+    last: [f32; 3],
+}
+
+impl PanelSizes {
+    /// At the start of a pass, with the window's size.
+    pub fn begin(&mut self, screen: egui::Vec2) {
+        self.resized = self.screen != Some(screen);
+        self.screen = Some(screen);
+        if self.resized && self.short {
+            self.generation += 1;
+        }
+        self.short = false;
+    }
+
+    /// The id salt of panel `name` this pass.
+    pub fn id(&self, name: &'static str) -> (&'static str, u64) {
+        (name, self.generation)
+    }
+
+    /// Panel `kind` was shown at `size` and should be `wanted`: a new size
+    /// while the window kept its own is the user's, and becomes `wanted`; so
+    /// does a size larger than `wanted` (egui widens a panel to its widest
+    /// row).
+    pub fn measured(&mut self, kind: PanelKind, wanted: &mut f32, size: f32) {
+        let last = std::mem::replace(&mut self.last[kind as usize], size);
+        let dragged = !self.resized && (size - last).abs() > 0.5;
+        if dragged || size > *wanted + 0.5 {
+            *wanted = size;
+        }
+        if size < *wanted - 0.5 {
+            self.short = true;
+        }
+    }
+
+    /// "reset layout": the panels are shown afresh at the default sizes.
+    pub fn reset(&mut self) {
+        self.generation += 1;
     }
 }
 
@@ -79,8 +155,8 @@ mod tests {
             ..PanelLayout::default()
         };
         let s = bad.sanitized();
-        assert_eq!(s.side_width, 260.0);
-        assert_eq!(s.params_width, 280.0);
+        assert_eq!(s.side_width, 315.0);
+        assert_eq!(s.params_width, 364.4375);
         assert_eq!(s.plots_height, 220.0);
         assert!(!s.side, "the switches are kept");
         let fine = PanelLayout {

@@ -15,6 +15,8 @@ pub enum TopBarAction {
     ExportPng,
     /// Put the `mirrorscope snapshot` command that reproduces the view on the clipboard.
     CopySnapshotCommand,
+    /// The panels' sizes were reset (the layout already holds the defaults).
+    ResetLayout,
 }
 
 /// Top bar state.
@@ -95,7 +97,11 @@ impl TopBar {
             ui.checkbox(follow, "follow robot").on_hover_text(
                 "Move the view with the robot from frame to frame (zoom in, then step through); key F",
             );
-            ui.menu_button("Panels", |ui| layout.ui(ui))
+            let panels = ui.menu_button("Panels", |ui| layout.ui(ui));
+            if panels.inner == Some(true) {
+                action = Some(TopBarAction::ResetLayout);
+            }
+            panels
                 .response
                 .on_hover_text("Show or hide the side panels");
             ui.separator();

@@ -9,7 +9,7 @@ use super::gap_panel::{GapAction, GapPanel};
 use super::loader::{LoadEvent, LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
-use super::panel_layout::PanelLayout;
+use super::panel_layout::{PanelKind::*, PanelLayout, PanelSizes};
 use super::params_panel::ParamsPanel;
 use super::plots_panel::PlotsPanel;
 use super::recording_memory::RecordingMemories;
@@ -22,6 +22,7 @@ use crate::view::{FrameExtras, LayerSet};
 
 mod dropped;
 mod export;
+mod gap_actions;
 mod load_status;
 mod memory;
 
@@ -57,6 +58,8 @@ pub struct Viewer {
     pub compare: ComparePanel,
     /// Which panels are open, and their sizes.
     pub layout: PanelLayout,
+    /// Keeps the panels at those sizes.
+    panel_sizes: PanelSizes,
     /// The model-gap workflow.
     pub gap: GapPanel,
     /// Where "Export view as PNG" writes (and a non-default parameter file goes).
@@ -107,6 +110,7 @@ impl Viewer {
             map_right: MapView::default(),
             compare: ComparePanel::default(),
             layout: PanelLayout::default(),
+            panel_sizes: PanelSizes::default(),
             gap: GapPanel::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
@@ -386,43 +390,10 @@ impl Viewer {
         });
     }
 
-    /// Makes `model` the current sensor model: saved beside the exports (the
-    /// Simulate panel names models by file) and the recording replayed through it.
-    pub fn apply_model(&mut self, model: crate::sim::SensorModel) {
-        let path = self
-            .export_dir
-            .join(format!("{}_model.toml", self.export_stem()));
-        if let Err(e) = crate::io::write_model_file(&model, &path) {
-            self.gap.message = Some(e.to_string());
-            return;
-        }
-        self.simulate.model_path = path.display().to_string();
-        self.gap.message = Some(format!(
-            "applied: {} (replaying through it)",
-            path.display()
-        ));
-        if let (Some(p), Some(ctx)) = (self.pipeline().cloned(), self.repaint_ctx.clone()) {
-            self.simulate
-                .start_replay(p.recording().clone(), move || ctx.request_repaint());
-        }
-    }
-
-    /// Detects with the laser calibrated by `c` (what the model-gap workflow
-    /// found): the parameter panel's laser section, then a rerun.
-    pub fn calibrate_laser(&mut self, c: crate::record::LaserCalibration) {
-        self.params.params.laser = c;
-        self.gap.message = Some(format!(
-            "detecting with the laser {} (Parameters, Laser)",
-            c.describe()
-        ));
-        if let Some(p) = self.pipeline().cloned() {
-            self.replace(p);
-        }
-    }
-
     /// Draws the viewer into `ui` and handles its input.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
+        self.panel_sizes.begin(ctx.content_rect().size());
         if self.repaint_ctx.is_none() {
             self.repaint_ctx = Some(ctx.clone());
             // A pipeline shown before the first frame (tests, headless) gets its run now.
@@ -453,6 +424,7 @@ impl Viewer {
             ) {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
                 Some(TopBarAction::Fit) => self.map.fit_requested = true,
+                Some(TopBarAction::ResetLayout) => self.panel_sizes.reset(),
                 Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),
                 Some(TopBarAction::CopySnapshotCommand) => {
                     self.top_bar.status = Some(match self.snapshot_command() {
@@ -515,29 +487,33 @@ impl Viewer {
             self.compare.b.poll();
             self.give_map_field(pipeline);
             let mut open = self.layout.params;
-            let shown = egui::Panel::right("params_panel")
+            let shown = egui::Panel::right(self.panel_sizes.id("params_panel"))
                 .resizable(true)
                 .default_size(self.layout.params_width)
                 .show_collapsible(ui, &mut open, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        ui.heading(match (self.compare.enabled, editing_b) {
-                            (_, true) => "Parameters (B)",
-                            (true, false) => "Parameters (A)",
-                            _ => "Parameters",
+                    egui::ScrollArea::vertical()
+                        .auto_shrink(false)
+                        .show(ui, |ui| {
+                            ui.heading(match (self.compare.enabled, editing_b) {
+                                (_, true) => "Parameters (B)",
+                                (true, false) => "Parameters (A)",
+                                _ => "Parameters",
+                            });
+                            ui.label(format!(
+                                "beams above the threshold on this frame: {beams_above}"
+                            ));
+                            if editing_b {
+                                b_changed = self.compare.b.ui(ui);
+                            } else {
+                                params_changed = self.params.ui(ui);
+                            }
                         });
-                        ui.label(format!(
-                            "beams above the threshold on this frame: {beams_above}"
-                        ));
-                        if editing_b {
-                            b_changed = self.compare.b.ui(ui);
-                        } else {
-                            params_changed = self.params.ui(ui);
-                        }
-                    });
                 });
             self.layout.params = open;
             if let Some(r) = shown {
-                self.layout.params_width = r.response.rect.width();
+                let w = &mut self.layout.params_width;
+                self.panel_sizes
+                    .measured(Params, w, r.response.rect.width());
             }
             if params_changed && self.params.params.validate().is_ok() {
                 self.replace(pipeline.clone());
@@ -548,7 +524,7 @@ impl Viewer {
             let frame = self.timeline.frame;
             let run = self.params.last_run.clone();
             let mut open = self.layout.plots;
-            let shown = egui::Panel::bottom("plots_panel")
+            let shown = egui::Panel::bottom(self.panel_sizes.id("plots_panel"))
                 .resizable(true)
                 .default_size(self.layout.plots_height)
                 .show_collapsible(ui, &mut open, |ui| {
@@ -558,70 +534,79 @@ impl Viewer {
                 });
             self.layout.plots = open;
             if let Some(r) = shown {
-                self.layout.plots_height = r.response.rect.height();
+                let h = &mut self.layout.plots_height;
+                self.panel_sizes
+                    .measured(Plots, h, r.response.rect.height());
             }
             let mut open = self.layout.side;
-            let shown = egui::Panel::left("side_panel")
+            let shown = egui::Panel::left(self.panel_sizes.id("side_panel"))
                 .resizable(true)
                 .default_size(self.layout.side_width)
                 .show_collapsible(ui, &mut open, |ui| {
                     // One scroll area for every section, so none is ever out of reach.
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
-                        let comparing = self.compare.enabled;
-                        egui::CollapsingHeader::new("Maps")
-                            .default_open(true)
-                            .show(ui, |ui| self.maps.ui(ui, has_sonar, comparing));
-                        let events = self.params.last_run.clone();
-                        let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
-                        let frame = self.timeline.frame;
-                        let jump = egui::CollapsingHeader::new("Bookmarks")
-                            .default_open(true)
-                            .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
-                            .body_returned
-                            .flatten();
-                        let a_running = self.params.is_running();
-                        let a_run = self.params.last_run.clone();
-                        let compared = egui::CollapsingHeader::new("Compare")
-                            .default_open(false)
-                            .show(ui, |ui| {
-                                self.compare
-                                    .ui(ui, &self.params.params, a_run.as_ref(), a_running)
-                            })
-                            .body_returned
-                            .flatten();
-                        let jump = match compared {
-                            Some(CompareAction::Jump(f)) => Some(f),
-                            Some(CompareAction::RerunB) => {
-                                self.rerun_b();
-                                jump
+                    egui::ScrollArea::vertical()
+                        .auto_shrink(false)
+                        .show(ui, |ui| {
+                            let has_sonar = !pipeline.recording().sonar_mounts.is_empty();
+                            let comparing = self.compare.enabled;
+                            egui::CollapsingHeader::new("Maps")
+                                .default_open(true)
+                                .show(ui, |ui| self.maps.ui(ui, has_sonar, comparing));
+                            let events = self.params.last_run.clone();
+                            let events = events.as_ref().map_or(&[][..], |r| &r.events[..]);
+                            let frame = self.timeline.frame;
+                            let jump = egui::CollapsingHeader::new("Bookmarks")
+                                .default_open(true)
+                                .show(ui, |ui| self.bookmarks.ui(ui, frame, events))
+                                .body_returned
+                                .flatten();
+                            let a_running = self.params.is_running();
+                            let a_run = self.params.last_run.clone();
+                            let compared = egui::CollapsingHeader::new("Compare")
+                                .default_open(false)
+                                .show(ui, |ui| {
+                                    self.compare.ui(
+                                        ui,
+                                        &self.params.params,
+                                        a_run.as_ref(),
+                                        a_running,
+                                    )
+                                })
+                                .body_returned
+                                .flatten();
+                            let jump = match compared {
+                                Some(CompareAction::Jump(f)) => Some(f),
+                                Some(CompareAction::RerunB) => {
+                                    self.rerun_b();
+                                    jump
+                                }
+                                None => jump,
+                            };
+                            if let Some(f) = jump {
+                                self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+                                self.timeline.playing = false;
                             }
-                            None => jump,
-                        };
-                        if let Some(f) = jump {
-                            self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
-                            self.timeline.playing = false;
-                        }
-                        // Above the scrolling sections, as Maps, Bookmarks and Compare are.
-                        let model = self.simulate.model();
-                        gap_action = egui::CollapsingHeader::new("Model-gap workflow")
-                            .default_open(false)
-                            .show(ui, |ui| self.gap.ui(ui, pipeline.recording(), model))
-                            .body_returned
-                            .flatten();
-                        sim_action = SidePanel::ui(
-                            ui,
-                            pipeline,
-                            self.timeline.frame,
-                            &mut self.layers,
-                            self.map.hover.as_ref(),
-                            &mut self.simulate,
-                        );
-                    });
+                            // Above the scrolling sections, as Maps, Bookmarks and Compare are.
+                            let model = self.simulate.model();
+                            gap_action = egui::CollapsingHeader::new("Model-gap workflow")
+                                .default_open(false)
+                                .show(ui, |ui| self.gap.ui(ui, pipeline.recording(), model))
+                                .body_returned
+                                .flatten();
+                            sim_action = SidePanel::ui(
+                                ui,
+                                pipeline,
+                                self.timeline.frame,
+                                &mut self.layers,
+                                self.map.hover.as_ref(),
+                                &mut self.simulate,
+                            );
+                        });
                 });
             self.layout.side = open;
             if let Some(r) = shown {
-                self.layout.side_width = r.response.rect.width();
+                let w = &mut self.layout.side_width;
+                self.panel_sizes.measured(Side, w, r.response.rect.width());
             }
         }
         match gap_action {

@@ -210,14 +210,20 @@ mod tests {
         assert_eq!(t.frame, 0);
     }
 
-    #[test]
-    fn playback_follows_recording_time() {
-        let times: Vec<f64> = (0..20).map(|i| i as f64 * 0.1).collect();
-        let mut t = Timeline {
+    /// `frames` frames 0.1 s apart, and a timeline playing them at `speed`.
+    fn playing(frames: usize, speed: f64) -> (Vec<f64>, Timeline) {
+        let times = (0..frames).map(|i| i as f64 * 0.1).collect();
+        let t = Timeline {
             playing: true,
-            speed: 2.0,
+            speed,
             ..Default::default()
         };
+        (times, t)
+    }
+
+    #[test]
+    fn playback_follows_recording_time() {
+        let (times, mut t) = playing(20, 2.0);
         // The first step starts the clock: nothing has played yet, and the
         // next frame, 0.1 s of recording on, is due in 0.05 s at 2x.
         assert_eq!(t.advance(3.0, &times), Some(0.05));
@@ -235,11 +241,7 @@ mod tests {
 
     #[test]
     fn a_stall_counts_as_a_second_and_a_pause_stops_the_clock() {
-        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
-        let mut t = Timeline {
-            playing: true,
-            ..Default::default()
-        };
+        let (times, mut t) = playing(100, 1.0);
         t.advance(0.0, &times);
         t.advance(30.0, &times); // 30 s without a frame: one second plays
         assert_eq!(t.frame, 10);
@@ -255,11 +257,7 @@ mod tests {
 
     #[test]
     fn playback_goes_on_from_the_frame_the_user_moved_to() {
-        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
-        let mut t = Timeline {
-            playing: true,
-            ..Default::default()
-        };
+        let (times, mut t) = playing(100, 1.0);
         t.advance(0.0, &times);
         t.advance(0.55, &times);
         assert_eq!(t.frame, 5);

@@ -42,7 +42,7 @@ pub use panel_layout::PanelLayout;
 pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotTab, PlotsPanel, SelectedMirror};
 pub use recording_memory::{RecordingMemories, RecordingMemory};
-pub use session::{RecordingLasers, Session, load_session, session_path};
+pub use session::{RecordingLasers, Session, load_session, read_session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use viewer::Viewer;

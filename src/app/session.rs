@@ -86,11 +86,8 @@ pub fn session_path() -> Option<PathBuf> {
 /// saying so. The flag says whether the session may be written at exit: not
 /// when the unreadable file could not be moved.
 pub fn load_session(path: &Path) -> (Session, Option<String>, bool) {
-    let e = match crate::io::read_toml_file::<Session>(path) {
-        Ok(session) => return (session, None, true),
-        Err(IoError::Os { cause, .. }) if cause.kind() == std::io::ErrorKind::NotFound => {
-            return (Session::default(), None, true);
-        }
+    let e = match read_session(path) {
+        Ok(session) => return (session.unwrap_or_default(), None, true),
         Err(e) => one_line(&e.to_string()),
     };
     let (kept, save) = match crate::io::set_aside(path) {
@@ -102,6 +99,15 @@ pub fn load_session(path: &Path) -> (Session, Option<String>, bool) {
     };
     let message = format!("The last session could not be read ({e}): started afresh; {kept}.");
     (Session::default(), Some(message), save)
+}
+
+/// The session in the file at `path`; none when there is no file.
+pub fn read_session(path: &Path) -> Result<Option<Session>, IoError> {
+    match crate::io::read_toml_file(path) {
+        Ok(session) => Ok(Some(session)),
+        Err(IoError::Os { cause, .. }) if cause.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e),
+    }
 }
 
 /// A TOML error on one line: its message without the lines that draw the

@@ -203,14 +203,9 @@ fn last_or_say() -> Option<PathBuf> {
 fn last_file() -> Result<PathBuf, String> {
     let path = crate::app::session_path()
         .ok_or("no session file (none of $MIRRORSCOPE_SESSION, $XDG_CONFIG_HOME, $HOME is set)")?;
-    if !path.exists() {
-        return Err(format!(
-            "no session yet ({} does not exist)",
-            path.display()
-        ));
-    }
-    let session: crate::app::Session =
-        crate::io::read_toml_file(&path).map_err(|e| format!("the session cannot be read: {e}"))?;
+    let session = crate::app::read_session(&path)
+        .map_err(|e| format!("the session cannot be read: {e}"))?
+        .ok_or_else(|| format!("no session yet ({} does not exist)", path.display()))?;
     match session.last_file {
         None => Err(format!("{}: no file opened yet", path.display())),
         Some(p) if !p.exists() => Err(format!("the last file, {}, is gone", p.display())),

@@ -70,8 +70,7 @@ pub fn write_new_or_same(path: &Path, bytes: &[u8]) -> Result<PathBuf, IoError> 
 
 /// [`write_new`], or [`write_new_or_same`] when `same_will_do`.
 fn write_numbered(path: &Path, bytes: &[u8], same_will_do: bool) -> Result<PathBuf, IoError> {
-    let mut tmp = temp_beside(path)?;
-    std::io::Write::write_all(&mut tmp, bytes).map_err(|e| IoError::os(path, e))?;
+    let mut tmp = holding(path, bytes)?;
     finish(&tmp, path)?;
     for k in 1..=NEW_NAMES {
         let to = numbered(path, k);
@@ -108,9 +107,14 @@ fn numbered(path: &Path, k: usize) -> PathBuf {
 
 /// Writes `bytes` to `path` atomically.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    persist(holding(path, bytes)?, path)
+}
+
+/// A temporary file beside `path` holding `bytes`.
+fn holding(path: &Path, bytes: &[u8]) -> Result<NamedTempFile, IoError> {
     let mut tmp = temp_beside(path)?;
     std::io::Write::write_all(&mut tmp, bytes).map_err(|e| IoError::os(path, e))?;
-    persist(tmp, path)
+    Ok(tmp)
 }
 
 #[cfg(test)]

@@ -32,7 +32,7 @@ pub use streamed::{
     PassError, ScanFile, ScanPass, open_paged, open_paged_with, open_streamed, paged_from_bytes,
 };
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use crate::record::{RawStore, Recording, World};
 
@@ -222,17 +222,6 @@ pub fn write_json_file(value: &impl serde::Serialize, path: &Path) -> Result<(),
 pub fn write_params_file(params: &crate::pipeline::Params, path: &Path) -> Result<(), IoError> {
     overwrite::refuse_replacing_non_toml(path)?;
     atomic::write_atomic(path, params.to_toml_string().as_bytes())
-}
-
-/// Writes a parameter file that a copied command line names: at `path`, or
-/// where a file of the same parameters is, or at the next free numbered
-/// name ([`write_new_or_same`]); returns where. A command copied earlier
-/// with other parameters keeps rendering what it rendered then.
-pub fn write_params_file_for_command(
-    params: &crate::pipeline::Params,
-    path: &Path,
-) -> Result<PathBuf, IoError> {
-    atomic::write_new_or_same(path, params.to_toml_string().as_bytes())
 }
 
 /// Writes any serde value as TOML to `path`, atomically (the GUI's session).

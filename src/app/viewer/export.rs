@@ -134,15 +134,16 @@ impl Viewer {
         }
         if self.params.params != crate::pipeline::Params::default() {
             let file = self.export_dir.join(format!("{stem}_params.toml"));
-            let file = crate::io::write_params_file_for_command(&self.params.params, &file)
-                .map_err(|e| e.to_string())?;
+            let file =
+                crate::io::write_new_or_same(&file, self.params.params.to_toml_string().as_bytes())
+                    .map_err(|e| e.to_string())?;
             cmd.push_str(&format!(" --params {}", quote(&file.display().to_string())));
         }
         // B is always written out: its file says what B is even when it is the defaults.
         if let Some(b) = &request.params_b {
             let file = self.export_dir.join(format!("{stem}_params_b.toml"));
-            let file =
-                crate::io::write_params_file_for_command(b, &file).map_err(|e| e.to_string())?;
+            let file = crate::io::write_new_or_same(&file, b.to_toml_string().as_bytes())
+                .map_err(|e| e.to_string())?;
             cmd.push_str(&format!(
                 " --params-b {}",
                 quote(&file.display().to_string())

@@ -679,10 +679,7 @@ fn yang_wang_gaps_are_drawn_verified_or_rejected() {
     // The side panel lists the frame's gaps with their likelihood and verdict,
     // checked against the map built so far once the whole-recording run is in.
     wait_while(&mut h, |v| v.params.is_running());
-    h.get_by_label("Yang & Wang gaps").scroll_to_me();
-    h.run();
-    h.get_by_label("Yang & Wang gaps").click();
-    h.run();
+    open_section(&mut h, "Yang & Wang gaps");
     h.get_by_label_contains("checked against this scan and the map built before this frame");
     let c = p
         .frame(frame)
@@ -707,6 +704,60 @@ fn yang_wang_gaps_are_drawn_verified_or_rejected() {
             .unwrap()
             .asked_map
     );
+}
+
+/// Opens the side panel's section `name` (collapsed by default).
+fn open_section(h: &mut Harness<'static, Viewer>, name: &str) {
+    h.get_by_label(name).scroll_to_me();
+    h.run();
+    h.get_by_label(name).click();
+    h.run();
+}
+
+#[test]
+fn the_side_panel_tells_what_became_of_a_frames_detections() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.report.mirrors.len(), 1);
+    let mirror = run.report.mirrors[0].clone();
+    // At the frame the mirror was confirmed, the run's story says so.
+    h.state_mut().timeline.frame = mirror.confirmed_frame;
+    h.run();
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label("the fused run over the whole recording");
+    h.get_by_label(&format!("mirror #{} confirmed here", mirror.id));
+    let updated = format!("updated mirror #{}", mirror.id);
+    assert!(
+        h.query_all_by_label_contains(&updated).count() >= 1,
+        "no observation of frame {} updated the mirror",
+        mirror.confirmed_frame
+    );
+    // A frame with none of the mirror's observations says so too.
+    h.state_mut().timeline.frame = 0;
+    h.run();
+    h.get_by_label("no observation on this frame");
+    assert!(h.query_by_label_contains(&updated).is_none());
+    // Zhu's detection points: the frame with the most beams above the
+    // threshold names its run and its segment.
+    let p = h.state().pipeline().unwrap().clone();
+    let frame = (0..p.len())
+        .find(|&i| p.frame(i).unwrap().zhu.iter().any(|d| d.segment.is_some()))
+        .expect("a frame with a Zhu segment");
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    open_section(&mut h, "Zhu detection points");
+    let d = p.frame(frame).unwrap().zhu[0].clone();
+    let start = format!(
+        "beam {} (beams {}-{} above 250)",
+        d.detection.beam, d.detection.run.0, d.detection.run.1
+    );
+    let text = h
+        .get_by_label_contains(&start)
+        .accesskit_node()
+        .value()
+        .unwrap_or_default();
+    assert!(text.contains(": segment "), "{text}");
 }
 
 #[test]

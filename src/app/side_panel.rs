@@ -2,20 +2,23 @@
 
 use std::sync::Arc;
 
+use super::RecordingRun;
 use super::map_view::{Hover, hover_text};
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::{frame_gaps, legend_panel};
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Pipeline, run_story, zhu_story};
 use crate::view::{LayerKind, LayerSet, legend_for};
 
 /// Side panel (stateless: everything it changes lives in the viewer).
 pub struct SidePanel;
 
 impl SidePanel {
-    /// Draws the panel; returns what the simulate section asks for.
+    /// Draws the panel; returns what the simulate section asks for. `run` is
+    /// the last finished whole-recording run.
     pub fn ui(
         ui: &mut egui::Ui,
         pipeline: &Pipeline,
+        run: Option<&RecordingRun>,
         frame: usize,
         layers: &mut LayerSet,
         hover: Option<&Hover>,
@@ -72,12 +75,23 @@ impl SidePanel {
                 }
             });
         if let Some(d) = pipeline.frame(frame) {
+            egui::CollapsingHeader::new("Zhu detection points")
+                .default_open(false)
+                .show(ui, |ui| {
+                    let threshold = pipeline.params().zhu.intensity_threshold;
+                    for line in zhu_story(&d, threshold, pipeline.has_intensities()) {
+                        ui.label(line);
+                    }
+                });
             egui::CollapsingHeader::new("Yang & Wang gaps")
                 .default_open(false)
                 .show(ui, |ui| {
                     frame_gaps::ui(ui, &d, pipeline.params().yang_wang.min_likelihood);
                 });
         }
+        egui::CollapsingHeader::new("The run at this frame")
+            .default_open(false)
+            .show(ui, |ui| run_at_frame(ui, pipeline, run, frame));
         egui::CollapsingHeader::new("Layers")
             .default_open(true)
             .show(ui, |ui| {
@@ -119,5 +133,27 @@ impl SidePanel {
             });
         }
         action
+    }
+}
+
+/// What the last whole-recording run did with the frame's observations.
+fn run_at_frame(ui: &mut egui::Ui, pipeline: &Pipeline, run: Option<&RecordingRun>, frame: usize) {
+    let Some(r) = run else {
+        ui.weak("the whole-recording run has not finished yet");
+        return;
+    };
+    ui.label(format!(
+        "the {} run over the whole recording",
+        r.run.detector.name()
+    ));
+    if &r.params != pipeline.params() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "with the parameters before the last change (a newer run is on its way)",
+        );
+    }
+    let k = r.params.map.min_observations;
+    for line in run_story(&r.run, &r.report, k, frame) {
+        ui.label(line);
     }
 }

@@ -596,6 +596,7 @@ impl Viewer {
                             sim_action = SidePanel::ui(
                                 ui,
                                 pipeline,
+                                self.params.last_run.as_deref(),
                                 self.timeline.frame,
                                 &mut self.layers,
                                 self.map.hover.as_ref(),

@@ -4,6 +4,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use super::detector::DetectorKind;
+use super::observation_outcome::{Fate, ObservationOutcome};
 use super::observations::frame_observations;
 use super::params::Params;
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
@@ -12,8 +13,8 @@ use crate::detect::{BeamIndex, Evidence, Line2};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    EkfMirrorMap, MirrorTrack, SonarVerdict, TrackParams, ZhuMirrorMap, beams_toward,
-    sonar_verdict, tally_crossings,
+    EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams, ZhuMirrorMap,
+    beams_toward, sonar_verdict, tally_crossings,
 };
 
 /// The map a run builds.
@@ -79,6 +80,10 @@ pub struct MirrorRun {
     pub frame_us: Vec<f64>,
     /// Per frame: observations made (segments for Zhu, observations for the EKF).
     pub detections: Vec<usize>,
+    /// What the tracker did with each observation, in frame order (for the
+    /// viewer's "the run at this frame": the map at the end keeps only what
+    /// survived).
+    pub outcomes: Vec<ObservationOutcome>,
     /// The map built so far that Yang & Wang's likelihood asked, filled to the
     /// end, each cell stamped with the frame that first saw it (`None` for
     /// Zhu, or with `yang_wang.map_likelihood` off): asking it before frame
@@ -213,6 +218,7 @@ pub struct MirrorRunner<'p> {
     detect_us: Vec<f64>,
     frame_us: Vec<f64>,
     detections: Vec<usize>,
+    outcomes: Vec<ObservationOutcome>,
 }
 
 impl<'p> MirrorRunner<'p> {
@@ -228,6 +234,7 @@ impl<'p> MirrorRunner<'p> {
             detect_us: Vec::with_capacity(frames),
             frame_us: Vec::with_capacity(frames),
             detections: Vec::with_capacity(frames),
+            outcomes: Vec::new(),
         }
     }
 
@@ -249,11 +256,20 @@ impl<'p> MirrorRunner<'p> {
         if detector == DetectorKind::Zhu {
             self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
             let mut made = 0;
-            for seg in zhu
-                .iter()
-                .filter_map(|d| laser.and_then(|l| d.segment_in_map(&l)))
-            {
-                self.zhu_map.add(seg, i, &params.zhu);
+            for d in zhu.iter().filter(|d| d.segment.is_some()) {
+                let fate = match laser.and_then(|l| d.segment_in_map(&l)) {
+                    Some(seg) => match self.zhu_map.add(seg, i, &params.zhu) {
+                        MergeOutcome::Merged(id) => Fate::Joined(id),
+                        MergeOutcome::New(id) => Fate::Started(id),
+                        MergeOutcome::Waiting => Fate::Waiting,
+                    },
+                    None => Fate::NoPose,
+                };
+                self.outcomes.push(ObservationOutcome {
+                    frame: i,
+                    evidence: Evidence::Intensity,
+                    fate,
+                });
                 made += 1;
             }
             self.detections.push(made);
@@ -266,18 +282,33 @@ impl<'p> MirrorRunner<'p> {
         let observations = frame_observations(detector, scan, &zhu, &yw, params);
         self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
         self.detections.push(observations.len());
-        if let Some(l) = laser {
-            for o in &observations {
-                let ends = o.ends.map(|p| l.transform_point(p));
-                let k = params.map.min_observations;
-                if tracks.behind_confirmed(&l, ends, k).is_none() {
-                    tracks.add(o, &l, i, &params.track);
+        for o in &observations {
+            let fate = match laser {
+                None => Fate::NoPose,
+                Some(l) => {
+                    let ends = o.ends.map(|p| l.transform_point(p));
+                    let k = params.map.min_observations;
+                    match tracks.behind_confirmed(&l, ends, k) {
+                        Some(mirror) => Fate::SeenThrough(mirror),
+                        None => match tracks.add(o, &l, i, &params.track) {
+                            TrackOutcome::Updated(id) => Fate::Joined(id),
+                            TrackOutcome::New(id) => Fate::Started(id),
+                        },
+                    }
                 }
-            }
-            if detector == DetectorKind::Fused && !tracks.tracks.is_empty() {
-                tally_tracks(tracks, scan, &l, params);
-                tally_sonar(tracks, recording, i);
-            }
+            };
+            self.outcomes.push(ObservationOutcome {
+                frame: i,
+                evidence: o.evidence,
+                fate,
+            });
+        }
+        if let Some(l) = laser
+            && detector == DetectorKind::Fused
+            && !tracks.tracks.is_empty()
+        {
+            tally_tracks(tracks, scan, &l, params);
+            tally_sonar(tracks, recording, i);
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
         if let (Some(field), Some(l)) = (&mut self.map_field, laser) {
@@ -297,6 +328,7 @@ impl<'p> MirrorRunner<'p> {
             detect_us,
             frame_us,
             detections,
+            outcomes,
         } = self;
         if !tracks.tracks.is_empty() {
             let n = recording.len();
@@ -312,6 +344,7 @@ impl<'p> MirrorRunner<'p> {
             detect_us,
             frame_us,
             detections,
+            outcomes,
             map_field: map_field.map(Arc::new),
         }
     }

@@ -11,11 +11,16 @@ mod grids;
 mod map_quality;
 mod maps_report;
 mod mirror_run;
+mod observation_outcome;
 mod observations;
 mod params;
 mod report;
 mod run_diff;
 mod run_outputs;
+mod run_story;
+#[cfg(test)]
+mod story_scene;
+mod zhu_story;
 
 pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
@@ -35,11 +40,14 @@ pub use maps_report::{
 pub use mirror_run::{
     MirrorRun, MirrorRunner, RunMap, SurfaceKind, run_mirrors, run_mirrors_until, surface_kind,
 };
+pub use observation_outcome::{Fate, ObservationOutcome, outcomes_at};
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{ReportMirror, RunReport, Timing, TrackEvidence, run_report};
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
+pub use run_story::run_story;
+pub use zhu_story::zhu_story;
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

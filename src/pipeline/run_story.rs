@@ -1,0 +1,277 @@
+//! What the whole-recording run did at one frame, for the viewer's side
+//! panel: each observation's fate (Zhu et al. Sec. V: merged, new, or
+//! waiting; Yang & Wang Sec. IV: the track it updated or started; or why it
+//! never reached the map), named by what that mirror or track became by the
+//! end of the run, with the tracks confirmed or dropped at that frame.
+
+use super::observation_outcome::{Fate, outcomes_at};
+use super::{MirrorRun, RunMap, RunReport};
+use crate::detect::Evidence;
+use crate::track::{DropReason, EkfMirrorMap, ZhuMirrorMap};
+
+/// How many merges a name follows (a merge chain is short; this bounds a cycle).
+const MAX_MERGES_FOLLOWED: usize = 16;
+
+/// The lines that tell what `run` (whose report is `report`, confirming at
+/// `min_observations`) did with frame `frame`'s observations.
+pub fn run_story(
+    run: &MirrorRun,
+    report: &RunReport,
+    min_observations: usize,
+    frame: usize,
+) -> Vec<String> {
+    let names = Names {
+        run,
+        report,
+        k: min_observations,
+    };
+    let outcomes = outcomes_at(&run.outcomes, frame);
+    let mut lines = vec![match outcomes.len() {
+        0 => "no observation on this frame".to_string(),
+        1 => "1 observation on this frame".to_string(),
+        n => format!("{n} observations on this frame"),
+    }];
+    let zhu = matches!(run.map, RunMap::Zhu(_));
+    for o in outcomes {
+        let what = match o.fate {
+            Fate::Joined(id) if zhu => format!("merged into {}", names.of(id, frame)),
+            Fate::Joined(id) => format!("updated {}", names.of(id, frame)),
+            Fate::Started(id) => format!("started {}", names.of(id, frame)),
+            Fate::Waiting => "waiting: it crosses a mirror on another line, so it is \
+                              not processed"
+                .to_string(),
+            Fate::SeenThrough(id) => format!(
+                "left out: it lies behind {}, as the laser sees it (a reflection)",
+                names.of(id, frame)
+            ),
+            Fate::NoPose => "not placed: the frame has no pose".to_string(),
+        };
+        lines.push(format!("{}: {what}", evidence_name(o.evidence)));
+    }
+    for m in report.mirrors.iter().filter(|m| m.confirmed_frame == frame) {
+        lines.push(format!("mirror #{} confirmed here", m.id));
+    }
+    for w in report.windows.iter().filter(|w| w.confirmed_frame == frame) {
+        lines.push(format!("window #{} confirmed here", w.id));
+    }
+    if let RunMap::Tracks(map) = &run.map {
+        for (t, _, reason) in map.dropped.iter().filter(|(_, f, _)| *f == frame) {
+            lines.push(format!(
+                "track #{} dropped here: {}",
+                t.id,
+                why(reason, &names, frame)
+            ));
+        }
+    }
+    lines
+}
+
+fn evidence_name(e: Evidence) -> &'static str {
+    match e {
+        Evidence::Intensity => "Zhu segment",
+        Evidence::Gap => "Yang & Wang gap",
+        Evidence::HeadOn => "head-on return",
+    }
+}
+
+fn why(reason: &DropReason, names: &Names<'_>, frame: usize) -> String {
+    match reason {
+        DropReason::Unconfirmed => {
+            "unseen for max_unseen_frames before it was confirmed".to_string()
+        }
+        DropReason::Diverged => "diverged (its mean NIS rose above max_mean_nis)".to_string(),
+        DropReason::Merged(into) => format!("merged into {}", names.of(*into, frame)),
+        DropReason::BehindMirror(m) => format!(
+            "most of its observations were made through {}",
+            names.of(*m, frame)
+        ),
+    }
+}
+
+/// Names a mirror or track by what it is at the end of the run.
+struct Names<'a> {
+    run: &'a MirrorRun,
+    report: &'a RunReport,
+    k: usize,
+}
+
+impl Names<'_> {
+    /// Mirror, window or track `id`, whose observation at `frame` is named.
+    fn of(&self, id: usize, frame: usize) -> String {
+        self.followed(id, frame, MAX_MERGES_FOLLOWED)
+    }
+
+    fn followed(&self, id: usize, frame: usize, merges_left: usize) -> String {
+        if self.report.mirrors.iter().any(|m| m.id == id) {
+            return format!("mirror #{id}");
+        }
+        if self.report.windows.iter().any(|w| w.id == id) {
+            return format!("window #{id}");
+        }
+        match &self.run.map {
+            RunMap::Tracks(map) => self.track(map, id, frame, merges_left),
+            RunMap::Zhu(map) => self.zhu_mirror(map, id, frame, merges_left),
+        }
+    }
+
+    fn track(&self, map: &EkfMirrorMap, id: usize, frame: usize, merges_left: usize) -> String {
+        if let Some(t) = map.tracks.iter().find(|t| t.id == id) {
+            let n = t.observations();
+            return if n >= self.k {
+                format!("track #{id} (confirmed, but its beams say neither mirror nor window)")
+            } else {
+                format!(
+                    "track #{id} ({n} of {} observations: never confirmed)",
+                    self.k
+                )
+            };
+        }
+        let Some((_, at, reason)) = map.dropped.iter().find(|(t, _, _)| t.id == id) else {
+            return format!("track #{id}");
+        };
+        match reason {
+            DropReason::Merged(into) if merges_left > 0 => format!(
+                "track #{id}, merged at frame {at} into {}",
+                self.followed(*into, frame, merges_left - 1)
+            ),
+            DropReason::Merged(into) => format!("track #{id}, merged into track #{into}"),
+            DropReason::Unconfirmed => {
+                format!("track #{id}, dropped at frame {at}: unseen before it was confirmed")
+            }
+            DropReason::Diverged => format!("track #{id}, dropped at frame {at}: diverged"),
+            DropReason::BehindMirror(m) => format!(
+                "track #{id}, dropped at the end: most of its observations were made \
+                 through mirror #{m}"
+            ),
+        }
+    }
+
+    fn zhu_mirror(
+        &self,
+        map: &ZhuMirrorMap,
+        id: usize,
+        frame: usize,
+        merges_left: usize,
+    ) -> String {
+        if let Some(m) = map.mirrors.iter().find(|m| m.id == id) {
+            return format!(
+                "mirror #{id} ({} of {} observations: not reported)",
+                m.observations, self.k
+            );
+        }
+        // Joined with a mirror that grew over it: that mirror holds its frames.
+        match map.mirrors.iter().find(|m| m.seen_at.contains(&frame)) {
+            Some(m) if merges_left > 0 => format!(
+                "mirror #{id}, later joined into {}",
+                self.followed(m.id, frame, merges_left - 1)
+            ),
+            _ => format!("mirror #{id}"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Pose2;
+    use crate::pipeline::story_scene::mirror_room;
+    use crate::pipeline::{DetectorKind, Params, run_mirrors, run_report};
+    use crate::record::Recording;
+
+    fn story_of(rec: &Recording, detector: DetectorKind) -> Vec<Vec<String>> {
+        let params = Params {
+            detector,
+            ..Params::default()
+        };
+        let run = run_mirrors(rec, &params);
+        let report = run_report("mirror_room", rec, &run, &params);
+        (0..rec.len())
+            .map(|f| run_story(&run, &report, params.map.min_observations, f))
+            .collect()
+    }
+
+    /// The room's mirror taken away: a round room of 2 m, all beams at 100.
+    fn without_mirror(rec: &mut Recording, frames: std::ops::RangeFrom<usize>) {
+        for f in &mut rec.frames[frames] {
+            f.scan.ranges.iter_mut().for_each(|r| *r = 2.0);
+            f.scan.intensities.iter_mut().for_each(|i| *i = 100.0);
+        }
+    }
+
+    #[test]
+    fn zhus_map_merges_the_same_mirror_and_confirms_it_at_its_third_observation() {
+        let rec = mirror_room(&[Some(Pose2::IDENTITY); 4]);
+        let s = story_of(&rec, DetectorKind::Zhu);
+        assert_eq!(
+            s[0],
+            [
+                "1 observation on this frame",
+                "Zhu segment: started mirror #0"
+            ]
+        );
+        assert_eq!(
+            s[1],
+            [
+                "1 observation on this frame",
+                "Zhu segment: merged into mirror #0"
+            ]
+        );
+        assert_eq!(
+            s[2],
+            [
+                "1 observation on this frame",
+                "Zhu segment: merged into mirror #0",
+                "mirror #0 confirmed here"
+            ]
+        );
+    }
+
+    #[test]
+    fn a_frame_without_a_pose_places_nothing() {
+        let rec = mirror_room(&[Some(Pose2::IDENTITY), None]);
+        for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
+            let s = story_of(&rec, detector);
+            assert!(s[1].len() >= 2, "{detector:?}: {:?}", s[1]);
+            for line in &s[1][1..] {
+                assert!(
+                    line.ends_with(": not placed: the frame has no pose"),
+                    "{line}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_track_seen_once_is_named_by_its_drop() {
+        // Seen at frame 0 only: unconfirmed, it is dropped 30 frames later
+        // (max_unseen_frames).
+        let mut rec = mirror_room(&[Some(Pose2::IDENTITY); 32]);
+        without_mirror(&mut rec, 1..);
+        let s = story_of(&rec, DetectorKind::YangWang);
+        // The head-on beams split the mirror's phantom in two gaps, one either
+        // side: the first starts the track, the second updates it.
+        let dropped = ", dropped at frame 30: unseen before it was confirmed";
+        assert_eq!(
+            s[0],
+            [
+                "2 observations on this frame".to_string(),
+                format!("Yang & Wang gap: started track #0{dropped}"),
+                format!("Yang & Wang gap: updated track #0{dropped}"),
+            ]
+        );
+        assert_eq!(s[1], ["no observation on this frame"]);
+        assert_eq!(
+            s[30],
+            [
+                "no observation on this frame",
+                "track #0 dropped here: unseen for max_unseen_frames before it was confirmed"
+            ]
+        );
+        // Zhu's map never drops: the mirror stays, unreported.
+        let z = story_of(&rec, DetectorKind::Zhu);
+        assert_eq!(
+            z[0][1],
+            "Zhu segment: started mirror #0 (1 of 3 observations: not reported)"
+        );
+    }
+}

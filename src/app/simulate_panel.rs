@@ -180,7 +180,7 @@ impl SimulatePanel {
                     sim_run_to_store(&run),
                     Path::new(&name),
                     &TopicChoice::default(),
-                    Vec::new(),
+                    run.cut_warning().into_iter().collect(),
                 )
                 .map_err(|e| e.to_string())?;
                 Ok(Pipeline::new(Arc::new(rec)))

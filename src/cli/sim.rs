@@ -126,5 +126,8 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         secs,
         trajectory_path.display()
     );
+    if let Some(w) = run.cut_warning() {
+        eprintln!("warning: {w}");
+    }
     Ok(())
 }

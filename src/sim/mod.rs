@@ -23,4 +23,4 @@ pub use replay::replay;
 pub use run::{LASER_MOUNT, START_NS, SimFrame, SimRun, simulate_run, sonar_mounts};
 pub use scan_sim::{ScanGeometry, SimulatedScan, frame_rng, simulate_scan, trace_scan};
 pub use tracer::{SurfaceHit, Tracer};
-pub use trajectory::{LaserPreset, MotionSample, Trajectory};
+pub use trajectory::{LaserPreset, MAX_DURATION_S, MotionSample, Trajectory};

@@ -64,6 +64,9 @@ pub struct SimRun {
     pub sonar_fov: f64,
     /// Sweeps in time order.
     pub frames: Vec<SimFrame>,
+    /// Whether the drive stopped at [`MAX_DURATION_S`](super::MAX_DURATION_S)
+    /// short of the trajectory's last waypoint.
+    pub cut_short: bool,
 }
 
 /// The sonar mounts of the world's ring (sonar 0 forward, counter-clockwise).
@@ -103,6 +106,7 @@ pub fn simulate_run(
     );
     let odom = odometry(&motion, seed);
     let end = motion.last().map_or(0.0, |s| s.t);
+    let cut_short = trajectory.cut_short(&motion);
     let period = geometry.scan_time as f64;
     let count = (end / period).floor() as usize + 1;
     let tracer = Tracer::new(world);
@@ -148,6 +152,20 @@ pub fn simulate_run(
         sonar_mounts: mounts,
         sonar_fov: fov,
         frames,
+        cut_short,
+    }
+}
+
+impl SimRun {
+    /// What to tell the user when the drive was cut short.
+    pub fn cut_warning(&self) -> Option<String> {
+        self.cut_short.then(|| {
+            format!(
+                "the drive was cut at the {:.0} s limit before the path's end (its turns \
+                 slowed it down): raise speed or max_turn_rate_deg, or drive fewer laps",
+                super::MAX_DURATION_S
+            )
+        })
     }
 }
 

@@ -55,7 +55,7 @@ const REACHED_M: f64 = 0.05;
 /// Turn-rate gain on the heading error, 1/s.
 const HEADING_GAIN: f64 = 3.0;
 /// The run stops after this long whatever happens, seconds.
-const MAX_DURATION_S: f64 = 3600.0;
+pub const MAX_DURATION_S: f64 = 3600.0;
 
 /// A sample of the driven path.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,14 +102,34 @@ impl Trajectory {
         if self.laps == 0 || self.laps > 100 {
             return Err(format!("laps {} outside 1..100", self.laps));
         }
+        // The robot stays where it starts while every target counts as reached there.
+        let first = self.waypoints[0];
+        if self
+            .waypoints
+            .iter()
+            .all(|p| (p[0] - first[0]).hypot(p[1] - first[1]) < REACHED_M)
+        {
+            return Err(format!(
+                "the waypoints lie within {} cm of the first: the robot would not move",
+                REACHED_M * 100.0
+            ));
+        }
+        let length = self.path_length();
+        // Driving takes at least this long (turns only slow it down): refused
+        // rather than simulated for an hour and silently cut.
+        if length / self.speed > MAX_DURATION_S {
+            return Err(format!(
+                "the path is {length:.0} m long: at {} m/s it takes at least {:.0} s, more than \
+                 the {MAX_DURATION_S:.0} s a simulation may last (raise speed, or fewer laps)",
+                self.speed,
+                length / self.speed
+            ));
+        }
         Ok(())
     }
 
-    /// Drives the unicycle through the waypoints: it turns towards the next one at
-    /// most at `max_turn_rate_deg`, slows down while facing away, and stops at the
-    /// last waypoint of the last lap. Samples every `STEP_S`.
-    pub fn drive(&self) -> Vec<MotionSample> {
-        let w_max = self.max_turn_rate_deg.to_radians();
+    /// The waypoints in the order [`Trajectory::drive`] drives to them, every lap's.
+    fn targets(&self) -> Vec<[f64; 2]> {
         // A closed loop (last = first) goes on from the second waypoint; an open
         // one drives back to the first between laps.
         let closed = self.waypoints.first() == self.waypoints.last();
@@ -118,6 +138,44 @@ impl Trajectory {
             let from = if lap == 0 || closed { 1 } else { 0 };
             targets.extend(&self.waypoints[from..]);
         }
+        targets
+    }
+
+    /// The length of the polyline from the first waypoint through every
+    /// target, metres: the shortest path the robot can drive.
+    pub fn path_length(&self) -> f64 {
+        let Some(&start) = self.waypoints.first() else {
+            return 0.0;
+        };
+        self.targets()
+            .iter()
+            .scan(start, |at, &p| {
+                let d = (p[0] - at[0]).hypot(p[1] - at[1]);
+                *at = p;
+                Some(d)
+            })
+            .sum()
+    }
+
+    /// Whether `motion` (what [`Trajectory::drive`] gave) stopped at
+    /// [`MAX_DURATION_S`] short of the last waypoint.
+    pub fn cut_short(&self, motion: &[MotionSample]) -> bool {
+        match (motion.last(), self.waypoints.last()) {
+            (Some(s), Some(goal)) => {
+                s.t >= MAX_DURATION_S && (s.pose.x - goal[0]).hypot(s.pose.y - goal[1]) >= REACHED_M
+            }
+            _ => false,
+        }
+    }
+
+    /// Drives the unicycle through the waypoints: it turns towards the next one at
+    /// most at `max_turn_rate_deg`, slows down while facing away, and stops at the
+    /// last waypoint of the last lap, or after [`MAX_DURATION_S`] (a path that
+    /// [`Trajectory::validate`] let through can still take longer, by its turns).
+    /// Samples every `STEP_S`.
+    pub fn drive(&self) -> Vec<MotionSample> {
+        let w_max = self.max_turn_rate_deg.to_radians();
+        let targets = self.targets();
         let start = self.waypoints[0];
         let first = self.waypoints[1];
         let yaw0 = self
@@ -160,6 +218,65 @@ impl Trajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn lab_loop(extra: &str) -> Result<Trajectory, String> {
+        Trajectory::from_toml_str(&format!(
+            "waypoints = [[1.0, 1.0], [8.0, 1.0], [8.0, 6.0], [5.5, 6.0], [5.5, 3.8], [1.0, 3.8], \
+             [1.0, 1.0]]\n{extra}"
+        ))
+    }
+
+    #[test]
+    fn the_path_length_follows_every_lap() {
+        // 7 + 5 + 2.5 + 2.2 + 4.5 + 2.8 m round the closed loop.
+        let one = lab_loop("speed = 0.5\n").unwrap();
+        assert!(
+            (one.path_length() - 24.0).abs() < 1e-9,
+            "{}",
+            one.path_length()
+        );
+        let three = lab_loop("speed = 0.5\nlaps = 3\n").unwrap();
+        assert!((three.path_length() - 72.0).abs() < 1e-9);
+        // An open path drives back to its first waypoint between laps: 3 + 3 + 3 m.
+        let open =
+            Trajectory::from_toml_str("waypoints = [[0.0, 0.0], [3.0, 0.0]]\nlaps = 2\n").unwrap();
+        assert!((open.path_length() - 9.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_path_that_cannot_end_within_the_hour_is_refused() {
+        // 24 m at 6 mm/s: at least 4,000 s.
+        let e = lab_loop("speed = 0.006\n").unwrap_err();
+        assert!(
+            e.starts_with("the path is 24 m long: at 0.006 m/s it takes at least 4000 s"),
+            "{e}"
+        );
+        // At 7 mm/s it takes 3,429 s and is driven to its end.
+        let t = lab_loop("speed = 0.007\n").unwrap();
+        let last = t.drive().last().copied().unwrap();
+        assert!((last.pose.x - 1.0).abs() < REACHED_M && (last.pose.y - 1.0).abs() < REACHED_M);
+        assert!(last.t < MAX_DURATION_S);
+        assert!(!t.cut_short(&t.drive()));
+        // 796 m back and forth at 0.23 m/s: 3,461 s of driving, but each of the
+        // 199 half turns takes 6 s at 30 deg/s: cut at the hour.
+        let t = Trajectory::from_toml_str(
+            "waypoints = [[1.0, 1.0], [5.0, 1.0]]\nspeed = 0.23\nlaps = 100\nmax_turn_rate_deg = 30.0\n",
+        )
+        .unwrap();
+        let path = t.drive();
+        assert!(t.cut_short(&path));
+        assert!((path.last().unwrap().t - MAX_DURATION_S).abs() < 0.02);
+    }
+
+    #[test]
+    fn waypoints_that_go_nowhere_are_refused() {
+        let e = Trajectory::from_toml_str("waypoints = [[1.0, 1.0], [1.01, 1.0], [1.0, 1.02]]\n")
+            .unwrap_err();
+        assert_eq!(
+            e,
+            "the waypoints lie within 5 cm of the first: the robot would not move"
+        );
+    }
 
     #[test]
     fn a_straight_run_takes_distance_over_speed() {

@@ -26,12 +26,32 @@ pub struct SurfaceHit {
 
 /// A world prepared for ray casting.
 pub struct Tracer {
+    /// The segments in f32, less `centre`.
     polyline: Option<Polyline>,
+    /// The middle of the world's bounding box: the BVH holds coordinates
+    /// relative to it, so that f32 keeps a world far from the origin (UTM
+    /// coordinates, say) as precise as one at it.
+    centre: Point2,
     segments: Vec<[Point2; 2]>,
     /// Unit normal of each segment (left of from -> to).
     normals: Vec<[f64; 2]>,
     materials: Vec<Material>,
     reflectivity: Vec<f64>,
+}
+
+/// The middle of the box around every segment's ends (the origin for an empty world).
+fn bounding_box_centre(world: &World) -> Point2 {
+    let mut ends = world.segments.iter().flat_map(|s| [s.from, s.to]);
+    let Some(first) = ends.next() else {
+        return [0.0, 0.0];
+    };
+    let (lo, hi) = ends.fold((first, first), |(lo, hi), p| {
+        (
+            [lo[0].min(p[0]), lo[1].min(p[1])],
+            [hi[0].max(p[0]), hi[1].max(p[1])],
+        )
+    });
+    [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0]
 }
 
 fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -41,16 +61,19 @@ fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
 impl Tracer {
     /// Builds the BVH over `world`'s segments.
     pub fn new(world: &World) -> Tracer {
+        let centre = bounding_box_centre(world);
+        let local = |p: Point2| Point::new((p[0] - centre[0]) as f32, (p[1] - centre[1]) as f32);
         let mut vertices = Vec::with_capacity(world.segments.len() * 2);
         let mut indices = Vec::with_capacity(world.segments.len());
         for (i, s) in world.segments.iter().enumerate() {
-            vertices.push(Point::new(s.from[0] as f32, s.from[1] as f32));
-            vertices.push(Point::new(s.to[0] as f32, s.to[1] as f32));
+            vertices.push(local(s.from));
+            vertices.push(local(s.to));
             indices.push([2 * i as u32, 2 * i as u32 + 1]);
         }
         let polyline = (!indices.is_empty()).then(|| Polyline::new(vertices, Some(indices)));
         Tracer {
             polyline,
+            centre,
             segments: world.segments.iter().map(|s| [s.from, s.to]).collect(),
             normals: world
                 .segments
@@ -127,7 +150,10 @@ impl Tracer {
     ) -> Option<SurfaceHit> {
         let polyline = self.polyline.as_ref()?;
         let ray = Ray::new(
-            Point::new(origin[0] as f32, origin[1] as f32),
+            Point::new(
+                (origin[0] - self.centre[0]) as f32,
+                (origin[1] - self.centre[1]) as f32,
+            ),
             Vector::new(dir[0] as f32, dir[1] as f32),
         );
         let (segment, hit) = CompositeShapeRef(polyline).cast_local_ray_and_get_normal(
@@ -246,5 +272,36 @@ mod tests {
             t.first_hit([0.0, 0.0], [1.0, 0.0], 1.5).is_none(),
             "beyond max distance"
         );
+    }
+
+    /// A world surveyed in UTM-like coordinates, far from the origin: in f32 a
+    /// coordinate of 5,000 km is only known to half a metre, so a BVH built on
+    /// the raw coordinates cannot tell two walls 4 cm apart.
+    #[test]
+    fn a_world_far_from_the_origin_traces_as_precisely_as_one_at_it() {
+        let (x0, y0) = (500_123.4, 5_000_321.7);
+        let world = World {
+            sonar: None,
+            name: String::new(),
+            segments: vec![
+                wall([x0 - 1.0, y0 + 1.04], [x0 + 1.0, y0 + 1.04], Material::Wall),
+                wall([x0 - 1.0, y0 + 1.0], [x0 + 1.0, y0 + 1.0], Material::Wall),
+                wall([x0 + 2.0, y0 - 1.0], [x0 + 2.0, y0 + 2.0], Material::Wall),
+            ],
+        };
+        let t = Tracer::new(&world);
+        for (dir, segment, distance) in [
+            ([0.0, 1.0], 1, 1.0),
+            ([1.0, 0.0], 2, 2.0),
+            ([0.6, 0.8], 1, 1.25),
+        ] {
+            let h = t.first_hit([x0, y0], dir, 10.0).unwrap();
+            assert_eq!(h.segment, segment, "{dir:?}");
+            assert!(
+                (h.distance - distance).abs() < 1e-6,
+                "{dir:?}: {}",
+                h.distance
+            );
+        }
     }
 }

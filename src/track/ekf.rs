@@ -115,6 +115,20 @@ pub fn update(x: &MapLine, z: &MapLine) -> (MapLine, f64) {
     )
 }
 
+/// [`innovation`] with both lines' offsets measured from `o` (see
+/// [`MapLine::about`]): gating about a point near the mirror.
+pub fn innovation_about(x: &MapLine, z: &MapLine, o: Point2) -> (Vector2<f64>, Matrix2<f64>) {
+    innovation(&x.about(o), &z.about(o))
+}
+
+/// [`update`] done about `o` (see [`MapLine::about`]), a point near the
+/// mirror, and written back about the map's origin: the fused line does not
+/// depend on how far the mirror is from the origin.
+pub fn update_about(x: &MapLine, z: &MapLine, o: Point2) -> (MapLine, f64) {
+    let (local, nis) = update(&x.about(o), &z.about(o));
+    (local.about([-o[0], -o[1]]), nis)
+}
+
 impl MapLine {
     /// The line in normal form.
     pub fn line(&self) -> Line2 {
@@ -267,6 +281,13 @@ impl MirrorTrack {
             )
     }
 
+    /// The middle of the seen extent, map frame: the point the track's
+    /// updates and gates are computed about ([`MapLine::about`]).
+    pub fn centre(&self) -> Point2 {
+        let [a, b] = self.ends;
+        [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]
+    }
+
     /// Length of the seen extent, metres.
     pub fn length(&self) -> f64 {
         let [a, b] = self.ends;
@@ -291,7 +312,7 @@ impl MirrorTrack {
         evidence: Evidence,
     ) {
         let observed = align(&self.state, z);
-        let (state, nis) = update(&self.state, &observed);
+        let (state, nis) = update_about(&self.state, &observed, self.centre());
         // The crossings stay between the gap's edges (a beam by an edge may have
         // met the line beside the mirror). Of the crossing and the observed end,
         // the one less far out is kept: both are the same beam met by a line
@@ -342,6 +363,82 @@ mod tests {
             rho,
             covariance: Matrix2::new(cov[0], cov[1], cov[1], cov[2]),
         }
+    }
+
+    /// Two lines through p = (100, 0), 3 deg either side of the x axis' normal,
+    /// each uncertain by a turn about p (as from a laser near p) and along its
+    /// normal, independently: diag(0.01, 0.04) about p, written about the map's origin.
+    fn through_p_either_side() -> (MapLine, MapLine) {
+        let a = 3f64.to_radians();
+        let at = |alpha: f64| line(alpha, 0.0, [0.01, 0.0, 0.04]).about([-100.0, 0.0]);
+        (at(a), at(-a))
+    }
+
+    #[test]
+    fn the_fused_line_keeps_the_point_both_lines_pass_through() {
+        let (x, z) = through_p_either_side();
+        assert!((x.rho - 100.0 * 3f64.to_radians().cos()).abs() < 1e-12);
+        // Fused about the map's origin, the line misses p by 13.7 cm: the lines
+        // through p lie on the curve rho = 100 cos(alpha), which the update
+        // takes for a straight line.
+        let (u, _) = update(&x, &z);
+        assert!(u.alpha.abs() < 1e-12);
+        assert!((u.rho - 100.137).abs() < 1e-3, "{}", u.rho);
+        // Fused about p, the line passes through p; about a point 1 m from p
+        // along the mirror too (the bend comes from the normal's part of the
+        // way from the point to p, here none).
+        let (w, nis) = update_about(&x, &z, [100.0, 0.0]);
+        assert!(
+            w.alpha.abs() < 1e-12 && (w.rho - 100.0).abs() < 1e-9,
+            "{w:?}"
+        );
+        let (v, _) = update_about(&x, &z, [100.0, 1.0]);
+        assert!(
+            v.alpha.abs() < 1e-12 && (v.rho - 100.0).abs() < 1e-9,
+            "{v:?}"
+        );
+        // About p the innovation is (-6 deg, 0) with S = diag(0.02, 0.08).
+        let (nu, s) = innovation_about(&x, &z, [100.0, 0.0]);
+        assert!((nu[0] + 6f64.to_radians()).abs() < 1e-12 && nu[1].abs() < 1e-9);
+        assert!((s - Matrix2::new(0.02, 0.0, 0.0, 0.08)).abs().max() < 1e-12);
+        assert!(
+            (nis - 6f64.to_radians().powi(2) / 0.02).abs() < 1e-9,
+            "{nis}"
+        );
+    }
+
+    #[test]
+    fn an_update_about_a_point_does_not_depend_on_where_the_origin_is() {
+        // The same prior and observation, written for a map whose origin lies
+        // 5,000 km away: the same fused line, moved by as much.
+        let x = line(0.3, 2.0, [0.02, 0.004, 0.05]);
+        let z = line(0.32, 2.1, [0.03, -0.002, 0.04]);
+        let o = [1.5, 1.0];
+        let (near, nis_near) = update_about(&x, &z, o);
+        let d = [-500_000.0, -5_000_000.0];
+        let far = |l: &MapLine| l.about(d);
+        let o_far = [o[0] - d[0], o[1] - d[1]];
+        let (moved, nis_far) = update_about(&far(&x), &far(&z), o_far);
+        let back = moved.about([-d[0], -d[1]]);
+        // To f64's precision at that distance (5e6 m times 1e-16, squared through
+        // the covariance): a hundredth of a millimetre.
+        assert!((back.alpha - near.alpha).abs() < 1e-5);
+        assert!(
+            (back.rho - near.rho).abs() < 1e-4,
+            "{} {}",
+            back.rho,
+            near.rho
+        );
+        assert!((back.covariance - near.covariance).abs().max() < 1e-4);
+        assert!((nis_far - nis_near).abs() < 1e-3);
+        // The plain update there puts the line 100 m off.
+        let (plain, _) = update(&far(&x), &far(&z));
+        let plain = plain.about([-d[0], -d[1]]);
+        assert!(
+            (plain.rho - near.rho).abs() > 10.0,
+            "{}",
+            plain.rho - near.rho
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::ekf::{EndBeams, MirrorTrack, align, innovation, mahalanobis2, update};
+use super::ekf::{EndBeams, MirrorTrack, align, innovation_about, mahalanobis2, update_about};
 use super::map_frame::{MapLine, to_map};
 use super::params::TrackParams;
 use crate::detect::{Evidence, LineObservation};
@@ -96,7 +96,7 @@ impl EkfMirrorMap {
                 evidence == Evidence::HeadOn || !t.reflects() || t.side_of(laser) == t.seen_from
             })
             .filter_map(|(k, t)| {
-                let (nu, s) = innovation(&t.state, z);
+                let (nu, s) = innovation_about(&t.state, z, t.centre());
                 let d2 = mahalanobis2(&nu, &s);
                 let near = extent_gap(t.extent(), extent_on(t, ends)) <= params.max_end_gap_m;
                 (d2 <= params.gate_chi2 && near).then_some((k, d2))
@@ -150,7 +150,7 @@ impl EkfMirrorMap {
                 continue;
             }
             let (a, b) = (&self.tracks[k], &self.tracks[j]);
-            let (nu, s) = innovation(&a.state, &b.state);
+            let (nu, s) = innovation_about(&a.state, &b.state, a.centre());
             let overlaps = extent_gap(a.extent(), extent_on(a, b.ends)) <= 0.0;
             let other_face = a.reflects() && b.reflects() && !a.same_face(b);
             if mahalanobis2(&nu, &s) > params.gate_chi2 || !overlaps || other_face {
@@ -160,7 +160,9 @@ impl EkfMirrorMap {
             let other = self.tracks.remove(j);
             let k = if j < k { k - 1 } else { k };
             let target = &mut self.tracks[k];
-            let (state, _) = update(&target.state, &align(&target.state, &other.state));
+            let centre = target.centre();
+            let (state, _) =
+                update_about(&target.state, &align(&target.state, &other.state), centre);
             target.ends = super::ekf::grow_ends(&state, target.ends, other.ends);
             target.state = state;
             target.absorb_history(&other);

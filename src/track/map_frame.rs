@@ -18,7 +18,7 @@
 use nalgebra::{Matrix2, Matrix2x3, Matrix3};
 
 use crate::detect::LineObservation;
-use crate::geom::{Pose2, normalize_angle};
+use crate::geom::{Point2, Pose2, normalize_angle};
 
 /// A line in the map frame with its (alpha, rho) covariance.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,6 +38,30 @@ impl MapLine {
         MapLine {
             alpha: normalize_angle(self.alpha + std::f64::consts::PI),
             rho: -self.rho,
+            covariance: j * self.covariance * j.transpose(),
+        }
+    }
+}
+
+impl MapLine {
+    /// The same line with its offset measured from `o` (map frame) instead
+    /// of the map's origin: `rho' = rho - o . n(alpha)`, the covariance carried
+    /// through `J = [[1, 0], [-u, 1]]`, `u = -o_x sin(alpha) + o_y cos(alpha)`
+    /// (the derivative of `o . n` by alpha). `about([-o])` undoes it.
+    ///
+    /// Why: lines through one point `p` (a mirror seen at different angles)
+    /// lie on the curve `rho = p . n(alpha)` in (alpha, rho), which bends by
+    /// `|p| dalpha^2 / 2`. Fused as if it were straight, as the EKF does, two
+    /// observations 3 deg apart land `|p| / 730` off the point: 1.4 cm for a
+    /// mirror 10 m from the map's origin, 14 cm at 100 m. About a point on the
+    /// mirror the bend is gone.
+    pub fn about(&self, o: Point2) -> MapLine {
+        let (s, c) = self.alpha.sin_cos();
+        let u = -o[0] * s + o[1] * c;
+        let j = Matrix2::new(1.0, 0.0, -u, 1.0);
+        MapLine {
+            alpha: self.alpha,
+            rho: self.rho - (o[0] * c + o[1] * s),
             covariance: j * self.covariance * j.transpose(),
         }
     }
@@ -96,6 +120,24 @@ mod tests {
         assert!((p.covariance[(0, 0)] - 0.0004).abs() < 1e-12);
         // var_rho = cos^2 0.09 + sin^2 0.16 + u^2 0.0004 = 0.16 + 0.0004.
         assert!((p.covariance[(1, 1)] - 0.1604).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_line_about_another_point_by_hand() {
+        // y = 5 (alpha 90 deg, rho 5) about o = (2, 3): 2 m from o.
+        let m = MapLine {
+            alpha: std::f64::consts::FRAC_PI_2,
+            rho: 5.0,
+            covariance: Matrix2::new(0.01, 0.0, 0.0, 0.04),
+        };
+        let a = m.about([2.0, 3.0]);
+        assert!((a.rho - 2.0).abs() < 1e-12);
+        // u = -2 sin 90 + 3 cos 90 = -2: var_rho' = var_rho + u^2 var_alpha, cov = -u var_alpha.
+        assert!((a.covariance[(1, 1)] - (0.04 + 4.0 * 0.01)).abs() < 1e-12);
+        assert!((a.covariance[(0, 1)] - 0.02).abs() < 1e-12);
+        let back = a.about([-2.0, -3.0]);
+        assert!((back.rho - 5.0).abs() < 1e-12);
+        assert!((back.covariance - m.covariance).abs().max() < 1e-12);
     }
 
     #[test]

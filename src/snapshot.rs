@@ -166,8 +166,7 @@ impl Renderer {
             }
             ViewChoice::Region([lo, hi]) => {
                 let (lo, hi) = (shift(lo), shift(hi));
-                v.map.fit_region =
-                    Some([[lo[0] as f32, lo[1] as f32], [hi[0] as f32, hi[1] as f32]]);
+                v.map.fit_region = Some([lo, hi]);
             }
         }
         self.harness.run();

@@ -930,7 +930,7 @@ fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
         .flatten()
         .collect();
     // The pane (9-15 m on y = 0) as a window, the mirror (4-5 m) as a mirror.
-    let on = |c: Color, x0: f32, x1: f32| {
+    let on = |c: Color, x0: f64, x1: f64| {
         segments.iter().any(|([a, b], col)| {
             **col == c
                 && (a[0].min(b[0]) - x0).abs() < 0.05

@@ -422,3 +422,63 @@ fn laps_of_the_lab_grow_no_false_windows_or_mirrors() {
     );
     assert_eq!(w.false_windows, 0, "{:?}", report.windows);
 }
+
+/// `rec` moved by `(dx, dy)`: its poses and its world (the scans are in the laser frame).
+fn moved(rec: &Recording, dx: f64, dy: f64) -> Recording {
+    let mut m = rec.clone();
+    for f in &mut m.frames {
+        if let Some(p) = &mut f.pose {
+            p.x += dx;
+            p.y += dy;
+        }
+    }
+    // The frames carry every scan's pose; the stream between them only serves deskewing.
+    m.poses = mirrorscope::record::PoseTrack::new(Vec::new());
+    if let Some(w) = &mut m.world {
+        for s in &mut w.segments {
+            s.from = [s.from[0] + dx, s.from[1] + dy];
+            s.to = [s.to[0] + dx, s.to[1] + dy];
+        }
+    }
+    m
+}
+
+#[test]
+fn a_building_in_utm_coordinates_meets_the_thresholds_as_at_the_origin() {
+    // A UTM easting and northing: the lab 5,000 km from the map's origin.
+    // Before the EKF fused its lines about the mirror, yang-wang found 6
+    // mirrors there for 2 (1 cm off already at 100 m, 6 cm at 1 km).
+    let rec = read_recording(
+        &path("recordings/lab.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let (dx, dy) = (500_123.4, 5_000_321.7);
+    let far = moved(&rec, dx, dy);
+    for detector in [DetectorKind::YangWang, DetectorKind::Fused] {
+        let params = Params {
+            detector,
+            ..Params::default()
+        };
+        let report = run_on("lab in UTM", &far, &params);
+        hold_report("lab in UTM", &report, &params, 0.05, 0.15);
+        // The same mirrors as at the origin, moved.
+        let near = run_on("lab", &moved(&rec, 0.0, 0.0), &params);
+        assert_eq!(
+            report.mirrors.len(),
+            near.mirrors.len(),
+            "{}",
+            detector.name()
+        );
+        for (a, b) in report.mirrors.iter().zip(&near.mirrors) {
+            for (p, q) in [(a.start, b.start), (a.end, b.end)] {
+                assert!(
+                    (p[0] - dx - q[0]).hypot(p[1] - dy - q[1]) < 1e-4,
+                    "{}: {p:?} vs {q:?}",
+                    detector.name()
+                );
+            }
+        }
+    }
+}

@@ -39,7 +39,7 @@ pub struct MapView {
     pub fit_requested: bool,
     /// What a fit shows whole (`[min, max]`, metres): the world and the
     /// trajectory when `None`.
-    pub fit_region: Option<[[f32; 2]; 2]>,
+    pub fit_region: Option<[[f64; 2]; 2]>,
     /// Move the camera with the robot from frame to frame, so that it stays
     /// where it is on screen (panning and zooming still work while it does).
     pub follow: bool,
@@ -192,7 +192,7 @@ impl MapView {
             camera: self.camera,
             rect: self.last_rect,
         };
-        t.to_screen([p[0] as f32, p[1] as f32])
+        t.to_screen(p)
     }
 
     fn paint_scale_bar(&self, painter: &egui::Painter, rect: Rect, color: Color32) {
@@ -238,21 +238,21 @@ pub fn hover_text(h: &Hover) -> String {
 }
 
 /// The world and the whole trajectory when there is one, else the current frame.
-fn fit_bounds(pipeline: &Pipeline, list: &DrawList) -> Option<[[f32; 2]; 2]> {
+fn fit_bounds(pipeline: &Pipeline, list: &DrawList) -> Option<[[f64; 2]; 2]> {
     let mut b = list.bounds();
-    let mut grow = |p: [f32; 2]| {
+    let mut grow = |p: [f64; 2]| {
         let r = b.get_or_insert([p, p]);
         r[0] = [r[0][0].min(p[0]), r[0][1].min(p[1])];
         r[1] = [r[1][0].max(p[0]), r[1][1].max(p[1])];
     };
     if let Some(w) = &pipeline.recording().world {
         for s in &w.segments {
-            grow([s.from[0] as f32, s.from[1] as f32]);
-            grow([s.to[0] as f32, s.to[1] as f32]);
+            grow(s.from);
+            grow(s.to);
         }
     }
     for p in pipeline.trajectory_until(usize::MAX) {
-        grow([p[0] as f32, p[1] as f32]);
+        grow(p);
     }
     b
 }
@@ -266,7 +266,7 @@ fn pick_beam(
     let data = pipeline.frame(frame)?;
     let mut best: Option<(f32, &crate::pipeline::BeamPoint)> = None;
     for b in &data.beams {
-        let s = t.to_screen([b.position[0] as f32, b.position[1] as f32]);
+        let s = t.to_screen(b.position);
         let d = s.distance(pos);
         if d <= PICK_RADIUS_PX && best.is_none_or(|(bd, _)| d < bd) {
             best = Some((d, b));

@@ -69,10 +69,8 @@ impl ScreenTransform {
     }
 
     /// Screen position of a map point.
-    pub fn to_screen(&self, p: [f32; 2]) -> Pos2 {
-        let s = self
-            .camera
-            .to_screen([p[0] as f64, p[1] as f64], self.size());
+    pub fn to_screen(&self, p: [f64; 2]) -> Pos2 {
+        let s = self.camera.to_screen(p, self.size());
         self.rect.min + egui::vec2(s[0] as f32, s[1] as f32)
     }
 }

@@ -65,7 +65,7 @@ impl Camera {
     }
 
     /// A camera showing `bounds` whole in a view of `size`, with a margin.
-    pub fn fit(bounds: [[f32; 2]; 2], size: [f64; 2]) -> Camera {
+    pub fn fit(bounds: [[f64; 2]; 2], size: [f64; 2]) -> Camera {
         let w = ((bounds[1][0] - bounds[0][0]) as f64).max(1.0);
         let h = ((bounds[1][1] - bounds[0][1]) as f64).max(1.0);
         let zoom = (size[0] / w).min(size[1] / h) * 0.9;

@@ -20,7 +20,7 @@ pub fn build(scan: &Scan, laser: Pose2, mirrors: &[[Point2; 2]], mode: Correctio
     let (mut ends, mut turned) = (Vec::new(), Vec::new());
     let f = |p: Point2| {
         let m = laser.transform_point(p);
-        [m[0] as f32, m[1] as f32]
+        m
     };
     for_each_leg(scan, &local, mode, 0.0, |from, to, hit| {
         if hit {
@@ -75,7 +75,7 @@ mod tests {
         let Shape::Points { positions, .. } = &layer.shapes[0] else {
             panic!("{layer:?}")
         };
-        assert_eq!(positions, &vec![[3.0f32, 1.0]]);
+        assert_eq!(positions, &vec![[3.0, 1.0]]);
         // Reflected: back to x = 3 - 3 = 0, with the turned leg drawn.
         let layer = build(
             &scan,

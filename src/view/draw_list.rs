@@ -9,7 +9,7 @@ pub enum Shape {
     /// Dots, one colour each.
     Points {
         /// Centres.
-        positions: Vec<[f32; 2]>,
+        positions: Vec<[f64; 2]>,
         /// One colour per position.
         colors: Vec<Color>,
         /// Radius on screen.
@@ -18,7 +18,7 @@ pub enum Shape {
     /// A connected line.
     Polyline {
         /// Vertices.
-        points: Vec<[f32; 2]>,
+        points: Vec<[f64; 2]>,
         /// Colour.
         color: Color,
         /// Width on screen.
@@ -27,7 +27,7 @@ pub enum Shape {
     /// Independent line segments.
     Segments {
         /// Segment end points.
-        segments: Vec<[[f32; 2]; 2]>,
+        segments: Vec<[[f64; 2]; 2]>,
         /// One colour per segment.
         colors: Vec<Color>,
         /// Width on screen.
@@ -36,7 +36,7 @@ pub enum Shape {
     /// A filled convex polygon.
     Polygon {
         /// Vertices, counter-clockwise.
-        points: Vec<[f32; 2]>,
+        points: Vec<[f64; 2]>,
         /// Fill.
         fill: Color,
         /// Outline colour.
@@ -52,7 +52,7 @@ pub enum Shape {
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridImage {
     /// Map position of the lower-left corner of the first pixel.
-    pub min: [f32; 2],
+    pub min: [f64; 2],
     /// Side of one pixel, metres.
     pub cell: f32,
     /// Pixels per row.
@@ -67,10 +67,10 @@ pub struct GridImage {
 
 impl GridImage {
     /// Map position of the upper-right corner.
-    pub fn max(&self) -> [f32; 2] {
+    pub fn max(&self) -> [f64; 2] {
         [
-            self.min[0] + self.cell * self.width as f32,
-            self.min[1] + self.cell * self.height as f32,
+            self.min[0] + self.cell as f64 * self.width as f64,
+            self.min[1] + self.cell as f64 * self.height as f64,
         ]
     }
 }
@@ -98,9 +98,9 @@ impl DrawList {
     }
 
     /// Bounding box `[min, max]` of every vertex, if there is any.
-    pub fn bounds(&self) -> Option<[[f32; 2]; 2]> {
-        let mut b: Option<[[f32; 2]; 2]> = None;
-        let mut add = |p: [f32; 2]| {
+    pub fn bounds(&self) -> Option<[[f64; 2]; 2]> {
+        let mut b: Option<[[f64; 2]; 2]> = None;
+        let mut add = |p: [f64; 2]| {
             if !(p[0].is_finite() && p[1].is_finite()) {
                 return;
             }

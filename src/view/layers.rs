@@ -278,15 +278,10 @@ pub fn build_frame_view(
     list.layers.extend(zhu_layers::build(&data, layers));
     list.layers.extend(yang_wang_layers::build(&data, layers));
     if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
-        let segments: Vec<[[f32; 2]; 2]> = extras
-            .mirrors
-            .iter()
-            .map(|[a, b]| [[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]])
-            .collect();
+        let mut segments: Vec<[[f64; 2]; 2]> = extras.mirrors.to_vec();
         let mut colors = vec![super::Color::MIRROR_MAP; segments.len()];
-        let mut segments = segments;
-        for [a, b] in extras.windows {
-            segments.push([[a[0] as f32, a[1] as f32], [b[0] as f32, b[1] as f32]]);
+        for &ends in extras.windows {
+            segments.push(ends);
             colors.push(super::Color::WINDOW_MAP);
         }
         let mut shapes: Vec<super::Shape> = extras
@@ -294,11 +289,7 @@ pub fn build_frame_view(
             .iter()
             .filter(|b| !b.is_empty())
             .map(|b| super::Shape::Polyline {
-                points: b
-                    .iter()
-                    .chain(b.first())
-                    .map(|p| [p[0] as f32, p[1] as f32])
-                    .collect(),
+                points: b.iter().chain(b.first()).copied().collect(),
                 color: super::Color::MIRROR_MAP,
                 width_px: 1.0,
             })
@@ -346,11 +337,47 @@ mod tests {
     use crate::pipeline::Params;
     use crate::record::{Frame, Recording};
 
-    fn points(list: &DrawList, kind: LayerKind) -> Option<Vec<[f32; 2]>> {
+    fn points(list: &DrawList, kind: LayerKind) -> Option<Vec<[f64; 2]>> {
         match &list.layer(kind)?.shapes[0] {
             super::super::Shape::Points { positions, .. } => Some(positions.clone()),
             _ => None,
         }
+    }
+
+    #[test]
+    fn a_recording_in_utm_coordinates_is_drawn_where_it_is() {
+        // The robot 5,000 km from the map's origin (a UTM northing), one beam
+        // ahead at 3.25 m. In f32 such a coordinate is known to half a metre
+        // only: the scan and the robot were drawn on a 0.5 m lattice.
+        let (x, y) = (500_123.4, 5_000_321.7);
+        let rec = Arc::new(Recording {
+            frames: vec![Frame {
+                stamp_ns: 0,
+                scan: Scan {
+                    angle_increment: 0.01,
+                    range_max: 10.0,
+                    ranges: vec![3.25],
+                    ..Default::default()
+                },
+                pose: Some(Pose2::new(x, y, 0.0)),
+                sonar: Vec::new(),
+            }],
+            ..Default::default()
+        });
+        let p = Pipeline::with_params(rec, Params::default());
+        let list = build_frame_view(&p, 0, &LayerSet::default(), FrameExtras::default());
+        let [[px, py]] = points(&list, LayerKind::Scan).unwrap()[..] else {
+            panic!("one return")
+        };
+        assert!(
+            (px - (x + 3.25)).abs() < 1e-6 && (py - y).abs() < 1e-6,
+            "{px} {py}"
+        );
+        let [lo, hi] = list.bounds().unwrap();
+        assert!(
+            (lo[0] - x).abs() < 0.5 && (hi[0] - (x + 3.25)).abs() < 1e-6,
+            "{lo:?} {hi:?}"
+        );
     }
 
     #[test]
@@ -394,8 +421,8 @@ mod tests {
         let [[x, y]] = points(&list, LayerKind::Scan).unwrap()[..] else {
             panic!("one return")
         };
-        let d = 3.0 * std::f32::consts::FRAC_1_SQRT_2;
-        assert!((x - (1.0 + d)).abs() < 1e-5 && (y - (2.0 + d)).abs() < 1e-5);
+        let d = 3.0 * std::f64::consts::FRAC_1_SQRT_2;
+        assert!((x - (1.0 + d)).abs() < 1e-9 && (y - (2.0 + d)).abs() < 1e-9);
         // Hidden with its layer.
         let mut layers = LayerSet::default();
         layers.set(LayerKind::RecordedScan, false);

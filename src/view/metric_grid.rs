@@ -34,11 +34,11 @@ pub fn grid_layer(camera: &Camera, size: [f64; 2]) -> Layer {
         let first = (lo[axis] / step).floor() as i64;
         let last = (hi[axis] / step).ceil() as i64;
         for k in first..=last {
-            let v = (k as f64 * step) as f32;
+            let v = k as f64 * step;
             let (a, b) = if axis == 0 {
-                ([v, lo[1] as f32], [v, hi[1] as f32])
+                ([v, lo[1]], [v, hi[1]])
             } else {
-                ([lo[0] as f32, v], [hi[0] as f32, v])
+                ([lo[0], v], [hi[0], v])
             };
             segments.push([a, b]);
             colors.push(if k.rem_euclid(5) == 0 {

@@ -39,7 +39,7 @@ pub fn build(scan: &Scan, predictions: &[Prediction], laser: Pose2) -> Layer {
         let range = measured.range.unwrap_or(p.range);
         let a = scan.beam_angle(i);
         let m = laser.transform_point([range * a.cos(), range * a.sin()]);
-        positions.push([m[0] as f32, m[1] as f32]);
+        positions.push(m);
         colors.push(color(kind));
     }
     Layer {

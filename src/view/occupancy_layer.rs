@@ -11,7 +11,7 @@ use crate::grid::{GridParams, Occupancy, OccupancyGrid, classify};
 fn image(grid: &OccupancyGrid, pixels: Vec<Color>, key: u64) -> GridImage {
     let g = &grid.geometry;
     GridImage {
-        min: [g.origin[0] as f32, g.origin[1] as f32],
+        min: g.origin,
         cell: g.resolution as f32,
         width: g.width,
         height: g.height,

@@ -19,7 +19,7 @@ pub fn build(data: &FrameData) -> Option<Layer> {
     ]
     .map(|c| {
         let p = pose.transform_point(c);
-        [p[0] as f32, p[1] as f32]
+        p
     });
     let mut shapes = vec![Shape::Polygon {
         points: corners.to_vec(),
@@ -29,7 +29,7 @@ pub fn build(data: &FrameData) -> Option<Layer> {
     }];
     if let Some(l) = data.laser_pose {
         shapes.push(Shape::Points {
-            positions: vec![[l.x as f32, l.y as f32]],
+            positions: vec![[l.x, l.y]],
             colors: vec![Color::ROBOT_OUTLINE],
             radius_px: 3.0,
         });

@@ -10,11 +10,7 @@ pub const POINT_RADIUS_PX: f32 = 2.0;
 
 /// One points shape for the frame's returns.
 pub fn build(data: &FrameData) -> Layer {
-    let positions = data
-        .beams
-        .iter()
-        .map(|b| [b.position[0] as f32, b.position[1] as f32])
-        .collect();
+    let positions = data.beams.iter().map(|b| b.position).collect();
     let colors = data
         .beams
         .iter()
@@ -31,12 +27,12 @@ pub fn build(data: &FrameData) -> Layer {
 }
 
 /// Where the returns of `scan` lie seen from the laser at `laser` (map frame).
-pub fn returns_from(scan: &Scan, laser: Pose2) -> Vec<[f32; 2]> {
+pub fn returns_from(scan: &Scan, laser: Pose2) -> Vec<[f64; 2]> {
     (0..scan.len())
         .filter_map(|i| scan.point(i))
         .map(|p| {
             let m = laser.transform_point(p);
-            [m[0] as f32, m[1] as f32]
+            m
         })
         .collect()
 }

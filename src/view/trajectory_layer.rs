@@ -8,7 +8,7 @@ pub fn build(points: impl Iterator<Item = Point2>) -> Layer {
     Layer {
         kind: LayerKind::Trajectory,
         shapes: vec![Shape::Polyline {
-            points: points.map(|p| [p[0] as f32, p[1] as f32]).collect(),
+            points: points.collect(),
             color: Color::TRAJECTORY,
             width_px: 1.5,
         }],

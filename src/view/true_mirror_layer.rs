@@ -9,16 +9,11 @@ const WIDTH_PX: f32 = 8.0;
 
 /// One band per mirror segment.
 pub fn build(world: &World) -> Layer {
-    let segments: Vec<[[f32; 2]; 2]> = world
+    let segments: Vec<[[f64; 2]; 2]> = world
         .segments
         .iter()
         .filter(|s| s.material == Material::Mirror)
-        .map(|s| {
-            [
-                [s.from[0] as f32, s.from[1] as f32],
-                [s.to[0] as f32, s.to[1] as f32],
-            ]
-        })
+        .map(|s| [s.from, s.to])
         .collect();
     let colors = vec![Color::TRUE_MIRROR; segments.len()];
     Layer {

@@ -8,16 +8,7 @@ const WIDTH_PX: f32 = 2.0;
 
 /// One segments shape for the whole world.
 pub fn build(world: &World) -> Layer {
-    let segments = world
-        .segments
-        .iter()
-        .map(|s| {
-            [
-                [s.from[0] as f32, s.from[1] as f32],
-                [s.to[0] as f32, s.to[1] as f32],
-            ]
-        })
-        .collect();
+    let segments = world.segments.iter().map(|s| [s.from, s.to]).collect();
     let colors = world
         .segments
         .iter()

@@ -6,10 +6,6 @@ use super::{Color, Layer, LayerKind, LayerSet, Shape};
 use crate::geom::{Point2, Pose2};
 use crate::pipeline::FrameData;
 
-fn f32p(p: Point2) -> [f32; 2] {
-    [p[0] as f32, p[1] as f32]
-}
-
 fn verdict_color(is_mirror: bool) -> Color {
     if is_mirror {
         Color::YW_VERIFIED
@@ -21,7 +17,7 @@ fn verdict_color(is_mirror: bool) -> Color {
 /// The layers of the Yang & Wang steps that `layers` shows, for one frame.
 pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
     let place = data.laser_pose.unwrap_or(Pose2::IDENTITY);
-    let at = |p: Point2| f32p(place.transform_point(p));
+    let at = |p: Point2| place.transform_point(p);
     let mut out = Vec::new();
     if layers.shows(LayerKind::YwGaps) {
         let segments = data

@@ -9,13 +9,9 @@ use crate::pipeline::FrameData;
 /// Half length of a drawn candidate line, metres.
 const LINE_HALF_M: f64 = 1.5;
 
-fn f32p(p: Point2) -> [f32; 2] {
-    [p[0] as f32, p[1] as f32]
-}
-
 fn segments_layer(
     kind: LayerKind,
-    segments: Vec<[[f32; 2]; 2]>,
+    segments: Vec<[[f64; 2]; 2]>,
     color: Color,
     width_px: f32,
 ) -> Layer {
@@ -32,7 +28,7 @@ fn segments_layer(
 
 fn points_layer(
     kind: LayerKind,
-    positions: Vec<[f32; 2]>,
+    positions: Vec<[f64; 2]>,
     colors: Vec<Color>,
     radius_px: f32,
 ) -> Layer {
@@ -49,12 +45,12 @@ fn points_layer(
 /// The layers of the Zhu steps that `layers` shows, for one frame.
 pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
     let place = data.laser_pose.unwrap_or(Pose2::IDENTITY);
-    let at = |p: Point2| f32p(place.transform_point(p));
+    let at = |p: Point2| place.transform_point(p);
     let beam_point = |beam: usize| {
         data.beams
             .iter()
             .find(|b| b.index == beam)
-            .map(|b| f32p(b.position))
+            .map(|b| b.position)
     };
     let dets = &data.zhu;
     let mut out = Vec::new();
@@ -136,7 +132,7 @@ pub fn build(data: &FrameData, layers: &LayerSet) -> Vec<Layer> {
         });
     }
     if layers.shows(LayerKind::ZhuBeams) {
-        let positions: Vec<[f32; 2]> = dets.iter().map(|d| at(d.detection.point)).collect();
+        let positions: Vec<[f64; 2]> = dets.iter().map(|d| at(d.detection.point)).collect();
         let colors = vec![Color::ZHU_BEAM; positions.len()];
         out.push(points_layer(LayerKind::ZhuBeams, positions, colors, 5.0));
     }

@@ -66,13 +66,13 @@ impl Camera {
 
     /// A camera showing `bounds` whole in a view of `size`, with a margin.
     pub fn fit(bounds: [[f64; 2]; 2], size: [f64; 2]) -> Camera {
-        let w = ((bounds[1][0] - bounds[0][0]) as f64).max(1.0);
-        let h = ((bounds[1][1] - bounds[0][1]) as f64).max(1.0);
+        let w = (bounds[1][0] - bounds[0][0]).max(1.0);
+        let h = (bounds[1][1] - bounds[0][1]).max(1.0);
         let zoom = (size[0] / w).min(size[1] / h) * 0.9;
         Camera {
             center: [
-                (bounds[0][0] as f64 + bounds[1][0] as f64) / 2.0,
-                (bounds[0][1] as f64 + bounds[1][1] as f64) / 2.0,
+                (bounds[0][0] + bounds[1][0]) / 2.0,
+                (bounds[0][1] + bounds[1][1]) / 2.0,
             ],
             px_per_m: zoom.clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1),
         }

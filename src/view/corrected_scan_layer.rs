@@ -18,10 +18,7 @@ pub fn build(scan: &Scan, laser: Pose2, mirrors: &[[Point2; 2]], mode: Correctio
         .map(|s| s.map(|p| inv.transform_point(p)))
         .collect();
     let (mut ends, mut turned) = (Vec::new(), Vec::new());
-    let f = |p: Point2| {
-        let m = laser.transform_point(p);
-        m
-    };
+    let f = |p: Point2| laser.transform_point(p);
     for_each_leg(scan, &local, mode, 0.0, |from, to, hit| {
         if hit {
             ends.push(f(to));

@@ -17,10 +17,7 @@ pub fn build(data: &FrameData) -> Option<Layer> {
         [-LENGTH_M * 0.4, WIDTH_M / 2.0],
         [-LENGTH_M * 0.4, -WIDTH_M / 2.0],
     ]
-    .map(|c| {
-        let p = pose.transform_point(c);
-        p
-    });
+    .map(|c| pose.transform_point(c));
     let mut shapes = vec![Shape::Polygon {
         points: corners.to_vec(),
         fill: Color::ROBOT,

@@ -30,9 +30,6 @@ pub fn build(data: &FrameData) -> Layer {
 pub fn returns_from(scan: &Scan, laser: Pose2) -> Vec<[f64; 2]> {
     (0..scan.len())
         .filter_map(|i| scan.point(i))
-        .map(|p| {
-            let m = laser.transform_point(p);
-            m
-        })
+        .map(|p| laser.transform_point(p))
         .collect()
 }

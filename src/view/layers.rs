@@ -344,27 +344,32 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_recording_in_utm_coordinates_is_drawn_where_it_is() {
-        // The robot 5,000 km from the map's origin (a UTM northing), one beam
-        // ahead at 3.25 m. In f32 such a coordinate is known to half a metre
-        // only: the scan and the robot were drawn on a 0.5 m lattice.
-        let (x, y) = (500_123.4, 5_000_321.7);
-        let rec = Arc::new(Recording {
+    /// One frame of one beam straight ahead returning at `range`, the robot
+    /// (the laser at its origin) at `(x, y)` facing +x.
+    fn one_beam_ahead(range: f32, x: f64, y: f64) -> Arc<Recording> {
+        Arc::new(Recording {
             frames: vec![Frame {
                 stamp_ns: 0,
                 scan: Scan {
                     angle_increment: 0.01,
                     range_max: 10.0,
-                    ranges: vec![3.25],
+                    ranges: vec![range],
                     ..Default::default()
                 },
                 pose: Some(Pose2::new(x, y, 0.0)),
                 sonar: Vec::new(),
             }],
             ..Default::default()
-        });
-        let p = Pipeline::with_params(rec, Params::default());
+        })
+    }
+
+    #[test]
+    fn a_recording_in_utm_coordinates_is_drawn_where_it_is() {
+        // The robot 5,000 km from the map's origin (a UTM northing), one beam
+        // ahead at 3.25 m. In f32 such a coordinate is known to half a metre
+        // only: the scan and the robot were drawn on a 0.5 m lattice.
+        let (x, y) = (500_123.4, 5_000_321.7);
+        let p = Pipeline::with_params(one_beam_ahead(3.25, x, y), Params::default());
         let list = build_frame_view(&p, 0, &LayerSet::default(), FrameExtras::default());
         let [[px, py]] = points(&list, LayerKind::Scan).unwrap()[..] else {
             panic!("one return")
@@ -386,20 +391,7 @@ mod tests {
         // origin; one beam straight ahead returns at 3 m: (4, 2) as the file
         // has it. Turned 45 deg by the calibration (the most it holds), the
         // same return lies at (1 + 3 cos 45, 2 + 3 sin 45).
-        let rec = Arc::new(Recording {
-            frames: vec![Frame {
-                stamp_ns: 0,
-                scan: Scan {
-                    angle_increment: 0.01,
-                    range_max: 10.0,
-                    ranges: vec![3.0],
-                    ..Default::default()
-                },
-                pose: Some(Pose2::new(1.0, 2.0, 0.0)),
-                sonar: Vec::new(),
-            }],
-            ..Default::default()
-        });
+        let rec = one_beam_ahead(3.0, 1.0, 2.0);
         let view = |params: Params| {
             let p = Pipeline::with_params(rec.clone(), params);
             build_frame_view(&p, 0, &LayerSet::default(), FrameExtras::default())

@@ -258,11 +258,14 @@ impl<'p> MirrorRunner<'p> {
             let mut made = 0;
             for d in zhu.iter().filter(|d| d.segment.is_some()) {
                 let fate = match laser.and_then(|l| d.segment_in_map(&l)) {
-                    Some(seg) => match self.zhu_map.add(seg, i, &params.zhu) {
-                        MergeOutcome::Merged(id) => Fate::Joined(id),
-                        MergeOutcome::New(id) => Fate::Started(id),
-                        MergeOutcome::Waiting => Fate::Waiting,
-                    },
+                    Some(seg) => {
+                        made += 1;
+                        match self.zhu_map.add(seg, i, &params.zhu) {
+                            MergeOutcome::Merged(id) => Fate::Joined(id),
+                            MergeOutcome::New(id) => Fate::Started(id),
+                            MergeOutcome::Waiting => Fate::Waiting,
+                        }
+                    }
                     None => Fate::NoPose,
                 };
                 self.outcomes.push(ObservationOutcome {
@@ -270,7 +273,6 @@ impl<'p> MirrorRunner<'p> {
                     evidence: Evidence::Intensity,
                     fate,
                 });
-                made += 1;
             }
             self.detections.push(made);
             self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);

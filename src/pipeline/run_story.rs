@@ -229,6 +229,11 @@ mod tests {
     #[test]
     fn a_frame_without_a_pose_places_nothing() {
         let rec = mirror_room(&[Some(Pose2::IDENTITY), None]);
+        let zhu = Params {
+            detector: DetectorKind::Zhu,
+            ..Params::default()
+        };
+        assert_eq!(run_mirrors(&rec, &zhu).detections, [1, 0], "segments placed");
         for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
             let s = story_of(&rec, detector);
             assert!(s[1].len() >= 2, "{detector:?}: {:?}", s[1]);

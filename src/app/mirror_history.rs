@@ -26,12 +26,20 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         mirror.alpha * deg,
         mirror.rho
     ));
-    let cov = mirror.line().covariance;
+    // The plots give rho about the mirror's middle, where the tracker fuses
+    // (MapLine::about): about the map's origin its sigma is mostly the lever
+    // of the angle's, and 5,000 km away (UTM) it reads in kilometres.
+    let middle = [
+        (mirror.start[0] + mirror.end[0]) / 2.0,
+        (mirror.start[1] + mirror.end[1]) / 2.0,
+    ];
+    let local = mirror.line().about(middle);
     let to_plot = |p: [f64; 2]| [p[0] * deg, p[1]];
-    let mut final_ellipse: Vec<[f64; 2]> = ellipse([mirror.alpha, mirror.rho], &cov, 2.0, 64)
-        .into_iter()
-        .map(to_plot)
-        .collect();
+    let mut final_ellipse: Vec<[f64; 2]> =
+        ellipse([local.alpha, local.rho], &local.covariance, 2.0, 64)
+            .into_iter()
+            .map(to_plot)
+            .collect();
     // Closed by its own first point (on the major axis, not on the alpha axis
     // unless alpha and rho are uncorrelated).
     if let Some(&first) = final_ellipse.first() {
@@ -46,7 +54,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         Plot::new("alpha_rho")
             .nice_grid()
             .x_axis_label("alpha (deg)")
-            .y_axis_label("rho (m)")
+            .y_axis_label("rho about the middle (m)")
             .show(ui, |p| {
                 p.line(Line::new("2-sigma", final_ellipse));
             });
@@ -68,30 +76,28 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             track.mean_nis(track.history.len())
         ));
     }
-    let sigma_a: Vec<[f64; 2]> = track
+    let states: Vec<_> = track
         .history
         .iter()
-        .map(|s| {
-            [
-                s.frame as f64,
-                s.state.covariance[(0, 0)].max(0.0).sqrt() * deg,
-            ]
-        })
+        .map(|s| s.state.about(middle))
         .collect();
-    let sigma_r: Vec<[f64; 2]> = track
-        .history
-        .iter()
-        .map(|s| {
-            [
-                s.frame as f64,
-                s.state.covariance[(1, 1)].max(0.0).sqrt() * 100.0,
-            ]
-        })
+    let frames = track.history.iter().map(|s| s.frame as f64);
+    let sigma_a: Vec<[f64; 2]> = frames
+        .clone()
+        .zip(&states)
+        .map(|(f, s)| [f, s.covariance[(0, 0)].max(0.0).sqrt() * deg])
+        .collect();
+    let sigma_r: Vec<[f64; 2]> = frames
+        .zip(&states)
+        .map(|(f, s)| [f, s.covariance[(1, 1)].max(0.0).sqrt() * 100.0])
         .collect();
     let observed: Vec<[f64; 2]> = track
         .history
         .iter()
-        .map(|s| to_plot([s.observed.alpha, s.observed.rho]))
+        .map(|s| {
+            let o = s.observed.about(middle);
+            to_plot([o.alpha, o.rho])
+        })
         .collect();
     ui.columns(2, |cols| {
         Plot::new("mirror_sigma")
@@ -101,18 +107,18 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             .include_y(0.0)
             .show(&mut cols[0], |p| {
                 p.line(Line::new("sigma alpha (deg)", sigma_a));
-                p.line(Line::new("sigma rho (cm)", sigma_r));
+                p.line(Line::new("sigma rho about its middle (cm)", sigma_r));
             });
         Plot::new("alpha_rho")
             .nice_grid()
             .legend(Legend::default())
             .x_axis_label("alpha (deg)")
-            .y_axis_label("rho (m)")
+            .y_axis_label("rho about the middle (m)")
             .show(&mut cols[1], |p| {
                 p.points(Points::new("observations", observed).radius(2.0));
                 p.line(Line::new("2-sigma", final_ellipse).color(to_color32(Color::MIRROR_MAP)));
                 p.points(
-                    Points::new("estimate", vec![to_plot([mirror.alpha, mirror.rho])])
+                    Points::new("estimate", vec![to_plot([local.alpha, local.rho])])
                         .radius(4.0)
                         .color(to_color32(Color::ZHU_SEGMENT)),
                 );

@@ -233,7 +233,11 @@ mod tests {
             detector: DetectorKind::Zhu,
             ..Params::default()
         };
-        assert_eq!(run_mirrors(&rec, &zhu).detections, [1, 0], "segments placed");
+        assert_eq!(
+            run_mirrors(&rec, &zhu).detections,
+            [1, 0],
+            "segments placed"
+        );
         for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
             let s = story_of(&rec, detector);
             assert!(s[1].len() >= 2, "{detector:?}: {:?}", s[1]);

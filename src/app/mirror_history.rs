@@ -5,7 +5,9 @@ use egui_plot::{Legend, Line, Plot, Points};
 
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
+use crate::geom::Point2;
 use crate::pipeline::{MirrorRun, ReportMirror, RunMap, SurfaceKind};
+use crate::track::MirrorTrack;
 use crate::track::uncertainty::ellipse;
 use crate::view::Color;
 
@@ -76,29 +78,11 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             track.mean_nis(track.history.len())
         ));
     }
-    let states: Vec<_> = track
-        .history
-        .iter()
-        .map(|s| s.state.about(middle))
-        .collect();
-    let frames = track.history.iter().map(|s| s.frame as f64);
-    let sigma_a: Vec<[f64; 2]> = frames
-        .clone()
-        .zip(&states)
-        .map(|(f, s)| [f, s.covariance[(0, 0)].max(0.0).sqrt() * deg])
-        .collect();
-    let sigma_r: Vec<[f64; 2]> = frames
-        .zip(&states)
-        .map(|(f, s)| [f, s.covariance[(1, 1)].max(0.0).sqrt() * 100.0])
-        .collect();
-    let observed: Vec<[f64; 2]> = track
-        .history
-        .iter()
-        .map(|s| {
-            let o = s.observed.about(middle);
-            to_plot([o.alpha, o.rho])
-        })
-        .collect();
+    let HistorySeries {
+        sigma_a,
+        sigma_r,
+        observed,
+    } = history_series(track, middle);
     ui.columns(2, |cols| {
         Plot::new("mirror_sigma")
             .nice_grid()
@@ -124,4 +108,75 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
                 );
             });
     });
+}
+
+/// What the history's plots draw of a track, all with rho about `middle`
+/// (the mirror's middle; see [`crate::track::MapLine::about`]).
+struct HistorySeries {
+    /// Per observation: (frame, sigma alpha in degrees).
+    sigma_a: Vec<[f64; 2]>,
+    /// Per observation: (frame, sigma rho in centimetres).
+    sigma_r: Vec<[f64; 2]>,
+    /// The observations as (alpha in degrees, rho in metres).
+    observed: Vec<[f64; 2]>,
+}
+
+fn history_series(track: &MirrorTrack, middle: Point2) -> HistorySeries {
+    let deg = 180.0 / std::f64::consts::PI;
+    let states: Vec<_> = track
+        .history
+        .iter()
+        .map(|s| s.state.about(middle))
+        .collect();
+    let frames = track.history.iter().map(|s| s.frame as f64);
+    HistorySeries {
+        sigma_a: frames
+            .clone()
+            .zip(&states)
+            .map(|(f, s)| [f, s.covariance[(0, 0)].max(0.0).sqrt() * deg])
+            .collect(),
+        sigma_r: frames
+            .zip(&states)
+            .map(|(f, s)| [f, s.covariance[(1, 1)].max(0.0).sqrt() * 100.0])
+            .collect(),
+        observed: track
+            .history
+            .iter()
+            .map(|s| {
+                let o = s.observed.about(middle);
+                [o.alpha * deg, o.rho]
+            })
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detect::Evidence;
+    use crate::track::MapLine;
+    use nalgebra::Matrix2;
+
+    #[test]
+    fn sigma_rho_is_the_mirrors_own_not_the_levers() {
+        // The mirror x = 100 (alpha 0), its middle 50 m along it at (100, 50):
+        // sigma alpha 0.5 deg and sigma rho 1 cm about the middle. About the
+        // map's origin the same line's rho reads sqrt(1 cm^2 + (50 m 0.5 deg)^2) = 43.6 cm.
+        let sa = 0.5f64.to_radians();
+        let at_middle = MapLine {
+            alpha: 0.0,
+            rho: 0.0,
+            covariance: Matrix2::new(sa * sa, 0.0, 0.0, 1e-4),
+        };
+        let in_map = at_middle.about([-100.0, -50.0]);
+        assert!((in_map.rho - 100.0).abs() < 1e-12);
+        assert!((in_map.covariance[(1, 1)].sqrt() - 0.436).abs() < 1e-3);
+        let ends = [[100.0, 49.0], [100.0, 51.0]];
+        let track = MirrorTrack::new(3, 17, in_map, ends, Evidence::Gap);
+        let s = history_series(&track, [100.0, 50.0]);
+        assert_eq!(s.sigma_a.len(), 1);
+        assert!((s.sigma_a[0][0] - 17.0).abs() < 1e-12 && (s.sigma_a[0][1] - 0.5).abs() < 1e-9);
+        assert!((s.sigma_r[0][1] - 1.0).abs() < 1e-6, "{:?}", s.sigma_r);
+        assert!(s.observed[0][0].abs() < 1e-12 && s.observed[0][1].abs() < 1e-9);
+    }
 }

@@ -145,7 +145,13 @@ mod tests {
 
     #[test]
     fn no_intensities_says_the_detector_needs_them() {
-        let lines = zhu_story(&room_with(|v| v.clear()), 250.0, false);
+        // Asked of the pipeline, as the side panel asks it: the room's scans
+        // without their intensities.
+        let mut rec = mirror_room(&[None]);
+        rec.frames[0].scan.intensities.clear();
+        let p = Pipeline::with_params(Arc::new(rec), Params::default());
+        let frame = p.frame(0).expect("frame 0");
+        let lines = zhu_story(&frame, 250.0, p.has_intensities());
         assert_eq!(
             lines,
             ["the recording has no intensities: Zhu's detector needs them"]

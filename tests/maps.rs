@@ -455,8 +455,15 @@ fn a_far_return_through_a_mirror_is_not_walked_to() {
     // among 1081-beam sweeps, a mirror Zhu's detector confirms (every 30th
     // beam saturated). The online map forgets what the beams through a
     // pending mirror saw; it walked the cells out to the raw 1e30 m end.
+    // Which of the noise's segments merge into a mirror is the noise's
+    // doing: two observations confirm one, so that some mirror is confirmed
+    // and its beams walked whatever the detector's details.
     let dir = tempfile::tempdir().unwrap();
     let (out, report) = (dir.path().join("o.mcap"), dir.path().join("r.json"));
+    let params = dir.path().join("p.toml");
+    let mut p = Params::default();
+    p.map.min_observations = 2;
+    mirrorscope::io::write_params_file(&p, &params).unwrap();
     let args = [
         "run",
         "tests/data/fuzz-finds/far_return_through_a_mirror.mcap",
@@ -464,6 +471,8 @@ fn a_far_return_through_a_mirror_is_not_walked_to() {
         report.to_str().unwrap(),
         "--detector",
         "zhu",
+        "--params",
+        params.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ];
@@ -473,7 +482,7 @@ fn a_far_return_through_a_mirror_is_not_walked_to() {
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
     assert_eq!(report["frames"], 52);
-    assert_eq!(report["mirrors"].as_array().unwrap().len(), 1);
+    assert!(!report["mirrors"].as_array().unwrap().is_empty());
 }
 
 #[test]

@@ -10,16 +10,19 @@ use crate::record::Scan;
 /// sweep's edge (see [`DetectionPoint::near_sweep_edge`]).
 pub const EDGE_SLACK_BEAMS: usize = 2;
 
-/// A head-on mirror hit: the middle beam of a run of consecutive beams above the threshold.
+/// A head-on mirror hit: the middle of a run of consecutive beams above the threshold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DetectionPoint {
-    /// The middle beam of the run (the lower of the two middle ones for an even run).
+    /// The middle beam of the run (the lower-numbered of the two middle ones
+    /// for an even run).
     pub beam: usize,
-    /// Its end point, laser frame.
+    /// Its end point, laser frame; for an even run, halfway between the two
+    /// middle beams' end points (both on the mirror).
     pub point: Point2,
-    /// The unit direction it was measured along, laser frame: from the
-    /// laser to `point`, unless the sweep says otherwise (a deskewed sweep,
-    /// [`Scan::headings`]).
+    /// The unit direction it was measured along, laser frame: halfway
+    /// between the bearings of the run's first and last beams (the middle
+    /// beam's bearing, or for an even run the two middle ones' bisector),
+    /// unless the sweep says otherwise (a deskewed sweep, [`Scan::headings`]).
     pub direction: Point2,
     /// Its intensity.
     pub intensity: f32,
@@ -36,7 +39,11 @@ pub struct DetectionPoint {
 /// candidate line, perpendicular to the chosen beam, is tilted by that beam's
 /// incidence: up to the window's half-width (1.5 deg in the default sensor
 /// model), more than half of eps_angle. The run is symmetric about the normal
-/// of a flat mirror, so its middle beam is within half a beam step of it.
+/// of a flat mirror, so its middle beam is within half a beam step of it; an
+/// even run has two middle beams, half a step either side of the normal, and
+/// the detection point lies between them. Taking either one would tilt the
+/// line by half a beam step, one way for a laser that sweeps anticlockwise
+/// and the other for one that sweeps clockwise (mounted upside down).
 pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
     // The intensity first: it rules out nearly every beam.
     let strong = |i: usize| scan.intensity(i).is_some_and(|v| v > threshold) && scan.is_return(i);
@@ -51,15 +58,27 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         while i + 1 < scan.len() && strong(i + 1) {
             i += 1;
         }
-        let best = start + (i - start) / 2;
-        if let Some(point) = scan.point(best) {
+        // The two middle beams: the same one for an odd run.
+        let (best, upper) = (start + (i - start) / 2, start + (i - start).div_ceil(2));
+        if let (Some(a), Some(b)) = (scan.point(best), scan.point(upper)) {
             let bearing = || {
-                let r = point[0].hypot(point[1]);
-                [point[0] / r, point[1] / r]
+                let unit = |p: Point2| {
+                    let r = p[0].hypot(p[1]);
+                    [p[0] / r, p[1] / r]
+                };
+                if best == upper {
+                    return unit(a);
+                }
+                let (u, v) = (unit(a), unit(b));
+                unit([u[0] + v[0], u[1] + v[1]])
             };
             out.push(DetectionPoint {
                 beam: best,
-                point,
+                point: if best == upper {
+                    a
+                } else {
+                    [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
+                },
                 direction: run_heading(scan, (start, i)).unwrap_or_else(bearing),
                 intensity: scan.intensities[best],
                 run: (start, i),
@@ -236,6 +255,43 @@ mod tests {
                 -1.0 / 1.0f64.hypot(raw.point[0])
             ]
         );
+    }
+
+    #[test]
+    fn an_even_run_is_met_between_its_two_middle_beams_whichever_way_it_is_numbered() {
+        // A wall at x = 2, strong on beams 88..=91 of a sweep from -90 deg
+        // (-2, -1, 0 and 1 deg). The two middle beams are -1 and 0 deg; by
+        // hand the point is halfway between their end points on the wall,
+        // (2, y) with y = 2 (tan(-1 deg) + tan 0) / 2, and the direction is
+        // halfway between them, -0.5 deg (either beam alone: half a step off).
+        let wall = |scan: &mut Scan| {
+            for k in 0..scan.len() {
+                scan.ranges[k] = (2.0 / scan.beam_angle(k).cos()) as f32;
+            }
+        };
+        let mut up = sweep(&[88, 89, 90, 91], false);
+        wall(&mut up);
+        let d = &detection_points(&up, 250.0)[0];
+        assert_eq!((d.run, d.beam), ((88, 91), 89));
+        let y = (2.0 * (-1f64).to_radians().tan()) / 2.0;
+        assert!(
+            (d.point[0] - 2.0).abs() < 1e-6 && (d.point[1] - y).abs() < 1e-6,
+            "{d:?}"
+        );
+        let heading = d.direction[1].atan2(d.direction[0]).to_degrees();
+        assert!((heading + 0.5).abs() < 1e-5, "{heading}");
+        // The same beams numbered the other way (a laser upside down, turned
+        // over): the run is 89..=92, the same point and direction.
+        let mut down = up.clone();
+        down.angle_min = 90f32.to_radians();
+        down.angle_increment = -1f32.to_radians();
+        down.intensities.reverse();
+        wall(&mut down);
+        let e = &detection_points(&down, 250.0)[0];
+        assert_eq!(e.run, (89, 92));
+        assert!((e.point[0] - d.point[0]).abs() < 1e-6 && (e.point[1] - d.point[1]).abs() < 1e-6);
+        assert!((e.direction[0] - d.direction[0]).abs() < 1e-6);
+        assert!((e.direction[1] - d.direction[1]).abs() < 1e-6);
     }
 
     #[test]

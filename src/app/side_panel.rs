@@ -39,12 +39,20 @@ impl SidePanel {
                 ));
                 let m = rec.laser_mount;
                 ui.label(format!(
-                    "laser mount {:.3}, {:.3} m, {:.1} deg",
+                    "laser mount {:.3}, {:.3} m, {:.1} deg{}",
                     m.x,
                     m.y,
-                    m.yaw.to_degrees()
+                    m.yaw.to_degrees(),
+                    if rec.laser_upside_down {
+                        ", upside down"
+                    } else {
+                        ""
+                    }
                 ))
-                .on_hover_text("base_link -> laser, as /tf_static gives it");
+                .on_hover_text(
+                    "base_link -> laser, as /tf_static gives it (through every frame between); \
+                     a laser upside down sweeps clockwise, and its scans are read turned over",
+                );
                 if !rec.laser_calibration.is_none() {
                     ui.colored_label(
                         ui.visuals().warn_fg_color,

@@ -20,6 +20,20 @@ pub struct TopicInfo {
     pub messages: usize,
 }
 
+/// The laser's mount on the robot (`base_link` -> the scans' frame).
+#[derive(Debug, Serialize)]
+pub struct MountInfo {
+    /// Ahead of the robot's origin, m.
+    pub x: f64,
+    /// Left of it, m.
+    pub y: f64,
+    /// The heading of the laser's x axis, degrees anticlockwise.
+    pub yaw_deg: f64,
+    /// Whether the laser is mounted upside down (it sweeps clockwise as the
+    /// robot sees it; its scans are read turned over).
+    pub upside_down: bool,
+}
+
 /// Everything `info` reports.
 #[derive(Debug, Serialize)]
 pub struct InfoSummary {
@@ -47,6 +61,8 @@ pub struct InfoSummary {
     /// (`(beams - 1) * time_increment`; 0 when the scans give no beam times):
     /// how far the robot moves while it sweeps, what `[laser] deskew` undoes.
     pub sweep_duration_s: f64,
+    /// The laser's mount on the robot, as `/tf_static` gives it.
+    pub laser_mount: MountInfo,
     /// Whether the recording carries a world.
     pub world: bool,
     /// Warnings while reading.
@@ -95,6 +111,12 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         intensities: rec.has_intensities(),
         intensity_range,
         sweep_duration_s,
+        laser_mount: MountInfo {
+            x: rec.laser_mount.x,
+            y: rec.laser_mount.y,
+            yaw_deg: rec.laser_mount.yaw.to_degrees(),
+            upside_down: rec.laser_upside_down,
+        },
         world: rec.world.is_some(),
         warnings: rec.warnings.clone(),
     }
@@ -139,6 +161,14 @@ pub fn text(rec: &Recording) -> String {
     } else {
         "sweep       no beam times (time_increment 0): placed by the scan's stamp\n".to_string()
     };
+    let m = &s.laser_mount;
+    out += &format!(
+        "laser mount {:.3}, {:.3} m, {:.1} deg{}\n",
+        m.x,
+        m.y,
+        m.yaw_deg,
+        if m.upside_down { ", upside down" } else { "" }
+    );
     out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
     out += "topics\n";
     let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);

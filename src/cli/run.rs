@@ -557,6 +557,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             path: &file,
             indexed: rec.raw_indexed,
             channels: &rec.raw.channels,
+            laser_upside_down: rec.laser_upside_down,
         };
         write_run_mcap(&input, outputs, frame, path, &|| {
             check.0.as_ref().and_then(|s| s.take())

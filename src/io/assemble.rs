@@ -5,14 +5,13 @@
 use std::path::Path;
 
 use super::IoError;
+use super::mounts::decode_mounts;
 use super::ros::{
     LaserScanMsg, OdometryMsg, PoseWithCovarianceStampedMsg, RangeMsg, RangeWithVarianceMsg,
-    RosType, TfMessageMsg, decode_cdr, range_has_variance,
+    RosType, decode_cdr, frame_name, range_has_variance,
 };
-use crate::geom::Pose2;
 use crate::record::{
-    Frame, PoseTrack, RawChannel, RawMessage, RawStore, Recording, Scan, SonarMount, SonarReading,
-    World,
+    Frame, PoseTrack, RawChannel, RawMessage, RawStore, Recording, Scan, SonarReading, World,
 };
 
 /// Which topics to use; `None` means the defaults of the spec.
@@ -33,7 +32,7 @@ pub const WORLD_TOPIC: &str = "/ground_truth/world";
 /// How long a sonar reading stays "of that moment" before a scan (ns).
 const SONAR_MAX_AGE_NS: i64 = 500_000_000;
 
-fn ros_type(c: &RawChannel) -> Option<RosType> {
+pub(super) fn ros_type(c: &RawChannel) -> Option<RosType> {
     (c.message_encoding == "cdr")
         .then(|| RosType::from_schema_name(&c.schema_name))
         .flatten()
@@ -71,6 +70,9 @@ pub(crate) struct ScanDecoder {
     problems: ProblemLog,
     /// Whether a usable scan carried intensities.
     pub saw_intensities: bool,
+    /// Whether each scan is turned over as it is decoded ([`Scan::turn_over`]):
+    /// a laser mounted upside down, once the first read has found it so.
+    pub upside_down: bool,
 }
 
 impl ScanDecoder {
@@ -84,6 +86,7 @@ impl ScanDecoder {
             first_problem: None,
             problems: ProblemLog::new(&path.display().to_string()),
             saw_intensities: false,
+            upside_down: false,
         }
     }
 
@@ -105,6 +108,9 @@ impl ScanDecoder {
                     self.problems.repaired(topic, m.log_time, &note);
                 }
                 self.saw_intensities |= scan.has_intensities();
+                if self.upside_down {
+                    scan.turn_over();
+                }
                 if self.strip {
                     scan.ranges = Vec::new();
                     scan.intensities = Vec::new();
@@ -159,9 +165,9 @@ pub(crate) fn assemble_with(
     let mut problems = ProblemLog::new(&name);
     let pose_channel = choose_pose_channel(&raw, path, topics)?;
 
-    let track = match pose_channel {
+    let (track, body) = match pose_channel {
         Some(c) => decode_poses(&raw, c, &mut problems),
-        None => PoseTrack::default(),
+        None => (PoseTrack::default(), None),
     };
     let mut sonar = decode_sonar(&raw, &mut problems);
     sonar.sort_by_key(|r| r.stamp_ns);
@@ -188,8 +194,12 @@ pub(crate) fn assemble_with(
     warnings.extend(stamp_order_warnings(&name, &frames));
     frames.sort_by_key(|f| f.stamp_ns);
     let laser_frame = frames.first().map_or("laser", |f| f.scan.frame_id.as_str());
-    let (laser_mount, sonar_mounts) = decode_mounts(&raw, laser_frame, &mut problems);
+    let mounts = decode_mounts(&raw, &name, laser_frame, body.as_deref(), &mut problems);
+    warnings.extend(mounts.warnings);
     for f in &mut frames {
+        if mounts.laser_upside_down {
+            f.scan.turn_over();
+        }
         f.pose = track.at(f.stamp_ns);
         f.sonar = sonar_of_moment(&sonar, f.stamp_ns);
     }
@@ -211,9 +221,10 @@ pub(crate) fn assemble_with(
         scan_topic: topic,
         pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
         poses: track,
-        laser_mount,
+        laser_mount: mounts.laser,
+        laser_upside_down: mounts.laser_upside_down,
         laser_calibration: Default::default(),
-        sonar_mounts,
+        sonar_mounts: mounts.sonars,
         world,
         raw,
         raw_indexed: false,
@@ -338,14 +349,25 @@ fn choose_pose_channel(
     }))
 }
 
-fn decode_poses(raw: &RawStore, channel: usize, problems: &mut ProblemLog) -> PoseTrack {
+/// The poses of `channel`, and the frame they are of when the messages say
+/// (an `Odometry`'s `child_frame_id`, e.g. `base_footprint`).
+fn decode_poses(
+    raw: &RawStore,
+    channel: usize,
+    problems: &mut ProblemLog,
+) -> (PoseTrack, Option<String>) {
     let c = &raw.channels[channel];
     let ty = ros_type(c);
     let mut samples = Vec::new();
+    let mut body: Option<String> = None;
     for m in raw.messages_of(channel) {
         let decoded = match ty {
-            Some(RosType::Odometry) => decode_cdr::<OdometryMsg>(&m.data)
-                .map(|o| (o.header.stamp.to_ns(), o.pose.pose.to_pose2())),
+            Some(RosType::Odometry) => decode_cdr::<OdometryMsg>(&m.data).map(|o| {
+                if body.is_none() && !o.child_frame_id.is_empty() {
+                    body = Some(o.child_frame_id);
+                }
+                (o.header.stamp.to_ns(), o.pose.pose.to_pose2())
+            }),
             _ => decode_cdr::<PoseWithCovarianceStampedMsg>(&m.data)
                 .map(|o| (o.header.stamp.to_ns(), o.pose.pose.to_pose2())),
         };
@@ -355,59 +377,7 @@ fn decode_poses(raw: &RawStore, channel: usize, problems: &mut ProblemLog) -> Po
             Err(e) => problems.push(&c.topic, m.log_time, &e.to_string()),
         }
     }
-    PoseTrack::new(samples)
-}
-
-/// The laser's mount is the transform to the scans' frame (`laser` when the
-/// scans name none); sonar mounts are the transforms to `sonar*` frames.
-fn decode_mounts(
-    raw: &RawStore,
-    laser_frame: &str,
-    problems: &mut ProblemLog,
-) -> (Pose2, Vec<SonarMount>) {
-    let laser_frame = if laser_frame.is_empty() {
-        "laser"
-    } else {
-        laser_frame
-    };
-    let mut laser = Pose2::IDENTITY;
-    let mut sonars: Vec<SonarMount> = Vec::new();
-    let Some(c) = raw.channel_by_topic("/tf_static") else {
-        return (laser, sonars);
-    };
-    if ros_type(&raw.channels[c]) != Some(RosType::TfMessage) {
-        return (laser, sonars);
-    }
-    for m in raw.messages_of(c) {
-        let tf: TfMessageMsg = match decode_cdr(&m.data) {
-            Ok(tf) => tf,
-            Err(e) => {
-                problems.push("/tf_static", m.log_time, &e.to_string());
-                continue;
-            }
-        };
-        for t in tf.transforms {
-            let pose = Pose2::new(
-                t.transform.translation.x,
-                t.transform.translation.y,
-                t.transform.rotation.yaw(),
-            );
-            if !pose.is_finite() {
-                problems.push("/tf_static", m.log_time, "non-finite transform");
-                continue;
-            }
-            if t.child_frame_id == laser_frame {
-                laser = pose;
-            } else if t.child_frame_id.starts_with("sonar") {
-                sonars.retain(|s| s.frame_id != t.child_frame_id);
-                sonars.push(SonarMount {
-                    frame_id: t.child_frame_id,
-                    pose,
-                });
-            }
-        }
-    }
-    (laser, sonars)
+    (PoseTrack::new(samples), body)
 }
 
 fn decode_sonar(raw: &RawStore, problems: &mut ProblemLog) -> Vec<SonarReading> {
@@ -434,7 +404,7 @@ fn decode_sonar(raw: &RawStore, problems: &mut ProblemLog) -> Vec<SonarReading> 
                 Ok(r) => out.push(SonarReading {
                     topic: c.topic.clone(),
                     stamp_ns: r.header.stamp.to_ns(),
-                    frame_id: r.header.frame_id,
+                    frame_id: frame_name(&r.header.frame_id).to_string(),
                     field_of_view: r.field_of_view,
                     min_range: r.min_range,
                     max_range: r.max_range,
@@ -524,7 +494,7 @@ fn scan_from_msg(msg: LaserScanMsg) -> Result<(Option<String>, i64, Scan), Strin
 
 /// Collects per-message problems; reports the first few per topic in full, then counts.
 #[derive(Clone)]
-struct ProblemLog {
+pub(super) struct ProblemLog {
     file: String,
     lines: Vec<String>,
     counts: Vec<(String, &'static str, usize)>,
@@ -542,7 +512,7 @@ impl ProblemLog {
     }
 
     /// A message skipped, and why.
-    fn push(&mut self, topic: &str, log_time: u64, what: &str) {
+    pub(super) fn push(&mut self, topic: &str, log_time: u64, what: &str) {
         self.note(topic, log_time, "skipped", what);
     }
 

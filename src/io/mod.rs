@@ -8,6 +8,7 @@ mod error;
 mod map_file;
 mod mcap_read;
 mod mcap_write;
+mod mounts;
 mod overwrite;
 mod panic_guard;
 pub mod ros;

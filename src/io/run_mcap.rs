@@ -145,6 +145,11 @@ pub struct PassThrough<'a> {
     pub indexed: bool,
     /// The input's channels.
     pub channels: &'a [RawChannel],
+    /// Whether the input's laser is mounted upside down
+    /// ([`crate::record::Recording::laser_upside_down`]): its corrected scans
+    /// are then turned back over, to be in the laser's own frame as its
+    /// `/scan` is.
+    pub laser_upside_down: bool,
 }
 
 /// Writes the input (every message byte for byte, in file order, read again
@@ -178,6 +183,7 @@ pub fn write_run_mcap(
             seq: [0; 4],
             outputs: &mut outputs,
             scan_frame,
+            upside_down: input.laser_upside_down,
         };
         if let Err(e) = super::stream_raw(input.path, input.indexed, &mut sink) {
             failure = Some(e);
@@ -211,6 +217,7 @@ struct RunSink<'w, 'o, 'r, W: std::io::Write + std::io::Seek> {
     seq: [u32; 4],
     outputs: &'o mut std::iter::Peekable<RunOutputs<'r>>,
     scan_frame: &'o str,
+    upside_down: bool,
 }
 
 impl<W: std::io::Write + std::io::Seek> RunSink<'_, '_, '_, W> {
@@ -245,7 +252,7 @@ impl<W: std::io::Write + std::io::Seek> RunSink<'_, '_, '_, W> {
                     ids
                 }
             };
-            for (k, stamp, data) in encode_output(o, self.scan_frame)? {
+            for (k, stamp, data) in encode_output(o, self.scan_frame, self.upside_down)? {
                 let t = stamp.max(0) as u64;
                 let header = MessageHeader {
                     channel_id: new[k],
@@ -307,11 +314,19 @@ fn output_stamp(o: &RunOutput) -> i64 {
 }
 
 /// An output as messages: (index of its new channel: 0 `/scan_corrected`,
-/// 1 `/map_before`, 2 `/map_after`, 3 `/mirrors`; stamp; bytes).
-fn encode_output(o: RunOutput, scan_frame: &str) -> Result<Vec<(usize, i64, Vec<u8>)>, String> {
+/// 1 `/map_before`, 2 `/map_after`, 3 `/mirrors`; stamp; bytes). A scan
+/// from a laser `upside_down` is turned back over into the laser's frame.
+fn encode_output(
+    o: RunOutput,
+    scan_frame: &str,
+    upside_down: bool,
+) -> Result<Vec<(usize, i64, Vec<u8>)>, String> {
     let cdr = |e: super::ros::CdrError| e.to_string();
     Ok(match o {
-        RunOutput::Corrected(stamp, s) => {
+        RunOutput::Corrected(stamp, mut s) => {
+            if upside_down {
+                s.turn_over();
+            }
             let mut msg = laser_scan_msg(stamp, &s);
             msg.header.frame_id = if s.frame_id.is_empty() {
                 scan_frame.to_string()

@@ -35,6 +35,8 @@ pub struct ScanFile {
     /// Per frame: its chunk and which of the chunk's usable scans it is.
     locations: Vec<(u32, u32)>,
     has_intensities: bool,
+    /// Whether the laser is mounted upside down (its scans turned over as read).
+    upside_down: bool,
 }
 
 /// Opens `path` for passes: the recording without its scans' ranges and
@@ -155,6 +157,7 @@ fn open_streamed_with<'a>(
     recording.raw_indexed = true;
     progress(1.0);
     let frames = recording.len();
+    let upside_down = recording.laser_upside_down;
     Ok(Some((
         recording,
         ScanFile {
@@ -166,6 +169,7 @@ fn open_streamed_with<'a>(
             chunks,
             locations,
             has_intensities,
+            upside_down,
         },
     )))
 }
@@ -256,6 +260,13 @@ impl Sink for IndexSink<'_> {
 }
 
 impl ScanFile {
+    /// A decoder of this file's scans, decoding them as the first read did.
+    fn decoder(&self) -> ScanDecoder {
+        let mut decoder = ScanDecoder::new(&self.path, &self.topic, false);
+        decoder.upside_down = self.upside_down;
+        decoder
+    }
+
     /// A pass over the scans: `(frame, scan)` for every frame in order, read
     /// from the file by a thread a few scans ahead. An error reading the file
     /// ends the pass early and is kept in [`ScanPass::error`].
@@ -263,7 +274,7 @@ impl ScanFile {
         let (tx, rx) = sync_channel(READ_AHEAD);
         let error = Arc::new(Mutex::new(None));
         let (path, slot) = (self.path.clone(), error.clone());
-        let decoder = ScanDecoder::new(&self.path, &self.topic, false);
+        let decoder = self.decoder();
         let channel = self.channel;
         let reader = std::thread::spawn(move || {
             let mut sink = ScanSink {
@@ -495,7 +506,7 @@ impl PagedScans {
                 header.uncompressed_size
             ));
         }
-        let mut decoder = ScanDecoder::new(&self.file.path, &self.file.topic, false);
+        let mut decoder = self.file.decoder();
         let mut scans = Vec::new();
         for record in mcap::read::ChunkReader::new(header, &data).map_err(|e| e.to_string())? {
             if let mcap::records::Record::Message { header, data } =

@@ -69,6 +69,12 @@ pub struct Recording {
     /// the file says it: [`Recording::laser_pose`] applies
     /// [`Recording::laser_calibration`] to it.
     pub laser_mount: Pose2,
+    /// Whether `/tf_static` mounts the laser upside down (its z axis down).
+    /// Its scans are then held as the upright laser at
+    /// [`Recording::laser_mount`] sees them ([`Scan::turn_over`]: beam `i`
+    /// keeps its index, its angle negated), and turned back when written
+    /// out in the laser's frame (`/scan_corrected`).
+    pub laser_upside_down: bool,
     /// What the mount and the ranges get wrong, as detection should undo it
     /// (none unless the parameters say so: see [`Recording::calibrated`]).
     pub laser_calibration: LaserCalibration,

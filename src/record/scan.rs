@@ -75,6 +75,18 @@ impl Scan {
         self.angle_min as f64 + i as f64 * self.angle_increment as f64
     }
 
+    /// The sweep of a laser mounted upside down (its z axis down) as an
+    /// upright laser at the same place and heading sees it: beam `i`, at
+    /// `t = angle_min + i * angle_increment` in the laser's own frame, points
+    /// at `-t` in the upright one, so both angles are negated (exactly, in
+    /// f32). Each beam keeps its index, range, intensity and time; turning it
+    /// over twice gives the sweep back.
+    pub fn turn_over(&mut self) {
+        self.angle_min = -self.angle_min;
+        self.angle_increment = -self.angle_increment;
+        self.headings.iter_mut().for_each(|h| *h = -*h);
+    }
+
     /// Time of beam `i` relative to the scan's stamp, seconds.
     pub fn beam_time(&self, i: usize) -> f64 {
         i as f64 * self.time_increment as f64

@@ -1,0 +1,318 @@
+//! A laser mounted as real robots mount it: upside down, or through a chain
+//! of frames in `/tf_static` (a URDF's `base_link` -> `laser_mount` ->
+//! `laser`), with poses of `base_footprint`. Each recording here is the lab
+//! rewritten so that the same beams hit the same walls: what the detectors
+//! find must not change, and `run --out`'s corrected scans must be in the
+//! laser's own frame.
+
+mod common;
+
+use std::path::Path;
+
+use mirrorscope::io::ros::{
+    LaserScanMsg, OdometryMsg, Quaternion, TfMessageMsg, TransformStampedMsg, decode_cdr,
+    encode_cdr,
+};
+use mirrorscope::io::{TopicChoice, assemble, read_raw, write_mcap};
+use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::record::{RawStore, Recording};
+
+fn lab_store() -> RawStore {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/lab.mcap");
+    read_raw(&file, &|_| {}).unwrap().store
+}
+
+/// Every message of `topic` in `store` decoded as `T`, changed by `change`, encoded again.
+fn rewrite<T>(store: &mut RawStore, topic: &str, mut change: impl FnMut(&mut T))
+where
+    T: serde::Serialize + serde::de::DeserializeOwned,
+{
+    let c = store.channel_by_topic(topic).unwrap();
+    for m in store.messages.iter_mut().filter(|m| m.channel == c) {
+        let mut msg: T = decode_cdr(&m.data).unwrap();
+        change(&mut msg);
+        m.data = encode_cdr(&msg).unwrap();
+    }
+}
+
+/// `q` then half a turn about its own x axis: `q * (i)`, worked out by hand
+/// as `(w1 + x1 i + y1 j + z1 k) i = -x1 + w1 i + z1 j - y1 k`.
+fn rolled_over(q: Quaternion) -> Quaternion {
+    Quaternion {
+        x: q.w,
+        y: q.z,
+        z: -q.y,
+        w: -q.x,
+    }
+}
+
+/// The lab as a laser mounted upside down at the same place sees it: the
+/// mount rolled half a turn, so it sweeps clockwise. Beam `i` of a sweep of
+/// `n` then points where the upright laser's beam `n - 1 - i` did, with
+/// `angle_min` the upright's `-angle_max` (and the increment unchanged, as
+/// the laser's driver gives it): the same beams, the same ranges, reversed.
+fn upside_down_lab() -> RawStore {
+    let mut store = lab_store();
+    rewrite(&mut store, "/tf_static", |tf: &mut TfMessageMsg| {
+        for t in &mut tf.transforms {
+            if t.child_frame_id == "laser" {
+                t.transform.rotation = rolled_over(t.transform.rotation);
+            }
+        }
+    });
+    rewrite(&mut store, "/scan", |s: &mut LaserScanMsg| {
+        let n = s.ranges.len() as f32;
+        let last = s.angle_min + (n - 1.0) * s.angle_increment;
+        (s.angle_min, s.angle_max) = (-last, -s.angle_min);
+        s.ranges.reverse();
+        s.intensities.reverse();
+    });
+    store
+}
+
+/// The lab's laser mounted through a chain, with the odometry of
+/// `base_footprint`: `base_footprint` -> `base_link` (0.1 m up) ->
+/// `turret` (the lab's 0.1 m ahead, 0.3 m up, turned a quarter left) ->
+/// `laser` (turned a quarter right). By hand the laser is where the lab's
+/// is: 0.1 m ahead of the poses' frame, facing ahead.
+fn chained_lab() -> RawStore {
+    let mut store = lab_store();
+    let quarter = |sign: f64| Quaternion::from_yaw(sign * std::f64::consts::FRAC_PI_2);
+    rewrite(&mut store, "/tf_static", |tf: &mut TfMessageMsg| {
+        let laser = tf
+            .transforms
+            .iter()
+            .position(|t| t.child_frame_id == "laser")
+            .unwrap();
+        let hop = |parent: &str, child: &str, xyz: [f64; 3], rotation: Quaternion| {
+            let mut t: TransformStampedMsg = tf.transforms[laser].clone();
+            t.header.frame_id = parent.into();
+            t.child_frame_id = child.into();
+            (t.transform.translation.x, t.transform.translation.y) = (xyz[0], xyz[1]);
+            t.transform.translation.z = xyz[2];
+            t.transform.rotation = rotation;
+            t
+        };
+        let chain = [
+            hop("base_footprint", "base_link", [0.0, 0.0, 0.1], quarter(0.0)),
+            hop("base_link", "turret", [0.1, 0.0, 0.3], quarter(1.0)),
+            hop("turret", "laser", [0.0, 0.0, 0.0], quarter(-1.0)),
+        ];
+        tf.transforms.remove(laser);
+        tf.transforms.extend(chain);
+    });
+    for topic in ["/odom", "/ground_truth/odom"] {
+        rewrite(&mut store, topic, |o: &mut OdometryMsg| {
+            o.child_frame_id = "base_footprint".into()
+        });
+    }
+    store
+}
+
+fn recording(store: RawStore, name: &str) -> Recording {
+    assemble(store, Path::new(name), &TopicChoice::default(), Vec::new()).unwrap()
+}
+
+fn report(rec: &Recording, detector: DetectorKind) -> RunReport {
+    let params = Params {
+        detector,
+        ..Params::default()
+    };
+    run_report("lab", rec, &run_mirrors(rec, &params), &params)
+}
+
+/// The same mirrors (and windows) to `tol` metres, end for end.
+fn same_mirrors(a: &RunReport, b: &RunReport, tol: f64, what: &str) {
+    for (x, y) in [(&a.mirrors, &b.mirrors), (&a.windows, &b.windows)] {
+        assert_eq!(x.len(), y.len(), "{what}: {x:?}\nvs {y:?}");
+        for (m, n) in x.iter().zip(y) {
+            let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+            let ends = d(m.start, n.start).max(d(m.end, n.end));
+            let swapped = d(m.start, n.end).max(d(m.end, n.start));
+            assert!(ends.min(swapped) < tol, "{what}: {m:?} vs {n:?}");
+        }
+    }
+}
+
+#[test]
+fn an_upside_down_laser_sees_where_the_upright_one_saw() {
+    let upright = recording(lab_store(), "lab.mcap");
+    let flipped = recording(upside_down_lab(), "lab-upside-down.mcap");
+    assert!(flipped.laser_upside_down && !upright.laser_upside_down);
+    assert_eq!(flipped.laser_mount, upright.laser_mount);
+    assert!(flipped.warnings.is_empty(), "{:?}", flipped.warnings);
+    // Every return lands where the upright laser's beam n - 1 - i put it.
+    for k in [0, 100, 300] {
+        let (a, b) = (upright.scan(k), flipped.scan(k));
+        let (pa, pb) = (
+            upright.laser_pose(k).unwrap(),
+            flipped.laser_pose(k).unwrap(),
+        );
+        let n = a.len();
+        for i in (0..n).filter(|&i| b.is_return(i)) {
+            let j = n - 1 - i;
+            let at = |p: mirrorscope::geom::Pose2, angle: f64, r: f32| {
+                let t = p.yaw + angle;
+                [p.x + r as f64 * t.cos(), p.y + r as f64 * t.sin()]
+            };
+            let (u, v) = (
+                at(pa, a.beam_angle(j), a.ranges[j]),
+                at(pb, b.beam_angle(i), b.ranges[i]),
+            );
+            assert!(
+                (u[0] - v[0]).hypot(u[1] - v[1]) < 1e-5,
+                "frame {k} beam {i}: {u:?} vs {v:?}"
+            );
+            assert_eq!(a.intensities[j], b.intensities[i]);
+        }
+    }
+    // Zhu's detector finds the same segments to a micrometre: its
+    // detection point is the run's middle, whichever way the beams are numbered.
+    let zhu = |rec: &Recording| report(rec, DetectorKind::Zhu);
+    let (a, b) = (zhu(&upright), zhu(&flipped));
+    assert_eq!(a.mirrors.len(), 2);
+    same_mirrors(&a, &b, 1e-5, "zhu");
+    // Yang & Wang's gaps (Eq. 3-5) are found in the order the laser sweeps:
+    // from a gap's first edge, the beams beyond it until one is near that
+    // edge again. A mirror seen obliquely, its far edge more than d beyond
+    // its near one, gives a gap sweeping from the far edge only, so the lab
+    // swept clockwise gives fewer gaps (188 and 82 observations for 239 and
+    // 133); the mirrors they find are the same to 2 mm.
+    for detector in [DetectorKind::YangWang, DetectorKind::Fused] {
+        let (a, b) = (report(&upright, detector), report(&flipped, detector));
+        assert_eq!(a.mirrors.len(), 2, "{}", detector.name());
+        same_mirrors(&a, &b, 2e-3, detector.name());
+    }
+}
+
+#[test]
+fn a_laser_mounted_through_a_chain_of_frames_is_where_the_chain_puts_it() {
+    let direct = recording(lab_store(), "lab.mcap");
+    let chained = recording(chained_lab(), "lab-chained.mcap");
+    let (a, b) = (direct.laser_mount, chained.laser_mount);
+    assert!(
+        (a.x - b.x).abs() < 1e-12 && (a.y - b.y).abs() < 1e-12 && (a.yaw - b.yaw).abs() < 1e-12,
+        "{a:?} vs {b:?}"
+    );
+    assert!((b.x - 0.1).abs() < 1e-12 && b.yaw.abs() < 1e-12);
+    assert!(chained.warnings.is_empty(), "{:?}", chained.warnings);
+    same_mirrors(
+        &report(&direct, DetectorKind::Fused),
+        &report(&chained, DetectorKind::Fused),
+        1e-9,
+        "fused",
+    );
+}
+
+#[test]
+fn a_laser_the_tree_does_not_reach_is_named() {
+    let mut store = lab_store();
+    rewrite(&mut store, "/tf_static", |tf: &mut TfMessageMsg| {
+        for t in &mut tf.transforms {
+            if t.child_frame_id == "laser" {
+                t.header.frame_id = "chassis".into();
+            }
+        }
+    });
+    let rec = recording(store, "lab-chassis.mcap");
+    // Placed relative to the root of its own frames, and said so.
+    assert!((rec.laser_mount.x - 0.1).abs() < 1e-12);
+    assert!(
+        rec.warnings.iter().any(|w| w.contains("lab-chassis.mcap")
+            && w.contains("does not connect `laser` to `base_link`")
+            && w.contains("`chassis`")),
+        "{:?}",
+        rec.warnings
+    );
+}
+
+/// The `/scan_corrected` messages of `run FILE --out` on `store` (written
+/// as `NAME.mcap` in a directory of its own, removed after).
+fn corrected_scans(store: &RawStore, name: &str) -> Vec<LaserScanMsg> {
+    let dir =
+        std::env::temp_dir().join(format!("mirrorscope-mounts-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (input, out, report) = (
+        dir.join("in.mcap"),
+        dir.join("out.mcap"),
+        dir.join("r.json"),
+    );
+    write_mcap(store, &input).unwrap();
+    let run = common::mirrorscope(&[
+        "run",
+        input.to_str().unwrap(),
+        "--report",
+        report.to_str().unwrap(),
+        "--detector",
+        "zhu",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let written = read_raw(&out, &|_| {}).unwrap().store;
+    let c = written.channel_by_topic("/scan_corrected").unwrap();
+    let scans = written
+        .messages_of(c)
+        .map(|m| decode_cdr(&m.data).unwrap())
+        .collect();
+    std::fs::remove_dir_all(&dir).unwrap();
+    scans
+}
+
+#[test]
+fn run_out_writes_an_upside_down_lasers_corrected_scans_in_its_own_frame() {
+    let flipped_store = upside_down_lab();
+    let scans: Vec<LaserScanMsg> = {
+        let c = flipped_store.channel_by_topic("/scan").unwrap();
+        flipped_store
+            .messages_of(c)
+            .map(|m| decode_cdr(&m.data).unwrap())
+            .collect()
+    };
+    let upright = corrected_scans(&lab_store(), "upright");
+    let flipped = corrected_scans(&flipped_store, "flipped");
+    assert_eq!(flipped.len(), scans.len());
+    let mut changed = 0;
+    for ((f, u), s) in flipped.iter().zip(&upright).zip(&scans) {
+        // The laser's own angles, as its /scan gives them.
+        assert_eq!(
+            (f.angle_min, f.angle_increment),
+            (s.angle_min, s.angle_increment)
+        );
+        // The upright laser's correction, beam for beam, reversed.
+        let reversed: Vec<f32> = u.ranges.iter().rev().copied().collect();
+        for (i, (a, b)) in f.ranges.iter().zip(&reversed).enumerate() {
+            assert!(
+                a == b || (a - b).abs() < 1e-4 || (a.is_nan() && b.is_nan()),
+                "beam {i}: {a} vs {b}"
+            );
+        }
+        changed += usize::from(f.ranges != s.ranges);
+    }
+    // The correction did something to check.
+    assert!(changed > 10, "{changed} scans corrected");
+}
+
+#[test]
+fn info_says_the_laser_is_upside_down() {
+    let dir = std::env::temp_dir().join(format!("mirrorscope-mounts-{}-info", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("upside-down.mcap");
+    write_mcap(&upside_down_lab(), &file).unwrap();
+    let o = common::mirrorscope(&["info", file.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["laser_mount"]["upside_down"], true);
+    assert_eq!(v["laser_mount"]["x"], 0.1);
+    let o = common::mirrorscope(&["info", file.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("laser mount 0.100, 0.000 m, 0.0 deg, upside down"),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

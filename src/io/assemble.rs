@@ -178,6 +178,7 @@ pub(crate) fn assemble_with(
         messages,
         first_problem,
         problems: scan_problems,
+        upside_down: turned_already,
         ..
     } = scans;
     problems.append(scan_problems);
@@ -197,7 +198,8 @@ pub(crate) fn assemble_with(
     let mounts = decode_mounts(&raw, &name, laser_frame, body.as_deref(), &mut problems);
     warnings.extend(mounts.warnings);
     for f in &mut frames {
-        if mounts.laser_upside_down {
+        // (The first read decodes before the mounts are known: never turned yet.)
+        if mounts.laser_upside_down && !turned_already {
             f.scan.turn_over();
         }
         f.pose = track.at(f.stamp_ns);

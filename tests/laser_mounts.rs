@@ -316,3 +316,64 @@ fn info_says_the_laser_is_upside_down() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The lab with the laser's transform changed by `change`, read back.
+fn lab_with_laser_transform(name: &str, change: impl Fn(&mut TransformStampedMsg)) -> Recording {
+    let mut store = lab_store();
+    rewrite(&mut store, "/tf_static", |tf: &mut TfMessageMsg| {
+        tf.transforms
+            .iter_mut()
+            .filter(|t| t.child_frame_id == "laser")
+            .for_each(&change)
+    });
+    recording(store, name)
+}
+
+#[test]
+fn a_tilted_laser_a_missing_one_and_a_refused_transform_are_warned_about() {
+    // Pitched 10 deg about y: (0, sin 5 deg, 0, cos 5 deg).
+    let h = 5f64.to_radians();
+    let tilted = lab_with_laser_transform("tilted.mcap", |t| {
+        t.transform.rotation = Quaternion {
+            x: 0.0,
+            y: h.sin(),
+            z: 0.0,
+            w: h.cos(),
+        }
+    });
+    assert!(!tilted.laser_upside_down);
+    assert!(
+        tilted.warnings.iter().any(
+            |w| w.starts_with("tilted.mcap:") && w.contains("tilts the laser (laser) 10.0 deg")
+        ),
+        "{:?}",
+        tilted.warnings
+    );
+    let missing = lab_with_laser_transform("missing.mcap", |t| t.child_frame_id = "lidar".into());
+    assert_eq!(missing.laser_mount, mirrorscope::geom::Pose2::IDENTITY);
+    assert!(
+        missing
+            .warnings
+            .iter()
+            .any(|w| w.contains("no transform to the scans' frame `laser`")),
+        "{:?}",
+        missing.warnings
+    );
+    // All zeros, as an unset message holds: tf2 refuses it, and so does the reader.
+    let zero = lab_with_laser_transform("zero.mcap", |t| {
+        t.transform.rotation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 0.0,
+        }
+    });
+    let said = |what: &str| zero.warnings.iter().filter(|w| w.contains(what)).count();
+    assert_eq!(said("not a unit quaternion"), 1, "{:?}", zero.warnings);
+    assert_eq!(
+        said("no transform to the scans' frame"),
+        1,
+        "{:?}",
+        zero.warnings
+    );
+}

@@ -519,7 +519,7 @@ impl ProblemLog {
     }
 
     /// A message kept after dropping what was wrong with it.
-    fn repaired(&mut self, topic: &str, log_time: u64, what: &str) {
+    pub(super) fn repaired(&mut self, topic: &str, log_time: u64, what: &str) {
         self.note(topic, log_time, "repaired", what);
     }
 

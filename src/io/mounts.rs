@@ -34,8 +34,8 @@ pub struct Mounts {
 /// The mounts of the laser (whose scans are in `laser_frame`, `laser` when
 /// they name none) and the sonars, relative to `body` (the poses' own frame
 /// when the pose topic names one) or else [`BODY_FRAME`], or else the root
-/// of the sensor's tree (with a warning). A message tf2 could not use is
-/// logged in `problems` and skipped.
+/// of the sensor's tree (with a warning). A message that does not decode is
+/// logged in `problems` and skipped, a transform tf2 would refuse dropped.
 pub fn decode_mounts(
     raw: &RawStore,
     name: &str,
@@ -62,7 +62,9 @@ pub fn decode_mounts(
         };
         for t in &tf.transforms {
             if let Err(why) = tree.insert(t) {
-                problems.push("/tf_static", m.log_time, &why);
+                // The message's other transforms stand.
+                let what = format!("{why}: that transform dropped");
+                problems.repaired("/tf_static", m.log_time, &what);
                 continue;
             }
             let child = frame_name(&t.child_frame_id);
@@ -114,7 +116,7 @@ pub fn decode_mounts(
             mounts.laser = m.pose;
             mounts.laser_upside_down = m.upside_down;
         }
-        None if tree.children().next().is_some() => {
+        None if channel.is_some() && !tree.contains(laser_frame) => {
             warnings.push(format!(
                 "{name}: /tf_static has no transform to the scans' frame `{laser_frame}`: the laser is taken to sit at the robot's origin, facing ahead"
             ));

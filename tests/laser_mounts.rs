@@ -166,22 +166,19 @@ fn an_upside_down_laser_sees_where_the_upright_one_saw() {
             assert_eq!(a.intensities[j], b.intensities[i]);
         }
     }
-    // Zhu's detector finds the same segments to a micrometre: its
-    // detection point is the run's middle, whichever way the beams are numbered.
-    let zhu = |rec: &Recording| report(rec, DetectorKind::Zhu);
-    let (a, b) = (zhu(&upright), zhu(&flipped));
-    assert_eq!(a.mirrors.len(), 2);
-    same_mirrors(&a, &b, 1e-5, "zhu");
-    // Yang & Wang's gaps (Eq. 3-5) are found in the order the laser sweeps:
-    // from a gap's first edge, the beams beyond it until one is near that
-    // edge again. A mirror seen obliquely, its far edge more than d beyond
-    // its near one, gives a gap sweeping from the far edge only, so the lab
-    // swept clockwise gives fewer gaps (188 and 82 observations for 239 and
-    // 133); the mirrors they find are the same to 2 mm.
-    for detector in [DetectorKind::YangWang, DetectorKind::Fused] {
+    // The same mirrors to a micrometre, seen as often: Zhu's detection point
+    // is the run's middle and Yang & Wang's gaps are read both ways round,
+    // whichever way the beams are numbered.
+    for detector in [
+        DetectorKind::Zhu,
+        DetectorKind::YangWang,
+        DetectorKind::Fused,
+    ] {
         let (a, b) = (report(&upright, detector), report(&flipped, detector));
         assert_eq!(a.mirrors.len(), 2, "{}", detector.name());
-        same_mirrors(&a, &b, 2e-3, detector.name());
+        same_mirrors(&a, &b, 1e-5, detector.name());
+        let seen = |r: &RunReport| r.mirrors.iter().map(|m| m.observations).collect::<Vec<_>>();
+        assert_eq!(seen(&a), seen(&b), "{}", detector.name());
     }
 }
 

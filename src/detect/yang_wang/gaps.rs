@@ -156,6 +156,53 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     gaps
 }
 
+/// Every gap of a sweep whichever way round it is read: [`find_gaps`]'s
+/// (or `gaps`') in the order the beams are numbered, and those of the same
+/// rule read from the last beam back. Eq. 3-5 measure the gap from its first
+/// edge: a mirror seen obliquely, its far edge more than `jump` beyond its
+/// near one, gives a gap only when read from the far edge, so the same
+/// mirror was found by a laser sweeping one way and missed by one sweeping
+/// the other (mounted upside down); the lab swept clockwise gave 188 and 82
+/// observations of its mirrors where anticlockwise gave 239 and 133. Sorted
+/// by `(i, j)`, each gap once.
+pub fn gaps_both_ways(
+    gaps: fn(&Scan, f64, usize) -> Vec<Gap>,
+    scan: &Scan,
+    jump: f64,
+    min_beams: usize,
+) -> Vec<Gap> {
+    let mut found = gaps(scan, jump, min_beams);
+    let n = scan.len();
+    let backwards = Scan {
+        range_min: scan.range_min,
+        range_max: scan.range_max,
+        ranges: scan.ranges.iter().rev().copied().collect(),
+        ..Scan::default()
+    };
+    // The edges' points are the sweep's own (the reversed copy has no bearings).
+    found.extend(
+        gaps(&backwards, jump, min_beams)
+            .into_iter()
+            .filter_map(|g| {
+                let (i, j) = (n - 1 - g.j, n - 1 - g.i);
+                Some(Gap {
+                    i,
+                    j,
+                    p_i: scan.point(i)?,
+                    p_j: scan.point(j)?,
+                })
+            }),
+    );
+    found.sort_by_key(|g| (g.i, g.j));
+    found.dedup_by_key(|g| (g.i, g.j));
+    found
+}
+
+/// [`gaps_both_ways`] with [`find_gaps`].
+pub fn find_gaps_both_ways(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
+    gaps_both_ways(find_gaps, scan, jump, min_beams)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::reference::gaps_beam_by_beam;
@@ -193,6 +240,39 @@ mod tests {
             ranges,
             ..Default::default()
         }
+    }
+
+    #[test]
+    fn a_gap_measured_from_its_far_edge_is_found_reading_back() {
+        // A mirror's near edge at 1 m (beam 3), four beams of the room behind
+        // it at 5 m, its far edge at 2.7 m (beam 8) and the wall going on
+        // beyond it. Read forwards (Eq. 3-5 from beam 3) no beam is within
+        // 1.5 m of 1 m again; read back from beam 8, beam 3 is (1 - 2.7 <=
+        // 1.5), and beam 7 stands out from it: the gap 3..8.
+        let ranges = vec![1.0, 1.0, 1.0, 1.0, 5.0, 5.0, 5.0, 5.0, 2.7, 2.8, 2.9, 3.0];
+        let s = scan(ranges.clone());
+        assert_eq!(find_gaps(&s, 1.5, 3), []);
+        let both = find_gaps_both_ways(&s, 1.5, 3);
+        assert_eq!(both.len(), 1, "{both:?}");
+        let g = &both[0];
+        assert_eq!((g.i, g.j), (3, 8));
+        assert_eq!((Some(g.p_i), Some(g.p_j)), (s.point(3), s.point(8)));
+        // Numbered the other way (beam k is the other's 11 - k), the same
+        // beams give the same gap.
+        let mut back = scan(ranges.into_iter().rev().collect());
+        back.angle_min = 0.11;
+        back.angle_increment = -0.01;
+        let b = find_gaps_both_ways(&back, 1.5, 3);
+        assert_eq!(b.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(), [(3, 8)]);
+        let d = |p: Point2, q: Point2| (p[0] - q[0]).hypot(p[1] - q[1]);
+        // Its beam 3 is the other's beam 8.
+        assert!(d(b[0].p_i, g.p_j) < 1e-6 && d(b[0].p_j, g.p_i) < 1e-6);
+        // A gap found both ways is listed once.
+        let flush = scan(vec![1.0, 1.0, 1.0, 1.0, 5.0, 5.0, 5.0, 5.0, 1.0, 1.0, 1.0]);
+        assert_eq!(
+            find_gaps_both_ways(&flush, 1.5, 3),
+            find_gaps(&flush, 1.5, 3)
+        );
     }
 
     #[test]

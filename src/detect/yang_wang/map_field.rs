@@ -16,7 +16,7 @@
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
-use super::find_gaps;
+use super::find_gaps_both_ways;
 use crate::detect::Line2;
 use crate::geom::{Point2, Pose2, dist2};
 use crate::record::Scan;
@@ -186,7 +186,7 @@ impl MapField {
 
     /// Adds sweep `frame` seen from `laser` (the laser's pose in the map):
     /// every return except the beams inside its gaps (gaps as
-    /// [`find_gaps`] finds them with `gap_jump_m` and `min_gap_beams`).
+    /// [`find_gaps_both_ways`] finds them with `gap_jump_m` and `min_gap_beams`).
     pub fn add_sweep(
         &mut self,
         scan: &Scan,
@@ -197,7 +197,7 @@ impl MapField {
     ) {
         let points = scan.points_by_beam();
         let mut skip = vec![false; points.len()];
-        for gap in find_gaps(scan, gap_jump_m, min_gap_beams) {
+        for gap in find_gaps_both_ways(scan, gap_jump_m, min_gap_beams) {
             skip[gap.inner()].iter_mut().for_each(|s| *s = true);
         }
         let mut last = None;

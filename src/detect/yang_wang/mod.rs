@@ -13,7 +13,7 @@ pub mod reference;
 mod restore;
 
 pub use gap_field::GapField;
-pub use gaps::{Gap, find_gaps};
+pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways};
 pub use icp::{LineRegistration, register_line};
 pub use map_field::{MapContext, MapField, outside_sweep};
 pub use observation::{edge_line_covariance, gap_observation};
@@ -149,14 +149,15 @@ pub(crate) fn predict_with(
     // whose gaps passes needs none of its points.
     let dirs = scan.directions();
     let point = |k: usize| scan.point_along(&dirs, k);
-    let candidates: Vec<(Gap, Line2)> = (steps.gaps)(scan, params.gap_jump_m, params.min_gap_beams)
-        .into_iter()
-        .filter_map(|gap| {
-            let line = gap_line(&gap)?;
-            edges_on_line_by(&point, scan.len(), &gap, &line, params.edge_collinearity_m)
-                .then_some((gap, line))
-        })
-        .collect();
+    let candidates: Vec<(Gap, Line2)> =
+        gaps_both_ways(steps.gaps, scan, params.gap_jump_m, params.min_gap_beams)
+            .into_iter()
+            .filter_map(|gap| {
+                let line = gap_line(&gap)?;
+                edges_on_line_by(&point, scan.len(), &gap, &line, params.edge_collinearity_m)
+                    .then_some((gap, line))
+            })
+            .collect();
     if candidates.is_empty() {
         return Vec::new();
     }

@@ -374,3 +374,42 @@ fn a_tilted_laser_a_missing_one_and_a_refused_transform_are_warned_about() {
         zero.warnings
     );
 }
+
+#[test]
+fn a_replay_of_an_upside_down_laser_is_written_in_its_own_frame() {
+    // No noise: each beam's range is the world's, so the two replays can be
+    // compared beam for beam.
+    let model =
+        mirrorscope::sim::SensorModel::from_toml_str("[[effects]]\nname = \"mirror_reflection\"\n")
+            .unwrap();
+    let upright = recording(lab_store(), "lab.mcap");
+    let flipped_store = upside_down_lab();
+    let flipped = recording(flipped_store.clone(), "lab-upside-down.mcap");
+    let world = upright.world.clone().unwrap();
+    let up = mirrorscope::sim::replay(&upright, &world, &model, 7);
+    let fl = mirrorscope::sim::replay(&flipped, &world, &model, 7);
+    let (store, _) = mirrorscope::io::replay_to_store(&flipped, &fl, &world);
+    // The replay's scans are in the laser's own frame, as the recording's are.
+    let angles = |s: &RawStore| -> Vec<(f32, f32)> {
+        let c = s.channel_by_topic("/scan").unwrap();
+        s.messages_of(c)
+            .map(|m| decode_cdr::<LaserScanMsg>(&m.data).unwrap())
+            .map(|s| (s.angle_min, s.angle_increment))
+            .collect()
+    };
+    assert_eq!(angles(&store), angles(&flipped_store));
+    // Read back, its beam k is the upright replay's beam n - 1 - k.
+    let replayed = recording(store, "lab-upside-down-replayed.mcap");
+    assert!(replayed.laser_upside_down);
+    for k in [0, 200, 400] {
+        let (a, b) = (&up[k].as_ref().unwrap().scan, replayed.scan(k));
+        let n = a.len();
+        for i in 0..n {
+            let (x, y) = (a.ranges[n - 1 - i], b.ranges[i]);
+            assert!(
+                x == y || (x - y).abs() < 1e-4,
+                "frame {k} beam {i}: {x} vs {y}"
+            );
+        }
+    }
+}

@@ -114,7 +114,9 @@ pub struct ReplaySummary {
 
 /// The recording with its scans replaced by `sims` (one per frame, `None` where
 /// the frame had no pose: that scan is dropped) and `world` in the world channel.
-/// Every other channel passes through byte for byte.
+/// The scans are in the laser's own frame, as the recording's are (turned back
+/// over for a laser mounted upside down). Every other channel passes through
+/// byte for byte.
 pub fn replay_to_store(
     rec: &Recording,
     sims: &[Option<SimulatedScan>],
@@ -139,7 +141,15 @@ pub fn replay_to_store(
         let frame = stamp.ok().and_then(|t| by_stamp.get_mut(&t)?.pop_front());
         match frame.and_then(|i| sims.get(i)?.as_ref().map(|s| (i, s))) {
             Some((i, sim)) => {
-                if let Ok(data) = encode_cdr(&laser_scan_msg(rec.frames[i].stamp_ns, &sim.scan)) {
+                // Simulated as the recording holds its sweeps: back into the laser's own frame.
+                let scan = if rec.laser_upside_down {
+                    let mut s = sim.scan.clone();
+                    s.turn_over();
+                    std::borrow::Cow::Owned(s)
+                } else {
+                    std::borrow::Cow::Borrowed(&sim.scan)
+                };
+                if let Ok(data) = encode_cdr(&laser_scan_msg(rec.frames[i].stamp_ns, &scan)) {
                     m.data = data;
                 }
                 summary.replaced += 1;

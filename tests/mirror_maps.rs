@@ -138,8 +138,13 @@ fn fused_finds_every_mirror_and_nothing_else() {
 
 #[test]
 fn yang_wang_finds_every_mirror_and_nothing_else() {
+    // Within 0.2 deg: zhu_classroom's 30 cm mirror 9 m along the room is met
+    // by gaps read from their far edge too (obliquely, the line less sure)
+    // since the gaps are read both ways round, 0.17 deg off (0.11 when only
+    // the anticlockwise reading counted, and a laser sweeping clockwise then
+    // missed 38% of the lab's observations).
     for file in HELD {
-        hold(file, DetectorKind::YangWang, 0.05, 0.15);
+        hold(file, DetectorKind::YangWang, 0.05, 0.2);
     }
     // The pillars: the faces beside the box's corner pieces (horizontal, 5 cm
     // of wall on their line at each end) are holes in a surface, and found; the

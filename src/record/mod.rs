@@ -73,7 +73,7 @@ pub struct Recording {
     /// Its scans are then held as the upright laser at
     /// [`Recording::laser_mount`] sees them ([`Scan::turn_over`]: beam `i`
     /// keeps its index, its angle negated), and turned back when written
-    /// out in the laser's frame (`/scan_corrected`).
+    /// out in the laser's frame (`run --out`'s `/scan_corrected`, `sim --replay`).
     pub laser_upside_down: bool,
     /// What the mount and the ranges get wrong, as detection should undo it
     /// (none unless the parameters say so: see [`Recording::calibrated`]).

@@ -37,22 +37,11 @@ impl SidePanel {
                     "pose source {}",
                     rec.pose_topic.as_deref().unwrap_or("none (sensor frame)")
                 ));
-                let m = rec.laser_mount;
-                ui.label(format!(
-                    "laser mount {:.3}, {:.3} m, {:.1} deg{}",
-                    m.x,
-                    m.y,
-                    m.yaw.to_degrees(),
-                    if rec.laser_upside_down {
-                        ", upside down"
-                    } else {
-                        ""
-                    }
-                ))
-                .on_hover_text(
-                    "base_link -> laser, as /tf_static gives it (through every frame between); \
+                ui.label(format!("laser mount {}", rec.laser_mount_text()))
+                    .on_hover_text(
+                        "base_link -> laser, as /tf_static gives it (through every frame between); \
                      a laser upside down sweeps clockwise, and its scans are read turned over",
-                );
+                    );
                 if !rec.laser_calibration.is_none() {
                     ui.colored_label(
                         ui.visuals().warn_fg_color,

@@ -161,14 +161,7 @@ pub fn text(rec: &Recording) -> String {
     } else {
         "sweep       no beam times (time_increment 0): placed by the scan's stamp\n".to_string()
     };
-    let m = &s.laser_mount;
-    out += &format!(
-        "laser mount {:.3}, {:.3} m, {:.1} deg{}\n",
-        m.x,
-        m.y,
-        m.yaw_deg,
-        if m.upside_down { ", upside down" } else { "" }
-    );
+    out += &format!("laser mount {}\n", rec.laser_mount_text());
     out += &format!("world       {}\n", if s.world { "yes" } else { "no" });
     out += "topics\n";
     let width = s.topics.iter().map(|t| t.topic.len()).max().unwrap_or(0);

@@ -177,6 +177,23 @@ impl Recording {
         Some(pose.compose(&self.laser_calibration.corrected_mount(self.laser_mount)))
     }
 
+    /// [`Recording::laser_mount`] in words, for the viewer and `info`:
+    /// "0.100, 0.000 m, 0.0 deg", with ", upside down" when it is.
+    pub fn laser_mount_text(&self) -> String {
+        let m = self.laser_mount;
+        format!(
+            "{:.3}, {:.3} m, {:.1} deg{}",
+            m.x,
+            m.y,
+            m.yaw.to_degrees(),
+            if self.laser_upside_down {
+                ", upside down"
+            } else {
+                ""
+            }
+        )
+    }
+
     /// This recording with its laser calibrated by `calibration` (borrowed
     /// when it already is; else a copy, whose mount is still the file's).
     pub fn calibrated(&self, calibration: &LaserCalibration) -> Cow<'_, Recording> {

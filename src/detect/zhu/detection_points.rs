@@ -61,25 +61,23 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         // The two middle beams: the same one for an odd run.
         let (best, upper) = (start + (i - start) / 2, start + (i - start).div_ceil(2));
         if let (Some(a), Some(b)) = (scan.point(best), scan.point(upper)) {
-            let bearing = || {
-                let unit = |p: Point2| {
-                    let r = p[0].hypot(p[1]);
-                    [p[0] / r, p[1] / r]
-                };
-                if best == upper {
-                    return unit(a);
-                }
+            let unit = |p: Point2| {
+                let r = p[0].hypot(p[1]);
+                [p[0] / r, p[1] / r]
+            };
+            let (point, bearing) = if best == upper {
+                (a, unit(a))
+            } else {
                 let (u, v) = (unit(a), unit(b));
-                unit([u[0] + v[0], u[1] + v[1]])
+                (
+                    [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+                    unit([u[0] + v[0], u[1] + v[1]]),
+                )
             };
             out.push(DetectionPoint {
                 beam: best,
-                point: if best == upper {
-                    a
-                } else {
-                    [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]
-                },
-                direction: run_heading(scan, (start, i)).unwrap_or_else(bearing),
+                point,
+                direction: run_heading(scan, (start, i)).unwrap_or(bearing),
                 intensity: scan.intensities[best],
                 run: (start, i),
             });

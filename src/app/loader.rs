@@ -37,12 +37,14 @@ pub struct Loader {
 }
 
 impl Loader {
-    /// Starts loading `path`; `repaint` is called when progress moves or the load ends.
-    pub fn start(path: &Path, repaint: impl Fn() + Send + 'static) -> Loader {
+    /// Starts loading `path` with `topics`; `repaint` is called when progress
+    /// moves or the load ends.
+    pub fn start(path: &Path, topics: &TopicChoice, repaint: impl Fn() + Send + 'static) -> Loader {
         let progress = Arc::new(AtomicU32::new(0));
         let (tx, rx) = channel();
         let thread_progress = progress.clone();
         let thread_path = path.to_path_buf();
+        let topics = topics.clone();
         std::thread::spawn(move || {
             let report = |f: f32| {
                 thread_progress.store(f.to_bits(), Ordering::Relaxed);
@@ -56,8 +58,7 @@ impl Loader {
                     let _ = tx.send(LoadEvent::Partial(Pipeline::new(Arc::new(partial))));
                     repaint();
                 };
-                let paged =
-                    open_paged_with(&thread_path, &TopicChoice::default(), &report, &mut first);
+                let paged = open_paged_with(&thread_path, &topics, &report, &mut first);
                 let done = match paged {
                     Ok(Some(r)) => Some(Ok(Pipeline::new(Arc::new(r)))),
                     Ok(None) => None,
@@ -74,20 +75,15 @@ impl Loader {
                 let _ = tx.send(LoadEvent::Partial(Pipeline::new(Arc::new(partial))));
                 repaint();
             };
-            let result = read_recording_progressive(
-                &thread_path,
-                &TopicChoice::default(),
-                &report,
-                &mut first,
-            )
-            .map(|mut r| {
-                // The viewer never writes the recording back (`run --out` reads the
-                // file itself): the messages' bytes, as much memory again as the
-                // file, are let go once the frames are built.
-                r.raw.messages = Vec::new();
-                Pipeline::new(Arc::new(r))
-            })
-            .map_err(|e| e.to_string());
+            let result = read_recording_progressive(&thread_path, &topics, &report, &mut first)
+                .map(|mut r| {
+                    // The viewer never writes the recording back (`run --out` reads the
+                    // file itself): the messages' bytes, as much memory again as the
+                    // file, are let go once the frames are built.
+                    r.raw.messages = Vec::new();
+                    Pipeline::new(Arc::new(r))
+                })
+                .map_err(|e| e.to_string());
             let _ = tx.send(LoadEvent::Done(result));
             repaint();
         });

@@ -28,6 +28,7 @@ mod side_panel;
 mod simulate_panel;
 mod timeline;
 mod top_bar;
+mod topic_picker;
 mod viewer;
 
 pub use bookmarks_panel::{Bookmark, BookmarksPanel};
@@ -52,8 +53,9 @@ use std::path::PathBuf;
 /// The window title.
 pub const TITLE: &str = "mirrorscope";
 
-/// Opens the GUI on `path` and returns when the window closes.
-pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
+/// Opens the GUI on `path` (read with `topics`; the defaults mean the ones
+/// last picked for it) and returns when the window closes.
+pub fn run_gui(path: PathBuf, topics: crate::io::TopicChoice) -> Result<(), eframe::Error> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title(TITLE)
@@ -72,7 +74,12 @@ pub fn run_gui(path: PathBuf) -> Result<(), eframe::Error> {
                 session_path().map_or((Session::default(), None, true), |p| load_session(&p));
             viewer.path = Some(path.clone());
             session.apply(&mut viewer);
-            viewer.open(path, &cc.egui_ctx);
+            // Flags on the command line win over the topics last picked for the file.
+            if topics == crate::io::TopicChoice::default() {
+                viewer.open(path, &cc.egui_ctx);
+            } else {
+                viewer.open_with(path, topics, &cc.egui_ctx);
+            }
             viewer.top_bar.status = problem;
             Ok(Box::new(MirrorscopeApp {
                 viewer,

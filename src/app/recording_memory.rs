@@ -1,5 +1,6 @@
 //! What the viewer keeps of each recording it has shown, by path: the frame
-//! it was left at, its bookmarks and the laser calibrations of A and B. A
+//! it was left at, its bookmarks, the laser calibrations of A and B and the
+//! topics it is read with. A
 //! calibration belongs to a recording's laser, not to the detectors: opening
 //! another file must not turn its mount or deskew its sweeps by what the last
 //! file needed. Given back when the recording opens again, in this run or the
@@ -7,6 +8,7 @@
 
 use std::collections::BTreeMap;
 
+use crate::io::TopicChoice;
 use crate::record::LaserCalibration;
 
 /// One recording's frame, bookmarks and calibrations.
@@ -20,6 +22,9 @@ pub struct RecordingMemory {
     pub laser: LaserCalibration,
     /// The comparison's second parameter set's (B's).
     pub laser_b: LaserCalibration,
+    /// The scan topic and pose source picked (the defaults unless the user
+    /// picked others).
+    pub topics: TopicChoice,
 }
 
 /// Each recording's memory, by its path as shown.

@@ -1,7 +1,7 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
 //! theme, whether the view follows the robot, the last file opened and each
-//! recording's frame, bookmarks and laser calibrations
+//! recording's frame, bookmarks, laser calibrations and topics
 //! ([`super::RecordingMemory`]), in a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
@@ -17,6 +17,7 @@ use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
 use super::viewer::Viewer;
 use crate::io::IoError;
+use crate::io::TopicChoice;
 use crate::pipeline::Params;
 use crate::record::LaserCalibration;
 use crate::view::{LayerKind, LayerSet};
@@ -55,6 +56,8 @@ pub struct Session {
     pub lasers: BTreeMap<String, RecordingLasers>,
     /// The frame each recording was left at, where it is not the first.
     pub frames: BTreeMap<String, usize>,
+    /// The scan topic and pose source picked per recording, where not the defaults.
+    pub topics: BTreeMap<String, TopicChoice>,
 }
 
 /// One recording's laser calibrations in the session file.
@@ -165,6 +168,11 @@ impl Session {
             } else {
                 self.frames.insert(key.clone(), memory.frame);
             }
+            if memory.topics == TopicChoice::default() {
+                self.topics.remove(&key);
+            } else {
+                self.topics.insert(key.clone(), memory.topics.clone());
+            }
             let lasers = RecordingLasers {
                 a: memory.laser,
                 b: memory.laser_b,
@@ -233,6 +241,9 @@ impl Session {
         };
         for (key, frame) in &self.frames {
             all.entry(key.clone()).or_default().frame = *frame;
+        }
+        for (key, topics) in &self.topics {
+            all.entry(key.clone()).or_default().topics = topics.clone();
         }
         for (key, lasers) in &self.lasers {
             let memory = all.entry(key.clone()).or_default();

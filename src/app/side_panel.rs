@@ -5,16 +5,28 @@ use std::sync::Arc;
 use super::RecordingRun;
 use super::map_view::{Hover, hover_text};
 use super::simulate_panel::{SimulateAction, SimulatePanel};
-use super::{frame_gaps, legend_panel};
+use super::{frame_gaps, legend_panel, topic_picker};
+use crate::io::TopicChoice;
 use crate::pipeline::{Pipeline, run_story, zhu_story};
 use crate::view::{LayerKind, LayerSet, legend_for};
 
 /// Side panel (stateless: everything it changes lives in the viewer).
 pub struct SidePanel;
 
+/// What the side panel asks of the viewer.
+#[derive(Default)]
+pub struct SidePanelAction {
+    /// The simulate section's request.
+    pub simulate: Option<SimulateAction>,
+    /// Read the file shown again with these topics (picked in the Recording section).
+    pub topics: Option<TopicChoice>,
+}
+
 impl SidePanel {
-    /// Draws the panel; returns what the simulate section asks for. `run` is
-    /// the last finished whole-recording run.
+    /// Draws the panel; returns what it asks for. `run` is the last finished
+    /// whole-recording run; `topics` what the file shown was read with (none
+    /// for a recording not read from a file).
+    #[allow(clippy::too_many_arguments)]
     pub fn ui(
         ui: &mut egui::Ui,
         pipeline: &Pipeline,
@@ -23,23 +35,20 @@ impl SidePanel {
         layers: &mut LayerSet,
         hover: Option<&Hover>,
         simulate: &mut SimulatePanel,
-    ) -> Option<SimulateAction> {
+        topics: Option<&TopicChoice>,
+    ) -> SidePanelAction {
         let rec = pipeline.recording();
-        let mut action = None;
+        let mut action = SidePanelAction::default();
         // The viewer puts the whole left panel in one scroll area.
         egui::CollapsingHeader::new("Recording")
             .default_open(true)
             .show(ui, |ui| {
                 ui.label(&rec.source);
                 ui.label(format!("{} frames, {:.1} s", rec.len(), rec.duration_s()));
-                ui.label(format!("scan topic {}", rec.scan_topic));
-                ui.label(format!(
-                    "pose source {}",
-                    rec.pose_topic.as_deref().unwrap_or("none (sensor frame)")
-                ));
+                action.topics = topic_picker::ui(ui, rec, topics);
                 ui.label(format!("laser mount {}", rec.laser_mount_text()))
                     .on_hover_text(
-                        "base_link -> laser, as /tf_static gives it (through every frame between); \
+                        "base_link -> laser, as /tf_static (or a fixed /tf) gives it (through every frame between); \
                      a laser upside down sweeps clockwise, and its scans are read turned over",
                     );
                 if !rec.laser_calibration.is_none() {
@@ -111,7 +120,7 @@ impl SidePanel {
         egui::CollapsingHeader::new("Simulate")
             .default_open(true)
             .show(ui, |ui| {
-                action = simulate.ui(ui, &Arc::clone(rec));
+                action.simulate = simulate.ui(ui, &Arc::clone(rec));
             });
         egui::CollapsingHeader::new("Beam under the mouse")
             .default_open(true)

@@ -17,6 +17,7 @@ use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
 use super::top_bar::{TopBar, TopBarAction};
+use crate::io::TopicChoice;
 use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
 
@@ -34,6 +35,8 @@ pub struct Viewer {
     pub loader: Option<Loader>,
     /// The file shown (or being loaded).
     pub path: Option<PathBuf>,
+    /// The topics `path` is read with.
+    pub topics: TopicChoice,
     /// Timeline.
     pub timeline: Timeline,
     /// Map view.
@@ -98,6 +101,7 @@ impl Viewer {
             state: LoadState::Empty,
             loader: None,
             path: None,
+            topics: TopicChoice::default(),
             timeline: Timeline::default(),
             map: MapView::default(),
             layers: LayerSet::default(),
@@ -149,12 +153,28 @@ impl Viewer {
     /// recording not shown before), the shown one's kept for when it opens
     /// again, and shown again if this one cannot be opened.
     pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
+        self.open_choosing(path, None, ctx);
+    }
+
+    /// [`Viewer::open`] reading `path` with `topics` rather than the ones
+    /// last picked for it (the command line's flags; a pick in the side
+    /// panel reads the file shown again).
+    pub fn open_with(&mut self, path: PathBuf, topics: TopicChoice, ctx: &egui::Context) {
+        self.open_choosing(path, Some(topics), ctx);
+    }
+
+    fn open_choosing(&mut self, path: PathBuf, topics: Option<TopicChoice>, ctx: &egui::Context) {
         self.keep_before_open();
         self.recordings = self.recording_memories();
         self.path = Some(path.clone());
         self.recall_recording();
+        if let Some(topics) = topics {
+            self.topics = topics;
+        }
         let ctx = ctx.clone();
-        self.loader = Some(Loader::start(&path, move || ctx.request_repaint()));
+        self.loader = Some(Loader::start(&path, &self.topics, move || {
+            ctx.request_repaint()
+        }));
         self.top_bar.path_text = path.display().to_string();
         self.state = LoadState::Loading;
     }
@@ -413,7 +433,7 @@ impl Viewer {
         self.take_dropped(&ctx);
 
         let loaded = self.pipeline().cloned();
-        let mut sim_action = None;
+        let mut side_action = super::side_panel::SidePanelAction::default();
         let mut gap_action = None;
         egui::Panel::top("top_bar").show(ui, |ui| {
             match self.top_bar.ui(
@@ -593,7 +613,10 @@ impl Viewer {
                                 .show(ui, |ui| self.gap.ui(ui, pipeline.recording(), model))
                                 .body_returned
                                 .flatten();
-                            sim_action = SidePanel::ui(
+                            // Topics to pick only for the file shown (not a simulated run).
+                            let from_file =
+                                self.shown_path.is_some() && self.shown_path == self.path;
+                            side_action = SidePanel::ui(
                                 ui,
                                 pipeline,
                                 self.params.last_run.as_deref(),
@@ -601,6 +624,7 @@ impl Viewer {
                                 &mut self.layers,
                                 self.map.hover.as_ref(),
                                 &mut self.simulate,
+                                from_file.then_some(&self.topics),
                             );
                         });
                 });
@@ -615,7 +639,10 @@ impl Viewer {
             Some(GapAction::Calibrate(c)) => self.calibrate_laser(c),
             None => {}
         }
-        if let Some(SimulateAction::Open(p)) = sim_action {
+        if let (Some(topics), Some(path)) = (side_action.topics, self.path.clone()) {
+            self.open_with(path, topics, &ctx);
+        }
+        if let Some(SimulateAction::Open(p)) = side_action.simulate {
             let name = p.recording().source.clone();
             self.loader = None;
             self.before_open = None;

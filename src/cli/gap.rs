@@ -6,8 +6,8 @@ use anyhow::{Context, bail};
 
 use crate::gap::{GapOptions, GapReport, detection_calibration, params_lines, run_gap};
 use crate::io::{
-    TopicChoice, read_model_file, read_world_file, refuse_overwriting, write_atomic,
-    write_json_file, write_model_file,
+    read_model_file, read_world_file, refuse_overwriting, write_atomic, write_json_file,
+    write_model_file,
 };
 use crate::sim::SensorModel;
 
@@ -40,6 +40,8 @@ pub struct GapArgs {
     /// A candidate's held-out gain must reach this many standard errors.
     #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     pub min_z: f64,
+    #[command(flatten)]
+    pub topics: super::TopicArgs,
 }
 
 /// Runs `gap`.
@@ -47,7 +49,7 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
     let mut inputs: Vec<&Path> = vec![&args.measured, &args.world];
     inputs.extend(args.model.as_deref());
     refuse_overwriting(&inputs, &[&args.out_model, &args.report])?;
-    let rec = super::load_to_show(&args.measured, &TopicChoice::default())?;
+    let rec = super::load_to_show(&args.measured, &args.topics.choice())?;
     if rec.frames_with_pose() == 0 {
         bail!(
             "{}: no frame has a pose: the workflow replays the measured poses",

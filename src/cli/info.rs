@@ -51,6 +51,9 @@ pub struct InfoSummary {
     pub scan_topic: String,
     /// The pose topic, if any.
     pub pose_topic: Option<String>,
+    /// The frames the poses place, when the messages say: the fixed frame
+    /// (`map`, `odom`) and the robot's (`base_link`).
+    pub pose_frames: Option<[String; 2]>,
     /// Beams per scan -> number of scans with that many.
     pub beams_per_scan: BTreeMap<usize, usize>,
     /// Whether the scans carry intensities.
@@ -107,6 +110,7 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         frames_with_pose: rec.frames_with_pose(),
         scan_topic: rec.scan_topic.clone(),
         pose_topic: rec.pose_topic.clone(),
+        pose_frames: rec.pose_frames.clone().map(|(a, b)| [a, b]),
         beams_per_scan,
         intensities: rec.has_intensities(),
         intensity_range,
@@ -132,10 +136,7 @@ pub fn text(rec: &Recording) -> String {
         s.frames, s.frames_with_pose
     );
     out += &format!("scan topic  {}\n", s.scan_topic);
-    out += &format!(
-        "pose topic  {}\n",
-        s.pose_topic.as_deref().unwrap_or("none")
-    );
+    out += &format!("pose topic  {}\n", rec.pose_source_text());
     let beams: Vec<String> = s
         .beams_per_scan
         .iter()

@@ -39,7 +39,8 @@ pub struct TopicArgs {
 }
 
 impl TopicArgs {
-    fn choice(&self) -> TopicChoice {
+    /// The choice the reading functions take.
+    pub(crate) fn choice(&self) -> TopicChoice {
         TopicChoice {
             scan: self.scan_topic.clone(),
             pose: self.pose_topic.clone(),
@@ -57,6 +58,8 @@ pub enum Command {
         /// Without FILE: reopen the last file of the session (the bundled recording when there is none).
         #[arg(long, conflicts_with = "file")]
         last: bool,
+        #[command(flatten)]
+        topics: TopicArgs,
     },
     /// Topics, message counts, duration, frames with a pose, beams per scan, intensities.
     Info {
@@ -107,10 +110,11 @@ pub fn bundled_recording() -> PathBuf {
 /// Runs the command line; errors are user errors (exit 1).
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
-        None => view(None),
-        Some(Command::View { file, last }) => {
-            view(file.or_else(|| last.then(last_or_say).flatten()))
-        }
+        None => view(None, TopicChoice::default()),
+        Some(Command::View { file, last, topics }) => view(
+            file.or_else(|| last.then(last_or_say).flatten()),
+            topics.choice(),
+        ),
         Some(Command::Info { file, json, topics }) => {
             let rec = load_to_show(&file, &topics.choice())?;
             if json {
@@ -213,8 +217,8 @@ fn last_file() -> Result<PathBuf, String> {
     }
 }
 
-fn view(file: Option<PathBuf>) -> anyhow::Result<ExitCode> {
+fn view(file: Option<PathBuf>, topics: TopicChoice) -> anyhow::Result<ExitCode> {
     let path = file.unwrap_or_else(bundled_recording);
-    crate::app::run_gui(path).context("the GUI could not start (is there a display?)")?;
+    crate::app::run_gui(path, topics).context("the GUI could not start (is there a display?)")?;
     Ok(ExitCode::SUCCESS)
 }

@@ -82,6 +82,8 @@ pub struct RunArgs {
     /// are the same.
     #[arg(long)]
     pub in_memory: bool,
+    #[command(flatten)]
+    pub topics: super::TopicArgs,
 }
 
 /// One recording run: the recording, its report (with the maps against the
@@ -100,10 +102,10 @@ struct Analysed {
 /// `--out` reads the file again for its pass-through.
 fn load_for_run(
     file: &Path,
+    topics: &TopicChoice,
     progress: bool,
     in_memory: bool,
 ) -> anyhow::Result<(Recording, Option<ScanFile>)> {
-    let topics = TopicChoice::default();
     let bar = if progress {
         super::progress::bar(&format!("reading {}", file.display()))
     } else {
@@ -112,12 +114,12 @@ fn load_for_run(
     let opened = if in_memory {
         None
     } else {
-        open_streamed(file, &topics, &|f| bar.set_position((f * 1000.0) as u64))?
+        open_streamed(file, topics, &|f| bar.set_position((f * 1000.0) as u64))?
     };
     bar.finish_and_clear();
     let (mut rec, scans) = match opened {
         Some((rec, scans)) => (rec, Some(scans)),
-        None => (super::load(file, &topics)?, None),
+        None => (super::load(file, topics)?, None),
     };
     if scans.is_some() {
         for w in &rec.warnings {
@@ -165,11 +167,12 @@ impl ScanPassCheck {
 /// Reads `file` and runs detection, tracking, correction and mapping with `params`.
 fn analyse(
     file: &Path,
+    topics: &TopicChoice,
     params: &Params,
     progress: bool,
     in_memory: bool,
 ) -> anyhow::Result<Analysed> {
-    let (mut rec, scans) = load_for_run(file, progress, in_memory)?;
+    let (mut rec, scans) = load_for_run(file, topics, progress, in_memory)?;
     rec.laser_calibration = params.laser;
     if params.laser.deskew && !rec.has_beam_times() {
         eprintln!(
@@ -445,6 +448,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let (Some(file), Some(report_path)) = (args.file, args.report) else {
         bail!("run needs FILE and --report R.json");
     };
+    let topics = args.topics.choice();
     let mut params = match &args.params {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
@@ -463,7 +467,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             );
         }
         let one = |p: &std::path::Path, params: &Params| {
-            analyse(p, params, false, args.in_memory).map(|a| a.report)
+            analyse(p, &topics, params, false, args.in_memory).map(|a| a.report)
         };
         let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
         for e in &summary.recordings {
@@ -520,7 +524,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         scans,
         report,
         maps,
-    } = analyse(&file, &params, true, args.in_memory)?;
+    } = analyse(&file, &topics, &params, true, args.in_memory)?;
     if let Some(path) = &args.map_before {
         write_map_files(
             maps.fused_before.as_ref().unwrap_or(&maps.before),

@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 
 use crate::io::{
-    TopicChoice, read_model_file, read_trajectory_file, read_world_file, refuse_overwriting,
-    replay_to_store, sim_run_to_store, write_mcap,
+    read_model_file, read_trajectory_file, read_world_file, refuse_overwriting, replay_to_store,
+    sim_run_to_store, write_mcap,
 };
 use crate::sim::{SensorModel, Trajectory, agreement, replay, simulate_run};
 
@@ -31,6 +31,9 @@ pub struct SimArgs {
     /// Simulate the scans of this recording at its poses, beam geometry and stamps instead.
     #[arg(long, value_name = "REC.mcap")]
     pub replay: Option<PathBuf>,
+    /// With --replay: which of the recording's topics to read (the scans replayed, the poses replayed at).
+    #[command(flatten)]
+    pub topics: super::TopicArgs,
 }
 
 /// The trajectory that goes with a world file when none is named.
@@ -63,7 +66,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         None => SensorModel::default(),
     };
     if let Some(rec_path) = &args.replay {
-        let rec = super::load(rec_path, &TopicChoice::default())?;
+        let rec = super::load(rec_path, &args.topics.choice())?;
         if rec.frames_with_pose() == 0 {
             bail!(
                 "{}: no frame has a pose: nothing to replay from",

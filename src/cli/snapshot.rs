@@ -8,7 +8,7 @@ use std::sync::Arc;
 use anyhow::{Context, bail};
 
 use crate::app::MapShown;
-use crate::io::{TopicChoice, read_params_file, refuse_overwriting, write_atomic};
+use crate::io::{read_params_file, refuse_overwriting, write_atomic};
 use crate::pipeline::Params;
 use crate::snapshot::{Renderer, SnapshotRequest, ViewChoice, compare, render};
 use crate::view::{Camera, LayerKind};
@@ -93,6 +93,8 @@ pub struct SnapshotArgs {
     /// With --compare: rewrite the golden with this rendering instead of comparing.
     #[arg(long)]
     pub update: bool,
+    #[command(flatten)]
+    pub topics: super::TopicArgs,
 }
 
 fn parse_size(text: &str) -> anyhow::Result<[u32; 2]> {
@@ -255,7 +257,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         None => Params::default(),
     };
     let params_b = args.params_b.as_deref().map(read_params_file).transpose()?;
-    let rec = super::load_to_show(&file, &TopicChoice::default())?;
+    let rec = super::load_to_show(&file, &args.topics.choice())?;
     let request = SnapshotRequest {
         frame: args.frame.unwrap_or(0),
         size,

@@ -5,21 +5,25 @@
 use std::path::Path;
 
 use super::IoError;
-use super::mounts::decode_mounts;
+use super::mounts::{BODY_FRAME, decode_mounts};
 use super::ros::{
     LaserScanMsg, OdometryMsg, PoseWithCovarianceStampedMsg, RangeMsg, RangeWithVarianceMsg,
-    RosType, decode_cdr, frame_name, range_has_variance,
+    RosType, TfBuffer, decode_cdr, frame_name, range_has_variance,
 };
+use super::transforms::{TF_STATIC_TOPIC, read_transforms, tf_channel, tf_poses};
 use crate::record::{
     Frame, PoseTrack, RawChannel, RawMessage, RawStore, Recording, Scan, SonarReading, World,
 };
 
 /// Which topics to use; `None` means the defaults of the spec.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct TopicChoice {
     /// Scan topic (default `/scan`, else the first `LaserScan` channel).
     pub scan: Option<String>,
-    /// Pose topic (default: `/ground_truth/odom`, `/pose`, `/odom`, in this order).
+    /// Pose topic (default: `/ground_truth/odom`, `/pose`, `/odom`, in this
+    /// order, else `/tf`); a `tf2_msgs/msg/TFMessage` topic composes the
+    /// poses from the transforms.
     pub pose: Option<String>,
 }
 
@@ -163,12 +167,12 @@ pub(crate) fn assemble_with(
 ) -> Result<Recording, IoError> {
     let name = path.display().to_string();
     let mut problems = ProblemLog::new(&name);
-    let pose_channel = choose_pose_channel(&raw, path, topics)?;
-
-    let (track, body) = match pose_channel {
-        Some(c) => decode_poses(&raw, c, &mut problems),
-        None => (PoseTrack::default(), None),
+    let pose_source = choose_pose_source(&raw, path, topics)?;
+    let moving = match pose_source {
+        Some(PoseSource::Tf(c)) => Some(c),
+        _ => tf_channel(&raw),
     };
+    let transforms = read_transforms(&raw, moving, &mut problems);
     let mut sonar = decode_sonar(&raw, &mut problems);
     sonar.sort_by_key(|r| r.stamp_ns);
 
@@ -193,10 +197,29 @@ pub(crate) fn assemble_with(
         });
     }
     warnings.extend(stamp_order_warnings(&name, &frames));
+    let lasers = scan_topics(&raw);
+    if topics.scan.is_none() && topic != "/scan" && lasers.len() > 1 {
+        warnings.push(format!(
+            "{name}: no /scan, and {} laser topics ({}): {topic} is read; --scan-topic (or the side panel) picks another",
+            lasers.len(),
+            lasers.join(", ")
+        ));
+    }
     frames.sort_by_key(|f| f.stamp_ns);
     let laser_frame = frames.first().map_or("laser", |f| f.scan.frame_id.as_str());
-    let mounts = decode_mounts(&raw, &name, laser_frame, body.as_deref(), &mut problems);
+    let poses = decode_pose_source(&raw, pose_source, &transforms, laser_frame, &mut problems);
+    warnings.extend(poses.warnings(&name, &raw, &transforms, topics));
+    let sources = transform_sources(&raw, moving);
+    let mounts = decode_mounts(
+        &transforms,
+        &sources,
+        &name,
+        laser_frame,
+        poses.frames.as_ref().map(|f| f.1.as_str()),
+        frames.first().map(|f| f.stamp_ns),
+    );
     warnings.extend(mounts.warnings);
+    let track = poses.track;
     for f in &mut frames {
         // (The first read decodes before the mounts are known: never turned yet.)
         if mounts.laser_upside_down && !turned_already {
@@ -205,7 +228,7 @@ pub(crate) fn assemble_with(
         f.pose = track.at(f.stamp_ns);
         f.sonar = sonar_of_moment(&sonar, f.stamp_ns);
     }
-    if pose_channel.is_some() && !frames.is_empty() {
+    if poses.topic.is_some() && !frames.is_empty() {
         let without = frames.iter().filter(|f| f.pose.is_none()).count();
         if without > 0 {
             warnings.push(format!(
@@ -221,7 +244,8 @@ pub(crate) fn assemble_with(
         source: name,
         frames,
         scan_topic: topic,
-        pose_topic: pose_channel.map(|c| raw.channels[c].topic.clone()),
+        pose_topic: poses.topic,
+        pose_frames: poses.frames,
         poses: track,
         laser_mount: mounts.laser,
         laser_upside_down: mounts.laser_upside_down,
@@ -315,6 +339,30 @@ pub(crate) fn choose_scan_channel(
         })
 }
 
+/// The topics of `raw` that hold laser scans, in channel order: what a scan
+/// topic may be chosen from. (By channel: a recording shown may have let
+/// its messages go.)
+pub fn scan_topics(raw: &RawStore) -> Vec<String> {
+    raw.channels
+        .iter()
+        .filter(|c| ros_type(c) == Some(RosType::LaserScan))
+        .map(|c| c.topic.clone())
+        .collect()
+}
+
+/// The topics of `raw` poses may be read from, in channel order: odometry,
+/// pose estimates, and moving transforms (`/tf`).
+pub fn pose_sources(raw: &RawStore) -> Vec<String> {
+    raw.channels
+        .iter()
+        .filter(|c| {
+            let tf = ros_type(c) == Some(RosType::TfMessage) && c.topic != TF_STATIC_TOPIC;
+            is_pose_type(c) || tf
+        })
+        .map(|c| c.topic.clone())
+        .collect()
+}
+
 fn is_pose_type(c: &RawChannel) -> bool {
     matches!(
         ros_type(c),
@@ -322,45 +370,158 @@ fn is_pose_type(c: &RawChannel) -> bool {
     )
 }
 
-fn choose_pose_channel(
+/// Where a recording's poses come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PoseSource {
+    /// An `Odometry` or `PoseWithCovarianceStamped` channel.
+    Topic(usize),
+    /// A `TFMessage` channel (`/tf`): the poses composed from the transforms.
+    Tf(usize),
+}
+
+/// The pose source: the topic named, else the first of [`POSE_TOPICS`]
+/// with messages, else `/tf` (poses composed from the transforms).
+fn choose_pose_source(
     raw: &RawStore,
     path: &Path,
     topics: &TopicChoice,
-) -> Result<Option<usize>, IoError> {
+) -> Result<Option<PoseSource>, IoError> {
     if let Some(t) = &topics.pose {
         let i = raw.channel_by_topic(t).ok_or_else(|| IoError::Topic {
             path: path.to_path_buf(),
             topic: t.clone(),
             problem: format!("not in the file (topics: {})", topic_list(raw)),
         })?;
-        if !is_pose_type(&raw.channels[i]) {
-            return Err(IoError::Topic {
-                path: path.to_path_buf(),
-                topic: t.clone(),
-                problem: format!(
-                    "is {}, not nav_msgs/msg/Odometry or geometry_msgs/msg/PoseWithCovarianceStamped",
-                    raw.channels[i].schema_name
-                ),
-            });
+        let c = &raw.channels[i];
+        if is_pose_type(c) {
+            return Ok(Some(PoseSource::Topic(i)));
         }
-        return Ok(Some(i));
+        if ros_type(c) == Some(RosType::TfMessage) && c.topic != TF_STATIC_TOPIC {
+            return Ok(Some(PoseSource::Tf(i)));
+        }
+        return Err(IoError::Topic {
+            path: path.to_path_buf(),
+            topic: t.clone(),
+            problem: format!(
+                "is {}, not nav_msgs/msg/Odometry, geometry_msgs/msg/PoseWithCovarianceStamped or tf2_msgs/msg/TFMessage",
+                c.schema_name
+            ),
+        });
     }
-    Ok(POSE_TOPICS.iter().find_map(|t| {
+    let topic = POSE_TOPICS.iter().find_map(|t| {
         raw.channel_by_topic(t)
             .filter(|&i| is_pose_type(&raw.channels[i]) && raw.count_of(i) > 0)
-    }))
+    });
+    Ok(topic
+        .map(PoseSource::Topic)
+        .or_else(|| tf_channel(raw).map(PoseSource::Tf)))
 }
 
-/// The poses of `channel`, and the frame they are of when the messages say
-/// (an `Odometry`'s `child_frame_id`, e.g. `base_footprint`).
+/// What the transforms were read from, for the mounts' warnings.
+fn transform_sources(raw: &RawStore, moving: Option<usize>) -> String {
+    let statics = raw
+        .channel_by_topic(TF_STATIC_TOPIC)
+        .filter(|&c| ros_type(&raw.channels[c]) == Some(RosType::TfMessage))
+        .map(|_| TF_STATIC_TOPIC.to_string());
+    let moving = moving.map(|c| raw.channels[c].topic.clone());
+    let both: Vec<String> = statics.into_iter().chain(moving).collect();
+    both.join(" and ")
+}
+
+/// The poses read, and where from.
+struct Poses {
+    track: PoseTrack,
+    /// The pose source's topic.
+    topic: Option<String>,
+    /// (fixed frame, robot frame), when the messages say.
+    frames: Option<(String, String)>,
+    /// The source was `/tf`, chosen by default, and placed nothing.
+    tf_placed_nothing: bool,
+    /// The source was chosen by default and is wheel odometry (`/odom`).
+    default_odometry: bool,
+}
+
+fn decode_pose_source(
+    raw: &RawStore,
+    source: Option<PoseSource>,
+    transforms: &TfBuffer,
+    laser_frame: &str,
+    problems: &mut ProblemLog,
+) -> Poses {
+    let mut poses = Poses {
+        track: PoseTrack::default(),
+        topic: None,
+        frames: None,
+        tf_placed_nothing: false,
+        default_odometry: false,
+    };
+    match source {
+        None => {}
+        Some(PoseSource::Topic(c)) => {
+            let (track, frames) = decode_poses(raw, c, problems);
+            poses.track = track;
+            poses.topic = Some(raw.channels[c].topic.clone());
+            poses.default_odometry = raw.channels[c].topic == "/odom";
+            poses.frames = frames;
+        }
+        Some(PoseSource::Tf(c)) => match tf_poses(transforms, laser_frame) {
+            Some((track, root, body)) => {
+                poses.track = track;
+                poses.topic = Some(raw.channels[c].topic.clone());
+                poses.frames = Some((root, body));
+            }
+            None => poses.tf_placed_nothing = true,
+        },
+    }
+    poses
+}
+
+impl Poses {
+    /// What a user should know about the poses: a `/tf` that placed no
+    /// frame of the robot; wheel odometry chosen (as the spec orders) where
+    /// `/tf` places the robot in another frame (a localization's `map`).
+    fn warnings(
+        &self,
+        name: &str,
+        raw: &RawStore,
+        transforms: &TfBuffer,
+        topics: &TopicChoice,
+    ) -> Vec<String> {
+        let mut out = Vec::new();
+        if self.tf_placed_nothing {
+            out.push(format!(
+                "{name}: no pose topic, and the transforms move no frame of the robot (`{BODY_FRAME}`, `base_footprint`, the scans' frame): scans are shown in the laser's frame"
+            ));
+        }
+        if topics.pose.is_none()
+            && self.default_odometry
+            && let Some((odom_frame, body)) = &self.frames
+            && let Some(tf) = tf_channel(raw)
+            && let Some((root, _)) = transforms.track(body)
+            && root != frame_name(odom_frame)
+        {
+            out.push(format!(
+                "{name}: the poses are wheel odometry (/odom, `{odom_frame}` -> `{body}`, it drifts); {} places `{body}` in `{root}`: --pose-topic {} uses that",
+                raw.channels[tf].topic,
+                raw.channels[tf].topic
+            ));
+        }
+        out
+    }
+}
+
+/// The poses of `channel`, and the frames they are of: the header's frame,
+/// and an `Odometry`'s `child_frame_id` (e.g. `base_footprint`) or else
+/// [`BODY_FRAME`].
 fn decode_poses(
     raw: &RawStore,
     channel: usize,
     problems: &mut ProblemLog,
-) -> (PoseTrack, Option<String>) {
+) -> (PoseTrack, Option<(String, String)>) {
     let c = &raw.channels[channel];
     let ty = ros_type(c);
     let mut samples = Vec::new();
+    let mut fixed: Option<String> = None;
     let mut body: Option<String> = None;
     for m in raw.messages_of(channel) {
         let decoded = match ty {
@@ -368,10 +529,17 @@ fn decode_poses(
                 if body.is_none() && !o.child_frame_id.is_empty() {
                     body = Some(o.child_frame_id);
                 }
+                if fixed.is_none() && !o.header.frame_id.is_empty() {
+                    fixed = Some(o.header.frame_id);
+                }
                 (o.header.stamp.to_ns(), o.pose.pose.to_pose2())
             }),
-            _ => decode_cdr::<PoseWithCovarianceStampedMsg>(&m.data)
-                .map(|o| (o.header.stamp.to_ns(), o.pose.pose.to_pose2())),
+            _ => decode_cdr::<PoseWithCovarianceStampedMsg>(&m.data).map(|o| {
+                if fixed.is_none() && !o.header.frame_id.is_empty() {
+                    fixed = Some(o.header.frame_id);
+                }
+                (o.header.stamp.to_ns(), o.pose.pose.to_pose2())
+            }),
         };
         match decoded {
             Ok((t, p)) if p.is_finite() => samples.push((t, p)),
@@ -379,7 +547,14 @@ fn decode_poses(
             Err(e) => problems.push(&c.topic, m.log_time, &e.to_string()),
         }
     }
-    (PoseTrack::new(samples), body)
+    let frames = match (fixed, body) {
+        (None, None) => None,
+        (fixed, body) => Some((
+            frame_name(fixed.as_deref().unwrap_or("")).to_string(),
+            frame_name(body.as_deref().unwrap_or(BODY_FRAME)).to_string(),
+        )),
+    };
+    (PoseTrack::new(samples), frames)
 }
 
 fn decode_sonar(raw: &RawStore, problems: &mut ProblemLog) -> Vec<SonarReading> {

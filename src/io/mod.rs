@@ -16,8 +16,9 @@ mod run_mcap;
 mod set_aside;
 mod sim_encode;
 mod streamed;
+mod transforms;
 
-pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble};
+pub use assemble::{POSE_TOPICS, TopicChoice, WORLD_TOPIC, assemble, pose_sources, scan_topics};
 pub use atomic::{write_atomic, write_new, write_new_or_same};
 pub use carmen::{CarmenLog, CarmenScan, parse_carmen, read_carmen_file};
 pub use error::IoError;

@@ -1,14 +1,13 @@
-//! The laser's and the sonars' mounts on the robot, from `/tf_static`, as
-//! tf2 would place them: composed along the frames' tree from the frame the
-//! poses are of (`base_link`, or the odometry's own `child_frame_id`), then
-//! laid on the plane ([`crate::io::ros::planar`]).
+//! The laser's and the sonars' mounts on the robot, from `/tf_static` (and
+//! the fixed transforms of `/tf`), as tf2 would place them: composed along
+//! the frames' tree from the frame the poses are of (`base_link`, or the
+//! pose source's own frame), then laid on the plane ([`crate::io::ros::planar`]).
 
 use nalgebra::Isometry3;
 
-use super::assemble::{ProblemLog, ros_type};
-use super::ros::{RosType, TfMessageMsg, TfTree, decode_cdr, frame_name, planar};
+use super::ros::{TfBuffer, frame_name, planar};
 use crate::geom::Pose2;
-use crate::record::{RawStore, SonarMount};
+use crate::record::SonarMount;
 
 /// The frame the spec puts the robot's pose on.
 pub const BODY_FRAME: &str = "base_link";
@@ -20,8 +19,8 @@ const TILT_WARNING_DEG: f64 = 2.0;
 /// Where the sensors are on the robot.
 #[derive(Debug, Clone, Default)]
 pub struct Mounts {
-    /// The laser's mount in the robot's frame (identity when `/tf_static`
-    /// does not give it).
+    /// The laser's mount in the robot's frame (identity when the transforms
+    /// do not give it).
     pub laser: Pose2,
     /// Whether the laser is mounted upside down.
     pub laser_upside_down: bool,
@@ -33,46 +32,35 @@ pub struct Mounts {
 
 /// The mounts of the laser (whose scans are in `laser_frame`, `laser` when
 /// they name none) and the sonars, relative to `body` (the poses' own frame
-/// when the pose topic names one) or else [`BODY_FRAME`], or else the root
-/// of the sensor's tree (with a warning). A message that does not decode is
-/// logged in `problems` and skipped, a transform tf2 would refuse dropped.
+/// when the pose source names one) or else [`BODY_FRAME`], or else the root
+/// of the sensor's tree (with a warning). `buffer` holds `/tf_static` and
+/// the moving transforms read (`sources` names them for the warnings): one
+/// on `/tf` that never moves is a mount (ROS 1's `static_transform_publisher`
+/// published them so); a sensor mounted only through transforms that move
+/// is placed as they stand at `first_stamp` (the first scan's), with a warning.
 pub fn decode_mounts(
-    raw: &RawStore,
+    buffer: &TfBuffer,
+    sources: &str,
     name: &str,
     laser_frame: &str,
     body: Option<&str>,
-    problems: &mut ProblemLog,
+    first_stamp: Option<i64>,
 ) -> Mounts {
     let laser_frame = match frame_name(laser_frame) {
         "" => "laser",
         f => f,
     };
-    let mut tree = TfTree::default();
-    let mut sonar_frames: Vec<String> = Vec::new();
-    let channel = raw
-        .channel_by_topic("/tf_static")
-        .filter(|&c| ros_type(&raw.channels[c]) == Some(RosType::TfMessage));
-    for m in channel.into_iter().flat_map(|c| raw.messages_of(c)) {
-        let tf: TfMessageMsg = match decode_cdr(&m.data) {
-            Ok(tf) => tf,
-            Err(e) => {
-                problems.push("/tf_static", m.log_time, &e.to_string());
-                continue;
-            }
-        };
-        for t in &tf.transforms {
-            if let Err(why) = tree.insert(t) {
-                // The message's other transforms stand.
-                let what = format!("{why}: that transform dropped");
-                problems.repaired("/tf_static", m.log_time, &what);
-                continue;
-            }
-            let child = frame_name(&t.child_frame_id);
-            if child.starts_with("sonar") && !sonar_frames.iter().any(|f| f == child) {
-                sonar_frames.push(child.to_string());
-            }
+    let mut tree = buffer.statics.clone();
+    for (parent, child, pose) in buffer.fixed_moving() {
+        if tree.parent_of(&child).is_none() {
+            tree.insert_pose(parent, child, pose);
         }
     }
+    let sonar_frames: Vec<String> = tree
+        .children()
+        .filter(|c| c.starts_with("sonar"))
+        .map(str::to_string)
+        .collect();
     let bodies: Vec<&str> = body
         .map(frame_name)
         .filter(|b| !b.is_empty())
@@ -81,23 +69,47 @@ pub fn decode_mounts(
         .collect();
     let mut mounts = Mounts::default();
     let place = |sensor: &str, warnings: &mut Vec<String>| -> Option<Isometry3<f64>> {
-        if !tree.contains(sensor) {
+        if !buffer.contains(sensor) {
             return None;
         }
         if let Some(m) = bodies.iter().find_map(|b| tree.between(b, sensor)) {
             return Some(m);
         }
+        if let Some((b, m)) = first_stamp.and_then(|t| {
+            bodies
+                .iter()
+                .find_map(|b| Some((*b, buffer.between_at(b, sensor, t).ok()?)))
+        }) {
+            let moving: Vec<String> = buffer
+                .moving_above(sensor)
+                .into_iter()
+                .filter(|edge| !buffer.moving_above(b).contains(edge))
+                .map(|(parent, child)| format!("`{parent}` -> `{child}`"))
+                .collect();
+            warnings.push(format!(
+                "{name}: `{sensor}` is mounted on `{b}` through transforms that move on {sources} ({}): its mount at the first scan is used throughout",
+                moving.join(", ")
+            ));
+            return Some(m);
+        }
+        if !tree.contains(sensor) {
+            warnings.push(format!(
+                "{name}: {sources} places `{sensor}` only through transforms that move, and not on `{}` at the first scan: its mount is taken as none",
+                bodies[0]
+            ));
+            return None;
+        }
         match tree.in_root(sensor) {
             Some((root, m)) => {
                 warnings.push(format!(
-                    "{name}: /tf_static does not connect `{sensor}` to `{}`: mounted relative to `{root}`, the root of its frames",
+                    "{name}: {sources} does not connect `{sensor}` to `{}`: mounted relative to `{root}`, the root of its frames",
                     bodies[0]
                 ));
                 Some(m)
             }
             None => {
                 warnings.push(format!(
-                    "{name}: /tf_static loops above `{sensor}`: its mount is taken as none"
+                    "{name}: {sources} loops above `{sensor}`: its mount is taken as none"
                 ));
                 None
             }
@@ -109,16 +121,16 @@ pub fn decode_mounts(
             let m = planar(&m);
             if m.tilt_deg > TILT_WARNING_DEG {
                 warnings.push(format!(
-                    "{name}: /tf_static tilts the laser ({laser_frame}) {:.1} deg from level: its beams are taken as level",
+                    "{name}: {sources} tilts the laser ({laser_frame}) {:.1} deg from level: its beams are taken as level",
                     m.tilt_deg
                 ));
             }
             mounts.laser = m.pose;
             mounts.laser_upside_down = m.upside_down;
         }
-        None if channel.is_some() && !tree.contains(laser_frame) => {
+        None if !sources.is_empty() && !buffer.contains(laser_frame) => {
             warnings.push(format!(
-                "{name}: /tf_static has no transform to the scans' frame `{laser_frame}`: the laser is taken to sit at the robot's origin, facing ahead"
+                "{name}: {sources} has no transform to the scans' frame `{laser_frame}`: the laser is taken to sit at the robot's origin, facing ahead"
             ));
         }
         None => {}

@@ -61,8 +61,13 @@ pub struct Recording {
     pub frames: Vec<Frame>,
     /// Topic the scans came from.
     pub scan_topic: String,
-    /// Topic the poses came from, if any.
+    /// Topic the poses came from, if any (`/tf` when they are composed from
+    /// the recording's transforms).
     pub pose_topic: Option<String>,
+    /// The frames the poses place, when the messages say: (the fixed frame,
+    /// the robot's frame), e.g. (`map`, `base_link`), or (`odom`,
+    /// `base_footprint`) for wheel odometry.
+    pub pose_frames: Option<(String, String)>,
     /// The pose stream itself (for poses between scans, e.g. per beam).
     pub poses: PoseTrack,
     /// `base_link` -> laser, from `/tf_static` (identity when absent), as
@@ -192,6 +197,19 @@ impl Recording {
                 ""
             }
         )
+    }
+
+    /// Where the poses come from in words, for the viewer and `info`:
+    /// "/tf (map -> base_link)", the topic alone when its messages name no
+    /// frames, "none" without poses.
+    pub fn pose_source_text(&self) -> String {
+        match (&self.pose_topic, &self.pose_frames) {
+            (Some(t), Some((fixed, body))) if !fixed.is_empty() => {
+                format!("{t} ({fixed} -> {body})")
+            }
+            (Some(t), _) => t.clone(),
+            (None, _) => "none".into(),
+        }
     }
 
     /// This recording with its laser calibrated by `calibration` (borrowed

@@ -44,6 +44,7 @@ impl Viewer {
                 .collect(),
             laser: self.params.params.laser,
             laser_b: self.compare.b.params.laser,
+            topics: self.topics.clone(),
         }
     }
 
@@ -55,7 +56,8 @@ impl Viewer {
         self.recall(&memory);
     }
 
-    /// Gives the panels `memory`'s bookmarks and calibrations.
+    /// Gives the panels `memory`'s bookmarks and calibrations, and the
+    /// loader its topics.
     pub(super) fn recall(&mut self, memory: &RecordingMemory) {
         self.bookmarks.marks.clear();
         for (frame, note) in &memory.bookmarks {
@@ -63,5 +65,6 @@ impl Viewer {
         }
         self.params.params.laser = memory.laser;
         self.compare.b.params.laser = memory.laser_b;
+        self.topics = memory.topics.clone();
     }
 }

@@ -25,41 +25,32 @@ pub fn frame_name(id: &str) -> &str {
 pub struct TfTree {
     /// Child frame -> (its parent, the child's pose in the parent).
     parent_of: HashMap<String, (String, Isometry3<f64>)>,
+    /// The child frames in the order first given.
+    order: Vec<String>,
 }
 
 impl TfTree {
     /// Adds `t` (replacing an earlier transform to the same child), or says
-    /// why tf2 would refuse it: a non-finite number, a rotation that is not a
-    /// unit quaternion (all zeros, as an unset message holds), or a frame
-    /// that is its own parent.
+    /// why tf2 would refuse it ([`transform_of`]).
     pub fn insert(&mut self, t: &TransformStampedMsg) -> Result<(), String> {
-        let (parent, child) = (
-            frame_name(&t.header.frame_id),
-            frame_name(&t.child_frame_id),
-        );
-        if child.is_empty() || parent == child {
-            return Err(format!("a transform from `{parent}` to `{child}`"));
-        }
-        let (p, q) = (t.transform.translation, t.transform.rotation);
-        let q = Quaternion::new(q.w, q.x, q.y, q.z);
-        if ![p.x, p.y, p.z].iter().all(|v| v.is_finite()) || !q.coords.iter().all(|v| v.is_finite())
-        {
-            return Err(format!("non-finite transform to `{child}`"));
-        }
-        // tf2 refuses a quaternion this far from unit length (TF_DENORMALIZED_QUATERNION).
-        if (q.norm() - 1.0).abs() > 0.01 {
-            return Err(format!(
-                "the rotation to `{child}` is not a unit quaternion (length {})",
-                q.norm()
-            ));
-        }
-        let pose = Isometry3::from_parts(
-            Translation3::new(p.x, p.y, p.z),
-            UnitQuaternion::from_quaternion(q),
-        );
-        self.parent_of
-            .insert(child.to_string(), (parent.to_string(), pose));
+        let (parent, child, pose) = transform_of(t)?;
+        self.insert_pose(parent, child, pose);
         Ok(())
+    }
+
+    /// Adds `child`'s pose in `parent`, replacing an earlier one to `child`.
+    pub fn insert_pose(&mut self, parent: String, child: String, pose: Isometry3<f64>) {
+        if !self.parent_of.contains_key(&child) {
+            self.order.push(child.clone());
+        }
+        self.parent_of.insert(child, (parent, pose));
+    }
+
+    /// `child`'s parent and `child`'s pose in it, if a transform gives them.
+    pub fn parent_of(&self, child: &str) -> Option<(&str, &Isometry3<f64>)> {
+        self.parent_of
+            .get(frame_name(child))
+            .map(|(p, pose)| (p.as_str(), pose))
     }
 
     /// Whether any transform names `frame` (as child or parent).
@@ -68,9 +59,9 @@ impl TfTree {
         self.parent_of.contains_key(frame) || self.parent_of.values().any(|(p, _)| p == frame)
     }
 
-    /// The child frames, in no particular order.
+    /// The child frames, in the order first given.
     pub fn children(&self) -> impl Iterator<Item = &str> {
-        self.parent_of.keys().map(String::as_str)
+        self.order.iter().map(String::as_str)
     }
 
     /// The root of `frame`'s tree and `frame`'s pose in it; `None` when the
@@ -100,6 +91,36 @@ impl TfTree {
         let (root_b, b) = self.in_root(to)?;
         (root_a == root_b).then(|| a.inverse() * b)
     }
+}
+
+/// `t` as (parent, child, the child's pose in the parent), or why tf2 would
+/// refuse it: a non-finite number, a rotation that is not a unit quaternion
+/// (all zeros, as an unset message holds), or a frame that is its own parent.
+pub fn transform_of(t: &TransformStampedMsg) -> Result<(String, String, Isometry3<f64>), String> {
+    let (parent, child) = (
+        frame_name(&t.header.frame_id),
+        frame_name(&t.child_frame_id),
+    );
+    if child.is_empty() || parent == child {
+        return Err(format!("a transform from `{parent}` to `{child}`"));
+    }
+    let (p, q) = (t.transform.translation, t.transform.rotation);
+    let q = Quaternion::new(q.w, q.x, q.y, q.z);
+    if ![p.x, p.y, p.z].iter().all(|v| v.is_finite()) || !q.coords.iter().all(|v| v.is_finite()) {
+        return Err(format!("non-finite transform to `{child}`"));
+    }
+    // tf2 refuses a quaternion this far from unit length (TF_DENORMALIZED_QUATERNION).
+    if (q.norm() - 1.0).abs() > 0.01 {
+        return Err(format!(
+            "the rotation to `{child}` is not a unit quaternion (length {})",
+            q.norm()
+        ));
+    }
+    let pose = Isometry3::from_parts(
+        Translation3::new(p.x, p.y, p.z),
+        UnitQuaternion::from_quaternion(q),
+    );
+    Ok((parent.to_string(), child.to_string(), pose))
 }
 
 /// A sensor's 3D mount as the 2D detectors see it.

@@ -2351,3 +2351,65 @@ fn a_narrowed_window_draws_the_top_bars_second_row_at_once() {
         .count();
     assert!(drawn > 10, "{drawn} pixels of the second row drawn");
 }
+
+#[test]
+fn the_scan_topic_and_pose_source_are_picked_in_the_side_panel() {
+    // Two lasers and no /scan: the blind /rear/scan is first in the file.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("two-lasers.mcap");
+    mirrorscope::io::write_mcap(&common::robot_files::two_lasers(), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    assert_eq!(rec.scan_topic, "/rear/scan");
+    assert!(rec.warnings.iter().any(|w| w.contains("2 laser topics")));
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.report.mirrors.len(), 0, "a blind laser sees no mirror");
+
+    h.get_by_label("scan topic").click();
+    h.run();
+    h.get_by_label("/front/scan").click();
+    h.run();
+    wait_while(&mut h, |v| v.is_loading() || v.params.is_running());
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    assert_eq!(rec.scan_topic, "/front/scan");
+    assert_eq!(h.state().topics.scan.as_deref(), Some("/front/scan"));
+    let run = h.state().params.last_run.clone().unwrap();
+    assert_eq!(run.report.mirrors.len(), 2, "the lab's two mirrors");
+    // The pick is the file's: kept for when it opens again (and in the session).
+    let key = h.state().recording_key().unwrap();
+    let kept = h.state().recording_memories()[&key].topics.clone();
+    assert_eq!(kept.scan.as_deref(), Some("/front/scan"));
+
+    // The pose source: wheel odometry instead of the ground truth.
+    assert_eq!(rec.pose_topic.as_deref(), Some("/ground_truth/odom"));
+    h.get_by_label("pose source").click();
+    h.run();
+    h.get_by_label("/odom").click();
+    h.run();
+    wait_while(&mut h, |v| v.is_loading() || v.params.is_running());
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    assert_eq!(rec.pose_topic.as_deref(), Some("/odom"));
+    assert_eq!(rec.scan_topic, "/front/scan", "the scan pick stays");
+    let shown = h
+        .get_by_label("pose source")
+        .accesskit_node()
+        .value()
+        .unwrap_or_default();
+    assert_eq!(shown, "/odom (odom -> base_link)");
+
+    // Through the session's file: the next start reads the file with both picks.
+    let session = mirrorscope::app::Session::default().capture(h.state());
+    let toml = dir.path().join("session.toml");
+    mirrorscope::io::write_toml_file(&session, &toml).unwrap();
+    let back: mirrorscope::app::Session = mirrorscope::io::read_toml_file(&toml).unwrap();
+    let mut next = harness();
+    next.state_mut().path = Some(file.clone());
+    back.apply(next.state_mut());
+    open(&mut next, &file);
+    let rec = next.state().pipeline().unwrap().recording().clone();
+    assert_eq!(
+        (rec.scan_topic.as_str(), rec.pose_topic.as_deref()),
+        ("/front/scan", Some("/odom"))
+    );
+}

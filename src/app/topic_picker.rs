@@ -23,7 +23,7 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
         return None;
     };
     ui.horizontal(|ui| {
-        ui.label("scan topic");
+        let label = ui.label("scan topic");
         egui::ComboBox::from_id_salt("scan topic")
             .selected_text(&rec.scan_topic)
             .show_ui(ui, |ui| {
@@ -39,10 +39,11 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
                 }
             })
             .response
+            .labelled_by(label.id)
             .on_hover_text("the laser's topic: another reads the file again with it");
     });
     ui.horizontal(|ui| {
-        ui.label("pose source");
+        let label = ui.label("pose source");
         egui::ComboBox::from_id_salt("pose source")
             .selected_text(pose_label)
             .show_ui(ui, |ui| {
@@ -64,6 +65,7 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
                 }
             })
             .response
+            .labelled_by(label.id)
             .on_hover_text(
                 "where the robot's poses come from: odometry, a pose estimate, or /tf (composed from \
                  the transforms); by default /ground_truth/odom, /pose, /odom, /tf, the first present",

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod corpus;
+pub mod robot_files;
 
 /// Runs the binary with `args` in the package root (cargo's directory for tests).
 pub fn mirrorscope(args: &[&str]) -> std::process::Output {

@@ -22,12 +22,15 @@ const MAX_DEPTH: usize = 100;
 /// mount published on `/tf` (metres, and radians of rotation).
 const FIXED_TOLERANCE: f64 = 1e-6;
 
+/// Poses by stamp (ns), in stamp order.
+pub type StampedPoses = Vec<(i64, Isometry3<f64>)>;
+
 /// One frame's moving transform: its parent and its poses there, by stamp.
 #[derive(Debug, Clone)]
 struct MovingEdge {
     parent: String,
-    /// (stamp ns, pose), in stamp order once [`TfBuffer::settle`] ran.
-    samples: Vec<(i64, Isometry3<f64>)>,
+    /// In stamp order once [`TfBuffer::settle`] ran.
+    samples: StampedPoses,
 }
 
 /// Why a lookup failed.
@@ -88,7 +91,7 @@ impl TfBuffer {
         for edge in self.moving.values_mut() {
             // Stable: equal stamps keep file order, and the last of each run is kept.
             edge.samples.sort_by_key(|s| s.0);
-            let mut kept: Vec<(i64, Isometry3<f64>)> = Vec::with_capacity(edge.samples.len());
+            let mut kept: StampedPoses = Vec::with_capacity(edge.samples.len());
             for s in edge.samples.drain(..) {
                 match kept.last_mut() {
                     Some(last) if last.0 == s.0 => *last = s,
@@ -204,7 +207,7 @@ impl TfBuffer {
     /// covers (outside it tf2 would refuse to extrapolate). `None` when no
     /// transform above `frame` moves (a mount published on `/tf` does not),
     /// or the frames loop.
-    pub fn track(&self, frame: &str) -> Option<(String, Vec<(i64, Isometry3<f64>)>)> {
+    pub fn track(&self, frame: &str) -> Option<(String, StampedPoses)> {
         let chain = self.chain(frame);
         if chain.len() >= MAX_DEPTH {
             return None;

@@ -25,6 +25,9 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
     ui.horizontal(|ui| {
         let label = ui.label("scan topic");
         egui::ComboBox::from_id_salt("scan topic")
+            // Within the panel: a long name is cut short, not the panel widened.
+            .width(ui.available_width())
+            .truncate()
             .selected_text(&rec.scan_topic)
             .show_ui(ui, |ui| {
                 for t in &scans {
@@ -45,6 +48,8 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
     ui.horizontal(|ui| {
         let label = ui.label("pose source");
         egui::ComboBox::from_id_salt("pose source")
+            .width(ui.available_width())
+            .truncate()
             .selected_text(pose_label)
             .show_ui(ui, |ui| {
                 let shown = rec.pose_topic.as_deref();

@@ -2397,6 +2397,18 @@ fn the_scan_topic_and_pose_source_are_picked_in_the_side_panel() {
         .value()
         .unwrap_or_default();
     assert_eq!(shown, "/odom (odom -> base_link)");
+    // The copied snapshot command reads the same topics: its image is the export's.
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.state_mut().timeline.frame = 300;
+    h.run();
+    let cmd = copy_snapshot_command(&mut h);
+    assert!(
+        cmd.contains(" --scan-topic /front/scan --pose-topic /odom "),
+        "{cmd}"
+    );
+    let png = dir.path().join("two-lasers_frame000300.png");
+    let exported = export_view(&mut h, &png);
+    assert_eq!(run_copied(&cmd, &png), exported);
 
     // Through the session's file: the next start reads the file with both picks.
     let session = mirrorscope::app::Session::default().capture(h.state());

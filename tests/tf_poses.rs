@@ -264,6 +264,11 @@ fn every_command_reads_the_topics_it_is_told() {
     assert!(o.status.success(), "{err}");
     assert!(!err.contains("laser topics"), "{err}");
     assert_eq!(mirrors_of(&report), 2);
+    // The report says which topics it read.
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(v["topics"]["scan"], "/front/scan");
+    assert_eq!(v["topics"]["pose"], "/ground_truth/odom");
 
     // snapshot and info read the same laser when told: the mirrors tracked
     // by the last frame are in the snapshot's sidecar.
@@ -307,6 +312,12 @@ fn run_and_sim_replay_read_poses_from_tf_when_told() {
     assert!(o.status.success(), "{err}");
     assert!(!err.contains("wheel odometry"), "{err}");
     let tf_report = std::fs::read_to_string(&report).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&tf_report).unwrap();
+    assert_eq!(v["topics"]["pose"], "/tf");
+    assert_eq!(
+        v["topics"]["pose_frames"],
+        serde_json::json!(["map", "base_link"])
+    );
     let o = common::mirrorscope(&["run", "recordings/lab.mcap", "--report", r]);
     assert!(o.status.success());
     let lab_report = std::fs::read_to_string(&report).unwrap();

@@ -76,11 +76,26 @@ pub struct Timing {
     pub frame_mean: f64,
 }
 
+/// Which of the recording's topics a run read.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct ReportTopics {
+    /// The scans'.
+    pub scan: String,
+    /// The poses' (`/tf` when composed from the transforms); none without poses.
+    pub pose: Option<String>,
+    /// The frames the poses place, when the messages say: the fixed frame
+    /// (`map`, `odom`) and the robot's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pose_frames: Option<[String; 2]>,
+}
+
 /// The report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunReport {
     /// The recording's file name.
     pub recording: String,
+    /// The topics read (a recording may hold several lasers and pose sources).
+    pub topics: ReportTopics,
     /// `zhu`, `yang-wang` or `fused`.
     pub detector: String,
     /// Frames processed.
@@ -248,6 +263,11 @@ pub fn run_report(
     });
     RunReport {
         recording: name.to_string(),
+        topics: ReportTopics {
+            scan: recording.scan_topic.clone(),
+            pose: recording.pose_topic.clone(),
+            pose_frames: recording.pose_frames.clone().map(|(a, b)| [a, b]),
+        },
         detector: run.detector.name().into(),
         frames: recording.len(),
         mirrors,

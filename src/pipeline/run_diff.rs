@@ -151,6 +151,7 @@ mod tests {
     fn report(mirrors: Vec<ReportMirror>) -> RunReport {
         RunReport {
             recording: "r".into(),
+            topics: Default::default(),
             detector: "fused".into(),
             frames: 1,
             mirrors,

@@ -118,6 +118,15 @@ impl Viewer {
             request.size[1],
             layers.join(","),
         );
+        // The topics picked in the side panel, as the file is read with them.
+        for (flag, topic) in [
+            ("--scan-topic", &self.topics.scan),
+            ("--pose-topic", &self.topics.pose),
+        ] {
+            if let Some(t) = topic {
+                cmd.push_str(&format!(" {flag} {}", quote(t)));
+            }
+        }
         // The GUI's view is always its camera; `{}` writes the shortest text
         // that reads back to the same f64.
         if let crate::snapshot::ViewChoice::Camera(c) = request.view {

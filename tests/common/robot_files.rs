@@ -6,8 +6,8 @@ use std::path::Path;
 use mirrorscope::geom::Pose2;
 use mirrorscope::io::read_raw;
 use mirrorscope::io::ros::{
-    LaserScanMsg, OdometryMsg, RosType, TfMessageMsg, TransformStampedMsg, cdr_channel, decode_cdr,
-    encode_cdr, tf_msg,
+    LaserScanMsg, OdometryMsg, Quaternion, RosType, TfMessageMsg, cdr_channel, decode_cdr,
+    encode_cdr, tf_msg, transform_msg,
 };
 use mirrorscope::record::{RawMessage, RawStore};
 
@@ -102,11 +102,8 @@ pub fn lab_on_tf(map_from_s: f64, keep_odom: bool) -> RawStore {
     let c = store.channel_by_topic("/tf_static").unwrap();
     for m in store.messages.iter_mut().filter(|m| m.channel == c) {
         let mut tf: TfMessageMsg = decode_cdr(&m.data).unwrap();
-        let mut lift: TransformStampedMsg = tf.transforms[0].clone();
-        lift.header.frame_id = "base_footprint".into();
-        lift.child_frame_id = "base_link".into();
-        let step = tf_msg(0, "x", &[("y".into(), Pose2::new(0.0, 0.0, 0.0))], 0.1);
-        lift.transform = step.transforms[0].transform;
+        let up = Quaternion::from_yaw(0.0);
+        let lift = transform_msg(0, "base_footprint", "base_link", [0.0, 0.0, 0.1], up);
         tf.transforms.push(lift);
         m.data = encode_cdr(&tf).unwrap();
     }

@@ -79,15 +79,30 @@ pub fn tf_msg(stamp_ns: i64, parent: &str, children: &[(String, Pose2)], z: f64)
     TfMessageMsg {
         transforms: children
             .iter()
-            .map(|(child, p)| TransformStampedMsg {
-                header: header(stamp_ns, parent),
-                child_frame_id: child.clone(),
-                transform: TransformMsg {
-                    translation: Vector3 { x: p.x, y: p.y, z },
-                    rotation: Quaternion::from_yaw(p.yaw),
-                },
+            .map(|(child, p)| {
+                let rotation = Quaternion::from_yaw(p.yaw);
+                transform_msg(stamp_ns, parent, child, [p.x, p.y, z], rotation)
             })
             .collect(),
+    }
+}
+
+/// `child`'s pose in `parent` at `stamp_ns`: at `xyz`, turned by `rotation`.
+pub fn transform_msg(
+    stamp_ns: i64,
+    parent: &str,
+    child: &str,
+    xyz: [f64; 3],
+    rotation: Quaternion,
+) -> TransformStampedMsg {
+    let [x, y, z] = xyz;
+    TransformStampedMsg {
+        header: header(stamp_ns, parent),
+        child_frame_id: child.into(),
+        transform: TransformMsg {
+            translation: Vector3 { x, y, z },
+            rotation,
+        },
     }
 }
 

@@ -12,7 +12,9 @@ mod tf_buffer;
 mod tf_tree;
 
 pub use cdr::{CdrError, decode_cdr, encode_cdr};
-pub use convert::{cdr_channel, laser_scan_msg, odometry_msg, range_msg, tf_msg, world_channel};
+pub use convert::{
+    cdr_channel, laser_scan_msg, odometry_msg, range_msg, tf_msg, transform_msg, world_channel,
+};
 pub use messages::*;
 pub use schemas::{RosType, range_has_variance, schema_text};
 pub use tf_buffer::{TfBuffer, TfLookupError};

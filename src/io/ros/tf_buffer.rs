@@ -297,34 +297,13 @@ impl MovingEdge {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::ros::{
-        Header, Quaternion as QuaternionMsg, Time, TransformMsg, Vector3 as V3, planar,
-    };
+    use crate::io::ros::{Quaternion, planar, transform_msg};
     use std::f64::consts::FRAC_PI_2;
 
     /// A transform at `t` seconds, turned `yaw` about z.
     fn tf(parent: &str, child: &str, t: f64, xyz: [f64; 3], yaw: f64) -> TransformStampedMsg {
-        let (s, c) = (yaw / 2.0).sin_cos();
-        TransformStampedMsg {
-            header: Header {
-                frame_id: parent.into(),
-                stamp: Time::from_ns((t * 1e9).round() as i64),
-            },
-            child_frame_id: child.into(),
-            transform: TransformMsg {
-                translation: V3 {
-                    x: xyz[0],
-                    y: xyz[1],
-                    z: xyz[2],
-                },
-                rotation: QuaternionMsg {
-                    x: 0.0,
-                    y: 0.0,
-                    z: s,
-                    w: c,
-                },
-            },
-        }
+        let stamp = (t * 1e9).round() as i64;
+        transform_msg(stamp, parent, child, xyz, Quaternion::from_yaw(yaw))
     }
 
     const S: i64 = 1_000_000_000;

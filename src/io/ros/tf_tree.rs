@@ -154,30 +154,12 @@ pub fn planar(mount: &Isometry3<f64>) -> PlanarMount {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::ros::{Header, Quaternion as QuaternionMsg, TransformMsg, Vector3 as V3};
+    use crate::io::ros::{Quaternion as QuaternionMsg, transform_msg};
     use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 
     fn tf(parent: &str, child: &str, xyz: [f64; 3], q: [f64; 4]) -> TransformStampedMsg {
-        TransformStampedMsg {
-            header: Header {
-                frame_id: parent.into(),
-                ..Default::default()
-            },
-            child_frame_id: child.into(),
-            transform: TransformMsg {
-                translation: V3 {
-                    x: xyz[0],
-                    y: xyz[1],
-                    z: xyz[2],
-                },
-                rotation: QuaternionMsg {
-                    x: q[0],
-                    y: q[1],
-                    z: q[2],
-                    w: q[3],
-                },
-            },
-        }
+        let [x, y, z, w] = q;
+        transform_msg(0, parent, child, xyz, QuaternionMsg { x, y, z, w })
     }
 
     /// A quarter turn about z, as (x, y, z, w).

@@ -183,6 +183,24 @@ fn a_mount_published_on_tf_is_the_mount() {
         1e-9,
         "fused",
     );
+    // Without the pose topics /tf is the pose source, and a mount moves no
+    // robot: no poses, and said so.
+    let store = without(
+        &lab_with_mount_on_tf(|_| 0.0),
+        &["/ground_truth/odom", "/odom"],
+    );
+    let rec = recording(store, "lab-mount-only.mcap", &TopicChoice::default());
+    assert_eq!(
+        (rec.pose_topic.as_deref(), rec.frames_with_pose()),
+        (None, 0)
+    );
+    assert_eq!(rec.laser_mount, lab.laser_mount);
+    assert_eq!(
+        rec.warnings,
+        [
+            "lab-mount-only.mcap: no poses: /tf moves no frame of the robot (`base_link`, `base_footprint`, the scans' frame), so scans are shown in the laser's frame"
+        ]
+    );
 }
 
 #[test]

@@ -435,10 +435,10 @@ struct Poses {
     topic: Option<String>,
     /// (fixed frame, robot frame), when the messages say.
     frames: Option<(String, String)>,
-    /// The source was `/tf`, chosen by default, and placed nothing.
-    tf_placed_nothing: bool,
-    /// The source was chosen by default and is wheel odometry (`/odom`).
-    default_odometry: bool,
+    /// The source was a transforms topic (named) that placed no frame of the robot.
+    tf_placed_nothing: Option<String>,
+    /// The source is wheel odometry (`/odom`).
+    odometry: bool,
 }
 
 fn decode_pose_source(
@@ -452,8 +452,8 @@ fn decode_pose_source(
         track: PoseTrack::default(),
         topic: None,
         frames: None,
-        tf_placed_nothing: false,
-        default_odometry: false,
+        tf_placed_nothing: None,
+        odometry: false,
     };
     match source {
         None => {}
@@ -461,7 +461,7 @@ fn decode_pose_source(
             let (track, frames) = decode_poses(raw, c, problems);
             poses.track = track;
             poses.topic = Some(raw.channels[c].topic.clone());
-            poses.default_odometry = raw.channels[c].topic == "/odom";
+            poses.odometry = raw.channels[c].topic == "/odom";
             poses.frames = frames;
         }
         Some(PoseSource::Tf(c)) => match tf_poses(transforms, laser_frame) {
@@ -470,7 +470,7 @@ fn decode_pose_source(
                 poses.topic = Some(raw.channels[c].topic.clone());
                 poses.frames = Some((root, body));
             }
-            None => poses.tf_placed_nothing = true,
+            None => poses.tf_placed_nothing = Some(raw.channels[c].topic.clone()),
         },
     }
     poses
@@ -488,13 +488,14 @@ impl Poses {
         topics: &TopicChoice,
     ) -> Vec<String> {
         let mut out = Vec::new();
-        if self.tf_placed_nothing {
+        if let Some(tf) = &self.tf_placed_nothing {
             out.push(format!(
-                "{name}: no pose topic, and the transforms move no frame of the robot (`{BODY_FRAME}`, `base_footprint`, the scans' frame): scans are shown in the laser's frame"
+                "{name}: no poses: {tf} moves no frame of the robot (`{BODY_FRAME}`, `base_footprint`, the scans' frame), so scans are shown in the laser's frame"
             ));
         }
+        // Only where the spec's order chose it: a user who named /odom knows.
         if topics.pose.is_none()
-            && self.default_odometry
+            && self.odometry
             && let Some((odom_frame, body)) = &self.frames
             && let Some(tf) = tf_channel(raw)
             && let Some((root, _)) = transforms.track(body)

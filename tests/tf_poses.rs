@@ -136,8 +136,8 @@ fn wheel_odometry_is_read_as_the_spec_orders_and_tf_is_offered() {
 }
 
 /// The lab with its `/tf_static` replaced by the laser's transform on `/tf`
-/// at every scan, `yaw_at(k)` degrees about z at the k-th.
-fn lab_with_mount_on_tf(yaw_at: impl Fn(usize) -> f64) -> RawStore {
+/// at every scan from the `from`-th, `yaw_at(k)` degrees about z at the k-th.
+fn lab_with_mount_on_tf(from: usize, yaw_at: impl Fn(usize) -> f64) -> RawStore {
     let store = lab_store();
     let c = store.channel_by_topic("/scan").unwrap();
     let stamps: Vec<i64> = store
@@ -150,6 +150,7 @@ fn lab_with_mount_on_tf(yaw_at: impl Fn(usize) -> f64) -> RawStore {
     let messages = stamps
         .iter()
         .enumerate()
+        .skip(from)
         .map(|(k, &t)| {
             let mount = Pose2::new(0.1, 0.0, yaw_at(k).to_radians());
             let m = tf_msg(t, "base_link", &[("laser".into(), mount)], 0.3);
@@ -169,7 +170,7 @@ fn a_mount_published_on_tf_is_the_mount() {
     let lab = recording(lab_store(), "lab.mcap", &TopicChoice::default());
     assert!((lab.laser_mount.x - 0.1).abs() < 1e-12 && lab.laser_mount.yaw == 0.0);
     let rec = recording(
-        lab_with_mount_on_tf(|_| 0.0),
+        lab_with_mount_on_tf(0, |_| 0.0),
         "lab-mount-on-tf.mcap",
         &TopicChoice::default(),
     );
@@ -186,7 +187,7 @@ fn a_mount_published_on_tf_is_the_mount() {
     // Without the pose topics /tf is the pose source, and a mount moves no
     // robot: no poses, and said so.
     let store = without(
-        &lab_with_mount_on_tf(|_| 0.0),
+        &lab_with_mount_on_tf(0, |_| 0.0),
         &["/ground_truth/odom", "/odom"],
     );
     let rec = recording(store, "lab-mount-only.mcap", &TopicChoice::default());
@@ -205,9 +206,10 @@ fn a_mount_published_on_tf_is_the_mount() {
 
 #[test]
 fn a_laser_on_a_moving_joint_is_taken_at_the_first_scan_and_said_so() {
-    // Nodding 2 deg either way, starting at 1.5 deg.
+    // Nodding half a degree either way about 1.5 deg.
+    let nod = |k: usize| 1.5 + 0.5 * (k as f64 * 0.3).sin();
     let rec = recording(
-        lab_with_mount_on_tf(|k| 1.5 + 0.5 * (k as f64 * 0.3).sin()),
+        lab_with_mount_on_tf(0, nod),
         "lab-nodding.mcap",
         &TopicChoice::default(),
     );
@@ -221,6 +223,19 @@ fn a_laser_on_a_moving_joint_is_taken_at_the_first_scan_and_said_so() {
             && w.contains("`base_link` -> `laser`")
             && w.contains("at the first scan"),
         "{w}"
+    );
+    // The joint's states begin at the 5th scan: the mount is where they begin.
+    let rec = recording(
+        lab_with_mount_on_tf(5, nod),
+        "lab-nodding-late.mcap",
+        &TopicChoice::default(),
+    );
+    assert!((rec.laser_mount.yaw - nod(5).to_radians()).abs() < 1e-9);
+    assert_eq!(rec.warnings.len(), 1, "{:?}", rec.warnings);
+    assert!(
+        rec.warnings[0].contains("where they first give it (after the first scan)"),
+        "{:?}",
+        rec.warnings
     );
 }
 

@@ -37,7 +37,8 @@ pub struct Mounts {
 /// the moving transforms read (`sources` names them for the warnings): one
 /// on `/tf` that never moves is a mount (ROS 1's `static_transform_publisher`
 /// published them so); a sensor mounted only through transforms that move
-/// is placed as they stand at `first_stamp` (the first scan's), with a warning.
+/// is placed as they stand at `first_stamp` (the first scan's), or where
+/// they are first given when that is later, with a warning.
 pub fn decode_mounts(
     buffer: &TfBuffer,
     sources: &str,
@@ -75,19 +76,32 @@ pub fn decode_mounts(
         if let Some(m) = bodies.iter().find_map(|b| tree.between(b, sensor)) {
             return Some(m);
         }
-        if let Some((b, m)) = first_stamp.and_then(|t| {
+        // At the first scan, else where the moving transforms first give it
+        // (a joint's states often begin a little after the first sweep).
+        let at = |t: i64| {
             bodies
                 .iter()
                 .find_map(|b| Some((*b, buffer.between_at(b, sensor, t).ok()?)))
-        }) {
+        };
+        let first_given = || buffer.track(sensor)?.1.first().map(|p| p.0);
+        let looked_up = match first_stamp.and_then(at) {
+            Some((b, m)) => Some((b, m, true)),
+            None => first_given().and_then(at).map(|(b, m)| (b, m, false)),
+        };
+        if let Some((b, m, at_first_scan)) = looked_up {
             let moving: Vec<String> = buffer
                 .moving_above(sensor)
                 .into_iter()
                 .filter(|edge| !buffer.moving_above(b).contains(edge))
                 .map(|(parent, child)| format!("`{parent}` -> `{child}`"))
                 .collect();
+            let when = if at_first_scan {
+                "at the first scan"
+            } else {
+                "where they first give it (after the first scan)"
+            };
             warnings.push(format!(
-                "{name}: `{sensor}` is mounted on `{b}` through transforms that move on {sources} ({}): its mount at the first scan is used throughout",
+                "{name}: `{sensor}` is mounted on `{b}` through transforms that move on {sources} ({}): its mount {when} is used throughout",
                 moving.join(", ")
             ));
             return Some(m);

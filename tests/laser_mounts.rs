@@ -109,6 +109,30 @@ fn chained_lab() -> RawStore {
     store
 }
 
+/// The lab as its laser turned `shift` beams of its 720 to the left on the
+/// robot sees it: each sweep read from the upright's beam `shift` round to
+/// the beam before it, so the same beams hit the same walls and the seam of
+/// the full turn (the first beam, at -180 deg) points elsewhere in the room.
+fn turned_lab(shift: usize) -> RawStore {
+    let mut store = lab_store();
+    let yaw = shift as f64 * std::f64::consts::TAU / 720.0;
+    rewrite(&mut store, "/tf_static", |tf: &mut TfMessageMsg| {
+        for t in tf
+            .transforms
+            .iter_mut()
+            .filter(|t| t.child_frame_id == "laser")
+        {
+            t.transform.rotation = Quaternion::from_yaw(yaw);
+        }
+    });
+    rewrite(&mut store, "/scan", |s: &mut LaserScanMsg| {
+        assert_eq!(s.ranges.len(), 720);
+        s.ranges.rotate_left(shift);
+        s.intensities.rotate_left(shift);
+    });
+    store
+}
+
 fn recording(store: RawStore, name: &str) -> Recording {
     assemble(store, Path::new(name), &TopicChoice::default(), Vec::new()).unwrap()
 }
@@ -411,5 +435,29 @@ fn a_replay_of_an_upside_down_laser_is_written_in_its_own_frame() {
                 "frame {k} beam {i}: {x} vs {y}"
             );
         }
+    }
+}
+
+#[test]
+fn zhu_sees_the_same_mirrors_wherever_the_seam_of_a_full_turn_points() {
+    use mirrorscope::detect::zhu::detection_points;
+    let upright = recording(lab_store(), "lab.mcap");
+    let a = report(&upright, DetectorKind::Zhu);
+    assert_eq!(a.mirrors.len(), 2);
+    for shift in [90, 180, 360] {
+        let rec = recording(turned_lab(shift), "lab-turned.mcap");
+        // Some sweep meets a mirror head on across its seam (its last beam
+        // beside its first): a run through it is one run, met at its middle.
+        let through_seam = (0..rec.len())
+            .flat_map(|k| detection_points(&rec.scan(k), 250.0))
+            .filter(|d| d.run.0 > d.run.1)
+            .count();
+        if shift == 180 {
+            assert!(through_seam > 10, "{through_seam} runs through the seam");
+        }
+        let b = report(&rec, DetectorKind::Zhu);
+        same_mirrors(&a, &b, 1e-6, &format!("zhu, turned {shift} beams"));
+        let seen = |r: &RunReport| r.mirrors.iter().map(|m| m.observations).collect::<Vec<_>>();
+        assert_eq!(seen(&a), seen(&b), "turned {shift} beams");
     }
 }

@@ -497,7 +497,7 @@ impl Viewer {
             let beams_above = edited.frame(self.timeline.frame).map_or(0, |d| {
                 d.zhu
                     .iter()
-                    .map(|z| z.detection.run.1 - z.detection.run.0 + 1)
+                    .map(|z| z.detection.run_len(d.beam_count))
                     .sum::<usize>()
             });
             let mut params_changed = false;

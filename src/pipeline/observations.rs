@@ -57,12 +57,7 @@ fn window_seeds(
     }
     detection_points(scan, threshold)
         .into_iter()
-        .filter(|w| {
-            !zhu.iter().any(|z| {
-                let (a, b) = z.detection.run;
-                w.run.0 <= b && a <= w.run.1
-            })
-        })
+        .filter(|w| !zhu.iter().any(|z| z.detection.run_overlaps(w, scan.len())))
         .collect()
 }
 

@@ -26,7 +26,8 @@ pub struct DetectionPoint {
     pub direction: Point2,
     /// Its intensity.
     pub intensity: f32,
-    /// First and last beam of the run.
+    /// First and last beam of the run; the first after the last for a run
+    /// through the seam of a full turn ([`DetectionPoint::run_beams`]).
     pub run: (usize, usize),
 }
 
@@ -44,47 +45,74 @@ pub struct DetectionPoint {
 /// the detection point lies between them. Taking either one would tilt the
 /// line by half a beam step, one way for a laser that sweeps anticlockwise
 /// and the other for one that sweeps clockwise (mounted upside down).
+///
+/// A sweep of a full turn has no edge: its last beam lies beside its first,
+/// so a run through the seam (a mirror where the sweep begins, behind a
+/// laser whose `angle_min` is -pi) is one run, first beam after last
+/// (`run.0 > run.1`), not two halves each met at its own middle.
 pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
     // The intensity first: it rules out nearly every beam.
     let strong = |i: usize| scan.intensity(i).is_some_and(|v| v > threshold) && scan.is_return(i);
-    let mut out = Vec::new();
+    let n = scan.len();
+    let mut runs: Vec<(usize, usize)> = Vec::new();
     let mut i = 0;
-    while i < scan.len() {
+    while i < n {
         if !strong(i) {
             i += 1;
             continue;
         }
         let start = i;
-        while i + 1 < scan.len() && strong(i + 1) {
+        while i + 1 < n && strong(i + 1) {
             i += 1;
         }
-        // The two middle beams: the same one for an odd run.
-        let (best, upper) = (start + (i - start) / 2, start + (i - start).div_ceil(2));
-        if let (Some(a), Some(b)) = (scan.point(best), scan.point(upper)) {
-            let unit = |p: Point2| {
-                let r = p[0].hypot(p[1]);
-                [p[0] / r, p[1] / r]
-            };
-            let (point, bearing) = if best == upper {
-                (a, unit(a))
-            } else {
-                let (u, v) = (unit(a), unit(b));
-                (
-                    [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
-                    unit([u[0] + v[0], u[1] + v[1]]),
-                )
-            };
-            out.push(DetectionPoint {
-                beam: best,
-                point,
-                direction: run_heading(scan, (start, i)).unwrap_or(bearing),
-                intensity: scan.intensities[best],
-                run: (start, i),
-            });
-        }
+        runs.push((start, i));
         i += 1;
     }
-    out
+    // Through the seam of a full turn (unless every beam is strong: no seam to cross).
+    if runs.len() > 1
+        && scan.covers_full_turn()
+        && runs[0].0 == 0
+        && runs[runs.len() - 1].1 == n - 1
+        && let Some((tail, _)) = runs.pop()
+    {
+        runs[0].0 = tail;
+    }
+    runs.into_iter()
+        .filter_map(|run| point_of_run(scan, run))
+        .collect()
+}
+
+/// The detection point of the run `run` (first and last beam, through the
+/// seam when the first is after the last): met at its middle.
+fn point_of_run(scan: &Scan, run: (usize, usize)) -> Option<DetectionPoint> {
+    let n = scan.len();
+    let len = (run.1 + n - run.0) % n + 1;
+    // The two middle beams: the same one for an odd run.
+    let (best, upper) = (
+        (run.0 + (len - 1) / 2) % n,
+        (run.0 + (len - 1).div_ceil(2)) % n,
+    );
+    let (a, b) = (scan.point(best)?, scan.point(upper)?);
+    let unit = |p: Point2| {
+        let r = p[0].hypot(p[1]);
+        [p[0] / r, p[1] / r]
+    };
+    let (point, bearing) = if best == upper {
+        (a, unit(a))
+    } else {
+        let (u, v) = (unit(a), unit(b));
+        (
+            [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+            unit([u[0] + v[0], u[1] + v[1]]),
+        )
+    };
+    Some(DetectionPoint {
+        beam: best,
+        point,
+        direction: run_heading(scan, run).unwrap_or(bearing),
+        intensity: scan.intensities[best],
+        run,
+    })
 }
 
 /// The direction a deskewed sweep's run of strong returns
@@ -117,6 +145,36 @@ fn run_heading(scan: &Scan, (first, last): (usize, usize)) -> Option<Point2> {
 }
 
 impl DetectionPoint {
+    /// The run's beams in sweep order, of a sweep of `n` beams (through the
+    /// seam when the run crosses it).
+    pub fn run_beams(&self, n: usize) -> impl Iterator<Item = usize> {
+        let (a, b) = self.run;
+        let (head, tail) = if a <= b {
+            (a..b + 1, 0..0)
+        } else {
+            (a..n, 0..b + 1)
+        };
+        head.chain(tail)
+    }
+
+    /// How many beams the run holds, of a sweep of `n` beams.
+    pub fn run_len(&self, n: usize) -> usize {
+        (self.run.1 + n - self.run.0) % n + 1
+    }
+
+    /// Whether the two runs share a beam, of a sweep of `n` beams.
+    pub fn run_overlaps(&self, other: &DetectionPoint, n: usize) -> bool {
+        let inside = |k: usize| {
+            let (a, b) = other.run;
+            if a <= b {
+                (a..=b).contains(&k)
+            } else {
+                k >= a || k <= b
+            }
+        };
+        self.run_beams(n).any(inside)
+    }
+
     /// Whether the sweep's edge may have cut the run: it starts or ends
     /// closer to the first or last beam of `scan` (a sweep of less than a
     /// full turn) than its own length, with `EDGE_SLACK_BEAMS` (2) more for
@@ -140,7 +198,7 @@ impl DetectionPoint {
     /// beam itself when the others did not return.
     pub fn run_extent(&self, scan: &Scan, line: &Line2) -> (f64, f64) {
         let s0 = line.along(self.point);
-        (self.run.0..=self.run.1)
+        self.run_beams(scan.len())
             .filter_map(|k| scan.point(k))
             .map(|p| line.along(p))
             .fold((s0, s0), |(lo, hi), s| (lo.min(s), hi.max(s)))
@@ -316,5 +374,77 @@ mod tests {
         );
         // A full turn has no edge: beam 0 continues beam 359.
         assert_eq!(runs(&sweep(&[0, 1, 2, 3], true)), [((0, 3), false)]);
+    }
+
+    #[test]
+    fn a_run_through_the_seam_of_a_full_turn_is_one_run_by_hand() {
+        // 360 beams of 1 deg from -180 deg, a wall along x = -2 behind the
+        // laser; the beams within 2.5 deg of -180 deg (358, 359, 0, 1, 2)
+        // meet it head on and return saturated. By hand: one run, 358..2,
+        // met at beam 0, the point (-2, 0), facing -x.
+        let n = 360;
+        let angle = |k: usize| (-180.0 + k as f64).to_radians();
+        let scan = Scan {
+            angle_min: -std::f32::consts::PI,
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 10.0,
+            ranges: (0..n)
+                .map(|k| {
+                    let c = angle(k).cos();
+                    if c < -0.5 { (-2.0 / c) as f32 } else { 5.0 }
+                })
+                .collect(),
+            intensities: (0..n)
+                .map(|k| {
+                    if [358, 359, 0, 1, 2].contains(&k) {
+                        255.0
+                    } else {
+                        100.0
+                    }
+                })
+                .collect(),
+            ..Default::default()
+        };
+        let d = detection_points(&scan, 250.0);
+        assert_eq!(d.len(), 1, "{d:?}");
+        assert_eq!((d[0].run, d[0].beam, d[0].run_len(n)), ((358, 2), 0, 5));
+        assert_eq!(d[0].run_beams(n).collect::<Vec<_>>(), [358, 359, 0, 1, 2]);
+        let p = d[0].point;
+        assert!((p[0] + 2.0).abs() < 1e-6 && p[1].abs() < 1e-6, "{p:?}");
+        assert!(
+            (d[0].direction[0] + 1.0).abs() < 1e-9,
+            "{:?}",
+            d[0].direction
+        );
+        // Even: 358..1, met between beams 359 (179 deg) and 0 (180 deg): on
+        // the wall at y = 2 tan(1 deg) / 2, facing 179.5 deg.
+        let mut even = scan.clone();
+        even.intensities[2] = 100.0;
+        let d = detection_points(&even, 250.0);
+        assert_eq!((d.len(), d[0].run), (1, (358, 1)));
+        let p = d[0].point;
+        let want = 1f64.to_radians().tan();
+        assert!(
+            (p[0] + 2.0).abs() < 1e-5 && (p[1] - want).abs() < 1e-5,
+            "{p:?}"
+        );
+        let heading = d[0].direction[1].atan2(d[0].direction[0]).to_degrees();
+        assert!((heading - 179.5).abs() < 1e-4, "{heading}");
+        // The same beams in a sweep of less than a turn are two runs, each
+        // cut by an edge; and the window seeds' overlap reads through the seam.
+        let mut half = scan.clone();
+        half.angle_increment = 0.5f32.to_radians();
+        assert_eq!(runs(&half), [((0, 2), true), ((358, 359), true)]);
+        let other = DetectionPoint {
+            run: (1, 4),
+            ..detection_points(&scan, 250.0)[0].clone()
+        };
+        assert!(detection_points(&scan, 250.0)[0].run_overlaps(&other, n));
+        let apart = DetectionPoint {
+            run: (3, 357),
+            ..other.clone()
+        };
+        assert!(!detection_points(&scan, 250.0)[0].run_overlaps(&apart, n));
     }
 }

@@ -330,6 +330,13 @@ fn every_command_reads_the_topics_it_is_told() {
         err.contains("/front/scan") && err.contains("tf2_msgs/msg/TFMessage"),
         "{err}"
     );
+    let o = common::mirrorscope(&["info", path, "--pose-topic", "/tf_static"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("/tf_static") && err.contains("--pose-topic /tf reads the moving ones"),
+        "{err}"
+    );
 }
 
 #[test]

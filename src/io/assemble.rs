@@ -396,7 +396,14 @@ fn choose_pose_source(
         if is_pose_type(c) {
             return Ok(Some(PoseSource::Topic(i)));
         }
-        if ros_type(c) == Some(RosType::TfMessage) && c.topic != TF_STATIC_TOPIC {
+        if ros_type(c) == Some(RosType::TfMessage) {
+            if c.topic == TF_STATIC_TOPIC {
+                return Err(IoError::Topic {
+                    path: path.to_path_buf(),
+                    topic: t.clone(),
+                    problem: "holds the static transforms (the mounts), which place no robot: --pose-topic /tf reads the moving ones".into(),
+                });
+            }
             return Ok(Some(PoseSource::Tf(i)));
         }
         return Err(IoError::Topic {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use super::bookmarks_panel::BookmarksPanel;
 use super::compare_panel::{CompareAction, ComparePanel};
 use super::gap_panel::{GapAction, GapPanel};
-use super::loader::{LoadEvent, LoadState, Loader};
+use super::loader::{LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
 use super::panel_layout::{PanelKind::*, PanelLayout, PanelSizes};
@@ -26,6 +26,7 @@ mod export;
 mod gap_actions;
 mod load_status;
 mod memory;
+mod opening;
 
 /// The viewer's state; `ui` draws it and handles input.
 pub struct Viewer {
@@ -148,37 +149,6 @@ impl Viewer {
         v
     }
 
-    /// Starts loading `path` in the background, with its own frame,
-    /// bookmarks and laser calibrations ([`super::RecordingMemory`]; none for a
-    /// recording not shown before), the shown one's kept for when it opens
-    /// again, and shown again if this one cannot be opened.
-    pub fn open(&mut self, path: PathBuf, ctx: &egui::Context) {
-        self.open_choosing(path, None, ctx);
-    }
-
-    /// [`Viewer::open`] reading `path` with `topics` rather than the ones
-    /// last picked for it (the command line's flags; a pick in the side
-    /// panel reads the file shown again).
-    pub fn open_with(&mut self, path: PathBuf, topics: TopicChoice, ctx: &egui::Context) {
-        self.open_choosing(path, Some(topics), ctx);
-    }
-
-    fn open_choosing(&mut self, path: PathBuf, topics: Option<TopicChoice>, ctx: &egui::Context) {
-        self.keep_before_open();
-        self.recordings = self.recording_memories();
-        self.path = Some(path.clone());
-        self.recall_recording();
-        if let Some(topics) = topics {
-            self.topics = topics;
-        }
-        let ctx = ctx.clone();
-        self.loader = Some(Loader::start(&path, &self.topics, move || {
-            ctx.request_repaint()
-        }));
-        self.top_bar.path_text = path.display().to_string();
-        self.state = LoadState::Loading;
-    }
-
     /// Shows a recording other than the one shown: from its first frame (or
     /// the one it was left at, [`super::RecordingMemory::frame`]), with none
     /// of the last one's results (its runs, A's and B's, the mirror
@@ -231,35 +201,6 @@ impl Viewer {
         match &self.state {
             LoadState::Loaded(p) => Some(p),
             _ => None,
-        }
-    }
-
-    /// Whether a load is in flight (the beginning of the file may already show).
-    pub fn is_loading(&self) -> bool {
-        self.loader.is_some()
-    }
-
-    fn poll_loader(&mut self) {
-        while let Some(event) = self.loader.as_ref().and_then(|l| l.poll()) {
-            match event {
-                LoadEvent::Partial(p) => self.show(Arc::new(p)),
-                LoadEvent::Done(result) => {
-                    let was_showing = self.pipeline().is_some();
-                    self.loader = None;
-                    match result {
-                        Ok(p) => {
-                            self.before_open = None;
-                            if was_showing {
-                                // Keep the frame and camera the user may have moved to meanwhile.
-                                self.replace(Arc::new(p));
-                            } else {
-                                self.show(Arc::new(p));
-                            }
-                        }
-                        Err(e) => self.fail_load(e),
-                    }
-                }
-            }
         }
     }
 

@@ -321,6 +321,22 @@ fn every_command_reads_the_topics_it_is_told() {
     let o = common::mirrorscope(&["info", path, "--json", "--scan-topic", "/front/scan"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["scan_topic"], "/front/scan");
+    assert_eq!(
+        v["scan_topics"],
+        serde_json::json!(["/rear/scan", "/front/scan"])
+    );
+    assert_eq!(
+        v["pose_sources"],
+        serde_json::json!(["/odom", "/ground_truth/odom"])
+    );
+    // And in words, the others a flag may pick.
+    let o = common::mirrorscope(&["info", path]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("scan topic  /rear/scan (also: /front/scan)\n")
+            && text.contains("pose topic  /ground_truth/odom (map -> base_link) (also: /odom)\n"),
+        "{text}"
+    );
 
     // A pose topic of another type is refused, naming the types it may be.
     let o = common::mirrorscope(&["run", path, "--report", r, "--pose-topic", "/front/scan"]);

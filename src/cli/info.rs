@@ -49,6 +49,11 @@ pub struct InfoSummary {
     pub frames_with_pose: usize,
     /// The scan topic.
     pub scan_topic: String,
+    /// Every topic the scans may be read from (`--scan-topic`).
+    pub scan_topics: Vec<String>,
+    /// Every topic the poses may be read from (`--pose-topic`): odometry,
+    /// pose estimates, moving transforms.
+    pub pose_sources: Vec<String>,
     /// The pose topic, if any.
     pub pose_topic: Option<String>,
     /// The frames the poses place, when the messages say: the fixed frame
@@ -109,6 +114,8 @@ pub fn summary(rec: &Recording) -> InfoSummary {
         frames: rec.len(),
         frames_with_pose: rec.frames_with_pose(),
         scan_topic: rec.scan_topic.clone(),
+        scan_topics: crate::io::scan_topics(&rec.raw),
+        pose_sources: crate::io::pose_sources(&rec.raw),
         pose_topic: rec.pose_topic.clone(),
         pose_frames: rec.pose_frames.clone().map(|(a, b)| [a, b]),
         beams_per_scan,
@@ -135,8 +142,29 @@ pub fn text(rec: &Recording) -> String {
         "frames      {} ({} with a pose)\n",
         s.frames, s.frames_with_pose
     );
-    out += &format!("scan topic  {}\n", s.scan_topic);
-    out += &format!("pose topic  {}\n", rec.pose_source_text());
+    // The others a flag may pick, so that a second laser or a /tf is not missed.
+    let others = |all: &[String], shown: Option<&str>| {
+        let rest: Vec<&str> = all
+            .iter()
+            .map(String::as_str)
+            .filter(|t| Some(*t) != shown)
+            .collect();
+        if rest.is_empty() {
+            String::new()
+        } else {
+            format!(" (also: {})", rest.join(", "))
+        }
+    };
+    out += &format!(
+        "scan topic  {}{}\n",
+        s.scan_topic,
+        others(&s.scan_topics, Some(&s.scan_topic))
+    );
+    out += &format!(
+        "pose topic  {}{}\n",
+        rec.pose_source_text(),
+        others(&s.pose_sources, s.pose_topic.as_deref())
+    );
     let beams: Vec<String> = s
         .beams_per_scan
         .iter()

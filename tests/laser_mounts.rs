@@ -9,18 +9,14 @@ mod common;
 
 use std::path::Path;
 
+use common::robot_files::{lab_store, report};
 use mirrorscope::io::ros::{
     LaserScanMsg, OdometryMsg, Quaternion, TfMessageMsg, TransformStampedMsg, decode_cdr,
     encode_cdr,
 };
 use mirrorscope::io::{TopicChoice, assemble, read_raw, write_mcap};
-use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::pipeline::{DetectorKind, RunReport};
 use mirrorscope::record::{RawStore, Recording};
-
-fn lab_store() -> RawStore {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/lab.mcap");
-    read_raw(&file, &|_| {}).unwrap().store
-}
 
 /// Every message of `topic` in `store` decoded as `T`, changed by `change`, encoded again.
 fn rewrite<T>(store: &mut RawStore, topic: &str, mut change: impl FnMut(&mut T))
@@ -135,14 +131,6 @@ fn turned_lab(shift: usize) -> RawStore {
 
 fn recording(store: RawStore, name: &str) -> Recording {
     assemble(store, Path::new(name), &TopicChoice::default(), Vec::new()).unwrap()
-}
-
-fn report(rec: &Recording, detector: DetectorKind) -> RunReport {
-    let params = Params {
-        detector,
-        ..Params::default()
-    };
-    run_report("lab", rec, &run_mirrors(rec, &params), &params)
 }
 
 /// The same mirrors (and windows) to `tol` metres, end for end.

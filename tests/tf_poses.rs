@@ -10,26 +10,20 @@
 
 mod common;
 
-use common::robot_files::{S, lab_on_tf, lab_store, truth, two_lasers, with_channel, without};
+use common::robot_files::{
+    S, lab_on_tf, lab_store, report, truth, two_lasers, with_channel, without,
+};
 
 use std::path::{Path, PathBuf};
 
 use mirrorscope::geom::Pose2;
 use mirrorscope::io::ros::{RosType, decode_cdr, encode_cdr, tf_msg};
 use mirrorscope::io::{TopicChoice, assemble, write_mcap};
-use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::pipeline::{DetectorKind, RunReport};
 use mirrorscope::record::{RawStore, Recording};
 
 fn recording(store: RawStore, name: &str, topics: &TopicChoice) -> Recording {
     assemble(store, Path::new(name), topics, Vec::new()).unwrap()
-}
-
-fn report(rec: &Recording, detector: DetectorKind) -> RunReport {
-    let params = Params {
-        detector,
-        ..Params::default()
-    };
-    run_report("lab", rec, &run_mirrors(rec, &params), &params)
 }
 
 fn close(a: Pose2, b: Pose2, tol: f64) -> bool {

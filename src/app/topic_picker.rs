@@ -12,12 +12,12 @@ use crate::record::Recording;
 pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> Option<TopicChoice> {
     let mut picked = None;
     let scans = scan_topics(&rec.raw);
+    let poses = pose_sources(&rec.raw);
     let pose_label = match rec.pose_topic {
         Some(_) => rec.pose_source_text(),
         None => "none (sensor frame)".into(),
     };
-    let Some(chosen) = chosen.filter(|_| scans.len() > 1 || !pose_sources(&rec.raw).is_empty())
-    else {
+    let Some(chosen) = chosen.filter(|_| scans.len() > 1 || !poses.is_empty()) else {
         ui.label(format!("scan topic {}", rec.scan_topic));
         ui.label(format!("pose source {pose_label}"));
         return None;
@@ -53,7 +53,7 @@ pub fn ui(ui: &mut egui::Ui, rec: &Recording, chosen: Option<&TopicChoice>) -> O
             .selected_text(pose_label)
             .show_ui(ui, |ui| {
                 let shown = rec.pose_topic.as_deref();
-                for t in pose_sources(&rec.raw) {
+                for t in poses {
                     let this = shown == Some(t.as_str());
                     if ui.selectable_label(this, &t).clicked() && !this {
                         picked = Some(TopicChoice {

@@ -505,7 +505,7 @@ impl Poses {
             && self.odometry
             && let Some((odom_frame, body)) = &self.frames
             && let Some(tf) = tf_channel(raw)
-            && let Some((root, _)) = transforms.track(body)
+            && let Some((root, _, _)) = transforms.moving_span(body)
             && root != frame_name(odom_frame)
         {
             out.push(format!(

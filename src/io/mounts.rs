@@ -83,7 +83,10 @@ pub fn decode_mounts(
                 .iter()
                 .find_map(|b| Some((*b, buffer.between_at(b, sensor, t).ok()?)))
         };
-        let first_given = || buffer.track(sensor)?.1.first().map(|p| p.0);
+        let first_given = || {
+            let (_, from, to) = buffer.moving_span(sensor)?;
+            (from <= to).then_some(from)
+        };
         let looked_up = match first_stamp.and_then(at) {
             Some((b, m)) => Some((b, m, true)),
             None => first_given().and_then(at).map(|(b, m)| (b, m, false)),

@@ -164,3 +164,16 @@ pub fn two_lasers() -> RawStore {
     store.messages.sort_by_key(|m| m.log_time);
     store
 }
+
+/// The report of a run of `detector` over `rec` with the papers' parameters.
+pub fn report(
+    rec: &mirrorscope::record::Recording,
+    detector: mirrorscope::pipeline::DetectorKind,
+) -> mirrorscope::pipeline::RunReport {
+    use mirrorscope::pipeline::{Params, run_mirrors, run_report};
+    let params = Params {
+        detector,
+        ..Params::default()
+    };
+    run_report("lab", rec, &run_mirrors(rec, &params), &params)
+}

@@ -202,12 +202,20 @@ impl TfBuffer {
         Ok(a.inverse() * b)
     }
 
-    /// `frame`'s poses in the root of its tree over time: one at each stamp
-    /// of a moving transform above it, within the span every one of those
-    /// covers (outside it tf2 would refuse to extrapolate). `None` when no
-    /// transform above `frame` moves (a mount published on `/tf` does not),
-    /// or the frames loop.
-    pub fn track(&self, frame: &str) -> Option<(String, StampedPoses)> {
+    /// The root of `frame`'s tree, the moving transforms above `frame`, and
+    /// the span (ns) all of them cover (`from > to` when they share no
+    /// stamp): what [`TfBuffer::track`] composes, without composing it.
+    /// `None` when no transform above `frame` moves (a mount published on
+    /// `/tf` does not), or the frames loop.
+    pub fn moving_span(&self, frame: &str) -> Option<(String, i64, i64)> {
+        let (root, edges) = self.moving_edges_above(frame)?;
+        let (from, to) = common_span(&edges)?;
+        Some((root, from, to))
+    }
+
+    /// The root of `frame`'s tree and the moving transforms above `frame`,
+    /// when one of them moves and the frames do not loop.
+    fn moving_edges_above(&self, frame: &str) -> Option<(String, Vec<&MovingEdge>)> {
         let chain = self.chain(frame);
         if chain.len() >= MAX_DEPTH {
             return None;
@@ -221,16 +229,16 @@ impl TfBuffer {
         if edges.iter().all(|e| e.is_fixed()) {
             return None;
         }
-        let from = edges
-            .iter()
-            .filter_map(|e| e.samples.first())
-            .map(|s| s.0)
-            .max()?;
-        let to = edges
-            .iter()
-            .filter_map(|e| e.samples.last())
-            .map(|s| s.0)
-            .min()?;
+        Some((root, edges))
+    }
+
+    /// `frame`'s poses in the root of its tree over time: one at each stamp
+    /// of a moving transform above it, within the span every one of those
+    /// covers (outside it tf2 would refuse to extrapolate). `None` as for
+    /// [`TfBuffer::moving_span`].
+    pub fn track(&self, frame: &str) -> Option<(String, StampedPoses)> {
+        let (root, edges) = self.moving_edges_above(frame)?;
+        let (from, to) = common_span(&edges)?;
         let mut times: Vec<i64> = edges
             .iter()
             .flat_map(|e| e.samples.iter().map(|s| s.0))
@@ -252,6 +260,21 @@ impl TfBuffer {
             None => self.statics.parent_of(child).map(|(p, _)| p.to_string()),
         }
     }
+}
+
+/// From the latest first stamp of `edges` to the earliest last one.
+fn common_span(edges: &[&MovingEdge]) -> Option<(i64, i64)> {
+    let from = edges
+        .iter()
+        .filter_map(|e| e.samples.first())
+        .map(|s| s.0)
+        .max()?;
+    let to = edges
+        .iter()
+        .filter_map(|e| e.samples.last())
+        .map(|s| s.0)
+        .min()?;
+    Some((from, to))
 }
 
 impl MovingEdge {

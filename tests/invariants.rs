@@ -174,9 +174,14 @@ proptest! {
             ..scan.clone()
         };
         let forward: Vec<(usize, usize)> = find_gaps(&scan, 1.5, 3).iter().map(|g| (g.i, g.j)).collect();
+        // Reversed beam k is beam n - 1 - k; a gap through the seam (its j
+        // counted on past the last beam) keeps its length.
         let mut backward: Vec<(usize, usize)> = find_gaps(&reversed, 1.5, 3)
             .iter()
-            .map(|g| (n - 1 - g.j, n - 1 - g.i))
+            .map(|g| {
+                let i = (2 * n - 1 - g.j) % n;
+                (i, i + g.j - g.i)
+            })
             .collect();
         backward.sort();
         prop_assert_eq!(forward, backward);

@@ -449,3 +449,19 @@ fn zhu_sees_the_same_mirrors_wherever_the_seam_of_a_full_turn_points() {
         assert_eq!(seen(&a), seen(&b), "turned {shift} beams");
     }
 }
+
+#[test]
+fn yang_wang_and_fused_see_the_same_mirrors_wherever_the_seam_of_a_full_turn_points() {
+    let upright = recording(lab_store(), "lab.mcap");
+    let seen = |r: &RunReport| r.mirrors.iter().map(|m| m.observations).collect::<Vec<_>>();
+    for detector in [DetectorKind::YangWang, DetectorKind::Fused] {
+        let a = report(&upright, detector);
+        assert_eq!(a.mirrors.len(), 2, "{detector:?}");
+        for shift in [90, 180, 270, 360] {
+            let rec = recording(turned_lab(shift), "lab-turned.mcap");
+            let b = report(&rec, detector);
+            same_mirrors(&a, &b, 1e-6, &format!("{detector:?}, turned {shift} beams"));
+            assert_eq!(seen(&a), seen(&b), "{detector:?}, turned {shift} beams");
+        }
+    }
+}

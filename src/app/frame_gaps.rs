@@ -25,7 +25,8 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, min_likelihood: f64) {
         ui.label(format!(
             "beams {}-{}: {} restored, likelihood {:.2}{map_part} vs l {:.2}: {verdict}",
             c.gap.i,
-            c.gap.j,
+            // Numbered as the sweep numbers it through the seam of a full turn.
+            c.gap.end_beam(data.beam_count),
             c.restored.len(),
             c.likelihood,
             min_likelihood,

@@ -340,7 +340,8 @@ mod tests {
             let inc = if clockwise { -span / n as f32 } else { span / n as f32 };
             let scan = Scan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 10.0, ranges, ..Default::default() };
             let pts: Vec<Point2> = (0..n).map(|k| scan.point(k).unwrap_or([f64::NAN; 2])).collect();
-            let exclude = ex.0.min(n)..(ex.0 + ex.1).min(n);
+            // Some running past the last beam, as a gap through the seam of a full turn does.
+            let exclude = ex.0 % n..ex.0 % n + ex.1.min(n - 1);
             let q = [q.0, q.1];
             let index = BeamIndex::new(&scan, &pts);
             let got = index.nearest_within_excluding(q, r, exclude.clone());
@@ -355,7 +356,7 @@ mod tests {
                 let outside = |k: usize| (k + n - looked.first) % n >= looked.len;
                 let d2 = |k: usize| dist2(pts[k], q);
                 let kept: Vec<usize> = (0..n)
-                    .filter(|&k| !exclude.contains(&k) && pts[k][0].is_finite())
+                    .filter(|&k| !exclude.contains(&k) && !exclude.contains(&(k + n)) && pts[k][0].is_finite())
                     .collect();
                 // Every return not looked at lies at least `others` away.
                 for &k in kept.iter().filter(|&&k| outside(k)) {

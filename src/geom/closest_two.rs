@@ -81,14 +81,21 @@ impl Looking {
     }
 
     /// Looks at `points[run]` less the positions in `exclude` (a range
-    /// ending before it starts excludes nothing, as `contains` says), the
-    /// part of `run` past `points` left out: what a survey of a window of a
-    /// sweep less a gap's beams looks at.
+    /// ending before it starts excludes nothing, as `contains` says; one
+    /// running past the last point goes on from the first, as a gap through
+    /// the seam of a full turn does), the part of `run` past `points` left
+    /// out: what a survey of a window of a sweep less a gap's beams looks at.
     #[inline]
     pub fn look_at_except(&mut self, points: &[Point2], run: Range<usize>, exclude: &Range<usize>) {
-        let (a, b) = (run.start, run.end.min(points.len()));
+        let n = points.len();
+        let (a, b) = (run.start, run.end.min(n));
         let (e0, e1) = (exclude.start, exclude.end.max(exclude.start));
-        for (a, b) in [(a, b.min(e0)), (a.max(e1), b)] {
+        // Left out: e0..e1 up to the last point, and what lies past it
+        // counted on from the first (nothing when it ends before the last).
+        let (w0, w1) = (e0.saturating_sub(n), e1.saturating_sub(n));
+        let (d0, d1) = (e0.min(n), e1.min(n));
+        // What is left, in index order.
+        for (a, b) in [(a, b.min(w0)), (a.max(w1), b.min(d0)), (a.max(d1), b)] {
             if a < b {
                 self.look_at(&points[a..b], a);
             }

@@ -6,7 +6,10 @@ use super::{ClosestTwo, Looking, Point2};
 /// Whoever answers "the nearest point within a radius".
 pub trait NearestPoint {
     /// The nearest point to `q` within `radius`, with its squared distance,
-    /// ignoring the input points whose positions lie in `exclude`.
+    /// ignoring the input points whose positions lie in `exclude`. An
+    /// `exclude` running past the last position goes on from the first
+    /// (position `k` is left out when `k` or `k + len` lies in it): the beams
+    /// of a gap through the seam of a full turn.
     fn nearest_within_excluding(
         &self,
         q: Point2,
@@ -71,6 +74,12 @@ pub struct Window {
     pub len: usize,
 }
 
+/// Whether `exclude` leaves position `k` of `len` out, running on from the
+/// first position past the last (see [`NearestPoint::nearest_within_excluding`]).
+pub fn excludes(exclude: &std::ops::Range<usize>, k: usize, len: usize) -> bool {
+    exclude.contains(&k) || exclude.contains(&(k + len))
+}
+
 /// Every point looked at, as the plain reference implementations do
 /// (non-finite points, such as beams without a return, are skipped).
 #[derive(Debug, Clone, Copy)]
@@ -85,7 +94,7 @@ impl NearestPoint for EveryPoint<'_> {
     ) -> Option<(Point2, f64)> {
         let mut best: Option<(Point2, f64)> = None;
         for (i, p) in self.0.iter().enumerate() {
-            if exclude.contains(&i) || !(p[0].is_finite() && p[1].is_finite()) {
+            if excludes(&exclude, i, self.0.len()) || !(p[0].is_finite() && p[1].is_finite()) {
                 continue;
             }
             let d2 = dist2(*p, q);
@@ -181,5 +190,18 @@ mod tests {
             g.nearest_within_excluding(q, 1.0, 0..2).map(|x| x.0),
             Some([1.0, 1.05])
         );
+        // Past the last position the range goes on from the first: 2..4 of
+        // three points leaves out 2 and 0, so (-0.3, 0) finds (1, 0), 1.3 away.
+        assert!(excludes(&(2..4), 0, 3) && !excludes(&(2..4), 1, 3));
+        assert_eq!(g.nearest_within_excluding([-0.3, 0.0], 1.0, 2..4), None);
+        assert_eq!(
+            g.nearest_within_excluding([-0.3, 0.0], 2.0, 2..4)
+                .map(|x| x.0),
+            Some([1.0, 0.0])
+        );
+        // Starting at the last position past it: 3..4 leaves out only 0.
+        let (s, _) = g.survey([-0.3, 0.0], 2.0, 3..4, None);
+        assert_eq!(s.best.map(|b| b.0), Some([1.0, 0.0]));
+        assert!((s.next2 - (1.3f64.powi(2) + 1.05f64.powi(2))).abs() < 1e-12);
     }
 }

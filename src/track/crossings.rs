@@ -50,7 +50,7 @@ const END_MARGIN_M: f64 = 0.05;
 /// beams of `beams` are looked at: every beam, or [`beams_toward`] `ends`.
 pub fn tally_crossings(
     points: &[Point2],
-    beams: [Range<usize>; 2],
+    beams: BeamsToward,
     line: &Line2,
     ends: [Point2; 2],
     surface: [Point2; 2],
@@ -71,7 +71,7 @@ pub fn tally_crossings(
     let n = line.normal;
     let (mut sum, mut opaque) = ([0.0, 0.0], 0);
     let mut crossing: Vec<(usize, Point2)> = Vec::new();
-    let [first_range, second_range] = beams;
+    let [first_range, second_range] = beams.ranges;
     for k in first_range.chain(second_range) {
         let Some(&p) = points.get(k) else {
             continue;
@@ -103,13 +103,9 @@ pub fn tally_crossings(
         opaque,
         ..CrossingTally::default()
     };
-    let (Some(first), Some(last)) = (
-        crossing.iter().map(|c| c.0).min(),
-        crossing.iter().map(|c| c.0).max(),
-    ) else {
+    let Some(own) = own_beams(&crossing, beams.full_turn, points.len()) else {
         return tally;
     };
-    let own = first..last + 1;
     let count = crossing.len() as f64;
     tally.mean_crossing = [sum[0] / count, sum[1] / count];
     for (_, p) in &crossing {
@@ -121,11 +117,56 @@ pub fn tally_crossings(
     tally
 }
 
+/// The crossing beams as one range, left out of the field their
+/// reflections are scored in: from the first to the last, or, in a full
+/// turn of `n` beams whose seam they lie across (the widest space between
+/// two of them is not the one round the seam), from the first past that
+/// space round to the last before it, running past the last beam (as
+/// [`NearestPoint::nearest_within_excluding`] reads it). `None` when none cross.
+fn own_beams(crossing: &[(usize, Point2)], full_turn: bool, n: usize) -> Option<Range<usize>> {
+    let mut ks: Vec<usize> = crossing.iter().map(|c| c.0).collect();
+    ks.sort_unstable();
+    let (first, last) = (*ks.first()?, *ks.last()?);
+    let widest = ks.windows(2).max_by_key(|w| w[1] - w[0]);
+    match widest {
+        Some(w) if full_turn && w[1] - w[0] > first + n - last => Some(w[1]..w[0] + 1 + n),
+        _ => Some(first..last + 1),
+    }
+}
+
+/// The beams [`tally_crossings`] looks at: one or two ranges of a sweep.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BeamsToward {
+    /// The ranges, in index order (the second empty when one will do).
+    pub ranges: [Range<usize>; 2],
+    /// Whether the sweep is a full turn, its last beam beside its first.
+    pub full_turn: bool,
+}
+
+impl BeamsToward {
+    /// Every beam of `scan`.
+    pub fn all(scan: &Scan) -> BeamsToward {
+        let n = scan.len();
+        BeamsToward {
+            ranges: [0..n, n..n],
+            full_turn: scan.covers_full_turn(),
+        }
+    }
+}
+
 /// The beams of `scan` whose directions can meet the segment `ends` (laser
 /// frame), two beams of margin each side, in one or two ranges (two where
 /// the segment lies across the start of a full sweep), in index order; every
 /// beam when the sweep covers more than a turn or the arc is most of it.
-pub fn beams_toward(scan: &Scan, ends: [Point2; 2]) -> [Range<usize>; 2] {
+pub fn beams_toward(scan: &Scan, ends: [Point2; 2]) -> BeamsToward {
+    BeamsToward {
+        ranges: ranges_toward(scan, ends),
+        full_turn: scan.covers_full_turn(),
+    }
+}
+
+/// [`beams_toward`]'s ranges.
+fn ranges_toward(scan: &Scan, ends: [Point2; 2]) -> [Range<usize>; 2] {
     let n = scan.len();
     let all = [0..n, n..n];
     let inc = scan.angle_increment as f64;
@@ -175,10 +216,6 @@ mod tests {
     use crate::detect::BeamIndex;
     use crate::record::Scan;
 
-    fn every(points: &[Point2]) -> [Range<usize>; 2] {
-        [0..points.len(), 0..0]
-    }
-
     /// The tally of every beam of `scan` on `line` between `ends`, `surface` its seen extent.
     fn tally_all(
         scan: &Scan,
@@ -188,7 +225,15 @@ mod tests {
     ) -> CrossingTally {
         let points = scan.points_by_beam();
         let real = BeamIndex::new(scan, &points);
-        tally_crossings(&points, every(&points), line, ends, surface, &real, 0.1)
+        tally_crossings(
+            &points,
+            BeamsToward::all(scan),
+            line,
+            ends,
+            surface,
+            &real,
+            0.1,
+        )
     }
 
     /// Beams from -30 to 30 deg, one per degree, with ranges `range(angle)`.
@@ -237,6 +282,45 @@ mod tests {
         // (The beam angles are f32: symmetric to about 1e-7 rad.)
         assert!((m.mean_crossing[0] - 2.0).abs() < 1e-9 && m.mean_crossing[1].abs() < 1e-5);
         assert_eq!(m.opaque, 0);
+    }
+
+    #[test]
+    fn a_mirror_across_the_seam_of_a_full_turn_reflects_as_anywhere_else() {
+        // The room |x|, |y| <= 3 with a mirror over |y| <= 0.5 in the wall
+        // x = -3: beams within 9 deg of 180 deg see the wall x = 3 through it.
+        // With the sweep's first beam at -180 deg they lie either side of its
+        // seam (beams 351..=359 and 0..=9).
+        let line = Line2::through([-3.0, 0.0], [-1.0, 0.0]);
+        let ends = [[-3.0, -0.5], [-3.0, 0.5]];
+        let tally = |first_deg: f32| {
+            let scan = crate::detect::yang_wang::tests::room_with_a_mirror_at_180_deg(first_deg);
+            let points = scan.points_by_beam();
+            let real = BeamIndex::new(&scan, &points);
+            let beams = beams_toward(&scan, ends);
+            (
+                beams.clone(),
+                tally_crossings(&points, beams, &line, ends, ends, &real, 0.1),
+            )
+        };
+        let (beams, seam) = tally(-180.0);
+        assert_eq!(beams.ranges, [0..12, 348..360]);
+        assert!(beams.full_turn);
+        // 3 tan(a) within 0.45 of 0 (the 5 cm margins): 8 deg each side and
+        // 180 itself, 17 beams; each phantom reflects onto the wall x = 3,
+        // within half its beam spacing of a return there.
+        assert_eq!((seam.reflected, seam.passed), (17, 0), "{seam:?}");
+        // The seam behind the laser: the same.
+        let (_, upright) = tally(0.0);
+        assert_eq!((upright.reflected, upright.passed), (17, 0), "{upright:?}");
+        // Left out as one range from the first beam past the seam round to
+        // the last before it; the beams between are the field's.
+        let crossing: Vec<(usize, Point2)> =
+            [0, 8, 352, 359].iter().map(|&k| (k, [0.0; 2])).collect();
+        assert_eq!(own_beams(&crossing, true, 360), Some(352..369));
+        assert_eq!(own_beams(&crossing[..2], true, 360), Some(0..9));
+        // A sweep short of a turn has no seam to run through.
+        assert_eq!(own_beams(&crossing, false, 360), Some(0..360));
+        assert_eq!(own_beams(&[], true, 360), None);
     }
 
     #[test]
@@ -300,7 +384,7 @@ mod tests {
                 [a[0] + 0.8 * (b[0] - a[0]), a[1] + 0.8 * (b[1] - a[1])],
             ];
             let near = tally_crossings(&points, beams_toward(&scan, [a, b]), &line, [a, b], surface, &real, 0.1);
-            let all = tally_crossings(&points, every(&points), &line, [a, b], surface, &real, 0.1);
+            let all = tally_crossings(&points, BeamsToward::all(&scan), &line, [a, b], surface, &real, 0.1);
             proptest::prop_assert_eq!(near, all);
         }
     }
@@ -314,11 +398,11 @@ mod tests {
             ranges: vec![1.0; 360],
             ..Default::default()
         };
-        let r = beams_toward(&scan, [[1.0, -1.0], [1.0, 1.0]]);
+        let r = beams_toward(&scan, [[1.0, -1.0], [1.0, 1.0]]).ranges;
         assert_eq!(r, [0..48, 313..360]);
         // From 0 to 90 deg (90 deg is 90.00001 beams of the f32 increment: up to
         // beam 91), the margin before beam 0 wrapping round to 358 and 359.
-        let r = beams_toward(&scan, [[1.0, 0.0], [0.0, 1.0]]);
+        let r = beams_toward(&scan, [[1.0, 0.0], [0.0, 1.0]]).ranges;
         assert_eq!(r, [0..94, 358..360]);
         // A partial sweep (beams 0..100 only) has no beams to wrap to.
         let part = Scan {
@@ -326,7 +410,7 @@ mod tests {
             ..scan
         };
         assert_eq!(
-            beams_toward(&part, [[1.0, 0.0], [0.0, 1.0]]),
+            beams_toward(&part, [[1.0, 0.0], [0.0, 1.0]]).ranges,
             [0..94, 100..100]
         );
     }

@@ -10,7 +10,7 @@ pub mod sonar_echo;
 pub mod uncertainty;
 pub mod zhu_map;
 
-pub use crossings::{CrossingTally, OBLIQUE_DEG, beams_toward, tally_crossings};
+pub use crossings::{BeamsToward, CrossingTally, OBLIQUE_DEG, beams_toward, tally_crossings};
 pub use ekf::{MirrorTrack, TrackStep};
 pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};
 pub use line_fit::{LineFit, fit_line};

@@ -52,15 +52,24 @@ enum Proof {
 pub struct GapField<'a> {
     real: &'a dyn NearestPoint,
     gap: Range<usize>,
+    /// The sweep's beams, where a gap through the seam goes on from beam 0.
+    beams: usize,
     memo: Option<RefCell<Vec<Option<Answer>>>>,
 }
 
 impl<'a> GapField<'a> {
     /// Remembers answers per beam of `gap` (the beams inside a gap, whose
-    /// returns are left out of the field).
-    pub fn remembering(real: &'a dyn NearestPoint, gap: Range<usize>) -> Self {
+    /// returns are left out of the field), of a sweep of `beams` beams: a
+    /// gap through the seam of a full turn runs past the last beam
+    /// ([`super::Gap::inner`]) and on from beam 0.
+    pub fn remembering(real: &'a dyn NearestPoint, gap: Range<usize>, beams: usize) -> Self {
         let memo = Some(RefCell::new(vec![None; gap.len()]));
-        GapField { real, gap, memo }
+        GapField {
+            real,
+            gap,
+            beams,
+            memo,
+        }
     }
 
     /// Asks `real` afresh every time.
@@ -68,6 +77,7 @@ impl<'a> GapField<'a> {
         GapField {
             real,
             gap,
+            beams: 0,
             memo: None,
         }
     }
@@ -81,8 +91,10 @@ impl<'a> GapField<'a> {
     /// `radius`, with its squared distance: what
     /// `real.nearest_within_excluding(q, radius, gap)` answers.
     pub fn nearest(&self, beam: usize, q: Point2, radius: f64) -> Option<(Point2, f64)> {
+        // Beams before the gap's start are those it runs on to past the seam.
         let slot = beam
             .checked_sub(self.gap.start)
+            .or_else(|| (beam + self.beams).checked_sub(self.gap.start))
             .filter(|&s| s < self.gap.len());
         let (Some(memo), Some(slot)) = (&self.memo, slot) else {
             return self.real.nearest_within_excluding(q, radius, self.gap());
@@ -168,21 +180,21 @@ mod tests {
 
     #[test]
     fn remembered_answers_are_the_fresh_ones() {
-        // A wall x = 1 every 2 cm and a lone point; gap beams 100..110 stand for
+        // A wall x = 1 every 2 cm and a lone point; gap beams 300..310 stand for
         // restored points that wander as a registration would move them.
         let mut pts: Vec<Point2> = (-50..=50).map(|i| [1.0, i as f64 * 0.02]).collect();
         pts.push([3.0, 3.0]);
         let real = EveryPoint(&pts);
         let (memo, plain) = (
-            GapField::remembering(&real, 200..210),
-            GapField::plain(&real, 200..210),
+            GapField::remembering(&real, 300..310, 400),
+            GapField::plain(&real, 300..310),
         );
         for step in 0..200 {
             let t = step as f64 * 0.0007;
-            for beam in 200..210 {
+            for beam in 300..310 {
                 let q = [
                     1.03 + 0.3 * (t * 3.0).sin(),
-                    (beam as f64 - 205.0) * 0.05 + t,
+                    (beam as f64 - 305.0) * 0.05 + t,
                 ];
                 for radius in [0.05, 0.2, 0.4] {
                     assert_eq!(
@@ -197,6 +209,36 @@ mod tests {
         let lone = memo.nearest(3, [2.9, 3.0], 0.2);
         assert_eq!(lone, plain.nearest(3, [2.9, 3.0], 0.2));
         assert_eq!(lone.map(|x| x.0), Some([3.0, 3.0]));
+    }
+
+    #[test]
+    fn a_gap_through_the_seam_remembers_the_beams_it_runs_on_to() {
+        // The same 102 returns as a sweep: a gap 99..104 runs past the last
+        // beam (101, the lone point) on to beams 0 and 1 (the wall's first two).
+        let mut pts: Vec<Point2> = (-50..=50).map(|i| [1.0, i as f64 * 0.02]).collect();
+        pts.push([3.0, 3.0]);
+        let real = EveryPoint(&pts);
+        let (memo, plain) = (
+            GapField::remembering(&real, 99..104, pts.len()),
+            GapField::plain(&real, 99..104),
+        );
+        // None of them is ever an answer: beam 0's restored point right on
+        // the lone return finds nothing within 0.2, and one on the wall's
+        // first return finds beam 2's, 4 cm along.
+        for beam in [0, 1, 99, 100, 101] {
+            assert_eq!(memo.nearest(beam, [3.0, 3.0], 0.2), None, "beam {beam}");
+            let (m, d2) = memo.nearest(beam, [1.0, -1.0], 0.2).unwrap();
+            assert_eq!(m, [1.0, -0.96]);
+            assert!((d2 - 0.0016).abs() < 1e-12);
+        }
+        // And what each remembers, moved as a registration would move it, is fresh.
+        for step in 0..100 {
+            let t = step as f64 * 0.001;
+            for beam in [0, 1, 99, 100, 101] {
+                let q = [1.02 + t, -1.0 + 0.01 * beam as f64 % 0.05 + t];
+                assert_eq!(memo.nearest(beam, q, 0.3), plain.nearest(beam, q, 0.3));
+            }
+        }
     }
 
     proptest! {
@@ -224,7 +266,7 @@ mod tests {
                 })
                 .collect();
             let real = EveryPoint(&pts);
-            let memo = GapField::remembering(&real, 1000..1000 + start.len());
+            let memo = GapField::remembering(&real, 1000..1000 + start.len(), 2000);
             let plain = GapField::plain(&real, 1000..1000 + start.len());
             let mut qs: Vec<Point2> = start.iter().map(|&(x, y)| [x, y]).collect();
             for (scale, dx, dy, r) in steps {
@@ -270,7 +312,7 @@ mod tests {
         // nearest's distance 0.01.
         let pts = [[0.0, 0.0], [0.1, 0.0]];
         let real = Counting(EveryPoint(&pts), Default::default());
-        let field = GapField::remembering(&real, 10..11);
+        let field = GapField::remembering(&real, 10..11, 20);
         assert_eq!(field.nearest(10, [0.04, 0.0], 0.3).unwrap().0, [0.0, 0.0]);
         assert_eq!(real.1.get(), 1);
         // Moved 0.02 toward it: the other lies at least 0.06 - 0.02 = 0.04
@@ -289,7 +331,7 @@ mod tests {
         // past the middle: the answer must switch.
         let pts = [[0.0, 0.0], [0.1, 0.0]];
         let real = EveryPoint(&pts);
-        let field = GapField::remembering(&real, 10..11);
+        let field = GapField::remembering(&real, 10..11, 20);
         assert_eq!(
             field.nearest(10, [0.01, 0.0], 0.3).map(|x| x.0),
             Some([0.0, 0.0])

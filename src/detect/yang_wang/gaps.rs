@@ -10,11 +10,16 @@ use crate::geom::Point2;
 use crate::record::Scan;
 
 /// A gap `G_ij`: beams strictly between `i` and `j` lie beyond the line `p_i p_j`.
+///
+/// In a sweep of a full turn ([`Scan::covers_full_turn`]) the last beam lies
+/// beside the first, and a gap may run through that seam: its `j` is then
+/// counted on past the last beam (beam `j - n` of `n`), so that `i < j`
+/// always and the gap holds `j - i - 1` beams.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gap {
     /// The beam before the jump out.
     pub i: usize,
-    /// The beam after the jump back.
+    /// The beam after the jump back (past the last beam through the seam: see [`Gap`]).
     pub j: usize,
     /// End point of beam `i`, laser frame.
     pub p_i: Point2,
@@ -23,10 +28,29 @@ pub struct Gap {
 }
 
 impl Gap {
-    /// Beams inside the gap.
+    /// Beams inside the gap, counted as `j` is: through the seam of a full
+    /// turn they run past the last beam (what [`Gap::beams`] numbers as the
+    /// sweep does, and what a [`crate::geom::NearestPoint`] leaves out as it is).
     pub fn inner(&self) -> std::ops::Range<usize> {
         self.i + 1..self.j
     }
+
+    /// The beams inside the gap, in order from `i`, numbered as the sweep
+    /// of `n` beams numbers them.
+    pub fn beams(&self, n: usize) -> impl DoubleEndedIterator<Item = usize> + Clone + use<> {
+        self.inner().map(move |k| if k >= n { k - n } else { k })
+    }
+
+    /// The beam after the jump back, numbered as the sweep of `n` beams numbers it.
+    pub fn end_beam(&self, n: usize) -> usize {
+        if self.j >= n { self.j - n } else { self.j }
+    }
+}
+
+/// Whether a sweep is read as a ring, its last beam beside its first: a
+/// full turn ([`Scan::covers_full_turn`]) of two beams or more.
+pub(super) fn ring(scan: &Scan) -> bool {
+    scan.len() >= 2 && scan.covers_full_turn()
 }
 
 /// Whether beam `k` lies "far": it returned more than `jump` beyond `reference`, or not at all.
@@ -128,8 +152,83 @@ fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usiz
 
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
-/// range again; at least `min_beams` beams in between.
+/// range again; at least `min_beams` beams in between, over less than half
+/// a turn ([`under_half_a_turn`]). The sweep is read from
+/// its first beam on, or, in a full turn, from [`ring_start`] round to it
+/// again, so that a gap may run through the seam.
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
+    let Some(m) = ring_start(scan) else {
+        return gaps_at(scan, &gaps_in_line(scan, jump, min_beams), 0);
+    };
+    // The ring from beam m round to beam m again, as a line.
+    let line = Scan {
+        range_min: scan.range_min,
+        range_max: scan.range_max,
+        angle_increment: scan.angle_increment,
+        ranges: scan.ranges[m..]
+            .iter()
+            .chain(&scan.ranges[..=m])
+            .copied()
+            .collect(),
+        ..Scan::default()
+    };
+    gaps_at(scan, &gaps_in_line(&line, jump, min_beams), m)
+}
+
+/// Where a full turn is read from ([`find_gaps`]): the beam of least range
+/// (the first of equals). No gap holds it, since every beam inside one lies
+/// farther than its first edge, and a reading stepping from gap to gap
+/// lands on every beam no gap holds: so reading from any other such beam
+/// finds the same gaps, and a laser turned on its robot, its seam pointing
+/// elsewhere, sees the gaps it saw upright. `None` for a sweep that is not
+/// a full turn of two beams or more, or returns nothing.
+pub fn ring_start(scan: &Scan) -> Option<usize> {
+    if !ring(scan) {
+        return None;
+    }
+    (0..scan.len())
+        .filter(|&k| scan.is_return(k))
+        .min_by(|&a, &b| scan.ranges[a].total_cmp(&scan.ranges[b]))
+}
+
+/// The gaps `(i, j)` of a reading from beam `m` on, as gaps of `scan`, in
+/// the order of their first beams: beam
+/// `(m + i) % n`, `j` counted on from it past the last beam when it runs
+/// through the seam (see [`Gap`]), the edges' points `scan`'s own.
+pub(super) fn gaps_at(scan: &Scan, found: &[(usize, usize)], m: usize) -> Vec<Gap> {
+    let n = scan.len();
+    let at = |k: usize| if k >= n { k - n } else { k };
+    let mut gaps: Vec<Gap> = found
+        .iter()
+        .filter_map(|&(i, j)| {
+            let (i, j) = (at(m + i), at(m + i) + (j - i));
+            Some(Gap {
+                i,
+                j,
+                p_i: scan.point(i)?,
+                p_j: scan.point(at(j))?,
+            })
+        })
+        .collect();
+    // Read from m, the gaps past the last beam come first.
+    if m > 0 {
+        gaps.sort_by_key(|g| g.i);
+    }
+    gaps
+}
+
+/// Whether `beams` steps of a sweep turn less than half a turn: a line
+/// seen from the laser spans less, so the beams of a gap over half a turn
+/// or more cannot all meet the line through its edges (with no increment
+/// known, as for a sweep read back with no bearings, every gap passes).
+pub(super) fn under_half_a_turn(scan: &Scan, beams: usize) -> bool {
+    let turned = beams as f64 * (scan.angle_increment as f64).abs();
+    turned < std::f64::consts::PI || turned.is_nan()
+}
+
+/// Eq. 3-5 over the beams of `scan` in order, block by block (what
+/// [`super::reference::gaps_beam_by_beam`] does beam by beam).
+fn gaps_in_line(scan: &Scan, jump: f64, min_beams: usize) -> Vec<(usize, usize)> {
     let n = scan.len();
     let jump32 = below(jump);
     let mut gaps = Vec::new();
@@ -144,14 +243,15 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
         let j = next_near(scan, i + 1, r_i, jump32).unwrap_or(n);
         // j must also stand out from its own far neighbour (the jump back, Eq. 4).
         let closes = j < n && far(scan, j - 1, scan.ranges[j], jump);
-        // j - i - 1 beams lie in between.
-        if closes
-            && j - i > min_beams
-            && let (Some(p_i), Some(p_j)) = (scan.point(i), scan.point(j))
-        {
-            gaps.push(Gap { i, j, p_i, p_j });
+        // j - i - 1 beams lie in between. Past a gap, on from its far edge;
+        // past a jump out that opens none, on from the next beam, whose own
+        // jump may open one (a mirror seen far off through an open door).
+        if closes && j - i > min_beams && under_half_a_turn(scan, j - i) {
+            gaps.push((i, j));
+            i = j;
+        } else {
+            i += 1;
         }
-        i = j.max(i + 1);
     }
     gaps
 }
@@ -173,23 +273,28 @@ pub fn gaps_both_ways(
 ) -> Vec<Gap> {
     let mut found = gaps(scan, jump, min_beams);
     let n = scan.len();
+    // The same increment, so that a full turn is read as a ring both ways.
     let backwards = Scan {
         range_min: scan.range_min,
         range_max: scan.range_max,
+        angle_increment: scan.angle_increment,
         ranges: scan.ranges.iter().rev().copied().collect(),
         ..Scan::default()
     };
-    // The edges' points are the sweep's own (the reversed copy has no bearings).
+    // The edges' points are the sweep's own (the reversed copy's bearings are not).
     found.extend(
         gaps(&backwards, jump, min_beams)
             .into_iter()
             .filter_map(|g| {
-                let (i, j) = (n - 1 - g.j, n - 1 - g.i);
+                // Backwards beam k is beam n - 1 - k; g.j (< 2 n) may run
+                // past the last, and the gap keeps its length.
+                let i = (2 * n - 1 - g.j) % n;
+                let j = i + (g.j - g.i);
                 Some(Gap {
                     i,
                     j,
                     p_i: scan.point(i)?,
-                    p_j: scan.point(j)?,
+                    p_j: scan.point(if j >= n { j - n } else { j })?,
                 })
             }),
     );
@@ -229,6 +334,110 @@ mod tests {
             let got = find_gaps(&s, jump, min_beams);
             prop_assert_eq!(got, gaps_beam_by_beam(&s, jump, min_beams));
         }
+
+        /// And so it does in a full turn, read as a ring, both ways round.
+        #[test]
+        fn blockwise_pass_matches_beam_by_beam_round_a_full_turn(
+            ranges in prop::collection::vec(prop_oneof![
+                4 => 1.0f32..3.0,
+                2 => 4.0f32..9.0,
+                1 => Just(f32::NAN),
+                1 => Just(f32::INFINITY),
+                1 => Just(0.01f32),
+            ], 2..120),
+            jump in 0.5f64..3.0,
+            min_beams in 0usize..4,
+        ) {
+            let mut s = scan(ranges);
+            s.angle_increment = std::f32::consts::TAU / s.len() as f32;
+            prop_assert!(s.covers_full_turn());
+            let got = find_gaps(&s, jump, min_beams);
+            prop_assert_eq!(&got, &gaps_beam_by_beam(&s, jump, min_beams));
+            for g in &got {
+                prop_assert!(g.i < s.len() && g.i < g.j && g.j < g.i + s.len());
+            }
+            prop_assert_eq!(
+                find_gaps_both_ways(&s, jump, min_beams),
+                gaps_both_ways(gaps_beam_by_beam, &s, jump, min_beams)
+            );
+        }
+    }
+
+    #[test]
+    fn a_jump_out_that_opens_no_gap_hides_none_by_hand() {
+        // Beam 2 at 3.2 m, then an open room at 8 m: every beam up to 12
+        // lies over 1.5 m beyond it, and beam 12 (4.6 m) is near 3.2 again
+        // but continues its neighbour's surface: beam 2 opens no gap. Inside
+        // it a mirror seen far off: its edges at 6.4 m (beam 5) and 5.0 m
+        // (beam 10), the room behind it at 8.2 m. As in the lab's frame 139,
+        // where the mirror was lost until the search went on from beam 3.
+        let s = scan(vec![
+            3.2, 3.2, 3.2, 8.1, 8.1, 6.4, 8.2, 8.2, 8.2, 8.2, 5.0, 4.8, 4.6, 4.4,
+        ]);
+        let gaps = find_gaps(&s, 1.5, 3);
+        assert_eq!(
+            gaps.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(),
+            [(5, 10)]
+        );
+        assert_eq!(gaps_beam_by_beam(&s, 1.5, 3), gaps);
+    }
+
+    #[test]
+    fn a_gap_over_half_a_turn_is_none_and_hides_none_by_hand() {
+        // A full turn of 36 ten-degree beams: a pillar at 1 m over beams
+        // 0..=2, a room at 5 m, and in its wall a mirror over beams 10..=14
+        // showing 9 m. Round from the pillar's edge (beam 2) to its other
+        // edge (beam 0, counted on as 36) lie 34 beams, 340 deg: no line
+        // seen from the laser spans that, so no gap; the mirror's is (9, 15).
+        let mut ranges = vec![5.0; 36];
+        ranges[..3].fill(1.0);
+        ranges[10..15].fill(9.0);
+        let mut s = scan(ranges);
+        s.angle_increment = 10f32.to_radians();
+        let gaps = find_gaps_both_ways(&s, 1.5, 3);
+        assert_eq!(
+            gaps.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(),
+            [(9, 15)]
+        );
+        assert_eq!(gaps_beam_by_beam(&s, 1.5, 3), find_gaps(&s, 1.5, 3));
+        // 17 steps of 10 deg are under half a turn; 19 are not (18 lie
+        // within rounding of it: 10 deg in f32 is a little short).
+        assert!(under_half_a_turn(&s, 17) && !under_half_a_turn(&s, 19));
+    }
+
+    #[test]
+    fn a_gap_through_the_seam_of_a_full_turn_by_hand() {
+        // Twelve 30-degree beams: a wall at 2 m with a mirror over beams
+        // 10, 11, 0 and 1 (the phantom at 5 m). Beam 11 is beside beam 0.
+        let mut s = scan(vec![
+            5.0, 5.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 5.0, 5.0,
+        ]);
+        s.angle_increment = 30f32.to_radians();
+        let gaps = find_gaps(&s, 1.5, 3);
+        // From beam 9 round to beam 2, counted on as 14: beams 10, 11, 0, 1.
+        assert_eq!(
+            gaps.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(),
+            [(9, 14)]
+        );
+        let g = &gaps[0];
+        assert_eq!(g.end_beam(12), 2);
+        assert_eq!(g.beams(12).collect::<Vec<_>>(), [10, 11, 0, 1]);
+        assert_eq!((Some(g.p_i), Some(g.p_j)), (s.point(9), s.point(2)));
+        // Read back, the same gap, once.
+        assert_eq!(find_gaps_both_ways(&s, 1.5, 3), gaps);
+        // Jumping out at the last beam: beam 11 to beam 0.
+        let mut last = scan(vec![
+            5.0, 5.0, 5.0, 5.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0,
+        ]);
+        last.angle_increment = 30f32.to_radians();
+        let g = find_gaps(&last, 1.5, 3);
+        assert_eq!(g.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(), [(11, 16)]);
+        assert_eq!(g[0].beams(12).collect::<Vec<_>>(), [0, 1, 2, 3]);
+        // Half a turn has an edge there: no gap.
+        s.angle_increment = 15f32.to_radians();
+        assert_eq!(find_gaps_both_ways(&s, 1.5, 3), []);
+        last.angle_increment = 15f32.to_radians();
+        assert_eq!(find_gaps_both_ways(&last, 1.5, 3), []);
     }
 
     fn scan(ranges: Vec<f32>) -> Scan {

@@ -198,7 +198,7 @@ impl MapField {
         let points = scan.points_by_beam();
         let mut skip = vec![false; points.len()];
         for gap in find_gaps_both_ways(scan, gap_jump_m, min_gap_beams) {
-            skip[gap.inner()].iter_mut().for_each(|s| *s = true);
+            gap.beams(skip.len()).for_each(|k| skip[k] = true);
         }
         let mut last = None;
         // `transform_point` would take the sine and cosine once per beam.
@@ -458,6 +458,20 @@ mod tests {
         // The wall (map y = 3) is there, the phantoms (map y = 7) are not.
         assert!(f.nearest2([2.0, 3.0], 0.05, 5, &anywhere()).is_some());
         assert_eq!(f.nearest2([1.0, 7.0], 0.5, 5, &anywhere()), None);
+    }
+
+    #[test]
+    fn a_sweep_leaves_out_a_gap_through_the_seam_of_its_full_turn() {
+        // The mirror's phantoms at x = -9 lie in the gap 350..370 (beams
+        // 351..359 and 0..9); the walls around are in the map.
+        let scan = crate::detect::yang_wang::tests::room_with_a_mirror_at_180_deg(-180.0);
+        let mut f = MapField::new(0.05, 1);
+        f.add_sweep(&scan, &Pose2::default(), 0, 1.5, 3);
+        assert_eq!(f.nearest2([-9.0, 0.0], 1.0, 1, &anywhere()), None);
+        assert_eq!(f.nearest2([-9.0, -1.4], 1.0, 1, &anywhere()), None);
+        for p in [[-3.0, 0.6], [-3.0, -0.6], [3.0, 0.0], [0.0, 3.0]] {
+            assert!(f.nearest2(p, 0.05, 1, &anywhere()).is_some(), "{p:?}");
+        }
     }
 
     #[test]

@@ -13,7 +13,7 @@ pub mod reference;
 mod restore;
 
 pub use gap_field::GapField;
-pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways};
+pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways, ring_start};
 pub use icp::{LineRegistration, register_line};
 pub use map_field::{MapContext, MapField, outside_sweep};
 pub use observation::{edge_line_covariance, gap_observation};
@@ -53,11 +53,18 @@ const EDGE_BEAMS: usize = 3;
 /// gap between a mirror-clad pillar's edge and the background behind it is
 /// not: its "edge line" runs through the room. (An addition to the paper.)
 ///
-/// `points` are the sweep's end points by beam ([`Scan::points_by_beam`]).
-pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64) -> bool {
+/// `points` are the sweep's end points by beam ([`Scan::points_by_beam`]);
+/// in a full turn (`ring`) the beams beside the seam continue each other.
+pub fn edges_on_line(
+    points: &[Point2],
+    ring: bool,
+    gap: &Gap,
+    line: &Line2,
+    tolerance: f64,
+) -> bool {
     edges_on_line_by(
         &|k| restore::returned(points, k),
-        points.len(),
+        (points.len(), ring),
         gap,
         line,
         tolerance,
@@ -65,10 +72,10 @@ pub fn edges_on_line(points: &[Point2], gap: &Gap, line: &Line2, tolerance: f64)
 }
 
 /// [`edges_on_line`] with beam `k`'s end point (if it returned) from
-/// `point`, of a sweep of `beams` beams.
+/// `point`, of a sweep of `beams` beams (a ring or not).
 fn edges_on_line_by(
     point: &dyn Fn(usize) -> Option<Point2>,
-    beams: usize,
+    (beams, ring): (usize, bool),
     gap: &Gap,
     line: &Line2,
     tolerance: f64,
@@ -76,6 +83,7 @@ fn edges_on_line_by(
     if tolerance.is_infinite() {
         return true;
     }
+    let ring = ring && beams >= EDGE_BEAMS;
     let side = |beams: &mut dyn Iterator<Item = usize>| {
         let mut seen = false;
         for k in beams {
@@ -88,8 +96,15 @@ fn edges_on_line_by(
         }
         seen
     };
-    side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
-        && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(beams)))
+    if ring {
+        // Round the seam either way: the beams before i and after j.
+        let at = |k: usize| k % beams;
+        side(&mut (gap.i + beams - EDGE_BEAMS..gap.i + beams).map(at))
+            && side(&mut (gap.j + 1..gap.j + 1 + EDGE_BEAMS).map(at))
+    } else {
+        side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
+            && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(beams)))
+    }
 }
 
 /// Sec. III-A to III-C on one sweep, against the scan alone.
@@ -154,7 +169,8 @@ pub(crate) fn predict_with(
             .into_iter()
             .filter_map(|gap| {
                 let line = gap_line(&gap)?;
-                edges_on_line_by(&point, scan.len(), &gap, &line, params.edge_collinearity_m)
+                let sweep = (scan.len(), gaps::ring(scan));
+                edges_on_line_by(&point, sweep, &gap, &line, params.edge_collinearity_m)
                     .then_some((gap, line))
             })
             .collect();
@@ -171,7 +187,7 @@ pub(crate) fn predict_with(
         .map(|(gap, line)| {
             let restored = restore(&by_beam, &gap, &line);
             let field = if remember {
-                GapField::remembering(real, gap.inner())
+                GapField::remembering(real, gap.inner(), by_beam.len())
             } else {
                 GapField::plain(real, gap.inner())
             };
@@ -302,12 +318,89 @@ pub(crate) mod tests {
         }
     }
 
+    /// A full turn of 1-degree beams, the first at `first_deg`, in the room
+    /// |x|, |y| <= 3 around the laser with a mirror over |y| <= 0.5 in the
+    /// wall x = -3. A beam at angle a meets the mirror at (-3, -3 tan a) and
+    /// the room's image behind it at x = -9 (the wall x = 3 reflected), 9 /
+    /// |cos a| away; its phantom restores onto the wall x = 3, which the
+    /// laser sees directly. Beams within 9 deg of 180 meet the mirror (3 tan
+    /// 9 deg = 0.475, 3 tan 10 deg = 0.529).
+    pub(crate) fn room_with_a_mirror_at_180_deg(first_deg: f32) -> Scan {
+        let range = |a: f64| {
+            let (s, c) = a.sin_cos();
+            let to_x = 3.0 / c.abs();
+            let to_y = 3.0 / s.abs();
+            if c < 0.0 && to_x <= to_y && (3.0 * a.tan()).abs() <= 0.5 {
+                9.0 / c.abs()
+            } else {
+                to_x.min(to_y)
+            }
+        };
+        let angle_min = first_deg.to_radians();
+        let angle_increment = 1f32.to_radians();
+        Scan {
+            angle_min,
+            angle_increment,
+            range_min: 0.05,
+            range_max: 30.0,
+            ranges: (0..360)
+                .map(|k| range(angle_min as f64 + k as f64 * angle_increment as f64) as f32)
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_mirror_across_the_seam_of_a_full_turn_is_predicted_as_anywhere_else() {
+        let params = YangWangParams::default();
+        // The seam (beam 0 at -180 deg, beside beam 359 at 179 deg) in the
+        // mirror's middle: the gap runs from beam 350 (170 deg) round to
+        // beam 10 (-170 deg), counted on as 370, over 19 beams.
+        let seam = room_with_a_mirror_at_180_deg(-180.0);
+        let found = predict(&seam, &params);
+        assert_eq!(found.len(), 1, "{found:?}");
+        let c = &found[0];
+        assert_eq!((c.gap.i, c.gap.j, c.gap.end_beam(360)), (350, 370, 10));
+        let beams: Vec<usize> = c.restored.iter().map(|r| r.0).collect();
+        assert_eq!(beams, (351..360).chain(0..10).collect::<Vec<_>>());
+        // The mirror's line x = -3, facing away from the laser; every phantom
+        // restores onto the wall x = 3, within 9 tan 9 deg = 1.425 of y = 0,
+        // and the gap is a mirror.
+        assert!((c.line.normal[0] + 1.0).abs() < 1e-6 && (c.line.offset - 3.0).abs() < 1e-5);
+        for (k, p) in &c.restored {
+            assert!(
+                (p[0] - 3.0).abs() < 1e-5 && p[1].abs() < 1.426,
+                "beam {k}: {p:?}"
+            );
+        }
+        // Each lies within half the wall's beam spacing (under 3 cm at 3.3 m)
+        // of a return: it scores at least exp(-0.03^2 / (2 * 0.1^2)) = 0.956.
+        assert!(c.is_mirror && c.likelihood > 0.956, "{}", c.likelihood);
+        let o = c.observation.as_ref().expect("registered");
+        assert!((o.line().offset - 3.0).abs() < 0.01, "{:?}", o.line());
+        // The seam behind the laser instead: the same gap at beams 170..190,
+        // the same line and restored points.
+        let upright = predict(&room_with_a_mirror_at_180_deg(0.0), &params);
+        assert_eq!(upright.len(), 1);
+        let u = &upright[0];
+        assert_eq!((u.gap.i, u.gap.j), (170, 190));
+        assert!((u.line.offset - c.line.offset).abs() < 1e-6);
+        assert_eq!(u.restored.len(), c.restored.len());
+        for ((_, p), (_, q)) in u.restored.iter().zip(&c.restored) {
+            assert!((p[0] - q[0]).abs() < 1e-5 && (p[1] - q[1]).abs() < 1e-5);
+        }
+        assert_eq!(u.observation.is_some(), c.observation.is_some());
+        // And the reference, beam by beam, agrees through the seam.
+        assert_eq!(reference::predict_reference(&seam, &params), found);
+    }
+
     #[test]
     fn a_gap_in_a_wall_is_bounded_by_it_and_a_gap_beside_a_step_is_not() {
         let flush = scan(|_| 2.0);
         let g = &find_gaps(&flush, 1.5, 3)[0];
         assert!(edges_on_line(
             &flush.points_by_beam(),
+            false,
             g,
             &gap_line(g).unwrap(),
             0.05
@@ -317,10 +410,17 @@ pub(crate) mod tests {
         let step = scan(|y| if y > 0.0 { 2.6 } else { 2.0 });
         let g = &find_gaps(&step, 1.5, 3)[0];
         let line = gap_line(g).unwrap();
-        assert!(!edges_on_line(&step.points_by_beam(), g, &line, 0.05));
+        assert!(!edges_on_line(
+            &step.points_by_beam(),
+            false,
+            g,
+            &line,
+            0.05
+        ));
         // The paper's test (no check) accepts both.
         assert!(edges_on_line(
             &step.points_by_beam(),
+            false,
             g,
             &line,
             f64::INFINITY

@@ -62,7 +62,7 @@ pub fn gap_observation(
         return None;
     }
     let phantoms: Vec<_> = gap
-        .inner()
+        .beams(points.len())
         .filter_map(|k| returned(points, k).map(|p| (k, p)))
         .collect();
     let icp_cov = register_line(
@@ -106,7 +106,7 @@ pub fn gap_observation(
     };
     let outermost = |on_surface: &dyn Fn(usize, Point2) -> bool| {
         let mut matched = gap
-            .inner()
+            .beams(points.len())
             .filter(|&k| returned(points, k).is_some_and(|p| on_surface(k, line.reflect(p))));
         let first = matched.next()?;
         Some((first, matched.next_back().unwrap_or(first)))

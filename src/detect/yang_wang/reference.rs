@@ -5,7 +5,7 @@
 //! in each registration step. Kept for tests and benchmarks; [`super::predict`]
 //! must give the same result.
 
-use super::gaps::far;
+use super::gaps::{far, gaps_at, ring_start, under_half_a_turn};
 use super::{Gap, Steps, YangWangCandidate, YangWangParams, predict_with};
 use crate::geom::{EveryPoint, Point2};
 use crate::record::Scan;
@@ -28,30 +28,40 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
 /// Eq. 3-5 beam by beam: beam `i` returns and the next lies far beyond it;
 /// the far beams run to the first beam `j` near `i`'s range again, which
 /// must itself stand out from its far neighbour; more than `min_beams` beams
-/// lie in between. What [`super::find_gaps`] finds block by block.
+/// lie in between, over less than half a turn. The next gap is looked for past `j`, or from the beam
+/// after `i` when `i` opens none. A full turn is read from [`ring_start`] round to it
+/// again. What [`super::find_gaps`] finds block by block.
 pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
-    let mut out = Vec::new();
+    let m = ring_start(scan);
+    // Read positions: beam (m + k) % n in a ring, n + 1 of them (back to m).
+    let len = if m.is_some() { n + 1 } else { n };
+    let beam = |k: usize| (m.unwrap_or(0) + k) % n.max(1);
+    let far_at = |k: usize, reference: f32| far(scan, beam(k), reference, jump);
+    let mut found = Vec::new();
     let mut i = 0;
-    while i + 1 < n {
-        if !(scan.is_return(i) && far(scan, i + 1, scan.ranges[i], jump)) {
+    while i + 1 < len {
+        let r_i = scan.ranges[beam(i)];
+        if !(scan.is_return(beam(i)) && far_at(i + 1, r_i)) {
             i += 1;
             continue;
         }
         let mut j = i + 1;
-        while j < n && far(scan, j, scan.ranges[i], jump) {
+        while j < len && far_at(j, r_i) {
             j += 1;
         }
-        if j < n
-            && far(scan, j - 1, scan.ranges[j], jump)
+        if j < len
+            && far_at(j - 1, scan.ranges[beam(j)])
             && j - i > min_beams
-            && let (Some(p_i), Some(p_j)) = (scan.point(i), scan.point(j))
+            && under_half_a_turn(scan, j - i)
         {
-            out.push(Gap { i, j, p_i, p_j });
+            found.push((i, j));
+            i = j;
+        } else {
+            i += 1;
         }
-        i = j.max(i + 1);
     }
-    out
+    gaps_at(scan, &found, m.unwrap_or(0))
 }
 
 /// Each beam's end point from its range and bearing (NaN without a return).

@@ -21,7 +21,7 @@ pub fn gap_line(gap: &Gap) -> Option<Line2> {
 /// `points` are the sweep's end points by beam ([`crate::record::Scan::points_by_beam`], NaN
 /// where a beam did not return).
 pub fn restore(points: &[Point2], gap: &Gap, line: &Line2) -> Vec<(usize, Point2)> {
-    gap.inner()
+    gap.beams(points.len())
         .filter_map(|k| returned(points, k).map(|p| (k, line.reflect(p))))
         .collect()
 }

@@ -186,9 +186,15 @@ pub fn ring_start(scan: &Scan) -> Option<usize> {
     if !ring(scan) {
         return None;
     }
-    (0..scan.len())
-        .filter(|&k| scan.is_return(k))
-        .min_by(|&a, &b| scan.ranges[a].total_cmp(&scan.ranges[b]))
+    let (lo, hi) = Scan::finite_limits(scan.range_min, scan.range_max);
+    let (mut least, mut at) = (f32::INFINITY, None);
+    for (k, &r) in scan.ranges.iter().enumerate() {
+        // A return (NaN fails every comparison), nearer than any before.
+        if r >= lo && r <= hi && r < least {
+            (least, at) = (r, Some(k));
+        }
+    }
+    at
 }
 
 /// The gaps `(i, j)` of a reading from beam `m` on, as gaps of `scan`, in
@@ -433,8 +439,15 @@ mod tests {
         let g = find_gaps(&last, 1.5, 3);
         assert_eq!(g.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(), [(11, 16)]);
         assert_eq!(g[0].beams(12).collect::<Vec<_>>(), [0, 1, 2, 3]);
+        // Read from the beam of least range, the first of equals (beam 2),
+        // past NaN and returns out of the limits.
+        assert_eq!(ring_start(&s), Some(2));
+        let mut odd = s.clone();
+        odd.ranges[..4].copy_from_slice(&[f32::NAN, 0.01, 50.0, 1.9]);
+        assert_eq!(ring_start(&odd), Some(3));
         // Half a turn has an edge there: no gap.
         s.angle_increment = 15f32.to_radians();
+        assert_eq!(ring_start(&s), None);
         assert_eq!(find_gaps_both_ways(&s, 1.5, 3), []);
         last.angle_increment = 15f32.to_radians();
         assert_eq!(find_gaps_both_ways(&last, 1.5, 3), []);

@@ -153,9 +153,12 @@ fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usiz
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
 /// range again; at least `min_beams` beams in between, over less than half
-/// a turn ([`under_half_a_turn`]). The sweep is read from
-/// its first beam on, or, in a full turn, from [`ring_start`] round to it
-/// again, so that a gap may run through the seam.
+/// a turn ([`under_half_a_turn`]). Each beam that jumps out is tried, the
+/// beams inside a gap too: every gap is found, nested or not, whichever beam
+/// the reading starts from. The sweep is read from its first beam on, or,
+/// in a full turn, from [`ring_start`] round to it again, so that a gap may
+/// run through the seam and a laser turned on its robot, its seam pointing
+/// elsewhere, sees the gaps it saw upright.
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let Some(m) = ring_start(scan) else {
         return gaps_at(scan, &gaps_in_line(scan, jump, min_beams), 0);
@@ -177,11 +180,10 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
 
 /// Where a full turn is read from ([`find_gaps`]): the beam of least range
 /// (the first of equals). No gap holds it, since every beam inside one lies
-/// farther than its first edge, and a reading stepping from gap to gap
-/// lands on every beam no gap holds: so reading from any other such beam
-/// finds the same gaps, and a laser turned on its robot, its seam pointing
-/// elsewhere, sees the gaps it saw upright. `None` for a sweep that is not
-/// a full turn of two beams or more, or returns nothing.
+/// farther than its first edge: so the search for a gap's far edge, going
+/// round, stops at it at the latest, and reading from it round to it again
+/// finds every gap of the ring. `None` for a sweep that is not a full turn
+/// of two beams or more, or returns nothing.
 pub fn ring_start(scan: &Scan) -> Option<usize> {
     if !ring(scan) {
         return None;
@@ -249,15 +251,13 @@ fn gaps_in_line(scan: &Scan, jump: f64, min_beams: usize) -> Vec<(usize, usize)>
         let j = next_near(scan, i + 1, r_i, jump32).unwrap_or(n);
         // j must also stand out from its own far neighbour (the jump back, Eq. 4).
         let closes = j < n && far(scan, j - 1, scan.ranges[j], jump);
-        // j - i - 1 beams lie in between. Past a gap, on from its far edge;
-        // past a jump out that opens none, on from the next beam, whose own
-        // jump may open one (a mirror seen far off through an open door).
+        // j - i - 1 beams lie in between.
         if closes && j - i > min_beams && under_half_a_turn(scan, j - i) {
             gaps.push((i, j));
-            i = j;
-        } else {
-            i += 1;
         }
+        // On from the next beam, not from j: a beam inside may open a gap of
+        // its own (a mirror seen far off through an open door).
+        i += 1;
     }
     gaps
 }
@@ -370,7 +370,7 @@ mod tests {
     }
 
     #[test]
-    fn a_jump_out_that_opens_no_gap_hides_none_by_hand() {
+    fn no_jump_out_hides_a_gap_inside_it_by_hand() {
         // Beam 2 at 3.2 m, then an open room at 8 m: every beam up to 12
         // lies over 1.5 m beyond it, and beam 12 (4.6 m) is near 3.2 again
         // but continues its neighbour's surface: beam 2 opens no gap. Inside
@@ -386,6 +386,18 @@ mod tests {
             [(5, 10)]
         );
         assert_eq!(gaps_beam_by_beam(&s, 1.5, 3), gaps);
+        // Nor does one that opens a gap: a doorway at 4 m between edges at
+        // 1 m (beams 2 and 13), and through it a mirror at 4 m showing 7 m
+        // (beams 5 and 9 its edges). Both are gaps.
+        let nested = scan(vec![
+            1.0, 1.0, 1.0, 4.0, 4.0, 4.0, 7.0, 7.0, 7.0, 4.0, 4.0, 4.0, 4.0, 1.0, 1.0,
+        ]);
+        let both = find_gaps(&nested, 1.5, 3);
+        assert_eq!(
+            both.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(),
+            [(2, 13), (5, 9)]
+        );
+        assert_eq!(gaps_beam_by_beam(&nested, 1.5, 3), both);
     }
 
     #[test]

@@ -28,8 +28,8 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
 /// Eq. 3-5 beam by beam: beam `i` returns and the next lies far beyond it;
 /// the far beams run to the first beam `j` near `i`'s range again, which
 /// must itself stand out from its far neighbour; more than `min_beams` beams
-/// lie in between, over less than half a turn. The next gap is looked for past `j`, or from the beam
-/// after `i` when `i` opens none. A full turn is read from [`ring_start`] round to it
+/// lie in between, over less than half a turn. Every beam is tried, those
+/// inside a gap too. A full turn is read from [`ring_start`] round to it
 /// again. What [`super::find_gaps`] finds block by block.
 pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
@@ -56,10 +56,8 @@ pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
             && under_half_a_turn(scan, j - i)
         {
             found.push((i, j));
-            i = j;
-        } else {
-            i += 1;
         }
+        i += 1;
     }
     gaps_at(scan, &found, m.unwrap_or(0))
 }

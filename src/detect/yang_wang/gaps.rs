@@ -154,75 +154,29 @@ fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usiz
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
 /// range again; at least `min_beams` beams in between, over less than half
 /// a turn ([`under_half_a_turn`]). Each beam that jumps out is tried, the
-/// beams inside a gap too: every gap is found, nested or not, whichever beam
-/// the reading starts from. The sweep is read from its first beam on, or,
-/// in a full turn, from [`ring_start`] round to it again, so that a gap may
-/// run through the seam and a laser turned on its robot, its seam pointing
-/// elsewhere, sees the gaps it saw upright.
+/// beams inside a gap too, so every gap is found, nested or not. A full
+/// turn ([`Scan::covers_full_turn`]) is read as a ring, its first beam
+/// after its last: a gap may run through the seam, and a laser turned on its
+/// robot, its seam pointing elsewhere, sees the gaps it saw upright.
 pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
-    let Some(m) = ring_start(scan) else {
-        return gaps_at(scan, &gaps_in_line(scan, jump, min_beams), 0);
-    };
-    // The ring from beam m round to beam m again, as a line.
-    let line = Scan {
-        range_min: scan.range_min,
-        range_max: scan.range_max,
-        angle_increment: scan.angle_increment,
-        ranges: scan.ranges[m..]
-            .iter()
-            .chain(&scan.ranges[..=m])
-            .copied()
-            .collect(),
-        ..Scan::default()
-    };
-    gaps_at(scan, &gaps_in_line(&line, jump, min_beams), m)
+    gaps_at(scan, &gaps_in_line(scan, jump, min_beams, ring(scan)))
 }
 
-/// Where a full turn is read from ([`find_gaps`]): the beam of least range
-/// (the first of equals). No gap holds it, since every beam inside one lies
-/// farther than its first edge: so the search for a gap's far edge, going
-/// round, stops at it at the latest, and reading from it round to it again
-/// finds every gap of the ring. `None` for a sweep that is not a full turn
-/// of two beams or more, or returns nothing.
-pub fn ring_start(scan: &Scan) -> Option<usize> {
-    if !ring(scan) {
-        return None;
-    }
-    let (lo, hi) = Scan::finite_limits(scan.range_min, scan.range_max);
-    let (mut least, mut at) = (f32::INFINITY, None);
-    for (k, &r) in scan.ranges.iter().enumerate() {
-        // A return (NaN fails every comparison), nearer than any before.
-        if r >= lo && r <= hi && r < least {
-            (least, at) = (r, Some(k));
-        }
-    }
-    at
-}
-
-/// The gaps `(i, j)` of a reading from beam `m` on, as gaps of `scan`, in
-/// the order of their first beams: beam
-/// `(m + i) % n`, `j` counted on from it past the last beam when it runs
-/// through the seam (see [`Gap`]), the edges' points `scan`'s own.
-pub(super) fn gaps_at(scan: &Scan, found: &[(usize, usize)], m: usize) -> Vec<Gap> {
+/// The gaps `(i, j)` of a reading (`j` past the last beam through the seam
+/// of a full turn) as gaps of `scan`, the edges' points `scan`'s own.
+pub(super) fn gaps_at(scan: &Scan, found: &[(usize, usize)]) -> Vec<Gap> {
     let n = scan.len();
-    let at = |k: usize| if k >= n { k - n } else { k };
-    let mut gaps: Vec<Gap> = found
+    found
         .iter()
         .filter_map(|&(i, j)| {
-            let (i, j) = (at(m + i), at(m + i) + (j - i));
             Some(Gap {
                 i,
                 j,
                 p_i: scan.point(i)?,
-                p_j: scan.point(at(j))?,
+                p_j: scan.point(if j >= n { j - n } else { j })?,
             })
         })
-        .collect();
-    // Read from m, the gaps past the last beam come first.
-    if m > 0 {
-        gaps.sort_by_key(|g| g.i);
-    }
-    gaps
+        .collect()
 }
 
 /// Whether `beams` steps of a sweep turn less than half a turn: a line
@@ -235,24 +189,35 @@ pub(super) fn under_half_a_turn(scan: &Scan, beams: usize) -> bool {
 }
 
 /// Eq. 3-5 over the beams of `scan` in order, block by block (what
-/// [`super::reference::gaps_beam_by_beam`] does beam by beam).
-fn gaps_in_line(scan: &Scan, jump: f64, min_beams: usize) -> Vec<(usize, usize)> {
+/// [`super::reference::gaps_beam_by_beam`] does beam by beam); in a `ring`
+/// the last beam is followed by the first, and a far edge past the last
+/// beam is counted on (`j >= n`).
+fn gaps_in_line(scan: &Scan, jump: f64, min_beams: usize, ring: bool) -> Vec<(usize, usize)> {
     let n = scan.len();
+    let r = &scan.ranges;
+    let at = |k: usize| if k >= n { k - n } else { k };
     let jump32 = below(jump);
+    let seam_jumps_out = ring && jumps_out(scan.range_min, scan.range_max, jump32)(r[n - 1], r[0]);
     let mut gaps = Vec::new();
     let mut i = 0;
-    while i + 1 < n {
-        let Some(next) = next_jump_out(scan, i, jump32) else {
+    while i < n {
+        // The jump out from the last beam to the first comes last.
+        let Some(next) = next_jump_out(scan, i, jump32).or(seam_jumps_out.then_some(n - 1)) else {
             break;
         };
         i = next;
-        let r_i = scan.ranges[i];
-        // Through the far beams to the first beam that is near again.
-        let j = next_near(scan, i + 1, r_i, jump32).unwrap_or(n);
+        let r_i = r[i];
+        // Through the far beams to the first beam that is near again (in a
+        // ring on from beam 0, where beam i itself is near at the latest).
+        let far_edge = next_near(scan, i + 1, r_i, jump32)
+            .or_else(|| ring.then(|| next_near(scan, 0, r_i, jump32).map(|k| k + n))?);
         // j must also stand out from its own far neighbour (the jump back, Eq. 4).
-        let closes = j < n && far(scan, j - 1, scan.ranges[j], jump);
-        // j - i - 1 beams lie in between.
-        if closes && j - i > min_beams && under_half_a_turn(scan, j - i) {
+        if let Some(j) = far_edge
+            && far(scan, at(j - 1), r[at(j)], jump)
+            && j - i > min_beams
+            && under_half_a_turn(scan, j - i)
+        {
+            // j - i - 1 beams lie in between.
             gaps.push((i, j));
         }
         // On from the next beam, not from j: a beam inside may open a gap of
@@ -451,15 +416,8 @@ mod tests {
         let g = find_gaps(&last, 1.5, 3);
         assert_eq!(g.iter().map(|g| (g.i, g.j)).collect::<Vec<_>>(), [(11, 16)]);
         assert_eq!(g[0].beams(12).collect::<Vec<_>>(), [0, 1, 2, 3]);
-        // Read from the beam of least range, the first of equals (beam 2),
-        // past NaN and returns out of the limits.
-        assert_eq!(ring_start(&s), Some(2));
-        let mut odd = s.clone();
-        odd.ranges[..4].copy_from_slice(&[f32::NAN, 0.01, 50.0, 1.9]);
-        assert_eq!(ring_start(&odd), Some(3));
         // Half a turn has an edge there: no gap.
         s.angle_increment = 15f32.to_radians();
-        assert_eq!(ring_start(&s), None);
         assert_eq!(find_gaps_both_ways(&s, 1.5, 3), []);
         last.angle_increment = 15f32.to_radians();
         assert_eq!(find_gaps_both_ways(&last, 1.5, 3), []);

@@ -5,7 +5,7 @@
 //! in each registration step. Kept for tests and benchmarks; [`super::predict`]
 //! must give the same result.
 
-use super::gaps::{far, gaps_at, ring_start, under_half_a_turn};
+use super::gaps::{far, gaps_at, ring, under_half_a_turn};
 use super::{Gap, Steps, YangWangCandidate, YangWangParams, predict_with};
 use crate::geom::{EveryPoint, Point2};
 use crate::record::Scan;
@@ -29,21 +29,17 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
 /// the far beams run to the first beam `j` near `i`'s range again, which
 /// must itself stand out from its far neighbour; more than `min_beams` beams
 /// lie in between, over less than half a turn. Every beam is tried, those
-/// inside a gap too. A full turn is read from [`ring_start`] round to it
-/// again. What [`super::find_gaps`] finds block by block.
+/// inside a gap too. A full turn is read twice round (beam `n + k` is beam
+/// `k`), each beam of the first turn tried. What [`super::find_gaps`] finds
+/// block by block.
 pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
-    let m = ring_start(scan);
-    // Read positions: beam (m + k) % n in a ring, n + 1 of them (back to m).
-    let len = if m.is_some() { n + 1 } else { n };
-    let beam = |k: usize| (m.unwrap_or(0) + k) % n.max(1);
-    let far_at = |k: usize, reference: f32| far(scan, beam(k), reference, jump);
+    let len = if ring(scan) { 2 * n } else { n };
+    let far_at = |k: usize, reference: f32| far(scan, k % n, reference, jump);
     let mut found = Vec::new();
-    let mut i = 0;
-    while i + 1 < len {
-        let r_i = scan.ranges[beam(i)];
-        if !(scan.is_return(beam(i)) && far_at(i + 1, r_i)) {
-            i += 1;
+    for i in 0..n.min(len.saturating_sub(1)) {
+        let r_i = scan.ranges[i];
+        if !(scan.is_return(i) && far_at(i + 1, r_i)) {
             continue;
         }
         let mut j = i + 1;
@@ -51,15 +47,14 @@ pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
             j += 1;
         }
         if j < len
-            && far_at(j - 1, scan.ranges[beam(j)])
+            && far_at(j - 1, scan.ranges[j % n])
             && j - i > min_beams
             && under_half_a_turn(scan, j - i)
         {
             found.push((i, j));
         }
-        i += 1;
     }
-    gaps_at(scan, &found, m.unwrap_or(0))
+    gaps_at(scan, &found)
 }
 
 /// Each beam's end point from its range and bearing (NaN without a return).

@@ -153,7 +153,7 @@ fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usiz
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
 /// range again; at least `min_beams` beams in between, over less than half
-/// a turn ([`under_half_a_turn`]). Each beam that jumps out is tried, the
+/// a turn (a line seen from the laser spans less). Each beam that jumps out is tried, the
 /// beams inside a gap too, so every gap is found, nested or not. A full
 /// turn ([`Scan::covers_full_turn`]) is read as a ring, its first beam
 /// after its last: a gap may run through the seam, and a laser turned on its

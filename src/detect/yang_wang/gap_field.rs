@@ -178,12 +178,18 @@ mod tests {
     use crate::geom::EveryPoint;
     use proptest::prelude::*;
 
-    #[test]
-    fn remembered_answers_are_the_fresh_ones() {
-        // A wall x = 1 every 2 cm and a lone point; gap beams 300..310 stand for
-        // restored points that wander as a registration would move them.
+    /// A wall x = 1 every 2 cm (101 returns from y = -1) and a lone point (3, 3).
+    fn wall_and_lone_point() -> Vec<Point2> {
         let mut pts: Vec<Point2> = (-50..=50).map(|i| [1.0, i as f64 * 0.02]).collect();
         pts.push([3.0, 3.0]);
+        pts
+    }
+
+    #[test]
+    fn remembered_answers_are_the_fresh_ones() {
+        // Gap beams 300..310 stand for restored points that wander as a
+        // registration would move them.
+        let pts = wall_and_lone_point();
         let real = EveryPoint(&pts);
         let (memo, plain) = (
             GapField::remembering(&real, 300..310, 400),
@@ -213,10 +219,9 @@ mod tests {
 
     #[test]
     fn a_gap_through_the_seam_remembers_the_beams_it_runs_on_to() {
-        // The same 102 returns as a sweep: a gap 99..104 runs past the last
-        // beam (101, the lone point) on to beams 0 and 1 (the wall's first two).
-        let mut pts: Vec<Point2> = (-50..=50).map(|i| [1.0, i as f64 * 0.02]).collect();
-        pts.push([3.0, 3.0]);
+        // The 102 returns as a sweep: a gap 99..104 runs past the last beam
+        // (101, the lone point) on to beams 0 and 1 (the wall's first two).
+        let pts = wall_and_lone_point();
         let real = EveryPoint(&pts);
         let (memo, plain) = (
             GapField::remembering(&real, 99..104, pts.len()),

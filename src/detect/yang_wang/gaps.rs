@@ -287,7 +287,9 @@ mod tests {
 
     proptest! {
         /// The block-wise pass finds the gaps the beam-by-beam definition finds,
-        /// whatever the mix of surfaces, jumps, NaN, infinities and out-of-range returns.
+        /// whatever the mix of surfaces, jumps, NaN, infinities and out-of-range
+        /// returns, on part of a turn and on a full turn read as a ring, both
+        /// ways round.
         #[test]
         fn blockwise_pass_matches_beam_by_beam(
             ranges in prop::collection::vec(prop_oneof![
@@ -300,28 +302,13 @@ mod tests {
             ], 0..120),
             jump in 0.5f64..3.0,
             min_beams in 0usize..4,
-        ) {
-            let s = scan(ranges);
-            let got = find_gaps(&s, jump, min_beams);
-            prop_assert_eq!(got, gaps_beam_by_beam(&s, jump, min_beams));
-        }
-
-        /// And so it does in a full turn, read as a ring, both ways round.
-        #[test]
-        fn blockwise_pass_matches_beam_by_beam_round_a_full_turn(
-            ranges in prop::collection::vec(prop_oneof![
-                4 => 1.0f32..3.0,
-                2 => 4.0f32..9.0,
-                1 => Just(f32::NAN),
-                1 => Just(f32::INFINITY),
-                1 => Just(0.01f32),
-            ], 2..120),
-            jump in 0.5f64..3.0,
-            min_beams in 0usize..4,
+            full_turn in any::<bool>(),
         ) {
             let mut s = scan(ranges);
-            s.angle_increment = std::f32::consts::TAU / s.len() as f32;
-            prop_assert!(s.covers_full_turn());
+            if full_turn {
+                s.angle_increment = std::f32::consts::TAU / s.len().max(1) as f32;
+            }
+            prop_assert_eq!(s.covers_full_turn(), full_turn && !s.is_empty());
             let got = find_gaps(&s, jump, min_beams);
             prop_assert_eq!(&got, &gaps_beam_by_beam(&s, jump, min_beams));
             for g in &got {

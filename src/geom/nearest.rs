@@ -76,7 +76,7 @@ pub struct Window {
 
 /// Whether `exclude` leaves position `k` of `len` out, running on from the
 /// first position past the last (see [`NearestPoint::nearest_within_excluding`]).
-pub fn excludes(exclude: &std::ops::Range<usize>, k: usize, len: usize) -> bool {
+fn excludes(exclude: &std::ops::Range<usize>, k: usize, len: usize) -> bool {
     exclude.contains(&k) || exclude.contains(&(k + len))
 }
 

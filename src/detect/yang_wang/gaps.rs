@@ -38,13 +38,31 @@ impl Gap {
     /// The beams inside the gap, in order from `i`, numbered as the sweep
     /// of `n` beams numbers them.
     pub fn beams(&self, n: usize) -> impl DoubleEndedIterator<Item = usize> + Clone + use<> {
-        self.inner().map(move |k| if k >= n { k - n } else { k })
+        self.inner().map(move |k| sweep_beam(k, n))
     }
 
     /// The beam after the jump back, numbered as the sweep of `n` beams numbers it.
     pub fn end_beam(&self, n: usize) -> usize {
-        if self.j >= n { self.j - n } else { self.j }
+        sweep_beam(self.j, n)
     }
+
+    /// The gap of `scan` from beam `i` to beam `j` (counted on past the last
+    /// beam through the seam), its edges' points the sweep's own; `None`
+    /// when an edge did not return.
+    pub fn between(scan: &Scan, i: usize, j: usize) -> Option<Gap> {
+        Some(Gap {
+            i,
+            j,
+            p_i: scan.point(i)?,
+            p_j: scan.point(sweep_beam(j, scan.len()))?,
+        })
+    }
+}
+
+/// Beam `k` (< 2 `n`) of a ring of `n` beams counted on past the last, as
+/// the sweep numbers it.
+fn sweep_beam(k: usize, n: usize) -> usize {
+    if k >= n { k - n } else { k }
 }
 
 /// Whether a sweep is read as a ring, its last beam beside its first: a
@@ -165,17 +183,9 @@ pub fn find_gaps(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
 /// The gaps `(i, j)` of a reading (`j` past the last beam through the seam
 /// of a full turn) as gaps of `scan`, the edges' points `scan`'s own.
 pub(super) fn gaps_at(scan: &Scan, found: &[(usize, usize)]) -> Vec<Gap> {
-    let n = scan.len();
     found
         .iter()
-        .filter_map(|&(i, j)| {
-            Some(Gap {
-                i,
-                j,
-                p_i: scan.point(i)?,
-                p_j: scan.point(if j >= n { j - n } else { j })?,
-            })
-        })
+        .filter_map(|&(i, j)| Gap::between(scan, i, j))
         .collect()
 }
 
@@ -195,7 +205,7 @@ pub(super) fn under_half_a_turn(scan: &Scan, beams: usize) -> bool {
 fn gaps_in_line(scan: &Scan, jump: f64, min_beams: usize, ring: bool) -> Vec<(usize, usize)> {
     let n = scan.len();
     let r = &scan.ranges;
-    let at = |k: usize| if k >= n { k - n } else { k };
+    let at = |k: usize| sweep_beam(k, n);
     let jump32 = below(jump);
     let seam_jumps_out = ring && jumps_out(scan.range_min, scan.range_max, jump32)(r[n - 1], r[0]);
     let mut gaps = Vec::new();
@@ -260,13 +270,7 @@ pub fn gaps_both_ways(
                 // Backwards beam k is beam n - 1 - k; g.j (< 2 n) may run
                 // past the last, and the gap keeps its length.
                 let i = (2 * n - 1 - g.j) % n;
-                let j = i + (g.j - g.i);
-                Some(Gap {
-                    i,
-                    j,
-                    p_i: scan.point(i)?,
-                    p_j: scan.point(if j >= n { j - n } else { j })?,
-                })
+                Gap::between(scan, i, i + (g.j - g.i))
             }),
     );
     found.sort_by_key(|g| (g.i, g.j));

@@ -164,12 +164,12 @@ pub(crate) fn predict_with(
     // whose gaps passes needs none of its points.
     let dirs = scan.directions();
     let point = |k: usize| scan.point_along(&dirs, k);
+    let sweep = (scan.len(), gaps::ring(scan));
     let candidates: Vec<(Gap, Line2)> =
         gaps_both_ways(steps.gaps, scan, params.gap_jump_m, params.min_gap_beams)
             .into_iter()
             .filter_map(|gap| {
                 let line = gap_line(&gap)?;
-                let sweep = (scan.len(), gaps::ring(scan));
                 edges_on_line_by(&point, sweep, &gap, &line, params.edge_collinearity_m)
                     .then_some((gap, line))
             })

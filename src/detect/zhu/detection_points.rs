@@ -82,11 +82,17 @@ pub fn detection_points(scan: &Scan, threshold: f32) -> Vec<DetectionPoint> {
         .collect()
 }
 
+/// How many beams `run` (first and last beam, through the seam when the
+/// first is after the last) holds, of a sweep of `n` beams.
+fn run_len(run: (usize, usize), n: usize) -> usize {
+    (run.1 + n - run.0) % n + 1
+}
+
 /// The detection point of the run `run` (first and last beam, through the
 /// seam when the first is after the last): met at its middle.
 fn point_of_run(scan: &Scan, run: (usize, usize)) -> Option<DetectionPoint> {
     let n = scan.len();
-    let len = (run.1 + n - run.0) % n + 1;
+    let len = run_len(run, n);
     // The two middle beams: the same one for an odd run.
     let (best, upper) = (
         (run.0 + (len - 1) / 2) % n,
@@ -159,7 +165,7 @@ impl DetectionPoint {
 
     /// How many beams the run holds, of a sweep of `n` beams.
     pub fn run_len(&self, n: usize) -> usize {
-        (self.run.1 + n - self.run.0) % n + 1
+        run_len(self.run, n)
     }
 
     /// Whether the two runs share a beam, of a sweep of `n` beams.

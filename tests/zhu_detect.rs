@@ -61,9 +61,14 @@ fn corridor_segments_lie_on_the_true_mirror_and_match_the_reference() {
 /// The Sec. V map over whole recordings, evaluated like the paper's tables:
 /// length accuracy (detected length / true length) at least 98% (and at most
 /// 3% long) and no false mirrors, on every scene, the mirror box with its
-/// symmetric desks and the facing mirrors included. The one mirror left out
-/// is hidden_none's second, which the laser never meets head on: Zhu's method
-/// starts from a head-on return, so it cannot see it (the fused detector does).
+/// symmetric desks and the facing mirrors included. The one mirror held to
+/// less is hidden_none's second, which the laser meets head on only from 4.3
+/// to 5 m away, where it sees directly few of the things the mirror shows:
+/// a far point's partner must be one of them, so Zhu's pairs cover 65-75% of
+/// the mirror per frame (seen on frames 84-99). It must be found, on its line
+/// and no longer than it. (Its pairs' reflection points lie 4.4 cm apart
+/// there, wider than d_limit: before `d_limit_beams` no cluster formed and the
+/// mirror was not found at all.)
 #[test]
 fn the_mirror_map_recovers_the_true_mirrors() {
     use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors, run_report};
@@ -71,7 +76,7 @@ fn the_mirror_map_recovers_the_true_mirrors() {
         detector: DetectorKind::Zhu,
         ..Params::default()
     };
-    for (file, never_head_on) in [
+    for (file, only_from_afar) in [
         ("../shared/data/independent/corridor60.mcap", None),
         ("../shared/data/independent/box4.mcap", None),
         ("../shared/data/independent/yw_corridor.mcap", None),
@@ -93,12 +98,13 @@ fn the_mirror_map_recovers_the_true_mirrors() {
                 r.to,
                 100.0 * r.length_accuracy
             );
-            if never_head_on == Some(k) {
-                assert_eq!(r.detected_id, None, "{file}: {r:?}");
-                continue;
-            }
+            let least = if only_from_afar == Some(k) {
+                0.75
+            } else {
+                0.98
+            };
             assert!(
-                r.length_accuracy >= 0.98 && r.length_accuracy <= 1.03,
+                r.length_accuracy >= least && r.length_accuracy <= 1.03,
                 "{file}: mirror {:?}-{:?}: {r:?}",
                 r.from,
                 r.to

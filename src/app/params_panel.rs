@@ -395,6 +395,13 @@ impl ParamsPanel {
         );
         changed |= slider(
             ui,
+            &mut z.d_limit_beams,
+            0.0..=5.0,
+            "d_limit (beam spacings)",
+            "Not in the paper: reflection points this many beam spacings apart (where the beams cross the line) also join, for lasers whose beams lie farther apart than d_limit at the mirror. 0: d_limit alone. Default 1.5.",
+        );
+        changed |= slider(
+            ui,
             &mut z.max_distance_mismatch,
             0.01..=2.0,
             "distance mismatch (m)",

@@ -47,8 +47,8 @@ pub fn zhu_story(data: &FrameData, threshold: f32, has_intensities: bool) -> Vec
                      (glass, or a mirror whose reflection is out of range); \
                      the fused detector takes it as a head-on return"
                     .into(),
-                None => "no segment: no reflection point near the detection point \
-                     (d_limit)"
+                None => "no segment: no reflection point within reach of the detection point \
+                     (d_limit, or d_limit_beams beam spacings)"
                     .into(),
             };
             let edge = if data.zhu_near_sweep_edge.get(k) == Some(&true) {

@@ -96,6 +96,7 @@ pub fn simulate_run(
     let geometry = match trajectory.laser {
         LaserPreset::Default => ScanGeometry::default_laser(),
         LaserPreset::Sick => ScanGeometry::sick_like(),
+        LaserPreset::Rplidar => ScanGeometry::rplidar_like(),
     };
     let motion = trajectory.drive();
     let truth = PoseTrack::new(

@@ -70,6 +70,23 @@ impl ScanGeometry {
         }
     }
 
+    /// An RPLIDAR A1-like laser: 360 beams over 360 degrees at 5.5 Hz, range
+    /// 0.15-12 m. Its beams lie 1 degree apart: 5.2 cm on a mirror 3 m away.
+    pub fn rplidar_like() -> ScanGeometry {
+        let beams = 360;
+        let scan_time = (1.0 / 5.5) as f32;
+        ScanGeometry {
+            frame_id: "laser".into(),
+            angle_min: -std::f32::consts::PI,
+            angle_increment: (std::f64::consts::TAU / beams as f64) as f32,
+            beams,
+            time_increment: scan_time / beams as f32,
+            scan_time,
+            range_min: 0.15,
+            range_max: 12.0,
+        }
+    }
+
     /// The geometry of an existing scan.
     pub fn of(scan: &Scan) -> ScanGeometry {
         ScanGeometry {

@@ -13,6 +13,9 @@ pub enum LaserPreset {
     Default,
     /// 37.5 Hz, 361 beams over 180 degrees, range 20 m (SICK LMS-like).
     Sick,
+    /// 5.5 Hz, 360 beams over 360 degrees (1 degree apart), range 0.15-12 m
+    /// (RPLIDAR A1-like: the coarse lasers of small robots).
+    Rplidar,
 }
 
 /// A trajectory file (TOML).

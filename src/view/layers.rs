@@ -149,7 +149,7 @@ impl LayerKind {
                 "Zhu: candidate mirror lines, perpendicular to a beam above the intensity threshold (Eq. 1-5)"
             }
             LayerKind::ZhuIntersections => {
-                "Zhu: reflection points on the line; green in the mirror's cluster (d_limit), orange outside"
+                "Zhu: reflection points on the line; green in the mirror's cluster (d_limit, or d_limit_beams beam spacings where beams are sparser), orange outside"
             }
             LayerKind::ZhuSegments => {
                 "Zhu: the mirror segment found in this frame; dimmed where the sweep's edge may have cut its run of strong beams (the fused tracker leaves those out)"

@@ -3,10 +3,11 @@
 //! Each pair's reflection point is where the beam to its far point crosses the
 //! candidate line (the far point is the one farther from the laser). Along
 //! the beams that cross the line's front, that crossing `s = rho tan(theta -
-//! alpha)` grows with the beam angle. So the `d_limit` cluster around the
-//! detection point can be grown by walking the beams outward from the head-on
-//! beam: a far-side point extends the cluster when it lies within `d_limit`
-//! of the cluster's end and has at least one symmetric partner; the first
+//! alpha)` grows with the beam angle. So the cluster around the detection
+//! point can be grown by walking the beams outward from the head-on beam: a
+//! far-side point extends the cluster when it lies within reach
+//! ([`super::ClusterReach`]) of the cluster's end and has at least one
+//! symmetric partner; the first
 //! far-side point beyond that ends the walk in that direction, since every
 //! later one lies farther still.
 //!
@@ -19,7 +20,7 @@
 
 use super::intersections::Intersection;
 use super::symmetric_pairs::{LinePoint, is_pair};
-use super::{DetectionPoint, ZhuParams};
+use super::{ClusterReach, DetectionPoint, ZhuParams};
 use crate::detect::Line2;
 use crate::geom::Point2;
 use crate::record::Scan;
@@ -191,6 +192,7 @@ pub fn walk_cluster(
         full_circle,
     };
     let tan = params.pair_tan_bounds();
+    let reach = ClusterReach::new(params, line, scan.angle_increment);
     let (mut lo, mut hi) = detection.run_extent(scan, line);
     let mut found = Vec::new();
     let rising = scan.angle_increment > 0.0;
@@ -224,7 +226,7 @@ pub fn walk_cluster(
             let at = [far.point[0] * lambda, far.point[1] * lambda];
             let s = line.along(at);
             let beyond = if up { s - hi } else { lo - s };
-            if beyond > params.d_limit {
+            if beyond > reach.at(s) {
                 break;
             }
             let range = far.point[0].hypot(far.point[1]);

@@ -12,7 +12,7 @@ mod params;
 pub mod reference;
 mod symmetric_pairs;
 
-pub use cluster::mirror_cluster;
+pub use cluster::{ClusterReach, mirror_cluster};
 pub use detection_points::{DetectionPoint, candidate_line, detection_points};
 pub use intersections::{Intersection, intersections};
 pub use params::ZhuParams;
@@ -117,7 +117,11 @@ pub(crate) fn detect_at(
     let crossings = intersections(&points, &pair_idx, &line);
     let s: Vec<f64> = crossings.iter().map(|c| c.s).collect();
     let seed = detection.run_extent(scan, &line);
-    let (segment, member) = match mirror_cluster(seed, &s, params.d_limit) {
+    let (segment, member) = match mirror_cluster(
+        seed,
+        &s,
+        &ClusterReach::new(params, &line, scan.angle_increment),
+    ) {
         Some(((lo, hi), member)) => (Some([line.point_at(lo), line.point_at(hi)]), member),
         None => (None, vec![false; s.len()]),
     };

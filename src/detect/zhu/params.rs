@@ -16,6 +16,13 @@ pub struct ZhuParams {
     pub d_min: f64,
     /// Intersection points closer than this along the line belong to one cluster, metres (paper: 0.03).
     pub d_limit: f64,
+    /// Not in the paper: intersection points also join a cluster when no farther
+    /// apart than this many beam spacings (where the beams cross the line). The
+    /// paper's d_limit assumes beams denser than 3 cm at the mirror; a 0.5-degree
+    /// laser spaces them wider beyond 3.4 m head on, a 1-degree laser beyond 1.7 m.
+    /// 1.5 joins neighbouring beams but not across a beam without a pair; 0 gives
+    /// the paper's d_limit alone.
+    pub d_limit_beams: f64,
     /// Not in the paper: the two points of a pair must be equally far from the
     /// line within this, metres (a reflection is exactly as far behind the mirror
     /// as its source is in front). Pairs of real objects that merely line up
@@ -41,6 +48,7 @@ impl Default for ZhuParams {
             k_max: -0.93,
             d_min: 0.08,
             d_limit: 0.03,
+            d_limit_beams: 1.5,
             max_distance_mismatch: 0.1,
             eps_length: 0.15,
             eps_angle_deg: 2.0,
@@ -64,6 +72,9 @@ impl ZhuParams {
         }
         if !(self.d_limit > 0.0 && self.d_limit < 1.0) {
             return bad("d_limit must be in (0, 1) m");
+        }
+        if !(0.0..=10.0).contains(&self.d_limit_beams) {
+            return bad("d_limit_beams must be in 0..10 beam spacings");
         }
         if self.max_distance_mismatch.is_nan() || self.max_distance_mismatch <= 0.0 {
             return bad("max_distance_mismatch must be > 0 m (inf to disable)");

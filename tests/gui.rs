@@ -760,6 +760,36 @@ fn the_side_panel_tells_what_became_of_a_frames_detections() {
     assert!(text.contains(": segment "), "{text}");
 }
 
+/// hidden_none's second mirror seen head on from 5 m (frame 88): its
+/// reflection points lie 4.4 cm apart, wider than d_limit. The cluster joins
+/// them within 1.5 beam spacings; the slider at 0 leaves the paper's d_limit
+/// alone, and the frame loses its segment, as the side panel says.
+#[test]
+fn the_beam_spacing_slider_decides_whether_a_far_mirror_has_a_segment() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, &shared("independent/hidden_none.mcap"));
+    h.state_mut().timeline.frame = 88;
+    h.run();
+    let segments = |h: &Harness<'static, Viewer>| {
+        let p = h.state().pipeline().unwrap().clone();
+        let d = p.frame(88).unwrap();
+        (
+            d.zhu.len(),
+            d.zhu.iter().filter(|z| z.segment.is_some()).count(),
+        )
+    };
+    assert_eq!(segments(&h), (1, 1));
+    open_section(&mut h, "Zhu detection points");
+    h.get_by_label_contains(": segment 0.4");
+    h.get_by_role_and_label(Role::Slider, "d_limit (beam spacings)")
+        .set_value_accesskit(0.0);
+    h.run();
+    assert_eq!(h.state().params.params.zhu.d_limit_beams, 0.0);
+    assert_eq!(segments(&h), (1, 0));
+    h.get_by_label_contains("no segment: no reflection point within reach");
+}
+
 #[test]
 fn the_detector_selector_reruns_the_recording_with_that_detector() {
     let mut h = harness();

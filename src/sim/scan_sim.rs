@@ -37,10 +37,10 @@ pub struct ScanGeometry {
 }
 
 impl ScanGeometry {
-    /// The default laser: 10 Hz, 720 beams over 360 degrees, range 0.05-12 m.
-    pub fn default_laser() -> ScanGeometry {
-        let beams = 720;
-        let scan_time = 0.1f32;
+    /// A laser sweeping a full turn in `beams` beams at `hz`, with valid ranges
+    /// `range_min..range_max`, beam 0 pointing backwards.
+    fn full_turn(beams: usize, hz: f32, range_min: f32, range_max: f32) -> ScanGeometry {
+        let scan_time = 1.0 / hz;
         ScanGeometry {
             frame_id: "laser".into(),
             angle_min: -std::f32::consts::PI,
@@ -48,9 +48,14 @@ impl ScanGeometry {
             beams,
             time_increment: scan_time / beams as f32,
             scan_time,
-            range_min: 0.05,
-            range_max: 12.0,
+            range_min,
+            range_max,
         }
+    }
+
+    /// The default laser: 10 Hz, 720 beams over 360 degrees, range 0.05-12 m.
+    pub fn default_laser() -> ScanGeometry {
+        Self::full_turn(720, 10.0, 0.05, 12.0)
     }
 
     /// A SICK-like laser: 180 degrees in 361 beams at 37.5 Hz, range 0.05-20 m.
@@ -73,18 +78,7 @@ impl ScanGeometry {
     /// An RPLIDAR A1-like laser: 360 beams over 360 degrees at 5.5 Hz, range
     /// 0.15-12 m. Its beams lie 1 degree apart: 5.2 cm on a mirror 3 m away.
     pub fn rplidar_like() -> ScanGeometry {
-        let beams = 360;
-        let scan_time = (1.0 / 5.5) as f32;
-        ScanGeometry {
-            frame_id: "laser".into(),
-            angle_min: -std::f32::consts::PI,
-            angle_increment: (std::f64::consts::TAU / beams as f64) as f32,
-            beams,
-            time_increment: scan_time / beams as f32,
-            scan_time,
-            range_min: 0.15,
-            range_max: 12.0,
-        }
+        Self::full_turn(360, 5.5, 0.15, 12.0)
     }
 
     /// The geometry of an existing scan.

@@ -961,7 +961,79 @@ fn intensities_beyond_the_8_bit_scale_are_pointed_out() {
             warned,
             "{detector}: {said}"
         );
+        // It says what puts them on the scale: 255 / 4000 = 0.06375.
+        assert_eq!(
+            said.contains("`[laser] intensity_scale = 0.063750`"),
+            warned,
+            "{detector}: {said}"
+        );
     }
+    assert!(
+        text.contains("`[laser] intensity_scale = 0.063750` in the parameters"),
+        "{text}"
+    );
+}
+
+/// A driver that reports intensities from 0 to 1 (the lab's divided by 255):
+/// no beam passes Zhu's threshold, and `info` and `run` say so with the
+/// factor; given it, Zhu finds the lab's two mirrors again.
+#[test]
+fn intensities_a_fraction_of_the_scale_are_scaled_by_the_laser_calibration() {
+    use mirrorscope::io::ros::{LaserScanMsg, decode_cdr, encode_cdr};
+    let dir = tempfile::tempdir().unwrap();
+    let mut store = common::robot_files::lab_store();
+    let scans = store.channel_by_topic("/scan").unwrap();
+    for m in store.messages.iter_mut().filter(|m| m.channel == scans) {
+        let mut msg: LaserScanMsg = decode_cdr(&m.data).unwrap();
+        msg.intensities.iter_mut().for_each(|v| *v /= 255.0);
+        m.data = encode_cdr(&msg).unwrap();
+    }
+    let rec = dir.path().join("unit.mcap");
+    mirrorscope::io::write_mcap(&store, &rec).unwrap();
+    let rec = rec.to_str().unwrap();
+    let o = mirrorscope(&["info", rec]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("a fraction of the 8-bit scale (0-255)"),
+        "{text}"
+    );
+    let report = dir.path().join("r.json");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            rec,
+            "--report",
+            report.to_str().unwrap(),
+            "--detector",
+            "zhu",
+        ];
+        args.extend_from_slice(extra);
+        let o = mirrorscope(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+        let said = format!("{}{}", String::from_utf8_lossy(&o.stdout), stderr(&o));
+        (said, r["mirrors"].as_array().unwrap().len())
+    };
+    let (said, mirrors) = run(&[]);
+    assert_eq!(mirrors, 0);
+    assert!(
+        said.contains("no beam will look like a head-on mirror hit"),
+        "{said}"
+    );
+    assert!(
+        said.contains("`[laser] intensity_scale = 255.00`"),
+        "{said}"
+    );
+    let params = dir.path().join("p.toml");
+    std::fs::write(&params, "[laser]\nintensity_scale = 255.0\n").unwrap();
+    let (said, mirrors) = run(&["--params", params.to_str().unwrap()]);
+    assert_eq!(mirrors, 2, "{said}");
+    assert!(!said.contains("a fraction of the 8-bit scale"), "{said}");
+    assert!(
+        said.contains("reporting intensities on a scale of 0 to 1"),
+        "{said}"
+    );
 }
 
 /// `view --last` without a display (the window cannot open: exit 1), with

@@ -76,6 +76,7 @@ fn the_workflow_ignores_the_detectors_laser_calibration() {
         range_bias_m: 0.05,
         range_scale: 1.01,
         deskew: true,
+        intensity_scale: 2.0,
     });
     let (plain, other) = (gap(&rec), gap(&calibrated));
     assert_eq!(plain.found, ["mount_yaw"]);

@@ -90,9 +90,11 @@ fn a_replay_ignores_the_detectors_laser_calibration() {
         range_bias_m: 0.05,
         range_scale: 1.01,
         deskew: true,
+        intensity_scale: 2.0,
     });
     assert!(turned.laser_pose(300) != rec.laser_pose(300));
     assert!(turned.scan(300).ranges != rec.scan(300).ranges);
+    assert!(turned.scan(300).intensities != rec.scan(300).intensities);
     assert_eq!(turned.laser_mount, rec.laser_mount);
     let again = replay(&turned, &world, &SensorModel::default(), 7);
     let scans = |s: &[Option<SimulatedScan>]| -> Vec<Option<mirrorscope::record::Scan>> {

@@ -623,6 +623,21 @@ impl ParamsPanel {
             "range scale",
             "The factor the laser puts on every range: what the model-gap workflow reports as range_scale. Default 1.",
         );
+        // Factors from 16-bit values (0.0039) to fractions of one (255): a
+        // logarithmic slider covers both.
+        changed |= ui
+            .add(
+                egui::Slider::new(&mut self.params.laser.intensity_scale, 0.001..=1000.0)
+                    .logarithmic(true)
+                    .text("intensity scale")
+                    .clamping(egui::SliderClamping::Edits),
+            )
+            .on_hover_text(
+                "Factor put on every intensity so that the laser's saturation (a mirror met \
+                 head on) lands at the top of the 0-255 scale Zhu's threshold is on: 255 for \
+                 a driver reporting 0-1, 0.0039 for 16-bit values. Default 1.",
+            )
+            .changed();
         changed |= ui
             .checkbox(
                 &mut self.params.laser.deskew,

@@ -133,6 +133,20 @@ pub fn summary(rec: &Recording) -> InfoSummary {
     }
 }
 
+/// What puts intensities whose largest is `hi` on the 8-bit scale, for
+/// `info` and `run`'s warnings.
+pub(super) fn scale_hint(hi: f32) -> String {
+    let k = INTENSITY_SCALE_MAX as f64 / hi as f64;
+    let k = if k >= 1.0 {
+        format!("{k:.2}")
+    } else {
+        format!("{k:.6}")
+    };
+    format!(
+        "if {hi} is the laser's saturation, `[laser] intensity_scale = {k}` in the parameters puts it at 255"
+    )
+}
+
 /// The human-readable form.
 pub fn text(rec: &Recording) -> String {
     let s = summary(rec);
@@ -177,7 +191,12 @@ pub fn text(rec: &Recording) -> String {
             (false, _) => "no".to_string(),
             (true, None) => "yes (none finite)".to_string(),
             (true, Some([lo, hi])) if hi > INTENSITY_SCALE_MAX => format!(
-                "yes, {lo} to {hi}: beyond the 8-bit scale (0-255) Zhu et al.'s threshold is on"
+                "yes, {lo} to {hi}: beyond the 8-bit scale (0-255) Zhu et al.'s threshold is on; {}",
+                scale_hint(hi)
+            ),
+            (true, Some([lo, hi])) if hi > 0.0 && hi <= 1.0 => format!(
+                "yes, {lo} to {hi}: a fraction of the 8-bit scale (0-255) Zhu et al.'s threshold is on; {}",
+                scale_hint(hi)
             ),
             (true, Some([lo, hi])) => format!("yes, {lo} to {hi}"),
         }

@@ -217,9 +217,23 @@ fn analyse(
     }
     if brightest > INTENSITY_SCALE_MAX && params.detector != DetectorKind::YangWang {
         eprintln!(
-            "warning: {}: intensities reach {brightest}, beyond the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: most returns will look like head-on mirror hits; rescale the intensities to 0-255",
+            "warning: {}: intensities reach {brightest}, beyond the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: most returns will look like head-on mirror hits; {}",
             file.display(),
-            params.zhu.intensity_threshold
+            params.zhu.intensity_threshold,
+            super::info::scale_hint(brightest)
+        );
+    }
+    // A driver reporting 0-1: no beam ever passes the threshold.
+    if intensities
+        && brightest > 0.0
+        && brightest <= 1.0
+        && params.detector != DetectorKind::YangWang
+    {
+        eprintln!(
+            "warning: {}: intensities reach only {brightest}, a fraction of the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: no beam will look like a head-on mirror hit; {}",
+            file.display(),
+            params.zhu.intensity_threshold,
+            super::info::scale_hint(brightest)
         );
     }
     let result = runner.finish(&rec);

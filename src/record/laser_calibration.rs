@@ -1,7 +1,9 @@
 //! What the laser's mount in `/tf_static` and its ranges get wrong, as
 //! detection should undo it: the turn the model-gap workflow names
 //! `mount_yaw`, the range errors it names `range_bias` and `range_scale`, and
-//! the sweep's own motion it names `motion_distortion` ([`super::deskewed_scan`]).
+//! the sweep's own motion it names `motion_distortion` ([`super::deskewed_scan`]);
+//! and the scale of a driver's intensities, which Zhu et al.'s threshold takes
+//! on the 8-bit scale.
 //!
 //! What the recording holds stays what the file says
 //! ([`super::Recording::laser_mount`], [`super::Recording::file_scan`]); the
@@ -40,6 +42,11 @@ pub struct LaserCalibration {
     /// 0.1 s while the robot turns at 60 deg/s ends 6 deg off). Sweeps with
     /// no `time_increment` and frames without a pose are left as they are.
     pub deskew: bool,
+    /// Factor put on every intensity, so that what the laser reports for a
+    /// mirror met head on (its saturation) lands at the top of the 8-bit scale
+    /// Zhu et al.'s threshold is on (250 of 255): 255 for a driver that
+    /// reports 0-1, 255 / 65535 for 16-bit values (1: as reported).
+    pub intensity_scale: f64,
 }
 
 impl Default for LaserCalibration {
@@ -49,6 +56,7 @@ impl Default for LaserCalibration {
             range_bias_m: 0.0,
             range_scale: 1.0,
             deskew: false,
+            intensity_scale: 1.0,
         }
     }
 }
@@ -64,6 +72,10 @@ pub const MAX_RANGE_BIAS_M: f64 = 1.0;
 /// `range_scale` alike (so every scale the model-gap workflow fits can be
 /// given to the detectors).
 pub const RANGE_SCALES: std::ops::RangeInclusive<f64> = 0.5..=2.0;
+
+/// The intensity factors accepted: from 16-bit values (255 / 65535 = 0.0039)
+/// and beyond, to fractions of one (255) and beyond.
+pub const INTENSITY_SCALES: std::ops::RangeInclusive<f64> = 1e-6..=1e6;
 
 impl LaserCalibration {
     /// Checks every field.
@@ -88,12 +100,28 @@ impl LaserCalibration {
                 self.range_scale
             ));
         }
+        if !INTENSITY_SCALES.contains(&self.intensity_scale) {
+            return Err(format!(
+                "laser.intensity_scale must be in {:e}..{:e} (got {})",
+                INTENSITY_SCALES.start(),
+                INTENSITY_SCALES.end(),
+                self.intensity_scale
+            ));
+        }
         Ok(())
     }
 
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
-        self.mount_yaw_deg == 0.0 && !self.corrects_ranges() && !self.deskew
+        self.mount_yaw_deg == 0.0
+            && !self.corrects_ranges()
+            && !self.deskew
+            && !self.scales_intensities()
+    }
+
+    /// Whether it changes the intensities.
+    pub fn scales_intensities(&self) -> bool {
+        self.intensity_scale != 1.0
     }
 
     /// Whether it changes the ranges.
@@ -134,6 +162,13 @@ impl LaserCalibration {
                     .into(),
             );
         }
+        if self.scales_intensities() {
+            parts.push(format!(
+                "reporting intensities on a scale of 0 to {}",
+                // Rounded for reading: 255 / 0.003891 is 65535.3.
+                (super::INTENSITY_SCALE_MAX as f64 / self.intensity_scale * 10.0).round() / 10.0
+            ));
+        }
         if parts.is_empty() {
             "calibrated as it is".into()
         } else {
@@ -149,21 +184,33 @@ impl LaserCalibration {
     /// [`LaserCalibration::corrected_scan`] of `scan`, which is passed on
     /// as it is when the ranges need no correction.
     pub fn corrected<'a>(&self, scan: Cow<'a, Scan>) -> Cow<'a, Scan> {
-        if self.corrects_ranges() {
+        if self.corrects_ranges() || self.scales_intensities() {
             Cow::Owned(self.corrected_scan(&scan))
         } else {
             scan
         }
     }
 
-    /// `scan` with its ranges corrected. Its limits are corrected alike, so a
-    /// beam is a return exactly when it was one (the map is monotone);
-    /// infinite and NaN ranges stay what they were. A near limit that would
-    /// fall below zero is zero: a return that would then lie behind the laser
-    /// is none.
+    /// `scan` with its ranges corrected and its intensities scaled. Its
+    /// limits are corrected alike, so a beam is a return exactly when it was
+    /// one (the map is monotone); infinite and NaN ranges stay what they
+    /// were. A near limit that would fall below zero is zero: a return that
+    /// would then lie behind the laser is none.
     pub fn corrected_scan(&self, scan: &Scan) -> Scan {
+        let intensities = if self.scales_intensities() {
+            let k = self.intensity_scale;
+            scan.intensities
+                .iter()
+                .map(|&v| (v as f64 * k) as f32)
+                .collect()
+        } else {
+            scan.intensities.clone()
+        };
         if !self.corrects_ranges() {
-            return scan.clone();
+            return Scan {
+                intensities,
+                ..scan.clone()
+            };
         }
         let fix = |r: f32| {
             if r.is_finite() {
@@ -176,6 +223,7 @@ impl LaserCalibration {
             ranges: scan.ranges.iter().map(|&r| fix(r)).collect(),
             range_min: fix(scan.range_min).max(0.0),
             range_max: fix(scan.range_max),
+            intensities,
             ..scan.clone()
         }
     }
@@ -383,5 +431,51 @@ mod tests {
             ..Default::default()
         };
         assert!(!deskew.is_none() && !deskew.corrects_ranges() && deskew.validate().is_ok());
+    }
+
+    #[test]
+    fn scaled_intensities_by_hand_leave_the_ranges_alone() {
+        // A driver reporting 0-1: a mirror met head on at 0.99 is 252.45 on
+        // the 8-bit scale, over Zhu's 250; 0.5 is 127.5. NaN stays NaN.
+        let c = LaserCalibration {
+            intensity_scale: 255.0,
+            ..Default::default()
+        };
+        assert!(!c.is_none() && !c.corrects_ranges());
+        let scan = Scan {
+            range_max: 10.0,
+            ranges: vec![2.0, 3.0, f32::INFINITY],
+            intensities: vec![0.99, 0.5, f32::NAN],
+            ..Default::default()
+        };
+        let fixed = c.corrected_scan(&scan);
+        assert!(
+            (fixed.intensities[0] - 252.45).abs() < 1e-4,
+            "{:?}",
+            fixed.intensities
+        );
+        assert_eq!(fixed.intensities[1], 127.5);
+        assert!(fixed.intensities[2].is_nan());
+        assert_eq!(fixed.ranges[..2], scan.ranges[..2]);
+        assert_eq!(fixed.range_max, 10.0);
+        assert!(matches!(c.corrected(Cow::Borrowed(&scan)), Cow::Owned(_)));
+        assert_eq!(c.describe(), "reporting intensities on a scale of 0 to 1");
+        // No intensities, none made up.
+        let bare = Scan {
+            intensities: Vec::new(),
+            ..scan.clone()
+        };
+        assert!(c.corrected_scan(&bare).intensities.is_empty());
+        for bad in [0.0, -255.0, f64::NAN, f64::INFINITY, 1e7] {
+            let c = LaserCalibration {
+                intensity_scale: bad,
+                ..Default::default()
+            };
+            assert!(
+                c.validate().unwrap_err().contains("intensity_scale"),
+                "{bad}"
+            );
+        }
+        assert!(c.validate().is_ok());
     }
 }

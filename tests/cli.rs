@@ -979,15 +979,8 @@ fn intensities_beyond_the_8_bit_scale_are_pointed_out() {
 /// factor; given it, Zhu finds the lab's two mirrors again.
 #[test]
 fn intensities_a_fraction_of_the_scale_are_scaled_by_the_laser_calibration() {
-    use mirrorscope::io::ros::{LaserScanMsg, decode_cdr, encode_cdr};
     let dir = tempfile::tempdir().unwrap();
-    let mut store = common::robot_files::lab_store();
-    let scans = store.channel_by_topic("/scan").unwrap();
-    for m in store.messages.iter_mut().filter(|m| m.channel == scans) {
-        let mut msg: LaserScanMsg = decode_cdr(&m.data).unwrap();
-        msg.intensities.iter_mut().for_each(|v| *v /= 255.0);
-        m.data = encode_cdr(&msg).unwrap();
-    }
+    let store = common::robot_files::lab_intensities_times(1.0 / 255.0);
     let rec = dir.path().join("unit.mcap");
     mirrorscope::io::write_mcap(&store, &rec).unwrap();
     let rec = rec.to_str().unwrap();

@@ -2382,6 +2382,44 @@ fn a_narrowed_window_draws_the_top_bars_second_row_at_once() {
     assert!(drawn > 10, "{drawn} pixels of the second row drawn");
 }
 
+/// A driver reporting intensities from 0 to 1 (the lab's divided by 255):
+/// the intensity plot says they lie off the scale and what puts them on it;
+/// the Laser section's intensity scale at 255 lets the mirror met head on
+/// (frame 389) pass the threshold again.
+#[test]
+fn the_intensity_scale_slider_puts_a_drivers_intensities_on_the_scale() {
+    use egui::accesskit::Role;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("unit.mcap");
+    let store = common::robot_files::lab_intensities_times(1.0 / 255.0);
+    mirrorscope::io::write_mcap(&store, &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    h.state_mut().timeline.frame = 389;
+    h.run();
+    let strong = |h: &Harness<'static, Viewer>| {
+        let p = h.state().pipeline().unwrap().clone();
+        p.frame(389).unwrap().zhu.len()
+    };
+    assert_eq!(strong(&h), 0);
+    h.get_by_label_contains("a fraction of the 0-255 scale the threshold is on");
+    h.get_by_role_and_label(Role::Slider, "intensity scale")
+        .set_value_accesskit(255.0);
+    h.run();
+    assert_eq!(h.state().params.params.laser.intensity_scale, 255.0);
+    assert_eq!(strong(&h), 1);
+    assert!(
+        h.query_by_label_contains("a fraction of the 0-255 scale")
+            .is_none()
+    );
+    // Said where the calibration is set and where the recording is described.
+    assert!(
+        h.query_all_by_label_contains("reporting intensities on a scale of 0 to 1")
+            .count()
+            >= 1
+    );
+}
+
 #[test]
 fn the_scan_topic_and_pose_source_are_picked_in_the_side_panel() {
     // Two lasers and no /scan: the blind /rear/scan is first in the file.

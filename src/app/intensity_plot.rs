@@ -5,6 +5,7 @@ use egui_plot::{HLine, Legend, Plot, Points};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::pipeline::FrameData;
+use crate::record::intensity_scale_for;
 use crate::view::Color;
 
 /// Draws the plot (nothing to plot when the scan has no intensities).
@@ -29,6 +30,29 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
         data.frame,
         above.len()
     ));
+    // A driver on another scale (0-1, 16 bits) shows here first: a flat line
+    // at zero, or every beam above the threshold.
+    let brightest = below
+        .iter()
+        .chain(&above)
+        .map(|p| p[1])
+        .fold(f64::NEG_INFINITY, f64::max);
+    if intensity_scale_for(brightest as f32).is_some() {
+        let text = if brightest <= 1.0 {
+            format!(
+                "these intensities reach only {brightest:.3}, a fraction of the 0-255 scale the \
+                 threshold is on: for a driver reporting 0-1, the Laser section's intensity \
+                 scale at 255 puts them on it"
+            )
+        } else {
+            format!(
+                "these intensities reach {brightest:.0}, past the 0-255 scale the threshold is \
+                 on: the Laser section's intensity scale at 255 / the laser's saturation puts \
+                 them on it (0.003891 for 16-bit values)"
+            )
+        };
+        ui.colored_label(ui.visuals().warn_fg_color, text);
+    }
     Plot::new("intensity_by_beam")
         .nice_grid()
         .legend(Legend::default())

@@ -136,7 +136,7 @@ pub fn summary(rec: &Recording) -> InfoSummary {
 /// What puts intensities whose largest is `hi` on the 8-bit scale, for
 /// `info` and `run`'s warnings.
 pub(super) fn scale_hint(hi: f32) -> String {
-    let k = INTENSITY_SCALE_MAX as f64 / hi as f64;
+    let k = crate::record::intensity_scale_for(hi).unwrap_or(1.0);
     let k = if k >= 1.0 {
         format!("{k:.2}")
     } else {

@@ -17,7 +17,7 @@ use deskew::laser_motion;
 pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
-pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan};
+pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan, intensity_scale_for};
 pub use sonar::{SonarMount, SonarReading};
 pub use world::{Material, Segment, SonarRing, World, WorldError};
 

@@ -17,6 +17,15 @@ pub type Directions = Rc<[[f64; 2]]>;
 /// ../shared/spec/recording.md): Zhu et al.'s threshold (250) is on it.
 pub const INTENSITY_SCALE_MAX: f32 = 255.0;
 
+/// The factor (`[laser] intensity_scale`) that brings intensities whose
+/// largest is `brightest` to the top of the 8-bit scale, when they are off
+/// it: past 255, or no more than 1 (a driver reporting 0-1). `None` on the
+/// scale, and for no intensity above zero.
+pub fn intensity_scale_for(brightest: f32) -> Option<f64> {
+    let off = brightest > INTENSITY_SCALE_MAX || (brightest > 0.0 && brightest <= 1.0);
+    (off && brightest.is_finite()).then(|| INTENSITY_SCALE_MAX as f64 / brightest as f64)
+}
+
 /// A laser sweep in the laser frame.
 ///
 /// Beam `i` points at `angle_min + i * angle_increment` and was measured at
@@ -227,6 +236,16 @@ impl Scan {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn intensities_off_the_8_bit_scale_get_the_factor_that_brings_them_to_255() {
+        assert_eq!(intensity_scale_for(1.0), Some(255.0));
+        assert_eq!(intensity_scale_for(0.5), Some(510.0));
+        assert_eq!(intensity_scale_for(4000.0), Some(255.0 / 4000.0));
+        for on_the_scale in [1.5, 200.0, 255.0, 0.0, -3.0, f32::NAN, f32::INFINITY] {
+            assert_eq!(intensity_scale_for(on_the_scale), None, "{on_the_scale}");
+        }
+    }
 
     #[test]
     fn the_intensity_range_skips_what_is_not_finite_by_hand() {

@@ -20,6 +20,19 @@ pub fn lab_store() -> RawStore {
     read_raw(&file, &|_| {}).unwrap().store
 }
 
+/// The lab's messages with every scan's intensities times `k`, as a driver
+/// on another scale reports them (`1.0 / 255.0`: 0-1).
+pub fn lab_intensities_times(k: f32) -> RawStore {
+    let mut store = lab_store();
+    let scans = store.channel_by_topic("/scan").unwrap();
+    for m in store.messages.iter_mut().filter(|m| m.channel == scans) {
+        let mut msg: LaserScanMsg = decode_cdr(&m.data).unwrap();
+        msg.intensities.iter_mut().for_each(|v| *v *= k);
+        m.data = encode_cdr(&msg).unwrap();
+    }
+    store
+}
+
 /// `store` without the channels of `topics` (the others renumbered).
 pub fn without(store: &RawStore, topics: &[&str]) -> RawStore {
     let mut out = RawStore::default();

@@ -1,5 +1,11 @@
 //! Writes that never leave a half-written file: into a temporary file beside
 //! the destination, renamed over it once complete.
+//!
+//! A destination that is no regular file, such as `/dev/null` or a FIFO, is
+//! written into instead: renaming over it would replace the device with a
+//! file (run as root, `--report /dev/null` turned `/dev/null` into a regular
+//! file that every later reader of it read, compilers included). A symbolic
+//! link to a file keeps pointing there: its target is replaced, beside itself.
 
 use std::path::{Path, PathBuf};
 
@@ -7,8 +13,25 @@ use tempfile::NamedTempFile;
 
 use super::IoError;
 
-/// A temporary file in the destination's directory.
+/// Whether `path` is something to write into rather than replace: it exists
+/// and (its link followed) is neither a regular file nor a directory.
+fn is_stream(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
+}
+
+/// The file a write to `path` replaces: `path`, or the file it links to.
+fn resolved(path: &Path) -> PathBuf {
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    match std::fs::canonicalize(path) {
+        Ok(target) if is_link && target.is_file() => target,
+        _ => path.to_path_buf(),
+    }
+}
+
+/// A temporary file in the destination's directory (the directory of the
+/// file it links to, when it is a link).
 pub fn temp_beside(path: &Path) -> Result<NamedTempFile, IoError> {
+    let path = &resolved(path);
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -27,10 +50,23 @@ pub fn temp_beside(path: &Path) -> Result<NamedTempFile, IoError> {
         })
 }
 
-/// Flushes `tmp` to disk, gives it ordinary permissions and renames it to `path`.
+/// Flushes `tmp` to disk, gives it ordinary permissions and renames it to
+/// `path` (to the file `path` links to); copies it into `path` when that is
+/// a device or a FIFO.
 pub fn persist(tmp: NamedTempFile, path: &Path) -> Result<(), IoError> {
     finish(&tmp, path)?;
-    tmp.persist(path).map_err(|e| IoError::os(path, e.error))?;
+    if is_stream(path) {
+        let os = |e: std::io::Error| IoError::os(path, e);
+        let mut from = tmp.reopen().map_err(os)?;
+        let mut into = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(os)?;
+        std::io::copy(&mut from, &mut into).map_err(os)?;
+        return Ok(());
+    }
+    tmp.persist(resolved(path))
+        .map_err(|e| IoError::os(path, e.error))?;
     Ok(())
 }
 
@@ -152,5 +188,59 @@ mod tests {
         assert_eq!(write_new_or_same(&path, b"a = 2").unwrap(), b);
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "a = 1");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+    }
+
+    /// A FIFO stands for /dev/null here (a test that broke /dev/null would
+    /// break every process after it): written into, and still a FIFO.
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_written_into_not_replaced() {
+        use std::os::unix::fs::FileTypeExt;
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("out.fifo");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(made.success());
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || std::fs::read(fifo).unwrap())
+        };
+        write_atomic(&fifo, b"report").unwrap();
+        // Checked first: a FIFO replaced would leave the reader waiting.
+        let kind = std::fs::symlink_metadata(&fifo).unwrap().file_type();
+        assert!(kind.is_fifo(), "{kind:?}");
+        assert_eq!(reader.join().unwrap(), b"report");
+        // Nothing is left beside it.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_keeps_pointing_at_the_file_it_links_to() {
+        let dir = tempfile::tempdir().unwrap();
+        let real = dir.path().join("real");
+        std::fs::create_dir(&real).unwrap();
+        let target = real.join("report.json");
+        std::fs::write(&target, "old").unwrap();
+        let link = dir.path().join("latest.json");
+        std::os::unix::fs::symlink(&target, &link).unwrap();
+        write_atomic(&link, b"new").unwrap();
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "new");
+        // The temporary file was made beside the target and renamed there.
+        assert_eq!(std::fs::read_dir(&real).unwrap().count(), 1);
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+        // A new file and a plain one are written as before.
+        let plain = dir.path().join("plain.json");
+        write_atomic(&plain, b"1").unwrap();
+        write_atomic(&plain, b"2").unwrap();
+        assert_eq!(std::fs::read_to_string(&plain).unwrap(), "2");
     }
 }

@@ -14,7 +14,7 @@ use crate::pipeline::{
     Params, RecordingMaps, RunReport, is_configured_method, maps_report_with, own_scans,
     run_outputs, run_report,
 };
-use crate::record::{INTENSITY_SCALE_MAX, Recording, Scan};
+use crate::record::{INTENSITY_SCALE_MAX, Recording, Scan, intensity_scale_for};
 
 /// Which detector `run` uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -215,24 +215,23 @@ fn analyse(
             file.display()
         );
     }
-    if brightest > INTENSITY_SCALE_MAX && params.detector != DetectorKind::YangWang {
+    // Intensities off the 8-bit scale: past 255 every beam looks like a
+    // head-on mirror hit; a driver reporting 0-1 lets none through.
+    if intensity_scale_for(brightest).is_some() && params.detector != DetectorKind::YangWang {
+        let what = if brightest > INTENSITY_SCALE_MAX {
+            format!(
+                "reach {brightest}, beyond the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: most returns will look like head-on mirror hits",
+                params.zhu.intensity_threshold
+            )
+        } else {
+            format!(
+                "reach only {brightest}, a fraction of the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: no beam will look like a head-on mirror hit",
+                params.zhu.intensity_threshold
+            )
+        };
         eprintln!(
-            "warning: {}: intensities reach {brightest}, beyond the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: most returns will look like head-on mirror hits; {}",
+            "warning: {}: intensities {what}; {}",
             file.display(),
-            params.zhu.intensity_threshold,
-            super::info::scale_hint(brightest)
-        );
-    }
-    // A driver reporting 0-1: no beam ever passes the threshold.
-    if intensities
-        && brightest > 0.0
-        && brightest <= 1.0
-        && params.detector != DetectorKind::YangWang
-    {
-        eprintln!(
-            "warning: {}: intensities reach only {brightest}, a fraction of the 8-bit scale (0-255) Zhu et al.'s threshold ({}) is on: no beam will look like a head-on mirror hit; {}",
-            file.display(),
-            params.zhu.intensity_threshold,
             super::info::scale_hint(brightest)
         );
     }

@@ -197,35 +197,28 @@ impl LaserCalibration {
     /// were. A near limit that would fall below zero is zero: a return that
     /// would then lie behind the laser is none.
     pub fn corrected_scan(&self, scan: &Scan) -> Scan {
-        let intensities = if self.scales_intensities() {
+        // One copy, corrected in place (a struct update from a clone would
+        // copy the ranges and intensities twice, per frame).
+        let mut out = scan.clone();
+        if self.scales_intensities() {
             let k = self.intensity_scale;
-            scan.intensities
-                .iter()
-                .map(|&v| (v as f64 * k) as f32)
-                .collect()
-        } else {
-            scan.intensities.clone()
-        };
-        if !self.corrects_ranges() {
-            return Scan {
-                intensities,
-                ..scan.clone()
+            out.intensities
+                .iter_mut()
+                .for_each(|v| *v = (*v as f64 * k) as f32);
+        }
+        if self.corrects_ranges() {
+            let fix = |r: f32| {
+                if r.is_finite() {
+                    self.true_range(r as f64) as f32
+                } else {
+                    r
+                }
             };
+            out.ranges.iter_mut().for_each(|r| *r = fix(*r));
+            out.range_min = fix(scan.range_min).max(0.0);
+            out.range_max = fix(scan.range_max);
         }
-        let fix = |r: f32| {
-            if r.is_finite() {
-                self.true_range(r as f64) as f32
-            } else {
-                r
-            }
-        };
-        Scan {
-            ranges: scan.ranges.iter().map(|&r| fix(r)).collect(),
-            range_min: fix(scan.range_min).max(0.0),
-            range_max: fix(scan.range_max),
-            intensities,
-            ..scan.clone()
-        }
+        out
     }
 }
 

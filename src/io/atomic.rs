@@ -29,10 +29,14 @@ fn resolved(path: &Path) -> PathBuf {
 }
 
 /// A temporary file in the destination's directory (the directory of the
-/// file it links to, when it is a link).
+/// file it links to, when it is a link). For a device or a FIFO, which is
+/// copied into rather than renamed over, in the system's temporary
+/// directory: a user may write to /dev/null but not create files in /dev.
 pub fn temp_beside(path: &Path) -> Result<NamedTempFile, IoError> {
     let path = &resolved(path);
+    let system = std::env::temp_dir();
     let dir = match path.parent() {
+        _ if is_stream(path) => system.as_path(),
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };

@@ -13,8 +13,9 @@ use crate::detect::{BeamIndex, Evidence, Line2};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams, ZhuMirrorMap,
-    beams_toward, sonar_verdict, tally_crossings,
+    CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams,
+    ZhuMirrorMap, beams_toward, corner_bounces, corner_growth, corner_point, sonar_verdict,
+    tally_crossings,
 };
 
 /// The map a run builds.
@@ -174,6 +175,75 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
     }
 }
 
+/// Grows pairs of confirmed mirrors the laser at `laser` sees from their
+/// faces into the concave corner their lines make, where this sweep's beams
+/// bounce off both and land on real surfaces ([`crate::track::corner`]).
+fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
+    let reach = params.track.corner_reach_m;
+    if reach <= 0.0 {
+        return;
+    }
+    let inv = laser.inverse();
+    let here = [laser.x, laser.y];
+    let k = params.map.min_observations;
+    let mirrors: Vec<(usize, CornerMirror)> = map
+        .tracks
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| {
+            t.observations() >= k
+                && t.reflects()
+                && t.side_of(here) == t.seen_from
+                && surface_kind(t, &params.track) != SurfaceKind::Window
+        })
+        .filter_map(|(i, t)| {
+            let ends = t.ends.map(|p| inv.transform_point(p));
+            let line = Line2::through_points(ends[0], ends[1])?.facing_away_from_origin();
+            let mid = [
+                (ends[0][0] + ends[1][0]) / 2.0,
+                (ends[0][1] + ends[1][1]) / 2.0,
+            ];
+            (mid[0].hypot(mid[1]) <= TALLY_RANGE_M).then_some((i, CornerMirror { line, ends }))
+        })
+        .collect();
+    if mirrors.len() < 2 {
+        return;
+    }
+    let points = scan.points_by_beam();
+    let real = BeamIndex::new(scan, &points);
+    let sigma = params.yang_wang.likelihood_sigma_m;
+    let mut growth: Vec<(usize, Point2)> = Vec::new();
+    for (a, (ia, ma)) in mirrors.iter().enumerate() {
+        for (ib, mb) in &mirrors[a + 1..] {
+            let Some(corner) = corner_point(ma, mb, reach) else {
+                continue;
+            };
+            let pair = [ma, mb];
+            let full_turn = scan.covers_full_turn();
+            let bounces = corner_bounces(
+                &points,
+                0..points.len(),
+                pair,
+                corner,
+                &real,
+                sigma,
+                full_turn,
+            );
+            for (m, grown) in corner_growth(&bounces, pair, MIN_CROSSING_BEAMS)
+                .into_iter()
+                .enumerate()
+            {
+                if let Some(p) = grown {
+                    growth.push(([*ia, *ib][m], laser.transform_point(p)));
+                }
+            }
+        }
+    }
+    for (i, p) in growth {
+        map.tracks[i].grow_into_corner(p);
+    }
+}
+
 /// Tallies the sonar readings of frame `i` against every live track.
 fn tally_sonar(map: &mut EkfMirrorMap, recording: &Recording, i: usize) {
     for (sonar, reading) in recording.sonar_readings(i) {
@@ -311,6 +381,7 @@ impl<'p> MirrorRunner<'p> {
         {
             tally_tracks(tracks, scan, &l, params);
             tally_sonar(tracks, recording, i);
+            grow_into_corners(tracks, scan, &l, params);
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
         if let (Some(field), Some(l)) = (&mut self.map_field, laser) {

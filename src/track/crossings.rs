@@ -123,7 +123,11 @@ pub fn tally_crossings(
 /// two of them is not the one round the seam), from the first past that
 /// space round to the last before it, running past the last beam (as
 /// [`NearestPoint::nearest_within_excluding`] reads it). `None` when none cross.
-fn own_beams(crossing: &[(usize, Point2)], full_turn: bool, n: usize) -> Option<Range<usize>> {
+pub(super) fn own_beams(
+    crossing: &[(usize, Point2)],
+    full_turn: bool,
+    n: usize,
+) -> Option<Range<usize>> {
     let mut ks: Vec<usize> = crossing.iter().map(|c| c.0).collect();
     ks.sort_unstable();
     let (first, last) = (*ks.first()?, *ks.last()?);

@@ -50,6 +50,9 @@ pub struct MirrorTrack {
     /// The side of the line the first observation was made from (the sign of
     /// the laser's distance from the line): a mirror reflects on that side.
     pub seen_from: f64,
+    /// Frames whose beams, bouncing between this mirror and another in a
+    /// concave corner, grew its extent toward the corner ([`super::corner`]).
+    pub corner_frames: usize,
     /// Observations in `history` per evidence (see [`evidence_slot`]), kept as
     /// it grows: asked about every track on every frame, which counting the
     /// history made quadratic in the recording's length.
@@ -190,6 +193,7 @@ impl MirrorTrack {
             opaque_frames: 0,
             sonar: (0, 0),
             seen_from: 1.0,
+            corner_frames: 0,
             counts: {
                 let mut c = [0; 3];
                 c[evidence_slot(evidence)] = 1;
@@ -205,6 +209,14 @@ impl MirrorTrack {
         for k in 0..3 {
             self.counts[k] += other.counts[k];
         }
+    }
+
+    /// Grows the seen extent to take in `p` (map frame, projected onto the
+    /// line), as Eq. 12 keeps the farthest pair: a corner's bounces showed
+    /// the mirror reaching there ([`super::corner`]).
+    pub fn grow_into_corner(&mut self, p: Point2) {
+        self.ends = grow_ends(&self.state, self.ends, [p, p]);
+        self.corner_frames += 1;
     }
 
     /// Whether a reflection (symmetric pairs or a verified gap) ever saw it:

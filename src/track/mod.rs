@@ -1,5 +1,6 @@
 //! Mirror maps built over time from per-frame detections.
 
+pub mod corner;
 pub mod crossings;
 pub mod ekf;
 pub mod ekf_map;
@@ -10,6 +11,7 @@ pub mod sonar_echo;
 pub mod uncertainty;
 pub mod zhu_map;
 
+pub use corner::{CornerBounce, CornerMirror, corner_bounces, corner_growth, corner_point};
 pub use crossings::{BeamsToward, CrossingTally, OBLIQUE_DEG, beams_toward, tally_crossings};
 pub use ekf::{MirrorTrack, TrackStep};
 pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};

@@ -30,6 +30,8 @@ pub struct TrackParams {
     pub window_intensity_threshold: f32,
     /// A window needs see-through crossings on at least this many frames (glass is seen through wherever the laser meets it obliquely; a metal face or a wall end only now and then).
     pub min_window_frames: usize,
+    /// Not in either paper: the fused detector grows two confirmed mirrors whose lines meet within this distance of their seen ends into their corner, where a sweep's beams bounce off both and their returns, restored through both lines, land on real surfaces, metres (0: never).
+    pub corner_reach_m: f64,
 }
 
 impl Default for TrackParams {
@@ -46,6 +48,7 @@ impl Default for TrackParams {
             intensity_sigma_rho_m: 0.02,
             window_intensity_threshold: 200.0,
             min_window_frames: 20,
+            corner_reach_m: 1.5,
         }
     }
 }
@@ -97,6 +100,10 @@ impl TrackParams {
         check(
             (1..=100_000).contains(&self.min_window_frames),
             "min_window_frames must be in 1..100000",
+        )?;
+        check(
+            (0.0..=10.0).contains(&self.corner_reach_m),
+            "corner_reach_m must be in 0..10 m",
         )
     }
 }

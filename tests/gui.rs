@@ -1928,6 +1928,40 @@ fn the_laser_sliders_calibrate_the_detectors_and_warn_while_set() {
     wait_while(&mut h, |v| v.params.is_running());
 }
 
+/// Two mirrors meeting at a right angle (`tests/data/mirror_corner`): the
+/// corner reach slider at 0 reruns the recording with both stopping short of
+/// their corner, where beams bounce off both; back at 1.5 m they reach it.
+#[test]
+fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
+    use egui::accesskit::Role;
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mirror_corner.mcap");
+    mirrorscope::io::write_mcap(&common::mirror_corner_store(), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    wait_while(&mut h, |v| v.params.is_running());
+    // The true mirrors in the world's order: the corner's two first.
+    let corner = |h: &Harness<'static, Viewer>| true_mirror_lengths(h)[..2].to_vec();
+    assert!(corner(&h).iter().all(|l| *l >= 0.98), "{:?}", corner(&h));
+    for (reach, reaches) in [(0.0, false), (1.5, true)] {
+        h.get_by_role_and_label(Role::Slider, "corner reach (m)")
+            .set_value_accesskit(reach);
+        h.run();
+        assert_eq!(h.state().params.params.track.corner_reach_m, reach);
+        wait_while(&mut h, |v| v.params.is_running());
+        let lengths = corner(&h);
+        assert_eq!(
+            lengths.iter().all(|l| *l >= 0.98),
+            reaches,
+            "{reach}: {lengths:?}"
+        );
+        assert!(
+            reaches || lengths.iter().all(|l| *l < 0.9),
+            "{reach}: {lengths:?}"
+        );
+    }
+}
+
 /// Each true mirror's length in the last whole-recording run, over its true length.
 fn true_mirror_lengths(h: &Harness<'static, Viewer>) -> Vec<f64> {
     let run = h.state().params.last_run.clone().expect("a finished run");

@@ -63,10 +63,15 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         return;
     };
     if let Some(e) = &mirror.evidence {
+        // Said only where it happened: most mirrors stand in no corner.
+        let corner = match e.corner_frames {
+            0 => String::new(),
+            n => format!("; grown into a corner with another mirror on {n} frames"),
+        };
         ui.label(format!(
             "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} \
              frames reflected, {} passed; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
-             mean NIS {:.2}",
+             mean NIS {:.2}{corner}",
             e.intensity,
             e.gap,
             e.head_on,

@@ -601,6 +601,13 @@ impl ParamsPanel {
             "min window frames",
             "Frames of see-through crossings before a track is judged a window. Default 20.",
         );
+        changed |= slider(
+            ui,
+            &mut t.corner_reach_m,
+            0.0..=5.0,
+            "corner reach (m)",
+            "Not in either paper: two confirmed mirrors whose lines meet within this of their ends grow into the corner where beams bounce off both and, restored through both lines, land on real surfaces. 0 never. Default 1.5 m.",
+        );
         ui.label("Laser");
         changed |= slider(
             ui,

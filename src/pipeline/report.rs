@@ -61,6 +61,9 @@ pub struct TrackEvidence {
     pub sonar_echoes: usize,
     /// Sonar readings answering from beyond it.
     pub sonar_through: usize,
+    /// Frames whose beams, bouncing off it and another mirror in a concave
+    /// corner, grew it toward the corner (the fused detector's corner pass).
+    pub corner_frames: usize,
 }
 
 /// Per-frame timing, microseconds.
@@ -209,6 +212,7 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
             opaque_frames: t.opaque_frames,
             sonar_echoes: t.sonar.0,
             sonar_through: t.sonar.1,
+            corner_frames: t.corner_frames,
         }),
     }
 }

@@ -72,6 +72,23 @@ pub fn simulated_store(
     ))
 }
 
+/// `tests/data/mirror_corner` (mirrors meeting at a right angle and at 135
+/// degrees) simulated with the default model, seed 1, as `mirrorscope sim`
+/// writes it.
+pub fn mirror_corner_store() -> mirrorscope::record::RawStore {
+    use mirrorscope::io::{read_trajectory_file, read_world_file, sim_run_to_store};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mirror_corner");
+    let world = read_world_file(&dir.join("world.toml")).unwrap();
+    let trajectory = read_trajectory_file(&dir.join("trajectory.toml")).unwrap();
+    let model = mirrorscope::sim::SensorModel::default();
+    sim_run_to_store(&mirrorscope::sim::simulate_run(
+        &world,
+        &model,
+        &trajectory,
+        1,
+    ))
+}
+
 /// The simulator's default model with `effect` added last.
 pub fn default_model_with(effect: mirrorscope::sim::Effect) -> mirrorscope::sim::SensorModel {
     let mut model = mirrorscope::sim::SensorModel::default();

@@ -1,0 +1,143 @@
+//! Mirrors that meet in a corner (`tests/data/mirror_corner`): two at a right
+//! angle, concave, as the mirrored walls of a lift or a gym meet, and two at
+//! 135 degrees. Near a concave corner a beam bounces off both mirrors and
+//! returns a phantom reflected twice, which neither paper's symmetry
+//! explains; the fused detector restores such beams through both lines
+//! (`track::corner`) and grows the two mirrors into their corner.
+
+mod common;
+
+use std::path::Path;
+
+use mirrorscope::correct::CorrectionMode;
+use mirrorscope::io::{TopicChoice, assemble};
+use mirrorscope::pipeline::{
+    AfterMethod, DetectorKind, MapInputs, Params, RunReport, maps_report, recording_geometry,
+    recording_maps, run_mirrors, run_report,
+};
+use mirrorscope::record::Recording;
+
+fn mirror_corner() -> Recording {
+    let file = Path::new("mirror_corner.mcap");
+    assemble(
+        common::mirror_corner_store(),
+        file,
+        &TopicChoice::default(),
+        vec![],
+    )
+    .unwrap()
+}
+
+fn params(detector: DetectorKind, corner_reach_m: f64) -> Params {
+    let mut p = Params {
+        detector,
+        ..Params::default()
+    };
+    p.track.corner_reach_m = corner_reach_m;
+    p
+}
+
+fn report(rec: &Recording, params: &Params) -> RunReport {
+    let report = run_report("mirror_corner", rec, &run_mirrors(rec, params), params);
+    for r in &report.evaluation.as_ref().expect("a world").true_mirrors {
+        eprintln!(
+            "{} (reach {} m): {:?}-{:?} found as {:?}, length {:.1}%, end error {:?}",
+            params.detector.name(),
+            params.track.corner_reach_m,
+            r.from,
+            r.to,
+            r.detected_id,
+            100.0 * r.length_accuracy,
+            r.endpoint_error_m,
+        );
+    }
+    report
+}
+
+/// The share of the phantom cells the offline cut leaves in the corrected map.
+fn phantoms_left_percent(rec: &Recording, report: &RunReport, params: &Params) -> f64 {
+    let inputs = MapInputs::new(rec, &report.mirrors, &report.windows, params);
+    let geometry = recording_geometry(rec, &params.grid).unwrap();
+    let maps = recording_maps(
+        geometry,
+        rec.len(),
+        &inputs,
+        (params.correction.kappa_l, params.correction.kappa_s),
+    );
+    let w = maps_report(&inputs, &maps, params)
+        .against_world
+        .expect("a world");
+    let q = w
+        .methods
+        .iter()
+        .find(|q| q.after_method == AfterMethod::Offline && q.correction == CorrectionMode::Cut)
+        .expect("the offline cut is measured");
+    q.phantom_after_percent_of_before
+}
+
+/// The two mirrors of the right-angled corner at (10, 0).
+fn is_right_angle_corner(from: [f64; 2], to: [f64; 2]) -> bool {
+    [from, to].contains(&[10.0, 0.0])
+}
+
+#[test]
+fn the_fused_detector_grows_mirrors_meeting_at_a_right_angle_into_their_corner() {
+    let rec = mirror_corner();
+    let fused = params(DetectorKind::Fused, 1.5);
+    assert_eq!(
+        fused.track.corner_reach_m,
+        Params::default().track.corner_reach_m
+    );
+    let grown = report(&rec, &fused);
+    let e = grown.evaluation.as_ref().unwrap();
+    assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
+    for r in &e.true_mirrors {
+        assert!(r.detected_id.is_some(), "{r:?}");
+        if is_right_angle_corner(r.from, r.to) {
+            // Both reach the corner: within 3% of the true length and 3 cm of its ends.
+            assert!((0.98..=1.03).contains(&r.length_accuracy), "{r:?}");
+            assert!(r.endpoint_error_m.unwrap() < 0.03, "{r:?}");
+            assert!(r.angle_error_deg.unwrap() < 0.5, "{r:?}");
+        }
+    }
+    let left = phantoms_left_percent(&rec, &grown, &fused);
+    assert!(left <= 5.0, "{left:.1}% of the phantom cells left");
+
+    // Without it, single reflections stop both a good way short of the
+    // corner (76% and 66% on this drive), and the corner's phantoms stay.
+    let off = params(DetectorKind::Fused, 0.0);
+    let short = report(&rec, &off);
+    let right_angle: Vec<f64> = short
+        .evaluation
+        .as_ref()
+        .unwrap()
+        .true_mirrors
+        .iter()
+        .filter(|r| is_right_angle_corner(r.from, r.to))
+        .map(|r| r.length_accuracy)
+        .collect();
+    assert_eq!(right_angle.len(), 2);
+    assert!(right_angle.iter().all(|&a| a < 0.9), "{right_angle:?}");
+    let left_off = phantoms_left_percent(&rec, &short, &off);
+    assert!(left_off > 2.0 * left, "{left_off:.1}% against {left:.1}%");
+    // The mirrors away from the corner are the same either way.
+    for (a, b) in short.mirrors.iter().zip(&grown.mirrors) {
+        let at_corner = [a.start, a.end]
+            .iter()
+            .any(|p| (p[0] - 10.0).abs() < 1.1 && p[1].abs() < 1.1);
+        if !at_corner {
+            assert_eq!((a.start, a.end), (b.start, b.end));
+        }
+    }
+}
+
+#[test]
+fn the_papers_own_detectors_are_left_as_they_are() {
+    // The corner pass is the fused detector's: Zhu's and Yang & Wang's maps
+    // do not change with its reach.
+    let rec = mirror_corner();
+    for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
+        let mirrors = |reach| report(&rec, &params(detector, reach)).mirrors;
+        assert_eq!(mirrors(0.0), mirrors(1.5), "{}", detector.name());
+    }
+}

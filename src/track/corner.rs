@@ -289,12 +289,25 @@ mod tests {
         points
     }
 
+    /// `points` (beams 0..) traced through `mirrors` and their corner (3, -2),
+    /// scored against the same returns with sigma 10 cm.
+    fn traced(points: &[Point2], mirrors: [&CornerMirror; 2]) -> Vec<CornerBounce> {
+        let real = EveryPoint(points);
+        corner_bounces(
+            points,
+            0..points.len(),
+            mirrors,
+            [3.0, -2.0],
+            &real,
+            0.1,
+            false,
+        )
+    }
+
     #[test]
     fn a_beam_bounced_off_both_mirrors_is_restored_through_both_by_hand() {
         let (a, b) = corner();
-        let points = sweep(true);
-        let real = EveryPoint(&points);
-        let bounces = corner_bounces(&points, 0..6, [&a, &b], [3.0, -2.0], &real, 0.1, false);
+        let bounces = traced(&sweep(true), [&a, &b]);
         // The three phantoms bounce; the real returns (in front of both) do not.
         assert_eq!(
             bounces.iter().map(|b| b.beam).collect::<Vec<_>>(),
@@ -313,7 +326,7 @@ mod tests {
         assert!(close(bounces[0].hits[1], [3.0, -2.0 + 2.4 / 1.8]));
         assert!(close(bounces[2].hits[1], [3.0, -2.0 + 1.6 / 2.2]));
         // Seen from B's side first (the mirrors given the other way round), the same.
-        let swapped = corner_bounces(&points, 0..6, [&b, &a], [3.0, -2.0], &real, 0.1, false);
+        let swapped = traced(&sweep(true), [&b, &a]);
         assert_eq!(swapped[1].first, 1);
         assert!(close(swapped[1].restored, [1.0, 1.0]));
     }
@@ -321,9 +334,7 @@ mod tests {
     #[test]
     fn verified_bounces_grow_a_mirror_to_the_farthest_past_its_end() {
         let (a, b) = corner();
-        let points = sweep(true);
-        let real = EveryPoint(&points);
-        let bounces = corner_bounces(&points, 0..6, [&a, &b], [3.0, -2.0], &real, 0.1, false);
+        let bounces = traced(&sweep(true), [&a, &b]);
         // All three meet A past x = 1; the farthest at x = 2.2. Only the last
         // meets B past y = -1 (at -1.27): one beam, fewer than three.
         let [ga, gb] = corner_growth(&bounces, [&a, &b], 3);
@@ -352,9 +363,7 @@ mod tests {
         // A doorway beside the mirror: what lies beyond is real, and its double
         // reflection lands a metre from any return.
         let (a, b) = corner();
-        let points = sweep(false);
-        let real = EveryPoint(&points);
-        let bounces = corner_bounces(&points, 0..6, [&a, &b], [3.0, -2.0], &real, 0.1, false);
+        let bounces = traced(&sweep(false), [&a, &b]);
         assert_eq!(bounces.len(), 3);
         assert!(bounces.iter().all(|b| !b.verified));
         assert_eq!(corner_growth(&bounces, [&a, &b], 1), [None, None]);
@@ -368,8 +377,7 @@ mod tests {
         let short = 2.0 * 2f64.sqrt() + 2f64.sqrt() + 0.05;
         let u = std::f64::consts::FRAC_1_SQRT_2;
         let points = vec![[0.0, -6.0], [short * u, -short * u], [f64::NAN, f64::NAN]];
-        let real = EveryPoint(&points);
-        let bounces = corner_bounces(&points, 0..3, [&a, &b], [3.0, -2.0], &real, 0.1, false);
+        let bounces = traced(&points, [&a, &b]);
         assert!(bounces.is_empty(), "{bounces:?}");
     }
 }

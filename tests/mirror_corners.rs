@@ -3,7 +3,9 @@
 //! 135 degrees. Near a concave corner a beam bounces off both mirrors and
 //! returns a phantom reflected twice, which neither paper's symmetry
 //! explains; the fused detector restores such beams through both lines
-//! (`track::corner`) and grows the two mirrors into their corner.
+//! (`track::corner`) and grows the two mirrors into their corner. At the
+//! obtuse corner, Zhu's reflection points run on past it, behind the other
+//! mirror; the tracker cuts what a confirmed mirror hides.
 
 mod common;
 
@@ -92,13 +94,12 @@ fn the_fused_detector_grows_mirrors_meeting_at_a_right_angle_into_their_corner()
     let e = grown.evaluation.as_ref().unwrap();
     assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
     for r in &e.true_mirrors {
+        // All four reach their corners and stop there: within 3% of the true
+        // length and 3 cm of the ends.
         assert!(r.detected_id.is_some(), "{r:?}");
-        if is_right_angle_corner(r.from, r.to) {
-            // Both reach the corner: within 3% of the true length and 3 cm of its ends.
-            assert!((0.98..=1.03).contains(&r.length_accuracy), "{r:?}");
-            assert!(r.endpoint_error_m.unwrap() < 0.03, "{r:?}");
-            assert!(r.angle_error_deg.unwrap() < 0.5, "{r:?}");
-        }
+        assert!((0.98..=1.03).contains(&r.length_accuracy), "{r:?}");
+        assert!(r.endpoint_error_m.unwrap() < 0.03, "{r:?}");
+        assert!(r.angle_error_deg.unwrap() < 0.5, "{r:?}");
     }
     let left = phantoms_left_percent(&rec, &grown, &fused);
     assert!(left <= 5.0, "{left:.1}% of the phantom cells left");
@@ -131,10 +132,36 @@ fn the_fused_detector_grows_mirrors_meeting_at_a_right_angle_into_their_corner()
     }
 }
 
+/// At the 135-degree corner (0, 6), phantoms of the bottom wall seen in the
+/// diagonal mirror pair, within Eq. 6's 2-degree tolerance, with a point of
+/// the top wall about x = 0, so Zhu's reflection points run on up x = 0
+/// past the corner, behind the diagonal mirror. Zhu's own map keeps them
+/// (the paper's method); the fused tracker cuts an observation's end where
+/// a confirmed mirror hides it.
+#[test]
+fn no_mirror_runs_on_behind_the_mirror_it_meets() {
+    let rec = mirror_corner();
+    let x0 = |detector| {
+        let report = report(&rec, &params(detector, 1.5));
+        let e = report.evaluation.unwrap();
+        let r = e
+            .true_mirrors
+            .iter()
+            .find(|r| r.from == [0.0, 6.0])
+            .cloned();
+        r.expect("the mirror (0, 6)-(0, 4)")
+    };
+    let zhu = x0(DetectorKind::Zhu);
+    assert!(zhu.length_accuracy > 1.05, "{zhu:?}");
+    let fused = x0(DetectorKind::Fused);
+    assert!((0.98..=1.03).contains(&fused.length_accuracy), "{fused:?}");
+}
+
 #[test]
 fn the_papers_own_detectors_are_left_as_they_are() {
     // The corner pass is the fused detector's: Zhu's and Yang & Wang's maps
-    // do not change with its reach.
+    // do not change with its reach (the cut at a hiding mirror is the
+    // tracker's, Yang & Wang's too, and needs no reach).
     let rec = mirror_corner();
     for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
         let mirrors = |reach| report(&rec, &params(detector, reach)).mirrors;

@@ -9,7 +9,7 @@ use super::observations::frame_observations;
 use super::params::Params;
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
-use crate::detect::{BeamIndex, Evidence, Line2};
+use crate::detect::{BeamIndex, Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
@@ -121,6 +121,23 @@ fn widen(ends: [Point2; 2], margin: f64) -> [Point2; 2] {
         [ends[0][0] - u[0], ends[0][1] - u[1]],
         [ends[1][0] + u[0], ends[1][1] + u[1]],
     ]
+}
+
+/// `o` (seen from `laser`) without the part at its ends a confirmed track
+/// hides ([`EkfMirrorMap::clip_behind_confirmed`]); a cut end is where it is
+/// cut, not where a beam crosses the updated line.
+fn unhidden(map: &EkfMirrorMap, o: &LineObservation, laser: &Pose2, k: usize) -> LineObservation {
+    let ends = o.ends.map(|p| laser.transform_point(p));
+    let clipped = map.clip_behind_confirmed(laser, ends, k);
+    if clipped == ends {
+        return *o;
+    }
+    let inv = laser.inverse();
+    LineObservation {
+        ends: clipped.map(|p| inv.transform_point(p)),
+        end_beams: None,
+        ..*o
+    }
 }
 
 /// Tallies the crossings of every live track the laser at `laser` sees.
@@ -362,7 +379,8 @@ impl<'p> MirrorRunner<'p> {
                     let k = params.map.min_observations;
                     match tracks.behind_confirmed(&l, ends, k) {
                         Some(mirror) => Fate::SeenThrough(mirror),
-                        None => match tracks.add(o, &l, i, &params.track) {
+                        None => match tracks.add(&unhidden(tracks, o, &l, k), &l, i, &params.track)
+                        {
                             TrackOutcome::Updated(id) => Fate::Joined(id),
                             TrackOutcome::New(id) => Fate::Started(id),
                         },

@@ -8,6 +8,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::corner::MIN_CORNER_DEG;
 use super::ekf::{EndBeams, MirrorTrack, align, innovation_about, mahalanobis2, update_about};
 use super::map_frame::{MapLine, to_map};
 use super::params::TrackParams;
@@ -62,6 +63,59 @@ fn extent_on(track: &MirrorTrack, ends: [Point2; 2]) -> (f64, f64) {
     let l = track.state.line();
     let (a, b) = (l.along(ends[0]), l.along(ends[1]));
     (a.min(b), a.max(b))
+}
+
+/// How far beyond a track's line a point must lie for the track to hide it
+/// ([`EkfMirrorMap::clip_behind_confirmed`]), metres: more than its line's
+/// noise, so a mirror's own end at the corner is not cut.
+pub const HIDDEN_MARGIN_M: f64 = 0.02;
+
+/// The part `(u0, u1)` of the segment `ends[0] + u (ends[1] - ends[0])`,
+/// `u` in `[0, 1]`, that `track` hides from `o`: inside the wedge its
+/// extent spans seen from `o`, and more than [`HIDDEN_MARGIN_M`] beyond its
+/// line. Each condition is linear in `u`, so the part is one interval.
+fn hidden_interval(o: Point2, ends: [Point2; 2], track: &MirrorTrack) -> Option<(f64, f64)> {
+    let l = track.state.line();
+    // A line near the segment's own direction is its own mirror's, or one
+    // that hides all of it or none (facing mirrors): not a corner's.
+    let d = [ends[1][0] - ends[0][0], ends[1][1] - ends[0][1]];
+    let len = d[0].hypot(d[1]);
+    let t = l.tangent();
+    let across = (d[0] * t[1] - d[1] * t[0]).abs();
+    if len.is_nan() || len == 0.0 || across < MIN_CORNER_DEG.to_radians().sin() * len {
+        return None;
+    }
+    let side = l.distance(o).signum();
+    let rel = |p: Point2| [p[0] - o[0], p[1] - o[1]];
+    let cross = |a: Point2, b: Point2| a[0] * b[1] - a[1] * b[0];
+    let (mut a, mut b) = (rel(track.ends[0]), rel(track.ends[1]));
+    if cross(a, b) < 0.0 {
+        std::mem::swap(&mut a, &mut b);
+    }
+    let (e0, e1) = (rel(ends[0]), rel(ends[1]));
+    // f(u) = f0 + u (f1 - f0) >= 0 for each condition, written at u = 0 and u = 1.
+    let conditions = [
+        (cross(a, e0), cross(a, e1)),
+        (cross(e0, b), cross(e1, b)),
+        (
+            -side * l.distance(ends[0]) - HIDDEN_MARGIN_M,
+            -side * l.distance(ends[1]) - HIDDEN_MARGIN_M,
+        ),
+    ];
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for (f0, f1) in conditions {
+        let slope = f1 - f0;
+        if slope == 0.0 {
+            if f0 < 0.0 {
+                return None;
+            }
+        } else if slope > 0.0 {
+            lo = lo.max(-f0 / slope);
+        } else {
+            hi = hi.min(-f0 / slope);
+        }
+    }
+    (lo < hi && !side.is_nan() && side != 0.0).then_some((lo, hi))
 }
 
 impl EkfMirrorMap {
@@ -247,6 +301,49 @@ impl EkfMirrorMap {
             .map(|t| t.id)
     }
 
+    /// `ends` (map frame) with the part at either end that a confirmed track
+    /// (at least `min_observations`) hides from `laser` cut off: where the ray
+    /// from the laser crosses that track's segment and goes on more than
+    /// [`HIDDEN_MARGIN_M`] beyond its line. What lies there is seen only in
+    /// that mirror, so no mirror is seen there directly: where two mirrors
+    /// meet at an obtuse corner, Zhu's reflection points run on past it
+    /// (phantoms in one mirror that pair, within Eq. 6's 2-degree tolerance,
+    /// with real points about the other's line). A hidden middle is
+    /// [`EkfMirrorMap::behind_confirmed`]'s; `ends` are then returned as they are.
+    pub fn clip_behind_confirmed(
+        &self,
+        laser: &Pose2,
+        ends: [Point2; 2],
+        min_observations: usize,
+    ) -> [Point2; 2] {
+        let o = [laser.x, laser.y];
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for t in self.confirmed(min_observations) {
+            let Some((a, b)) = hidden_interval(o, ends, t) else {
+                continue;
+            };
+            // Only a hidden end is cut: from there on the segment is behind the track.
+            if a <= lo && b > lo {
+                lo = b;
+            } else if b >= hi && a < hi {
+                hi = a;
+            }
+        }
+        if lo >= hi {
+            return ends;
+        }
+        let at = |u: f64| {
+            [
+                ends[0][0] + u * (ends[1][0] - ends[0][0]),
+                ends[0][1] + u * (ends[1][1] - ends[0][1]),
+            ]
+        };
+        [
+            if lo > 0.0 { at(lo) } else { ends[0] },
+            if hi < 1.0 { at(hi) } else { ends[1] },
+        ]
+    }
+
     /// Drops the tracks most of whose observations, from the laser poses
     /// `laser_at(frame)`, were made through another confirmed mirror (as the
     /// mirrors are known at the end): lines seen there are phantoms' lines.
@@ -349,6 +446,41 @@ mod tests {
             TrackOutcome::New(2)
         );
         assert_eq!(map.confirmed(3).count(), 1);
+    }
+
+    #[test]
+    fn the_end_of_a_line_seen_through_a_confirmed_mirror_is_cut_off() {
+        let p = TrackParams::default();
+        let mut map = EkfMirrorMap::default();
+        let laser = Pose2::new(0.0, 0.0, 0.0);
+        for f in 0..3 {
+            map.add(&seen(3.0, -0.5, 0.5), &laser, f, &p);
+        }
+        // A mirror meeting x = 3 at (3, 0.5), at 135 degrees (on x + y = 3.5),
+        // seen on past the corner to (3.2, 0.3): S(u) = (2, 1.5) + u (1.2, -1.2)
+        // is inside the wedge of x = 3's extent (y <= x / 6) from u = 5 / 6, and
+        // 2 cm beyond its line (x > 3.02) from u = 0.85: cut there, at (3.02, 0.48).
+        let past = [[2.0, 1.5], [3.2, 0.3]];
+        let cut = map.clip_behind_confirmed(&laser, past, 3);
+        assert_eq!(cut[0], [2.0, 1.5]);
+        let d = (cut[1][0] - 3.02).hypot(cut[1][1] - 0.48);
+        assert!(d < 1e-12, "{cut:?}");
+        // Either way round.
+        let cut = map.clip_behind_confirmed(&laser, [past[1], past[0]], 3);
+        assert!(
+            (cut[0][0] - 3.02).hypot(cut[0][1] - 0.48) < 1e-12,
+            "{cut:?}"
+        );
+        // Not by an unconfirmed track; not when it stops at the corner.
+        assert_eq!(map.clip_behind_confirmed(&laser, past, 4), past);
+        let at_corner = [[2.0, 1.5], [3.0, 0.5]];
+        assert_eq!(map.clip_behind_confirmed(&laser, at_corner, 3), at_corner);
+        // The track's own line seen 3 cm further (a noisy view of the same
+        // mirror) is not hidden by it, nor is a segment whose middle alone is.
+        let own = [[3.03, -0.4], [3.03, 0.4]];
+        assert_eq!(map.clip_behind_confirmed(&laser, own, 3), own);
+        let middle = [[4.0, -2.0], [4.5, 2.0]];
+        assert_eq!(map.clip_behind_confirmed(&laser, middle, 3), middle);
     }
 
     #[test]

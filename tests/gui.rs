@@ -1936,7 +1936,7 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
     use egui::accesskit::Role;
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("mirror_corner.mcap");
-    mirrorscope::io::write_mcap(&common::mirror_corner_store(), &file).unwrap();
+    mirrorscope::io::write_mcap(&common::test_scene_store("mirror_corner"), &file).unwrap();
     let mut h = harness();
     open(&mut h, &file);
     wait_while(&mut h, |v| v.params.is_running());

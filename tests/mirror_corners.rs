@@ -5,7 +5,9 @@
 //! explains; the fused detector restores such beams through both lines
 //! (`track::corner`) and grows the two mirrors into their corner. At the
 //! obtuse corner, Zhu's reflection points run on past it, behind the other
-//! mirror; the tracker cuts what a confirmed mirror hides.
+//! mirror; the tracker cuts what a confirmed mirror hides. A lift with
+//! mirrored walls (`tests/data/mirror_lift`) shows its back mirror on past
+//! both corners, seen in the side mirrors before they are known.
 
 mod common;
 
@@ -19,15 +21,14 @@ use mirrorscope::pipeline::{
 };
 use mirrorscope::record::Recording;
 
+fn scene(name: &str) -> Recording {
+    let file = Path::new(name).with_extension("mcap");
+    let store = common::test_scene_store(name);
+    assemble(store, &file, &TopicChoice::default(), vec![]).unwrap()
+}
+
 fn mirror_corner() -> Recording {
-    let file = Path::new("mirror_corner.mcap");
-    assemble(
-        common::mirror_corner_store(),
-        file,
-        &TopicChoice::default(),
-        vec![],
-    )
-    .unwrap()
+    scene("mirror_corner")
 }
 
 fn params(detector: DetectorKind, corner_reach_m: f64) -> Params {
@@ -155,6 +156,37 @@ fn no_mirror_runs_on_behind_the_mirror_it_meets() {
     assert!(zhu.length_accuracy > 1.05, "{zhu:?}");
     let fused = x0(DetectorKind::Fused);
     assert!((0.98..=1.03).contains(&fused.length_accuracy), "{fused:?}");
+}
+
+/// A lift whose back and side walls are mirrors (`tests/data/mirror_lift`),
+/// driven past its door and into it. From the lobby the back mirror is seen
+/// on past both corners: a phantom in a side mirror and the same point seen
+/// in both mirrors are symmetric about the back mirror's line, so Zhu's
+/// reflection points go on along it behind the side mirrors, long before
+/// those are found (when the robot is in the door). Once they are, the
+/// tracker cuts what was seen of the back mirror only through them.
+#[test]
+fn a_lifts_back_mirror_stops_at_its_side_mirrors() {
+    let rec = scene("mirror_lift");
+    let back = |r: &&mirrorscope::pipeline::TrueMirrorResult| r.from == [4.8, 6.5];
+    let zhu = report(&rec, &params(DetectorKind::Zhu, 1.5));
+    let zhu_back = zhu
+        .evaluation
+        .unwrap()
+        .true_mirrors
+        .into_iter()
+        .find(|r| back(&r));
+    // 1.6 m seen as about 3 m: 0.7 m past each corner.
+    assert!(zhu_back.unwrap().length_accuracy > 1.5);
+    let fused = report(&rec, &params(DetectorKind::Fused, 1.5));
+    let e = fused.evaluation.unwrap();
+    assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
+    assert_eq!(e.true_mirrors.len(), 3);
+    for r in &e.true_mirrors {
+        assert!(r.detected_id.is_some(), "{r:?}");
+        assert!((0.98..=1.03).contains(&r.length_accuracy), "{r:?}");
+        assert!(r.endpoint_error_m.unwrap() < 0.03, "{r:?}");
+    }
 }
 
 #[test]

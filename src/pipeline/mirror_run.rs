@@ -424,6 +424,7 @@ impl<'p> MirrorRunner<'p> {
         if !tracks.tracks.is_empty() {
             let n = recording.len();
             tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
+            tracks.cut_where_mirrors_cross(params.map.min_observations);
         }
         let map = match params.detector {
             DetectorKind::Zhu => RunMap::Zhu(zhu_map),

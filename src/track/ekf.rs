@@ -53,6 +53,10 @@ pub struct MirrorTrack {
     /// Frames whose beams, bouncing between this mirror and another in a
     /// concave corner, grew its extent toward the corner ([`super::corner`]).
     pub corner_frames: usize,
+    /// Where each observation was made from and what it saw: the laser's
+    /// position and the observed ends (map frame), for cutting at the end
+    /// what mirrors confirmed later hide ([`super::EkfMirrorMap::cut_where_mirrors_cross`]).
+    pub sightings: Vec<(Point2, [Point2; 2])>,
     /// Observations in `history` per evidence (see [`evidence_slot`]), kept as
     /// it grows: asked about every track on every frame, which counting the
     /// history made quadratic in the recording's length.
@@ -194,6 +198,7 @@ impl MirrorTrack {
             sonar: (0, 0),
             seen_from: 1.0,
             corner_frames: 0,
+            sightings: Vec::new(),
             counts: {
                 let mut c = [0; 3];
                 c[evidence_slot(evidence)] = 1;
@@ -206,6 +211,8 @@ impl MirrorTrack {
     pub fn absorb_history(&mut self, other: &MirrorTrack) {
         self.history.extend(other.history.iter().copied());
         self.history.sort_by_key(|s| s.frame);
+        self.sightings.extend(other.sightings.iter().copied());
+        self.corner_frames += other.corner_frames;
         for k in 0..3 {
             self.counts[k] += other.counts[k];
         }

@@ -70,6 +70,47 @@ fn extent_on(track: &MirrorTrack, ends: [Point2; 2]) -> (f64, f64) {
 /// noise, so a mirror's own end at the corner is not cut.
 pub const HIDDEN_MARGIN_M: f64 = 0.02;
 
+/// The part of `ends` from `u0` to `u1` along it (`ends[0] + u (ends[1] - ends[0])`),
+/// each end kept as it is where its `u` is 0 or 1.
+fn between(ends: [Point2; 2], u0: f64, u1: f64) -> [Point2; 2] {
+    let at = |u: f64| {
+        [
+            ends[0][0] + u * (ends[1][0] - ends[0][0]),
+            ends[0][1] + u * (ends[1][1] - ends[0][1]),
+        ]
+    };
+    [
+        if u0 > 0.0 { at(u0) } else { ends[0] },
+        if u1 < 1.0 { at(u1) } else { ends[1] },
+    ]
+}
+
+/// Where `other`'s segment (within [`MEET_MARGIN_M`] of its extent) meets
+/// `track`'s extent more than [`HIDDEN_MARGIN_M`] inside its ends, as a
+/// position along `track`'s line; `None` for lines within
+/// [`MIN_CORNER_DEG`] of parallel.
+fn meets_inside(track: &MirrorTrack, other: &MirrorTrack) -> Option<f64> {
+    let (l, m) = (track.state.line(), other.state.line());
+    let t = l.tangent();
+    let rate = m.normal[0] * t[0] + m.normal[1] * t[1];
+    if rate.abs() < MIN_CORNER_DEG.to_radians().sin() {
+        return None;
+    }
+    let s = -m.distance(l.point_at(0.0)) / rate;
+    let (lo, hi) = track.extent();
+    let (olo, ohi) = other.extent();
+    let on_other = m.along(l.point_at(s));
+    (s > lo + HIDDEN_MARGIN_M
+        && s < hi - HIDDEN_MARGIN_M
+        && on_other >= olo - MEET_MARGIN_M
+        && on_other <= ohi + MEET_MARGIN_M)
+        .then_some(s)
+}
+
+/// How far past its seen extent another mirror's segment may meet a mirror
+/// and still cut it ([`EkfMirrorMap::cut_where_mirrors_cross`]), metres.
+pub const MEET_MARGIN_M: f64 = 0.05;
+
 /// The part `(u0, u1)` of the segment `ends[0] + u (ends[1] - ends[0])`,
 /// `u` in `[0, 1]`, that `track` hides from `o`: inside the wedge its
 /// extent spans seen from `o`, and more than [`HIDDEN_MARGIN_M`] beyond its
@@ -177,6 +218,7 @@ impl EkfMirrorMap {
                     edges: b.edges.map(|p| laser.transform_point(p)),
                 });
                 self.tracks[k].observe(frame, &z, ends, rays, obs.evidence);
+                self.tracks[k].sightings.push(([laser.x, laser.y], ends));
                 let id = self.tracks[k].id;
                 self.absorb_into(k, frame, params);
                 TrackOutcome::Updated(id)
@@ -188,6 +230,7 @@ impl EkfMirrorMap {
                     .push(MirrorTrack::new(id, frame, z, ends, obs.evidence));
                 if let Some(t) = self.tracks.last_mut() {
                     t.seen_from = t.state.line().distance([laser.x, laser.y]).signum();
+                    t.sightings.push(([laser.x, laser.y], ends));
                 }
                 TrackOutcome::New(id)
             }
@@ -332,16 +375,63 @@ impl EkfMirrorMap {
         if lo >= hi {
             return ends;
         }
-        let at = |u: f64| {
-            [
-                ends[0][0] + u * (ends[1][0] - ends[0][0]),
-                ends[0][1] + u * (ends[1][1] - ends[0][1]),
-            ]
-        };
-        [
-            if lo > 0.0 { at(lo) } else { ends[0] },
-            if hi < 1.0 { at(hi) } else { ends[1] },
-        ]
+        between(ends, lo, hi)
+    }
+
+    /// Cuts each confirmed mirror where the segment of another confirmed
+    /// mirror meets its extent, on each side of that point as far as its
+    /// sightings ([`MirrorTrack::sightings`]), each cut where the other
+    /// hides it from the laser ([`EkfMirrorMap::clip_behind_confirmed`]'s
+    /// rule), reach. A lift's back mirror is seen on past its corners in its
+    /// side mirrors' images of it (pairs of a phantom and a phantom seen
+    /// twice, symmetric about its line), long before the side mirrors are
+    /// known; once they are, what was seen of it only through them goes.
+    /// Only cuts: a mirror seen past the other's end directly keeps that part.
+    pub fn cut_where_mirrors_cross(&mut self, min_observations: usize) {
+        let mirrors: Vec<usize> = (0..self.tracks.len())
+            .filter(|&k| {
+                let t = &self.tracks[k];
+                t.observations() >= min_observations && t.reflects()
+            })
+            .collect();
+        let mut cuts: Vec<(usize, (f64, f64))> = Vec::new();
+        for &a in &mirrors {
+            let track = &self.tracks[a];
+            let l = track.state.line();
+            let (mut lo, mut hi) = track.extent();
+            for &b in mirrors.iter().filter(|&&b| b != a) {
+                let other = &self.tracks[b];
+                let Some(s) = meets_inside(track, other) else {
+                    continue;
+                };
+                // How far each way past the meeting point a sighting saw it, not hidden by `other`.
+                let mut reach = [0.0f64, 0.0f64];
+                for (o, ends) in &track.sightings {
+                    let seen = match hidden_interval(*o, *ends, other) {
+                        Some((u0, u1)) if u0 <= 0.0 && u1 >= 1.0 => continue,
+                        Some((u0, u1)) if u0 <= 0.0 => between(*ends, u1, 1.0),
+                        Some((u0, u1)) if u1 >= 1.0 => between(*ends, 0.0, u0),
+                        // Seen whole, or on both sides of what `other` hides.
+                        _ => *ends,
+                    };
+                    for e in seen {
+                        let d = l.along(e) - s;
+                        reach[0] = reach[0].max(-d);
+                        reach[1] = reach[1].max(d);
+                    }
+                }
+                lo = lo.max(s - reach[0]);
+                hi = hi.min(s + reach[1]);
+            }
+            if (lo, hi) != track.extent() && lo < hi {
+                cuts.push((a, (lo, hi)));
+            }
+        }
+        for (a, (lo, hi)) in cuts {
+            let t = &mut self.tracks[a];
+            let l = t.state.line();
+            t.ends = [l.point_at(lo), l.point_at(hi)];
+        }
     }
 
     /// Drops the tracks most of whose observations, from the laser poses
@@ -446,6 +536,91 @@ mod tests {
             TrackOutcome::New(2)
         );
         assert_eq!(map.confirmed(3).count(), 1);
+    }
+
+    /// The mirror from `a` to `b` (map frame) as `laser` (turned 0) observes it.
+    fn seen_from(laser: &Pose2, a: Point2, b: Point2) -> LineObservation {
+        let rel = |p: Point2| [p[0] - laser.x, p[1] - laser.y];
+        let (a, b) = (rel(a), rel(b));
+        let line = Line2::through_points(a, b)
+            .unwrap()
+            .facing_away_from_origin();
+        LineObservation::new(&line, [a, b], [[0.0009, 0.0], [0.0, 0.0025]], Evidence::Gap)
+    }
+
+    /// A lift: its back mirror on y = 2, seen on past the corner (1, 2) to
+    /// x = 1.6 from the origin, where the side mirror x = 1 (y from 0.5 to 2,
+    /// its face toward the origin) hides it: from the origin the side mirror's
+    /// extent spans the back line from x = 1 (the ray through (1, 2)) to x = 4
+    /// (through (1, 0.5)), and a point 2 cm beyond the side mirror's line is
+    /// hidden, so the back mirror keeps up to x = 1.02.
+    fn lift(also_seen_directly: bool) -> EkfMirrorMap {
+        let p = TrackParams::default();
+        let mut map = EkfMirrorMap::default();
+        let origin = Pose2::new(0.0, 0.0, 0.0);
+        for f in 0..3 {
+            map.add(&seen_from(&origin, [-1.0, 2.0], [1.6, 2.0]), &origin, f, &p);
+        }
+        if also_seen_directly {
+            // From (3, 0) the back line's x = 1.2 .. 1.6 is in plain view.
+            let right = Pose2::new(3.0, 0.0, 0.0);
+            map.add(&seen_from(&right, [1.2, 2.0], [1.6, 2.0]), &right, 3, &p);
+        }
+        let side = Pose2::new(0.0, 1.0, 0.0);
+        for f in 4..7 {
+            map.add(&seen_from(&side, [1.0, 0.5], [1.0, 2.0]), &side, f, &p);
+        }
+        assert_eq!(map.confirmed(3).count(), 2);
+        map
+    }
+
+    #[test]
+    fn a_mirror_seen_on_only_through_another_is_cut_where_they_meet() {
+        let mut map = lift(false);
+        map.cut_where_mirrors_cross(3);
+        let back = &map.tracks[0];
+        let (lo, hi) = (
+            back.ends[0][0].min(back.ends[1][0]),
+            back.ends[0][0].max(back.ends[1][0]),
+        );
+        assert!(
+            (lo + 1.0).abs() < 1e-6 && (hi - 1.02).abs() < 1e-6,
+            "{:?}",
+            back.ends
+        );
+        // The side mirror meets the back line at its end: not cut.
+        let side = &map.tracks[1];
+        assert!((side.length() - 1.5).abs() < 1e-6, "{:?}", side.ends);
+        // Seen there directly too (from (3, 0)), the back mirror keeps it.
+        let mut map = lift(true);
+        map.cut_where_mirrors_cross(3);
+        let back = &map.tracks[0];
+        let hi = back.ends[0][0].max(back.ends[1][0]);
+        assert!((hi - 1.6).abs() < 1e-6, "{:?}", back.ends);
+        // Unconfirmed, the side mirror cuts nothing.
+        let mut map = lift(false);
+        map.cut_where_mirrors_cross(4);
+        let hi = map.tracks[0].ends[0][0].max(map.tracks[0].ends[1][0]);
+        assert!((hi - 1.6).abs() < 1e-6, "{:?}", map.tracks[0].ends);
+    }
+
+    #[test]
+    fn a_pillars_face_run_past_its_corner_is_not_hidden_by_the_next_face() {
+        // Faces y = 0 (seen from below, 3 cm past the corner (1, 0)) and x = 1
+        // (seen from the right). From (0.5, -2) the first face's part past x = 1
+        // lies outside the wedge the second face spans: nothing is hidden.
+        let p = TrackParams::default();
+        let mut map = EkfMirrorMap::default();
+        let below = Pose2::new(0.5, -2.0, 0.0);
+        let right = Pose2::new(3.0, 0.5, 0.0);
+        for f in 0..3 {
+            map.add(&seen_from(&below, [0.0, 0.0], [1.03, 0.0]), &below, f, &p);
+            map.add(&seen_from(&right, [1.0, 0.0], [1.0, 1.0]), &right, f, &p);
+        }
+        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
+        map.cut_where_mirrors_cross(3);
+        let after: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
+        assert_eq!(before, after);
     }
 
     #[test]

@@ -72,12 +72,15 @@ pub fn simulated_store(
     ))
 }
 
-/// `tests/data/mirror_corner` (mirrors meeting at a right angle and at 135
-/// degrees) simulated with the default model, seed 1, as `mirrorscope sim`
-/// writes it.
-pub fn mirror_corner_store() -> mirrorscope::record::RawStore {
+/// `tests/data/NAME` (a `world.toml` driven along its `trajectory.toml`:
+/// `mirror_corner`, mirrors meeting at a right angle and at 135 degrees;
+/// `mirror_lift`, a lift cabin with mirrored walls) simulated with the
+/// default model, seed 1, as `mirrorscope sim` writes it.
+pub fn test_scene_store(name: &str) -> mirrorscope::record::RawStore {
     use mirrorscope::io::{read_trajectory_file, read_world_file, sim_run_to_store};
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mirror_corner");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
     let world = read_world_file(&dir.join("world.toml")).unwrap();
     let trajectory = read_trajectory_file(&dir.join("trajectory.toml")).unwrap();
     let model = mirrorscope::sim::SensorModel::default();

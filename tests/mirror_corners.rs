@@ -179,7 +179,7 @@ fn a_lifts_back_mirror_stops_at_its_side_mirrors() {
     // 1.6 m seen as about 3 m: 0.7 m past each corner.
     assert!(zhu_back.unwrap().length_accuracy > 1.5);
     let fused = report(&rec, &params(DetectorKind::Fused, 1.5));
-    let e = fused.evaluation.unwrap();
+    let e = fused.evaluation.clone().unwrap();
     assert_eq!((e.false_mirrors, e.glass_as_mirror), (0, 0));
     assert_eq!(e.true_mirrors.len(), 3);
     for r in &e.true_mirrors {
@@ -187,6 +187,11 @@ fn a_lifts_back_mirror_stops_at_its_side_mirrors() {
         assert!((0.98..=1.03).contains(&r.length_accuracy), "{r:?}");
         assert!(r.endpoint_error_m.unwrap() < 0.03, "{r:?}");
     }
+    // The phantom rooms behind the cabin's three mirrors go (15.1% were left
+    // with the back mirror cut nowhere and the side mirrors short of it).
+    let fused_params = params(DetectorKind::Fused, 1.5);
+    let left = phantoms_left_percent(&rec, &fused, &fused_params);
+    assert!(left <= 5.0, "{left:.1}% of the phantom cells left");
 }
 
 #[test]

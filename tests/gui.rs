@@ -1960,6 +1960,22 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
             "{reach}: {lengths:?}"
         );
     }
+    // The history of the mirror along y = 0 says how it reached the corner.
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let known = h.state().params.known_mirrors(last);
+    let (id, [a, b]) = *known
+        .iter()
+        .find(|(_, e)| e.iter().all(|p| p[1].abs() < 0.05))
+        .expect("the mirror along y = 0");
+    let mid = h
+        .state()
+        .map
+        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+    click_at(&mut h, mid);
+    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
+    h.get_by_label_contains("grown into a corner with another mirror on");
 }
 
 /// Each true mirror's length in the last whole-recording run, over its true length.

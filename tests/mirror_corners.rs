@@ -194,6 +194,25 @@ fn a_lifts_back_mirror_stops_at_its_side_mirrors() {
     assert!(left <= 5.0, "{left:.1}% of the phantom cells left");
 }
 
+/// The right-angled corner with a doorway below its second mirror
+/// (`tests/data/mirror_corner_door`: that mirror starts at y = 1.2, and an
+/// opening leads into a side room). Beams through the doorway restored
+/// through both lines land on nothing: the corner pass grows neither
+/// mirror, and the doorway is not taken for a mirror.
+#[test]
+fn a_doorway_beside_the_corner_is_not_taken_for_a_mirror() {
+    let rec = scene("mirror_corner_door");
+    let mirrors = |reach| report(&rec, &params(DetectorKind::Fused, reach)).mirrors;
+    let grown = mirrors(1.5);
+    assert_eq!(grown, mirrors(0.0));
+    let side = grown
+        .iter()
+        .find(|m| (m.start[0] - 10.0).abs() < 0.05 && (m.end[0] - 10.0).abs() < 0.05)
+        .expect("the mirror on x = 10");
+    let low = side.start[1].min(side.end[1]);
+    assert!(low > 1.1, "{side:?}");
+}
+
 #[test]
 fn the_papers_own_detectors_are_left_as_they_are() {
     // The corner pass is the fused detector's: Zhu's and Yang & Wang's maps

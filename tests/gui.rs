@@ -810,6 +810,16 @@ fn the_detector_selector_reruns_the_recording_with_that_detector() {
     }
 }
 
+/// Clicks the middle of mirror `id`, lying between `ends`, which selects it.
+fn click_mirror(h: &mut Harness<'static, Viewer>, id: usize, [a, b]: [[f64; 2]; 2]) {
+    let mid = h
+        .state()
+        .map
+        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+    click_at(h, mid);
+    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
+}
+
 /// A press and release at `pos`, as the windowing integration reports a click.
 fn click_at(h: &mut Harness<'static, Viewer>, pos: egui::Pos2) {
     h.hover_at(pos);
@@ -843,12 +853,7 @@ fn clicking_a_confirmed_mirror_shows_its_history() {
     let off = h.state().map.screen_pos([(a[0] + b[0]) / 2.0, a[1] + 0.5]);
     click_at(&mut h, off);
     assert_eq!(h.state().plots.selected, None);
-    let mid = h
-        .state()
-        .map
-        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
-    click_at(&mut h, mid);
-    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
+    click_mirror(&mut h, id, [a, b]);
     assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
     // The fused track's history: its observations by evidence, judged a mirror.
     h.get_by_label_contains(&format!("mirror #{id}:"));
@@ -1969,12 +1974,7 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
         .iter()
         .find(|(_, e)| e.iter().all(|p| p[1].abs() < 0.05))
         .expect("the mirror along y = 0");
-    let mid = h
-        .state()
-        .map
-        .screen_pos([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
-    click_at(&mut h, mid);
-    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
+    click_mirror(&mut h, id, [a, b]);
     h.get_by_label_contains("grown into a corner with another mirror on");
 }
 

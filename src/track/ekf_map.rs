@@ -623,14 +623,21 @@ mod tests {
         assert_eq!(before, after);
     }
 
-    #[test]
-    fn the_end_of_a_line_seen_through_a_confirmed_mirror_is_cut_off() {
+    /// A map holding one track confirmed after 3 observations from the
+    /// origin: the mirror x = 3, y from -0.5 to 0.5.
+    fn confirmed_at_x3() -> (EkfMirrorMap, Pose2) {
         let p = TrackParams::default();
         let mut map = EkfMirrorMap::default();
         let laser = Pose2::new(0.0, 0.0, 0.0);
         for f in 0..3 {
             map.add(&seen(3.0, -0.5, 0.5), &laser, f, &p);
         }
+        (map, laser)
+    }
+
+    #[test]
+    fn the_end_of_a_line_seen_through_a_confirmed_mirror_is_cut_off() {
+        let (map, laser) = confirmed_at_x3();
         // A mirror meeting x = 3 at (3, 0.5), at 135 degrees (on x + y = 3.5),
         // seen on past the corner to (3.2, 0.3): S(u) = (2, 1.5) + u (1.2, -1.2)
         // is inside the wedge of x = 3's extent (y <= x / 6) from u = 5 / 6, and
@@ -660,12 +667,7 @@ mod tests {
 
     #[test]
     fn a_line_seen_through_a_confirmed_mirror_is_behind_it() {
-        let p = TrackParams::default();
-        let mut map = EkfMirrorMap::default();
-        let laser = Pose2::new(0.0, 0.0, 0.0);
-        for f in 0..3 {
-            map.add(&seen(3.0, -0.5, 0.5), &laser, f, &p);
-        }
+        let (map, laser) = confirmed_at_x3();
         // 1 m behind the mirror, straight ahead: hidden by it.
         assert_eq!(
             map.behind_confirmed(&laser, [[4.0, -0.2], [4.0, 0.2]], 3),

@@ -14,8 +14,8 @@ use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
     CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams,
-    ZhuMirrorMap, beams_toward, corner_bounces, corner_growth, corner_point, sonar_verdict,
-    tally_crossings,
+    ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point,
+    sonar_verdict, tally_crossings,
 };
 
 /// The map a run builds.
@@ -237,15 +237,8 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
             };
             let pair = [ma, mb];
             let full_turn = scan.covers_full_turn();
-            let bounces = corner_bounces(
-                &points,
-                0..points.len(),
-                pair,
-                corner,
-                &real,
-                sigma,
-                full_turn,
-            );
+            let beams = beams_toward_corner(scan, pair, corner);
+            let bounces = corner_bounces(&points, beams, pair, corner, &real, sigma, full_turn);
             for (m, grown) in corner_growth(&bounces, pair, MIN_CROSSING_BEAMS)
                 .into_iter()
                 .enumerate()

@@ -22,11 +22,10 @@
 //! over its seen extent grown to the corner; the part between its seen end
 //! and the corner is what a verified bounce may add.
 
-use std::ops::Range;
-
-use super::crossings::own_beams;
+use super::crossings::{beams_toward, own_beams};
 use crate::detect::Line2;
 use crate::geom::{NearestPoint, Point2};
+use crate::record::Scan;
 
 /// A mirror as the corner pass sees it (laser frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,6 +48,24 @@ impl CornerMirror {
         let (lo, hi) = self.extent();
         (lo.min(s), hi.max(s))
     }
+}
+
+/// The beams of `scan` toward either of `mirrors` grown to `corner`
+/// ([`beams_toward`] each grown extent), in index order: a beam
+/// [`corner_bounces`] finds bouncing meets one of them first, so the others
+/// need no tracing.
+pub fn beams_toward_corner(scan: &Scan, mirrors: [&CornerMirror; 2], corner: Point2) -> Vec<usize> {
+    let mut beams: Vec<usize> = mirrors
+        .iter()
+        .flat_map(|m| {
+            let (lo, hi) = m.grown_to(m.line.along(corner));
+            beams_toward(scan, [m.line.point_at(lo), m.line.point_at(hi)]).ranges
+        })
+        .flatten()
+        .collect();
+    beams.sort_unstable();
+    beams.dedup();
+    beams
 }
 
 /// Corners sharper than this (the lines within this angle of parallel) are
@@ -129,7 +146,7 @@ fn reflected(u: [f64; 2], n: [f64; 2]) -> [f64; 2] {
 /// sweep's returns, the bouncing beams left out).
 pub fn corner_bounces(
     points: &[Point2],
-    beams: Range<usize>,
+    beams: impl IntoIterator<Item = usize>,
     mirrors: [&CornerMirror; 2],
     corner: Point2,
     real: &dyn NearestPoint,
@@ -367,6 +384,34 @@ mod tests {
         assert_eq!(bounces.len(), 3);
         assert!(bounces.iter().all(|b| !b.verified));
         assert_eq!(corner_growth(&bounces, [&a, &b], 1), [None, None]);
+    }
+
+    #[test]
+    fn only_the_beams_toward_the_grown_mirrors_are_traced() {
+        // A full turn of 1-degree beams from -180 degrees. A grown to the corner
+        // spans bearings atan2(-2, -1) = -116.6 to atan2(-2, 3) = -33.7 degrees,
+        // B grown spans -33.7 to atan2(1, 3) = 18.4: beams 63.4 to 198.4, and
+        // beams_toward's 2 beams of margin either side.
+        let (a, b) = corner();
+        let scan = Scan {
+            angle_min: -std::f32::consts::PI,
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 30.0,
+            ranges: vec![5.0; 360],
+            ..Default::default()
+        };
+        let beams = beams_toward_corner(&scan, [&a, &b], [3.0, -2.0]);
+        assert_eq!(beams, (61..=201).collect::<Vec<_>>());
+        // Every bounce of a sweep is among them: the whole turn traced finds the same.
+        let points = scan.points_by_beam();
+        let real = EveryPoint(&points);
+        let trace = |beams: Vec<usize>| {
+            corner_bounces(&points, beams, [&a, &b], [3.0, -2.0], &real, 0.1, true)
+        };
+        let all = trace((0..360).collect());
+        assert!(!all.is_empty());
+        assert_eq!(trace(beams), all);
     }
 
     #[test]

@@ -11,7 +11,9 @@ pub mod sonar_echo;
 pub mod uncertainty;
 pub mod zhu_map;
 
-pub use corner::{CornerBounce, CornerMirror, corner_bounces, corner_growth, corner_point};
+pub use corner::{
+    CornerBounce, CornerMirror, beams_toward_corner, corner_bounces, corner_growth, corner_point,
+};
 pub use crossings::{BeamsToward, CrossingTally, OBLIQUE_DEG, beams_toward, tally_crossings};
 pub use ekf::{MirrorTrack, TrackStep};
 pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};

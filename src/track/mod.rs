@@ -4,6 +4,7 @@ pub mod corner;
 pub mod crossings;
 pub mod ekf;
 pub mod ekf_map;
+pub mod hidden_ends;
 pub mod line_fit;
 pub mod map_frame;
 pub mod params;

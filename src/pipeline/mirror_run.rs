@@ -229,6 +229,7 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
     let points = scan.points_by_beam();
     let real = BeamIndex::new(scan, &points);
     let sigma = params.yang_wang.likelihood_sigma_m;
+    let full_turn = scan.covers_full_turn();
     let mut growth: Vec<(usize, Point2)> = Vec::new();
     for (a, (ia, ma)) in mirrors.iter().enumerate() {
         for (ib, mb) in &mirrors[a + 1..] {
@@ -236,7 +237,6 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
                 continue;
             };
             let pair = [ma, mb];
-            let full_turn = scan.covers_full_turn();
             let beams = beams_toward_corner(scan, pair, corner);
             let bounces = corner_bounces(&points, beams, pair, corner, &real, sigma, full_turn);
             for (m, grown) in corner_growth(&bounces, pair, MIN_CROSSING_BEAMS)

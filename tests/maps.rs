@@ -38,19 +38,8 @@ const SCENES: [&str; 11] = [
 
 fn maps_of(rec: &Recording, file: &str, params: &Params) -> MapsAgainstWorld {
     let rec = &*rec.calibrated(&params.laser);
-    let run = run_mirrors(rec, params);
-    let report = run_report(file, rec, &run, params);
-    let geometry = recording_geometry(rec, &params.grid).unwrap();
-    let maps = recording_maps(
-        geometry,
-        rec.len(),
-        &MapInputs::new(rec, &report.mirrors, &report.windows, params),
-        (params.correction.kappa_l, params.correction.kappa_s),
-    );
-    let inputs = MapInputs::new(rec, &report.mirrors, &report.windows, params);
-    maps_report(&inputs, &maps, params)
-        .against_world
-        .expect("a world")
+    let report = run_report(file, rec, &run_mirrors(rec, params), params);
+    common::maps_against_world(rec, &report, params)
 }
 
 #[test]

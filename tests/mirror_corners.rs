@@ -16,8 +16,7 @@ use std::path::Path;
 use mirrorscope::correct::CorrectionMode;
 use mirrorscope::io::{TopicChoice, assemble};
 use mirrorscope::pipeline::{
-    AfterMethod, DetectorKind, MapInputs, Params, RunReport, maps_report, recording_geometry,
-    recording_maps, run_mirrors, run_report,
+    AfterMethod, DetectorKind, Params, RunReport, run_mirrors, run_report,
 };
 use mirrorscope::record::Recording;
 
@@ -59,17 +58,7 @@ fn report(rec: &Recording, params: &Params) -> RunReport {
 
 /// The share of the phantom cells the offline cut leaves in the corrected map.
 fn phantoms_left_percent(rec: &Recording, report: &RunReport, params: &Params) -> f64 {
-    let inputs = MapInputs::new(rec, &report.mirrors, &report.windows, params);
-    let geometry = recording_geometry(rec, &params.grid).unwrap();
-    let maps = recording_maps(
-        geometry,
-        rec.len(),
-        &inputs,
-        (params.correction.kappa_l, params.correction.kappa_s),
-    );
-    let w = maps_report(&inputs, &maps, params)
-        .against_world
-        .expect("a world");
+    let w = common::maps_against_world(rec, report, params);
     let q = w
         .methods
         .iter()

@@ -1,5 +1,6 @@
 //! Running a detector and its mirror map over a whole recording.
 
+use std::cell::OnceCell;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -140,10 +141,32 @@ fn unhidden(map: &EkfMirrorMap, o: &LineObservation, laser: &Pose2, k: usize) ->
     }
 }
 
+/// A sweep's end points by beam and the nearest-return index over them,
+/// made when first asked and then shared by the frame's tallies and its
+/// corner pass (building the index turns every beam into a direction).
+struct SweepIndex<'a> {
+    scan: &'a Scan,
+    points: &'a OnceCell<Vec<Point2>>,
+    index: &'a OnceCell<BeamIndex<'a>>,
+}
+
+impl<'a> SweepIndex<'a> {
+    /// The end points by beam (NaN without a return).
+    fn points(&self) -> &'a [Point2] {
+        self.points.get_or_init(|| self.scan.points_by_beam())
+    }
+
+    /// The index over [`SweepIndex::points`].
+    fn index(&self) -> &'a BeamIndex<'a> {
+        self.index
+            .get_or_init(|| BeamIndex::new(self.scan, self.points()))
+    }
+}
+
 /// Tallies the crossings of every live track the laser at `laser` sees.
-fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
+fn tally_tracks(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, params: &Params) {
+    let scan = sweep.scan;
     let inv = laser.inverse();
-    let mut by_beam: Option<Vec<Point2>> = None;
     for t in &mut map.tracks {
         // Only from the side it was seen from: from behind, a pillar's far face
         // is hidden by its near ones, and its beams say nothing about it.
@@ -170,15 +193,14 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
             continue;
         };
         let line = line.facing_away_from_origin();
-        let points = by_beam.get_or_insert_with(|| scan.points_by_beam());
-        let real = BeamIndex::new(scan, points);
+        let (points, real) = (sweep.points(), sweep.index());
         let tally = tally_crossings(
             points,
             beams_toward(scan, ends),
             &line,
             ends,
             surface,
-            &real,
+            real,
             params.yang_wang.likelihood_sigma_m,
         );
         // A surface seen solid at a slant is neither glass nor a mirror, and the
@@ -195,7 +217,8 @@ fn tally_tracks(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Par
 /// Grows pairs of confirmed mirrors the laser at `laser` sees from their
 /// faces into the concave corner their lines make, where this sweep's beams
 /// bounce off both and land on real surfaces ([`crate::track::corner`]).
-fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params: &Params) {
+fn grow_into_corners(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, params: &Params) {
+    let scan = sweep.scan;
     let reach = params.track.corner_reach_m;
     if reach <= 0.0 {
         return;
@@ -226,8 +249,7 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
     if mirrors.len() < 2 {
         return;
     }
-    let points = scan.points_by_beam();
-    let real = BeamIndex::new(scan, &points);
+    let (points, real) = (sweep.points(), sweep.index());
     let sigma = params.yang_wang.likelihood_sigma_m;
     let full_turn = scan.covers_full_turn();
     let mut growth: Vec<(usize, Point2)> = Vec::new();
@@ -238,7 +260,7 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
             };
             let pair = [ma, mb];
             let beams = beams_toward_corner(scan, pair, corner);
-            let bounces = corner_bounces(&points, beams, pair, corner, &real, sigma, full_turn);
+            let bounces = corner_bounces(points, beams, pair, corner, real, sigma, full_turn);
             for (m, grown) in corner_growth(&bounces, pair, MIN_CROSSING_BEAMS)
                 .into_iter()
                 .enumerate()
@@ -249,8 +271,11 @@ fn grow_into_corners(map: &mut EkfMirrorMap, scan: &Scan, laser: &Pose2, params:
             }
         }
     }
-    for (i, p) in growth {
-        map.tracks[i].grow_into_corner(p);
+    // A mirror in two corners (a lift's back wall) grows at both in one frame.
+    growth.sort_by_key(|g| g.0);
+    for grown in growth.chunk_by(|a, b| a.0 == b.0) {
+        let points: Vec<Point2> = grown.iter().map(|g| g.1).collect();
+        map.tracks[grown[0].0].grow_into_corner(&points);
     }
 }
 
@@ -390,9 +415,15 @@ impl<'p> MirrorRunner<'p> {
             && detector == DetectorKind::Fused
             && !tracks.tracks.is_empty()
         {
-            tally_tracks(tracks, scan, &l, params);
+            let (points, index) = (OnceCell::new(), OnceCell::new());
+            let sweep = SweepIndex {
+                scan,
+                points: &points,
+                index: &index,
+            };
+            tally_tracks(tracks, &sweep, &l, params);
             tally_sonar(tracks, recording, i);
-            grow_into_corners(tracks, scan, &l, params);
+            grow_into_corners(tracks, &sweep, &l, params);
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
         if let (Some(field), Some(l)) = (&mut self.map_field, laser) {

@@ -79,10 +79,8 @@ pub const MIN_CORNER_DEG: f64 = 20.0;
 pub fn corner_point(a: &CornerMirror, b: &CornerMirror, reach: f64) -> Option<Point2> {
     let (na, nb) = (a.line.normal, b.line.normal);
     let cross = na[0] * nb[1] - na[1] * nb[0];
-    if cross.abs() < MIN_CORNER_DEG.to_radians().sin() || a.line.offset <= 0.0 {
-        return None;
-    }
-    if b.line.offset <= 0.0 {
+    let in_front = a.line.offset > 0.0 && b.line.offset > 0.0;
+    if cross.abs() < MIN_CORNER_DEG.to_radians().sin() || !in_front {
         return None;
     }
     // n_a . c = rho_a and n_b . c = rho_b, by Cramer's rule.

@@ -218,11 +218,14 @@ impl MirrorTrack {
         }
     }
 
-    /// Grows the seen extent to take in `p` (map frame, projected onto the
-    /// line), as Eq. 12 keeps the farthest pair: a corner's bounces showed
-    /// the mirror reaching there ([`super::corner`]).
-    pub fn grow_into_corner(&mut self, p: Point2) {
-        self.ends = grow_ends(&self.state, self.ends, [p, p]);
+    /// Grows the seen extent to take in `points` (map frame, projected onto
+    /// the line), as Eq. 12 keeps the farthest pair: one frame's corner
+    /// bounces showed the mirror reaching there ([`super::corner`]), at each
+    /// of its corners. Counted as one of [`MirrorTrack::corner_frames`].
+    pub fn grow_into_corner(&mut self, points: &[Point2]) {
+        for &p in points {
+            self.ends = grow_ends(&self.state, self.ends, [p, p]);
+        }
         self.corner_frames += 1;
     }
 

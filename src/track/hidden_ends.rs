@@ -73,6 +73,9 @@ fn hidden_interval(o: Point2, ends: [Point2; 2], track: &MirrorTrack) -> Option<
         return None;
     }
     let side = l.distance(o).signum();
+    if side.is_nan() || side == 0.0 {
+        return None;
+    }
     let rel = |p: Point2| [p[0] - o[0], p[1] - o[1]];
     let cross = |a: Point2, b: Point2| a[0] * b[1] - a[1] * b[0];
     let (mut a, mut b) = (rel(track.ends[0]), rel(track.ends[1]));
@@ -102,7 +105,7 @@ fn hidden_interval(o: Point2, ends: [Point2; 2], track: &MirrorTrack) -> Option<
             hi = hi.min(-f0 / slope);
         }
     }
-    (lo < hi && !side.is_nan() && side != 0.0).then_some((lo, hi))
+    (lo < hi).then_some((lo, hi))
 }
 
 impl EkfMirrorMap {

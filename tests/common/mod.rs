@@ -93,6 +93,23 @@ pub fn test_scene_store(name: &str) -> mirrorscope::record::RawStore {
     ))
 }
 
+/// The occupancy maps of `rec` before and after correction by the mirrors
+/// and windows of `report` (its run), measured against the recording's world.
+pub fn maps_against_world(
+    rec: &mirrorscope::record::Recording,
+    report: &mirrorscope::pipeline::RunReport,
+    params: &mirrorscope::pipeline::Params,
+) -> mirrorscope::pipeline::MapsAgainstWorld {
+    use mirrorscope::pipeline::{MapInputs, maps_report, recording_geometry, recording_maps};
+    let inputs = MapInputs::new(rec, &report.mirrors, &report.windows, params);
+    let geometry = recording_geometry(rec, &params.grid).unwrap();
+    let kappa = (params.correction.kappa_l, params.correction.kappa_s);
+    let maps = recording_maps(geometry, rec.len(), &inputs, kappa);
+    maps_report(&inputs, &maps, params)
+        .against_world
+        .expect("a world")
+}
+
 /// The simulator's default model with `effect` added last.
 pub fn default_model_with(effect: mirrorscope::sim::Effect) -> mirrorscope::sim::SensorModel {
     let mut model = mirrorscope::sim::SensorModel::default();

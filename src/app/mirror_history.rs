@@ -68,10 +68,15 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             0 => String::new(),
             n => format!("; grown into a corner with another mirror on {n} frames"),
         };
+        // Said only where it happened: most mirrors stand clear of other surfaces.
+        let cut = match e.sightline_cuts {
+            0 => String::new(),
+            n => format!("; cut short {n} times by head-on hits seen past it"),
+        };
         ui.label(format!(
             "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} \
              frames reflected, {} passed; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
-             mean NIS {:.2}{corner}",
+             mean NIS {:.2}{corner}{cut}",
             e.intensity,
             e.gap,
             e.head_on,

@@ -43,6 +43,11 @@ pub struct LineObservation {
     pub end_beams: Option<ObservedEndBeams>,
     /// What saw it.
     pub evidence: Evidence,
+    /// Points of the surface itself the laser hit (laser frame): the first
+    /// and last beam of a head-on strong return's run, which mirrors and
+    /// glass give only where the beam meets them square. `None` for gaps,
+    /// whose edges are the frame's.
+    pub head_on: Option<[Point2; 2]>,
 }
 
 impl LineObservation {
@@ -60,6 +65,26 @@ impl LineObservation {
             ends,
             end_beams: None,
             evidence,
+            head_on: None,
+        }
+    }
+
+    /// The same observation with the surface points its head-on run hit
+    /// ([`LineObservation::head_on`], laser frame).
+    pub fn hit_at(self, hits: [Point2; 2]) -> LineObservation {
+        LineObservation {
+            head_on: Some(hits),
+            ..self
+        }
+    }
+
+    /// [`LineObservation::head_on`]'s points: none for a gap, one when the
+    /// run is one beam.
+    pub fn hits(&self) -> Vec<Point2> {
+        match self.head_on {
+            None => Vec::new(),
+            Some([a, b]) if a == b => vec![a],
+            Some(two) => two.to_vec(),
         }
     }
 

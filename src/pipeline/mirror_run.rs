@@ -1,6 +1,7 @@
 //! Running a detector and its mirror map over a whole recording.
 
 use std::cell::OnceCell;
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -14,9 +15,9 @@ use crate::detect::{BeamIndex, Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams,
-    ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point,
-    sonar_verdict, tally_crossings,
+    Anchor, CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome,
+    TrackParams, ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth,
+    corner_point, seen_through, sonar_verdict, tally_crossings,
 };
 
 /// The map a run builds.
@@ -139,6 +140,44 @@ fn unhidden(map: &EkfMirrorMap, o: &LineObservation, laser: &Pose2, k: usize) ->
         end_beams: None,
         ..*o
     }
+}
+
+/// The confirmed track `o` (seen from `laser` in `scan`) lies behind
+/// ([`EkfMirrorMap::behind_confirmed`]): its fate is to be seen through it.
+/// An observation with head-on hits lies where they are: it is behind a
+/// track when one of them is, and then only when the beam could have come
+/// back off that track. When the laser saw through the hit's image in it
+/// ([`crate::track::seen_past`]), the hit is real, and cuts the track short
+/// of its sightline instead, once for each track that stood in front of it.
+fn behind_confirmed(
+    tracks: &mut EkfMirrorMap,
+    o: &LineObservation,
+    laser: &Pose2,
+    frame: usize,
+    scan: &Scan,
+    k: usize,
+) -> Option<usize> {
+    if o.head_on.is_none() {
+        return tracks.behind_confirmed(laser, o.ends.map(|p| laser.transform_point(p)), k);
+    }
+    let inv = laser.inverse();
+    let through_here = |_: usize, image: Point2| seen_through(scan, inv.transform_point(image));
+    for hit in o.hits().into_iter().map(|p| laser.transform_point(p)) {
+        let anchor = Anchor {
+            frame,
+            laser: [laser.x, laser.y],
+            hit,
+        };
+        for _ in 0..=tracks.tracks.len() {
+            let Some(hider) = tracks.behind_confirmed(laser, [hit, hit], k) else {
+                break;
+            };
+            if !tracks.cut_by_anchor(hider, &anchor, k, &through_here) {
+                return Some(hider);
+            }
+        }
+    }
+    None
 }
 
 /// A sweep's end points by beam and the nearest-return index over them,
@@ -324,6 +363,24 @@ pub struct MirrorRunner<'p> {
     frame_us: Vec<f64>,
     detections: Vec<usize>,
     outcomes: Vec<ObservationOutcome>,
+    /// The ranges of each frame with a head-on observation, and the laser's
+    /// pose: at the end, whether those hits show mirrors confirmed after them
+    /// shorter asks what the laser saw through then
+    /// ([`EkfMirrorMap::cut_by_sightlines`]; the caller's frames need not
+    /// hold their scans).
+    anchor_sweeps: HashMap<usize, (Pose2, Scan)>,
+}
+
+/// The beams of `scan` without their intensities and headings (all
+/// [`seen_through`] reads).
+fn ranges_only(scan: &Scan) -> Scan {
+    Scan {
+        frame_id: String::new(),
+        ranges: scan.ranges.clone(),
+        intensities: Vec::new(),
+        headings: Vec::new(),
+        ..*scan
+    }
 }
 
 impl<'p> MirrorRunner<'p> {
@@ -340,6 +397,7 @@ impl<'p> MirrorRunner<'p> {
             frame_us: Vec::with_capacity(frames),
             detections: Vec::with_capacity(frames),
             outcomes: Vec::new(),
+            anchor_sweeps: HashMap::new(),
         }
     }
 
@@ -389,13 +447,17 @@ impl<'p> MirrorRunner<'p> {
         let observations = frame_observations(detector, scan, &zhu, &yw, params);
         self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
         self.detections.push(observations.len());
+        if let Some(l) = laser
+            && observations.iter().any(|o| o.head_on.is_some())
+        {
+            self.anchor_sweeps.insert(i, (l, ranges_only(scan)));
+        }
         for o in &observations {
             let fate = match laser {
                 None => Fate::NoPose,
                 Some(l) => {
-                    let ends = o.ends.map(|p| l.transform_point(p));
                     let k = params.map.min_observations;
-                    match tracks.behind_confirmed(&l, ends, k) {
+                    match behind_confirmed(tracks, o, &l, i, scan, k) {
                         Some(mirror) => Fate::SeenThrough(mirror),
                         None => match tracks.add(&unhidden(tracks, o, &l, k), &l, i, &params.track)
                         {
@@ -444,9 +506,17 @@ impl<'p> MirrorRunner<'p> {
             frame_us,
             detections,
             outcomes,
+            anchor_sweeps,
         } = self;
         if !tracks.tracks.is_empty() {
             let n = recording.len();
+            let k = params.map.min_observations;
+            let seen_through_at = |frame: usize, image: Point2| {
+                anchor_sweeps
+                    .get(&frame)
+                    .is_some_and(|(l, scan)| seen_through(scan, l.inverse().transform_point(image)))
+            };
+            tracks.cut_by_sightlines(k, &seen_through_at);
             tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
             tracks.cut_where_mirrors_cross(params.map.min_observations);
         }

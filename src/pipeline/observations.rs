@@ -5,21 +5,35 @@ use super::detector::DetectorKind;
 use crate::detect::yang_wang::YangWangCandidate;
 use crate::detect::zhu::{DetectionPoint, ZhuDetection, candidate_line, detection_points};
 use crate::detect::{Evidence, LineObservation};
+use crate::geom::Point2;
 
 /// A Zhu detection with a segment as an observation: the candidate line
 /// (perpendicular to the head-on beam through its hit) over the segment, with
 /// the fused detector's intensity uncertainties (the beam's direction is only
 /// known to within the beams that pass the threshold, its range to the range noise).
-pub fn zhu_observation(d: &ZhuDetection, params: &Params) -> Option<LineObservation> {
+pub fn zhu_observation(
+    d: &ZhuDetection,
+    scan: &crate::record::Scan,
+    params: &Params,
+) -> Option<LineObservation> {
     let ends = d.segment?;
+    let hits = run_hits(&d.detection, scan)?;
     let sa = params.track.intensity_sigma_alpha_deg.to_radians();
     let sr = params.track.intensity_sigma_rho_m;
-    Some(LineObservation::new(
-        &d.line,
-        ends,
-        [[sa * sa, 0.0], [0.0, sr * sr]],
-        Evidence::Intensity,
-    ))
+    Some(
+        LineObservation::new(
+            &d.line,
+            ends,
+            [[sa * sa, 0.0], [0.0, sr * sr]],
+            Evidence::Intensity,
+        )
+        .hit_at(hits),
+    )
+}
+
+/// Where the first and last beam of `detection`'s run hit the surface (laser frame).
+fn run_hits(detection: &DetectionPoint, scan: &crate::record::Scan) -> Option<[Point2; 2]> {
+    Some([scan.point(detection.run.0)?, scan.point(detection.run.1)?])
 }
 
 /// A head-on strong return with no segment (no symmetric pairs) as an
@@ -35,12 +49,15 @@ pub fn head_on_observation(
     let ends = [end(detection.run.0)?, end(detection.run.1)?];
     let sa = params.track.intensity_sigma_alpha_deg.to_radians();
     let sr = params.track.intensity_sigma_rho_m;
-    Some(LineObservation::new(
-        &line,
-        ends,
-        [[sa * sa, 0.0], [0.0, sr * sr]],
-        Evidence::HeadOn,
-    ))
+    Some(
+        LineObservation::new(
+            &line,
+            ends,
+            [[sa * sa, 0.0], [0.0, sr * sr]],
+            Evidence::HeadOn,
+        )
+        .hit_at(run_hits(detection, scan)?),
+    )
 }
 
 /// Head-on returns above the window threshold (glass returns strongly only
@@ -82,7 +99,7 @@ pub fn frame_observations(
             .iter()
             .filter(|d| !d.detection.near_sweep_edge(scan))
             .filter_map(|d| {
-                zhu_observation(d, params)
+                zhu_observation(d, scan, params)
                     .or_else(|| head_on_observation(&d.detection, scan, params))
             })
             .chain(

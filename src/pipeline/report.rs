@@ -64,6 +64,9 @@ pub struct TrackEvidence {
     /// Frames whose beams, bouncing off it and another mirror in a concave
     /// corner, grew it toward the corner (the fused detector's corner pass).
     pub corner_frames: usize,
+    /// Times a head-on hit seen past it, where it could not have sent the
+    /// beam back, cut it short (the fused detector; see `track::seen_past`).
+    pub sightline_cuts: usize,
 }
 
 /// Per-frame timing, microseconds.
@@ -213,6 +216,7 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
             sonar_echoes: t.sonar.0,
             sonar_through: t.sonar.1,
             corner_frames: t.corner_frames,
+            sightline_cuts: t.sightline_cuts,
         }),
     }
 }

@@ -57,10 +57,29 @@ pub struct MirrorTrack {
     /// position and the observed ends (map frame), for cutting at the end
     /// what mirrors confirmed later hide ([`super::EkfMirrorMap::cut_where_mirrors_cross`]).
     pub sightings: Vec<(Point2, [Point2; 2])>,
+    /// Where its head-on observations hit its surface, and from where
+    /// ([`crate::detect::LineObservation::anchor`]): where the mirror surely
+    /// is when a sightline shows it shorter, and the sightlines that show
+    /// other mirrors shorter ([`super::EkfMirrorMap::cut_short_of`]).
+    pub anchors: Vec<Anchor>,
+    /// Times a head-on return seen past it cut its extent short
+    /// ([`super::EkfMirrorMap::cut_short_of`]).
+    pub sightline_cuts: usize,
     /// Observations in `history` per evidence (see [`evidence_slot`]), kept as
     /// it grows: asked about every track on every frame, which counting the
     /// history made quadratic in the recording's length.
     counts: [usize; 3],
+}
+
+/// A head-on hit on a track's surface (map frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Anchor {
+    /// The frame that saw it.
+    pub frame: usize,
+    /// Where the laser was.
+    pub laser: Point2,
+    /// The point hit.
+    pub hit: Point2,
 }
 
 /// The slot of `e` in [`MirrorTrack`]'s evidence counts.
@@ -199,6 +218,8 @@ impl MirrorTrack {
             seen_from: 1.0,
             corner_frames: 0,
             sightings: Vec::new(),
+            anchors: Vec::new(),
+            sightline_cuts: 0,
             counts: {
                 let mut c = [0; 3];
                 c[evidence_slot(evidence)] = 1;
@@ -212,6 +233,8 @@ impl MirrorTrack {
         self.history.extend(other.history.iter().copied());
         self.history.sort_by_key(|s| s.frame);
         self.sightings.extend(other.sightings.iter().copied());
+        self.anchors.extend(other.anchors.iter().copied());
+        self.sightline_cuts += other.sightline_cuts;
         self.corner_frames += other.corner_frames;
         for k in 0..3 {
             self.counts[k] += other.counts[k];

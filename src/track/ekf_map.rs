@@ -8,7 +8,9 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::ekf::{EndBeams, MirrorTrack, align, innovation_about, mahalanobis2, update_about};
+use super::ekf::{
+    Anchor, EndBeams, MirrorTrack, align, innovation_about, mahalanobis2, update_about,
+};
 use super::map_frame::{MapLine, to_map};
 use super::params::TrackParams;
 use crate::detect::{Evidence, LineObservation};
@@ -115,6 +117,15 @@ impl EkfMirrorMap {
     ) -> TrackOutcome {
         let z = to_map(obs, laser, &pose_covariance(params));
         let ends = obs.ends.map(|p| laser.transform_point(p));
+        let anchors: Vec<Anchor> = obs
+            .hits()
+            .into_iter()
+            .map(|p| Anchor {
+                frame,
+                laser: [laser.x, laser.y],
+                hit: laser.transform_point(p),
+            })
+            .collect();
         match self.associate(&z, ends, ([laser.x, laser.y], obs.evidence), params) {
             Some(k) => {
                 let rays = obs.end_beams.map(|b| EndBeams {
@@ -124,6 +135,7 @@ impl EkfMirrorMap {
                 });
                 self.tracks[k].observe(frame, &z, ends, rays, obs.evidence);
                 self.tracks[k].sightings.push(([laser.x, laser.y], ends));
+                self.tracks[k].anchors.extend(anchors);
                 let id = self.tracks[k].id;
                 self.absorb_into(k, frame, params);
                 TrackOutcome::Updated(id)
@@ -136,6 +148,7 @@ impl EkfMirrorMap {
                 if let Some(t) = self.tracks.last_mut() {
                     t.seen_from = t.state.line().distance([laser.x, laser.y]).signum();
                     t.sightings.push(([laser.x, laser.y], ends));
+                    t.anchors.extend(anchors);
                 }
                 TrackOutcome::New(id)
             }

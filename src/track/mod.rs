@@ -8,6 +8,7 @@ pub mod hidden_ends;
 pub mod line_fit;
 pub mod map_frame;
 pub mod params;
+pub mod seen_past;
 pub mod sonar_echo;
 pub mod uncertainty;
 pub mod zhu_map;
@@ -16,10 +17,11 @@ pub use corner::{
     CornerBounce, CornerMirror, beams_toward_corner, corner_bounces, corner_growth, corner_point,
 };
 pub use crossings::{BeamsToward, CrossingTally, OBLIQUE_DEG, beams_toward, tally_crossings};
-pub use ekf::{MirrorTrack, TrackStep};
+pub use ekf::{Anchor, MirrorTrack, TrackStep};
 pub use ekf_map::{DropReason, EkfMirrorMap, TrackOutcome};
 pub use line_fit::{LineFit, fit_line};
 pub use map_frame::{MapLine, to_map};
 pub use params::TrackParams;
+pub use seen_past::seen_through;
 pub use sonar_echo::{SonarVerdict, sonar_verdict};
 pub use zhu_map::{MapMirror, MergeOutcome, ZhuMirrorMap};

@@ -75,7 +75,8 @@ pub fn simulated_store(
 /// `tests/data/NAME` (a `world.toml` driven along its `trajectory.toml`:
 /// `mirror_corner`, mirrors meeting at a right angle and at 135 degrees;
 /// `mirror_corner_door`, the same with a doorway beside the right angle;
-/// `mirror_lift`, a lift cabin with mirrored walls) simulated with the
+/// `mirror_lift`, a lift cabin with mirrored walls; `mirror_octagon`, a
+/// mirror-clad octagonal column) simulated with the
 /// default model, seed 1, as `mirrorscope sim` writes it.
 pub fn test_scene_store(name: &str) -> mirrorscope::record::RawStore {
     use mirrorscope::io::{read_trajectory_file, read_world_file, sim_run_to_store};

@@ -1,0 +1,123 @@
+//! A mirror-clad octagonal column (`tests/data/mirror_octagon`), the
+//! polygonal mirror of Zhu et al.'s Fig. 15, in a room nearly symmetric about
+//! one face's line. Past a face's end, real points beside the column pair
+//! with other real points about the face's line within Eq. 6's tolerance, so
+//! Zhu's reflection points run on past the corner, metres once. The running
+//! face then hides the next one: its head-on hits lie behind it. The fused
+//! detector asks whether the beam could have come back off the running face
+//! (`track::seen_past`): the laser saw straight through the hit's image in
+//! it, so the hit is real and the face is cut short of its sightline.
+
+mod common;
+
+use std::path::Path;
+
+use mirrorscope::correct::CorrectionMode;
+use mirrorscope::io::{TopicChoice, assemble};
+use mirrorscope::pipeline::{
+    AfterMethod, DetectorKind, Params, RunReport, TrueMirrorResult, run_mirrors, run_report,
+};
+use mirrorscope::record::Recording;
+
+fn column() -> Recording {
+    let store = common::test_scene_store("mirror_octagon");
+    assemble(
+        store,
+        Path::new("mirror_octagon.mcap"),
+        &TopicChoice::default(),
+        vec![],
+    )
+    .unwrap()
+}
+
+fn params(detector: DetectorKind) -> Params {
+    Params {
+        detector,
+        ..Params::default()
+    }
+}
+
+fn report(rec: &Recording, params: &Params) -> RunReport {
+    let report = run_report("mirror_octagon", rec, &run_mirrors(rec, params), params);
+    for r in &report.evaluation.as_ref().expect("a world").true_mirrors {
+        eprintln!(
+            "{}: {:?}-{:?} found as {:?}, length {:.1}%, coverage {:.1}%, end error {:?}",
+            params.detector.name(),
+            r.from,
+            r.to,
+            r.detected_id,
+            100.0 * r.length_accuracy,
+            100.0 * r.coverage,
+            r.endpoint_error_m,
+        );
+    }
+    report
+}
+
+/// Whether a face runs along x or y (else it is one of the diagonal four).
+fn along_an_axis(r: &TrueMirrorResult) -> bool {
+    (r.from[0] - r.to[0]).abs() < 1e-6 || (r.from[1] - r.to[1]).abs() < 1e-6
+}
+
+#[test]
+fn the_fused_detector_finds_all_eight_faces_of_a_mirror_clad_column_to_their_corners() {
+    let rec = column();
+    let p = params(DetectorKind::Fused);
+    let report = report(&rec, &p);
+    let eval = report.evaluation.as_ref().unwrap();
+    assert_eq!(eval.true_mirrors.len(), 8);
+    assert_eq!(eval.false_mirrors, 0);
+    for r in &eval.true_mirrors {
+        assert!(r.detected_id.is_some(), "{r:?}");
+        let end = r.endpoint_error_m.unwrap();
+        if along_an_axis(r) {
+            // Seen head on from the path, nothing stands before them.
+            assert!((0.98..=1.02).contains(&r.length_accuracy), "{r:?}");
+            assert!(end < 0.01, "{r:?}");
+        } else {
+            // The diagonal faces keep a few centimetres past their corners:
+            // a hit on the next face closer to the corner than 2 cm lies on
+            // the face's own noise, and cuts nothing.
+            assert!((0.98..=1.2).contains(&r.length_accuracy), "{r:?}");
+            assert!(r.coverage >= 0.95, "{r:?}");
+            assert!(end < 0.05, "{r:?}");
+        }
+    }
+    // The diagonal faces were cut short by the next faces' hits, the report says.
+    let cut: usize = report
+        .mirrors
+        .iter()
+        .filter_map(|m| m.evidence.as_ref())
+        .map(|e| e.sightline_cuts)
+        .sum();
+    assert!(cut >= 4, "{cut}");
+    // The phantoms of the room in the column are cleared from the map.
+    let w = common::maps_against_world(&rec, &report, &p);
+    let q = w
+        .methods
+        .iter()
+        .find(|q| q.after_method == AfterMethod::Offline && q.correction == CorrectionMode::Cut)
+        .unwrap();
+    assert!(q.phantom_after_percent_of_before <= 5.0, "{q:?}");
+}
+
+#[test]
+fn zhus_own_map_runs_the_diagonal_faces_on_past_their_corners() {
+    // The paper's Sec. IV-V, as written: the faces along the axes are right,
+    // a diagonal face runs on metres toward the room's corner, and the face
+    // it then hides is never found.
+    let rec = column();
+    let report = report(&rec, &params(DetectorKind::Zhu));
+    let eval = report.evaluation.as_ref().unwrap();
+    let worst = eval
+        .true_mirrors
+        .iter()
+        .map(|r| r.length_accuracy)
+        .fold(0.0, f64::max);
+    assert!(worst > 3.0, "{worst}");
+    assert!(
+        eval.true_mirrors.iter().any(|r| r.detected_id.is_none()),
+        "{:?}",
+        eval.true_mirrors
+    );
+}

@@ -216,25 +216,32 @@ fn yang_wang_by_recording(c: &mut Criterion) {
     group.finish();
 }
 
+/// `tests/data/NAME` simulated with the default model, seed 1.
+fn test_scene(name: &str) -> mirrorscope::record::Recording {
+    use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
+    use mirrorscope::sim::{SensorModel, simulate_run};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    let world = read_world_file(&dir.join("world.toml")).unwrap();
+    let trajectory = read_trajectory_file(&dir.join("trajectory.toml")).unwrap();
+    let run = simulate_run(&world, &SensorModel::default(), &trajectory, 1);
+    let file = Path::new(name).with_extension("mcap");
+    assemble(
+        sim_run_to_store(&run),
+        &file,
+        &TopicChoice::default(),
+        vec![],
+    )
+    .unwrap()
+}
+
 /// The fused run over `tests/data/mirror_corner` (mirrors meeting in
 /// corners) with the corner pass and without: what growing mirrors into
 /// their corner costs where two confirmed mirrors meet near the laser.
 fn corners(c: &mut Criterion) {
-    use mirrorscope::io::{assemble, read_trajectory_file, read_world_file, sim_run_to_store};
     use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors};
-    use mirrorscope::sim::{SensorModel, simulate_run};
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mirror_corner");
-    let world = read_world_file(&dir.join("world.toml")).unwrap();
-    let trajectory = read_trajectory_file(&dir.join("trajectory.toml")).unwrap();
-    let run = simulate_run(&world, &SensorModel::default(), &trajectory, 1);
-    let file = Path::new("mirror_corner.mcap");
-    let rec = assemble(
-        sim_run_to_store(&run),
-        file,
-        &TopicChoice::default(),
-        vec![],
-    )
-    .unwrap();
+    let rec = test_scene("mirror_corner");
     let mut group = c.benchmark_group("mirror_corner_fused_run");
     group.sample_size(10);
     for (name, reach) in [("corner_pass", 1.5), ("without", 0.0)] {
@@ -251,11 +258,30 @@ fn corners(c: &mut Criterion) {
     eprintln!("mirror_corner: {} frames", rec.len());
 }
 
+/// The fused run over `tests/data/mirror_octagon` (a mirror-clad column,
+/// whose faces' head-on hits cut the faces that ran on past their corners).
+fn column(c: &mut Criterion) {
+    use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors};
+    let rec = test_scene("mirror_octagon");
+    let p = Params {
+        detector: DetectorKind::Fused,
+        ..Params::default()
+    };
+    let mut group = c.benchmark_group("mirror_octagon_fused_run");
+    group.sample_size(10);
+    group.bench_function("fused", |b| {
+        b.iter(|| run_mirrors(black_box(&rec), &p).detections.len())
+    });
+    group.finish();
+    eprintln!("mirror_octagon: {} frames", rec.len());
+}
+
 criterion_group!(
     benches,
     detectors,
     tracking,
     yang_wang_by_recording,
-    corners
+    corners,
+    column
 );
 criterion_main!(benches);

@@ -1978,6 +1978,39 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
     h.get_by_label_contains("grown into a corner with another mirror on");
 }
 
+/// A mirror-clad octagonal column (`tests/data/mirror_octagon`): the run
+/// finds all eight faces, and the history of the face that ran on toward the
+/// room's corner says head-on hits seen past it cut it short.
+#[test]
+fn a_columns_face_cut_short_by_the_hits_seen_past_it_says_so_in_its_history() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mirror_octagon.mcap");
+    mirrorscope::io::write_mcap(&common::test_scene_store("mirror_octagon"), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    wait_while(&mut h, |v| v.params.is_running());
+    let lengths = true_mirror_lengths(&h);
+    assert_eq!(lengths.len(), 8);
+    assert!(
+        lengths.iter().all(|l| (0.97..1.04).contains(l)),
+        "{lengths:?}"
+    );
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    // The lower-right face, on x - y = 1.98 from (4.83, 2.85) to (5.15, 3.17).
+    let known = h.state().params.known_mirrors(last);
+    let (id, [a, b]) = *known
+        .iter()
+        .find(|(_, e)| {
+            e.iter()
+                .all(|p| (p[0] - p[1] - 1.984).abs() < 0.05 && p[0] > 4.7)
+        })
+        .expect("the lower-right face");
+    click_mirror(&mut h, id, [a, b]);
+    h.get_by_label_contains("times by head-on hits seen past it");
+}
+
 /// Each true mirror's length in the last whole-recording run, over its true length.
 fn true_mirror_lengths(h: &Harness<'static, Viewer>) -> Vec<f64> {
     let run = h.state().params.last_run.clone().expect("a finished run");

@@ -6,7 +6,9 @@
 //! face then hides the next one: its head-on hits lie behind it. The fused
 //! detector asks whether the beam could have come back off the running face
 //! (`track::seen_past`): the laser saw straight through the hit's image in
-//! it, so the hit is real and the face is cut short of its sightline.
+//! it, so the hit is real and the face is cut short of its sightline. At
+//! the end neighbouring faces are joined at their corner (`track::vertices`),
+//! and the scan correction lets no phantom through between them.
 
 mod common;
 
@@ -15,7 +17,7 @@ use std::path::Path;
 use mirrorscope::correct::CorrectionMode;
 use mirrorscope::io::{TopicChoice, assemble};
 use mirrorscope::pipeline::{
-    AfterMethod, DetectorKind, Params, RunReport, TrueMirrorResult, run_mirrors, run_report,
+    AfterMethod, DetectorKind, Params, RunReport, run_mirrors, run_report,
 };
 use mirrorscope::record::Recording;
 
@@ -54,11 +56,6 @@ fn report(rec: &Recording, params: &Params) -> RunReport {
     report
 }
 
-/// Whether a face runs along x or y (else it is one of the diagonal four).
-fn along_an_axis(r: &TrueMirrorResult) -> bool {
-    (r.from[0] - r.to[0]).abs() < 1e-6 || (r.from[1] - r.to[1]).abs() < 1e-6
-}
-
 #[test]
 fn the_fused_detector_finds_all_eight_faces_of_a_mirror_clad_column_to_their_corners() {
     let rec = column();
@@ -68,20 +65,13 @@ fn the_fused_detector_finds_all_eight_faces_of_a_mirror_clad_column_to_their_cor
     assert_eq!(eval.true_mirrors.len(), 8);
     assert_eq!(eval.false_mirrors, 0);
     for r in &eval.true_mirrors {
+        // Within a centimetre of their corners, where neighbouring faces
+        // are joined (`track::vertices`): the corner lies where the two
+        // estimated lines meet, a few millimetres off the true one.
         assert!(r.detected_id.is_some(), "{r:?}");
-        let end = r.endpoint_error_m.unwrap();
-        if along_an_axis(r) {
-            // Seen head on from the path, nothing stands before them.
-            assert!((0.98..=1.02).contains(&r.length_accuracy), "{r:?}");
-            assert!(end < 0.01, "{r:?}");
-        } else {
-            // The diagonal faces keep a few centimetres past their corners:
-            // a hit on the next face closer to the corner than 2 cm lies on
-            // the face's own noise, and cuts nothing.
-            assert!((0.98..=1.2).contains(&r.length_accuracy), "{r:?}");
-            assert!(r.coverage >= 0.95, "{r:?}");
-            assert!(end < 0.05, "{r:?}");
-        }
+        assert!((0.97..=1.04).contains(&r.length_accuracy), "{r:?}");
+        assert!(r.coverage >= 0.97, "{r:?}");
+        assert!(r.endpoint_error_m.unwrap() < 0.01, "{r:?}");
     }
     // The diagonal faces were cut short by the next faces' hits, the report says.
     let cut: usize = report
@@ -98,7 +88,7 @@ fn the_fused_detector_finds_all_eight_faces_of_a_mirror_clad_column_to_their_cor
         .iter()
         .find(|q| q.after_method == AfterMethod::Offline && q.correction == CorrectionMode::Cut)
         .unwrap();
-    assert!(q.phantom_after_percent_of_before <= 5.0, "{q:?}");
+    assert!(q.phantom_after_percent_of_before <= 2.0, "{q:?}");
 }
 
 #[test]

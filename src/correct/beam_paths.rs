@@ -225,7 +225,7 @@ fn near_seen_end(mirror: [Point2; 2], at: Point2) -> bool {
 /// (`crossings`: each beam's nearest mirror crossed; `through`: those that
 /// returned from beyond it), went by the mirror instead: its return lies on
 /// the surface of the nearest beam that does not cross the mirror (which went
-/// by it, or met its frame), within [`SAME_SURFACE_M`], and
+/// by it, or met its frame) nor pass through another, within [`SAME_SURFACE_M`], and
 /// [`CLEARLY_NEARER`] times nearer it than the return of the nearest other
 /// beam through the mirror (a phantom). The surface a beam meets continues
 /// into its neighbours': the far wall for one that went by a pillar's
@@ -248,7 +248,9 @@ fn went_by(
             .filter(|&j| j < scan.len() && wanted(j))
             .find_map(|j| scan.point(j))
     };
-    let outside = nearest(&|j| crossings[j].is_none_or(|(_, n)| n != m));
+    // A neighbour through another mirror (the next face of a mirror-clad
+    // column, past their shared corner) met a mirror too: it went by nothing.
+    let outside = nearest(&|j| through[j].is_none() && crossings[j].is_none_or(|(_, n)| n != m));
     let inside = nearest(&|j| through[j].is_some_and(|(_, n)| n == m));
     match (outside, inside) {
         (Some(o), Some(i)) => {

@@ -519,6 +519,7 @@ impl<'p> MirrorRunner<'p> {
             tracks.cut_by_sightlines(k, &seen_through_at);
             tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
             tracks.cut_where_mirrors_cross(params.map.min_observations);
+            tracks.join_at_vertices(k);
         }
         let map = match params.detector {
             DetectorKind::Zhu => RunMap::Zhu(zhu_map),

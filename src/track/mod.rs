@@ -11,6 +11,7 @@ pub mod params;
 pub mod seen_past;
 pub mod sonar_echo;
 pub mod uncertainty;
+pub mod vertices;
 pub mod zhu_map;
 
 pub use corner::{

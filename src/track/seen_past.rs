@@ -5,8 +5,9 @@
 //! phantom, but only if the beam, reflected off that mirror, met a surface
 //! square at the return's mirror image and came back the way it went. When the
 //! laser sees straight through that image (the beams beside its bearing
-//! return from well beyond it), nothing is there to send the beam back: the
-//! return is real, the beam reached it in a straight line, and the confirmed
+//! return from well beyond it) and no known mirror stands there (a mirror
+//! sends the laser's own beams on, meeting them at a slant), nothing is there
+//! to send the beam back: the return is real, the beam reached it in a straight line, and the confirmed
 //! mirror does not reach the point the sightline crosses.
 //!
 //! This undoes the overshoot of Zhu's Sec. IV on polygonal mirrors (Fig. 15):
@@ -16,7 +17,7 @@
 //! line no single scan can tell, and the face runs on for metres. It then
 //! hides the next face, whose head-on returns lie behind it.
 
-use super::ekf::Anchor;
+use super::ekf::{Anchor, MirrorTrack};
 use super::ekf_map::EkfMirrorMap;
 use crate::geom::{Point2, Pose2};
 use crate::record::Scan;
@@ -84,8 +85,8 @@ impl EkfMirrorMap {
 
     /// Whether the head-on hit `anchor` shows the confirmed (at least
     /// `min_observations`) track with id `id` shorter: its sightline crosses
-    /// the track's extent, no other confirmed track
-    /// stands before the hit's image in it, and `seen_through(frame, image)`
+    /// the track's extent, no other confirmed track stands before the hit's
+    /// image in it or at it, and `seen_through(frame, image)`
     /// says the laser at the hit's frame saw straight through that image
     /// ([`seen_through`] on that frame's sweep). Then the track is cut short
     /// of the crossing, and `true` comes back.
@@ -108,10 +109,16 @@ impl EkfMirrorMap {
         };
         let image = t.state.line().reflect(anchor.hit);
         let laser = Pose2::new(anchor.laser[0], anchor.laser[1], 0.0);
-        // Another mirror before the image may have turned the beams toward it.
+        // Another mirror before the image may have turned the beams toward it,
+        // and a mirror at the image sends the beams toward it on (they meet
+        // it at a slant) yet may have sent back the one that met it square:
+        // one other than the hit's own (near a corner the image lies by it).
         if self
             .behind_confirmed(&laser, [image, image], min_observations)
             .is_some()
+            || self
+                .confirmed(min_observations)
+                .any(|o| o.id != id && lies_on(o, image) && !lies_on(o, anchor.hit))
             || !seen_through(anchor.frame, image)
         {
             return false;
@@ -140,6 +147,18 @@ impl EkfMirrorMap {
         }
     }
 }
+
+/// Whether `p` lies within [`ON_MIRROR_M`] of `track`'s segment.
+fn lies_on(track: &MirrorTrack, p: Point2) -> bool {
+    let l = track.state.line();
+    let (lo, hi) = track.extent();
+    let s = l.along(p);
+    l.distance(p).abs() < ON_MIRROR_M && s > lo - ON_MIRROR_M && s < hi + ON_MIRROR_M
+}
+
+/// How near a mirror's segment a hit's image must lie for that mirror to
+/// have sent the beam back, metres.
+const ON_MIRROR_M: f64 = 0.05;
 
 /// Whether the laser saw straight through `p` (laser frame): the two beams
 /// either side of its bearing both return more than
@@ -296,6 +315,17 @@ mod tests {
         for f in 3..6 {
             let b = seen(&below, [1.2, 0.25], [1.8, 0.25], Some([1.5, 0.25]));
             map.add(&b, &below, f, &p);
+        }
+        assert_eq!(map.confirmed(3).count(), 2);
+        assert!(!map.cut_by_anchor(id, &hit, 3, &through));
+        assert_eq!(span_x(&map, 0), (0.0, 2.0));
+        // A confirmed mirror at the image, on x = 1.5 + (y - 0.5) (seen from
+        // the right), met square by the beam A reflected: no cut either.
+        let mut map = mirror_a(true);
+        let right = Pose2::new(3.0, 0.0, 0.0);
+        for f in 3..6 {
+            let m = seen(&right, [1.3, 0.3], [1.7, 0.7], Some([1.5, 0.5]));
+            map.add(&m, &right, f, &p);
         }
         assert_eq!(map.confirmed(3).count(), 2);
         assert!(!map.cut_by_anchor(id, &hit, 3, &through));

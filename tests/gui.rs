@@ -1966,15 +1966,8 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
         );
     }
     // The history of the mirror along y = 0 says how it reached the corner.
-    let last = h.state().pipeline().unwrap().len() - 1;
-    h.state_mut().timeline.frame = last;
-    h.run();
-    let known = h.state().params.known_mirrors(last);
-    let (id, [a, b]) = *known
-        .iter()
-        .find(|(_, e)| e.iter().all(|p| p[1].abs() < 0.05))
-        .expect("the mirror along y = 0");
-    click_mirror(&mut h, id, [a, b]);
+    let (id, ends) = known_on_last_frame(&mut h, &|e| e.iter().all(|p| p[1].abs() < 0.05));
+    click_mirror(&mut h, id, ends);
     h.get_by_label_contains("grown into a corner with another mirror on");
 }
 
@@ -1995,20 +1988,28 @@ fn a_columns_face_cut_short_by_the_hits_seen_past_it_says_so_in_its_history() {
         lengths.iter().all(|l| (0.97..1.04).contains(l)),
         "{lengths:?}"
     );
+    // The lower-right face, on x - y = 1.98 from (4.83, 2.85) to (5.15, 3.17).
+    let (id, ends) = known_on_last_frame(&mut h, &|e| {
+        e.iter()
+            .all(|p| (p[0] - p[1] - 1.984).abs() < 0.05 && p[0] > 4.7)
+    });
+    click_mirror(&mut h, id, ends);
+    h.get_by_label_contains("times by head-on hits seen past it");
+}
+
+/// Goes to the last frame and gives the mirror known there whose ends pass `wanted`.
+fn known_on_last_frame(
+    h: &mut Harness<'static, Viewer>,
+    wanted: &dyn Fn(&[[f64; 2]; 2]) -> bool,
+) -> (usize, [[f64; 2]; 2]) {
     let last = h.state().pipeline().unwrap().len() - 1;
     h.state_mut().timeline.frame = last;
     h.run();
-    // The lower-right face, on x - y = 1.98 from (4.83, 2.85) to (5.15, 3.17).
     let known = h.state().params.known_mirrors(last);
-    let (id, [a, b]) = *known
+    *known
         .iter()
-        .find(|(_, e)| {
-            e.iter()
-                .all(|p| (p[0] - p[1] - 1.984).abs() < 0.05 && p[0] > 4.7)
-        })
-        .expect("the lower-right face");
-    click_mirror(&mut h, id, [a, b]);
-    h.get_by_label_contains("times by head-on hits seen past it");
+        .find(|(_, e)| wanted(e))
+        .expect("a mirror known on the last frame")
 }
 
 /// Each true mirror's length in the last whole-recording run, over its true length.

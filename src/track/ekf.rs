@@ -58,7 +58,7 @@ pub struct MirrorTrack {
     /// what mirrors confirmed later hide ([`super::EkfMirrorMap::cut_where_mirrors_cross`]).
     pub sightings: Vec<(Point2, [Point2; 2])>,
     /// Where its head-on observations hit its surface, and from where
-    /// ([`crate::detect::LineObservation::anchor`]): where the mirror surely
+    /// ([`crate::detect::LineObservation::head_on`]): where the mirror surely
     /// is when a sightline shows it shorter, and the sightlines that show
     /// other mirrors shorter ([`super::EkfMirrorMap::cut_short_of`]).
     pub anchors: Vec<Anchor>,

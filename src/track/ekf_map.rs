@@ -311,6 +311,21 @@ pub(super) mod tests {
     use super::*;
     use crate::detect::{Evidence, Line2};
 
+    /// The mirror from `a` to `b` (map frame) as `laser` (turned 0) observes
+    /// it with `evidence`, the covariance of 1.7 deg and 5 cm.
+    pub fn observed(laser: &Pose2, a: Point2, b: Point2, evidence: Evidence) -> LineObservation {
+        let rel = |p: Point2| [p[0] - laser.x, p[1] - laser.y];
+        let line = Line2::through_points(rel(a), rel(b))
+            .unwrap()
+            .facing_away_from_origin();
+        LineObservation::new(
+            &line,
+            [rel(a), rel(b)],
+            [[0.0009, 0.0], [0.0, 0.0025]],
+            evidence,
+        )
+    }
+
     /// A mirror on the wall x = 3 (laser frame, laser at the origin facing +x)
     /// from y0 to y1.
     fn seen(rho: f64, y0: f64, y1: f64) -> LineObservation {

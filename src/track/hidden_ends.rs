@@ -203,18 +203,13 @@ impl EkfMirrorMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::detect::{Evidence, Line2, LineObservation};
+    use crate::detect::{Evidence, LineObservation};
     use crate::track::TrackParams;
-    use crate::track::ekf_map::tests::confirmed_at_x3;
+    use crate::track::ekf_map::tests::{confirmed_at_x3, observed};
 
     /// The mirror from `a` to `b` (map frame) as `laser` (turned 0) observes it.
     fn seen_from(laser: &Pose2, a: Point2, b: Point2) -> LineObservation {
-        let rel = |p: Point2| [p[0] - laser.x, p[1] - laser.y];
-        let (a, b) = (rel(a), rel(b));
-        let line = Line2::through_points(a, b)
-            .unwrap()
-            .facing_away_from_origin();
-        LineObservation::new(&line, [a, b], [[0.0009, 0.0], [0.0, 0.0025]], Evidence::Gap)
+        observed(laser, a, b, Evidence::Gap)
     }
 
     /// A lift: its back mirror on y = 2, seen on past the corner (1, 2) to

@@ -188,22 +188,15 @@ pub fn seen_through(scan: &Scan, p: Point2) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::detect::{Evidence, Line2, LineObservation};
+    use crate::detect::{Evidence, LineObservation};
     use crate::track::TrackParams;
+    use crate::track::ekf_map::tests::observed;
 
     /// The mirror from `a` to `b` (map frame) as `laser` (turned 0) observes
     /// it, hit head on at `hit` (map frame) when given.
     fn seen(laser: &Pose2, a: Point2, b: Point2, hit: Option<Point2>) -> LineObservation {
+        let o = observed(laser, a, b, Evidence::Intensity);
         let rel = |p: Point2| [p[0] - laser.x, p[1] - laser.y];
-        let line = Line2::through_points(rel(a), rel(b))
-            .unwrap()
-            .facing_away_from_origin();
-        let o = LineObservation::new(
-            &line,
-            [rel(a), rel(b)],
-            [[0.0009, 0.0], [0.0, 0.0025]],
-            Evidence::Intensity,
-        );
         match hit {
             Some(h) => o.hit_at([rel(h), rel(h)]),
             None => o,

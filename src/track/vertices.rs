@@ -93,27 +93,26 @@ impl EkfMirrorMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::detect::{Evidence, LineObservation};
+    use crate::detect::Evidence;
     use crate::geom::Pose2;
     use crate::track::TrackParams;
+    use crate::track::ekf_map::tests::observed;
 
     /// The mirror from `a` to `b` (map frame), seen three times from `from`.
     fn add_mirror(map: &mut EkfMirrorMap, from: Point2, a: Point2, b: Point2, frame: usize) {
         let p = TrackParams::default();
         let laser = Pose2::new(from[0], from[1], 0.0);
-        let rel = |q: Point2| [q[0] - from[0], q[1] - from[1]];
-        let line = Line2::through_points(rel(a), rel(b))
-            .unwrap()
-            .facing_away_from_origin();
-        let o = LineObservation::new(
-            &line,
-            [rel(a), rel(b)],
-            [[0.0009, 0.0], [0.0, 0.0025]],
-            Evidence::Intensity,
-        );
+        let o = observed(&laser, a, b, Evidence::Intensity);
         for f in frame..frame + 3 {
             map.add(&o, &laser, f, &p);
         }
+    }
+
+    /// Whether joining at `min_observations` leaves every end of `map` where it was.
+    fn joins_nothing(map: &mut EkfMirrorMap, min_observations: usize) -> bool {
+        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
+        map.join_at_vertices(min_observations);
+        before == map.tracks.iter().map(|t| t.ends).collect::<Vec<_>>()
     }
 
     fn near(a: Point2, b: Point2) -> bool {
@@ -147,31 +146,16 @@ mod tests {
         let mut map = EkfMirrorMap::default();
         add_mirror(&mut map, [0.5, -2.0], [0.0, 0.0], [1.0, 0.0], 0);
         add_mirror(&mut map, [3.0, 0.5], [1.05, 0.0], [1.05, 1.0], 3);
-        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
-        map.join_at_vertices(3);
-        assert_eq!(
-            before,
-            map.tracks.iter().map(|t| t.ends).collect::<Vec<_>>()
-        );
+        assert!(joins_nothing(&mut map, 3));
         let mut map = EkfMirrorMap::default();
         add_mirror(&mut map, [0.5, -2.0], [0.0, 0.0], [1.0, 0.0], 0);
         add_mirror(&mut map, [3.0, 0.5], [1.0, 0.15], [1.0, 1.0], 3);
-        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
-        map.join_at_vertices(3);
-        assert_eq!(
-            before,
-            map.tracks.iter().map(|t| t.ends).collect::<Vec<_>>()
-        );
+        assert!(joins_nothing(&mut map, 3));
         // Unconfirmed (4 observations asked), nothing moves either, even at 2 cm.
         let mut map = EkfMirrorMap::default();
         add_mirror(&mut map, [0.5, -2.0], [0.0, 0.0], [1.0, 0.0], 0);
         add_mirror(&mut map, [3.0, 0.5], [1.0, 0.02], [1.0, 1.0], 3);
-        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
-        map.join_at_vertices(4);
-        assert_eq!(
-            before,
-            map.tracks.iter().map(|t| t.ends).collect::<Vec<_>>()
-        );
+        assert!(joins_nothing(&mut map, 4));
         // Confirmed, the same pair meets at (1, 0).
         map.join_at_vertices(3);
         let b = map.tracks[1].ends;
@@ -187,11 +171,6 @@ mod tests {
             [1.0 + t.cos(), t.sin()],
             3,
         );
-        let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
-        map.join_at_vertices(3);
-        assert_eq!(
-            before,
-            map.tracks.iter().map(|t| t.ends).collect::<Vec<_>>()
-        );
+        assert!(joins_nothing(&mut map, 3));
     }
 }

@@ -15,9 +15,9 @@ use crate::detect::{BeamIndex, Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    Anchor, CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome,
-    TrackParams, ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth,
-    corner_point, seen_through, sonar_verdict, tally_crossings,
+    CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams,
+    ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point,
+    seen_through, sonar_verdict, tally_crossings,
 };
 
 /// The map a run builds.
@@ -142,13 +142,10 @@ fn unhidden(map: &EkfMirrorMap, o: &LineObservation, laser: &Pose2, k: usize) ->
     }
 }
 
-/// The confirmed track `o` (seen from `laser` in `scan`) lies behind
-/// ([`EkfMirrorMap::behind_confirmed`]): its fate is to be seen through it.
-/// An observation with head-on hits lies where they are: it is behind a
-/// track when one of them is, and then only when the beam could have come
-/// back off that track. When the laser saw through the hit's image in it
-/// ([`crate::track::seen_past`]), the hit is real, and cuts the track short
-/// of its sightline instead, once for each track that stood in front of it.
+/// The confirmed track `o` (seen from `laser` in `scan` at `frame`) lies
+/// behind ([`EkfMirrorMap::behind_confirmed`]): its fate is to be seen
+/// through it. An observation with head-on hits lies where they are
+/// ([`EkfMirrorMap::hiding_a_hit`], which cuts the tracks the laser saw past).
 fn behind_confirmed(
     tracks: &mut EkfMirrorMap,
     o: &LineObservation,
@@ -160,24 +157,14 @@ fn behind_confirmed(
     if o.head_on.is_none() {
         return tracks.behind_confirmed(laser, o.ends.map(|p| laser.transform_point(p)), k);
     }
+    let hits: Vec<Point2> = o
+        .hits()
+        .into_iter()
+        .map(|p| laser.transform_point(p))
+        .collect();
     let inv = laser.inverse();
     let through_here = |_: usize, image: Point2| seen_through(scan, inv.transform_point(image));
-    for hit in o.hits().into_iter().map(|p| laser.transform_point(p)) {
-        let anchor = Anchor {
-            frame,
-            laser: [laser.x, laser.y],
-            hit,
-        };
-        for _ in 0..=tracks.tracks.len() {
-            let Some(hider) = tracks.behind_confirmed(laser, [hit, hit], k) else {
-                break;
-            };
-            if !tracks.cut_by_anchor(hider, &anchor, k, &through_here) {
-                return Some(hider);
-            }
-        }
-    }
-    None
+    tracks.hiding_a_hit(laser, &hits, frame, k, &through_here)
 }
 
 /// A sweep's end points by beam and the nearest-return index over them,
@@ -363,12 +350,11 @@ pub struct MirrorRunner<'p> {
     frame_us: Vec<f64>,
     detections: Vec<usize>,
     outcomes: Vec<ObservationOutcome>,
-    /// The ranges of each frame with a head-on observation, and the laser's
-    /// pose: at the end, whether those hits show mirrors confirmed after them
-    /// shorter asks what the laser saw through then
-    /// ([`EkfMirrorMap::cut_by_sightlines`]; the caller's frames need not
-    /// hold their scans).
-    anchor_sweeps: HashMap<usize, (Pose2, Scan)>,
+    /// The ranges of each frame with a head-on observation: at the end,
+    /// whether those hits show mirrors confirmed after them shorter asks what
+    /// the laser saw through then ([`EkfMirrorMap::cut_by_sightlines`]; the
+    /// caller's frames need not hold their scans).
+    anchor_sweeps: HashMap<usize, Scan>,
 }
 
 /// The beams of `scan` without their intensities and headings (all
@@ -447,10 +433,8 @@ impl<'p> MirrorRunner<'p> {
         let observations = frame_observations(detector, scan, &zhu, &yw, params);
         self.detect_us.push(start.elapsed().as_secs_f64() * 1e6);
         self.detections.push(observations.len());
-        if let Some(l) = laser
-            && observations.iter().any(|o| o.head_on.is_some())
-        {
-            self.anchor_sweeps.insert(i, (l, ranges_only(scan)));
+        if laser.is_some() && observations.iter().any(|o| o.head_on.is_some()) {
+            self.anchor_sweeps.insert(i, ranges_only(scan));
         }
         for o in &observations {
             let fate = match laser {
@@ -512,13 +496,16 @@ impl<'p> MirrorRunner<'p> {
             let n = recording.len();
             let k = params.map.min_observations;
             let seen_through_at = |frame: usize, image: Point2| {
-                anchor_sweeps
-                    .get(&frame)
-                    .is_some_and(|(l, scan)| seen_through(scan, l.inverse().transform_point(image)))
+                let (Some(scan), Some(l)) =
+                    (anchor_sweeps.get(&frame), recording.laser_pose(frame))
+                else {
+                    return false;
+                };
+                seen_through(scan, l.inverse().transform_point(image))
             };
             tracks.cut_by_sightlines(k, &seen_through_at);
-            tracks.drop_hidden(&|f| recording.laser_pose(f), n, params.map.min_observations);
-            tracks.cut_where_mirrors_cross(params.map.min_observations);
+            tracks.drop_hidden(&|f| recording.laser_pose(f), n, k);
+            tracks.cut_where_mirrors_cross(k);
             tracks.join_at_vertices(k);
         }
         let map = match params.detector {

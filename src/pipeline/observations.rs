@@ -4,7 +4,7 @@ use super::Params;
 use super::detector::DetectorKind;
 use crate::detect::yang_wang::YangWangCandidate;
 use crate::detect::zhu::{DetectionPoint, ZhuDetection, candidate_line, detection_points};
-use crate::detect::{Evidence, LineObservation};
+use crate::detect::{Evidence, Line2, LineObservation};
 use crate::geom::Point2;
 
 /// A Zhu detection with a segment as an observation: the candidate line
@@ -18,22 +18,32 @@ pub fn zhu_observation(
 ) -> Option<LineObservation> {
     let ends = d.segment?;
     let hits = run_hits(&d.detection, scan)?;
-    let sa = params.track.intensity_sigma_alpha_deg.to_radians();
-    let sr = params.track.intensity_sigma_rho_m;
-    Some(
-        LineObservation::new(
-            &d.line,
-            ends,
-            [[sa * sa, 0.0], [0.0, sr * sr]],
-            Evidence::Intensity,
-        )
-        .hit_at(hits),
-    )
+    Some(intensity_observation(
+        &d.line,
+        ends,
+        hits,
+        Evidence::Intensity,
+        params,
+    ))
 }
 
 /// Where the first and last beam of `detection`'s run hit the surface (laser frame).
 fn run_hits(detection: &DetectionPoint, scan: &crate::record::Scan) -> Option<[Point2; 2]> {
     Some([scan.point(detection.run.0)?, scan.point(detection.run.1)?])
+}
+
+/// `line` seen over `ends`, hit head on at `hits`, with the fused detector's
+/// intensity uncertainties.
+fn intensity_observation(
+    line: &Line2,
+    ends: [Point2; 2],
+    hits: [Point2; 2],
+    evidence: Evidence,
+    params: &Params,
+) -> LineObservation {
+    let sa = params.track.intensity_sigma_alpha_deg.to_radians();
+    let sr = params.track.intensity_sigma_rho_m;
+    LineObservation::new(line, ends, [[sa * sa, 0.0], [0.0, sr * sr]], evidence).hit_at(hits)
 }
 
 /// A head-on strong return with no segment (no symmetric pairs) as an
@@ -45,19 +55,15 @@ pub fn head_on_observation(
     params: &Params,
 ) -> Option<LineObservation> {
     let line = candidate_line(detection);
-    let end = |k: usize| scan.point(k).map(|p| line.point_at(line.along(p)));
-    let ends = [end(detection.run.0)?, end(detection.run.1)?];
-    let sa = params.track.intensity_sigma_alpha_deg.to_radians();
-    let sr = params.track.intensity_sigma_rho_m;
-    Some(
-        LineObservation::new(
-            &line,
-            ends,
-            [[sa * sa, 0.0], [0.0, sr * sr]],
-            Evidence::HeadOn,
-        )
-        .hit_at(run_hits(detection, scan)?),
-    )
+    let hits = run_hits(detection, scan)?;
+    let ends = hits.map(|p| line.point_at(line.along(p)));
+    Some(intensity_observation(
+        &line,
+        ends,
+        hits,
+        Evidence::HeadOn,
+        params,
+    ))
 }
 
 /// Head-on returns above the window threshold (glass returns strongly only

@@ -73,22 +73,29 @@ pub fn beams_toward_corner(scan: &Scan, mirrors: [&CornerMirror; 2], corner: Poi
 /// meeting point moves metres with a tenth of a degree.
 pub const MIN_CORNER_DEG: f64 = 20.0;
 
+/// Where lines `a` and `b` meet; `None` within [`MIN_CORNER_DEG`] of parallel.
+pub fn lines_meet(a: &Line2, b: &Line2) -> Option<Point2> {
+    let (na, nb) = (a.normal, b.normal);
+    let cross = na[0] * nb[1] - na[1] * nb[0];
+    if cross.abs() < MIN_CORNER_DEG.to_radians().sin() {
+        return None;
+    }
+    // n_a . c = rho_a and n_b . c = rho_b, by Cramer's rule.
+    let (ra, rb) = (a.offset, b.offset);
+    Some([
+        (ra * nb[1] - rb * na[1]) / cross,
+        (na[0] * rb - nb[0] * ra) / cross,
+    ])
+}
+
 /// Where the lines of `a` and `b` meet, when that point lies within `reach`
 /// (metres, along each line) of both seen extents, beyond at least one of
 /// them, and in front of the laser on both (the laser inside the corner).
 pub fn corner_point(a: &CornerMirror, b: &CornerMirror, reach: f64) -> Option<Point2> {
-    let (na, nb) = (a.line.normal, b.line.normal);
-    let cross = na[0] * nb[1] - na[1] * nb[0];
-    let in_front = a.line.offset > 0.0 && b.line.offset > 0.0;
-    if cross.abs() < MIN_CORNER_DEG.to_radians().sin() || !in_front {
+    if !(a.line.offset > 0.0 && b.line.offset > 0.0) {
         return None;
     }
-    // n_a . c = rho_a and n_b . c = rho_b, by Cramer's rule.
-    let (ra, rb) = (a.line.offset, b.line.offset);
-    let c = [
-        (ra * nb[1] - rb * na[1]) / cross,
-        (na[0] * rb - nb[0] * ra) / cross,
-    ];
+    let c = lines_meet(&a.line, &b.line)?;
     let beyond = |m: &CornerMirror| {
         let (lo, hi) = m.extent();
         let s = m.line.along(c);

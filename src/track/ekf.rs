@@ -339,6 +339,18 @@ impl MirrorTrack {
         (b[0] - a[0]).hypot(b[1] - a[1])
     }
 
+    /// Where the sightline from `from` to `to` (map frame) crosses the line
+    /// within the seen extent, and how far before `to`.
+    pub fn sightline_meets(&self, from: Point2, to: Point2) -> Option<(Point2, f64)> {
+        let l = self.state.line();
+        let f = l.crossing(from, to)?;
+        let d = [to[0] - from[0], to[1] - from[1]];
+        let at = [from[0] + f * d[0], from[1] + f * d[1]];
+        let (lo, hi) = self.extent();
+        let s = l.along(at);
+        (s >= lo && s <= hi).then_some((at, (1.0 - f) * d[0].hypot(d[1])))
+    }
+
     /// The extent along the line, as tangent positions `(lo, hi)`.
     pub fn extent(&self) -> (f64, f64) {
         let l = self.state.line();

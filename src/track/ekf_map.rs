@@ -249,15 +249,8 @@ impl EkfMirrorMap {
         self.confirmed(min_observations)
             .filter(|t| Some(t.id) != except)
             .find(|t| {
-                let l = t.state.line();
-                let Some(f) = l.crossing(o, mid) else {
-                    return false;
-                };
-                let at = [o[0] + f * (mid[0] - o[0]), o[1] + f * (mid[1] - o[1])];
-                let (lo, hi) = t.extent();
-                let s = l.along(at);
-                let before = (1.0 - f) * (mid[0] - o[0]).hypot(mid[1] - o[1]);
-                s >= lo && s <= hi && before > 0.05
+                t.sightline_meets(o, mid)
+                    .is_some_and(|(_, before)| before > 0.05)
             })
             .map(|t| t.id)
     }
@@ -296,6 +289,17 @@ impl EkfMirrorMap {
                 self.dropped.push((t, frame, DropReason::BehindMirror(by)));
             }
         }
+    }
+
+    /// The indices of the confirmed tracks (at least `min_observations`) that
+    /// a reflection saw ([`MirrorTrack::reflects`]): the mirrors, not panes.
+    pub fn confirmed_mirrors(&self, min_observations: usize) -> Vec<usize> {
+        (0..self.tracks.len())
+            .filter(|&k| {
+                let t = &self.tracks[k];
+                t.observations() >= min_observations && t.reflects()
+            })
+            .collect()
     }
 
     /// Tracks with at least `min_observations` observations.

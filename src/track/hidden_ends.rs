@@ -153,12 +153,7 @@ impl EkfMirrorMap {
     /// known; once they are, what was seen of it only through them goes.
     /// Only cuts: a mirror seen past the other's end directly keeps that part.
     pub fn cut_where_mirrors_cross(&mut self, min_observations: usize) {
-        let mirrors: Vec<usize> = (0..self.tracks.len())
-            .filter(|&k| {
-                let t = &self.tracks[k];
-                t.observations() >= min_observations && t.reflects()
-            })
-            .collect();
+        let mirrors = self.confirmed_mirrors(min_observations);
         let mut cuts: Vec<(usize, (f64, f64))> = Vec::new();
         for &a in &mirrors {
             let track = &self.tracks[a];

@@ -7,8 +7,9 @@
 //! laser sees straight through that image (the beams beside its bearing
 //! return from well beyond it) and no known mirror stands there (a mirror
 //! sends the laser's own beams on, meeting them at a slant), nothing is there
-//! to send the beam back: the return is real, the beam reached it in a straight line, and the confirmed
-//! mirror does not reach the point the sightline crosses.
+//! to send the beam back: the return is real, the beam reached it in a
+//! straight line, and the confirmed mirror does not reach the point the
+//! sightline crosses.
 //!
 //! This undoes the overshoot of Zhu's Sec. IV on polygonal mirrors (Fig. 15):
 //! past a face's end, real points beside the column pair with other real
@@ -31,24 +32,20 @@ pub const SEEN_THROUGH_MARGIN_M: f64 = 0.2;
 /// same sightline no longer crosses it).
 pub const CUT_MARGIN_M: f64 = 0.02;
 
-/// How far before the anchor a sightline must cross a track's line for the
-/// track to stand in front of it, metres (as [`EkfMirrorMap::behind_confirmed`]).
-const IN_FRONT_M: f64 = 0.02;
+/// How far before a hit a sightline must cross a track's line for the track
+/// to stand in front of it, metres: nearer, the crossing is the hit's own
+/// surface, within its line's noise ([`EkfMirrorMap::behind_confirmed`]
+/// asks 5 cm of an observation's middle, a point of a fitted segment).
+pub const IN_FRONT_M: f64 = 0.02;
 
 impl EkfMirrorMap {
     /// Where the sightline from `laser` to `anchor` (map frame) crosses the
-    /// line of the track with id `id` within its extent, more than 5 cm
-    /// before `anchor`.
+    /// line of the track with id `id` within its extent, more than
+    /// [`IN_FRONT_M`] before `anchor`.
     pub fn sightline_crossing(&self, id: usize, laser: Point2, anchor: Point2) -> Option<Point2> {
         let t = self.tracks.iter().find(|t| t.id == id)?;
-        let l = t.state.line();
-        let f = l.crossing(laser, anchor)?;
-        let d = [anchor[0] - laser[0], anchor[1] - laser[1]];
-        let at = [laser[0] + f * d[0], laser[1] + f * d[1]];
-        let (lo, hi) = t.extent();
-        let s = l.along(at);
-        let before = (1.0 - f) * d[0].hypot(d[1]);
-        (s >= lo && s <= hi && before > IN_FRONT_M).then_some(at)
+        let (at, before) = t.sightline_meets(laser, anchor)?;
+        (before > IN_FRONT_M).then_some(at)
     }
 
     /// Cuts the extent of the track with id `id` [`CUT_MARGIN_M`] short of
@@ -125,6 +122,38 @@ impl EkfMirrorMap {
         }
         self.cut_short_of(id, at);
         true
+    }
+
+    /// The confirmed track (at least `min_observations`) that hides one of
+    /// `hits` (head-on hits, map frame, seen from `laser` at `frame`), after
+    /// each track that stood in front of a hit the laser saw past
+    /// ([`EkfMirrorMap::cut_by_anchor`]) has been cut short of it, once per
+    /// track in front; `None` when none hides any.
+    pub fn hiding_a_hit(
+        &mut self,
+        laser: &Pose2,
+        hits: &[Point2],
+        frame: usize,
+        min_observations: usize,
+        seen_through: &dyn Fn(usize, Point2) -> bool,
+    ) -> Option<usize> {
+        for &hit in hits {
+            let anchor = Anchor {
+                frame,
+                laser: [laser.x, laser.y],
+                hit,
+            };
+            for _ in 0..=self.tracks.len() {
+                let hider = self.behind_confirmed(laser, [hit, hit], min_observations);
+                match hider {
+                    Some(id) if self.cut_by_anchor(id, &anchor, min_observations, seen_through) => {
+                    }
+                    Some(id) => return Some(id),
+                    None => break,
+                }
+            }
+        }
+        None
     }
 
     /// [`EkfMirrorMap::cut_by_anchor`] for every confirmed track's anchors
@@ -323,6 +352,29 @@ mod tests {
         assert_eq!(map.confirmed(3).count(), 2);
         assert!(!map.cut_by_anchor(id, &hit, 3, &through));
         assert_eq!(span_x(&map, 0), (0.0, 2.0));
+    }
+
+    #[test]
+    fn a_hit_behind_a_mirror_is_hidden_unless_the_laser_saw_past_the_mirror() {
+        // From (1.5, 0), hits at (0.5, 0.5) (in front of A) and (1.5, 1.5) (behind it).
+        let laser = Pose2::new(1.5, 0.0, 0.0);
+        let hits = [[0.5, 0.5], [1.5, 1.5]];
+        let mut map = mirror_a(true);
+        let id = map.tracks[0].id;
+        assert_eq!(
+            map.hiding_a_hit(&laser, &hits, 7, 3, &|_, _| false),
+            Some(id)
+        );
+        assert_eq!(span_x(&map, 0), (0.0, 2.0));
+        // Seen past A: no track hides it, and A ends at x = 1.48.
+        assert_eq!(map.hiding_a_hit(&laser, &hits, 7, 3, &|_, _| true), None);
+        assert!((span_x(&map, 0).1 - 1.48).abs() < 1e-6);
+        // The hit in front alone is hidden by nothing.
+        let mut map = mirror_a(true);
+        assert_eq!(
+            map.hiding_a_hit(&laser, &hits[..1], 7, 3, &|_, _| false),
+            None
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! phantoms pass, or an overlap. Two confirmed mirrors whose seen ends both
 //! lie near the point where their lines meet are joined there.
 
-use super::corner::MIN_CORNER_DEG;
+use super::corner::lines_meet;
 use super::ekf_map::EkfMirrorMap;
 use crate::detect::Line2;
 use crate::geom::Point2;
@@ -23,37 +23,21 @@ pub const VERTEX_OVERRUN_M: f64 = 0.15;
 /// short of the corners, on wall) keeps its end.
 pub const VERTEX_GAP_M: f64 = 0.03;
 
-/// Where lines `a` and `b` meet; `None` within [`MIN_CORNER_DEG`] of parallel.
-fn meeting_point(a: &Line2, b: &Line2) -> Option<Point2> {
-    let det = a.normal[0] * b.normal[1] - a.normal[1] * b.normal[0];
-    if det.abs() < MIN_CORNER_DEG.to_radians().sin() {
-        return None;
-    }
-    Some([
-        (a.offset * b.normal[1] - b.offset * a.normal[1]) / det,
-        (a.normal[0] * b.offset - b.normal[0] * a.offset) / det,
-    ])
-}
-
 impl EkfMirrorMap {
     /// Joins confirmed mirrors (at least `min_observations`, seen reflecting)
-    /// end to end: where the lines of two meet near one seen end of each
+    /// end to end: where the lines of two meet ([`lines_meet`]: at least
+    /// `MIN_CORNER_DEG` apart) near one seen end of each
     /// (along the line: at most [`VERTEX_OVERRUN_M`] short of the end, or
     /// [`VERTEX_GAP_M`] beyond it), those two ends move to the meeting point.
     /// An end near two such points goes to the nearer.
     pub fn join_at_vertices(&mut self, min_observations: usize) {
-        let mirrors: Vec<usize> = (0..self.tracks.len())
-            .filter(|&k| {
-                let t = &self.tracks[k];
-                t.observations() >= min_observations && t.reflects()
-            })
-            .collect();
+        let mirrors = self.confirmed_mirrors(min_observations);
         // Per track and end: the nearest vertex found, and how far it moves the end.
         let mut moves: Vec<Option<(f64, Point2)>> = vec![None; 2 * self.tracks.len()];
         for (i, &a) in mirrors.iter().enumerate() {
             for &b in &mirrors[i + 1..] {
                 let (la, lb) = (self.tracks[a].state.line(), self.tracks[b].state.line());
-                let Some(v) = meeting_point(&la, &lb) else {
+                let Some(v) = lines_meet(&la, &lb) else {
                     continue;
                 };
                 // Each track's end nearest the meeting point, how far from it

@@ -73,15 +73,21 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             0 => String::new(),
             n => format!("; cut short {n} times by head-on hits seen past it"),
         };
+        // Said only where it decides: lost beams say glass only under glass's returns.
+        let saturated = match (e.lost_frames, e.head_on_saturated) {
+            (0, _) | (_, 0) => String::new(),
+            (_, n) => format!(" ({n} saturated)"),
+        };
         ui.label(format!(
-            "evidence: {} intensity, {} gap, {} head-on observations; beams through it: {} \
-             frames reflected, {} passed; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
+            "evidence: {} intensity, {} gap, {} head-on observations{saturated}; beams through it: {} \
+             frames reflected, {} passed, {} lost; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
              mean NIS {:.2}{corner}{cut}",
             e.intensity,
             e.gap,
             e.head_on,
             e.reflected_frames,
             e.see_through_frames,
+            e.lost_frames,
             e.opaque_frames,
             e.sonar_echoes,
             e.sonar_through,

@@ -48,6 +48,10 @@ pub struct LineObservation {
     /// glass give only where the beam meets them square. `None` for gaps,
     /// whose edges are the frame's.
     pub head_on: Option<[Point2; 2]>,
+    /// A head-on run ([`Evidence::HeadOn`]) whose middle beam exceeded Zhu's
+    /// intensity threshold: a mirror's saturated return, which glass (200-240
+    /// in the sensor model) does not give. False for the other evidence.
+    pub saturated: bool,
 }
 
 impl LineObservation {
@@ -66,6 +70,7 @@ impl LineObservation {
             end_beams: None,
             evidence,
             head_on: None,
+            saturated: false,
         }
     }
 

@@ -15,10 +15,12 @@ use crate::detect::{BeamIndex, Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    CornerMirror, EkfMirrorMap, MergeOutcome, MirrorTrack, SonarVerdict, TrackOutcome, TrackParams,
-    ZhuMirrorMap, beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point,
+    CornerMirror, EkfMirrorMap, MergeOutcome, SonarVerdict, TrackOutcome, ZhuMirrorMap,
+    beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point, lost_beams,
     seen_through, sonar_verdict, tally_crossings,
 };
+
+pub use crate::track::{SurfaceKind, surface_kind};
 
 /// The map a run builds.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,47 +29,6 @@ pub enum RunMap {
     Zhu(ZhuMirrorMap),
     /// Yang & Wang's EKF tracks (also the fused detector's).
     Tracks(EkfMirrorMap),
-}
-
-/// What a track is, by the fused detector's evidence.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SurfaceKind {
-    /// Phantoms behind it reflect onto real surfaces.
-    Mirror,
-    /// Strong head-on returns, and beams through it see real surfaces behind.
-    Window,
-    /// Not enough evidence either way.
-    Unknown,
-}
-
-/// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
-/// segments, verified gaps, reflected crossings) outweighing see-through
-/// crossings; a window needs head-on returns, more see-through than phantom
-/// evidence, and see-through crossings on `min_window_frames` frames; neither
-/// is outvoted by the frames that saw the surface solid at a slant. Where
-/// the recording has sonar, a line the sound mostly passes is neither.
-pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
-    let (reflected, passed) = track.crossing_counts();
-    // Sound that keeps passing where the line is says there is no surface.
-    let (echoes, through) = track.sonar;
-    if through >= 3 && through > echoes {
-        return SurfaceKind::Unknown;
-    }
-    let phantom = track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected;
-    // Frames that saw it solid at a slant outvote either (a metal face, a wall).
-    let opaque = track.opaque_frames;
-    if phantom > passed && phantom > opaque {
-        SurfaceKind::Mirror
-    } else if track.count(Evidence::HeadOn) > 0
-        && passed > phantom
-        && passed > opaque
-        && passed >= params.min_window_frames
-    {
-        SurfaceKind::Window
-    } else {
-        SurfaceKind::Unknown
-    }
 }
 
 /// What the run found.
@@ -220,9 +181,10 @@ fn tally_tracks(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, param
         };
         let line = line.facing_away_from_origin();
         let (points, real) = (sweep.points(), sweep.index());
+        let beams = beams_toward(scan, ends);
         let tally = tally_crossings(
             points,
-            beams_toward(scan, ends),
+            beams.clone(),
             &line,
             ends,
             surface,
@@ -236,6 +198,14 @@ fn tally_tracks(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, param
         } else if tally.reflected + tally.passed >= MIN_CROSSING_BEAMS {
             let at = laser.transform_point(tally.mean_crossing);
             t.crossing_votes.push((at, tally.reflected >= tally.passed));
+        } else {
+            // Nothing came back from beyond it: a pane onto open space, if the
+            // beams that met it at a slant were lost (and, as for the beams
+            // through it, the extent grows over where they met it).
+            let lost = lost_beams(scan, &beams, &line, ends);
+            if lost.count >= MIN_CROSSING_BEAMS {
+                t.lost_votes.push(laser.transform_point(lost.mean_crossing));
+            }
         }
     }
 }

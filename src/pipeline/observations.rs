@@ -57,13 +57,10 @@ pub fn head_on_observation(
     let line = candidate_line(detection);
     let hits = run_hits(detection, scan)?;
     let ends = hits.map(|p| line.point_at(line.along(p)));
-    Some(intensity_observation(
-        &line,
-        ends,
-        hits,
-        Evidence::HeadOn,
-        params,
-    ))
+    Some(LineObservation {
+        saturated: detection.intensity > params.zhu.intensity_threshold,
+        ..intensity_observation(&line, ends, hits, Evidence::HeadOn, params)
+    })
 }
 
 /// Head-on returns above the window threshold (glass returns strongly only

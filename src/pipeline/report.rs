@@ -51,10 +51,16 @@ pub struct TrackEvidence {
     pub gap: usize,
     /// Head-on strong returns without symmetric pairs.
     pub head_on: usize,
+    /// Those of them above Zhu's intensity threshold (a mirror saturates
+    /// head on; glass returns less).
+    pub head_on_saturated: usize,
     /// Frames whose beams through it were reflections of real surfaces.
     pub reflected_frames: usize,
     /// Frames whose beams through it saw real surfaces behind it.
     pub see_through_frames: usize,
+    /// Frames whose beams met it at a slant and returned nothing (glass onto
+    /// open space; see `track::lost_beams`).
+    pub lost_frames: usize,
     /// Frames that saw its surface return at a slant, as neither glass nor a mirror does.
     pub opaque_frames: usize,
     /// Sonar readings echoing from it.
@@ -210,8 +216,10 @@ fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
             intensity: t.count(Evidence::Intensity),
             gap: t.count(Evidence::Gap),
             head_on: t.count(Evidence::HeadOn),
+            head_on_saturated: t.saturated_head_on,
             reflected_frames: crossings.0,
             see_through_frames: crossings.1,
+            lost_frames: t.lost_frames(),
             opaque_frames: t.opaque_frames,
             sonar_echoes: t.sonar.0,
             sonar_through: t.sonar.1,

@@ -45,6 +45,14 @@ pub struct MirrorTrack {
     /// nor a mirror does (see [`crate::track::CrossingTally::opaque`]); their
     /// crossing beams passed the surface's ends and cast no vote.
     pub opaque_frames: usize,
+    /// Per frame whose beams met its seen surface at a slant and returned
+    /// nothing ([`super::lost_beams`]): where they met it on average (map
+    /// frame). Glass onto open space gives them; a wall answers.
+    pub lost_votes: Vec<Point2>,
+    /// Its head-on observations whose run exceeded Zhu's intensity threshold
+    /// ([`crate::detect::LineObservation::saturated`]): a mirror's return,
+    /// brighter than glass gives.
+    pub saturated_head_on: usize,
     /// Sonar readings whose axis met the line: echoes from it, and answers from beyond it.
     pub sonar: (usize, usize),
     /// The side of the line the first observation was made from (the sign of
@@ -214,6 +222,8 @@ impl MirrorTrack {
             }],
             crossing_votes: Vec::new(),
             opaque_frames: 0,
+            lost_votes: Vec::new(),
+            saturated_head_on: 0,
             sonar: (0, 0),
             seen_from: 1.0,
             corner_frames: 0,
@@ -236,6 +246,7 @@ impl MirrorTrack {
         self.anchors.extend(other.anchors.iter().copied());
         self.sightline_cuts += other.sightline_cuts;
         self.corner_frames += other.corner_frames;
+        self.saturated_head_on += other.saturated_head_on;
         for k in 0..3 {
             self.counts[k] += other.counts[k];
         }
@@ -310,20 +321,31 @@ impl MirrorTrack {
     /// past the ends (a head-on-only track is tallied a little beyond them)
     /// count once the extent has grown over them.
     pub fn crossing_counts(&self) -> (usize, usize) {
+        let within = self.within_extent();
+        self.crossing_votes.iter().filter(|(p, _)| within(*p)).fold(
+            (0, 0),
+            |(r, p), (_, reflected)| {
+                if *reflected { (r + 1, p) } else { (r, p + 1) }
+            },
+        )
+    }
+
+    /// Frames whose beams met its seen surface at a slant and returned
+    /// nothing ([`MirrorTrack::lost_votes`]), met within the extent (5 cm of
+    /// slack): an extent cut short at the end of a run keeps only its own.
+    pub fn lost_frames(&self) -> usize {
+        let within = self.within_extent();
+        self.lost_votes.iter().filter(|p| within(**p)).count()
+    }
+
+    /// Whether a vote cast at `p` (map frame) lies along the extent, 5 cm of slack each way.
+    fn within_extent(&self) -> impl Fn(Point2) -> bool {
         let (lo, hi) = self.extent();
         let l = self.state.line();
-        self.crossing_votes
-            .iter()
-            .filter(|(p, _)| {
-                let s = l.along(*p);
-                s >= lo - 0.05 && s <= hi + 0.05
-            })
-            .fold(
-                (0, 0),
-                |(r, p), (_, reflected)| {
-                    if *reflected { (r + 1, p) } else { (r, p + 1) }
-                },
-            )
+        move |p| {
+            let s = l.along(p);
+            s >= lo - 0.05 && s <= hi + 0.05
+        }
     }
 
     /// The middle of the seen extent, map frame: the point the track's

@@ -136,6 +136,7 @@ impl EkfMirrorMap {
                 self.tracks[k].observe(frame, &z, ends, rays, obs.evidence);
                 self.tracks[k].sightings.push(([laser.x, laser.y], ends));
                 self.tracks[k].anchors.extend(anchors);
+                self.tracks[k].saturated_head_on += usize::from(obs.saturated);
                 let id = self.tracks[k].id;
                 self.absorb_into(k, frame, params);
                 TrackOutcome::Updated(id)
@@ -149,6 +150,7 @@ impl EkfMirrorMap {
                     t.seen_from = t.state.line().distance([laser.x, laser.y]).signum();
                     t.sightings.push(([laser.x, laser.y], ends));
                     t.anchors.extend(anchors);
+                    t.saturated_head_on = usize::from(obs.saturated);
                 }
                 TrackOutcome::New(id)
             }
@@ -185,6 +187,7 @@ impl EkfMirrorMap {
                 .crossing_votes
                 .extend(other.crossing_votes.iter().copied());
             target.opaque_frames += other.opaque_frames;
+            target.lost_votes.extend(other.lost_votes.iter().copied());
             target.sonar = (
                 target.sonar.0 + other.sonar.0,
                 target.sonar.1 + other.sonar.1,

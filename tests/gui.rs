@@ -1997,6 +1997,45 @@ fn a_columns_face_cut_short_by_the_hits_seen_past_it_says_so_in_its_history() {
     h.get_by_label_contains("times by head-on hits seen past it");
 }
 
+/// An office whose glass front opens onto nothing (`tests/data/window_open`):
+/// the run finds the pane as a window, and its history says no beam through
+/// it came back, and beams were lost through it.
+#[test]
+fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("window_open.mcap");
+    mirrorscope::io::write_mcap(&common::test_scene_store("window_open"), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    wait_while(&mut h, |v| v.params.is_running());
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    assert_eq!(run.report.windows.len(), 1, "{:?}", run.report.windows);
+    // The pane, on y = 0 from x = 2 to 8: a window, which a click picks as it does a mirror.
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let on_the_pane = |e: &[[f64; 2]; 2]| {
+        e.iter()
+            .all(|p| p[1].abs() < 0.05 && (1.9..8.1).contains(&p[0]))
+    };
+    let params = &h.state().params;
+    assert!(
+        !params
+            .known_mirrors(last)
+            .iter()
+            .any(|(_, e)| on_the_pane(e))
+    );
+    let (id, ends) = *params
+        .known_surfaces(last)
+        .iter()
+        .find(|(_, e)| on_the_pane(e))
+        .expect("the window known on the last frame");
+    click_mirror(&mut h, id, ends);
+    h.get_by_label_contains("0 frames reflected, 0 passed, ");
+    h.get_by_label_contains(" lost; ");
+    h.get_by_label_contains("judged Window");
+}
+
 /// Goes to the last frame and gives the mirror known there whose ends pass `wanted`.
 fn known_on_last_frame(
     h: &mut Harness<'static, Viewer>,

@@ -312,6 +312,13 @@ fn fused_reports_every_pane_as_a_window_and_nothing_else() {
                 r.from,
                 r.to
             );
+            // Along the pane: the runs a SICK's sweep edge cuts, driving along
+            // the corridor's pane, once tilted it by 0.5 deg (0.9 deg in the
+            // independent corridor); their angle now counts for little
+            // (`track.cut_run_sigma_alpha_deg`).
+            let angle = r.angle_error_deg.unwrap();
+            assert!(angle <= 0.35, "{file}: pane {:?}: {angle} deg", r.from);
+            assert!(r.endpoint_error_m.unwrap() <= 0.015, "{file}: {r:?}");
         }
         assert_eq!(w.false_windows, 0, "{file}");
         // Where there are sonars (Yang & Wang's corridor), they echo from the pane

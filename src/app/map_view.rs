@@ -166,7 +166,7 @@ impl MapView {
         }
     }
 
-    /// The mirror of `mirrors` (id, ends in the map) within 8 pixels of the last
+    /// The mirror or window of `mirrors` (id, ends in the map) within 8 pixels of the last
     /// click, nearest first.
     pub fn clicked_mirror(
         &self,

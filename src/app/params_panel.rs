@@ -134,6 +134,15 @@ impl ParamsPanel {
             .collect()
     }
 
+    /// [`ParamsPanel::known_mirrors`] and the windows known by `frame`, with
+    /// their ids: what a click on the map may pick, to show its history.
+    pub fn known_surfaces(&self, frame: usize) -> Vec<(usize, [Point2; 2])> {
+        self.known(frame, false)
+            .chain(self.known(frame, true))
+            .map(|m| (m.id, [m.start, m.end]))
+            .collect()
+    }
+
     /// Confirmed windows of the last run already seen by `frame` (map frame).
     pub fn windows_known_by(&self, frame: usize) -> Vec<[Point2; 2]> {
         self.known(frame, true).map(|m| [m.start, m.end]).collect()
@@ -586,6 +595,13 @@ impl ParamsPanel {
             0.001..=0.5,
             "intensity sigma_rho (m)",
             "Offset uncertainty of a Zhu segment as an EKF observation. Default 0.02 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.cut_run_sigma_alpha_deg,
+            0.05..=45.0,
+            "cut run sigma_alpha (deg)",
+            "Angle uncertainty of a head-on run the sweep's edge or a wall in the surface's plane cut: its middle beam is not the normal. Default 3 deg.",
         );
         changed |= slider(
             ui,

@@ -290,7 +290,7 @@ impl Viewer {
             self.map.ui(ui, &p, frame, &self.layers, extras);
             self.map_right.camera = self.map.camera;
         }
-        if let Some((id, ends)) = self.map.clicked_mirror(&self.params.known_mirrors(frame)) {
+        if let Some((id, ends)) = self.map.clicked_mirror(&self.params.known_surfaces(frame)) {
             self.plots.select(id, ends);
         }
     }

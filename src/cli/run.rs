@@ -367,10 +367,9 @@ fn print_table(report: &RunReport) {
         println!(
             "true mirror                         found as  length acc.  coverage  end err.  angle err.  offset err."
         );
+        let opt =
+            |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
         for r in &e.true_mirrors {
-            let opt = |v: Option<f64>, unit: &str| {
-                v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"))
-            };
             println!(
                 "  ({:6.2}, {:6.2})-({:6.2}, {:6.2})  {:>9}  {:9.1}%  {:7.1}%  {:>9}  {:>10}  {:>10}",
                 r.from[0],
@@ -393,13 +392,16 @@ fn print_table(report: &RunReport) {
         if let Some(w) = &e.windows {
             for r in &w.true_windows {
                 println!(
-                    "  pane ({:6.2}, {:6.2})-({:6.2}, {:6.2}) found as window: {}  length acc. {:.1}%",
+                    "  pane ({:6.2}, {:6.2})-({:6.2}, {:6.2}) found as window: {}  length acc. {:.1}%  coverage {:.1}%  end err. {}  angle err. {}",
                     r.from[0],
                     r.from[1],
                     r.to[0],
                     r.to[1],
                     r.detected_id.map_or("no".into(), |id| format!("#{id}")),
-                    100.0 * r.length_accuracy
+                    100.0 * r.length_accuracy,
+                    100.0 * r.coverage,
+                    opt(r.endpoint_error_m, "m"),
+                    opt(r.angle_error_deg, "deg")
                 );
             }
             println!("false windows: {}", w.false_windows);

@@ -46,9 +46,17 @@ fn intensity_observation(
     LineObservation::new(line, ends, [[sa * sa, 0.0], [0.0, sr * sr]], evidence).hit_at(hits)
 }
 
+/// How near a head-on run's candidate line the beam past its end must return
+/// for the run to count as cut by a wall in the surface's plane, metres (the
+/// sensor model's range noise is 1 cm).
+const CUT_TOLERANCE_M: f64 = 0.05;
+
 /// A head-on strong return with no segment (no symmetric pairs) as an
 /// observation: the candidate line over the run of beams above the threshold.
-/// Only the fused detector uses it, to find windows.
+/// Only the fused detector uses it, to find windows. A run the sweep's edge
+/// or a wall beside the surface may have cut has its middle beam off the
+/// normal, so its angle is given `track.cut_run_sigma_alpha_deg`: the
+/// surface points it hit still pin the line where they are.
 pub fn head_on_observation(
     detection: &DetectionPoint,
     scan: &crate::record::Scan,
@@ -57,10 +65,13 @@ pub fn head_on_observation(
     let line = candidate_line(detection);
     let hits = run_hits(detection, scan)?;
     let ends = hits.map(|p| line.point_at(line.along(p)));
-    Some(LineObservation {
-        saturated: detection.intensity > params.zhu.intensity_threshold,
-        ..intensity_observation(&line, ends, hits, Evidence::HeadOn, params)
-    })
+    let mut o = intensity_observation(&line, ends, hits, Evidence::HeadOn, params);
+    if detection.near_sweep_edge(scan) || detection.cut_by_surface(scan, &line, CUT_TOLERANCE_M) {
+        let sa = params.track.cut_run_sigma_alpha_deg.to_radians();
+        o.covariance[0][0] = sa * sa;
+    }
+    o.saturated = detection.intensity > params.zhu.intensity_threshold;
+    Some(o)
 }
 
 /// Head-on returns above the window threshold (glass returns strongly only

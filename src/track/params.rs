@@ -26,6 +26,8 @@ pub struct TrackParams {
     pub intensity_sigma_alpha_deg: f64,
     /// Zhu observations in the fused detector: offset uncertainty, metres.
     pub intensity_sigma_rho_m: f64,
+    /// The fused detector's head-on observations whose run the sweep's edge or a wall in the surface's own plane cut: angle uncertainty, degrees (the middle beam may be off the normal by up to the near-normal window's half-width, 1.5-3 deg in the sensor model).
+    pub cut_run_sigma_alpha_deg: f64,
     /// The fused detector's window seeds: head-on returns above this intensity (0-255) but below Zhu's threshold (glass returns about 240 at normal incidence).
     pub window_intensity_threshold: f32,
     /// A window needs see-through crossings on at least this many frames (glass is seen through wherever the laser meets it obliquely; a metal face or a wall end only now and then).
@@ -46,6 +48,7 @@ impl Default for TrackParams {
             max_mean_nis: 6.0,
             intensity_sigma_alpha_deg: 1.0,
             intensity_sigma_rho_m: 0.02,
+            cut_run_sigma_alpha_deg: 3.0,
             window_intensity_threshold: 200.0,
             min_window_frames: 20,
             corner_reach_m: 1.5,
@@ -92,6 +95,10 @@ impl TrackParams {
         check(
             self.intensity_sigma_rho_m > 0.0 && self.intensity_sigma_rho_m <= 10.0,
             "intensity_sigma_rho_m must be in (0, 10] m",
+        )?;
+        check(
+            self.cut_run_sigma_alpha_deg > 0.0 && self.cut_run_sigma_alpha_deg <= 45.0,
+            "cut_run_sigma_alpha_deg must be in (0, 45] deg",
         )?;
         check(
             (0.0..=255.0).contains(&self.window_intensity_threshold),

@@ -26,22 +26,30 @@ pub enum SurfaceKind {
 /// the recording has sonar, a line the sound mostly passes is neither.
 ///
 /// A pane onto open space sends its crossing beams to nothing: frames whose
-/// beams were lost through its seen surface ([`MirrorTrack::lost_frames`])
+/// beams were lost through it at a slant ([`MirrorTrack::lost_frames`])
 /// count as see-through when its head-on returns were mostly glass's, below
-/// Zhu's threshold. A mirror reflecting into open space loses its beams too,
-/// but saturates head on ([`MirrorTrack::saturated_head_on`]).
+/// Zhu's threshold. A mirror reflecting into open space (a mirror panel in a
+/// building's front on a plaza) loses its beams too, but saturates head on
+/// ([`MirrorTrack::saturated_head_on`]): there, `min_window_frames` frames of
+/// lost beams count as phantom evidence. Either way a wall or a
+/// retroreflector would have answered at the slant.
 pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
     let (reflected, mut passed) = track.crossing_counts();
     let head_on = track.count(Evidence::HeadOn);
+    let lost = track.lost_frames();
+    let mut sent_away = 0;
     if 2 * track.saturated_head_on < head_on {
-        passed += track.lost_frames();
+        passed += lost;
+    } else if track.saturated_head_on > 0 && lost >= params.min_window_frames {
+        sent_away = lost;
     }
     // Sound that keeps passing where the line is says there is no surface.
     let (echoes, through) = track.sonar;
     if through >= 3 && through > echoes {
         return SurfaceKind::Unknown;
     }
-    let phantom = track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected;
+    let phantom =
+        track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected + sent_away;
     // Frames that saw it solid at a slant outvote either (a metal face, a wall).
     let opaque = track.opaque_frames;
     if phantom > passed && phantom > opaque {
@@ -80,7 +88,7 @@ mod tests {
     }
 
     #[test]
-    fn a_pane_whose_beams_are_lost_is_a_window_when_its_head_on_returns_are_glass_s() {
+    fn lost_beams_make_glass_a_window_and_a_saturating_surface_a_mirror() {
         let params = TrackParams::default();
         assert_eq!(params.min_window_frames, 20);
         // Seen head on once, below Zhu's threshold, and lost through on 20 frames.
@@ -100,16 +108,27 @@ mod tests {
         lost_at(&mut past, 5, 6.06);
         assert_eq!(past.lost_frames(), 19);
         assert_eq!(surface_kind(&past, &params), SurfaceKind::Unknown);
-        // Saturated head on (a mirror reflecting into open space): not a window.
+        // Saturated head on: a mirror reflecting into open space, not a window.
         let mut saturated = glass.clone();
         saturated.saturated_head_on = 1;
-        assert_eq!(surface_kind(&saturated, &params), SurfaceKind::Unknown);
-        // Solid at a slant on more frames (a white wall): not a window.
+        assert_eq!(surface_kind(&saturated, &params), SurfaceKind::Mirror);
+        let mut few = past.clone();
+        few.saturated_head_on = 1;
+        assert_eq!(
+            surface_kind(&few, &params),
+            SurfaceKind::Unknown,
+            "19 frames"
+        );
+        // Solid at a slant on more frames (a white wall, a retroreflector):
+        // neither a window nor a mirror.
         let mut wall = glass.clone();
         wall.opaque_frames = 20;
         assert_eq!(surface_kind(&wall, &params), SurfaceKind::Unknown);
         wall.opaque_frames = 19;
         assert_eq!(surface_kind(&wall, &params), SurfaceKind::Window);
+        let mut retroreflector = saturated.clone();
+        retroreflector.opaque_frames = 20;
+        assert_eq!(surface_kind(&retroreflector, &params), SurfaceKind::Unknown);
         // The sound passing where the line is: an opening, not a pane.
         let mut opening = glass.clone();
         opening.sonar = (2, 3);

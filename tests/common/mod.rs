@@ -76,15 +76,22 @@ pub fn simulated_store(
 /// `mirror_corner`, mirrors meeting at a right angle and at 135 degrees;
 /// `mirror_corner_door`, the same with a doorway beside the right angle;
 /// `mirror_lift`, a lift cabin with mirrored walls; `mirror_octagon`, a
-/// mirror-clad octagonal column) simulated with the
+/// mirror-clad octagonal column; `window_open`, an office with a glass front
+/// onto open space; `mirror_plaza`, a mirror panel in a building's front on
+/// an open plaza) simulated with the
 /// default model, seed 1, as `mirrorscope sim` writes it.
 pub fn test_scene_store(name: &str) -> mirrorscope::record::RawStore {
+    test_scene_store_along(name, "trajectory.toml")
+}
+
+/// [`test_scene_store`] along the scene's trajectory file `trajectory`.
+pub fn test_scene_store_along(name: &str, trajectory: &str) -> mirrorscope::record::RawStore {
     use mirrorscope::io::{read_trajectory_file, read_world_file, sim_run_to_store};
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
         .join(name);
     let world = read_world_file(&dir.join("world.toml")).unwrap();
-    let trajectory = read_trajectory_file(&dir.join("trajectory.toml")).unwrap();
+    let trajectory = read_trajectory_file(&dir.join(trajectory)).unwrap();
     let model = mirrorscope::sim::SensorModel::default();
     sim_run_to_store(&mirrorscope::sim::simulate_run(
         &world,

@@ -199,6 +199,35 @@ impl DetectionPoint {
         a < reach || b + reach >= n
     }
 
+    /// Whether the surface runs on past the run without returning strongly:
+    /// the beam just outside either end of the run returned from within
+    /// `tolerance` of `line` (the run's candidate line). Past the near-normal
+    /// window, glass lets that beam through and a mirror sends it away; what
+    /// returns from the line there is a wall in the surface's own plane (the
+    /// wall a pane is set in), which cut the run short, as the sweep's edge
+    /// does ([`DetectionPoint::near_sweep_edge`]): the middle beam is then not
+    /// the normal.
+    pub fn cut_by_surface(&self, scan: &Scan, line: &Line2, tolerance: f64) -> bool {
+        let n = scan.len();
+        let full_turn = scan.covers_full_turn();
+        let (a, b) = self.run;
+        let before = match a {
+            0 if full_turn => n.checked_sub(1),
+            0 => None,
+            a => Some(a - 1),
+        };
+        let after = match b + 1 {
+            k if k < n => Some(k),
+            _ if full_turn => Some(0),
+            _ => None,
+        };
+        [before, after]
+            .into_iter()
+            .flatten()
+            .filter_map(|k| scan.point(k))
+            .any(|p| line.distance(p).abs() <= tolerance)
+    }
+
     /// The extent along `line` (its `s` coordinate) of the end points of the
     /// run's beams: every one of them met the mirror head on. `(s, s)` of the
     /// beam itself when the others did not return.
@@ -452,5 +481,77 @@ mod tests {
             ..other.clone()
         };
         assert!(!detection_points(&scan, 250.0)[0].run_overlaps(&apart, n));
+    }
+
+    /// Beams from `angle_min_deg`, one per degree, `n` of them, on the wall
+    /// x = 2 where `on_wall(k)` (else at `elsewhere` metres), intensity 255
+    /// on `strong` and 100 elsewhere.
+    fn wall_sweep(
+        angle_min_deg: f32,
+        n: usize,
+        strong: std::ops::RangeInclusive<usize>,
+        on_wall: impl Fn(usize) -> bool,
+        elsewhere: f32,
+    ) -> Scan {
+        let angle = |k: usize| (angle_min_deg + k as f32).to_radians();
+        Scan {
+            angle_min: angle_min_deg.to_radians(),
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 10.0,
+            ranges: (0..n)
+                .map(|k| {
+                    if on_wall(k) {
+                        2.0 / angle(k).cos()
+                    } else {
+                        elsewhere
+                    }
+                })
+                .collect(),
+            intensities: (0..n)
+                .map(|k| if strong.contains(&k) { 255.0 } else { 100.0 })
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_run_cut_by_a_wall_in_the_surfaces_plane_by_hand() {
+        // A pane on x = 2 met head on over -3..3 deg (beams 87..=93 of -90..90),
+        // the beams past it lost (open space) or returning from a room behind
+        // at 5 m: not cut, its middle beam (90, at 0 deg) is the normal.
+        let line_of = |scan: &Scan| {
+            let d = detection_points(scan, 250.0).remove(0);
+            (candidate_line(&d), d)
+        };
+        for elsewhere in [f32::INFINITY, 5.0] {
+            let pane = wall_sweep(-90.0, 181, 87..=93, |k| (87..=93).contains(&k), elsewhere);
+            let (line, d) = line_of(&pane);
+            assert_eq!(d.beam, 90);
+            assert!(!d.cut_by_surface(&pane, &line, 0.05));
+        }
+        // The wall it is set in runs on below 0 deg: the run is 90..=93 (0 to
+        // 3 deg), its line perpendicular to 1.5 deg through (2, 0.0524), and
+        // beam 89 (-1 deg) returns from (2, -0.0349), 2.3 mm from that line.
+        let framed = wall_sweep(-90.0, 181, 90..=93, |k| k <= 93, f32::INFINITY);
+        let (line, d) = line_of(&framed);
+        assert_eq!(d.beam, 91);
+        assert!((line.distance([2.0, -0.0349]).abs() - 0.0023).abs() < 2e-4);
+        assert!(d.cut_by_surface(&framed, &line, 0.05));
+        // A wall set 10 cm back from the pane's plane does not cut it.
+        let mut set_back = framed.clone();
+        for k in 0..90 {
+            set_back.ranges[k] *= 2.1 / 2.0;
+        }
+        assert!(!d.cut_by_surface(&set_back, &line, 0.05));
+        // Through the seam of a full turn: beam 359 (-1 deg) before a run at 0..=3.
+        let seam = wall_sweep(0.0, 360, 0..=3, |k| k <= 3 || k >= 300, f32::INFINITY);
+        let (line, d) = line_of(&seam);
+        assert!(d.cut_by_surface(&seam, &line, 0.05));
+        // The sweep's first beam has nothing before it in a half turn.
+        let edge = wall_sweep(0.0, 181, 0..=3, |k| k <= 3, f32::INFINITY);
+        let (line, d) = line_of(&edge);
+        assert!(!d.cut_by_surface(&edge, &line, 0.05));
+        assert!(d.near_sweep_edge(&edge));
     }
 }

@@ -258,22 +258,34 @@ fn corners(c: &mut Criterion) {
     eprintln!("mirror_corner: {} frames", rec.len());
 }
 
-/// The fused run over `tests/data/mirror_octagon` (a mirror-clad column,
-/// whose faces' head-on hits cut the faces that ran on past their corners).
-fn column(c: &mut Criterion) {
+/// The fused run over the test scene `name` with the default parameters, as
+/// the benchmark group `NAME_fused_run`.
+fn fused_run(c: &mut Criterion, name: &str) {
     use mirrorscope::pipeline::{DetectorKind, Params, run_mirrors};
-    let rec = test_scene("mirror_octagon");
+    let rec = test_scene(name);
     let p = Params {
         detector: DetectorKind::Fused,
         ..Params::default()
     };
-    let mut group = c.benchmark_group("mirror_octagon_fused_run");
+    let mut group = c.benchmark_group(format!("{name}_fused_run"));
     group.sample_size(10);
     group.bench_function("fused", |b| {
         b.iter(|| run_mirrors(black_box(&rec), &p).detections.len())
     });
     group.finish();
-    eprintln!("mirror_octagon: {} frames", rec.len());
+    eprintln!("{name}: {} frames", rec.len());
+}
+
+/// The fused run over `tests/data/mirror_octagon` (a mirror-clad column,
+/// whose faces' head-on hits cut the faces that ran on past their corners).
+fn column(c: &mut Criterion) {
+    fused_run(c, "mirror_octagon");
+}
+
+/// The fused run over `tests/data/window_open` (a glass front onto open
+/// space, whose beams lost at a slant make it a window).
+fn open_space(c: &mut Criterion) {
+    fused_run(c, "window_open");
 }
 
 criterion_group!(
@@ -282,6 +294,7 @@ criterion_group!(
     tracking,
     yang_wang_by_recording,
     corners,
-    column
+    column,
+    open_space
 );
 criterion_main!(benches);

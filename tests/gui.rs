@@ -2031,6 +2031,7 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
         .find(|(_, e)| on_the_pane(e))
         .expect("the window known on the last frame");
     click_mirror(&mut h, id, ends);
+    h.get_by_label_contains(&format!("window #{id}: (2.00, "));
     h.get_by_label_contains("0 frames reflected, 0 passed, ");
     h.get_by_label_contains(" lost; ");
     h.get_by_label_contains("judged Window");

@@ -14,8 +14,12 @@ use crate::view::Color;
 /// Draws the history of `mirror` from `run`; `judged` is what the report made of it (a mirror, or a window).
 pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &MirrorRun) {
     let deg = 180.0 / std::f64::consts::PI;
+    let what = match judged {
+        SurfaceKind::Window => "window",
+        _ => "mirror",
+    };
     ui.label(format!(
-        "mirror #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
+        "{what} #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
          alpha {:.2} deg, rho {:.3} m",
         mirror.id,
         mirror.start[0],

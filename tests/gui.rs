@@ -1939,12 +1939,7 @@ fn the_laser_sliders_calibrate_the_detectors_and_warn_while_set() {
 #[test]
 fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
     use egui::accesskit::Role;
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("mirror_corner.mcap");
-    mirrorscope::io::write_mcap(&common::test_scene_store("mirror_corner"), &file).unwrap();
-    let mut h = harness();
-    open(&mut h, &file);
-    wait_while(&mut h, |v| v.params.is_running());
+    let (mut h, _dir) = open_test_scene("mirror_corner");
     // The true mirrors in the world's order: the corner's two first.
     let corner = |h: &Harness<'static, Viewer>| true_mirror_lengths(h)[..2].to_vec();
     assert!(corner(&h).iter().all(|l| *l >= 0.98), "{:?}", corner(&h));
@@ -1976,12 +1971,7 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
 /// room's corner says head-on hits seen past it cut it short.
 #[test]
 fn a_columns_face_cut_short_by_the_hits_seen_past_it_says_so_in_its_history() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("mirror_octagon.mcap");
-    mirrorscope::io::write_mcap(&common::test_scene_store("mirror_octagon"), &file).unwrap();
-    let mut h = harness();
-    open(&mut h, &file);
-    wait_while(&mut h, |v| v.params.is_running());
+    let (mut h, _dir) = open_test_scene("mirror_octagon");
     let lengths = true_mirror_lengths(&h);
     assert_eq!(lengths.len(), 8);
     assert!(
@@ -2002,12 +1992,7 @@ fn a_columns_face_cut_short_by_the_hits_seen_past_it_says_so_in_its_history() {
 /// it came back, and beams were lost through it.
 #[test]
 fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("window_open.mcap");
-    mirrorscope::io::write_mcap(&common::test_scene_store("window_open"), &file).unwrap();
-    let mut h = harness();
-    open(&mut h, &file);
-    wait_while(&mut h, |v| v.params.is_running());
+    let (mut h, _dir) = open_test_scene("window_open");
     let run = h.state().params.last_run.clone().expect("a finished run");
     assert_eq!(run.report.windows.len(), 1, "{:?}", run.report.windows);
     // The pane, on y = 0 from x = 2 to 8: a window, which a click picks as it does a mirror.
@@ -2035,6 +2020,18 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
     h.get_by_label_contains("0 frames reflected, 0 passed, ");
     h.get_by_label_contains(" lost; ");
     h.get_by_label_contains("judged Window");
+}
+
+/// A viewer on the test scene `tests/data/NAME`, written to a directory that
+/// lives as long as the returned guard, once its whole-recording run is done.
+fn open_test_scene(name: &str) -> (Harness<'static, Viewer>, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join(name).with_extension("mcap");
+    mirrorscope::io::write_mcap(&common::test_scene_store(name), &file).unwrap();
+    let mut h = harness();
+    open(&mut h, &file);
+    wait_while(&mut h, |v| v.params.is_running());
+    (h, dir)
 }
 
 /// Goes to the last frame and gives the mirror known there whose ends pass `wanted`.

@@ -22,7 +22,9 @@ mod common;
 use std::path::Path;
 
 use mirrorscope::io::{TopicChoice, assemble};
-use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::pipeline::{
+    DetectorKind, Params, RunReport, TrueMirrorResult, run_mirrors, run_report,
+};
 
 /// The fused run's report of the scene `name` driven along `trajectory`.
 fn report_of(name: &str, trajectory: &str) -> RunReport {
@@ -57,17 +59,25 @@ fn a_pane_onto_open_space_is_found_as_a_window_and_the_mirror_beside_it_as_a_mir
     assert_eq!(eval.false_mirrors, 0);
     assert_eq!(eval.glass_as_mirror, 0);
     // The pane on y = 0 from x = 2 to 8, found whole, its ends within 2 cm.
+    let pane = the_one_pane_found_whole(&report);
+    assert!(pane.endpoint_error_m.unwrap() < 0.02, "{pane:?}");
+}
+
+/// The scene's one pane, found as the one window, within 2% of its length,
+/// with no false window.
+fn the_one_pane_found_whole(report: &RunReport) -> &TrueMirrorResult {
+    let eval = report.evaluation.as_ref().expect("a world");
     let windows = eval
         .windows
         .as_ref()
         .expect("the fused detector judges panes");
     assert_eq!(windows.true_windows.len(), 1);
+    assert_eq!(windows.false_windows, 0);
+    assert_eq!(report.windows.len(), 1, "{:?}", report.windows);
     let pane = &windows.true_windows[0];
     assert!(pane.detected_id.is_some(), "{pane:?}");
     assert!((0.98..=1.02).contains(&pane.length_accuracy), "{pane:?}");
-    assert!(pane.endpoint_error_m.unwrap() < 0.02, "{pane:?}");
-    assert_eq!(windows.false_windows, 0);
-    assert_eq!(report.windows.len(), 1, "{:?}", report.windows);
+    pane
 }
 
 #[test]
@@ -97,19 +107,8 @@ fn a_pane_met_square_beside_the_wall_it_is_set_in_is_still_one_window() {
     // was lost; a cut run's angle counts for little
     // (`track.cut_run_sigma_alpha_deg`), its hits pin the line.
     let report = report_of("window_open", "trajectory_far.toml");
-    let windows = report
-        .evaluation
-        .as_ref()
-        .unwrap()
-        .windows
-        .as_ref()
-        .unwrap();
-    let pane = &windows.true_windows[0];
-    assert!(pane.detected_id.is_some(), "{pane:?}");
-    assert!((0.98..=1.02).contains(&pane.length_accuracy), "{pane:?}");
+    let pane = the_one_pane_found_whole(&report);
     assert!(pane.angle_error_deg.unwrap() < 0.1, "{pane:?}");
-    assert_eq!(windows.false_windows, 0);
-    assert_eq!(report.windows.len(), 1, "{:?}", report.windows);
 }
 
 #[test]

@@ -46,7 +46,7 @@ pub struct MirrorTrack {
     /// crossing beams passed the surface's ends and cast no vote.
     pub opaque_frames: usize,
     /// Per frame whose beams met its seen surface at a slant and returned
-    /// nothing ([`super::lost_beams`]): where they met it on average (map
+    /// nothing ([`super::lost_beams()`]): where they met it on average (map
     /// frame). Glass onto open space gives them; a wall answers.
     pub lost_votes: Vec<Point2>,
     /// Its head-on observations whose run exceeded Zhu's intensity threshold

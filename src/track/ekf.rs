@@ -45,9 +45,10 @@ pub struct MirrorTrack {
     /// nor a mirror does (see [`crate::track::CrossingTally::opaque`]); their
     /// crossing beams passed the surface's ends and cast no vote.
     pub opaque_frames: usize,
-    /// Per frame whose beams met its seen surface at a slant and returned
-    /// nothing ([`super::lost_beams()`]): where they met it on average (map
-    /// frame). Glass onto open space gives them; a wall answers.
+    /// Per frame whose beams met its line at a slant (between its ends, a
+    /// little past them for a head-on-only track) and returned nothing, and
+    /// no beam through it returned ([`super::lost_beams()`]): where they met
+    /// it on average (map frame). Glass onto open space gives them; a wall answers.
     pub lost_votes: Vec<Point2>,
     /// Its head-on observations whose run exceeded Zhu's intensity threshold
     /// ([`crate::detect::LineObservation::saturated`]): a mirror's return,
@@ -330,9 +331,10 @@ impl MirrorTrack {
         )
     }
 
-    /// Frames whose beams met its seen surface at a slant and returned
-    /// nothing ([`MirrorTrack::lost_votes`]), met within the extent (5 cm of
-    /// slack): an extent cut short at the end of a run keeps only its own.
+    /// Frames whose beams met its line at a slant and returned nothing
+    /// ([`MirrorTrack::lost_votes`]), met within the extent (5 cm of slack):
+    /// votes cast past a head-on-only track's ends count once it has grown
+    /// over them, and an extent cut short keeps only its own.
     pub fn lost_frames(&self) -> usize {
         let within = self.within_extent();
         self.lost_votes.iter().filter(|p| within(**p)).count()

@@ -8,7 +8,8 @@
 //! surface there is not opaque: a wall or a retroreflector would have
 //! answered. Neither paper has this; it is the fused detector's evidence for
 //! a window with nothing behind it (the sensor model's `glass_transmission`
-//! into no surface). Like the beams through a pane, the vote counts where
+//! into no surface), and for a mirror whose reflections all leave for open
+//! space, told apart by their head-on returns ([`super::surface_kind()`]). Like the beams through a pane, the vote counts where
 //! the extent seen head on grows over it ([`super::MirrorTrack::lost_frames`]):
 //! a laser driving along a pane sees it head on beside itself and its
 //! slanting beams meet it ahead.

@@ -38,7 +38,26 @@ fn report_of(name: &str, trajectory: &str) -> RunReport {
         detector: DetectorKind::Fused,
         ..Params::default()
     };
-    run_report(name, &rec, &run_mirrors(&rec, &params), &params)
+    let report = run_report(name, &rec, &run_mirrors(&rec, &params), &params);
+    let eval = report.evaluation.as_ref().expect("a world");
+    let panes = eval.windows.iter().flat_map(|w| &w.true_windows);
+    for (what, r) in eval
+        .true_mirrors
+        .iter()
+        .map(|r| ("mirror", r))
+        .chain(panes.map(|r| ("pane", r)))
+    {
+        eprintln!(
+            "{name} along {trajectory}: {what} {:?}-{:?} found as {:?}, length {:.1}%, end error {:?}, angle error {:?}",
+            r.from,
+            r.to,
+            r.detected_id,
+            100.0 * r.length_accuracy,
+            r.endpoint_error_m,
+            r.angle_error_deg,
+        );
+    }
+    report
 }
 
 fn report() -> RunReport {

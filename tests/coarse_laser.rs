@@ -6,10 +6,12 @@
 //! the paper's d_limit of 3 cm. Zhu's cluster then joins points within
 //! `d_limit_beams` (1.5) beam spacings.
 
+mod common;
+
 use std::path::Path;
 
 use mirrorscope::io::{TopicChoice, assemble, read_world_file, sim_run_to_store};
-use mirrorscope::pipeline::{DetectorKind, Params, RunReport, run_mirrors, run_report};
+use mirrorscope::pipeline::{DetectorKind, Params, RunReport};
 use mirrorscope::record::Recording;
 use mirrorscope::sim::{LaserPreset, SensorModel, Trajectory, simulate_run};
 
@@ -32,19 +34,7 @@ fn lab_with_a_coarse_laser() -> Recording {
 }
 
 fn report(rec: &Recording, params: &Params) -> RunReport {
-    let report = run_report("lab_rplidar", rec, &run_mirrors(rec, params), params);
-    let e = report.evaluation.as_ref().expect("the lab has a world");
-    for r in &e.true_mirrors {
-        eprintln!(
-            "{}: {:?}-{:?} found as {:?}, length accuracy {:.1}%",
-            params.detector.name(),
-            r.from,
-            r.to,
-            r.detected_id,
-            100.0 * r.length_accuracy
-        );
-    }
-    report
+    common::printed_report(params.detector.name(), "lab_rplidar", rec, params)
 }
 
 #[test]

@@ -12,24 +12,12 @@
 
 mod common;
 
-use std::path::Path;
-
 use mirrorscope::correct::CorrectionMode;
-use mirrorscope::io::{TopicChoice, assemble};
-use mirrorscope::pipeline::{
-    AfterMethod, DetectorKind, Params, RunReport, run_mirrors, run_report,
-};
+use mirrorscope::pipeline::{AfterMethod, DetectorKind, Params, RunReport};
 use mirrorscope::record::Recording;
 
 fn column() -> Recording {
-    let store = common::test_scene_store("mirror_octagon");
-    assemble(
-        store,
-        Path::new("mirror_octagon.mcap"),
-        &TopicChoice::default(),
-        vec![],
-    )
-    .unwrap()
+    common::test_scene("mirror_octagon")
 }
 
 fn params(detector: DetectorKind) -> Params {
@@ -40,20 +28,7 @@ fn params(detector: DetectorKind) -> Params {
 }
 
 fn report(rec: &Recording, params: &Params) -> RunReport {
-    let report = run_report("mirror_octagon", rec, &run_mirrors(rec, params), params);
-    for r in &report.evaluation.as_ref().expect("a world").true_mirrors {
-        eprintln!(
-            "{}: {:?}-{:?} found as {:?}, length {:.1}%, coverage {:.1}%, end error {:?}",
-            params.detector.name(),
-            r.from,
-            r.to,
-            r.detected_id,
-            100.0 * r.length_accuracy,
-            100.0 * r.coverage,
-            r.endpoint_error_m,
-        );
-    }
-    report
+    common::printed_report(params.detector.name(), "mirror_octagon", rec, params)
 }
 
 #[test]

@@ -11,19 +11,12 @@
 
 mod common;
 
-use std::path::Path;
-
 use mirrorscope::correct::CorrectionMode;
-use mirrorscope::io::{TopicChoice, assemble};
-use mirrorscope::pipeline::{
-    AfterMethod, DetectorKind, Params, RunReport, run_mirrors, run_report,
-};
+use mirrorscope::pipeline::{AfterMethod, DetectorKind, Params, RunReport};
 use mirrorscope::record::Recording;
 
 fn scene(name: &str) -> Recording {
-    let file = Path::new(name).with_extension("mcap");
-    let store = common::test_scene_store(name);
-    assemble(store, &file, &TopicChoice::default(), vec![]).unwrap()
+    common::test_scene(name)
 }
 
 fn mirror_corner() -> Recording {
@@ -40,20 +33,12 @@ fn params(detector: DetectorKind, corner_reach_m: f64) -> Params {
 }
 
 fn report(rec: &Recording, params: &Params) -> RunReport {
-    let report = run_report("mirror_corner", rec, &run_mirrors(rec, params), params);
-    for r in &report.evaluation.as_ref().expect("a world").true_mirrors {
-        eprintln!(
-            "{} (reach {} m): {:?}-{:?} found as {:?}, length {:.1}%, end error {:?}",
-            params.detector.name(),
-            params.track.corner_reach_m,
-            r.from,
-            r.to,
-            r.detected_id,
-            100.0 * r.length_accuracy,
-            r.endpoint_error_m,
-        );
-    }
-    report
+    let label = format!(
+        "{} (reach {} m)",
+        params.detector.name(),
+        params.track.corner_reach_m
+    );
+    common::printed_report(&label, "mirror_corner", rec, params)
 }
 
 /// The share of the phantom cells the offline cut leaves in the corrected map.

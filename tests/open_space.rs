@@ -19,17 +19,11 @@
 
 mod common;
 
-use std::path::Path;
-
-use mirrorscope::io::{TopicChoice, assemble};
-use mirrorscope::pipeline::{
-    DetectorKind, Params, RunReport, TrueMirrorResult, run_mirrors, run_report,
-};
+use mirrorscope::pipeline::{DetectorKind, Params, RunReport, TrueMirrorResult};
 
 /// The fused run's report of the scene `name` driven along `trajectory`.
 fn report_of(name: &str, trajectory: &str) -> RunReport {
-    let store = common::test_scene_store_along(name, trajectory);
-    let rec = assemble(store, Path::new(name), &TopicChoice::default(), vec![]).unwrap();
+    let rec = common::test_scene_along(name, trajectory);
     assert!(
         rec.frames.iter().all(|f| f.sonar.is_empty()),
         "a laser-only robot"
@@ -38,26 +32,7 @@ fn report_of(name: &str, trajectory: &str) -> RunReport {
         detector: DetectorKind::Fused,
         ..Params::default()
     };
-    let report = run_report(name, &rec, &run_mirrors(&rec, &params), &params);
-    let eval = report.evaluation.as_ref().expect("a world");
-    let panes = eval.windows.iter().flat_map(|w| &w.true_windows);
-    for (what, r) in eval
-        .true_mirrors
-        .iter()
-        .map(|r| ("mirror", r))
-        .chain(panes.map(|r| ("pane", r)))
-    {
-        eprintln!(
-            "{name} along {trajectory}: {what} {:?}-{:?} found as {:?}, length {:.1}%, end error {:?}, angle error {:?}",
-            r.from,
-            r.to,
-            r.detected_id,
-            100.0 * r.length_accuracy,
-            r.endpoint_error_m,
-            r.angle_error_deg,
-        );
-    }
-    report
+    common::printed_report(&format!("{name} along {trajectory}"), name, &rec, &params)
 }
 
 fn report() -> RunReport {

@@ -330,28 +330,25 @@ mod tests {
             ..hit
         };
         assert!(!map.cut_by_anchor(id, &beside, 3, &through));
+        // With a second mirror seen from `laser` over `ends`, hit at `at`,
+        // confirmed beside A, the hit cuts nothing.
+        let no_cut_beside = |mut map: EkfMirrorMap, laser: Pose2, ends: [Point2; 2], at: Point2| {
+            for f in 3..6 {
+                let m = seen(&laser, ends[0], ends[1], Some(at));
+                map.add(&m, &laser, f, &TrackParams::default());
+            }
+            assert_eq!(map.confirmed(3).count(), 2);
+            assert!(!map.cut_by_anchor(id, &hit, 3, &through));
+            assert_eq!(span_x(&map, 0), (0.0, 2.0));
+        };
         // A confirmed mirror B on y = 0.25 (x 1.2 .. 1.8) stands before the
-        // image: the beams toward it may have been B's reflections. No cut.
-        let p = TrackParams::default();
+        // image: the beams toward it may have been B's reflections.
         let below = Pose2::new(1.5, -1.0, 0.0);
-        for f in 3..6 {
-            let b = seen(&below, [1.2, 0.25], [1.8, 0.25], Some([1.5, 0.25]));
-            map.add(&b, &below, f, &p);
-        }
-        assert_eq!(map.confirmed(3).count(), 2);
-        assert!(!map.cut_by_anchor(id, &hit, 3, &through));
-        assert_eq!(span_x(&map, 0), (0.0, 2.0));
+        no_cut_beside(map, below, [[1.2, 0.25], [1.8, 0.25]], [1.5, 0.25]);
         // A confirmed mirror at the image, on x = 1.5 + (y - 0.5) (seen from
-        // the right), met square by the beam A reflected: no cut either.
-        let mut map = mirror_a(true);
+        // the right), met square by the beam A reflected.
         let right = Pose2::new(3.0, 0.0, 0.0);
-        for f in 3..6 {
-            let m = seen(&right, [1.3, 0.3], [1.7, 0.7], Some([1.5, 0.5]));
-            map.add(&m, &right, f, &p);
-        }
-        assert_eq!(map.confirmed(3).count(), 2);
-        assert!(!map.cut_by_anchor(id, &hit, 3, &through));
-        assert_eq!(span_x(&map, 0), (0.0, 2.0));
+        no_cut_beside(mirror_a(true), right, [[1.3, 0.3], [1.7, 0.7]], [1.5, 0.5]);
     }
 
     #[test]

@@ -101,6 +101,53 @@ pub fn test_scene_store_along(name: &str, trajectory: &str) -> mirrorscope::reco
     ))
 }
 
+/// [`test_scene_store_along`] assembled into its recording, named `NAME.mcap`.
+pub fn test_scene_along(name: &str, trajectory: &str) -> mirrorscope::record::Recording {
+    use mirrorscope::io::{TopicChoice, assemble};
+    let file = std::path::Path::new(name).with_extension("mcap");
+    let store = test_scene_store_along(name, trajectory);
+    assemble(store, &file, &TopicChoice::default(), vec![]).unwrap()
+}
+
+/// [`test_scene_along`] its `trajectory.toml`.
+pub fn test_scene(name: &str) -> mirrorscope::record::Recording {
+    test_scene_along(name, "trajectory.toml")
+}
+
+/// The report of `params.detector`'s run over `rec` (named `name`), with
+/// each true mirror and pane as found printed after `label` (what
+/// `--nocapture` shows).
+pub fn printed_report(
+    label: &str,
+    name: &str,
+    rec: &mirrorscope::record::Recording,
+    params: &mirrorscope::pipeline::Params,
+) -> mirrorscope::pipeline::RunReport {
+    use mirrorscope::pipeline::{run_mirrors, run_report};
+    let report = run_report(name, rec, &run_mirrors(rec, params), params);
+    let eval = report.evaluation.as_ref().expect("a world");
+    let panes = eval.windows.iter().flat_map(|w| &w.true_windows);
+    for (what, r) in eval
+        .true_mirrors
+        .iter()
+        .map(|r| ("mirror", r))
+        .chain(panes.map(|r| ("pane", r)))
+    {
+        eprintln!(
+            "{label}: {what} {:?}-{:?} found as {:?}, length {:.1}%, coverage {:.1}%, \
+             end error {:?}, angle error {:?}",
+            r.from,
+            r.to,
+            r.detected_id,
+            100.0 * r.length_accuracy,
+            100.0 * r.coverage,
+            r.endpoint_error_m,
+            r.angle_error_deg,
+        );
+    }
+    report
+}
+
 /// The occupancy maps of `rec` before and after correction by the mirrors
 /// and windows of `report` (its run), measured against the recording's world.
 pub fn maps_against_world(

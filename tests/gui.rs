@@ -2022,6 +2022,73 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
     h.get_by_label_contains("judged Window");
 }
 
+#[test]
+fn the_surface_votes_layer_draws_the_beams_lost_through_the_pane_and_the_story_counts_them() {
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let (mut h, _dir) = open_test_scene("window_open");
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let window = run.report.windows[0].id;
+    // A frame well into the loop whose beams voted lost on the window.
+    let t = *run
+        .run
+        .surface_tallies
+        .iter()
+        .find(|t| t.frame >= 150 && t.track == window && t.lost > 0)
+        .expect("a frame voting on the window");
+    h.state_mut().timeline.frame = t.frame;
+    h.run();
+    // Off by default; its checkbox switches it on, with its legend.
+    assert!(
+        h.state()
+            .map
+            .last_list
+            .layer(LayerKind::SurfaceVotes)
+            .is_none()
+    );
+    let lost_entry = "fused: beam lost at a slant";
+    assert!(h.query_by_label(lost_entry).is_none());
+    h.get_by_label("surface_votes").scroll_to_me();
+    h.run();
+    h.get_by_label("surface_votes").click();
+    h.run();
+    assert!(h.state().layers.shows(LayerKind::SurfaceVotes));
+    h.get_by_label(lost_entry);
+    let layer = h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::SurfaceVotes)
+        .expect("the layer drawn")
+        .clone();
+    // A ray from the laser per beam counted: every tally of the frame's beams.
+    let counted: usize = run
+        .run
+        .surface_tallies_at(t.frame)
+        .iter()
+        .map(|t| t.crossing.reflected + t.crossing.passed + t.crossing.opaque + t.lost)
+        .sum();
+    let Shape::Segments {
+        segments, colors, ..
+    } = &layer.shapes[0]
+    else {
+        panic!("rays first: {:?}", layer.shapes[0]);
+    };
+    assert_eq!(segments.len(), counted);
+    let lavender = Color::VOTE_LOST.with_alpha(70);
+    let on_the_pane = segments
+        .iter()
+        .zip(colors)
+        .filter(|(s, c)| **c == lavender && s[1][1].abs() < 0.01)
+        .count();
+    assert!(on_the_pane >= t.lost, "{on_the_pane} of {}", t.lost);
+    // The run at this frame says what the window's beams said.
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label(&format!(
+        "window #{window}'s beams: {} lost at a slant: a vote for glass or a mirror onto open space",
+        t.lost
+    ));
+}
+
 /// A viewer on the test scene `tests/data/NAME`, written to a directory that
 /// lives as long as the returned guard, once its whole-recording run is done.
 fn open_test_scene(name: &str) -> (Harness<'static, Viewer>, tempfile::TempDir) {

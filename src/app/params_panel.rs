@@ -143,6 +143,40 @@ impl ParamsPanel {
             .collect()
     }
 
+    /// What frame `frame`'s beams said of each tracked line in the last run,
+    /// beam by beam (the fused detector's surface votes), from `recording`
+    /// (the one shown, calibrated by the panel's laser). Nothing while the
+    /// run is one with another laser calibration (a newer run is coming).
+    pub fn surface_beams_at(
+        &self,
+        recording: &Recording,
+        frame: usize,
+    ) -> Vec<crate::pipeline::SurfaceBeams> {
+        match &self.last_run {
+            Some(r) if r.params.laser == recording.laser_calibration => {
+                crate::pipeline::surface_beams_at(
+                    &r.run,
+                    recording,
+                    frame,
+                    r.params.yang_wang.likelihood_sigma_m,
+                )
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// What the last run did with frame `frame`'s observations, in order:
+    /// empty until a run with the panel's parameters has finished (the
+    /// frame's observations are made with those).
+    pub fn outcomes_at(&self, frame: usize) -> Vec<crate::pipeline::ObservationOutcome> {
+        match &self.last_run {
+            Some(r) if r.params == self.params => {
+                crate::pipeline::outcomes_at(&r.run.outcomes, frame).to_vec()
+            }
+            _ => Vec::new(),
+        }
+    }
+
     /// Confirmed windows of the last run already seen by `frame` (map frame).
     pub fn windows_known_by(&self, frame: usize) -> Vec<[Point2; 2]> {
         self.known(frame, true).map(|m| [m.start, m.end]).collect()

@@ -19,7 +19,7 @@ use super::timeline::Timeline;
 use super::top_bar::{TopBar, TopBarAction};
 use crate::io::TopicChoice;
 use crate::pipeline::Pipeline;
-use crate::view::{FrameExtras, LayerSet};
+use crate::view::{FrameExtras, LayerKind, LayerSet};
 
 mod dropped;
 mod export;
@@ -240,7 +240,13 @@ impl Viewer {
         let mirrors = self.params.mirrors_known_by(frame);
         let bands = self.params.bands_known_by(frame);
         let windows = self.params.windows_known_by(frame);
+        let votes = if self.layers.shows(LayerKind::SurfaceVotes) {
+            self.params.surface_beams_at(p.recording(), frame)
+        } else {
+            Vec::new()
+        };
         let run = self.params.last_run.clone();
+        let outcomes = self.params.outcomes_at(frame);
         let rec = p.recording().clone();
         let params = self.params.params.clone();
         let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
@@ -263,6 +269,8 @@ impl Viewer {
             windows: &windows,
             occupancy: left.as_ref(),
             correction: params.correction.mode,
+            surface_beams: &votes,
+            outcomes: &outcomes,
         };
         if comparing {
             self.compare_views(ui, &p, extras);
@@ -317,7 +325,15 @@ impl Viewer {
             b.bands_known_by(frame),
             b.windows_known_by(frame),
         );
+        let b_votes = if self.layers.shows(LayerKind::SurfaceVotes) {
+            b.surface_beams_at(&b_rec, frame)
+        } else {
+            Vec::new()
+        };
+        let b_outcomes = b.outcomes_at(frame);
         let b_extras = FrameExtras {
+            surface_beams: &b_votes,
+            outcomes: &b_outcomes,
             mirrors: &mirrors,
             bands: &bands,
             windows: &windows,

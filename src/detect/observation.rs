@@ -52,6 +52,10 @@ pub struct LineObservation {
     /// intensity threshold: a mirror's saturated return, which glass (200-240
     /// in the sensor model) does not give. False for the other evidence.
     pub saturated: bool,
+    /// A head-on run cut by the sweep's edge or by a wall in the surface's
+    /// own plane (its middle beam off the normal), so its angle was given
+    /// `track.cut_run_sigma_alpha_deg`. False for the other evidence.
+    pub cut_run: bool,
 }
 
 impl LineObservation {
@@ -71,6 +75,7 @@ impl LineObservation {
             evidence,
             head_on: None,
             saturated: false,
+            cut_run: false,
         }
     }
 

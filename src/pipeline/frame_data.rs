@@ -2,6 +2,8 @@
 //! what the per-frame detectors found in it.
 
 use super::Params;
+use super::observations::frame_observations;
+use crate::detect::LineObservation;
 use crate::detect::yang_wang::{MapContext, MapField, YangWangCandidate, predict_in_map};
 use crate::detect::zhu::{ZhuDetection, detect};
 use crate::geom::{Point2, Pose2};
@@ -48,6 +50,10 @@ pub struct FrameData {
     /// Whether Yang & Wang's likelihood asked the map built so far (the
     /// whole-recording run's, before this frame) besides the scan.
     pub asked_map: bool,
+    /// The observations the tracker gets from this frame (laser frame; see
+    /// [`frame_observations`]), in the order the whole-recording run hands
+    /// them to it: none for Zhu's own map.
+    pub observations: Vec<LineObservation>,
 }
 
 impl FrameData {
@@ -83,6 +89,8 @@ impl FrameData {
             .iter()
             .map(|d| d.detection.near_sweep_edge(&scan))
             .collect();
+        let yang_wang = predict_in_map(&scan, &params.yang_wang, map.as_ref());
+        let observations = frame_observations(params.detector, &scan, &zhu, &yang_wang, params);
         FrameData {
             frame: i,
             stamp_ns: frame.stamp_ns,
@@ -92,8 +100,9 @@ impl FrameData {
             beam_count: scan.len(),
             zhu,
             zhu_near_sweep_edge,
-            yang_wang: predict_in_map(&scan, &params.yang_wang, map.as_ref()),
+            yang_wang,
             asked_map: map.is_some(),
+            observations,
         }
     }
 

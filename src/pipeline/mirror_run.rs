@@ -9,15 +9,18 @@ use super::detector::DetectorKind;
 use super::observation_outcome::{Fate, ObservationOutcome};
 use super::observations::frame_observations;
 use super::params::Params;
+use super::surface_tally::{
+    MIN_CROSSING_BEAMS, SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface,
+};
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
-use crate::detect::{BeamIndex, Evidence, Line2, LineObservation};
+use crate::detect::{Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    CornerMirror, EkfMirrorMap, MergeOutcome, SonarVerdict, TrackOutcome, ZhuMirrorMap,
-    beams_toward, beams_toward_corner, corner_bounces, corner_growth, corner_point, lost_beams,
-    seen_through, sonar_verdict, tally_crossings,
+    CornerMirror, EkfMirrorMap, MergeOutcome, SonarVerdict, SurfaceVote, TrackOutcome,
+    ZhuMirrorMap, beams_toward_corner, corner_bounces, corner_growth, corner_point, seen_through,
+    sonar_verdict,
 };
 
 pub use crate::track::{SurfaceKind, surface_kind};
@@ -53,6 +56,22 @@ pub struct MirrorRun {
     /// Zhu, or with `yang_wang.map_likelihood` off): asking it before frame
     /// `i` gives what the run asked at frame `i`.
     pub map_field: Option<Arc<MapField>>,
+    /// What each frame's beams said of each live track's surface, in frame
+    /// order (the fused detector's; empty for the others): the votes that
+    /// made it a mirror or a window, for the viewer to show frame by frame.
+    pub surface_tallies: Vec<SurfaceTally>,
+}
+
+impl MirrorRun {
+    /// The [`MirrorRun::surface_tallies`] of frame `frame`.
+    pub fn surface_tallies_at(&self, frame: usize) -> &[SurfaceTally] {
+        let t = &self.surface_tallies;
+        let (a, b) = (
+            t.partition_point(|s| s.frame < frame),
+            t.partition_point(|s| s.frame <= frame),
+        );
+        &t[a..b]
+    }
 }
 
 /// Runs `params.detector` over every frame.
@@ -60,14 +79,6 @@ pub fn run_mirrors(recording: &Recording, params: &Params) -> MirrorRun {
     let mut keep = |_| true;
     run_mirrors_until(recording, params, &mut keep).expect("never cancelled")
 }
-
-/// A track's crossings are tallied only while its middle is this near the laser,
-/// metres (farther, the beams across it are too sparse to vote).
-const TALLY_RANGE_M: f64 = 8.0;
-
-/// A frame votes on a track when at least this many beams cross it (or, for
-/// [`MirrorTrack::opaque_frames`], return from its surface at a slant).
-const MIN_CROSSING_BEAMS: usize = 3;
 
 /// How far past a head-on-only track's ends its crossings are tallied, metres.
 const HEAD_ON_MARGIN_M: f64 = 1.0;
@@ -128,32 +139,15 @@ fn behind_confirmed(
     tracks.hiding_a_hit(laser, &hits, frame, k, &through_here)
 }
 
-/// A sweep's end points by beam and the nearest-return index over them,
-/// made when first asked and then shared by the frame's tallies and its
-/// corner pass (building the index turns every beam into a direction).
-struct SweepIndex<'a> {
-    scan: &'a Scan,
-    points: &'a OnceCell<Vec<Point2>>,
-    index: &'a OnceCell<BeamIndex<'a>>,
-}
-
-impl<'a> SweepIndex<'a> {
-    /// The end points by beam (NaN without a return).
-    fn points(&self) -> &'a [Point2] {
-        self.points.get_or_init(|| self.scan.points_by_beam())
-    }
-
-    /// The index over [`SweepIndex::points`].
-    fn index(&self) -> &'a BeamIndex<'a> {
-        self.index
-            .get_or_init(|| BeamIndex::new(self.scan, self.points()))
-    }
-}
-
 /// Tallies the crossings of every live track the laser at `laser` sees.
-fn tally_tracks(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, params: &Params) {
-    let scan = sweep.scan;
-    let inv = laser.inverse();
+fn tally_tracks(
+    map: &mut EkfMirrorMap,
+    sweep: &SweepIndex<'_>,
+    laser: &Pose2,
+    frame: usize,
+    params: &Params,
+    kept: &mut Vec<SurfaceTally>,
+) {
     for t in &mut map.tracks {
         // Only from the side it was seen from: from behind, a pillar's far face
         // is hidden by its near ones, and its beams say nothing about it.
@@ -161,51 +155,36 @@ fn tally_tracks(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, param
             continue;
         }
         // A track seen only head on knows its surface only where the laser met it
-        // square; the beams just past that are the ones that say glass or mirror.
+        // square; the beams just past that are the ones that say glass or mirror
+        // (and, as for the beams through it, its extent grows over where they met it).
         let head_on_only = t.count(Evidence::Intensity) + t.count(Evidence::Gap) == 0;
         let margin = if head_on_only { HEAD_ON_MARGIN_M } else { 0.0 };
-        let surface = t.ends.map(|p| inv.transform_point(p));
-        let ends = widen(t.ends, margin).map(|p| inv.transform_point(p));
-        let mid = [
-            (ends[0][0] + ends[1][0]) / 2.0,
-            (ends[0][1] + ends[1][1]) / 2.0,
-        ];
-        if mid[0].hypot(mid[1]) > TALLY_RANGE_M {
-            continue;
-        }
-        if (ends[1][0] - ends[0][0]).hypot(ends[1][1] - ends[0][1]) < 0.15 {
-            continue;
-        }
-        let Some(line) = Line2::through_points(ends[0], ends[1]) else {
+        let ends = widen(t.ends, margin);
+        let sigma = params.yang_wang.likelihood_sigma_m;
+        let Some((crossing, lost, vote, at)) =
+            tally_surface(sweep, laser, ends, t.ends, sigma, &mut |_| {})
+        else {
             continue;
         };
-        let line = line.facing_away_from_origin();
-        let (points, real) = (sweep.points(), sweep.index());
-        let beams = beams_toward(scan, ends);
-        let tally = tally_crossings(
-            points,
-            beams.clone(),
-            &line,
+        match vote {
+            Some(SurfaceVote::Opaque) => t.opaque_frames += 1,
+            Some(SurfaceVote::Reflected) => t.crossing_votes.push((at, true)),
+            Some(SurfaceVote::Passed) => t.crossing_votes.push((at, false)),
+            Some(SurfaceVote::Lost) => t.lost_votes.push(at),
+            None => {}
+        }
+        let tally = SurfaceTally {
+            frame,
+            track: t.id,
             ends,
-            surface,
-            real,
-            params.yang_wang.likelihood_sigma_m,
-        );
-        // A surface seen solid at a slant is neither glass nor a mirror, and the
-        // beams past it crossed the line beyond its ends: no vote.
-        if tally.opaque >= MIN_CROSSING_BEAMS {
-            t.opaque_frames += 1;
-        } else if tally.reflected + tally.passed >= MIN_CROSSING_BEAMS {
-            let at = laser.transform_point(tally.mean_crossing);
-            t.crossing_votes.push((at, tally.reflected >= tally.passed));
-        } else {
-            // Nothing came back from beyond it: a pane onto open space, if the
-            // beams that met it at a slant were lost (and, as for the beams
-            // through it, the extent grows over where they met it).
-            let lost = lost_beams(scan, &beams, &line, ends);
-            if lost.count >= MIN_CROSSING_BEAMS {
-                t.lost_votes.push(laser.transform_point(lost.mean_crossing));
-            }
+            surface: t.ends,
+            crossing,
+            lost,
+            vote,
+            at,
+        };
+        if tally.any() {
+            kept.push(tally);
         }
     }
 }
@@ -325,6 +304,7 @@ pub struct MirrorRunner<'p> {
     /// the laser saw through then ([`EkfMirrorMap::cut_by_sightlines`]; the
     /// caller's frames need not hold their scans).
     anchor_sweeps: HashMap<usize, Scan>,
+    surface_tallies: Vec<SurfaceTally>,
 }
 
 /// The beams of `scan` without their intensities and headings (all
@@ -354,6 +334,7 @@ impl<'p> MirrorRunner<'p> {
             detections: Vec::with_capacity(frames),
             outcomes: Vec::new(),
             anchor_sweeps: HashMap::new(),
+            surface_tallies: Vec::new(),
         }
     }
 
@@ -390,6 +371,7 @@ impl<'p> MirrorRunner<'p> {
                 self.outcomes.push(ObservationOutcome {
                     frame: i,
                     evidence: Evidence::Intensity,
+                    cut_run: false,
                     fate,
                 });
             }
@@ -424,6 +406,7 @@ impl<'p> MirrorRunner<'p> {
             self.outcomes.push(ObservationOutcome {
                 frame: i,
                 evidence: o.evidence,
+                cut_run: o.cut_run,
                 fate,
             });
         }
@@ -437,7 +420,7 @@ impl<'p> MirrorRunner<'p> {
                 points: &points,
                 index: &index,
             };
-            tally_tracks(tracks, &sweep, &l, params);
+            tally_tracks(tracks, &sweep, &l, i, params, &mut self.surface_tallies);
             tally_sonar(tracks, recording, i);
             grow_into_corners(tracks, &sweep, &l, params);
         }
@@ -461,6 +444,7 @@ impl<'p> MirrorRunner<'p> {
             detections,
             outcomes,
             anchor_sweeps,
+            surface_tallies,
         } = self;
         if !tracks.tracks.is_empty() {
             let n = recording.len();
@@ -490,6 +474,7 @@ impl<'p> MirrorRunner<'p> {
             detections,
             outcomes,
             map_field: map_field.map(Arc::new),
+            surface_tallies,
         }
     }
 }

@@ -20,6 +20,7 @@ mod run_outputs;
 mod run_story;
 #[cfg(test)]
 mod story_scene;
+mod surface_tally;
 mod zhu_story;
 
 pub use evaluation::{
@@ -47,6 +48,7 @@ pub use report::{ReportMirror, ReportTopics, RunReport, Timing, TrackEvidence, r
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
 pub use run_story::run_story;
+pub use surface_tally::{SurfaceBeams, SurfaceTally, surface_beams_at};
 pub use zhu_story::zhu_story;
 
 use std::collections::HashMap;

@@ -31,6 +31,9 @@ pub struct ObservationOutcome {
     pub frame: usize,
     /// What saw it.
     pub evidence: Evidence,
+    /// A head-on run cut by a wall in the surface's plane or the sweep's
+    /// edge ([`crate::detect::LineObservation::cut_run`]).
+    pub cut_run: bool,
     /// The tracker's answer.
     pub fate: Fate,
 }
@@ -50,6 +53,7 @@ mod tests {
         ObservationOutcome {
             frame,
             evidence: Evidence::Gap,
+            cut_run: false,
             fate: Fate::Started(frame),
         }
     }

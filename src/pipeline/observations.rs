@@ -69,6 +69,7 @@ pub fn head_on_observation(
     if detection.near_sweep_edge(scan) || detection.cut_by_surface(scan, &line, CUT_TOLERANCE_M) {
         let sa = params.track.cut_run_sigma_alpha_deg.to_radians();
         o.covariance[0][0] = sa * sa;
+        o.cut_run = true;
     }
     o.saturated = detection.intensity > params.zhu.intensity_threshold;
     Some(o)
@@ -123,5 +124,79 @@ pub fn frame_observations(
             )
             .chain(gaps)
             .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::Scan;
+
+    /// 181 beams of 1 deg from -90 deg (beam k at k - 90 deg) onto the plane
+    /// x = 2: beam k returns from it where `solid(k)` (intensity `strong` on
+    /// `run`, 100 elsewhere) and is lost beyond it otherwise.
+    fn sweep(
+        run: std::ops::RangeInclusive<usize>,
+        solid: impl Fn(usize) -> bool,
+        strong: f32,
+    ) -> Scan {
+        let a = |k: usize| (k as f64 - 90.0).to_radians();
+        Scan {
+            angle_min: (-90f32).to_radians(),
+            angle_increment: 1f32.to_radians(),
+            range_min: 0.05,
+            range_max: 30.0,
+            ranges: (0..181)
+                .map(|k| {
+                    if solid(k) && a(k).cos() > 0.1 {
+                        (2.0 / a(k).cos()) as f32
+                    } else {
+                        f32::INFINITY
+                    }
+                })
+                .collect(),
+            intensities: (0..181)
+                .map(|k| if run.contains(&k) { strong } else { 100.0 })
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_head_on_run_cut_by_the_wall_beside_it_gets_the_cut_runs_angle_uncertainty() {
+        let params = Params::default();
+        let (whole_sa, cut_sa) = (
+            params.track.intensity_sigma_alpha_deg.to_radians(),
+            params.track.cut_run_sigma_alpha_deg.to_radians(),
+        );
+        let observe = |scan: &Scan| {
+            let d = detection_points(scan, params.track.window_intensity_threshold).remove(0);
+            head_on_observation(&d, scan, &params).expect("an observation")
+        };
+        // Glass (230: above the window threshold, below Zhu's 250) on x = 2
+        // met over -3..3 deg with open space round it: a whole run, its
+        // line x = 2 from y = -0.105 to 0.105 (2 tan 3 deg).
+        let pane = sweep(87..=93, |k| (87..=93).contains(&k), 230.0);
+        let o = observe(&pane);
+        assert!(!o.cut_run && !o.saturated);
+        assert_eq!(o.evidence, Evidence::HeadOn);
+        assert!((o.covariance[0][0] - whole_sa * whole_sa).abs() < 1e-15);
+        assert!(o.alpha.abs() < 1e-6 && (o.rho - 2.0).abs() < 1e-6, "{o:?}");
+        let tan3 = 3f64.to_radians().tan();
+        for (end, y) in o.ends.iter().zip([-2.0 * tan3, 2.0 * tan3]) {
+            assert!(
+                (end[0] - 2.0).abs() < 1e-5 && (end[1] - y).abs() < 1e-5,
+                "{end:?}"
+            );
+        }
+        // The wall it is set in runs on below 0 deg (returns of 100 from x = 2):
+        // the run is 0..3 deg, and beam -1 deg, past its end, returns from its
+        // line. Cut: its angle gets the cut runs' 3 deg.
+        let framed = sweep(90..=93, |k| k <= 93, 230.0);
+        let o = observe(&framed);
+        assert!(o.cut_run);
+        assert!((o.covariance[0][0] - cut_sa * cut_sa).abs() < 1e-15);
+        // A mirror's run saturates (255).
+        assert!(observe(&sweep(87..=93, |k| (87..=93).contains(&k), 255.0)).saturated);
     }
 }

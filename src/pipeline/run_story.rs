@@ -5,9 +5,9 @@
 //! end of the run, with the tracks confirmed or dropped at that frame.
 
 use super::observation_outcome::{Fate, outcomes_at};
-use super::{MirrorRun, RunMap, RunReport};
+use super::{MirrorRun, RunMap, RunReport, SurfaceTally};
 use crate::detect::Evidence;
-use crate::track::{DropReason, EkfMirrorMap, ZhuMirrorMap};
+use crate::track::{DropReason, EkfMirrorMap, SurfaceVote, ZhuMirrorMap};
 
 /// How many merges a name follows (a merge chain is short; this bounds a cycle).
 const MAX_MERGES_FOLLOWED: usize = 16;
@@ -46,7 +46,19 @@ pub fn run_story(
             ),
             Fate::NoPose => "not placed: the frame has no pose".to_string(),
         };
-        lines.push(format!("{}: {what}", evidence_name(o.evidence)));
+        let cut = if o.cut_run {
+            " (its run cut by a wall beside it or the sweep's edge: its angle uncertain)"
+        } else {
+            ""
+        };
+        lines.push(format!("{}{cut}: {what}", evidence_name(o.evidence)));
+    }
+    for t in run.surface_tallies_at(frame) {
+        lines.push(format!(
+            "{}'s beams: {}",
+            names.of(t.track, frame),
+            surface_words(t)
+        ));
     }
     for m in report.mirrors.iter().filter(|m| m.confirmed_frame == frame) {
         lines.push(format!("mirror #{} confirmed here", m.id));
@@ -64,6 +76,30 @@ pub fn run_story(
         }
     }
     lines
+}
+
+/// What a frame's beams said of a track, and the vote they cast.
+fn surface_words(t: &SurfaceTally) -> String {
+    let c = &t.crossing;
+    let counts = [
+        (c.reflected, "reflected"),
+        (c.passed, "passed through"),
+        (c.opaque, "returned at a slant"),
+        (t.lost, "lost at a slant"),
+    ];
+    let said: Vec<String> = counts
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, what)| format!("{n} {what}"))
+        .collect();
+    let vote = match t.vote {
+        Some(SurfaceVote::Reflected) => "a vote for a mirror",
+        Some(SurfaceVote::Passed) => "a vote for glass (a real surface behind it)",
+        Some(SurfaceVote::Opaque) => "a vote for an opaque surface",
+        Some(SurfaceVote::Lost) => "a vote for glass or a mirror onto open space",
+        None => "too few to vote",
+    };
+    format!("{}: {vote}", said.join(", "))
 }
 
 fn evidence_name(e: Evidence) -> &'static str {
@@ -224,6 +260,43 @@ mod tests {
                 "mirror #0 confirmed here"
             ]
         );
+    }
+
+    #[test]
+    fn the_fused_story_tells_what_each_frames_beams_said_of_the_mirror() {
+        // The room's 44 phantom beams (2 to 12.5 deg each side; see
+        // `surface_tally`'s tests) each frame; then none, lost behind it.
+        let mut rec = mirror_room(&[Some(Pose2::IDENTITY); 5]);
+        for f in &mut rec.frames[3..] {
+            f.scan
+                .ranges
+                .iter_mut()
+                .filter(|r| **r > 4.0)
+                .for_each(|r| *r = f32::INFINITY);
+        }
+        let s = story_of(&rec, DetectorKind::Fused);
+        let said = |frame: usize| -> Vec<&String> {
+            s[frame]
+                .iter()
+                .filter(|l| l.contains("'s beams: "))
+                .collect()
+        };
+        for frame in 0..3 {
+            assert_eq!(
+                said(frame),
+                ["mirror #0's beams: 44 reflected: a vote for a mirror"],
+                "frame {frame}"
+            );
+        }
+        for frame in 3..5 {
+            assert_eq!(
+                said(frame),
+                [
+                    "mirror #0's beams: 10 lost at a slant: a vote for glass or a mirror onto open space"
+                ],
+                "frame {frame}"
+            );
+        }
     }
 
     #[test]

@@ -13,6 +13,8 @@ use crate::detect::Line2;
 use crate::geom::{NearestPoint, Point2};
 use crate::record::Scan;
 
+use super::surface_vote::{BeamVote, SurfaceVote};
+
 /// One sweep's verdict on one tracked line.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CrossingTally {
@@ -57,6 +59,23 @@ pub fn tally_crossings(
     real: &dyn NearestPoint,
     sigma: f64,
 ) -> CrossingTally {
+    tally_crossings_by_beam(points, beams, line, ends, surface, real, sigma, &mut |_| {})
+}
+
+/// [`tally_crossings`], handing each beam it counts to `vote` as it counts
+/// it: the opaque ones in index order, then the crossing ones (reflected or
+/// passed) in index order.
+#[allow(clippy::too_many_arguments)]
+pub fn tally_crossings_by_beam(
+    points: &[Point2],
+    beams: BeamsToward,
+    line: &Line2,
+    ends: [Point2; 2],
+    surface: [Point2; 2],
+    real: &dyn NearestPoint,
+    sigma: f64,
+    vote: &mut impl FnMut(BeamVote),
+) -> CrossingTally {
     let (a, b) = (line.along(ends[0]), line.along(ends[1]));
     let (lo, hi) = (a.min(b) + END_MARGIN_M, a.max(b) - END_MARGIN_M);
     if lo >= hi || line.offset <= 0.0 {
@@ -71,6 +90,7 @@ pub fn tally_crossings(
     let n = line.normal;
     let (mut sum, mut opaque) = ([0.0, 0.0], 0);
     let mut crossing: Vec<(usize, Point2)> = Vec::new();
+    let mut crossing_at: Vec<Point2> = Vec::new();
     let [first_range, second_range] = beams.ranges;
     for k in first_range.chain(second_range) {
         let Some(&p) = points.get(k) else {
@@ -90,6 +110,7 @@ pub fn tally_crossings(
             if s > lo && s < hi {
                 sum = [sum[0] + at[0], sum[1] + at[1]];
                 crossing.push((k, p));
+                crossing_at.push(at);
             }
         } else if beyond >= -BEYOND_M
             && s > mid_lo
@@ -97,6 +118,11 @@ pub fn tally_crossings(
             && along_normal < max_cos * p[0].hypot(p[1])
         {
             opaque += 1;
+            vote(BeamVote {
+                beam: k,
+                vote: SurfaceVote::Opaque,
+                at,
+            });
         }
     }
     let mut tally = CrossingTally {
@@ -108,11 +134,23 @@ pub fn tally_crossings(
     };
     let count = crossing.len() as f64;
     tally.mean_crossing = [sum[0] / count, sum[1] / count];
-    for (_, p) in &crossing {
-        match real.nearest_within_excluding(line.reflect(*p), 2.0 * sigma, own.clone()) {
-            Some(_) => tally.reflected += 1,
-            None => tally.passed += 1,
-        }
+    for (&(beam, p), &at) in crossing.iter().zip(&crossing_at) {
+        let verdict = match real.nearest_within_excluding(line.reflect(p), 2.0 * sigma, own.clone())
+        {
+            Some(_) => {
+                tally.reflected += 1;
+                SurfaceVote::Reflected
+            }
+            None => {
+                tally.passed += 1;
+                SurfaceVote::Passed
+            }
+        };
+        vote(BeamVote {
+            beam,
+            vote: verdict,
+            at,
+        });
     }
     tally
 }

@@ -19,6 +19,7 @@ use crate::geom::Point2;
 use crate::record::Scan;
 
 use super::crossings::{BeamsToward, OBLIQUE_DEG};
+use super::surface_vote::{BeamVote, SurfaceVote};
 
 /// Beams meeting the line within this distance of the ends are left out (the
 /// frame, the wall beside the pane), metres.
@@ -41,6 +42,17 @@ pub struct LostBeams {
 /// more), so a lost beam there may be a dropout, not the pane letting it
 /// through.
 pub fn lost_beams(scan: &Scan, beams: &BeamsToward, line: &Line2, ends: [Point2; 2]) -> LostBeams {
+    lost_beams_by_beam(scan, beams, line, ends, &mut |_| {})
+}
+
+/// [`lost_beams`], handing each beam it counts to `vote`, in index order.
+pub fn lost_beams_by_beam(
+    scan: &Scan,
+    beams: &BeamsToward,
+    line: &Line2,
+    ends: [Point2; 2],
+    vote: &mut impl FnMut(BeamVote),
+) -> LostBeams {
     let (a, b) = (line.along(ends[0]), line.along(ends[1]));
     let (lo, hi) = (a.min(b) + END_MARGIN_M, a.max(b) - END_MARGIN_M);
     if lo >= hi || line.offset <= 0.0 {
@@ -66,6 +78,11 @@ pub fn lost_beams(scan: &Scan, beams: &BeamsToward, line: &Line2, ends: [Point2;
         if s > lo && s < hi {
             count += 1;
             sum = [sum[0] + at[0], sum[1] + at[1]];
+            vote(BeamVote {
+                beam: k,
+                vote: SurfaceVote::Lost,
+                at,
+            });
         }
     }
     let mean_crossing = if count == 0 {

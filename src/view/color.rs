@@ -13,6 +13,12 @@ impl Color {
         Color([r, g, b, 255])
     }
 
+    /// This colour with alpha `a`.
+    pub const fn with_alpha(self, a: u8) -> Color {
+        let [r, g, b, _] = self.0;
+        Color([r, g, b, a])
+    }
+
     /// Scan points when the scan has no intensities.
     pub const SCAN_PLAIN: Color = Color::rgb(255, 140, 40);
     /// The trajectory so far.
@@ -69,6 +75,24 @@ impl Color {
     pub const MIRROR_MAP: Color = Color::rgb(255, 255, 255);
     /// A confirmed window (fused detector).
     pub const WINDOW_MAP: Color = Color::rgb(120, 255, 255);
+    /// A tracker observation that updated a track.
+    pub const OBS_JOINED: Color = Color::rgb(255, 170, 60);
+    /// A tracker observation that started a track.
+    pub const OBS_STARTED: Color = Color::rgb(255, 240, 160);
+    /// A tracker observation left out: seen through a confirmed mirror.
+    pub const OBS_SEEN_THROUGH: Color = Color::rgb(240, 70, 110);
+    /// A tracker observation whose fate the run shown does not tell.
+    pub const OBS_UNKNOWN: Color = Color([150, 150, 150, 180]);
+    /// A beam whose return beyond a tracked line reflects onto a real surface (a mirror's phantom).
+    pub const VOTE_REFLECTED: Color = Color::rgb(255, 90, 230);
+    /// A beam whose return beyond a tracked line is a real surface seen through it.
+    pub const VOTE_PASSED: Color = Color::rgb(110, 230, 255);
+    /// A beam returned at a slant from a tracked line's surface (opaque).
+    pub const VOTE_OPAQUE: Color = Color::rgb(215, 160, 90);
+    /// A beam lost through a tracked line at a slant (no return).
+    pub const VOTE_LOST: Color = Color::rgb(175, 175, 255);
+    /// A tracked extent this frame's beams cast no vote on.
+    pub const VOTE_NONE: Color = Color([200, 200, 200, 120]);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

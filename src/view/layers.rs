@@ -3,9 +3,9 @@
 use std::collections::BTreeSet;
 
 use super::{
-    DrawList, GridImage, corrected_scan_layer, occupancy_layer, recorded_scan_layer, robot_layer,
-    scan_layer, simulated_layer, trajectory_layer, true_mirror_layer, world_layer,
-    yang_wang_layers, zhu_layers,
+    DrawList, GridImage, corrected_scan_layer, observation_layer, occupancy_layer,
+    recorded_scan_layer, robot_layer, scan_layer, simulated_layer, surface_vote_layer,
+    trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers, zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -28,6 +28,12 @@ pub struct FrameExtras<'a> {
     pub occupancy: Option<&'a GridImage>,
     /// How the corrected scan layer corrects beams through `mirrors`.
     pub correction: crate::correct::CorrectionMode,
+    /// What the whole-recording run did with this frame's observations, in
+    /// the order it was given them ([`crate::pipeline::outcomes_at`]).
+    pub outcomes: &'a [crate::pipeline::ObservationOutcome],
+    /// The fused run's surface tallies of this frame, beam by beam
+    /// ([`crate::pipeline::surface_beams_at`]; empty for the other detectors).
+    pub surface_beams: &'a [crate::pipeline::SurfaceBeams],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -50,6 +56,9 @@ pub enum LayerKind {
     Scan,
     /// The current scan corrected by the mirrors known so far.
     CorrectedScan,
+    /// The tracker's observations of this frame (gaps; fused: also segments
+    /// and head-on returns), coloured by what the run did with them.
+    Observations,
     /// Zhu: symmetric point pairs, joined.
     ZhuPairs,
     /// Zhu: candidate mirror lines (perpendicular to a strong beam).
@@ -64,6 +73,9 @@ pub enum LayerKind {
     YwGaps,
     /// Yang & Wang: the gap's returns restored by mirror symmetry.
     YwRestored,
+    /// Fused: what this frame's beams said of each tracked line (reflected,
+    /// passed, opaque or lost), the votes that make it a mirror or a window.
+    SurfaceVotes,
     /// Confirmed mirrors of the mirror map (whole-recording run).
     MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
@@ -76,7 +88,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 19] = [
+    pub const ALL: [LayerKind; 21] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
@@ -85,6 +97,7 @@ impl LayerKind {
         LayerKind::RecordedScan,
         LayerKind::Scan,
         LayerKind::CorrectedScan,
+        LayerKind::Observations,
         LayerKind::ZhuPairs,
         LayerKind::ZhuLines,
         LayerKind::ZhuIntersections,
@@ -92,6 +105,7 @@ impl LayerKind {
         LayerKind::ZhuBeams,
         LayerKind::YwGaps,
         LayerKind::YwRestored,
+        LayerKind::SurfaceVotes,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
         LayerKind::ModelGap,
@@ -109,6 +123,7 @@ impl LayerKind {
             LayerKind::Trajectory => "trajectory",
             LayerKind::Scan => "scan",
             LayerKind::RecordedScan => "scan_recorded",
+            LayerKind::Observations => "observations",
             LayerKind::ZhuPairs => "zhu_pairs",
             LayerKind::ZhuLines => "zhu_lines",
             LayerKind::ZhuIntersections => "zhu_intersections",
@@ -116,6 +131,7 @@ impl LayerKind {
             LayerKind::ZhuBeams => "zhu_beams",
             LayerKind::YwGaps => "yw_gaps",
             LayerKind::YwRestored => "yw_restored",
+            LayerKind::SurfaceVotes => "surface_votes",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
             LayerKind::ModelGap => "model_gap",
@@ -142,6 +158,9 @@ impl LayerKind {
             LayerKind::RecordedScan => {
                 "while a [laser] calibration changes the scan: the scan as the file holds it, placed by the file's mount and the scan's stamp (grey)"
             }
+            LayerKind::Observations => {
+                "the tracker's observations of this frame (Yang & Wang's gaps; fused: also Zhu's segments and head-on returns), coloured by what the run did: orange updated a track, cream started one, crimson left out as seen through a confirmed mirror; thin where a wall or the sweep's edge cut a head-on run; dots where it hit the surface"
+            }
             LayerKind::ZhuPairs => {
                 "Zhu: symmetric point pairs about a candidate line (Eq. 6-8), joined"
             }
@@ -160,6 +179,9 @@ impl LayerKind {
             }
             LayerKind::YwRestored => {
                 "Yang & Wang: returns in a gap reflected across its line (Eq. 6-7); blue verified, red rejected"
+            }
+            LayerKind::SurfaceVotes => {
+                "fused: each beam this frame that said something of a tracked line, from the laser to the line (and on to its return): magenta reflected (a mirror's phantom), cyan passed through to a real surface, tan returned at a slant (opaque), lavender lost at a slant; the line in the colour of the frame's vote"
             }
             LayerKind::MirrorMap => {
                 "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame, with their 2-sigma bands"
@@ -185,13 +207,14 @@ impl LayerKind {
 pub struct LayerSet(pub BTreeSet<LayerKind>);
 
 impl Default for LayerSet {
-    /// Every layer but the symmetric pairs (thousands of lines on a mirror frame:
+    /// Every layer but the symmetric pairs and the surface votes (thousands
+    /// of lines on a mirror frame, and a ray per beam by each tracked line:
     /// switched on when needed).
     fn default() -> Self {
         LayerSet(
             LayerKind::ALL
                 .into_iter()
-                .filter(|k| *k != LayerKind::ZhuPairs)
+                .filter(|k| !matches!(k, LayerKind::ZhuPairs | LayerKind::SurfaceVotes))
                 .collect(),
         )
     }
@@ -275,8 +298,21 @@ pub fn build_frame_view(
             extras.correction,
         ));
     }
+    if layers.shows(LayerKind::Observations) && data.in_map_frame() && !data.observations.is_empty()
+    {
+        let laser = data.laser_pose.unwrap_or(crate::geom::Pose2::IDENTITY);
+        list.layers.push(observation_layer::build(
+            &data.observations,
+            extras.outcomes,
+            laser,
+        ));
+    }
     list.layers.extend(zhu_layers::build(&data, layers));
     list.layers.extend(yang_wang_layers::build(&data, layers));
+    if layers.shows(LayerKind::SurfaceVotes) && data.in_map_frame() {
+        list.layers
+            .push(surface_vote_layer::build(extras.surface_beams));
+    }
     if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
         let mut segments: Vec<[[f64; 2]; 2]> = extras.mirrors.to_vec();
         let mut colors = vec![super::Color::MIRROR_MAP; segments.len()];

@@ -1,8 +1,9 @@
 //! What the colours of the current view mean.
 
 use super::{Color, LayerKind, LayerSet, intensity_color, material_color};
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Fate, Pipeline};
 use crate::record::Material;
+use crate::track::SurfaceVote;
 
 /// A swatch and its meaning.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,6 +109,50 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
         legend.entries.push(LegendEntry {
             color: Color::YW_REJECTED,
             label: "Yang & Wang: gap rejected".into(),
+        });
+    }
+    if layers.shows(LayerKind::Observations)
+        && pipeline.params().detector != crate::pipeline::DetectorKind::Zhu
+    {
+        for (fate, label) in [
+            (Some(Fate::Joined(0)), "observation: updated a track"),
+            (Some(Fate::Started(0)), "observation: started a track"),
+            (
+                Some(Fate::SeenThrough(0)),
+                "observation: behind a mirror, left out",
+            ),
+            (None, "observation: fate unknown (rerunning)"),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::fate_color(fate),
+                label: label.into(),
+            });
+        }
+    }
+    if layers.shows(LayerKind::SurfaceVotes) {
+        for (vote, label) in [
+            (
+                SurfaceVote::Reflected,
+                "fused: beam reflected onto a real surface",
+            ),
+            (
+                SurfaceVote::Passed,
+                "fused: beam passed through to a surface",
+            ),
+            (
+                SurfaceVote::Opaque,
+                "fused: beam returned at a slant (opaque)",
+            ),
+            (SurfaceVote::Lost, "fused: beam lost at a slant"),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::vote_color(vote),
+                label: label.into(),
+            });
+        }
+        legend.entries.push(LegendEntry {
+            color: Color::VOTE_NONE,
+            label: "fused: line this frame cast no vote on".into(),
         });
     }
     if layers.shows(LayerKind::MirrorMap) {

@@ -2049,10 +2049,13 @@ fn the_surface_votes_layer_draws_the_beams_lost_through_the_pane_and_the_story_c
     assert!(h.query_by_label(lost_entry).is_none());
     h.get_by_label("surface_votes").scroll_to_me();
     h.run();
+    let left = h.state().map.last_rect.left();
     h.get_by_label("surface_votes").click();
     h.run();
     assert!(h.state().layers.shows(LayerKind::SurfaceVotes));
     h.get_by_label(lost_entry);
+    // Its legend fits the side panel: the map does not move.
+    assert_eq!(h.state().map.last_rect.left(), left);
     let layer = h
         .state()
         .map

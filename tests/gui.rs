@@ -1966,6 +1966,59 @@ fn the_corner_reach_slider_decides_whether_mirrors_reach_their_corner() {
     h.get_by_label_contains("grown into a corner with another mirror on");
 }
 
+#[test]
+fn the_corner_bounces_layer_draws_each_beam_bounced_off_both_mirrors() {
+    use mirrorscope::view::{LayerKind, Shape};
+    let (mut h, _dir) = open_test_scene("mirror_corner");
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let t = *run
+        .run
+        .corner_tallies
+        .iter()
+        .find(|t| t.grown.iter().any(|g| g.is_some()))
+        .expect("a corner pass that grew a mirror");
+    h.state_mut().timeline.frame = t.frame;
+    h.run();
+    assert!(
+        h.state()
+            .map
+            .last_list
+            .layer(LayerKind::CornerBounces)
+            .is_none()
+    );
+    h.get_by_label("corner_bounces").scroll_to_me();
+    h.run();
+    h.get_by_label("corner_bounces").click();
+    h.run();
+    h.get_by_label("corner: where the two mirrors meet");
+    let layer = h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::CornerBounces)
+        .expect("the layer drawn")
+        .clone();
+    // Three legs per bounce (laser to the first mirror, to the second, to
+    // the return restored through both), a dot at each restored return.
+    let bounced: usize = run
+        .run
+        .corner_tallies_at(t.frame)
+        .iter()
+        .map(|t| t.bounces)
+        .sum();
+    let (Shape::Segments { segments, .. }, Shape::Points { positions, .. }) =
+        (&layer.shapes[0], &layer.shapes[1])
+    else {
+        panic!("{:?}", layer.shapes);
+    };
+    assert_eq!((segments.len(), positions.len()), (3 * bounced, bounced));
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label_contains(&format!(
+        "meet in a corner at (10.00, 0.00): {} beams bounced off both, {} onto a real surface",
+        t.bounces, t.verified
+    ));
+}
+
 /// A mirror-clad octagonal column (`tests/data/mirror_octagon`): the run
 /// finds all eight faces, and the history of the face that ran on toward the
 /// room's corner says head-on hits seen past it cut it short.

@@ -198,3 +198,96 @@ fn the_papers_own_detectors_are_left_as_they_are() {
         assert_eq!(mirrors(0.0), mirrors(1.5), "{}", detector.name());
     }
 }
+
+/// The distance from `p` to the segment `a`-`b`.
+fn to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (d, w) = ([b[0] - a[0], b[1] - a[1]], [p[0] - a[0], p[1] - a[1]]);
+    let t = ((w[0] * d[0] + w[1] * d[1]) / (d[0] * d[0] + d[1] * d[1])).clamp(0.0, 1.0);
+    (w[0] - t * d[0]).hypot(w[1] - t * d[1])
+}
+
+/// The distance from `p` to the line through `ends`.
+fn to_line(p: [f64; 2], [a, b]: [[f64; 2]; 2]) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    ((p[0] - a[0]) * d[1] - (p[1] - a[1]) * d[0]).abs() / d[0].hypot(d[1])
+}
+
+#[test]
+fn the_corner_pass_is_kept_frame_by_frame_and_drawn_bounce_by_bounce() {
+    use mirrorscope::pipeline::{corner_beams_at, run_mirrors, run_report, run_story};
+    let rec = mirror_corner();
+    let params = params(DetectorKind::Fused, Params::default().track.corner_reach_m);
+    let run = run_mirrors(&rec, &params);
+    let report = run_report("mirror_corner", &rec, &run, &params);
+    let world = rec.world.as_ref().expect("a world");
+    assert!(
+        run.corner_tallies.len() >= 20,
+        "{}",
+        run.corner_tallies.len()
+    );
+    // The right-angle corner of the mirrors y = 0 and x = 10, and the
+    // 135-degree one of x = 0 and the mirror from (0, 6) to (2, 8).
+    let corners = [[10.0, 0.0], [0.0, 6.0]];
+    let (mut bounces, mut verified, mut grew_at) = (0, 0, None);
+    for t in &run.corner_tallies {
+        assert!(
+            corners
+                .iter()
+                .any(|c| (t.corner[0] - c[0]).hypot(t.corner[1] - c[1]) < 0.02),
+            "{t:?}"
+        );
+        if grew_at.is_none() && t.grown.iter().any(|g| g.is_some()) {
+            grew_at = Some(t.frame);
+        }
+    }
+    let mut frames: Vec<usize> = run.corner_tallies.iter().map(|t| t.frame).collect();
+    frames.dedup();
+    for &frame in &frames {
+        for pass in corner_beams_at(&run, &rec, frame, &params) {
+            let t = &pass.tally;
+            // Given back bounce by bounce, each pass counts what the run counted.
+            let good = pass.bounces.iter().filter(|b| b.verified).count();
+            assert_eq!(
+                (pass.bounces.len(), good),
+                (t.bounces, t.verified),
+                "frame {frame}"
+            );
+            for b in &pass.bounces {
+                // It met the first mirror, then the other, on their lines...
+                assert!(to_line(b.hits[0], t.ends[b.first]) < 1e-6, "{b:?}");
+                assert!(to_line(b.hits[1], t.ends[1 - b.first]) < 1e-6, "{b:?}");
+                // ... and where it was verified, its return restored through
+                // both lies on a surface of the world (within 2 sigma, 0.2 m,
+                // of a return, itself within the range noise of the surface).
+                if b.verified {
+                    let off = world
+                        .segments
+                        .iter()
+                        .map(|s| to_segment(b.restored, s.from, s.to))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(
+                        off < 0.25,
+                        "frame {frame}: {b:?} lies {off} m from every surface"
+                    );
+                }
+            }
+            bounces += t.bounces;
+            verified += t.verified;
+        }
+    }
+    eprintln!(
+        "{} corner passes on {} frames: {bounces} bounces, {verified} verified",
+        run.corner_tallies.len(),
+        frames.len()
+    );
+    assert!(verified * 100 >= bounces * 85, "{verified} of {bounces}");
+    // The frame the right-angle pair first grew says so in its story.
+    let frame = grew_at.expect("a pass that grew a mirror");
+    let story = run_story(&run, &report, params.map.min_observations, frame);
+    let line = story
+        .iter()
+        .find(|l| l.contains(" meet in a corner at (10.00, 0.00): "))
+        .unwrap_or_else(|| panic!("{story:?}"));
+    assert!(line.contains("grow"), "{line}");
+    eprintln!("frame {frame}: {line}");
+}

@@ -165,6 +165,21 @@ impl ParamsPanel {
         }
     }
 
+    /// What frame `frame`'s corner passes found in the last run, bounce by
+    /// bounce, from `recording` (as [`ParamsPanel::surface_beams_at`]).
+    pub fn corner_beams_at(
+        &self,
+        recording: &Recording,
+        frame: usize,
+    ) -> Vec<crate::pipeline::CornerBeams> {
+        match &self.last_run {
+            Some(r) if r.params.laser == recording.laser_calibration => {
+                crate::pipeline::corner_beams_at(&r.run, recording, frame, &r.params)
+            }
+            _ => Vec::new(),
+        }
+    }
+
     /// What the last run did with frame `frame`'s observations, in order:
     /// empty until a run with the panel's parameters has finished (the
     /// frame's observations are made with those).

@@ -247,6 +247,11 @@ impl Viewer {
         };
         let run = self.params.last_run.clone();
         let outcomes = self.params.outcomes_at(frame);
+        let corners = if self.layers.shows(LayerKind::CornerBounces) {
+            self.params.corner_beams_at(p.recording(), frame)
+        } else {
+            Vec::new()
+        };
         let rec = p.recording().clone();
         let params = self.params.params.clone();
         let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
@@ -270,6 +275,7 @@ impl Viewer {
             occupancy: left.as_ref(),
             correction: params.correction.mode,
             surface_beams: &votes,
+            corner_beams: &corners,
             outcomes: &outcomes,
         };
         if comparing {
@@ -331,8 +337,14 @@ impl Viewer {
             Vec::new()
         };
         let b_outcomes = b.outcomes_at(frame);
+        let b_corners = if self.layers.shows(LayerKind::CornerBounces) {
+            b.corner_beams_at(&b_rec, frame)
+        } else {
+            Vec::new()
+        };
         let b_extras = FrameExtras {
             surface_beams: &b_votes,
+            corner_beams: &b_corners,
             outcomes: &b_outcomes,
             mirrors: &mirrors,
             bands: &bands,

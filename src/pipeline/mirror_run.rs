@@ -5,22 +5,20 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::Instant;
 
+use super::corner_tally::{CornerTally, corner_pass};
 use super::detector::DetectorKind;
 use super::observation_outcome::{Fate, ObservationOutcome};
 use super::observations::frame_observations;
 use super::params::Params;
-use super::surface_tally::{
-    MIN_CROSSING_BEAMS, SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface,
-};
+use super::surface_tally::{SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface};
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2, LineObservation};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    CornerMirror, EkfMirrorMap, MergeOutcome, SonarVerdict, SurfaceVote, TrackOutcome,
-    ZhuMirrorMap, beams_toward_corner, corner_bounces, corner_growth, corner_point, seen_through,
-    sonar_verdict,
+    EkfMirrorMap, MergeOutcome, SonarVerdict, SurfaceVote, TrackOutcome, ZhuMirrorMap,
+    seen_through, sonar_verdict,
 };
 
 pub use crate::track::{SurfaceKind, surface_kind};
@@ -60,18 +58,29 @@ pub struct MirrorRun {
     /// order (the fused detector's; empty for the others): the votes that
     /// made it a mirror or a window, for the viewer to show frame by frame.
     pub surface_tallies: Vec<SurfaceTally>,
+    /// What each frame's corner pass found for each pair of confirmed
+    /// mirrors meeting in a corner, in frame order (the fused detector's;
+    /// only passes where some beam bounced off both).
+    pub corner_tallies: Vec<CornerTally>,
 }
 
 impl MirrorRun {
     /// The [`MirrorRun::surface_tallies`] of frame `frame`.
     pub fn surface_tallies_at(&self, frame: usize) -> &[SurfaceTally] {
-        let t = &self.surface_tallies;
-        let (a, b) = (
-            t.partition_point(|s| s.frame < frame),
-            t.partition_point(|s| s.frame <= frame),
-        );
-        &t[a..b]
+        of_frame(&self.surface_tallies, frame, |t| t.frame)
     }
+
+    /// The [`MirrorRun::corner_tallies`] of frame `frame`.
+    pub fn corner_tallies_at(&self, frame: usize) -> &[CornerTally] {
+        of_frame(&self.corner_tallies, frame, |t| t.frame)
+    }
+}
+
+/// The items of `list` (in frame order by `frame_of`) of frame `frame`.
+fn of_frame<T>(list: &[T], frame: usize, frame_of: impl Fn(&T) -> usize) -> &[T] {
+    let a = list.partition_point(|t| frame_of(t) < frame);
+    let b = list.partition_point(|t| frame_of(t) <= frame);
+    &list[a..b]
 }
 
 /// Runs `params.detector` over every frame.
@@ -191,9 +200,16 @@ fn tally_tracks(
 
 /// Grows pairs of confirmed mirrors the laser at `laser` sees from their
 /// faces into the concave corner their lines make, where this sweep's beams
-/// bounce off both and land on real surfaces ([`crate::track::corner`]).
-fn grow_into_corners(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, params: &Params) {
-    let scan = sweep.scan;
+/// bounce off both and land on real surfaces ([`crate::track::corner`]);
+/// what each pair's pass found is added to `kept`.
+fn grow_into_corners(
+    map: &mut EkfMirrorMap,
+    sweep: &SweepIndex<'_>,
+    laser: &Pose2,
+    frame: usize,
+    params: &Params,
+    kept: &mut Vec<CornerTally>,
+) {
     let reach = params.track.corner_reach_m;
     if reach <= 0.0 {
         return;
@@ -201,7 +217,7 @@ fn grow_into_corners(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, 
     let inv = laser.inverse();
     let here = [laser.x, laser.y];
     let k = params.map.min_observations;
-    let mirrors: Vec<(usize, CornerMirror)> = map
+    let mirrors: Vec<usize> = map
         .tracks
         .iter()
         .enumerate()
@@ -211,38 +227,46 @@ fn grow_into_corners(map: &mut EkfMirrorMap, sweep: &SweepIndex, laser: &Pose2, 
                 && t.side_of(here) == t.seen_from
                 && surface_kind(t, &params.track) != SurfaceKind::Window
         })
-        .filter_map(|(i, t)| {
+        .filter(|(_, t)| {
             let ends = t.ends.map(|p| inv.transform_point(p));
-            let line = Line2::through_points(ends[0], ends[1])?.facing_away_from_origin();
             let mid = [
                 (ends[0][0] + ends[1][0]) / 2.0,
                 (ends[0][1] + ends[1][1]) / 2.0,
             ];
-            (mid[0].hypot(mid[1]) <= TALLY_RANGE_M).then_some((i, CornerMirror { line, ends }))
+            Line2::through_points(ends[0], ends[1]).is_some()
+                && mid[0].hypot(mid[1]) <= TALLY_RANGE_M
         })
+        .map(|(i, _)| i)
         .collect();
     if mirrors.len() < 2 {
         return;
     }
-    let (points, real) = (sweep.points(), sweep.index());
     let sigma = params.yang_wang.likelihood_sigma_m;
-    let full_turn = scan.covers_full_turn();
     let mut growth: Vec<(usize, Point2)> = Vec::new();
-    for (a, (ia, ma)) in mirrors.iter().enumerate() {
-        for (ib, mb) in &mirrors[a + 1..] {
-            let Some(corner) = corner_point(ma, mb, reach) else {
+    for (a, &ia) in mirrors.iter().enumerate() {
+        for &ib in &mirrors[a + 1..] {
+            let (ta, tb) = (&map.tracks[ia], &map.tracks[ib]);
+            let ends = [ta.ends, tb.ends];
+            let Some((corner, bounces, grown)) = corner_pass(sweep, laser, ends, reach, sigma)
+            else {
                 continue;
             };
-            let pair = [ma, mb];
-            let beams = beams_toward_corner(scan, pair, corner);
-            let bounces = corner_bounces(points, beams, pair, corner, real, sigma, full_turn);
-            for (m, grown) in corner_growth(&bounces, pair, MIN_CROSSING_BEAMS)
-                .into_iter()
-                .enumerate()
-            {
-                if let Some(p) = grown {
-                    growth.push(([*ia, *ib][m], laser.transform_point(p)));
+            let grown = grown.map(|g| g.map(|p| laser.transform_point(p)));
+            for (m, g) in grown.iter().enumerate() {
+                if let Some(p) = g {
+                    growth.push(([ia, ib][m], *p));
                 }
+            }
+            if !bounces.is_empty() {
+                kept.push(CornerTally {
+                    frame,
+                    mirrors: [ta.id, tb.id],
+                    ends,
+                    corner: laser.transform_point(corner),
+                    bounces: bounces.len(),
+                    verified: bounces.iter().filter(|b| b.verified).count(),
+                    grown,
+                });
             }
         }
     }
@@ -305,6 +329,7 @@ pub struct MirrorRunner<'p> {
     /// caller's frames need not hold their scans).
     anchor_sweeps: HashMap<usize, Scan>,
     surface_tallies: Vec<SurfaceTally>,
+    corner_tallies: Vec<CornerTally>,
 }
 
 /// The beams of `scan` without their intensities and headings (all
@@ -335,6 +360,7 @@ impl<'p> MirrorRunner<'p> {
             outcomes: Vec::new(),
             anchor_sweeps: HashMap::new(),
             surface_tallies: Vec::new(),
+            corner_tallies: Vec::new(),
         }
     }
 
@@ -422,7 +448,7 @@ impl<'p> MirrorRunner<'p> {
             };
             tally_tracks(tracks, &sweep, &l, i, params, &mut self.surface_tallies);
             tally_sonar(tracks, recording, i);
-            grow_into_corners(tracks, &sweep, &l, params);
+            grow_into_corners(tracks, &sweep, &l, i, params, &mut self.corner_tallies);
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
         if let (Some(field), Some(l)) = (&mut self.map_field, laser) {
@@ -445,6 +471,7 @@ impl<'p> MirrorRunner<'p> {
             outcomes,
             anchor_sweeps,
             surface_tallies,
+            corner_tallies,
         } = self;
         if !tracks.tracks.is_empty() {
             let n = recording.len();
@@ -475,6 +502,7 @@ impl<'p> MirrorRunner<'p> {
             outcomes,
             map_field: map_field.map(Arc::new),
             surface_tallies,
+            corner_tallies,
         }
     }
 }

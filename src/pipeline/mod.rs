@@ -3,6 +3,7 @@
 //! themselves. (Detection, tracking, correction and mapping join here as
 //! stages when they exist.)
 
+mod corner_tally;
 mod detector;
 mod evaluation;
 mod frame_data;
@@ -23,6 +24,7 @@ mod story_scene;
 mod surface_tally;
 mod zhu_story;
 
+pub use corner_tally::{CornerBeams, CornerTally, corner_beams_at};
 pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
     segment_coverage,

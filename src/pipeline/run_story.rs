@@ -60,6 +60,25 @@ pub fn run_story(
             surface_words(t)
         ));
     }
+    for c in run.corner_tallies_at(frame) {
+        let [a, b] = c.mirrors.map(|id| names.of(id, frame));
+        let grows: Vec<&str> = [&a, &b]
+            .iter()
+            .zip(c.grown)
+            .filter(|(_, g)| g.is_some())
+            .map(|(n, _)| n.as_str())
+            .collect();
+        let outcome = match grows.as_slice() {
+            [] => "neither grows".to_string(),
+            [one] => format!("{one} grows toward it"),
+            _ => "both grow toward it".to_string(),
+        };
+        lines.push(format!(
+            "{a} and {b} meet in a corner at ({:.2}, {:.2}): {} beams bounced off both, \
+             {} onto a real surface: {outcome}",
+            c.corner[0], c.corner[1], c.bounces, c.verified
+        ));
+    }
     for m in report.mirrors.iter().filter(|m| m.confirmed_frame == frame) {
         lines.push(format!("mirror #{} confirmed here", m.id));
     }

@@ -91,6 +91,8 @@ impl Color {
     pub const VOTE_OPAQUE: Color = Color::rgb(215, 160, 90);
     /// A beam lost through a tracked line at a slant (no return).
     pub const VOTE_LOST: Color = Color::rgb(175, 175, 255);
+    /// Where two mirrors' lines meet in a corner.
+    pub const CORNER: Color = Color::rgb(255, 255, 0);
     /// A tracked extent this frame's beams cast no vote on.
     pub const VOTE_NONE: Color = Color([200, 200, 200, 120]);
     /// Minor grid lines.

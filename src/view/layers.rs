@@ -3,7 +3,7 @@
 use std::collections::BTreeSet;
 
 use super::{
-    DrawList, GridImage, corrected_scan_layer, observation_layer, occupancy_layer,
+    DrawList, GridImage, corner_layer, corrected_scan_layer, observation_layer, occupancy_layer,
     recorded_scan_layer, robot_layer, scan_layer, simulated_layer, surface_vote_layer,
     trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers, zhu_layers,
 };
@@ -34,6 +34,9 @@ pub struct FrameExtras<'a> {
     /// The fused run's surface tallies of this frame, beam by beam
     /// ([`crate::pipeline::surface_beams_at`]; empty for the other detectors).
     pub surface_beams: &'a [crate::pipeline::SurfaceBeams],
+    /// The fused run's corner passes of this frame, bounce by bounce
+    /// ([`crate::pipeline::corner_beams_at`]).
+    pub corner_beams: &'a [crate::pipeline::CornerBeams],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -76,6 +79,9 @@ pub enum LayerKind {
     /// Fused: what this frame's beams said of each tracked line (reflected,
     /// passed, opaque or lost), the votes that make it a mirror or a window.
     SurfaceVotes,
+    /// Fused: beams that bounced off both mirrors of a corner, restored
+    /// through both (verified or not), and how far the mirrors grew.
+    CornerBounces,
     /// Confirmed mirrors of the mirror map (whole-recording run).
     MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
@@ -88,7 +94,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 21] = [
+    pub const ALL: [LayerKind; 22] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
@@ -106,6 +112,7 @@ impl LayerKind {
         LayerKind::YwGaps,
         LayerKind::YwRestored,
         LayerKind::SurfaceVotes,
+        LayerKind::CornerBounces,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
         LayerKind::ModelGap,
@@ -132,6 +139,7 @@ impl LayerKind {
             LayerKind::YwGaps => "yw_gaps",
             LayerKind::YwRestored => "yw_restored",
             LayerKind::SurfaceVotes => "surface_votes",
+            LayerKind::CornerBounces => "corner_bounces",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
             LayerKind::ModelGap => "model_gap",
@@ -183,6 +191,9 @@ impl LayerKind {
             LayerKind::SurfaceVotes => {
                 "fused: each beam this frame that said something of a tracked line, from the laser to the line (and on to its return): magenta reflected (a mirror's phantom), cyan passed through to a real surface, tan returned at a slant (opaque), lavender lost at a slant; the line in the colour of the frame's vote"
             }
+            LayerKind::CornerBounces => {
+                "fused: beams that bounced off both mirrors of a concave corner, from the laser to the first mirror, the second, and the return restored through both: magenta where a real return lies there, red where none does; the corner (yellow) and where each mirror grew toward it (white)"
+            }
             LayerKind::MirrorMap => {
                 "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame, with their 2-sigma bands"
             }
@@ -207,14 +218,19 @@ impl LayerKind {
 pub struct LayerSet(pub BTreeSet<LayerKind>);
 
 impl Default for LayerSet {
-    /// Every layer but the symmetric pairs and the surface votes (thousands
-    /// of lines on a mirror frame, and a ray per beam by each tracked line:
-    /// switched on when needed).
+    /// Every layer but the symmetric pairs, the surface votes and the corner
+    /// bounces (thousands of lines on a mirror frame, and a ray per beam by
+    /// each tracked line or corner: switched on when needed).
     fn default() -> Self {
         LayerSet(
             LayerKind::ALL
                 .into_iter()
-                .filter(|k| !matches!(k, LayerKind::ZhuPairs | LayerKind::SurfaceVotes))
+                .filter(|k| {
+                    !matches!(
+                        k,
+                        LayerKind::ZhuPairs | LayerKind::SurfaceVotes | LayerKind::CornerBounces
+                    )
+                })
                 .collect(),
         )
     }
@@ -312,6 +328,9 @@ pub fn build_frame_view(
     if layers.shows(LayerKind::SurfaceVotes) && data.in_map_frame() {
         list.layers
             .push(surface_vote_layer::build(extras.surface_beams));
+    }
+    if layers.shows(LayerKind::CornerBounces) && data.in_map_frame() {
+        list.layers.push(corner_layer::build(extras.corner_beams));
     }
     if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
         let mut segments: Vec<[[f64; 2]; 2]> = extras.mirrors.to_vec();

@@ -155,6 +155,21 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             label: "fused: line this frame cast no vote on".into(),
         });
     }
+    if layers.shows(LayerKind::CornerBounces) {
+        for (color, label) in [
+            (
+                super::bounce_color(true),
+                "corner: bounce onto a real surface",
+            ),
+            (super::bounce_color(false), "corner: bounce onto nothing"),
+            (Color::CORNER, "corner: where the two mirrors meet"),
+        ] {
+            legend.entries.push(LegendEntry {
+                color,
+                label: label.into(),
+            });
+        }
+    }
     if layers.shows(LayerKind::MirrorMap) {
         legend.entries.push(LegendEntry {
             color: Color::MIRROR_MAP,

@@ -4,6 +4,7 @@
 
 mod camera;
 mod color;
+mod corner_layer;
 mod corrected_scan_layer;
 mod draw_list;
 mod layers;
@@ -25,6 +26,7 @@ mod zhu_layers;
 
 pub use camera::Camera;
 pub use color::{Color, intensity_color, material_color};
+pub use corner_layer::bounce_color;
 pub use draw_list::{DrawList, GridImage, Layer, Shape};
 pub use layers::{FrameExtras, LayerKind, LayerSet, build_frame_view};
 pub use legend::{ColorBar, Legend, LegendEntry, legend_for};

@@ -2019,6 +2019,65 @@ fn the_corner_bounces_layer_draws_each_beam_bounced_off_both_mirrors() {
     ));
 }
 
+#[test]
+fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
+    use egui::accesskit::Role;
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let mut h = harness();
+    open(
+        &mut h,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/yw_corridor.mcap"),
+    );
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let window = run.report.windows[0].id;
+    let t = *run
+        .run
+        .sonar_tallies
+        .iter()
+        .find(|t| t.track == window)
+        .expect("a sonar reading that met the pane");
+    h.state_mut().timeline.frame = t.frame;
+    h.run();
+    // (The maps' "from: sonar" shares the label: the layer's is a checkbox.)
+    h.get_by_role_and_label(Role::CheckBox, "sonar")
+        .scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(Role::CheckBox, "sonar").click();
+    h.run();
+    h.get_by_label("sonar: echo from a tracked line");
+    let layer = h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::Sonar)
+        .expect("the layer drawn")
+        .clone();
+    // A cone per valid reading of the frame, the pane's echoes in green.
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    assert_eq!(layer.shapes.len(), rec.sonar_readings(t.frame).count());
+    let echoes = layer
+        .shapes
+        .iter()
+        .filter(|s| matches!(s, Shape::Polygon { stroke, .. } if *stroke == Color::SONAR_ECHO))
+        .count();
+    let told = run.run.sonar_tallies_at(t.frame);
+    let mut echoing: Vec<usize> = told
+        .iter()
+        .filter(|t| t.verdict == mirrorscope::track::SonarVerdict::Echo)
+        .map(|t| t.reading)
+        .collect();
+    echoing.dedup();
+    assert!(
+        echoes >= 1 && echoes == echoing.len(),
+        "{echoes} of {told:?}"
+    );
+    open_section(&mut h, "The run at this frame");
+    let n = told.iter().filter(|s| s.track == window).count();
+    h.get_by_label(&format!(
+        "window #{window}'s sonar: {n} echoed from it (a surface)"
+    ));
+}
+
 /// A mirror-clad octagonal column (`tests/data/mirror_octagon`): the run
 /// finds all eight faces, and the history of the face that ran on toward the
 /// room's corner says head-on hits seen past it cut it short.

@@ -17,7 +17,7 @@ use mirrorscope::pipeline::{
     DetectorKind, MirrorRun, Params, RunReport, run_mirrors, run_report, surface_beams_at,
 };
 use mirrorscope::record::Recording;
-use mirrorscope::track::SurfaceVote;
+use mirrorscope::track::{SonarVerdict, SurfaceVote};
 
 fn fused() -> Params {
     Params {
@@ -153,6 +153,30 @@ fn the_corridors_mirror_reflects_and_its_pane_passes_frame_by_frame() {
         passed >= 20 && reflected * 20 <= passed && opaque == 0,
         "{:?}",
         votes(window)
+    );
+    // Its sonar ring: the readings whose axis met the pane echoed from it
+    // (sound does not pass glass), and the run kept each verdict by its
+    // frame: they add up to the report's evidence (the track was never
+    // merged with another).
+    let pane = &report.windows[0];
+    let evidence = pane.evidence.as_ref().expect("evidence");
+    let sonar = |v: SonarVerdict| {
+        run.sonar_tallies
+            .iter()
+            .filter(|t| t.track == window && t.verdict == v)
+            .count()
+    };
+    let (echo, through) = (sonar(SonarVerdict::Echo), sonar(SonarVerdict::Through));
+    eprintln!("window #{window}'s sonar: {echo} echoes, {through} answers from beyond");
+    assert!(echo >= 100 && through * 10 <= echo, "{echo} {through}");
+    assert_eq!(
+        (echo, through),
+        (evidence.sonar_echoes, evidence.sonar_through)
+    );
+    assert!(
+        run.sonar_tallies
+            .windows(2)
+            .all(|w| w[0].frame <= w[1].frame)
     );
     // Every tally lies in frame order, and each frame's are found by it.
     assert!(

@@ -180,6 +180,15 @@ impl ParamsPanel {
         }
     }
 
+    /// The last run's sonar verdicts of frame `frame` (empty until a run with
+    /// the panel's parameters has finished: readings are matched by order).
+    pub fn sonar_verdicts_at(&self, frame: usize) -> Vec<crate::pipeline::SonarTally> {
+        match &self.last_run {
+            Some(r) if r.params == self.params => r.run.sonar_tallies_at(frame).to_vec(),
+            _ => Vec::new(),
+        }
+    }
+
     /// What the last run did with frame `frame`'s observations, in order:
     /// empty until a run with the panel's parameters has finished (the
     /// frame's observations are made with those).

@@ -247,6 +247,7 @@ impl Viewer {
         };
         let run = self.params.last_run.clone();
         let outcomes = self.params.outcomes_at(frame);
+        let sonar = self.params.sonar_verdicts_at(frame);
         let corners = if self.layers.shows(LayerKind::CornerBounces) {
             self.params.corner_beams_at(p.recording(), frame)
         } else {
@@ -276,6 +277,7 @@ impl Viewer {
             correction: params.correction.mode,
             surface_beams: &votes,
             corner_beams: &corners,
+            sonar_verdicts: &sonar,
             outcomes: &outcomes,
         };
         if comparing {
@@ -337,6 +339,7 @@ impl Viewer {
             Vec::new()
         };
         let b_outcomes = b.outcomes_at(frame);
+        let b_sonar = b.sonar_verdicts_at(frame);
         let b_corners = if self.layers.shows(LayerKind::CornerBounces) {
             b.corner_beams_at(&b_rec, frame)
         } else {
@@ -345,6 +348,7 @@ impl Viewer {
         let b_extras = FrameExtras {
             surface_beams: &b_votes,
             corner_beams: &b_corners,
+            sonar_verdicts: &b_sonar,
             outcomes: &b_outcomes,
             mirrors: &mirrors,
             bands: &bands,

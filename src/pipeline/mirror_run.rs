@@ -10,7 +10,7 @@ use super::detector::DetectorKind;
 use super::observation_outcome::{Fate, ObservationOutcome};
 use super::observations::frame_observations;
 use super::params::Params;
-use super::surface_tally::{SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface};
+use super::surface_tally::{SonarTally, SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface};
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2, LineObservation};
@@ -62,12 +62,20 @@ pub struct MirrorRun {
     /// mirrors meeting in a corner, in frame order (the fused detector's;
     /// only passes where some beam bounced off both).
     pub corner_tallies: Vec<CornerTally>,
+    /// What each frame's sonar readings said of each live track whose line
+    /// their axis met, in frame order (the fused detector's).
+    pub sonar_tallies: Vec<SonarTally>,
 }
 
 impl MirrorRun {
     /// The [`MirrorRun::surface_tallies`] of frame `frame`.
     pub fn surface_tallies_at(&self, frame: usize) -> &[SurfaceTally] {
         of_frame(&self.surface_tallies, frame, |t| t.frame)
+    }
+
+    /// The [`MirrorRun::sonar_tallies`] of frame `frame`.
+    pub fn sonar_tallies_at(&self, frame: usize) -> &[SonarTally] {
+        of_frame(&self.sonar_tallies, frame, |t| t.frame)
     }
 
     /// The [`MirrorRun::corner_tallies`] of frame `frame`.
@@ -278,15 +286,29 @@ fn grow_into_corners(
     }
 }
 
-/// Tallies the sonar readings of frame `i` against every live track.
-fn tally_sonar(map: &mut EkfMirrorMap, recording: &Recording, i: usize) {
-    for (sonar, reading) in recording.sonar_readings(i) {
+/// Tallies the sonar readings of frame `i` against every live track, each
+/// verdict added to `kept`.
+fn tally_sonar(
+    map: &mut EkfMirrorMap,
+    recording: &Recording,
+    i: usize,
+    kept: &mut Vec<SonarTally>,
+) {
+    for (k, (sonar, reading)) in recording.sonar_readings(i).enumerate() {
         for t in &mut map.tracks {
-            match sonar_verdict(&sonar, reading.range as f64, t.ends) {
-                Some(SonarVerdict::Echo) => t.sonar.0 += 1,
-                Some(SonarVerdict::Through) => t.sonar.1 += 1,
-                None => {}
+            let Some(verdict) = sonar_verdict(&sonar, reading.range as f64, t.ends) else {
+                continue;
+            };
+            match verdict {
+                SonarVerdict::Echo => t.sonar.0 += 1,
+                SonarVerdict::Through => t.sonar.1 += 1,
             }
+            kept.push(SonarTally {
+                frame: i,
+                reading: k,
+                track: t.id,
+                verdict,
+            });
         }
     }
 }
@@ -330,6 +352,7 @@ pub struct MirrorRunner<'p> {
     anchor_sweeps: HashMap<usize, Scan>,
     surface_tallies: Vec<SurfaceTally>,
     corner_tallies: Vec<CornerTally>,
+    sonar_tallies: Vec<SonarTally>,
 }
 
 /// The beams of `scan` without their intensities and headings (all
@@ -361,6 +384,7 @@ impl<'p> MirrorRunner<'p> {
             anchor_sweeps: HashMap::new(),
             surface_tallies: Vec::new(),
             corner_tallies: Vec::new(),
+            sonar_tallies: Vec::new(),
         }
     }
 
@@ -447,7 +471,7 @@ impl<'p> MirrorRunner<'p> {
                 index: &index,
             };
             tally_tracks(tracks, &sweep, &l, i, params, &mut self.surface_tallies);
-            tally_sonar(tracks, recording, i);
+            tally_sonar(tracks, recording, i, &mut self.sonar_tallies);
             grow_into_corners(tracks, &sweep, &l, i, params, &mut self.corner_tallies);
         }
         tracks.end_frame(i, params.map.min_observations, &params.track);
@@ -472,6 +496,7 @@ impl<'p> MirrorRunner<'p> {
             anchor_sweeps,
             surface_tallies,
             corner_tallies,
+            sonar_tallies,
         } = self;
         if !tracks.tracks.is_empty() {
             let n = recording.len();
@@ -503,6 +528,7 @@ impl<'p> MirrorRunner<'p> {
             map_field: map_field.map(Arc::new),
             surface_tallies,
             corner_tallies,
+            sonar_tallies,
         }
     }
 }

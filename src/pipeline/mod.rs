@@ -50,7 +50,7 @@ pub use report::{ReportMirror, ReportTopics, RunReport, Timing, TrackEvidence, r
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
 pub use run_story::run_story;
-pub use surface_tally::{SurfaceBeams, SurfaceTally, surface_beams_at};
+pub use surface_tally::{SonarTally, SurfaceBeams, SurfaceTally, surface_beams_at};
 pub use zhu_story::zhu_story;
 
 use std::collections::HashMap;

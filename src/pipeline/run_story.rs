@@ -7,7 +7,7 @@
 use super::observation_outcome::{Fate, outcomes_at};
 use super::{MirrorRun, RunMap, RunReport, SurfaceTally};
 use crate::detect::Evidence;
-use crate::track::{DropReason, EkfMirrorMap, SurfaceVote, ZhuMirrorMap};
+use crate::track::{DropReason, EkfMirrorMap, SonarVerdict, SurfaceVote, ZhuMirrorMap};
 
 /// How many merges a name follows (a merge chain is short; this bounds a cycle).
 const MAX_MERGES_FOLLOWED: usize = 16;
@@ -58,6 +58,31 @@ pub fn run_story(
             "{}'s beams: {}",
             names.of(t.track, frame),
             surface_words(t)
+        ));
+    }
+    let sonar = run.sonar_tallies_at(frame);
+    let mut tracks: Vec<usize> = sonar.iter().map(|t| t.track).collect();
+    tracks.sort_unstable();
+    tracks.dedup();
+    for id in tracks {
+        let count = |v: SonarVerdict| {
+            sonar
+                .iter()
+                .filter(|t| t.track == id && t.verdict == v)
+                .count()
+        };
+        let (echo, through) = (count(SonarVerdict::Echo), count(SonarVerdict::Through));
+        let mut said = Vec::new();
+        if echo > 0 {
+            said.push(format!("{echo} echoed from it (a surface)"));
+        }
+        if through > 0 {
+            said.push(format!("{through} answered from beyond it (an opening)"));
+        }
+        lines.push(format!(
+            "{}'s sonar: {}",
+            names.of(id, frame),
+            said.join(", ")
         ));
     }
     for c in run.corner_tallies_at(frame) {

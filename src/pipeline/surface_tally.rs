@@ -13,7 +13,8 @@ use crate::detect::{BeamIndex, Line2};
 use crate::geom::{Point2, Pose2};
 use crate::record::{Recording, Scan};
 use crate::track::{
-    BeamVote, CrossingTally, SurfaceVote, beams_toward, lost_beams_by_beam, tally_crossings_by_beam,
+    BeamVote, CrossingTally, SonarVerdict, SurfaceVote, beams_toward, lost_beams_by_beam,
+    tally_crossings_by_beam,
 };
 
 /// A track's crossings are tallied only while its middle is this near the laser,
@@ -56,6 +57,20 @@ impl SurfaceTally {
         let c = &self.crossing;
         c.reflected + c.passed + c.opaque + self.lost > 0
     }
+}
+
+/// What one sonar reading of a frame said of one tracked line its axis met
+/// (`track::sonar_echo`): an echo from it, or an answer from beyond it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SonarTally {
+    /// The frame.
+    pub frame: usize,
+    /// Which of the frame's valid readings (`Recording::sonar_readings`, in order).
+    pub reading: usize,
+    /// The track's id.
+    pub track: usize,
+    /// What it said.
+    pub verdict: SonarVerdict,
 }
 
 /// A frame's [`SurfaceTally`] with the beams that made it (map frame).

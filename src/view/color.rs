@@ -91,6 +91,12 @@ impl Color {
     pub const VOTE_OPAQUE: Color = Color::rgb(215, 160, 90);
     /// A beam lost through a tracked line at a slant (no return).
     pub const VOTE_LOST: Color = Color::rgb(175, 175, 255);
+    /// A sonar reading that met no tracked line.
+    pub const SONAR: Color = Color([210, 200, 140, 160]);
+    /// A sonar reading that echoed from a tracked line (a surface is there).
+    pub const SONAR_ECHO: Color = Color::rgb(120, 255, 160);
+    /// A sonar reading answered from beyond a tracked line (an opening).
+    pub const SONAR_THROUGH: Color = Color::rgb(255, 120, 60);
     /// Where two mirrors' lines meet in a corner.
     pub const CORNER: Color = Color::rgb(255, 255, 0);
     /// A tracked extent this frame's beams cast no vote on.

@@ -4,7 +4,7 @@ use std::collections::BTreeSet;
 
 use super::{
     DrawList, GridImage, corner_layer, corrected_scan_layer, observation_layer, occupancy_layer,
-    recorded_scan_layer, robot_layer, scan_layer, simulated_layer, surface_vote_layer,
+    recorded_scan_layer, robot_layer, scan_layer, simulated_layer, sonar_layer, surface_vote_layer,
     trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers, zhu_layers,
 };
 use crate::geom::Point2;
@@ -34,6 +34,8 @@ pub struct FrameExtras<'a> {
     /// The fused run's surface tallies of this frame, beam by beam
     /// ([`crate::pipeline::surface_beams_at`]; empty for the other detectors).
     pub surface_beams: &'a [crate::pipeline::SurfaceBeams],
+    /// The fused run's sonar verdicts of this frame ([`crate::pipeline::MirrorRun::sonar_tallies_at`]).
+    pub sonar_verdicts: &'a [crate::pipeline::SonarTally],
     /// The fused run's corner passes of this frame, bounce by bounce
     /// ([`crate::pipeline::corner_beams_at`]).
     pub corner_beams: &'a [crate::pipeline::CornerBeams],
@@ -55,6 +57,9 @@ pub enum LayerKind {
     /// The current scan as the file holds it, placed by the file's mount
     /// and the scan's stamp (shown while a laser calibration changes it).
     RecordedScan,
+    /// The frame's sonar readings, each its cone, coloured by what the
+    /// fused run made of it against the tracked lines.
+    Sonar,
     /// The current scan's returns, coloured by intensity.
     Scan,
     /// The current scan corrected by the mirrors known so far.
@@ -94,13 +99,14 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 22] = [
+    pub const ALL: [LayerKind; 23] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
         LayerKind::World,
         LayerKind::Trajectory,
         LayerKind::RecordedScan,
+        LayerKind::Sonar,
         LayerKind::Scan,
         LayerKind::CorrectedScan,
         LayerKind::Observations,
@@ -129,6 +135,7 @@ impl LayerKind {
             LayerKind::World => "world",
             LayerKind::Trajectory => "trajectory",
             LayerKind::Scan => "scan",
+            LayerKind::Sonar => "sonar",
             LayerKind::RecordedScan => "scan_recorded",
             LayerKind::Observations => "observations",
             LayerKind::ZhuPairs => "zhu_pairs",
@@ -163,6 +170,9 @@ impl LayerKind {
             LayerKind::World => "world segments coloured by material",
             LayerKind::Trajectory => "robot path up to the current frame",
             LayerKind::Scan => "current scan returns, coloured by intensity",
+            LayerKind::Sonar => {
+                "this frame's sonar readings, each its cone out to its range: green where it echoed from a tracked line (a surface: glass, a mirror), orange where it was answered from beyond one (an opening), pale where it met none"
+            }
             LayerKind::RecordedScan => {
                 "while a [laser] calibration changes the scan: the scan as the file holds it, placed by the file's mount and the scan's stamp (grey)"
             }
@@ -218,9 +228,10 @@ impl LayerKind {
 pub struct LayerSet(pub BTreeSet<LayerKind>);
 
 impl Default for LayerSet {
-    /// Every layer but the symmetric pairs, the surface votes and the corner
-    /// bounces (thousands of lines on a mirror frame, and a ray per beam by
-    /// each tracked line or corner: switched on when needed).
+    /// Every layer but the symmetric pairs, the surface votes, the corner
+    /// bounces and the sonar (thousands of lines on a mirror frame, a ray per
+    /// beam by each tracked line or corner, a cone per sonar: switched on
+    /// when needed).
     fn default() -> Self {
         LayerSet(
             LayerKind::ALL
@@ -228,7 +239,10 @@ impl Default for LayerSet {
                 .filter(|k| {
                     !matches!(
                         k,
-                        LayerKind::ZhuPairs | LayerKind::SurfaceVotes | LayerKind::CornerBounces
+                        LayerKind::ZhuPairs
+                            | LayerKind::SurfaceVotes
+                            | LayerKind::CornerBounces
+                            | LayerKind::Sonar
                     )
                 })
                 .collect(),
@@ -298,6 +312,10 @@ pub fn build_frame_view(
         let laser = robot.compose(&rec.laser_mount);
         list.layers
             .push(recorded_scan_layer::build(&rec.file_scan(frame), laser));
+    }
+    if layers.shows(LayerKind::Sonar) && data.in_map_frame() {
+        list.layers
+            .push(sonar_layer::build(rec, frame, extras.sonar_verdicts));
     }
     if layers.shows(LayerKind::Scan) {
         list.layers.push(scan_layer::build(&data));

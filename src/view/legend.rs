@@ -3,7 +3,7 @@
 use super::{Color, LayerKind, LayerSet, intensity_color, material_color};
 use crate::pipeline::{Fate, Pipeline};
 use crate::record::Material;
-use crate::track::SurfaceVote;
+use crate::track::{SonarVerdict, SurfaceVote};
 
 /// A swatch and its meaning.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +62,22 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             color: Color::SCAN_RECORDED,
             label: "scan as the file holds it (before the laser calibration)".into(),
         });
+    }
+    let has_sonar = || recording.frames.iter().any(|f| !f.sonar.is_empty());
+    if layers.shows(LayerKind::Sonar) && has_sonar() {
+        for (verdict, label) in [
+            (Some(SonarVerdict::Echo), "sonar: echo from a tracked line"),
+            (
+                Some(SonarVerdict::Through),
+                "sonar: answered from beyond one",
+            ),
+            (None, "sonar reading"),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::sonar_color(verdict),
+                label: label.into(),
+            });
+        }
     }
     let zhu = [
         (

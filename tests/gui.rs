@@ -1979,25 +1979,8 @@ fn the_corner_bounces_layer_draws_each_beam_bounced_off_both_mirrors() {
         .expect("a corner pass that grew a mirror");
     h.state_mut().timeline.frame = t.frame;
     h.run();
-    assert!(
-        h.state()
-            .map
-            .last_list
-            .layer(LayerKind::CornerBounces)
-            .is_none()
-    );
-    h.get_by_label("corner_bounces").scroll_to_me();
-    h.run();
-    h.get_by_label("corner_bounces").click();
-    h.run();
+    let layer = switch_layer_on(&mut h, LayerKind::CornerBounces);
     h.get_by_label("corner: where the two mirrors meet");
-    let layer = h
-        .state()
-        .map
-        .last_list
-        .layer(LayerKind::CornerBounces)
-        .expect("the layer drawn")
-        .clone();
     // Three legs per bounce (laser to the first mirror, to the second, to
     // the return restored through both), a dot at each restored return.
     let bounced: usize = run
@@ -2021,7 +2004,6 @@ fn the_corner_bounces_layer_draws_each_beam_bounced_off_both_mirrors() {
 
 #[test]
 fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
-    use egui::accesskit::Role;
     use mirrorscope::view::{Color, LayerKind, Shape};
     let mut h = harness();
     open(
@@ -2038,20 +2020,8 @@ fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
         .expect("a sonar reading that met the pane");
     h.state_mut().timeline.frame = t.frame;
     h.run();
-    // (The maps' "from: sonar" shares the label: the layer's is a checkbox.)
-    h.get_by_role_and_label(Role::CheckBox, "sonar")
-        .scroll_to_me();
-    h.run();
-    h.get_by_role_and_label(Role::CheckBox, "sonar").click();
-    h.run();
+    let layer = switch_layer_on(&mut h, LayerKind::Sonar);
     h.get_by_label("sonar: echo from a tracked line");
-    let layer = h
-        .state()
-        .map
-        .last_list
-        .layer(LayerKind::Sonar)
-        .expect("the layer drawn")
-        .clone();
     // A cone per valid reading of the frame, the pane's echoes in green.
     let rec = h.state().pipeline().unwrap().recording().clone();
     assert_eq!(layer.shapes.len(), rec.sonar_readings(t.frame).count());
@@ -2150,31 +2120,13 @@ fn the_surface_votes_layer_draws_the_beams_lost_through_the_pane_and_the_story_c
     h.state_mut().timeline.frame = t.frame;
     h.run();
     // Off by default; its checkbox switches it on, with its legend.
-    assert!(
-        h.state()
-            .map
-            .last_list
-            .layer(LayerKind::SurfaceVotes)
-            .is_none()
-    );
     let lost_entry = "fused: beam lost at a slant";
     assert!(h.query_by_label(lost_entry).is_none());
-    h.get_by_label("surface_votes").scroll_to_me();
-    h.run();
     let left = h.state().map.last_rect.left();
-    h.get_by_label("surface_votes").click();
-    h.run();
-    assert!(h.state().layers.shows(LayerKind::SurfaceVotes));
+    let layer = switch_layer_on(&mut h, LayerKind::SurfaceVotes);
     h.get_by_label(lost_entry);
     // Its legend fits the side panel: the map does not move.
     assert_eq!(h.state().map.last_rect.left(), left);
-    let layer = h
-        .state()
-        .map
-        .last_list
-        .layer(LayerKind::SurfaceVotes)
-        .expect("the layer drawn")
-        .clone();
     // A ray from the laser per beam counted: every tally of the frame's beams.
     let counted: usize = run
         .run
@@ -2202,6 +2154,32 @@ fn the_surface_votes_layer_draws_the_beams_lost_through_the_pane_and_the_story_c
         "window #{window}'s beams: {} lost at a slant: a vote for glass or a mirror onto open space",
         t.lost
     ));
+}
+
+/// Switches layer `kind` on by its checkbox in the side panel (a checkbox:
+/// the maps' "from: sonar" shares the sonar layer's label), as a user would,
+/// and gives what the map then draws of it.
+fn switch_layer_on(
+    h: &mut Harness<'static, Viewer>,
+    kind: mirrorscope::view::LayerKind,
+) -> mirrorscope::view::Layer {
+    use egui::accesskit::Role;
+    assert!(
+        h.state().map.last_list.layer(kind).is_none(),
+        "{kind:?} is on"
+    );
+    h.get_by_role_and_label(Role::CheckBox, kind.name())
+        .scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(Role::CheckBox, kind.name()).click();
+    h.run();
+    assert!(h.state().layers.shows(kind));
+    h.state()
+        .map
+        .last_list
+        .layer(kind)
+        .expect("the layer drawn")
+        .clone()
 }
 
 /// A viewer on the test scene `tests/data/NAME`, written to a directory that

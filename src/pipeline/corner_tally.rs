@@ -5,9 +5,7 @@
 //! pass found (`mirror_run`); the viewer asks for a frame's passes bounce by
 //! bounce ([`corner_beams_at`]), recomputed from the same inputs.
 
-use std::cell::OnceCell;
-
-use super::surface_tally::{MIN_CROSSING_BEAMS, SweepIndex};
+use super::surface_tally::{MIN_CROSSING_BEAMS, SweepIndex, with_sweep_of};
 use super::{MirrorRun, Params};
 use crate::detect::Line2;
 use crate::geom::{Point2, Pose2};
@@ -86,28 +84,17 @@ pub fn corner_beams_at(
     params: &Params,
 ) -> Vec<CornerBeams> {
     let tallies = run.corner_tallies_at(frame);
-    let Some(laser) = recording.laser_pose(frame) else {
-        return Vec::new();
-    };
-    if tallies.is_empty() || frame >= recording.len() {
+    if tallies.is_empty() {
         return Vec::new();
     }
-    let scan = recording.scan(frame);
-    let (points, index) = (OnceCell::new(), OnceCell::new());
-    let sweep = SweepIndex {
-        scan: &scan,
-        points: &points,
-        index: &index,
-    };
     let (reach, sigma) = (
         params.track.corner_reach_m,
         params.yang_wang.likelihood_sigma_m,
     );
-    let at = |p: Point2| laser.transform_point(p);
-    tallies
-        .iter()
-        .map(|t| {
-            let bounces = corner_pass(&sweep, &laser, t.ends, reach, sigma)
+    with_sweep_of(recording, frame, |sweep, laser| {
+        let at = |p: Point2| laser.transform_point(p);
+        let beams_of = |t: &CornerTally| {
+            let bounces = corner_pass(sweep, &laser, t.ends, reach, sigma)
                 .map(|(_, bounces, _)| bounces)
                 .unwrap_or_default()
                 .into_iter()
@@ -122,6 +109,8 @@ pub fn corner_beams_at(
                 bounces,
                 laser: [laser.x, laser.y],
             }
-        })
-        .collect()
+        };
+        tallies.iter().map(beams_of).collect()
+    })
+    .unwrap_or_default()
 }

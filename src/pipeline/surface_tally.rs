@@ -191,26 +191,15 @@ pub fn surface_beams_at(
     likelihood_sigma: f64,
 ) -> Vec<SurfaceBeams> {
     let tallies = run.surface_tallies_at(frame);
-    let Some(laser) = recording.laser_pose(frame) else {
-        return Vec::new();
-    };
-    if tallies.is_empty() || frame >= recording.len() {
+    if tallies.is_empty() {
         return Vec::new();
     }
-    let scan = recording.scan(frame);
-    let (points, index) = (OnceCell::new(), OnceCell::new());
-    let sweep = SweepIndex {
-        scan: &scan,
-        points: &points,
-        index: &index,
-    };
-    let points = sweep.points();
-    tallies
-        .iter()
-        .map(|t| {
+    with_sweep_of(recording, frame, |sweep, laser| {
+        let points = sweep.points();
+        let beams_of = |t: &SurfaceTally| {
             let mut beams = Vec::new();
             tally_surface(
-                &sweep,
+                sweep,
                 &laser,
                 t.ends,
                 t.surface,
@@ -229,8 +218,31 @@ pub fn surface_beams_at(
                 beams,
                 laser: [laser.x, laser.y],
             }
-        })
-        .collect()
+        };
+        tallies.iter().map(beams_of).collect()
+    })
+    .unwrap_or_default()
+}
+
+/// `f` of frame `frame`'s sweep of `recording` (its index made when first
+/// asked) and its laser pose; `None` for a frame past the end or without a pose.
+pub(super) fn with_sweep_of<R>(
+    recording: &Recording,
+    frame: usize,
+    f: impl FnOnce(&SweepIndex<'_>, Pose2) -> R,
+) -> Option<R> {
+    let laser = recording.laser_pose(frame)?;
+    if frame >= recording.len() {
+        return None;
+    }
+    let scan = recording.scan(frame);
+    let (points, index) = (OnceCell::new(), OnceCell::new());
+    let sweep = SweepIndex {
+        scan: &scan,
+        points: &points,
+        index: &index,
+    };
+    Some(f(&sweep, laser))
 }
 
 #[cfg(test)]

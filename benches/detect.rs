@@ -288,6 +288,43 @@ fn open_space(c: &mut Criterion) {
     fused_run(c, "window_open");
 }
 
+/// What the viewer asks of a finished run on each paint while the
+/// `surface_votes` or `corner_bounces` layer is on: the frame's tallies
+/// recomputed beam by beam, on the frame of `tests/data/window_open` and of
+/// `tests/data/mirror_corner` with the most counted beams.
+fn frame_votes(c: &mut Criterion) {
+    use mirrorscope::pipeline::{Params, corner_beams_at, run_mirrors, surface_beams_at};
+    let p = Params::default();
+    let sigma = p.yang_wang.likelihood_sigma_m;
+    let mut group = c.benchmark_group("frame_votes");
+    for name in ["window_open", "mirror_corner"] {
+        let rec = test_scene(name);
+        let run = run_mirrors(&rec, &p);
+        let busiest =
+            |count: &dyn Fn(usize) -> usize| (0..rec.len()).max_by_key(|&f| count(f)).unwrap_or(0);
+        let counted = |f: usize| {
+            run.surface_tallies_at(f)
+                .iter()
+                .map(|t| t.crossing.reflected + t.crossing.passed + t.crossing.opaque + t.lost)
+                .sum()
+        };
+        let frame = busiest(&counted);
+        group.bench_function(format!("{name}_surface_beams_at"), |b| {
+            b.iter(|| surface_beams_at(&run, black_box(&rec), frame, sigma).len())
+        });
+        eprintln!("{name}: frame {frame}, {} beams counted", counted(frame));
+        if !run.corner_tallies.is_empty() {
+            let bounced = |f: usize| run.corner_tallies_at(f).iter().map(|t| t.bounces).sum();
+            let frame = busiest(&bounced);
+            group.bench_function(format!("{name}_corner_beams_at"), |b| {
+                b.iter(|| corner_beams_at(&run, black_box(&rec), frame, &p).len())
+            });
+            eprintln!("{name}: frame {frame}, {} bounces", bounced(frame));
+        }
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     detectors,
@@ -295,6 +332,7 @@ criterion_group!(
     yang_wang_by_recording,
     corners,
     column,
-    open_space
+    open_space,
+    frame_votes
 );
 criterion_main!(benches);

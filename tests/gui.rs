@@ -2102,6 +2102,16 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
     h.get_by_label_contains("0 frames reflected, 0 passed, ");
     h.get_by_label_contains(" lost; ");
     h.get_by_label_contains("judged Window");
+    // Below it, its beams frame by frame: lost ones on every frame that counted any.
+    let lost = run
+        .run
+        .surface_tallies
+        .iter()
+        .filter(|t| t.track == id && t.lost > 0)
+        .count();
+    assert!(lost >= 20, "{lost}");
+    h.get_by_label_contains("frames with beams reflected: 0, passed: 0, ");
+    h.get_by_label_contains(&format!(", lost: {lost} (plotted right: beams per frame"));
 }
 
 #[test]

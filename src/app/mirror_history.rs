@@ -7,9 +7,9 @@ use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
 use crate::pipeline::{MirrorRun, ReportMirror, RunMap, SurfaceKind};
-use crate::track::MirrorTrack;
 use crate::track::uncertainty::ellipse;
-use crate::view::Color;
+use crate::track::{MirrorTrack, SurfaceVote};
+use crate::view::{Color, vote_color};
 
 /// Draws the history of `mirror` from `run`; `judged` is what the report made of it (a mirror, or a window).
 pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &MirrorRun) {
@@ -103,7 +103,19 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         sigma_r,
         observed,
     } = history_series(track, middle);
-    ui.columns(2, |cols| {
+    let votes = vote_series(run, mirror.id);
+    let voted = votes.iter().any(|(_, v)| !v.is_empty());
+    if voted {
+        ui.label(format!(
+            "frames with beams {} (plotted right: beams per frame; the surface_votes layer draws one frame's)",
+            votes
+                .iter()
+                .map(|(vote, v)| format!("{}: {}", vote.name(), v.len()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    ui.columns(if voted { 3 } else { 2 }, |cols| {
         Plot::new("mirror_sigma")
             .nice_grid()
             .legend(Legend::default())
@@ -127,7 +139,51 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
                         .color(to_color32(Color::ZHU_SEGMENT)),
                 );
             });
+        if voted {
+            Plot::new("mirror_votes")
+                .nice_grid()
+                .legend(Legend::default())
+                .x_axis_label("frame")
+                .y_axis_label("beams")
+                .include_y(0.0)
+                .show(&mut cols[2], |p| {
+                    for (vote, series) in votes {
+                        p.points(
+                            Points::new(format!("beams {}", vote.name()), series)
+                                .radius(1.5)
+                                .color(to_color32(vote_color(vote))),
+                        );
+                    }
+                });
+        }
     });
+}
+
+/// Per vote, the frames whose beams said it of track `id` in `run`, as
+/// (frame, beams that said it): what the run's surface tallies hold of the
+/// track under this id (a track merged into it voted under its own).
+fn vote_series(run: &MirrorRun, id: usize) -> Vec<(SurfaceVote, Vec<[f64; 2]>)> {
+    SurfaceVote::ALL
+        .into_iter()
+        .map(|vote| {
+            let series = run
+                .surface_tallies
+                .iter()
+                .filter(|t| t.track == id)
+                .filter_map(|t| {
+                    let c = &t.crossing;
+                    let n = match vote {
+                        SurfaceVote::Reflected => c.reflected,
+                        SurfaceVote::Passed => c.passed,
+                        SurfaceVote::Opaque => c.opaque,
+                        SurfaceVote::Lost => t.lost,
+                    };
+                    (n > 0).then_some([t.frame as f64, n as f64])
+                })
+                .collect();
+            (vote, series)
+        })
+        .collect()
 }
 
 /// What the history's plots draw of a track, all with rho about `middle`
@@ -176,6 +232,45 @@ mod tests {
     use crate::detect::Evidence;
     use crate::track::MapLine;
     use nalgebra::Matrix2;
+
+    #[test]
+    fn the_vote_series_are_the_tracks_beams_per_frame_by_vote() {
+        use crate::pipeline::{Params, SurfaceTally, run_mirrors};
+        use crate::track::CrossingTally;
+        let mut run = run_mirrors(&crate::record::Recording::default(), &Params::default());
+        let tally = |frame, track, reflected, passed, lost| SurfaceTally {
+            frame,
+            track,
+            ends: [[0.0, 0.0], [1.0, 0.0]],
+            surface: [[0.0, 0.0], [1.0, 0.0]],
+            crossing: CrossingTally {
+                reflected,
+                passed,
+                mean_crossing: [0.5, 0.0],
+                opaque: 0,
+            },
+            lost,
+            vote: None,
+            at: [0.5, 0.0],
+        };
+        run.surface_tallies = vec![
+            tally(3, 7, 12, 2, 0),
+            tally(3, 8, 0, 9, 0),
+            tally(5, 7, 0, 0, 4),
+            tally(9, 7, 6, 0, 0),
+        ];
+        let series = vote_series(&run, 7);
+        let of = |v: SurfaceVote| series.iter().find(|s| s.0 == v).unwrap().1.clone();
+        assert_eq!(of(SurfaceVote::Reflected), [[3.0, 12.0], [9.0, 6.0]]);
+        assert_eq!(
+            of(SurfaceVote::Passed),
+            [[3.0, 2.0]],
+            "track 8's are its own"
+        );
+        assert_eq!(of(SurfaceVote::Lost), [[5.0, 4.0]]);
+        assert!(of(SurfaceVote::Opaque).is_empty());
+        assert!(vote_series(&run, 1).iter().all(|s| s.1.is_empty()));
+    }
 
     #[test]
     fn sigma_rho_is_the_mirrors_own_not_the_levers() {

@@ -155,3 +155,27 @@ fn a_sweeping_laser_mapped_by_its_stamps_and_deskewed() {
     let mut r = renderer_on(rec, &scans, MapShown::Off, deskew);
     golden(&mut r, 306, "lab_sweeping_scan_deskewed");
 }
+
+#[test]
+fn the_fused_detectors_evidence_on_the_corridors_pane() {
+    use LayerKind::*;
+    // Yang & Wang's corridor beside its glass: the beams through the pane
+    // to the room behind (passed) and the few whose reflection happens to
+    // land on a return (reflected), the frame's observations, and the
+    // sonar cones echoing from the pane.
+    let mut r = renderer(
+        "recordings/yw_corridor.mcap",
+        &[
+            Grid,
+            World,
+            Sonar,
+            Scan,
+            Observations,
+            SurfaceVotes,
+            MirrorMap,
+            Robot,
+        ],
+        MapShown::Off,
+    );
+    golden(&mut r, 700, "yw_corridor_fused_evidence");
+}

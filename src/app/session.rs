@@ -22,12 +22,24 @@ use crate::pipeline::Params;
 use crate::record::LaserCalibration;
 use crate::view::{LayerKind, LayerSet};
 
+/// The layers added with [`Session::layers_known`]: a session without it was
+/// saved by a viewer that had none of them.
+const LAYERS_ADDED_WITH_LAYERS_KNOWN: [LayerKind; 4] = [
+    LayerKind::Observations,
+    LayerKind::SurfaceVotes,
+    LayerKind::CornerBounces,
+    LayerKind::Sonar,
+];
+
 /// The saved state.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Session {
     /// Layers shown, by name.
     pub layers: Vec<String>,
+    /// Every layer the viewer that saved it had, by name: a layer added
+    /// since (absent here) is shown as it is by default, not taken as hidden.
+    pub layers_known: Vec<String>,
     /// The parameters.
     pub params: Params,
     /// The map shown: off, before, after, difference.
@@ -134,6 +146,10 @@ impl Session {
     /// The viewer's state (merged into `self`, which keeps other recordings' bookmarks).
     pub fn capture(mut self, v: &Viewer) -> Session {
         self.layers = v.layers.0.iter().map(|k| k.name().to_string()).collect();
+        self.layers_known = LayerKind::ALL
+            .iter()
+            .map(|k| k.name().to_string())
+            .collect();
         self.params = v.params.params.clone();
         self.map = match v.maps.shown {
             MapShown::Off => "off",
@@ -191,10 +207,25 @@ impl Session {
     /// left out (a session written by another version must not stop the viewer).
     pub fn apply(&self, v: &mut Viewer) {
         if !self.layers.is_empty() {
+            let saved = |k: &LayerKind| self.layers.iter().any(|n| n == k.name());
+            let known = |k: &LayerKind| {
+                if self.layers_known.is_empty() {
+                    !LAYERS_ADDED_WITH_LAYERS_KNOWN.contains(k)
+                } else {
+                    self.layers_known.iter().any(|n| n == k.name())
+                }
+            };
+            let default = LayerSet::default();
             v.layers = LayerSet(
-                self.layers
-                    .iter()
-                    .filter_map(|n| LayerKind::from_name(n))
+                LayerKind::ALL
+                    .into_iter()
+                    .filter(|k| {
+                        if known(k) {
+                            saved(k)
+                        } else {
+                            default.shows(*k)
+                        }
+                    })
                     .collect(),
             );
         }
@@ -265,6 +296,47 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_layer_added_since_the_session_was_saved_is_shown_as_by_default() {
+        let shown = |toml: &str| {
+            let session: Session = toml::from_str(toml).unwrap();
+            let mut v = Viewer::new();
+            session.apply(&mut v);
+            v.layers
+        };
+        // Saved before `layers_known`: the layers it names are shown, those
+        // it leaves out hidden, and the four added since take their defaults.
+        let old = shown("layers = [\"scan\", \"world\", \"no_such_layer\"]\n");
+        let on: Vec<LayerKind> = old.0.iter().copied().collect();
+        assert_eq!(
+            on,
+            [LayerKind::World, LayerKind::Scan, LayerKind::Observations]
+        );
+        // Saved by a viewer that knew every layer but the sonar's: the
+        // observations it left out stay hidden, the sonar is as by default (off).
+        let known: Vec<String> = LayerKind::ALL
+            .iter()
+            .filter(|k| **k != LayerKind::Sonar)
+            .map(|k| format!("\"{}\"", k.name()))
+            .collect();
+        let newer = shown(&format!(
+            "layers = [\"scan\"]\nlayers_known = [{}]\n",
+            known.join(", ")
+        ));
+        assert_eq!(
+            newer.0.iter().copied().collect::<Vec<_>>(),
+            [LayerKind::Scan]
+        );
+        // What a viewer saves, it gets back, whatever the defaults.
+        let mut v = Viewer::new();
+        v.layers.set(LayerKind::Observations, false);
+        v.layers.set(LayerKind::Sonar, true);
+        let saved = Session::default().capture(&v);
+        let mut w = Viewer::new();
+        saved.apply(&mut w);
+        assert_eq!(w.layers, v.layers);
+    }
 
     #[test]
     fn an_unreadable_session_starts_afresh_and_is_kept() {

@@ -5,6 +5,8 @@
 //! (`mirror_run`) and keeps what each frame said; the viewer asks for a
 //! frame's tallies beam by beam ([`surface_beams_at`]), recomputed the same
 //! way from the same inputs, to draw why a track became a mirror or a window.
+//! A frame's sonar readings say their part too ([`SonarTally`]: an echo from
+//! a track's line, or an answer from beyond it).
 
 use std::cell::OnceCell;
 

@@ -1531,7 +1531,10 @@ fn the_session_round_trips_through_its_file() {
     };
     let mut x = Viewer::new();
     odd.apply(&mut x);
-    assert_eq!(x.layers.0.len(), 1);
+    // The unknown name left out; the layers added since such a session (it
+    // lists none as known) as by default: of them, the observations are on.
+    let on: Vec<LayerKind> = x.layers.0.iter().copied().collect();
+    assert_eq!(on, [LayerKind::Scan, LayerKind::Observations]);
 }
 
 #[test]

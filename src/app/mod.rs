@@ -11,6 +11,7 @@ mod gap_panel;
 pub mod gap_plots;
 mod headless;
 mod intensity_plot;
+mod last_run_at;
 mod legend_panel;
 mod loader;
 mod map_view;

@@ -294,6 +294,7 @@ fn open_space(c: &mut Criterion) {
 /// `tests/data/mirror_corner` with the most counted beams.
 fn frame_votes(c: &mut Criterion) {
     use mirrorscope::pipeline::{Params, corner_beams_at, run_mirrors, surface_beams_at};
+    use mirrorscope::track::SurfaceVote;
     let p = Params::default();
     let sigma = p.yang_wang.likelihood_sigma_m;
     let mut group = c.benchmark_group("frame_votes");
@@ -305,7 +306,7 @@ fn frame_votes(c: &mut Criterion) {
         let counted = |f: usize| {
             run.surface_tallies_at(f)
                 .iter()
-                .map(|t| t.crossing.reflected + t.crossing.passed + t.crossing.opaque + t.lost)
+                .map(|t| SurfaceVote::ALL.map(|v| t.beams(v)).iter().sum::<usize>())
                 .sum()
         };
         let frame = busiest(&counted);

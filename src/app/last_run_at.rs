@@ -5,9 +5,27 @@
 
 use super::params_panel::ParamsPanel;
 use crate::geom::Point2;
-use crate::pipeline::ReportMirror;
+use crate::pipeline::{
+    CornerBeams, ObservationOutcome, ReportMirror, SonarTally, SurfaceBeams, corner_beams_at,
+    outcomes_at, surface_beams_at,
+};
 use crate::record::Recording;
 use crate::track::uncertainty::band_outline;
+use crate::view::{LayerKind, LayerSet};
+
+/// What the fused run says of one frame, for the layers that draw it
+/// ([`crate::view::FrameExtras`] borrows each).
+#[derive(Debug, Clone, Default)]
+pub struct FrameEvidence {
+    /// The frame's surface tallies, beam by beam (`surface_votes`).
+    pub surface_beams: Vec<SurfaceBeams>,
+    /// The frame's corner passes, bounce by bounce (`corner_bounces`).
+    pub corner_beams: Vec<CornerBeams>,
+    /// The frame's sonar verdicts (`sonar`).
+    pub sonar_verdicts: Vec<SonarTally>,
+    /// What the run did with the frame's observations, in order (`observations`).
+    pub outcomes: Vec<ObservationOutcome>,
+}
 
 impl ParamsPanel {
     /// The confirmed mirrors (or windows, with `windows`) of the last run
@@ -46,61 +64,43 @@ impl ParamsPanel {
             .collect()
     }
 
-    /// What frame `frame`'s beams said of each tracked line in the last run,
-    /// beam by beam (the fused detector's surface votes), from `recording`
-    /// (the one shown, calibrated by the panel's laser). Nothing while the
-    /// run is one with another laser calibration (a newer run is coming).
-    pub fn surface_beams_at(
+    /// The fused run's evidence at frame `frame` for the layers `layers`
+    /// shows (nothing for the others): the beams and corner passes
+    /// recomputed from `recording` (the one shown, calibrated by the panel's
+    /// laser) while the last run ran over it as calibrated, and the sonar
+    /// verdicts and observations' fates while it ran with the panel's
+    /// parameters (both are paired with the frame's own by order).
+    pub fn evidence_at(
         &self,
         recording: &Recording,
         frame: usize,
-    ) -> Vec<crate::pipeline::SurfaceBeams> {
-        match &self.last_run {
-            Some(r) if r.params.laser == recording.laser_calibration => {
-                crate::pipeline::surface_beams_at(
-                    &r.run,
-                    recording,
-                    frame,
-                    r.params.yang_wang.likelihood_sigma_m,
-                )
-            }
-            _ => Vec::new(),
-        }
-    }
-
-    /// What frame `frame`'s corner passes found in the last run, bounce by
-    /// bounce, from `recording` (as [`ParamsPanel::surface_beams_at`]).
-    pub fn corner_beams_at(
-        &self,
-        recording: &Recording,
-        frame: usize,
-    ) -> Vec<crate::pipeline::CornerBeams> {
-        match &self.last_run {
-            Some(r) if r.params.laser == recording.laser_calibration => {
-                crate::pipeline::corner_beams_at(&r.run, recording, frame, &r.params)
-            }
-            _ => Vec::new(),
-        }
-    }
-
-    /// The last run's sonar verdicts of frame `frame` (empty until a run with
-    /// the panel's parameters has finished: readings are matched by order).
-    pub fn sonar_verdicts_at(&self, frame: usize) -> Vec<crate::pipeline::SonarTally> {
-        match &self.last_run {
-            Some(r) if r.params == self.params => r.run.sonar_tallies_at(frame).to_vec(),
-            _ => Vec::new(),
-        }
-    }
-
-    /// What the last run did with frame `frame`'s observations, in order:
-    /// empty until a run with the panel's parameters has finished (the
-    /// frame's observations are made with those).
-    pub fn outcomes_at(&self, frame: usize) -> Vec<crate::pipeline::ObservationOutcome> {
-        match &self.last_run {
-            Some(r) if r.params == self.params => {
-                crate::pipeline::outcomes_at(&r.run.outcomes, frame).to_vec()
-            }
-            _ => Vec::new(),
+        layers: &LayerSet,
+    ) -> FrameEvidence {
+        let over = self
+            .last_run
+            .as_ref()
+            .filter(|r| r.params.laser == recording.laser_calibration);
+        let current = self.last_run.as_ref().filter(|r| r.params == self.params);
+        FrameEvidence {
+            surface_beams: over
+                .filter(|_| layers.shows(LayerKind::SurfaceVotes))
+                .map(|r| {
+                    let sigma = r.params.yang_wang.likelihood_sigma_m;
+                    surface_beams_at(&r.run, recording, frame, sigma)
+                })
+                .unwrap_or_default(),
+            corner_beams: over
+                .filter(|_| layers.shows(LayerKind::CornerBounces))
+                .map(|r| corner_beams_at(&r.run, recording, frame, &r.params))
+                .unwrap_or_default(),
+            sonar_verdicts: current
+                .filter(|_| layers.shows(LayerKind::Sonar))
+                .map(|r| r.run.sonar_tallies_at(frame).to_vec())
+                .unwrap_or_default(),
+            outcomes: current
+                .filter(|_| layers.shows(LayerKind::Observations))
+                .map(|r| outcomes_at(&r.run.outcomes, frame).to_vec())
+                .unwrap_or_default(),
         }
     }
 

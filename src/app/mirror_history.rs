@@ -171,13 +171,7 @@ fn vote_series(run: &MirrorRun, id: usize) -> Vec<(SurfaceVote, Vec<[f64; 2]>)> 
                 .iter()
                 .filter(|t| t.track == id)
                 .filter_map(|t| {
-                    let c = &t.crossing;
-                    let n = match vote {
-                        SurfaceVote::Reflected => c.reflected,
-                        SurfaceVote::Passed => c.passed,
-                        SurfaceVote::Opaque => c.opaque,
-                        SurfaceVote::Lost => t.lost,
-                    };
+                    let n = t.beams(vote);
                     (n > 0).then_some([t.frame as f64, n as f64])
                 })
                 .collect();

@@ -37,6 +37,7 @@ pub use compare_panel::{CompareAction, ComparePanel};
 pub use file_picker::FilePicker;
 pub use gap_panel::{GapAction, GapPanel};
 pub use headless::headless_wgpu_setup;
+pub use last_run_at::FrameEvidence;
 pub use loader::{LoadEvent, LoadState, Loader};
 pub use map_view::{Hover, MapView};
 pub use maps_panel::{MapShown, MapSource, MapsPanel};

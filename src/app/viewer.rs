@@ -19,7 +19,7 @@ use super::timeline::Timeline;
 use super::top_bar::{TopBar, TopBarAction};
 use crate::io::TopicChoice;
 use crate::pipeline::Pipeline;
-use crate::view::{FrameExtras, LayerKind, LayerSet};
+use crate::view::{FrameExtras, LayerSet};
 
 mod dropped;
 mod export;
@@ -240,19 +240,8 @@ impl Viewer {
         let mirrors = self.params.mirrors_known_by(frame);
         let bands = self.params.bands_known_by(frame);
         let windows = self.params.windows_known_by(frame);
-        let votes = if self.layers.shows(LayerKind::SurfaceVotes) {
-            self.params.surface_beams_at(p.recording(), frame)
-        } else {
-            Vec::new()
-        };
+        let evidence = self.params.evidence_at(p.recording(), frame, &self.layers);
         let run = self.params.last_run.clone();
-        let outcomes = self.params.outcomes_at(frame);
-        let sonar = self.params.sonar_verdicts_at(frame);
-        let corners = if self.layers.shows(LayerKind::CornerBounces) {
-            self.params.corner_beams_at(p.recording(), frame)
-        } else {
-            Vec::new()
-        };
         let rec = p.recording().clone();
         let params = self.params.params.clone();
         let (side_by_side, shown) = (self.maps.side_by_side, self.maps.shown);
@@ -275,10 +264,10 @@ impl Viewer {
             windows: &windows,
             occupancy: left.as_ref(),
             correction: params.correction.mode,
-            surface_beams: &votes,
-            corner_beams: &corners,
-            sonar_verdicts: &sonar,
-            outcomes: &outcomes,
+            surface_beams: &evidence.surface_beams,
+            corner_beams: &evidence.corner_beams,
+            sonar_verdicts: &evidence.sonar_verdicts,
+            outcomes: &evidence.outcomes,
         };
         if comparing {
             self.compare_views(ui, &p, extras);
@@ -333,23 +322,12 @@ impl Viewer {
             b.bands_known_by(frame),
             b.windows_known_by(frame),
         );
-        let b_votes = if self.layers.shows(LayerKind::SurfaceVotes) {
-            b.surface_beams_at(&b_rec, frame)
-        } else {
-            Vec::new()
-        };
-        let b_outcomes = b.outcomes_at(frame);
-        let b_sonar = b.sonar_verdicts_at(frame);
-        let b_corners = if self.layers.shows(LayerKind::CornerBounces) {
-            b.corner_beams_at(&b_rec, frame)
-        } else {
-            Vec::new()
-        };
+        let b_evidence = b.evidence_at(&b_rec, frame, &self.layers);
         let b_extras = FrameExtras {
-            surface_beams: &b_votes,
-            corner_beams: &b_corners,
-            sonar_verdicts: &b_sonar,
-            outcomes: &b_outcomes,
+            surface_beams: &b_evidence.surface_beams,
+            corner_beams: &b_evidence.corner_beams,
+            sonar_verdicts: &b_evidence.sonar_verdicts,
+            outcomes: &b_evidence.outcomes,
             mirrors: &mirrors,
             bands: &bands,
             windows: &windows,

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use super::corner_tally::{CornerTally, corner_pass};
 use super::detector::DetectorKind;
-use super::observation_outcome::{Fate, ObservationOutcome};
+use super::observation_outcome::{Fate, ObservationOutcome, of_frame};
 use super::observations::frame_observations;
 use super::params::Params;
 use super::surface_tally::{SonarTally, SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface};
@@ -82,13 +82,6 @@ impl MirrorRun {
     pub fn corner_tallies_at(&self, frame: usize) -> &[CornerTally] {
         of_frame(&self.corner_tallies, frame, |t| t.frame)
     }
-}
-
-/// The items of `list` (in frame order by `frame_of`) of frame `frame`.
-fn of_frame<T>(list: &[T], frame: usize, frame_of: impl Fn(&T) -> usize) -> &[T] {
-    let a = list.partition_point(|t| frame_of(t) < frame);
-    let b = list.partition_point(|t| frame_of(t) <= frame);
-    &list[a..b]
 }
 
 /// Runs `params.detector` over every frame.

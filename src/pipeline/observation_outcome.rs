@@ -40,9 +40,15 @@ pub struct ObservationOutcome {
 
 /// The outcomes of frame `frame` in `outcomes` (in frame order).
 pub fn outcomes_at(outcomes: &[ObservationOutcome], frame: usize) -> &[ObservationOutcome] {
-    let from = outcomes.partition_point(|o| o.frame < frame);
-    let to = outcomes.partition_point(|o| o.frame <= frame);
-    &outcomes[from..to]
+    of_frame(outcomes, frame, |o| o.frame)
+}
+
+/// The items of `list` (in frame order by `frame_of`) of frame `frame`: what
+/// a run keeps frame by frame (outcomes, tallies), looked up by frame.
+pub(super) fn of_frame<T>(list: &[T], frame: usize, frame_of: impl Fn(&T) -> usize) -> &[T] {
+    let from = list.partition_point(|t| frame_of(t) < frame);
+    let to = list.partition_point(|t| frame_of(t) <= frame);
+    &list[from..to]
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! end of the run, with the tracks confirmed or dropped at that frame.
 
 use super::observation_outcome::{Fate, outcomes_at};
-use super::{MirrorRun, RunMap, RunReport, SurfaceTally};
+use super::{CornerTally, MirrorRun, RunMap, RunReport, SurfaceTally};
 use crate::detect::Evidence;
 use crate::track::{DropReason, EkfMirrorMap, SonarVerdict, SurfaceVote, ZhuMirrorMap};
 
@@ -60,50 +60,12 @@ pub fn run_story(
             surface_words(t)
         ));
     }
-    let sonar = run.sonar_tallies_at(frame);
-    let mut tracks: Vec<usize> = sonar.iter().map(|t| t.track).collect();
-    tracks.sort_unstable();
-    tracks.dedup();
-    for id in tracks {
-        let count = |v: SonarVerdict| {
-            sonar
-                .iter()
-                .filter(|t| t.track == id && t.verdict == v)
-                .count()
-        };
-        let (echo, through) = (count(SonarVerdict::Echo), count(SonarVerdict::Through));
-        let mut said = Vec::new();
-        if echo > 0 {
-            said.push(format!("{echo} echoed from it (a surface)"));
-        }
-        if through > 0 {
-            said.push(format!("{through} answered from beyond it (an opening)"));
-        }
-        lines.push(format!(
-            "{}'s sonar: {}",
-            names.of(id, frame),
-            said.join(", ")
-        ));
-    }
-    for c in run.corner_tallies_at(frame) {
-        let [a, b] = c.mirrors.map(|id| names.of(id, frame));
-        let grows: Vec<&str> = [&a, &b]
+    lines.extend(sonar_lines(run, &names, frame));
+    lines.extend(
+        run.corner_tallies_at(frame)
             .iter()
-            .zip(c.grown)
-            .filter(|(_, g)| g.is_some())
-            .map(|(n, _)| n.as_str())
-            .collect();
-        let outcome = match grows.as_slice() {
-            [] => "neither grows".to_string(),
-            [one] => format!("{one} grows toward it"),
-            _ => "both grow toward it".to_string(),
-        };
-        lines.push(format!(
-            "{a} and {b} meet in a corner at ({:.2}, {:.2}): {} beams bounced off both, \
-             {} onto a real surface: {outcome}",
-            c.corner[0], c.corner[1], c.bounces, c.verified
-        ));
-    }
+            .map(|c| corner_words(c, &names, frame)),
+    );
     for m in report.mirrors.iter().filter(|m| m.confirmed_frame == frame) {
         lines.push(format!("mirror #{} confirmed here", m.id));
     }
@@ -120,6 +82,56 @@ pub fn run_story(
         }
     }
     lines
+}
+
+/// A line per track frame `frame`'s sonar readings met: how many echoed
+/// from it and how many were answered from beyond it.
+fn sonar_lines(run: &MirrorRun, names: &Names<'_>, frame: usize) -> Vec<String> {
+    let sonar = run.sonar_tallies_at(frame);
+    let mut tracks: Vec<usize> = sonar.iter().map(|t| t.track).collect();
+    tracks.sort_unstable();
+    tracks.dedup();
+    tracks
+        .into_iter()
+        .map(|id| {
+            let count = |v: SonarVerdict| {
+                sonar
+                    .iter()
+                    .filter(|t| t.track == id && t.verdict == v)
+                    .count()
+            };
+            let (echo, through) = (count(SonarVerdict::Echo), count(SonarVerdict::Through));
+            let mut said = Vec::new();
+            if echo > 0 {
+                said.push(format!("{echo} echoed from it (a surface)"));
+            }
+            if through > 0 {
+                said.push(format!("{through} answered from beyond it (an opening)"));
+            }
+            format!("{}'s sonar: {}", names.of(id, frame), said.join(", "))
+        })
+        .collect()
+}
+
+/// What a corner pass found, and which of its mirrors grew.
+fn corner_words(c: &CornerTally, names: &Names<'_>, frame: usize) -> String {
+    let [a, b] = c.mirrors.map(|id| names.of(id, frame));
+    let grows: Vec<&str> = [&a, &b]
+        .iter()
+        .zip(c.grown)
+        .filter(|(_, g)| g.is_some())
+        .map(|(n, _)| n.as_str())
+        .collect();
+    let outcome = match grows.as_slice() {
+        [] => "neither grows".to_string(),
+        [one] => format!("{one} grows toward it"),
+        _ => "both grow toward it".to_string(),
+    };
+    format!(
+        "{a} and {b} meet in a corner at ({:.2}, {:.2}): {} beams bounced off both, \
+         {} onto a real surface: {outcome}",
+        c.corner[0], c.corner[1], c.bounces, c.verified
+    )
 }
 
 /// What a frame's beams said of a track, and the vote they cast.

@@ -54,10 +54,20 @@ pub struct SurfaceTally {
 }
 
 impl SurfaceTally {
+    /// The beams that said `vote`.
+    pub fn beams(&self, vote: SurfaceVote) -> usize {
+        let c = &self.crossing;
+        match vote {
+            SurfaceVote::Reflected => c.reflected,
+            SurfaceVote::Passed => c.passed,
+            SurfaceVote::Opaque => c.opaque,
+            SurfaceVote::Lost => self.lost,
+        }
+    }
+
     /// Whether any beam said anything.
     pub fn any(&self) -> bool {
-        let c = &self.crossing;
-        c.reflected + c.passed + c.opaque + self.lost > 0
+        SurfaceVote::ALL.iter().any(|v| self.beams(*v) > 0)
     }
 }
 

@@ -63,8 +63,8 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             label: "scan as the file holds it (before the laser calibration)".into(),
         });
     }
-    let has_sonar = || recording.frames.iter().any(|f| !f.sonar.is_empty());
-    if layers.shows(LayerKind::Sonar) && has_sonar() {
+    // As the maps panel asks (a reading is placed only by its sonar's mount).
+    if layers.shows(LayerKind::Sonar) && !recording.sonar_mounts.is_empty() {
         for (verdict, label) in [
             (Some(SonarVerdict::Echo), "sonar: echo from a tracked line"),
             (

@@ -219,13 +219,8 @@ impl Session {
             v.layers = LayerSet(
                 LayerKind::ALL
                     .into_iter()
-                    .filter(|k| {
-                        if known(k) {
-                            saved(k)
-                        } else {
-                            default.shows(*k)
-                        }
-                    })
+                    // Named, it is shown; unnamed, hidden if the saver knew it.
+                    .filter(|k| saved(k) || (!known(k) && default.shows(*k)))
                     .collect(),
             );
         }
@@ -313,6 +308,10 @@ mod tests {
             on,
             [LayerKind::World, LayerKind::Scan, LayerKind::Observations]
         );
+        // One that names a layer it could not have known (edited by hand) shows it.
+        let edited = shown("layers = [\"sonar\"]\n");
+        let on: Vec<LayerKind> = edited.0.iter().copied().collect();
+        assert_eq!(on, [LayerKind::Sonar, LayerKind::Observations]);
         // Saved by a viewer that knew every layer but the sonar's: the
         // observations it left out stay hidden, the sonar is as by default (off).
         let known: Vec<String> = LayerKind::ALL

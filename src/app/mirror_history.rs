@@ -51,11 +51,11 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
     if let Some(&first) = final_ellipse.first() {
         final_ellipse.push(first);
     }
-    let track = match &run.map {
-        RunMap::Tracks(map) => map.find(mirror.id),
+    let found = match &run.map {
+        RunMap::Tracks(map) => map.find(mirror.id).map(|t| (map, t)),
         RunMap::Zhu(_) => None,
     };
-    let Some(track) = track else {
+    let Some((map, track)) = found else {
         ui.label("Zhu's map keeps no per-observation history: the fit's 2-sigma ellipse only");
         Plot::new("alpha_rho")
             .nice_grid()
@@ -103,7 +103,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         sigma_r,
         observed,
     } = history_series(track, middle);
-    let votes = vote_series(run, mirror.id);
+    let votes = vote_series(run, &map.merged_into(mirror.id));
     let voted = votes.iter().any(|(_, v)| !v.is_empty());
     if voted {
         ui.label(format!(
@@ -159,21 +159,26 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
     });
 }
 
-/// Per vote, the frames whose beams said it of track `id` in `run`, as
-/// (frame, beams that said it): what the run's surface tallies hold of the
-/// track under this id (a track merged into it voted under its own).
-fn vote_series(run: &MirrorRun, id: usize) -> Vec<(SurfaceVote, Vec<[f64; 2]>)> {
+/// Per vote, the frames whose beams said it of the tracks `ids` in `run`, as
+/// (frame, beams that said it), summed over `ids` on a frame: what the run's
+/// surface tallies hold of a track and of the tracks merged into it (each
+/// voted under its own id until it merged: [`crate::track::EkfMirrorMap::merged_into`]).
+fn vote_series(run: &MirrorRun, ids: &[usize]) -> Vec<(SurfaceVote, Vec<[f64; 2]>)> {
     SurfaceVote::ALL
         .into_iter()
         .map(|vote| {
-            let series = run
+            let mut by_frame = std::collections::BTreeMap::<usize, usize>::new();
+            for t in run
                 .surface_tallies
                 .iter()
-                .filter(|t| t.track == id)
-                .filter_map(|t| {
-                    let n = t.beams(vote);
-                    (n > 0).then_some([t.frame as f64, n as f64])
-                })
+                .filter(|t| ids.contains(&t.track))
+            {
+                *by_frame.entry(t.frame).or_default() += t.beams(vote);
+            }
+            let series = by_frame
+                .into_iter()
+                .filter(|&(_, n)| n > 0)
+                .map(|(frame, n)| [frame as f64, n as f64])
                 .collect();
             (vote, series)
         })
@@ -253,7 +258,7 @@ mod tests {
             tally(5, 7, 0, 0, 4),
             tally(9, 7, 6, 0, 0),
         ];
-        let series = vote_series(&run, 7);
+        let series = vote_series(&run, &[7]);
         let of = |v: SurfaceVote| series.iter().find(|s| s.0 == v).unwrap().1.clone();
         assert_eq!(of(SurfaceVote::Reflected), [[3.0, 12.0], [9.0, 6.0]]);
         assert_eq!(
@@ -263,7 +268,12 @@ mod tests {
         );
         assert_eq!(of(SurfaceVote::Lost), [[5.0, 4.0]]);
         assert!(of(SurfaceVote::Opaque).is_empty());
-        assert!(vote_series(&run, 1).iter().all(|s| s.1.is_empty()));
+        assert!(vote_series(&run, &[1]).iter().all(|s| s.1.is_empty()));
+        // Track 8 merged into 7: its votes are 7's now, summed on a frame both voted.
+        let series = vote_series(&run, &[7, 8]);
+        let of = |v: SurfaceVote| series.iter().find(|s| s.0 == v).unwrap().1.clone();
+        assert_eq!(of(SurfaceVote::Passed), [[3.0, 11.0]]);
+        assert_eq!(of(SurfaceVote::Reflected), [[3.0, 12.0], [9.0, 6.0]]);
     }
 
     #[test]

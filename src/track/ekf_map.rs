@@ -75,6 +75,23 @@ impl EkfMirrorMap {
             .find(|t| t.id == id)
     }
 
+    /// `id` and every track merged into it, directly or through another
+    /// merged one: the tracks whose observations and votes are now `id`'s.
+    pub fn merged_into(&self, id: usize) -> Vec<usize> {
+        let mut ids = vec![id];
+        let mut k = 0;
+        while k < ids.len() {
+            let into = ids[k];
+            ids.extend(
+                self.dropped
+                    .iter()
+                    .filter_map(|(t, _, r)| (*r == DropReason::Merged(into)).then_some(t.id)),
+            );
+            k += 1;
+        }
+        ids
+    }
+
     /// The live track `obs` gates with best: (index, NIS).
     ///
     /// A mirror reflects only on its face, so a reflection seen from `laser`
@@ -474,5 +491,14 @@ pub(super) mod tests {
         let (lo, hi) = map.tracks[0].extent();
         assert!((lo + 1.0).abs() < 1e-6 && (hi - 1.0).abs() < 1e-6);
         assert!(matches!(map.dropped[0].2, DropReason::Merged(_)));
+        // A third part, merged later: all three parts are the live track's.
+        map.add(&seen(3.0, 1.5, 2.0), &laser, 2, &p);
+        map.add(&seen(3.0, 0.9, 1.6), &laser, 3, &p);
+        assert_eq!(map.tracks.len(), 1);
+        let mut ids = map.merged_into(map.tracks[0].id);
+        ids.sort();
+        assert_eq!(ids, [0, 1, 2]);
+        let part = map.dropped[0].0.id;
+        assert_eq!(map.merged_into(part), [part], "merged away, it holds none");
     }
 }

@@ -2006,6 +2006,56 @@ fn the_corner_bounces_layer_draws_each_beam_bounced_off_both_mirrors() {
 }
 
 #[test]
+fn the_end_of_run_layer_draws_what_the_lifts_back_mirror_lost_and_its_history_says_it() {
+    use mirrorscope::pipeline::EndOfRunStep;
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let (mut h, _dir) = open_test_scene("mirror_lift");
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let cut = *run
+        .run
+        .end_of_run
+        .iter()
+        .find(|e| e.step == EndOfRunStep::CutWhereMirrorsCross)
+        .expect("the back mirror cut where the side mirrors cross it");
+    // The back mirror, y = 6.5, on the last frame.
+    let (id, ends) = known_on_last_frame(&mut h, &|e| e.iter().all(|p| (p[1] - 6.5).abs() < 0.05));
+    assert_eq!(id, cut.track);
+    let layer = switch_layer_on(&mut h, LayerKind::EndOfRun);
+    h.get_by_label("end: cut off, a mirror crosses");
+    let Shape::Segments {
+        segments, colors, ..
+    } = &layer.shapes[0]
+    else {
+        panic!("{:?}", layer.shapes);
+    };
+    // Its two pieces seen only through the side mirrors, each from a corner
+    // of the cabin (x = 3.2 and 4.8) outward along y = 6.5; the rest are the
+    // ends the join moved to those corners.
+    let cross_cut: Vec<_> = segments
+        .iter()
+        .zip(colors)
+        .filter(|(_, c)| **c == Color::EOR_CROSS_CUT)
+        .map(|(s, _)| *s)
+        .collect();
+    assert_eq!(cross_cut.len(), 2, "{segments:?}");
+    for [from, to] in cross_cut {
+        let outward = if from[0] < 4.0 { -1.0 } else { 1.0 };
+        assert!(
+            (from[0] - 4.0).abs() > 0.77 && (to[0] - from[0]) * outward > 0.3,
+            "{from:?} {to:?}"
+        );
+        assert!((from[1] - 6.5).abs() < 0.01 && (to[1] - 6.5).abs() < 0.01);
+    }
+    assert!(colors.contains(&Color::CORNER), "the joins at the corners");
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label_contains(&format!(
+        "after the last frame, mirror #{id} cut where another mirror crosses it"
+    ));
+    click_mirror(&mut h, id, ends);
+    h.get_by_label_contains("after the last frame: cut where another mirror crosses it");
+}
+
+#[test]
 fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
     use mirrorscope::view::{Color, LayerKind, Shape};
     let mut h = harness();

@@ -1,13 +1,14 @@
 //! What the parameter panel's last whole-recording run says of one frame,
 //! for the main view and the map's clicks: the mirrors and windows known by
 //! then, their bands, and the fused run's evidence at that frame (its
-//! observations' fates, surface votes, corner passes, sonar verdicts).
+//! observations' fates, surface votes, corner passes, sonar verdicts, and
+//! what it did after the last frame to the tracks seen by then).
 
 use super::params_panel::ParamsPanel;
 use crate::geom::Point2;
 use crate::pipeline::{
-    CornerBeams, ObservationOutcome, ReportMirror, SonarTally, SurfaceBeams, corner_beams_at,
-    outcomes_at, surface_beams_at,
+    CornerBeams, EndOfRunEdit, ObservationOutcome, ReportMirror, SonarTally, SurfaceBeams,
+    corner_beams_at, outcomes_at, surface_beams_at,
 };
 use crate::record::Recording;
 use crate::track::uncertainty::band_outline;
@@ -25,6 +26,8 @@ pub struct FrameEvidence {
     pub sonar_verdicts: Vec<SonarTally>,
     /// What the run did with the frame's observations, in order (`observations`).
     pub outcomes: Vec<ObservationOutcome>,
+    /// What the run did after its last frame to the tracks seen by the frame (`end_of_run`).
+    pub end_of_run: Vec<EndOfRunEdit>,
 }
 
 impl ParamsPanel {
@@ -101,6 +104,15 @@ impl ParamsPanel {
                 .filter(|_| layers.shows(LayerKind::Observations))
                 .map(|r| outcomes_at(&r.run.outcomes, frame).to_vec())
                 .unwrap_or_default(),
+            // As the mirror map shows the last run's mirrors, whatever its parameters.
+            end_of_run: self
+                .last_run
+                .iter()
+                .filter(|_| layers.shows(LayerKind::EndOfRun))
+                .flat_map(|r| &r.run.end_of_run)
+                .filter(|e| e.first_frame <= frame)
+                .copied()
+                .collect(),
         }
     }
 

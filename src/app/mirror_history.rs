@@ -98,6 +98,18 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
             track.mean_nis(track.history.len())
         ));
     }
+    let edits: Vec<String> = run
+        .end_of_run
+        .iter()
+        .filter(|e| e.track == mirror.id)
+        .map(|e| e.words())
+        .collect();
+    if !edits.is_empty() {
+        ui.label(format!(
+            "after the last frame: {} (the end_of_run layer draws what went)",
+            edits.join("; ")
+        ));
+    }
     let HistorySeries {
         sigma_a,
         sigma_r,

@@ -268,6 +268,7 @@ impl Viewer {
             corner_beams: &evidence.corner_beams,
             sonar_verdicts: &evidence.sonar_verdicts,
             outcomes: &evidence.outcomes,
+            end_of_run: &evidence.end_of_run,
         };
         if comparing {
             self.compare_views(ui, &p, extras);
@@ -328,6 +329,7 @@ impl Viewer {
             corner_beams: &b_evidence.corner_beams,
             sonar_verdicts: &b_evidence.sonar_verdicts,
             outcomes: &b_evidence.outcomes,
+            end_of_run: &b_evidence.end_of_run,
             mirrors: &mirrors,
             bands: &bands,
             windows: &windows,

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use super::corner_tally::{CornerTally, corner_pass};
 use super::detector::DetectorKind;
+use super::end_of_run::{EndOfRunEdit, finish_tracks};
 use super::observation_outcome::{Fate, ObservationOutcome, of_frame};
 use super::observations::frame_observations;
 use super::params::Params;
@@ -65,6 +66,9 @@ pub struct MirrorRun {
     /// What each frame's sonar readings said of each live track whose line
     /// their axis met, in frame order (the fused detector's).
     pub sonar_tallies: Vec<SonarTally>,
+    /// What the steps after the last frame did to the tracks, step by step
+    /// (empty for Zhu): the map at the end is the tracks after them.
+    pub end_of_run: Vec<EndOfRunEdit>,
 }
 
 impl MirrorRun {
@@ -491,22 +495,12 @@ impl<'p> MirrorRunner<'p> {
             corner_tallies,
             sonar_tallies,
         } = self;
-        if !tracks.tracks.is_empty() {
-            let n = recording.len();
-            let k = params.map.min_observations;
-            let seen_through_at = |frame: usize, image: Point2| {
-                let (Some(scan), Some(l)) =
-                    (anchor_sweeps.get(&frame), recording.laser_pose(frame))
-                else {
-                    return false;
-                };
-                seen_through(scan, l.inverse().transform_point(image))
-            };
-            tracks.cut_by_sightlines(k, &seen_through_at);
-            tracks.drop_hidden(&|f| recording.laser_pose(f), n, k);
-            tracks.cut_where_mirrors_cross(k);
-            tracks.join_at_vertices(k);
-        }
+        let end_of_run = finish_tracks(
+            &mut tracks,
+            recording,
+            &anchor_sweeps,
+            params.map.min_observations,
+        );
         let map = match params.detector {
             DetectorKind::Zhu => RunMap::Zhu(zhu_map),
             _ => RunMap::Tracks(tracks),
@@ -522,6 +516,7 @@ impl<'p> MirrorRunner<'p> {
             surface_tallies,
             corner_tallies,
             sonar_tallies,
+            end_of_run,
         }
     }
 }

@@ -5,6 +5,7 @@
 
 mod corner_tally;
 mod detector;
+mod end_of_run;
 mod evaluation;
 mod frame_data;
 mod frame_events;
@@ -25,6 +26,7 @@ mod surface_tally;
 mod zhu_story;
 
 pub use corner_tally::{CornerBeams, CornerTally, corner_beams_at};
+pub use end_of_run::{EndOfRunEdit, EndOfRunStep};
 pub use evaluation::{
     Detected, Evaluation, TrueMirrorResult, WindowEvaluation, evaluate, evaluate_windows,
     segment_coverage,

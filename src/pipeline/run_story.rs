@@ -5,7 +5,7 @@
 //! end of the run, with the tracks confirmed or dropped at that frame.
 
 use super::observation_outcome::{Fate, outcomes_at};
-use super::{CornerTally, MirrorRun, RunMap, RunReport, SurfaceTally};
+use super::{CornerTally, EndOfRunEdit, MirrorRun, RunMap, RunReport, SurfaceTally};
 use crate::detect::Evidence;
 use crate::track::{DropReason, EkfMirrorMap, SonarVerdict, SurfaceVote, ZhuMirrorMap};
 
@@ -81,7 +81,30 @@ pub fn run_story(
             ));
         }
     }
+    if frame + 1 == run.frame_us.len() {
+        lines.extend(
+            run.end_of_run
+                .iter()
+                .map(|e| end_of_run_words(e, &names, frame)),
+        );
+    }
     lines
+}
+
+/// What a step after the last frame did to a track, told at the last frame.
+fn end_of_run_words(e: &EndOfRunEdit, names: &Names<'_>, frame: usize) -> String {
+    match (e.after, e.by) {
+        // A dropped track has no name of its own at the end but this.
+        (None, by) => {
+            let by = by.map_or(String::new(), |m| format!(" ({})", names.of(m, frame)));
+            format!("after the last frame, track #{} {}{by}", e.track, e.words())
+        }
+        _ => format!(
+            "after the last frame, {} {}",
+            names.of(e.track, frame),
+            e.words()
+        ),
+    }
 }
 
 /// A line per track frame `frame`'s sonar readings met: how many echoed

@@ -99,6 +99,12 @@ impl Color {
     pub const SONAR_THROUGH: Color = Color::rgb(255, 120, 60);
     /// Where two mirrors' lines meet in a corner.
     pub const CORNER: Color = Color::rgb(255, 255, 0);
+    /// A piece of a line cut off after the last frame by head-on hits seen through it.
+    pub const EOR_SIGHTLINE_CUT: Color = Color::rgb(255, 160, 40);
+    /// A line dropped after the last frame as a phantom's (seen through a mirror).
+    pub const EOR_DROPPED: Color = Color::rgb(190, 50, 50);
+    /// A piece of a mirror cut off after the last frame where another mirror crosses it.
+    pub const EOR_CROSS_CUT: Color = Color::rgb(255, 80, 80);
     /// A tracked extent this frame's beams cast no vote on.
     pub const VOTE_NONE: Color = Color([200, 200, 200, 120]);
     /// Minor grid lines.

@@ -3,9 +3,10 @@
 use std::collections::BTreeSet;
 
 use super::{
-    DrawList, GridImage, corner_layer, corrected_scan_layer, observation_layer, occupancy_layer,
-    recorded_scan_layer, robot_layer, scan_layer, simulated_layer, sonar_layer, surface_vote_layer,
-    trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers, zhu_layers,
+    DrawList, GridImage, corner_layer, corrected_scan_layer, end_of_run_layer, observation_layer,
+    occupancy_layer, recorded_scan_layer, robot_layer, scan_layer, simulated_layer, sonar_layer,
+    surface_vote_layer, trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers,
+    zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -39,6 +40,9 @@ pub struct FrameExtras<'a> {
     /// The fused run's corner passes of this frame, bounce by bounce
     /// ([`crate::pipeline::corner_beams_at`]).
     pub corner_beams: &'a [crate::pipeline::CornerBeams],
+    /// What the run did after its last frame to the tracks known by this
+    /// frame ([`crate::pipeline::MirrorRun::end_of_run`]).
+    pub end_of_run: &'a [crate::pipeline::EndOfRunEdit],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -87,6 +91,9 @@ pub enum LayerKind {
     /// Fused: beams that bounced off both mirrors of a corner, restored
     /// through both (verified or not), and how far the mirrors grew.
     CornerBounces,
+    /// What the whole-recording run did after its last frame to the lines
+    /// it tracked: pieces cut off, lines dropped, ends joined at a vertex.
+    EndOfRun,
     /// Confirmed mirrors of the mirror map (whole-recording run).
     MirrorMap,
     /// The simulated scan of the current frame (after a replay through the model).
@@ -99,7 +106,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 23] = [
+    pub const ALL: [LayerKind; 24] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
@@ -119,6 +126,7 @@ impl LayerKind {
         LayerKind::YwRestored,
         LayerKind::SurfaceVotes,
         LayerKind::CornerBounces,
+        LayerKind::EndOfRun,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
         LayerKind::ModelGap,
@@ -147,6 +155,7 @@ impl LayerKind {
             LayerKind::YwRestored => "yw_restored",
             LayerKind::SurfaceVotes => "surface_votes",
             LayerKind::CornerBounces => "corner_bounces",
+            LayerKind::EndOfRun => "end_of_run",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
             LayerKind::ModelGap => "model_gap",
@@ -204,6 +213,9 @@ impl LayerKind {
             LayerKind::CornerBounces => {
                 "fused: beams that bounced off both mirrors of a concave corner, from the laser to the first mirror, the second, and the return restored through both: magenta where a real return lies there, red where none does; the corner (yellow) and where each mirror grew toward it (white)"
             }
+            LayerKind::EndOfRun => {
+                "what the whole-recording run did after its last frame to the lines it tracked (known by this frame): orange, the piece cut off by head-on hits seen through it; red, the piece cut off where another mirror crosses it; dark red, a line dropped as a phantom's (seen mostly through a mirror); yellow, an end moved to the vertex it shares with another mirror"
+            }
             LayerKind::MirrorMap => {
                 "confirmed mirrors of the mirror map, from the whole-recording run, known by this frame, with their 2-sigma bands"
             }
@@ -229,9 +241,10 @@ pub struct LayerSet(pub BTreeSet<LayerKind>);
 
 impl Default for LayerSet {
     /// Every layer but the symmetric pairs, the surface votes, the corner
-    /// bounces and the sonar (thousands of lines on a mirror frame, a ray per
-    /// beam by each tracked line or corner, a cone per sonar: switched on
-    /// when needed).
+    /// bounces, the sonar (thousands of lines on a mirror frame, a ray per
+    /// beam by each tracked line or corner, a cone per sonar) and the end of
+    /// the run (pieces drawn beside the mirror map's lines, read as mirrors
+    /// by whoever does not know the layer): switched on when needed.
     fn default() -> Self {
         LayerSet(
             LayerKind::ALL
@@ -243,6 +256,7 @@ impl Default for LayerSet {
                             | LayerKind::SurfaceVotes
                             | LayerKind::CornerBounces
                             | LayerKind::Sonar
+                            | LayerKind::EndOfRun
                     )
                 })
                 .collect(),
@@ -349,6 +363,9 @@ pub fn build_frame_view(
     }
     if layers.shows(LayerKind::CornerBounces) && data.in_map_frame() {
         list.layers.push(corner_layer::build(extras.corner_beams));
+    }
+    if layers.shows(LayerKind::EndOfRun) && data.in_map_frame() && !extras.end_of_run.is_empty() {
+        list.layers.push(end_of_run_layer::build(extras.end_of_run));
     }
     if layers.shows(LayerKind::MirrorMap) && data.in_map_frame() {
         let mut segments: Vec<[[f64; 2]; 2]> = extras.mirrors.to_vec();

@@ -1,6 +1,7 @@
 //! What the colours of the current view mean.
 
 use super::{Color, LayerKind, LayerSet, intensity_color, material_color};
+use crate::pipeline::EndOfRunStep;
 use crate::pipeline::{Fate, Pipeline};
 use crate::record::Material;
 use crate::track::{SonarVerdict, SurfaceVote};
@@ -182,6 +183,28 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
         ] {
             legend.entries.push(LegendEntry {
                 color,
+                label: label.into(),
+            });
+        }
+    }
+    if layers.shows(LayerKind::EndOfRun) {
+        for (step, label) in [
+            (EndOfRunStep::SightlineCut, "end: cut off, seen through"),
+            (
+                EndOfRunStep::CutWhereMirrorsCross,
+                "end: cut off, a mirror crosses",
+            ),
+            (
+                EndOfRunStep::HiddenDropped,
+                "end: dropped, a phantom's line",
+            ),
+            (
+                EndOfRunStep::JoinedAtVertex,
+                "end: moved to a shared vertex",
+            ),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::edit_color(step),
                 label: label.into(),
             });
         }

@@ -1,0 +1,272 @@
+//! The steps a run takes once, after its last frame, over the tracks it
+//! confirmed, and what each did to each track. They use what only the whole
+//! run knows (every mirror confirmed, every sightline kept), so no frame's
+//! picture holds them; the run keeps their edits for the viewer to draw
+//! (`end_of_run` layer) and to say in words (the run at the last frame, a
+//! mirror's history).
+
+use std::collections::HashMap;
+
+use crate::geom::Point2;
+use crate::record::{Recording, Scan};
+use crate::track::{DropReason, EkfMirrorMap, seen_through};
+
+/// One of the steps a run takes after its last frame, in the order it takes them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum EndOfRunStep {
+    /// A confirmed line cut short where head-on hits were seen through it,
+    /// past its end, by the laser sighting another line
+    /// ([`EkfMirrorMap::cut_by_sightlines`]).
+    SightlineCut,
+    /// A track dropped because most of its observations were made through
+    /// a confirmed mirror: a phantom's line ([`EkfMirrorMap::drop_hidden`]).
+    HiddenDropped,
+    /// A mirror cut where another confirmed mirror's segment crosses it, to
+    /// what was seen of it not hidden by the other
+    /// ([`EkfMirrorMap::cut_where_mirrors_cross`]).
+    CutWhereMirrorsCross,
+    /// A mirror's end moved to where its line meets another's, the two
+    /// meeting end to end ([`EkfMirrorMap::join_at_vertices`]).
+    JoinedAtVertex,
+}
+
+impl EndOfRunStep {
+    /// Every step, in the order the run takes them.
+    pub const ALL: [EndOfRunStep; 4] = [
+        EndOfRunStep::SightlineCut,
+        EndOfRunStep::HiddenDropped,
+        EndOfRunStep::CutWhereMirrorsCross,
+        EndOfRunStep::JoinedAtVertex,
+    ];
+
+    /// What the step did, in a few words, for the side panel and a mirror's history.
+    pub fn what(self) -> &'static str {
+        match self {
+            EndOfRunStep::SightlineCut => "cut short by head-on hits seen through it",
+            EndOfRunStep::HiddenDropped => {
+                "dropped: seen mostly through a mirror (a phantom's line)"
+            }
+            EndOfRunStep::CutWhereMirrorsCross => "cut where another mirror crosses it",
+            EndOfRunStep::JoinedAtVertex => "joined end to end with another mirror",
+        }
+    }
+}
+
+/// What one end-of-run step did to one track.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndOfRunEdit {
+    /// The step.
+    pub step: EndOfRunStep,
+    /// The track's id.
+    pub track: usize,
+    /// The first frame that saw the track (the viewer draws the edit from then on,
+    /// as it draws the mirror).
+    pub first_frame: usize,
+    /// Its ends before the step (map frame).
+    pub before: [Point2; 2],
+    /// Its ends after the step, or `None` where the step dropped it.
+    pub after: Option<[Point2; 2]>,
+    /// The mirror that hid it, for [`EndOfRunStep::HiddenDropped`].
+    pub by: Option<usize>,
+}
+
+impl EndOfRunEdit {
+    /// What the step did to the track, in words: `cut where another mirror
+    /// crosses it: 3.02 m -> 1.64 m`.
+    pub fn words(&self) -> String {
+        match (self.step, self.after) {
+            (step, None) => step.what().to_string(),
+            (EndOfRunStep::JoinedAtVertex, Some(_)) => format!(
+                "{}: its ends moved up to {:.0} mm",
+                self.step.what(),
+                self.moved_m() * 1e3
+            ),
+            (step, Some(after)) => format!(
+                "{}: {:.2} m -> {:.2} m",
+                step.what(),
+                length(self.before),
+                length(after)
+            ),
+        }
+    }
+
+    /// How much shorter (positive) or longer the step left the track, metres;
+    /// its whole length where it was dropped.
+    pub fn shortened_m(&self) -> f64 {
+        length(self.before) - self.after.map_or(0.0, length)
+    }
+
+    /// The farthest either end moved, metres (0 for a drop).
+    pub fn moved_m(&self) -> f64 {
+        let Some(after) = self.after else {
+            return 0.0;
+        };
+        let d = |a: Point2, b: Point2| (a[0] - b[0]).hypot(a[1] - b[1]);
+        let [b0, b1] = self.before;
+        // A cut sets the ends in the line's order, which may swap them.
+        let kept = d(b0, after[0]).max(d(b1, after[1]));
+        let swapped = d(b0, after[1]).max(d(b1, after[0]));
+        kept.min(swapped)
+    }
+}
+
+fn length(e: [Point2; 2]) -> f64 {
+    (e[1][0] - e[0][0]).hypot(e[1][1] - e[0][1])
+}
+
+/// Takes the end-of-run steps over `tracks` (tracks with at least
+/// `min_observations` observations are confirmed), in their order, and
+/// returns what each did, step by step and track by track in creation
+/// order. `anchor_sweeps` holds the sweeps, by frame, in which head-on hits
+/// were seen; `recording` gives the laser's poses.
+pub fn finish_tracks(
+    tracks: &mut EkfMirrorMap,
+    recording: &Recording,
+    anchor_sweeps: &HashMap<usize, Scan>,
+    min_observations: usize,
+) -> Vec<EndOfRunEdit> {
+    let mut edits = Vec::new();
+    if tracks.tracks.is_empty() {
+        return edits;
+    }
+    let k = min_observations;
+    let seen_through_at = |frame: usize, image: Point2| {
+        let (Some(scan), Some(l)) = (anchor_sweeps.get(&frame), recording.laser_pose(frame)) else {
+            return false;
+        };
+        seen_through(scan, l.inverse().transform_point(image))
+    };
+    for step in EndOfRunStep::ALL {
+        let before: Vec<(usize, usize, [Point2; 2])> = tracks
+            .tracks
+            .iter()
+            .map(|t| (t.id, t.frames().0, t.ends))
+            .collect();
+        match step {
+            EndOfRunStep::SightlineCut => tracks.cut_by_sightlines(k, &seen_through_at),
+            EndOfRunStep::HiddenDropped => {
+                tracks.drop_hidden(&|f| recording.laser_pose(f), recording.len(), k)
+            }
+            EndOfRunStep::CutWhereMirrorsCross => tracks.cut_where_mirrors_cross(k),
+            EndOfRunStep::JoinedAtVertex => tracks.join_at_vertices(k),
+        }
+        edits.extend(edits_of(step, &before, tracks));
+    }
+    edits
+}
+
+/// What `step` did to each track of `before` (id, first frame, ends), as `map` now holds it.
+fn edits_of(
+    step: EndOfRunStep,
+    before: &[(usize, usize, [Point2; 2])],
+    map: &EkfMirrorMap,
+) -> Vec<EndOfRunEdit> {
+    before
+        .iter()
+        .filter_map(|&(track, first_frame, ends)| {
+            let edit = |after, by| EndOfRunEdit {
+                step,
+                track,
+                first_frame,
+                before: ends,
+                after,
+                by,
+            };
+            match map.tracks.iter().find(|t| t.id == track) {
+                Some(t) if t.ends == ends => None,
+                Some(t) => Some(edit(Some(t.ends), None)),
+                None => {
+                    let by = map.dropped.iter().rev().find_map(|(t, _, r)| match r {
+                        DropReason::BehindMirror(by) if t.id == track => Some(*by),
+                        _ => None,
+                    });
+                    Some(edit(None, by))
+                }
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detect::Evidence;
+    use crate::track::{MapLine, MirrorTrack};
+    use nalgebra::Matrix2;
+
+    /// A track on y = 1 (alpha 90 deg, rho 1) from `ends`, first seen at `frame`.
+    fn on_y1(id: usize, frame: usize, ends: [Point2; 2]) -> MirrorTrack {
+        let line = MapLine {
+            alpha: std::f64::consts::FRAC_PI_2,
+            rho: 1.0,
+            covariance: Matrix2::identity() * 1e-4,
+        };
+        MirrorTrack::new(id, frame, line, ends, Evidence::Gap)
+    }
+
+    #[test]
+    fn a_step_edits_the_tracks_it_changed_or_dropped_and_no_other() {
+        // Three tracks on y = 1. A cut leaves track 0 as it was and takes
+        // 0.5 m off track 1's right end; then track 2 is dropped as seen
+        // through mirror 0.
+        let mut map = EkfMirrorMap::default();
+        map.tracks.push(on_y1(0, 3, [[0.0, 1.0], [1.0, 1.0]]));
+        map.tracks.push(on_y1(1, 5, [[2.0, 1.0], [4.0, 1.0]]));
+        map.tracks.push(on_y1(2, 7, [[5.0, 1.0], [6.0, 1.0]]));
+        let before_of = |map: &EkfMirrorMap| -> Vec<_> {
+            map.tracks
+                .iter()
+                .map(|t| (t.id, t.frames().0, t.ends))
+                .collect()
+        };
+        let before = before_of(&map);
+        map.tracks[1].ends = [[2.0, 1.0], [3.5, 1.0]];
+        let edits = edits_of(EndOfRunStep::CutWhereMirrorsCross, &before, &map);
+        let [cut] = edits[..] else {
+            panic!("one track cut: {edits:?}")
+        };
+        assert_eq!((cut.track, cut.first_frame), (1, 5));
+        assert_eq!(cut.after, Some([[2.0, 1.0], [3.5, 1.0]]));
+        assert!((cut.shortened_m() - 0.5).abs() < 1e-12 && (cut.moved_m() - 0.5).abs() < 1e-12);
+        assert_eq!(
+            cut.words(),
+            "cut where another mirror crosses it: 2.00 m -> 1.50 m"
+        );
+        let before = before_of(&map);
+        let hidden = map.tracks.remove(2);
+        map.dropped.push((hidden, 99, DropReason::BehindMirror(0)));
+        let edits = edits_of(EndOfRunStep::HiddenDropped, &before, &map);
+        let [dropped] = edits[..] else {
+            panic!("one track dropped: {edits:?}")
+        };
+        assert_eq!(
+            (dropped.track, dropped.after, dropped.by),
+            (2, None, Some(0))
+        );
+        assert!((dropped.shortened_m() - 1.0).abs() < 1e-12 && dropped.moved_m() == 0.0);
+        assert_eq!(
+            dropped.words(),
+            "dropped: seen mostly through a mirror (a phantom's line)"
+        );
+    }
+
+    #[test]
+    fn a_join_says_how_far_it_moved_the_ends_whichever_way_round_they_are() {
+        // The face (0, 0)-(1.07, 0) joined at its vertex (1, 0), its ends
+        // left in the other order: the far end moved 7 cm, the near none.
+        let e = EndOfRunEdit {
+            step: EndOfRunStep::JoinedAtVertex,
+            track: 4,
+            first_frame: 0,
+            before: [[0.0, 0.0], [1.07, 0.0]],
+            after: Some([[1.0, 0.0], [0.0, 0.0]]),
+            by: None,
+        };
+        assert!((e.moved_m() - 0.07).abs() < 1e-12);
+        assert!((e.shortened_m() - 0.07).abs() < 1e-12);
+        assert_eq!(
+            e.words(),
+            "joined end to end with another mirror: its ends moved up to 70 mm"
+        );
+    }
+}

@@ -1,0 +1,241 @@
+//! What the fused run does after its last frame (`pipeline::EndOfRunEdit`),
+//! checked against the worlds the scenes were simulated from: the lift
+//! (`tests/data/mirror_lift`), whose back mirror is seen on past its corners
+//! in its side mirrors until they are known, and the octagonal column
+//! (`tests/data/mirror_octagon`), whose faces run on past their vertices.
+//! What a step cut off must lie beyond the true mirror it was cut from; a
+//! joined end must land on a true vertex; and the map at the end must be the
+//! tracks as the last step left them.
+
+mod common;
+
+use mirrorscope::geom::Point2;
+use mirrorscope::pipeline::{
+    DetectorKind, EndOfRunEdit, EndOfRunStep, MirrorRun, Params, RunMap, run_mirrors, run_report,
+    run_story,
+};
+use mirrorscope::record::{Material, Recording};
+
+fn fused() -> Params {
+    Params {
+        detector: DetectorKind::Fused,
+        ..Params::default()
+    }
+}
+
+/// The true mirrors of `rec`'s world.
+fn true_mirrors(rec: &Recording) -> Vec<[Point2; 2]> {
+    let world = rec.world.as_ref().expect("a simulated scene has its world");
+    world
+        .segments
+        .iter()
+        .filter(|s| s.material == Material::Mirror)
+        .map(|s| [s.from, s.to])
+        .collect()
+}
+
+fn dist(a: Point2, b: Point2) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// Where `p` lies along the segment `s` (0 at its start, its length at its
+/// end), and how far off its line.
+fn along_and_off(p: Point2, s: [Point2; 2]) -> (f64, f64) {
+    let l = dist(s[0], s[1]);
+    let u = [(s[1][0] - s[0][0]) / l, (s[1][1] - s[0][1]) / l];
+    let w = [p[0] - s[0][0], p[1] - s[0][1]];
+    (w[0] * u[0] + w[1] * u[1], (w[0] * u[1] - w[1] * u[0]).abs())
+}
+
+/// The distance from `p` to the segment `s`.
+fn to_segment(p: Point2, s: [Point2; 2]) -> f64 {
+    let l = dist(s[0], s[1]);
+    let (t, off) = along_and_off(p, s);
+    if t < 0.0 {
+        dist(p, s[0])
+    } else if t > l {
+        dist(p, s[1])
+    } else {
+        off
+    }
+}
+
+/// The true mirror nearest the middle of `ends`.
+fn true_mirror_of(ends: [Point2; 2], truth: &[[Point2; 2]]) -> [Point2; 2] {
+    let mid = [
+        (ends[0][0] + ends[1][0]) / 2.0,
+        (ends[0][1] + ends[1][1]) / 2.0,
+    ];
+    *truth
+        .iter()
+        .min_by(|a, b| to_segment(mid, **a).total_cmp(&to_segment(mid, **b)))
+        .expect("a mirror")
+}
+
+/// Checks a cut: where the line now ends lies on its true mirror's line
+/// (within `on_m`), at one of the mirror's ends (within `on_m`) or at most
+/// `overrun_m` past it, never inside it (a cut takes only what was seen past
+/// the mirror); and each end it lost lies on that line beyond the mirror.
+fn check_cut(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64, overrun_m: f64) {
+    let after = e.after.expect("a cut keeps the line");
+    let face = true_mirror_of(after, truth);
+    let length = dist(face[0], face[1]);
+    let new_ends = after
+        .into_iter()
+        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-3));
+    for p in new_ends {
+        let (t, off) = along_and_off(p, face);
+        let at_an_end =
+            (-overrun_m..=on_m).contains(&t) || (length - on_m..=length + overrun_m).contains(&t);
+        assert!(
+            off < on_m && at_an_end,
+            "{e:?}: {p:?} ({t:.3} along) off {face:?}"
+        );
+    }
+    let lost: Vec<Point2> = e
+        .before
+        .into_iter()
+        .filter(|&b| after.iter().all(|&a| dist(a, b) > 1e-3))
+        .collect();
+    assert!(!lost.is_empty(), "{e:?} cut nothing");
+    for b in lost {
+        let (t, off) = along_and_off(b, face);
+        assert!(
+            t < -0.01 || t > length + 0.01,
+            "{e:?}: the lost end {b:?} was on {face:?}"
+        );
+        assert!(off < on_m, "{e:?}: the lost end {b:?} is off the line");
+    }
+}
+
+/// Checks a join: each end it moved lands within `on_m` of a true mirror's
+/// end (the vertex two faces share).
+fn check_join(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64) {
+    let after = e.after.expect("a join keeps the line");
+    let moved: Vec<Point2> = after
+        .into_iter()
+        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-4))
+        .collect();
+    assert!(!moved.is_empty(), "{e:?} moved nothing");
+    for p in moved {
+        let nearest = truth
+            .iter()
+            .flatten()
+            .map(|&v| dist(p, v))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest < on_m,
+            "{e:?}: {p:?} is {nearest:.3} m from a vertex"
+        );
+    }
+}
+
+/// The map's tracks at the end are as each edited track's last edit left them.
+fn check_map_is_after_edits(run: &MirrorRun) {
+    let RunMap::Tracks(map) = &run.map else {
+        panic!("the fused run tracks")
+    };
+    for e in &run.end_of_run {
+        let last = run
+            .end_of_run
+            .iter()
+            .rfind(|f| f.track == e.track)
+            .expect("itself");
+        let live = map.tracks.iter().find(|t| t.id == e.track);
+        match last.after {
+            Some(ends) => assert_eq!(live.map(|t| t.ends), Some(ends), "{last:?}"),
+            None => assert!(live.is_none(), "{last:?} dropped it"),
+        }
+    }
+}
+
+#[test]
+fn the_lifts_back_mirror_loses_what_was_seen_of_it_through_the_side_mirrors() {
+    let rec = common::test_scene("mirror_lift");
+    let truth = true_mirrors(&rec);
+    let params = fused();
+    let run = run_mirrors(&rec, &params);
+    check_map_is_after_edits(&run);
+    let cuts: Vec<&EndOfRunEdit> = run
+        .end_of_run
+        .iter()
+        .filter(|e| e.step == EndOfRunStep::CutWhereMirrorsCross)
+        .collect();
+    let [back] = cuts[..] else {
+        panic!("one cut where mirrors cross: {cuts:?}")
+    };
+    // The back mirror y = 6.5 was seen from x = 3.2 - 0.5 to 4.8 + 0.5 or
+    // more (the side mirrors' images), and keeps its 1.6 m.
+    let xs = back.before.map(|p| p[0]);
+    assert!(xs[0].min(xs[1]) < 2.7 && xs[0].max(xs[1]) > 5.3, "{back:?}");
+    check_cut(back, &truth, 0.03, 0.03);
+    assert!(back.shortened_m() > 1.0, "{back:?}");
+    let joins: Vec<&EndOfRunEdit> = run
+        .end_of_run
+        .iter()
+        .filter(|e| e.step == EndOfRunStep::JoinedAtVertex)
+        .collect();
+    // The back mirror at both its corners, each side mirror at one.
+    assert_eq!(joins.len(), 3, "{joins:?}");
+    for j in joins {
+        check_join(j, &truth, 0.01);
+    }
+    // Said at the last frame, and only there.
+    let report = run_report("mirror_lift", &rec, &run, &params);
+    let k = params.map.min_observations;
+    let last = run_story(&run, &report, k, rec.len() - 1);
+    let said = format!(
+        "after the last frame, mirror #{} cut where another mirror crosses it: ",
+        back.track
+    );
+    assert!(last.iter().any(|l| l.starts_with(&said)), "{last:#?}");
+    let before = run_story(&run, &report, k, rec.len() - 2);
+    assert!(
+        before
+            .iter()
+            .all(|l| !l.starts_with("after the last frame"))
+    );
+}
+
+#[test]
+fn the_columns_faces_are_cut_at_their_sightlines_and_joined_at_their_vertices() {
+    let rec = common::test_scene("mirror_octagon");
+    let truth = true_mirrors(&rec);
+    let run = run_mirrors(&rec, &fused());
+    check_map_is_after_edits(&run);
+    let of =
+        |step| -> Vec<&EndOfRunEdit> { run.end_of_run.iter().filter(|e| e.step == step).collect() };
+    let cuts = of(EndOfRunStep::SightlineCut);
+    assert!(!cuts.is_empty());
+    // A sightline cuts a face short of the hits seen past it, which may
+    // lie a little past its vertex: the join brings it back from as far as
+    // VERTEX_OVERRUN_M (15 cm).
+    for c in &cuts {
+        check_cut(c, &truth, 0.03, 0.15);
+    }
+    // The face whose line runs into the room's corner ran on a metre.
+    assert!(cuts.iter().any(|c| c.shortened_m() > 0.9), "{cuts:?}");
+    let joins = of(EndOfRunStep::JoinedAtVertex);
+    assert!(joins.len() >= 6, "{joins:?}");
+    for j in joins {
+        check_join(j, &truth, 0.03);
+    }
+    assert!(of(EndOfRunStep::HiddenDropped).is_empty());
+}
+
+#[test]
+fn the_papers_own_detectors_keep_no_end_of_run_edits_where_they_take_no_steps() {
+    // Zhu's map takes none of the steps; Yang & Wang's tracker takes them,
+    // and on a lift it confirms no pair of mirrors that cross.
+    let rec = common::test_scene("mirror_lift");
+    for detector in [DetectorKind::Zhu, DetectorKind::YangWang] {
+        let run = run_mirrors(
+            &rec,
+            &Params {
+                detector,
+                ..Params::default()
+            },
+        );
+        assert!(run.end_of_run.is_empty(), "{}", detector.name());
+    }
+}

@@ -15,6 +15,7 @@ use mirrorscope::pipeline::{
     run_story,
 };
 use mirrorscope::record::{Material, Recording};
+use mirrorscope::track::EkfMirrorMap;
 
 fn fused() -> Params {
     Params {
@@ -130,6 +131,28 @@ fn check_join(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64) {
     }
 }
 
+/// Checks that a join names the mirrors its moved ends met: each moved end
+/// lies on the line of one of them (within 1 mm), and each lies on a line
+/// through a moved end.
+fn check_joined_to(e: &EndOfRunEdit, map: &EkfMirrorMap) {
+    let after = e.after.expect("a join keeps the line");
+    let moved: Vec<Point2> = after
+        .into_iter()
+        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-4))
+        .collect();
+    let on = |p: Point2, id: usize| {
+        let ends = map.find(id).expect("a track").ends;
+        along_and_off(p, ends).1 < 1e-3
+    };
+    assert!(!e.others.is_empty(), "{e:?}");
+    for &p in &moved {
+        assert!(e.others.iter().any(|&id| on(p, id)), "{e:?}: {p:?}");
+    }
+    for &id in &e.others {
+        assert!(moved.iter().any(|&p| on(p, id)), "{e:?}: #{id}");
+    }
+}
+
 /// The map's tracks at the end are as each edited track's last edit left them.
 fn check_map_is_after_edits(run: &MirrorRun) {
     let RunMap::Tracks(map) = &run.map else {
@@ -164,6 +187,17 @@ fn the_lifts_back_mirror_loses_what_was_seen_of_it_through_the_side_mirrors() {
     let [back] = cuts[..] else {
         panic!("one cut where mirrors cross: {cuts:?}")
     };
+    // Cut by the two side mirrors, x = 3.2 and x = 4.8.
+    let RunMap::Tracks(map) = &run.map else {
+        panic!("the fused run tracks")
+    };
+    let ends_of = |id: usize| map.find(id).expect("a track").ends;
+    let mut sides: Vec<f64> = back.others.iter().map(|&id| ends_of(id)[0][0]).collect();
+    sides.sort_by(f64::total_cmp);
+    assert!(
+        sides.len() == 2 && (sides[0] - 3.2).abs() < 0.02 && (sides[1] - 4.8).abs() < 0.02,
+        "{back:?} {sides:?}"
+    );
     // The back mirror y = 6.5 was seen from x = 3.2 - 0.5 to 4.8 + 0.5 or
     // more (the side mirrors' images), and keeps its 1.6 m.
     let xs = back.before.map(|p| p[0]);
@@ -177,16 +211,17 @@ fn the_lifts_back_mirror_loses_what_was_seen_of_it_through_the_side_mirrors() {
         .collect();
     // The back mirror at both its corners, each side mirror at one.
     assert_eq!(joins.len(), 3, "{joins:?}");
-    for j in joins {
+    for j in &joins {
         check_join(j, &truth, 0.01);
+        check_joined_to(j, map);
     }
     // Said at the last frame, and only there.
     let report = run_report("mirror_lift", &rec, &run, &params);
     let k = params.map.min_observations;
     let last = run_story(&run, &report, k, rec.len() - 1);
     let said = format!(
-        "after the last frame, mirror #{} cut where another mirror crosses it: ",
-        back.track
+        "after the last frame, mirror #{} cut where mirror #{} and mirror #{} cross it: ",
+        back.track, back.others[0], back.others[1]
     );
     assert!(last.iter().any(|l| l.starts_with(&said)), "{last:#?}");
     let before = run_story(&run, &report, k, rec.len() - 2);
@@ -217,8 +252,19 @@ fn the_columns_faces_are_cut_at_their_sightlines_and_joined_at_their_vertices() 
     assert!(cuts.iter().any(|c| c.shortened_m() > 0.9), "{cuts:?}");
     let joins = of(EndOfRunStep::JoinedAtVertex);
     assert!(joins.len() >= 6, "{joins:?}");
+    let RunMap::Tracks(map) = &run.map else {
+        panic!("the fused run tracks")
+    };
     for j in joins {
         check_join(j, &truth, 0.03);
+        check_joined_to(j, map);
+    }
+    // Each sightline cut names the face whose head-on hits were seen through it.
+    for c in &cuts {
+        assert!(
+            !c.others.is_empty() && !c.others.contains(&c.track),
+            "{c:?}"
+        );
     }
     assert!(of(EndOfRunStep::HiddenDropped).is_empty());
 }

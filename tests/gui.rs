@@ -2011,11 +2011,12 @@ fn the_end_of_run_layer_draws_what_the_lifts_back_mirror_lost_and_its_history_sa
     use mirrorscope::view::{Color, LayerKind, Shape};
     let (mut h, _dir) = open_test_scene("mirror_lift");
     let run = h.state().params.last_run.clone().expect("a finished run");
-    let cut = *run
+    let cut = run
         .run
         .end_of_run
         .iter()
         .find(|e| e.step == EndOfRunStep::CutWhereMirrorsCross)
+        .cloned()
         .expect("the back mirror cut where the side mirrors cross it");
     // The back mirror, y = 6.5, on the last frame.
     let (id, ends) = known_on_last_frame(&mut h, &|e| e.iter().all(|p| (p[1] - 6.5).abs() < 0.05));
@@ -2047,12 +2048,14 @@ fn the_end_of_run_layer_draws_what_the_lifts_back_mirror_lost_and_its_history_sa
         assert!((from[1] - 6.5).abs() < 0.01 && (to[1] - 6.5).abs() < 0.01);
     }
     assert!(colors.contains(&Color::CORNER), "the joins at the corners");
+    let [a, b] = cut.others[..] else {
+        panic!("{cut:?}: cut by both side mirrors")
+    };
+    let said = format!("cut where mirror #{a} and mirror #{b} cross it");
     open_section(&mut h, "The run at this frame");
-    h.get_by_label_contains(&format!(
-        "after the last frame, mirror #{id} cut where another mirror crosses it"
-    ));
+    h.get_by_label_contains(&format!("after the last frame, mirror #{id} {said}"));
     click_mirror(&mut h, id, ends);
-    h.get_by_label_contains("after the last frame: cut where another mirror crosses it");
+    h.get_by_label_contains(&format!("after the last frame: {said}"));
 }
 
 #[test]

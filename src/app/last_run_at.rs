@@ -111,7 +111,7 @@ impl ParamsPanel {
                 .filter(|_| layers.shows(LayerKind::EndOfRun))
                 .flat_map(|r| &r.run.end_of_run)
                 .filter(|e| e.first_frame <= frame)
-                .copied()
+                .cloned()
                 .collect(),
         }
     }

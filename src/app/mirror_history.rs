@@ -6,13 +6,20 @@ use egui_plot::{Legend, Line, Plot, Points};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
-use crate::pipeline::{MirrorRun, ReportMirror, RunMap, SurfaceKind};
+use crate::pipeline::{MirrorRun, ReportMirror, RunMap, RunReport, SurfaceKind};
 use crate::track::uncertainty::ellipse;
 use crate::track::{MirrorTrack, SurfaceVote};
 use crate::view::{Color, vote_color};
 
-/// Draws the history of `mirror` from `run`; `judged` is what the report made of it (a mirror, or a window).
-pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &MirrorRun) {
+/// Draws the history of `mirror` from `run`; `judged` is what `report` (the
+/// run's) made of it (a mirror, or a window).
+pub fn ui(
+    ui: &mut egui::Ui,
+    mirror: &ReportMirror,
+    judged: SurfaceKind,
+    run: &MirrorRun,
+    report: &RunReport,
+) {
     let deg = 180.0 / std::f64::consts::PI;
     let what = match judged {
         SurfaceKind::Window => "window",
@@ -102,7 +109,7 @@ pub fn ui(ui: &mut egui::Ui, mirror: &ReportMirror, judged: SurfaceKind, run: &M
         .end_of_run
         .iter()
         .filter(|e| e.track == mirror.id)
-        .map(|e| e.words())
+        .map(|e| e.words(&|id| surface_name(report, id)))
         .collect();
     if !edits.is_empty() {
         ui.label(format!(
@@ -195,6 +202,17 @@ fn vote_series(run: &MirrorRun, ids: &[usize]) -> Vec<(SurfaceVote, Vec<[f64; 2]
             (vote, series)
         })
         .collect()
+}
+
+/// Track `id` as the report names it: a mirror, a window, or a track it did not report.
+fn surface_name(report: &RunReport, id: usize) -> String {
+    if report.mirrors.iter().any(|m| m.id == id) {
+        format!("mirror #{id}")
+    } else if report.windows.iter().any(|w| w.id == id) {
+        format!("window #{id}")
+    } else {
+        format!("track #{id}")
+    }
 }
 
 /// What the history's plots draw of a track, all with rho about `middle`

@@ -134,7 +134,9 @@ impl PlotsPanel {
             PlotTab::Mirror => {
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
-                    Some((r, (m, judged))) => super::mirror_history::ui(ui, m, judged, &r.run),
+                    Some((r, (m, judged))) => {
+                        super::mirror_history::ui(ui, m, judged, &r.run, &r.report)
+                    }
                     None if self.selected.is_some() && run.is_some() => {
                         ui.label(
                             "no mirror of this run lies where the one clicked did: \

@@ -53,7 +53,7 @@ impl EndOfRunStep {
 }
 
 /// What one end-of-run step did to one track.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct EndOfRunEdit {
     /// The step.
     pub step: EndOfRunStep,
@@ -66,24 +66,46 @@ pub struct EndOfRunEdit {
     pub before: [Point2; 2],
     /// Its ends after the step, or `None` where the step dropped it.
     pub after: Option<[Point2; 2]>,
-    /// The mirror that hid it, for [`EndOfRunStep::HiddenDropped`].
-    pub by: Option<usize>,
+    /// The other tracks the step names, by id: whose head-on hits were seen
+    /// through it ([`EndOfRunStep::SightlineCut`]), the mirror it was seen
+    /// through ([`EndOfRunStep::HiddenDropped`]), the mirrors that cross it
+    /// ([`EndOfRunStep::CutWhereMirrorsCross`]), the mirrors it was joined to
+    /// ([`EndOfRunStep::JoinedAtVertex`]).
+    pub others: Vec<usize>,
 }
 
 impl EndOfRunEdit {
-    /// What the step did to the track, in words: `cut where another mirror
-    /// crosses it: 3.02 m -> 1.64 m`.
-    pub fn words(&self) -> String {
+    /// What the step did to the track, in words, the other tracks named by
+    /// `name`: `cut where mirror #1 and mirror #2 cross it: 3.02 m -> 1.64 m`.
+    pub fn words(&self, name: &dyn Fn(usize) -> String) -> String {
+        let others = self
+            .others
+            .iter()
+            .map(|&id| name(id))
+            .collect::<Vec<_>>()
+            .join(" and ");
+        let what = match (self.step, self.others.len()) {
+            (step, 0) => step.what().to_string(),
+            (EndOfRunStep::SightlineCut, _) => {
+                format!("cut short by head-on hits on {others} seen through it")
+            }
+            (EndOfRunStep::HiddenDropped, _) => {
+                format!("dropped: seen mostly through {others} (a phantom's line)")
+            }
+            (EndOfRunStep::CutWhereMirrorsCross, 1) => format!("cut where {others} crosses it"),
+            (EndOfRunStep::CutWhereMirrorsCross, _) => format!("cut where {others} cross it"),
+            (EndOfRunStep::JoinedAtVertex, _) => format!("joined end to end with {others}"),
+        };
         match (self.step, self.after) {
-            (step, None) => step.what().to_string(),
-            (EndOfRunStep::JoinedAtVertex, Some(_)) => format!(
-                "{}: its ends moved up to {:.0} mm",
-                self.step.what(),
-                self.moved_m() * 1e3
-            ),
-            (step, Some(after)) => format!(
-                "{}: {:.2} m -> {:.2} m",
-                step.what(),
+            (_, None) => what,
+            (EndOfRunStep::JoinedAtVertex, Some(_)) => {
+                format!(
+                    "{what}: its ends moved up to {:.0} mm",
+                    self.moved_m() * 1e3
+                )
+            }
+            (_, Some(after)) => format!(
+                "{what}: {:.2} m -> {:.2} m",
                 length(self.before),
                 length(after)
             ),
@@ -142,47 +164,59 @@ pub fn finish_tracks(
             .iter()
             .map(|t| (t.id, t.frames().0, t.ends))
             .collect();
-        match step {
+        // Each (track, other track) the step names: whose hits cut it, the
+        // mirror it was seen through, the mirror that crosses it, the mirror
+        // it was joined to.
+        let others = match step {
             EndOfRunStep::SightlineCut => tracks.cut_by_sightlines(k, &seen_through_at),
             EndOfRunStep::HiddenDropped => {
-                tracks.drop_hidden(&|f| recording.laser_pose(f), recording.len(), k)
+                let dropped = tracks.dropped.len();
+                tracks.drop_hidden(&|f| recording.laser_pose(f), recording.len(), k);
+                tracks.dropped[dropped..]
+                    .iter()
+                    .filter_map(|(t, _, r)| match r {
+                        DropReason::BehindMirror(by) => Some((t.id, *by)),
+                        _ => None,
+                    })
+                    .collect()
             }
             EndOfRunStep::CutWhereMirrorsCross => tracks.cut_where_mirrors_cross(k),
             EndOfRunStep::JoinedAtVertex => tracks.join_at_vertices(k),
-        }
-        edits.extend(edits_of(step, &before, tracks));
+        };
+        edits.extend(edits_of(step, &before, tracks, &others));
     }
     edits
 }
 
-/// What `step` did to each track of `before` (id, first frame, ends), as `map` now holds it.
+/// What `step` did to each track of `before` (id, first frame, ends), as
+/// `map` now holds it, with the other tracks `others` names for each (track,
+/// other track).
 fn edits_of(
     step: EndOfRunStep,
     before: &[(usize, usize, [Point2; 2])],
     map: &EkfMirrorMap,
+    others: &[(usize, usize)],
 ) -> Vec<EndOfRunEdit> {
     before
         .iter()
         .filter_map(|&(track, first_frame, ends)| {
-            let edit = |after, by| EndOfRunEdit {
+            let after = match map.tracks.iter().find(|t| t.id == track) {
+                Some(t) if t.ends == ends => return None,
+                Some(t) => Some(t.ends),
+                None => None,
+            };
+            Some(EndOfRunEdit {
                 step,
                 track,
                 first_frame,
                 before: ends,
                 after,
-                by,
-            };
-            match map.tracks.iter().find(|t| t.id == track) {
-                Some(t) if t.ends == ends => None,
-                Some(t) => Some(edit(Some(t.ends), None)),
-                None => {
-                    let by = map.dropped.iter().rev().find_map(|(t, _, r)| match r {
-                        DropReason::BehindMirror(by) if t.id == track => Some(*by),
-                        _ => None,
-                    });
-                    Some(edit(None, by))
-                }
-            }
+                others: others
+                    .iter()
+                    .filter(|(t, _)| *t == track)
+                    .map(|&(_, o)| o)
+                    .collect(),
+            })
         })
         .collect()
 }
@@ -221,32 +255,32 @@ mod tests {
         };
         let before = before_of(&map);
         map.tracks[1].ends = [[2.0, 1.0], [3.5, 1.0]];
-        let edits = edits_of(EndOfRunStep::CutWhereMirrorsCross, &before, &map);
-        let [cut] = edits[..] else {
+        let edits = edits_of(EndOfRunStep::CutWhereMirrorsCross, &before, &map, &[(1, 0)]);
+        let [cut] = &edits[..] else {
             panic!("one track cut: {edits:?}")
         };
         assert_eq!((cut.track, cut.first_frame), (1, 5));
         assert_eq!(cut.after, Some([[2.0, 1.0], [3.5, 1.0]]));
         assert!((cut.shortened_m() - 0.5).abs() < 1e-12 && (cut.moved_m() - 0.5).abs() < 1e-12);
+        let name = |id: usize| format!("mirror #{id}");
+        assert_eq!(cut.others, [0]);
         assert_eq!(
-            cut.words(),
-            "cut where another mirror crosses it: 2.00 m -> 1.50 m"
+            cut.words(&name),
+            "cut where mirror #0 crosses it: 2.00 m -> 1.50 m"
         );
         let before = before_of(&map);
         let hidden = map.tracks.remove(2);
         map.dropped.push((hidden, 99, DropReason::BehindMirror(0)));
-        let edits = edits_of(EndOfRunStep::HiddenDropped, &before, &map);
-        let [dropped] = edits[..] else {
+        let edits = edits_of(EndOfRunStep::HiddenDropped, &before, &map, &[(2, 0)]);
+        let [dropped] = &edits[..] else {
             panic!("one track dropped: {edits:?}")
         };
-        assert_eq!(
-            (dropped.track, dropped.after, dropped.by),
-            (2, None, Some(0))
-        );
+        assert_eq!((dropped.track, dropped.after), (2, None));
+        assert_eq!(dropped.others, [0]);
         assert!((dropped.shortened_m() - 1.0).abs() < 1e-12 && dropped.moved_m() == 0.0);
         assert_eq!(
-            dropped.words(),
-            "dropped: seen mostly through a mirror (a phantom's line)"
+            dropped.words(&name),
+            "dropped: seen mostly through mirror #0 (a phantom's line)"
         );
     }
 
@@ -260,12 +294,21 @@ mod tests {
             first_frame: 0,
             before: [[0.0, 0.0], [1.07, 0.0]],
             after: Some([[1.0, 0.0], [0.0, 0.0]]),
-            by: None,
+            others: vec![5, 6],
         };
         assert!((e.moved_m() - 0.07).abs() < 1e-12);
         assert!((e.shortened_m() - 0.07).abs() < 1e-12);
+        let name = |id: usize| format!("mirror #{id}");
         assert_eq!(
-            e.words(),
+            e.words(&name),
+            "joined end to end with mirror #5 and mirror #6: its ends moved up to 70 mm"
+        );
+        let alone = EndOfRunEdit {
+            others: Vec::new(),
+            ..e
+        };
+        assert_eq!(
+            alone.words(&name),
             "joined end to end with another mirror: its ends moved up to 70 mm"
         );
     }

@@ -93,17 +93,12 @@ pub fn run_story(
 
 /// What a step after the last frame did to a track, told at the last frame.
 fn end_of_run_words(e: &EndOfRunEdit, names: &Names<'_>, frame: usize) -> String {
-    match (e.after, e.by) {
-        // A dropped track has no name of its own at the end but this.
-        (None, by) => {
-            let by = by.map_or(String::new(), |m| format!(" ({})", names.of(m, frame)));
-            format!("after the last frame, track #{} {}{by}", e.track, e.words())
-        }
-        _ => format!(
-            "after the last frame, {} {}",
-            names.of(e.track, frame),
-            e.words()
-        ),
+    let name = |id: usize| names.of(id, frame);
+    let words = e.words(&name);
+    match e.after {
+        // A dropped track has no name at the end but its drop, said here.
+        None => format!("after the last frame, track #{} {words}", e.track),
+        Some(_) => format!("after the last frame, {} {words}", name(e.track)),
     }
 }
 

@@ -152,9 +152,11 @@ impl EkfMirrorMap {
     /// twice, symmetric about its line), long before the side mirrors are
     /// known; once they are, what was seen of it only through them goes.
     /// Only cuts: a mirror seen past the other's end directly keeps that part.
-    pub fn cut_where_mirrors_cross(&mut self, min_observations: usize) {
+    /// Returns each (mirror cut, mirror that cut it), by id.
+    pub fn cut_where_mirrors_cross(&mut self, min_observations: usize) -> Vec<(usize, usize)> {
         let mirrors = self.confirmed_mirrors(min_observations);
         let mut cuts: Vec<(usize, (f64, f64))> = Vec::new();
+        let mut by = Vec::new();
         for &a in &mirrors {
             let track = &self.tracks[a];
             let l = track.state.line();
@@ -180,6 +182,9 @@ impl EkfMirrorMap {
                         reach[1] = reach[1].max(d);
                     }
                 }
+                if s - reach[0] > lo || s + reach[1] < hi {
+                    by.push((track.id, other.id));
+                }
                 lo = lo.max(s - reach[0]);
                 hi = hi.min(s + reach[1]);
             }
@@ -187,11 +192,15 @@ impl EkfMirrorMap {
                 cuts.push((a, (lo, hi)));
             }
         }
-        for (a, (lo, hi)) in cuts {
+        for &(a, (lo, hi)) in &cuts {
             let t = &mut self.tracks[a];
             let l = t.state.line();
             t.ends = [l.point_at(lo), l.point_at(hi)];
         }
+        // A mirror is cut only where its extent changed (a cut to nothing, lo >= hi, is not made).
+        let cut: Vec<usize> = cuts.iter().map(|&(a, _)| self.tracks[a].id).collect();
+        by.retain(|(id, _)| cut.contains(id));
+        by
     }
 }
 
@@ -236,8 +245,13 @@ mod tests {
     #[test]
     fn a_mirror_seen_on_only_through_another_is_cut_where_they_meet() {
         let mut map = lift(false);
-        map.cut_where_mirrors_cross(3);
+        let by = map.cut_where_mirrors_cross(3);
         let back = &map.tracks[0];
+        assert_eq!(
+            by,
+            [(back.id, map.tracks[1].id)],
+            "the side mirror cut the back one"
+        );
         let (lo, hi) = (
             back.ends[0][0].min(back.ends[1][0]),
             back.ends[0][0].max(back.ends[1][0]),
@@ -258,7 +272,7 @@ mod tests {
         assert!((hi - 1.6).abs() < 1e-6, "{:?}", back.ends);
         // Unconfirmed, the side mirror cuts nothing.
         let mut map = lift(false);
-        map.cut_where_mirrors_cross(4);
+        assert!(map.cut_where_mirrors_cross(4).is_empty());
         let hi = map.tracks[0].ends[0][0].max(map.tracks[0].ends[1][0]);
         assert!((hi - 1.6).abs() < 1e-6, "{:?}", map.tracks[0].ends);
     }
@@ -277,7 +291,7 @@ mod tests {
             map.add(&seen_from(&right, [1.0, 0.0], [1.0, 1.0]), &right, f, &p);
         }
         let before: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
-        map.cut_where_mirrors_cross(3);
+        assert!(map.cut_where_mirrors_cross(3).is_empty());
         let after: Vec<_> = map.tracks.iter().map(|t| t.ends).collect();
         assert_eq!(before, after);
     }

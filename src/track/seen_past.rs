@@ -159,21 +159,28 @@ impl EkfMirrorMap {
     /// [`EkfMirrorMap::cut_by_anchor`] for every confirmed track's anchors
     /// against every other confirmed track, at the end of a run: a mirror
     /// confirmed after the hits behind it were seen is cut by them too.
+    /// Returns each (track cut, track whose head-on hits cut it), once.
     pub fn cut_by_sightlines(
         &mut self,
         min_observations: usize,
         seen_through: &dyn Fn(usize, Point2) -> bool,
-    ) {
+    ) -> Vec<(usize, usize)> {
         let confirmed: Vec<usize> = self.confirmed(min_observations).map(|t| t.id).collect();
         let anchors: Vec<(usize, Anchor)> = self
             .confirmed(min_observations)
             .flat_map(|t| t.anchors.iter().map(|a| (t.id, *a)))
             .collect();
+        let mut cuts = Vec::new();
         for (owner, anchor) in &anchors {
             for &id in confirmed.iter().filter(|&&id| id != *owner) {
-                self.cut_by_anchor(id, anchor, min_observations, seen_through);
+                if self.cut_by_anchor(id, anchor, min_observations, seen_through)
+                    && !cuts.contains(&(id, *owner))
+                {
+                    cuts.push((id, *owner));
+                }
             }
         }
+        cuts
     }
 }
 
@@ -387,7 +394,12 @@ mod tests {
             map.add(&c, &from, f, &p);
         }
         assert_eq!(map.confirmed(3).count(), 2);
-        map.cut_by_sightlines(3, &|_, _| true);
+        let cuts = map.cut_by_sightlines(3, &|_, _| true);
+        assert_eq!(
+            cuts,
+            [(map.tracks[0].id, map.tracks[1].id)],
+            "C's hit cut A"
+        );
         let (lo, hi) = span_x(&map, 0);
         assert!(lo.abs() < 1e-6 && (hi - 1.48).abs() < 1e-6, "{lo} {hi}");
         assert_eq!(span_x(&map, 1), (1.2, 1.8));
@@ -397,7 +409,7 @@ mod tests {
             let c = seen(&from, [1.2, 1.5], [1.8, 1.5], Some([1.5, 1.5]));
             map.add(&c, &from, f, &p);
         }
-        map.cut_by_sightlines(3, &|_, _| false);
+        assert!(map.cut_by_sightlines(3, &|_, _| false).is_empty());
         assert_eq!(span_x(&map, 0), (0.0, 2.0));
     }
 

@@ -29,11 +29,13 @@ impl EkfMirrorMap {
     /// `MIN_CORNER_DEG` apart) near one seen end of each
     /// (along the line: at most [`VERTEX_OVERRUN_M`] short of the end, or
     /// [`VERTEX_GAP_M`] beyond it), those two ends move to the meeting point.
-    /// An end near two such points goes to the nearer.
-    pub fn join_at_vertices(&mut self, min_observations: usize) {
+    /// An end near two such points goes to the nearer. Returns each (mirror
+    /// whose end moved, mirror it was joined to), by id.
+    pub fn join_at_vertices(&mut self, min_observations: usize) -> Vec<(usize, usize)> {
         let mirrors = self.confirmed_mirrors(min_observations);
-        // Per track and end: the nearest vertex found, and how far it moves the end.
-        let mut moves: Vec<Option<(f64, Point2)>> = vec![None; 2 * self.tracks.len()];
+        // Per track and end: the nearest vertex found, how far it moves the
+        // end, and the mirror met there.
+        let mut moves: Vec<Option<(f64, Point2, usize)>> = vec![None; 2 * self.tracks.len()];
         for (i, &a) in mirrors.iter().enumerate() {
             for &b in &mirrors[i + 1..] {
                 let (la, lb) = (self.tracks[a].state.line(), self.tracks[b].state.line());
@@ -56,21 +58,27 @@ impl EkfMirrorMap {
                 if !(a_near && b_near) {
                     continue;
                 }
-                for (slot, d) in [(2 * a + ea, da), (2 * b + eb, db)] {
-                    if moves[slot].is_none_or(|(best, _)| d < best) {
-                        moves[slot] = Some((d, v));
+                let (id_a, id_b) = (self.tracks[a].id, self.tracks[b].id);
+                for (slot, d, other) in [(2 * a + ea, da, id_b), (2 * b + eb, db, id_a)] {
+                    if moves[slot].is_none_or(|(best, _, _)| d < best) {
+                        moves[slot] = Some((d, v, other));
                     }
                 }
             }
         }
+        let mut joined = Vec::new();
         for (slot, m) in moves.into_iter().enumerate() {
-            if let Some((_, v)) = m {
+            if let Some((_, v, other)) = m {
                 let t = &mut self.tracks[slot / 2];
                 let l = t.state.line();
                 // The meeting point lies on both lines; projected, it stays on this one.
                 t.ends[slot % 2] = l.point_at(l.along(v));
+                if !joined.contains(&(t.id, other)) {
+                    joined.push((t.id, other));
+                }
             }
         }
+        joined
     }
 }
 
@@ -116,7 +124,9 @@ mod tests {
         let mut map = EkfMirrorMap::default();
         add_mirror(&mut map, [0.5, -2.0], [0.0, 0.0], [1.07, 0.0], 0);
         add_mirror(&mut map, [2.0, 2.0], [0.98, 0.02], [0.5, 0.5], 3);
-        map.join_at_vertices(3);
+        let joined = map.join_at_vertices(3);
+        let (ia, ib) = (map.tracks[0].id, map.tracks[1].id);
+        assert_eq!(joined, [(ia, ib), (ib, ia)]);
         let (a, b) = (map.tracks[0].ends, map.tracks[1].ends);
         assert!(ends_are(a, [0.0, 0.0], [1.0, 0.0]), "{a:?}");
         assert!(ends_are(b, [1.0, 0.0], [0.5, 0.5]), "{b:?}");

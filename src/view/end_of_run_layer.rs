@@ -124,7 +124,7 @@ mod tests {
             first_frame: 0,
             before,
             after,
-            by: None,
+            others: Vec::new(),
         }
     }
 

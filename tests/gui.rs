@@ -2059,6 +2059,49 @@ fn the_end_of_run_layer_draws_what_the_lifts_back_mirror_lost_and_its_history_sa
 }
 
 #[test]
+fn the_tracks_layer_draws_the_tracks_as_they_stood_at_the_frame() {
+    use mirrorscope::pipeline::tracks_at;
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    let (mut h, _dir) = open_test_scene("mirror_lift");
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    // Frame 200: the back mirror confirmed, running on past the cabin's
+    // corners; the side mirrors not tracked yet.
+    h.state_mut().timeline.frame = 200;
+    h.run();
+    let layer = switch_layer_on(&mut h, LayerKind::Tracks);
+    h.get_by_label("track as it stood: tentative");
+    let stood = tracks_at(&run.run, 200);
+    let Some(Shape::Segments {
+        segments, colors, ..
+    }) = layer.shapes.last()
+    else {
+        panic!("{:?}", layer.shapes);
+    };
+    assert_eq!(segments.len(), stood.len());
+    assert_eq!(layer.shapes.len(), stood.len() + 1, "a band per track");
+    let back = segments
+        .iter()
+        .zip(colors)
+        .find(|(s, _)| s.iter().all(|p| (p[1] - 6.5).abs() < 0.05))
+        .expect("the back mirror's track");
+    assert_eq!(*back.1, Color::TRACK_CONFIRMED);
+    assert!(back.0[0][0].min(back.0[1][0]) < 2.7, "{back:?}");
+    // On the last frame the side mirrors stand too.
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let shown = h
+        .state()
+        .map
+        .last_list
+        .layer(LayerKind::Tracks)
+        .unwrap()
+        .clone();
+    assert_eq!(shown.shapes.len(), tracks_at(&run.run, last).len() + 1);
+    assert!(shown.shapes.len() > layer.shapes.len());
+}
+
+#[test]
 fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
     use mirrorscope::view::{Color, LayerKind, Shape};
     let mut h = harness();

@@ -8,7 +8,7 @@ use super::params_panel::ParamsPanel;
 use crate::geom::Point2;
 use crate::pipeline::{
     CornerBeams, EndOfRunEdit, ObservationOutcome, ReportMirror, SonarTally, SurfaceBeams,
-    corner_beams_at, outcomes_at, surface_beams_at,
+    TrackState, corner_beams_at, outcomes_at, surface_beams_at, tracks_at,
 };
 use crate::record::Recording;
 use crate::track::uncertainty::band_outline;
@@ -28,6 +28,8 @@ pub struct FrameEvidence {
     pub outcomes: Vec<ObservationOutcome>,
     /// What the run did after its last frame to the tracks seen by the frame (`end_of_run`).
     pub end_of_run: Vec<EndOfRunEdit>,
+    /// The run's tracks as they stood at the end of the frame (`tracks`).
+    pub tracks: Vec<TrackState>,
 }
 
 impl ParamsPanel {
@@ -112,6 +114,12 @@ impl ParamsPanel {
                 .flat_map(|r| &r.run.end_of_run)
                 .filter(|e| e.first_frame <= frame)
                 .cloned()
+                .collect(),
+            tracks: self
+                .last_run
+                .iter()
+                .filter(|_| layers.shows(LayerKind::Tracks))
+                .flat_map(|r| tracks_at(&r.run, frame))
                 .collect(),
         }
     }

@@ -269,6 +269,7 @@ impl Viewer {
             sonar_verdicts: &evidence.sonar_verdicts,
             outcomes: &evidence.outcomes,
             end_of_run: &evidence.end_of_run,
+            tracks: &evidence.tracks,
         };
         if comparing {
             self.compare_views(ui, &p, extras);
@@ -330,6 +331,7 @@ impl Viewer {
             sonar_verdicts: &b_evidence.sonar_verdicts,
             outcomes: &b_evidence.outcomes,
             end_of_run: &b_evidence.end_of_run,
+            tracks: &b_evidence.tracks,
             mirrors: &mirrors,
             bands: &bands,
             windows: &windows,

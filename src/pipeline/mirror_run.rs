@@ -12,6 +12,7 @@ use super::observation_outcome::{Fate, ObservationOutcome, of_frame};
 use super::observations::frame_observations;
 use super::params::Params;
 use super::surface_tally::{SonarTally, SurfaceTally, SweepIndex, TALLY_RANGE_M, tally_surface};
+use super::track_log::{TrackLogger, TrackState};
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::detect::{Evidence, Line2, LineObservation};
@@ -69,6 +70,10 @@ pub struct MirrorRun {
     /// What the steps after the last frame did to the tracks, step by step
     /// (empty for Zhu): the map at the end is the tracks after them.
     pub end_of_run: Vec<EndOfRunEdit>,
+    /// The tracks as they stood at the end of each frame, each logged on the
+    /// frames it changed, in frame order (empty for Zhu; see
+    /// [`crate::pipeline::tracks_at`]).
+    pub track_states: Vec<TrackState>,
 }
 
 impl MirrorRun {
@@ -350,6 +355,7 @@ pub struct MirrorRunner<'p> {
     surface_tallies: Vec<SurfaceTally>,
     corner_tallies: Vec<CornerTally>,
     sonar_tallies: Vec<SonarTally>,
+    track_log: TrackLogger,
 }
 
 /// The beams of `scan` without their intensities and headings (all
@@ -382,6 +388,7 @@ impl<'p> MirrorRunner<'p> {
             surface_tallies: Vec::new(),
             corner_tallies: Vec::new(),
             sonar_tallies: Vec::new(),
+            track_log: TrackLogger::default(),
         }
     }
 
@@ -477,6 +484,9 @@ impl<'p> MirrorRunner<'p> {
             field.add_sweep(scan, &l, i as u32, y.gap_jump_m, y.min_gap_beams);
         }
         self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+        // For the viewer, not the detector: outside the frame's time.
+        self.track_log
+            .log(&self.tracks, i, params.map.min_observations);
     }
 
     /// What the run found, once every frame of `recording` has been stepped.
@@ -494,6 +504,7 @@ impl<'p> MirrorRunner<'p> {
             surface_tallies,
             corner_tallies,
             sonar_tallies,
+            track_log,
         } = self;
         let end_of_run = finish_tracks(
             &mut tracks,
@@ -517,6 +528,7 @@ impl<'p> MirrorRunner<'p> {
             corner_tallies,
             sonar_tallies,
             end_of_run,
+            track_states: track_log.states,
         }
     }
 }

@@ -23,6 +23,7 @@ mod run_story;
 #[cfg(test)]
 mod story_scene;
 mod surface_tally;
+mod track_log;
 mod zhu_story;
 
 pub use corner_tally::{CornerBeams, CornerTally, corner_beams_at};
@@ -53,6 +54,7 @@ pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
 pub use run_story::run_story;
 pub use surface_tally::{SonarTally, SurfaceBeams, SurfaceTally, surface_beams_at};
+pub use track_log::{TrackState, tracks_at};
 pub use zhu_story::zhu_story;
 
 use std::collections::HashMap;

@@ -99,6 +99,10 @@ impl Color {
     pub const SONAR_THROUGH: Color = Color::rgb(255, 120, 60);
     /// Where two mirrors' lines meet in a corner.
     pub const CORNER: Color = Color::rgb(255, 255, 0);
+    /// A tracked line confirmed by this frame (the `tracks` layer).
+    pub const TRACK_CONFIRMED: Color = Color::rgb(255, 170, 225);
+    /// A tracked line still tentative at this frame.
+    pub const TRACK_TENTATIVE: Color = Color([175, 160, 215, 190]);
     /// A piece of a line cut off after the last frame by head-on hits seen through it.
     pub const EOR_SIGHTLINE_CUT: Color = Color::rgb(255, 160, 40);
     /// A line dropped after the last frame as a phantom's (seen through a mirror).

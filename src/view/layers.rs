@@ -5,8 +5,8 @@ use std::collections::BTreeSet;
 use super::{
     DrawList, GridImage, corner_layer, corrected_scan_layer, end_of_run_layer, observation_layer,
     occupancy_layer, recorded_scan_layer, robot_layer, scan_layer, simulated_layer, sonar_layer,
-    surface_vote_layer, trajectory_layer, true_mirror_layer, world_layer, yang_wang_layers,
-    zhu_layers,
+    surface_vote_layer, track_layer, trajectory_layer, true_mirror_layer, world_layer,
+    yang_wang_layers, zhu_layers,
 };
 use crate::geom::Point2;
 use crate::pipeline::Pipeline;
@@ -43,6 +43,9 @@ pub struct FrameExtras<'a> {
     /// What the run did after its last frame to the tracks known by this
     /// frame ([`crate::pipeline::MirrorRun::end_of_run`]).
     pub end_of_run: &'a [crate::pipeline::EndOfRunEdit],
+    /// The run's tracks as they stood at the end of this frame
+    /// ([`crate::pipeline::tracks_at`]).
+    pub tracks: &'a [crate::pipeline::TrackState],
 }
 
 /// A layer of the main view. Names are stable (the snapshot command's `--layers` uses them).
@@ -91,6 +94,9 @@ pub enum LayerKind {
     /// Fused: beams that bounced off both mirrors of a corner, restored
     /// through both (verified or not), and how far the mirrors grew.
     CornerBounces,
+    /// The tracker's lines as they stood at the end of this frame, with
+    /// their 2-sigma bands, tentative ones too.
+    Tracks,
     /// What the whole-recording run did after its last frame to the lines
     /// it tracked: pieces cut off, lines dropped, ends joined at a vertex.
     EndOfRun,
@@ -106,7 +112,7 @@ pub enum LayerKind {
 
 impl LayerKind {
     /// All layers, bottom first.
-    pub const ALL: [LayerKind; 24] = [
+    pub const ALL: [LayerKind; 25] = [
         LayerKind::Grid,
         LayerKind::Occupancy,
         LayerKind::TrueMirrors,
@@ -126,6 +132,7 @@ impl LayerKind {
         LayerKind::YwRestored,
         LayerKind::SurfaceVotes,
         LayerKind::CornerBounces,
+        LayerKind::Tracks,
         LayerKind::EndOfRun,
         LayerKind::MirrorMap,
         LayerKind::Simulated,
@@ -155,6 +162,7 @@ impl LayerKind {
             LayerKind::YwRestored => "yw_restored",
             LayerKind::SurfaceVotes => "surface_votes",
             LayerKind::CornerBounces => "corner_bounces",
+            LayerKind::Tracks => "tracks",
             LayerKind::EndOfRun => "end_of_run",
             LayerKind::MirrorMap => "mirror_map",
             LayerKind::Simulated => "simulated",
@@ -213,6 +221,9 @@ impl LayerKind {
             LayerKind::CornerBounces => {
                 "fused: beams that bounced off both mirrors of a concave corner, from the laser to the first mirror, the second, and the return restored through both: magenta where a real return lies there, red where none does; the corner (yellow) and where each mirror grew toward it (white)"
             }
+            LayerKind::Tracks => {
+                "the tracker's lines as they stood at the end of this frame (Yang & Wang Sec. IV, Fig. 6), each with its 2-sigma band: pink once confirmed, dim violet while tentative (fewer observations than min observations); the mirror map shows what they became by the end"
+            }
             LayerKind::EndOfRun => {
                 "what the whole-recording run did after its last frame to the lines it tracked (known by this frame): orange, the piece cut off by head-on hits seen through it; red, the piece cut off where another mirror crosses it; dark red, a line dropped as a phantom's (seen mostly through a mirror); yellow, an end moved to the vertex it shares with another mirror"
             }
@@ -242,9 +253,10 @@ pub struct LayerSet(pub BTreeSet<LayerKind>);
 impl Default for LayerSet {
     /// Every layer but the symmetric pairs, the surface votes, the corner
     /// bounces, the sonar (thousands of lines on a mirror frame, a ray per
-    /// beam by each tracked line or corner, a cone per sonar) and the end of
-    /// the run (pieces drawn beside the mirror map's lines, read as mirrors
-    /// by whoever does not know the layer): switched on when needed.
+    /// beam by each tracked line or corner, a cone per sonar), the tracks as
+    /// they stood and the end of the run (lines drawn beside or over the
+    /// mirror map's, read as mirrors by whoever does not know the layers):
+    /// switched on when needed.
     fn default() -> Self {
         LayerSet(
             LayerKind::ALL
@@ -257,6 +269,7 @@ impl Default for LayerSet {
                             | LayerKind::CornerBounces
                             | LayerKind::Sonar
                             | LayerKind::EndOfRun
+                            | LayerKind::Tracks
                     )
                 })
                 .collect(),
@@ -363,6 +376,9 @@ pub fn build_frame_view(
     }
     if layers.shows(LayerKind::CornerBounces) && data.in_map_frame() {
         list.layers.push(corner_layer::build(extras.corner_beams));
+    }
+    if layers.shows(LayerKind::Tracks) && data.in_map_frame() && !extras.tracks.is_empty() {
+        list.layers.push(track_layer::build(extras.tracks));
     }
     if layers.shows(LayerKind::EndOfRun) && data.in_map_frame() && !extras.end_of_run.is_empty() {
         list.layers.push(end_of_run_layer::build(extras.end_of_run));

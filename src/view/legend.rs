@@ -187,6 +187,17 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
             });
         }
     }
+    if layers.shows(LayerKind::Tracks) {
+        for (confirmed, label) in [
+            (true, "track as it stood: confirmed"),
+            (false, "track as it stood: tentative"),
+        ] {
+            legend.entries.push(LegendEntry {
+                color: super::track_color(confirmed),
+                label: label.into(),
+            });
+        }
+    }
     if layers.shows(LayerKind::EndOfRun) {
         for (step, label) in [
             (EndOfRunStep::SightlineCut, "end: cut off, seen through"),

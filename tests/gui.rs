@@ -2086,6 +2086,44 @@ fn the_tracks_layer_draws_the_tracks_as_they_stood_at_the_frame() {
         .expect("the back mirror's track");
     assert_eq!(*back.1, Color::TRACK_CONFIRMED);
     assert!(back.0[0][0].min(back.0[1][0]) < 2.7, "{back:?}");
+    // Hovered, it names itself as the side panel's story does.
+    let id = stood
+        .iter()
+        .find(|t| t.ends == *back.0)
+        .map(|t| t.track)
+        .unwrap();
+    // Where along it no scan point lies (a beam under the mouse names the beam).
+    let [a, b] = *back.0;
+    let data = h.state().pipeline().unwrap().frame(200).unwrap();
+    let on = (1..20)
+        .map(|k| k as f64 / 20.0)
+        .map(|u| {
+            h.state()
+                .map
+                .screen_pos([a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u])
+        })
+        .max_by(|p, q| {
+            let clear = |s: &egui::Pos2| {
+                data.beams
+                    .iter()
+                    .map(|beam| h.state().map.screen_pos(beam.position).distance(*s))
+                    .fold(f32::INFINITY, f32::min)
+            };
+            clear(p).total_cmp(&clear(q))
+        })
+        .unwrap();
+    h.hover_at(on);
+    h.run();
+    assert_eq!(
+        h.state().map.hover_track.map(|t| t.track),
+        Some(id),
+        "{:?} at {on:?} in {:?}",
+        h.state().map.hover,
+        h.state().map.last_rect
+    );
+    h.get_by_label_contains(&format!(
+        "track #{id} at the end of this frame\nconfirmed: "
+    ));
     // On the last frame the side mirrors stand too.
     let last = h.state().pipeline().unwrap().len() - 1;
     h.state_mut().timeline.frame = last;

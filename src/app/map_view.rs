@@ -4,7 +4,7 @@
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list};
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Pipeline, TrackState};
 use crate::view::{
     Camera, DrawList, FrameExtras, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step,
     scale_bar,
@@ -47,6 +47,8 @@ pub struct MapView {
     followed: Option<[f64; 2]>,
     /// The beam under the mouse at the last paint.
     pub hover: Option<Hover>,
+    /// The track (`tracks` layer) under the mouse at the last paint, when no beam is.
+    pub hover_track: Option<TrackState>,
     /// The draw list of the last paint (what the headless renderer would draw).
     pub last_list: DrawList,
     /// Where the view was on screen at the last paint.
@@ -66,6 +68,7 @@ impl Default for MapView {
             follow: false,
             followed: None,
             hover: None,
+            hover_track: None,
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
             clicked_at: None,
@@ -140,8 +143,16 @@ impl MapView {
         self.hover = response
             .hover_pos()
             .and_then(|pos| pick_beam(pipeline, frame, &t, pos));
-        if let Some(h) = &self.hover {
-            let text = hover_text(h);
+        self.hover_track = response
+            .hover_pos()
+            .filter(|_| self.hover.is_none() && layers.shows(LayerKind::Tracks))
+            .and_then(|pos| pick_track(extras.tracks, &t, pos));
+        let text = match (&self.hover, &self.hover_track) {
+            (Some(h), _) => Some(hover_text(h)),
+            (None, Some(track)) => Some(track_hover_text(track)),
+            (None, None) => None,
+        };
+        if let Some(text) = text {
             response.on_hover_ui_at_pointer(|ui| {
                 ui.label(text);
             });
@@ -177,9 +188,7 @@ impl MapView {
             .iter()
             .map(|&(id, ends)| {
                 let (a, b) = (self.screen_pos(ends[0]), self.screen_pos(ends[1]));
-                let ab = b - a;
-                let t = ((at - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
-                ((id, ends), (a + ab * t).distance(at))
+                ((id, ends), to_screen_segment(at, a, b))
             })
             .filter(|(_, d)| *d <= 8.0)
             .min_by(|x, y| x.1.total_cmp(&y.1))
@@ -235,6 +244,45 @@ pub fn hover_text(h: &Hover) -> String {
         h.range,
         h.angle.to_degrees()
     )
+}
+
+/// What the tooltip says about a track as it stood: its id (as the side
+/// panel's story names it), whether it was confirmed, and its line.
+pub fn track_hover_text(t: &TrackState) -> String {
+    let status = if t.confirmed {
+        "confirmed"
+    } else {
+        "tentative"
+    };
+    let length = (t.ends[1][0] - t.ends[0][0]).hypot(t.ends[1][1] - t.ends[0][1]);
+    format!(
+        "track #{} at the end of this frame\n{status}: {} observations\nalpha {:.2} deg, rho {:.3} m\nseen over {:.2} m",
+        t.track,
+        t.observations,
+        t.line.alpha.to_degrees(),
+        t.line.rho,
+        length
+    )
+}
+
+/// The track of `tracks` whose extent passes within [`PICK_RADIUS_PX`] of `pos`, nearest first.
+fn pick_track(tracks: &[TrackState], t: &ScreenTransform, pos: egui::Pos2) -> Option<TrackState> {
+    tracks
+        .iter()
+        .map(|track| {
+            let (a, b) = (t.to_screen(track.ends[0]), t.to_screen(track.ends[1]));
+            (track, to_screen_segment(pos, a, b))
+        })
+        .filter(|(_, d)| *d <= PICK_RADIUS_PX)
+        .min_by(|x, y| x.1.total_cmp(&y.1))
+        .map(|(track, _)| *track)
+}
+
+/// How far `p` lies from the segment `a`-`b`, all on screen, pixels.
+fn to_screen_segment(p: egui::Pos2, a: egui::Pos2, b: egui::Pos2) -> f32 {
+    let ab = b - a;
+    let u = ((p - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+    (a + ab * u).distance(p)
 }
 
 /// The world and the whole trajectory when there is one, else the current frame.

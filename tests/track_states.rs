@@ -136,3 +136,49 @@ fn a_dropped_or_merged_track_stands_until_the_frame_that_ends_it() {
     }
     assert!(merged > 0 && unconfirmed > 0, "{:?}", map.dropped.len());
 }
+
+#[test]
+fn zhus_map_stands_frame_by_frame_as_its_mirrors_grow() {
+    // Zhu's map on the lift: the back mirror's reflection points run on
+    // past both corners (1.6 m seen as about 3 m), and its mirrors stand at
+    // the last frame as the map holds them.
+    let rec = common::test_scene("mirror_lift");
+    let run = run_mirrors(
+        &rec,
+        &Params {
+            detector: DetectorKind::Zhu,
+            ..Params::default()
+        },
+    );
+    let RunMap::Zhu(map) = &run.map else {
+        panic!("Zhu's map")
+    };
+    let last = tracks_at(&run, rec.len() - 1);
+    let stood: Vec<_> = last
+        .iter()
+        .map(|s| (s.track, s.ends, s.observations))
+        .collect();
+    let held: Vec<_> = map
+        .mirrors
+        .iter()
+        .map(|m| (m.id, m.ends, m.observations))
+        .collect();
+    assert_eq!(stood, held);
+    let b = back(&last).expect("the back mirror");
+    assert!(b.confirmed);
+    let length = (b.ends[1][0] - b.ends[0][0]).hypot(b.ends[1][1] - b.ends[0][1]);
+    assert!(length > 2.5, "{b:?}");
+    // It grew: shorter when it was first confirmed.
+    let confirmed = run
+        .track_states
+        .iter()
+        .find(|s| s.track == b.track && s.confirmed)
+        .unwrap();
+    let first_length = (confirmed.ends[1][0] - confirmed.ends[0][0])
+        .hypot(confirmed.ends[1][1] - confirmed.ends[0][1]);
+    assert!(first_length < length, "{confirmed:?}");
+    // Every mirror merged away stands no more.
+    for s in run.track_states.iter().filter(|s| s.gone) {
+        assert!(map.mirrors.iter().all(|m| m.id != s.track), "{s:?}");
+    }
+}

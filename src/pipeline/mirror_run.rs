@@ -70,9 +70,9 @@ pub struct MirrorRun {
     /// What the steps after the last frame did to the tracks, step by step
     /// (empty for Zhu): the map at the end is the tracks after them.
     pub end_of_run: Vec<EndOfRunEdit>,
-    /// The tracks as they stood at the end of each frame, each logged on the
-    /// frames it changed, in frame order (empty for Zhu; see
-    /// [`crate::pipeline::tracks_at`]).
+    /// The tracks (Zhu: the map's mirrors) as they stood at the end of each
+    /// frame, each logged on the frames it changed and the frame it went, in
+    /// frame order (see [`crate::pipeline::tracks_at`]).
     pub track_states: Vec<TrackState>,
 }
 
@@ -431,6 +431,8 @@ impl<'p> MirrorRunner<'p> {
             }
             self.detections.push(made);
             self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
+            self.track_log
+                .log_zhu(&self.zhu_map, i, params.map.min_observations);
             return;
         }
         let tracks = &mut self.tracks;
@@ -486,7 +488,7 @@ impl<'p> MirrorRunner<'p> {
         self.frame_us.push(start.elapsed().as_secs_f64() * 1e6);
         // For the viewer, not the detector: outside the frame's time.
         self.track_log
-            .log(&self.tracks, i, params.map.min_observations);
+            .log_tracks(&self.tracks, i, params.map.min_observations);
     }
 
     /// What the run found, once every frame of `recording` has been stepped.

@@ -1,5 +1,6 @@
-//! The tracker's lines as they stood at the end of the frame shown
-//! (`pipeline::tracks_at`; Yang & Wang Fig. 6): each track's seen extent and
+//! The tracker's lines (Zhu's detector: the map's mirrors) as they stood at
+//! the end of the frame shown (`pipeline::tracks_at`; Yang & Wang Fig. 6,
+//! Zhu et al. Sec. V): each track's seen extent and
 //! its 2-sigma band, bright once confirmed and dim while tentative. The
 //! mirror map layer shows what they became by the end of the run.
 
@@ -62,6 +63,7 @@ mod tests {
             ends,
             observations: 1,
             confirmed,
+            gone: false,
         };
         let tracks = [
             state(0.0, 2.0, [[2.0, -0.5], [2.0, 0.5]], false),

@@ -100,7 +100,7 @@ impl Color {
     /// Where two mirrors' lines meet in a corner.
     pub const CORNER: Color = Color::rgb(255, 255, 0);
     /// A tracked line confirmed by this frame (the `tracks` layer).
-    pub const TRACK_CONFIRMED: Color = Color::rgb(255, 170, 225);
+    pub const TRACK_CONFIRMED: Color = Color::rgb(255, 210, 110);
     /// A tracked line still tentative at this frame.
     pub const TRACK_TENTATIVE: Color = Color([175, 160, 215, 190]);
     /// A piece of a line cut off after the last frame by head-on hits seen through it.

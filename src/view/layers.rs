@@ -222,7 +222,7 @@ impl LayerKind {
                 "fused: beams that bounced off both mirrors of a concave corner, from the laser to the first mirror, the second, and the return restored through both: magenta where a real return lies there, red where none does; the corner (yellow) and where each mirror grew toward it (white)"
             }
             LayerKind::Tracks => {
-                "the tracker's lines (zhu: the map's mirrors) as they stood at the end of this frame (Yang & Wang Sec. IV, Fig. 6; Zhu Sec. V), each with its 2-sigma band: pink once confirmed, dim violet while tentative (fewer observations than min observations); the mirror map shows what they became by the end"
+                "the tracker's lines (zhu: the map's mirrors) as they stood at the end of this frame (Yang & Wang Sec. IV, Fig. 6; Zhu Sec. V), each with its 2-sigma band: amber once confirmed, dim violet while tentative (fewer observations than min observations); the mirror map shows what they became by the end"
             }
             LayerKind::EndOfRun => {
                 "what the whole-recording run did after its last frame to the lines it tracked (known by this frame): orange, the piece cut off by head-on hits seen through it; red, the piece cut off where another mirror crosses it; dark red, a line dropped as a phantom's (seen mostly through a mirror); yellow, an end moved to the vertex it shares with another mirror"

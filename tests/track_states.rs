@@ -9,15 +9,17 @@ mod common;
 use mirrorscope::pipeline::{
     DetectorKind, MirrorRun, Params, RunMap, TrackState, run_mirrors, tracks_at,
 };
+use mirrorscope::record::Recording;
 use mirrorscope::track::DropReason;
 
-fn fused_lift() -> MirrorRun {
-    let rec = common::test_scene("mirror_lift");
+/// `detector`'s run, default parameters otherwise, over the test scene `name`, and the scene.
+fn run_on(name: &str, detector: DetectorKind) -> (MirrorRun, Recording) {
+    let rec = common::test_scene(name);
     let params = Params {
-        detector: DetectorKind::Fused,
+        detector,
         ..Params::default()
     };
-    run_mirrors(&rec, &params)
+    (run_mirrors(&rec, &params), rec)
 }
 
 /// The track on the back mirror's line among `tracks`.
@@ -38,7 +40,7 @@ fn sigma_rho(t: &TrackState) -> f64 {
 
 #[test]
 fn the_lifts_back_mirror_stood_past_its_corners_until_the_run_ended() {
-    let run = fused_lift();
+    let (run, _) = run_on("mirror_lift", DetectorKind::Fused);
     let first = run
         .track_states
         .iter()
@@ -100,14 +102,7 @@ fn a_dropped_or_merged_track_stands_until_the_frame_that_ends_it() {
     // The corner room (`tests/data/mirror_corner`): a tentative track goes
     // unconfirmed, and parts of one mirror merge once an observation
     // bridges them.
-    let rec = common::test_scene("mirror_corner");
-    let run = run_mirrors(
-        &rec,
-        &Params {
-            detector: DetectorKind::Fused,
-            ..Params::default()
-        },
-    );
+    let (run, _) = run_on("mirror_corner", DetectorKind::Fused);
     let RunMap::Tracks(map) = &run.map else {
         panic!("the fused run tracks")
     };
@@ -142,14 +137,7 @@ fn zhus_map_stands_frame_by_frame_as_its_mirrors_grow() {
     // Zhu's map on the lift: the back mirror's reflection points run on
     // past both corners (1.6 m seen as about 3 m), and its mirrors stand at
     // the last frame as the map holds them.
-    let rec = common::test_scene("mirror_lift");
-    let run = run_mirrors(
-        &rec,
-        &Params {
-            detector: DetectorKind::Zhu,
-            ..Params::default()
-        },
-    );
+    let (run, rec) = run_on("mirror_lift", DetectorKind::Zhu);
     let RunMap::Zhu(map) = &run.map else {
         panic!("Zhu's map")
     };

@@ -2140,6 +2140,42 @@ fn the_tracks_layer_draws_the_tracks_as_they_stood_at_the_frame() {
 }
 
 #[test]
+fn a_tentative_track_clicked_shows_its_history_and_why_it_was_never_reported() {
+    use mirrorscope::pipeline::tracks_at;
+    use mirrorscope::track::DropReason;
+    use mirrorscope::view::LayerKind;
+    // The corner room: a track seen on two frames and never confirmed.
+    let (mut h, _dir) = open_test_scene("mirror_corner");
+    let run = h.state().params.last_run.clone().expect("a finished run");
+    let mirrorscope::pipeline::RunMap::Tracks(map) = &run.run.map else {
+        panic!("the fused run tracks")
+    };
+    let (t, at) = map
+        .dropped
+        .iter()
+        .find(|(_, _, r)| *r == DropReason::Unconfirmed)
+        .map(|(t, at, _)| (t.clone(), *at))
+        .expect("a track dropped unconfirmed");
+    let frame = t.frames().1;
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    switch_layer_on(&mut h, LayerKind::Tracks);
+    let stood = tracks_at(&run.run, frame);
+    let s = stood
+        .iter()
+        .find(|s| s.track == t.id)
+        .expect("it stood then");
+    assert!(!s.confirmed);
+    click_mirror(&mut h, t.id, s.ends);
+    h.get_by_label_contains(&format!(
+        "not reported: track #{}, dropped at frame {at}: unseen before it was confirmed",
+        t.id
+    ));
+    h.get_by_label_contains(&format!("track #{}: (", t.id));
+    h.get_by_label_contains(&format!("{} observations, frames", t.observations()));
+}
+
+#[test]
 fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
     use mirrorscope::view::{Color, LayerKind, Shape};
     let mut h = harness();

@@ -23,7 +23,9 @@ pub fn ui(
     let deg = 180.0 / std::f64::consts::PI;
     let what = match judged {
         SurfaceKind::Window => "window",
-        _ => "mirror",
+        SurfaceKind::Mirror => "mirror",
+        // Not in the report: a track as it ended (see `PlotsPanel::selected_track`).
+        SurfaceKind::Unknown => "track",
     };
     ui.label(format!(
         "{what} #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \

@@ -3,7 +3,11 @@
 
 use super::params_panel::RecordingRun;
 use crate::geom::Point2;
-use crate::pipeline::{Pipeline, ReportMirror, RunReport, SurfaceKind, segment_coverage};
+use crate::pipeline::{
+    MirrorRun, Pipeline, ReportMirror, RunMap, RunReport, SurfaceKind, segment_coverage,
+    track_fate, track_mirror,
+};
+use crate::track::MirrorTrack;
 
 /// Which plot is shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -80,6 +84,23 @@ impl PlotsPanel {
         Some((m, kind))
     }
 
+    /// The selected track of `run` when its report does not list it (never
+    /// confirmed, dropped, merged, or judged neither mirror nor window) and
+    /// it lies where the one clicked did: a track the `tracks` layer drew.
+    pub fn selected_track<'r>(
+        &self,
+        run: &'r MirrorRun,
+        report: &RunReport,
+    ) -> Option<&'r MirrorTrack> {
+        let sel = self.selected?;
+        let RunMap::Tracks(map) = &run.map else {
+            return None;
+        };
+        let t = map.find(sel.id).filter(|_| report.find(sel.id).is_none())?;
+        segment_coverage(sel.ends, t.ends).filter(|c| *c > 0.0)?;
+        Some(t)
+    }
+
     /// Draws the tabs and the chosen plot for `frame`.
     pub fn ui(
         &mut self,
@@ -132,6 +153,18 @@ impl PlotsPanel {
                 }
             },
             PlotTab::Mirror => {
+                if let Some((r, t)) =
+                    run.and_then(|r| Some((r, self.selected_track(&r.run, &r.report)?)))
+                {
+                    let k = r.params.map.min_observations;
+                    ui.label(format!(
+                        "not reported: {}",
+                        track_fate(&r.run, &r.report, k, t.id)
+                    ));
+                    let m = track_mirror(t, k);
+                    super::mirror_history::ui(ui, &m, SurfaceKind::Unknown, &r.run, &r.report);
+                    return;
+                }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
                     Some((r, (m, judged))) => {

@@ -297,7 +297,10 @@ impl Viewer {
             self.map.ui(ui, &p, frame, &self.layers, extras);
             self.map_right.camera = self.map.camera;
         }
-        if let Some((id, ends)) = self.map.clicked_mirror(&self.params.known_surfaces(frame)) {
+        // The tracks as they stood are clickable while their layer shows them.
+        let mut clickable = self.params.known_surfaces(frame);
+        clickable.extend(evidence.tracks.iter().map(|t| (t.track, t.ends)));
+        if let Some((id, ends)) = self.map.clicked_mirror(&clickable) {
             self.plots.select(id, ends);
         }
     }

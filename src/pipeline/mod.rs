@@ -49,10 +49,12 @@ pub use mirror_run::{
 pub use observation_outcome::{Fate, ObservationOutcome, outcomes_at};
 pub use observations::{frame_observations, head_on_observation, zhu_observation};
 pub use params::{DetectorKind, MapParams, Params};
-pub use report::{ReportMirror, ReportTopics, RunReport, Timing, TrackEvidence, run_report};
+pub use report::{
+    ReportMirror, ReportTopics, RunReport, Timing, TrackEvidence, run_report, track_mirror,
+};
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};
-pub use run_story::run_story;
+pub use run_story::{run_story, track_fate};
 pub use surface_tally::{SonarTally, SurfaceBeams, SurfaceTally, surface_beams_at};
 pub use track_log::{TrackState, tracks_at};
 pub use zhu_story::zhu_story;

@@ -196,7 +196,10 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
         .collect()
 }
 
-fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
+/// Track `t` as the report would list it were it reported, confirmed at `k`
+/// observations: for the history of a track the report left out (never
+/// confirmed, dropped, merged, or judged neither mirror nor window).
+pub fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
     let c = t.state.covariance;
     let (first, last) = t.frames();
     let crossings = t.crossing_counts();

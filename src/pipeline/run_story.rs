@@ -91,6 +91,24 @@ pub fn run_story(
     lines
 }
 
+/// What became of track `id` of `run` (whose report is `report`, confirming
+/// at `min_observations`) by the end, as the story names it: `track #3 (2 of
+/// 3 observations: never confirmed)`, `track #5, merged at frame 121 into
+/// mirror #0`, or `mirror #0`.
+pub fn track_fate(
+    run: &MirrorRun,
+    report: &RunReport,
+    min_observations: usize,
+    id: usize,
+) -> String {
+    let names = Names {
+        run,
+        report,
+        k: min_observations,
+    };
+    names.of(id, run.frame_us.len().saturating_sub(1))
+}
+
 /// What a step after the last frame did to a track, told at the last frame.
 fn end_of_run_words(e: &EndOfRunEdit, names: &Names<'_>, frame: usize) -> String {
     let name = |id: usize| names.of(id, frame);

@@ -73,6 +73,16 @@ fn true_mirror_of(ends: [Point2; 2], truth: &[[Point2; 2]]) -> [Point2; 2] {
         .expect("a mirror")
 }
 
+/// The ends after `e`'s step that lie farther than `tol_m` from every end
+/// before it: where the step moved the line's ends to.
+fn ends_moved(e: &EndOfRunEdit, tol_m: f64) -> Vec<Point2> {
+    let after = e.after.expect("the step kept the line");
+    after
+        .into_iter()
+        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > tol_m))
+        .collect()
+}
+
 /// Checks a cut: where the line now ends lies on its true mirror's line
 /// (within `on_m`), at one of the mirror's ends (within `on_m`) or at most
 /// `overrun_m` past it, never inside it (a cut takes only what was seen past
@@ -81,10 +91,7 @@ fn check_cut(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64, overrun_m: f64)
     let after = e.after.expect("a cut keeps the line");
     let face = true_mirror_of(after, truth);
     let length = dist(face[0], face[1]);
-    let new_ends = after
-        .into_iter()
-        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-3));
-    for p in new_ends {
+    for p in ends_moved(e, 1e-3) {
         let (t, off) = along_and_off(p, face);
         let at_an_end =
             (-overrun_m..=on_m).contains(&t) || (length - on_m..=length + overrun_m).contains(&t);
@@ -112,11 +119,7 @@ fn check_cut(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64, overrun_m: f64)
 /// Checks a join: each end it moved lands within `on_m` of a true mirror's
 /// end (the vertex two faces share).
 fn check_join(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64) {
-    let after = e.after.expect("a join keeps the line");
-    let moved: Vec<Point2> = after
-        .into_iter()
-        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-4))
-        .collect();
+    let moved = ends_moved(e, 1e-4);
     assert!(!moved.is_empty(), "{e:?} moved nothing");
     for p in moved {
         let nearest = truth
@@ -135,11 +138,7 @@ fn check_join(e: &EndOfRunEdit, truth: &[[Point2; 2]], on_m: f64) {
 /// lies on the line of one of them (within 1 mm), and each lies on a line
 /// through a moved end.
 fn check_joined_to(e: &EndOfRunEdit, map: &EkfMirrorMap) {
-    let after = e.after.expect("a join keeps the line");
-    let moved: Vec<Point2> = after
-        .into_iter()
-        .filter(|&a| e.before.iter().all(|&b| dist(a, b) > 1e-4))
-        .collect();
+    let moved = ends_moved(e, 1e-4);
     let on = |p: Point2, id: usize| {
         let ends = map.find(id).expect("a track").ends;
         along_and_off(p, ends).1 < 1e-3

@@ -111,7 +111,13 @@ pub fn ui(
         .end_of_run
         .iter()
         .filter(|e| e.track == mirror.id)
-        .map(|e| e.words(&|id| surface_name(report, id)))
+        .map(|e| {
+            e.words(&|id| {
+                report
+                    .surface_name(id)
+                    .unwrap_or_else(|| format!("track #{id}"))
+            })
+        })
         .collect();
     if !edits.is_empty() {
         ui.label(format!(
@@ -204,17 +210,6 @@ fn vote_series(run: &MirrorRun, ids: &[usize]) -> Vec<(SurfaceVote, Vec<[f64; 2]
             (vote, series)
         })
         .collect()
-}
-
-/// Track `id` as the report names it: a mirror, a window, or a track it did not report.
-fn surface_name(report: &RunReport, id: usize) -> String {
-    if report.mirrors.iter().any(|m| m.id == id) {
-        format!("mirror #{id}")
-    } else if report.windows.iter().any(|w| w.id == id) {
-        format!("window #{id}")
-    } else {
-        format!("track #{id}")
-    }
 }
 
 /// What the history's plots draw of a track, all with rho about `middle`

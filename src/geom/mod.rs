@@ -12,5 +12,5 @@ mod pose2;
 pub use angle::{normalize_angle, shortest_arc};
 pub use closest_two::{ClosestTwo, Looking};
 pub use fast_atan2::{FAST_ATAN2_MAX_ERROR, fast_atan2};
-pub use nearest::{EveryPoint, NearestPoint, Survey, Window, dist2};
+pub use nearest::{EveryPoint, NearestPoint, Survey, Window, dist2, distance};
 pub use pose2::{Point2, Pose2};

@@ -38,6 +38,11 @@ pub fn dist2(a: Point2, b: Point2) -> f64 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
 }
 
+/// The distance between `a` and `b`, metres.
+pub fn distance(a: Point2, b: Point2) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
 /// What a look around `q` found ([`NearestPoint::survey`]). Either `best` is
 /// the nearest point of all (its squared distance below `others^2`), or none
 /// lies within the radius asked (`best`, if any, and `others` beyond it).

@@ -7,7 +7,7 @@
 
 use std::collections::HashMap;
 
-use crate::geom::Point2;
+use crate::geom::{Point2, distance as dist};
 use crate::record::{Recording, Scan};
 use crate::track::{DropReason, EkfMirrorMap, seen_through};
 
@@ -118,22 +118,31 @@ impl EndOfRunEdit {
         length(self.before) - self.after.map_or(0.0, length)
     }
 
+    /// Each end before the step with the end it became (the pairing that
+    /// moves them least: a cut sets the ends in the line's order, which may
+    /// swap them); `None` for a drop.
+    pub fn moved_ends(&self) -> Option<[(Point2, Point2); 2]> {
+        let after = self.after?;
+        let [b0, b1] = self.before;
+        let kept = dist(b0, after[0]).max(dist(b1, after[1]));
+        let swapped = dist(b0, after[1]).max(dist(b1, after[0]));
+        Some(if kept <= swapped {
+            [(b0, after[0]), (b1, after[1])]
+        } else {
+            [(b0, after[1]), (b1, after[0])]
+        })
+    }
+
     /// The farthest either end moved, metres (0 for a drop).
     pub fn moved_m(&self) -> f64 {
-        let Some(after) = self.after else {
-            return 0.0;
-        };
-        let d = |a: Point2, b: Point2| (a[0] - b[0]).hypot(a[1] - b[1]);
-        let [b0, b1] = self.before;
-        // A cut sets the ends in the line's order, which may swap them.
-        let kept = d(b0, after[0]).max(d(b1, after[1]));
-        let swapped = d(b0, after[1]).max(d(b1, after[0]));
-        kept.min(swapped)
+        self.moved_ends().map_or(0.0, |m| {
+            m.iter().map(|&(a, b)| dist(a, b)).fold(0.0, f64::max)
+        })
     }
 }
 
 fn length(e: [Point2; 2]) -> f64 {
-    (e[1][0] - e[0][0]).hypot(e[1][1] - e[0][1])
+    dist(e[0], e[1])
 }
 
 /// Takes the end-of-run steps over `tracks` (tracks with at least

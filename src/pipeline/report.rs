@@ -151,6 +151,14 @@ impl RunReport {
             .map(|k| (&self.mirrors[k], SurfaceKind::Mirror))
             .or_else(|| of(&self.windows).map(|k| (&self.windows[k], SurfaceKind::Window)))
     }
+
+    /// `mirror #id` or `window #id` when the report lists track `id`.
+    pub fn surface_name(&self, id: usize) -> Option<String> {
+        self.find(id).map(|(_, kind)| match kind {
+            SurfaceKind::Window => format!("window #{id}"),
+            _ => format!("mirror #{id}"),
+        })
+    }
 }
 
 fn timing(detect: &[f64], frame: &[f64]) -> Timing {

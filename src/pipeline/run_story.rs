@@ -230,11 +230,8 @@ impl Names<'_> {
     }
 
     fn followed(&self, id: usize, frame: usize, merges_left: usize) -> String {
-        if self.report.mirrors.iter().any(|m| m.id == id) {
-            return format!("mirror #{id}");
-        }
-        if self.report.windows.iter().any(|w| w.id == id) {
-            return format!("window #{id}");
+        if let Some(name) = self.report.surface_name(id) {
+            return name;
         }
         match &self.run.map {
             RunMap::Tracks(map) => self.track(map, id, frame, merges_left),

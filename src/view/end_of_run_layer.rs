@@ -6,7 +6,7 @@
 //! a mirror shorter than its observations is explained.
 
 use super::{Color, Layer, LayerKind, Shape};
-use crate::geom::Point2;
+use crate::geom::{Point2, distance as dist};
 use crate::pipeline::{EndOfRunEdit, EndOfRunStep};
 
 /// The colour of what `step` did (the legend's).
@@ -33,9 +33,9 @@ pub fn build(edits: &[EndOfRunEdit]) -> Layer {
                 pieces.push(e.before);
                 colors.push(c);
             }
-            (EndOfRunStep::JoinedAtVertex, Some(after)) => {
+            (EndOfRunStep::JoinedAtVertex, Some(_)) => {
                 // Only the ends the join moved: the vertex they meet at.
-                for (old, new) in moved_ends(e.before, after) {
+                for (old, new) in e.moved_ends().into_iter().flatten() {
                     if dist(old, new) >= MIN_PIECE_M {
                         pieces.push([old, new]);
                         colors.push(c);
@@ -69,22 +69,6 @@ pub fn build(edits: &[EndOfRunEdit]) -> Layer {
                 radius_px: 3.5,
             },
         ],
-    }
-}
-
-fn dist(a: Point2, b: Point2) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
-
-/// Each end of `before` with the end of `after` it became (the pairing that
-/// moves them least: a cut may have swapped their order).
-fn moved_ends(before: [Point2; 2], after: [Point2; 2]) -> [(Point2, Point2); 2] {
-    let kept = dist(before[0], after[0]).max(dist(before[1], after[1]));
-    let swapped = dist(before[0], after[1]).max(dist(before[1], after[0]));
-    if kept <= swapped {
-        [(before[0], after[0]), (before[1], after[1])]
-    } else {
-        [(before[0], after[1]), (before[1], after[0])]
     }
 }
 

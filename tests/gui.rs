@@ -2197,7 +2197,10 @@ fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
     h.get_by_label("sonar: echo from a tracked line");
     // A cone per valid reading of the frame, the pane's echoes in green.
     let rec = h.state().pipeline().unwrap().recording().clone();
-    assert_eq!(layer.shapes.len(), rec.sonar_readings(t.frame).count());
+    assert_eq!(
+        layer.shapes.len(),
+        rec.sonar_readings(t.frame).count() + rec.silent_sonar_readings(t.frame).count()
+    );
     let echoes = layer
         .shapes
         .iter()
@@ -2218,6 +2221,95 @@ fn the_sonar_layer_draws_each_reading_and_colours_the_echoes_from_the_pane() {
     let n = told.iter().filter(|s| s.track == window).count();
     h.get_by_label(&format!(
         "window #{window}'s sonar: {n} echoed from it (a surface)"
+    ));
+    // Hovered inside a cone that echoed from the pane, the reading names
+    // its range and the pane's track.
+    let echo = echoing[0];
+    let (sonar, reading) = rec.sonar_readings(t.frame).nth(echo).unwrap();
+    hover_in_cone(&mut h, &rec, t.frame, sonar, reading.range as f64);
+    let cone = h
+        .state()
+        .map
+        .hover_sonar
+        .clone()
+        .expect("a cone under the mouse");
+    assert_eq!(cone.frame_id, reading.frame_id);
+    assert_eq!(cone.range, Some(reading.range as f64));
+    h.get_by_label_contains(&format!(
+        "{}: {:.2} m\necho from track #{window}: a surface is there",
+        reading.frame_id, reading.range
+    ));
+}
+
+/// Hovers the map view inside the cone of the sonar at `sonar` (reaching
+/// `reach` metres) of frame `frame`, on its axis where no other cone of the
+/// frame reaches and no scan point lies near.
+fn hover_in_cone(
+    h: &mut Harness<'static, Viewer>,
+    rec: &mirrorscope::record::Recording,
+    frame: usize,
+    sonar: mirrorscope::geom::Pose2,
+    reach: f64,
+) {
+    let cones = mirrorscope::view::sonar_cones(rec, frame, &[]);
+    let data = h.state().pipeline().unwrap().frame(frame).unwrap();
+    let clear = |p: [f64; 2]| {
+        let s = h.state().map.screen_pos(p);
+        data.beams
+            .iter()
+            .map(|beam| h.state().map.screen_pos(beam.position).distance(s))
+            .fold(f32::INFINITY, f32::min)
+    };
+    let at = (4..19)
+        .map(|k| k as f64 / 20.0 * reach)
+        .map(|r| [sonar.x + r * sonar.yaw.cos(), sonar.y + r * sonar.yaw.sin()])
+        .filter(|p| cones.iter().filter(|c| c.contains(*p)).count() == 1)
+        .max_by(|p, q| clear(*p).total_cmp(&clear(*q)))
+        .expect("a point on the axis in this cone alone");
+    assert!(clear(at) > 10.0, "a scan point under the mouse");
+    let pos = h.state().map.screen_pos(at);
+    h.hover_at(pos);
+    h.run();
+}
+
+#[test]
+fn a_sonar_that_heard_nothing_is_drawn_in_outline_and_says_so() {
+    use mirrorscope::view::{Color, LayerKind, Shape};
+    // Yang & Wang's corridor: the ring's sonars that heard no echo within 5 m.
+    let mut h = harness();
+    open(
+        &mut h,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/yw_corridor.mcap"),
+    );
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    let frame = (0..rec.frames.len())
+        .find(|&f| rec.silent_sonar_readings(f).count() > 0)
+        .expect("a frame with a silent sonar");
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    let layer = switch_layer_on(&mut h, LayerKind::Sonar);
+    h.get_by_label("sonar: no echo within its max range (outline)");
+    let (sonar, reading) = rec.silent_sonar_readings(frame).next().unwrap();
+    assert!(reading.heard_nothing() && !reading.is_valid());
+    let outlines: Vec<&Vec<[f64; 2]>> = layer
+        .shapes
+        .iter()
+        .filter_map(|s| match s {
+            Shape::Polygon { points, stroke, .. } if *stroke == Color::SONAR_SILENT => Some(points),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(outlines.len(), rec.silent_sonar_readings(frame).count());
+    // Its cone runs out to the max range, 5 m.
+    let far = outlines[0][1..]
+        .iter()
+        .map(|p| (p[0] - sonar.x).hypot(p[1] - sonar.y))
+        .fold(0.0, f64::max);
+    assert!((far - reading.max_range as f64).abs() < 1e-6, "{far}");
+    hover_in_cone(&mut h, &rec, frame, sonar, reading.max_range as f64);
+    h.get_by_label_contains(&format!(
+        "{}: no echo within {:.2} m",
+        reading.frame_id, reading.max_range
     ));
 }
 

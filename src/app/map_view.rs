@@ -6,8 +6,8 @@ use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list};
 use crate::pipeline::{Pipeline, TrackState};
 use crate::view::{
-    Camera, DrawList, FrameExtras, LayerKind, LayerSet, build_frame_view, grid_layer, grid_step,
-    scale_bar,
+    Camera, DrawList, FrameExtras, LayerKind, LayerSet, SonarCone, build_frame_view, grid_layer,
+    grid_step, scale_bar, sonar_cones,
 };
 
 /// The map view's background, in either theme.
@@ -49,6 +49,9 @@ pub struct MapView {
     pub hover: Option<Hover>,
     /// The track (`tracks` layer) under the mouse at the last paint, when no beam is.
     pub hover_track: Option<TrackState>,
+    /// The sonar cone (`sonar` layer) under the mouse at the last paint, when
+    /// no beam nor track is: the narrowest of those that hold it.
+    pub hover_sonar: Option<SonarCone>,
     /// The draw list of the last paint (what the headless renderer would draw).
     pub last_list: DrawList,
     /// Where the view was on screen at the last paint.
@@ -69,6 +72,7 @@ impl Default for MapView {
             followed: None,
             hover: None,
             hover_track: None,
+            hover_sonar: None,
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
             clicked_at: None,
@@ -147,10 +151,16 @@ impl MapView {
             .hover_pos()
             .filter(|_| self.hover.is_none() && layers.shows(LayerKind::Tracks))
             .and_then(|pos| pick_track(extras.tracks, &t, pos));
-        let text = match (&self.hover, &self.hover_track) {
-            (Some(h), _) => Some(hover_text(h)),
-            (None, Some(track)) => Some(track_hover_text(track)),
-            (None, None) => None,
+        self.hover_sonar = response
+            .hover_pos()
+            .filter(|_| self.hover.is_none() && self.hover_track.is_none())
+            .filter(|_| layers.shows(LayerKind::Sonar))
+            .and_then(|pos| pick_sonar(pipeline, frame, extras, t.to_map(pos)));
+        let text = match (&self.hover, &self.hover_track, &self.hover_sonar) {
+            (Some(h), _, _) => Some(hover_text(h)),
+            (None, Some(track), _) => Some(track_hover_text(track)),
+            (None, None, Some(cone)) => Some(cone.words()),
+            (None, None, None) => None,
         };
         if let Some(text) = text {
             response.on_hover_ui_at_pointer(|ui| {
@@ -276,6 +286,20 @@ fn pick_track(tracks: &[TrackState], t: &ScreenTransform, pos: egui::Pos2) -> Op
         .filter(|(_, d)| *d <= PICK_RADIUS_PX)
         .min_by(|x, y| x.1.total_cmp(&y.1))
         .map(|(track, _)| *track)
+}
+
+/// The narrowest of frame `frame`'s sonar cones that holds map point `p`
+/// (the one drawn on top where cones overlap reads best: a short echo).
+fn pick_sonar(
+    pipeline: &Pipeline,
+    frame: usize,
+    extras: FrameExtras<'_>,
+    p: [f64; 2],
+) -> Option<SonarCone> {
+    sonar_cones(pipeline.recording(), frame, extras.sonar_verdicts)
+        .into_iter()
+        .filter(|c| c.contains(p))
+        .min_by(|a, b| a.reach.total_cmp(&b.reach))
 }
 
 /// How far `p` lies from the segment `a`-`b`, all on screen, pixels.

@@ -73,6 +73,12 @@ impl ScreenTransform {
         let s = self.camera.to_screen(p, self.size());
         self.rect.min + egui::vec2(s[0] as f32, s[1] as f32)
     }
+
+    /// Map point under a screen position.
+    pub fn to_map(&self, p: Pos2) -> [f64; 2] {
+        let s = p - self.rect.min;
+        self.camera.to_map([s.x as f64, s.y as f64], self.size())
+    }
 }
 
 /// Paints every layer of `list`.

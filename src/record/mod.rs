@@ -237,19 +237,37 @@ impl Recording {
     /// min and max, from a sonar whose mount is known) with each sonar's pose
     /// in `map`; nothing for a frame without a pose.
     pub fn sonar_readings(&self, i: usize) -> impl Iterator<Item = (Pose2, &SonarReading)> {
+        self.placed_sonar_readings(i, SonarReading::is_valid)
+    }
+
+    /// Frame `i`'s sonar readings that heard no echo within their max range
+    /// ([`SonarReading::heard_nothing`]), each with its sonar's pose, as
+    /// [`Recording::sonar_readings`] places them.
+    pub fn silent_sonar_readings(&self, i: usize) -> impl Iterator<Item = (Pose2, &SonarReading)> {
+        self.placed_sonar_readings(i, SonarReading::heard_nothing)
+    }
+
+    /// Frame `i`'s readings that `keep` keeps, from sonars whose mount is
+    /// known, each with its sonar's pose in `map`.
+    fn placed_sonar_readings(
+        &self,
+        i: usize,
+        keep: fn(&SonarReading) -> bool,
+    ) -> impl Iterator<Item = (Pose2, &SonarReading)> {
         let frame = self.frames.get(i);
         let robot = frame.and_then(|f| f.pose);
         frame
             .into_iter()
             .flat_map(|f| f.sonar.iter())
-            .filter(|r| r.range >= r.min_range && r.range < r.max_range)
-            .filter_map(move |r| {
-                let mount = self
-                    .sonar_mounts
-                    .iter()
-                    .find(|m| m.frame_id == r.frame_id)?;
-                Some((robot?.compose(&mount.pose), r))
-            })
+            .filter(move |r| keep(r))
+            .filter_map(move |r| Some((robot?.compose(&self.sonar_mount(r)?.pose), r)))
+    }
+
+    /// The mount of the sonar that took `reading`, if `/tf_static` gave it.
+    fn sonar_mount(&self, reading: &SonarReading) -> Option<&SonarMount> {
+        self.sonar_mounts
+            .iter()
+            .find(|m| m.frame_id == reading.frame_id)
     }
 
     /// Seconds from the first frame to frame `i`.

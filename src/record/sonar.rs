@@ -21,6 +21,20 @@ pub struct SonarReading {
     pub range: f32,
 }
 
+impl SonarReading {
+    /// Whether the range is a measurement: within the reading's own min and max.
+    pub fn is_valid(&self) -> bool {
+        self.range >= self.min_range && self.range < self.max_range
+    }
+
+    /// Whether the sonar heard no echo within its max range: a range of
+    /// `+inf` or at or beyond `max_range` (REP 117 and the drivers that
+    /// report their max instead). A NaN says nothing, so is neither.
+    pub fn heard_nothing(&self) -> bool {
+        self.range >= self.max_range
+    }
+}
+
 /// A sonar's pose on the robot (`base_link` -> `sonar_<k>`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SonarMount {

@@ -97,6 +97,8 @@ impl Color {
     pub const SONAR_ECHO: Color = Color::rgb(120, 255, 160);
     /// A sonar reading answered from beyond a tracked line (an opening).
     pub const SONAR_THROUGH: Color = Color::rgb(255, 120, 60);
+    /// A sonar that heard no echo within its max range (drawn in outline).
+    pub const SONAR_SILENT: Color = Color([130, 150, 200, 150]);
     /// Where two mirrors' lines meet in a corner.
     pub const CORNER: Color = Color::rgb(255, 255, 0);
     /// A tracked line confirmed by this frame (the `tracks` layer).

@@ -188,7 +188,7 @@ impl LayerKind {
             LayerKind::Trajectory => "robot path up to the current frame",
             LayerKind::Scan => "current scan returns, coloured by intensity",
             LayerKind::Sonar => {
-                "this frame's sonar readings, each its cone out to its range: green where it echoed from a tracked line (a surface: glass, a mirror), orange where it was answered from beyond one (an opening), pale where it met none"
+                "this frame's sonar readings, each its cone out to its range: green where it echoed from a tracked line (a surface: glass, a mirror), orange where it was answered from beyond one (an opening), pale where it met none; a sonar that heard no echo is its cone out to its max range, in blue-grey outline"
             }
             LayerKind::RecordedScan => {
                 "while a [laser] calibration changes the scan: the scan as the file holds it, placed by the file's mount and the scan's stamp (grey)"

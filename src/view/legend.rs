@@ -79,6 +79,10 @@ pub fn legend_for(pipeline: &Pipeline, layers: &LayerSet, simulated: bool) -> Le
                 label: label.into(),
             });
         }
+        legend.entries.push(LegendEntry {
+            color: Color::SONAR_SILENT,
+            label: "sonar: no echo within its max range (outline)".into(),
+        });
     }
     let zhu = [
         (

@@ -37,6 +37,6 @@ pub use legend::{ColorBar, Legend, LegendEntry, legend_for};
 pub use metric_grid::{ScaleBar, grid_layer, grid_step, scale_bar};
 pub use observation_layer::fate_color;
 pub use occupancy_layer::{difference_image, occupancy_image};
-pub use sonar_layer::sonar_color;
+pub use sonar_layer::{SonarCone, sonar_color, sonar_cones};
 pub use surface_vote_layer::vote_color;
 pub use track_layer::track_color;

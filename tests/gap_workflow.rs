@@ -59,6 +59,13 @@ fn random_effect(name: &str, rng: &mut impl Rng) -> Effect {
         "mount_yaw" => Effect::MountYaw(MountYaw {
             yaw_deg: sign * rng.random_range(0.7..3.0),
         }),
+        "mount_offset" => {
+            let other = if rng.random::<bool>() { 1.0 } else { -1.0 };
+            Effect::MountOffset(MountOffset {
+                x_m: sign * rng.random_range(0.03..0.15),
+                y_m: other * rng.random_range(0.03..0.15),
+            })
+        }
         "range_bias" => Effect::RangeBias(RangeBias {
             bias_m: sign * rng.random_range(0.02..0.08),
         }),
@@ -163,6 +170,11 @@ fn hidden_grazing_dropout_is_named() {
 #[test]
 fn hidden_mount_yaw_is_named() {
     hidden_effect_is_named("mount_yaw", 102);
+}
+
+#[test]
+fn hidden_mount_offset_is_named() {
+    hidden_effect_is_named("mount_offset", 109);
 }
 
 #[test]

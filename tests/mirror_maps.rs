@@ -242,6 +242,48 @@ fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     hold_panes_whole(&fixed);
 }
 
+/// The lab run simulated with its laser sitting 10 cm behind and 6 cm to
+/// the left of where `/tf_static` puts it (`mount_offset`, hidden). The
+/// robot turns, so the error moves every return by a different amount: the
+/// mirrors' lines smear (seen: neither mirror found, 3 false mirrors, the
+/// pane missed and a false window). Given the offset as the parameters' `[laser]
+/// mount_x_m` and `mount_y_m`, the fused detector meets the thresholds of
+/// the well-mounted recordings.
+#[test]
+fn a_laser_off_its_mount_given_its_calibration_meets_the_thresholds() {
+    use mirrorscope::sim::Effect;
+    use mirrorscope::sim::effects::MountOffset;
+    let offset = MountOffset {
+        x_m: -0.1,
+        y_m: 0.06,
+    };
+    let model = common::default_model_with(Effect::MountOffset(offset.clone()));
+    let rec = common::simulated("lab", &model, 11);
+    let mut params = Params::default();
+    let plain = run_on("lab-offset", &rec, &params);
+    let e = plain.evaluation.as_ref().unwrap();
+    let held = e
+        .true_mirrors
+        .iter()
+        .all(|r| (0.98..=1.05).contains(&r.length_accuracy) && r.offset_error_m < Some(0.05))
+        && e.false_mirrors == 0;
+    println!(
+        "lab-offset fused, uncalibrated: length accuracy {:?}, {} false mirrors",
+        e.true_mirrors
+            .iter()
+            .map(|r| r.length_accuracy)
+            .collect::<Vec<_>>(),
+        e.false_mirrors
+    );
+    assert!(!held, "uncalibrated, the run should miss: {e:?}");
+    params.laser.mount_x_m = offset.x_m;
+    params.laser.mount_y_m = offset.y_m;
+    let fixed = run_on("lab-offset", &rec, &params);
+    hold_report("lab-offset", &fixed, &params, 0.05, 0.15);
+    hold_panes_whole(&fixed);
+    assert_eq!(fixed.laser, Some(params.laser));
+}
+
 /// The lab run simulated with the default model and a laser that sweeps
 /// while the robot moves (`motion_distortion`: beam i measured at its own
 /// moment, 0.1 s a sweep, turns at up to 60 deg/s). Placed by the scan's

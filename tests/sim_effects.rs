@@ -252,6 +252,31 @@ fn mount_yaw_rotates_the_scan_by_exactly_the_angle() {
 }
 
 #[test]
+fn mount_offset_moves_the_laser_between_the_walls() {
+    // Walls at x = -5 and 5, the robot at the origin facing +x. A laser 0.3 m
+    // ahead of its mount and 0.2 m to its left reads 4.7 m ahead (beam at 0
+    // deg) and 5.3 m behind; beam k off the axis meets x = 5 at 4.7 / cos.
+    let offset = Effect::MountOffset(MountOffset { x_m: 0.3, y_m: 0.2 });
+    let model = with(noiseless(), offset);
+    let range_at = |deg: f64| {
+        let s = sweep(&walls(vec![]), &model, &one_beam(deg), &still, 0);
+        s.ranges[0] as f64
+    };
+    assert!((range_at(0.0) - 4.7).abs() < 1e-4, "{}", range_at(0.0));
+    assert!((range_at(179.9) - 5.3 / 179.9f64.to_radians().cos().abs()).abs() < 1e-4);
+    assert!((range_at(30.0) - 4.7 / 30f64.to_radians().cos()).abs() < 1e-4);
+    // Off to the left it sees a wall at y = 1 at 0.8 m, not 1 m.
+    let side = walls(vec![seg([-4.0, 1.0], [4.0, 1.0], Material::Wall)]);
+    let s = sweep(&side, &model, &one_beam(90.0), &still, 0);
+    assert!((s.ranges[0] - 0.8).abs() < 1e-4, "{}", s.ranges[0]);
+    // With a turn as well, the turn is about the moved laser: 90 deg + 90 deg
+    // faces -x, from x = 0.3: 5.3 m to the wall at x = -5.
+    let turned = with(model.clone(), Effect::MountYaw(MountYaw { yaw_deg: 90.0 }));
+    let s = sweep(&walls(vec![]), &turned, &one_beam(90.0), &still, 0);
+    assert!((s.ranges[0] - 5.3).abs() < 1e-4, "{}", s.ranges[0]);
+}
+
+#[test]
 fn motion_distortion_shifts_the_last_beam_by_the_motion_in_scan_time() {
     // The robot drives +x at 1 m/s; the sweep takes 0.1 s over 720 beams.
     let moving = |t: i64| Some(Pose2::new(t as f64 * 1e-9, 0.0, 0.0));

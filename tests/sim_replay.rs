@@ -73,7 +73,7 @@ fn hidden_mount_yaw_agrees_once_the_model_has_its_effect() {
 }
 
 /// The detectors' laser calibration is not the sensor model's: a recording
-/// whose laser the parameters turn, whose ranges they correct and whose
+/// whose laser the parameters move and turn, whose ranges they correct and whose
 /// beams they deskew (the pipeline's copy) replays as the file does, so no
 /// error is counted twice.
 #[test]
@@ -87,6 +87,8 @@ fn a_replay_ignores_the_detectors_laser_calibration() {
     let world = read_world_file(&shared("hidden_mount_yaw.world.toml")).unwrap();
     let turned = rec.calibrated(&LaserCalibration {
         mount_yaw_deg: 2.0,
+        mount_x_m: 0.05,
+        mount_y_m: -0.03,
         range_bias_m: 0.05,
         range_scale: 1.01,
         deskew: true,

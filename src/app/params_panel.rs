@@ -582,6 +582,20 @@ impl ParamsPanel {
         );
         changed |= slider(
             ui,
+            &mut self.params.laser.mount_x_m,
+            -0.3..=0.3,
+            "mount x (m)",
+            "How far the laser sits ahead of its /tf_static mount, along the mount's x: x_m of what the model-gap workflow reports as mount_offset. Default 0.",
+        );
+        changed |= slider(
+            ui,
+            &mut self.params.laser.mount_y_m,
+            -0.3..=0.3,
+            "mount y (m)",
+            "How far the laser sits to the left of its /tf_static mount, along the mount's y: y_m of mount_offset. Default 0.",
+        );
+        changed |= slider(
+            ui,
             &mut self.params.laser.range_bias_m,
             -0.2..=0.2,
             "range bias (m)",

@@ -64,7 +64,7 @@ fn feature_of(effect: &Effect) -> Feature {
         Effect::LowReflectivityDropout(_) => {
             f("range on dark surfaces", "m", 0.5, 12.0, dark_range)
         }
-        Effect::MountYaw(_) => f(
+        Effect::MountYaw(_) | Effect::MountOffset(_) => f(
             "bearing from straight behind the laser",
             "deg",
             15.0,

@@ -3,13 +3,13 @@
 //! ([`crate::sim::Prediction::log_likelihood`]). An effect that changes only
 //! what a beam reports is shaped onto the model's predictions of the traced
 //! beams (the tracing is shared by every trial); one that changes where the
-//! beams go (mount yaw, per-beam time) is traced again for each trial.
+//! beams go (mount yaw and offset, per-beam time) is traced again for each trial.
 
 use rayon::prelude::*;
 
 use super::replayed::{ReplayedFrame, replay_frames};
 use super::score::{frame_log_likelihood, predictions};
-use super::search::grid_then_golden;
+use super::search::{golden, grid_then_golden};
 use crate::record::Recording;
 use crate::sim::effects::*;
 use crate::sim::{Effect, Prediction, SensorModel, Tracer};
@@ -244,6 +244,27 @@ impl<'a> Fitter<'a> {
                 let mut fine = |x: f64| self.retraced(&model_at(x), 1);
                 let (y, _) = grid_then_golden(&mut fine, y - 0.25, y + 0.25, 4, 0.005);
                 Effect::MountYaw(MountYaw { yaw_deg: y })
+            }
+            Effect::MountOffset(_) => {
+                let model_at =
+                    |x: f64, y: f64| self.with(Effect::MountOffset(MountOffset { x_m: x, y_m: y }));
+                // A beam along the mount's x sees only x, one along its y only
+                // y: each on a 3 cm grid over +-30 cm with the other held,
+                // twice round (the first x is found with y still 0), on a
+                // ninth of the frames (the grid only finds the basin), then
+                // each refined by golden section on all of them, x twice.
+                let (mut x, mut y) = (0.0, 0.0);
+                let coarse = |x: f64, y: f64| self.retraced(&model_at(x, y), 3 * GRID_FRAME_STRIDE);
+                for _ in 0..2 {
+                    x = grid_then_golden(&mut |v| coarse(v, y), -0.3, 0.3, 20, 0.03).0;
+                    y = grid_then_golden(&mut |v| coarse(x, v), -0.3, 0.3, 20, 0.03).0;
+                }
+                let fine = |x: f64, y: f64| self.retraced(&model_at(x, y), 1);
+                x = golden(&mut |v| fine(v, y), x - 0.03, x + 0.03, 2.5e-4).0;
+                y = golden(&mut |v| fine(x, v), y - 0.03, y + 0.03, 2.5e-4).0;
+                // x again, now that y is known (diagonal beams couple them).
+                x = golden(&mut |v| fine(v, y), x - 0.005, x + 0.005, 2.5e-4).0;
+                Effect::MountOffset(MountOffset { x_m: x, y_m: y })
             }
             Effect::MotionDistortion(_) => Effect::MotionDistortion(MotionDistortion::default()),
             // Effects of the default model are calibrated, not fitted as missing.

@@ -1,5 +1,5 @@
 //! What a found sensor model tells detection: a laser turned from its mount
-//! (`mount_yaw`), ranges offset or scaled (`range_bias`, `range_scale`) and
+//! (`mount_yaw`) or sitting off it (`mount_offset`), ranges offset or scaled (`range_bias`, `range_scale`) and
 //! beams measured over the sweep's time (`motion_distortion`) are what the
 //! detectors can undo ([`LaserCalibration`], `[laser]` of the parameters).
 //! The other catalog effects are the sensor's noise and losses, which
@@ -19,6 +19,7 @@ pub fn detection_calibration(model: &SensorModel) -> Option<LaserCalibration> {
     for e in &model.effects {
         match e {
             Effect::MountYaw(m) => c.mount_yaw_deg = m.yaw_deg,
+            Effect::MountOffset(m) => (c.mount_x_m, c.mount_y_m) = (m.x_m, m.y_m),
             Effect::RangeBias(b) => c.range_bias_m += b.bias_m,
             Effect::RangeScale(s) => {
                 c.range_scale *= s.scale;
@@ -40,6 +41,12 @@ pub fn params_lines(c: &LaserCalibration) -> String {
     if c.mount_yaw_deg != none.mount_yaw_deg {
         s += &format!("mount_yaw_deg = {:?}\n", c.mount_yaw_deg);
     }
+    if c.mount_x_m != none.mount_x_m {
+        s += &format!("mount_x_m = {:?}\n", c.mount_x_m);
+    }
+    if c.mount_y_m != none.mount_y_m {
+        s += &format!("mount_y_m = {:?}\n", c.mount_y_m);
+    }
     if c.range_bias_m != none.range_bias_m {
         s += &format!("range_bias_m = {:?}\n", c.range_bias_m);
     }
@@ -56,7 +63,7 @@ pub fn params_lines(c: &LaserCalibration) -> String {
 mod tests {
     use super::*;
     use crate::pipeline::Params;
-    use crate::sim::effects::{MountYaw, RangeBias, RangeScale};
+    use crate::sim::effects::{MountOffset, MountYaw, RangeBias, RangeScale};
 
     fn with(effects: &[Effect]) -> SensorModel {
         let mut m = SensorModel::default();
@@ -95,6 +102,27 @@ mod tests {
             two
         );
         assert_eq!(two.describe(), "turned 2.0000 deg from its mount");
+    }
+
+    #[test]
+    fn a_laser_off_its_mount_becomes_the_laser_section_with_its_turn() {
+        let offset = |x_m, y_m| Effect::MountOffset(MountOffset { x_m, y_m });
+        assert_eq!(detection_calibration(&with(&[offset(0.0, 0.0)])), None);
+        assert_eq!(detection_calibration(&with(&[offset(1.5, 0.0)])), None);
+        let c = detection_calibration(&with(&[offset(0.08, -0.05), yaw(1.0)])).unwrap();
+        assert_eq!(
+            (c.mount_x_m, c.mount_y_m, c.mount_yaw_deg),
+            (0.08, -0.05, 1.0)
+        );
+        assert_eq!(
+            params_lines(&c),
+            "[laser]\nmount_yaw_deg = 1.0\nmount_x_m = 0.08\nmount_y_m = -0.05\n"
+        );
+        assert_eq!(Params::from_toml_str(&params_lines(&c)).unwrap().laser, c);
+        assert_eq!(
+            c.describe(),
+            "turned 1.0000 deg from its mount, sitting 0.0800 m ahead of and -0.0500 m left of its mount"
+        );
     }
 
     #[test]

@@ -290,9 +290,12 @@ pub fn run_gap_until(
     Ok(GapOutcome { report, model })
 }
 
-/// Whether two models trace beams differently (mount yaw, per-beam time).
+/// Whether two models trace beams differently (the laser's place on its
+/// mount, per-beam time).
 fn traces_differently(a: &SensorModel, b: &SensorModel) -> bool {
-    a.mount_yaw() != b.mount_yaw() || a.motion_distortion() != b.motion_distortion()
+    a.mount_yaw() != b.mount_yaw()
+        || a.mount_offset() != b.mount_offset()
+        || a.motion_distortion() != b.motion_distortion()
 }
 
 /// Every candidate fitted and scored against `model`, best held-out gain first:

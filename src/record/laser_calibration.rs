@@ -1,6 +1,6 @@
 //! What the laser's mount in `/tf_static` and its ranges get wrong, as
 //! detection should undo it: the turn the model-gap workflow names
-//! `mount_yaw`, the range errors it names `range_bias` and `range_scale`, and
+//! `mount_yaw`, the displacement it names `mount_offset`, the range errors it names `range_bias` and `range_scale`, and
 //! the sweep's own motion it names `motion_distortion` ([`super::deskewed_scan`]);
 //! and the scale of a driver's intensities, which Zhu et al.'s threshold takes
 //! on the 8-bit scale.
@@ -29,6 +29,12 @@ pub struct LaserCalibration {
     /// (counter-clockwise, about the mount's origin): what `mirrorscope gap`
     /// reports as `mount_yaw`. Added to the mount's yaw.
     pub mount_yaw_deg: f64,
+    /// How far the laser sits ahead of its `/tf_static` mount, metres (along
+    /// the mount's x): `x_m` of what `mirrorscope gap` reports as `mount_offset`.
+    pub mount_x_m: f64,
+    /// How far the laser sits to the left of its mount, metres (along the
+    /// mount's y): `y_m` of `mount_offset`.
+    pub mount_y_m: f64,
     /// Metres the laser adds to every range after scaling it: a return
     /// reported at `r` lies at `(r - range_bias_m) / range_scale` (what
     /// `mirrorscope gap` reports as `range_bias`).
@@ -53,6 +59,8 @@ impl Default for LaserCalibration {
     fn default() -> Self {
         Self {
             mount_yaw_deg: 0.0,
+            mount_x_m: 0.0,
+            mount_y_m: 0.0,
             range_bias_m: 0.0,
             range_scale: 1.0,
             deskew: false,
@@ -64,6 +72,11 @@ impl Default for LaserCalibration {
 /// The largest turn [`LaserCalibration::validate`] accepts, degrees: a laser
 /// turned further than this is mounted differently, not miscalibrated.
 pub const MAX_MOUNT_YAW_DEG: f64 = 45.0;
+
+/// The largest displacement from the mount accepted, metres, by the
+/// calibration and by the simulator's `mount_offset` alike: a laser further
+/// off is mounted elsewhere, not miscalibrated.
+pub const MAX_MOUNT_OFFSET_M: f64 = 1.0;
 
 /// The largest range bias accepted, metres (a laser off by more is broken).
 pub const MAX_RANGE_BIAS_M: f64 = 1.0;
@@ -85,6 +98,13 @@ impl LaserCalibration {
                 "laser.mount_yaw_deg must be in -{MAX_MOUNT_YAW_DEG}..{MAX_MOUNT_YAW_DEG} (got {})",
                 self.mount_yaw_deg
             ));
+        }
+        for (name, v) in [("mount_x_m", self.mount_x_m), ("mount_y_m", self.mount_y_m)] {
+            if !(v.is_finite() && v.abs() <= MAX_MOUNT_OFFSET_M) {
+                return Err(format!(
+                    "laser.{name} must be in -{MAX_MOUNT_OFFSET_M}..{MAX_MOUNT_OFFSET_M} m (got {v})"
+                ));
+            }
         }
         if !(self.range_bias_m.is_finite() && self.range_bias_m.abs() <= MAX_RANGE_BIAS_M) {
             return Err(format!(
@@ -113,10 +133,12 @@ impl LaserCalibration {
 
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
-        self.mount_yaw_deg == 0.0
-            && !self.corrects_ranges()
-            && !self.deskew
-            && !self.scales_intensities()
+        !self.moves_mount() && !self.corrects_ranges() && !self.deskew && !self.scales_intensities()
+    }
+
+    /// Whether it moves or turns the laser on its mount.
+    pub fn moves_mount(&self) -> bool {
+        self.mount_yaw_deg != 0.0 || self.mount_x_m != 0.0 || self.mount_y_m != 0.0
     }
 
     /// Whether it changes the intensities.
@@ -130,12 +152,18 @@ impl LaserCalibration {
     }
 
     /// `base_link` -> laser once `mount` (from `/tf_static`) is corrected:
-    /// the laser turned about its own origin, so its position stays.
+    /// the laser moved by (`mount_x_m`, `mount_y_m`) in the mount's frame,
+    /// then turned about its own origin (as the simulator's `mount_offset`
+    /// and `mount_yaw` place it: [`crate::sim::SensorModel::laser_mount`]).
     pub fn corrected_mount(&self, mount: Pose2) -> Pose2 {
-        if self.mount_yaw_deg == 0.0 {
+        if !self.moves_mount() {
             return mount;
         }
-        mount.compose(&Pose2::new(0.0, 0.0, self.mount_yaw_deg.to_radians()))
+        mount.compose(&Pose2::new(
+            self.mount_x_m,
+            self.mount_y_m,
+            self.mount_yaw_deg.to_radians(),
+        ))
     }
 
     /// In words, for messages: "turned 2.0000 deg from its mount, reporting
@@ -146,6 +174,12 @@ impl LaserCalibration {
             parts.push(format!(
                 "turned {:.4} deg from its mount",
                 self.mount_yaw_deg
+            ));
+        }
+        if self.mount_x_m != 0.0 || self.mount_y_m != 0.0 {
+            parts.push(format!(
+                "sitting {:.4} m ahead of and {:.4} m left of its mount",
+                self.mount_x_m, self.mount_y_m
             ));
         }
         if self.corrects_ranges() {
@@ -225,6 +259,40 @@ impl LaserCalibration {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_offset_moves_the_laser_in_its_mounts_frame_before_the_turn() {
+        // By hand: the mount 0.2 m ahead of and 0.1 m left of base_link,
+        // facing 90 deg (+y). 5 cm ahead of it in its own frame is +y in
+        // base_link, 3 cm to its left is -x: the laser at (0.17, 0.15),
+        // turned 30 deg about that point, so facing 120 deg.
+        let mount = Pose2::new(0.2, 0.1, 90f64.to_radians());
+        let c = LaserCalibration {
+            mount_x_m: 0.05,
+            mount_y_m: 0.03,
+            mount_yaw_deg: 30.0,
+            ..Default::default()
+        };
+        assert!(c.moves_mount() && !c.is_none());
+        let m = c.corrected_mount(mount);
+        assert!(
+            (m.x - 0.17).abs() < 1e-12 && (m.y - 0.15).abs() < 1e-12,
+            "{m:?}"
+        );
+        assert!((m.yaw - 120f64.to_radians()).abs() < 1e-12);
+        // Beyond a metre, or not finite: refused, naming the field.
+        for (x, y, field) in [
+            (1.2, 0.0, "laser.mount_x_m"),
+            (0.0, f64::NAN, "laser.mount_y_m"),
+        ] {
+            let bad = LaserCalibration {
+                mount_x_m: x,
+                mount_y_m: y,
+                ..Default::default()
+            };
+            assert!(bad.validate().unwrap_err().starts_with(field));
+        }
+    }
 
     #[test]
     fn a_turn_keeps_the_laser_where_it_is_and_adds_to_its_yaw() {

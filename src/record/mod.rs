@@ -14,7 +14,9 @@ mod world;
 
 pub use deskew::deskewed_scan;
 use deskew::laser_motion;
-pub use laser_calibration::{LaserCalibration, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES};
+pub use laser_calibration::{
+    LaserCalibration, MAX_MOUNT_OFFSET_M, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES,
+};
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
 pub use scan::{Directions, INTENSITY_SCALE_MAX, Scan, intensity_scale_for};

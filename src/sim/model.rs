@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::beam_trace::{BeamTrace, Physics};
 use super::effects::*;
 use super::prediction::Prediction;
+use crate::geom::Pose2;
 
 /// One effect with its parameters; the TOML key `name` says which.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -25,6 +26,8 @@ pub enum Effect {
     GrazingDropout(GrazingDropout),
     /// A turned laser mount.
     MountYaw(MountYaw),
+    /// A laser displaced from its mount.
+    MountOffset(MountOffset),
     /// Constant range offset.
     RangeBias(RangeBias),
     /// Proportional range error.
@@ -50,6 +53,7 @@ impl Effect {
             Effect::IntensityFalloff(_) => "intensity_falloff",
             Effect::GrazingDropout(_) => "grazing_dropout",
             Effect::MountYaw(_) => "mount_yaw",
+            Effect::MountOffset(_) => "mount_offset",
             Effect::RangeBias(_) => "range_bias",
             Effect::RangeScale(_) => "range_scale",
             Effect::MotionDistortion(_) => "motion_distortion",
@@ -65,6 +69,7 @@ impl Effect {
         vec![
             Effect::GrazingDropout(GrazingDropout::default()),
             Effect::MountYaw(MountYaw::default()),
+            Effect::MountOffset(MountOffset::default()),
             Effect::RangeBias(RangeBias::default()),
             Effect::RangeScale(RangeScale::default()),
             Effect::MotionDistortion(MotionDistortion::default()),
@@ -84,6 +89,7 @@ impl Effect {
             Effect::IntensityFalloff(e) => e.validate(),
             Effect::GrazingDropout(e) => e.validate(),
             Effect::MountYaw(e) => e.validate(),
+            Effect::MountOffset(e) => e.validate(),
             Effect::RangeBias(e) => e.validate(),
             Effect::RangeScale(e) => e.validate(),
             Effect::MotionDistortion(e) => e.validate(),
@@ -196,6 +202,26 @@ impl SensorModel {
             .unwrap_or(0.0)
     }
 
+    /// Where the laser sits off its mount, `[x, y]` metres in the mount's
+    /// frame, from `mount_offset`.
+    pub fn mount_offset(&self) -> [f64; 2] {
+        self.effects
+            .iter()
+            .find_map(|e| match e {
+                Effect::MountOffset(m) => Some([m.x_m, m.y_m]),
+                _ => None,
+            })
+            .unwrap_or([0.0, 0.0])
+    }
+
+    /// `base_link` -> laser as the model places it, from the `/tf_static`
+    /// `mount`: moved by `mount_offset` in the mount's frame, then turned by
+    /// `mount_yaw` about its own origin.
+    pub fn laser_mount(&self, mount: Pose2) -> Pose2 {
+        let [x, y] = self.mount_offset();
+        mount.compose(&Pose2::new(x, y, self.mount_yaw()))
+    }
+
     /// Whether beams are placed by their own time (`motion_distortion`).
     pub fn motion_distortion(&self) -> bool {
         self.has("motion_distortion")
@@ -231,6 +257,7 @@ impl Effect {
         matches!(
             self,
             Effect::MountYaw(_)
+                | Effect::MountOffset(_)
                 | Effect::MotionDistortion(_)
                 | Effect::MirrorReflection(_)
                 | Effect::GlassTransmission(_)
@@ -253,6 +280,7 @@ fn apply_beam_effect(e: &Effect, t: &BeamTrace, p: &mut Prediction) {
         Effect::MirrorReflection(_)
         | Effect::GlassTransmission(_)
         | Effect::MountYaw(_)
+        | Effect::MountOffset(_)
         | Effect::MotionDistortion(_)
         | Effect::MixedPixels(_) => {}
     }

@@ -134,7 +134,7 @@ pub fn trace_scan(
 ) -> Option<Vec<BeamTrace>> {
     let at_stamp = robot_at(stamp_ns)?;
     let physics = model.physics();
-    let mount = Pose2::new(mount.x, mount.y, mount.yaw + model.mount_yaw());
+    let mount = model.laser_mount(mount);
     let per_beam_time = model.motion_distortion();
     let max_path = geometry.range_max as f64 + TRACE_MARGIN_M;
     if !per_beam_time {

@@ -66,6 +66,9 @@ fn random_effect(name: &str, rng: &mut impl Rng) -> Effect {
                 y_m: other * rng.random_range(0.03..0.15),
             })
         }
+        "latency" => Effect::Latency(Latency {
+            latency_s: sign * rng.random_range(0.02..0.1),
+        }),
         "range_bias" => Effect::RangeBias(RangeBias {
             bias_m: sign * rng.random_range(0.02..0.08),
         }),
@@ -175,6 +178,11 @@ fn hidden_mount_yaw_is_named() {
 #[test]
 fn hidden_mount_offset_is_named() {
     hidden_effect_is_named("mount_offset", 109);
+}
+
+#[test]
+fn hidden_latency_is_named() {
+    hidden_effect_is_named("latency", 110);
 }
 
 #[test]

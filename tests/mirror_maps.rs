@@ -284,6 +284,46 @@ fn a_laser_off_its_mount_given_its_calibration_meets_the_thresholds() {
     assert_eq!(fixed.laser, Some(params.laser));
 }
 
+/// The lab run simulated with a laser whose driver stamps each sweep 60 ms
+/// after it was measured (`latency`, hidden): placed by the pose at the
+/// stamp, every sweep is off by the robot's move and turn in that time
+/// (seen: the mirrors 139% and 152% of their length, 0.19 and 0.42 deg off,
+/// two false windows). Given the latency as the parameters' `[laser] latency_s`, the fused
+/// detector meets the thresholds of the recordings stamped on time.
+#[test]
+fn a_laser_stamped_late_given_its_latency_meets_the_thresholds() {
+    use mirrorscope::sim::Effect;
+    use mirrorscope::sim::effects::Latency;
+    let model = common::default_model_with(Effect::Latency(Latency { latency_s: 0.06 }));
+    let rec = common::simulated("lab", &model, 11);
+    let mut params = Params::default();
+    let plain = run_on("lab-late", &rec, &params);
+    let e = plain.evaluation.as_ref().unwrap();
+    println!(
+        "lab-late fused, uncalibrated: length accuracy {:?}, angle errors {:?}, {} false mirrors",
+        e.true_mirrors
+            .iter()
+            .map(|r| r.length_accuracy)
+            .collect::<Vec<_>>(),
+        e.true_mirrors
+            .iter()
+            .map(|r| r.angle_error_deg)
+            .collect::<Vec<_>>(),
+        e.false_mirrors
+    );
+    let held = e
+        .true_mirrors
+        .iter()
+        .all(|r| (0.98..=1.05).contains(&r.length_accuracy) && r.angle_error_deg < Some(0.15))
+        && e.false_mirrors == 0;
+    assert!(!held, "placed by the stamp, the run should miss: {e:?}");
+    params.laser.latency_s = 0.06;
+    let fixed = run_on("lab-late", &rec, &params);
+    hold_report("lab-late", &fixed, &params, 0.05, 0.15);
+    hold_panes_whole(&fixed);
+    assert_eq!(fixed.laser, Some(params.laser));
+}
+
 /// The lab run simulated with the default model and a laser that sweeps
 /// while the robot moves (`motion_distortion`: beam i measured at its own
 /// moment, 0.1 s a sweep, turns at up to 60 deg/s). Placed by the scan's

@@ -277,6 +277,37 @@ fn mount_offset_moves_the_laser_between_the_walls() {
 }
 
 #[test]
+fn latency_measures_the_sweep_from_where_the_robot_stood_before_its_stamp() {
+    // The robot drives +x at 1 m/s, stamped at 2 s: without latency it
+    // stands at x = 2, 3 m from the wall at x = 5; measured 0.25 s before,
+    // at x = 1.75, 3.25 m from it (and 6.75 m from the wall behind).
+    let moving = |t: i64| Some(Pose2::new(t as f64 * 1e-9, 0.0, 0.0));
+    let late = with(noiseless(), Effect::Latency(Latency { latency_s: 0.25 }));
+    let range = |model: &SensorModel, deg: f64| {
+        let tracer = Tracer::new(&walls(vec![]));
+        let mut rng = frame_rng(42, 0);
+        let s = simulate_scan(
+            &tracer,
+            model,
+            &one_beam(deg),
+            2_000_000_000,
+            &moving,
+            Pose2::IDENTITY,
+            &mut rng,
+        )
+        .unwrap();
+        s.scan.ranges[0] as f64
+    };
+    assert!((range(&noiseless(), 0.0) - 3.0).abs() < 1e-4);
+    assert!(
+        (range(&late, 0.0) - 3.25).abs() < 1e-4,
+        "{}",
+        range(&late, 0.0)
+    );
+    assert!((range(&late, 179.99) - 6.75).abs() < 1e-3);
+}
+
+#[test]
 fn motion_distortion_shifts_the_last_beam_by_the_motion_in_scan_time() {
     // The robot drives +x at 1 m/s; the sweep takes 0.1 s over 720 beams.
     let moving = |t: i64| Some(Pose2::new(t as f64 * 1e-9, 0.0, 0.0));

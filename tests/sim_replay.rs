@@ -89,6 +89,7 @@ fn a_replay_ignores_the_detectors_laser_calibration() {
         mount_yaw_deg: 2.0,
         mount_x_m: 0.05,
         mount_y_m: -0.03,
+        latency_s: 0.04,
         range_bias_m: 0.05,
         range_scale: 1.01,
         deskew: true,

@@ -596,6 +596,13 @@ impl ParamsPanel {
         );
         changed |= slider(
             ui,
+            &mut self.params.laser.latency_s,
+            -0.2..=0.2,
+            "latency (s)",
+            "How long before its stamp the laser measured each sweep (a driver stamping on arrival): the laser is placed by the pose that long before. What the model-gap workflow reports as latency. Default 0.",
+        );
+        changed |= slider(
+            ui,
             &mut self.params.laser.range_bias_m,
             -0.2..=0.2,
             "range bias (m)",

@@ -71,7 +71,9 @@ fn feature_of(effect: &Effect) -> Feature {
             360.0,
             beam_angle,
         ),
-        Effect::MotionDistortion(_) => f("turn rate", "deg/s", 5.0, 90.0, turn_rate),
+        Effect::MotionDistortion(_) | Effect::Latency(_) => {
+            f("turn rate", "deg/s", 5.0, 90.0, turn_rate)
+        }
         Effect::MixedPixels(_) => f("step to the nearer neighbour", "m", 0.1, 3.0, depth_step),
         _ => f("range", "m", 1.0, 12.0, range),
     }

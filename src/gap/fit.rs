@@ -3,7 +3,7 @@
 //! ([`crate::sim::Prediction::log_likelihood`]). An effect that changes only
 //! what a beam reports is shaped onto the model's predictions of the traced
 //! beams (the tracing is shared by every trial); one that changes where the
-//! beams go (mount yaw and offset, per-beam time) is traced again for each trial.
+//! beams go (mount yaw and offset, latency, per-beam time) is traced again for each trial.
 
 use rayon::prelude::*;
 
@@ -252,19 +252,43 @@ impl<'a> Fitter<'a> {
                 // y: each on a 3 cm grid over +-30 cm with the other held,
                 // twice round (the first x is found with y still 0), on a
                 // ninth of the frames (the grid only finds the basin), then
-                // each refined by golden section on all of them, x twice.
+                // each refined.
                 let (mut x, mut y) = (0.0, 0.0);
                 let coarse = |x: f64, y: f64| self.retraced(&model_at(x, y), 3 * GRID_FRAME_STRIDE);
                 for _ in 0..2 {
                     x = grid_then_golden(&mut |v| coarse(v, y), -0.3, 0.3, 20, 0.03).0;
                     y = grid_then_golden(&mut |v| coarse(x, v), -0.3, 0.3, 20, 0.03).0;
                 }
-                let fine = |x: f64, y: f64| self.retraced(&model_at(x, y), 1);
-                x = golden(&mut |v| fine(v, y), x - 0.03, x + 0.03, 2.5e-4).0;
-                y = golden(&mut |v| fine(x, v), y - 0.03, y + 0.03, 2.5e-4).0;
-                // x again, now that y is known (diagonal beams couple them).
-                x = golden(&mut |v| fine(v, y), x - 0.005, x + 0.005, 2.5e-4).0;
+                // Golden section on a third of the frames, then a last pass on
+                // all of them within 2 mm (diagonal beams couple x and y).
+                let on = |x: f64, y: f64, stride: usize| self.retraced(&model_at(x, y), stride);
+                x = golden(
+                    &mut |v| on(v, y, GRID_FRAME_STRIDE),
+                    x - 0.03,
+                    x + 0.03,
+                    1e-3,
+                )
+                .0;
+                y = golden(
+                    &mut |v| on(x, v, GRID_FRAME_STRIDE),
+                    y - 0.03,
+                    y + 0.03,
+                    1e-3,
+                )
+                .0;
+                x = golden(&mut |v| on(v, y, 1), x - 0.002, x + 0.002, 2.5e-4).0;
+                y = golden(&mut |v| on(x, v, 1), y - 0.002, y + 0.002, 2.5e-4).0;
                 Effect::MountOffset(MountOffset { x_m: x, y_m: y })
+            }
+            Effect::Latency(_) => {
+                let model_at = |t: f64| self.with(Effect::Latency(Latency { latency_s: t }));
+                // A 5 ms grid over +-0.15 s on a ninth of the frames (it only
+                // finds the basin), then golden section on all of them.
+                let mut coarse = |t: f64| self.retraced(&model_at(t), 3 * GRID_FRAME_STRIDE);
+                let (t, _) = grid_then_golden(&mut coarse, -0.15, 0.15, 60, 0.005);
+                let mut fine = |t: f64| self.retraced(&model_at(t), 1);
+                let (t, _) = golden(&mut fine, t - 0.005, t + 0.005, 2e-4);
+                Effect::Latency(Latency { latency_s: t })
             }
             Effect::MotionDistortion(_) => Effect::MotionDistortion(MotionDistortion::default()),
             // Effects of the default model are calibrated, not fitted as missing.

@@ -1,5 +1,6 @@
 //! What a found sensor model tells detection: a laser turned from its mount
-//! (`mount_yaw`) or sitting off it (`mount_offset`), ranges offset or scaled (`range_bias`, `range_scale`) and
+//! (`mount_yaw`) or sitting off it (`mount_offset`), sweeps stamped late
+//! (`latency`), ranges offset or scaled (`range_bias`, `range_scale`) and
 //! beams measured over the sweep's time (`motion_distortion`) are what the
 //! detectors can undo ([`LaserCalibration`], `[laser]` of the parameters).
 //! The other catalog effects are the sensor's noise and losses, which
@@ -20,6 +21,7 @@ pub fn detection_calibration(model: &SensorModel) -> Option<LaserCalibration> {
         match e {
             Effect::MountYaw(m) => c.mount_yaw_deg = m.yaw_deg,
             Effect::MountOffset(m) => (c.mount_x_m, c.mount_y_m) = (m.x_m, m.y_m),
+            Effect::Latency(l) => c.latency_s = l.latency_s,
             Effect::RangeBias(b) => c.range_bias_m += b.bias_m,
             Effect::RangeScale(s) => {
                 c.range_scale *= s.scale;
@@ -46,6 +48,9 @@ pub fn params_lines(c: &LaserCalibration) -> String {
     }
     if c.mount_y_m != none.mount_y_m {
         s += &format!("mount_y_m = {:?}\n", c.mount_y_m);
+    }
+    if c.latency_s != none.latency_s {
+        s += &format!("latency_s = {:?}\n", c.latency_s);
     }
     if c.range_bias_m != none.range_bias_m {
         s += &format!("range_bias_m = {:?}\n", c.range_bias_m);
@@ -123,6 +128,18 @@ mod tests {
             c.describe(),
             "turned 1.0000 deg from its mount, sitting 0.0800 m ahead of and -0.0500 m left of its mount"
         );
+    }
+
+    #[test]
+    fn a_late_stamp_becomes_the_laser_sections_latency() {
+        use crate::sim::effects::Latency;
+        let late = |latency_s| Effect::Latency(Latency { latency_s });
+        assert_eq!(detection_calibration(&with(&[late(0.0)])), None);
+        assert_eq!(detection_calibration(&with(&[late(3.0)])), None);
+        let c = detection_calibration(&with(&[late(0.035)])).unwrap();
+        assert_eq!(c.latency_s, 0.035);
+        assert_eq!(params_lines(&c), "[laser]\nlatency_s = 0.035\n");
+        assert_eq!(Params::from_toml_str(&params_lines(&c)).unwrap().laser, c);
     }
 
     #[test]

@@ -291,10 +291,11 @@ pub fn run_gap_until(
 }
 
 /// Whether two models trace beams differently (the laser's place on its
-/// mount, per-beam time).
+/// mount, the sweep's time, per-beam time).
 fn traces_differently(a: &SensorModel, b: &SensorModel) -> bool {
     a.mount_yaw() != b.mount_yaw()
         || a.mount_offset() != b.mount_offset()
+        || a.latency_ns() != b.latency_ns()
         || a.motion_distortion() != b.motion_distortion()
 }
 

@@ -1,6 +1,7 @@
 //! What the laser's mount in `/tf_static` and its ranges get wrong, as
 //! detection should undo it: the turn the model-gap workflow names
-//! `mount_yaw`, the displacement it names `mount_offset`, the range errors it names `range_bias` and `range_scale`, and
+//! `mount_yaw`, the displacement it names `mount_offset`, the late stamp it
+//! names `latency`, the range errors it names `range_bias` and `range_scale`, and
 //! the sweep's own motion it names `motion_distortion` ([`super::deskewed_scan`]);
 //! and the scale of a driver's intensities, which Zhu et al.'s threshold takes
 //! on the 8-bit scale.
@@ -35,6 +36,11 @@ pub struct LaserCalibration {
     /// How far the laser sits to the left of its mount, metres (along the
     /// mount's y): `y_m` of `mount_offset`.
     pub mount_y_m: f64,
+    /// How long before its stamp the laser measured each sweep, seconds
+    /// (a driver stamping on arrival): what `mirrorscope gap` reports as
+    /// `latency`. The laser is placed by the pose at `stamp - latency_s`,
+    /// interpolated in the pose stream.
+    pub latency_s: f64,
     /// Metres the laser adds to every range after scaling it: a return
     /// reported at `r` lies at `(r - range_bias_m) / range_scale` (what
     /// `mirrorscope gap` reports as `range_bias`).
@@ -61,6 +67,7 @@ impl Default for LaserCalibration {
             mount_yaw_deg: 0.0,
             mount_x_m: 0.0,
             mount_y_m: 0.0,
+            latency_s: 0.0,
             range_bias_m: 0.0,
             range_scale: 1.0,
             deskew: false,
@@ -77,6 +84,10 @@ pub const MAX_MOUNT_YAW_DEG: f64 = 45.0;
 /// calibration and by the simulator's `mount_offset` alike: a laser further
 /// off is mounted elsewhere, not miscalibrated.
 pub const MAX_MOUNT_OFFSET_M: f64 = 1.0;
+
+/// The largest latency accepted, seconds, by the calibration and by the
+/// simulator's `latency` alike (a laser a second late is a broken driver).
+pub const MAX_LATENCY_S: f64 = 1.0;
 
 /// The largest range bias accepted, metres (a laser off by more is broken).
 pub const MAX_RANGE_BIAS_M: f64 = 1.0;
@@ -106,6 +117,12 @@ impl LaserCalibration {
                 ));
             }
         }
+        if !(self.latency_s.is_finite() && self.latency_s.abs() <= MAX_LATENCY_S) {
+            return Err(format!(
+                "laser.latency_s must be in -{MAX_LATENCY_S}..{MAX_LATENCY_S} s (got {})",
+                self.latency_s
+            ));
+        }
         if !(self.range_bias_m.is_finite() && self.range_bias_m.abs() <= MAX_RANGE_BIAS_M) {
             return Err(format!(
                 "laser.range_bias_m must be in -{MAX_RANGE_BIAS_M}..{MAX_RANGE_BIAS_M} m (got {})",
@@ -133,12 +150,21 @@ impl LaserCalibration {
 
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
-        !self.moves_mount() && !self.corrects_ranges() && !self.deskew && !self.scales_intensities()
+        !self.moves_mount()
+            && self.latency_s == 0.0
+            && !self.corrects_ranges()
+            && !self.deskew
+            && !self.scales_intensities()
     }
 
     /// Whether it moves or turns the laser on its mount.
     pub fn moves_mount(&self) -> bool {
         self.mount_yaw_deg != 0.0 || self.mount_x_m != 0.0 || self.mount_y_m != 0.0
+    }
+
+    /// How long before its stamp a sweep was measured, nanoseconds (rounded).
+    pub fn latency_ns(&self) -> i64 {
+        (self.latency_s * 1e9).round() as i64
     }
 
     /// Whether it changes the intensities.
@@ -180,6 +206,12 @@ impl LaserCalibration {
             parts.push(format!(
                 "sitting {:.4} m ahead of and {:.4} m left of its mount",
                 self.mount_x_m, self.mount_y_m
+            ));
+        }
+        if self.latency_s != 0.0 {
+            parts.push(format!(
+                "measuring each sweep {:.1} ms before its stamp",
+                self.latency_s * 1e3
             ));
         }
         if self.corrects_ranges() {
@@ -292,6 +324,63 @@ mod tests {
             };
             assert!(bad.validate().unwrap_err().starts_with(field));
         }
+    }
+
+    #[test]
+    fn a_late_stamp_places_the_laser_by_the_pose_that_long_before() {
+        use crate::record::{Frame, PoseTrack, Recording};
+        // By hand: the robot drives +x at 1 m/s from the origin, turning at
+        // 0.5 rad/s; the frame stamped at 1 s. Measured 0.1 s earlier, the
+        // robot stood at x = 0.9, yaw 0.45; the laser 0.2 m ahead of it.
+        let track = PoseTrack::new(
+            (0..=4)
+                .map(|k| {
+                    (
+                        k * 500_000_000,
+                        Pose2::new(k as f64 * 0.5, 0.0, k as f64 * 0.25),
+                    )
+                })
+                .collect(),
+        );
+        let rec = Recording {
+            frames: vec![Frame {
+                stamp_ns: 1_000_000_000,
+                scan: Default::default(),
+                pose: Some(Pose2::new(1.0, 0.0, 0.5)),
+                sonar: Vec::new(),
+            }],
+            poses: track,
+            laser_mount: Pose2::new(0.2, 0.0, 0.0),
+            ..Default::default()
+        };
+        // On time: 0.2 m ahead of (1, 0) along yaw 0.5.
+        let at = rec.laser_pose(0).unwrap();
+        let (x, y) = (1.0 + 0.2 * 0.5f64.cos(), 0.2 * 0.5f64.sin());
+        assert!((at.x - x).abs() < 1e-12 && (at.y - y).abs() < 1e-12);
+        assert!((at.yaw - 0.5).abs() < 1e-12);
+        let late = LaserCalibration {
+            latency_s: 0.1,
+            ..Default::default()
+        };
+        assert!(!late.is_none());
+        assert_eq!(
+            late.describe(),
+            "measuring each sweep 100.0 ms before its stamp"
+        );
+        let rec = rec.calibrated(&late);
+        let at = rec.laser_pose(0).unwrap();
+        let (x, y) = (0.9 + 0.2 * 0.45f64.cos(), 0.2 * 0.45f64.sin());
+        assert!((at.x - x).abs() < 1e-9 && (at.y - y).abs() < 1e-9, "{at:?}");
+        assert!((at.yaw - 0.45).abs() < 1e-9);
+        // Before the pose stream begins there is no pose to place it by.
+        let early = LaserCalibration {
+            latency_s: 1.5,
+            ..Default::default()
+        };
+        assert!(early.validate().unwrap_err().starts_with("laser.latency_s"));
+        let mut before = rec.into_owned();
+        before.frames[0].stamp_ns = 50_000_000;
+        assert_eq!(before.laser_pose(0), None);
     }
 
     #[test]

@@ -15,7 +15,8 @@ mod world;
 pub use deskew::deskewed_scan;
 use deskew::laser_motion;
 pub use laser_calibration::{
-    LaserCalibration, MAX_MOUNT_OFFSET_M, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M, RANGE_SCALES,
+    LaserCalibration, MAX_LATENCY_S, MAX_MOUNT_OFFSET_M, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M,
+    RANGE_SCALES,
 };
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};
@@ -135,9 +136,8 @@ impl Recording {
     pub fn calibrate_scan<'a>(&self, i: usize, scan: Cow<'a, Scan>) -> Cow<'a, Scan> {
         let scan = self.laser_calibration.corrected(scan);
         let dt = scan.time_increment as f64;
-        let frame = self.frames.get(i);
-        let at_stamp = frame.and_then(|f| f.pose);
-        let (Some(frame), Some(robot), true) = (frame, at_stamp, self.laser_calibration.deskew)
+        let (Some((measured_ns, robot)), true) =
+            (self.robot_when_measured(i), self.laser_calibration.deskew)
         else {
             return scan;
         };
@@ -145,7 +145,7 @@ impl Recording {
             return scan;
         }
         let mount = self.laser_calibration.corrected_mount(self.laser_mount);
-        let moved = laser_motion(&self.poses, frame.stamp_ns, dt, scan.len(), robot, mount);
+        let moved = laser_motion(&self.poses, measured_ns, dt, scan.len(), robot, mount);
         let moved = |k: usize| moved[k];
         Cow::Owned(deskewed_scan(&scan, moved))
     }
@@ -180,8 +180,23 @@ impl Recording {
     /// Pose of the laser in `map` for frame `i`: the robot's pose composed
     /// with the mount, corrected by [`Recording::laser_calibration`].
     pub fn laser_pose(&self, i: usize) -> Option<Pose2> {
-        let pose = self.frames.get(i)?.pose?;
+        let (_, pose) = self.robot_when_measured(i)?;
         Some(pose.compose(&self.laser_calibration.corrected_mount(self.laser_mount)))
+    }
+
+    /// When frame `i`'s sweep was measured (ns) and the robot's pose then:
+    /// its stamp and the frame's pose, or, with a calibrated latency, that
+    /// long before the stamp and the pose stream interpolated there (none
+    /// when the stream does not reach it, or the frame has no pose).
+    fn robot_when_measured(&self, i: usize) -> Option<(i64, Pose2)> {
+        let frame = self.frames.get(i)?;
+        let pose = frame.pose?;
+        let latency = self.laser_calibration.latency_ns();
+        if latency == 0 {
+            return Some((frame.stamp_ns, pose));
+        }
+        let measured = frame.stamp_ns - latency;
+        Some((measured, self.poses.at(measured)?))
     }
 
     /// [`Recording::laser_mount`] in words, for the viewer and `info`:

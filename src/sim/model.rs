@@ -28,6 +28,8 @@ pub enum Effect {
     MountYaw(MountYaw),
     /// A laser displaced from its mount.
     MountOffset(MountOffset),
+    /// A scan stamped after it was measured.
+    Latency(Latency),
     /// Constant range offset.
     RangeBias(RangeBias),
     /// Proportional range error.
@@ -54,6 +56,7 @@ impl Effect {
             Effect::GrazingDropout(_) => "grazing_dropout",
             Effect::MountYaw(_) => "mount_yaw",
             Effect::MountOffset(_) => "mount_offset",
+            Effect::Latency(_) => "latency",
             Effect::RangeBias(_) => "range_bias",
             Effect::RangeScale(_) => "range_scale",
             Effect::MotionDistortion(_) => "motion_distortion",
@@ -70,6 +73,7 @@ impl Effect {
             Effect::GrazingDropout(GrazingDropout::default()),
             Effect::MountYaw(MountYaw::default()),
             Effect::MountOffset(MountOffset::default()),
+            Effect::Latency(Latency::default()),
             Effect::RangeBias(RangeBias::default()),
             Effect::RangeScale(RangeScale::default()),
             Effect::MotionDistortion(MotionDistortion::default()),
@@ -90,6 +94,7 @@ impl Effect {
             Effect::GrazingDropout(e) => e.validate(),
             Effect::MountYaw(e) => e.validate(),
             Effect::MountOffset(e) => e.validate(),
+            Effect::Latency(e) => e.validate(),
             Effect::RangeBias(e) => e.validate(),
             Effect::RangeScale(e) => e.validate(),
             Effect::MotionDistortion(e) => e.validate(),
@@ -222,6 +227,17 @@ impl SensorModel {
         mount.compose(&Pose2::new(x, y, self.mount_yaw()))
     }
 
+    /// How long before its stamp a sweep was measured, nanoseconds (`latency`).
+    pub fn latency_ns(&self) -> i64 {
+        self.effects
+            .iter()
+            .find_map(|e| match e {
+                Effect::Latency(l) => Some(l.latency_ns()),
+                _ => None,
+            })
+            .unwrap_or(0)
+    }
+
     /// Whether beams are placed by their own time (`motion_distortion`).
     pub fn motion_distortion(&self) -> bool {
         self.has("motion_distortion")
@@ -258,6 +274,7 @@ impl Effect {
             self,
             Effect::MountYaw(_)
                 | Effect::MountOffset(_)
+                | Effect::Latency(_)
                 | Effect::MotionDistortion(_)
                 | Effect::MirrorReflection(_)
                 | Effect::GlassTransmission(_)
@@ -281,6 +298,7 @@ fn apply_beam_effect(e: &Effect, t: &BeamTrace, p: &mut Prediction) {
         | Effect::GlassTransmission(_)
         | Effect::MountYaw(_)
         | Effect::MountOffset(_)
+        | Effect::Latency(_)
         | Effect::MotionDistortion(_)
         | Effect::MixedPixels(_) => {}
     }

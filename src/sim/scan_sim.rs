@@ -132,6 +132,8 @@ pub fn trace_scan(
     robot_at: &dyn Fn(i64) -> Option<Pose2>,
     mount: Pose2,
 ) -> Option<Vec<BeamTrace>> {
+    // A late stamp (`latency`): the sweep began that long before it.
+    let stamp_ns = stamp_ns - model.latency_ns();
     let at_stamp = robot_at(stamp_ns)?;
     let physics = model.physics();
     let mount = model.laser_mount(mount);

@@ -4,6 +4,7 @@
 mod glass_transmission;
 mod grazing_dropout;
 mod intensity_falloff;
+mod latency;
 mod low_reflectivity_dropout;
 mod mirror_reflection;
 mod mixed_pixels;
@@ -19,6 +20,7 @@ mod range_scale;
 pub use glass_transmission::GlassTransmission;
 pub use grazing_dropout::GrazingDropout;
 pub use intensity_falloff::IntensityFalloff;
+pub use latency::Latency;
 pub use low_reflectivity_dropout::LowReflectivityDropout;
 pub use mirror_reflection::MirrorReflection;
 pub use mixed_pixels::MixedPixels;

@@ -3,9 +3,11 @@
 //! the gap lives, each named effect with its parameters and gaps, and
 //! "Apply" the new model (the Simulate panel then replays the recording
 //! through it, so the view shows the simulated scan and the disagreeing
-//! beams with it). When the model turns the laser (`mount_yaw`) or offsets
-//! or scales its ranges (`range_bias`, `range_scale`), "Detect with this
-//! calibration" gives the detectors that calibration. The plots are in
+//! beams with it). When the model turns or moves the laser (`mount_yaw`,
+//! `mount_offset`), stamps its sweeps late (`latency`), offsets or scales
+//! its ranges (`range_bias`, `range_scale`) or measures each beam at its own
+//! moment (`motion_distortion`), "Detect with this calibration" gives the
+//! detectors that calibration. The plots are in
 //! the plots panel's "model gap" tab.
 
 use std::sync::Arc;

@@ -228,18 +228,40 @@ fn ranges_offset_and_scaled_given_their_calibration_meet_the_thresholds() {
     let plain = run_on("lab-ranges", &rec, &params);
     // Uncalibrated (seen: both mirrors placed 7-8 cm off their lines, so
     // neither counts as found and both count as false).
-    let e = plain.evaluation.as_ref().unwrap();
-    let held = e
-        .true_mirrors
-        .iter()
-        .all(|r| (0.98..=1.05).contains(&r.length_accuracy))
-        && e.false_mirrors == 0;
-    assert!(!held, "uncalibrated, the run should miss: {e:?}");
+    assert!(
+        !meets_the_thresholds("lab-ranges, uncalibrated", &plain),
+        "uncalibrated, the run should miss"
+    );
     params.laser.range_scale = 1.01;
     params.laser.range_bias_m = 0.05;
     let fixed = run_on("lab-ranges", &rec, &params);
     hold_report("lab-ranges", &fixed, &params, 0.05, 0.15);
     hold_panes_whole(&fixed);
+}
+
+/// Whether every true mirror of `report` was found at 98-105% of its length,
+/// within 5 cm and 0.15 deg of its line, with no false mirror (what
+/// [`hold_report`] asks, as a yes or no); prints what was found under `name`.
+fn meets_the_thresholds(name: &str, report: &RunReport) -> bool {
+    let e = report.evaluation.as_ref().unwrap();
+    let found: Vec<String> = e
+        .true_mirrors
+        .iter()
+        .map(|r| {
+            format!(
+                "{:.1}% at {:?} m, {:?} deg",
+                100.0 * r.length_accuracy,
+                r.offset_error_m,
+                r.angle_error_deg
+            )
+        })
+        .collect();
+    println!("{name}: {found:?}, {} false mirrors", e.false_mirrors);
+    e.true_mirrors.iter().all(|r| {
+        (0.98..=1.05).contains(&r.length_accuracy)
+            && r.offset_error_m < Some(0.05)
+            && r.angle_error_deg < Some(0.15)
+    }) && e.false_mirrors == 0
 }
 
 /// The lab run simulated with its laser sitting 10 cm behind and 6 cm to
@@ -261,21 +283,10 @@ fn a_laser_off_its_mount_given_its_calibration_meets_the_thresholds() {
     let rec = common::simulated("lab", &model, 11);
     let mut params = Params::default();
     let plain = run_on("lab-offset", &rec, &params);
-    let e = plain.evaluation.as_ref().unwrap();
-    let held = e
-        .true_mirrors
-        .iter()
-        .all(|r| (0.98..=1.05).contains(&r.length_accuracy) && r.offset_error_m < Some(0.05))
-        && e.false_mirrors == 0;
-    println!(
-        "lab-offset fused, uncalibrated: length accuracy {:?}, {} false mirrors",
-        e.true_mirrors
-            .iter()
-            .map(|r| r.length_accuracy)
-            .collect::<Vec<_>>(),
-        e.false_mirrors
+    assert!(
+        !meets_the_thresholds("lab-offset, uncalibrated", &plain),
+        "uncalibrated, the run should miss"
     );
-    assert!(!held, "uncalibrated, the run should miss: {e:?}");
     params.laser.mount_x_m = offset.x_m;
     params.laser.mount_y_m = offset.y_m;
     let fixed = run_on("lab-offset", &rec, &params);
@@ -298,25 +309,10 @@ fn a_laser_stamped_late_given_its_latency_meets_the_thresholds() {
     let rec = common::simulated("lab", &model, 11);
     let mut params = Params::default();
     let plain = run_on("lab-late", &rec, &params);
-    let e = plain.evaluation.as_ref().unwrap();
-    println!(
-        "lab-late fused, uncalibrated: length accuracy {:?}, angle errors {:?}, {} false mirrors",
-        e.true_mirrors
-            .iter()
-            .map(|r| r.length_accuracy)
-            .collect::<Vec<_>>(),
-        e.true_mirrors
-            .iter()
-            .map(|r| r.angle_error_deg)
-            .collect::<Vec<_>>(),
-        e.false_mirrors
+    assert!(
+        !meets_the_thresholds("lab-late, placed by the stamp", &plain),
+        "placed by the stamp, the run should miss"
     );
-    let held = e
-        .true_mirrors
-        .iter()
-        .all(|r| (0.98..=1.05).contains(&r.length_accuracy) && r.angle_error_deg < Some(0.15))
-        && e.false_mirrors == 0;
-    assert!(!held, "placed by the stamp, the run should miss: {e:?}");
     params.laser.latency_s = 0.06;
     let fixed = run_on("lab-late", &rec, &params);
     hold_report("lab-late", &fixed, &params, 0.05, 0.15);

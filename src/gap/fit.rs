@@ -262,22 +262,17 @@ impl<'a> Fitter<'a> {
                 // Golden section on a third of the frames, then a last pass on
                 // all of them within 2 mm (diagonal beams couple x and y).
                 let on = |x: f64, y: f64, stride: usize| self.retraced(&model_at(x, y), stride);
-                x = golden(
-                    &mut |v| on(v, y, GRID_FRAME_STRIDE),
-                    x - 0.03,
-                    x + 0.03,
-                    1e-3,
-                )
-                .0;
-                y = golden(
-                    &mut |v| on(x, v, GRID_FRAME_STRIDE),
-                    y - 0.03,
-                    y + 0.03,
-                    1e-3,
-                )
-                .0;
-                x = golden(&mut |v| on(v, y, 1), x - 0.002, x + 0.002, 2.5e-4).0;
-                y = golden(&mut |v| on(x, v, 1), y - 0.002, y + 0.002, 2.5e-4).0;
+                let pass = |(x, y): (f64, f64), stride: usize, half: f64, tol: f64| {
+                    let x = golden(&mut |v| on(v, y, stride), x - half, x + half, tol).0;
+                    let y = golden(&mut |v| on(x, v, stride), y - half, y + half, tol).0;
+                    (x, y)
+                };
+                let (x, y) = pass(
+                    pass((x, y), GRID_FRAME_STRIDE, 0.03, 1e-3),
+                    1,
+                    0.002,
+                    2.5e-4,
+                );
                 Effect::MountOffset(MountOffset { x_m: x, y_m: y })
             }
             Effect::Latency(_) => {

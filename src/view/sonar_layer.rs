@@ -212,15 +212,20 @@ mod tests {
         }
     }
 
+    /// The run's word that reading `reading` of frame 0 echoed from track `track`.
+    fn echo_of(reading: usize, track: usize) -> SonarTally {
+        SonarTally {
+            frame: 0,
+            reading,
+            track,
+            verdict: SonarVerdict::Echo,
+        }
+    }
+
     #[test]
     fn each_reading_is_its_cone_coloured_by_the_runs_verdict() {
         let rec = recording();
-        let echo = SonarTally {
-            frame: 0,
-            reading: 0,
-            track: 3,
-            verdict: SonarVerdict::Echo,
-        };
+        let echo = echo_of(0, 3);
         let layer = build(&rec, 0, &[echo]);
         assert_eq!(
             layer.shapes.len(),
@@ -298,13 +303,7 @@ mod tests {
     #[test]
     fn a_cone_holds_the_points_within_its_reach_and_field_of_view_and_names_them() {
         let rec = recording();
-        let echo = SonarTally {
-            frame: 0,
-            reading: 1,
-            track: 7,
-            verdict: SonarVerdict::Echo,
-        };
-        let cones = sonar_cones(&rec, 0, &[echo]);
+        let cones = sonar_cones(&rec, 0, &[echo_of(1, 7)]);
         // Sonar "c" looks along -x from (1, 2): 2 m over +-15 degrees.
         let c = &cones[1];
         assert_eq!(c.frame_id, "c");

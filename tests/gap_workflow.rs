@@ -257,6 +257,58 @@ fn two_hidden_effects_are_both_named_and_each_shrinks_the_gap() {
     );
 }
 
+/// A laser stamped late and mounted off its place, hidden together. While
+/// the robot drives straight the two look alike (a late sweep is one taken
+/// from behind), so the offset found first takes in part of the latency;
+/// the latency, when it is fitted, refits the offset beside it, and the
+/// final model carries both as they are.
+#[test]
+fn a_late_laser_off_its_mount_is_named_with_both_and_the_offset_refitted() {
+    let hidden = [
+        Effect::Latency(Latency { latency_s: 0.045 }),
+        Effect::MountOffset(MountOffset {
+            x_m: -0.07,
+            y_m: 0.04,
+        }),
+    ];
+    let rec = recording_with(&hidden, 5);
+    let out = workflow(&rec);
+    let r = &out.report;
+    for it in &r.iterations {
+        println!(
+            "late and off its mount: {} {} gap {:.4} -> {:.4}",
+            it.effect, it.params, it.gap_before, it.gap_after
+        );
+    }
+    for c in &r.calibrated {
+        println!(
+            "  calibrated {}: {} -> {}",
+            c.effect, c.params_before, c.params
+        );
+    }
+    let mut found = r.found.clone();
+    found.sort();
+    assert_eq!(found, ["latency", "mount_offset"], "{:?}", r.found);
+    assert!(
+        r.gap_final < 0.02 * r.gap_initial,
+        "{} -> {}",
+        r.gap_initial,
+        r.gap_final
+    );
+    // The offset was refitted beside the latency (a calibration is on record).
+    assert!(r.calibrated.iter().any(|c| c.effect == "mount_offset"));
+    let (Some(Effect::Latency(late)), Some(Effect::MountOffset(off))) =
+        (out.model.get("latency"), out.model.get("mount_offset"))
+    else {
+        panic!("{:?}", out.model)
+    };
+    assert!((late.latency_s - 0.045).abs() < 0.002, "{late:?}");
+    assert!(
+        (off.x_m + 0.07).abs() < 0.005 && (off.y_m - 0.04).abs() < 0.005,
+        "{off:?}"
+    );
+}
+
 #[test]
 fn nothing_hidden_gives_no_missing_effect_over_seeds() {
     let seeds = [11, 12, 13, 14];

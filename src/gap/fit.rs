@@ -59,6 +59,13 @@ impl<'a> Fitter<'a> {
             .sum()
     }
 
+    /// How much more likely the training beams are under `candidate` (traced
+    /// again) than under the current model, nats per beam.
+    pub fn retraced_gain_per_beam(&self, candidate: &SensorModel) -> f64 {
+        let beams: usize = self.frames.iter().map(|f| f.measured.len()).sum();
+        (self.retraced(candidate, 1) - self.base_log_likelihood()) / beams.max(1) as f64
+    }
+
     /// Log-likelihood with `effect` appended to the model (it must not change
     /// geometry), on every `stride`-th training frame.
     fn appending_on(&self, effect: &Effect, stride: usize) -> f64 {

@@ -249,6 +249,19 @@ pub fn run_gap_until(
                 .collect();
             let preds: Vec<_> = test.iter().map(|f| predictions(&model, f)).collect();
             let where_ = describe(&rank_slices(&test, &preds, &removed));
+            // Effects already found that were fitted again beside it ([`polished`]).
+            for (old, new) in model.effects.iter().filter_map(|old| {
+                let new = new_model.get(old.name())?;
+                (new != old && old.name() != best_name).then_some((old, new))
+            }) {
+                report.calibrated.push(Calibration {
+                    effect: old.name().to_string(),
+                    params_before: effect_params(old),
+                    params: effect_params(new),
+                    gap_before,
+                    gap_after,
+                });
+            }
             report.found.push(best_name.clone());
             report.iterations.push(Iteration {
                 effect: best_name,
@@ -299,6 +312,39 @@ fn traces_differently(a: &SensorModel, b: &SensorModel) -> bool {
         || a.motion_distortion() != b.motion_distortion()
 }
 
+/// `candidate`, the model with `added` (a geometry effect) fitted, with each
+/// geometry effect of `present` (already in the model) refitted given
+/// `added`, then `added` refitted given them. The effects that place the
+/// beams are not independent: a laser stamped late looks, while the robot
+/// drives straight, like one mounted behind where it is, so an offset found
+/// first has taken in the part of the latency the straight runs show, and
+/// the latency fitted beside it alone gains only through the turns.
+fn polished(
+    rec: &Recording,
+    tracer: &Tracer,
+    train: &[ReplayedFrame],
+    mut candidate: SensorModel,
+    mut added: Effect,
+    present: &[&'static str],
+) -> (Effect, SensorModel) {
+    let indices: Vec<usize> = train.iter().map(|f| f.index).collect();
+    for name in present.iter().copied().chain([added.name()]) {
+        let Some(effect) = candidate.get(name).cloned() else {
+            continue;
+        };
+        let mut without = candidate.clone();
+        without.effects.retain(|e| e.name() != name);
+        let frames = replay_frames(rec, tracer, &without, &indices);
+        let refit = Fitter::new(rec, tracer, &without, &frames).fit(&effect);
+        if refit.name() == added.name() {
+            added = refit.clone();
+        }
+        without.effects.push(refit);
+        candidate = without;
+    }
+    (added, candidate)
+}
+
 /// Every candidate fitted and scored against `model`, best held-out gain first:
 /// each catalog effect it lacks, and as calibrations its range noise and each
 /// catalog effect it has, refitted.
@@ -324,6 +370,14 @@ fn trials(
         .filter(|c| !model.has(c.name()))
         .collect();
     let total = missing.len() + 1;
+    let catalog: Vec<&'static str> = Effect::candidates().iter().map(|c| c.name()).collect();
+    // The catalog effects already in the model that place the beams.
+    let geometry_present: Vec<&'static str> = model
+        .effects
+        .iter()
+        .filter(|e| catalog.contains(&e.name()) && e.changes_geometry())
+        .map(|e| e.name())
+        .collect();
     let mut out = Vec::new();
     let mut score =
         |name: &str, effect: Effect, candidate: SensorModel, calibration: bool, params: usize| {
@@ -378,9 +432,19 @@ fn trials(
         }
         progress(k as f32 / total as f32);
         let fitted = fitter.fit(c);
-        let params = effect_params(&fitted).as_object().map_or(0, |m| m.len());
         let mut candidate = model.clone();
         candidate.effects.push(fitted.clone());
+        // A geometry effect that gains (a latency after a mount offset was
+        // found) is fitted again with the geometry effects already found.
+        let (fitted, candidate) = if c.changes_geometry()
+            && !geometry_present.is_empty()
+            && fitter.retraced_gain_per_beam(&candidate) >= opts.min_gain_per_beam
+        {
+            polished(rec, tracer, train, candidate, fitted, &geometry_present)
+        } else {
+            (fitted, candidate)
+        };
+        let params = effect_params(&fitted).as_object().map_or(0, |m| m.len());
         score(c.name(), fitted, candidate, false, params);
     }
     progress((total - 1) as f32 / total as f32);
@@ -390,7 +454,6 @@ fn trials(
         score("range_noise", e, calibrated, true, 2);
     }
     // Catalog effects already in the model are refitted too: a calibration.
-    let catalog: Vec<&'static str> = Effect::candidates().iter().map(|c| c.name()).collect();
     for present in model.effects.iter().filter(|e| catalog.contains(&e.name())) {
         let mut without = model.clone();
         without.effects.retain(|e| e.name() != present.name());

@@ -118,6 +118,22 @@ fn fitted_vs_true(truth: &Effect, out: &GapOutcome) -> Vec<(String, f64, f64)> {
         .collect()
 }
 
+/// Prints each effect `report` named, with its gaps, and each refit.
+fn print_found(label: &str, report: &mirrorscope::gap::GapReport) {
+    for it in &report.iterations {
+        println!(
+            "{label}: {} {} gap {:.4} -> {:.4}",
+            it.effect, it.params, it.gap_before, it.gap_after
+        );
+    }
+    for c in &report.calibrated {
+        println!(
+            "{label}: calibrated {}: {} -> {}",
+            c.effect, c.params_before, c.params
+        );
+    }
+}
+
 /// Hides `name` (random parameters and seed from `case_seed`), runs the
 /// workflow, and checks it names `name` first and shrinks the gap by 60%.
 fn hidden_effect_is_named(name: &str, case_seed: u64) {
@@ -225,12 +241,7 @@ fn two_hidden_effects_are_both_named_and_each_shrinks_the_gap() {
     let rec = recording_with(&hidden, 9_001);
     let out = workflow(&rec);
     let r = &out.report;
-    for it in &r.iterations {
-        println!(
-            "two hidden: {} {} gap {:.4} -> {:.4}",
-            it.effect, it.params, it.gap_before, it.gap_after
-        );
-    }
+    print_found("two hidden", r);
     let mut found = r.found.clone();
     found.sort();
     assert_eq!(found, ["grazing_dropout", "range_bias"], "{:?}", r.found);
@@ -274,18 +285,7 @@ fn a_late_laser_off_its_mount_is_named_with_both_and_the_offset_refitted() {
     let rec = recording_with(&hidden, 5);
     let out = workflow(&rec);
     let r = &out.report;
-    for it in &r.iterations {
-        println!(
-            "late and off its mount: {} {} gap {:.4} -> {:.4}",
-            it.effect, it.params, it.gap_before, it.gap_after
-        );
-    }
-    for c in &r.calibrated {
-        println!(
-            "  calibrated {}: {} -> {}",
-            c.effect, c.params_before, c.params
-        );
-    }
+    print_found("late and off its mount", r);
     let mut found = r.found.clone();
     found.sort();
     assert_eq!(found, ["latency", "mount_offset"], "{:?}", r.found);

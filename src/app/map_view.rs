@@ -309,7 +309,8 @@ fn to_screen_segment(p: egui::Pos2, a: egui::Pos2, b: egui::Pos2) -> f32 {
     (a + ab * u).distance(p)
 }
 
-/// The world and the whole trajectory when there is one, else the current frame.
+/// What the current frame draws (every layer shown, the sonar cones
+/// too), grown by the world and the whole trajectory when there are any.
 fn fit_bounds(pipeline: &Pipeline, list: &DrawList) -> Option<[[f64; 2]; 2]> {
     let mut b = list.bounds();
     let mut grow = |p: [f64; 2]| {

@@ -26,6 +26,8 @@ pub struct Fitter<'a> {
     pub frames: &'a [ReplayedFrame],
     /// The current model's predictions of them.
     pub base: Vec<Vec<Prediction>>,
+    /// Their log-likelihood under the current model (every gain is against it).
+    base_ll: f64,
 }
 
 /// Geometry trials use every this many training frames on the grid (the
@@ -40,23 +42,25 @@ impl<'a> Fitter<'a> {
         model: &'a SensorModel,
         frames: &'a [ReplayedFrame],
     ) -> Self {
-        let base = frames.par_iter().map(|f| predictions(model, f)).collect();
+        let base: Vec<Vec<Prediction>> = frames.par_iter().map(|f| predictions(model, f)).collect();
+        let base_ll = frames
+            .par_iter()
+            .zip(&base)
+            .map(|(f, p)| frame_log_likelihood(p, f))
+            .sum();
         Fitter {
             recording,
             tracer,
             model,
             frames,
             base,
+            base_ll,
         }
     }
 
     /// Log-likelihood of the training beams under the current model.
     pub fn base_log_likelihood(&self) -> f64 {
-        self.frames
-            .par_iter()
-            .zip(&self.base)
-            .map(|(f, p)| frame_log_likelihood(p, f))
-            .sum()
+        self.base_ll
     }
 
     /// How much more likely the training beams are under `candidate` (traced

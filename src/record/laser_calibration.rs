@@ -89,6 +89,13 @@ pub const MAX_MOUNT_OFFSET_M: f64 = 1.0;
 /// simulator's `latency` alike (a laser a second late is a broken driver).
 pub const MAX_LATENCY_S: f64 = 1.0;
 
+/// Seconds as nanoseconds, rounded: one conversion for the simulator's
+/// stamps and latency and the calibration's, so that a latency the
+/// model-gap workflow fits places the laser where the simulator put it.
+pub fn seconds_to_ns(s: f64) -> i64 {
+    (s * 1e9).round() as i64
+}
+
 /// The largest range bias accepted, metres (a laser off by more is broken).
 pub const MAX_RANGE_BIAS_M: f64 = 1.0;
 
@@ -164,7 +171,7 @@ impl LaserCalibration {
 
     /// How long before its stamp a sweep was measured, nanoseconds (rounded).
     pub fn latency_ns(&self) -> i64 {
-        (self.latency_s * 1e9).round() as i64
+        seconds_to_ns(self.latency_s)
     }
 
     /// Whether it changes the intensities.

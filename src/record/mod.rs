@@ -16,7 +16,7 @@ pub use deskew::deskewed_scan;
 use deskew::laser_motion;
 pub use laser_calibration::{
     LaserCalibration, MAX_LATENCY_S, MAX_MOUNT_OFFSET_M, MAX_MOUNT_YAW_DEG, MAX_RANGE_BIAS_M,
-    RANGE_SCALES,
+    RANGE_SCALES, seconds_to_ns,
 };
 pub use pose_track::PoseTrack;
 pub use raw::{RawChannel, RawMessage, RawStore};

@@ -13,7 +13,7 @@ use super::sonar::sonar_reading;
 use super::tracer::Tracer;
 use super::trajectory::{LaserPreset, MotionSample, Trajectory};
 use crate::geom::{Pose2, normalize_angle};
-use crate::record::{PoseTrack, Scan, SonarMount, World};
+use crate::record::{PoseTrack, Scan, SonarMount, World, seconds_to_ns};
 
 /// Where the laser sits on the robot (`base_link` -> `laser`), metres.
 pub const LASER_MOUNT: Pose2 = Pose2 {
@@ -102,7 +102,7 @@ pub fn simulate_run(
     let truth = PoseTrack::new(
         motion
             .iter()
-            .map(|s| (START_NS + seconds_ns(s.t), s.pose))
+            .map(|s| (START_NS + seconds_to_ns(s.t), s.pose))
             .collect(),
     );
     let odom = odometry(&motion, seed);
@@ -118,7 +118,7 @@ pub fn simulate_run(
         .into_par_iter()
         .filter_map(|k| {
             let t = k as f64 * period;
-            let stamp_ns = START_NS + seconds_ns(t);
+            let stamp_ns = START_NS + seconds_to_ns(t);
             let pose = truth.at(stamp_ns)?;
             let mut rng = frame_rng(seed, k as u64);
             let sim = simulate_scan(
@@ -168,10 +168,6 @@ impl SimRun {
             )
         })
     }
-}
-
-fn seconds_ns(t: f64) -> i64 {
-    (t * 1e9).round() as i64
 }
 
 /// Wheel odometry: the true speed and turn rate with a scale error and a

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::check;
-use crate::record::MAX_LATENCY_S;
+use crate::record::{MAX_LATENCY_S, seconds_to_ns};
 
 /// A scan stamped late.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -30,7 +30,7 @@ impl Latency {
 
     /// The latency in nanoseconds, rounded.
     pub fn latency_ns(&self) -> i64 {
-        (self.latency_s * 1e9).round() as i64
+        seconds_to_ns(self.latency_s)
     }
 }
 

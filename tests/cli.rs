@@ -683,6 +683,103 @@ fn gap_in_a_world_the_recording_was_not_made_in_warns_and_says_so_in_the_report(
 }
 
 #[test]
+fn run_writes_every_tracked_line_with_tracks() {
+    let dir = tempfile::tempdir().unwrap();
+    let (report, tracks) = (dir.path().join("r.json"), dir.path().join("t.json"));
+    let o = mirrorscope(&[
+        "run",
+        "recordings/zhu_classroom.mcap",
+        "--detector",
+        "zhu",
+        "--report",
+        report.to_str().unwrap(),
+        "--tracks",
+        tracks.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let read = |p: &Path| -> serde_json::Value {
+        serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap()
+    };
+    let (r, t) = (read(&report), read(&tracks));
+    assert_eq!(
+        (
+            &t["recording"],
+            &t["detector"],
+            &t["frames"],
+            &t["min_observations"]
+        ),
+        (
+            &r["recording"],
+            &r["detector"],
+            &r["frames"],
+            &serde_json::json!(3)
+        )
+    );
+    let lines = t["tracks"].as_array().unwrap();
+    let of_fate = |fate: &str| -> Vec<&serde_json::Value> {
+        lines.iter().filter(|l| l["fate"] == fate).collect()
+    };
+    // The reported mirrors, with the report's numbers.
+    let reported = of_fate("mirror");
+    let listed = r["mirrors"].as_array().unwrap();
+    assert_eq!(reported.len(), listed.len());
+    for (l, m) in reported.iter().zip(listed) {
+        for key in ["id", "start", "end", "alpha", "rho", "observations"] {
+            assert_eq!(l[key], m[key], "{key}");
+        }
+        assert!(l["states"].as_array().unwrap().len() >= 3, "{l}");
+    }
+    // The classroom's mirror seen in two parts first: the part folded into
+    // the mirror that grew over it lies on the same true mirror.
+    let merged = of_fate("merged");
+    assert_eq!(merged.len(), 1, "{t}");
+    let into = &merged[0]["into"];
+    let survivor = listed
+        .iter()
+        .find(|m| &m["id"] == into)
+        .unwrap_or_else(|| panic!("merged into #{into}, not a reported mirror"));
+    let point = |v: &serde_json::Value| [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
+    let truth = r["evaluation"]["true_mirrors"].as_array().unwrap();
+    let nearest = |a: [f64; 2], b: [f64; 2]| -> (usize, f64) {
+        let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+        truth
+            .iter()
+            .enumerate()
+            .map(|(k, m)| {
+                (
+                    k,
+                    common::truth::to_segment(mid, [point(&m["from"]), point(&m["to"])]),
+                )
+            })
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap()
+    };
+    let part = nearest(point(&merged[0]["start"]), point(&merged[0]["end"]));
+    let whole = nearest(point(&survivor["start"]), point(&survivor["end"]));
+    assert_eq!(
+        part.0, whole.0,
+        "{merged:?} on another mirror than {survivor}"
+    );
+    assert!(part.1 < 0.05, "{} m off the true mirror", part.1);
+    let words = merged[0]["words"].as_str().unwrap();
+    assert!(
+        words.contains(&format!("later joined into mirror #{into}")),
+        "{words}"
+    );
+    // Over many recordings there is one summary, no tracks file.
+    let o = mirrorscope(&[
+        "run",
+        "recordings",
+        "--report",
+        report.to_str().unwrap(),
+        "--tracks",
+        tracks.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--tracks"), "{}", stderr(&o));
+}
+
+#[test]
 fn run_over_a_directory_or_a_list_writes_one_summary() {
     let dir = tempfile::tempdir().unwrap();
     let many = dir.path().join("many");
@@ -829,6 +926,16 @@ fn an_output_never_replaces_an_input_nor_another_output() {
             "is written there too",
         ),
         (vec!["run", here, "--report", &rec], &rec, "it is the input"),
+        (
+            vec!["run", &rec, "--report", &r_json, "--tracks", &rec],
+            &rec,
+            "it is the input",
+        ),
+        (
+            vec!["run", &rec, "--report", &r_json, "--tracks", &r_json],
+            &r_json,
+            "is written there too",
+        ),
         (
             vec!["snapshot", &rec, "--frame", "1", "--out", &rec],
             &rec,

@@ -11,8 +11,8 @@ use crate::io::{
 };
 use crate::pipeline::{
     DetectorKind, FrameScans, GridBounds, IncrementalMaps, MAP_METHODS, MapInputs, MirrorRunner,
-    Params, RecordingMaps, RunReport, is_configured_method, maps_report_with, own_scans,
-    run_outputs, run_report,
+    Params, RecordingMaps, RunReport, TracksReport, is_configured_method, maps_report_with,
+    own_scans, run_outputs, run_report, tracks_report,
 };
 use crate::record::{INTENSITY_SCALE_MAX, Recording, Scan, intensity_scale_for};
 
@@ -61,6 +61,11 @@ pub struct RunArgs {
     /// Write the corrected map here (PGM + YAML); the fused one when the recording has sonar.
     #[arg(long, value_name = "A.pgm")]
     pub map_after: Option<PathBuf>,
+    /// Write every line the run tracked here (JSON): what became of each
+    /// (reported, never confirmed, dropped, merged, a phantom's line), its
+    /// state on every frame it changed, and the steps after the last frame.
+    #[arg(long, value_name = "T.json")]
+    pub tracks: Option<PathBuf>,
     /// Write the recording here with /scan_corrected, /map_before, /map_after
     /// and /mirrors added (every input message passes through byte for byte).
     #[arg(long, value_name = "OUT.mcap")]
@@ -94,6 +99,8 @@ struct Analysed {
     scans: Option<ScanFile>,
     report: RunReport,
     maps: crate::pipeline::RecordingMaps,
+    /// Every line tracked, when asked for.
+    tracks: Option<TracksReport>,
 }
 
 /// Reads `file` for a run: an indexed MCAP whose scans are in stamp order
@@ -164,14 +171,29 @@ impl ScanPassCheck {
     }
 }
 
+/// What `analyse` shows and keeps beside the report.
+#[derive(Clone, Copy)]
+struct AnalyseOptions {
+    /// A progress bar on stderr.
+    progress: bool,
+    /// Hold the whole recording (`--in-memory`).
+    in_memory: bool,
+    /// Keep every line tracked (`--tracks`).
+    tracks: bool,
+}
+
 /// Reads `file` and runs detection, tracking, correction and mapping with `params`.
 fn analyse(
     file: &Path,
     topics: &TopicChoice,
     params: &Params,
-    progress: bool,
-    in_memory: bool,
+    options: AnalyseOptions,
 ) -> anyhow::Result<Analysed> {
+    let AnalyseOptions {
+        progress,
+        in_memory,
+        ..
+    } = options;
     let (mut rec, scans) = load_for_run(file, topics, progress, in_memory)?;
     rec.laser_calibration = params.laser;
     if params.laser.deskew && !rec.has_beam_times() {
@@ -238,6 +260,10 @@ fn analyse(
     let result = runner.finish(&rec);
     bar.finish_and_clear();
     let mut report = run_report(&rec.file_name(), &rec, &result, params);
+    let tracks = options
+        .tracks
+        .then(|| tracks_report(&result, &report, params.map.min_observations));
+    drop(result);
     let Some(geometry) = bounds.geometry(&params.grid) else {
         if rec.frames_with_pose() == 0 {
             bail!(
@@ -317,6 +343,7 @@ fn analyse(
         scans,
         report,
         maps,
+        tracks,
     })
 }
 
@@ -475,14 +502,23 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         bail!("--map-interval must be a positive number of seconds");
     }
     if super::run_many::is_many(&file) {
-        if args.out.is_some() || args.map_before.is_some() || args.map_after.is_some() {
+        if args.out.is_some()
+            || args.map_before.is_some()
+            || args.map_after.is_some()
+            || args.tracks.is_some()
+        {
             bail!(
-                "{}: over many recordings run writes the summary report only (no --out, --map-before, --map-after)",
+                "{}: over many recordings run writes the summary report only (no --out, --map-before, --map-after, --tracks)",
                 file.display()
             );
         }
         let one = |p: &std::path::Path, params: &Params| {
-            analyse(p, &topics, params, false, args.in_memory).map(|a| a.report)
+            let options = AnalyseOptions {
+                progress: false,
+                in_memory: args.in_memory,
+                tracks: false,
+            };
+            analyse(p, &topics, params, options).map(|a| a.report)
         };
         let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
         for e in &summary.recordings {
@@ -519,6 +555,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     // recording nor the parameters; `--out` may replace the recording (it
     // passes every message through), nothing else.
     let mut outputs: Vec<PathBuf> = vec![report_path.clone()];
+    outputs.extend(args.tracks.clone());
     for map in [&args.map_before, &args.map_after].into_iter().flatten() {
         outputs.extend([map.clone(), yaml_beside(map)]);
     }
@@ -534,12 +571,18 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             &[outputs.as_slice(), &[out.as_path()]].concat(),
         )?;
     }
+    let options = AnalyseOptions {
+        progress: true,
+        in_memory: args.in_memory,
+        tracks: args.tracks.is_some(),
+    };
     let Analysed {
         rec,
         scans,
         report,
         maps,
-    } = analyse(&file, &topics, &params, true, args.in_memory)?;
+        tracks,
+    } = analyse(&file, &topics, &params, options)?;
     if let Some(path) = &args.map_before {
         write_map_files(
             maps.fused_before.as_ref().unwrap_or(&maps.before),
@@ -581,6 +624,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         write_run_mcap(&input, outputs, frame, path, &|| {
             check.0.as_ref().and_then(|s| s.take())
         })?;
+    }
+    if let (Some(path), Some(tracks)) = (&args.tracks, &tracks) {
+        write_json_file(tracks, path)?;
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

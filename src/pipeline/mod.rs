@@ -24,6 +24,7 @@ mod run_story;
 mod story_scene;
 mod surface_tally;
 mod track_log;
+mod track_report;
 mod zhu_story;
 
 pub use corner_tally::{CornerBeams, CornerTally, corner_beams_at};
@@ -57,6 +58,9 @@ pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, ru
 pub use run_story::{run_story, track_fate};
 pub use surface_tally::{SonarTally, SurfaceBeams, SurfaceTally, surface_beams_at};
 pub use track_log::{TrackState, tracks_at};
+pub use track_report::{
+    EndOfRunRecord, StateRecord, TrackFate, TrackLife, TracksReport, tracks_report,
+};
 pub use zhu_story::zhu_story;
 
 use std::collections::HashMap;

@@ -9,7 +9,7 @@ use super::params::Params;
 use crate::detect::Evidence;
 use crate::geom::Point2;
 use crate::record::{LaserCalibration, Recording};
-use crate::track::{MapLine, MirrorTrack, ZhuMirrorMap};
+use crate::track::{MapLine, MapMirror, MirrorTrack, ZhuMirrorMap};
 
 /// One confirmed mirror.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -187,21 +187,27 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
     map.mirrors
         .iter()
         .filter(|m| m.observations >= k)
-        .map(|m| ReportMirror {
-            id: m.id,
-            start: m.ends[0],
-            end: m.ends[1],
-            alpha: m.fit.alpha(),
-            rho: m.fit.rho(),
-            covariance: m.fit.covariance,
-            observations: m.observations,
-            first_frame: m.frames.0,
-            last_frame: m.frames.1,
-            confirmed_frame: m.frame_of_observation(k).unwrap_or(m.frames.1),
-            confidence: m.observations as f64 / (m.observations + k) as f64,
-            evidence: None,
-        })
+        .map(|m| zhu_mirror(m, k))
         .collect()
+}
+
+/// Zhu's mirror `m` as the report lists it (or would, were it reported),
+/// confirmed at `k` observations.
+pub(super) fn zhu_mirror(m: &MapMirror, k: usize) -> ReportMirror {
+    ReportMirror {
+        id: m.id,
+        start: m.ends[0],
+        end: m.ends[1],
+        alpha: m.fit.alpha(),
+        rho: m.fit.rho(),
+        covariance: m.fit.covariance,
+        observations: m.observations,
+        first_frame: m.frames.0,
+        last_frame: m.frames.1,
+        confirmed_frame: m.frame_of_observation(k).unwrap_or(m.frames.1),
+        confidence: m.observations as f64 / (m.observations + k) as f64,
+        evidence: None,
+    }
 }
 
 /// Track `t` as the report would list it were it reported, confirmed at `k`

@@ -284,11 +284,11 @@ impl Names<'_> {
                 m.observations, self.k
             );
         }
-        // Joined with a mirror that grew over it: that mirror holds its frames.
-        match map.mirrors.iter().find(|m| m.seen_at.contains(&frame)) {
-            Some(m) if merges_left > 0 => format!(
+        // Folded into a mirror that grew over it.
+        match map.absorbed.iter().find(|a| a.id == id) {
+            Some(a) if merges_left > 0 => format!(
                 "mirror #{id}, later joined into {}",
-                self.followed(m.id, frame, merges_left - 1)
+                self.followed(a.into, frame, merges_left - 1)
             ),
             _ => format!("mirror #{id}"),
         }
@@ -299,7 +299,7 @@ impl Names<'_> {
 mod tests {
     use super::*;
     use crate::geom::Pose2;
-    use crate::pipeline::story_scene::mirror_room;
+    use crate::pipeline::story_scene::{mirror_room, without_mirror};
     use crate::pipeline::{DetectorKind, Params, run_mirrors, run_report};
     use crate::record::Recording;
 
@@ -313,14 +313,6 @@ mod tests {
         (0..rec.len())
             .map(|f| run_story(&run, &report, params.map.min_observations, f))
             .collect()
-    }
-
-    /// The room's mirror taken away: a round room of 2 m, all beams at 100.
-    fn without_mirror(rec: &mut Recording, frames: std::ops::RangeFrom<usize>) {
-        for f in &mut rec.frames[frames] {
-            f.scan.ranges.iter_mut().for_each(|r| *r = 2.0);
-            f.scan.intensities.iter_mut().for_each(|i| *i = 100.0);
-        }
     }
 
     #[test]

@@ -91,3 +91,12 @@ pub fn mirror_room(poses: &[Option<Pose2>]) -> Recording {
         ..Default::default()
     }
 }
+
+/// The room's mirror taken away from `frames` on: a round room of 2 m, all
+/// beams at 100.
+pub fn without_mirror(rec: &mut Recording, frames: std::ops::RangeFrom<usize>) {
+    for f in &mut rec.frames[frames] {
+        f.scan.ranges.iter_mut().for_each(|r| *r = 2.0);
+        f.scan.intensities.iter_mut().for_each(|i| *i = 100.0);
+    }
+}

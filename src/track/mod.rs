@@ -33,4 +33,4 @@ pub use seen_past::seen_through;
 pub use sonar_echo::{SonarVerdict, sonar_verdict};
 pub use surface_kind::{SurfaceKind, surface_kind};
 pub use surface_vote::{BeamVote, SurfaceVote};
-pub use zhu_map::{MapMirror, MergeOutcome, ZhuMirrorMap};
+pub use zhu_map::{Absorbed, MapMirror, MergeOutcome, ZhuMirrorMap};

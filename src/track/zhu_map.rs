@@ -56,11 +56,25 @@ pub enum MergeOutcome {
     Waiting,
 }
 
+/// A mirror of the map folded into another that grew over it
+/// ([`ZhuMirrorMap::add`]): gone from the map, its segments the other's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Absorbed {
+    /// The mirror folded in.
+    pub id: usize,
+    /// The mirror it was folded into.
+    pub into: usize,
+    /// The frame whose segment grew `into` over it.
+    pub frame: usize,
+}
+
 /// The mirror map of Sec. V.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ZhuMirrorMap {
     /// Mirrors in creation order.
     pub mirrors: Vec<MapMirror>,
+    /// The mirrors folded into others, in the order they were.
+    pub absorbed: Vec<Absorbed>,
     /// The id the next new mirror gets.
     next_id: usize,
 }
@@ -124,7 +138,7 @@ impl ZhuMirrorMap {
     /// Sec. V, which compares only new segments with the map). Two map mirrors
     /// each within eps_angle of the true line may differ by twice that, so the
     /// angle test here allows `2 eps_angle`.
-    fn absorb_overlapping(&mut self, mut k: usize, params: &ZhuParams) {
+    fn absorb_overlapping(&mut self, mut k: usize, frame: usize, params: &ZhuParams) {
         let between_mirrors = ZhuParams {
             eps_angle_deg: 2.0 * params.eps_angle_deg,
             ..params.clone()
@@ -140,6 +154,11 @@ impl ZhuMirrorMap {
                 k -= 1;
             }
             let m = &mut self.mirrors[k];
+            self.absorbed.push(Absorbed {
+                id: absorbed.id,
+                into: m.id,
+                frame,
+            });
             m.support.extend(&absorbed.support);
             if let Some(fit) = refit(&m.support, m.fit.line.normal, params) {
                 m.fit = fit;
@@ -175,7 +194,7 @@ impl ZhuMirrorMap {
             m.frames.1 = frame;
             m.seen_at.push(frame);
             let id = m.id;
-            self.absorb_overlapping(k, params);
+            self.absorb_overlapping(k, frame, params);
             return MergeOutcome::Merged(id);
         }
         let crosses = self
@@ -301,6 +320,15 @@ mod tests {
             MergeOutcome::Merged(0)
         );
         assert_eq!(map.mirrors.len(), 1);
+        // Mirror 1, whose part the bridge reached, went into mirror 0 at frame 2.
+        assert_eq!(
+            map.absorbed,
+            [Absorbed {
+                id: 1,
+                into: 0,
+                frame: 2
+            }]
+        );
         assert!((map.mirrors[0].length() - 0.8).abs() < 1e-9);
         assert_eq!(
             (map.mirrors[0].observations, map.mirrors[0].frames),

@@ -4,6 +4,7 @@
 
 pub mod corpus;
 pub mod robot_files;
+pub mod truth;
 
 /// Runs the binary with `args` in the package root (cargo's directory for tests).
 pub fn mirrorscope(args: &[&str]) -> std::process::Output {

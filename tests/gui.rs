@@ -911,6 +911,67 @@ fn the_mirror_history_follows_the_mirror_clicked_not_its_old_id() {
     h.get_by_label_contains("click a confirmed mirror on the map");
 }
 
+/// The lab's fused run tracks lines the report leaves out: the table lists
+/// them all, goes to the frame a line was dropped at, and shows its history.
+#[test]
+fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
+    use mirrorscope::pipeline::TrackFate;
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    let run = h
+        .state()
+        .params
+        .last_run
+        .clone()
+        .expect("a run after loading");
+    let reported = run.report.mirrors.len() + run.report.windows.len();
+    assert!(
+        run.tracks.tracks.len() > reported,
+        "lines left out of the report"
+    );
+    h.get_by_label("all tracks").click();
+    h.run();
+    h.get_by_label_contains(&format!("{} lines tracked: ", run.tracks.tracks.len()));
+    for t in &run.tracks.tracks {
+        h.get_by_label(&t.words);
+    }
+    // The first line dropped while tentative: its button goes to its drop.
+    let dropped = run
+        .tracks
+        .tracks
+        .iter()
+        .find(|t| matches!(t.fate, TrackFate::DroppedUnconfirmed { .. }))
+        .expect("a line dropped unconfirmed");
+    let TrackFate::DroppedUnconfirmed { frame: at } = dropped.fate else {
+        unreachable!()
+    };
+    assert_ne!(frame(&h), at);
+    let label = format!("frame {at}");
+    let go = h.get_all_by_label(&label).next().expect("its frame button");
+    go.click();
+    h.run();
+    assert_eq!(frame(&h), at);
+    h.get_by_label(&format!("history #{}", dropped.id)).click();
+    h.run();
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
+    h.get_by_label_contains(&format!(
+        "not reported: track #{}, dropped at frame {at}: unseen before it was confirmed",
+        dropped.id
+    ));
+    // Only the unreported: the reported mirrors' rows are gone.
+    h.get_by_label("all tracks").click();
+    h.run();
+    let first_mirror = run.report.mirrors[0].id;
+    h.get_by_label(&format!("history #{first_mirror}"));
+    h.get_by_label("only the unreported").click();
+    h.run();
+    assert!(
+        h.query_by_label(&format!("history #{first_mirror}"))
+            .is_none()
+    );
+    h.get_by_label(&format!("history #{}", dropped.id));
+}
+
 #[test]
 fn the_intensity_plot_names_the_beams_above_the_threshold() {
     let mut h = harness();

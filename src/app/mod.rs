@@ -30,6 +30,7 @@ mod simulate_panel;
 mod timeline;
 mod top_bar;
 mod topic_picker;
+mod tracks_table;
 mod viewer;
 
 pub use bookmarks_panel::{Bookmark, BookmarksPanel};
@@ -48,6 +49,7 @@ pub use recording_memory::{RecordingMemories, RecordingMemory};
 pub use session::{RecordingLasers, Session, load_session, read_session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
+pub use tracks_table::{TracksTable, TracksTableAction};
 pub use viewer::Viewer;
 
 use std::path::PathBuf;

@@ -8,7 +8,10 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
 use super::file_picker::FilePicker;
-use crate::pipeline::{DetectorKind, MirrorRun, Params, RunReport, run_mirrors_until, run_report};
+use crate::pipeline::{
+    DetectorKind, MirrorRun, Params, RunReport, TracksReport, run_mirrors_until, run_report,
+    tracks_report,
+};
 use crate::record::Recording;
 
 /// A finished whole-recording run.
@@ -21,6 +24,8 @@ pub struct RecordingRun {
     pub params: Params,
     /// Frames where something changed (for "next change").
     pub events: Vec<crate::pipeline::FrameEvent>,
+    /// Every line the run tracked and what became of it.
+    pub tracks: TracksReport,
 }
 
 impl RecordingRun {
@@ -32,11 +37,13 @@ impl RecordingRun {
         // `run_mirrors` calibrates the laser itself; the report reads no pose.
         let run = crate::pipeline::run_mirrors(recording, params);
         let report = run_report(&recording.file_name(), recording, &run, params);
+        let tracks = tracks_report(&run, &report, params.map.min_observations);
         Arc::new(RecordingRun {
             run,
             report,
             params: params.clone(),
             events: Vec::new(),
+            tracks,
         })
     }
 }
@@ -194,11 +201,13 @@ impl ParamsPanel {
                     &params,
                     run.map_field.as_deref(),
                 );
+                let tracks = tracks_report(&run, &report, params.map.min_observations);
                 let _ = tx.send(RecordingRun {
                     run,
                     report,
                     params,
                     events,
+                    tracks,
                 });
                 repaint();
             }

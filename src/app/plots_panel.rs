@@ -1,7 +1,9 @@
 //! The plots under the map: intensity by beam, detections and timing per
-//! frame, the evaluation table, and the selected mirror's history.
+//! frame, the evaluation table, every line tracked, and the selected
+//! mirror's history.
 
 use super::params_panel::RecordingRun;
+use super::tracks_table::{TracksTable, TracksTableAction};
 use crate::geom::Point2;
 use crate::pipeline::{
     MirrorRun, Pipeline, ReportMirror, RunMap, RunReport, SurfaceKind, segment_coverage,
@@ -19,6 +21,8 @@ pub enum PlotTab {
     PerFrame,
     /// The evaluation against the truth.
     Evaluation,
+    /// Every line the run tracked and what became of it.
+    Tracks,
     /// The selected mirror's history.
     Mirror,
     /// The model-gap workflow's plots.
@@ -32,6 +36,8 @@ pub struct PlotsPanel {
     pub tab: PlotTab,
     /// The mirror (or window) clicked on the map, followed from run to run.
     pub selected: Option<SelectedMirror>,
+    /// The table of every line tracked.
+    pub tracks: TracksTable,
 }
 
 /// A mirror clicked on the map: its id in the run it was last found in, and
@@ -97,11 +103,16 @@ impl PlotsPanel {
             return None;
         };
         let t = map.find(sel.id).filter(|_| report.find(sel.id).is_none())?;
-        segment_coverage(sel.ends, t.ends).filter(|c| *c > 0.0)?;
+        // Where it lay exactly (a track seen once head on may be a point,
+        // which covers nothing), else on most of it.
+        if t.ends != sel.ends {
+            segment_coverage(sel.ends, t.ends).filter(|c| *c > 0.0)?;
+        }
         Some(t)
     }
 
-    /// Draws the tabs and the chosen plot for `frame`.
+    /// Draws the tabs and the chosen plot for `frame`; returns the frame to
+    /// go to, if one was asked for (the tracks table's buttons).
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -109,7 +120,7 @@ impl PlotsPanel {
         frame: usize,
         run: Option<&RecordingRun>,
         gap: Option<&crate::gap::GapOutcome>,
-    ) {
+    ) -> Option<usize> {
         // A panel is as tall as what it holds: a tab with one line to show
         // (a scan without intensities) would shrink it, and the session would
         // keep the sliver. Fill it instead.
@@ -119,6 +130,7 @@ impl PlotsPanel {
                 (PlotTab::Intensity, "intensity by beam"),
                 (PlotTab::PerFrame, "per frame"),
                 (PlotTab::Evaluation, "evaluation"),
+                (PlotTab::Tracks, "all tracks"),
                 (PlotTab::Mirror, "mirror history"),
                 (PlotTab::ModelGap, "model gap"),
             ] {
@@ -146,6 +158,19 @@ impl PlotsPanel {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },
+            PlotTab::Tracks => match run {
+                Some(r) => {
+                    let histories = matches!(r.run.map, RunMap::Tracks(_));
+                    match self.tracks.ui(ui, &r.tracks, frame, histories) {
+                        Some(TracksTableAction::GoTo(f)) => return Some(f),
+                        Some(TracksTableAction::History { id, ends }) => self.select(id, ends),
+                        None => {}
+                    }
+                }
+                None => {
+                    ui.label("the whole-recording run has not finished yet");
+                }
+            },
             PlotTab::ModelGap => match gap {
                 Some(out) => model_gap_plots(ui, out),
                 None => {
@@ -163,7 +188,7 @@ impl PlotsPanel {
                     ));
                     let m = track_mirror(t, k);
                     super::mirror_history::ui(ui, &m, SurfaceKind::Unknown, &r.run, &r.report);
-                    return;
+                    return None;
                 }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
@@ -182,6 +207,7 @@ impl PlotsPanel {
                 }
             }
         }
+        None
     }
 }
 

@@ -508,8 +508,11 @@ impl Viewer {
                 .show_collapsible(ui, &mut open, |ui| {
                     let gap = self.gap.outcome.clone();
                     self.plots
-                        .ui(ui, pipeline, frame, run.as_deref(), gap.as_deref());
+                        .ui(ui, pipeline, frame, run.as_deref(), gap.as_deref())
                 });
+            if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
+                self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+            }
             self.layout.plots = open;
             if let Some(r) = shown {
                 let h = &mut self.layout.plots_height;

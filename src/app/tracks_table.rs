@@ -1,0 +1,259 @@
+//! Every line the run tracked, in a table (what `run --tracks` writes): what
+//! became of each, when, and buttons to go to that frame or to show its
+//! history. The map shows a line only while it stands; the lines that never
+//! made it into the report (tentative, dropped, merged) are what explains a
+//! mirror that was not found, so they are all listed here.
+
+use crate::geom::Point2;
+use crate::pipeline::{TrackFate, TrackLife, TracksReport};
+
+/// What a click in the table asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TracksTableAction {
+    /// Go to this frame.
+    GoTo(usize),
+    /// Show the history of line `id`, which stood last at `ends`.
+    History {
+        /// The line's id.
+        id: usize,
+        /// Where it stood last (map frame).
+        ends: [Point2; 2],
+    },
+}
+
+/// The table's filter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TracksTable {
+    /// Leave out the lines the report lists (mirrors and windows).
+    pub only_unreported: bool,
+}
+
+/// The frame a line's fate happened at: its confirmation for a confirmed
+/// line, the frame it went for one that went, its last observation for a
+/// tentative one.
+pub fn fate_frame(t: &TrackLife) -> usize {
+    match t.fate {
+        TrackFate::DroppedUnconfirmed { frame }
+        | TrackFate::DroppedDiverged { frame }
+        | TrackFate::Merged { frame, .. }
+        | TrackFate::DroppedBehindMirror { frame, .. } => frame,
+        TrackFate::Mirror | TrackFate::Window | TrackFate::Neither => {
+            t.confirmed_frame.unwrap_or(t.last_frame)
+        }
+        TrackFate::Tentative => t.last_frame,
+    }
+}
+
+/// The fate's short name, for the table's count line.
+fn fate_name(fate: TrackFate) -> &'static str {
+    match fate {
+        TrackFate::Mirror => "mirror",
+        TrackFate::Window => "window",
+        TrackFate::Neither => "neither",
+        TrackFate::Tentative => "tentative",
+        TrackFate::DroppedUnconfirmed { .. } => "dropped unconfirmed",
+        TrackFate::DroppedDiverged { .. } => "dropped diverged",
+        TrackFate::Merged { .. } => "merged",
+        TrackFate::DroppedBehindMirror { .. } => "dropped behind a mirror",
+    }
+}
+
+/// `tracks` in a line: how many of each fate.
+pub fn counts(tracks: &TracksReport) -> String {
+    let mut counted: Vec<(&'static str, usize)> = Vec::new();
+    for t in &tracks.tracks {
+        let name = fate_name(t.fate);
+        match counted.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, c)) => *c += 1,
+            None => counted.push((name, 1)),
+        }
+    }
+    let each: Vec<String> = counted.iter().map(|(n, c)| format!("{n} {c}")).collect();
+    match tracks.tracks.len() {
+        0 => "no line tracked".to_string(),
+        1 => format!("1 line tracked: {}", each.join(", ")),
+        n => format!("{n} lines tracked: {}", each.join(", ")),
+    }
+}
+
+/// Whether line `t` stood at the end of frame `frame` (seen by then, not gone).
+fn stands_at(t: &TrackLife, frame: usize) -> bool {
+    let Some(first) = t.states.first() else {
+        return false;
+    };
+    let gone = t.states.iter().find(|s| s.gone).map(|s| s.frame);
+    first.frame <= frame && gone.is_none_or(|g| frame < g)
+}
+
+impl TracksTable {
+    /// Draws the table of `tracks` at frame `frame`; `histories` says whether
+    /// an unreported line has a history to show (the EKF detectors' tracks
+    /// do, Zhu's unreported mirrors do not).
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        tracks: &TracksReport,
+        frame: usize,
+        histories: bool,
+    ) -> Option<TracksTableAction> {
+        let mut action = None;
+        ui.horizontal(|ui| {
+            ui.label(counts(tracks));
+            ui.checkbox(&mut self.only_unreported, "only the unreported")
+                .on_hover_text("Leave out the mirrors and windows the report lists");
+        });
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, true])
+            .show(ui, |ui| {
+                egui::Grid::new("tracks_table")
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for h in ["line", "what became of it", "observations", "frames", ""] {
+                            ui.strong(h);
+                        }
+                        ui.end_row();
+                        for t in &tracks.tracks {
+                            let reported = matches!(t.fate, TrackFate::Mirror | TrackFate::Window);
+                            if self.only_unreported && reported {
+                                continue;
+                            }
+                            if let Some(a) = row(ui, t, frame, histories || reported) {
+                                action = Some(a);
+                            }
+                        }
+                    });
+            });
+        action
+    }
+}
+
+/// One line's row; returns what its buttons ask for.
+fn row(ui: &mut egui::Ui, t: &TrackLife, frame: usize, history: bool) -> Option<TracksTableAction> {
+    let mut action = None;
+    let id = format!("#{}", t.id);
+    if stands_at(t, frame) {
+        ui.strong(id).on_hover_text("standing at this frame");
+    } else {
+        ui.label(id);
+    }
+    ui.label(&t.words);
+    ui.label(t.observations.to_string());
+    ui.label(format!("{}-{}", t.first_frame, t.last_frame));
+    ui.horizontal(|ui| {
+        let at = fate_frame(t);
+        if ui
+            .button(format!("frame {at}"))
+            .on_hover_text(format!("Go to frame {at}, where {}", fate_words(t)))
+            .clicked()
+        {
+            action = Some(TracksTableAction::GoTo(at));
+        }
+        if history
+            && ui
+                .button(format!("history #{}", t.id))
+                .on_hover_text("Show its observations and covariance over its life")
+                .clicked()
+        {
+            action = Some(TracksTableAction::History {
+                id: t.id,
+                ends: [t.start, t.end],
+            });
+        }
+    });
+    ui.end_row();
+    action
+}
+
+/// What happened at [`fate_frame`], for its button's hover.
+fn fate_words(t: &TrackLife) -> &'static str {
+    match t.fate {
+        TrackFate::Mirror | TrackFate::Window | TrackFate::Neither => "it was confirmed",
+        TrackFate::Tentative => "it was last seen",
+        TrackFate::DroppedUnconfirmed { .. } | TrackFate::DroppedDiverged { .. } => {
+            "it was dropped"
+        }
+        TrackFate::Merged { .. } => "it was merged",
+        TrackFate::DroppedBehindMirror { .. } => "the run ended (it was dropped after)",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::{TrackLife, TracksReport};
+
+    fn line(id: usize, fate: TrackFate, states: &[(usize, bool)]) -> TrackLife {
+        let state = |&(frame, gone): &(usize, bool)| crate::pipeline::StateRecord {
+            frame,
+            alpha: 0.0,
+            rho: 2.0,
+            covariance: [[1e-4, 0.0], [0.0, 1e-4]],
+            start: [2.0, -0.5],
+            end: [2.0, 0.5],
+            observations: 1,
+            confirmed: false,
+            gone,
+        };
+        TrackLife {
+            id,
+            fate,
+            words: String::new(),
+            start: [2.0, -0.5],
+            end: [2.0, 0.5],
+            alpha: 0.0,
+            rho: 2.0,
+            covariance: [[1e-4, 0.0], [0.0, 1e-4]],
+            observations: 1,
+            first_frame: states[0].0,
+            last_frame: 12,
+            confirmed_frame: Some(7),
+            evidence: None,
+            end_of_run: Vec::new(),
+            states: states.iter().map(state).collect(),
+        }
+    }
+
+    #[test]
+    fn a_line_stands_from_its_first_state_until_the_frame_it_went() {
+        let dropped = line(
+            0,
+            TrackFate::DroppedUnconfirmed { frame: 40 },
+            &[(10, false), (40, true)],
+        );
+        assert!(!stands_at(&dropped, 9));
+        assert!(stands_at(&dropped, 10) && stands_at(&dropped, 39));
+        assert!(!stands_at(&dropped, 40));
+        let kept = line(1, TrackFate::Mirror, &[(5, false), (8, false)]);
+        assert!(stands_at(&kept, 5) && stands_at(&kept, 10_000));
+        assert_eq!(fate_frame(&dropped), 40);
+        assert_eq!(fate_frame(&kept), 7, "confirmed at 7");
+        let tentative = line(2, TrackFate::Tentative, &[(5, false)]);
+        assert_eq!(fate_frame(&tentative), 12, "last seen at 12");
+    }
+
+    #[test]
+    fn the_count_line_names_each_fate_once() {
+        let report = |tracks| TracksReport {
+            recording: "r".into(),
+            detector: "fused".into(),
+            frames: 50,
+            min_observations: 3,
+            tracks,
+        };
+        let some = report(vec![
+            line(0, TrackFate::Mirror, &[(0, false)]),
+            line(
+                1,
+                TrackFate::DroppedUnconfirmed { frame: 40 },
+                &[(1, false)],
+            ),
+            line(2, TrackFate::Mirror, &[(2, false)]),
+            line(3, TrackFate::Merged { frame: 9, into: 0 }, &[(3, false)]),
+        ]);
+        assert_eq!(
+            counts(&some),
+            "4 lines tracked: mirror 2, dropped unconfirmed 1, merged 1"
+        );
+        assert_eq!(counts(&report(Vec::new())), "no line tracked");
+    }
+}

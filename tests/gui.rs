@@ -958,6 +958,16 @@ fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
         "not reported: track #{}, dropped at frame {at}: unseen before it was confirmed",
         dropped.id
     ));
+    let n = dropped.observations;
+    let observed = if n == 1 {
+        "1 observation,".to_string()
+    } else {
+        format!("{n} observations,")
+    };
+    h.get_by_label_contains(&format!(
+        " m, {observed} frames {}-{}",
+        dropped.first_frame, dropped.last_frame
+    ));
     // Only the unreported: the reported mirrors' rows are gone.
     h.get_by_label("all tracks").click();
     h.run();

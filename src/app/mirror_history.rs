@@ -28,7 +28,7 @@ pub fn ui(
         SurfaceKind::Unknown => "track",
     };
     ui.label(format!(
-        "{what} #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations, frames {}-{}, \
+        "{what} #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observation{}, frames {}-{}, \
          alpha {:.2} deg, rho {:.3} m",
         mirror.id,
         mirror.start[0],
@@ -36,6 +36,7 @@ pub fn ui(
         mirror.end[0],
         mirror.end[1],
         mirror.observations,
+        if mirror.observations == 1 { "" } else { "s" },
         mirror.first_frame,
         mirror.last_frame,
         mirror.alpha * deg,

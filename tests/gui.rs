@@ -951,6 +951,11 @@ fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
     go.click();
     h.run();
     assert_eq!(frame(&h), at);
+    // "Next change" stops there too.
+    h.get_by_label_contains(&format!(
+        "track #{} dropped, unseen before it was confirmed",
+        dropped.id
+    ));
     h.get_by_label(&format!("history #{}", dropped.id)).click();
     h.run();
     assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);

@@ -1,7 +1,7 @@
 //! Bookmarks and "next change": frames marked with a note, listed to jump
 //! back to; and stepping to the next (or previous) frame where something
-//! changed (a mirror appears or is confirmed, a gap is rejected, the two
-//! papers' detectors disagree).
+//! changed (a mirror appears or is confirmed, a tracked line is dropped or
+//! merged, a gap is rejected, the two papers' detectors disagree).
 
 use crate::pipeline::{FrameEvent, next_event};
 

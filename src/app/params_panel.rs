@@ -195,13 +195,15 @@ impl ParamsPanel {
             if let Some(run) = run_mirrors_until(&recording, &params, &mut keep_going) {
                 let report = run_report(&recording.file_name(), &recording, &run, &params);
                 // The receiver is gone when a newer run replaced this one.
-                let events = crate::pipeline::frame_events(
+                let mut events = crate::pipeline::frame_events(
                     &recording,
                     &report,
                     &params,
                     run.map_field.as_deref(),
                 );
                 let tracks = tracks_report(&run, &report, params.map.min_observations);
+                events.extend(crate::pipeline::track_events(&tracks));
+                events.sort_by_key(|e| e.frame);
                 let _ = tx.send(RecordingRun {
                     run,
                     report,

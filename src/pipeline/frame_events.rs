@@ -1,9 +1,11 @@
 //! Frames where something changed, for "next change" in the viewer: a mirror
-//! or window first seen or confirmed, a run of gaps rejected by the
-//! likelihood starting, the two papers' detectors starting to disagree.
+//! or window first seen or confirmed, a tracked line dropped or merged into
+//! another, a run of gaps rejected by the likelihood starting, the two
+//! papers' detectors starting to disagree.
 
 use super::Params;
 use super::report::RunReport;
+use super::track_report::{TrackFate, TracksReport};
 use crate::detect::yang_wang::{MapContext, MapField, predict_in_map};
 use crate::detect::zhu::detect_segments;
 use crate::record::Recording;
@@ -17,6 +19,20 @@ pub enum FrameEventKind {
     MirrorConfirmed(usize),
     /// A window's confirmation.
     WindowConfirmed(usize),
+    /// A tracked line dropped: unseen while tentative, or diverged.
+    TrackDropped {
+        /// The line.
+        id: usize,
+        /// Whether it diverged (else it was unseen before it was confirmed).
+        diverged: bool,
+    },
+    /// A tracked line merged into another.
+    TrackMerged {
+        /// The line.
+        id: usize,
+        /// The line it went into.
+        into: usize,
+    },
     /// The first of a run of frames where Yang & Wang reject a gap (its
     /// restored points land on nothing).
     GapRejected,
@@ -46,6 +62,16 @@ impl FrameEvent {
             FrameEventKind::MirrorSeen(id) => format!("mirror #{id} first seen"),
             FrameEventKind::MirrorConfirmed(id) => format!("mirror #{id} confirmed"),
             FrameEventKind::WindowConfirmed(id) => format!("window #{id} confirmed"),
+            FrameEventKind::TrackDropped {
+                id,
+                diverged: false,
+            } => {
+                format!("track #{id} dropped, unseen before it was confirmed")
+            }
+            FrameEventKind::TrackDropped { id, diverged: true } => {
+                format!("track #{id} dropped, diverged")
+            }
+            FrameEventKind::TrackMerged { id, into } => format!("track #{id} merged into #{into}"),
             FrameEventKind::GapRejected => {
                 "a gap rejected (restored points land on nothing)".into()
             }
@@ -112,6 +138,36 @@ pub fn frame_events(
     events
 }
 
+/// The frames where lines of `tracks` went (dropped or merged), as events
+/// to add to [`frame_events`]' (the drops after the last frame are no
+/// frame's), in the order of `tracks`.
+pub fn track_events(tracks: &TracksReport) -> Vec<FrameEvent> {
+    let event = |t: &super::TrackLife| {
+        let (frame, kind) = match t.fate {
+            TrackFate::DroppedUnconfirmed { frame } => (
+                frame,
+                FrameEventKind::TrackDropped {
+                    id: t.id,
+                    diverged: false,
+                },
+            ),
+            TrackFate::DroppedDiverged { frame } => (
+                frame,
+                FrameEventKind::TrackDropped {
+                    id: t.id,
+                    diverged: true,
+                },
+            ),
+            TrackFate::Merged { frame, into } => {
+                (frame, FrameEventKind::TrackMerged { id: t.id, into })
+            }
+            _ => return None,
+        };
+        Some(FrameEvent { frame, kind })
+    };
+    tracks.tracks.iter().filter_map(event).collect()
+}
+
 /// The first event after `frame`, or the last before it (`forward` false).
 pub fn next_event(events: &[FrameEvent], frame: usize, forward: bool) -> Option<&FrameEvent> {
     if forward {
@@ -137,5 +193,37 @@ mod tests {
         assert_eq!(next_event(&events, 10, true), None);
         assert_eq!(next_event(&events, 10, false).map(|e| e.frame), Some(3));
         assert_eq!(next_event(&events, 3, false), None);
+    }
+
+    #[test]
+    fn a_line_dropped_while_tentative_is_an_event_at_its_drop() {
+        use crate::geom::Pose2;
+        use crate::pipeline::story_scene::{mirror_room, without_mirror};
+        use crate::pipeline::{DetectorKind, run_mirrors, tracks_report};
+        // The room's mirror seen at frame 0 only: its track is dropped 30
+        // frames later (max_unseen_frames), which is the event.
+        let mut rec = mirror_room(&[Some(Pose2::IDENTITY); 32]);
+        without_mirror(&mut rec, 1..);
+        let params = Params {
+            detector: DetectorKind::YangWang,
+            ..Params::default()
+        };
+        let run = run_mirrors(&rec, &params);
+        let report = super::super::run_report("room", &rec, &run, &params);
+        let events = track_events(&tracks_report(&run, &report, 3));
+        assert_eq!(
+            events,
+            [FrameEvent {
+                frame: 30,
+                kind: FrameEventKind::TrackDropped {
+                    id: 0,
+                    diverged: false
+                }
+            }]
+        );
+        assert_eq!(
+            events[0].describe(),
+            "track #0 dropped, unseen before it was confirmed"
+        );
     }
 }

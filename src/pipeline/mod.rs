@@ -34,7 +34,7 @@ pub use evaluation::{
     segment_coverage,
 };
 pub use frame_data::{BeamPoint, FrameData};
-pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event};
+pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event, track_events};
 pub use grids::{
     AfterMethod, CorrectionParams, GridBounds, IncrementalMaps, MapInputs, RecordingMaps,
     map_after, map_before, mark_surfaces, recording_geometry, recording_maps,

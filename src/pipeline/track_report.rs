@@ -424,6 +424,82 @@ mod tests {
     }
 
     #[test]
+    fn a_line_dropped_behind_a_mirror_names_the_mirror_it_was_seen_through() {
+        use crate::detect::Evidence;
+        use crate::pipeline::{MirrorRun, RunMap};
+        use crate::track::{DropReason, EkfMirrorMap, MapLine, MirrorTrack};
+        use nalgebra::Matrix2;
+        // Mirror #0 on x = 2; line #1 on x = 5, behind it, dropped after the
+        // last frame (9) as seen through it. Confirmed at one observation.
+        let on_x = |id: usize, x: f64| {
+            let line = MapLine {
+                alpha: 0.0,
+                rho: x,
+                covariance: Matrix2::identity() * 1e-4,
+            };
+            MirrorTrack::new(id, id, line, [[x, -0.5], [x, 0.5]], Evidence::Gap)
+        };
+        let mut map = EkfMirrorMap::default();
+        map.tracks.push(on_x(0, 2.0));
+        map.dropped
+            .push((on_x(1, 5.0), 9, DropReason::BehindMirror(0)));
+        let run = MirrorRun {
+            detector: DetectorKind::YangWang,
+            map: RunMap::Tracks(map),
+            detect_us: vec![0.0; 10],
+            frame_us: vec![0.0; 10],
+            detections: vec![0; 10],
+            outcomes: Vec::new(),
+            map_field: None,
+            surface_tallies: Vec::new(),
+            corner_tallies: Vec::new(),
+            sonar_tallies: Vec::new(),
+            end_of_run: Vec::new(),
+            track_states: Vec::new(),
+        };
+        let mut params = Params {
+            detector: DetectorKind::YangWang,
+            ..Params::default()
+        };
+        params.map.min_observations = 1;
+        let report = run_report("room", &Recording::default(), &run, &params);
+        let tracks = tracks_report(&run, &report, 1);
+        let fates: Vec<(usize, TrackFate)> = tracks.tracks.iter().map(|t| (t.id, t.fate)).collect();
+        assert_eq!(
+            fates,
+            [
+                (0, TrackFate::Mirror),
+                (
+                    1,
+                    TrackFate::DroppedBehindMirror {
+                        frame: 9,
+                        through: 0
+                    }
+                )
+            ]
+        );
+        let behind = &tracks.tracks[1];
+        assert_eq!((behind.start, behind.end), ([5.0, -0.5], [5.0, 0.5]));
+        assert_eq!(behind.confirmed_frame, Some(1));
+        assert!(
+            behind
+                .words
+                .contains("most of its observations were made through mirror #0"),
+            "{}",
+            behind.words
+        );
+        let json = serde_json::to_value(behind).expect("serialises");
+        assert_eq!(
+            (&json["fate"], &json["frame"], &json["through"]),
+            (
+                &serde_json::json!("dropped_behind_mirror"),
+                &serde_json::json!(9),
+                &serde_json::json!(0)
+            )
+        );
+    }
+
+    #[test]
     fn zhus_mirror_seen_once_stays_tentative() {
         let mut rec = mirror_room(&[Some(Pose2::IDENTITY); 3]);
         without_mirror(&mut rec, 1..);

@@ -24,7 +24,7 @@ pub fn ui(
     let what = match judged {
         SurfaceKind::Window => "window",
         SurfaceKind::Mirror => "mirror",
-        // Not in the report: a track as it ended (see `PlotsPanel::selected_track`).
+        // Not in the report: a track as it ended (see `PlotsPanel::selected_unreported`).
         SurfaceKind::Unknown => "track",
     };
     ui.label(format!(

@@ -7,9 +7,8 @@ use super::tracks_table::{TracksTable, TracksTableAction};
 use crate::geom::Point2;
 use crate::pipeline::{
     MirrorRun, Pipeline, ReportMirror, RunMap, RunReport, SurfaceKind, segment_coverage,
-    track_fate, track_mirror,
+    track_fate, track_mirror, zhu_mirror,
 };
-use crate::track::MirrorTrack;
 
 /// Which plot is shown.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -90,25 +89,36 @@ impl PlotsPanel {
         Some((m, kind))
     }
 
-    /// The selected track of `run` when its report does not list it (never
+    /// The selected line of `run` when its report does not list it (never
     /// confirmed, dropped, merged, or judged neither mirror nor window) and
-    /// it lies where the one clicked did: a track the `tracks` layer drew.
-    pub fn selected_track<'r>(
+    /// it lies where the one clicked did (a line the `tracks` layer drew),
+    /// as the report would list it, confirmed at `k` observations: an EKF
+    /// track, or a mirror of Zhu's map (one folded into another has no life
+    /// of its own left).
+    pub fn selected_unreported(
         &self,
-        run: &'r MirrorRun,
+        run: &MirrorRun,
         report: &RunReport,
-    ) -> Option<&'r MirrorTrack> {
+        k: usize,
+    ) -> Option<ReportMirror> {
         let sel = self.selected?;
-        let RunMap::Tracks(map) = &run.map else {
+        if report.find(sel.id).is_some() {
             return None;
+        }
+        let (ends, line) = match &run.map {
+            RunMap::Tracks(map) => map.find(sel.id).map(|t| (t.ends, track_mirror(t, k)))?,
+            RunMap::Zhu(map) => map
+                .mirrors
+                .iter()
+                .find(|m| m.id == sel.id)
+                .map(|m| (m.ends, zhu_mirror(m, k)))?,
         };
-        let t = map.find(sel.id).filter(|_| report.find(sel.id).is_none())?;
         // Where it lay exactly (a track seen once head on may be a point,
         // which covers nothing), else on most of it.
-        if t.ends != sel.ends {
-            segment_coverage(sel.ends, t.ends).filter(|c| *c > 0.0)?;
+        if ends != sel.ends {
+            segment_coverage(sel.ends, ends).filter(|c| *c > 0.0)?;
         }
-        Some(t)
+        Some(line)
     }
 
     /// Draws the tabs and the chosen plot for `frame`; returns the frame to
@@ -160,8 +170,8 @@ impl PlotsPanel {
             },
             PlotTab::Tracks => match run {
                 Some(r) => {
-                    let histories = matches!(r.run.map, RunMap::Tracks(_));
-                    match self.tracks.ui(ui, &r.tracks, frame, histories) {
+                    let zhu_map = matches!(r.run.map, RunMap::Zhu(_));
+                    match self.tracks.ui(ui, &r.tracks, frame, zhu_map) {
                         Some(TracksTableAction::GoTo(f)) => return Some(f),
                         Some(TracksTableAction::History { id, ends }) => self.select(id, ends),
                         None => {}
@@ -178,15 +188,15 @@ impl PlotsPanel {
                 }
             },
             PlotTab::Mirror => {
-                if let Some((r, t)) =
-                    run.and_then(|r| Some((r, self.selected_track(&r.run, &r.report)?)))
-                {
+                let unreported = run.and_then(|r| {
                     let k = r.params.map.min_observations;
+                    Some((r, k, self.selected_unreported(&r.run, &r.report, k)?))
+                });
+                if let Some((r, k, m)) = unreported {
                     ui.label(format!(
                         "not reported: {}",
-                        track_fate(&r.run, &r.report, k, t.id)
+                        track_fate(&r.run, &r.report, k, m.id)
                     ));
-                    let m = track_mirror(t, k);
                     super::mirror_history::ui(ui, &m, SurfaceKind::Unknown, &r.run, &r.report);
                     return None;
                 }
@@ -226,4 +236,45 @@ fn model_gap_plots(ui: &mut egui::Ui, out: &crate::gap::GapOutcome) {
             super::gap_plots::curve_plot(&mut cols[k + 1], &format!("gap_curve_{k}"), c);
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Pose2;
+    use crate::pipeline::story_scene::{mirror_room, without_mirror};
+    use crate::pipeline::{DetectorKind, Params, run_mirrors, run_report};
+
+    #[test]
+    fn a_tentative_zhu_mirror_clicked_has_its_history_a_reported_one_the_reports() {
+        let zhu = Params {
+            detector: DetectorKind::Zhu,
+            ..Params::default()
+        };
+        // Seen on the first frame only: mirror #0, one segment, unreported.
+        let mut rec = mirror_room(&[Some(Pose2::IDENTITY); 3]);
+        without_mirror(&mut rec, 1..);
+        let run = run_mirrors(&rec, &zhu);
+        let report = run_report("room", &rec, &run, &zhu);
+        let RunMap::Zhu(map) = &run.map else {
+            panic!("Zhu's map")
+        };
+        let ends = map.mirrors[0].ends;
+        let mut panel = PlotsPanel::default();
+        panel.select(0, ends);
+        let m = panel
+            .selected_unreported(&run, &report, 3)
+            .expect("its life");
+        assert_eq!((m.id, m.observations, m.first_frame), (0, 1, 0));
+        // Two metres off, it is not the one clicked.
+        panel.select(0, ends.map(|p| [p[0], p[1] + 2.0]));
+        assert_eq!(panel.selected_unreported(&run, &report, 3), None);
+        // Seen on four frames it is reported: the report's history, not this.
+        let rec = mirror_room(&[Some(Pose2::IDENTITY); 4]);
+        let run = run_mirrors(&rec, &zhu);
+        let report = run_report("room", &rec, &run, &zhu);
+        panel.select(0, [report.mirrors[0].start, report.mirrors[0].end]);
+        assert_eq!(panel.selected_unreported(&run, &report, 3), None);
+        assert!(panel.selected_in(&report).is_some());
+    }
 }

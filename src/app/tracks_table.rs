@@ -86,15 +86,15 @@ fn stands_at(t: &TrackLife, frame: usize) -> bool {
 }
 
 impl TracksTable {
-    /// Draws the table of `tracks` at frame `frame`; `histories` says whether
-    /// an unreported line has a history to show (the EKF detectors' tracks
-    /// do, Zhu's unreported mirrors do not).
+    /// Draws the table of `tracks` at frame `frame`; `zhu_map`: the lines
+    /// are the mirrors of Zhu's map, and one folded into another has no
+    /// history left to show (every EKF track keeps its own).
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
         tracks: &TracksReport,
         frame: usize,
-        histories: bool,
+        zhu_map: bool,
     ) -> Option<TracksTableAction> {
         let mut action = None;
         ui.horizontal(|ui| {
@@ -117,7 +117,8 @@ impl TracksTable {
                             if self.only_unreported && reported {
                                 continue;
                             }
-                            if let Some(a) = row(ui, t, frame, histories || reported) {
+                            let folded = zhu_map && matches!(t.fate, TrackFate::Merged { .. });
+                            if let Some(a) = row(ui, t, frame, !folded) {
                                 action = Some(a);
                             }
                         }

@@ -21,7 +21,7 @@ mod run_diff;
 mod run_outputs;
 mod run_story;
 #[cfg(test)]
-mod story_scene;
+pub(crate) mod story_scene;
 mod surface_tally;
 mod track_log;
 mod track_report;
@@ -52,6 +52,7 @@ pub use observations::{frame_observations, head_on_observation, zhu_observation}
 pub use params::{DetectorKind, MapParams, Params};
 pub use report::{
     ReportMirror, ReportTopics, RunReport, Timing, TrackEvidence, run_report, track_mirror,
+    zhu_mirror,
 };
 pub use run_diff::{LinesDiff, ParamChange, RunDiff, diff_runs, params_diff};
 pub use run_outputs::{FrameScans, RunOutput, RunOutputs, Snapshot, own_scans, run_outputs};

@@ -193,7 +193,7 @@ fn zhu_mirrors(map: &ZhuMirrorMap, k: usize) -> Vec<ReportMirror> {
 
 /// Zhu's mirror `m` as the report lists it (or would, were it reported),
 /// confirmed at `k` observations.
-pub(super) fn zhu_mirror(m: &MapMirror, k: usize) -> ReportMirror {
+pub fn zhu_mirror(m: &MapMirror, k: usize) -> ReportMirror {
     ReportMirror {
         id: m.id,
         start: m.ends[0],

@@ -157,6 +157,27 @@ fn tracking(c: &mut Criterion) {
         b.iter(|| run_mirrors(black_box(&long), &p).detections.len())
     });
     group.finish();
+    // What the GUI's background run adds after it: every line's life (the
+    // tracks table, `run --tracks`).
+    let p = Params::default();
+    let run = run_mirrors(&long, &p);
+    let report = mirrorscope::pipeline::run_report("long", &long, &run, &p);
+    let mut group = c.benchmark_group("tracks_report_5000_frames");
+    group.bench_function("fused", |b| {
+        b.iter(|| {
+            mirrorscope::pipeline::tracks_report(black_box(&run), &report, 3)
+                .tracks
+                .len()
+        })
+    });
+    group.finish();
+    eprintln!(
+        "5,000 frames: {} lines tracked, {} states logged",
+        mirrorscope::pipeline::tracks_report(&run, &report, 3)
+            .tracks
+            .len(),
+        run.track_states.len()
+    );
     // Deskewing alone: every corridor60 sweep placed by the poses at its beams' moments.
     let deskewed = rec.calibrated(&p.laser);
     assert!(

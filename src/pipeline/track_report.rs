@@ -9,6 +9,8 @@
 //! `tracks` layer) and the steps after the last frame (its `end_of_run`
 //! layer).
 
+use std::collections::HashMap;
+
 use nalgebra::Matrix2;
 use serde::Serialize;
 
@@ -188,25 +190,26 @@ fn state_record(s: &TrackState) -> StateRecord {
 /// `min_observations`) and what became of it, by id.
 pub fn tracks_report(run: &MirrorRun, report: &RunReport, min_observations: usize) -> TracksReport {
     let k = min_observations;
+    // Each line's states and steps in one pass over the log (a long run
+    // logs many lines).
+    let mut states: HashMap<usize, Vec<StateRecord>> = HashMap::new();
+    for s in &run.track_states {
+        states.entry(s.track).or_default().push(state_record(s));
+    }
+    let mut steps: HashMap<usize, Vec<EndOfRunRecord>> = HashMap::new();
+    for e in &run.end_of_run {
+        let record = end_of_run_record(e, run, report, k);
+        steps.entry(e.track).or_default().push(record);
+    }
     let mut tracks = match &run.map {
         RunMap::Tracks(map) => ekf_lives(map, report, k),
-        RunMap::Zhu(map) => zhu_lives(map, run, report, k),
+        RunMap::Zhu(map) => zhu_lives(map, &states, report, k),
     };
     tracks.sort_by_key(|t| t.id);
     for t in &mut tracks {
         t.words = track_fate(run, report, k, t.id);
-        t.states = run
-            .track_states
-            .iter()
-            .filter(|s| s.track == t.id)
-            .map(state_record)
-            .collect();
-        t.end_of_run = run
-            .end_of_run
-            .iter()
-            .filter(|e| e.track == t.id)
-            .map(|e| end_of_run_record(e, run, report, k))
-            .collect();
+        t.states = states.remove(&t.id).unwrap_or_default();
+        t.end_of_run = steps.remove(&t.id).unwrap_or_default();
     }
     TracksReport {
         recording: report.recording.clone(),
@@ -287,29 +290,23 @@ fn ekf_lives(map: &EkfMirrorMap, report: &RunReport, k: usize) -> Vec<TrackLife>
     standing.chain(dropped).collect()
 }
 
-fn zhu_lives(map: &ZhuMirrorMap, run: &MirrorRun, report: &RunReport, k: usize) -> Vec<TrackLife> {
+fn zhu_lives(
+    map: &ZhuMirrorMap,
+    states: &HashMap<usize, Vec<StateRecord>>,
+    report: &RunReport,
+    k: usize,
+) -> Vec<TrackLife> {
     let standing = map.mirrors.iter().map(|m| {
         let confirmed = m.observations >= k;
         let fate = standing_fate(report, m.id, confirmed);
         life(zhu_mirror(m, k), fate, confirmed)
     });
-    // A folded mirror stood last as the log has it on the frame it went.
+    // A folded mirror stood last as the log has it on the frame it went; the
+    // log has a line on the frames its observations changed.
     let folded = map.absorbed.iter().filter_map(|a| {
-        let states: Vec<&TrackState> = run
-            .track_states
-            .iter()
-            .filter(|s| s.track == a.id)
-            .collect();
-        let last = states.iter().rev().find(|s| !s.gone).or(states.last())?;
-        let confirmed_frame = states.iter().find(|s| s.confirmed).map(|s| s.frame);
-        let first_frame = states.first().map_or(a.frame, |s| s.frame);
-        // The log has a line on the frames its observations changed.
-        let last_frame = states
-            .iter()
-            .rev()
-            .find(|s| !s.gone)
-            .map_or(first_frame, |s| s.frame);
-        let line = last.line;
+        let states = states.get(&a.id)?;
+        let first = states.first()?;
+        let last = states.iter().rev().find(|s| !s.gone).unwrap_or(first);
         Some(TrackLife {
             id: a.id,
             fate: TrackFate::Merged {
@@ -317,15 +314,15 @@ fn zhu_lives(map: &ZhuMirrorMap, run: &MirrorRun, report: &RunReport, k: usize) 
                 into: a.into,
             },
             words: String::new(),
-            start: last.ends[0],
-            end: last.ends[1],
-            alpha: line.alpha,
-            rho: line.rho,
-            covariance: matrix(&line.covariance),
+            start: last.start,
+            end: last.end,
+            alpha: last.alpha,
+            rho: last.rho,
+            covariance: last.covariance,
             observations: last.observations,
-            first_frame,
-            last_frame,
-            confirmed_frame,
+            first_frame: first.frame,
+            last_frame: last.frame,
+            confirmed_frame: states.iter().find(|s| s.confirmed).map(|s| s.frame),
             evidence: None,
             end_of_run: Vec::new(),
             states: Vec::new(),

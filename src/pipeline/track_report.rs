@@ -5,9 +5,9 @@
 //! Fig. 7: unseen while tentative, or diverged), merged into another, folded
 //! into a Zhu mirror that grew over them (Sec. V, Fig. 18), dropped after the
 //! last frame as a phantom's line, or confirmed but judged neither mirror nor
-//! window (an opaque surface's, say); with each line's state on every frame it changed (the viewer's
-//! `tracks` layer) and the steps after the last frame (its `end_of_run`
-//! layer).
+//! window (an opaque surface's, say); with each line's state on every frame
+//! it changed (the viewer's `tracks` layer) and the steps after the last
+//! frame (its `end_of_run` layer).
 
 use std::collections::HashMap;
 

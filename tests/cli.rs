@@ -716,6 +716,22 @@ fn run_writes_every_tracked_line_with_tracks() {
         )
     );
     let lines = t["tracks"].as_array().unwrap();
+    // The printed count: as many lines as the file holds, by fate.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let count = stdout
+        .lines()
+        .find(|l| {
+            l.starts_with(&format!(
+                "{}: {} lines tracked: ",
+                tracks.display(),
+                lines.len()
+            ))
+        })
+        .unwrap_or_else(|| panic!("no count of the lines: {stdout}"));
+    let mirrors = lines.iter().filter(|l| l["fate"] == "mirror").count();
+    for each in [format!("mirror {mirrors}"), "merged 1".to_string()] {
+        assert!(count.contains(&each), "{count}: {each}");
+    }
     let of_fate = |fate: &str| -> Vec<&serde_json::Value> {
         lines.iter().filter(|l| l["fate"] == fate).collect()
     };
@@ -777,6 +793,33 @@ fn run_writes_every_tracked_line_with_tracks() {
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("--tracks"), "{}", stderr(&o));
+}
+
+/// `mirrorscope run ... | head -1`: the reader goes away before the table is
+/// printed. The run still writes its files and exits 0, without a panic.
+#[test]
+fn run_whose_reader_went_away_still_writes_its_files() {
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().unwrap();
+    let (report, tracks) = (dir.path().join("r.json"), dir.path().join("t.json"));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(["run", "recordings/zhu_box.mcap", "--report"])
+        .arg(&report)
+        .arg("--tracks")
+        .arg(&tracks)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Nobody reads stdout from the start.
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{:?}: {}", o.status, stderr(&o));
+    assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
+    for f in [&report, &tracks] {
+        let v: serde_json::Value = serde_json::from_slice(&std::fs::read(f).unwrap()).unwrap();
+        assert_eq!(v["frames"], 443, "{}", f.display());
+    }
 }
 
 #[test]

@@ -44,38 +44,6 @@ pub fn fate_frame(t: &TrackLife) -> usize {
     }
 }
 
-/// The fate's short name, for the table's count line.
-fn fate_name(fate: TrackFate) -> &'static str {
-    match fate {
-        TrackFate::Mirror => "mirror",
-        TrackFate::Window => "window",
-        TrackFate::Neither => "neither",
-        TrackFate::Tentative => "tentative",
-        TrackFate::DroppedUnconfirmed { .. } => "dropped unconfirmed",
-        TrackFate::DroppedDiverged { .. } => "dropped diverged",
-        TrackFate::Merged { .. } => "merged",
-        TrackFate::DroppedBehindMirror { .. } => "dropped behind a mirror",
-    }
-}
-
-/// `tracks` in a line: how many of each fate.
-pub fn counts(tracks: &TracksReport) -> String {
-    let mut counted: Vec<(&'static str, usize)> = Vec::new();
-    for t in &tracks.tracks {
-        let name = fate_name(t.fate);
-        match counted.iter_mut().find(|(n, _)| *n == name) {
-            Some((_, c)) => *c += 1,
-            None => counted.push((name, 1)),
-        }
-    }
-    let each: Vec<String> = counted.iter().map(|(n, c)| format!("{n} {c}")).collect();
-    match tracks.tracks.len() {
-        0 => "no line tracked".to_string(),
-        1 => format!("1 line tracked: {}", each.join(", ")),
-        n => format!("{n} lines tracked: {}", each.join(", ")),
-    }
-}
-
 /// Whether line `t` stood at the end of frame `frame` (seen by then, not gone).
 fn stands_at(t: &TrackLife, frame: usize) -> bool {
     let Some(first) = t.states.first() else {
@@ -98,7 +66,7 @@ impl TracksTable {
     ) -> Option<TracksTableAction> {
         let mut action = None;
         ui.horizontal(|ui| {
-            ui.label(counts(tracks));
+            ui.label(tracks.summary());
             ui.checkbox(&mut self.only_unreported, "only the unreported")
                 .on_hover_text("Leave out the mirrors and windows the report lists");
         });
@@ -252,9 +220,9 @@ mod tests {
             line(3, TrackFate::Merged { frame: 9, into: 0 }, &[(3, false)]),
         ]);
         assert_eq!(
-            counts(&some),
+            some.summary(),
             "4 lines tracked: mirror 2, dropped unconfirmed 1, merged 1"
         );
-        assert_eq!(counts(&report(Vec::new())), "no line tracked");
+        assert_eq!(report(Vec::new()).summary(), "no line tracked");
     }
 }

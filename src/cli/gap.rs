@@ -78,9 +78,9 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
     if let Some(dir) = &args.plots {
         write_plots(&out.report, dir)?;
     }
-    print!("{}", summary(&out.report));
+    out!("{}", summary(&out.report));
     if let Some(c) = detection_calibration(&out.model) {
-        println!(
+        outln!(
             "the laser is {}: to detect with that calibration, give `mirrorscope run --params` (or the GUI's Laser section) this section:\n{}",
             c.describe(),
             params_lines(&c).trim_end()

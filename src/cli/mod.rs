@@ -1,5 +1,23 @@
 //! The command line (../shared/spec/cli.md). The only module that prints.
 
+/// `println!` to stdout that does not panic when nobody reads it any more
+/// (`mirrorscope run ... | head -1`): the command goes on and writes its
+/// files; only what it would have printed is lost.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// `print!` as `outln!` does `println!`.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod gap;
 mod info;
 mod progress;
@@ -118,9 +136,9 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Info { file, json, topics }) => {
             let rec = load_to_show(&file, &topics.choice())?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&info::summary(&rec))?);
+                outln!("{}", serde_json::to_string_pretty(&info::summary(&rec))?);
             } else {
-                print!("{}", info::text(&rec));
+                out!("{}", info::text(&rec));
             }
             Ok(ExitCode::SUCCESS)
         }

@@ -359,7 +359,7 @@ fn serde_name(value: &impl serde::Serialize) -> String {
 }
 
 fn print_table(report: &RunReport) {
-    println!(
+    outln!(
         "{}: {} mirror(s) and {} window(s) confirmed over {} frames",
         report.detector,
         report.mirrors.len(),
@@ -367,7 +367,7 @@ fn print_table(report: &RunReport) {
         report.frames
     );
     if let Some(laser) = &report.laser {
-        println!(
+        outln!(
             "  the laser taken as {} ([laser] of --params)",
             laser.describe()
         );
@@ -378,7 +378,7 @@ fn print_table(report: &RunReport) {
         .map(|m| ("mirror", m))
         .chain(report.windows.iter().map(|w| ("window", w)))
     {
-        println!(
+        outln!(
             "  {what} #{:<3} ({:.3}, {:.3}) - ({:.3}, {:.3}) m, {} observations, frames {}-{}",
             m.id,
             m.start[0],
@@ -391,13 +391,13 @@ fn print_table(report: &RunReport) {
         );
     }
     if let Some(e) = &report.evaluation {
-        println!(
+        outln!(
             "true mirror                         found as  length acc.  coverage  end err.  angle err.  offset err."
         );
         let opt =
             |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
         for r in &e.true_mirrors {
-            println!(
+            outln!(
                 "  ({:6.2}, {:6.2})-({:6.2}, {:6.2})  {:>9}  {:9.1}%  {:7.1}%  {:>9}  {:>10}  {:>10}",
                 r.from[0],
                 r.from[1],
@@ -412,13 +412,14 @@ fn print_table(report: &RunReport) {
                 opt(r.offset_error_m, "m")
             );
         }
-        println!(
+        outln!(
             "false mirrors: {}   glass reported as mirror: {}",
-            e.false_mirrors, e.glass_as_mirror
+            e.false_mirrors,
+            e.glass_as_mirror
         );
         if let Some(w) = &e.windows {
             for r in &w.true_windows {
-                println!(
+                outln!(
                     "  pane ({:6.2}, {:6.2})-({:6.2}, {:6.2}) found as window: {}  length acc. {:.1}%  coverage {:.1}%  end err. {}  angle err. {}",
                     r.from[0],
                     r.from[1],
@@ -431,11 +432,11 @@ fn print_table(report: &RunReport) {
                     opt(r.angle_error_deg, "deg")
                 );
             }
-            println!("false windows: {}", w.false_windows);
+            outln!("false windows: {}", w.false_windows);
         }
     }
     if let Some(m) = &report.maps {
-        println!(
+        outln!(
             "maps: {} x {} cells of {} m; occupied before {}, after {} ({} correction, {} map{})",
             m.width,
             m.height,
@@ -448,7 +449,7 @@ fn print_table(report: &RunReport) {
         );
         if let Some(w) = &m.against_world {
             for q in &w.methods {
-                println!(
+                outln!(
                     "  {:>7} {:<7}: phantom cells {} -> {} ({:.1}% left), surface cells wrongly cleared {:.2}%, mirror cells {}/{}",
                     serde_name(&q.after_method),
                     serde_name(&q.correction),
@@ -460,7 +461,7 @@ fn print_table(report: &RunReport) {
                     q.after.mirror_cells
                 );
             }
-            println!(
+            outln!(
                 "  phantom cells {} -> {} ({:.1}% left); true surface cells wrongly cleared {} ({:.2}%); mirror cells occupied {}/{}; pane cells occupied {}/{}",
                 w.before.phantom_cells,
                 w.after.phantom_cells,
@@ -475,16 +476,19 @@ fn print_table(report: &RunReport) {
         }
     }
     let t = &report.timing_us;
-    println!(
+    outln!(
         "timing per frame: detect mean {:.1} us, p99 {:.1} us, max {:.1} us; detect + track mean {:.1} us",
-        t.detect_mean, t.detect_p99, t.detect_max, t.frame_mean
+        t.detect_mean,
+        t.detect_p99,
+        t.detect_max,
+        t.frame_mean
     );
 }
 
 /// Runs `run`.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if args.print_params {
-        print!("{}", Params::default().to_toml_string());
+        out!("{}", Params::default().to_toml_string());
         return Ok(());
     }
     let (Some(file), Some(report_path)) = (args.file, args.report) else {
@@ -523,7 +527,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
         for e in &summary.recordings {
             match (&e.report, &e.error) {
-                (Some(r), _) => println!(
+                (Some(r), _) => outln!(
                     "{}: {} mirror(s), {} window(s) over {} frames",
                     e.path,
                     r.mirrors.len(),
@@ -534,9 +538,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
                 _ => {}
             }
         }
-        println!(
+        outln!(
             "{} recording(s) ran, {} failed; {} mirror(s), {} window(s) over {} frames",
-            summary.ok, summary.failed, summary.mirrors, summary.windows, summary.frames
+            summary.ok,
+            summary.failed,
+            summary.mirrors,
+            summary.windows,
+            summary.frames
         );
         // The others ran and the summary holds them all, but a script must not
         // read a damaged fleet as a clean one: a user error, after the fact.
@@ -627,6 +635,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     }
     if let (Some(path), Some(tracks)) = (&args.tracks, &tracks) {
         write_json_file(tracks, path)?;
+        outln!("{}: {}", path.display(), tracks.summary());
     }
     write_json_file(&report, &report_path)?;
     print_table(&report);

@@ -232,7 +232,7 @@ fn beside(path: &Path, what: &str) -> PathBuf {
 pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     if args.layers.as_deref() == Some("help") {
         for k in LayerKind::ALL {
-            println!("{:<18} {}", k.name(), k.description());
+            outln!("{:<18} {}", k.name(), k.description());
         }
         return Ok(ExitCode::SUCCESS);
     }

@@ -156,6 +156,43 @@ pub struct StateRecord {
     pub gone: bool,
 }
 
+impl TrackFate {
+    /// Its short name, for a count of the fates.
+    pub fn name(self) -> &'static str {
+        match self {
+            TrackFate::Mirror => "mirror",
+            TrackFate::Window => "window",
+            TrackFate::Neither => "neither",
+            TrackFate::Tentative => "tentative",
+            TrackFate::DroppedUnconfirmed { .. } => "dropped unconfirmed",
+            TrackFate::DroppedDiverged { .. } => "dropped diverged",
+            TrackFate::Merged { .. } => "merged",
+            TrackFate::DroppedBehindMirror { .. } => "dropped behind a mirror",
+        }
+    }
+}
+
+impl TracksReport {
+    /// The lines in a line: how many of each fate, in the order they first
+    /// come (`9 lines tracked: mirror 2, window 1, ...`).
+    pub fn summary(&self) -> String {
+        let mut counted: Vec<(&'static str, usize)> = Vec::new();
+        for t in &self.tracks {
+            let name = t.fate.name();
+            match counted.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, c)) => *c += 1,
+                None => counted.push((name, 1)),
+            }
+        }
+        let each: Vec<String> = counted.iter().map(|(n, c)| format!("{n} {c}")).collect();
+        match self.tracks.len() {
+            0 => "no line tracked".to_string(),
+            1 => format!("1 line tracked: {}", each.join(", ")),
+            n => format!("{n} lines tracked: {}", each.join(", ")),
+        }
+    }
+}
+
 impl EndOfRunStep {
     /// The step's name in the `--tracks` file.
     pub fn key(self) -> &'static str {

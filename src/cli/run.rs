@@ -263,6 +263,7 @@ fn analyse(
     let tracks = options
         .tracks
         .then(|| tracks_report(&result, &report, params.map.min_observations));
+    // The run is not needed past here: free it before the maps' pass.
     drop(result);
     let Some(geometry) = bounds.geometry(&params.grid) else {
         if rec.frames_with_pose() == 0 {

@@ -210,11 +210,15 @@ pub fn zhu_mirror(m: &MapMirror, k: usize) -> ReportMirror {
     }
 }
 
+/// A covariance as the report writes it, row by row.
+pub(super) fn covariance_rows(c: &nalgebra::Matrix2<f64>) -> [[f64; 2]; 2] {
+    [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]]
+}
+
 /// Track `t` as the report would list it were it reported, confirmed at `k`
 /// observations: for the history of a track the report left out (never
 /// confirmed, dropped, merged, or judged neither mirror nor window).
 pub fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
-    let c = t.state.covariance;
     let (first, last) = t.frames();
     let crossings = t.crossing_counts();
     ReportMirror {
@@ -223,7 +227,7 @@ pub fn track_mirror(t: &MirrorTrack, k: usize) -> ReportMirror {
         end: t.ends[1],
         alpha: t.state.alpha,
         rho: t.state.rho,
-        covariance: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+        covariance: covariance_rows(&t.state.covariance),
         observations: t.observations(),
         first_frame: first,
         last_frame: last,

@@ -11,12 +11,13 @@
 
 use std::collections::HashMap;
 
-use nalgebra::Matrix2;
 use serde::Serialize;
 
 use super::end_of_run::{EndOfRunEdit, EndOfRunStep};
 use super::mirror_run::{MirrorRun, RunMap, SurfaceKind};
-use super::report::{ReportMirror, RunReport, TrackEvidence, track_mirror, zhu_mirror};
+use super::report::{
+    ReportMirror, RunReport, TrackEvidence, covariance_rows, track_mirror, zhu_mirror,
+};
 use super::run_story::track_fate;
 use super::track_log::TrackState;
 use crate::geom::Point2;
@@ -205,16 +206,12 @@ impl EndOfRunStep {
     }
 }
 
-fn matrix(c: &Matrix2<f64>) -> [[f64; 2]; 2] {
-    [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]]
-}
-
 fn state_record(s: &TrackState) -> StateRecord {
     StateRecord {
         frame: s.frame,
         alpha: s.line.alpha,
         rho: s.line.rho,
-        covariance: matrix(&s.line.covariance),
+        covariance: covariance_rows(&s.line.covariance),
         start: s.ends[0],
         end: s.ends[1],
         observations: s.observations,
@@ -306,14 +303,10 @@ fn standing_fate(report: &RunReport, id: usize, confirmed: bool) -> TrackFate {
 }
 
 fn ekf_lives(map: &EkfMirrorMap, report: &RunReport, k: usize) -> Vec<TrackLife> {
-    let standing = map.tracks.iter().map(|t| {
-        let confirmed = t.observations() >= k;
-        // A reported line as the report lists it (the same numbers).
-        let m = report
-            .find(t.id)
-            .map_or_else(|| track_mirror(t, k), |(m, _)| m.clone());
-        life(m, standing_fate(report, t.id, confirmed), confirmed)
-    });
+    let standing = map
+        .tracks
+        .iter()
+        .map(|t| (t, standing_fate(report, t.id, t.observations() >= k)));
     let dropped = map.dropped.iter().map(|(t, frame, reason)| {
         let frame = *frame;
         let fate = match *reason {
@@ -322,9 +315,13 @@ fn ekf_lives(map: &EkfMirrorMap, report: &RunReport, k: usize) -> Vec<TrackLife>
             DropReason::Merged(into) => TrackFate::Merged { frame, into },
             DropReason::BehindMirror(through) => TrackFate::DroppedBehindMirror { frame, through },
         };
-        life(track_mirror(t, k), fate, t.observations() >= k)
+        (t, fate)
     });
-    standing.chain(dropped).collect()
+    // A reported line's numbers are the report's: it lists `track_mirror` too.
+    standing
+        .chain(dropped)
+        .map(|(t, fate)| life(track_mirror(t, k), fate, t.observations() >= k))
+        .collect()
 }
 
 fn zhu_lives(

@@ -1,5 +1,6 @@
 //! The `mirrorscope` binary: parses the command line and reports errors once.
 
+use std::io::Write as _;
 use std::process::ExitCode;
 
 use clap::Parser;
@@ -29,7 +30,8 @@ fn main() -> ExitCode {
     match mirrorscope::cli::run(cli) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("mirrorscope: {e:#}");
+            // A stderr nobody reads loses the message, not the exit code.
+            let _ = writeln!(std::io::stderr(), "mirrorscope: {e:#}");
             ExitCode::from(1)
         }
     }

@@ -822,6 +822,37 @@ fn run_whose_reader_went_away_still_writes_its_files() {
     }
 }
 
+/// `mirrorscope run ... 2>&1 | head -0`: nobody reads stderr either, and the
+/// run has a warning to print there (Zhu on a log without intensities). It
+/// still writes its report and exits 0: before `errln!` the warning's
+/// `eprintln!` panicked on the broken pipe and the run exited 101.
+#[test]
+fn run_whose_stderr_went_away_still_writes_its_report() {
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("r.json");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args([
+            "run",
+            "recordings/intel.mcap",
+            "--detector",
+            "zhu",
+            "--report",
+        ])
+        .arg(&report)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    drop(child.stderr.take());
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{status:?}");
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert_eq!(v["detector"], "zhu");
+    assert_eq!(v["mirrors"].as_array().map(Vec::len), Some(0));
+}
+
 #[test]
 fn run_over_a_directory_or_a_list_writes_one_summary() {
     let dir = tempfile::tempdir().unwrap();

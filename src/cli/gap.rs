@@ -92,9 +92,9 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
         .world_fit
         .warning(&world, &args.measured.display().to_string())
     {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
-    eprintln!(
+    errln!(
         "wrote {} and {}{}",
         args.out_model.display(),
         args.report.display(),

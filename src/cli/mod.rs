@@ -18,6 +18,17 @@ macro_rules! out {
     }};
 }
 
+/// `eprintln!` that does not panic when stderr is a pipe nobody reads any
+/// more (`mirrorscope sim ... 2>&1 | head -1`): warnings and "wrote" lines
+/// are lost, the command still finishes, writes its files and exits as it
+/// would.
+macro_rules! errln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 mod gap;
 mod info;
 mod progress;
@@ -165,7 +176,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             refuse_overwriting(&[&file], &[&out])?;
             let rec = load(&file, &TopicChoice::default())?;
             write_mcap(&rec.raw, &out)?;
-            eprintln!(
+            errln!(
                 "wrote {}: {} scans, {} with a pose, {} messages",
                 out.display(),
                 rec.len(),
@@ -208,7 +219,7 @@ fn load_as(
     };
     bar.finish_and_clear();
     for w in &rec.warnings {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
     Ok(rec)
 }
@@ -217,7 +228,7 @@ fn load_as(
 /// recording opens) with a line saying why, since the user asked for another.
 fn last_or_say() -> Option<PathBuf> {
     last_file()
-        .map_err(|why| eprintln!("mirrorscope: --last: {why}; opening the bundled recording"))
+        .map_err(|why| errln!("mirrorscope: --last: {why}; opening the bundled recording"))
         .ok()
 }
 

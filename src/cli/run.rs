@@ -130,7 +130,7 @@ fn load_for_run(
     };
     if scans.is_some() {
         for w in &rec.warnings {
-            eprintln!("warning: {w}");
+            errln!("warning: {w}");
         }
     }
     rec.raw.messages = Vec::new();
@@ -197,13 +197,13 @@ fn analyse(
     let (mut rec, scans) = load_for_run(file, topics, progress, in_memory)?;
     rec.laser_calibration = params.laser;
     if params.laser.deskew && !rec.has_beam_times() {
-        eprintln!(
+        errln!(
             "warning: {}: [laser] deskew, but no scan gives its beams' times (time_increment 0): each sweep is placed by its stamp",
             file.display()
         );
     }
     if rec.frames_with_pose() == 0 {
-        eprintln!(
+        errln!(
             "warning: {}: no frame has a pose; mirrors cannot be placed in a map",
             file.display()
         );
@@ -232,7 +232,7 @@ fn analyse(
     }
     check.check()?;
     if !intensities && params.detector == DetectorKind::Zhu {
-        eprintln!(
+        errln!(
             "warning: {}: no scan carries intensities, and Zhu et al.'s detector starts from them: it can find nothing here (yang-wang and fused use the range gaps)",
             file.display()
         );
@@ -251,7 +251,7 @@ fn analyse(
                 params.zhu.intensity_threshold
             )
         };
-        eprintln!(
+        errln!(
             "warning: {}: intensities {what}; {}",
             file.display(),
             super::info::scale_hint(brightest)
@@ -535,7 +535,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
                     r.windows.len(),
                     r.frames
                 ),
-                (None, Some(err)) => eprintln!("{}: failed: {err}", e.path),
+                (None, Some(err)) => errln!("{}: failed: {err}", e.path),
                 _ => {}
             }
         }

@@ -81,7 +81,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         );
         let (store, summary) = replay_to_store(&rec, &sims, &world);
         write_mcap(&store, &args.out)?;
-        eprintln!(
+        errln!(
             "wrote {}: {} scans simulated at the recording's poses, {} without a pose dropped",
             args.out.display(),
             summary.replaced,
@@ -96,13 +96,13 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
                 100.0 * a.within_5cm
             )
         };
-        eprintln!(
+        errln!(
             "agreement with the measured scans: {ranges}, {:.2}% of beams return on one side only",
             100.0 * a.mismatch_rate()
         );
         let (world, recording) = (args.world.display(), rec_path.display());
         if let Some(w) = a.warning(&world.to_string(), &recording.to_string()) {
-            eprintln!("warning: {w}");
+            errln!("warning: {w}");
         }
         return Ok(());
     }
@@ -122,7 +122,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         .frames
         .last()
         .map_or(0.0, |f| (f.stamp_ns - run.frames[0].stamp_ns) as f64 * 1e-9);
-    eprintln!(
+    errln!(
         "wrote {}: {} scans over {:.1} s along {}",
         args.out.display(),
         run.frames.len(),
@@ -130,7 +130,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<()> {
         trajectory_path.display()
     );
     if let Some(w) = run.cut_warning() {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
     Ok(())
 }

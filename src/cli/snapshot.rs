@@ -294,7 +294,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
                 serde_json::to_string_pretty(&shot.sidecar)?.as_bytes(),
             )?;
         }
-        eprintln!("wrote frames {a}..{b} to {}", dir.display());
+        errln!("wrote frames {a}..{b} to {}", dir.display());
         return Ok(ExitCode::SUCCESS);
     }
     let (Some(frame), Some(out)) = (args.frame, args.out) else {
@@ -309,12 +309,12 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         serde_json::to_string_pretty(&shot.sidecar)?.as_bytes(),
     )?;
     let Some(golden) = args.compare else {
-        eprintln!("wrote {} and {}", out.display(), sidecar.display());
+        errln!("wrote {} and {}", out.display(), sidecar.display());
         return Ok(ExitCode::SUCCESS);
     };
     if args.update {
         write_atomic(&golden, &png)?;
-        eprintln!("wrote {} (golden updated)", golden.display());
+        errln!("wrote {} (golden updated)", golden.display());
         return Ok(ExitCode::SUCCESS);
     }
     let want = image::open(&golden)
@@ -322,7 +322,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         .to_rgba8();
     let c = compare(&shot.image, &want, args.threshold);
     if c.failed_pixels <= args.max_failed_pixels {
-        eprintln!(
+        errln!(
             "{} matches {} ({} pixels differ, {} allowed)",
             out.display(),
             golden.display(),
@@ -337,7 +337,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     // no diff image (it would be all red).
     if shot.image.dimensions() != want.dimensions() {
         let size = |(w, h): (u32, u32)| format!("{w}x{h}");
-        eprintln!(
+        errln!(
             "{} is {}, the golden {} is {}: the sizes differ (render it with --size {}); wrote {}",
             out.display(),
             size(shot.image.dimensions()),
@@ -349,7 +349,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::from(2));
     }
     write_atomic(&diff, &png_bytes(&c.diff)?)?;
-    eprintln!(
+    errln!(
         "{}: {} pixels differ from {} (threshold {}, {} allowed); wrote {} and {}",
         out.display(),
         c.failed_pixels,

@@ -855,6 +855,9 @@ fn clicking_a_confirmed_mirror_shows_its_history() {
     assert_eq!(h.state().plots.selected, None);
     click_mirror(&mut h, id, [a, b]);
     assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
+    // Marked on the map from the next paint on.
+    h.run();
+    assert_eq!(h.state().map.marked, Some((id, [a, b])));
     // The fused track's history: its observations by evidence, judged a mirror.
     h.get_by_label_contains(&format!("mirror #{id}:"));
     let evidence = h.get_by_label_contains("evidence:");
@@ -985,6 +988,83 @@ fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
             .is_none()
     );
     h.get_by_label(&format!("history #{}", dropped.id));
+}
+
+/// A line named in the tracks table is marked on the map and brought into
+/// view: the lab's first line dropped unconfirmed, with the camera left far
+/// from it at a close zoom. A click on nothing drops the mark.
+#[test]
+fn a_line_named_in_the_tracks_table_is_marked_on_the_map_and_brought_into_view() {
+    use mirrorscope::pipeline::TrackFate;
+    use mirrorscope::view::{Camera, Color};
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    let run = h.state().params.last_run.clone().expect("a run");
+    let line = run
+        .tracks
+        .tracks
+        .iter()
+        .find(|t| matches!(t.fate, TrackFate::DroppedUnconfirmed { .. }))
+        .expect("a line dropped unconfirmed")
+        .clone();
+    let ends = [line.start, line.end];
+    let mid = [
+        (ends[0][0] + ends[1][0]) / 2.0,
+        (ends[0][1] + ends[1][1]) / 2.0,
+    ];
+    // 300 px/m, 50 m away: the whole lab is off screen.
+    h.state_mut().map.camera = Camera {
+        center: [mid[0] + 50.0, mid[1]],
+        px_per_m: 300.0,
+    };
+    h.get_by_label("all tracks").click();
+    h.run();
+    assert_eq!(h.state().map.marked, None);
+    let at = mirrorscope::app::fate_frame(&line);
+    h.get_all_by_label(&format!("frame {at}"))
+        .next()
+        .expect("its frame button")
+        .click();
+    h.run();
+    h.run();
+    assert_eq!(frame(&h), at);
+    assert_eq!(h.state().map.marked, Some((line.id, ends)));
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Tracks);
+    // In view, its zoom kept unless the line is too long for it.
+    let map = &h.state().map;
+    let rect = map.last_rect;
+    for p in ends {
+        assert!(rect.contains(map.screen_pos(p)), "{p:?} off {rect:?}");
+    }
+    let length = ((ends[1][0] - ends[0][0]).powi(2) + (ends[1][1] - ends[0][1]).powi(2)).sqrt();
+    if length * 300.0 < 0.8 * rect.height().min(rect.width()) as f64 {
+        assert_eq!(map.camera.px_per_m, 300.0);
+    }
+    // Drawn: the middle of the line has the selection's colour.
+    let ppp = h.ctx.pixels_per_point();
+    let pixel_at = |h: &mut Harness<'static, Viewer>, p: [f64; 2]| {
+        let s = h.state().map.screen_pos(p);
+        let image = h.render().expect("rendered");
+        let px = image.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32).0;
+        [px[0], px[1], px[2]]
+    };
+    let selected = Color::SELECTED.0;
+    let near = |a: [u8; 3]| (0..3).all(|i| a[i].abs_diff(selected[i]) <= 12);
+    let drawn = pixel_at(&mut h, mid);
+    assert!(near(drawn), "{drawn:?} at the line's middle");
+    // A click on nothing (the view's corner) drops the mark and the selection.
+    let corner = rect.left_top() + egui::vec2(6.0, 6.0);
+    click_at(&mut h, corner);
+    assert_eq!(h.state().map.marked, None);
+    assert_eq!(h.state().plots.selected, None);
+    let after = pixel_at(&mut h, mid);
+    assert!(!near(after), "{after:?} still drawn");
+    // Its history button marks it again and shows the history.
+    h.get_by_label(&format!("history #{}", line.id)).click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().map.marked, Some((line.id, ends)));
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
 }
 
 #[test]

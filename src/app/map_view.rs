@@ -3,12 +3,38 @@
 
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
-use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list};
+use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list, paint_shapes};
 use crate::pipeline::{Pipeline, TrackState};
 use crate::view::{
     Camera, DrawList, FrameExtras, LayerKind, LayerSet, SonarCone, build_frame_view, grid_layer,
-    grid_step, scale_bar, sonar_cones,
+    grid_step, scale_bar, selection_marker, sonar_cones,
 };
+
+/// Where the selected line's label sits from the line's middle, pixels.
+const MARK_LABEL_OFFSET_PX: f32 = 14.0;
+
+/// Names the selected line (`#id`) beside its middle: below it in the upper
+/// half of the view and above it in the lower half, so that the label stays
+/// in the view.
+fn paint_mark_label(painter: &egui::Painter, t: &ScreenTransform, id: usize, ends: [[f64; 2]; 2]) {
+    let mid = t.to_screen([
+        (ends[0][0] + ends[1][0]) / 2.0,
+        (ends[0][1] + ends[1][1]) / 2.0,
+    ]);
+    let below = mid.y < t.rect.center().y;
+    let (at, align) = if below {
+        (mid + vec2(0.0, MARK_LABEL_OFFSET_PX), Align2::CENTER_TOP)
+    } else {
+        (mid - vec2(0.0, MARK_LABEL_OFFSET_PX), Align2::CENTER_BOTTOM)
+    };
+    painter.text(
+        at,
+        align,
+        format!("#{id}"),
+        FontId::proportional(13.0),
+        super::paint::to_color32(crate::view::Color::SELECTED),
+    );
+}
 
 /// The map view's background, in either theme.
 const CANVAS: Color32 = Color32::from_rgb(10, 10, 10);
@@ -58,6 +84,12 @@ pub struct MapView {
     pub last_rect: Rect,
     /// Where the last paint saw a single click, on screen (the viewer picks a mirror there).
     pub clicked_at: Option<egui::Pos2>,
+    /// The line marked as selected (its id, and its ends in the map), drawn
+    /// over every layer.
+    pub marked: Option<(usize, [[f64; 2]; 2])>,
+    /// Bring this segment (map frame) into view at the next paint
+    /// ([`Camera::reveal`]).
+    pub reveal_requested: Option<[[f64; 2]; 2]>,
     /// Uploaded grid images.
     textures: TextureCache,
 }
@@ -76,6 +108,8 @@ impl Default for MapView {
             last_list: DrawList::default(),
             last_rect: Rect::NOTHING,
             clicked_at: None,
+            marked: None,
+            reveal_requested: None,
             textures: TextureCache::default(),
         }
     }
@@ -106,6 +140,9 @@ impl MapView {
             self.fit_requested = false;
         }
         self.follow_robot(pipeline.robot_position(frame));
+        if let Some(ends) = self.reveal_requested.take() {
+            self.camera.reveal(ends, size);
+        }
         if response.dragged() {
             let d = response.drag_delta();
             self.camera.pan([d.x as f64, d.y as f64]);
@@ -141,6 +178,10 @@ impl MapView {
             );
         }
         paint_list(&painter, &t, &list, &mut self.textures);
+        if let Some((id, ends)) = self.marked {
+            paint_shapes(&painter, &t, &selection_marker(ends), &mut self.textures);
+            paint_mark_label(&painter, &t, id, ends);
+        }
         self.textures.end_frame();
         self.paint_scale_bar(&painter, rect, CANVAS_TEXT);
 

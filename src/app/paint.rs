@@ -100,7 +100,17 @@ pub fn paint_layer(
     layer: &Layer,
     textures: &mut TextureCache,
 ) {
-    for shape in &layer.shapes {
+    paint_shapes(painter, t, &layer.shapes, textures);
+}
+
+/// Paints `shapes`, bottom first.
+pub fn paint_shapes(
+    painter: &egui::Painter,
+    t: &ScreenTransform,
+    shapes: &[Shape],
+    textures: &mut TextureCache,
+) {
+    for shape in shapes {
         match shape {
             Shape::Image(image) => {
                 let id = textures.texture(painter.ctx(), image);

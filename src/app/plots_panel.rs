@@ -37,6 +37,8 @@ pub struct PlotsPanel {
     pub selected: Option<SelectedMirror>,
     /// The table of every line tracked.
     pub tracks: TracksTable,
+    /// The line the table last named, for the map to bring into view.
+    reveal: Option<[Point2; 2]>,
 }
 
 /// A mirror clicked on the map: its id in the run it was last found in, and
@@ -57,6 +59,17 @@ impl PlotsPanel {
     pub fn select(&mut self, id: usize, ends: [Point2; 2]) {
         self.selected = Some(SelectedMirror { id, ends });
         self.tab = PlotTab::Mirror;
+    }
+
+    /// Marks line `id`, lying at `ends`, as the selected one (the map draws
+    /// it; its history is one tab away), leaving the tab shown.
+    pub fn mark(&mut self, id: usize, ends: [Point2; 2]) {
+        self.selected = Some(SelectedMirror { id, ends });
+    }
+
+    /// The segment the tracks table asked to see since the last call, once.
+    pub fn take_reveal(&mut self) -> Option<[Point2; 2]> {
+        self.reveal.take()
     }
 
     /// The selected mirror in `report`: the one with its id where it lay,
@@ -172,8 +185,15 @@ impl PlotsPanel {
                 Some(r) => {
                     let zhu_map = matches!(r.run.map, RunMap::Zhu(_));
                     match self.tracks.ui(ui, &r.tracks, frame, zhu_map) {
-                        Some(TracksTableAction::GoTo(f)) => return Some(f),
-                        Some(TracksTableAction::History { id, ends }) => self.select(id, ends),
+                        Some(TracksTableAction::GoTo { frame, id, ends }) => {
+                            self.mark(id, ends);
+                            self.reveal = Some(ends);
+                            return Some(frame);
+                        }
+                        Some(TracksTableAction::History { id, ends }) => {
+                            self.select(id, ends);
+                            self.reveal = Some(ends);
+                        }
                         None => {}
                     }
                 }

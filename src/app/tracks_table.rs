@@ -10,8 +10,15 @@ use crate::pipeline::{TrackFate, TrackLife, TracksReport};
 /// What a click in the table asks for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TracksTableAction {
-    /// Go to this frame.
-    GoTo(usize),
+    /// Go to `frame` and mark line `id`, which stood last at `ends`, on the map.
+    GoTo {
+        /// The frame of the line's fate ([`fate_frame`]).
+        frame: usize,
+        /// The line's id.
+        id: usize,
+        /// Where it stood last (map frame).
+        ends: [Point2; 2],
+    },
     /// Show the history of line `id`, which stood last at `ends`.
     History {
         /// The line's id.
@@ -112,10 +119,17 @@ fn row(ui: &mut egui::Ui, t: &TrackLife, frame: usize, history: bool) -> Option<
         let at = fate_frame(t);
         if ui
             .button(format!("frame {at}"))
-            .on_hover_text(format!("Go to frame {at}, where {}", fate_words(t)))
+            .on_hover_text(format!(
+                "Go to frame {at}, where {}, and mark it on the map",
+                fate_words(t)
+            ))
             .clicked()
         {
-            action = Some(TracksTableAction::GoTo(at));
+            action = Some(TracksTableAction::GoTo {
+                frame: at,
+                id: t.id,
+                ends: [t.start, t.end],
+            });
         }
         if history
             && ui

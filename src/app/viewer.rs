@@ -271,6 +271,10 @@ impl Viewer {
             end_of_run: &evidence.end_of_run,
             tracks: &evidence.tracks,
         };
+        // The selected line is drawn over A's views (B's run numbers its own lines).
+        let marked = self.plots.selected.map(|s| (s.id, s.ends));
+        self.map.marked = marked;
+        self.map_right.marked = marked;
         if comparing {
             self.compare_views(ui, &p, extras);
         } else if self.maps.side_by_side {
@@ -300,8 +304,11 @@ impl Viewer {
         // The tracks as they stood are clickable while their layer shows them.
         let mut clickable = self.params.known_surfaces(frame);
         clickable.extend(evidence.tracks.iter().map(|t| (t.track, t.ends)));
-        if let Some((id, ends)) = self.map.clicked_mirror(&clickable) {
-            self.plots.select(id, ends);
+        match self.map.clicked_mirror(&clickable) {
+            Some((id, ends)) => self.plots.select(id, ends),
+            // A click on nothing drops the selection (and its mark).
+            None if self.map.clicked_at.is_some() => self.plots.selected = None,
+            None => {}
         }
     }
 
@@ -512,6 +519,9 @@ impl Viewer {
                 });
             if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
                 self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+            }
+            if let Some(ends) = self.plots.take_reveal() {
+                self.map.reveal_requested = Some(ends);
             }
             self.layout.plots = open;
             if let Some(r) = shown {

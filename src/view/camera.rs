@@ -64,6 +64,31 @@ impl Camera {
         self.center[1] += before[1] - after[1];
     }
 
+    /// Brings the segment `ends` into a view of `size`: nothing moves when
+    /// both ends lie inside the view, a tenth of each side in from its edges;
+    /// otherwise the view centres on the segment, zooming out (never in) only
+    /// as far as it takes to fit the segment inside those margins. A table's
+    /// "go to" shows the line it names without losing the zoom the user chose.
+    pub fn reveal(&mut self, ends: [[f64; 2]; 2], size: [f64; 2]) {
+        let inside = |p: [f64; 2]| {
+            let s = self.to_screen(p, size);
+            (0..2).all(|i| s[i] >= 0.1 * size[i] && s[i] <= 0.9 * size[i])
+        };
+        if ends.iter().all(|&p| inside(p)) {
+            return;
+        }
+        let extent = [0, 1].map(|i| (ends[1][i] - ends[0][i]).abs());
+        let fits = [0, 1]
+            .map(|i| 0.8 * size[i] / extent[i])
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        self.center = [0, 1].map(|i| (ends[0][i] + ends[1][i]) / 2.0);
+        self.px_per_m = self
+            .px_per_m
+            .min(fits)
+            .clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1);
+    }
+
     /// A camera showing `bounds` whole in a view of `size`, with a margin.
     pub fn fit(bounds: [[f64; 2]; 2], size: [f64; 2]) -> Camera {
         let w = (bounds[1][0] - bounds[0][0]).max(1.0);
@@ -108,6 +133,40 @@ mod tests {
         let after = c.to_map(mouse, size);
         assert!((before[0] - after[0]).abs() < 1e-9 && (before[1] - after[1]).abs() < 1e-9);
         assert_eq!(c.px_per_m, 100.0);
+    }
+
+    #[test]
+    fn reveal_moves_only_for_a_segment_out_of_view_and_zooms_only_out() {
+        let size = [400.0, 200.0];
+        let start = Camera {
+            center: [0.0, 0.0],
+            px_per_m: 10.0,
+        };
+        // The view spans x -20..20, y -10..10; its margins leave x -16..16, y -8..8.
+        let mut c = start;
+        c.reveal([[-15.0, -7.0], [15.0, 7.0]], size);
+        assert_eq!(c, start);
+        // One end in the margin (x 17): centred on the segment, zoom kept.
+        c.reveal([[10.0, 0.0], [17.0, 2.0]], size);
+        assert_eq!(c.center, [13.5, 1.0]);
+        assert_eq!(c.px_per_m, 10.0);
+        // A point far away (a track seen once head on): centred on it.
+        c.reveal([[100.0, -50.0], [100.0, -50.0]], size);
+        assert_eq!(c.center, [100.0, -50.0]);
+        assert_eq!(c.px_per_m, 10.0);
+        // 64 m long: 320 px (0.8 of 400) fit 64 m at 5 px/m.
+        c.reveal([[0.0, 0.0], [64.0, 0.0]], size);
+        assert_eq!(c.center, [32.0, 0.0]);
+        assert_eq!(c.px_per_m, 5.0);
+        let s = [
+            c.to_screen([0.0, 0.0], size),
+            c.to_screen([64.0, 0.0], size),
+        ];
+        assert_eq!([s[0][0], s[1][0]], [40.0, 360.0]);
+        // Upright, 40 m tall: 160 px (0.8 of 200) fit 40 m at 4 px/m.
+        c.reveal([[5.0, -20.0], [5.0, 20.0]], size);
+        assert_eq!(c.center, [5.0, 0.0]);
+        assert_eq!(c.px_per_m, 4.0);
     }
 
     #[test]

@@ -113,6 +113,9 @@ impl Color {
     pub const EOR_CROSS_CUT: Color = Color::rgb(255, 80, 80);
     /// A tracked extent this frame's beams cast no vote on.
     pub const VOTE_NONE: Color = Color([200, 200, 200, 120]);
+    /// The line selected (clicked on the map or named in the tracks table):
+    /// egui's own selection colour, over everything.
+    pub const SELECTED: Color = Color::rgb(192, 222, 255);
     /// Minor grid lines.
     pub const GRID_MINOR: Color = Color([128, 128, 128, 40]);
     /// Major grid lines.

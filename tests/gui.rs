@@ -990,6 +990,67 @@ fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
     h.get_by_label(&format!("history #{}", dropped.id));
 }
 
+/// A click on a header orders the lab's lines by that column: most
+/// observations first, then longest first, then back by id.
+#[test]
+fn the_tracks_table_orders_its_lines_by_the_header_clicked() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    let run = h.state().params.last_run.clone().expect("a run");
+    h.get_by_label("all tracks").click();
+    h.run();
+    // The ids from top to bottom, as drawn.
+    let drawn = |h: &Harness<'static, Viewer>| -> Vec<usize> {
+        let mut rows: Vec<(f32, usize)> = run
+            .tracks
+            .tracks
+            .iter()
+            .map(|t| (h.get_by_label(&format!("#{}", t.id)).rect().top(), t.id))
+            .collect();
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        rows.into_iter().map(|(_, id)| id).collect()
+    };
+    let by_id: Vec<usize> = run.tracks.tracks.iter().map(|t| t.id).collect();
+    assert_eq!(drawn(&h), by_id);
+    h.get_by_role_and_label(Role::Button, "observations")
+        .click();
+    h.run();
+    let shown = drawn(&h);
+    let observations = |id: usize| {
+        run.tracks
+            .tracks
+            .iter()
+            .find(|t| t.id == id)
+            .unwrap()
+            .observations
+    };
+    assert!(
+        shown
+            .windows(2)
+            .all(|w| observations(w[0]) >= observations(w[1])),
+        "{shown:?}"
+    );
+    assert_ne!(
+        shown, by_id,
+        "the lab's lines are not numbered by observations"
+    );
+    h.get_by_role_and_label(Role::Button, "length").click();
+    h.run();
+    let shown = drawn(&h);
+    let length = |id: usize| {
+        let t = run.tracks.tracks.iter().find(|t| t.id == id).unwrap();
+        (t.end[0] - t.start[0]).hypot(t.end[1] - t.start[1])
+    };
+    assert!(
+        shown.windows(2).all(|w| length(w[0]) >= length(w[1])),
+        "{shown:?}"
+    );
+    h.get_by_role_and_label(Role::Button, "line").click();
+    h.run();
+    assert_eq!(drawn(&h), by_id);
+}
+
 /// A line named in the tracks table is marked on the map and brought into
 /// view: the lab's first line dropped unconfirmed, with the camera left far
 /// from it at a close zoom. A click on nothing drops the mark.

@@ -28,11 +28,80 @@ pub enum TracksTableAction {
     },
 }
 
-/// The table's filter.
+/// The table's filter and order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct TracksTable {
     /// Leave out the lines the report lists (mirrors and windows).
     pub only_unreported: bool,
+    /// The column the rows are ordered by (a click on its header).
+    pub order: TracksOrder,
+}
+
+/// What the table's rows are ordered by. The log of a building holds
+/// dozens of lines dropped after one look: the few seen most often, or the
+/// longest, are the near misses worth a look, so those two put the largest
+/// first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TracksOrder {
+    /// By id, as the run numbered them (the order they were first seen).
+    #[default]
+    Line,
+    /// By what became of them: reported first, then judged neither,
+    /// tentative, dropped, merged, dropped behind a mirror.
+    Fate,
+    /// Most observations first.
+    Observations,
+    /// Longest first (where each stood last).
+    Length,
+    /// By the frame each was first seen at.
+    Frames,
+}
+
+impl TracksOrder {
+    /// The columns that order the table, with their headers, left to right.
+    const HEADERS: [(Option<TracksOrder>, &'static str); 6] = [
+        (Some(TracksOrder::Line), "line"),
+        (Some(TracksOrder::Observations), "observations"),
+        (Some(TracksOrder::Length), "length"),
+        (Some(TracksOrder::Frames), "frames"),
+        (None, ""),
+        (Some(TracksOrder::Fate), "what became of it"),
+    ];
+}
+
+/// The rank of a fate in [`TracksOrder::Fate`].
+fn fate_rank(f: &TrackFate) -> u8 {
+    match f {
+        TrackFate::Mirror => 0,
+        TrackFate::Window => 1,
+        TrackFate::Neither => 2,
+        TrackFate::Tentative => 3,
+        TrackFate::DroppedUnconfirmed { .. } => 4,
+        TrackFate::DroppedDiverged { .. } => 5,
+        TrackFate::Merged { .. } => 6,
+        TrackFate::DroppedBehindMirror { .. } => 7,
+    }
+}
+
+/// How long line `t` was where it stood last, metres.
+fn length(t: &TrackLife) -> f64 {
+    (t.end[0] - t.start[0]).hypot(t.end[1] - t.start[1])
+}
+
+/// `tracks` in `order`; ties go by id.
+pub fn ordered(tracks: &[TrackLife], order: TracksOrder) -> Vec<&TrackLife> {
+    let mut rows: Vec<&TrackLife> = tracks.iter().collect();
+    rows.sort_by(|a, b| {
+        let by = match order {
+            TracksOrder::Line => std::cmp::Ordering::Equal,
+            TracksOrder::Fate => fate_rank(&a.fate).cmp(&fate_rank(&b.fate)),
+            TracksOrder::Observations => b.observations.cmp(&a.observations),
+            TracksOrder::Length => length(b).total_cmp(&length(a)),
+            TracksOrder::Frames => a.first_frame.cmp(&b.first_frame),
+        };
+        by.then(a.id.cmp(&b.id))
+    });
+    rows
 }
 
 /// The frame a line's fate happened at: its confirmation for a confirmed
@@ -77,17 +146,31 @@ impl TracksTable {
             ui.checkbox(&mut self.only_unreported, "only the unreported")
                 .on_hover_text("Leave out the mirrors and windows the report lists");
         });
-        egui::ScrollArea::vertical()
+        egui::ScrollArea::both()
             .auto_shrink([false, true])
             .show(ui, |ui| {
                 egui::Grid::new("tracks_table")
                     .striped(true)
                     .show(ui, |ui| {
-                        for h in ["line", "what became of it", "observations", "frames", ""] {
-                            ui.strong(h);
+                        for (order, h) in TracksOrder::HEADERS {
+                            match order {
+                                Some(order) => {
+                                    let on = self.order == order;
+                                    if ui
+                                        .selectable_label(on, egui::RichText::new(h).strong())
+                                        .on_hover_text(format!("Order the lines by {h}"))
+                                        .clicked()
+                                    {
+                                        self.order = order;
+                                    }
+                                }
+                                None => {
+                                    ui.label(h);
+                                }
+                            }
                         }
                         ui.end_row();
-                        for t in &tracks.tracks {
+                        for t in ordered(&tracks.tracks, self.order) {
                             let reported = matches!(t.fate, TrackFate::Mirror | TrackFate::Window);
                             if self.only_unreported && reported {
                                 continue;
@@ -112,8 +195,8 @@ fn row(ui: &mut egui::Ui, t: &TrackLife, frame: usize, history: bool) -> Option<
     } else {
         ui.label(id);
     }
-    ui.label(&t.words);
     ui.label(t.observations.to_string());
+    ui.label(format!("{:.2} m", length(t)));
     ui.label(format!("{}-{}", t.first_frame, t.last_frame));
     ui.horizontal(|ui| {
         let at = fate_frame(t);
@@ -143,6 +226,8 @@ fn row(ui: &mut egui::Ui, t: &TrackLife, frame: usize, history: bool) -> Option<
             });
         }
     });
+    // Last: the longest cell, which a narrow window cuts (the buttons stay in reach).
+    ui.label(&t.words);
     ui.end_row();
     action
 }
@@ -212,6 +297,41 @@ mod tests {
         assert_eq!(fate_frame(&kept), 7, "confirmed at 7");
         let tentative = line(2, TrackFate::Tentative, &[(5, false)]);
         assert_eq!(fate_frame(&tentative), 12, "last seen at 12");
+    }
+
+    #[test]
+    fn the_rows_are_ordered_by_the_column_chosen_ties_by_id() {
+        let with = |id, fate, observations, first: usize, ends: [[f64; 2]; 2]| TrackLife {
+            observations,
+            start: ends[0],
+            end: ends[1],
+            ..line(id, fate, &[(first, false)])
+        };
+        let dropped = TrackFate::DroppedUnconfirmed { frame: 40 };
+        let tracks = vec![
+            // 0.5 m, 3 observations, from frame 30.
+            with(0, dropped, 3, 30, [[0.0, 0.0], [0.3, 0.4]]),
+            // 2 m, 9 observations, from frame 10.
+            with(1, TrackFate::Mirror, 9, 10, [[1.0, 1.0], [1.0, 3.0]]),
+            // A point, 1 observation, from frame 20.
+            with(
+                2,
+                TrackFate::Merged { frame: 25, into: 1 },
+                1,
+                20,
+                [[5.0, 5.0]; 2],
+            ),
+            // 5 m (3-4-5), 3 observations, from frame 5.
+            with(3, TrackFate::Tentative, 3, 5, [[0.0, 0.0], [3.0, 4.0]]),
+        ];
+        let ids = |order| -> Vec<usize> { ordered(&tracks, order).iter().map(|t| t.id).collect() };
+        assert_eq!(ids(TracksOrder::Line), [0, 1, 2, 3]);
+        assert_eq!(ids(TracksOrder::Fate), [1, 3, 0, 2]);
+        // 3 and 3 tie: by id.
+        assert_eq!(ids(TracksOrder::Observations), [1, 0, 3, 2]);
+        assert_eq!(ids(TracksOrder::Length), [3, 1, 0, 2]);
+        assert_eq!(ids(TracksOrder::Frames), [3, 1, 2, 0]);
+        assert_eq!(length(&tracks[3]), 5.0);
     }
 
     #[test]

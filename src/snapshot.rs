@@ -41,6 +41,10 @@ pub struct SnapshotRequest {
     /// robot moved from `frame` (the first of a series), as the GUI's "follow
     /// robot" does.
     pub follow: bool,
+    /// The line to mark, by its id in the run (as `run --tracks` and the
+    /// GUI's tracks table number them): drawn where it stood last, as the
+    /// GUI marks the line picked.
+    pub mark: Option<usize>,
 }
 
 /// Where a snapshot's view looks.
@@ -116,6 +120,11 @@ impl Renderer {
         viewer.maps.side_by_side = request.side_by_side;
         if let Some(b) = &request.params_b {
             viewer.compare.show_finished(&recording, b.clone());
+        }
+        if let Some(id) = request.mark {
+            let run = viewer.params.last_run.as_ref().ok_or("no run")?;
+            let line = marked_line(&run.tracks, id)?;
+            viewer.plots.mark(id, [line.start, line.end]);
         }
         let shown = pipeline.clone();
         let harness = Harness::builder()
@@ -206,6 +215,19 @@ impl Renderer {
             "mirrors": known(&a.mirrors),
             "windows": known(&a.windows),
         });
+        if let Some(line) = self
+            .request
+            .mark
+            .and_then(|id| viewer.params.last_run.as_ref()?.tracks.find(id))
+        {
+            sidecar["marked"] = json!({
+                "id": line.id,
+                "start": line.start,
+                "end": line.end,
+                "fate": line.fate.name(),
+                "words": line.words,
+            });
+        }
         // B beside A: what B's view shows, as the top-level keys say A's.
         if let (Some(b), Some(run)) = (&self.request.params_b, &viewer.compare.b.last_run) {
             sidecar["b"] = json!({
@@ -217,6 +239,23 @@ impl Renderer {
         }
         Ok(Snapshot { image, sidecar })
     }
+}
+
+/// Line `id` of `tracks`, or why there is none.
+fn marked_line(
+    tracks: &crate::pipeline::TracksReport,
+    id: usize,
+) -> Result<&crate::pipeline::TrackLife, String> {
+    tracks.find(id).ok_or_else(|| {
+        let ids: Vec<String> = tracks.tracks.iter().map(|t| t.id.to_string()).collect();
+        match ids.len() {
+            0 => format!("--mark {id}: the run tracked no line"),
+            _ => format!(
+                "--mark {id}: the run tracked no line #{id} (its lines: {})",
+                ids.join(", ")
+            ),
+        }
+    })
 }
 
 /// Renders whatever `draw` puts in a `size` (w, h) panel headless, with the

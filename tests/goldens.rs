@@ -45,6 +45,7 @@ fn renderer_on(
         params_b: None,
         view: ViewChoice::Fitted,
         follow: false,
+        mark: None,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()
 }

@@ -1113,6 +1113,18 @@ fn a_line_named_in_the_tracks_table_is_marked_on_the_map_and_brought_into_view()
     let near = |a: [u8; 3]| (0..3).all(|i| a[i].abs_diff(selected[i]) <= 12);
     let drawn = pixel_at(&mut h, mid);
     assert!(near(drawn), "{drawn:?} at the line's middle");
+    // Exported and copied as a command, the mark goes with the view.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    let cmd = copy_snapshot_command(&mut h);
+    assert!(cmd.contains(&format!(" --mark {}", line.id)), "{cmd}");
+    let png = dir.path().join(format!("lab_frame{at:06}.png"));
+    let exported = export_view(&mut h, &png);
+    let image = image::load_from_memory(&exported).unwrap().to_rgba8();
+    let s = h.state().map.screen_pos(mid) - h.state().map.last_rect.min;
+    let px = image.get_pixel(s.x.round() as u32, s.y.round() as u32).0;
+    assert!(near([px[0], px[1], px[2]]), "{px:?} in the export");
+    assert_eq!(run_copied(&cmd, &png), exported);
     // A click on nothing (the view's corner) drops the mark and the selection.
     let corner = rect.left_top() + egui::vec2(6.0, 6.0);
     click_at(&mut h, corner);

@@ -525,3 +525,86 @@ fn a_followed_series_keeps_the_robot_in_view() {
         stderr(&o)
     );
 }
+
+/// `--mark N` draws line N of the run (the lab's first line dropped
+/// unconfirmed, numbered as `run --tracks` numbers it) where it stood last:
+/// with the view centred on its middle, the image's centre pixel has the
+/// selection's colour, and the sidecar names the line. A line the run never
+/// tracked is an error naming the flag.
+#[test]
+fn a_marked_line_is_drawn_where_it_stood_last() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let lab = "recordings/lab.mcap";
+    let o = mirrorscope(&[
+        "run",
+        lab,
+        "--report",
+        &p("r.json"),
+        "--tracks",
+        &p("t.json"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let tracks: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("t.json")).unwrap()).unwrap();
+    let line = tracks["tracks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["fate"] == "dropped_unconfirmed")
+        .expect("a line dropped unconfirmed")
+        .clone();
+    let xy = |v: &serde_json::Value| [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
+    let (a, b) = (xy(&line["start"]), xy(&line["end"]));
+    let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+    let view = format!("{},{},100", mid[0], mid[1]);
+    let id = line["id"].as_u64().unwrap().to_string();
+    let frame = line["last_frame"].as_u64().unwrap().to_string();
+    let shot = |out: &str, extra: &[&str]| {
+        let fixed = [
+            "snapshot", lab, "--frame", &frame, "--size", "400x300", "--view", &view, "--out", out,
+        ];
+        mirrorscope_with(&fixed, extra)
+    };
+    let centre = |png: &str| {
+        let img = image::open(png).unwrap().to_rgba8();
+        let px = img.get_pixel(200, 150).0;
+        [px[0], px[1], px[2]]
+    };
+    // egui's selection colour, as the GUI marks a line picked.
+    let selected = [192u8, 222, 255];
+    let near = |c: [u8; 3]| (0..3).all(|i| c[i].abs_diff(selected[i]) <= 12);
+    let o = shot(&p("marked.png"), &["--mark", &id]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        near(centre(&p("marked.png"))),
+        "{:?}",
+        centre(&p("marked.png"))
+    );
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("marked.json")).unwrap()).unwrap();
+    assert_eq!(side["marked"]["id"], line["id"]);
+    assert_eq!(side["marked"]["start"], line["start"]);
+    assert_eq!(side["marked"]["end"], line["end"]);
+    assert_eq!(side["marked"]["fate"], "dropped unconfirmed");
+    // Unmarked: not drawn there, and the sidecar has no "marked".
+    let o = shot(&p("plain.png"), &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        !near(centre(&p("plain.png"))),
+        "{:?}",
+        centre(&p("plain.png"))
+    );
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("plain.json")).unwrap()).unwrap();
+    assert!(side.get("marked").is_none());
+    // A line the run never tracked.
+    let o = shot(&p("none.png"), &["--mark", "999"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--mark 999: the run tracked no line #999 (its lines: 0, 1,"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!Path::new(&p("none.png")).exists());
+}

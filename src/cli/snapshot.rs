@@ -81,6 +81,10 @@ pub struct SnapshotArgs {
     /// frame on, as the GUI's "follow robot" does (for a series).
     #[arg(long)]
     pub follow: bool,
+    /// Mark line N (its id in `run --tracks` and the GUI's tracks table)
+    /// where it stood last, as the GUI marks the line picked.
+    #[arg(long, value_name = "N")]
+    pub mark: Option<usize>,
     /// Compare with this golden image: exit 2 on a mismatch, with IMG.diff.png and IMG.new.png beside it.
     #[arg(long, value_name = "GOLDEN.png")]
     pub compare: Option<PathBuf>,
@@ -273,6 +277,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         params_b,
         view,
         follow: args.follow,
+        mark: args.mark,
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
     if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {

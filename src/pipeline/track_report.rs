@@ -174,6 +174,11 @@ impl TrackFate {
 }
 
 impl TracksReport {
+    /// Line `id`.
+    pub fn find(&self, id: usize) -> Option<&TrackLife> {
+        self.tracks.iter().find(|t| t.id == id)
+    }
+
     /// The lines in a line: how many of each fate, in the order they first
     /// come (`9 lines tracked: mirror 2, window 1, ...`).
     pub fn summary(&self) -> String {

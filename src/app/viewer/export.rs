@@ -38,6 +38,7 @@ impl Viewer {
             params_b: comparing.then(|| self.compare.b.params.clone()),
             view: crate::snapshot::ViewChoice::Camera(self.map.camera),
             follow: self.map.follow,
+            mark: self.map.marked.map(|(id, _)| id),
         }
     }
 
@@ -137,6 +138,9 @@ impl Viewer {
         }
         if request.follow {
             cmd.push_str(" --follow");
+        }
+        if let Some(id) = request.mark {
+            cmd.push_str(&format!(" --mark {id}"));
         }
         if request.side_by_side {
             cmd.push_str(" --side-by-side");

@@ -70,6 +70,10 @@ impl Camera {
     /// as far as it takes to fit the segment inside those margins. A table's
     /// "go to" shows the line it names without losing the zoom the user chose.
     pub fn reveal(&mut self, ends: [[f64; 2]; 2], size: [f64; 2]) {
+        // A camera at NaN would show nothing ever after.
+        if !ends.iter().flatten().all(|v| v.is_finite()) {
+            return;
+        }
         let inside = |p: [f64; 2]| {
             let s = self.to_screen(p, size);
             (0..2).all(|i| s[i] >= 0.1 * size[i] && s[i] <= 0.9 * size[i])
@@ -167,6 +171,10 @@ mod tests {
         c.reveal([[5.0, -20.0], [5.0, 20.0]], size);
         assert_eq!(c.center, [5.0, 0.0]);
         assert_eq!(c.px_per_m, 4.0);
+        // Ends that are not numbers leave the camera as it was.
+        let before = c;
+        c.reveal([[f64::NAN, 0.0], [1e3, f64::INFINITY]], size);
+        assert_eq!(c, before);
     }
 
     #[test]

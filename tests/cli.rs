@@ -782,17 +782,103 @@ fn run_writes_every_tracked_line_with_tracks() {
         words.contains(&format!("later joined into mirror #{into}")),
         "{words}"
     );
-    // Over many recordings there is one summary, no tracks file.
+}
+
+/// Over many recordings `--tracks DIR` writes each recording's tracks file,
+/// RECORDING.tracks.json, the very file a run of that recording alone writes;
+/// a recording that failed has none. Two recordings of one file name in a
+/// list would write one file: refused before any run.
+#[test]
+fn run_over_many_recordings_writes_a_tracks_file_for_each() {
+    let dir = tempfile::tempdir().unwrap();
+    let many = dir.path().join("many");
+    std::fs::create_dir(&many).unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (from, to) in [
+        ("recordings/zhu_box.mcap", "a.mcap"),
+        ("recordings/zhu_corridor.mcap", "b.mcap"),
+    ] {
+        std::fs::copy(root.join(from), many.join(to)).unwrap();
+    }
+    std::fs::write(many.join("c.mcap"), b"\x89MCAP0\r\nnot really").unwrap();
+    let (summary, tracks) = (dir.path().join("s.json"), dir.path().join("tracks"));
     let o = mirrorscope(&[
         "run",
-        "recordings",
+        many.to_str().unwrap(),
         "--report",
-        report.to_str().unwrap(),
+        summary.to_str().unwrap(),
         "--tracks",
         tracks.to_str().unwrap(),
     ]);
+    assert_eq!(o.status.code(), Some(1), "c.mcap failed: {}", stderr(&o));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    let recs = s["recordings"].as_array().unwrap();
+    for (rec, name) in recs.iter().zip(["a.mcap", "b.mcap"]) {
+        let file = tracks.join(format!("{name}.tracks.json"));
+        assert_eq!(rec["tracks"], file.display().to_string());
+        let many_file: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
+        // The same file as the recording's own run writes.
+        let (r1, t1) = (dir.path().join("r1.json"), dir.path().join("t1.json"));
+        let one = mirrorscope(&[
+            "run",
+            many.join(name).to_str().unwrap(),
+            "--report",
+            r1.to_str().unwrap(),
+            "--tracks",
+            t1.to_str().unwrap(),
+        ]);
+        assert!(one.status.success(), "{}", stderr(&one));
+        let alone: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&t1).unwrap()).unwrap();
+        assert_eq!(many_file, alone, "{name}");
+        // Its reported lines are the summary's mirrors for it.
+        let reported: Vec<&serde_json::Value> = many_file["tracks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|t| t["fate"] == "mirror")
+            .map(|t| &t["id"])
+            .collect();
+        let in_summary: Vec<&serde_json::Value> = rec["report"]["mirrors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| &m["id"])
+            .collect();
+        assert_eq!(reported, in_summary, "{name}");
+    }
+    assert!(recs[2]["error"].is_string() && recs[2].get("tracks").is_none());
+    assert!(!tracks.join("c.mcap.tracks.json").exists());
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("a tracks file for each of the 2 that ran"),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    // A list naming a.mcap twice, from two folders: one tracks file for both.
+    let other = dir.path().join("other");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::copy(many.join("a.mcap"), other.join("a.mcap")).unwrap();
+    let list = dir.path().join("runs.txt");
+    std::fs::write(&list, "many/a.mcap\nother/a.mcap\n").unwrap();
+    let (summary2, tracks2) = (dir.path().join("s2.json"), dir.path().join("tracks2"));
+    let o = mirrorscope(&[
+        "run",
+        list.to_str().unwrap(),
+        "--report",
+        summary2.to_str().unwrap(),
+        "--tracks",
+        tracks2.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(stderr(&o).contains("--tracks"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("would write one tracks file")
+            && stderr(&o).contains("a.mcap.tracks.json"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!summary2.exists() && !tracks2.exists());
 }
 
 /// `mirrorscope run ... | head -1`: the reader goes away before the table is

@@ -64,6 +64,7 @@ pub struct RunArgs {
     /// Write every line the run tracked here (JSON): what became of each
     /// (reported, never confirmed, dropped, merged, a phantom's line), its
     /// state on every frame it changed, and the steps after the last frame.
+    /// Over many recordings, a directory: RECORDING.tracks.json for each.
     #[arg(long, value_name = "T.json")]
     pub tracks: Option<PathBuf>,
     /// Write the recording here with /scan_corrected, /map_before, /map_after
@@ -507,25 +508,27 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         bail!("--map-interval must be a positive number of seconds");
     }
     if super::run_many::is_many(&file) {
-        if args.out.is_some()
-            || args.map_before.is_some()
-            || args.map_after.is_some()
-            || args.tracks.is_some()
-        {
+        if args.out.is_some() || args.map_before.is_some() || args.map_after.is_some() {
             bail!(
-                "{}: over many recordings run writes the summary report only (no --out, --map-before, --map-after, --tracks)",
+                "{}: over many recordings run writes the summary report only, and with --tracks DIR a tracks file per recording (no --out, --map-before, --map-after)",
                 file.display()
             );
         }
-        let one = |p: &std::path::Path, params: &Params| {
+        let one = |p: &Path, params: &Params, tracks_path: Option<&Path>| {
             let options = AnalyseOptions {
                 progress: false,
                 in_memory: args.in_memory,
-                tracks: false,
+                tracks: tracks_path.is_some(),
             };
-            analyse(p, &topics, params, options).map(|a| a.report)
+            let analysed = analyse(p, &topics, params, options)?;
+            if let (Some(path), Some(tracks)) = (tracks_path, &analysed.tracks) {
+                write_json_file(tracks, path)?;
+            }
+            Ok(analysed.report)
         };
-        let summary = super::run_many::run_many(&file, &params, args.jobs, &report_path, &one)?;
+        let tracks_dir = args.tracks.as_deref();
+        let summary =
+            super::run_many::run_many(&file, &params, args.jobs, &report_path, tracks_dir, &one)?;
         for e in &summary.recordings {
             match (&e.report, &e.error) {
                 (Some(r), _) => outln!(
@@ -547,6 +550,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             summary.windows,
             summary.frames
         );
+        if let Some(dir) = tracks_dir {
+            outln!(
+                "{}: a tracks file for each of the {} that ran (RECORDING.tracks.json)",
+                dir.display(),
+                summary.ok
+            );
+        }
         // The others ran and the summary holds them all, but a script must not
         // read a damaged fleet as a clean one: a user error, after the fact.
         if summary.failed > 0 {

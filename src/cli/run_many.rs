@@ -23,6 +23,20 @@ pub struct SummaryEntry {
     /// Why it did not, when it did not.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
+    /// Its tracks file (`--tracks DIR`), when it ran and one was asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tracks: Option<String>,
+}
+
+/// Where the run over many recordings writes recording `p`'s tracks file in
+/// `dir`: its file name and `.tracks.json` (`lab.mcap.tracks.json`), so a
+/// log and a recording of one stem stay apart.
+pub fn tracks_path(dir: &Path, p: &Path) -> PathBuf {
+    let name = p.file_name().map_or_else(
+        || p.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
+    dir.join(format!("{name}.tracks.json"))
 }
 
 /// The summary report.
@@ -86,13 +100,21 @@ pub fn recordings_of(file: &Path) -> anyhow::Result<Vec<PathBuf>> {
         .collect())
 }
 
-/// Runs every recording of `file` with `params` on `jobs` threads and writes the summary.
+/// One recording's run: its path, the parameters and where its tracks file
+/// goes (when one is asked for); gives its report.
+pub type RunOne<'a> =
+    dyn Fn(&Path, &Params, Option<&Path>) -> anyhow::Result<RunReport> + Sync + 'a;
+
+/// Runs every recording of `file` with `params` on `jobs` threads and writes
+/// the summary; with `tracks_dir`, `run_one` also writes each recording's
+/// tracks file where it is given ([`tracks_path`]).
 pub fn run_many(
     file: &Path,
     params: &Params,
     jobs: usize,
     report_path: &Path,
-    run_one: &(dyn Fn(&Path, &Params) -> anyhow::Result<RunReport> + Sync),
+    tracks_dir: Option<&Path>,
+    run_one: &RunOne<'_>,
 ) -> anyhow::Result<Summary> {
     let files = recordings_of(file)?;
     if files.is_empty() {
@@ -101,10 +123,37 @@ pub fn run_many(
             file.display()
         );
     }
-    // The summary over a recording, or over the list that names them.
+    let tracks: Vec<Option<PathBuf>> = files
+        .iter()
+        .map(|p| tracks_dir.map(|d| tracks_path(d, p)))
+        .collect();
+    // A list may name two recordings of one file name in two folders.
+    for (i, t) in tracks.iter().enumerate() {
+        if let Some(j) = t
+            .as_ref()
+            .and_then(|t| tracks[..i].iter().position(|u| u.as_ref() == Some(t)))
+        {
+            bail!(
+                "{}: {} and {} would write one tracks file, {}: rename one, or run them apart",
+                file.display(),
+                files[j].display(),
+                files[i].display(),
+                t.as_ref()
+                    .map_or(String::new(), |t| t.display().to_string())
+            );
+        }
+    }
+    // The summary and the tracks files over a recording, or over the list that names them.
     let mut inputs: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     inputs.push(file);
-    refuse_overwriting(&inputs, &[report_path])?;
+    let mut outputs: Vec<&Path> = vec![report_path];
+    outputs.extend(tracks.iter().flatten().map(PathBuf::as_path));
+    refuse_overwriting(&inputs, &outputs)?;
+    if let Some(dir) = tracks_dir {
+        std::fs::create_dir_all(dir).with_context(|| {
+            format!("{}: cannot create the directory (--tracks)", dir.display())
+        })?;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
         .build()
@@ -112,16 +161,19 @@ pub fn run_many(
     let entries: Vec<SummaryEntry> = pool.install(|| {
         files
             .par_iter()
-            .map(|p| match run_one(p, params) {
+            .zip(&tracks)
+            .map(|(p, t)| match run_one(p, params, t.as_deref()) {
                 Ok(report) => SummaryEntry {
                     path: p.display().to_string(),
                     report: Some(report),
                     error: None,
+                    tracks: t.as_ref().map(|t| t.display().to_string()),
                 },
                 Err(e) => SummaryEntry {
                     path: p.display().to_string(),
                     report: None,
                     error: Some(format!("{e:#}")),
+                    tracks: None,
                 },
             })
             .collect()

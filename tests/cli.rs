@@ -1343,3 +1343,37 @@ fn view_last_says_why_it_opens_the_bundled_recording() {
     assert!(!said.contains("--last"), "{said}");
     assert!(said.contains("the GUI could not start"), "{said}");
 }
+
+#[test]
+fn a_map_interval_longer_than_the_recording_latches_only_the_final_maps() {
+    use mirrorscope::io::read_raw;
+    let dir = tempfile::tempdir().unwrap();
+    let (report, out) = (dir.path().join("r.json"), dir.path().join("out.mcap"));
+    let (r, o_path) = (report.to_str().unwrap(), out.to_str().unwrap());
+    let corridor = independent("corridor60.mcap");
+    let maps = |interval: &str| {
+        let o = mirrorscope(&[
+            "run",
+            &corridor,
+            "--report",
+            r,
+            "--out",
+            o_path,
+            "--map-interval",
+            interval,
+        ]);
+        assert!(
+            o.status.success(),
+            "--map-interval {interval}: {}",
+            stderr(&o)
+        );
+        let written = read_raw(&out, &|_| {}).unwrap().store;
+        let c = written.channel_by_topic("/map_before").unwrap();
+        written.messages_of(c).count()
+    };
+    // 1e20 s is past what nanoseconds in an i64 hold (it overflowed the
+    // next map's time and panicked): no map before the final ones.
+    assert_eq!(maps("1e20"), 1);
+    // The corridor's 399 frames at 10 Hz, a map every 10 s and the final ones.
+    assert!(maps("10") > 1);
+}

@@ -228,7 +228,7 @@ impl ParamsPanel {
     }
 
     /// Scan correction and the maps: the "after" method, cut or reflect,
-    /// Yang & Wang's kappas, the grid's cell size and inverse sensor model.
+    /// whether the corrected scan stops at windows, Yang & Wang's kappas, the grid's cell size and inverse sensor model.
     fn correction_ui(&mut self, ui: &mut egui::Ui) -> bool {
         use crate::correct::CorrectionMode;
         use crate::pipeline::AfterMethod;
@@ -257,6 +257,15 @@ impl ParamsPanel {
                 .on_hover_text("Yang & Wang Sec. V-B: the phantom reflected back onto the real surface (offline only)")
                 .changed();
         });
+        changed |= ui
+            .checkbox(&mut c.cut_at_windows, "corrected scan stops at windows")
+            .on_hover_text(
+                "The corrected scan (scan_corrected layer, run --out's /scan_corrected) ends each beam \
+                 through a confirmed window at the pane, as the corrected map holds it: for a localizer \
+                 matching scans against that map. Off (default, as in both papers): the room seen \
+                 through the glass stays. The maps are not cut.",
+            )
+            .changed();
         changed |= slider(
             ui,
             &mut c.kappa_l,

@@ -264,6 +264,7 @@ impl Viewer {
             windows: &windows,
             occupancy: left.as_ref(),
             correction: params.correction.mode,
+            cut_at_windows: params.correction.cut_at_windows,
             surface_beams: &evidence.surface_beams,
             corner_beams: &evidence.corner_beams,
             sonar_verdicts: &evidence.sonar_verdicts,
@@ -347,6 +348,7 @@ impl Viewer {
             windows: &windows,
             occupancy: b_image.as_ref(),
             correction: b_params.correction.mode,
+            cut_at_windows: b_params.correction.cut_at_windows,
             ..a_extras
         };
         let running = |on: bool| if on { " (running ...)" } else { "" };

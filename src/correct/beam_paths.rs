@@ -147,6 +147,16 @@ fn nearest_crossings(
     nearest
 }
 
+/// Per beam, the nearest of `mirrors` (laser frame, lengthened where framed,
+/// see [`widened`]) its ray crosses, whatever it returned from:
+/// `(distance, mirror)`.
+pub(super) fn nearest_mirror_crossings(
+    scan: &Scan,
+    mirrors: &[[Point2; 2]],
+) -> Vec<Option<(f64, usize)>> {
+    nearest_crossings(scan, &scan.directions(), &spans(scan, mirrors))
+}
+
 /// Per beam, the nearest mirror (laser frame) it passed through on paper:
 /// `(distance to the crossing, mirror)` when the beam crosses a mirror
 /// (reaching [`END_MARGIN_M`] past its framed ends, see [`widened`]) and

@@ -3,9 +3,11 @@
 
 mod beam_paths;
 mod mirror_span;
+mod window_cut;
 
 pub use beam_paths::{
     CorrectionMode, END_MARGIN_M, FRAME_DEPTH_M, FRAME_PROBE_M, ON_MIRROR_M, cut_scan,
     for_each_leg, framed, ray_meets_segment, through_mirrors, widened,
 };
 pub use mirror_span::mirror_beams;
+pub use window_cut::cut_at_windows;

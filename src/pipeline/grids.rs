@@ -41,6 +41,12 @@ pub struct CorrectionParams {
     pub kappa_l: f64,
     /// ...and the sonar map's above this (paper: kappa_s = 0.95, Eq. 1).
     pub kappa_s: f64,
+    /// End the corrected scan's beams through a confirmed window at the pane
+    /// (`/scan_corrected`, the `scan_corrected` layer), as the corrected map
+    /// holds it, for a localizer matching scans against that map; off (the
+    /// default, neither paper cuts there): they keep the room seen through
+    /// the glass. The maps are never cut at windows.
+    pub cut_at_windows: bool,
 }
 
 impl Default for CorrectionParams {
@@ -50,6 +56,7 @@ impl Default for CorrectionParams {
             mode: CorrectionMode::Cut,
             kappa_l: 0.05,
             kappa_s: 0.95,
+            cut_at_windows: false,
         }
     }
 }

@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use super::Params;
 use super::grids::{IncrementalMaps, MapInputs, RecordingMaps};
 use super::report::ReportMirror;
-use crate::correct::cut_scan;
+use crate::correct::{cut_at_windows, cut_scan};
 use crate::grid::OccupancyGrid;
 use crate::record::{Recording, Scan};
 
@@ -33,7 +33,8 @@ pub struct Snapshot {
 #[derive(Debug, Clone, PartialEq)]
 pub enum RunOutput {
     /// A frame with a pose: its stamp and the scan cut at the mirrors
-    /// confirmed by then (Zhu Sec. VI).
+    /// confirmed by then (Zhu Sec. VI), and at the windows confirmed by then
+    /// when `correction.cut_at_windows` asks.
     Corrected(i64, Scan),
     /// The maps at an interval (the online map, Zhu Sec. VII, as it grew), and
     /// last the final maps (by `params.correction`, the fused ones where there
@@ -54,6 +55,7 @@ pub struct RunOutputs<'a> {
     inputs: MapInputs<'a>,
     growing: IncrementalMaps,
     interval_ns: i64,
+    cut_at_windows: bool,
     next_snapshot: Option<i64>,
     /// The next frame to yield.
     frame: usize,
@@ -102,7 +104,11 @@ pub fn run_outputs<'a>(
         inputs,
         growing,
         interval_ns,
-        next_snapshot: recording.frames.first().map(|f| f.stamp_ns + interval_ns),
+        cut_at_windows: params.correction.cut_at_windows,
+        next_snapshot: recording
+            .frames
+            .first()
+            .map(|f| f.stamp_ns.saturating_add(interval_ns)),
         frame: 0,
         due: None,
         finished: false,
@@ -117,18 +123,28 @@ fn confirmed_by(list: &[ReportMirror], i: usize) -> Vec<ReportMirror> {
 }
 
 impl RunOutputs<'_> {
-    /// Frame `i`'s `scan` cut at the mirrors confirmed by then, if it has a pose.
+    /// Frame `i`'s `scan` cut at the mirrors confirmed by then (and at the
+    /// windows, when asked), if it has a pose.
     fn corrected(&self, i: usize, scan: &Scan) -> Option<RunOutput> {
         let laser = self.recording.laser_pose(i)?;
         let f = &self.recording.frames[i];
         let inv = laser.inverse();
-        let local: Vec<_> = self
-            .mirrors
-            .iter()
-            .filter(|m| m.confirmed_frame <= i)
-            .map(|m| [inv.transform_point(m.start), inv.transform_point(m.end)])
-            .collect();
-        Some(RunOutput::Corrected(f.stamp_ns, cut_scan(scan, &local).0))
+        let local = |list: &[ReportMirror]| -> Vec<_> {
+            list.iter()
+                .filter(|m| m.confirmed_frame <= i)
+                .map(|m| [inv.transform_point(m.start), inv.transform_point(m.end)])
+                .collect()
+        };
+        let mirrors = local(self.mirrors);
+        let scan = if self.cut_at_windows {
+            Cow::Owned(cut_at_windows(scan, &local(self.windows), &mirrors).0)
+        } else {
+            Cow::Borrowed(scan)
+        };
+        Some(RunOutput::Corrected(
+            f.stamp_ns,
+            cut_scan(&scan, &mirrors).0,
+        ))
     }
 
     /// Frame `i` (with its `scan`) into the growing maps, and the snapshot due
@@ -142,7 +158,7 @@ impl RunOutputs<'_> {
         if !(self.next_snapshot.is_some_and(|t| f.stamp_ns >= t) && i + 1 < rec.len()) {
             return None;
         }
-        self.next_snapshot = Some(f.stamp_ns + self.interval_ns);
+        self.next_snapshot = Some(f.stamp_ns.saturating_add(self.interval_ns));
         Some(Snapshot {
             stamp_ns: f.stamp_ns,
             frames: i + 1,

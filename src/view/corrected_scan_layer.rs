@@ -1,25 +1,43 @@
 //! The current scan as corrected by the mirrors known so far: where each
-//! beam really ended (cut at the mirror, or its phantom reflected back).
+//! beam really ended (cut at the mirror, or its phantom reflected back), and
+//! at the windows' panes when asked (`correction.cut_at_windows`).
 
 use super::Color;
 use super::draw_list::{Layer, Shape};
 use super::layers::LayerKind;
-use crate::correct::{CorrectionMode, for_each_leg};
+use crate::correct::{CorrectionMode, cut_at_windows, for_each_leg};
 use crate::geom::{Point2, Pose2};
 use crate::record::Scan;
 
 /// The corrected returns of `scan` (laser at `laser`, map frame) with
-/// `mirrors` (map frame) corrected by `mode`; the turned legs of reflected
-/// beams as thin lines.
-pub fn build(scan: &Scan, laser: Pose2, mirrors: &[[Point2; 2]], mode: CorrectionMode) -> Layer {
+/// `mirrors` (map frame) corrected by `mode`, its beams through `windows`
+/// (map frame; empty unless the cut is asked for) ended at the pane first,
+/// as `run --out`'s `/scan_corrected`; the turned legs of reflected beams as
+/// thin lines.
+pub fn build(
+    scan: &Scan,
+    laser: Pose2,
+    mirrors: &[[Point2; 2]],
+    windows: &[[Point2; 2]],
+    mode: CorrectionMode,
+) -> Layer {
     let inv = laser.inverse();
-    let local: Vec<[Point2; 2]> = mirrors
-        .iter()
-        .map(|s| s.map(|p| inv.transform_point(p)))
-        .collect();
+    let local = |list: &[[Point2; 2]]| -> Vec<[Point2; 2]> {
+        list.iter()
+            .map(|s| s.map(|p| inv.transform_point(p)))
+            .collect()
+    };
+    let local_mirrors = local(mirrors);
+    let cut;
+    let scan = if windows.is_empty() {
+        scan
+    } else {
+        cut = cut_at_windows(scan, &local(windows), &local_mirrors).0;
+        &cut
+    };
     let (mut ends, mut turned) = (Vec::new(), Vec::new());
     let f = |p: Point2| laser.transform_point(p);
-    for_each_leg(scan, &local, mode, 0.0, |from, to, hit| {
+    for_each_leg(scan, &local_mirrors, mode, 0.0, |from, to, hit| {
         if hit {
             ends.push(f(to));
         }
@@ -67,6 +85,7 @@ mod tests {
             &scan,
             laser,
             &[[[3.0, 0.0], [3.0, 2.0]]],
+            &[],
             CorrectionMode::Cut,
         );
         let Shape::Points { positions, .. } = &layer.shapes[0] else {
@@ -78,6 +97,7 @@ mod tests {
             &scan,
             laser,
             &[[[3.0, 0.0], [3.0, 2.0]]],
+            &[],
             CorrectionMode::Reflect,
         );
         assert_eq!(layer.shapes.len(), 2);
@@ -85,5 +105,39 @@ mod tests {
             panic!()
         };
         assert!((positions[0][0] - 0.0).abs() < 1e-5 && (positions[0][1] - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn a_window_asked_for_ends_its_beams_on_the_pane_in_the_map_frame() {
+        // The laser at (1, 1) facing +x, turned a quarter (its +x along the
+        // map's +y); the beam returned at 5 m through a pane 2 m ahead (y = 3).
+        let scan = Scan {
+            angle_min: 0.0,
+            angle_increment: 0.01,
+            range_min: 0.05,
+            range_max: 10.0,
+            ranges: vec![5.0],
+            ..Default::default()
+        };
+        let laser = Pose2::new(1.0, 1.0, std::f64::consts::FRAC_PI_2);
+        let pane = [[[0.0, 3.0], [2.0, 3.0]]];
+        let end = |windows: &[[Point2; 2]]| {
+            let layer = build(&scan, laser, &[], windows, CorrectionMode::Reflect);
+            let Shape::Points { positions, .. } = &layer.shapes[0] else {
+                panic!("{layer:?}")
+            };
+            positions[0]
+        };
+        let p = end(&pane);
+        assert!(
+            (p[0] - 1.0).abs() < 1e-6 && (p[1] - 3.0).abs() < 1e-6,
+            "{p:?}"
+        );
+        // Not asked for: the room behind the glass, 5 m out.
+        let p = end(&[]);
+        assert!(
+            (p[0] - 1.0).abs() < 1e-6 && (p[1] - 6.0).abs() < 1e-6,
+            "{p:?}"
+        );
     }
 }

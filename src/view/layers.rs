@@ -29,6 +29,9 @@ pub struct FrameExtras<'a> {
     pub occupancy: Option<&'a GridImage>,
     /// How the corrected scan layer corrects beams through `mirrors`.
     pub correction: crate::correct::CorrectionMode,
+    /// Whether the corrected scan layer ends beams through `windows` at the
+    /// pane (`correction.cut_at_windows`).
+    pub cut_at_windows: bool,
     /// What the whole-recording run did with this frame's observations, in
     /// the order it was given them ([`crate::pipeline::outcomes_at`]).
     pub outcomes: &'a [crate::pipeline::ObservationOutcome],
@@ -348,14 +351,22 @@ pub fn build_frame_view(
         list.layers.push(scan_layer::build(&data));
     }
     if let (true, Some(laser), Some(f)) = (
-        layers.shows(LayerKind::CorrectedScan) && !extras.mirrors.is_empty(),
+        layers.shows(LayerKind::CorrectedScan)
+            && !(extras.mirrors.is_empty()
+                && (extras.windows.is_empty() || !extras.cut_at_windows)),
         data.laser_pose,
         (frame < rec.len()).then(|| rec.scan(frame)),
     ) {
+        let windows: &[[Point2; 2]] = if extras.cut_at_windows {
+            extras.windows
+        } else {
+            &[]
+        };
         list.layers.push(corrected_scan_layer::build(
             &f,
             laser,
             extras.mirrors,
+            windows,
             extras.correction,
         ));
     }

@@ -1716,6 +1716,8 @@ fn the_session_round_trips_through_its_file() {
     v.layout.side_width = 333.0;
     v.compare.enabled = true;
     v.compare.b.params.detector = mirrorscope::pipeline::DetectorKind::Zhu;
+    v.plots.tracks.order = mirrorscope::app::TracksOrder::Observations;
+    v.plots.tracks.only_unreported = true;
     // Another recording's bookmarks already in the file stay.
     let mut earlier = Session::default();
     earlier
@@ -1746,6 +1748,12 @@ fn the_session_round_trips_through_its_file() {
     assert_eq!(w.layout, v.layout);
     assert!(w.compare.enabled);
     assert_eq!(w.compare.b.params, v.compare.b.params);
+    assert_eq!(w.plots.tracks, v.plots.tracks);
+    assert!(
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .contains("order = \"observations\"")
+    );
     assert_eq!(back.last_file, v.path);
     // A damaged file is an error naming it, not a panic; bad values in a
     // readable one are left out.

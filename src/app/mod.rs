@@ -49,7 +49,7 @@ pub use recording_memory::{RecordingMemories, RecordingMemory};
 pub use session::{RecordingLasers, Session, load_session, read_session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
-pub use tracks_table::{TracksTable, TracksTableAction, fate_frame};
+pub use tracks_table::{TracksOrder, TracksTable, TracksTableAction, fate_frame};
 pub use viewer::Viewer;
 
 use std::path::PathBuf;

@@ -1,8 +1,9 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
-//! theme, whether the view follows the robot, the last file opened and each
-//! recording's frame, bookmarks, laser calibrations and topics
-//! ([`super::RecordingMemory`]), in a TOML file (`$MIRRORSCOPE_SESSION`, else
+//! "all tracks" table's order and filter, the theme, whether the view
+//! follows the robot, the last file opened and each recording's frame,
+//! bookmarks, laser calibrations and topics ([`super::RecordingMemory`]), in
+//! a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
 //! command line's choice (../shared/spec/cli.md: the bundled one without FILE;
@@ -15,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
+use super::tracks_table::TracksTable;
 use super::viewer::Viewer;
 use crate::io::IoError;
 use crate::io::TopicChoice;
@@ -70,6 +72,8 @@ pub struct Session {
     pub frames: BTreeMap<String, usize>,
     /// The scan topic and pose source picked per recording, where not the defaults.
     pub topics: BTreeMap<String, TopicChoice>,
+    /// The "all tracks" table's order and filter.
+    pub tracks_table: TracksTable,
 }
 
 /// One recording's laser calibrations in the session file.
@@ -170,6 +174,7 @@ impl Session {
         self.layout = v.layout;
         self.compare = v.compare.enabled;
         self.params_b = v.compare.b.params.clone();
+        self.tracks_table = v.plots.tracks;
         if v.path.is_some() {
             self.last_file = v.path.clone();
         }
@@ -246,6 +251,7 @@ impl Session {
         if self.params_b.validate().is_ok() {
             v.compare.b.params = self.params_b.clone();
         }
+        v.plots.tracks = self.tracks_table;
         v.recordings = self.recordings(v);
         v.recall_recording();
     }

@@ -4,6 +4,8 @@
 //! made it into the report (tentative, dropped, merged) are what explains a
 //! mirror that was not found, so they are all listed here.
 
+use serde::{Deserialize, Serialize};
+
 use crate::geom::Point2;
 use crate::pipeline::{TrackFate, TrackLife, TracksReport};
 
@@ -28,8 +30,9 @@ pub enum TracksTableAction {
     },
 }
 
-/// The table's filter and order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The table's filter and order (kept in the session).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct TracksTable {
     /// Leave out the lines the report lists (mirrors and windows).
     pub only_unreported: bool,
@@ -41,7 +44,8 @@ pub struct TracksTable {
 /// dozens of lines dropped after one look: the few seen most often, or the
 /// longest, are the near misses worth a look, so those two put the largest
 /// first.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum TracksOrder {
     /// By id, as the run numbered them (the order they were first seen).
     #[default]

@@ -1917,6 +1917,29 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
     assert!(title.bottom() <= shown.top(), "{title:?} above {shown:?}");
     assert_sized_as(&exported, shown.union(title));
     assert_eq!(run_copied(&cmd, &png), exported);
+
+    // A's mirror clicked on A's view is marked on both: B's view shows
+    // where A's line lies (B found nothing there).
+    let ends = [a_mirror.start, a_mirror.end];
+    let mid = [
+        (ends[0][0] + ends[1][0]) / 2.0,
+        (ends[0][1] + ends[1][1]) / 2.0,
+    ];
+    let at = h.state().map.screen_pos(mid);
+    click_at(&mut h, at);
+    h.run();
+    assert_eq!(h.state().map.marked, Some((a_mirror.id, ends)));
+    assert_eq!(h.state().compare.view.marked, Some((a_mirror.id, ends)));
+    let ppp = h.ctx.pixels_per_point();
+    let s = h.state().compare.view.screen_pos(mid);
+    assert!(h.state().compare.view.last_rect.contains(s));
+    let image = h.render().expect("rendered");
+    let px = image.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32).0;
+    let selected = mirrorscope::view::Color::SELECTED.0;
+    assert!(
+        (0..3).all(|i| px[i].abs_diff(selected[i]) <= 12),
+        "{px:?} at A's mirror on B's view"
+    );
 }
 
 #[test]

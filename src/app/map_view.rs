@@ -13,10 +13,15 @@ use crate::view::{
 /// Where the selected line's label sits from the line's middle, pixels.
 const MARK_LABEL_OFFSET_PX: f32 = 14.0;
 
-/// Names the selected line (`#id`) beside its middle: below it in the upper
-/// half of the view and above it in the lower half, so that the label stays
-/// in the view.
-fn paint_mark_label(painter: &egui::Painter, t: &ScreenTransform, id: usize, ends: [[f64; 2]; 2]) {
+/// Names the selected line (`label`: `#id`) beside its middle: below it in
+/// the upper half of the view and above it in the lower half, so that the
+/// label stays in the view.
+fn paint_mark_label(
+    painter: &egui::Painter,
+    t: &ScreenTransform,
+    label: String,
+    ends: [[f64; 2]; 2],
+) {
     let mid = t.to_screen([
         (ends[0][0] + ends[1][0]) / 2.0,
         (ends[0][1] + ends[1][1]) / 2.0,
@@ -30,7 +35,7 @@ fn paint_mark_label(painter: &egui::Painter, t: &ScreenTransform, id: usize, end
     painter.text(
         at,
         align,
-        format!("#{id}"),
+        label,
         FontId::proportional(13.0),
         super::paint::to_color32(crate::view::Color::SELECTED),
     );
@@ -87,6 +92,9 @@ pub struct MapView {
     /// The line marked as selected (its id, and its ends in the map), drawn
     /// over every layer.
     pub marked: Option<(usize, [[f64; 2]; 2])>,
+    /// Put before the marked line's `#id` (the comparison's B view marks
+    /// A's line: "A #3", for B's run numbers its own lines).
+    pub mark_label_prefix: &'static str,
     /// Bring this segment (map frame) into view at the next paint
     /// ([`Camera::reveal`]).
     pub reveal_requested: Option<[[f64; 2]; 2]>,
@@ -109,6 +117,7 @@ impl Default for MapView {
             last_rect: Rect::NOTHING,
             clicked_at: None,
             marked: None,
+            mark_label_prefix: "",
             reveal_requested: None,
             textures: TextureCache::default(),
         }
@@ -180,7 +189,8 @@ impl MapView {
         paint_list(&painter, &t, &list, &mut self.textures);
         if let Some((id, ends)) = self.marked {
             paint_shapes(&painter, &t, &selection_marker(ends), &mut self.textures);
-            paint_mark_label(&painter, &t, id, ends);
+            let label = format!("{}#{id}", self.mark_label_prefix);
+            paint_mark_label(&painter, &t, label, ends);
         }
         self.textures.end_frame();
         self.paint_scale_bar(&painter, rect, CANVAS_TEXT);

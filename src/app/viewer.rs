@@ -272,7 +272,8 @@ impl Viewer {
             end_of_run: &evidence.end_of_run,
             tracks: &evidence.tracks,
         };
-        // The selected line is drawn over A's views (B's run numbers its own lines).
+        // The selected line is A's: drawn over A's views, and over B's named
+        // as A's (B's run numbers its own lines), to show what B has there.
         let marked = self.plots.selected.map(|s| (s.id, s.ends));
         self.map.marked = marked;
         self.map_right.marked = marked;
@@ -364,6 +365,8 @@ impl Viewer {
         );
         // One camera: B starts each frame where A is; whichever moves it, the other follows.
         self.compare.view.camera = self.map.camera;
+        self.compare.view.marked = self.map.marked;
+        self.compare.view.mark_label_prefix = "A ";
         ui.columns(2, |cols| {
             self.compare.title_rect = Some(cols[0].label(a_title).rect);
             self.map.ui(&mut cols[0], p, frame, &self.layers, a_extras);

@@ -67,6 +67,43 @@ impl PlotsPanel {
         self.selected = Some(SelectedMirror { id, ends });
     }
 
+    /// A new `run` numbers its lines afresh (one tentative track more or
+    /// fewer early on moves every later id): the selection takes the id, and
+    /// the ends where it stood last, of the line of `run` lying where it lay,
+    /// so that the map's mark names this run's line. The line with the very
+    /// same ends (what a change that moved nothing gives), else the reported
+    /// mirror or window covering most of it, else any line that does. Where
+    /// none lies there now the selection is left as it is (its history tab
+    /// says no mirror of this run lies there).
+    pub fn follow_run(&mut self, run: &RecordingRun) {
+        let Some(sel) = self.selected else {
+            return;
+        };
+        let lines = &run.tracks.tracks;
+        let covering = |reported_only: bool| {
+            lines
+                .iter()
+                .filter(|t| !reported_only || t.fate.is_reported())
+                .filter_map(|t| {
+                    let c = segment_coverage(sel.ends, [t.start, t.end]).filter(|c| *c > 0.0)?;
+                    Some((c, t))
+                })
+                .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.id.cmp(&a.1.id)))
+                .map(|(_, t)| t)
+        };
+        let found = lines
+            .iter()
+            .find(|t| [t.start, t.end] == sel.ends)
+            .or_else(|| covering(true))
+            .or_else(|| covering(false));
+        if let Some(t) = found {
+            self.selected = Some(SelectedMirror {
+                id: t.id,
+                ends: [t.start, t.end],
+            });
+        }
+    }
+
     /// The segment the tracks table asked to see since the last call, once.
     pub fn take_reveal(&mut self) -> Option<[Point2; 2]> {
         self.reveal.take()
@@ -296,5 +333,68 @@ mod tests {
         panel.select(0, [report.mirrors[0].start, report.mirrors[0].end]);
         assert_eq!(panel.selected_unreported(&run, &report, 3), None);
         assert!(panel.selected_in(&report).is_some());
+    }
+
+    #[test]
+    fn a_selection_takes_the_id_of_the_new_runs_line_lying_where_it_lay() {
+        use crate::pipeline::TrackFate;
+        let zhu = Params {
+            detector: DetectorKind::Zhu,
+            ..Params::default()
+        };
+        // The room's mirror on x = 2 (|y| <= 0.5), reported as #0.
+        let rec = mirror_room(&[Some(Pose2::IDENTITY); 4]);
+        let first = RecordingRun::finished(&rec, &zhu);
+        let mirror = first.tracks.tracks[0].clone();
+        assert!(mirror.fate.is_reported() && (mirror.start[0] - 2.0).abs() < 0.02);
+        let ends = [mirror.start, mirror.end];
+        let mut panel = PlotsPanel::default();
+        panel.select(mirror.id, ends);
+        // A rerun whose lines are renumbered: #0 is now a line 2 m away, the
+        // mirror #5 at the very same ends.
+        let rerun = |lines: Vec<(usize, TrackFate, [Point2; 2])>| {
+            let mut run = RecordingRun::finished(&rec, &zhu);
+            let r = std::sync::Arc::get_mut(&mut run).expect("fresh");
+            r.tracks.tracks = lines
+                .into_iter()
+                .map(|(id, fate, [start, end])| crate::pipeline::TrackLife {
+                    id,
+                    fate,
+                    start,
+                    end,
+                    ..mirror.clone()
+                })
+                .collect();
+            run
+        };
+        let away = ends.map(|p| [p[0] + 2.0, p[1]]);
+        let dropped = TrackFate::DroppedUnconfirmed { frame: 1 };
+        panel.follow_run(&rerun(vec![
+            (0, dropped, away),
+            (5, TrackFate::Mirror, ends),
+        ]));
+        assert_eq!(panel.selected, Some(SelectedMirror { id: 5, ends }));
+        // Not the same ends: the reported line covering it (9: 0.9 of it)
+        // before a dropped one covering it whole (1: 10 cm longer).
+        let (a, b) = (ends[0], ends[1]);
+        let shorter = [[a[0] + 0.1 * (b[0] - a[0]), a[1] + 0.1 * (b[1] - a[1])], b];
+        let longer = [[a[0] - 0.1 * (b[0] - a[0]), a[1] - 0.1 * (b[1] - a[1])], b];
+        panel.follow_run(&rerun(vec![
+            (1, dropped, longer),
+            (9, TrackFate::Mirror, shorter),
+        ]));
+        assert_eq!(
+            panel.selected,
+            Some(SelectedMirror {
+                id: 9,
+                ends: shorter
+            })
+        );
+        // Only unreported lines there: the one covering most of it.
+        panel.follow_run(&rerun(vec![(3, dropped, away), (4, dropped, ends)]));
+        assert_eq!(panel.selected, Some(SelectedMirror { id: 4, ends }));
+        // None there: the selection stays.
+        panel.follow_run(&rerun(vec![(0, TrackFate::Mirror, away)]));
+        assert_eq!(panel.selected, Some(SelectedMirror { id: 4, ends }));
     }
 }

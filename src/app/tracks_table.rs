@@ -175,7 +175,7 @@ impl TracksTable {
                         }
                         ui.end_row();
                         for t in ordered(&tracks.tracks, self.order) {
-                            let reported = matches!(t.fate, TrackFate::Mirror | TrackFate::Window);
+                            let reported = t.fate.is_reported();
                             if self.only_unreported && reported {
                                 continue;
                             }

@@ -87,6 +87,8 @@ pub struct Viewer {
     pub load_error: Option<String>,
     /// The context to wake when background work finishes (known after the first frame).
     repaint_ctx: Option<egui::Context>,
+    /// The run the selection was last followed into ([`PlotsPanel::follow_run`]).
+    followed_run: Option<Arc<super::RecordingRun>>,
 }
 
 impl Default for Viewer {
@@ -126,6 +128,7 @@ impl Viewer {
             before_open: None,
             load_error: None,
             repaint_ctx: None,
+            followed_run: None,
         }
     }
 
@@ -220,6 +223,24 @@ impl Viewer {
                 self.rerun_b();
             }
         }
+    }
+
+    /// A run that has just finished numbers its lines afresh: the selection
+    /// (and the map's mark) takes the id of its line lying where it lay.
+    fn follow_selection(&mut self) {
+        let Some(run) = self.params.last_run.clone() else {
+            self.followed_run = None;
+            return;
+        };
+        if self
+            .followed_run
+            .as_ref()
+            .is_some_and(|f| Arc::ptr_eq(f, &run))
+        {
+            return;
+        }
+        self.plots.follow_run(&run);
+        self.followed_run = Some(run);
     }
 
     /// Reruns B (the comparison's parameter set) over the recording shown.
@@ -475,6 +496,7 @@ impl Viewer {
             // Both runs are collected whichever set the sliders show.
             self.params.poll();
             self.compare.b.poll();
+            self.follow_selection();
             self.give_map_field(pipeline);
             let mut open = self.layout.params;
             let shown = egui::Panel::right(self.panel_sizes.id("params_panel"))

@@ -158,6 +158,11 @@ pub struct StateRecord {
 }
 
 impl TrackFate {
+    /// Whether the run report lists the line (a mirror or a window).
+    pub fn is_reported(self) -> bool {
+        matches!(self, TrackFate::Mirror | TrackFate::Window)
+    }
+
     /// Its short name, for a count of the fates.
     pub fn name(self) -> &'static str {
         match self {

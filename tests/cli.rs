@@ -366,6 +366,20 @@ fn run_writes_the_report_of_the_spec() {
     assert!(stderr(&o).contains("track.gate_chi2"), "{}", stderr(&o));
 }
 
+/// `mirrorscope run RECORDING --report REPORT --out OUT --map-interval SECONDS`.
+fn run_out_every(recording: &str, report: &str, out: &str, seconds: &str) -> Output {
+    mirrorscope(&[
+        "run",
+        recording,
+        "--report",
+        report,
+        "--out",
+        out,
+        "--map-interval",
+        seconds,
+    ])
+}
+
 #[test]
 fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
     let dir = tempfile::tempdir().unwrap();
@@ -400,16 +414,7 @@ fn run_outputs_refuse_bad_requests_and_leave_no_partial_files() {
     // A map interval that is not a positive number of seconds, negative ones
     // included (read as the number they are, not as a flag).
     for interval in ["0", "-5"] {
-        let o = mirrorscope(&[
-            "run",
-            &corridor,
-            "--report",
-            r,
-            "--out",
-            o_path,
-            "--map-interval",
-            interval,
-        ]);
+        let o = run_out_every(&corridor, r, o_path, interval);
         assert_eq!(o.status.code(), Some(1));
         let err = stderr(&o);
         assert!(
@@ -1352,16 +1357,7 @@ fn a_map_interval_longer_than_the_recording_latches_only_the_final_maps() {
     let (r, o_path) = (report.to_str().unwrap(), out.to_str().unwrap());
     let corridor = independent("corridor60.mcap");
     let maps = |interval: &str| {
-        let o = mirrorscope(&[
-            "run",
-            &corridor,
-            "--report",
-            r,
-            "--out",
-            o_path,
-            "--map-interval",
-            interval,
-        ]);
+        let o = run_out_every(&corridor, r, o_path, interval);
         assert!(
             o.status.success(),
             "--map-interval {interval}: {}",

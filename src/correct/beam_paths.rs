@@ -374,12 +374,13 @@ pub fn cut_scan(scan: &Scan, mirrors: &[[Point2; 2]]) -> (Scan, usize) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     /// One beam per degree from -45 to 45 deg; a mirror at x = 2 over |y| <= 0.5
-    /// shows the wall x = -2 behind the laser as phantoms at x = 6.
-    fn corridor() -> (Scan, [[Point2; 2]; 1]) {
+    /// shows the wall x = -2 behind the laser as phantoms at x = 6. (The window
+    /// cut's tests take it as a pane in that wall with the room behind it.)
+    pub(in crate::correct) fn corridor() -> (Scan, [[Point2; 2]; 1]) {
         mirror_at_2_beside(2.0)
     }
 

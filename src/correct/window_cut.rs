@@ -66,28 +66,10 @@ mod tests {
 
     /// One beam per degree from -45 to 45 deg. A window on x = 2 over
     /// |y| <= 0.5 with the room behind it (a wall at x = 6 seen through it);
-    /// beside the pane the wall x = 2 it sits in.
+    /// beside the pane the wall x = 2 it sits in: the mirror cut's corridor,
+    /// glass where its mirror was.
     fn window_in_a_wall() -> (Scan, [[Point2; 2]; 1]) {
-        let ranges = (-45..=45)
-            .map(|d| {
-                let a = (d as f64).to_radians();
-                let x = if (2.0 * a.tan()).abs() <= 0.5 {
-                    6.0
-                } else {
-                    2.0
-                };
-                (x / a.cos()) as f32
-            })
-            .collect();
-        let scan = Scan {
-            angle_min: -45f32.to_radians(),
-            angle_increment: 1f32.to_radians(),
-            range_min: 0.05,
-            range_max: 12.0,
-            ranges,
-            ..Default::default()
-        };
-        (scan, [[[2.0, -0.5], [2.0, 0.5]]])
+        super::super::beam_paths::tests::corridor()
     }
 
     #[test]

@@ -68,18 +68,23 @@ pub fn build(
 mod tests {
     use super::*;
 
-    #[test]
-    fn phantoms_are_cut_at_the_mirror_in_the_map_frame() {
-        // The laser at (1, 1) facing +x; one beam along it returned at 5 m
-        // through a mirror 2 m ahead (x = 3): cut, its end at (3, 1).
-        let scan = Scan {
+    /// One beam along the laser's +x, returned at 5 m.
+    fn one_beam_at_5_m() -> Scan {
+        Scan {
             angle_min: 0.0,
             angle_increment: 0.01,
             range_min: 0.05,
             range_max: 10.0,
             ranges: vec![5.0],
             ..Default::default()
-        };
+        }
+    }
+
+    #[test]
+    fn phantoms_are_cut_at_the_mirror_in_the_map_frame() {
+        // The laser at (1, 1) facing +x; one beam along it returned at 5 m
+        // through a mirror 2 m ahead (x = 3): cut, its end at (3, 1).
+        let scan = one_beam_at_5_m();
         let laser = Pose2::new(1.0, 1.0, 0.0);
         let layer = build(
             &scan,
@@ -111,14 +116,7 @@ mod tests {
     fn a_window_asked_for_ends_its_beams_on_the_pane_in_the_map_frame() {
         // The laser at (1, 1) facing +x, turned a quarter (its +x along the
         // map's +y); the beam returned at 5 m through a pane 2 m ahead (y = 3).
-        let scan = Scan {
-            angle_min: 0.0,
-            angle_increment: 0.01,
-            range_min: 0.05,
-            range_max: 10.0,
-            ranges: vec![5.0],
-            ..Default::default()
-        };
+        let scan = one_beam_at_5_m();
         let laser = Pose2::new(1.0, 1.0, std::f64::consts::FRAC_PI_2);
         let pane = [[[0.0, 3.0], [2.0, 3.0]]];
         let end = |windows: &[[Point2; 2]]| {

@@ -3309,3 +3309,131 @@ fn the_scan_topic_and_pose_source_are_picked_in_the_side_panel() {
         ("/front/scan", Some("/odom"))
     );
 }
+
+/// The corrected scan layer's points on the corridor's pane (y = 0,
+/// 9 <= x <= 15) at the frame shown.
+fn corrected_points_on_the_pane(h: &Harness<'static, Viewer>) -> usize {
+    use mirrorscope::view::{LayerKind, Shape};
+    let Some(layer) = h.state().map.last_list.layer(LayerKind::CorrectedScan) else {
+        return 0;
+    };
+    layer
+        .shapes
+        .iter()
+        .filter_map(|s| match s {
+            Shape::Points { positions, .. } => Some(positions),
+            _ => None,
+        })
+        .flatten()
+        .filter(|p| p[1].abs() < 0.03 && (9.0..=15.0).contains(&p[0]))
+        .count()
+}
+
+/// "corrected scan stops at windows": on Yang & Wang's corridor, once the
+/// glass is confirmed, the scan_corrected layer's beams through it end on
+/// the pane; off, they go on into the room behind.
+#[test]
+fn the_window_cut_checkbox_ends_the_corrected_beams_on_the_pane() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(
+        &mut h,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("recordings/yw_corridor.mcap"),
+    );
+    let run = h.state().params.last_run.clone().expect("a run");
+    assert_eq!(run.report.windows.len(), 1);
+    let confirmed = run.report.windows[0].confirmed_frame;
+    let last = h.state().pipeline().unwrap().len() - 1;
+    // The frame after the confirmation with the most beams through the pane.
+    let through = |h: &Harness<'static, Viewer>, f: usize| {
+        let rec = h.state().pipeline().unwrap().recording().clone();
+        let laser = rec.laser_pose(f).unwrap();
+        rec.scan(f)
+            .directions()
+            .iter()
+            .filter(|d| {
+                let (s, c) = laser.yaw.sin_cos();
+                let dy = s * d[0] + c * d[1];
+                // Where the beam's line meets y = 0, ahead of the laser.
+                let t = -laser.y / dy;
+                let x = laser.x + t * (c * d[0] - s * d[1]);
+                t > 0.0 && (9.0..=15.0).contains(&x)
+            })
+            .count()
+    };
+    let f = (confirmed..=last)
+        .step_by(10)
+        .max_by_key(|&f| through(&h, f))
+        .unwrap();
+    assert!(
+        through(&h, f) > 50,
+        "{} beams through the pane at {f}",
+        through(&h, f)
+    );
+    h.state_mut().timeline.frame = f;
+    h.run();
+    let off = corrected_points_on_the_pane(&h);
+    let checkbox = || Role::CheckBox;
+    h.get_by_role_and_label(checkbox(), "corrected scan stops at windows")
+        .scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(checkbox(), "corrected scan stops at windows")
+        .click();
+    h.run();
+    assert!(h.state().params.params.correction.cut_at_windows);
+    wait_while(&mut h, |v| v.params.is_running());
+    let on = corrected_points_on_the_pane(&h);
+    eprintln!(
+        "frame {f}: {} beams through, on the pane {off} off, {on} on",
+        through(&h, f)
+    );
+    assert!(on as f64 >= 0.9 * through(&h, f) as f64, "{on} on the pane");
+    assert!(off * 10 < on, "{off} on the pane without the cut");
+}
+
+/// A rerun numbers its lines afresh: the line picked, held under another
+/// line's id as a renumbering leaves it, takes the id of the new run's line
+/// lying where it lay once the run finishes, and the map marks that one.
+#[test]
+fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_in() {
+    use egui::accesskit::Role;
+    use mirrorscope::app::SelectedMirror;
+    use mirrorscope::pipeline::TrackFate;
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/lab.mcap"));
+    let run = h.state().params.last_run.clone().expect("a run");
+    let mut dropped = run
+        .tracks
+        .tracks
+        .iter()
+        .filter(|t| matches!(t.fate, TrackFate::DroppedUnconfirmed { .. }));
+    let (line, other) = (
+        dropped.next().expect("a dropped line").clone(),
+        dropped.next().expect("another").clone(),
+    );
+    let ends = [line.start, line.end];
+    h.state_mut().plots.selected = Some(SelectedMirror { id: other.id, ends });
+    h.run();
+    // A change that reruns the recording and moves none of its lines.
+    h.get_by_role_and_label(Role::CheckBox, "corrected scan stops at windows")
+        .scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(Role::CheckBox, "corrected scan stops at windows")
+        .click();
+    h.run();
+    wait_while(&mut h, |v| v.params.is_running());
+    let rerun = h.state().params.last_run.clone().unwrap();
+    assert!(!Arc::ptr_eq(&rerun, &run), "no rerun");
+    let now = rerun
+        .tracks
+        .tracks
+        .iter()
+        .find(|t| [t.start, t.end] == ends)
+        .expect("the line where it lay");
+    assert_eq!(
+        h.state().plots.selected,
+        Some(SelectedMirror { id: now.id, ends })
+    );
+    assert_eq!(h.state().map.marked, Some((now.id, ends)));
+    assert_ne!(now.id, other.id);
+}

@@ -598,6 +598,44 @@ fn a_marked_line_is_drawn_where_it_stood_last() {
     let side: serde_json::Value =
         serde_json::from_slice(&std::fs::read(p("plain.json")).unwrap()).unwrap();
     assert!(side.get("marked").is_none());
+    // Comparing with B (here the same parameters), A's line is marked over
+    // both views, named as A's over B's, as the GUI marks it.
+    let shot_ab = |out: &str, extra: &[&str]| {
+        let fixed = [
+            "snapshot",
+            lab,
+            "--frame",
+            &frame,
+            "--size",
+            "800x300",
+            "--view",
+            &view,
+            "--params-b",
+            "assets/params/default.toml",
+            "--out",
+            out,
+        ];
+        mirrorscope_with(&fixed, extra)
+    };
+    // Somewhere within 8 px of (x, y): each view's centre, below its title.
+    let near_at = |png: &str, x: u32, y: u32| {
+        let img = image::open(png).unwrap().to_rgba8();
+        (x - 8..=x + 8).any(|i| {
+            (y - 8..=y + 8).any(|j| {
+                let px = img.get_pixel(i, j).0;
+                near([px[0], px[1], px[2]])
+            })
+        })
+    };
+    for (out, extra, marked) in [
+        ("ab.png", vec!["--mark", &id], true),
+        ("ab_plain.png", vec![], false),
+    ] {
+        let o = shot_ab(&p(out), &extra);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(near_at(&p(out), 200, 158), marked, "A's view of {out}");
+        assert_eq!(near_at(&p(out), 598, 158), marked, "B's view of {out}");
+    }
     // A line the run never tracked.
     let o = shot(&p("none.png"), &["--mark", "999"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));

@@ -3437,3 +3437,87 @@ fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_i
     assert_eq!(h.state().map.marked, Some((now.id, ends)));
     assert_ne!(now.id, other.id);
 }
+
+/// Comparing A (fused) with B (Zhu), a mirror clicked on B's view is B's:
+/// its history is told from B's run, with B's numbers, and A's view marks
+/// it as `B #N`; a mirror clicked on A's view is A's again, and B's line is
+/// dropped when B is no longer shown.
+#[test]
+fn a_mirror_clicked_on_bs_view_shows_its_history_in_bs_run() {
+    use mirrorscope::app::SelectedMirror;
+    use mirrorscope::pipeline::ReportMirror;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    compare_with_b(&mut h);
+    h.get_by_label("B").click();
+    h.run();
+    h.get_by_label("zhu").scroll_to_me();
+    h.get_by_label("zhu").click();
+    h.run();
+    wait_while(&mut h, |v| {
+        v.compare.b.is_running() || v.params.is_running()
+    });
+    let a = h.state().params.last_run.clone().unwrap().report.mirrors[0].clone();
+    let b = h.state().compare.b.last_run.clone().unwrap();
+    assert_eq!(b.params.detector, mirrorscope::pipeline::DetectorKind::Zhu);
+    let b = b.report.mirrors[0].clone();
+    // The history's first line, as it names a mirror of the report.
+    let told = |m: &ReportMirror| {
+        format!(
+            "mirror #{}: ({:.2}, {:.2})-({:.2}, {:.2}) m, {} observations",
+            m.id, m.start[0], m.start[1], m.end[0], m.end[1], m.observations
+        )
+    };
+    assert_ne!(told(&a), told(&b), "A's and B's mirror told alike");
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let mid = |m: &ReportMirror| [(m.start[0] + m.end[0]) / 2.0, (m.start[1] + m.end[1]) / 2.0];
+    let at = h.state().compare.view.screen_pos(mid(&b));
+    assert!(h.state().compare.view.last_rect.contains(at));
+    click_at(&mut h, at);
+    h.run();
+    let b_ends = [b.start, b.end];
+    let v = h.state();
+    assert_eq!(
+        v.plots.selected,
+        Some(SelectedMirror {
+            id: b.id,
+            ends: b_ends
+        })
+    );
+    assert!(v.plots.selected_in_b);
+    assert_eq!(v.plots.tab, mirrorscope::app::PlotTab::Mirror);
+    assert_eq!(v.map.marked, Some((b.id, b_ends)));
+    assert_eq!(v.map.mark_label_prefix, "B ");
+    assert_eq!(v.compare.view.mark_label_prefix, "");
+    h.get_by_label("B's run (zhu):");
+    h.get_by_label_contains(&told(&b));
+    assert!(h.query_by_label_contains(&told(&a)).is_none());
+    // A's mirror on A's view: A's again.
+    let at = h.state().map.screen_pos(mid(&a));
+    click_at(&mut h, at);
+    h.run();
+    let v = h.state();
+    assert_eq!(
+        v.plots.selected,
+        Some(SelectedMirror {
+            id: a.id,
+            ends: [a.start, a.end]
+        })
+    );
+    assert!(!v.plots.selected_in_b);
+    assert_eq!(v.compare.view.mark_label_prefix, "A ");
+    h.get_by_label_contains(&told(&a));
+    assert!(h.query_by_label_contains("B's run").is_none());
+    // B's line again, then B switched off: nothing selected.
+    let at = h.state().compare.view.screen_pos(mid(&b));
+    click_at(&mut h, at);
+    h.run();
+    assert!(h.state().plots.selected_in_b);
+    h.get_by_label("compare with B").click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().plots.selected, None);
+    h.get_by_label("click a confirmed mirror on the map to see its history");
+}

@@ -44,7 +44,7 @@ pub use map_view::{Hover, MapView};
 pub use maps_panel::{MapShown, MapSource, MapsPanel};
 pub use panel_layout::PanelLayout;
 pub use params_panel::{ParamsPanel, RecordingRun};
-pub use plots_panel::{PlotTab, PlotsPanel, SelectedMirror};
+pub use plots_panel::{PlotRuns, PlotTab, PlotsPanel, SelectedMirror};
 pub use recording_memory::{RecordingMemories, RecordingMemory};
 pub use session::{RecordingLasers, Session, load_session, read_session, session_path};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};

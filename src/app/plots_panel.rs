@@ -35,10 +35,23 @@ pub struct PlotsPanel {
     pub tab: PlotTab,
     /// The mirror (or window) clicked on the map, followed from run to run.
     pub selected: Option<SelectedMirror>,
+    /// Whether `selected` is a line of B's run (clicked on B's view when
+    /// comparing A with B), whose history is then B's; else A's.
+    pub selected_in_b: bool,
     /// The table of every line tracked.
     pub tracks: TracksTable,
     /// The line the table last named, for the map to bring into view.
     reveal: Option<[Point2; 2]>,
+}
+
+/// The finished whole-recording runs the plots tell: A's (the parameter
+/// panel's), and B's when comparing.
+#[derive(Clone, Copy, Default)]
+pub struct PlotRuns<'a> {
+    /// A's last finished run.
+    pub a: Option<&'a RecordingRun>,
+    /// B's last finished run, when B is shown beside A.
+    pub b: Option<&'a RecordingRun>,
 }
 
 /// A mirror clicked on the map: its id in the run it was last found in, and
@@ -57,14 +70,22 @@ pub struct SelectedMirror {
 impl PlotsPanel {
     /// Selects mirror `id`, lying at `ends`, and shows its history.
     pub fn select(&mut self, id: usize, ends: [Point2; 2]) {
-        self.selected = Some(SelectedMirror { id, ends });
+        self.mark(id, ends);
         self.tab = PlotTab::Mirror;
     }
 
-    /// Marks line `id`, lying at `ends`, as the selected one (the map draws
-    /// it; its history is one tab away), leaving the tab shown.
+    /// Selects B's mirror `id`, lying at `ends` (clicked on B's view), and
+    /// shows its history in B's run.
+    pub fn select_in_b(&mut self, id: usize, ends: [Point2; 2]) {
+        self.select(id, ends);
+        self.selected_in_b = true;
+    }
+
+    /// Marks line `id` of A's run, lying at `ends`, as the selected one (the
+    /// map draws it; its history is one tab away), leaving the tab shown.
     pub fn mark(&mut self, id: usize, ends: [Point2; 2]) {
         self.selected = Some(SelectedMirror { id, ends });
+        self.selected_in_b = false;
     }
 
     /// A new `run` numbers its lines afresh (one tentative track more or
@@ -178,9 +199,10 @@ impl PlotsPanel {
         ui: &mut egui::Ui,
         pipeline: &Pipeline,
         frame: usize,
-        run: Option<&RecordingRun>,
+        runs: PlotRuns<'_>,
         gap: Option<&crate::gap::GapOutcome>,
     ) -> Option<usize> {
+        let run = runs.a;
         // A panel is as tall as what it holds: a tab with one line to show
         // (a scan without intensities) would shrink it, and the session would
         // keep the sliver. Fill it instead.
@@ -245,6 +267,15 @@ impl PlotsPanel {
                 }
             },
             PlotTab::Mirror => {
+                // B's line is told from B's run (A's may have nothing there).
+                let run = if self.selected_in_b {
+                    if let Some(b) = runs.b {
+                        ui.label(format!("B's run ({}):", b.params.detector.name()));
+                    }
+                    runs.b
+                } else {
+                    run
+                };
                 let unreported = run.and_then(|r| {
                     let k = r.params.map.min_observations;
                     Some((r, k, self.selected_unreported(&r.run, &r.report, k)?))

@@ -11,7 +11,7 @@ use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
 use super::panel_layout::{PanelKind::*, PanelLayout, PanelSizes};
 use super::params_panel::ParamsPanel;
-use super::plots_panel::PlotsPanel;
+use super::plots_panel::{PlotRuns, PlotsPanel};
 use super::recording_memory::RecordingMemories;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
@@ -226,9 +226,20 @@ impl Viewer {
     }
 
     /// A run that has just finished numbers its lines afresh: the selection
-    /// (and the map's mark) takes the id of its line lying where it lay.
+    /// (and the map's mark) takes the id of its line lying where it lay, in
+    /// B's run when it is B's line. B's line is dropped when B is no longer
+    /// shown.
     fn follow_selection(&mut self) {
-        let Some(run) = self.params.last_run.clone() else {
+        if self.plots.selected_in_b && !self.compare.enabled {
+            self.plots.selected = None;
+            self.plots.selected_in_b = false;
+        }
+        let run = if self.plots.selected_in_b {
+            self.compare.b.last_run.clone()
+        } else {
+            self.params.last_run.clone()
+        };
+        let Some(run) = run else {
             self.followed_run = None;
             return;
         };
@@ -293,11 +304,15 @@ impl Viewer {
             end_of_run: &evidence.end_of_run,
             tracks: &evidence.tracks,
         };
-        // The selected line is A's: drawn over A's views, and over B's named
-        // as A's (B's run numbers its own lines), to show what B has there.
+        // The selected line is drawn over A's views and over B's, named by
+        // the run it is of where the other is shown (each run numbers its own
+        // lines): to show what the other has there.
         let marked = self.plots.selected.map(|s| (s.id, s.ends));
         self.map.marked = marked;
         self.map_right.marked = marked;
+        let in_b = self.plots.selected_in_b;
+        self.map.mark_label_prefix = if in_b { "B " } else { "" };
+        self.map_right.mark_label_prefix = self.map.mark_label_prefix;
         if comparing {
             self.compare_views(ui, &p, extras);
         } else if self.maps.side_by_side {
@@ -387,7 +402,8 @@ impl Viewer {
         // One camera: B starts each frame where A is; whichever moves it, the other follows.
         self.compare.view.camera = self.map.camera;
         self.compare.view.marked = self.map.marked;
-        self.compare.view.mark_label_prefix = "A ";
+        let in_b = self.plots.selected_in_b;
+        self.compare.view.mark_label_prefix = if in_b { "" } else { "A " };
         ui.columns(2, |cols| {
             self.compare.title_rect = Some(cols[0].label(a_title).rect);
             self.map.ui(&mut cols[0], p, frame, &self.layers, a_extras);
@@ -399,6 +415,16 @@ impl Viewer {
                 .ui(&mut cols[1], &b_pipeline, frame, &self.layers, b_extras);
             self.map.camera = self.compare.view.camera;
         });
+        // B's lines are clickable on B's view as A's are on A's: their
+        // history is then told from B's run.
+        let b = &self.compare.b;
+        let mut clickable = b.known_surfaces(frame);
+        clickable.extend(b_evidence.tracks.iter().map(|t| (t.track, t.ends)));
+        match self.compare.view.clicked_mirror(&clickable) {
+            Some((id, ends)) => self.plots.select_in_b(id, ends),
+            None if self.compare.view.clicked_at.is_some() => self.plots.selected = None,
+            None => {}
+        }
     }
 
     /// Draws the viewer into `ui` and handles its input.
@@ -535,14 +561,18 @@ impl Viewer {
             }
             let frame = self.timeline.frame;
             let run = self.params.last_run.clone();
+            let b_run = self.compare.b.last_run.clone();
             let mut open = self.layout.plots;
             let shown = egui::Panel::bottom(self.panel_sizes.id("plots_panel"))
                 .resizable(true)
                 .default_size(self.layout.plots_height)
                 .show_collapsible(ui, &mut open, |ui| {
                     let gap = self.gap.outcome.clone();
-                    self.plots
-                        .ui(ui, pipeline, frame, run.as_deref(), gap.as_deref())
+                    let runs = PlotRuns {
+                        a: run.as_deref(),
+                        b: b_run.as_deref().filter(|_| self.compare.enabled),
+                    };
+                    self.plots.ui(ui, pipeline, frame, runs, gap.as_deref())
                 });
             if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
                 self.timeline.frame = f.min(pipeline.len().saturating_sub(1));

@@ -3515,9 +3515,35 @@ fn a_mirror_clicked_on_bs_view_shows_its_history_in_bs_run() {
     click_at(&mut h, at);
     h.run();
     assert!(h.state().plots.selected_in_b);
+    // Held under another id, as a renumbering rerun leaves it: B's next run
+    // (a change of B's that moves no line) gives it its id in that run (with
+    // another tab shown, whose plots do not look the line up).
+    h.state_mut().plots.selected = Some(SelectedMirror {
+        id: b.id + 7,
+        ends: b_ends,
+    });
+    h.state_mut().plots.tab = mirrorscope::app::PlotTab::Intensity;
+    use egui::accesskit::Role;
+    let cut = "corrected scan stops at windows";
+    h.get_by_role_and_label(Role::CheckBox, cut).scroll_to_me();
+    h.run();
+    h.get_by_role_and_label(Role::CheckBox, cut).click();
+    h.run();
+    wait_while(&mut h, |v| v.compare.b.is_running());
+    assert!(h.state().compare.b.params.correction.cut_at_windows);
+    assert!(!h.state().params.params.correction.cut_at_windows);
+    assert_eq!(
+        h.state().plots.selected,
+        Some(SelectedMirror {
+            id: b.id,
+            ends: b_ends
+        })
+    );
     h.get_by_label("compare with B").click();
     h.run();
     h.run();
     assert_eq!(h.state().plots.selected, None);
+    h.get_by_label("mirror history").click();
+    h.run();
     h.get_by_label("click a confirmed mirror on the map to see its history");
 }

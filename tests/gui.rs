@@ -3440,10 +3440,11 @@ fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_i
 
 /// Comparing A (fused) with B (Zhu), a mirror clicked on B's view is B's:
 /// its history is told from B's run, with B's numbers, and A's view marks
-/// it as `B #N`; a mirror clicked on A's view is A's again, and B's line is
-/// dropped when B is no longer shown.
+/// it as `B #N`; a mirror clicked on A's view is A's again; the all-tracks
+/// tab lists either run's lines; B's line is dropped when B is no longer
+/// shown.
 #[test]
-fn a_mirror_clicked_on_bs_view_shows_its_history_in_bs_run() {
+fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() {
     use mirrorscope::app::SelectedMirror;
     use mirrorscope::pipeline::ReportMirror;
     let mut h = harness();
@@ -3510,6 +3511,33 @@ fn a_mirror_clicked_on_bs_view_shows_its_history_in_bs_run() {
     assert_eq!(v.compare.view.mark_label_prefix, "A ");
     h.get_by_label_contains(&told(&a));
     assert!(h.query_by_label_contains("B's run").is_none());
+    // The all-tracks tab lists B's lines when asked; a history there is
+    // B's line's, told from B's run.
+    h.get_by_label("all tracks").click();
+    h.run();
+    h.get_by_label("B's run").click();
+    h.run();
+    h.get_by_label(&format!("history #{}", b.id)).click();
+    h.run();
+    assert!(h.state().plots.selected_in_b);
+    assert_eq!(
+        h.state().plots.selected,
+        Some(SelectedMirror {
+            id: b.id,
+            ends: b_ends
+        })
+    );
+    h.get_by_label("B's run (zhu):");
+    h.get_by_label_contains(&told(&b));
+    // And A's again.
+    h.get_by_label("all tracks").click();
+    h.run();
+    h.get_by_label("A's run").click();
+    h.run();
+    h.get_by_label(&format!("history #{}", a.id)).click();
+    h.run();
+    assert!(!h.state().plots.selected_in_b);
+    h.get_by_label_contains(&told(&a));
     // B's line again, then B switched off: nothing selected.
     let at = h.state().compare.view.screen_pos(mid(&b));
     click_at(&mut h, at);

@@ -40,6 +40,8 @@ pub struct PlotsPanel {
     pub selected_in_b: bool,
     /// The table of every line tracked.
     pub tracks: TracksTable,
+    /// Whether the table lists B's run's lines (when comparing), else A's.
+    pub tracks_of_b: bool,
     /// The line the table last named, for the map to bring into view.
     reveal: Option<[Point2; 2]>,
 }
@@ -240,26 +242,40 @@ impl PlotsPanel {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },
-            PlotTab::Tracks => match run {
-                Some(r) => {
-                    let zhu_map = matches!(r.run.map, RunMap::Zhu(_));
-                    match self.tracks.ui(ui, &r.tracks, frame, zhu_map) {
-                        Some(TracksTableAction::GoTo { frame, id, ends }) => {
-                            self.mark(id, ends);
-                            self.reveal = Some(ends);
-                            return Some(frame);
+            PlotTab::Tracks => {
+                // Comparing, the table lists A's lines or B's: each run
+                // numbers its own.
+                if runs.b.is_some() {
+                    ui.horizontal(|ui| {
+                        ui.label("lines of");
+                        ui.radio_value(&mut self.tracks_of_b, false, "A's run");
+                        ui.radio_value(&mut self.tracks_of_b, true, "B's run");
+                    });
+                }
+                let in_b = self.tracks_of_b && runs.b.is_some();
+                match if in_b { runs.b } else { run } {
+                    Some(r) => {
+                        let zhu_map = matches!(r.run.map, RunMap::Zhu(_));
+                        match self.tracks.ui(ui, &r.tracks, frame, zhu_map) {
+                            Some(TracksTableAction::GoTo { frame, id, ends }) => {
+                                self.mark(id, ends);
+                                self.selected_in_b = in_b;
+                                self.reveal = Some(ends);
+                                return Some(frame);
+                            }
+                            Some(TracksTableAction::History { id, ends }) => {
+                                self.select(id, ends);
+                                self.selected_in_b = in_b;
+                                self.reveal = Some(ends);
+                            }
+                            None => {}
                         }
-                        Some(TracksTableAction::History { id, ends }) => {
-                            self.select(id, ends);
-                            self.reveal = Some(ends);
-                        }
-                        None => {}
+                    }
+                    None => {
+                        ui.label("the whole-recording run has not finished yet");
                     }
                 }
-                None => {
-                    ui.label("the whole-recording run has not finished yet");
-                }
-            },
+            }
             PlotTab::ModelGap => match gap {
                 Some(out) => model_gap_plots(ui, out),
                 None => {

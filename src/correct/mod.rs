@@ -10,4 +10,4 @@ pub use beam_paths::{
     for_each_leg, framed, ray_meets_segment, through_mirrors, widened,
 };
 pub use mirror_span::mirror_beams;
-pub use window_cut::cut_at_windows;
+pub use window_cut::{cut_at_windows, leg_stops_at_window};

@@ -60,6 +60,27 @@ pub fn cut_at_windows(
     (out, cut)
 }
 
+/// Where a turned leg of a beam (reflected by a mirror at `from`, on to
+/// `to`, its real end; laser frame, like `windows`) first crosses one of
+/// `windows`, when that is more than [`ON_MIRROR_M`] before `to`: with the
+/// cut asked for, the reflected beam ends on that pane as a straight one
+/// does ([`cut_at_windows`]). `None` when it crosses none before its end.
+pub fn leg_stops_at_window(from: Point2, to: Point2, windows: &[[Point2; 2]]) -> Option<Point2> {
+    let d = [to[0] - from[0], to[1] - from[1]];
+    let len = d[0].hypot(d[1]);
+    // (A leg of NaN ends is no leg.)
+    if len.is_nan() || len <= ON_MIRROR_M {
+        return None;
+    }
+    let u = [d[0] / len, d[1] / len];
+    windows
+        .iter()
+        .filter_map(|&[a, b]| ray_meets_segment(from, u, a, b))
+        .filter(|&t| t + ON_MIRROR_M < len)
+        .min_by(f64::total_cmp)
+        .map(|t| [from[0] + u[0] * t, from[1] + u[1] * t])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -123,5 +144,29 @@ mod tests {
         // A mirror behind the pane (x = 4) is no reason to keep a beam.
         let behind = [[[4.0, -0.5], [4.0, 0.5]]];
         assert_eq!(cut_at_windows(&scan, &windows, &behind).1, 29);
+    }
+
+    #[test]
+    fn a_reflected_leg_ends_on_the_first_pane_it_crosses_by_hand() {
+        // Reflected at (3, 0) back to (0.5, 0): panes at x = 2 and x = 1
+        // (|y| <= 1) are crossed 1 and 2 m along; the nearer one ends it.
+        let panes = [[[1.0, -1.0], [1.0, 1.0]], [[2.0, -1.0], [2.0, 1.0]]];
+        let end = leg_stops_at_window([3.0, 0.0], [0.5, 0.0], &panes).unwrap();
+        assert!(
+            (end[0] - 2.0).abs() < 1e-12 && end[1].abs() < 1e-12,
+            "{end:?}"
+        );
+        // A pane it does not reach, or one its end lies on (range noise), or
+        // one beside it: the leg is left as it is.
+        assert_eq!(leg_stops_at_window([3.0, 0.0], [2.5, 0.0], &panes), None);
+        assert_eq!(leg_stops_at_window([3.0, 0.0], [2.03, 0.0], &panes), None);
+        let beside = [[[2.0, 0.5], [2.0, 1.0]]];
+        assert_eq!(leg_stops_at_window([3.0, 0.0], [0.5, 0.0], &beside), None);
+        // At a slant: from (3, 0) to (0, 3) crosses x = 2 at (2, 1).
+        let end = leg_stops_at_window([3.0, 0.0], [0.0, 3.0], &panes[1..]).unwrap();
+        assert!(
+            (end[0] - 2.0).abs() < 1e-12 && (end[1] - 1.0).abs() < 1e-12,
+            "{end:?}"
+        );
     }
 }

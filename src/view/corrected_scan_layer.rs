@@ -1,11 +1,12 @@
 //! The current scan as corrected by the mirrors known so far: where each
 //! beam really ended (cut at the mirror, or its phantom reflected back), and
-//! at the windows' panes when asked (`correction.cut_at_windows`).
+//! at the windows' panes when asked (`correction.cut_at_windows`), reflected
+//! beams too.
 
 use super::Color;
 use super::draw_list::{Layer, Shape};
 use super::layers::LayerKind;
-use crate::correct::{CorrectionMode, cut_at_windows, for_each_leg};
+use crate::correct::{CorrectionMode, cut_at_windows, for_each_leg, leg_stops_at_window};
 use crate::geom::{Point2, Pose2};
 use crate::record::Scan;
 
@@ -27,21 +28,28 @@ pub fn build(
             .map(|s| s.map(|p| inv.transform_point(p)))
             .collect()
     };
-    let local_mirrors = local(mirrors);
+    let (local_mirrors, local_windows) = (local(mirrors), local(windows));
     let cut;
     let scan = if windows.is_empty() {
         scan
     } else {
-        cut = cut_at_windows(scan, &local(windows), &local_mirrors).0;
+        cut = cut_at_windows(scan, &local_windows, &local_mirrors).0;
         &cut
     };
     let (mut ends, mut turned) = (Vec::new(), Vec::new());
     let f = |p: Point2| laser.transform_point(p);
-    for_each_leg(scan, &local_mirrors, mode, 0.0, |from, to, hit| {
+    for_each_leg(scan, &local_mirrors, mode, 0.0, |from, mut to, hit| {
+        let reflected = from != [0.0, 0.0];
+        // A beam reflected through a window ends on the pane too.
+        if let Some(pane) =
+            leg_stops_at_window(from, to, &local_windows).filter(|_| reflected && hit)
+        {
+            to = pane;
+        }
         if hit {
             ends.push(f(to));
         }
-        if from != [0.0, 0.0] {
+        if reflected {
             turned.push([f(from), f(to)]);
         }
     });
@@ -135,6 +143,44 @@ mod tests {
         let p = end(&[]);
         assert!(
             (p[0] - 1.0).abs() < 1e-6 && (p[1] - 6.0).abs() < 1e-6,
+            "{p:?}"
+        );
+    }
+
+    #[test]
+    fn a_beam_reflected_through_a_window_asked_for_ends_on_the_pane() {
+        // The laser at (1, 1) facing +x; the beam returned at 5 m through a
+        // mirror at 45 deg through (3, 1): turned to +y there, it really
+        // ended at (3, 4), through a pane on y = 2.5 (2 <= x <= 4) on the
+        // way. Its straight path (to the phantom at (6, 1)) misses the pane.
+        let scan = one_beam_at_5_m();
+        let laser = Pose2::new(1.0, 1.0, 0.0);
+        let mirror = [[[2.5, 0.5], [3.5, 1.5]]];
+        let pane = [[[2.0, 2.5], [4.0, 2.5]]];
+        let layer = |windows: &[[Point2; 2]]| {
+            build(&scan, laser, &mirror, windows, CorrectionMode::Reflect)
+        };
+        let end = |layer: &Layer| match layer.shapes.last() {
+            Some(Shape::Points { positions, .. }) => positions[0],
+            other => panic!("{other:?}"),
+        };
+        let cut = layer(&pane);
+        let p = end(&cut);
+        assert!(
+            (p[0] - 3.0).abs() < 1e-6 && (p[1] - 2.5).abs() < 1e-6,
+            "{p:?}"
+        );
+        // Its turned leg drawn from the mirror to the pane.
+        let Shape::Segments { segments, .. } = &cut.shapes[0] else {
+            panic!("{cut:?}")
+        };
+        let [a, b] = segments[0];
+        let near = |p: Point2, q: Point2| (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6;
+        assert!(near(a, [3.0, 1.0]) && near(b, [3.0, 2.5]), "{a:?} {b:?}");
+        // Not asked for: the real surface beyond the pane.
+        let p = end(&layer(&[]));
+        assert!(
+            (p[0] - 3.0).abs() < 1e-6 && (p[1] - 4.0).abs() < 1e-6,
             "{p:?}"
         );
     }

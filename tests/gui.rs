@@ -3441,8 +3441,8 @@ fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_i
 /// Comparing A (fused) with B (Zhu), a mirror clicked on B's view is B's:
 /// its history is told from B's run, with B's numbers, and A's view marks
 /// it as `B #N`; a mirror clicked on A's view is A's again; the all-tracks
-/// tab lists either run's lines; B's line is dropped when B is no longer
-/// shown.
+/// and evaluation tabs tell either run; B's line is dropped when B is no
+/// longer shown.
 #[test]
 fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() {
     use mirrorscope::app::SelectedMirror;
@@ -3538,6 +3538,14 @@ fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() 
     h.run();
     assert!(!h.state().plots.selected_in_b);
     h.get_by_label_contains(&told(&a));
+    // The evaluation tells either run too, as the table does.
+    h.get_by_label("evaluation").click();
+    h.run();
+    h.get_by_label_contains("fused: 1 confirmed mirror(s)");
+    h.get_by_label("B's run").click();
+    h.run();
+    h.get_by_label_contains("zhu: 1 confirmed mirror(s)");
+    assert!(h.query_by_label_contains("fused: ").is_none());
     // B's line again, then B switched off: nothing selected.
     let at = h.state().compare.view.screen_pos(mid(&b));
     click_at(&mut h, at);

@@ -40,8 +40,9 @@ pub struct PlotsPanel {
     pub selected_in_b: bool,
     /// The table of every line tracked.
     pub tracks: TracksTable,
-    /// Whether the table lists B's run's lines (when comparing), else A's.
-    pub tracks_of_b: bool,
+    /// Whether the per-frame, evaluation and all-tracks tabs tell B's run
+    /// (when comparing), else A's.
+    pub of_b: bool,
     /// The line the table last named, for the map to bring into view.
     reveal: Option<[Point2; 2]>,
 }
@@ -194,6 +195,29 @@ impl PlotsPanel {
         Some(line)
     }
 
+    /// The run a tab tells: comparing, A's or B's as the user picks (each
+    /// run numbers its own lines, so a line picked there is of that run);
+    /// else A's. With whether it is B's.
+    fn run_told<'r>(
+        &mut self,
+        ui: &mut egui::Ui,
+        runs: PlotRuns<'r>,
+    ) -> (Option<&'r RecordingRun>, bool) {
+        if runs.b.is_none() {
+            return (runs.a, false);
+        }
+        ui.horizontal(|ui| {
+            ui.label("run told:");
+            ui.radio_value(&mut self.of_b, false, "A's run");
+            ui.radio_value(&mut self.of_b, true, "B's run");
+        });
+        if self.of_b {
+            (runs.b, true)
+        } else {
+            (runs.a, false)
+        }
+    }
+
     /// Draws the tabs and the chosen plot for `frame`; returns the frame to
     /// go to, if one was asked for (the tracks table's buttons).
     pub fn ui(
@@ -230,30 +254,21 @@ impl PlotsPanel {
                     ui.label("no frame");
                 }
             },
-            PlotTab::PerFrame => match run {
+            PlotTab::PerFrame => match self.run_told(ui, runs).0 {
                 Some(r) => super::per_frame_plot::ui(ui, &r.run, frame),
                 None => {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },
-            PlotTab::Evaluation => match run {
+            PlotTab::Evaluation => match self.run_told(ui, runs).0 {
                 Some(r) => super::evaluation_table::ui(ui, &r.report),
                 None => {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },
             PlotTab::Tracks => {
-                // Comparing, the table lists A's lines or B's: each run
-                // numbers its own.
-                if runs.b.is_some() {
-                    ui.horizontal(|ui| {
-                        ui.label("lines of");
-                        ui.radio_value(&mut self.tracks_of_b, false, "A's run");
-                        ui.radio_value(&mut self.tracks_of_b, true, "B's run");
-                    });
-                }
-                let in_b = self.tracks_of_b && runs.b.is_some();
-                match if in_b { runs.b } else { run } {
+                let (told, in_b) = self.run_told(ui, runs);
+                match told {
                     Some(r) => {
                         let zhu_map = matches!(r.run.map, RunMap::Zhu(_));
                         match self.tracks.ui(ui, &r.tracks, frame, zhu_map) {

@@ -1940,6 +1940,19 @@ fn compare_a_with_b_lists_the_mirrors_only_one_has_and_jumps_to_them() {
         (0..3).all(|i| px[i].abs_diff(selected[i]) <= 12),
         "{px:?} at A's mirror on B's view"
     );
+    // The intensity plot tells A's frame or B's, under each one's threshold.
+    h.get_by_label("intensity by beam").click();
+    h.run();
+    let f = frame(&h);
+    h.get_by_label_contains(&format!("frame {f}: "));
+    h.get_by_label_contains("above the threshold 250");
+    h.get_by_label("B's run").click();
+    h.run();
+    h.get_by_label_contains("0 beams above the threshold 255");
+    assert!(
+        h.query_by_label_contains("above the threshold 250")
+            .is_none()
+    );
 }
 
 #[test]

@@ -55,6 +55,8 @@ pub struct PlotRuns<'a> {
     pub a: Option<&'a RecordingRun>,
     /// B's last finished run, when B is shown beside A.
     pub b: Option<&'a RecordingRun>,
+    /// B's pipeline (its per-frame detections), when B is shown beside A.
+    pub b_pipeline: Option<&'a Pipeline>,
 }
 
 /// A mirror clicked on the map: its id in the run it was last found in, and
@@ -197,13 +199,13 @@ impl PlotsPanel {
 
     /// The run a tab tells: comparing, A's or B's as the user picks (each
     /// run numbers its own lines, so a line picked there is of that run);
-    /// else A's. With whether it is B's.
+    /// else A's. With whether it is B's (B's run may not have finished).
     fn run_told<'r>(
         &mut self,
         ui: &mut egui::Ui,
         runs: PlotRuns<'r>,
     ) -> (Option<&'r RecordingRun>, bool) {
-        if runs.b.is_none() {
+        if runs.b_pipeline.is_none() {
             return (runs.a, false);
         }
         ui.horizontal(|ui| {
@@ -246,14 +248,23 @@ impl PlotsPanel {
             }
         });
         match self.tab {
-            PlotTab::Intensity => match pipeline.frame(frame) {
-                Some(data) => {
-                    super::intensity_plot::ui(ui, &data, pipeline.params().zhu.intensity_threshold)
+            PlotTab::Intensity => {
+                // B's frame under B's threshold (and B's laser calibration).
+                let pipeline = match (self.run_told(ui, runs).1, runs.b_pipeline) {
+                    (true, Some(b)) => b,
+                    _ => pipeline,
+                };
+                match pipeline.frame(frame) {
+                    Some(data) => super::intensity_plot::ui(
+                        ui,
+                        &data,
+                        pipeline.params().zhu.intensity_threshold,
+                    ),
+                    None => {
+                        ui.label("no frame");
+                    }
                 }
-                None => {
-                    ui.label("no frame");
-                }
-            },
+            }
             PlotTab::PerFrame => match self.run_told(ui, runs).0 {
                 Some(r) => super::per_frame_plot::ui(ui, &r.run, frame),
                 None => {

@@ -562,6 +562,10 @@ impl Viewer {
             let frame = self.timeline.frame;
             let run = self.params.last_run.clone();
             let b_run = self.compare.b.last_run.clone();
+            let b_pipeline = self
+                .compare
+                .enabled
+                .then(|| self.compare.pipeline(pipeline.recording()));
             let mut open = self.layout.plots;
             let shown = egui::Panel::bottom(self.panel_sizes.id("plots_panel"))
                 .resizable(true)
@@ -570,7 +574,8 @@ impl Viewer {
                     let gap = self.gap.outcome.clone();
                     let runs = PlotRuns {
                         a: run.as_deref(),
-                        b: b_run.as_deref().filter(|_| self.compare.enabled),
+                        b: b_run.as_deref().filter(|_| b_pipeline.is_some()),
+                        b_pipeline: b_pipeline.as_deref(),
                     };
                     self.plots.ui(ui, pipeline, frame, runs, gap.as_deref())
                 });

@@ -45,6 +45,9 @@ pub struct SnapshotRequest {
     /// GUI's tracks table number them): drawn where it stood last, as the
     /// GUI marks the line picked.
     pub mark: Option<usize>,
+    /// Whether `mark` names a line of B's run (`params_b`), as a line picked
+    /// on B's view is; else of A's.
+    pub mark_in_b: bool,
 }
 
 /// Where a snapshot's view looks.
@@ -122,9 +125,15 @@ impl Renderer {
             viewer.compare.show_finished(&recording, b.clone());
         }
         if let Some(id) = request.mark {
-            let run = viewer.params.last_run.as_ref().ok_or("no run")?;
-            let line = marked_line(&run.tracks, id)?;
-            viewer.plots.mark(id, [line.start, line.end]);
+            let (run, flag) = match request.mark_in_b {
+                true => (&viewer.compare.b.last_run, "--mark-b"),
+                false => (&viewer.params.last_run, "--mark"),
+            };
+            let run = run.as_ref().ok_or("no run")?;
+            let line = marked_line(&run.tracks, id, flag)?;
+            let ends = [line.start, line.end];
+            viewer.plots.mark(id, ends);
+            viewer.plots.selected_in_b = request.mark_in_b;
         }
         let shown = pipeline.clone();
         let harness = Harness::builder()
@@ -215,12 +224,17 @@ impl Renderer {
             "mirrors": known(&a.mirrors),
             "windows": known(&a.windows),
         });
+        let marked_run = match self.request.mark_in_b {
+            true => &viewer.compare.b.last_run,
+            false => &viewer.params.last_run,
+        };
         if let Some(line) = self
             .request
             .mark
-            .and_then(|id| viewer.params.last_run.as_ref()?.tracks.find(id))
+            .and_then(|id| marked_run.as_ref()?.tracks.find(id))
         {
             sidecar["marked"] = json!({
+                "run": if self.request.mark_in_b { "b" } else { "a" },
                 "id": line.id,
                 "start": line.start,
                 "end": line.end,
@@ -241,17 +255,18 @@ impl Renderer {
     }
 }
 
-/// Line `id` of `tracks`, or why there is none.
-fn marked_line(
-    tracks: &crate::pipeline::TracksReport,
+/// Line `id` of `tracks`, or why there is none (named by the `flag` that asked).
+fn marked_line<'t>(
+    tracks: &'t crate::pipeline::TracksReport,
     id: usize,
-) -> Result<&crate::pipeline::TrackLife, String> {
+    flag: &str,
+) -> Result<&'t crate::pipeline::TrackLife, String> {
     tracks.find(id).ok_or_else(|| {
         let ids: Vec<String> = tracks.tracks.iter().map(|t| t.id.to_string()).collect();
         match ids.len() {
-            0 => format!("--mark {id}: the run tracked no line"),
+            0 => format!("{flag} {id}: the run tracked no line"),
             _ => format!(
-                "--mark {id}: the run tracked no line #{id} (its lines: {})",
+                "{flag} {id}: the run tracked no line #{id} (its lines: {})",
                 ids.join(", ")
             ),
         }

@@ -46,6 +46,7 @@ fn renderer_on(
         view: ViewChoice::Fitted,
         follow: false,
         mark: None,
+        mark_in_b: false,
     };
     Renderer::new(Arc::new(rec), &request).unwrap()
 }

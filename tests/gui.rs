@@ -3508,6 +3508,14 @@ fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() 
     h.get_by_label("B's run (zhu):");
     h.get_by_label_contains(&told(&b));
     assert!(h.query_by_label_contains(&told(&a)).is_none());
+    // Its export marks B's line, and the copied command says so.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    let cmd = copy_snapshot_command(&mut h);
+    assert!(cmd.contains(&format!(" --mark-b {} ", b.id)), "{cmd}");
+    let png = dir.path().join(format!("corridor60_frame{last:06}.png"));
+    let exported = export_view(&mut h, &png);
+    assert_eq!(run_copied(&cmd, &png), exported);
     // A's mirror on A's view: A's again.
     let at = h.state().map.screen_pos(mid(&a));
     click_at(&mut h, at);

@@ -636,6 +636,28 @@ fn a_marked_line_is_drawn_where_it_stood_last() {
         assert_eq!(near_at(&p(out), 200, 158), marked, "A's view of {out}");
         assert_eq!(near_at(&p(out), 598, 158), marked, "B's view of {out}");
     }
+    // B's line N (B here has A's parameters, so the same line): marked over
+    // both too, and the sidecar says whose run it is of.
+    let o = shot_ab(&p("b.png"), &["--mark-b", &id]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(near_at(&p("b.png"), 200, 158) && near_at(&p("b.png"), 598, 158));
+    let side: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(p("b.json")).unwrap()).unwrap();
+    assert_eq!(
+        (&side["marked"]["run"], &side["marked"]["id"]),
+        (&"b".into(), &line["id"])
+    );
+    let o = shot_ab(&p("b_none.png"), &["--mark-b", "999"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--mark-b 999: the run tracked no line #999"),
+        "{}",
+        stderr(&o)
+    );
+    // Without B there is no B's line to mark.
+    let o = shot(&p("no_b.png"), &["--mark-b", &id]);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(stderr(&o).contains("--params-b"), "{}", stderr(&o));
     // A line the run never tracked.
     let o = shot(&p("none.png"), &["--mark", "999"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));

@@ -85,6 +85,10 @@ pub struct SnapshotArgs {
     /// where it stood last, as the GUI marks the line picked.
     #[arg(long, value_name = "N")]
     pub mark: Option<usize>,
+    /// With --params-b: mark line N of B's run instead, as the GUI marks a
+    /// line picked on B's view (named `B #N` over A's).
+    #[arg(long, value_name = "N", requires = "params_b", conflicts_with = "mark")]
+    pub mark_b: Option<usize>,
     /// Compare with this golden image: exit 2 on a mismatch, with IMG.diff.png and IMG.new.png beside it.
     #[arg(long, value_name = "GOLDEN.png")]
     pub compare: Option<PathBuf>,
@@ -277,7 +281,8 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
         params_b,
         view,
         follow: args.follow,
-        mark: args.mark,
+        mark: args.mark.or(args.mark_b),
+        mark_in_b: args.mark_b.is_some(),
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
     if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {

@@ -39,6 +39,7 @@ impl Viewer {
             view: crate::snapshot::ViewChoice::Camera(self.map.camera),
             follow: self.map.follow,
             mark: self.map.marked.map(|(id, _)| id),
+            mark_in_b: comparing && self.plots.selected_in_b,
         }
     }
 
@@ -140,7 +141,12 @@ impl Viewer {
             cmd.push_str(" --follow");
         }
         if let Some(id) = request.mark {
-            cmd.push_str(&format!(" --mark {id}"));
+            let flag = if request.mark_in_b {
+                "--mark-b"
+            } else {
+                "--mark"
+            };
+            cmd.push_str(&format!(" {flag} {id}"));
         }
         if request.side_by_side {
             cmd.push_str(" --side-by-side");

@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geom::Point2;
+use crate::geom::{Point2, distance};
 use crate::pipeline::{TrackFate, TrackLife, TracksReport};
 
 /// What a click in the table asks for.
@@ -89,7 +89,7 @@ fn fate_rank(f: &TrackFate) -> u8 {
 
 /// How long line `t` was where it stood last, metres.
 fn length(t: &TrackLife) -> f64 {
-    (t.end[0] - t.start[0]).hypot(t.end[1] - t.start[1])
+    distance(t.start, t.end)
 }
 
 /// `tracks` in `order`; ties go by id.

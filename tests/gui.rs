@@ -914,6 +914,45 @@ fn the_mirror_history_follows_the_mirror_clicked_not_its_old_id() {
     h.get_by_label_contains("click a confirmed mirror on the map");
 }
 
+/// The line picked stays with its recording: another file opened shows
+/// none, the first opened again has it picked again (marked, its history
+/// told), and so has the next session, which keeps the plots' tab too.
+#[test]
+fn the_line_picked_is_picked_again_when_its_recording_opens_again() {
+    use mirrorscope::app::{PlotTab, SelectedMirror, Session};
+    let lab = Path::new("recordings/lab.mcap");
+    let mut h = harness();
+    open(&mut h, lab);
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let (id, ends) = h.state().params.known_mirrors(last)[0];
+    click_mirror(&mut h, id, ends);
+    let picked = Some(SelectedMirror { id, ends });
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    assert_eq!(h.state().plots.selected, None);
+    h.get_by_label_contains("click a confirmed mirror on the map");
+    open(&mut h, lab);
+    assert_eq!(h.state().plots.selected, picked);
+    h.run();
+    assert_eq!(h.state().map.marked, Some((id, ends)));
+    h.get_by_label_contains(&format!("mirror #{id}:"));
+    // The next session: the viewer starts with the file's session, then opens the lab.
+    let toml = toml::to_string(&Session::default().capture(h.state())).unwrap();
+    assert!(toml.contains("plots_tab = \"mirror_history\""), "{toml}");
+    let saved: Session = toml::from_str(&toml).unwrap();
+    let mut next = harness();
+    saved.apply(next.state_mut());
+    assert_eq!(next.state().plots.tab, PlotTab::Mirror);
+    open(&mut next, lab);
+    assert_eq!(next.state().plots.selected, picked);
+    assert!(!next.state().plots.selected_in_b);
+    next.state_mut().timeline.frame = last;
+    next.run();
+    assert_eq!(next.state().map.marked, Some((id, ends)));
+    next.get_by_label_contains(&format!("mirror #{id}:"));
+}
+
 /// The lab's fused run tracks lines the report leaves out: the table lists
 /// them all, goes to the frame a line was dropped at, and shows its history.
 #[test]
@@ -1718,6 +1757,8 @@ fn the_session_round_trips_through_its_file() {
     v.compare.b.params.detector = mirrorscope::pipeline::DetectorKind::Zhu;
     v.plots.tracks.order = mirrorscope::app::TracksOrder::Observations;
     v.plots.tracks.only_unreported = true;
+    v.plots.tab = mirrorscope::app::PlotTab::Evaluation;
+    v.plots.of_b = true;
     // Another recording's bookmarks already in the file stay.
     let mut earlier = Session::default();
     earlier
@@ -1749,6 +1790,8 @@ fn the_session_round_trips_through_its_file() {
     assert!(w.compare.enabled);
     assert_eq!(w.compare.b.params, v.compare.b.params);
     assert_eq!(w.plots.tracks, v.plots.tracks);
+    assert_eq!(w.plots.tab, mirrorscope::app::PlotTab::Evaluation);
+    assert!(w.plots.of_b, "the plots tell B's run");
     assert!(
         std::fs::read_to_string(&file)
             .unwrap()

@@ -45,8 +45,11 @@ pub use maps_panel::{MapShown, MapSource, MapsPanel};
 pub use panel_layout::PanelLayout;
 pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotRuns, PlotTab, PlotsPanel, SelectedMirror};
-pub use recording_memory::{RecordingMemories, RecordingMemory};
-pub use session::{RecordingLasers, Session, load_session, read_session, session_path};
+pub use recording_memory::{KeptSelection, RecordingMemories, RecordingMemory};
+pub use session::{
+    RecordingLasers, SavedSelection, SelectionRun, Session, load_session, read_session,
+    session_path,
+};
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;
 pub use tracks_table::{TracksOrder, TracksTable, TracksTableAction, fate_frame};

@@ -1,6 +1,6 @@
 //! What the viewer keeps of each recording it has shown, by path: the frame
-//! it was left at, its bookmarks, the laser calibrations of A and B and the
-//! topics it is read with. A
+//! it was left at, its bookmarks, the laser calibrations of A and B, the
+//! topics it is read with and the line picked in it. A
 //! calibration belongs to a recording's laser, not to the detectors: opening
 //! another file must not turn its mount or deskew its sweeps by what the last
 //! file needed. Given back when the recording opens again, in this run or the
@@ -8,6 +8,7 @@
 
 use std::collections::BTreeMap;
 
+use super::plots_panel::SelectedMirror;
 use crate::io::TopicChoice;
 use crate::record::LaserCalibration;
 
@@ -25,6 +26,19 @@ pub struct RecordingMemory {
     /// The scan topic and pose source picked (the defaults unless the user
     /// picked others).
     pub topics: TopicChoice,
+    /// The mirror or line picked (on the map, in the tracks table), if any:
+    /// the next run of the recording takes it to its own line lying there
+    /// ([`super::PlotsPanel::follow_run`]).
+    pub selected: Option<KeptSelection>,
+}
+
+/// A line picked in a recording, kept while another is shown.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KeptSelection {
+    /// Its id in the run it was last found in, and where it lay then.
+    pub line: SelectedMirror,
+    /// Whether it is a line of B's run (picked on B's view or in B's table).
+    pub in_b: bool,
 }
 
 /// Each recording's memory, by its path as shown.

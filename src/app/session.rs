@@ -1,8 +1,9 @@
 //! What the viewer keeps across runs: the layers shown, the parameters (and
 //! the comparison's second set), the map choices, the panels' layout, the
 //! "all tracks" table's order and filter, the theme, whether the view
-//! follows the robot, the last file opened and each recording's frame,
-//! bookmarks, laser calibrations and topics ([`super::RecordingMemory`]), in
+//! follows the robot, the plots' tab and which run they tell, the last file
+//! opened and each recording's frame, bookmarks, laser calibrations, topics
+//! and line picked ([`super::RecordingMemory`]), in
 //! a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
@@ -16,8 +17,11 @@ use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
+use super::plots_panel::{PlotTab, SelectedMirror};
+use super::recording_memory::KeptSelection;
 use super::tracks_table::TracksTable;
 use super::viewer::Viewer;
+use crate::geom::Point2;
 use crate::io::IoError;
 use crate::io::TopicChoice;
 use crate::pipeline::Params;
@@ -74,7 +78,77 @@ pub struct Session {
     pub topics: BTreeMap<String, TopicChoice>,
     /// The "all tracks" table's order and filter.
     pub tracks_table: TracksTable,
+    /// The plots' tab shown: intensity, per_frame, evaluation, tracks,
+    /// mirror_history, model_gap.
+    pub plots_tab: String,
+    /// Which run the plots tell when comparing: a or b.
+    pub run_told: String,
+    /// The line picked per recording path, where one is.
+    pub selections: BTreeMap<String, SavedSelection>,
 }
+
+/// A recording's line picked, in the session file.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SavedSelection {
+    /// Its id in the run it was last found in.
+    pub id: usize,
+    /// Where it lay then (map frame, metres).
+    pub ends: [Point2; 2],
+    /// The run it is a line of: `a`, or `b` (the comparison's).
+    pub run: SelectionRun,
+}
+
+/// The run a line picked is of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SelectionRun {
+    /// A's: the parameter panel's.
+    A,
+    /// B's: the comparison's.
+    B,
+}
+
+impl From<KeptSelection> for SavedSelection {
+    fn from(k: KeptSelection) -> Self {
+        SavedSelection {
+            id: k.line.id,
+            ends: k.line.ends,
+            run: if k.in_b {
+                SelectionRun::B
+            } else {
+                SelectionRun::A
+            },
+        }
+    }
+}
+
+impl SavedSelection {
+    /// The selection kept with its recording; none when its ends are not
+    /// finite (a hand edit), which no line can lie at.
+    fn kept(&self) -> Option<KeptSelection> {
+        self.ends
+            .iter()
+            .flatten()
+            .all(|v| v.is_finite())
+            .then_some(KeptSelection {
+                line: SelectedMirror {
+                    id: self.id,
+                    ends: self.ends,
+                },
+                in_b: self.run == SelectionRun::B,
+            })
+    }
+}
+
+/// Each plots tab and its name in the session file.
+const PLOT_TABS: [(PlotTab, &str); 6] = [
+    (PlotTab::Intensity, "intensity"),
+    (PlotTab::PerFrame, "per_frame"),
+    (PlotTab::Evaluation, "evaluation"),
+    (PlotTab::Tracks, "tracks"),
+    (PlotTab::Mirror, "mirror_history"),
+    (PlotTab::ModelGap, "model_gap"),
+];
 
 /// One recording's laser calibrations in the session file.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -175,6 +249,12 @@ impl Session {
         self.compare = v.compare.enabled;
         self.params_b = v.compare.b.params.clone();
         self.tracks_table = v.plots.tracks;
+        self.plots_tab = PLOT_TABS
+            .iter()
+            .find(|(t, _)| *t == v.plots.tab)
+            .map_or("intensity", |(_, n)| n)
+            .into();
+        self.run_told = if v.plots.of_b { "b" } else { "a" }.into();
         if v.path.is_some() {
             self.last_file = v.path.clone();
         }
@@ -197,6 +277,10 @@ impl Session {
             let lasers = RecordingLasers {
                 a: memory.laser,
                 b: memory.laser_b,
+            };
+            match memory.selected {
+                Some(k) => self.selections.insert(key.clone(), k.into()),
+                None => self.selections.remove(&key),
             };
             if lasers == RecordingLasers::default() {
                 self.lasers.remove(&key);
@@ -252,11 +336,16 @@ impl Session {
             v.compare.b.params = self.params_b.clone();
         }
         v.plots.tracks = self.tracks_table;
+        if let Some((tab, _)) = PLOT_TABS.iter().find(|(_, n)| *n == self.plots_tab) {
+            v.plots.tab = *tab;
+        }
+        v.plots.of_b = self.run_told == "b";
         v.recordings = self.recordings(v);
         v.recall_recording();
     }
 
-    /// Each recording's frame, bookmarks and (valid) calibrations. A session
+    /// Each recording's frame, bookmarks, (valid) calibrations, topics and
+    /// line picked. A session
     /// from before calibrations were kept per recording had one for all, in
     /// the parameters: it was the last file's, so only that file keeps it.
     fn recordings(&self, v: &Viewer) -> super::RecordingMemories {
@@ -276,6 +365,11 @@ impl Session {
         }
         for (key, topics) in &self.topics {
             all.entry(key.clone()).or_default().topics = topics.clone();
+        }
+        for (key, saved) in &self.selections {
+            if let Some(kept) = saved.kept() {
+                all.entry(key.clone()).or_default().selected = Some(kept);
+            }
         }
         for (key, lasers) in &self.lasers {
             let memory = all.entry(key.clone()).or_default();
@@ -297,6 +391,33 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_recordings_line_picked_is_read_back_and_ends_not_finite_are_left_out() {
+        let session: Session = toml::from_str(
+            "plots_tab = \"no_such_tab\"\nrun_told = \"b\"\n\
+             [selections.\"a.mcap\"]\nid = 3\nends = [[4.0, 0.0], [5.0, 0.25]]\nrun = \"b\"\n\
+             [selections.\"b.mcap\"]\nid = 1\nends = [[nan, 0.0], [1.0, 0.0]]\nrun = \"a\"\n",
+        )
+        .unwrap();
+        let mut v = Viewer::new();
+        session.apply(&mut v);
+        let kept = v.recordings["a.mcap"].selected.unwrap();
+        assert_eq!(kept.line.id, 3);
+        assert_eq!(kept.line.ends, [[4.0, 0.0], [5.0, 0.25]]);
+        assert!(kept.in_b);
+        assert!(!v.recordings.contains_key("b.mcap"));
+        // An unknown tab leaves the default; B's run is told.
+        assert_eq!(v.plots.tab, super::super::PlotTab::Intensity);
+        assert!(v.plots.of_b);
+        // And written as read.
+        let again = Session::default().capture(&v);
+        assert_eq!(again.selections["a.mcap"], session.selections["a.mcap"]);
+        assert_eq!(again.run_told, "b");
+        // A run named neither a nor b makes the file unreadable, as any field of another type.
+        let odd = "[selections.\"a.mcap\"]\nid = 3\nends = [[4.0, 0.0], [5.0, 0.0]]\nrun = \"c\"\n";
+        assert!(toml::from_str::<Session>(odd).is_err());
+    }
 
     #[test]
     fn a_layer_added_since_the_session_was_saved_is_shown_as_by_default() {

@@ -157,14 +157,18 @@ impl Viewer {
     /// the one it was left at, [`super::RecordingMemory::frame`]), with none
     /// of the last one's results (its runs, A's and B's, the mirror
     /// selected, the simulation and the model gap) until its own run
-    /// finishes.
+    /// finishes; the line picked in it when it was shown before is picked
+    /// again.
     fn show(&mut self, pipeline: Arc<Pipeline>) {
         self.timeline = Timeline::default();
         self.shown_other();
         self.shown_path = self.path.clone();
-        // At the frame it was left at, if it was shown before.
-        self.timeline.frame = self.remembered().map_or(0, |m| m.frame);
-        self.plots.selected = None;
+        // At the frame it was left at, with the line picked then, if it was shown before.
+        let (frame, selected) = self
+            .remembered()
+            .map_or((0, None), |m| (m.frame, m.selected));
+        self.timeline.frame = frame;
+        self.recall_selection(selected);
         self.params.last_run = None;
         self.compare.b.last_run = None;
         self.map.fit_requested = true;

@@ -67,6 +67,7 @@ impl Viewer {
         } else {
             self.show(before.pipeline);
             self.timeline.frame = before.memory.frame;
+            self.recall_selection(before.memory.selected);
         }
         self.load_error = Some(error);
     }

@@ -1,7 +1,7 @@
 //! What the viewer keeps of each recording it shows, and gives back when
 //! the recording opens again ([`RecordingMemory`]).
 
-use super::super::recording_memory::{RecordingMemories, RecordingMemory};
+use super::super::recording_memory::{KeptSelection, RecordingMemories, RecordingMemory};
 use super::Viewer;
 
 impl Viewer {
@@ -25,14 +25,15 @@ impl Viewer {
         all
     }
 
-    /// What the panels hold of the recording shown: its frame, bookmarks and
-    /// calibrations.
+    /// What the panels hold of the recording shown: its frame, bookmarks,
+    /// calibrations and the line picked.
     pub(super) fn shown_memory(&self) -> RecordingMemory {
-        // The timeline's frame is another file's while this one loads.
-        let frame = if self.shown_path == self.path {
-            self.timeline.frame
+        // The timeline's frame and the selection are another file's while this one loads.
+        let (frame, selected) = if self.shown_path == self.path {
+            (self.timeline.frame, self.kept_selection())
         } else {
-            self.remembered().map_or(0, |m| m.frame)
+            self.remembered()
+                .map_or((0, None), |m| (m.frame, m.selected))
         };
         RecordingMemory {
             frame,
@@ -45,7 +46,24 @@ impl Viewer {
             laser: self.params.params.laser,
             laser_b: self.compare.b.params.laser,
             topics: self.topics.clone(),
+            selected,
         }
+    }
+
+    /// The line picked, as the recording keeps it.
+    fn kept_selection(&self) -> Option<KeptSelection> {
+        Some(KeptSelection {
+            line: self.plots.selected?,
+            in_b: self.plots.selected_in_b,
+        })
+    }
+
+    /// Picks `kept` again (none: nothing picked), as a recording shown
+    /// again had it; the map marks it where it lay until the recording's
+    /// run finishes and names its own line there.
+    pub(super) fn recall_selection(&mut self, kept: Option<KeptSelection>) {
+        self.plots.selected = kept.map(|k| k.line);
+        self.plots.selected_in_b = kept.is_some_and(|k| k.in_b);
     }
 
     /// Gives the panels what was kept of the recording at `path`: its

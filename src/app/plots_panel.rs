@@ -28,6 +28,42 @@ pub enum PlotTab {
     ModelGap,
 }
 
+impl PlotTab {
+    /// Every tab, in the order the panel shows them.
+    pub const ALL: [PlotTab; 6] = [
+        PlotTab::Intensity,
+        PlotTab::PerFrame,
+        PlotTab::Evaluation,
+        PlotTab::Tracks,
+        PlotTab::Mirror,
+        PlotTab::ModelGap,
+    ];
+
+    /// What the tab says.
+    pub fn label(self) -> &'static str {
+        match self {
+            PlotTab::Intensity => "intensity by beam",
+            PlotTab::PerFrame => "per frame",
+            PlotTab::Evaluation => "evaluation",
+            PlotTab::Tracks => "all tracks",
+            PlotTab::Mirror => "mirror history",
+            PlotTab::ModelGap => "model gap",
+        }
+    }
+
+    /// Its name in the session file.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlotTab::Intensity => "intensity",
+            PlotTab::PerFrame => "per_frame",
+            PlotTab::Evaluation => "evaluation",
+            PlotTab::Tracks => "tracks",
+            PlotTab::Mirror => "mirror_history",
+            PlotTab::ModelGap => "model_gap",
+        }
+    }
+}
+
 /// Panel state.
 #[derive(Debug, Default)]
 pub struct PlotsPanel {
@@ -236,15 +272,8 @@ impl PlotsPanel {
         // keep the sliver. Fill it instead.
         ui.set_min_height(ui.available_height());
         ui.horizontal(|ui| {
-            for (tab, name) in [
-                (PlotTab::Intensity, "intensity by beam"),
-                (PlotTab::PerFrame, "per frame"),
-                (PlotTab::Evaluation, "evaluation"),
-                (PlotTab::Tracks, "all tracks"),
-                (PlotTab::Mirror, "mirror history"),
-                (PlotTab::ModelGap, "model gap"),
-            ] {
-                ui.selectable_value(&mut self.tab, tab, name);
+            for tab in PlotTab::ALL {
+                ui.selectable_value(&mut self.tab, tab, tab.label());
             }
         });
         match self.tab {

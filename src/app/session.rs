@@ -140,16 +140,6 @@ impl SavedSelection {
     }
 }
 
-/// Each plots tab and its name in the session file.
-const PLOT_TABS: [(PlotTab, &str); 6] = [
-    (PlotTab::Intensity, "intensity"),
-    (PlotTab::PerFrame, "per_frame"),
-    (PlotTab::Evaluation, "evaluation"),
-    (PlotTab::Tracks, "tracks"),
-    (PlotTab::Mirror, "mirror_history"),
-    (PlotTab::ModelGap, "model_gap"),
-];
-
 /// One recording's laser calibrations in the session file.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
@@ -249,11 +239,7 @@ impl Session {
         self.compare = v.compare.enabled;
         self.params_b = v.compare.b.params.clone();
         self.tracks_table = v.plots.tracks;
-        self.plots_tab = PLOT_TABS
-            .iter()
-            .find(|(t, _)| *t == v.plots.tab)
-            .map_or("intensity", |(_, n)| n)
-            .into();
+        self.plots_tab = v.plots.tab.name().into();
         self.run_told = if v.plots.of_b { "b" } else { "a" }.into();
         if v.path.is_some() {
             self.last_file = v.path.clone();
@@ -336,8 +322,11 @@ impl Session {
             v.compare.b.params = self.params_b.clone();
         }
         v.plots.tracks = self.tracks_table;
-        if let Some((tab, _)) = PLOT_TABS.iter().find(|(_, n)| *n == self.plots_tab) {
-            v.plots.tab = *tab;
+        if let Some(tab) = PlotTab::ALL
+            .into_iter()
+            .find(|t| t.name() == self.plots_tab)
+        {
+            v.plots.tab = tab;
         }
         v.plots.of_b = self.run_told == "b";
         v.recordings = self.recordings(v);

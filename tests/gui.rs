@@ -1252,6 +1252,29 @@ fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
         "no band"
     );
     h.get_by_label("confirmed window (fused detector)");
+    // Its history: each frame's verdict, by most of its beams through the
+    // pane (seen through, never mostly reflected), apart from the frames
+    // with some beams reflected (a few of the room's beams mirror a wall).
+    let run = h.state().params.last_run.clone().unwrap();
+    let window = &run.report.windows[0];
+    let evidence = window.evidence.as_ref().unwrap();
+    assert_eq!(evidence.reflected_frames, 0);
+    assert!(evidence.see_through_frames > 400, "{evidence:?}");
+    click_mirror(&mut h, window.id, [window.start, window.end]);
+    h.get_by_label_contains(&format!(
+        "beams through it: 0 frames mostly reflected, {} mostly passed, ",
+        evidence.see_through_frames
+    ));
+    let some_reflected = run
+        .run
+        .surface_tallies
+        .iter()
+        .filter(|t| t.track == window.id && t.crossing.reflected > 0)
+        .count();
+    assert!(some_reflected > 100, "{some_reflected}");
+    h.get_by_label_contains(&format!(
+        "frames with some beams reflected: {some_reflected}, passed: "
+    ));
 }
 
 #[test]
@@ -2680,7 +2703,7 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
         .expect("the window known on the last frame");
     click_mirror(&mut h, id, ends);
     h.get_by_label_contains(&format!("window #{id}: (2.00, "));
-    h.get_by_label_contains("0 frames reflected, 0 passed, ");
+    h.get_by_label_contains("0 frames mostly reflected, 0 mostly passed, ");
     h.get_by_label_contains(" lost; ");
     h.get_by_label_contains("judged Window");
     // Below it, its beams frame by frame: lost ones on every frame that counted any.
@@ -2691,7 +2714,7 @@ fn a_pane_onto_open_space_is_judged_a_window_by_its_lost_beams_in_its_history() 
         .filter(|t| t.track == id && t.lost > 0)
         .count();
     assert!(lost >= 20, "{lost}");
-    h.get_by_label_contains("frames with beams reflected: 0, passed: 0, ");
+    h.get_by_label_contains("frames with some beams reflected: 0, passed: 0, ");
     h.get_by_label_contains(&format!(", lost: {lost} (plotted right: beams per frame"));
 }
 

@@ -77,6 +77,10 @@ pub fn ui(
         return;
     };
     if let Some(e) = &mirror.evidence {
+        // A frame votes once, by most of its beams through the line (the
+        // evidence); the tallies below count every frame some beams said
+        // each of: a pane whose room behind happens to mirror a few walls has
+        // hundreds of frames with some beams reflected and none mostly.
         // Said only where it happened: most mirrors stand in no corner.
         let corner = match e.corner_frames {
             0 => String::new(),
@@ -94,7 +98,7 @@ pub fn ui(
         };
         ui.label(format!(
             "evidence: {} intensity, {} gap, {} head-on observations{saturated}; beams through it: {} \
-             frames reflected, {} passed, {} lost; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
+             frames mostly reflected, {} mostly passed, {} lost; {} frames saw it solid at a slant; sonar: {} echoes, {} through; judged {judged:?}; \
              mean NIS {:.2}{corner}{cut}",
             e.intensity,
             e.gap,
@@ -135,7 +139,7 @@ pub fn ui(
     let voted = votes.iter().any(|(_, v)| !v.is_empty());
     if voted {
         ui.label(format!(
-            "frames with beams {} (plotted right: beams per frame; the surface_votes layer draws one frame's)",
+            "frames with some beams {} (plotted right: beams per frame; the surface_votes layer draws one frame's)",
             votes
                 .iter()
                 .map(|(vote, v)| format!("{}: {}", vote.name(), v.len()))

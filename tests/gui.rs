@@ -2137,6 +2137,12 @@ fn the_plots_panel_keeps_its_size_whatever_its_tab_shows() {
     let mut h = harness();
     open(&mut h, Path::new("recordings/intel.mcap"));
     h.get_by_label("this scan carries no intensities");
+    // The parameter panel says why Zhu's threshold finds nothing, not "0 beams above it".
+    h.get_by_label("this frame's scan carries no intensities: Zhu's threshold finds nothing");
+    assert!(
+        h.query_by_label_contains("beams above the threshold on this frame")
+            .is_none()
+    );
     let default = mirrorscope::app::PanelLayout::default().plots_height;
     for tab in [
         "intensity by beam",

@@ -410,12 +410,22 @@ impl Viewer {
             } else {
                 pipeline.clone()
             };
-            let beams_above = edited.frame(self.timeline.frame).map_or(0, |d| {
-                d.zhu
-                    .iter()
-                    .map(|z| z.detection.run_len(d.beam_count))
-                    .sum::<usize>()
-            });
+            // A scan without intensities gives Zhu's detector nothing to threshold: said so.
+            let threshold_line = match edited.frame(self.timeline.frame) {
+                Some(d) if !d.beams.is_empty() && d.beams.iter().all(|b| b.intensity.is_none()) => {
+                    "this frame's scan carries no intensities: Zhu's threshold finds nothing"
+                        .to_string()
+                }
+                d => {
+                    let above = d.map_or(0, |d| {
+                        d.zhu
+                            .iter()
+                            .map(|z| z.detection.run_len(d.beam_count))
+                            .sum::<usize>()
+                    });
+                    format!("beams above the threshold on this frame: {above}")
+                }
+            };
             let mut params_changed = false;
             let mut b_changed = false;
             // Both runs are collected whichever set the sliders show.
@@ -436,9 +446,7 @@ impl Viewer {
                                 (true, false) => "Parameters (A)",
                                 _ => "Parameters",
                             });
-                            ui.label(format!(
-                                "beams above the threshold on this frame: {beams_above}"
-                            ));
+                            ui.label(threshold_line);
                             if editing_b {
                                 b_changed = self.compare.b.ui(ui);
                             } else {

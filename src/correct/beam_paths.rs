@@ -147,14 +147,35 @@ fn nearest_crossings(
     nearest
 }
 
-/// Per beam, the nearest of `mirrors` (laser frame, lengthened where framed,
-/// see [`widened`]) its ray crosses, whatever it returned from:
-/// `(distance, mirror)`.
-pub(super) fn nearest_mirror_crossings(
-    scan: &Scan,
-    mirrors: &[[Point2; 2]],
-) -> Vec<Option<(f64, usize)>> {
-    nearest_crossings(scan, &scan.directions(), &spans(scan, mirrors))
+/// A scan's mirrors as its beams meet them: each [`widened`] for the scan
+/// (judged on the ranges it was made from), and per beam the nearest it
+/// crosses, `(distance, mirror)`, whatever the beam returned from. Made once
+/// per scan and shared by the corrections that ask: the window cut
+/// ([`super::cut_at_windows`]) and then the mirror's.
+#[derive(Debug, Clone)]
+pub struct MirrorCrossings {
+    /// The mirrors, lengthened where framed.
+    spans: Vec<[Point2; 2]>,
+    /// Per beam, the nearest span its ray crosses.
+    nearest: Vec<Option<(f64, usize)>>,
+}
+
+impl MirrorCrossings {
+    /// The crossings of `scan`'s beams with `mirrors` (laser frame).
+    pub fn new(scan: &Scan, mirrors: &[[Point2; 2]]) -> Self {
+        let spans: Vec<_> = mirrors.iter().map(|&m| widened(scan, m)).collect();
+        let nearest = if spans.is_empty() {
+            vec![None; scan.len()]
+        } else {
+            nearest_crossings(scan, &scan.directions(), &spans)
+        };
+        MirrorCrossings { spans, nearest }
+    }
+
+    /// Per beam, the nearest mirror its ray crosses: `(distance, mirror)`.
+    pub fn nearest(&self) -> &[Option<(f64, usize)>] {
+        &self.nearest
+    }
 }
 
 /// Per beam, the nearest mirror (laser frame) it passed through on paper:
@@ -163,25 +184,23 @@ pub(super) fn nearest_mirror_crossings(
 /// returned from beyond it, or returned nothing; `None` for every other beam
 /// (a return on the mirror itself, within [`ON_MIRROR_M`], or before it).
 pub fn through_mirrors(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<Option<(f64, usize)>> {
-    through_spans(scan, mirrors, &spans(scan, mirrors))
+    let crossed = MirrorCrossings::new(scan, mirrors);
+    through_crossed(scan, &scan.directions(), mirrors, &crossed)
 }
 
-/// Each of `mirrors` [`widened`] for `scan`.
-fn spans(scan: &Scan, mirrors: &[[Point2; 2]]) -> Vec<[Point2; 2]> {
-    mirrors.iter().map(|&m| widened(scan, m)).collect()
-}
-
-/// [`through_mirrors`] with `mirrors` already [`widened`] into `spans`.
-fn through_spans(
+/// [`through_mirrors`] with the crossings made already (`dirs`: `scan`'s
+/// beam directions). `scan` may be the one they were made of with ranges
+/// cut since (at windows): only its returns are read.
+fn through_crossed(
     scan: &Scan,
+    dirs: &[[f64; 2]],
     mirrors: &[[Point2; 2]],
-    spans: &[[Point2; 2]],
+    crossed: &MirrorCrossings,
 ) -> Vec<Option<(f64, usize)>> {
-    if spans.is_empty() {
+    if crossed.spans.is_empty() {
         return vec![None; scan.len()];
     }
-    let dirs = scan.directions();
-    let crossings = nearest_crossings(scan, &dirs, spans);
+    let crossings = &crossed.nearest;
     let mut through = crossings.clone();
     for (k, c) in through.iter_mut().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
@@ -191,7 +210,7 @@ fn through_spans(
         .filter(|&k| {
             through[k].is_some_and(|(t, m)| {
                 let at = [dirs[k][0] * t, dirs[k][1] * t];
-                near_seen_end(mirrors[m], at) && went_by(scan, &crossings, &through, k, m)
+                near_seen_end(mirrors[m], at) && went_by(scan, crossings, &through, k, m)
             })
         })
         .collect();
@@ -282,12 +301,26 @@ pub fn for_each_leg(
     mirrors: &[[Point2; 2]],
     mode: CorrectionMode,
     no_return_m: f64,
+    leg: impl FnMut(Point2, Point2, bool),
+) -> usize {
+    let crossed = MirrorCrossings::new(scan, mirrors);
+    for_each_leg_crossed(scan, mirrors, &crossed, mode, no_return_m, leg)
+}
+
+/// [`for_each_leg`] with the crossings made already, of `scan` as it was
+/// recorded when its ranges have been cut since (at windows).
+pub fn for_each_leg_crossed(
+    scan: &Scan,
+    mirrors: &[[Point2; 2]],
+    crossed: &MirrorCrossings,
+    mode: CorrectionMode,
+    no_return_m: f64,
     mut leg: impl FnMut(Point2, Point2, bool),
 ) -> usize {
     let dirs = scan.directions();
+    let through = through_crossed(scan, &dirs, mirrors, crossed);
     // A turned beam meets the next mirror by the same spans as the first.
-    let spans = spans(scan, mirrors);
-    let through = through_spans(scan, mirrors, &spans);
+    let spans = &crossed.spans;
     let mut corrected = 0;
     for (k, d) in dirs.iter().enumerate() {
         let range = scan.is_return(k).then(|| scan.ranges[k] as f64);
@@ -304,7 +337,7 @@ pub fn for_each_leg(
             CorrectionMode::Cut => leg([0.0, 0.0], at, true),
             CorrectionMode::Reflect => {
                 leg([0.0, 0.0], at, false);
-                reflect_on(at, *d, reach - t, m, &spans, range.is_some(), &mut leg);
+                reflect_on(at, *d, reach - t, m, spans, range.is_some(), &mut leg);
             }
         }
     }
@@ -362,9 +395,20 @@ fn reflect_on(
 /// nearest crossing; everything else as it was. Returns the scan and how many
 /// beams were cut.
 pub fn cut_scan(scan: &Scan, mirrors: &[[Point2; 2]]) -> (Scan, usize) {
+    cut_scan_crossed(scan, mirrors, &MirrorCrossings::new(scan, mirrors))
+}
+
+/// [`cut_scan`] with the crossings made already, of `scan` as it was
+/// recorded when its ranges have been cut since (at windows).
+pub fn cut_scan_crossed(
+    scan: &Scan,
+    mirrors: &[[Point2; 2]],
+    crossed: &MirrorCrossings,
+) -> (Scan, usize) {
     let mut out = scan.clone();
     let mut cut = 0;
-    for (k, c) in through_mirrors(scan, mirrors).into_iter().enumerate() {
+    let through = through_crossed(scan, &scan.directions(), mirrors, crossed);
+    for (k, c) in through.into_iter().enumerate() {
         if let Some((t, _)) = c {
             out.ranges[k] = t as f32;
             cut += 1;

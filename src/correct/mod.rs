@@ -6,8 +6,9 @@ mod mirror_span;
 mod window_cut;
 
 pub use beam_paths::{
-    CorrectionMode, END_MARGIN_M, FRAME_DEPTH_M, FRAME_PROBE_M, ON_MIRROR_M, cut_scan,
-    for_each_leg, framed, ray_meets_segment, through_mirrors, widened,
+    CorrectionMode, END_MARGIN_M, FRAME_DEPTH_M, FRAME_PROBE_M, MirrorCrossings, ON_MIRROR_M,
+    cut_scan, cut_scan_crossed, for_each_leg, for_each_leg_crossed, framed, ray_meets_segment,
+    through_mirrors, widened,
 };
 pub use mirror_span::mirror_beams;
 pub use window_cut::{cut_at_windows, leg_stops_at_window};

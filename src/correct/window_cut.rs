@@ -10,24 +10,25 @@
 //! default, and the map itself is not cut (it keeps the room seen through
 //! the glass).
 
-use super::beam_paths::{ON_MIRROR_M, nearest_mirror_crossings, ray_meets_segment};
+use super::beam_paths::{MirrorCrossings, ON_MIRROR_M, ray_meets_segment};
 use super::mirror_span::mirror_beams;
 use crate::geom::Point2;
 use crate::record::Scan;
 
 /// `scan` with every beam that crosses one of `windows` (laser frame, like
-/// `mirrors`) and returned from more than [`ON_MIRROR_M`] beyond it, or
+/// the mirrors) and returned from more than [`ON_MIRROR_M`] beyond it, or
 /// returned nothing, ended at the nearest pane it crosses. A beam that meets
-/// a mirror first (by the spans the mirror cut uses, lengthened where framed)
-/// is left to the mirror's correction: its straight line past the mirror is
-/// phantom space, where a pane on that line lies in no beam's real path. A
-/// beam that returned from the pane itself (a strong head-on return) keeps
-/// its range. Intensities are kept. Returns the scan and how many beams were
-/// cut.
+/// a mirror first (`mirrors`: the mirrors' crossings of `scan`, which the
+/// mirror's correction then takes too: [`super::cut_scan_crossed`],
+/// [`super::for_each_leg_crossed`]) is left to that correction: its straight
+/// line past the mirror is phantom space, where a pane on that line lies in
+/// no beam's real path. A beam that returned from the pane itself (a strong
+/// head-on return) keeps its range. Intensities are kept. Returns the scan
+/// and how many beams were cut.
 pub fn cut_at_windows(
     scan: &Scan,
     windows: &[[Point2; 2]],
-    mirrors: &[[Point2; 2]],
+    mirrors: &MirrorCrossings,
 ) -> (Scan, usize) {
     let mut out = scan.clone();
     if windows.is_empty() || scan.is_empty() {
@@ -44,7 +45,7 @@ pub fn cut_at_windows(
             }
         }
     }
-    let mirror_first = nearest_mirror_crossings(scan, mirrors);
+    let mirror_first = mirrors.nearest();
     let mut cut = 0;
     for (k, pane) in nearest.into_iter().enumerate() {
         let Some(t) = pane else { continue };
@@ -85,6 +86,11 @@ pub fn leg_stops_at_window(from: Point2, to: Point2, windows: &[[Point2; 2]]) ->
 mod tests {
     use super::*;
 
+    /// [`cut_at_windows`] with `mirrors` (laser frame) crossed by `scan`.
+    fn cut(scan: &Scan, windows: &[[Point2; 2]], mirrors: &[[Point2; 2]]) -> (Scan, usize) {
+        cut_at_windows(scan, windows, &MirrorCrossings::new(scan, mirrors))
+    }
+
     /// One beam per degree from -45 to 45 deg. A window on x = 2 over
     /// |y| <= 0.5 with the room behind it (a wall at x = 6 seen through it);
     /// beside the pane the wall x = 2 it sits in: the mirror cut's corridor,
@@ -97,7 +103,7 @@ mod tests {
     fn beams_through_the_pane_end_on_it_and_the_rest_stay_by_hand() {
         // atan(0.5 / 2) = 14.04 deg: beams -14 .. 14 pass the pane, 29 of them.
         let (scan, windows) = window_in_a_wall();
-        let (out, n) = cut_at_windows(&scan, &windows, &[]);
+        let (out, n) = cut(&scan, &windows, &[]);
         assert_eq!(n, 29);
         for (k, d) in (-45i32..=45).enumerate() {
             let a = (d as f64).to_radians();
@@ -113,7 +119,7 @@ mod tests {
         let mut scan = scan;
         scan.ranges[45] = 2.03;
         scan.ranges[46] = f32::INFINITY;
-        let (out, n) = cut_at_windows(&scan, &windows, &[]);
+        let (out, n) = cut(&scan, &windows, &[]);
         assert_eq!(n, 28);
         assert_eq!(out.ranges[45], 2.03);
         assert!((out.ranges[46] as f64 - 2.0 / 1f64.to_radians().cos()).abs() < 1e-5);
@@ -130,7 +136,7 @@ mod tests {
         // margin lengthens it.
         let (scan, windows) = window_in_a_wall();
         let mirror = [[[1.0, -0.01], [1.0, 0.5]]];
-        let (out, n) = cut_at_windows(&scan, &windows, &mirror);
+        let (out, n) = cut(&scan, &windows, &mirror);
         assert_eq!(n, 14);
         for (k, d) in (-45i32..=45).enumerate() {
             let a = (d as f64).to_radians();
@@ -143,7 +149,7 @@ mod tests {
         }
         // A mirror behind the pane (x = 4) is no reason to keep a beam.
         let behind = [[[4.0, -0.5], [4.0, 0.5]]];
-        assert_eq!(cut_at_windows(&scan, &windows, &behind).1, 29);
+        assert_eq!(cut(&scan, &windows, &behind).1, 29);
     }
 
     #[test]

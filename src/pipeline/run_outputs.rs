@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use super::Params;
 use super::grids::{IncrementalMaps, MapInputs, RecordingMaps};
 use super::report::ReportMirror;
-use crate::correct::{cut_at_windows, cut_scan};
+use crate::correct::{MirrorCrossings, cut_at_windows, cut_scan_crossed};
 use crate::grid::OccupancyGrid;
 use crate::record::{Recording, Scan};
 
@@ -136,14 +136,16 @@ impl RunOutputs<'_> {
                 .collect()
         };
         let mirrors = local(self.mirrors);
+        // The mirrors' crossings of the scan as recorded, for both cuts.
+        let crossed = MirrorCrossings::new(scan, &mirrors);
         let scan = if self.cut_at_windows {
-            Cow::Owned(cut_at_windows(scan, &local(self.windows), &mirrors).0)
+            Cow::Owned(cut_at_windows(scan, &local(self.windows), &crossed).0)
         } else {
             Cow::Borrowed(scan)
         };
         Some(RunOutput::Corrected(
             f.stamp_ns,
-            cut_scan(&scan, &mirrors).0,
+            cut_scan_crossed(&scan, &mirrors, &crossed).0,
         ))
     }
 

@@ -6,7 +6,9 @@
 use super::Color;
 use super::draw_list::{Layer, Shape};
 use super::layers::LayerKind;
-use crate::correct::{CorrectionMode, cut_at_windows, for_each_leg, leg_stops_at_window};
+use crate::correct::{
+    CorrectionMode, MirrorCrossings, cut_at_windows, for_each_leg_crossed, leg_stops_at_window,
+};
 use crate::geom::{Point2, Pose2};
 use crate::record::Scan;
 
@@ -29,30 +31,39 @@ pub fn build(
             .collect()
     };
     let (local_mirrors, local_windows) = (local(mirrors), local(windows));
+    // The mirrors' crossings of the scan as recorded, for both cuts.
+    let crossed = MirrorCrossings::new(scan, &local_mirrors);
     let cut;
     let scan = if windows.is_empty() {
         scan
     } else {
-        cut = cut_at_windows(scan, &local_windows, &local_mirrors).0;
+        cut = cut_at_windows(scan, &local_windows, &crossed).0;
         &cut
     };
     let (mut ends, mut turned) = (Vec::new(), Vec::new());
     let f = |p: Point2| laser.transform_point(p);
-    for_each_leg(scan, &local_mirrors, mode, 0.0, |from, mut to, hit| {
-        let reflected = from != [0.0, 0.0];
-        // A beam reflected through a window ends on the pane too.
-        if let Some(pane) =
-            leg_stops_at_window(from, to, &local_windows).filter(|_| reflected && hit)
-        {
-            to = pane;
-        }
-        if hit {
-            ends.push(f(to));
-        }
-        if reflected {
-            turned.push([f(from), f(to)]);
-        }
-    });
+    for_each_leg_crossed(
+        scan,
+        &local_mirrors,
+        &crossed,
+        mode,
+        0.0,
+        |from, mut to, hit| {
+            let reflected = from != [0.0, 0.0];
+            // A beam reflected through a window ends on the pane too.
+            if let Some(pane) =
+                leg_stops_at_window(from, to, &local_windows).filter(|_| reflected && hit)
+            {
+                to = pane;
+            }
+            if hit {
+                ends.push(f(to));
+            }
+            if reflected {
+                turned.push([f(from), f(to)]);
+            }
+        },
+    );
     let mut shapes = Vec::new();
     if !turned.is_empty() {
         shapes.push(Shape::Segments {

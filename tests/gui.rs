@@ -1332,10 +1332,40 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
     let saved = mirrorscope::io::read_params_file(&file).unwrap();
     assert_eq!(saved.zhu.intensity_threshold, 240.0);
     h.get_by_label_contains("saved ");
+    // The panel lists what differs from the defaults; one reset puts that
+    // one back and leaves the other.
+    h.get_by_role_and_label(Role::Slider, "gap jump d (m)")
+        .set_value_accesskit(2.5);
+    h.run();
+    h.get_by_label("2 parameter(s) differ from the papers' values:");
+    h.get_by_label("zhu.intensity_threshold = 240.0 (default 250.0)");
+    h.get_by_label("yang_wang.gap_jump_m = 2.5 (default 1.5)");
+    h.get_by_label("reset yang_wang.gap_jump_m").click();
+    h.run();
+    let p = &h.state().params.params;
+    assert_eq!(
+        (p.yang_wang.gap_jump_m, p.zhu.intensity_threshold),
+        (1.5, 240.0)
+    );
+    h.get_by_label("1 parameter(s) differ from the papers' values:");
+    assert!(h.query_by_label("reset yang_wang.gap_jump_m").is_none());
+    wait_while(&mut h, |v| v.params.is_running());
+    assert_eq!(
+        h.state()
+            .params
+            .last_run
+            .clone()
+            .unwrap()
+            .params
+            .yang_wang
+            .gap_jump_m,
+        1.5
+    );
     // Reset, then load it back: the slider's value returns and the recording reruns.
     h.get_by_label("Reset to the papers' values").click();
     h.run();
     assert_eq!(h.state().params.params.zhu.intensity_threshold, 250.0);
+    h.get_by_label("every parameter is the papers' value (the default)");
     wait_while(&mut h, |v| v.params.is_running());
     h.get_by_label("Load params").click();
     h.run();

@@ -2,6 +2,7 @@
 //! the `pipeline`; it computes nothing about the data itself.
 
 mod bookmarks_panel;
+mod changed_params;
 mod compare_panel;
 mod evaluation_table;
 mod file_error;

@@ -679,14 +679,7 @@ impl ParamsPanel {
         );
         changed |= self.correction_ui(ui);
         changed |= self.file_ui(ui);
-        if ui
-            .button("Reset to the papers' values")
-            .on_hover_text("Every parameter back to its default")
-            .clicked()
-        {
-            self.params = Params::default();
-            changed = true;
-        }
+        changed |= super::changed_params::ui(ui, &mut self.params);
         if let Some((_, total, _)) = &self.pending {
             let done = self.progress.load(Ordering::Relaxed) as f32 / (*total).max(1) as f32;
             ui.add(egui::ProgressBar::new(done).text("rerunning the recording"));

@@ -78,11 +78,63 @@ impl Params {
         }
         Ok(())
     }
+
+    /// These parameters with the one named `name` (dotted, as in the file
+    /// and in [`super::params_diff`]: `zhu.intensity_threshold`) back to its
+    /// default; `None` when no parameter has that name. (By the file's form,
+    /// so one name reaches every field; the result is not validated, as a
+    /// slider's move is not: back at its default, one may contradict another
+    /// that was moved.)
+    pub fn with_default_of(&self, name: &str) -> Option<Params> {
+        let (mut value, default) = (
+            toml::Value::try_from(self).ok()?,
+            toml::Value::try_from(Params::default()).ok()?,
+        );
+        let path: Vec<&str> = name.split('.').collect();
+        let (leaf, parents) = path.split_last()?;
+        let table = |v: toml::Value| -> Option<toml::Value> {
+            parents.iter().try_fold(v, |v, p| v.get(p).cloned())
+        };
+        let wanted = table(default)?.get(leaf)?.clone();
+        if wanted.is_table() {
+            return None;
+        }
+        let here = parents
+            .iter()
+            .try_fold(&mut value, |v, p| v.get_mut(p))?
+            .as_table_mut()?;
+        *here.get_mut(*leaf)? = wanted;
+        value.try_into().ok()
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn one_parameter_goes_back_to_its_default_and_the_others_stay() {
+        let mut p = Params::default();
+        p.zhu.intensity_threshold = 240.0;
+        p.yang_wang.gap_jump_m = 2.5;
+        p.detector = super::super::DetectorKind::Zhu;
+        let q = p.with_default_of("zhu.intensity_threshold").unwrap();
+        assert_eq!(q.zhu.intensity_threshold, 250.0);
+        assert_eq!((q.yang_wang.gap_jump_m, q.detector), (2.5, p.detector));
+        let r = q.with_default_of("detector").unwrap();
+        assert_eq!(r.detector, super::super::DetectorKind::Fused);
+        assert_eq!(r.yang_wang.gap_jump_m, 2.5);
+        // Names that are no parameter, or a whole section, give nothing.
+        for name in [
+            "zhu.no_such",
+            "no_such",
+            "",
+            "zhu",
+            "zhu.intensity_threshold.x",
+        ] {
+            assert_eq!(p.with_default_of(name), None, "{name}");
+        }
+    }
 
     #[test]
     fn defaults_round_trip_and_partial_files_fill_in() {

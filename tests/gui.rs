@@ -70,6 +70,15 @@ fn compare_with_b(h: &mut Harness<'static, Viewer>) {
     h.run();
 }
 
+/// A's last finished run.
+fn last_run(h: &Harness<'static, Viewer>) -> Arc<mirrorscope::app::RecordingRun> {
+    h.state()
+        .params
+        .last_run
+        .clone()
+        .expect("A's run has finished")
+}
+
 fn frame(h: &Harness<'static, Viewer>) -> usize {
     h.state().timeline.frame
 }
@@ -1255,7 +1264,7 @@ fn the_fused_run_draws_the_window_and_the_mirror_with_its_band() {
     // Its history: each frame's verdict, by most of its beams through the
     // pane (seen through, never mostly reflected), apart from the frames
     // with some beams reflected (a few of the room's beams mirror a wall).
-    let run = h.state().params.last_run.clone().unwrap();
+    let run = last_run(&h);
     let window = &run.report.windows[0];
     let evidence = window.evidence.as_ref().unwrap();
     assert_eq!(evidence.reflected_frames, 0);
@@ -1350,17 +1359,7 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
     h.get_by_label("1 parameter(s) differ from the papers' values:");
     assert!(h.query_by_label("reset yang_wang.gap_jump_m").is_none());
     wait_while(&mut h, |v| v.params.is_running());
-    assert_eq!(
-        h.state()
-            .params
-            .last_run
-            .clone()
-            .unwrap()
-            .params
-            .yang_wang
-            .gap_jump_m,
-        1.5
-    );
+    assert_eq!(last_run(&h).params.yang_wang.gap_jump_m, 1.5);
     // Reset, then load it back: the slider's value returns and the recording reruns.
     h.get_by_label("Reset to the papers' values").click();
     h.run();

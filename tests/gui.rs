@@ -1360,6 +1360,28 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
     assert!(h.query_by_label("reset yang_wang.gap_jump_m").is_none());
     wait_while(&mut h, |v| v.params.is_running());
     assert_eq!(last_run(&h).params.yang_wang.gap_jump_m, 1.5);
+    // Undo takes the reset back (the recording reruns with the moved gap
+    // jump), Ctrl+Z again the jump's move; Redo puts the reset back.
+    h.get_by_label("Undo").click();
+    h.run();
+    assert_eq!(h.state().params.params.yang_wang.gap_jump_m, 2.5);
+    wait_while(&mut h, |v| v.params.is_running());
+    assert_eq!(last_run(&h).params.yang_wang.gap_jump_m, 2.5);
+    h.key_press_modifiers(egui::Modifiers::COMMAND, Key::Z);
+    h.run();
+    let p = &h.state().params.params;
+    assert_eq!(
+        (p.yang_wang.gap_jump_m, p.zhu.intensity_threshold),
+        (1.5, 240.0),
+        "the jump's move undone, the threshold's kept"
+    );
+    h.get_by_label("Redo").click();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND | egui::Modifiers::SHIFT, Key::Z);
+    h.run();
+    assert_eq!(h.state().params.params.yang_wang.gap_jump_m, 1.5);
+    assert!(!h.state().params.history.can_redo());
+    wait_while(&mut h, |v| v.params.is_running());
     // Reset, then load it back: the slider's value returns and the recording reruns.
     h.get_by_label("Reset to the papers' values").click();
     h.run();

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
 use super::file_picker::FilePicker;
+use super::param_history::ParamHistory;
 use crate::pipeline::{
     DetectorKind, MirrorRun, Params, RunReport, TracksReport, run_mirrors_until, run_report,
     tracks_report,
@@ -63,6 +64,8 @@ pub struct ParamsPanel {
     pending: Option<(u64, usize, Receiver<RecordingRun>)>,
     /// "..."'s chooser of parameter files.
     pub picker: FilePicker,
+    /// The panel's edits, to undo and redo.
+    pub history: ParamHistory,
 }
 
 impl Default for ParamsPanel {
@@ -76,6 +79,7 @@ impl Default for ParamsPanel {
             progress: Arc::new(AtomicUsize::new(0)),
             pending: None,
             picker: FilePicker::new("parameters", &["toml"]),
+            history: ParamHistory::default(),
         }
     }
 }
@@ -323,6 +327,7 @@ impl ParamsPanel {
     /// then rebuilds the pipeline and starts a run).
     pub fn ui(&mut self, ui: &mut egui::Ui) -> bool {
         self.poll();
+        let before = self.params.clone();
         let mut changed = false;
         ui.horizontal(|ui| {
             ui.label("detector");
@@ -680,6 +685,12 @@ impl ParamsPanel {
         changed |= self.correction_ui(ui);
         changed |= self.file_ui(ui);
         changed |= super::changed_params::ui(ui, &mut self.params);
+        if self.history.ui(ui, &mut self.params) {
+            changed = true;
+        } else if changed {
+            let now = ui.input(|i| i.time);
+            self.history.record(&before, &self.params, now);
+        }
         if let Some((_, total, _)) = &self.pending {
             let done = self.progress.load(Ordering::Relaxed) as f32 / (*total).max(1) as f32;
             ui.add(egui::ProgressBar::new(done).text("rerunning the recording"));

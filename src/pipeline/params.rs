@@ -81,21 +81,29 @@ impl Params {
 
     /// These parameters with the one named `name` (dotted, as in the file
     /// and in [`super::params_diff`]: `zhu.intensity_threshold`) back to its
-    /// default; `None` when no parameter has that name. (By the file's form,
-    /// so one name reaches every field; the result is not validated, as a
-    /// slider's move is not: back at its default, one may contradict another
-    /// that was moved.)
+    /// default; `None` when no parameter has that name. The result is not
+    /// validated, as a slider's move is not: back at its default, one may
+    /// contradict another that was moved.
     pub fn with_default_of(&self, name: &str) -> Option<Params> {
-        let (mut value, default) = (
+        self.with_value_of(name, &Params::default())
+    }
+
+    /// These parameters with the one named `name` (dotted) set as it is in
+    /// `from`, the others as they are; `None` when no parameter has that
+    /// name. By the file's form, so one name reaches every field: what
+    /// resets one parameter, and what undoes a move of it without undoing
+    /// anything else. Not validated (see [`Params::with_default_of`]).
+    pub fn with_value_of(&self, name: &str, from: &Params) -> Option<Params> {
+        let (mut value, from) = (
             toml::Value::try_from(self).ok()?,
-            toml::Value::try_from(Params::default()).ok()?,
+            toml::Value::try_from(from).ok()?,
         );
         let path: Vec<&str> = name.split('.').collect();
         let (leaf, parents) = path.split_last()?;
         let table = |v: toml::Value| -> Option<toml::Value> {
             parents.iter().try_fold(v, |v, p| v.get(p).cloned())
         };
-        let wanted = table(default)?.get(leaf)?.clone();
+        let wanted = table(from)?.get(leaf)?.clone();
         if wanted.is_table() {
             return None;
         }

@@ -1367,6 +1367,11 @@ fn parameters_save_and_load_as_the_run_commands_params_file() {
     assert_eq!(h.state().params.params.yang_wang.gap_jump_m, 2.5);
     wait_while(&mut h, |v| v.params.is_running());
     assert_eq!(last_run(&h).params.yang_wang.gap_jump_m, 2.5);
+    // With a slider focused, as one just dragged is (a text field would keep the keys).
+    h.get_by_role_and_label(Role::Slider, "gap jump d (m)")
+        .focus();
+    h.run();
+    assert!(h.ctx.egui_wants_keyboard_input());
     h.key_press_modifiers(egui::Modifiers::COMMAND, Key::Z);
     h.run();
     let p = &h.state().params.params;
@@ -3273,10 +3278,26 @@ fn a_followed_robot_stays_put_on_screen() {
         (moved - drove * zoom).abs() < 0.5,
         "{moved} px for {drove} m at {zoom} px/m"
     );
-    // The copied command says the view follows (switched on by its key, F).
+    // The copied command says the view follows (switched on by its key, F,
+    // also while a slider has the focus, but not while typing a note).
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "intensity threshold")
+        .focus();
+    h.run();
     h.key_press(Key::F);
     h.run();
     assert!(h.state().map.follow);
+    // (The top bar's path field, the first of the window's text fields.)
+    h.get_all_by_role(egui::accesskit::Role::TextInput)
+        .next()
+        .expect("a text field")
+        .focus();
+    h.run();
+    assert!(h.ctx.text_edit_focused());
+    h.key_press(Key::F);
+    h.run();
+    assert!(h.state().map.follow, "F typed into the note");
+    h.key_press(Key::Escape);
+    h.run();
     let cmd = copy_snapshot_command(&mut h);
     assert!(
         cmd.contains(" --view ") && cmd.ends_with(" --follow"),

@@ -121,7 +121,9 @@ impl ParamHistory {
     /// Mac) while no text field takes the keys; true when `params` changed.
     pub fn ui(&mut self, ui: &mut egui::Ui, params: &mut Params) -> bool {
         let ctx = ui.ctx().clone();
-        let keys = !ctx.egui_wants_keyboard_input();
+        // A text field undoes its own typing; a slider just dragged keeps
+        // the focus, and Ctrl+Z right after the drag must take it back.
+        let keys = !ctx.text_edit_focused();
         let shift_cmd = egui::Modifiers::COMMAND | egui::Modifiers::SHIFT;
         let key = |m: egui::Modifiers| keys && ctx.input_mut(|i| i.consume_key(m, egui::Key::Z));
         // Shift first: consume_key matches Ctrl+Z also when Shift is down.

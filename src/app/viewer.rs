@@ -380,8 +380,9 @@ impl Viewer {
             // A frame set from outside (or kept from a longer recording) stays in range.
             self.timeline.frame = self.timeline.frame.min(len.saturating_sub(1));
             self.timeline.handle_keys(&ctx, len);
-            // F switches "follow robot" (not while typing in a field).
-            if !ctx.egui_wants_keyboard_input()
+            // F switches "follow robot" (not while typing in a field; a
+            // slider or button that has the focus takes no letters).
+            if !ctx.text_edit_focused()
                 && ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, egui::Key::F))
             {
                 self.map.follow = !self.map.follow;

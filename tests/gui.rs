@@ -424,6 +424,24 @@ fn dropping_a_parameter_file_loads_it() {
     let v = h.state();
     assert_eq!(v.compare.b.params.zhu.intensity_threshold, 230.0);
     assert_eq!(v.params.params.zhu.intensity_threshold, 240.0);
+    // B's Undo takes the file back; A's history still holds its own file.
+    h.get_by_label("Undo").scroll_to_me();
+    h.run();
+    h.get_by_label("Undo").click();
+    h.run();
+    let v = h.state();
+    assert_eq!(v.compare.b.params.zhu.intensity_threshold, 250.0);
+    assert!(!v.compare.b.history.can_undo());
+    assert!(v.params.history.can_undo(), "A's dropped file");
+    // "B = A" is B's edit too.
+    h.get_by_label("Compare").click();
+    h.run();
+    h.get_by_label("B = A").click();
+    h.run();
+    assert_eq!(h.state().compare.b.params.zhu.intensity_threshold, 240.0);
+    h.get_by_label("Undo").click();
+    h.run();
+    assert_eq!(h.state().compare.b.params.zhu.intensity_threshold, 250.0);
 }
 
 /// Steps the harness until the simulate panel's background work is done.
@@ -2968,7 +2986,7 @@ fn each_recording_keeps_its_own_bookmarks_and_calibration() {
     h.state_mut().bookmarks.mark(5, "phantom");
     let mut turned = h.state().params.params.laser;
     turned.mount_yaw_deg = 1.0;
-    h.state_mut().calibrate_laser(turned);
+    h.state_mut().calibrate_laser(turned, 0.0);
     wait_while(&mut h, |v| v.params.is_running());
     open(&mut h, &intel);
     assert_eq!(frame(&h), 0);
@@ -3084,7 +3102,7 @@ fn compare_draws_bs_map_with_bs_laser() {
     assert_ne!(a, b, "B's map is deskewed, A's is not");
     let mut laser = h.state().params.params.laser;
     laser.deskew = true;
-    h.state_mut().calibrate_laser(laser);
+    h.state_mut().calibrate_laser(laser, 0.0);
     wait_while(&mut h, busy);
     assert!(occupancy(&h.state().map) == b, "A deskewed draws B's map");
 }

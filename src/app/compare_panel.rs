@@ -150,11 +150,10 @@ impl ComparePanel {
         });
         if ui
             .button("B = A")
-            .on_hover_text("Copy A's parameters into B")
+            .on_hover_text("Copy A's parameters into B (B's Undo takes it back)")
             .clicked()
-            && self.b.params != *a
+            && self.b.set(a.clone(), ui.input(|i| i.time))
         {
-            self.b.params = a.clone();
             action = Some(CompareAction::RerunB);
         }
         let changes = params_diff(a, &self.b.params);

@@ -123,6 +123,19 @@ impl ParamsPanel {
         });
     }
 
+    /// Sets the parameters to `params` from outside the panel (a file
+    /// dropped, the model gap's calibration, "B = A"), kept in the history
+    /// as an edit made at `now` (seconds), so that Undo takes it back; true
+    /// when they changed.
+    pub fn set(&mut self, params: Params, now: f64) -> bool {
+        if params == self.params {
+            return false;
+        }
+        let before = std::mem::replace(&mut self.params, params);
+        self.history.record(&before, &self.params, now);
+        true
+    }
+
     /// Loads the parameters from `path`; true when they changed. A bad file
     /// leaves them as they were and says why.
     pub fn load(&mut self, path: &std::path::Path) -> bool {

@@ -577,7 +577,7 @@ impl Viewer {
         }
         match gap_action {
             Some(GapAction::Apply(model)) => self.apply_model(model),
-            Some(GapAction::Calibrate(c)) => self.calibrate_laser(c),
+            Some(GapAction::Calibrate(c)) => self.calibrate_laser(c, ctx.input(|i| i.time)),
             None => {}
         }
         if let (Some(topics), Some(path)) = (side_action.topics, self.path.clone()) {

@@ -20,7 +20,7 @@ impl Viewer {
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
         {
-            self.load_dropped_params(&path);
+            self.load_dropped_params(&path, ctx.input(|i| i.time));
         } else {
             self.open(path, ctx);
         }
@@ -30,8 +30,9 @@ impl Viewer {
     /// edit B, and reruns that set when its parameters changed. What is wrong
     /// with the file (a world file, say) shows under the parameter file's
     /// field, the parameters and the recording shown left as they were; the
-    /// parameter panel opens so that it can be read.
-    fn load_dropped_params(&mut self, path: &Path) {
+    /// parameter panel opens so that it can be read. Undo takes the load
+    /// back (dropped at `now`, seconds), as it does "Load params".
+    fn load_dropped_params(&mut self, path: &Path, now: f64) {
         let editing_b = self.compare.enabled && self.compare.editing_b;
         let panel = if editing_b {
             &mut self.compare.b
@@ -39,7 +40,12 @@ impl Viewer {
             &mut self.params
         };
         panel.file_text = path.display().to_string();
-        let rerun = panel.load(path) && panel.params.validate().is_ok();
+        let before = panel.params.clone();
+        let loaded = panel.load(path);
+        if loaded {
+            panel.history.record(&before, &panel.params, now);
+        }
+        let rerun = loaded && panel.params.validate().is_ok();
         self.layout.params = true;
         if !rerun {
             return;

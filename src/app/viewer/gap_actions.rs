@@ -31,9 +31,12 @@ impl Viewer {
     }
 
     /// Detects with the laser calibrated by `c` (what the model-gap workflow
-    /// found): the parameter panel's laser section, then a rerun.
-    pub fn calibrate_laser(&mut self, c: crate::record::LaserCalibration) {
-        self.params.params.laser = c;
+    /// found): the parameter panel's laser section (an edit Undo takes
+    /// back, made at `now`, seconds), then a rerun.
+    pub fn calibrate_laser(&mut self, c: crate::record::LaserCalibration, now: f64) {
+        let mut calibrated = self.params.params.clone();
+        calibrated.laser = c;
+        self.params.set(calibrated, now);
         self.gap.message = Some(format!(
             "detecting with the laser {} (Parameters, Laser)",
             c.describe()

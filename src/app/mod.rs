@@ -50,8 +50,7 @@ pub use params_panel::{ParamsPanel, RecordingRun};
 pub use plots_panel::{PlotRuns, PlotTab, PlotsPanel, SelectedMirror};
 pub use recording_memory::{KeptSelection, RecordingMemories, RecordingMemory};
 pub use session::{
-    RecordingLasers, SavedSelection, SelectionRun, Session, load_session, read_session,
-    session_path,
+    RecordingLasers, SavedSelection, Session, WhichRun, load_session, read_session, session_path,
 };
 pub use simulate_panel::{ReplayResult, SimulateAction, SimulatePanel};
 pub use timeline::Timeline;

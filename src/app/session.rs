@@ -82,7 +82,7 @@ pub struct Session {
     /// mirror_history, model_gap.
     pub plots_tab: String,
     /// Which run the plots tell when comparing: a or b.
-    pub run_told: String,
+    pub run_told: WhichRun,
     /// The line picked per recording path, where one is.
     pub selections: BTreeMap<String, SavedSelection>,
 }
@@ -95,14 +95,15 @@ pub struct SavedSelection {
     /// Where it lay then (map frame, metres).
     pub ends: [Point2; 2],
     /// The run it is a line of: `a`, or `b` (the comparison's).
-    pub run: SelectionRun,
+    pub run: WhichRun,
 }
 
-/// The run a line picked is of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// A's run or B's (the comparison's), in the session file: `a` or `b`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum SelectionRun {
+pub enum WhichRun {
     /// A's: the parameter panel's.
+    #[default]
     A,
     /// B's: the comparison's.
     B,
@@ -113,12 +114,15 @@ impl From<KeptSelection> for SavedSelection {
         SavedSelection {
             id: k.line.id,
             ends: k.line.ends,
-            run: if k.in_b {
-                SelectionRun::B
-            } else {
-                SelectionRun::A
-            },
+            run: WhichRun::of_b(k.in_b),
         }
+    }
+}
+
+impl WhichRun {
+    /// B's when `b`, else A's.
+    fn of_b(b: bool) -> Self {
+        if b { WhichRun::B } else { WhichRun::A }
     }
 }
 
@@ -135,7 +139,7 @@ impl SavedSelection {
                     id: self.id,
                     ends: self.ends,
                 },
-                in_b: self.run == SelectionRun::B,
+                in_b: self.run == WhichRun::B,
             })
     }
 }
@@ -240,7 +244,7 @@ impl Session {
         self.params_b = v.compare.b.params.clone();
         self.tracks_table = v.plots.tracks;
         self.plots_tab = v.plots.tab.name().into();
-        self.run_told = if v.plots.of_b { "b" } else { "a" }.into();
+        self.run_told = WhichRun::of_b(v.plots.of_b);
         if v.path.is_some() {
             self.last_file = v.path.clone();
         }
@@ -328,7 +332,7 @@ impl Session {
         {
             v.plots.tab = tab;
         }
-        v.plots.of_b = self.run_told == "b";
+        v.plots.of_b = self.run_told == WhichRun::B;
         v.recordings = self.recordings(v);
         v.recall_recording();
     }
@@ -402,7 +406,7 @@ mod tests {
         // And written as read.
         let again = Session::default().capture(&v);
         assert_eq!(again.selections["a.mcap"], session.selections["a.mcap"]);
-        assert_eq!(again.run_told, "b");
+        assert_eq!(again.run_told, WhichRun::B);
         // A run named neither a nor b makes the file unreadable, as any field of another type.
         let odd = "[selections.\"a.mcap\"]\nid = 3\nends = [[4.0, 0.0], [5.0, 0.0]]\nrun = \"c\"\n";
         assert!(toml::from_str::<Session>(odd).is_err());

@@ -39,10 +39,6 @@ pub fn ui(ui: &mut egui::Ui, params: &mut Params) -> bool {
             ui.label(format!("... and {} more", changes.len() - LISTED));
         }
     }
-    if let Some(p) = reset {
-        *params = p;
-        return true;
-    }
     let all = ui
         .add_enabled(
             !changes.is_empty(),
@@ -51,7 +47,13 @@ pub fn ui(ui: &mut egui::Ui, params: &mut Params) -> bool {
         .on_hover_text("Every parameter back to its default")
         .clicked();
     if all {
-        *params = Params::default();
+        reset = Some(Params::default());
     }
-    all
+    match reset {
+        Some(p) => {
+            *params = p;
+            true
+        }
+        None => false,
+    }
 }

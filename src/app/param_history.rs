@@ -56,7 +56,7 @@ pub struct ParamHistory {
 impl ParamHistory {
     /// Keeps the edit from `before` to `after` made at time `now` (seconds);
     /// nothing when no parameter changed. A further move of the same
-    /// parameters within [`SAME_GESTURE_S`] of the last extends that edit.
+    /// parameters within `SAME_GESTURE_S` (0.5 s) of the last extends that edit.
     /// A new edit drops what there was to redo.
     pub fn record(&mut self, before: &Params, after: &Params, now: f64) {
         let names: Vec<String> = params_diff(before, after)

@@ -129,17 +129,23 @@ impl ParamHistory {
         // Shift first: consume_key matches Ctrl+Z also when Shift is down.
         let (mut redo, mut undo) = (key(shift_cmd), key(egui::Modifiers::COMMAND));
         ui.horizontal(|ui| {
-            let tip = |e: Option<&ParamEdit>, is_undo: bool| {
-                e.map_or_else(|| "nothing to take back".to_string(), |e| e.words(is_undo))
-            };
+            // The tooltips name the edit, worked out only while one shows
+            // (each compares two parameter sets by their file's form).
+            let (last_undo, last_redo) = (self.undo.last(), self.redo.last());
             undo |= ui
-                .add_enabled(self.can_undo(), egui::Button::new("Undo"))
-                .on_hover_text(format!("Ctrl+Z: {}", tip(self.undo.last(), true)))
+                .add_enabled(last_undo.is_some(), egui::Button::new("Undo"))
+                .on_hover_ui(|ui| {
+                    let words = last_undo.map(|e| e.words(true)).unwrap_or_default();
+                    ui.label(format!("Ctrl+Z: {words}"));
+                })
                 .on_disabled_hover_text("no parameter edit to undo")
                 .clicked();
             redo |= ui
-                .add_enabled(self.can_redo(), egui::Button::new("Redo"))
-                .on_hover_text(format!("Ctrl+Shift+Z: {}", tip(self.redo.last(), false)))
+                .add_enabled(last_redo.is_some(), egui::Button::new("Redo"))
+                .on_hover_ui(|ui| {
+                    let words = last_redo.map(|e| e.words(false)).unwrap_or_default();
+                    ui.label(format!("Ctrl+Shift+Z: {words}"));
+                })
                 .on_disabled_hover_text("no undone edit to redo")
                 .clicked();
         });

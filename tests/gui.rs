@@ -892,6 +892,82 @@ fn clicking_a_confirmed_mirror_shows_its_history() {
     assert!(text.contains("Mirror"), "{text}");
 }
 
+/// A click on a plot over frames goes to the frame under it: the middle of
+/// the per-frame plot (whose x axis spans the recording with equal margins)
+/// is the middle frame, its left and right edges the first and last frames;
+/// on a mirror's history, a frame of the mirror's life.
+#[test]
+fn a_click_on_a_plot_over_frames_goes_to_that_frame() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let len = h.state().pipeline().map_or(0, |p| p.len());
+    assert_eq!(len, 399);
+    h.get_by_label("per frame").click();
+    h.run();
+    let plot = h
+        .get_by_label("observations per frame (click: go to a frame)")
+        .rect();
+    click_at(&mut h, plot.center());
+    let middle = frame(&h);
+    assert!(
+        middle.abs_diff(199) <= 2,
+        "the middle went to frame {middle}"
+    );
+    click_at(&mut h, plot.left_center() + egui::vec2(2.0, 0.0));
+    assert_eq!(frame(&h), 0);
+    click_at(&mut h, plot.right_center() - egui::vec2(2.0, 0.0));
+    assert_eq!(frame(&h), 398);
+    // The timing plot beside it too, a quarter of the way along.
+    let timing = h
+        .get_by_label("detect and track time per frame (click: go to a frame)")
+        .rect();
+    click_at(&mut h, timing.lerp_inside(egui::vec2(0.25, 0.5)));
+    let quarter = frame(&h);
+    assert!(
+        quarter > 60 && quarter < 140,
+        "a quarter went to frame {quarter}"
+    );
+    // A drag pans the plot and goes nowhere.
+    let at = frame(&h);
+    h.drag_at(plot.center());
+    h.run();
+    h.hover_at(plot.center() + egui::vec2(80.0, 0.0));
+    h.run();
+    h.drop_at(plot.center() + egui::vec2(80.0, 0.0));
+    h.run();
+    assert_eq!(frame(&h), at, "a drag is not a click");
+
+    // The clicked mirror's history, from the last frame: its uncertainty
+    // over its own frames.
+    h.state_mut().timeline.frame = 398;
+    h.run();
+    let (id, ends) = h.state().params.known_mirrors(398)[0];
+    click_mirror(&mut h, id, ends);
+    h.run();
+    let life = last_run(&h)
+        .report
+        .mirrors
+        .iter()
+        .find(|m| m.id == id)
+        .map(|m| (m.first_frame, m.last_frame))
+        .expect("the clicked mirror is reported");
+    let sigma = h
+        .get_by_label("uncertainty per frame (click: go to a frame)")
+        .rect();
+    // Low in the plot: its legend covers the top of a narrow column.
+    let low = sigma.lerp_inside(egui::vec2(0.5, 0.92));
+    click_at(&mut h, low);
+    let went = frame(&h);
+    assert!(
+        (life.0..=life.1).contains(&went) && went.abs_diff((life.0 + life.1) / 2) <= 40,
+        "went to frame {went}, the mirror lives over {life:?}"
+    );
+    // The plot keeps its scale (the last frame, outside the mirror's life,
+    // did not stretch it): the same spot is the same frame.
+    click_at(&mut h, low);
+    assert_eq!(frame(&h), went);
+}
+
 /// The history shown is of the mirror lying where the clicked one lay: a
 /// rerun numbers its mirrors afresh, so the clicked id may name another
 /// mirror (or none) in it. Another recording drops the selection.

@@ -1,8 +1,10 @@
 //! A clicked mirror's history: its observations, how its uncertainty shrank,
-//! and (alpha, rho) with the 2-sigma ellipse.
+//! and (alpha, rho) with the 2-sigma ellipse. The plots over frames mark the
+//! current frame and go to the frame clicked.
 
-use egui_plot::{Legend, Line, Plot, Points};
+use egui_plot::{Legend, Line, Plot, Points, VLine};
 
+use super::frame_click::{clicked_frame, hover_label};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
@@ -11,15 +13,17 @@ use crate::track::uncertainty::ellipse;
 use crate::track::{MirrorTrack, SurfaceVote};
 use crate::view::{Color, vote_color};
 
-/// Draws the history of `mirror` from `run`; `judged` is what `report` (the
-/// run's) made of it (a mirror, or a window).
+/// Draws the history of `mirror` from `run` with `frame` marked; `judged`
+/// is what `report` (the run's) made of it (a mirror, or a window). Returns
+/// the frame clicked on a plot over frames.
 pub fn ui(
     ui: &mut egui::Ui,
     mirror: &ReportMirror,
     judged: SurfaceKind,
     run: &MirrorRun,
     report: &RunReport,
-) {
+    frame: usize,
+) -> Option<usize> {
     let deg = 180.0 / std::f64::consts::PI;
     let what = match judged {
         SurfaceKind::Window => "window",
@@ -74,7 +78,7 @@ pub fn ui(
             .show(ui, |p| {
                 p.line(Line::new("2-sigma", final_ellipse));
             });
-        return;
+        return None;
     };
     if let Some(e) = &mirror.evidence {
         // A frame votes once, by most of its beams through the line (the
@@ -147,15 +151,27 @@ pub fn ui(
                 .join(", ")
         ));
     }
+    let len = run.detections.len();
+    // The current frame is marked where it falls within a plot's frames,
+    // and only there: a line far outside would stretch the plot to reach it,
+    // and the plot would rescale under the pointer at every click.
+    let now = frame as f64;
+    let sigma_now = spans(&[&sigma_a], now).then_some(now);
+    let votes_now =
+        spans(&votes.iter().map(|(_, v)| &v[..]).collect::<Vec<_>>(), now).then_some(now);
     ui.columns(if voted { 3 } else { 2 }, |cols| {
-        Plot::new("mirror_sigma")
+        let sigma_plot = Plot::new("mirror_sigma")
             .nice_grid()
+            .label_formatter(hover_label)
             .legend(Legend::default())
             .x_axis_label("frame")
             .include_y(0.0)
             .show(&mut cols[0], |p| {
                 p.line(Line::new("sigma alpha (deg)", sigma_a));
                 p.line(Line::new("sigma rho about its middle (cm)", sigma_r));
+                if let Some(now) = sigma_now {
+                    p.vline(VLine::new("current frame", now));
+                }
             });
         Plot::new("alpha_rho")
             .nice_grid()
@@ -171,9 +187,10 @@ pub fn ui(
                         .color(to_color32(Color::ZHU_SEGMENT)),
                 );
             });
-        if voted {
+        let votes_plot = voted.then(|| {
             Plot::new("mirror_votes")
                 .nice_grid()
+                .label_formatter(hover_label)
                 .legend(Legend::default())
                 .x_axis_label("frame")
                 .y_axis_label("beams")
@@ -186,9 +203,24 @@ pub fn ui(
                                 .color(to_color32(vote_color(vote))),
                         );
                     }
-                });
-        }
-    });
+                    if let Some(now) = votes_now {
+                        p.vline(VLine::new("current frame", now));
+                    }
+                })
+        });
+        let sigma = clicked_frame(&sigma_plot, "uncertainty per frame", len);
+        let votes = votes_plot.and_then(|v| clicked_frame(&v, "beams per frame", len));
+        sigma.or(votes)
+    })
+}
+
+/// Whether frame `x` lies between the first and the last frame of `series`
+/// (points of (frame, value)).
+fn spans(series: &[&[[f64; 2]]], x: f64) -> bool {
+    let frames = || series.iter().flat_map(|s| s.iter().map(|p| p[0]));
+    let first = frames().fold(f64::INFINITY, f64::min);
+    let last = frames().fold(f64::NEG_INFINITY, f64::max);
+    (first..=last).contains(&x)
 }
 
 /// Per vote, the frames whose beams said it of the tracks `ids` in `run`, as
@@ -263,6 +295,17 @@ mod tests {
     use crate::detect::Evidence;
     use crate::track::MapLine;
     use nalgebra::Matrix2;
+
+    #[test]
+    fn the_current_frame_is_marked_only_within_a_plots_frames() {
+        let life = [[44.0, 3.0], [120.0, 1.0], [288.0, 0.5]];
+        let later = [[300.0, 7.0]];
+        assert!(spans(&[&life], 44.0) && spans(&[&life], 200.0) && spans(&[&life], 288.0));
+        assert!(!spans(&[&life], 43.0) && !spans(&[&life], 594.0));
+        // Over several series: from the first of any to the last of any.
+        assert!(spans(&[&life, &later], 294.0) && !spans(&[&life, &later], 301.0));
+        assert!(!spans(&[], 0.0) && !spans(&[&[]], 0.0));
+    }
 
     #[test]
     fn the_vote_series_are_the_tracks_beams_per_frame_by_vote() {

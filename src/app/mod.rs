@@ -7,6 +7,7 @@ mod compare_panel;
 mod evaluation_table;
 mod file_error;
 mod file_picker;
+mod frame_click;
 mod frame_gaps;
 mod gap_panel;
 pub mod gap_plots;

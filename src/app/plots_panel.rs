@@ -257,7 +257,8 @@ impl PlotsPanel {
     }
 
     /// Draws the tabs and the chosen plot for `frame`; returns the frame to
-    /// go to, if one was asked for (the tracks table's buttons).
+    /// go to, if one was asked for (the tracks table's buttons, a click on a
+    /// plot over frames).
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -295,7 +296,7 @@ impl PlotsPanel {
                 }
             }
             PlotTab::PerFrame => match self.run_told(ui, runs).0 {
-                Some(r) => super::per_frame_plot::ui(ui, &r.run, frame),
+                Some(r) => return super::per_frame_plot::ui(ui, &r.run, frame),
                 None => {
                     ui.label("the whole-recording run has not finished yet");
                 }
@@ -356,13 +357,19 @@ impl PlotsPanel {
                         "not reported: {}",
                         track_fate(&r.run, &r.report, k, m.id)
                     ));
-                    super::mirror_history::ui(ui, &m, SurfaceKind::Unknown, &r.run, &r.report);
-                    return None;
+                    return super::mirror_history::ui(
+                        ui,
+                        &m,
+                        SurfaceKind::Unknown,
+                        &r.run,
+                        &r.report,
+                        frame,
+                    );
                 }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
                     Some((r, (m, judged))) => {
-                        super::mirror_history::ui(ui, m, judged, &r.run, &r.report)
+                        return super::mirror_history::ui(ui, m, judged, &r.run, &r.report, frame);
                     }
                     None if self.selected.is_some() && run.is_some() => {
                         ui.label(

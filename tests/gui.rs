@@ -150,11 +150,80 @@ fn hovering_a_scan_point_names_the_beam() {
     assert_eq!(hover.index, 180);
     assert_eq!(hover.range, beam.range);
     assert!((hover.angle + std::f64::consts::FRAC_PI_2).abs() < 1e-6);
-    // The side panel shows the same.
+    // The side panel shows the same, and the line above the intensity plot.
     assert_eq!(
         h.get_all_by_label_contains("beam 180").count(),
-        2,
-        "tooltip and side panel"
+        3,
+        "tooltip, side panel and intensity plot"
+    );
+}
+
+/// The intensity plot and the map point at the same beam: the pointer at
+/// the middle of the plot (720 beams spread over it with equal margins)
+/// points at beam 360 or a neighbour, named above the plot and marked on the
+/// map; the pointer on a scan point of the map names that beam above the plot.
+#[test]
+fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    h.state_mut().timeline.frame = 173;
+    h.run();
+    let plot = h
+        .get_by_label("intensity of each beam (point at one to mark it on the map)")
+        .rect();
+    h.hover_at(plot.center());
+    h.run();
+    let beam = h
+        .state()
+        .map
+        .linked_beam
+        .expect("the plot points at a beam");
+    assert!(beam.abs_diff(360) <= 4, "the middle pointed at beam {beam}");
+    assert_eq!(h.state().map_right.linked_beam, Some(beam));
+    let named = format!("{:?}", h.get_by_label_contains(&format!("; beam {beam}: ")));
+    assert!(named.contains("(marked on the map)"), "{named}");
+    // Drawn: the beam's return has the marker's colour, which no scan point has.
+    let data = h.state().pipeline().unwrap().frame(173).unwrap();
+    let hit = data
+        .beams
+        .iter()
+        .find(|b| b.index == beam)
+        .unwrap()
+        .position;
+    let ppp = h.ctx.pixels_per_point();
+    let colour_at = |h: &mut Harness<'static, Viewer>| {
+        let s = h.state().map.screen_pos(hit);
+        let image = h.render().expect("rendered");
+        let px = image.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32).0;
+        [px[0], px[1], px[2]]
+    };
+    let marker = mirrorscope::view::Color::SELECTED.0;
+    let is_marker = |c: [u8; 3]| (0..3).all(|i| c[i].abs_diff(marker[i]) <= 12);
+    let drawn = colour_at(&mut h);
+    assert!(is_marker(drawn), "{drawn:?} at the beam's return");
+    // Off the plot (every x on it has a beam near), nothing is pointed at.
+    h.hover_at(plot.left_top() - egui::vec2(0.0, 40.0));
+    h.run();
+    assert_eq!(h.state().map.linked_beam, None);
+    let left = colour_at(&mut h);
+    assert!(
+        !is_marker(left),
+        "{left:?} at the return with no beam pointed at"
+    );
+
+    // The other way: beam 180 of this frame under the pointer on the map.
+    let b = data.beams.iter().find(|b| b.index == 180).unwrap();
+    let pos = h.state().map.screen_pos(b.position);
+    h.hover_at(pos);
+    h.run();
+    h.run();
+    assert_eq!(h.state().map.hover.as_ref().map(|h| h.index), Some(180));
+    assert_eq!(h.state().plots.beam_on_map, Some(180));
+    h.get_by_label_contains("under the pointer on the map: beam 180: ");
+    assert_eq!(
+        h.state().map.linked_beam,
+        None,
+        "the plot itself points at none"
     );
 }
 

@@ -1,15 +1,30 @@
 //! Intensity by beam index on the current frame, with Zhu et al.'s threshold.
+//! The plot and the map point at the same beam: the beam under the pointer
+//! on the map is a vertical line here, and the beam pointed at here is marked
+//! on the map (by the viewer, from what this returns).
 
-use egui_plot::{HLine, Legend, Plot, Points};
+use egui_plot::{HLine, Legend, Plot, PlotTransform, Points, VLine};
 
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
-use crate::pipeline::FrameData;
+use crate::pipeline::{BeamPoint, FrameData};
 use crate::record::intensity_scale_for;
 use crate::view::Color;
 
-/// Draws the plot (nothing to plot when the scan has no intensities).
-pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
+/// How near a plotted beam the pointer must be to point at it, pixels.
+const POINT_AT_PX: f32 = 8.0;
+
+/// Draws the plot (nothing to plot when the scan has no intensities), with
+/// `on_map`, the beam under the pointer on the map, marked, and said with
+/// `on_plot`, the beam this returned at the last paint. Returns the beam the
+/// pointer is at on the plot.
+pub fn ui(
+    ui: &mut egui::Ui,
+    data: &FrameData,
+    threshold: f32,
+    on_map: Option<usize>,
+    on_plot: Option<usize>,
+) -> Option<usize> {
     let (mut below, mut above) = (Vec::new(), Vec::new());
     for b in &data.beams {
         if let Some(i) = b.intensity {
@@ -23,10 +38,16 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
     }
     if below.is_empty() && above.is_empty() {
         ui.label("this scan carries no intensities");
-        return;
+        return None;
     }
+    let beam = |i: Option<usize>| i.and_then(|i| data.beams.iter().find(|b| b.index == i));
+    let pointed = match (beam(on_plot), beam(on_map)) {
+        (Some(b), _) => format!("; {} (marked on the map)", beam_words(b)),
+        (None, Some(b)) => format!("; under the pointer on the map: {}", beam_words(b)),
+        (None, None) => String::new(),
+    };
     ui.label(format!(
-        "frame {}: {} beams above the threshold {threshold:.0}",
+        "frame {}: {} beams above the threshold {threshold:.0}{pointed}",
         data.frame,
         above.len()
     ));
@@ -53,7 +74,7 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
         };
         ui.colored_label(ui.visuals().warn_fg_color, text);
     }
-    Plot::new("intensity_by_beam")
+    let plot = Plot::new("intensity_by_beam")
         .nice_grid()
         .legend(Legend::default())
         .x_axis_label("beam")
@@ -74,5 +95,47 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32) {
             p.hline(
                 HLine::new("threshold", threshold as f64).color(to_color32(Color::YW_REJECTED)),
             );
+            if let Some(b) = beam(on_map) {
+                // Unnamed, so out of the legend (which would grow and shrink
+                // as the pointer crosses the map): the line above names it.
+                p.vline(VLine::new("", b.index as f64).color(to_color32(Color::SELECTED)));
+            }
         });
+    plot.response.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::Role::Figure,
+            true,
+            "intensity of each beam (point at one to mark it on the map)",
+        )
+    });
+    let x = plot.response.hover_pos()?.x;
+    let plotted = data.beams.iter().filter(|b| b.intensity.is_some());
+    nearest_beam(plotted, &plot.transform, x)
+}
+
+/// The beam of `beams` plotted nearest screen x `x` on `transform`'s plot,
+/// if within [`POINT_AT_PX`] of it.
+fn nearest_beam<'a>(
+    beams: impl Iterator<Item = &'a BeamPoint>,
+    transform: &PlotTransform,
+    x: f32,
+) -> Option<usize> {
+    beams
+        .map(|b| {
+            (
+                b.index,
+                (transform.position_from_point_x(b.index as f64) - x).abs(),
+            )
+        })
+        .filter(|(_, d)| *d <= POINT_AT_PX)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
+}
+
+/// A beam in words: its index, range and intensity.
+fn beam_words(b: &BeamPoint) -> String {
+    match b.intensity {
+        Some(i) => format!("beam {}: {:.2} m, intensity {i:.0}", b.index, b.range),
+        None => format!("beam {}: {:.2} m", b.index, b.range),
+    }
 }

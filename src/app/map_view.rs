@@ -1,13 +1,14 @@
 //! The 2D map view: pan (drag), zoom (wheel or pinch, about the mouse), fit,
-//! following the robot, metric grid, scale bar, and the beam under the mouse.
+//! following the robot, metric grid, scale bar, the beam under the mouse,
+//! and the beam pointed at on the intensity plot.
 
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list, paint_shapes};
 use crate::pipeline::{Pipeline, TrackState};
 use crate::view::{
-    Camera, DrawList, FrameExtras, LayerKind, LayerSet, SonarCone, build_frame_view, grid_layer,
-    grid_step, scale_bar, selection_marker, sonar_cones,
+    Camera, DrawList, FrameExtras, LayerKind, LayerSet, SonarCone, beam_marker, build_frame_view,
+    grid_layer, grid_step, scale_bar, selection_marker, sonar_cones,
 };
 
 /// Where the selected line's label sits from the line's middle, pixels.
@@ -92,6 +93,10 @@ pub struct MapView {
     /// The line marked as selected (its id, and its ends in the map), drawn
     /// over every layer.
     pub marked: Option<(usize, [[f64; 2]; 2])>,
+    /// The beam pointed at on the intensity plot (its index), drawn over
+    /// every layer from the laser to its return; none when that beam
+    /// returned nothing.
+    pub linked_beam: Option<usize>,
     /// Put before the marked line's `#id` (the comparison's B view marks
     /// A's line: "A #3", for B's run numbers its own lines).
     pub mark_label_prefix: &'static str,
@@ -117,6 +122,7 @@ impl Default for MapView {
             last_rect: Rect::NOTHING,
             clicked_at: None,
             marked: None,
+            linked_beam: None,
             mark_label_prefix: "",
             reveal_requested: None,
             textures: TextureCache::default(),
@@ -191,6 +197,17 @@ impl MapView {
             paint_shapes(&painter, &t, &selection_marker(ends), &mut self.textures);
             let label = format!("{}#{id}", self.mark_label_prefix);
             paint_mark_label(&painter, &t, label, ends);
+        }
+        if let Some(data) = self.linked_beam.and_then(|_| pipeline.frame(frame)) {
+            let beam = data
+                .beams
+                .iter()
+                .find(|b| Some(b.index) == self.linked_beam);
+            if let Some(b) = beam {
+                let origin = data.laser_pose.map(|p| [p.x, p.y]);
+                let marker = beam_marker(origin, b.position);
+                paint_shapes(&painter, &t, &marker, &mut self.textures);
+            }
         }
         self.textures.end_frame();
         self.paint_scale_bar(&painter, rect, CANVAS_TEXT);

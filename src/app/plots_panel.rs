@@ -81,6 +81,12 @@ pub struct PlotsPanel {
     pub of_b: bool,
     /// The line the table last named, for the map to bring into view.
     reveal: Option<[Point2; 2]>,
+    /// The beam under the pointer on the map (its index), marked on the
+    /// intensity plot; the viewer sets it before each paint.
+    pub beam_on_map: Option<usize>,
+    /// The beam the pointer is at on the intensity plot at the last paint,
+    /// for the map to mark; none while another tab shows.
+    pub beam_on_plot: Option<usize>,
 }
 
 /// The finished whole-recording runs the plots tell: A's (the parameter
@@ -277,6 +283,9 @@ impl PlotsPanel {
                 ui.selectable_value(&mut self.tab, tab, tab.label());
             }
         });
+        if self.tab != PlotTab::Intensity {
+            self.beam_on_plot = None;
+        }
         match self.tab {
             PlotTab::Intensity => {
                 // B's frame under B's threshold (and B's laser calibration).
@@ -284,16 +293,19 @@ impl PlotsPanel {
                     (true, Some(b)) => b,
                     _ => pipeline,
                 };
-                match pipeline.frame(frame) {
+                self.beam_on_plot = match pipeline.frame(frame) {
                     Some(data) => super::intensity_plot::ui(
                         ui,
                         &data,
                         pipeline.params().zhu.intensity_threshold,
+                        self.beam_on_map,
+                        self.beam_on_plot,
                     ),
                     None => {
                         ui.label("no frame");
+                        None
                     }
-                }
+                };
             }
             PlotTab::PerFrame => match self.run_told(ui, runs).0 {
                 Some(r) => return super::per_frame_plot::ui(ui, &r.run, frame),

@@ -2,6 +2,7 @@
 //! shapes in map coordinates (metres); `app` paints them with egui, and a
 //! headless renderer can paint the very same lists.
 
+mod beam_marker;
 mod camera;
 mod color;
 mod corner_layer;
@@ -28,6 +29,7 @@ mod world_layer;
 mod yang_wang_layers;
 mod zhu_layers;
 
+pub use beam_marker::beam_marker;
 pub use camera::Camera;
 pub use color::{Color, intensity_color, material_color};
 pub use corner_layer::bounce_color;

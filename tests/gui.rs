@@ -135,6 +135,42 @@ fn buttons_and_keys_step_through_frames() {
     h.get_by_label("frame 10 / 398   t = 1.000 s");
 }
 
+/// F1 or the top bar's "?" shows the keyboard and mouse; F1 again, Esc or
+/// the button hides it. While it shows, the frame keys still step.
+#[test]
+fn f1_and_the_question_mark_show_the_keyboard_and_mouse() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let shows = |h: &Harness<'static, Viewer>| {
+        h.query_by_label("Keyboard and mouse").is_some()
+            && h.query_by_label("Ctrl+Shift+Z").is_some()
+    };
+    assert!(!shows(&h));
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(shows(&h), "F1 shows the list");
+    assert!(h.state().keys_help.open);
+    h.get_by_label("Shift+Left / Shift+Right");
+    assert_eq!(h.get_all_by_label("10 frames back / on").count(), 2);
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    assert_eq!(frame(&h), 1, "the frame keys work beside it");
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(!shows(&h), "F1 again hides it");
+    h.get_by_label("keyboard and mouse").click();
+    h.run();
+    assert!(shows(&h), "the top bar's ? shows it");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!shows(&h), "Esc hides it");
+    h.get_by_label("keyboard and mouse").click();
+    h.run();
+    h.get_by_label("keyboard and mouse").click();
+    h.run();
+    assert!(!shows(&h), "the ? again hides it");
+}
+
 #[test]
 fn hovering_a_scan_point_names_the_beam() {
     let mut h = harness();

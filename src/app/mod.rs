@@ -13,6 +13,7 @@ mod gap_panel;
 pub mod gap_plots;
 mod headless;
 mod intensity_plot;
+mod keys_help;
 mod last_run_at;
 mod legend_panel;
 mod loader;

@@ -17,6 +17,8 @@ pub enum TopBarAction {
     CopySnapshotCommand,
     /// The panels' sizes were reset (the layout already holds the defaults).
     ResetLayout,
+    /// Show or hide the keyboard and mouse help.
+    ToggleKeysHelp,
 }
 
 /// Top bar state.
@@ -30,6 +32,8 @@ pub struct TopBar {
     pub picker: FilePicker,
     /// How tall the bar's rows were last drawn, points.
     height: f32,
+    /// Where the "?" button was last drawn (the help opens below it).
+    pub help_button: egui::Rect,
 }
 
 impl Default for TopBar {
@@ -39,6 +43,7 @@ impl Default for TopBar {
             status: None,
             picker: FilePicker::new("recordings", &["mcap", "log", "gz"]),
             height: 0.0,
+            help_button: egui::Rect::NOTHING,
         }
     }
 }
@@ -125,6 +130,16 @@ impl TopBar {
             }
             ui.checkbox(light, "light theme")
                 .on_hover_text("Light panels (the map keeps its dark canvas)");
+            let help = ui
+                .button("?")
+                .on_hover_text("The keyboard and the mouse: what each key and gesture does (F1)");
+            help.widget_info(|| {
+                egui::WidgetInfo::labeled(egui::Role::Button, true, "keyboard and mouse")
+            });
+            self.help_button = help.rect;
+            if help.clicked() {
+                action = Some(TopBarAction::ToggleKeysHelp);
+            }
             if let Some(s) = &self.status {
                 ui.label(s);
             }

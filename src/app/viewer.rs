@@ -6,6 +6,7 @@ use std::sync::Arc;
 use super::bookmarks_panel::BookmarksPanel;
 use super::compare_panel::{CompareAction, ComparePanel};
 use super::gap_panel::{GapAction, GapPanel};
+use super::keys_help::KeysHelp;
 use super::loader::{LoadState, Loader};
 use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
@@ -47,6 +48,8 @@ pub struct Viewer {
     pub layers: LayerSet,
     /// Top bar (path field).
     pub top_bar: TopBar,
+    /// The keyboard and mouse help window.
+    pub keys_help: KeysHelp,
     /// The simulate section of the side panel.
     pub simulate: SimulatePanel,
     /// The parameter panel (right).
@@ -110,6 +113,7 @@ impl Viewer {
             map: MapView::default(),
             layers: LayerSet::default(),
             top_bar: TopBar::default(),
+            keys_help: KeysHelp::default(),
             simulate: SimulatePanel::default(),
             params: ParamsPanel::default(),
             plots: PlotsPanel::default(),
@@ -361,6 +365,7 @@ impl Viewer {
                 Some(TopBarAction::Open(p)) => self.open(p, &ctx),
                 Some(TopBarAction::Fit) => self.map.fit_requested = true,
                 Some(TopBarAction::ResetLayout) => self.panel_sizes.reset(),
+                Some(TopBarAction::ToggleKeysHelp) => self.keys_help.open ^= true,
                 Some(TopBarAction::ExportPng) => self.top_bar.status = Some(self.export_png()),
                 Some(TopBarAction::CopySnapshotCommand) => {
                     self.top_bar.status = Some(match self.snapshot_command() {
@@ -375,6 +380,8 @@ impl Viewer {
                 None => {}
             }
         });
+        // Before the panels: F1 and Esc are the window's before any other's.
+        self.keys_help.show(&ctx, self.top_bar.help_button);
         if let Some(pipeline) = &loaded {
             let len = pipeline.len();
             // A frame set from outside (or kept from a longer recording) stays in range.

@@ -171,6 +171,75 @@ fn f1_and_the_question_mark_show_the_keyboard_and_mouse() {
     assert!(!shows(&h), "the ? again hides it");
 }
 
+/// The timeline's rail is marked where the run changed something and where
+/// the user bookmarked: the pointer on a mark names it, and a press a little
+/// off a mark goes to the mark's frame, not to the frame under the pointer.
+#[test]
+fn the_timeline_marks_the_runs_changes_and_a_press_near_one_goes_there() {
+    use egui::accesskit::Role;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let run = last_run(&h);
+    h.state_mut().bookmarks.mark(250, "the far end");
+    h.run();
+    let marked: Vec<usize> = run.events.iter().map(|e| e.frame).chain([250]).collect();
+    // A change with no other mark within 6 frames (3 points off it is then
+    // nearer it than any other).
+    let alone = run
+        .events
+        .iter()
+        .map(|e| e.frame)
+        .find(|f| marked.iter().all(|m| m == f || m.abs_diff(*f) > 6))
+        .expect("a change standing alone");
+    let rail = h.get_by_role_and_label(Role::Slider, "frame").rect();
+    // Where egui puts the handle of a frame: the rail inset at each end by
+    // the handle's radius, thickness / 2.5.
+    let r = rail.height() / 2.5;
+    let x = |f: usize| rail.left() + r + f as f32 / 398.0 * (rail.width() - 2.0 * r);
+    let y = rail.center().y;
+    // Over 900 points, a frame is about 2.3 points: 3 points off is the next frame.
+    assert!(rail.width() > 800.0, "{rail:?}");
+    h.hover_at(egui::pos2(x(alone) + 3.0, y));
+    h.run();
+    h.get_by_label(&format!("frame {alone}:"));
+    for e in run.events.iter().filter(|e| e.frame == alone) {
+        h.get_by_label(&e.describe());
+    }
+    click_at(&mut h, egui::pos2(x(alone) + 3.0, y));
+    assert_eq!(frame(&h), alone, "pressed 3 points right of the mark");
+    // A bookmark is marked too, its note under the pointer.
+    h.hover_at(egui::pos2(x(250) - 3.0, y));
+    h.run();
+    h.get_by_label("bookmark: the far end");
+    click_at(&mut h, egui::pos2(x(250) - 3.0, y));
+    assert_eq!(frame(&h), 250);
+    // Away from every mark, a press goes to the frame under it, as always.
+    let free = (300..398)
+        .find(|f| marked.iter().all(|m| m.abs_diff(*f) > 5))
+        .expect("a frame far from every mark");
+    click_at(&mut h, egui::pos2(x(free), y));
+    assert!(
+        frame(&h).abs_diff(free) <= 1,
+        "pressed at {free}, went to {}",
+        frame(&h)
+    );
+    // A drag begun on a mark scrubs as any drag does.
+    h.drag_at(egui::pos2(x(alone), y));
+    h.run();
+    for step in 1..=10 {
+        let f = alone + (free - alone) * step / 10;
+        h.hover_at(egui::pos2(x(f), y));
+        h.run();
+    }
+    h.drop_at(egui::pos2(x(free), y));
+    h.run();
+    assert!(
+        frame(&h).abs_diff(free) <= 1,
+        "dragged to {free}, went to {}",
+        frame(&h)
+    );
+}
+
 #[test]
 fn hovering_a_scan_point_names_the_beam() {
     let mut h = harness();

@@ -14,6 +14,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
             ("PageUp / PageDown", "10 frames back / on"),
             ("Home / End", "first / last frame"),
             ("Space", "play / pause"),
+            (
+                "a mark on the timeline",
+                "a change of the run or a bookmark: named under the pointer, a click goes there",
+            ),
         ],
     ),
     (

@@ -32,6 +32,7 @@ mod session;
 mod side_panel;
 mod simulate_panel;
 mod timeline;
+mod timeline_marks;
 mod top_bar;
 mod topic_picker;
 mod tracks_table;

@@ -1,7 +1,10 @@
-//! The timeline: frame slider, steps of 1 and 10, play/pause at a chosen
+//! The timeline: frame slider (marked where the run changed something and
+//! where the user bookmarked), steps of 1 and 10, play/pause at a chosen
 //! speed, keyboard shortcuts, frame number and time.
 
 use egui::{Key, Modifiers};
+
+use super::timeline_marks::{self, Rail, TimelineMark};
 
 /// Playback speeds offered, times real time.
 pub const SPEEDS: [f64; 6] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0];
@@ -22,6 +25,9 @@ pub struct Timeline {
     /// the frame shown, and a frame the user moved to while it played
     /// (a bookmark, a key) is played on from, not snapped back from.
     played_at: Option<(f64, usize)>,
+    /// The frame of the timeline mark a press began on, held until the
+    /// button is released (or the press becomes a drag).
+    pressed_mark: Option<usize>,
 }
 
 impl Default for Timeline {
@@ -32,6 +38,7 @@ impl Default for Timeline {
             speed: 1.0,
             play_time: 0.0,
             played_at: None,
+            pressed_mark: None,
         }
     }
 }
@@ -132,8 +139,8 @@ impl Timeline {
         Some(((t - self.play_time) / self.speed).max(0.0))
     }
 
-    /// The timeline bar.
-    pub fn ui(&mut self, ui: &mut egui::Ui, len: usize, time_s: f64) {
+    /// The timeline bar, its rail marked with `marks`.
+    pub fn ui(&mut self, ui: &mut egui::Ui, len: usize, time_s: f64, marks: &[TimelineMark]) {
         ui.horizontal(|ui| {
             let last = len.saturating_sub(1);
             for (label, delta, tip) in [
@@ -180,13 +187,59 @@ impl Timeline {
             ));
         });
         ui.spacing_mut().slider_width = ui.available_width() - 120.0;
+        let rail_width = ui.spacing().slider_width;
+        // The slider's thickness (egui's `SliderCore::desired_size`), which
+        // sets its handle's radius and so where each frame lies on it.
+        let thickness = ui
+            .text_style_height(&egui::TextStyle::Body)
+            .max(ui.spacing().interact_size.y);
         let mut f = self.frame;
         let slider = egui::Slider::new(&mut f, 0..=len.saturating_sub(1)).text("frame");
-        if ui
-            .add_enabled(len > 0, slider)
-            .on_hover_text("Drag to scrub through the frames")
-            .changed()
-        {
+        let response = ui.add_enabled(len > 0, slider);
+        let rail = Rail {
+            left: response.rect.left(),
+            width: rail_width,
+            thickness,
+        };
+        timeline_marks::paint(ui.painter(), &rail, response.rect.center().y, len, marks);
+        let near = |x: f32| rail.near(marks, len, x);
+
+        let hovered = response.hover_pos().and_then(|p| near(p.x));
+        // A press on a mark, before any drag, goes to the mark's frame rather
+        // than to the frame a pixel off it. egui sets the handle where the
+        // pointer is at every frame the button is down, the release's too,
+        // so the mark pressed is kept until then; a drag lets it go.
+        let (still, origin) =
+            ui.input(|i| (!i.pointer.is_decidedly_dragging(), i.pointer.press_origin()));
+        let down = response.is_pointer_button_down_on();
+        if !still {
+            self.pressed_mark = None;
+        } else if down && self.pressed_mark.is_none() {
+            self.pressed_mark = origin.and_then(|p| near(p.x)).map(|m| m.frame);
+        }
+        let snap = self
+            .pressed_mark
+            .filter(|_| down || response.drag_stopped());
+        if !down {
+            self.pressed_mark = None;
+        }
+        let response = match hovered {
+            Some(m) => response.on_hover_ui(|ui| {
+                ui.label(format!("frame {}:", m.frame));
+                for w in &m.words {
+                    ui.label(w);
+                }
+                ui.weak("click: go there");
+            }),
+            None => response.on_hover_text(
+                "Drag to scrub through the frames; the marks are the run's changes and your bookmarks",
+            ),
+        };
+        if response.changed() {
+            self.frame = f;
+            self.playing = false;
+        }
+        if let Some(f) = snap {
             self.frame = f;
             self.playing = false;
         }

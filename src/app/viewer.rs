@@ -17,6 +17,7 @@ use super::recording_memory::RecordingMemories;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::timeline::Timeline;
+use super::timeline_marks::MarksCache;
 use super::top_bar::{TopBar, TopBarAction};
 use crate::io::TopicChoice;
 use crate::pipeline::Pipeline;
@@ -50,6 +51,8 @@ pub struct Viewer {
     pub top_bar: TopBar,
     /// The keyboard and mouse help window.
     pub keys_help: KeysHelp,
+    /// The timeline's marks, made when the run or the bookmarks change.
+    timeline_marks: MarksCache,
     /// The simulate section of the side panel.
     pub simulate: SimulatePanel,
     /// The parameter panel (right).
@@ -114,6 +117,7 @@ impl Viewer {
             layers: LayerSet::default(),
             top_bar: TopBar::default(),
             keys_help: KeysHelp::default(),
+            timeline_marks: MarksCache::default(),
             simulate: SimulatePanel::default(),
             params: ParamsPanel::default(),
             plots: PlotsPanel::default(),
@@ -408,7 +412,9 @@ impl Viewer {
                         progress * 100.0
                     )));
                 }
-                self.timeline.ui(ui, len, time_s);
+                let run = self.params.last_run.as_ref();
+                let marks = self.timeline_marks.get(run, &self.bookmarks.marks);
+                self.timeline.ui(ui, len, time_s, marks);
                 ui.add_space(4.0);
             });
             let editing_b = self.compare.enabled && self.compare.editing_b;

@@ -274,7 +274,9 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     h.state_mut().timeline.frame = 173;
     h.run();
     let plot = h
-        .get_by_label("intensity of each beam (point at one to mark it on the map)")
+        .get_by_label(
+            "intensity of each beam (point at one to mark it on the map, click to pin it)",
+        )
         .rect();
     h.hover_at(plot.center());
     h.run();
@@ -286,7 +288,10 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     assert!(beam.abs_diff(360) <= 4, "the middle pointed at beam {beam}");
     assert_eq!(h.state().map_right.linked_beam, Some(beam));
     let named = format!("{:?}", h.get_by_label_contains(&format!("; beam {beam}: ")));
-    assert!(named.contains("(marked on the map)"), "{named}");
+    assert!(
+        named.contains("(marked on the map; click: pin it)"),
+        "{named}"
+    );
     // Drawn: the beam's return has the marker's colour, which no scan point has.
     let data = h.state().pipeline().unwrap().frame(173).unwrap();
     let hit = data
@@ -323,13 +328,32 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     h.run();
     h.run();
     assert_eq!(h.state().map.hover.as_ref().map(|h| h.index), Some(180));
-    assert_eq!(h.state().plots.beam_on_map, Some(180));
+    assert_eq!(h.state().plots.beams.on_map, Some(180));
     h.get_by_label_contains("under the pointer on the map: beam 180: ");
     assert_eq!(
         h.state().map.linked_beam,
         None,
         "the plot itself points at none"
     );
+
+    // A click pins the beam: marked with the pointer gone, and frame after frame.
+    click_at(&mut h, plot.center());
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    h.hover_at(plot.left_top() - egui::vec2(0.0, 40.0));
+    h.run();
+    assert_eq!(h.state().map.linked_beam, Some(beam));
+    h.get_by_label("+1").click();
+    h.run();
+    assert_eq!(frame(&h), 174);
+    assert_eq!(h.state().map.linked_beam, Some(beam));
+    h.get_by_label_contains(&format!("; pinned: beam {beam}: "));
+    // Clicked again, it is let go; another recording lets go of it too.
+    click_at(&mut h, plot.center());
+    assert_eq!(h.state().plots.beams.pinned, None);
+    click_at(&mut h, plot.center());
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    assert_eq!(h.state().plots.beams.pinned, None);
 }
 
 /// Every file of the broken corpus (tests/common/corpus.rs): the window names

@@ -1,7 +1,9 @@
 //! Intensity by beam index on the current frame, with Zhu et al.'s threshold.
 //! The plot and the map point at the same beam: the beam under the pointer
 //! on the map is a vertical line here, and the beam pointed at here is marked
-//! on the map (by the viewer, from what this returns).
+//! on the map (by the viewer, from [`BeamLink`]). A click pins a beam: it
+//! stays marked from frame to frame, to watch one beam's return as the
+//! robot moves.
 
 use egui_plot::{HLine, Legend, Plot, PlotTransform, Points, VLine};
 
@@ -14,17 +16,35 @@ use crate::view::Color;
 /// How near a plotted beam the pointer must be to point at it, pixels.
 const POINT_AT_PX: f32 = 8.0;
 
-/// Draws the plot (nothing to plot when the scan has no intensities), with
-/// `on_map`, the beam under the pointer on the map, marked, and said with
-/// `on_plot`, the beam this returned at the last paint. Returns the beam the
-/// pointer is at on the plot.
-pub fn ui(
-    ui: &mut egui::Ui,
-    data: &FrameData,
-    threshold: f32,
-    on_map: Option<usize>,
-    on_plot: Option<usize>,
-) -> Option<usize> {
+/// The beams the intensity plot and the map point at together (beam indices).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct BeamLink {
+    /// The beam under the pointer on the map; the viewer sets it before each paint.
+    pub on_map: Option<usize>,
+    /// The beam the pointer is at on the plot, at the last paint.
+    pub on_plot: Option<usize>,
+    /// The beam clicked on the plot, marked at every frame until it is
+    /// clicked again (or the plot is clicked away from every beam).
+    pub pinned: Option<usize>,
+}
+
+impl BeamLink {
+    /// The beam the map marks: the one pointed at on the plot, else the pinned one.
+    pub fn marked(&self) -> Option<usize> {
+        self.on_plot.or(self.pinned)
+    }
+}
+
+/// Draws the plot (nothing to plot when the scan has no intensities) with
+/// `link`'s beams marked and said, and sets what the pointer does on it:
+/// the beam it is at, and, on a click, the beam pinned.
+pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink) {
+    link.on_plot = plot(ui, data, threshold, link);
+}
+
+/// The plot; returns the beam the pointer is at, and pins or lets go of
+/// it on a click.
+fn plot(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink) -> Option<usize> {
     let (mut below, mut above) = (Vec::new(), Vec::new());
     for b in &data.beams {
         if let Some(i) = b.intensity {
@@ -41,10 +61,22 @@ pub fn ui(
         return None;
     }
     let beam = |i: Option<usize>| i.and_then(|i| data.beams.iter().find(|b| b.index == i));
-    let pointed = match (beam(on_plot), beam(on_map)) {
-        (Some(b), _) => format!("; {} (marked on the map)", beam_words(b)),
-        (None, Some(b)) => format!("; under the pointer on the map: {}", beam_words(b)),
-        (None, None) => String::new(),
+    let pointed = match (beam(link.on_plot), beam(link.pinned), beam(link.on_map)) {
+        (Some(b), pinned, _) => {
+            let click = if pinned.is_some_and(|p| p.index == b.index) {
+                "click: let go"
+            } else {
+                "click: pin it"
+            };
+            format!("; {} (marked on the map; {click})", beam_words(b))
+        }
+        (None, Some(b), _) => format!("; pinned: {} (click it again to let go)", beam_words(b)),
+        (None, None, Some(b)) => format!("; under the pointer on the map: {}", beam_words(b)),
+        (None, None, None) => match link.pinned {
+            // Pinned, but no return on this frame.
+            Some(i) => format!("; pinned: beam {i}, no return on this frame"),
+            None => String::new(),
+        },
     };
     ui.label(format!(
         "frame {}: {} beams above the threshold {threshold:.0}{pointed}",
@@ -95,9 +127,9 @@ pub fn ui(
             p.hline(
                 HLine::new("threshold", threshold as f64).color(to_color32(Color::YW_REJECTED)),
             );
-            if let Some(b) = beam(on_map) {
-                // Unnamed, so out of the legend (which would grow and shrink
-                // as the pointer crosses the map): the line above names it.
+            // Unnamed, so out of the legend (which would grow and shrink as
+            // the pointer crosses the map): the line above names them.
+            for b in [beam(link.on_map), beam(link.pinned)].into_iter().flatten() {
                 p.vline(VLine::new("", b.index as f64).color(to_color32(Color::SELECTED)));
             }
         });
@@ -105,12 +137,16 @@ pub fn ui(
         egui::WidgetInfo::labeled(
             egui::Role::Figure,
             true,
-            "intensity of each beam (point at one to mark it on the map)",
+            "intensity of each beam (point at one to mark it on the map, click to pin it)",
         )
     });
     let x = plot.response.hover_pos()?.x;
     let plotted = data.beams.iter().filter(|b| b.intensity.is_some());
-    nearest_beam(plotted, &plot.transform, x)
+    let at = nearest_beam(plotted, &plot.transform, x);
+    if plot.response.clicked() {
+        link.pinned = if at == link.pinned { None } else { at };
+    }
+    at
 }
 
 /// The beam of `beams` plotted nearest screen x `x` on `transform`'s plot,

@@ -46,6 +46,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
                 "on \"intensity by beam\": that beam marked on the map",
             ),
             (
+                "click a beam",
+                "on \"intensity by beam\": pin it, marked frame after frame; again: let go",
+            ),
+            (
                 "click",
                 "on \"per frame\" and a mirror's history: go to the frame clicked",
             ),

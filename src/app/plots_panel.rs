@@ -2,6 +2,7 @@
 //! frame, the evaluation table, every line tracked, and the selected
 //! mirror's history.
 
+use super::intensity_plot::BeamLink;
 use super::params_panel::RecordingRun;
 use super::tracks_table::{TracksTable, TracksTableAction};
 use crate::geom::Point2;
@@ -81,12 +82,9 @@ pub struct PlotsPanel {
     pub of_b: bool,
     /// The line the table last named, for the map to bring into view.
     reveal: Option<[Point2; 2]>,
-    /// The beam under the pointer on the map (its index), marked on the
-    /// intensity plot; the viewer sets it before each paint.
-    pub beam_on_map: Option<usize>,
-    /// The beam the pointer is at on the intensity plot at the last paint,
-    /// for the map to mark; none while another tab shows.
-    pub beam_on_plot: Option<usize>,
+    /// The beams the intensity plot and the map point at together (the
+    /// one on the plot is none while another tab shows).
+    pub beams: BeamLink,
 }
 
 /// The finished whole-recording runs the plots tell: A's (the parameter
@@ -284,7 +282,7 @@ impl PlotsPanel {
             }
         });
         if self.tab != PlotTab::Intensity {
-            self.beam_on_plot = None;
+            self.beams.on_plot = None;
         }
         match self.tab {
             PlotTab::Intensity => {
@@ -293,19 +291,18 @@ impl PlotsPanel {
                     (true, Some(b)) => b,
                     _ => pipeline,
                 };
-                self.beam_on_plot = match pipeline.frame(frame) {
+                match pipeline.frame(frame) {
                     Some(data) => super::intensity_plot::ui(
                         ui,
                         &data,
                         pipeline.params().zhu.intensity_threshold,
-                        self.beam_on_map,
-                        self.beam_on_plot,
+                        &mut self.beams,
                     ),
                     None => {
                         ui.label("no frame");
-                        None
+                        self.beams.on_plot = None;
                     }
-                };
+                }
             }
             PlotTab::PerFrame => match self.run_told(ui, runs).0 {
                 Some(r) => return super::per_frame_plot::ui(ui, &r.run, frame),

@@ -498,11 +498,11 @@ impl Viewer {
                         b: b_run.as_deref().filter(|_| b_pipeline.is_some()),
                         b_pipeline: b_pipeline.as_deref(),
                     };
-                    self.plots.beam_on_map = self.map.hover.as_ref().map(|h| h.index);
+                    self.plots.beams.on_map = self.map.hover.as_ref().map(|h| h.index);
                     self.plots.ui(ui, pipeline, frame, runs, gap.as_deref())
                 });
             // A collapsed panel points at no beam.
-            self.map.linked_beam = shown.as_ref().and(self.plots.beam_on_plot);
+            self.map.linked_beam = shown.as_ref().and(self.plots.beams.marked());
             self.map_right.linked_beam = self.map.linked_beam;
             if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
                 self.timeline.frame = f.min(pipeline.len().saturating_sub(1));

@@ -75,8 +75,10 @@ impl Viewer {
     }
 
     /// Gives the panels `memory`'s bookmarks and calibrations, and the
-    /// loader its topics.
+    /// loader its topics. A beam pinned on the intensity plot is let go:
+    /// another laser's beam of that number is another beam.
     pub(super) fn recall(&mut self, memory: &RecordingMemory) {
+        self.plots.beams.pinned = None;
         self.bookmarks.marks.clear();
         for (frame, note) in &memory.bookmarks {
             self.bookmarks.mark(*frame, note);

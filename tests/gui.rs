@@ -3887,6 +3887,41 @@ fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_i
     assert_ne!(now.id, other.id);
 }
 
+/// Comparing A (fused) with B (Zhu), the per-frame plots draw both runs'
+/// curves, named by their run; without B, A's alone, unnamed.
+#[test]
+fn comparing_the_per_frame_plots_draw_a_and_b_together() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.get_by_label("per frame").click();
+    h.run();
+    h.get_by_label("fused observations");
+    compare_with_b(&mut h);
+    h.get_by_label("B").click();
+    h.run();
+    h.get_by_label("zhu").scroll_to_me();
+    h.get_by_label("zhu").click();
+    h.run();
+    wait_while(&mut h, |v| {
+        v.compare.b.is_running() || v.params.is_running()
+    });
+    for name in [
+        "A: fused observations",
+        "B: zhu observations",
+        "A: detect + track (us)",
+        "B: detect + track (us)",
+    ] {
+        h.get_by_label(name);
+    }
+    assert!(h.query_by_label("fused observations").is_none());
+    // Both curves at once: no run to pick for this tab.
+    assert!(h.query_by_label("run told:").is_none());
+    // Two curves to tell apart: Zhu and the fused detector count
+    // observations differently on some frames.
+    let (a, b) = (last_run(&h), h.state().compare.b.last_run.clone().unwrap());
+    assert_ne!(a.run.detections, b.run.detections);
+}
+
 /// Comparing A (fused) with B (Zhu), a mirror clicked on B's view is B's:
 /// its history is told from B's run, with B's numbers, and A's view marks
 /// it as `B #N`; a mirror clicked on A's view is A's again; the all-tracks

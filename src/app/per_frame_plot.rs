@@ -1,6 +1,6 @@
 //! Detections and timing per frame over the recording, from the last
-//! whole-recording run, with the current frame marked; a click on either
-//! goes to the frame under it.
+//! whole-recording run (A's and B's together when comparing), with the
+//! current frame marked; a click on either goes to the frame under it.
 
 use egui_plot::{Legend, Line, Plot, VLine};
 
@@ -9,21 +9,27 @@ use super::plot_grid::NiceGrid;
 
 use crate::pipeline::MirrorRun;
 
-/// Draws both plots, side by side; returns the frame clicked on either.
-pub fn ui(ui: &mut egui::Ui, run: &MirrorRun, frame: usize) -> Option<usize> {
-    let len = run.detections.len();
-    let detections: Vec<[f64; 2]> = run
-        .detections
+/// A run to plot, and what its curves are called before their own names
+/// ("A: ", "B: "; nothing when it is the only one).
+pub type NamedRun<'r> = (&'static str, &'r MirrorRun);
+
+/// One curve per frame of `values`, as plot points.
+fn per_frame<T: Copy>(values: &[T], y: impl Fn(T) -> f64) -> Vec<[f64; 2]> {
+    values
         .iter()
         .enumerate()
-        .map(|(i, n)| [i as f64, *n as f64])
-        .collect();
-    let timing: Vec<[f64; 2]> = run
-        .frame_us
+        .map(|(i, v)| [i as f64, y(*v)])
+        .collect()
+}
+
+/// Draws both plots, side by side, a curve per run of `runs` in each;
+/// returns the frame clicked on either.
+pub fn ui(ui: &mut egui::Ui, runs: &[NamedRun<'_>], frame: usize) -> Option<usize> {
+    let len = runs
         .iter()
-        .enumerate()
-        .map(|(i, t)| [i as f64, *t])
-        .collect();
+        .map(|(_, r)| r.detections.len())
+        .max()
+        .unwrap_or(0);
     let now = frame as f64;
     ui.columns(2, |cols| {
         let detections_plot = Plot::new("detections_per_frame")
@@ -34,10 +40,12 @@ pub fn ui(ui: &mut egui::Ui, run: &MirrorRun, frame: usize) -> Option<usize> {
             .y_axis_label("observations")
             .include_y(0.0)
             .show(&mut cols[0], |p| {
-                p.line(Line::new(
-                    format!("{} observations", run.detector.name()),
-                    detections,
-                ));
+                for (name, run) in runs {
+                    p.line(Line::new(
+                        format!("{name}{} observations", run.detector.name()),
+                        per_frame(&run.detections, |n| n as f64),
+                    ));
+                }
                 p.vline(VLine::new("current frame", now));
             });
         let timing_plot = Plot::new("timing_per_frame")
@@ -48,7 +56,12 @@ pub fn ui(ui: &mut egui::Ui, run: &MirrorRun, frame: usize) -> Option<usize> {
             .y_axis_label("us")
             .include_y(0.0)
             .show(&mut cols[1], |p| {
-                p.line(Line::new("detect + track (us)", timing));
+                for (name, run) in runs {
+                    p.line(Line::new(
+                        format!("{name}detect + track (us)"),
+                        per_frame(&run.frame_us, |t| t),
+                    ));
+                }
                 p.vline(VLine::new("current frame", now));
             });
         let detections = clicked_frame(&detections_plot, "observations per frame", len);

@@ -304,9 +304,20 @@ impl PlotsPanel {
                     }
                 }
             }
-            PlotTab::PerFrame => match self.run_told(ui, runs).0 {
-                Some(r) => return super::per_frame_plot::ui(ui, &r.run, frame),
-                None => {
+            // Both runs' curves together when comparing: where they part is
+            // what the comparison is for.
+            PlotTab::PerFrame => match (runs.a, runs.b.filter(|_| runs.b_pipeline.is_some())) {
+                (Some(a), Some(b)) => {
+                    let both = [("A: ", &a.run), ("B: ", &b.run)];
+                    return super::per_frame_plot::ui(ui, &both, frame);
+                }
+                (Some(a), None) => {
+                    if runs.b_pipeline.is_some() {
+                        ui.label("B's run has not finished yet: A's alone");
+                    }
+                    return super::per_frame_plot::ui(ui, &[("", &a.run)], frame);
+                }
+                (None, _) => {
                     ui.label("the whole-recording run has not finished yet");
                 }
             },

@@ -1,50 +1,21 @@
 //! Intensity by beam index on the current frame, with Zhu et al.'s threshold.
 //! The plot and the map point at the same beam: the beam under the pointer
 //! on the map is a vertical line here, and the beam pointed at here is marked
-//! on the map (by the viewer, from [`BeamLink`]). A click pins a beam: it
-//! stays marked from frame to frame, to watch one beam's return as the
-//! robot moves.
+//! on the map (see [`BeamLink`]).
 
-use egui_plot::{HLine, Legend, Plot, PlotTransform, Points, VLine};
+use egui_plot::{HLine, Legend, Plot, Points};
 
+use super::beam_link::BeamLink;
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
-use crate::pipeline::{BeamPoint, FrameData};
+use crate::pipeline::FrameData;
 use crate::record::intensity_scale_for;
 use crate::view::Color;
 
-/// How near a plotted beam the pointer must be to point at it, pixels.
-const POINT_AT_PX: f32 = 8.0;
-
-/// The beams the intensity plot and the map point at together (beam indices).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct BeamLink {
-    /// The beam under the pointer on the map; the viewer sets it before each paint.
-    pub on_map: Option<usize>,
-    /// The beam the pointer is at on the plot, at the last paint.
-    pub on_plot: Option<usize>,
-    /// The beam clicked on the plot, marked at every frame until it is
-    /// clicked again (or the plot is clicked away from every beam).
-    pub pinned: Option<usize>,
-}
-
-impl BeamLink {
-    /// The beam the map marks: the one pointed at on the plot, else the pinned one.
-    pub fn marked(&self) -> Option<usize> {
-        self.on_plot.or(self.pinned)
-    }
-}
-
 /// Draws the plot (nothing to plot when the scan has no intensities) with
-/// `link`'s beams marked and said, and sets what the pointer does on it:
-/// the beam it is at, and, on a click, the beam pinned.
+/// `link`'s beams marked and said, and gives `link` what the pointer does
+/// on it.
 pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink) {
-    link.on_plot = plot(ui, data, threshold, link);
-}
-
-/// The plot; returns the beam the pointer is at, and pins or lets go of
-/// it on a click.
-fn plot(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink) -> Option<usize> {
     let (mut below, mut above) = (Vec::new(), Vec::new());
     for b in &data.beams {
         if let Some(i) = b.intensity {
@@ -58,26 +29,10 @@ fn plot(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink
     }
     if below.is_empty() && above.is_empty() {
         ui.label("this scan carries no intensities");
-        return None;
+        link.on_plot = None;
+        return;
     }
-    let beam = |i: Option<usize>| i.and_then(|i| data.beams.iter().find(|b| b.index == i));
-    let pointed = match (beam(link.on_plot), beam(link.pinned), beam(link.on_map)) {
-        (Some(b), pinned, _) => {
-            let click = if pinned.is_some_and(|p| p.index == b.index) {
-                "click: let go"
-            } else {
-                "click: pin it"
-            };
-            format!("; {} (marked on the map; {click})", beam_words(b))
-        }
-        (None, Some(b), _) => format!("; pinned: {} (click it again to let go)", beam_words(b)),
-        (None, None, Some(b)) => format!("; under the pointer on the map: {}", beam_words(b)),
-        (None, None, None) => match link.pinned {
-            // Pinned, but no return on this frame.
-            Some(i) => format!("; pinned: beam {i}, no return on this frame"),
-            None => String::new(),
-        },
-    };
+    let pointed = link.words(data);
     ui.label(format!(
         "frame {}: {} beams above the threshold {threshold:.0}{pointed}",
         data.frame,
@@ -127,11 +82,7 @@ fn plot(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink
             p.hline(
                 HLine::new("threshold", threshold as f64).color(to_color32(Color::YW_REJECTED)),
             );
-            // Unnamed, so out of the legend (which would grow and shrink as
-            // the pointer crosses the map): the line above names them.
-            for b in [beam(link.on_map), beam(link.pinned)].into_iter().flatten() {
-                p.vline(VLine::new("", b.index as f64).color(to_color32(Color::SELECTED)));
-            }
+            link.lines(p, data);
         });
     plot.response.widget_info(|| {
         egui::WidgetInfo::labeled(
@@ -140,38 +91,5 @@ fn plot(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink
             "intensity of each beam (point at one to mark it on the map, click to pin it)",
         )
     });
-    let x = plot.response.hover_pos()?.x;
-    let plotted = data.beams.iter().filter(|b| b.intensity.is_some());
-    let at = nearest_beam(plotted, &plot.transform, x);
-    if plot.response.clicked() {
-        link.pinned = if at == link.pinned { None } else { at };
-    }
-    at
-}
-
-/// The beam of `beams` plotted nearest screen x `x` on `transform`'s plot,
-/// if within [`POINT_AT_PX`] of it.
-fn nearest_beam<'a>(
-    beams: impl Iterator<Item = &'a BeamPoint>,
-    transform: &PlotTransform,
-    x: f32,
-) -> Option<usize> {
-    beams
-        .map(|b| {
-            (
-                b.index,
-                (transform.position_from_point_x(b.index as f64) - x).abs(),
-            )
-        })
-        .filter(|(_, d)| *d <= POINT_AT_PX)
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(i, _)| i)
-}
-
-/// A beam in words: its index, range and intensity.
-fn beam_words(b: &BeamPoint) -> String {
-    match b.intensity {
-        Some(i) => format!("beam {}: {:.2} m, intensity {i:.0}", b.index, b.range),
-        None => format!("beam {}: {:.2} m", b.index, b.range),
-    }
+    link.point(&plot, data.beams.iter().filter(|b| b.intensity.is_some()));
 }

@@ -1,6 +1,7 @@
 //! The desktop GUI (eframe + wgpu). It only paints what `view` builds from
 //! the `pipeline`; it computes nothing about the data itself.
 
+mod beam_link;
 mod bookmarks_panel;
 mod changed_params;
 mod compare_panel;

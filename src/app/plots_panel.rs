@@ -2,7 +2,7 @@
 //! frame, the evaluation table, every line tracked, and the selected
 //! mirror's history.
 
-use super::intensity_plot::BeamLink;
+use super::beam_link::BeamLink;
 use super::params_panel::RecordingRun;
 use super::tracks_table::{TracksTable, TracksTableAction};
 use crate::geom::Point2;

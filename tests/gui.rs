@@ -2477,14 +2477,15 @@ fn reset_layout_gives_the_panels_their_default_sizes() {
     assert!((left - d.side_width - MAP_OFFSET).abs() < 1.0, "{left}");
 }
 
-/// A tab with little to show (intel.mcap's scans carry no intensities: one
-/// line of text) leaves the plots panel at its size, so the other tabs' plots
-/// are not squashed and the session does not keep a sliver.
+/// A tab with little to show (intel.mcap's evaluation: no truth) leaves the
+/// plots panel at its size, so the other tabs' plots are not squashed and
+/// the session does not keep a sliver.
 #[test]
 fn the_plots_panel_keeps_its_size_whatever_its_tab_shows() {
     let mut h = harness();
     open(&mut h, Path::new("recordings/intel.mcap"));
-    h.get_by_label("this scan carries no intensities");
+    // Its scans carry no intensities: the tab plots range by beam instead.
+    h.get_by_label_contains("no intensities on this scan: range by beam. frame 0:");
     // The parameter panel says why Zhu's threshold finds nothing, not "0 beams above it".
     h.get_by_label("this frame's scan carries no intensities: Zhu's threshold finds nothing");
     assert!(
@@ -3885,6 +3886,57 @@ fn the_line_picked_takes_its_id_in_the_run_that_replaces_the_one_it_was_picked_i
     );
     assert_eq!(h.state().map.marked, Some((now.id, ends)));
     assert_ne!(now.id, other.id);
+}
+
+/// The "intensity by beam" tab plots range by beam at a click on "range"
+/// (and by itself on a scan without intensities, whose "intensity" is then
+/// off limits), with Yang & Wang's gaps: on yw_corridor at frame 275 the
+/// mirror's gap is beams 3-20 (the mirror 3.8 m off across the beams that
+/// see the wall's 1.2 m each side of it). The pointer there points at a beam
+/// as on the intensity plot.
+#[test]
+fn the_range_plot_shows_yang_and_wangs_gaps_and_points_at_beams() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/yw_corridor.mcap"));
+    h.state_mut().timeline.frame = 275;
+    h.run();
+    h.get_by_label("range").click();
+    h.run();
+    assert_eq!(h.state().plots.by_beam, mirrorscope::app::ByBeam::Range);
+    h.get_by_label_contains("frame 275: 1 gap(s), 1 taken for a mirror");
+    let data = h.state().pipeline().unwrap().frame(275).unwrap();
+    let gap = &data.yang_wang[0].gap;
+    assert!(gap.i <= 3 && gap.j >= 20 && gap.j <= 24, "{gap:?}");
+    let plot = h
+        .get_by_label("range of each beam (point at one to mark it on the map, click to pin it)")
+        .rect();
+    h.hover_at(plot.center());
+    h.run();
+    let beam = h
+        .state()
+        .map
+        .linked_beam
+        .expect("the range plot points at a beam");
+    // 361 beams with equal margins: the middle is beam 180 or a neighbour.
+    assert!(beam.abs_diff(180) <= 3, "the middle pointed at beam {beam}");
+    // The line above, longer now it names the beam, moved the plot not a point.
+    let named = "range of each beam (point at one to mark it on the map, click to pin it)";
+    assert_eq!(h.get_by_label(named).rect(), plot);
+    // The next session plots range too.
+    let toml = toml::to_string(&mirrorscope::app::Session::default().capture(h.state())).unwrap();
+    assert!(toml.contains("by_beam = \"range\""), "{toml}");
+    let saved: mirrorscope::app::Session = toml::from_str(&toml).unwrap();
+    let mut next = harness();
+    saved.apply(next.state_mut());
+    assert_eq!(next.state().plots.by_beam, mirrorscope::app::ByBeam::Range);
+    h.get_by_label("intensity").click();
+    h.run();
+    h.get_by_label_contains("frame 275: 3 beams above the threshold 250");
+
+    // A scan without intensities: range by beam, "intensity" off limits.
+    open(&mut h, Path::new("recordings/intel.mcap"));
+    h.get_by_label_contains("no intensities on this scan: range by beam.");
+    assert!(h.get_by_label("intensity").accesskit_node().is_disabled());
 }
 
 /// Comparing A (fused) with B (Zhu), the per-frame plots draw both runs'

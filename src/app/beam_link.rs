@@ -94,6 +94,18 @@ impl BeamLink {
     }
 }
 
+/// A by-beam plot's line above it: `lead` (the plot's switches), then
+/// `text` on the same row, cut short with its whole on hover where the row
+/// is too narrow. Never wrapped nor widening the panel: the words change
+/// as the pointer moves over the plot, and a plot that grew or moved with
+/// them would move under the pointer.
+pub fn header(ui: &mut egui::Ui, lead: impl FnOnce(&mut egui::Ui), text: String) {
+    ui.horizontal(|ui| {
+        lead(ui);
+        ui.add(egui::Label::new(text).truncate());
+    });
+}
+
 /// Beam `index` of `data`, if it returned.
 fn beam_of(data: &FrameData, index: usize) -> Option<&BeamPoint> {
     data.beams.iter().find(|b| b.index == index)

@@ -5,7 +5,7 @@
 
 use egui_plot::{HLine, Legend, Plot, Points};
 
-use super::beam_link::BeamLink;
+use super::beam_link::{BeamLink, header};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::pipeline::FrameData;
@@ -13,9 +13,15 @@ use crate::record::intensity_scale_for;
 use crate::view::Color;
 
 /// Draws the plot (nothing to plot when the scan has no intensities) with
-/// `link`'s beams marked and said, and gives `link` what the pointer does
-/// on it.
-pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLink) {
+/// `link`'s beams marked and said (`lead` drawn before on the same row),
+/// and gives `link` what the pointer does on it.
+pub fn ui(
+    ui: &mut egui::Ui,
+    data: &FrameData,
+    threshold: f32,
+    lead: impl FnOnce(&mut egui::Ui),
+    link: &mut BeamLink,
+) {
     let (mut below, mut above) = (Vec::new(), Vec::new());
     for b in &data.beams {
         if let Some(i) = b.intensity {
@@ -28,16 +34,17 @@ pub fn ui(ui: &mut egui::Ui, data: &FrameData, threshold: f32, link: &mut BeamLi
         }
     }
     if below.is_empty() && above.is_empty() {
-        ui.label("this scan carries no intensities");
+        header(ui, lead, "this scan carries no intensities".into());
         link.on_plot = None;
         return;
     }
     let pointed = link.words(data);
-    ui.label(format!(
+    let text = format!(
         "frame {}: {} beams above the threshold {threshold:.0}{pointed}",
         data.frame,
         above.len()
-    ));
+    );
+    header(ui, lead, text);
     // A driver on another scale (0-1, 16 bits) shows here first: a flat line
     // at zero, or every beam above the threshold.
     let brightest = below

@@ -43,11 +43,11 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
         &[
             (
                 "pointer at a beam",
-                "on \"intensity by beam\": that beam marked on the map",
+                "on \"intensity by beam\" (intensity or range): that beam marked on the map",
             ),
             (
                 "click a beam",
-                "on \"intensity by beam\": pin it, marked frame after frame; again: let go",
+                "there: pin it, marked frame after frame; again: let go",
             ),
             (
                 "click",

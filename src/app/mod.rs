@@ -28,6 +28,7 @@ mod params_panel;
 mod per_frame_plot;
 mod plot_grid;
 mod plots_panel;
+mod range_plot;
 mod recording_memory;
 mod session;
 mod side_panel;
@@ -51,7 +52,7 @@ pub use maps_panel::{MapShown, MapSource, MapsPanel};
 pub use panel_layout::PanelLayout;
 pub use param_history::ParamHistory;
 pub use params_panel::{ParamsPanel, RecordingRun};
-pub use plots_panel::{PlotRuns, PlotTab, PlotsPanel, SelectedMirror};
+pub use plots_panel::{ByBeam, PlotRuns, PlotTab, PlotsPanel, SelectedMirror};
 pub use recording_memory::{KeptSelection, RecordingMemories, RecordingMemory};
 pub use session::{
     RecordingLasers, SavedSelection, Session, WhichRun, load_session, read_session, session_path,

@@ -29,6 +29,18 @@ pub enum PlotTab {
     ModelGap,
 }
 
+/// What the "intensity by beam" tab plots against the beam index (in the
+/// session file: `intensity` or `range`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ByBeam {
+    /// Each return's intensity, with Zhu et al.'s threshold.
+    #[default]
+    Intensity,
+    /// Each return's range, with Yang & Wang's gaps.
+    Range,
+}
+
 impl PlotTab {
     /// Every tab, in the order the panel shows them.
     pub const ALL: [PlotTab; 6] = [
@@ -85,6 +97,9 @@ pub struct PlotsPanel {
     /// The beams the intensity plot and the map point at together (the
     /// one on the plot is none while another tab shows).
     pub beams: BeamLink,
+    /// What the "intensity by beam" tab plots (range on a scan without
+    /// intensities, whatever this says).
+    pub by_beam: ByBeam,
 }
 
 /// The finished whole-recording runs the plots tell: A's (the parameter
@@ -292,12 +307,30 @@ impl PlotsPanel {
                     _ => pipeline,
                 };
                 match pipeline.frame(frame) {
-                    Some(data) => super::intensity_plot::ui(
-                        ui,
-                        &data,
-                        pipeline.params().zhu.intensity_threshold,
-                        &mut self.beams,
-                    ),
+                    Some(data) => {
+                        let intensities = data.beams.iter().any(|b| b.intensity.is_some());
+                        // Decided before the radios: a click shows at the next paint.
+                        let show_intensity = intensities && self.by_beam == ByBeam::Intensity;
+                        let choice = &mut self.by_beam;
+                        let lead = |ui: &mut egui::Ui| {
+                            ui.add_enabled_ui(intensities, |ui| {
+                                ui.radio_value(choice, ByBeam::Intensity, "intensity")
+                                    .on_disabled_hover_text("this scan carries no intensities");
+                            });
+                            ui.radio_value(choice, ByBeam::Range, "range");
+                        };
+                        if show_intensity {
+                            let threshold = pipeline.params().zhu.intensity_threshold;
+                            super::intensity_plot::ui(ui, &data, threshold, lead, &mut self.beams)
+                        } else {
+                            let why = if intensities {
+                                ""
+                            } else {
+                                "no intensities on this scan: range by beam. "
+                            };
+                            super::range_plot::ui(ui, &data, why, lead, &mut self.beams)
+                        }
+                    }
                     None => {
                         ui.label("no frame");
                         self.beams.on_plot = None;

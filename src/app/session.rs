@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::maps_panel::{MapShown, MapSource};
 use super::panel_layout::PanelLayout;
-use super::plots_panel::{PlotTab, SelectedMirror};
+use super::plots_panel::{ByBeam, PlotTab, SelectedMirror};
 use super::recording_memory::KeptSelection;
 use super::tracks_table::TracksTable;
 use super::viewer::Viewer;
@@ -83,6 +83,8 @@ pub struct Session {
     pub plots_tab: String,
     /// Which run the plots tell when comparing: a or b.
     pub run_told: WhichRun,
+    /// What the "intensity by beam" tab plots: intensity or range.
+    pub by_beam: ByBeam,
     /// The line picked per recording path, where one is.
     pub selections: BTreeMap<String, SavedSelection>,
 }
@@ -245,6 +247,7 @@ impl Session {
         self.tracks_table = v.plots.tracks;
         self.plots_tab = v.plots.tab.name().into();
         self.run_told = WhichRun::of_b(v.plots.of_b);
+        self.by_beam = v.plots.by_beam;
         if v.path.is_some() {
             self.last_file = v.path.clone();
         }
@@ -333,6 +336,7 @@ impl Session {
             v.plots.tab = tab;
         }
         v.plots.of_b = self.run_told == WhichRun::B;
+        v.plots.by_beam = self.by_beam;
         v.recordings = self.recordings(v);
         v.recall_recording();
     }

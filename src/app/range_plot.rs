@@ -1,0 +1,105 @@
+//! Range by beam index on the current frame, with Yang & Wang's gaps
+//! (Sec. III-A: a jump of more than d between neighbouring beams' ranges
+//! opens a gap, the jump back closes it): each gap's beams coloured by its
+//! verdict, its two edges marked, so that the jump that made a gap, or the
+//! one too small to, is read off the plot. The plot for scans without
+//! intensities (every CARMEN log), and for a user after Yang & Wang's gaps.
+
+use egui_plot::{Legend, Plot, Points};
+
+use super::beam_link::{BeamLink, header};
+use super::paint::to_color32;
+use super::plot_grid::NiceGrid;
+use crate::pipeline::FrameData;
+use crate::view::Color;
+
+/// Draws the plot with `link`'s beams marked and said (`why` first, when
+/// the plot stands in for another; `lead` drawn before on the same row), and
+/// gives `link` what the pointer does.
+pub fn ui(
+    ui: &mut egui::Ui,
+    data: &FrameData,
+    why: &str,
+    lead: impl FnOnce(&mut egui::Ui),
+    link: &mut BeamLink,
+) {
+    if data.beams.is_empty() {
+        header(ui, lead, "no beam returned on this frame".into());
+        link.on_plot = None;
+        return;
+    }
+    let n = data.beam_count;
+    let verdict = |beam: usize| {
+        data.yang_wang
+            .iter()
+            .find(|c| c.gap.beams(n).any(|k| k == beam))
+            .map(|c| c.is_mirror)
+    };
+    let (mut plain, mut mirror, mut rejected) = (Vec::new(), Vec::new(), Vec::new());
+    for b in &data.beams {
+        let p = [b.index as f64, b.range as f64];
+        match verdict(b.index) {
+            Some(true) => mirror.push(p),
+            Some(false) => rejected.push(p),
+            None => plain.push(p),
+        }
+    }
+    // Each gap's edges: the beam before the jump out and the one after the jump back.
+    let range_of = |beam: usize| {
+        data.beams
+            .iter()
+            .find(|b| b.index == beam)
+            .map(|b| [beam as f64, b.range as f64])
+    };
+    let edges: Vec<[f64; 2]> = data
+        .yang_wang
+        .iter()
+        .flat_map(|c| [range_of(c.gap.i), range_of(c.gap.end_beam(n))])
+        .flatten()
+        .collect();
+    let mirrors = data.yang_wang.iter().filter(|c| c.is_mirror).count();
+    let text = format!(
+        "{why}frame {}: {} gap(s), {mirrors} taken for a mirror{}",
+        data.frame,
+        data.yang_wang.len(),
+        link.words(data)
+    );
+    header(ui, lead, text);
+    let plot = Plot::new("range_by_beam")
+        .nice_grid()
+        .legend(Legend::default())
+        .x_axis_label("beam")
+        .y_axis_label("range (m)")
+        .include_y(0.0)
+        .show(ui, |p| {
+            p.points(
+                Points::new("returns", plain)
+                    .radius(1.5)
+                    .color(egui::Color32::from_gray(170)),
+            );
+            p.points(
+                Points::new("in a gap taken for a mirror", mirror)
+                    .radius(2.5)
+                    .color(to_color32(Color::YW_VERIFIED)),
+            );
+            p.points(
+                Points::new("in a gap rejected", rejected)
+                    .radius(2.5)
+                    .color(to_color32(Color::YW_REJECTED)),
+            );
+            p.points(
+                Points::new("gap edges", edges)
+                    .radius(4.0)
+                    .color(to_color32(Color::ROBOT)),
+            );
+            link.lines(p, data);
+        });
+    plot.response.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::Role::Figure,
+            true,
+            "range of each beam (point at one to mark it on the map, click to pin it)",
+        )
+    });
+    link.point(&plot, data.beams.iter());
+}

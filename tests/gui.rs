@@ -263,6 +263,25 @@ fn hovering_a_scan_point_names_the_beam() {
     );
 }
 
+/// Where the by-beam plot of `what` (intensity, range) is.
+fn by_beam_plot(h: &Harness<'static, Viewer>, what: &str) -> egui::Rect {
+    let name = format!("{what} of each beam (point at one to mark it on the map, click to pin it)");
+    h.get_by_label(&name).rect()
+}
+
+/// Puts the pointer at the middle of the by-beam plot of `what`; where the
+/// plot is, and the beam the map then marks.
+fn point_at_the_middle_of(h: &mut Harness<'static, Viewer>, what: &str) -> (egui::Rect, usize) {
+    let plot = by_beam_plot(h, what);
+    h.hover_at(plot.center());
+    h.run();
+    let beam = h.state().map.linked_beam;
+    (
+        plot,
+        beam.unwrap_or_else(|| panic!("the {what} plot points at no beam")),
+    )
+}
+
 /// The intensity plot and the map point at the same beam: the pointer at
 /// the middle of the plot (720 beams spread over it with equal margins)
 /// points at beam 360 or a neighbour, named above the plot and marked on the
@@ -273,18 +292,7 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
     h.state_mut().timeline.frame = 173;
     h.run();
-    let plot = h
-        .get_by_label(
-            "intensity of each beam (point at one to mark it on the map, click to pin it)",
-        )
-        .rect();
-    h.hover_at(plot.center());
-    h.run();
-    let beam = h
-        .state()
-        .map
-        .linked_beam
-        .expect("the plot points at a beam");
+    let (plot, beam) = point_at_the_middle_of(&mut h, "intensity");
     assert!(beam.abs_diff(360) <= 4, "the middle pointed at beam {beam}");
     assert_eq!(h.state().map_right.linked_beam, Some(beam));
     let named = format!("{:?}", h.get_by_label_contains(&format!("; beam {beam}: ")));
@@ -3907,21 +3915,11 @@ fn the_range_plot_shows_yang_and_wangs_gaps_and_points_at_beams() {
     let data = h.state().pipeline().unwrap().frame(275).unwrap();
     let gap = &data.yang_wang[0].gap;
     assert!(gap.i <= 3 && gap.j >= 20 && gap.j <= 24, "{gap:?}");
-    let plot = h
-        .get_by_label("range of each beam (point at one to mark it on the map, click to pin it)")
-        .rect();
-    h.hover_at(plot.center());
-    h.run();
-    let beam = h
-        .state()
-        .map
-        .linked_beam
-        .expect("the range plot points at a beam");
+    let (plot, beam) = point_at_the_middle_of(&mut h, "range");
     // 361 beams with equal margins: the middle is beam 180 or a neighbour.
     assert!(beam.abs_diff(180) <= 3, "the middle pointed at beam {beam}");
     // The line above, longer now it names the beam, moved the plot not a point.
-    let named = "range of each beam (point at one to mark it on the map, click to pin it)";
-    assert_eq!(h.get_by_label(named).rect(), plot);
+    assert_eq!(by_beam_plot(&h, "range"), plot);
     // The next session plots range too.
     let toml = toml::to_string(&mirrorscope::app::Session::default().capture(h.state())).unwrap();
     assert!(toml.contains("by_beam = \"range\""), "{toml}");

@@ -72,11 +72,23 @@ impl BeamLink {
 
     /// Takes the pointer on `plot` (x axis: beams; `plotted`, the beams
     /// drawn): the beam it is at, and on a click the beam pinned or let go.
+    /// The plot is named for a screen reader (and a test) by `what` it
+    /// plots of each beam, and what the pointer does there.
     pub fn point<'a, R>(
         &mut self,
         plot: &PlotResponse<R>,
+        what: &str,
         plotted: impl Iterator<Item = &'a BeamPoint>,
     ) {
+        plot.response.widget_info(|| {
+            egui::WidgetInfo::labeled(
+                egui::Role::Figure,
+                true,
+                format!(
+                    "{what} of each beam (point at one to mark it on the map, click to pin it)"
+                ),
+            )
+        });
         let at = plot.response.hover_pos().and_then(|pos| {
             plotted
                 .map(|b| {

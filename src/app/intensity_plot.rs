@@ -91,12 +91,9 @@ pub fn ui(
             );
             link.lines(p, data);
         });
-    plot.response.widget_info(|| {
-        egui::WidgetInfo::labeled(
-            egui::Role::Figure,
-            true,
-            "intensity of each beam (point at one to mark it on the map, click to pin it)",
-        )
-    });
-    link.point(&plot, data.beams.iter().filter(|b| b.intensity.is_some()));
+    link.point(
+        &plot,
+        "intensity",
+        data.beams.iter().filter(|b| b.intensity.is_some()),
+    );
 }

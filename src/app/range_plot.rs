@@ -94,12 +94,5 @@ pub fn ui(
             );
             link.lines(p, data);
         });
-    plot.response.widget_info(|| {
-        egui::WidgetInfo::labeled(
-            egui::Role::Figure,
-            true,
-            "range of each beam (point at one to mark it on the map, click to pin it)",
-        )
-    });
-    link.point(&plot, data.beams.iter());
+    link.point(&plot, "range", data.beams.iter());
 }

@@ -1621,6 +1621,50 @@ fn a_loaded_value_beyond_a_sliders_range_is_kept_as_loaded() {
     assert_eq!(run.params.grid.resolution_m, 1.0);
 }
 
+/// Past a dozen moved parameters the list offers the rest, each with its
+/// own reset as the first; the other way back folds them again.
+#[test]
+fn every_moved_parameter_has_its_reset_past_the_first_dozen() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let mut p = h.state().params.params.clone();
+    p.zhu.intensity_threshold = 240.0;
+    p.zhu.k_min = -1.1;
+    p.zhu.k_max = -0.9;
+    p.zhu.d_min = 0.1;
+    p.zhu.d_limit = 0.04;
+    p.zhu.eps_length = 0.2;
+    p.zhu.eps_angle_deg = 3.0;
+    p.yang_wang.gap_jump_m = 2.0;
+    p.yang_wang.min_likelihood = 0.6;
+    p.yang_wang.sigma_alpha_deg = 4.0;
+    p.yang_wang.sigma_rho_m = 0.3;
+    p.yang_wang.icp_max_distance_m = 0.4;
+    p.track.max_end_gap_m = 0.5;
+    p.track.max_mean_nis = 7.0;
+    assert!(p.validate().is_ok());
+    h.state_mut().params.params = p;
+    h.run();
+    h.get_by_label("14 parameter(s) differ from the papers' values:");
+    assert_eq!(h.get_all_by_label_contains("reset ").count(), 12);
+    h.get_by_label("show the other 2").scroll_to_me();
+    h.run();
+    h.get_by_label("show the other 2").click();
+    h.run();
+    assert_eq!(h.get_all_by_label_contains("reset ").count(), 14);
+    // The last listed resets as the first do.
+    let last = "reset track.max_mean_nis";
+    h.get_by_label(last).scroll_to_me();
+    h.get_by_label(last).click();
+    h.run();
+    assert_eq!(h.state().params.params.track.max_mean_nis, 6.0);
+    h.get_by_label("13 parameter(s) differ from the papers' values:");
+    h.get_by_label("show the first 12 only").click();
+    h.run();
+    assert_eq!(h.get_all_by_label_contains("reset ").count(), 12);
+    h.get_by_label("show the other 1");
+}
+
 #[test]
 fn parameters_save_and_load_as_the_run_commands_params_file() {
     use egui::accesskit::Role;

@@ -4,7 +4,7 @@
 
 use crate::pipeline::{Params, params_diff};
 
-/// How many changed parameters are listed before "... and N more".
+/// How many changed parameters are listed before "show the other N".
 const LISTED: usize = 12;
 
 /// Lists what in `params` differs from the defaults, each with a button
@@ -20,7 +20,12 @@ pub fn ui(ui: &mut egui::Ui, params: &mut Params) -> bool {
             "{} parameter(s) differ from the papers' values:",
             changes.len()
         ));
-        for c in changes.iter().take(LISTED) {
+        // Past a dozen (a parameter file from another robot), the rest on
+        // asking: each with its own reset, as the first.
+        let all_id = ui.scope_id().with("changed_params_all");
+        let all = ui.data(|d| d.get_temp::<bool>(all_id)).unwrap_or(false);
+        let listed = if all { changes.len() } else { LISTED };
+        for c in changes.iter().take(listed) {
             ui.horizontal(|ui| {
                 let button = ui
                     .small_button("reset")
@@ -36,7 +41,14 @@ pub fn ui(ui: &mut egui::Ui, params: &mut Params) -> bool {
             });
         }
         if changes.len() > LISTED {
-            ui.label(format!("... and {} more", changes.len() - LISTED));
+            let words = if all {
+                "show the first 12 only".to_string()
+            } else {
+                format!("show the other {}", changes.len() - LISTED)
+            };
+            if ui.small_button(words).clicked() {
+                ui.data_mut(|d| d.insert_temp(all_id, !all));
+            }
         }
     }
     let all = ui

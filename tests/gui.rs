@@ -1172,6 +1172,28 @@ fn a_click_on_a_plot_over_frames_goes_to_that_frame() {
     // did not stretch it): the same spot is the same frame.
     click_at(&mut h, low);
     assert_eq!(frame(&h), went);
+    // Its observations in (alpha, rho), crowded about the estimate in the
+    // plot's middle: a click there goes to the frame of the one clicked.
+    h.state_mut().timeline.frame = 398;
+    h.run();
+    let cloud = h
+        .get_by_label("observations in (alpha, rho) (click one: go to its frame)")
+        .rect();
+    click_at(&mut h, cloud.center());
+    let observed = frame(&h);
+    assert!(
+        observed != 398 && (life.0..=life.1).contains(&observed),
+        "went to frame {observed}, the mirror lives over {life:?}"
+    );
+    let track = match &last_run(&h).run.map {
+        mirrorscope::pipeline::RunMap::Tracks(map) => map.find(id).cloned(),
+        _ => None,
+    };
+    let track = track.expect("the fused run tracks the mirror");
+    assert!(
+        track.history.iter().any(|s| s.frame == observed),
+        "frame {observed} holds one of its observations"
+    );
 }
 
 /// The history shown is of the mirror lying where the clicked one lay: a

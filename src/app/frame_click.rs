@@ -3,7 +3,7 @@
 //! mirror's history, goes there with one click instead of counting frames on
 //! the timeline. A drag still pans the plot (egui reports no click for it).
 
-use egui_plot::{HoverPosition, PlotResponse};
+use egui_plot::{HoverPosition, PlotPoint, PlotResponse};
 
 /// The frame a click on `plot` (x axis: frames) asks for, in a recording of
 /// `len` frames; `None` without a click. A click left of the first frame or
@@ -23,6 +23,48 @@ pub fn clicked_frame<R>(plot: &PlotResponse<R>, name: &str, len: usize) -> Optio
     let pos = plot.response.interact_pointer_pos()?;
     frame_at(plot.transform.value_from_position(pos).x, len)
 }
+
+/// The point of `points` (plot units) within [`NEAR_POINT_PX`] of a click
+/// on `plot`, nearest first, by its index: a scatter whose points each
+/// stand for a frame (a mirror's observations) goes to the frame clicked.
+/// The plot is named `name` for a screen reader (and a test).
+pub fn clicked_point<R>(plot: &PlotResponse<R>, name: &str, points: &[[f64; 2]]) -> Option<usize> {
+    plot.response.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::Role::Figure,
+            true,
+            format!("{name} (click one: go to its frame)"),
+        )
+    });
+    if !plot.response.clicked() {
+        return None;
+    }
+    let at = plot.response.interact_pointer_pos()?;
+    let to_screen = |p: [f64; 2]| {
+        plot.transform
+            .position_from_point(&PlotPoint::new(p[0], p[1]))
+    };
+    nearest_point(points, to_screen, at)
+}
+
+/// The point of `points` whose screen position (`to_screen`) lies within
+/// [`NEAR_POINT_PX`] of `at`, nearest first, by its index.
+pub fn nearest_point(
+    points: &[[f64; 2]],
+    to_screen: impl Fn([f64; 2]) -> egui::Pos2,
+    at: egui::Pos2,
+) -> Option<usize> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (i, to_screen(*p).distance(at)))
+        .filter(|(_, d)| *d <= NEAR_POINT_PX)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
+}
+
+/// How near a point a click must be to take it, pixels.
+pub const NEAR_POINT_PX: f32 = 8.0;
 
 /// The frame nearest `x` (plot units: frames), clamped to `0..len`; `None`
 /// for an empty recording or an `x` that is not a number.
@@ -55,6 +97,31 @@ pub fn hover_label(at: &HoverPosition<'_>) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_click_takes_the_nearest_point_within_eight_pixels() {
+        // 10 pixels a unit, y down: (1, 1) at (10, -10), (2, 1) at (20, -10).
+        let to_screen = |p: [f64; 2]| egui::pos2(p[0] as f32 * 10.0, -p[1] as f32 * 10.0);
+        let points = [[1.0, 1.0], [2.0, 1.0], [5.0, 5.0]];
+        assert_eq!(
+            nearest_point(&points, to_screen, egui::pos2(14.0, -10.0)),
+            Some(0)
+        );
+        assert_eq!(
+            nearest_point(&points, to_screen, egui::pos2(16.0, -10.0)),
+            Some(1)
+        );
+        // 3-4-5: (50, -50) is 5 pixels from (53, -54), 10 from (56, -58).
+        assert_eq!(
+            nearest_point(&points, to_screen, egui::pos2(53.0, -54.0)),
+            Some(2)
+        );
+        assert_eq!(
+            nearest_point(&points, to_screen, egui::pos2(56.0, -58.0)),
+            None
+        );
+        assert_eq!(nearest_point(&[], to_screen, egui::pos2(0.0, 0.0)), None);
+    }
 
     #[test]
     fn a_click_goes_to_the_nearest_frame_and_the_ends_hold_clicks_beyond_them() {

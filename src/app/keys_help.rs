@@ -53,6 +53,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
                 "click",
                 "on \"per frame\" and a mirror's history: go to the frame clicked",
             ),
+            (
+                "click an observation",
+                "a mirror's (alpha, rho): go to the frame that observed it",
+            ),
             ("drag, wheel", "pan, zoom the plot"),
             ("double-click", "the plot's whole extent again"),
         ],

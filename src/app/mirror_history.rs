@@ -2,9 +2,9 @@
 //! and (alpha, rho) with the 2-sigma ellipse. The plots over frames mark the
 //! current frame and go to the frame clicked.
 
-use egui_plot::{Legend, Line, Plot, Points, VLine};
+use egui_plot::{HoverPosition, Legend, Line, Plot, Points, VLine};
 
-use super::frame_click::{clicked_frame, hover_label};
+use super::frame_click::{clicked_frame, clicked_point, hover_label};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
@@ -159,6 +159,9 @@ pub fn ui(
     let sigma_now = spans(&[&sigma_a], now).then_some(now);
     let votes_now =
         spans(&votes.iter().map(|(_, v)| &v[..]).collect::<Vec<_>>(), now).then_some(now);
+    // Each observation stands for its frame: named under the pointer, a click away.
+    let observed_at: Vec<f64> = sigma_a.iter().map(|p| p[0]).collect();
+    let points = observed.clone();
     ui.columns(if voted { 3 } else { 2 }, |cols| {
         let sigma_plot = Plot::new("mirror_sigma")
             .nice_grid()
@@ -173,8 +176,9 @@ pub fn ui(
                     p.vline(VLine::new("current frame", now));
                 }
             });
-        Plot::new("alpha_rho")
+        let alpha_rho_plot = Plot::new("alpha_rho")
             .nice_grid()
+            .label_formatter(|at| observation_label(at, &observed_at))
             .legend(Legend::default())
             .x_axis_label("alpha (deg)")
             .y_axis_label("rho about the middle (m)")
@@ -208,9 +212,41 @@ pub fn ui(
                     }
                 })
         });
+        let observation = clicked_point(&alpha_rho_plot, "observations in (alpha, rho)", &points)
+            .and_then(|i| observed_at.get(i))
+            .map(|f| *f as usize);
         let sigma = clicked_frame(&sigma_plot, "uncertainty per frame", len);
         let votes = votes_plot.and_then(|v| clicked_frame(&v, "beams per frame", len));
-        sigma.or(votes)
+        sigma.or(votes).or(observation)
+    })
+}
+
+/// The hover label of the (alpha, rho) plot: an observation names its frame
+/// (`frames`, by observation) and that a click goes there.
+fn observation_label(at: &HoverPosition<'_>, frames: &[f64]) -> Option<String> {
+    Some(match at {
+        HoverPosition::NearDataPoint {
+            plot_name: "observations",
+            position,
+            index,
+        } => {
+            let frame = frames.get(*index).copied().unwrap_or(f64::NAN);
+            format!(
+                "observation at frame {frame:.0}\nalpha {:.2} deg, rho {:.3} m\nclick: go to frame {frame:.0}",
+                position.x, position.y
+            )
+        }
+        HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => format!(
+            "{plot_name}\nalpha {:.2} deg, rho {:.3} m",
+            position.x, position.y
+        ),
+        HoverPosition::Elsewhere { position } => {
+            format!("alpha {:.2} deg, rho {:.3} m", position.x, position.y)
+        }
     })
 }
 

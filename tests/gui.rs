@@ -70,6 +70,18 @@ fn compare_with_b(h: &mut Harness<'static, Viewer>) {
     h.run();
 }
 
+/// Compares with B, B's sliders set to detect with `detector` (as a user
+/// picks it), and waits for both runs.
+fn compare_with_b_detecting(h: &mut Harness<'static, Viewer>, detector: &str) {
+    compare_with_b(h);
+    h.get_by_label("B").click();
+    h.run();
+    h.get_by_label(detector).scroll_to_me();
+    h.get_by_label(detector).click();
+    h.run();
+    wait_while(h, |v| v.compare.b.is_running() || v.params.is_running());
+}
+
 /// A's last finished run.
 fn last_run(h: &Harness<'static, Viewer>) -> Arc<mirrorscope::app::RecordingRun> {
     h.state()
@@ -4012,15 +4024,7 @@ fn comparing_the_per_frame_plots_draw_a_and_b_together() {
     h.get_by_label("per frame").click();
     h.run();
     h.get_by_label("fused observations");
-    compare_with_b(&mut h);
-    h.get_by_label("B").click();
-    h.run();
-    h.get_by_label("zhu").scroll_to_me();
-    h.get_by_label("zhu").click();
-    h.run();
-    wait_while(&mut h, |v| {
-        v.compare.b.is_running() || v.params.is_running()
-    });
+    compare_with_b_detecting(&mut h, "zhu");
     for name in [
         "A: fused observations",
         "B: zhu observations",
@@ -4049,15 +4053,7 @@ fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() 
     use mirrorscope::pipeline::ReportMirror;
     let mut h = harness();
     open(&mut h, &shared("independent/corridor60.mcap"));
-    compare_with_b(&mut h);
-    h.get_by_label("B").click();
-    h.run();
-    h.get_by_label("zhu").scroll_to_me();
-    h.get_by_label("zhu").click();
-    h.run();
-    wait_while(&mut h, |v| {
-        v.compare.b.is_running() || v.params.is_running()
-    });
+    compare_with_b_detecting(&mut h, "zhu");
     let a = h.state().params.last_run.clone().unwrap().report.mirrors[0].clone();
     let b = h.state().compare.b.last_run.clone().unwrap();
     assert_eq!(b.params.detector, mirrorscope::pipeline::DetectorKind::Zhu);

@@ -491,6 +491,7 @@ fn gap_writes_the_report_model_and_plots_of_the_spec() {
         "01_mount_yaw_0.png",
         "01_mount_yaw_1.png",
         "gap_per_iteration.png",
+        "gap_per_frame.png",
     ] {
         let img = image::open(dir.path().join("plots").join(png)).unwrap();
         assert_eq!((img.width(), img.height()), (900, 560), "{png}");

@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use mirrorscope::gap::{GapError, GapOptions, GapOutcome, run_gap, run_gap_until};
+use mirrorscope::gap::{FrameGap, GapError, GapOptions, GapOutcome, run_gap, run_gap_until};
 use mirrorscope::io::{
     TopicChoice, assemble, read_trajectory_file, read_world_file, sim_run_to_store,
 };
@@ -179,6 +179,38 @@ fn hidden_effect_is_named(name: &str, case_seed: u64) {
         100.0 * shrink
     );
     assert_eq!(r.verdict, "effects found");
+    frames_add_up_to_the_gap(&out);
+}
+
+/// The gap of each held-out frame (`per_frame`), weighted by its beams, is
+/// the report's held-out gap, before and after; and the effect named shrank
+/// the gap on most of the frames, not on a few.
+fn frames_add_up_to_the_gap(out: &GapOutcome) {
+    let r = &out.report;
+    let frames = &out.per_frame;
+    assert_eq!(frames.len(), r.heldout_frames);
+    assert!(frames.windows(2).all(|w| w[0].frame < w[1].frame));
+    let beams: usize = frames.iter().map(|g| g.beams).sum();
+    let weighted = |side: fn(&FrameGap) -> f64| {
+        frames.iter().map(|g| side(g) * g.beams as f64).sum::<f64>() / beams as f64
+    };
+    let (before, after) = (weighted(|g| g.before), weighted(|g| g.after));
+    assert!(
+        (before - r.gap_initial).abs() <= 1e-9 * r.gap_initial.abs().max(1.0),
+        "{before} {}",
+        r.gap_initial
+    );
+    assert!(
+        (after - r.gap_final).abs() <= 1e-9 * r.gap_final.abs().max(1.0),
+        "{after} {}",
+        r.gap_final
+    );
+    let shrank = frames.iter().filter(|g| g.after < g.before).count();
+    assert!(
+        2 * shrank > frames.len(),
+        "the gap shrank on {shrank} of {} frames",
+        frames.len()
+    );
 }
 
 #[test]

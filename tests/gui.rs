@@ -3504,6 +3504,22 @@ fn the_model_gap_panel_names_the_hidden_yaw_and_apply_closes_the_gap_on_the_view
     h.get_by_label("model gap").click();
     h.run();
     h.get_by_label("gap per iteration (held-out frames)");
+    // The gap frame by frame: a click low in its middle (its legend holds the
+    // top) goes to a frame among the held-out ones; then back.
+    h.get_by_label("gap per held-out frame");
+    let plot = h
+        .get_by_label("gap per held-out frame (click: go to a frame)")
+        .rect();
+    let at = frame(&h);
+    click_at(&mut h, plot.lerp_inside(egui::vec2(0.5, 0.95)));
+    let went = frame(&h);
+    let held_out = out.per_frame.first().unwrap().frame..=out.per_frame.last().unwrap().frame;
+    assert!(
+        went != at && held_out.contains(&went),
+        "went to {went}, held out {held_out:?}"
+    );
+    h.state_mut().timeline.frame = at;
+    h.run();
     // Apply: the model becomes the Simulate panel's, the frame is replayed with it.
     let dir = tempfile::tempdir().unwrap();
     h.state_mut().export_dir = dir.path().to_path_buf();

@@ -386,7 +386,7 @@ impl PlotsPanel {
                 }
             }
             PlotTab::ModelGap => match gap {
-                Some(out) => model_gap_plots(ui, out),
+                Some(out) => return model_gap_plots(ui, out, pipeline.len()),
                 None => {
                     ui.label("run the model-gap workflow (left panel) to see its plots");
                 }
@@ -441,20 +441,25 @@ impl PlotsPanel {
 }
 
 /// The gap per iteration and each named effect's curves, side by side.
-fn model_gap_plots(ui: &mut egui::Ui, out: &crate::gap::GapOutcome) {
+/// The workflow's plots of `out` on a recording of `len` frames; returns the
+/// frame clicked on the gap per frame.
+fn model_gap_plots(ui: &mut egui::Ui, out: &crate::gap::GapOutcome, len: usize) -> Option<usize> {
     let curves: Vec<(String, &crate::gap::Curve)> = out
         .report
         .iterations
         .iter()
         .flat_map(|it| it.curves.iter().map(move |c| (it.effect.clone(), c)))
         .collect();
-    ui.columns(1 + curves.len(), |cols| {
+    ui.columns(2 + curves.len(), |cols| {
         super::gap_plots::gap_per_iteration_plot(&mut cols[0], "gap_per_iteration", &out.report);
+        let per_frame =
+            super::gap_plots::gap_per_frame_plot(&mut cols[1], "gap_per_frame", &out.per_frame);
         for (k, (effect, c)) in curves.iter().enumerate() {
-            cols[k + 1].label(effect.as_str());
-            super::gap_plots::curve_plot(&mut cols[k + 1], &format!("gap_curve_{k}"), c);
+            cols[k + 2].label(effect.as_str());
+            super::gap_plots::curve_plot(&mut cols[k + 2], &format!("gap_curve_{k}"), c);
         }
-    });
+        super::frame_click::clicked_frame(&per_frame, "gap per held-out frame", len)
+    })
 }
 
 #[cfg(test)]

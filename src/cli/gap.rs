@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::gap::{GapOptions, GapReport, detection_calibration, params_lines, run_gap};
+use crate::gap::{GapOptions, GapOutcome, GapReport, detection_calibration, params_lines, run_gap};
 use crate::io::{
     read_model_file, read_world_file, refuse_overwriting, write_atomic, write_json_file,
     write_model_file,
@@ -76,7 +76,7 @@ pub fn run(args: GapArgs) -> anyhow::Result<()> {
     write_model_file(&out.model, &args.out_model)?;
     write_json_file(&out.report, &args.report)?;
     if let Some(dir) = &args.plots {
-        write_plots(&out.report, dir)?;
+        write_plots(&out, dir)?;
     }
     out!("{}", summary(&out.report));
     if let Some(c) = detection_calibration(&out.model) {
@@ -151,8 +151,10 @@ pub fn summary(r: &GapReport) -> String {
     s
 }
 
-/// The plots as PNGs in `dir`: `NN_EFFECT_K.png` per curve, `gap_per_iteration.png`.
-fn write_plots(r: &GapReport, dir: &Path) -> anyhow::Result<()> {
+/// The plots as PNGs in `dir`: `NN_EFFECT_K.png` per curve,
+/// `gap_per_iteration.png`, `gap_per_frame.png`.
+fn write_plots(out: &GapOutcome, dir: &Path) -> anyhow::Result<()> {
+    let r = &out.report;
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     let size = [900, 560];
     let save = |image: image::RgbaImage, name: String| -> anyhow::Result<()> {
@@ -176,5 +178,10 @@ fn write_plots(r: &GapReport, dir: &Path) -> anyhow::Result<()> {
         crate::app::gap_plots::gap_per_iteration_plot(ui, "gap", r)
     })
     .map_err(|e| anyhow::anyhow!("rendering a plot: {e}"))?;
-    save(image, "gap_per_iteration.png".into())
+    save(image, "gap_per_iteration.png".into())?;
+    let image = crate::snapshot::render_ui(size, |ui| {
+        crate::app::gap_plots::gap_per_frame_plot(ui, "gap", &out.per_frame);
+    })
+    .map_err(|e| anyhow::anyhow!("rendering a plot: {e}"))?;
+    save(image, "gap_per_frame.png".into())
 }

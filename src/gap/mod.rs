@@ -27,5 +27,5 @@ pub use report::{Calibration, CandidateScore, Curve, GapReport, Iteration, effec
 pub use score::{GAP_METRIC, excess_surprise, gap};
 pub use search::{golden, grid_then_golden};
 pub use slices::{Slice, describe, rank_slices};
-pub use workflow::{GapError, GapOptions, GapOutcome, run_gap, run_gap_until};
+pub use workflow::{FrameGap, GapError, GapOptions, GapOutcome, run_gap, run_gap_until};
 pub use world_fit::{WORLD_MISMATCH_SHARE, WorldFit, world_fit};

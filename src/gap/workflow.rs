@@ -94,6 +94,40 @@ pub struct GapOutcome {
     pub report: GapReport,
     /// The model with every effect found and calibration made.
     pub model: SensorModel,
+    /// The gap on each held-out frame, under the starting and the final
+    /// model, in frame order: where in the recording the model disagreed,
+    /// and where it still does.
+    pub per_frame: Vec<FrameGap>,
+}
+
+/// One held-out frame's gap: its beams' mean excess surprise
+/// ([`crate::gap::GAP_METRIC`]), nats per beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameGap {
+    /// The frame's index in the recording.
+    pub frame: usize,
+    /// Its beams under the starting model.
+    pub before: f64,
+    /// Its beams under the final model.
+    pub after: f64,
+    /// How many beams the means are over.
+    pub beams: usize,
+}
+
+/// Each frame's mean of `excess` (per beam, by frame of `frames`), with the
+/// frame's index and beam count.
+fn frame_means(frames: &[ReplayedFrame], excess: &[Vec<f64>]) -> Vec<(usize, f64, usize)> {
+    frames
+        .iter()
+        .zip(excess)
+        .map(|(f, e)| {
+            (
+                f.index,
+                e.iter().sum::<f64>() / e.len().max(1) as f64,
+                e.len(),
+            )
+        })
+        .collect()
 }
 
 /// The frame indices to use, split into training and held-out blocks.
@@ -183,6 +217,7 @@ pub fn run_gap_until(
     // round to round (the gap, where it lives, and what an effect removed).
     let mut test_excess = excess_by_frame(&model, &test, opts.seed);
     let gap_initial = mean_excess(&test_excess);
+    let initial_by_frame = frame_means(&test, &test_excess);
     let test_preds: Vec<_> = test.iter().map(|f| predictions(&model, f)).collect();
     let where_initial: Vec<_> = rank_slices(&test, &test_preds, &test_excess)
         .into_iter()
@@ -299,8 +334,25 @@ pub fn run_gap_until(
     }
     .into();
     report.seconds = started.elapsed().as_secs_f64();
+    // The held-out frames are the same ones (replayed again under a new
+    // geometry, in the same order) from the first round to the last.
+    let mut per_frame: Vec<FrameGap> = initial_by_frame
+        .iter()
+        .zip(frame_means(&test, &test_excess))
+        .map(|(&(frame, before, beams), (_, after, _))| FrameGap {
+            frame,
+            before,
+            after,
+            beams,
+        })
+        .collect();
+    per_frame.sort_by_key(|g| g.frame);
     progress(1.0);
-    Ok(GapOutcome { report, model })
+    Ok(GapOutcome {
+        report,
+        model,
+        per_frame,
+    })
 }
 
 /// Whether two models trace beams differently (the laser's place on its

@@ -51,7 +51,7 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
             ),
             (
                 "click",
-                "on \"per frame\" and a mirror's history: go to the frame clicked",
+                "on \"per frame\", a mirror's history, the model gap per frame: go to that frame",
             ),
             (
                 "click an observation",

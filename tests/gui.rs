@@ -4005,10 +4005,15 @@ fn the_range_plot_shows_yang_and_wangs_gaps_and_points_at_beams() {
     h.get_by_label("range").click();
     h.run();
     assert_eq!(h.state().plots.by_beam, mirrorscope::app::ByBeam::Range);
-    h.get_by_label_contains("frame 275: 1 gap(s), 1 taken for a mirror");
     let data = h.state().pipeline().unwrap().frame(275).unwrap();
     let gap = &data.yang_wang[0].gap;
     assert!(gap.i <= 3 && gap.j >= 20 && gap.j <= 24, "{gap:?}");
+    // The gap opens at one of the frame's jumps out over d, all marked.
+    assert!(data.jump_outs.contains(&gap.i), "{:?}", data.jump_outs);
+    h.get_by_label_contains(&format!(
+        "frame 275: {} jump(s) out over d, 1 gap(s), 1 taken for a mirror",
+        data.jump_outs.len()
+    ));
     let (plot, beam) = point_at_the_middle_of(&mut h, "range");
     // 361 beams with equal margins: the middle is beam 180 or a neighbour.
     assert!(beam.abs_diff(180) <= 3, "the middle pointed at beam {beam}");

@@ -1,11 +1,12 @@
 //! Range by beam index on the current frame, with Yang & Wang's gaps
 //! (Sec. III-A: a jump of more than d between neighbouring beams' ranges
 //! opens a gap, the jump back closes it): each gap's beams coloured by its
-//! verdict, its two edges marked, so that the jump that made a gap, or the
-//! one too small to, is read off the plot. The plot for scans without
+//! verdict, its two edges marked, and every jump out over d marked, found a
+//! gap or not, so that the jump that made a gap, or one that made none, is
+//! read off the plot. The plot for scans without
 //! intensities (every CARMEN log), and for a user after Yang & Wang's gaps.
 
-use egui_plot::{Legend, Plot, Points};
+use egui_plot::{Legend, MarkerShape, Plot, Points};
 
 use super::beam_link::{BeamLink, header};
 use super::paint::to_color32;
@@ -57,10 +58,15 @@ pub fn ui(
         .flat_map(|c| [range_of(c.gap.i), range_of(c.gap.end_beam(n))])
         .flatten()
         .collect();
+    // Where a gap may open (a jump out over d), found or not: a jump out
+    // with no gap beside it is the jump back missing, too few beams, or the
+    // edges off one line (the side panel's "Yang & Wang gaps" says which).
+    let jumps: Vec<[f64; 2]> = data.jump_outs.iter().filter_map(|&k| range_of(k)).collect();
     let mirrors = data.yang_wang.iter().filter(|c| c.is_mirror).count();
     let text = format!(
-        "{why}frame {}: {} gap(s), {mirrors} taken for a mirror{}",
+        "{why}frame {}: {} jump(s) out over d, {} gap(s), {mirrors} taken for a mirror{}",
         data.frame,
+        data.jump_outs.len(),
         data.yang_wang.len(),
         link.words(data)
     );
@@ -91,6 +97,13 @@ pub fn ui(
                 Points::new("gap edges", edges)
                     .radius(4.0)
                     .color(to_color32(Color::ROBOT)),
+            );
+            p.points(
+                Points::new("jumps out over d", jumps)
+                    .shape(MarkerShape::Up)
+                    .radius(5.0)
+                    .filled(false)
+                    .color(to_color32(Color::ZHU_BEAM)),
             );
             link.lines(p, data);
         });

@@ -168,6 +168,25 @@ fn next_near(scan: &Scan, from: usize, reference: f32, jump: f32) -> Option<usiz
     })
 }
 
+/// Every beam that jumps out (Eq. 3): it returns while the next one lies
+/// more than `jump` beyond it or gives no return, in beam order; in a ring
+/// (a full turn) the last beam is followed by the first. Where a gap may
+/// open, whether or not one does: a jump out with no jump back within half a
+/// turn, or too few beams before it, opens none (the viewer's range plot
+/// marks them beside the gaps found).
+pub fn jump_outs(scan: &Scan, jump: f64) -> Vec<usize> {
+    let n = scan.len();
+    let r = &scan.ranges;
+    let hit = jumps_out(scan.range_min, scan.range_max, below(jump));
+    let mut out: Vec<usize> = (0..n.saturating_sub(1))
+        .filter(|&k| hit(r[k], r[k + 1]))
+        .collect();
+    if ring(scan) && hit(r[n - 1], r[0]) {
+        out.push(n - 1);
+    }
+    out
+}
+
 /// Every gap of a sweep (Eq. 3-5): beam `i` returns, the next beams lie more than
 /// `jump` farther (or give no return), and beam `j` returns within `jump` of `i`'s
 /// range again; at least `min_beams` beams in between, over less than half
@@ -315,14 +334,34 @@ mod tests {
             prop_assert_eq!(s.covers_full_turn(), full_turn && !s.is_empty());
             let got = find_gaps(&s, jump, min_beams);
             prop_assert_eq!(&got, &gaps_beam_by_beam(&s, jump, min_beams));
+            // Each gap opens at a jump out, by the same comparison.
+            let outs = jump_outs(&s, jump);
             for g in &got {
                 prop_assert!(g.i < s.len() && g.i < g.j && g.j < g.i + s.len());
+                prop_assert!(outs.contains(&g.i), "gap {:?} not at a jump out {:?}", g, outs);
             }
+            prop_assert!(outs.windows(2).all(|w| w[0] < w[1]));
             prop_assert_eq!(
                 find_gaps_both_ways(&s, jump, min_beams),
                 gaps_both_ways(gaps_beam_by_beam, &s, jump, min_beams)
             );
         }
+    }
+
+    #[test]
+    fn jump_outs_by_hand() {
+        // 1.0 -> 4.0 jumps out by 3 m; 4.0 -> 1.0 comes nearer, no jump out;
+        // 1.0 -> 2.4 is 1.4 m, under 1.5; 2.4 -> 20 m is past range_max
+        // (12): no return, a jump out; 20 m returns nothing, so opens none.
+        let s = scan(vec![1.0, 1.0, 4.0, 4.0, 1.0, 2.4, 20.0, 1.0]);
+        assert_eq!(jump_outs(&s, 1.5), [1, 5]);
+        // Exactly 1.5 m further is no jump "more than" 1.5 m.
+        assert_eq!(jump_outs(&scan(vec![1.0, 2.5]), 1.5), Vec::<usize>::new());
+        // A full turn: the last beam (1 m) is followed by the first (5 m).
+        let mut ring = scan(vec![5.0, 5.0, 5.0, 1.0]);
+        ring.angle_increment = std::f32::consts::TAU / 4.0;
+        assert_eq!(jump_outs(&ring, 1.5), [3]);
+        assert!(jump_outs(&scan(vec![]), 1.5).is_empty());
     }
 
     #[test]

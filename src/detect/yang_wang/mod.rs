@@ -13,7 +13,7 @@ pub mod reference;
 mod restore;
 
 pub use gap_field::GapField;
-pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways};
+pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways, jump_outs};
 pub use icp::{LineRegistration, register_line};
 pub use map_field::{MapContext, MapField, outside_sweep};
 pub use observation::{edge_line_covariance, gap_observation};

@@ -6,7 +6,9 @@
 
 use egui_plot::{PlotResponse, PlotUi, VLine};
 
+use super::frame_click::name_figure;
 use super::paint::to_color32;
+use super::pick::nearest_within;
 use crate::pipeline::{BeamPoint, FrameData};
 use crate::view::Color;
 
@@ -80,24 +82,16 @@ impl BeamLink {
         what: &str,
         plotted: impl Iterator<Item = &'a BeamPoint>,
     ) {
-        plot.response.widget_info(|| {
-            egui::WidgetInfo::labeled(
-                egui::Role::Figure,
-                true,
-                format!(
-                    "{what} of each beam (point at one to mark it on the map, click to pin it)"
-                ),
-            )
-        });
+        name_figure(
+            &plot.response,
+            format!("{what} of each beam (point at one to mark it on the map, click to pin it)"),
+        );
         let at = plot.response.hover_pos().and_then(|pos| {
-            plotted
-                .map(|b| {
-                    let x = plot.transform.position_from_point_x(b.index as f64);
-                    (b.index, (x - pos.x).abs())
-                })
-                .filter(|(_, d)| *d <= POINT_AT_PX)
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(i, _)| i)
+            let x = |b: &BeamPoint| plot.transform.position_from_point_x(b.index as f64);
+            nearest_within(
+                plotted.map(|b| (b.index, (x(b) - pos.x).abs())),
+                POINT_AT_PX,
+            )
         });
         if plot.response.clicked() {
             self.pinned = if at == self.pinned { None } else { at };
@@ -119,7 +113,7 @@ pub fn header(ui: &mut egui::Ui, lead: impl FnOnce(&mut egui::Ui), text: String)
 }
 
 /// Beam `index` of `data`, if it returned.
-fn beam_of(data: &FrameData, index: usize) -> Option<&BeamPoint> {
+pub fn beam_of(data: &FrameData, index: usize) -> Option<&BeamPoint> {
     data.beams.iter().find(|b| b.index == index)
 }
 

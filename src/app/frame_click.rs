@@ -5,23 +5,30 @@
 
 use egui_plot::{HoverPosition, PlotPoint, PlotResponse};
 
+use super::pick::nearest_within;
+
 /// The frame a click on `plot` (x axis: frames) asks for, in a recording of
 /// `len` frames; `None` without a click. A click left of the first frame or
 /// right of the last goes to that end. The plot is named `name` for a screen
 /// reader (and a test), with what a click does.
 pub fn clicked_frame<R>(plot: &PlotResponse<R>, name: &str, len: usize) -> Option<usize> {
-    plot.response.widget_info(|| {
-        egui::WidgetInfo::labeled(
-            egui::Role::Figure,
-            true,
-            format!("{name} (click: go to a frame)"),
-        )
-    });
-    if !plot.response.clicked() {
-        return None;
-    }
-    let pos = plot.response.interact_pointer_pos()?;
+    let pos = named_click(plot, format!("{name} (click: go to a frame)"))?;
     frame_at(plot.transform.value_from_position(pos).x, len)
+}
+
+/// Names `plot` `label` for a screen reader (and a test); where it was
+/// clicked, if it was.
+fn named_click<R>(plot: &PlotResponse<R>, label: String) -> Option<egui::Pos2> {
+    name_figure(&plot.response, label);
+    plot.response
+        .clicked()
+        .then(|| plot.response.interact_pointer_pos())
+        .flatten()
+}
+
+/// Names the figure (a plot) behind `response` `label`, for a screen reader.
+pub fn name_figure(response: &egui::Response, label: String) {
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, label.clone()));
 }
 
 /// The point of `points` (plot units) within [`NEAR_POINT_PX`] of a click
@@ -29,17 +36,7 @@ pub fn clicked_frame<R>(plot: &PlotResponse<R>, name: &str, len: usize) -> Optio
 /// stand for a frame (a mirror's observations) goes to the frame clicked.
 /// The plot is named `name` for a screen reader (and a test).
 pub fn clicked_point<R>(plot: &PlotResponse<R>, name: &str, points: &[[f64; 2]]) -> Option<usize> {
-    plot.response.widget_info(|| {
-        egui::WidgetInfo::labeled(
-            egui::Role::Figure,
-            true,
-            format!("{name} (click one: go to its frame)"),
-        )
-    });
-    if !plot.response.clicked() {
-        return None;
-    }
-    let at = plot.response.interact_pointer_pos()?;
+    let at = named_click(plot, format!("{name} (click one: go to its frame)"))?;
     let to_screen = |p: [f64; 2]| {
         plot.transform
             .position_from_point(&PlotPoint::new(p[0], p[1]))
@@ -54,13 +51,8 @@ pub fn nearest_point(
     to_screen: impl Fn([f64; 2]) -> egui::Pos2,
     at: egui::Pos2,
 ) -> Option<usize> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| (i, to_screen(*p).distance(at)))
-        .filter(|(_, d)| *d <= NEAR_POINT_PX)
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(i, _)| i)
+    let distances = points.iter().map(|p| to_screen(*p).distance(at));
+    nearest_within(distances.enumerate(), NEAR_POINT_PX)
 }
 
 /// How near a point a click must be to take it, pixels.

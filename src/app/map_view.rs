@@ -5,6 +5,7 @@
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
 
 use super::paint::{ScreenTransform, TextureCache, paint_layer, paint_list, paint_shapes};
+use super::pick::nearest_within;
 use crate::pipeline::{Pipeline, TrackState};
 use crate::view::{
     Camera, DrawList, FrameExtras, LayerKind, LayerSet, SonarCone, beam_marker, build_frame_view,
@@ -262,15 +263,11 @@ impl MapView {
         mirrors: &[(usize, [[f64; 2]; 2])],
     ) -> Option<(usize, [[f64; 2]; 2])> {
         let at = self.clicked_at?;
-        mirrors
-            .iter()
-            .map(|&(id, ends)| {
-                let (a, b) = (self.screen_pos(ends[0]), self.screen_pos(ends[1]));
-                ((id, ends), to_screen_segment(at, a, b))
-            })
-            .filter(|(_, d)| *d <= 8.0)
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-            .map(|(mirror, _)| mirror)
+        let distances = mirrors.iter().map(|&(id, ends)| {
+            let (a, b) = (self.screen_pos(ends[0]), self.screen_pos(ends[1]));
+            ((id, ends), to_screen_segment(at, a, b))
+        });
+        nearest_within(distances, 8.0)
     }
 
     /// Screen position of a map point at the last paint.
@@ -345,15 +342,11 @@ pub fn track_hover_text(t: &TrackState) -> String {
 
 /// The track of `tracks` whose extent passes within [`PICK_RADIUS_PX`] of `pos`, nearest first.
 fn pick_track(tracks: &[TrackState], t: &ScreenTransform, pos: egui::Pos2) -> Option<TrackState> {
-    tracks
-        .iter()
-        .map(|track| {
-            let (a, b) = (t.to_screen(track.ends[0]), t.to_screen(track.ends[1]));
-            (track, to_screen_segment(pos, a, b))
-        })
-        .filter(|(_, d)| *d <= PICK_RADIUS_PX)
-        .min_by(|x, y| x.1.total_cmp(&y.1))
-        .map(|(track, _)| *track)
+    let distances = tracks.iter().map(|track| {
+        let (a, b) = (t.to_screen(track.ends[0]), t.to_screen(track.ends[1]));
+        (*track, to_screen_segment(pos, a, b))
+    });
+    nearest_within(distances, PICK_RADIUS_PX)
 }
 
 /// The narrowest of frame `frame`'s sonar cones that holds map point `p`

@@ -26,6 +26,7 @@ mod panel_layout;
 mod param_history;
 mod params_panel;
 mod per_frame_plot;
+mod pick;
 mod plot_grid;
 mod plots_panel;
 mod range_plot;

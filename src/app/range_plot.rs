@@ -3,12 +3,12 @@
 //! opens a gap, the jump back closes it): each gap's beams coloured by its
 //! verdict, its two edges marked, and every jump out over d marked, found a
 //! gap or not, so that the jump that made a gap, or one that made none, is
-//! read off the plot. The plot for scans without
-//! intensities (every CARMEN log), and for a user after Yang & Wang's gaps.
+//! read off the plot. The plot for scans without intensities (every CARMEN
+//! log), and for a user after Yang & Wang's gaps.
 
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
-use super::beam_link::{BeamLink, header};
+use super::beam_link::{BeamLink, beam_of, header};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::pipeline::FrameData;
@@ -46,12 +46,7 @@ pub fn ui(
         }
     }
     // Each gap's edges: the beam before the jump out and the one after the jump back.
-    let range_of = |beam: usize| {
-        data.beams
-            .iter()
-            .find(|b| b.index == beam)
-            .map(|b| [beam as f64, b.range as f64])
-    };
+    let range_of = |beam: usize| beam_of(data, beam).map(|b| [beam as f64, b.range as f64]);
     let edges: Vec<[f64; 2]> = data
         .yang_wang
         .iter()

@@ -11,6 +11,7 @@ use egui::{Color32, Stroke, pos2};
 use super::bookmarks_panel::Bookmark;
 use super::paint::to_color32;
 use super::params_panel::RecordingRun;
+use super::pick::nearest_within;
 use crate::pipeline::{FrameEvent, FrameEventKind};
 use crate::record::Material;
 use crate::view::{Color, material_color};
@@ -146,12 +147,8 @@ impl Rail {
         len: usize,
         x: f32,
     ) -> Option<&'m TimelineMark> {
-        marks
-            .iter()
-            .map(|m| (m, (self.x(m.frame, len) - x).abs()))
-            .filter(|(_, d)| *d <= NEAR_PX)
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(m, _)| m)
+        let distances = marks.iter().map(|m| (m, (self.x(m.frame, len) - x).abs()));
+        nearest_within(distances, NEAR_PX)
     }
 }
 

@@ -4009,7 +4009,11 @@ fn the_range_plot_shows_yang_and_wangs_gaps_and_points_at_beams() {
     let gap = &data.yang_wang[0].gap;
     assert!(gap.i <= 3 && gap.j >= 20 && gap.j <= 24, "{gap:?}");
     // The gap opens at one of the frame's jumps out over d, all marked.
-    assert!(data.jump_outs.contains(&gap.i), "{:?}", data.jump_outs);
+    assert!(
+        data.jump_outs.iter().any(|o| o.beam == gap.i),
+        "{:?}",
+        data.jump_outs
+    );
     h.get_by_label_contains(&format!(
         "frame 275: {} jump(s) out over d, 1 gap(s), 1 taken for a mirror",
         data.jump_outs.len()
@@ -4034,6 +4038,83 @@ fn the_range_plot_shows_yang_and_wangs_gaps_and_points_at_beams() {
     open(&mut h, Path::new("recordings/intel.mcap"));
     h.get_by_label_contains("no intensities on this scan: range by beam.");
     assert!(h.get_by_label("intensity").accesskit_node().is_disabled());
+}
+
+/// Puts the pointer on the by-beam plot of `what` at `beam` (the plot's
+/// beams spread evenly: found from the beams at the middle and 100 pixels
+/// right of it, then a pixel at a time).
+fn point_at_beam(h: &mut Harness<'static, Viewer>, what: &str, beam: usize) {
+    let (plot, middle) = point_at_the_middle_of(h, what);
+    // Pixels per beam, from the beam 100 pixels right of the middle.
+    h.hover_at(plot.center() + egui::vec2(100.0, 0.0));
+    h.run();
+    let right = h
+        .state()
+        .map
+        .linked_beam
+        .expect("a beam right of the middle");
+    let per_beam = 100.0 / (right as f32 - middle as f32);
+    let mut x = plot.center().x + (beam as f32 - middle as f32) * per_beam;
+    for _ in 0..40 {
+        h.hover_at(egui::pos2(x, plot.center().y));
+        h.run();
+        match h.state().map.linked_beam {
+            Some(b) if b == beam => return,
+            Some(b) if b < beam => x += 1.0,
+            _ => x -= 1.0,
+        }
+    }
+    panic!("the {what} plot never pointed at beam {beam}");
+}
+
+/// On yw_corridor's frame 275 beam 147 jumps out over d and opens no gap:
+/// the side panel and the range plot (the pointer at it) say why, and the
+/// scan's own ranges bear it out: every beam from 148 lies over d beyond
+/// beam 147 (or gives no return) up to beam 205, the first back within d,
+/// and beam 204 lies within d of beam 205, so no jump back closes it. Beam
+/// 2's jump out opens the mirror's gap, said with its verdict.
+#[test]
+fn the_range_plot_and_the_side_panel_say_why_a_jump_out_opened_no_gap() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/yw_corridor.mcap"));
+    h.state_mut().timeline.frame = 275;
+    h.run();
+    h.get_by_label("range").click();
+    h.run();
+    let data = h.state().pipeline().unwrap().frame(275).unwrap();
+    let d = h.state().pipeline().unwrap().params().yang_wang.gap_jump_m as f32;
+    let range = |k: usize| data.beams.iter().find(|b| b.index == k).map(|b| b.range);
+    let r147 = range(147).unwrap();
+    assert!((148..205).all(|k| range(k).is_none_or(|r| r - r147 > d)));
+    let r205 = range(205).unwrap();
+    assert!(r205 - r147 <= d && (range(204).unwrap() - r205).abs() <= d);
+    let why = format!(
+        "beam 205 ({r205:.2} m) is the first back within d (1.50 m) of its {r147:.2} m, but \
+         beam 204 ({:.2} m) lies within d of it: the ranges come back gradually, with no \
+         jump back (Eq. 4): no gap",
+        range(204).unwrap()
+    );
+    open_section(&mut h, "Yang & Wang gaps");
+    h.get_by_label("1 jump(s) out over d (1.50 m) opened no gap:");
+    h.get_by_label(&format!("beam 147: {why}"));
+    // The range plot says it beside the pointer at beam 147; at beam 2 the gap's verdict.
+    point_at_beam(&mut h, "range", 147);
+    h.get_by_label(&format!("beam 147 jumps out over d: {why}"));
+    point_at_beam(&mut h, "range", 2);
+    h.get_by_label_contains(
+        "beam 2 jumps out over d: opens the gap 2-22: taken for a mirror (likelihood",
+    );
+    // Not at a beam that does not jump out.
+    point_at_beam(&mut h, "range", 100);
+    assert!(!data.jump_outs.iter().any(|o| o.beam == 100));
+    assert!(
+        h.query_by_label_contains("beam 2 jumps out over d")
+            .is_none()
+    );
+    assert!(
+        h.query_by_label_contains("beam 100 jumps out over d")
+            .is_none()
+    );
 }
 
 /// Comparing A (fused) with B (Zhu), the per-frame plots draw both runs'

@@ -50,6 +50,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
                 "there: pin it, marked frame after frame; again: let go",
             ),
             (
+                "pointer at a jump out",
+                "on the range plot (a triangle): the gap it opened, or why none",
+            ),
+            (
                 "click",
                 "on \"per frame\", a mirror's history, the model gap per frame: go to that frame",
             ),

@@ -328,7 +328,8 @@ impl PlotsPanel {
                             } else {
                                 "no intensities on this scan: range by beam. "
                             };
-                            super::range_plot::ui(ui, &data, why, lead, &mut self.beams)
+                            let params = &pipeline.params().yang_wang;
+                            super::range_plot::ui(ui, &data, params, why, lead, &mut self.beams)
                         }
                     }
                     None => {

@@ -1,25 +1,30 @@
 //! Range by beam index on the current frame, with Yang & Wang's gaps
 //! (Sec. III-A: a jump of more than d between neighbouring beams' ranges
 //! opens a gap, the jump back closes it): each gap's beams coloured by its
-//! verdict, its two edges marked, and every jump out over d marked, found a
-//! gap or not, so that the jump that made a gap, or one that made none, is
-//! read off the plot. The plot for scans without intensities (every CARMEN
+//! verdict, its two edges marked, and every jump out over d marked, filled
+//! where it opened a gap and hollow where it opened none, so that the jump
+//! that made a gap, or one that made none, is read off the plot; the beam
+//! pointed at that jumps out says which condition it failed. The plot for scans without intensities (every CARMEN
 //! log), and for a user after Yang & Wang's gaps.
 
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
 use super::beam_link::{BeamLink, beam_of, header};
+use super::jump_out_words::{fate_words, jump_out_at, opened_a_gap};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
+use crate::detect::yang_wang::YangWangParams;
 use crate::pipeline::FrameData;
 use crate::view::Color;
 
 /// Draws the plot with `link`'s beams marked and said (`why` first, when
 /// the plot stands in for another; `lead` drawn before on the same row), and
-/// gives `link` what the pointer does.
+/// gives `link` what the pointer does; `params` are those `data` was found
+/// with.
 pub fn ui(
     ui: &mut egui::Ui,
     data: &FrameData,
+    params: &YangWangParams,
     why: &str,
     lead: impl FnOnce(&mut egui::Ui),
     link: &mut BeamLink,
@@ -53,10 +58,16 @@ pub fn ui(
         .flat_map(|c| [range_of(c.gap.i), range_of(c.gap.end_beam(n))])
         .flatten()
         .collect();
-    // Where a gap may open (a jump out over d), found or not: a jump out
-    // with no gap beside it is the jump back missing, too few beams, or the
-    // edges off one line (the side panel's "Yang & Wang gaps" says which).
-    let jumps: Vec<[f64; 2]> = data.jump_outs.iter().filter_map(|&k| range_of(k)).collect();
+    // Where a gap may open (a jump out over d), found or not.
+    let (mut opened, mut none) = (Vec::new(), Vec::new());
+    for out in &data.jump_outs {
+        let list = if opened_a_gap(out) {
+            &mut opened
+        } else {
+            &mut none
+        };
+        list.extend(range_of(out.beam));
+    }
     let mirrors = data.yang_wang.iter().filter(|c| c.is_mirror).count();
     let text = format!(
         "{why}frame {}: {} jump(s) out over d, {} gap(s), {mirrors} taken for a mirror{}",
@@ -93,14 +104,32 @@ pub fn ui(
                     .radius(4.0)
                     .color(to_color32(Color::ROBOT)),
             );
-            p.points(
-                Points::new("jumps out over d", jumps)
-                    .shape(MarkerShape::Up)
-                    .radius(5.0)
-                    .filled(false)
-                    .color(to_color32(Color::ZHU_BEAM)),
-            );
+            for (name, at, filled) in [
+                ("jumps out over d: a gap", opened, true),
+                ("jumps out over d: no gap", none, false),
+            ] {
+                p.points(
+                    Points::new(name, at)
+                        .shape(MarkerShape::Up)
+                        .radius(5.0)
+                        .filled(filled)
+                        .color(to_color32(Color::ZHU_BEAM)),
+                );
+            }
             link.lines(p, data);
         });
     link.point(&plot, "range", data.beams.iter());
+    // What became of the jump out pointed at, beside the pointer: the line
+    // above is too short for it, and must not grow (see `header`).
+    if let Some(out) = link.on_plot.and_then(|b| jump_out_at(data, b)) {
+        let words = format!(
+            "beam {} jumps out over d: {}",
+            out.beam,
+            fate_words(data, out, params)
+        );
+        plot.response.on_hover_ui_at_pointer(|ui| {
+            ui.set_max_width(ui.spacing().tooltip_width);
+            ui.label(words);
+        });
+    }
 }

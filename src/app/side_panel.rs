@@ -92,7 +92,7 @@ impl SidePanel {
             egui::CollapsingHeader::new("Yang & Wang gaps")
                 .default_open(false)
                 .show(ui, |ui| {
-                    frame_gaps::ui(ui, &d, pipeline.params().yang_wang.min_likelihood);
+                    frame_gaps::ui(ui, &d, &pipeline.params().yang_wang);
                 });
         }
         egui::CollapsingHeader::new("The run at this frame")

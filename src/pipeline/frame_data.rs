@@ -5,7 +5,7 @@ use super::Params;
 use super::observations::frame_observations;
 use crate::detect::LineObservation;
 use crate::detect::yang_wang::{
-    MapContext, MapField, YangWangCandidate, jump_outs, predict_in_map,
+    JumpOut, MapContext, MapField, YangWangCandidate, jump_out_fates, predict_in_map,
 };
 use crate::detect::zhu::{ZhuDetection, detect};
 use crate::geom::{Point2, Pose2};
@@ -49,9 +49,9 @@ pub struct FrameData {
     pub zhu_near_sweep_edge: Vec<bool>,
     /// Yang & Wang's gaps with their restoration and verdict (laser frame).
     pub yang_wang: Vec<YangWangCandidate>,
-    /// The beams that jump out by more than the gap jump d (Eq. 3): where a
-    /// gap may open, whether or not one did.
-    pub jump_outs: Vec<usize>,
+    /// The beams that jump out by more than the gap jump d (Eq. 3), in beam
+    /// order: where a gap may open, with whether one did or why not.
+    pub jump_outs: Vec<JumpOut>,
     /// Whether Yang & Wang's likelihood asked the map built so far (the
     /// whole-recording run's, before this frame) besides the scan.
     pub asked_map: bool,
@@ -95,7 +95,7 @@ impl FrameData {
             .map(|d| d.detection.near_sweep_edge(&scan))
             .collect();
         let yang_wang = predict_in_map(&scan, &params.yang_wang, map.as_ref());
-        let jump_outs = jump_outs(&scan, params.yang_wang.gap_jump_m);
+        let jump_outs = jump_out_fates(&scan, &params.yang_wang);
         let observations = frame_observations(params.detector, &scan, &zhu, &yang_wang, params);
         FrameData {
             frame: i,

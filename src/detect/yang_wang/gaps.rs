@@ -306,6 +306,11 @@ pub fn find_gaps_both_ways(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap>
 mod tests {
     use super::super::reference::gaps_beam_by_beam;
     use super::*;
+
+    /// The reference's gaps read both ways round.
+    fn gaps_beam_by_beam_both_ways(s: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
+        gaps_both_ways(gaps_beam_by_beam, s, jump, min_beams)
+    }
     use proptest::prelude::*;
 
     proptest! {
@@ -341,10 +346,24 @@ mod tests {
                 prop_assert!(outs.contains(&g.i), "gap {:?} not at a jump out {:?}", g, outs);
             }
             prop_assert!(outs.windows(2).all(|w| w[0] < w[1]));
-            prop_assert_eq!(
-                find_gaps_both_ways(&s, jump, min_beams),
-                gaps_both_ways(gaps_beam_by_beam, &s, jump, min_beams)
-            );
+            let both = find_gaps_both_ways(&s, jump, min_beams);
+            prop_assert_eq!(&both, &gaps_beam_by_beam_both_ways(&s, jump, min_beams));
+            // Every jump out is told a gap (checked or not) exactly when a gap
+            // opens there read either way; and every gap, read either way,
+            // opens at a jump out.
+            let params = super::super::YangWangParams {
+                gap_jump_m: jump,
+                min_gap_beams: min_beams,
+                ..Default::default()
+            };
+            let fates = super::super::jump_out_fates(&s, &params);
+            prop_assert_eq!(fates.iter().map(|o| o.beam).collect::<Vec<_>>(), outs);
+            for o in &fates {
+                let opens = both.iter().any(|g| g.i == o.beam);
+                let told = !matches!(o.fate, super::super::JumpOutFate::NoGap(_));
+                prop_assert_eq!(opens, told, "{:?} among {:?}", o, both);
+            }
+            prop_assert!(both.iter().all(|g| fates.iter().any(|o| o.beam == g.i)));
         }
     }
 

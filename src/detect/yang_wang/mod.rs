@@ -6,6 +6,7 @@
 mod gap_field;
 mod gaps;
 mod icp;
+mod jump_out;
 mod map_field;
 mod observation;
 mod params;
@@ -15,6 +16,7 @@ mod restore;
 pub use gap_field::GapField;
 pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways, jump_outs};
 pub use icp::{LineRegistration, register_line};
+pub use jump_out::{JumpOut, JumpOutFate, NoGap, gap_from, jump_out_fates};
 pub use map_field::{MapContext, MapField, outside_sweep};
 pub use observation::{edge_line_covariance, gap_observation};
 pub use params::YangWangParams;

@@ -5,7 +5,8 @@
 //! in each registration step. Kept for tests and benchmarks; [`super::predict`]
 //! must give the same result.
 
-use super::gaps::{far, gaps_at, ring, under_half_a_turn};
+use super::gaps::{far, gaps_at, ring};
+use super::jump_out::gap_from;
 use super::{Gap, Steps, YangWangCandidate, YangWangParams, predict_with};
 use crate::geom::{EveryPoint, Point2};
 use crate::record::Scan;
@@ -28,29 +29,19 @@ pub fn predict_reference(scan: &Scan, params: &YangWangParams) -> Vec<YangWangCa
 /// Eq. 3-5 beam by beam: beam `i` returns and the next lies far beyond it;
 /// the far beams run to the first beam `j` near `i`'s range again, which
 /// must itself stand out from its far neighbour; more than `min_beams` beams
-/// lie in between, over less than half a turn. Every beam is tried, those
+/// lie in between, over less than half a turn ([`gap_from`]). Every beam is tried, those
 /// inside a gap too. A full turn is read twice round (beam `n + k` is beam
 /// `k`), each beam of the first turn tried. What [`super::find_gaps`] finds
 /// block by block.
 pub fn gaps_beam_by_beam(scan: &Scan, jump: f64, min_beams: usize) -> Vec<Gap> {
     let n = scan.len();
     let len = if ring(scan) { 2 * n } else { n };
-    let far_at = |k: usize, reference: f32| far(scan, k % n, reference, jump);
     let mut found = Vec::new();
     for i in 0..n.min(len.saturating_sub(1)) {
-        let r_i = scan.ranges[i];
-        if !(scan.is_return(i) && far_at(i + 1, r_i)) {
+        if !(scan.is_return(i) && far(scan, (i + 1) % n, scan.ranges[i], jump)) {
             continue;
         }
-        let mut j = i + 1;
-        while j < len && far_at(j, r_i) {
-            j += 1;
-        }
-        if j < len
-            && far_at(j - 1, scan.ranges[j % n])
-            && j - i > min_beams
-            && under_half_a_turn(scan, j - i)
-        {
+        if let Ok(j) = gap_from(scan, i, jump, min_beams) {
             found.push((i, j));
         }
     }

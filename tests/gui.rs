@@ -294,6 +294,25 @@ fn point_at_the_middle_of(h: &mut Harness<'static, Viewer>, what: &str) -> (egui
     )
 }
 
+/// Whether the beam marker's colour (which no scan point has) is `drawn` at
+/// the point `at` gives, once rendered.
+#[track_caller]
+fn marker_drawn_at(
+    h: &mut Harness<'static, Viewer>,
+    at: impl Fn(&Harness<'static, Viewer>) -> egui::Pos2,
+    drawn: bool,
+) {
+    let s = at(h) * h.ctx.pixels_per_point();
+    let image = h.render().expect("rendered");
+    let px = image.get_pixel(s.x as u32, s.y as u32).0;
+    let marker = mirrorscope::view::Color::SELECTED.0;
+    let is_marker = (0..3).all(|i| px[i].abs_diff(marker[i]) <= 12);
+    assert_eq!(
+        is_marker, drawn,
+        "{px:?} at {s:?}, the marker drawn: {drawn}"
+    );
+}
+
 /// The intensity plot and the map point at the same beam: the pointer at
 /// the middle of the plot (720 beams spread over it with equal margins)
 /// points at beam 360 or a neighbour, named above the plot and marked on the
@@ -320,26 +339,13 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
         .find(|b| b.index == beam)
         .unwrap()
         .position;
-    let ppp = h.ctx.pixels_per_point();
-    let colour_at = |h: &mut Harness<'static, Viewer>| {
-        let s = h.state().map.screen_pos(hit);
-        let image = h.render().expect("rendered");
-        let px = image.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32).0;
-        [px[0], px[1], px[2]]
-    };
-    let marker = mirrorscope::view::Color::SELECTED.0;
-    let is_marker = |c: [u8; 3]| (0..3).all(|i| c[i].abs_diff(marker[i]) <= 12);
-    let drawn = colour_at(&mut h);
-    assert!(is_marker(drawn), "{drawn:?} at the beam's return");
+    let on_a = |h: &Harness<'static, Viewer>| h.state().map.screen_pos(hit);
+    marker_drawn_at(&mut h, on_a, true);
     // Off the plot (every x on it has a beam near), nothing is pointed at.
     h.hover_at(plot.left_top() - egui::vec2(0.0, 40.0));
     h.run();
     assert_eq!(h.state().map.linked_beam, None);
-    let left = colour_at(&mut h);
-    assert!(
-        !is_marker(left),
-        "{left:?} at the return with no beam pointed at"
-    );
+    marker_drawn_at(&mut h, on_a, false);
 
     // The other way: beam 180 of this frame under the pointer on the map.
     let b = data.beams.iter().find(|b| b.index == 180).unwrap();
@@ -374,6 +380,56 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     assert_eq!(h.state().plots.beams.pinned, Some(beam));
     open(&mut h, &shared("independent/corridor60.mcap"));
     assert_eq!(h.state().plots.beams.pinned, None);
+}
+
+/// Comparing, B's view marks the beam the plot points at, as A's does (the
+/// same beam of the same sweep), and a scan point under the pointer on B's
+/// view is the beam the plot draws; a pinned beam stays marked with the
+/// plots panel hidden.
+#[test]
+fn comparing_and_with_the_plots_hidden_the_beam_stays_marked() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    h.state_mut().timeline.frame = 173;
+    h.run();
+    compare_with_b(&mut h);
+    wait_while(&mut h, |v| v.compare.b.is_running());
+    // The two views narrower than the one was: fitted again, each shows the whole world.
+    h.get_by_label("Fit").click();
+    h.run();
+    let (plot, beam) = point_at_the_middle_of(&mut h, "intensity");
+    assert_eq!(h.state().compare.view.linked_beam, Some(beam));
+    let data = h.state().pipeline().unwrap().frame(173).unwrap();
+    let at = |k: usize| data.beams.iter().find(|b| b.index == k).unwrap().position;
+    let hit = at(beam);
+    let on_a = |h: &Harness<'static, Viewer>| h.state().map.screen_pos(hit);
+    let on_b = |h: &Harness<'static, Viewer>| h.state().compare.view.screen_pos(hit);
+    // The two views side by side: B's return is right of A's, each in its view.
+    assert!(h.state().map.last_rect.contains(on_a(&h)));
+    assert!(h.state().compare.view.last_rect.contains(on_b(&h)));
+    assert!(on_b(&h).x > on_a(&h).x + 100.0);
+    marker_drawn_at(&mut h, on_a, true);
+    marker_drawn_at(&mut h, on_b, true);
+    // Beam 180 under the pointer on B's view: the plot draws it.
+    let pos = h.state().compare.view.screen_pos(at(180));
+    h.hover_at(pos);
+    h.run();
+    h.run();
+    assert_eq!(h.state().plots.beams.on_map, Some(180));
+    h.get_by_label_contains("under the pointer on the map: beam 180: ");
+    // Pinned, then the plots panel hidden from the menu: still marked on both.
+    click_at(&mut h, plot.center());
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    h.get_by_label("Panels").click();
+    h.run();
+    h.get_by_label("plots panel").click();
+    h.run();
+    assert!(!h.state().layout.plots);
+    h.hover_at(egui::pos2(5.0, 5.0));
+    h.run();
+    assert_eq!(h.state().map.linked_beam, Some(beam));
+    marker_drawn_at(&mut h, on_a, true);
+    marker_drawn_at(&mut h, on_b, true);
 }
 
 /// Every file of the broken corpus (tests/common/corpus.rs): the window names

@@ -12,7 +12,7 @@ use super::map_view::MapView;
 use super::maps_panel::{MapShown, MapsPanel};
 use super::panel_layout::{PanelKind::*, PanelLayout, PanelSizes};
 use super::params_panel::ParamsPanel;
-use super::plots_panel::{PlotRuns, PlotsPanel};
+use super::plots_panel::PlotsPanel;
 use super::recording_memory::RecordingMemories;
 use super::side_panel::SidePanel;
 use super::simulate_panel::{SimulateAction, SimulatePanel};
@@ -30,6 +30,7 @@ mod gap_actions;
 mod load_status;
 mod memory;
 mod opening;
+mod plots_area;
 
 /// The viewer's state; `ui` draws it and handles input.
 pub struct Viewer {
@@ -480,42 +481,7 @@ impl Viewer {
             if b_changed && self.compare.b.params.validate().is_ok() {
                 self.rerun_b();
             }
-            let frame = self.timeline.frame;
-            let run = self.params.last_run.clone();
-            let b_run = self.compare.b.last_run.clone();
-            let b_pipeline = self
-                .compare
-                .enabled
-                .then(|| self.compare.pipeline(pipeline.recording()));
-            let mut open = self.layout.plots;
-            let shown = egui::Panel::bottom(self.panel_sizes.id("plots_panel"))
-                .resizable(true)
-                .default_size(self.layout.plots_height)
-                .show_collapsible(ui, &mut open, |ui| {
-                    let gap = self.gap.outcome.clone();
-                    let runs = PlotRuns {
-                        a: run.as_deref(),
-                        b: b_run.as_deref().filter(|_| b_pipeline.is_some()),
-                        b_pipeline: b_pipeline.as_deref(),
-                    };
-                    self.plots.beams.on_map = self.map.hover.as_ref().map(|h| h.index);
-                    self.plots.ui(ui, pipeline, frame, runs, gap.as_deref())
-                });
-            // A collapsed panel points at no beam.
-            self.map.linked_beam = shown.as_ref().and(self.plots.beams.marked());
-            self.map_right.linked_beam = self.map.linked_beam;
-            if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
-                self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
-            }
-            if let Some(ends) = self.plots.take_reveal() {
-                self.map.reveal_requested = Some(ends);
-            }
-            self.layout.plots = open;
-            if let Some(r) = shown {
-                let h = &mut self.layout.plots_height;
-                self.panel_sizes
-                    .measured(Plots, h, r.response.rect.height());
-            }
+            self.plots_area(ui, pipeline);
             let mut open = self.layout.side;
             let shown = egui::Panel::left(self.panel_sizes.id("side_panel"))
                 .resizable(true)

@@ -94,6 +94,8 @@ impl Viewer {
         // One camera: B starts each frame where A is; whichever moves it, the other follows.
         self.compare.view.camera = self.map.camera;
         self.compare.view.marked = self.map.marked;
+        // The beam the plots point at, marked on both: the same beam of the same sweep.
+        self.compare.view.linked_beam = self.map.linked_beam;
         let in_b = self.plots.selected_in_b;
         self.compare.view.mark_label_prefix = if in_b { "" } else { "A " };
         ui.columns(2, |cols| {

@@ -317,6 +317,8 @@ fn marker_drawn_at(
 /// the middle of the plot (720 beams spread over it with equal margins)
 /// points at beam 360 or a neighbour, named above the plot and marked on the
 /// map; the pointer on a scan point of the map names that beam above the plot.
+/// A click pins it, kept by its recording (through a failed open, across
+/// sessions) and by no other.
 #[test]
 fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     let mut h = harness();
@@ -373,13 +375,35 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     assert_eq!(frame(&h), 174);
     assert_eq!(h.state().map.linked_beam, Some(beam));
     h.get_by_label_contains(&format!("; pinned: beam {beam}: "));
-    // Clicked again, it is let go; another recording lets go of it too.
+    // Clicked again, it is let go.
     click_at(&mut h, plot.center());
     assert_eq!(h.state().plots.beams.pinned, None);
     click_at(&mut h, plot.center());
     assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    // A file that cannot be opened leaves it pinned, with the recording shown.
+    h.state_mut().top_bar.path_text = "recordings/zhu_corridor.mcpa".into();
+    h.get_by_label("Load path").click();
+    wait_while(&mut h, |v| v.is_loading());
+    h.get_by_label("(still showing recordings/zhu_corridor.mcap)");
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    // Another recording's laser has its own beams: none pinned there; back
+    // on this one, its beam is pinned again, and the next session keeps it.
     open(&mut h, &shared("independent/corridor60.mcap"));
     assert_eq!(h.state().plots.beams.pinned, None);
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    let toml = toml::to_string(&mirrorscope::app::Session::default().capture(h.state())).unwrap();
+    let saved: mirrorscope::app::Session = toml::from_str(&toml).unwrap();
+    assert_eq!(
+        saved.pinned_beams["recordings/zhu_corridor.mcap"], beam,
+        "{toml}"
+    );
+    let mut next = harness();
+    saved.apply(next.state_mut());
+    open(&mut next, Path::new("recordings/zhu_corridor.mcap"));
+    assert_eq!(next.state().plots.beams.pinned, Some(beam));
+    open(&mut next, &shared("independent/corridor60.mcap"));
+    assert_eq!(next.state().plots.beams.pinned, None);
 }
 
 /// Comparing, B's view marks the beam the plot points at, as A's does (the

@@ -47,7 +47,7 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
             ),
             (
                 "click a beam",
-                "there: pin it, marked frame after frame; again: let go",
+                "there: pin it, marked frame after frame (its recording keeps it); again: let go",
             ),
             (
                 "pointer at a jump out",

@@ -12,7 +12,7 @@ use super::plots_panel::SelectedMirror;
 use crate::io::TopicChoice;
 use crate::record::LaserCalibration;
 
-/// One recording's frame, bookmarks and calibrations.
+/// One recording's frame, bookmarks, calibrations, topics, line picked and beam pinned.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RecordingMemory {
     /// The frame shown when another recording opened (it opens there again).
@@ -30,6 +30,9 @@ pub struct RecordingMemory {
     /// the next run of the recording takes it to its own line lying there
     /// ([`super::PlotsPanel::follow_run`]).
     pub selected: Option<KeptSelection>,
+    /// The beam pinned on the by-beam plots, if any (a beam number is this
+    /// recording's laser's: another's beam of that number is another beam).
+    pub pinned_beam: Option<usize>,
 }
 
 /// A line picked in a recording, kept while another is shown.

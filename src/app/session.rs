@@ -2,8 +2,8 @@
 //! the comparison's second set), the map choices, the panels' layout, the
 //! "all tracks" table's order and filter, the theme, whether the view
 //! follows the robot, the plots' tab and which run they tell, the last file
-//! opened and each recording's frame, bookmarks, laser calibrations, topics
-//! and line picked ([`super::RecordingMemory`]), in
+//! opened and each recording's frame, bookmarks, laser calibrations, topics,
+//! line picked and beam pinned ([`super::RecordingMemory`]), in
 //! a TOML file (`$MIRRORSCOPE_SESSION`, else
 //! `$XDG_CONFIG_HOME/mirrorscope/session.toml`, else
 //! `~/.config/mirrorscope/session.toml`). Which file opens stays the
@@ -87,6 +87,8 @@ pub struct Session {
     pub by_beam: ByBeam,
     /// The line picked per recording path, where one is.
     pub selections: BTreeMap<String, SavedSelection>,
+    /// The beam pinned on the by-beam plots per recording path, where one is.
+    pub pinned_beams: BTreeMap<String, usize>,
 }
 
 /// A recording's line picked, in the session file.
@@ -275,6 +277,10 @@ impl Session {
                 Some(k) => self.selections.insert(key.clone(), k.into()),
                 None => self.selections.remove(&key),
             };
+            match memory.pinned_beam {
+                Some(beam) => self.pinned_beams.insert(key.clone(), beam),
+                None => self.pinned_beams.remove(&key),
+            };
             if lasers == RecordingLasers::default() {
                 self.lasers.remove(&key);
             } else {
@@ -341,8 +347,8 @@ impl Session {
         v.recall_recording();
     }
 
-    /// Each recording's frame, bookmarks, (valid) calibrations, topics and
-    /// line picked. A session
+    /// Each recording's frame, bookmarks, (valid) calibrations, topics,
+    /// line picked and beam pinned. A session
     /// from before calibrations were kept per recording had one for all, in
     /// the parameters: it was the last file's, so only that file keeps it.
     fn recordings(&self, v: &Viewer) -> super::RecordingMemories {
@@ -367,6 +373,9 @@ impl Session {
             if let Some(kept) = saved.kept() {
                 all.entry(key.clone()).or_default().selected = Some(kept);
             }
+        }
+        for (key, beam) in &self.pinned_beams {
+            all.entry(key.clone()).or_default().pinned_beam = Some(*beam);
         }
         for (key, lasers) in &self.lasers {
             let memory = all.entry(key.clone()).or_default();

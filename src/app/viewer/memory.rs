@@ -26,14 +26,18 @@ impl Viewer {
     }
 
     /// What the panels hold of the recording shown: its frame, bookmarks,
-    /// calibrations and the line picked.
+    /// calibrations, the line picked and the beam pinned.
     pub(super) fn shown_memory(&self) -> RecordingMemory {
         // The timeline's frame and the selection are another file's while this one loads.
-        let (frame, selected) = if self.shown_path == self.path {
-            (self.timeline.frame, self.kept_selection())
+        let (frame, selected, pinned_beam) = if self.shown_path == self.path {
+            (
+                self.timeline.frame,
+                self.kept_selection(),
+                self.plots.beams.pinned,
+            )
         } else {
             self.remembered()
-                .map_or((0, None), |m| (m.frame, m.selected))
+                .map_or((0, None, None), |m| (m.frame, m.selected, m.pinned_beam))
         };
         RecordingMemory {
             frame,
@@ -47,6 +51,7 @@ impl Viewer {
             laser_b: self.compare.b.params.laser,
             topics: self.topics.clone(),
             selected,
+            pinned_beam,
         }
     }
 
@@ -74,11 +79,11 @@ impl Viewer {
         self.recall(&memory);
     }
 
-    /// Gives the panels `memory`'s bookmarks and calibrations, and the
-    /// loader its topics. A beam pinned on the intensity plot is let go:
-    /// another laser's beam of that number is another beam.
+    /// Gives the panels `memory`'s bookmarks, calibrations and pinned beam
+    /// (a beam pinned on another recording is let go: another laser's beam
+    /// of that number is another beam), and the loader its topics.
     pub(super) fn recall(&mut self, memory: &RecordingMemory) {
-        self.plots.beams.pinned = None;
+        self.plots.beams.pinned = memory.pinned_beam;
         self.bookmarks.marks.clear();
         for (frame, note) in &memory.bookmarks {
             self.bookmarks.mark(*frame, note);

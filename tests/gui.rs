@@ -406,6 +406,60 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     assert_eq!(next.state().plots.beams.pinned, None);
 }
 
+/// The map width a view shows, metres.
+fn shown_width(view: &mirrorscope::app::MapView) -> f64 {
+    let r = view.last_rect;
+    let [a, b] = view.camera.visible([r.width() as f64, r.height() as f64]);
+    b[0] - a[0]
+}
+
+/// Turning A | B on halves the view's width: each half shows the width of
+/// the map the one view showed (a world cut off at both sides otherwise),
+/// about the same centre; turned off, the camera is what it was. Before |
+/// after side by side likewise.
+#[test]
+fn turning_a_b_on_each_view_shows_what_the_one_did() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    h.run();
+    let one = h.state().map.camera;
+    let width = shown_width(&h.state().map);
+    let view_width = h.state().map.last_rect.width();
+    compare_with_b(&mut h);
+    wait_while(&mut h, |v| v.compare.b.is_running());
+    let v = h.state();
+    assert!(
+        v.map.last_rect.width() < 0.6 * view_width,
+        "{:?}",
+        v.map.last_rect
+    );
+    for (name, view) in [("A", &v.map), ("B", &v.compare.view)] {
+        let shown = shown_width(view);
+        assert!(
+            (shown - width).abs() < 1e-6 * width,
+            "{name}: {shown} m of {width} m"
+        );
+        assert_eq!(view.camera.center, one.center, "{name}");
+    }
+    h.get_by_label("compare with B").click();
+    h.run();
+    assert_eq!(h.state().map.camera, one);
+    // Before | after side by side, and back.
+    h.get_by_label("before | after side by side").click();
+    h.run();
+    let v = h.state();
+    for (name, view) in [("before", &v.map), ("after", &v.map_right)] {
+        let shown = shown_width(view);
+        assert!(
+            (shown - width).abs() < 1e-6 * width,
+            "{name}: {shown} m of {width} m"
+        );
+    }
+    h.get_by_label("before | after side by side").click();
+    h.run();
+    assert_eq!(h.state().map.camera, one);
+}
+
 /// Comparing, B's view marks the beam the plot points at, as A's does (the
 /// same beam of the same sweep), and a scan point under the pointer on B's
 /// view is the beam the plot draws; a pinned beam stays marked with the
@@ -418,9 +472,6 @@ fn comparing_and_with_the_plots_hidden_the_beam_stays_marked() {
     h.run();
     compare_with_b(&mut h);
     wait_while(&mut h, |v| v.compare.b.is_running());
-    // The two views narrower than the one was: fitted again, each shows the whole world.
-    h.get_by_label("Fit").click();
-    h.run();
     let (plot, beam) = point_at_the_middle_of(&mut h, "intensity");
     assert_eq!(h.state().compare.view.linked_beam, Some(beam));
     let data = h.state().pipeline().unwrap().frame(173).unwrap();

@@ -70,6 +70,10 @@ pub struct MapView {
     pub camera: Camera,
     /// Fit the camera to the content at the next paint.
     pub fit_requested: bool,
+    /// The view's width changes at the next paint with the layout (one
+    /// view or two): zoom so that it shows the same width of the map
+    /// ([`Camera::keep_width_in_view`]).
+    pub keep_width: bool,
     /// What a fit shows whole (`[min, max]`, metres): the world and the
     /// trajectory when `None`.
     pub fit_region: Option<[[f64; 2]; 2]>,
@@ -113,6 +117,7 @@ impl Default for MapView {
         Self {
             camera: Camera::default(),
             fit_requested: true,
+            keep_width: false,
             fit_region: None,
             follow: false,
             followed: None,
@@ -149,6 +154,10 @@ impl MapView {
         painter.rect_filled(rect, 0.0, CANVAS);
         let list = build_frame_view(pipeline, frame, layers, extras);
 
+        if std::mem::take(&mut self.keep_width) {
+            let before = self.last_rect.width() as f64;
+            self.camera.keep_width_in_view(before, size[0]);
+        }
         if self.fit_requested {
             if let Some(b) = self.fit_region.or_else(|| fit_bounds(pipeline, &list)) {
                 self.camera = Camera::fit(b, size);

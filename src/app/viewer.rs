@@ -66,6 +66,8 @@ pub struct Viewer {
     pub bookmarks: BookmarksPanel,
     /// The right-hand view when before and after are side by side.
     pub map_right: MapView,
+    /// The views shown at the last paint: (A | B, before | after side by side).
+    views_shown: (bool, bool),
     /// A second parameter set (B) beside the first.
     pub compare: ComparePanel,
     /// Which panels are open, and their sizes.
@@ -125,6 +127,7 @@ impl Viewer {
             maps: MapsPanel::default(),
             bookmarks: BookmarksPanel::default(),
             map_right: MapView::default(),
+            views_shown: (false, false),
             compare: ComparePanel::default(),
             layout: PanelLayout::default(),
             panel_sizes: PanelSizes::default(),
@@ -298,6 +301,13 @@ impl Viewer {
         let in_b = self.plots.selected_in_b;
         self.map.mark_label_prefix = if in_b { "B " } else { "" };
         self.map_right.mark_label_prefix = self.map.mark_label_prefix;
+        // One view or two: the view's width halves or doubles, and the
+        // width of the map it showed stays in view.
+        let views = (comparing, self.maps.side_by_side && !comparing);
+        if views != self.views_shown {
+            self.map.keep_width = true;
+            self.views_shown = views;
+        }
         if comparing {
             self.compare_views(ui, &p, extras);
         } else if self.maps.side_by_side {

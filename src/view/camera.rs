@@ -93,6 +93,20 @@ impl Camera {
             .clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1);
     }
 
+    /// The view made `after` pixels wide from `before`: zooms about the
+    /// centre so that it shows the same width of the map. Turning A | B on
+    /// halves the view's width, and each half shows what the whole did;
+    /// turning it off gives back the camera it had. A width not positive
+    /// and finite (a view not yet painted) changes nothing.
+    pub fn keep_width_in_view(&mut self, before: f64, after: f64) {
+        let ok = |w: f64| w.is_finite() && w > 0.0;
+        if !(ok(before) && ok(after)) {
+            return;
+        }
+        let zoom = self.px_per_m * after / before;
+        self.px_per_m = zoom.clamp(Self::ZOOM_RANGE.0, Self::ZOOM_RANGE.1);
+    }
+
     /// A camera showing `bounds` whole in a view of `size`, with a margin.
     pub fn fit(bounds: [[f64; 2]; 2], size: [f64; 2]) -> Camera {
         let w = (bounds[1][0] - bounds[0][0]).max(1.0);
@@ -111,6 +125,29 @@ impl Camera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_view_halved_keeps_the_width_it_showed_by_hand() {
+        // 800 x 400 pixels at 40 px/m about (1, 2): x from -9 to 11, y from -3 to 7.
+        let mut c = Camera {
+            center: [1.0, 2.0],
+            px_per_m: 40.0,
+        };
+        assert_eq!(c.visible([800.0, 400.0]), [[-9.0, -3.0], [11.0, 7.0]]);
+        // Half as wide, a little lower (a title above it): 20 px/m, the
+        // same 20 m across, y from -7 to 11 now (360 px high).
+        c.keep_width_in_view(800.0, 400.0);
+        assert_eq!(c.px_per_m, 20.0);
+        assert_eq!(c.visible([400.0, 360.0]), [[-9.0, -7.0], [11.0, 11.0]]);
+        // Back to the whole: the camera it had.
+        c.keep_width_in_view(400.0, 800.0);
+        assert_eq!(c.px_per_m, 40.0);
+        // A view never painted (egui's Rect::NOTHING is -inf wide) changes nothing.
+        let mut d = c;
+        d.keep_width_in_view(f32::NEG_INFINITY as f64, 400.0);
+        d.keep_width_in_view(400.0, 0.0);
+        assert_eq!(d, c);
+    }
 
     #[test]
     fn screen_and_map_invert_and_y_flips() {

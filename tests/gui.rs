@@ -406,6 +406,64 @@ fn the_intensity_plot_and_the_map_point_at_the_same_beam() {
     assert_eq!(next.state().plots.beams.pinned, None);
 }
 
+/// The "pinned beam" tab plots the pinned beam over the whole recording:
+/// without a pin it says how to pin one; pinned (on "intensity by beam"), its
+/// range and intensity at every frame, counted as the file's own ranges
+/// count (a return within the sweep's limits), side by side; a click goes
+/// to the frame under it.
+#[test]
+fn the_pinned_beam_is_plotted_over_the_whole_recording() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    h.get_by_label("pinned beam").click();
+    h.run();
+    h.get_by_label_contains("pin a beam to follow it over the recording");
+    h.get_by_label("intensity by beam").click();
+    h.run();
+    let (plot, beam) = point_at_the_middle_of(&mut h, "intensity");
+    click_at(&mut h, plot.center());
+    assert_eq!(h.state().plots.beams.pinned, Some(beam));
+    h.get_by_label("pinned beam").click();
+    wait_while(&mut h, |v| {
+        v.plots.over_frames.read() < v.pipeline().map_or(0, |p| p.len())
+    });
+    let rec = h.state().pipeline().unwrap().recording().clone();
+    let returned = rec
+        .frames
+        .iter()
+        .filter(|f| {
+            let s = &f.scan;
+            s.ranges
+                .get(beam)
+                .is_some_and(|r| r.is_finite() && *r >= s.range_min && *r <= s.range_max)
+        })
+        .count();
+    assert!(returned > rec.len() / 2, "{returned} of {}", rec.len());
+    h.get_by_label(&format!(
+        "beam {beam}: returned on {returned} of {} frames read",
+        rec.len()
+    ));
+    let intensity = h
+        .get_by_label(&format!(
+            "intensity of beam {beam} per frame (click: go to a frame)"
+        ))
+        .rect();
+    let range = h
+        .get_by_label(&format!(
+            "range of beam {beam} per frame (click: go to a frame)"
+        ))
+        .rect();
+    assert!(intensity.left() > range.right(), "side by side");
+    click_at(&mut h, range.center());
+    let middle = frame(&h);
+    let half = (rec.len() - 1) / 2;
+    assert!(
+        middle.abs_diff(half) <= 3,
+        "the middle went to frame {middle} of {}",
+        rec.len()
+    );
+}
+
 /// The map width a view shows, metres.
 fn shown_width(view: &mirrorscope::app::MapView) -> f64 {
     let r = view.last_rect;

@@ -50,6 +50,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
                 "there: pin it, marked frame after frame (its recording keeps it); again: let go",
             ),
             (
+                "\"pinned beam\"",
+                "the pinned beam's range and intensity over the recording; click: go to a frame",
+            ),
+            (
                 "pointer at a jump out",
                 "on the range plot (a triangle): the gap it opened, or why none",
             ),

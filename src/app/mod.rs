@@ -2,6 +2,7 @@
 //! the `pipeline`; it computes nothing about the data itself.
 
 mod beam_link;
+mod beam_over_frames;
 mod bookmarks_panel;
 mod changed_params;
 mod compare_panel;

@@ -3,6 +3,7 @@
 //! mirror's history.
 
 use super::beam_link::BeamLink;
+use super::beam_over_frames::BeamOverFrames;
 use super::params_panel::RecordingRun;
 use super::tracks_table::{TracksTable, TracksTableAction};
 use crate::geom::Point2;
@@ -27,6 +28,8 @@ pub enum PlotTab {
     Mirror,
     /// The model-gap workflow's plots.
     ModelGap,
+    /// The pinned beam's range and intensity over the recording.
+    PinnedBeam,
 }
 
 /// What the "intensity by beam" tab plots against the beam index (in the
@@ -43,8 +46,9 @@ pub enum ByBeam {
 
 impl PlotTab {
     /// Every tab, in the order the panel shows them.
-    pub const ALL: [PlotTab; 6] = [
+    pub const ALL: [PlotTab; 7] = [
         PlotTab::Intensity,
+        PlotTab::PinnedBeam,
         PlotTab::PerFrame,
         PlotTab::Evaluation,
         PlotTab::Tracks,
@@ -61,6 +65,7 @@ impl PlotTab {
             PlotTab::Tracks => "all tracks",
             PlotTab::Mirror => "mirror history",
             PlotTab::ModelGap => "model gap",
+            PlotTab::PinnedBeam => "pinned beam",
         }
     }
 
@@ -73,6 +78,7 @@ impl PlotTab {
             PlotTab::Tracks => "tracks",
             PlotTab::Mirror => "mirror_history",
             PlotTab::ModelGap => "model_gap",
+            PlotTab::PinnedBeam => "pinned_beam",
         }
     }
 }
@@ -100,6 +106,8 @@ pub struct PlotsPanel {
     /// What the "intensity by beam" tab plots (range on a scan without
     /// intensities, whatever this says).
     pub by_beam: ByBeam,
+    /// The pinned beam over the recording, read a paint at a time.
+    pub over_frames: BeamOverFrames,
 }
 
 /// The finished whole-recording runs the plots tell: A's (the parameter
@@ -385,6 +393,16 @@ impl PlotsPanel {
                         ui.label("the whole-recording run has not finished yet");
                     }
                 }
+            }
+            PlotTab::PinnedBeam => {
+                // B's beam when B's run is told: B's laser calibration may not be A's.
+                let pipeline = match (self.run_told(ui, runs).1, runs.b_pipeline) {
+                    (true, Some(b)) => b,
+                    _ => pipeline,
+                };
+                let threshold = pipeline.params().zhu.intensity_threshold;
+                let (recording, pinned) = (pipeline.recording(), self.beams.pinned);
+                return self.over_frames.ui(ui, recording, pinned, frame, threshold);
             }
             PlotTab::ModelGap => match gap {
                 Some(out) => return model_gap_plots(ui, out, pipeline.len()),

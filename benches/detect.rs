@@ -72,7 +72,7 @@ fn detectors(c: &mut Criterion) {
 /// Yang & Wang's and the fused per-frame steps, and a whole 5,000-frame rerun
 /// of detection + tracking (what a slider change costs).
 fn tracking(c: &mut Criterion) {
-    use mirrorscope::detect::yang_wang::{predict, reference::predict_reference};
+    use mirrorscope::detect::yang_wang::{jump_out_fates, predict, reference::predict_reference};
     use mirrorscope::pipeline::{DetectorKind, Params, frame_observations, run_mirrors};
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/independent/corridor60.mcap");
@@ -91,6 +91,14 @@ fn tracking(c: &mut Criterion) {
         b.iter(|| {
             all.iter()
                 .map(|s| predict_reference(black_box(s), &params.yang_wang).len())
+                .sum::<usize>()
+        })
+    });
+    // What the viewer adds to the frame it shows: each jump out's fate.
+    group.bench_function("jump_out_fates", |b| {
+        b.iter(|| {
+            all.iter()
+                .map(|s| jump_out_fates(black_box(s), &params.yang_wang).len())
                 .sum::<usize>()
         })
     });

@@ -464,6 +464,55 @@ fn the_pinned_beam_is_plotted_over_the_whole_recording() {
     );
 }
 
+/// The pointer at a beam of a run above the threshold on the intensity plot
+/// says beside it what Zhu's detector made of the run, in the side panel's
+/// words ("Zhu detection points"); at a beam of no run, nothing.
+#[test]
+fn the_intensity_plot_says_what_zhu_made_of_the_run_pointed_at() {
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let p = h.state().pipeline().unwrap().clone();
+    let (f, d) = (0..p.len())
+        .find_map(|f| {
+            let data = p.frame(f)?;
+            let d = data
+                .zhu
+                .iter()
+                .find(|z| z.detection.run_len(data.beam_count) >= 3)?;
+            Some((f, d.detection.clone()))
+        })
+        .expect("a frame with a run of three beams above the threshold");
+    h.state_mut().timeline.frame = f;
+    h.run();
+    open_section(&mut h, "Zhu detection points");
+    let story = format!(
+        "{:?}",
+        h.get_by_label_contains(&format!("beam {} (beams ", d.beam))
+    );
+    let (first, last) = d.run;
+    point_at_beam(&mut h, "intensity", first);
+    let said = format!(
+        "{:?}",
+        h.get_by_label_contains(&format!(
+            "beam {first} is in the run of Zhu's detection point beam {} (beams {first}-{last}",
+            d.beam
+        ))
+    );
+    // The same words as the side panel's.
+    let words = |debug: &str| {
+        let from = debug.find(&format!("beam {} (beams", d.beam)).unwrap();
+        debug[from..].split('"').next().unwrap().to_string()
+    };
+    assert_eq!(words(&said), words(&story));
+    // A beam well away from the run is in none.
+    let away = if first > 100 { first - 60 } else { last + 60 };
+    point_at_beam(&mut h, "intensity", away);
+    assert!(
+        h.query_by_label_contains("is in the run of Zhu's detection point")
+            .is_none()
+    );
+}
+
 /// The map width a view shows, metres.
 fn shown_width(view: &mirrorscope::app::MapView) -> f64 {
     let r = view.last_rect;

@@ -1,14 +1,15 @@
 //! Intensity by beam index on the current frame, with Zhu et al.'s threshold.
 //! The plot and the map point at the same beam: the beam under the pointer
 //! on the map is a vertical line here, and the beam pointed at here is marked
-//! on the map (see [`BeamLink`]).
+//! on the map (see [`BeamLink`]). The pointer at a beam of a run above the
+//! threshold says beside it what Zhu's detector made of the run.
 
 use egui_plot::{HLine, Legend, Plot, Points};
 
 use super::beam_link::{BeamLink, header};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
-use crate::pipeline::FrameData;
+use crate::pipeline::{FrameData, detection_story};
 use crate::record::intensity_scale_for;
 use crate::view::Color;
 
@@ -96,4 +97,24 @@ pub fn ui(
         "intensity",
         data.beams.iter().filter(|b| b.intensity.is_some()),
     );
+    // What Zhu's detector made of the run the beam pointed at lies in,
+    // beside the pointer: the line above is too short for it.
+    let n = data.beam_count;
+    let run = link.on_plot.and_then(|beam| {
+        let k = data
+            .zhu
+            .iter()
+            .position(|z| z.detection.run_beams(n).any(|b| b == beam))?;
+        Some((beam, k))
+    });
+    if let Some((beam, k)) = run {
+        let words = format!(
+            "beam {beam} is in the run of Zhu's detection point {}",
+            detection_story(data, k, threshold)
+        );
+        plot.response.on_hover_ui_at_pointer(|ui| {
+            ui.set_max_width(ui.spacing().tooltip_width);
+            ui.label(words);
+        });
+    }
 }

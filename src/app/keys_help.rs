@@ -54,6 +54,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
                 "the pinned beam's range and intensity over the recording; click: go to a frame",
             ),
             (
+                "pointer at a bright beam",
+                "on the intensity plot: what Zhu's detector made of its run",
+            ),
+            (
                 "pointer at a jump out",
                 "on the range plot (a triangle): the gap it opened, or why none",
             ),

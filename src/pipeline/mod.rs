@@ -62,7 +62,7 @@ pub use track_log::{TrackState, tracks_at};
 pub use track_report::{
     EndOfRunRecord, StateRecord, TrackFate, TrackLife, TracksReport, tracks_report,
 };
-pub use zhu_story::zhu_story;
+pub use zhu_story::{detection_story, zhu_story};
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

@@ -26,39 +26,45 @@ pub fn zhu_story(data: &FrameData, threshold: f32, has_intensities: bool) -> Vec
             ),
         }];
     }
-    data.zhu
-        .iter()
-        .enumerate()
-        .map(|(k, d)| {
-            let p = d.detection.point;
-            let (first, last) = d.detection.run;
-            let in_cluster = d.intersections.iter().filter(|(_, c)| *c).count();
-            let found = format!(
-                "beam {} (beams {first}-{last} above {threshold:.0}), {:.2} m: {} symmetric pairs, \
-                 {} reflection points, {in_cluster} in its cluster",
-                d.detection.beam,
-                p[0].hypot(p[1]),
-                d.pairs.len(),
-                d.intersections.len(),
-            );
-            let verdict = match d.segment {
-                Some([a, b]) => format!("segment {:.2} m", (b[0] - a[0]).hypot(b[1] - a[1])),
-                None if d.pairs.is_empty() => "no segment: nothing seen behind its line \
-                     (glass, or a mirror whose reflection is out of range); \
-                     the fused detector takes it as a head-on return"
-                    .into(),
-                None => "no segment: no reflection point within reach of the detection point \
-                     (d_limit, or d_limit_beams beam spacings)"
-                    .into(),
-            };
-            let edge = if data.zhu_near_sweep_edge.get(k) == Some(&true) {
-                "; its run reaches the sweep's edge, so the fused tracker leaves it out"
-            } else {
-                ""
-            };
-            format!("{found}: {verdict}{edge}")
-        })
+    (0..data.zhu.len())
+        .map(|k| detection_story(data, k, threshold))
         .collect()
+}
+
+/// The line of [`zhu_story`] for `data`'s detection point `k` (of
+/// `data.zhu`): its run, pairs, reflection points, cluster and segment, or
+/// why it gave none.
+pub fn detection_story(data: &FrameData, k: usize, threshold: f32) -> String {
+    let Some(d) = data.zhu.get(k) else {
+        return format!("no detection point {k} on this frame");
+    };
+    let p = d.detection.point;
+    let (first, last) = d.detection.run;
+    let in_cluster = d.intersections.iter().filter(|(_, c)| *c).count();
+    let found = format!(
+        "beam {} (beams {first}-{last} above {threshold:.0}), {:.2} m: {} symmetric pairs, \
+         {} reflection points, {in_cluster} in its cluster",
+        d.detection.beam,
+        p[0].hypot(p[1]),
+        d.pairs.len(),
+        d.intersections.len(),
+    );
+    let verdict = match d.segment {
+        Some([a, b]) => format!("segment {:.2} m", (b[0] - a[0]).hypot(b[1] - a[1])),
+        None if d.pairs.is_empty() => "no segment: nothing seen behind its line \
+             (glass, or a mirror whose reflection is out of range); \
+             the fused detector takes it as a head-on return"
+            .into(),
+        None => "no segment: no reflection point within reach of the detection point \
+             (d_limit, or d_limit_beams beam spacings)"
+            .into(),
+    };
+    let edge = if data.zhu_near_sweep_edge.get(k) == Some(&true) {
+        "; its run reaches the sweep's edge, so the fused tracker leaves it out"
+    } else {
+        ""
+    };
+    format!("{found}: {verdict}{edge}")
 }
 
 #[cfg(test)]

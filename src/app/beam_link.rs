@@ -114,7 +114,7 @@ pub fn header(ui: &mut egui::Ui, lead: impl FnOnce(&mut egui::Ui), text: String)
 
 /// Beam `index` of `data`, if it returned.
 pub fn beam_of(data: &FrameData, index: usize) -> Option<&BeamPoint> {
-    data.beams.iter().find(|b| b.index == index)
+    data.beam(index)
 }
 
 /// A beam in words: its index, range and intensity.

@@ -15,7 +15,6 @@ mod gap_panel;
 pub mod gap_plots;
 mod headless;
 mod intensity_plot;
-mod jump_out_words;
 mod keys_help;
 mod last_run_at;
 mod legend_panel;

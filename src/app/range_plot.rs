@@ -10,11 +10,10 @@
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
 use super::beam_link::{BeamLink, beam_of, header};
-use super::jump_out_words::{fate_words, jump_out_at, opened_a_gap};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::detect::yang_wang::YangWangParams;
-use crate::pipeline::FrameData;
+use crate::pipeline::{FrameData, fate_words, jump_out_at, opened_a_gap};
 use crate::view::Color;
 
 /// Draws the plot with `link`'s beams marked and said (`why` first, when

@@ -29,6 +29,7 @@ macro_rules! errln {
     }};
 }
 
+mod explain;
 mod gap;
 mod info;
 mod progress;
@@ -116,6 +117,8 @@ pub enum Command {
     Snapshot(snapshot::SnapshotArgs),
     /// The model-gap workflow: name the effects the sensor model lacks against a measured recording.
     Gap(gap::GapArgs),
+    /// Why each detector found, or did not find, a mirror on one frame (the side panel's words).
+    Explain(explain::ExplainArgs),
 }
 
 /// The bundled recording the GUI opens when none is given (Zhu et al.'s corridor).
@@ -160,6 +163,10 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Snapshot(args)) => snapshot::run(args),
         Some(Command::Gap(args)) => {
             gap::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Explain(args)) => {
+            explain::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Sim(args)) => {

@@ -113,6 +113,11 @@ impl FrameData {
         }
     }
 
+    /// Beam `index`, if it returned.
+    pub fn beam(&self, index: usize) -> Option<&BeamPoint> {
+        self.beams.iter().find(|b| b.index == index)
+    }
+
     /// Whether positions are in the map frame (else the laser frame).
     pub fn in_map_frame(&self) -> bool {
         self.laser_pose.is_some()

@@ -1,18 +1,65 @@
-//! A jump out over d and what became of it, in words (Yang & Wang, Sec.
-//! III-A): the range plot says it of the beam pointed at, the side panel of
-//! every jump out that opened no gap, so that a mirror the detector missed
-//! is traced to the condition its jump failed.
+//! Why Yang & Wang's detector found, or did not find, a mirror on one frame
+//! (Sec. III-A, III-B): each gap with its restored points' likelihood and
+//! verdict, and each jump out over d with what became of it, so that a
+//! mirror the detector missed is traced to the condition its jump failed.
+//! For the viewer's side panel and range plot, and `mirrorscope explain`.
 
-use super::beam_link::beam_of;
+use super::FrameData;
 use crate::detect::yang_wang::{JumpOut, JumpOutFate, NoGap, YangWangParams};
-use crate::pipeline::FrameData;
+
+/// The lines that explain Yang & Wang's gaps on `data`, found under
+/// `params`: one per gap (its beams, restored points, likelihood against
+/// `l` and verdict), then, when some jump out opened no gap checked, how
+/// many did not and one line each saying why.
+pub fn yang_wang_story(data: &FrameData, params: &YangWangParams) -> Vec<String> {
+    let mut lines: Vec<String> = data
+        .yang_wang
+        .iter()
+        .map(|c| {
+            let verdict = if c.is_mirror { "mirror" } else { "rejected" };
+            let map_part = if data.asked_map {
+                format!(" (scan alone {:.2})", c.scan_likelihood)
+            } else {
+                String::new()
+            };
+            format!(
+                "beams {}-{}: {} restored, likelihood {:.2}{map_part} vs l {:.2}: {verdict}",
+                c.gap.i,
+                // Numbered as the sweep numbers it through the seam of a full turn.
+                c.gap.end_beam(data.beam_count),
+                c.restored.len(),
+                c.likelihood,
+                params.min_likelihood,
+            )
+        })
+        .collect();
+    if lines.is_empty() {
+        lines.push("no gaps on this frame".to_string());
+    }
+    let missed: Vec<_> = data.jump_outs.iter().filter(|o| !opened_a_gap(o)).collect();
+    if !missed.is_empty() {
+        lines.push(format!(
+            "{} jump(s) out over d ({:.2} m) opened no gap:",
+            missed.len(),
+            params.gap_jump_m
+        ));
+        for out in missed {
+            lines.push(format!(
+                "beam {}: {}",
+                out.beam,
+                fate_words(data, out, params)
+            ));
+        }
+    }
+    lines
+}
 
 /// What became of `out`, a jump out of `data`'s frame under `params` (the
 /// parameters `data` was found with), in words to follow "beam N jumps out
 /// over d: ".
 pub fn fate_words(data: &FrameData, out: &JumpOut, params: &YangWangParams) -> String {
     let n = data.beam_count.max(1);
-    let range = |k: usize| match beam_of(data, k % n) {
+    let range = |k: usize| match data.beam(k % n) {
         Some(b) => format!("{:.2} m", b.range),
         None => "no return".to_string(),
     };

@@ -513,6 +513,58 @@ fn the_intensity_plot_says_what_zhu_made_of_the_run_pointed_at() {
     );
 }
 
+/// "]" and "[" step from mark to mark on the timeline (the run's changes
+/// and the bookmarks, in frame order), and the frame's mark is said beside
+/// the frame number: the rail's ticks one by one from the keyboard, for a
+/// screen reader too.
+#[test]
+fn brackets_step_through_the_timelines_marks_and_say_each() {
+    use egui::Key;
+    let mut h = harness();
+    open(&mut h, &shared("independent/corridor60.mcap"));
+    let run = last_run(&h);
+    h.state_mut().bookmarks.mark(250, "the far end");
+    h.run();
+    let mut marked: Vec<usize> = run.events.iter().map(|e| e.frame).chain([250]).collect();
+    marked.sort_unstable();
+    marked.dedup();
+    assert!(marked.len() >= 4, "{marked:?}");
+    // Between two marks nothing is said.
+    let unmarked = (0..398).find(|f| !marked.contains(f)).unwrap();
+    h.state_mut().timeline.frame = unmarked;
+    h.run();
+    assert!(h.query_by_label_contains("marked: ").is_none());
+    let after = marked.iter().position(|&m| m > unmarked).unwrap();
+    h.key_press(Key::CloseBracket);
+    h.run();
+    assert_eq!(frame(&h), marked[after]);
+    let event = run
+        .events
+        .iter()
+        .find(|e| e.frame == marked[after])
+        .unwrap();
+    h.get_by_label_contains(&format!("marked: {}", event.describe()));
+    h.key_press(Key::CloseBracket);
+    h.run();
+    assert_eq!(frame(&h), marked[after + 1]);
+    h.key_press(Key::OpenBracket);
+    h.run();
+    assert_eq!(frame(&h), marked[after]);
+    // The bookmark's note, and past the last mark nothing moves.
+    h.state_mut().timeline.frame = 249;
+    h.run();
+    h.key_press(Key::CloseBracket);
+    h.run();
+    assert_eq!(frame(&h), 250);
+    h.get_by_label_contains("marked: bookmark: the far end");
+    let last = *marked.last().unwrap();
+    h.state_mut().timeline.frame = last;
+    h.run();
+    h.key_press(Key::CloseBracket);
+    h.run();
+    assert_eq!(frame(&h), last);
+}
+
 /// The map width a view shows, metres.
 fn shown_width(view: &mirrorscope::app::MapView) -> f64 {
     let r = view.last_rect;
@@ -1574,11 +1626,12 @@ fn the_tracks_table_lists_every_line_and_goes_to_where_one_was_dropped() {
     go.click();
     h.run();
     assert_eq!(frame(&h), at);
-    // "Next change" stops there too.
-    h.get_by_label_contains(&format!(
+    // "Next change" stops there too (the bookmarks panel and the timeline say it).
+    let said = format!(
         "track #{} dropped, unseen before it was confirmed",
         dropped.id
-    ));
+    );
+    assert!(h.get_all_by_label_contains(&said).next().is_some());
     h.get_by_label(&format!("history #{}", dropped.id)).click();
     h.run();
     assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);

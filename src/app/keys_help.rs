@@ -15,6 +15,10 @@ pub const CONTROLS: &[(&str, &[(&str, &str)])] = &[
             ("Home / End", "first / last frame"),
             ("Space", "play / pause"),
             (
+                "[ / ]",
+                "previous / next mark on the timeline (said beside the frame number)",
+            ),
+            (
                 "a mark on the timeline",
                 "a change of the run or a bookmark: named under the pointer, a click goes there",
             ),

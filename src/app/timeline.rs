@@ -96,6 +96,42 @@ impl Timeline {
         }
     }
 
+    /// Goes to the next mark of `marks` (in frame order) after the current
+    /// frame, or (`forward` false) the previous one before it; nowhere past
+    /// the first or last.
+    pub fn step_to_mark(&mut self, marks: &[TimelineMark], forward: bool) {
+        let now = self.frame;
+        let to = if forward {
+            marks.iter().find(|m| m.frame > now)
+        } else {
+            marks.iter().rev().find(|m| m.frame < now)
+        };
+        if let Some(m) = to {
+            self.frame = m.frame;
+            self.playing = false;
+        }
+    }
+
+    /// Handles "[" and "]": the previous and next mark of `marks` (not while
+    /// a text field has the focus).
+    fn handle_mark_keys(&mut self, ctx: &egui::Context, marks: &[TimelineMark]) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let (back, on) = ctx.input_mut(|i| {
+            (
+                i.consume_key(Modifiers::NONE, Key::OpenBracket),
+                i.consume_key(Modifiers::NONE, Key::CloseBracket),
+            )
+        });
+        if back {
+            self.step_to_mark(marks, false);
+        }
+        if on {
+            self.step_to_mark(marks, true);
+        }
+    }
+
     /// Advances playback to wall time `now` (seconds, egui's input time);
     /// `times` are the frames' seconds since the first frame (sorted).
     /// Returns, while it plays, the wall time until the next frame is due,
@@ -141,6 +177,7 @@ impl Timeline {
 
     /// The timeline bar, its rail marked with `marks`.
     pub fn ui(&mut self, ui: &mut egui::Ui, len: usize, time_s: f64, marks: &[TimelineMark]) {
+        self.handle_mark_keys(ui.ctx(), marks);
         ui.horizontal(|ui| {
             let last = len.saturating_sub(1);
             for (label, delta, tip) in [
@@ -185,6 +222,11 @@ impl Timeline {
                 "frame {} / {}   t = {:.3} s",
                 self.frame, last, time_s
             ));
+            // The mark of this frame, in words (a screen reader gets the
+            // rail's marks one by one with "[" and "]" this way).
+            if let Some(m) = marks.iter().find(|m| m.frame == self.frame) {
+                ui.add(egui::Label::new(format!("marked: {}", m.words.join("; "))).truncate());
+            }
         });
         ui.spacing_mut().slider_width = ui.available_width() - 120.0;
         let rail_width = ui.spacing().slider_width;
@@ -272,6 +314,35 @@ mod tests {
             ..Default::default()
         };
         (times, t)
+    }
+
+    #[test]
+    fn brackets_step_from_mark_to_mark_and_stop_at_the_ends() {
+        let mark = |frame: usize| TimelineMark {
+            frame,
+            color: egui::Color32::WHITE,
+            rank: 0,
+            words: vec![format!("mark at {frame}")],
+        };
+        let marks = [mark(5), mark(12), mark(40)];
+        let mut t = Timeline {
+            frame: 12,
+            playing: true,
+            ..Default::default()
+        };
+        t.step_to_mark(&marks, true);
+        assert_eq!((t.frame, t.playing), (40, false));
+        t.step_to_mark(&marks, true);
+        assert_eq!(t.frame, 40, "no mark after the last");
+        t.frame = 13;
+        t.step_to_mark(&marks, false);
+        assert_eq!(t.frame, 12);
+        t.step_to_mark(&marks, false);
+        assert_eq!(t.frame, 5);
+        t.step_to_mark(&marks, false);
+        assert_eq!(t.frame, 5, "no mark before the first");
+        t.step_to_mark(&[], true);
+        assert_eq!(t.frame, 5);
     }
 
     #[test]

@@ -12,11 +12,10 @@
 use std::sync::{Arc, Weak};
 use std::time::{Duration, Instant};
 
-use egui_plot::{HLine, Legend, MarkerShape, Plot, Points, VLine};
+use egui_plot::{HLine, MarkerShape, Points, VLine};
 
-use super::frame_click::{clicked_frame, hover_label};
+use super::frame_click::{clicked_frame, frames_plot};
 use super::paint::to_color32;
-use super::plot_grid::NiceGrid;
 use crate::record::{Recording, Scan};
 use crate::view::Color;
 
@@ -124,15 +123,9 @@ impl BeamOverFrames {
         let with_intensity = !self.intensities.is_empty();
         let columns = if with_intensity { 2 } else { 1 };
         ui.columns(columns, |cols| {
-            let ranges = Plot::new("pinned_beam_range")
-                .nice_grid()
-                .label_formatter(hover_label)
-                .legend(Legend::default())
-                .x_axis_label("frame")
-                .y_axis_label("range (m)")
+            let ranges = frames_plot("pinned_beam_range", "range (m)")
                 .include_x(0.0)
                 .include_x(len.saturating_sub(1) as f64)
-                .include_y(0.0)
                 .show(&mut cols[0], |p| {
                     p.points(
                         Points::new("range", self.ranges.clone())
@@ -151,15 +144,9 @@ impl BeamOverFrames {
             let name = format!("range of beam {beam} per frame");
             let mut clicked = clicked_frame(&ranges, &name, len);
             if with_intensity {
-                let intensities = Plot::new("pinned_beam_intensity")
-                    .nice_grid()
-                    .label_formatter(hover_label)
-                    .legend(Legend::default())
-                    .x_axis_label("frame")
-                    .y_axis_label("intensity")
+                let intensities = frames_plot("pinned_beam_intensity", "intensity")
                     .include_x(0.0)
                     .include_x(len.saturating_sub(1) as f64)
-                    .include_y(0.0)
                     .show(&mut cols[1], |p| {
                         // Above the threshold, a candidate beam of Zhu's (Eq. 1).
                         let (above, below): (Vec<[f64; 2]>, Vec<[f64; 2]>) = self

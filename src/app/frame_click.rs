@@ -3,9 +3,24 @@
 //! mirror's history, goes there with one click instead of counting frames on
 //! the timeline. A drag still pans the plot (egui reports no click for it).
 
-use egui_plot::{HoverPosition, PlotPoint, PlotResponse};
+use egui_plot::{HoverPosition, Legend, Plot, PlotPoint, PlotResponse};
+
+use super::plot_grid::NiceGrid;
 
 use super::pick::nearest_within;
+
+/// A plot over frames, `id` its egui id and `y` its y axis: the grid, a
+/// legend, the frame axis, y from 0, and the hover label that names the
+/// frame a click goes to ([`hover_label`]).
+pub fn frames_plot<'a>(id: &str, y: &str) -> Plot<'a> {
+    Plot::new(id)
+        .nice_grid()
+        .label_formatter(hover_label)
+        .legend(Legend::default())
+        .x_axis_label("frame")
+        .y_axis_label(y.to_string())
+        .include_y(0.0)
+}
 
 /// The frame a click on `plot` (x axis: frames) asks for, in a recording of
 /// `len` frames; `None` without a click. A click left of the first frame or

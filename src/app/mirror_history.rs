@@ -4,7 +4,7 @@
 
 use egui_plot::{HoverPosition, Legend, Line, Plot, Points, VLine};
 
-use super::frame_click::{clicked_frame, clicked_point, hover_label};
+use super::frame_click::{clicked_frame, clicked_point, frames_plot, hover_label};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
@@ -192,25 +192,18 @@ pub fn ui(
                 );
             });
         let votes_plot = voted.then(|| {
-            Plot::new("mirror_votes")
-                .nice_grid()
-                .label_formatter(hover_label)
-                .legend(Legend::default())
-                .x_axis_label("frame")
-                .y_axis_label("beams")
-                .include_y(0.0)
-                .show(&mut cols[2], |p| {
-                    for (vote, series) in votes {
-                        p.points(
-                            Points::new(format!("beams {}", vote.name()), series)
-                                .radius(1.5)
-                                .color(to_color32(vote_color(vote))),
-                        );
-                    }
-                    if let Some(now) = votes_now {
-                        p.vline(VLine::new("current frame", now));
-                    }
-                })
+            frames_plot("mirror_votes", "beams").show(&mut cols[2], |p| {
+                for (vote, series) in votes {
+                    p.points(
+                        Points::new(format!("beams {}", vote.name()), series)
+                            .radius(1.5)
+                            .color(to_color32(vote_color(vote))),
+                    );
+                }
+                if let Some(now) = votes_now {
+                    p.vline(VLine::new("current frame", now));
+                }
+            })
         });
         let observation = clicked_point(&alpha_rho_plot, "observations in (alpha, rho)", &points)
             .and_then(|i| observed_at.get(i))

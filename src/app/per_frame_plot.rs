@@ -2,10 +2,9 @@
 //! whole-recording run (A's and B's together when comparing), with the
 //! current frame marked; a click on either goes to the frame under it.
 
-use egui_plot::{Legend, Line, Plot, VLine};
+use egui_plot::{Line, VLine};
 
-use super::frame_click::{clicked_frame, hover_label};
-use super::plot_grid::NiceGrid;
+use super::frame_click::{clicked_frame, frames_plot};
 
 use crate::pipeline::MirrorRun;
 
@@ -32,14 +31,8 @@ pub fn ui(ui: &mut egui::Ui, runs: &[NamedRun<'_>], frame: usize) -> Option<usiz
         .unwrap_or(0);
     let now = frame as f64;
     ui.columns(2, |cols| {
-        let detections_plot = Plot::new("detections_per_frame")
-            .nice_grid()
-            .label_formatter(hover_label)
-            .legend(Legend::default())
-            .x_axis_label("frame")
-            .y_axis_label("observations")
-            .include_y(0.0)
-            .show(&mut cols[0], |p| {
+        let detections_plot =
+            frames_plot("detections_per_frame", "observations").show(&mut cols[0], |p| {
                 for (name, run) in runs {
                     p.line(Line::new(
                         format!("{name}{} observations", run.detector.name()),
@@ -48,22 +41,15 @@ pub fn ui(ui: &mut egui::Ui, runs: &[NamedRun<'_>], frame: usize) -> Option<usiz
                 }
                 p.vline(VLine::new("current frame", now));
             });
-        let timing_plot = Plot::new("timing_per_frame")
-            .nice_grid()
-            .label_formatter(hover_label)
-            .legend(Legend::default())
-            .x_axis_label("frame")
-            .y_axis_label("us")
-            .include_y(0.0)
-            .show(&mut cols[1], |p| {
-                for (name, run) in runs {
-                    p.line(Line::new(
-                        format!("{name}detect + track (us)"),
-                        per_frame(&run.frame_us, |t| t),
-                    ));
-                }
-                p.vline(VLine::new("current frame", now));
-            });
+        let timing_plot = frames_plot("timing_per_frame", "us").show(&mut cols[1], |p| {
+            for (name, run) in runs {
+                p.line(Line::new(
+                    format!("{name}detect + track (us)"),
+                    per_frame(&run.frame_us, |t| t),
+                ));
+            }
+            p.vline(VLine::new("current frame", now));
+        });
         let detections = clicked_frame(&detections_plot, "observations per frame", len);
         let timing = clicked_frame(&timing_plot, "detect and track time per frame", len);
         detections.or(timing)

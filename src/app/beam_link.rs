@@ -112,6 +112,16 @@ pub fn header(ui: &mut egui::Ui, lead: impl FnOnce(&mut egui::Ui), text: String)
     });
 }
 
+/// `words` beside the pointer on a by-beam plot (`response`), what the beam
+/// pointed at is part of: the line above the plot is too short for them, and
+/// must not grow (see [`header`]).
+pub fn say_beside_the_pointer(response: egui::Response, words: String) {
+    response.on_hover_ui_at_pointer(|ui| {
+        ui.set_max_width(ui.spacing().tooltip_width);
+        ui.label(words);
+    });
+}
+
 /// Beam `index` of `data`, if it returned.
 pub fn beam_of(data: &FrameData, index: usize) -> Option<&BeamPoint> {
     data.beam(index)

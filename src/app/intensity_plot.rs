@@ -6,7 +6,7 @@
 
 use egui_plot::{HLine, Legend, Plot, Points};
 
-use super::beam_link::{BeamLink, header};
+use super::beam_link::{BeamLink, header, say_beside_the_pointer};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::pipeline::{FrameData, detection_story};
@@ -97,8 +97,7 @@ pub fn ui(
         "intensity",
         data.beams.iter().filter(|b| b.intensity.is_some()),
     );
-    // What Zhu's detector made of the run the beam pointed at lies in,
-    // beside the pointer: the line above is too short for it.
+    // What Zhu's detector made of the run the beam pointed at lies in, beside the pointer.
     let n = data.beam_count;
     let run = link.on_plot.and_then(|beam| {
         let k = data
@@ -112,9 +111,6 @@ pub fn ui(
             "beam {beam} is in the run of Zhu's detection point {}",
             detection_story(data, k, threshold)
         );
-        plot.response.on_hover_ui_at_pointer(|ui| {
-            ui.set_max_width(ui.spacing().tooltip_width);
-            ui.label(words);
-        });
+        say_beside_the_pointer(plot.response, words);
     }
 }

@@ -9,7 +9,7 @@
 
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
-use super::beam_link::{BeamLink, beam_of, header};
+use super::beam_link::{BeamLink, beam_of, header, say_beside_the_pointer};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::detect::yang_wang::YangWangParams;
@@ -118,17 +118,13 @@ pub fn ui(
             link.lines(p, data);
         });
     link.point(&plot, "range", data.beams.iter());
-    // What became of the jump out pointed at, beside the pointer: the line
-    // above is too short for it, and must not grow (see `header`).
+    // What became of the jump out pointed at, beside the pointer.
     if let Some(out) = link.on_plot.and_then(|b| jump_out_at(data, b)) {
         let words = format!(
             "beam {} jumps out over d: {}",
             out.beam,
             fate_words(data, out, params)
         );
-        plot.response.on_hover_ui_at_pointer(|ui| {
-            ui.set_max_width(ui.spacing().tooltip_width);
-            ui.label(words);
-        });
+        say_beside_the_pointer(plot.response, words);
     }
 }

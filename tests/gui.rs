@@ -614,6 +614,15 @@ fn turning_a_b_on_each_view_shows_what_the_one_did() {
             "{name}: {shown} m of {width} m"
         );
     }
+    // A scan point under the pointer on the "after" view is the beam the plot draws.
+    let data = h.state().pipeline().unwrap().frame(frame(&h)).unwrap();
+    let b = data.beams.iter().find(|b| b.index == 180).unwrap();
+    let pos = h.state().map_right.screen_pos(b.position);
+    assert!(h.state().map_right.last_rect.contains(pos));
+    h.hover_at(pos);
+    h.run();
+    h.run();
+    assert_eq!(h.state().plots.beams.on_map, Some(180));
     h.get_by_label("before | after side by side").click();
     h.run();
     assert_eq!(h.state().map.camera, one);

@@ -30,14 +30,20 @@ impl Viewer {
                     b: b_run.as_deref().filter(|_| b_pipeline.is_some()),
                     b_pipeline: b_pipeline.as_deref(),
                 };
-                // A scan point under the pointer on A's view, or on B's when comparing.
+                // A scan point under the pointer on A's view, on B's when
+                // comparing, or on the "after" view beside "before".
                 let b_hover = self
                     .compare
                     .view
                     .hover
                     .as_ref()
                     .filter(|_| b_pipeline.is_some());
-                let hover = self.map.hover.as_ref().or(b_hover);
+                let right_hover = self
+                    .map_right
+                    .hover
+                    .as_ref()
+                    .filter(|_| self.maps.side_by_side && b_pipeline.is_none());
+                let hover = self.map.hover.as_ref().or(b_hover).or(right_hover);
                 self.plots.beams.on_map = hover.map(|h| h.index);
                 self.plots.ui(ui, pipeline, frame, runs, gap.as_deref())
             });

@@ -174,3 +174,135 @@ fn explain_names_the_file_and_the_problem() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--track ID`: a line's life, borne out by `run --tracks` (what became of
+/// each line, written by the report's own code) and by `explain --frame
+/// --run` on the frames said to observe nothing. On zhu_corridor the fused
+/// run's line #0 is two Yang & Wang gaps, dropped unseen; the mirror is
+/// found again as line #1 where it lay.
+#[test]
+fn explain_track_tells_a_lines_life_as_the_tracks_file_has_it() {
+    let dir = std::env::temp_dir().join(format!("explain_track_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let tracks = dir.join("tracks.json");
+    let report = dir.join("report.json");
+    let o = mirrorscope(&[
+        "run",
+        "recordings/zhu_corridor.mcap",
+        "--report",
+        report.to_str().unwrap(),
+        "--tracks",
+        tracks.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&tracks).unwrap()).unwrap();
+    let line = |id: u64| {
+        t["tracks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|l| l["id"] == id)
+            .unwrap()
+            .clone()
+    };
+    let zero = line(0);
+    assert_eq!(zero["fate"], "dropped_unconfirmed");
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--track",
+        "0",
+        "--json",
+    ]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["track"]["fate"], zero["words"]);
+    let life = j["track"]["life"].as_array().unwrap();
+    let of = |kind: &str| -> Vec<&serde_json::Value> {
+        life.iter().filter(|l| l["kind"] == kind).collect()
+    };
+    assert_eq!(of("started")[0]["from"], zero["first_frame"]);
+    let observed = of("observed");
+    assert_eq!(observed.len(), 1, "{life:?}");
+    assert_eq!(observed[0]["from"], zero["first_frame"]);
+    assert_eq!(observed[0]["to"], zero["last_frame"]);
+    let n = zero["observations"].as_u64().unwrap();
+    assert_eq!(n, 2);
+    assert_eq!(observed[0]["words"], "observed twice (Yang & Wang gaps 2)");
+    let end = of("end");
+    assert_eq!(end[0]["from"], zero["frame"]);
+    assert!(
+        end[0]["words"]
+            .as_str()
+            .unwrap()
+            .starts_with("dropped: unseen for max_unseen_frames (30) with 2 of the 3"),
+        "{end:?}"
+    );
+    // From the frame after its last observation to the one before its drop,
+    // nothing observed: the run's story says so of each frame asked.
+    let unseen = of("unseen");
+    assert_eq!(unseen.len(), 1);
+    let last = zero["last_frame"].as_u64().unwrap();
+    let dropped = zero["frame"].as_u64().unwrap();
+    assert_eq!(unseen[0]["from"], last + 1);
+    assert_eq!(unseen[0]["to"], dropped - 1);
+    assert!(
+        unseen[0]["words"]
+            .as_str()
+            .unwrap()
+            .ends_with("nothing was observed on them"),
+        "{unseen:?}"
+    );
+    for frame in [last + 1, (last + dropped) / 2, dropped - 1] {
+        let o = mirrorscope(&[
+            "explain",
+            "recordings/zhu_corridor.mcap",
+            "--frame",
+            &frame.to_string(),
+            "--run",
+            "--json",
+        ]);
+        let f: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(f["run"][0], "no observation on this frame", "frame {frame}");
+    }
+    // The line that took its place: the report's mirror, first seen later.
+    let one = line(1);
+    assert_eq!(one["fate"], "mirror");
+    let found = life
+        .iter()
+        .find(|l| l["words"] == "mirror #1 first seen, where it lies")
+        .unwrap();
+    assert_eq!(found["from"], one["first_frame"]);
+    // The text names where to look next.
+    let o = mirrorscope(&["explain", "recordings/zhu_corridor.mcap", "--track", "0"]);
+    let out = text(&o).0;
+    assert!(
+        out.ends_with(&format!(
+            "What the detectors made of a frame that did not observe it: mirrorscope explain \
+             recordings/zhu_corridor.mcap --frame {} --run\n",
+            last + 1
+        )),
+        "{out}"
+    );
+    // A line the run never tracked: exit 1, the file and the lines named.
+    let count = t["tracks"].as_array().unwrap().len();
+    let o = mirrorscope(&["explain", "recordings/zhu_corridor.mcap", "--track", "99"]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(out.is_empty());
+    assert!(
+        err.contains(&format!(
+            "recordings/zhu_corridor.mcap: the fused run tracked no line #99 (it tracked {count} \
+             lines, #0 to #{})",
+            count - 1
+        )),
+        "{err}"
+    );
+    // Neither --frame nor --track: what is missing is said (exit 1, a user error).
+    let o = mirrorscope(&["explain", "recordings/zhu_corridor.mcap"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).1.contains("--frame"), "{}", text(&o).1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -2,8 +2,9 @@
 //! find, a mirror on one frame, in the words of the viewer's side panel
 //! (Zhu et al.'s detection points, Yang & Wang's gaps and every jump out
 //! over d with what became of it; with `--run`, what the whole-recording
-//! run did at that frame): for a bug report, a CI log, or a terminal
-//! without a display.
+//! run did at that frame). `--track N`: one tracked line's life over the
+//! run, as the viewer's mirror history lists it (why it was lost, or not
+//! reported). For a bug report, a CI log, or a terminal without a display.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -15,8 +16,8 @@ use super::{TopicArgs, load_to_show};
 use crate::detect::yang_wang::JumpOutFate;
 use crate::io::read_params_file;
 use crate::pipeline::{
-    FrameData, Params, Pipeline, fate_words, run_mirrors, run_report, run_story, yang_wang_story,
-    zhu_story,
+    FrameData, LifeKind, LifeLine, MirrorRun, Params, Pipeline, RunReport, fate_words, run_mirrors,
+    run_report, run_story, track_fate, track_story, yang_wang_story, zhu_story,
 };
 
 /// Arguments of `explain`.
@@ -25,8 +26,13 @@ pub struct ExplainArgs {
     /// The recording (MCAP, or CARMEN .log/.log.gz).
     pub file: PathBuf,
     /// The frame to explain (0-based).
-    #[arg(long, value_name = "N")]
-    pub frame: usize,
+    #[arg(long, value_name = "N", required_unless_present = "track")]
+    pub frame: Option<usize>,
+    /// The tracked line whose life over the run to tell (its id in `run
+    /// --tracks`, the report and the GUI's tracks table); runs the whole
+    /// recording.
+    #[arg(long, value_name = "ID")]
+    pub track: Option<usize>,
     /// Parameters (TOML, as `run --params` and the GUI's Save write them).
     #[arg(long, value_name = "P.toml")]
     pub params: Option<PathBuf>,
@@ -63,6 +69,46 @@ pub struct Explanation {
     pub jump_outs: Vec<JumpOutWords>,
     /// With `--run`: what the whole-recording run did at this frame.
     pub run: Option<Vec<String>>,
+    /// With `--track`: the line's life.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub track: Option<TrackWords>,
+}
+
+/// What `explain --track` alone writes with `--json`.
+#[derive(Debug, Serialize)]
+pub struct TrackExplanation {
+    /// The recording, as given.
+    pub file: String,
+    /// The recording's frames.
+    pub frames: usize,
+    /// The detector the run used.
+    pub detector: String,
+    /// The line's life.
+    pub track: TrackWords,
+}
+
+/// A tracked line's life over the run.
+#[derive(Debug, Serialize)]
+pub struct TrackWords {
+    /// Its id.
+    pub id: usize,
+    /// What it was at the end, as the side panel names it.
+    pub fate: String,
+    /// Its life, a line each, in frame order.
+    pub life: Vec<LifeWords>,
+}
+
+/// One line of a tracked line's life.
+#[derive(Debug, Serialize)]
+pub struct LifeWords {
+    /// The first frame it tells of.
+    pub from: usize,
+    /// The last.
+    pub to: usize,
+    /// `started`, `observed`, `unseen`, `event` or `end`.
+    pub kind: &'static str,
+    /// The words.
+    pub words: String,
 }
 
 /// One jump out over d.
@@ -84,47 +130,138 @@ pub fn run(args: ExplainArgs) -> anyhow::Result<()> {
         None => Params::default(),
     };
     let frames = rec.len();
-    if args.frame >= frames {
+    if let Some(frame) = args.frame.filter(|&f| f >= frames) {
         bail!(
-            "{}: no frame {} (the recording has {frames} frames: 0 to {})",
+            "{}: no frame {frame} (the recording has {frames} frames: 0 to {})",
             args.file.display(),
-            args.frame,
             frames.saturating_sub(1)
         );
     }
     let pipeline = Pipeline::with_params(rec.clone(), params.clone());
-    let story = if args.run {
+    let ran = (args.run || args.track.is_some()).then(|| {
         let run = run_mirrors(&rec, &params);
-        pipeline.set_map_field(run.map_field.clone());
         let report = run_report(&rec.file_name(), &rec, &run, &params);
-        Some(run_story(
-            &run,
-            &report,
-            params.map.min_observations,
-            args.frame,
-        ))
-    } else {
-        None
+        (run, report)
+    });
+    let track = match (args.track, &ran) {
+        (Some(id), Some((run, report))) => {
+            let Some(life) = track_story(run, report, &params, id) else {
+                let ids = run.tracked_ids();
+                let tracked = match ids.as_slice() {
+                    [] => "none".to_string(),
+                    [a] => format!("1 line, #{a}"),
+                    [a, .., b] => format!("{} lines, #{a} to #{b}", ids.len()),
+                };
+                bail!(
+                    "{}: the {} run tracked no line #{id} (it tracked {tracked})",
+                    args.file.display(),
+                    params.detector.name(),
+                );
+            };
+            Some(track_words(run, report, &params, id, life))
+        }
+        _ => None,
     };
-    let Some(data) = pipeline.frame(args.frame) else {
-        bail!(
-            "{}: frame {} could not be read",
-            args.file.display(),
-            args.frame
-        );
+    let Some(frame) = args.frame else {
+        let Some(track) = track else {
+            bail!("{}: give --frame N or --track ID", args.file.display());
+        };
+        let explained = TrackExplanation {
+            file: args.file.display().to_string(),
+            frames,
+            detector: params.detector.name().to_string(),
+            track,
+        };
+        if args.json {
+            outln!("{}", serde_json::to_string_pretty(&explained)?);
+        } else {
+            out!("{}", track_text(&explained.file, &explained.track));
+        }
+        return Ok(());
     };
-    let explained = explanation(&args, &data, &pipeline, frames, story);
+    let story = ran.as_ref().filter(|_| args.run).map(|(run, report)| {
+        pipeline.set_map_field(run.map_field.clone());
+        run_story(run, report, params.map.min_observations, frame)
+    });
+    let Some(data) = pipeline.frame(frame) else {
+        bail!("{}: frame {frame} could not be read", args.file.display());
+    };
+    let mut explained = explanation(&args, frame, &data, &pipeline, frames, story);
+    explained.track = track;
     if args.json {
         outln!("{}", serde_json::to_string_pretty(&explained)?);
     } else {
         out!("{}", text(&explained));
+        if let Some(t) = &explained.track {
+            out!("{}", track_text(&explained.file, t));
+        }
     }
     Ok(())
 }
 
-/// What `data` (frame of `pipeline`) says, with the run's `story`.
+/// Line `id`'s `life` of `run` (whose report is `report`) for the output.
+fn track_words(
+    run: &MirrorRun,
+    report: &RunReport,
+    params: &Params,
+    id: usize,
+    life: Vec<LifeLine>,
+) -> TrackWords {
+    TrackWords {
+        id,
+        fate: track_fate(run, report, params.map.min_observations, id),
+        life: life
+            .into_iter()
+            .map(|l| LifeWords {
+                from: l.frames.0,
+                to: l.frames.1,
+                kind: match l.kind {
+                    LifeKind::Started => "started",
+                    LifeKind::Observed => "observed",
+                    LifeKind::Unseen => "unseen",
+                    LifeKind::Event => "event",
+                    LifeKind::End => "end",
+                },
+                words: l.words,
+            })
+            .collect(),
+    }
+}
+
+/// A line's life as text, with where to look next at the first frame that
+/// did not observe it.
+fn track_text(file: &str, t: &TrackWords) -> String {
+    let mut s = format!(
+        "{file}: {}
+",
+        t.fate
+    );
+    for l in &t.life {
+        let frames = if l.from == l.to {
+            format!("frame {}", l.from)
+        } else {
+            format!("frames {}-{}", l.from, l.to)
+        };
+        s.push_str(&format!(
+            "  {frames}: {}
+",
+            l.words
+        ));
+    }
+    if let Some(first) = t.life.iter().find(|l| l.kind == "unseen") {
+        s.push_str(&format!(
+            "What the detectors made of a frame that did not observe it: \
+             mirrorscope explain {file} --frame {} --run\n",
+            first.from
+        ));
+    }
+    s
+}
+
+/// What `data` (frame `frame` of `pipeline`) says, with the run's `story`.
 fn explanation(
     args: &ExplainArgs,
+    frame: usize,
     data: &FrameData,
     pipeline: &Pipeline,
     frames: usize,
@@ -148,7 +285,7 @@ fn explanation(
         .collect();
     Explanation {
         file: args.file.display().to_string(),
-        frame: args.frame,
+        frame,
         frames,
         detector: params.detector.name().to_string(),
         zhu: zhu_story(data, threshold, pipeline.has_intensities()),
@@ -163,6 +300,7 @@ fn explanation(
         yang_wang: yang_wang_story(data, yw),
         jump_outs,
         run: story,
+        track: None,
     }
 }
 

@@ -91,6 +91,27 @@ impl MirrorRun {
     pub fn corner_tallies_at(&self, frame: usize) -> &[CornerTally] {
         of_frame(&self.corner_tallies, frame, |t| t.frame)
     }
+
+    /// The ids of every line the run tracked (standing at the end, dropped,
+    /// or merged into another), in order.
+    pub fn tracked_ids(&self) -> Vec<usize> {
+        let mut ids: Vec<usize> = match &self.map {
+            RunMap::Tracks(map) => map
+                .tracks
+                .iter()
+                .map(|t| t.id)
+                .chain(map.dropped.iter().map(|(t, _, _)| t.id))
+                .collect(),
+            RunMap::Zhu(map) => map
+                .mirrors
+                .iter()
+                .map(|m| m.id)
+                .chain(map.absorbed.iter().map(|a| a.id))
+                .collect(),
+        };
+        ids.sort_unstable();
+        ids
+    }
 }
 
 /// Runs `params.detector` over every frame.

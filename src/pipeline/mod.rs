@@ -25,6 +25,7 @@ pub(crate) mod story_scene;
 mod surface_tally;
 mod track_log;
 mod track_report;
+mod track_story;
 mod yang_wang_story;
 mod zhu_story;
 
@@ -63,6 +64,7 @@ pub use track_log::{TrackState, tracks_at};
 pub use track_report::{
     EndOfRunRecord, StateRecord, TrackFate, TrackLife, TracksReport, tracks_report,
 };
+pub use track_story::{LifeKind, LifeLine, UNSEEN_TOLD_FRAMES, track_story};
 pub use yang_wang_story::{fate_words, jump_out_at, opened_a_gap, yang_wang_story};
 pub use zhu_story::{detection_story, zhu_story};
 

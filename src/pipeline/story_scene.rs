@@ -92,9 +92,12 @@ pub fn mirror_room(poses: &[Option<Pose2>]) -> Recording {
     }
 }
 
-/// The room's mirror taken away from `frames` on: a round room of 2 m, all
+/// The room's mirror taken away from `frames`: a round room of 2 m, all
 /// beams at 100.
-pub fn without_mirror(rec: &mut Recording, frames: std::ops::RangeFrom<usize>) {
+pub fn without_mirror(
+    rec: &mut Recording,
+    frames: impl std::slice::SliceIndex<[Frame], Output = [Frame]>,
+) {
     for f in &mut rec.frames[frames] {
         f.scan.ranges.iter_mut().for_each(|r| *r = 2.0);
         f.scan.intensities.iter_mut().for_each(|i| *i = 100.0);

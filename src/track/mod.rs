@@ -31,6 +31,6 @@ pub use map_frame::{MapLine, to_map};
 pub use params::TrackParams;
 pub use seen_past::seen_through;
 pub use sonar_echo::{SonarVerdict, sonar_verdict};
-pub use surface_kind::{SurfaceKind, surface_kind};
+pub use surface_kind::{KindReason, SurfaceEvidence, SurfaceKind, surface_kind};
 pub use surface_vote::{BeamVote, SurfaceVote};
 pub use zhu_map::{Absorbed, MapMirror, MergeOutcome, ZhuMirrorMap};

@@ -18,51 +18,143 @@ pub enum SurfaceKind {
     Unknown,
 }
 
-/// The fused detector's verdict on a track: a mirror needs phantom evidence (Zhu
-/// segments, verified gaps, reflected crossings) outweighing see-through
-/// crossings; a window needs head-on returns, more see-through than phantom
-/// evidence, and see-through crossings on `min_window_frames` frames; neither
-/// is outvoted by the frames that saw the surface solid at a slant. Where
-/// the recording has sonar, a line the sound mostly passes is neither.
-///
-/// A pane onto open space sends its crossing beams to nothing: frames whose
-/// beams were lost through it at a slant ([`MirrorTrack::lost_frames`])
-/// count as see-through when its head-on returns were mostly glass's, below
-/// Zhu's threshold. A mirror reflecting into open space (a mirror panel in a
-/// building's front on a plaza) loses its beams too, but saturates head on
-/// ([`MirrorTrack::saturated_head_on`]): there, `min_window_frames` frames of
-/// lost beams count as phantom evidence. Either way a wall or a
+/// The evidence the fused detector weighs for one track, counted as
+/// [`surface_kind`] counts it: what a user asking why a line came out
+/// neither mirror nor window needs to see.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SurfaceEvidence {
+    /// Zhu segments (intensity + symmetry) on it.
+    pub zhu_segments: usize,
+    /// Yang & Wang gaps verified on it.
+    pub gaps: usize,
+    /// Beams that crossed it and were restored onto a real surface (a reflection).
+    pub reflected: usize,
+    /// Frames whose beams were lost through it and count as phantom
+    /// evidence (a mirror saturating head on, onto open space).
+    pub sent_away: usize,
+    /// Beams that crossed it onto a real surface behind (seen through),
+    /// with the lost frames counted as see-through (glass onto open space).
+    pub passed: usize,
+    /// Of `passed`, the frames of lost beams.
+    pub lost_as_passed: usize,
+    /// Head-on returns.
+    pub head_on: usize,
+    /// Of those, the ones at or above Zhu's threshold.
+    pub saturated_head_on: usize,
+    /// Frames that saw it solid at a slant.
+    pub opaque: usize,
+    /// Sonar readings that echoed from it.
+    pub sonar_echoes: usize,
+    /// Sonar readings answered from beyond it.
+    pub sonar_through: usize,
+    /// `min_window_frames` (see-through frames a window needs).
+    pub min_window_frames: usize,
+}
+
+/// Why [`surface_kind`] said what it said.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KindReason {
+    /// Sound passed where the line is (3 or more readings, more than echoed):
+    /// an opening, neither.
+    SoundPasses,
+    /// Phantom evidence outweighs both the see-through and the solid: a mirror.
+    PhantomOutweighs,
+    /// Seen through more than phantom or solid, on `min_window_frames` frames
+    /// or more, and seen head on: a window.
+    SeenThrough,
+    /// Seen solid at a slant on as many frames as phantom or see-through
+    /// evidence (a wall, a metal face): neither.
+    SolidOutvotes,
+    /// Seen through most, but never head on: neither.
+    NeverHeadOn,
+    /// Seen through most, but on fewer than `min_window_frames` frames: neither.
+    TooFewSeenThrough,
+    /// Phantom and see-through evidence tie (none of either, say): neither.
+    Undecided,
+}
+
+impl SurfaceEvidence {
+    /// The evidence gathered on `track`. A pane onto open space sends its
+    /// crossing beams to nothing: frames whose beams were lost through it
+    /// at a slant ([`MirrorTrack::lost_frames`]) count as see-through when
+    /// its head-on returns were mostly glass's, below Zhu's threshold. A
+    /// mirror reflecting into open space (a mirror panel in a building's
+    /// front on a plaza) loses its beams too, but saturates head on
+    /// ([`MirrorTrack::saturated_head_on`]): there, `min_window_frames`
+    /// frames of lost beams count as phantom evidence.
+    pub fn of(track: &MirrorTrack, params: &TrackParams) -> Self {
+        let (reflected, mut passed) = track.crossing_counts();
+        let head_on = track.count(Evidence::HeadOn);
+        let lost = track.lost_frames();
+        let (mut sent_away, mut lost_as_passed) = (0, 0);
+        if 2 * track.saturated_head_on < head_on {
+            passed += lost;
+            lost_as_passed = lost;
+        } else if track.saturated_head_on > 0 && lost >= params.min_window_frames {
+            sent_away = lost;
+        }
+        let (sonar_echoes, sonar_through) = track.sonar;
+        SurfaceEvidence {
+            zhu_segments: track.count(Evidence::Intensity),
+            gaps: track.count(Evidence::Gap),
+            reflected,
+            sent_away,
+            passed,
+            lost_as_passed,
+            head_on,
+            saturated_head_on: track.saturated_head_on,
+            opaque: track.opaque_frames,
+            sonar_echoes,
+            sonar_through,
+            min_window_frames: params.min_window_frames,
+        }
+    }
+
+    /// Zhu segments, gaps, reflections and beams sent away: what says mirror.
+    pub fn phantom(&self) -> usize {
+        self.zhu_segments + self.gaps + self.reflected + self.sent_away
+    }
+
+    /// The verdict and why: a mirror needs phantom evidence outweighing
+    /// see-through crossings; a window needs head-on returns, more
+    /// see-through than phantom evidence, and see-through crossings on
+    /// `min_window_frames` frames; neither is outvoted by the frames that
+    /// saw the surface solid at a slant. Where the recording has sonar, a
+    /// line the sound mostly passes is neither.
+    pub fn verdict(&self) -> (SurfaceKind, KindReason) {
+        // Sound that keeps passing where the line is says there is no surface.
+        if self.sonar_through >= 3 && self.sonar_through > self.sonar_echoes {
+            return (SurfaceKind::Unknown, KindReason::SoundPasses);
+        }
+        let (phantom, passed, opaque) = (self.phantom(), self.passed, self.opaque);
+        // Frames that saw it solid at a slant outvote either (a metal face, a wall).
+        if phantom > passed && phantom > opaque {
+            (SurfaceKind::Mirror, KindReason::PhantomOutweighs)
+        } else if passed > phantom && passed > opaque {
+            if self.head_on == 0 {
+                (SurfaceKind::Unknown, KindReason::NeverHeadOn)
+            } else if passed < self.min_window_frames {
+                (SurfaceKind::Unknown, KindReason::TooFewSeenThrough)
+            } else {
+                (SurfaceKind::Window, KindReason::SeenThrough)
+            }
+        } else if opaque > 0 && opaque >= phantom && opaque >= passed {
+            (SurfaceKind::Unknown, KindReason::SolidOutvotes)
+        } else {
+            (SurfaceKind::Unknown, KindReason::Undecided)
+        }
+    }
+}
+
+/// The fused detector's verdict on a track ([`SurfaceEvidence::verdict`]):
+/// a mirror needs phantom evidence (Zhu segments, verified gaps, reflected
+/// crossings) outweighing see-through crossings; a window needs head-on
+/// returns, more see-through than phantom evidence, and see-through
+/// crossings on `min_window_frames` frames; neither is outvoted by the
+/// frames that saw the surface solid at a slant. Either way a wall or a
 /// retroreflector would have answered at the slant.
 pub fn surface_kind(track: &MirrorTrack, params: &TrackParams) -> SurfaceKind {
-    let (reflected, mut passed) = track.crossing_counts();
-    let head_on = track.count(Evidence::HeadOn);
-    let lost = track.lost_frames();
-    let mut sent_away = 0;
-    if 2 * track.saturated_head_on < head_on {
-        passed += lost;
-    } else if track.saturated_head_on > 0 && lost >= params.min_window_frames {
-        sent_away = lost;
-    }
-    // Sound that keeps passing where the line is says there is no surface.
-    let (echoes, through) = track.sonar;
-    if through >= 3 && through > echoes {
-        return SurfaceKind::Unknown;
-    }
-    let phantom =
-        track.count(Evidence::Intensity) + track.count(Evidence::Gap) + reflected + sent_away;
-    // Frames that saw it solid at a slant outvote either (a metal face, a wall).
-    let opaque = track.opaque_frames;
-    if phantom > passed && phantom > opaque {
-        SurfaceKind::Mirror
-    } else if head_on > 0
-        && passed > phantom
-        && passed > opaque
-        && passed >= params.min_window_frames
-    {
-        SurfaceKind::Window
-    } else {
-        SurfaceKind::Unknown
-    }
+    SurfaceEvidence::of(track, params).verdict().0
 }
 
 #[cfg(test)]
@@ -152,5 +244,57 @@ mod tests {
         seen.crossing_votes = vec![([2.0, 0.0], true); 2];
         lost_at(&mut seen, 30, 3.0);
         assert_eq!(surface_kind(&seen, &params), SurfaceKind::Mirror);
+    }
+
+    #[test]
+    fn each_verdict_gives_its_reason_by_hand() {
+        let params = TrackParams::default();
+        let verdict = |t: &MirrorTrack| SurfaceEvidence::of(t, &params).verdict();
+        // One verified gap, nothing else: phantom 1 > 0.
+        let gap = pane(Evidence::Gap);
+        assert_eq!(
+            verdict(&gap),
+            (SurfaceKind::Mirror, KindReason::PhantomOutweighs)
+        );
+        // The same with one frame solid at a slant: 1 against 1.
+        let mut solid = gap.clone();
+        solid.opaque_frames = 1;
+        assert_eq!(
+            verdict(&solid),
+            (SurfaceKind::Unknown, KindReason::SolidOutvotes)
+        );
+        // Seen head on (below Zhu's threshold) and through on 19 frames, then 20.
+        let mut glass = pane(Evidence::HeadOn);
+        lost_at(&mut glass, 19, 3.0);
+        let e = SurfaceEvidence::of(&glass, &params);
+        assert_eq!((e.passed, e.lost_as_passed, e.phantom()), (19, 19, 0));
+        assert_eq!(
+            e.verdict(),
+            (SurfaceKind::Unknown, KindReason::TooFewSeenThrough)
+        );
+        lost_at(&mut glass, 1, 3.0);
+        assert_eq!(
+            verdict(&glass),
+            (SurfaceKind::Window, KindReason::SeenThrough)
+        );
+        // Crossed onto real surfaces 25 times but never seen head on.
+        let mut never = pane(Evidence::Gap);
+        never.crossing_votes = vec![([2.0, 0.0], false); 25];
+        assert_eq!(
+            verdict(&never),
+            (SurfaceKind::Unknown, KindReason::NeverHeadOn)
+        );
+        // Head on once and nothing more: no phantom, nothing seen through.
+        assert_eq!(
+            verdict(&pane(Evidence::HeadOn)),
+            (SurfaceKind::Unknown, KindReason::Undecided)
+        );
+        // Sound passing three times against two echoes.
+        let mut opening = glass.clone();
+        opening.sonar = (2, 3);
+        assert_eq!(
+            verdict(&opening),
+            (SurfaceKind::Unknown, KindReason::SoundPasses)
+        );
     }
 }

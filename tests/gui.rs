@@ -4589,3 +4589,71 @@ fn a_line_of_b_clicked_on_bs_view_or_in_its_table_shows_its_history_in_bs_run() 
     h.run();
     h.get_by_label("click a confirmed mirror on the map to see its history");
 }
+
+/// A clicked mirror's history tells its life: where it started, the
+/// stretches that did not observe it (a click goes to the first such frame,
+/// where the side panel says what the run made of it), the line lost there
+/// before it, and how it ended. On zhu_corridor the fused run's mirror #1
+/// was first a track #0 of two gaps, dropped unseen (`explain_cli` checks
+/// the words against `run --tracks`).
+#[test]
+fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
+    use egui::accesskit::Toggled;
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    let last = h.state().pipeline().unwrap().len() - 1;
+    h.state_mut().timeline.frame = last;
+    h.run();
+    let (id, ends) = h.state().params.known_mirrors(last)[0];
+    click_mirror(&mut h, id, ends);
+    h.run();
+    let first = last_run(&h)
+        .report
+        .mirrors
+        .iter()
+        .find(|m| m.id == id)
+        .map(|m| m.first_frame)
+        .expect("the clicked mirror is reported");
+    // Folded away until opened.
+    assert!(h.query_by_label_contains("started by").is_none());
+    h.get_by_label("its life, frame by frame (why it was lost, or not reported)")
+        .click();
+    h.run();
+    h.get_by_label(&format!("frame {first}: started by a Yang & Wang gap"));
+    h.get_by_label("frame 25: track #0 first seen, where it lies");
+    let end = format!("frame {last}: at the end: reported as mirror #{id}");
+    // The frame shown is the last: its line is the one marked.
+    assert_eq!(
+        h.get_by_label(&end).accesskit_node().toggled(),
+        Some(Toggled::True)
+    );
+    // The first stretch that did not observe it: a click goes to its first
+    // frame, whose line is then the one marked, and the run observed nothing there.
+    let unseen = h
+        .get_all_by_label_contains(": not observed (")
+        .next()
+        .unwrap();
+    let words = unseen.accesskit_node().label().unwrap_or_default();
+    let from: usize = words
+        .strip_prefix("frames ")
+        .and_then(|w| w.split('-').next())
+        .and_then(|f| f.parse().ok())
+        .unwrap_or_else(|| panic!("{words}"));
+    assert!(from > first, "{words}");
+    unseen.click();
+    h.run();
+    assert_eq!(frame(&h), from);
+    h.run();
+    assert_eq!(
+        h.get_by_label(&words).accesskit_node().toggled(),
+        Some(Toggled::True)
+    );
+    assert_eq!(
+        h.get_by_label(&end).accesskit_node().toggled(),
+        Some(Toggled::False)
+    );
+    assert!(words.ends_with("nothing was observed on them"), "{words}");
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label("no observation on this frame");
+}

@@ -8,20 +8,22 @@ use super::frame_click::{clicked_frame, clicked_point, frames_plot, hover_label}
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
 use crate::geom::Point2;
-use crate::pipeline::{MirrorRun, ReportMirror, RunMap, RunReport, SurfaceKind};
+use crate::pipeline::{MirrorRun, Params, ReportMirror, RunMap, RunReport, SurfaceKind};
 use crate::track::uncertainty::ellipse;
 use crate::track::{MirrorTrack, SurfaceVote};
 use crate::view::{Color, vote_color};
 
 /// Draws the history of `mirror` from `run` with `frame` marked; `judged`
-/// is what `report` (the run's) made of it (a mirror, or a window). Returns
-/// the frame clicked on a plot over frames.
+/// is what `report` (the run's, made with `params`) made of it (a mirror,
+/// or a window). Returns the frame clicked on a plot over frames or on its
+/// life.
 pub fn ui(
     ui: &mut egui::Ui,
     mirror: &ReportMirror,
     judged: SurfaceKind,
     run: &MirrorRun,
     report: &RunReport,
+    params: &Params,
     frame: usize,
 ) -> Option<usize> {
     let deg = 180.0 / std::f64::consts::PI;
@@ -46,6 +48,7 @@ pub fn ui(
         mirror.alpha * deg,
         mirror.rho
     ));
+    let life = super::track_life::ui(ui, run, report, params, mirror.id, frame);
     // The plots give rho about the mirror's middle, where the tracker fuses
     // (MapLine::about): about the map's origin its sigma is mostly the lever
     // of the angle's, and 5,000 km away (UTM) it reads in kilometres.
@@ -78,7 +81,7 @@ pub fn ui(
             .show(ui, |p| {
                 p.line(Line::new("2-sigma", final_ellipse));
             });
-        return None;
+        return life;
     };
     if let Some(e) = &mirror.evidence {
         // A frame votes once, by most of its beams through the line (the
@@ -212,6 +215,7 @@ pub fn ui(
         let votes = votes_plot.and_then(|v| clicked_frame(&v, "beams per frame", len));
         sigma.or(votes).or(observation)
     })
+    .or(life)
 }
 
 /// The hover label of the (alpha, rho) plot: an observation names its frame

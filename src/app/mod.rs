@@ -39,6 +39,7 @@ mod timeline;
 mod timeline_marks;
 mod top_bar;
 mod topic_picker;
+mod track_life;
 mod tracks_table;
 mod viewer;
 

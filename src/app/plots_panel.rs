@@ -435,13 +435,16 @@ impl PlotsPanel {
                         SurfaceKind::Unknown,
                         &r.run,
                         &r.report,
+                        &r.params,
                         frame,
                     );
                 }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
                     Some((r, (m, judged))) => {
-                        return super::mirror_history::ui(ui, m, judged, &r.run, &r.report, frame);
+                        return super::mirror_history::ui(
+                            ui, m, judged, &r.run, &r.report, &r.params, frame,
+                        );
                     }
                     None if self.selected.is_some() && run.is_some() => {
                         ui.label(

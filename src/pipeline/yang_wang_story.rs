@@ -5,7 +5,7 @@
 //! For the viewer's side panel and range plot, and `mirrorscope explain`.
 
 use super::FrameData;
-use crate::detect::yang_wang::{JumpOut, JumpOutFate, NoGap, YangWangParams};
+use crate::detect::yang_wang::{EdgeFault, JumpOut, JumpOutFate, NoGap, YangWangParams};
 
 /// The lines that explain Yang & Wang's gaps on `data`, found under
 /// `params`: one per gap (its beams, restored points, likelihood against
@@ -85,12 +85,27 @@ pub fn fate_words(data: &FrameData, out: &JumpOut, params: &YangWangParams) -> S
                 .unwrap_or_else(|| "its restored points checked".to_string());
             format!("opens the gap {i}-{}: {verdict}", j % n)
         }
-        JumpOutFate::EdgesOffTheLine { j } => format!(
-            "opens the gap {i}-{}, but the returns beside its edges lie over {:.2} m off the \
-             line through them (edge_collinearity_m): not a hole in one surface",
-            j % n,
-            params.edge_collinearity_m
-        ),
+        JumpOutFate::EdgesOffTheLine { j, fault } => {
+            let why = match fault {
+                EdgeFault::Off { beam, off_m } => format!(
+                    // Millimetres: a return just over the tolerance reads over it.
+                    "beam {beam}'s return beside its edges lies {off_m:.3} m off the line \
+                     through them, over edge_collinearity_m ({:.3} m)",
+                    params.edge_collinearity_m
+                ),
+                EdgeFault::NoReturnBeside { before: true } => {
+                    format!("no beam of the 3 before beam {i} returns")
+                }
+                EdgeFault::NoReturnBeside { before: false } => {
+                    format!("no beam of the 3 after beam {} returns", j % n)
+                }
+                EdgeFault::EdgesMeet => "its edges are one point: no line runs through them".into(),
+            };
+            format!(
+                "opens the gap {i}-{}, but {why}: not a hole in one surface",
+                j % n
+            )
+        }
         JumpOutFate::NoGap(NoGap::NothingComesBack) => format!(
             "no beam comes back within d ({d:.2} m) of its {} before the sweep ends: no gap",
             range(i)
@@ -213,16 +228,48 @@ mod tests {
             )]
         );
         // A wall at 2 m with a hole of three beams at 6 m: its far edge's
-        // wall bent back 0.5 m is off the edge line.
+        // wall bent back 0.5 m is off the edge line, beam 8 farthest, 2.5 cos
+        // 3 deg - 2 cos 2 deg = 0.498 m (see jump_out's tests).
         let bent = frame_of(vec![2.0, 2.0, 2.0, 2.0, 6.0, 6.0, 6.0, 2.0, 2.5, 2.5, 2.5]);
         assert_eq!(
             said(&bent),
             [(
                 3,
-                "opens the gap 3-7, but the returns beside its edges lie over 0.05 m off the \
-                 line through them (edge_collinearity_m): not a hole in one surface"
+                "opens the gap 3-7, but beam 8's return beside its edges lies 0.498 m off the \
+                 line through them, over edge_collinearity_m (0.050 m): not a hole in one surface"
                     .to_string()
             )]
+        );
+        // Nothing returns after the far edge (which itself jumps out to nothing).
+        let blind = frame_of(vec![
+            2.0,
+            2.0,
+            2.0,
+            2.0,
+            6.0,
+            6.0,
+            6.0,
+            2.0,
+            f32::INFINITY,
+            f32::INFINITY,
+            f32::INFINITY,
+        ]);
+        assert_eq!(
+            said(&blind),
+            [
+                (
+                    3,
+                    "opens the gap 3-7, but no beam of the 3 after beam 7 returns: not a hole \
+                     in one surface"
+                        .to_string()
+                ),
+                (
+                    7,
+                    "no beam comes back within d (1.50 m) of its 2.00 m before the sweep ends: \
+                     no gap"
+                        .to_string()
+                )
+            ]
         );
         // The hole in a straight wall is a gap, checked: the 6 m returns
         // restored across the wall land nowhere the laser sees, rejected.

@@ -5,7 +5,7 @@
 //! [`super::reference::gaps_beam_by_beam`] follows, with its reasons kept.
 
 use super::gaps::{far, find_gaps_both_ways, jump_outs, ring, under_half_a_turn};
-use super::{YangWangParams, edges_on_line, gap_line};
+use super::{EdgeFault, YangWangParams, edge_fault, edges_on_line, gap_line};
 use crate::record::Scan;
 
 /// Why a jump out opens no gap read from it (Eq. 3-5), the beams counted
@@ -62,7 +62,7 @@ pub fn gap_from(scan: &Scan, i: usize, jump: f64, min_beams: usize) -> Result<us
 }
 
 /// What became of a jump out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum JumpOutFate {
     /// It opens the gap to beam `j` (read from either edge), whose restored
     /// points are checked: the frame's candidates give the verdict.
@@ -76,6 +76,8 @@ pub enum JumpOutFate {
     EdgesOffTheLine {
         /// The beam after the jump back.
         j: usize,
+        /// What failed the check.
+        fault: EdgeFault,
     },
     /// It opens no gap, read from it; nor does one open there read from
     /// the gap's other edge.
@@ -83,7 +85,7 @@ pub enum JumpOutFate {
 }
 
 /// A jump out over d and what became of it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JumpOut {
     /// The beam that jumps out (it returns; the next lies more than d beyond).
     pub beam: usize,
@@ -111,7 +113,13 @@ pub fn jump_out_fates(scan: &Scan, params: &YangWangParams) -> Vec<JumpOut> {
             let fate = match at.clone().find(|g| on_one_surface(g)) {
                 Some(g) => JumpOutFate::Gap { j: g.j },
                 None => match at.next() {
-                    Some(g) => JumpOutFate::EdgesOffTheLine { j: g.j },
+                    Some(g) => JumpOutFate::EdgesOffTheLine {
+                        j: g.j,
+                        // The check failed, so there is a fault; a gap
+                        // whose edges meet is the one left.
+                        fault: edge_fault(&points, ring(scan), g, params.edge_collinearity_m)
+                            .unwrap_or(EdgeFault::EdgesMeet),
+                    },
                     None => match gap_from(scan, beam, jump, min_beams) {
                         Err(why) => JumpOutFate::NoGap(why),
                         // Found by the same rule, so among `gaps`: unreachable.
@@ -166,9 +174,27 @@ mod tests {
         // (all at 2 m, so nearly on one line a degree apart).
         let s = scan(vec![2.0, 2.0, 2.0, 2.0, 6.0, 6.0, 6.0, 2.0, 2.0, 2.0, 2.0]);
         assert_eq!(fates(&s), [(3, JumpOutFate::Gap { j: 7 })]);
-        // The same gap, the wall beyond its far edge bent 0.5 m back: off the line.
+        // The same gap, the wall beyond its far edge bent 0.5 m back: off
+        // the line through the edges (2 m at 3 and 7 deg: 2 cos 2 deg from the
+        // laser, square to 5 deg), farthest at beam 8, 2.5 cos 3 deg along 5 deg.
         let s = scan(vec![2.0, 2.0, 2.0, 2.0, 6.0, 6.0, 6.0, 2.0, 2.5, 2.5, 2.5]);
-        assert_eq!(fates(&s), [(3, JumpOutFate::EdgesOffTheLine { j: 7 })]);
+        match fates(&s).as_slice() {
+            [
+                (
+                    3,
+                    JumpOutFate::EdgesOffTheLine {
+                        j: 7,
+                        fault: EdgeFault::Off { beam, off_m },
+                    },
+                ),
+            ] => {
+                assert_eq!(*beam, 8);
+                let cos = |deg: f64| deg.to_radians().cos();
+                let expected = 2.5 * cos(3.0) - 2.0 * cos(2.0);
+                assert!((off_m - expected).abs() < 1e-4, "{off_m} vs {expected}");
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! a gap, reflected across the line, must land on surfaces the laser also sees
 //! directly (III-B); then the line's covariance (III-C) and tracking (Sec. IV).
 
+mod edge_fault;
 mod gap_field;
 mod gaps;
 mod icp;
@@ -13,6 +14,7 @@ mod params;
 pub mod reference;
 mod restore;
 
+pub use edge_fault::{EdgeFault, edge_fault};
 pub use gap_field::GapField;
 pub use gaps::{Gap, find_gaps, find_gaps_both_ways, gaps_both_ways, jump_outs};
 pub use icp::{LineRegistration, register_line};
@@ -85,7 +87,6 @@ fn edges_on_line_by(
     if tolerance.is_infinite() {
         return true;
     }
-    let ring = ring && beams >= EDGE_BEAMS;
     let side = |beams: &mut dyn Iterator<Item = usize>| {
         let mut seen = false;
         for k in beams {
@@ -98,14 +99,25 @@ fn edges_on_line_by(
         }
         seen
     };
-    if ring {
-        // Round the seam either way: the beams before i and after j.
-        let at = |k: usize| k % beams;
-        side(&mut (gap.i + beams - EDGE_BEAMS..gap.i + beams).map(at))
-            && side(&mut (gap.j + 1..gap.j + 1 + EDGE_BEAMS).map(at))
+    let [before, after] = edge_sides(beams, ring, gap);
+    side(&mut before.map(|k| k % beams)) && side(&mut after.map(|k| k % beams))
+}
+
+/// The beams beside `gap`'s edges whose returns must continue its edge
+/// line: up to [`EDGE_BEAMS`] before `i` and after `j`, numbered on past
+/// the sweep's end (beam `k` is `k % beams`); in a full turn (`ring`), round
+/// the seam either way.
+fn edge_sides(beams: usize, ring: bool, gap: &Gap) -> [std::ops::Range<usize>; 2] {
+    if ring && beams >= EDGE_BEAMS {
+        [
+            gap.i + beams - EDGE_BEAMS..gap.i + beams,
+            gap.j + 1..gap.j + 1 + EDGE_BEAMS,
+        ]
     } else {
-        side(&mut (gap.i.saturating_sub(EDGE_BEAMS)..gap.i))
-            && side(&mut (gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(beams)))
+        [
+            gap.i.saturating_sub(EDGE_BEAMS)..gap.i,
+            gap.j + 1..(gap.j + 1 + EDGE_BEAMS).min(beams),
+        ]
     }
 }
 

@@ -4656,4 +4656,72 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
     assert!(words.ends_with("nothing was observed on them"), "{words}");
     open_section(&mut h, "The run at this frame");
     h.get_by_label("no observation on this frame");
+
+    // The life copied as a command prints the lines the history lists.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().export_dir = dir.path().to_path_buf();
+    h.get_by_label("Copy explain command for this line").click();
+    h.run();
+    let cmd = h
+        .state()
+        .last_explain_command
+        .clone()
+        .expect("a copied command");
+    assert_eq!(
+        cmd,
+        format!("mirrorscope explain recordings/zhu_corridor.mcap --track {id}")
+    );
+    let printed = run_copied_explain(&cmd);
+    let lines: Vec<&str> = printed.lines().collect();
+    assert_eq!(
+        lines[0],
+        format!("recordings/zhu_corridor.mcap: mirror #{id}")
+    );
+    let life: Vec<&str> = lines[1..]
+        .iter()
+        .filter_map(|l| l.strip_prefix("  "))
+        .collect();
+    assert!(life.len() >= 5, "{printed}");
+    for line in &life {
+        h.get_by_label(line);
+    }
+    // The frame's story with the parameters shown: saved beside the exports.
+    h.state_mut().params.params.yang_wang.min_likelihood = 0.4;
+    h.run();
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("Copy explain command for this frame")
+        .click();
+    h.run();
+    let cmd = h
+        .state()
+        .last_explain_command
+        .clone()
+        .expect("a copied command");
+    let params = dir
+        .path()
+        .join(format!("zhu_corridor_frame{from:06}_params.toml"));
+    assert_eq!(
+        cmd,
+        format!(
+            "mirrorscope explain recordings/zhu_corridor.mcap --frame {from} --run --params {}",
+            params.display()
+        )
+    );
+    let printed = run_copied_explain(&cmd);
+    assert!(printed.contains(" vs l 0.40: "), "{printed}");
+    assert!(
+        printed.contains("The whole-recording run at this frame:\n"),
+        "{printed}"
+    );
+}
+
+/// Runs a copied `mirrorscope explain` command and gives what it printed.
+fn run_copied_explain(cmd: &str) -> String {
+    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_mirrorscope"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
 }

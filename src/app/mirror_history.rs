@@ -7,6 +7,7 @@ use egui_plot::{HoverPosition, Legend, Line, Plot, Points, VLine};
 use super::frame_click::{clicked_frame, clicked_point, frames_plot, hover_label};
 use super::paint::to_color32;
 use super::plot_grid::NiceGrid;
+use super::track_life::LifeAsk;
 use crate::geom::Point2;
 use crate::pipeline::{MirrorRun, Params, ReportMirror, RunMap, RunReport, SurfaceKind};
 use crate::track::uncertainty::ellipse;
@@ -16,7 +17,9 @@ use crate::view::{Color, vote_color};
 /// Draws the history of `mirror` from `run` with `frame` marked; `judged`
 /// is what `report` (the run's, made with `params`) made of it (a mirror,
 /// or a window). Returns the frame clicked on a plot over frames or on its
-/// life.
+/// life; `explain_asked` is set when its life's "Copy explain command for this
+/// line" is clicked.
+#[allow(clippy::too_many_arguments)]
 pub fn ui(
     ui: &mut egui::Ui,
     mirror: &ReportMirror,
@@ -25,6 +28,7 @@ pub fn ui(
     report: &RunReport,
     params: &Params,
     frame: usize,
+    explain_asked: &mut bool,
 ) -> Option<usize> {
     let deg = 180.0 / std::f64::consts::PI;
     let what = match judged {
@@ -48,7 +52,14 @@ pub fn ui(
         mirror.alpha * deg,
         mirror.rho
     ));
-    let life = super::track_life::ui(ui, run, report, params, mirror.id, frame);
+    let life = match super::track_life::ui(ui, run, report, params, mirror.id, frame) {
+        Some(LifeAsk::GoTo(f)) => Some(f),
+        Some(LifeAsk::CopyExplain) => {
+            *explain_asked = true;
+            None
+        }
+        None => None,
+    };
     // The plots give rho about the mirror's middle, where the tracker fuses
     // (MapLine::about): about the map's origin its sigma is mostly the lever
     // of the angle's, and 5,000 km away (UTM) it reads in kilometres.

@@ -108,6 +108,9 @@ pub struct PlotsPanel {
     pub by_beam: ByBeam,
     /// The pinned beam over the recording, read a paint at a time.
     pub over_frames: BeamOverFrames,
+    /// The line whose `explain --track` command the history asked to copy
+    /// since the viewer last took it, and whether it is B's run's.
+    pub explain_asked: Option<(usize, bool)>,
 }
 
 /// The finished whole-recording runs the plots tell: A's (the parameter
@@ -424,12 +427,13 @@ impl PlotsPanel {
                     let k = r.params.map.min_observations;
                     Some((r, k, self.selected_unreported(&r.run, &r.report, k)?))
                 });
+                let mut explain = false;
                 if let Some((r, k, m)) = unreported {
                     ui.label(format!(
                         "not reported: {}",
                         track_fate(&r.run, &r.report, k, m.id)
                     ));
-                    return super::mirror_history::ui(
+                    let went = super::mirror_history::ui(
                         ui,
                         &m,
                         SurfaceKind::Unknown,
@@ -437,14 +441,30 @@ impl PlotsPanel {
                         &r.report,
                         &r.params,
                         frame,
+                        &mut explain,
                     );
+                    if explain {
+                        self.explain_asked = Some((m.id, self.selected_in_b));
+                    }
+                    return went;
                 }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
                     Some((r, (m, judged))) => {
-                        return super::mirror_history::ui(
-                            ui, m, judged, &r.run, &r.report, &r.params, frame,
+                        let went = super::mirror_history::ui(
+                            ui,
+                            m,
+                            judged,
+                            &r.run,
+                            &r.report,
+                            &r.params,
+                            frame,
+                            &mut explain,
                         );
+                        if explain {
+                            self.explain_asked = Some((m.id, self.selected_in_b));
+                        }
+                        return went;
                     }
                     None if self.selected.is_some() && run.is_some() => {
                         ui.label(

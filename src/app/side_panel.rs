@@ -20,6 +20,8 @@ pub struct SidePanelAction {
     pub simulate: Option<SimulateAction>,
     /// Read the file shown again with these topics (picked in the Recording section).
     pub topics: Option<TopicChoice>,
+    /// Copy the `mirrorscope explain` command that prints this frame's story.
+    pub copy_explain: bool,
 }
 
 impl SidePanel {
@@ -97,7 +99,17 @@ impl SidePanel {
         }
         egui::CollapsingHeader::new("The run at this frame")
             .default_open(false)
-            .show(ui, |ui| run_at_frame(ui, pipeline, run, frame));
+            .show(ui, |ui| {
+                run_at_frame(ui, pipeline, run, frame);
+                action.copy_explain = ui
+                    .button("Copy explain command for this frame")
+                    .on_hover_text(
+                        "The command line that prints this frame's story in a terminal \
+                         (Zhu's points, Yang & Wang's gaps and jumps out, the run at the frame: \
+                         `mirrorscope explain FILE --frame N --run`), for a bug report",
+                    )
+                    .clicked();
+            });
         egui::CollapsingHeader::new("Layers")
             .default_open(true)
             .show(ui, |ui| {

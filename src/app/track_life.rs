@@ -9,9 +9,18 @@ use crate::pipeline::{LifeKind, MirrorRun, Params, RunReport, track_story};
 /// The life list is at most this tall, points: the plots below keep their room.
 const MAX_HEIGHT: f32 = 160.0;
 
+/// What a click on the life asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LifeAsk {
+    /// Go to this frame.
+    GoTo(usize),
+    /// Copy the `mirrorscope explain --track` command that prints the life.
+    CopyExplain,
+}
+
 /// Draws the life of line `id` of `run` (whose report is `report`, made
-/// with `params`) with `frame` marked, folded away until opened. Returns the
-/// frame clicked.
+/// with `params`) with `frame` marked, folded away until opened. Returns
+/// what a click asked for.
 pub fn ui(
     ui: &mut egui::Ui,
     run: &MirrorRun,
@@ -19,7 +28,7 @@ pub fn ui(
     params: &Params,
     id: usize,
     frame: usize,
-) -> Option<usize> {
+) -> Option<LifeAsk> {
     let mut clicked = None;
     egui::CollapsingHeader::new("its life, frame by frame (why it was lost, or not reported)")
         .id_salt("track_life")
@@ -29,6 +38,16 @@ pub fn ui(
                 ui.label(format!("the run tracked no line #{id}"));
                 return;
             };
+            if ui
+                .button("Copy explain command for this line")
+                .on_hover_text(
+                    "The command line that prints this life in a terminal \
+                     (`mirrorscope explain FILE --track ID`), for a bug report",
+                )
+                .clicked()
+            {
+                clicked = Some(LifeAsk::CopyExplain);
+            }
             egui::ScrollArea::vertical()
                 .max_height(MAX_HEIGHT)
                 .auto_shrink([false, true])
@@ -48,7 +67,7 @@ pub fn ui(
                             format!("go to frame {from}")
                         };
                         if ui.selectable_label(here, text).on_hover_text(hint).clicked() {
-                            clicked = Some(from);
+                            clicked = Some(LifeAsk::GoTo(from));
                         }
                     }
                 });

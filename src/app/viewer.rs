@@ -22,6 +22,7 @@ use super::top_bar::{TopBar, TopBarAction};
 use crate::io::TopicChoice;
 use crate::pipeline::Pipeline;
 use crate::view::{FrameExtras, LayerSet};
+use export::Explained;
 
 mod compare_views;
 mod dropped;
@@ -80,6 +81,9 @@ pub struct Viewer {
     pub export_dir: PathBuf,
     /// The last command "Copy snapshot command" made.
     pub last_snapshot_command: Option<String>,
+    /// The last command a "Copy explain command" made (the side panel's for
+    /// the frame, a mirror history's for its line).
+    pub last_explain_command: Option<String>,
     /// The light theme (the map view keeps its dark canvas either way).
     pub light_theme: bool,
     /// What was kept of the recordings shown before (and, from the session,
@@ -134,6 +138,7 @@ impl Viewer {
             gap: GapPanel::default(),
             export_dir: PathBuf::from("."),
             last_snapshot_command: None,
+            last_explain_command: None,
             light_theme: false,
             recordings: RecordingMemories::new(),
             shown_path: None,
@@ -572,6 +577,9 @@ impl Viewer {
             Some(GapAction::Apply(model)) => self.apply_model(model),
             Some(GapAction::Calibrate(c)) => self.calibrate_laser(c, ctx.input(|i| i.time)),
             None => {}
+        }
+        if side_action.copy_explain {
+            self.copy_explain_command(ui.ctx(), Explained::Frame(self.timeline.frame));
         }
         if let (Some(topics), Some(path)) = (side_action.topics, self.path.clone()) {
             self.open_with(path, topics, &ctx);

@@ -1,5 +1,7 @@
 //! The viewer's exports: the current view as a PNG through the snapshot
-//! renderer, and the `mirrorscope snapshot` command line that reproduces it.
+//! renderer, the `mirrorscope snapshot` command line that reproduces it, and
+//! the `mirrorscope explain` command line that tells a frame's or a tracked
+//! line's story in a terminal (for a bug report).
 
 use super::super::maps_panel::MapShown;
 use super::Viewer;
@@ -88,15 +90,6 @@ impl Viewer {
             return Err("this recording is not a file (simulated here): save it first".into());
         };
         let request = self.snapshot_request();
-        let quote = |s: &str| {
-            if s.chars()
-                .all(|c| c.is_ascii_alphanumeric() || "/._-=,".contains(c))
-            {
-                s.to_string()
-            } else {
-                format!("'{}'", s.replace('\'', "'\\''"))
-            }
-        };
         let stem = self.export_stem();
         let layers: Vec<&str> = self.layers.0.iter().map(|k| k.name()).collect();
         let map = match request.map {
@@ -120,15 +113,7 @@ impl Viewer {
             request.size[1],
             layers.join(","),
         );
-        // The topics picked in the side panel, as the file is read with them.
-        for (flag, topic) in [
-            ("--scan-topic", &self.topics.scan),
-            ("--pose-topic", &self.topics.pose),
-        ] {
-            if let Some(t) = topic {
-                cmd.push_str(&format!(" {flag} {}", quote(t)));
-            }
-        }
+        cmd.push_str(&self.topic_flags());
         // The GUI's view is always its camera; `{}` writes the shortest text
         // that reads back to the same f64.
         if let crate::snapshot::ViewChoice::Camera(c) = request.view {
@@ -151,13 +136,7 @@ impl Viewer {
         if request.side_by_side {
             cmd.push_str(" --side-by-side");
         }
-        if self.params.params != crate::pipeline::Params::default() {
-            let file = self.export_dir.join(format!("{stem}_params.toml"));
-            let file =
-                crate::io::write_new_or_same(&file, self.params.params.to_toml_string().as_bytes())
-                    .map_err(|e| e.to_string())?;
-            cmd.push_str(&format!(" --params {}", quote(&file.display().to_string())));
-        }
+        cmd.push_str(&self.params_flag(&self.params.params, &format!("{stem}_params.toml"))?);
         // B is always written out: its file says what B is even when it is the defaults.
         if let Some(b) = &request.params_b {
             let file = self.export_dir.join(format!("{stem}_params_b.toml"));
@@ -169,5 +148,106 @@ impl Viewer {
             ));
         }
         Ok(cmd)
+    }
+
+    /// The `mirrorscope explain` command line that prints what the viewer
+    /// tells of `what`: a frame's story (Zhu's points, Yang & Wang's gaps,
+    /// the run at the frame, as the side panel has them) or a tracked line's
+    /// life (as its history lists it), with the parameters shown (saved
+    /// beside the exports when not the defaults) and the topics picked.
+    pub fn explain_command(&mut self, what: Explained) -> Result<String, String> {
+        let Some(path) = self.path.clone() else {
+            return Err("this recording is not a file (simulated here): save it first".into());
+        };
+        let stem = self.export_stem();
+        let (which, params, file) = match what {
+            Explained::Frame(frame) => (
+                format!("--frame {frame} --run"),
+                &self.params.params,
+                format!("{stem}_params.toml"),
+            ),
+            Explained::Track { id, in_b: false } => (
+                format!("--track {id}"),
+                &self.params.params,
+                format!("{stem}_params.toml"),
+            ),
+            // B's run numbers its own lines: told with B's parameters.
+            Explained::Track { id, in_b: true } => (
+                format!("--track {id}"),
+                &self.compare.b.params,
+                format!("{stem}_params_b.toml"),
+            ),
+        };
+        let mut cmd = format!(
+            "mirrorscope explain {} {which}",
+            quote(&path.display().to_string())
+        );
+        cmd.push_str(&self.topic_flags());
+        cmd.push_str(&self.params_flag(params, &file)?);
+        Ok(cmd)
+    }
+
+    /// Copies the explain command for `what` and says so in the top bar (or
+    /// why there is none).
+    pub(super) fn copy_explain_command(&mut self, ctx: &egui::Context, what: Explained) {
+        self.top_bar.status = Some(match self.explain_command(what) {
+            Ok(cmd) => {
+                ctx.copy_text(cmd.clone());
+                self.last_explain_command = Some(cmd);
+                "explain command copied".into()
+            }
+            Err(e) => e,
+        });
+    }
+
+    /// The topics picked in the side panel, as the file is read with them:
+    /// ` --scan-topic T --pose-topic P` (each only when picked).
+    fn topic_flags(&self) -> String {
+        [
+            ("--scan-topic", &self.topics.scan),
+            ("--pose-topic", &self.topics.pose),
+        ]
+        .iter()
+        .filter_map(|(flag, topic)| topic.as_ref().map(|t| format!(" {flag} {}", quote(t))))
+        .collect()
+    }
+
+    /// ` --params FILE` when `params` are not the defaults: saved as `name`
+    /// in `export_dir` first, never over the file an earlier command names
+    /// (the same text is the same file).
+    fn params_flag(&self, params: &crate::pipeline::Params, name: &str) -> Result<String, String> {
+        if *params == crate::pipeline::Params::default() {
+            return Ok(String::new());
+        }
+        let file = self.export_dir.join(name);
+        let file = crate::io::write_new_or_same(&file, params.to_toml_string().as_bytes())
+            .map_err(|e| e.to_string())?;
+        Ok(format!(" --params {}", quote(&file.display().to_string())))
+    }
+}
+
+/// What an explain command tells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Explained {
+    /// Frame N's story, with the whole-recording run.
+    Frame(usize),
+    /// A tracked line's life.
+    Track {
+        /// Its id in the run.
+        id: usize,
+        /// Whether it is a line of B's run (comparing), told with B's parameters.
+        in_b: bool,
+    },
+}
+
+/// `s` as one shell word: as it is when it holds only safe characters, else
+/// in single quotes.
+fn quote(s: &str) -> String {
+    if s.chars()
+        .all(|c| c.is_ascii_alphanumeric() || "/._-=,".contains(c))
+    {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
     }
 }

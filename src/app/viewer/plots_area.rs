@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use super::Viewer;
+use super::export::Explained;
 use crate::app::panel_layout::PanelKind::Plots;
 use crate::app::plots_panel::PlotRuns;
 use crate::pipeline::Pipeline;
@@ -55,6 +56,9 @@ impl Viewer {
         self.map_right.linked_beam = self.map.linked_beam;
         if let Some(f) = shown.as_ref().and_then(|r| r.inner) {
             self.timeline.frame = f.min(pipeline.len().saturating_sub(1));
+        }
+        if let Some((id, in_b)) = self.plots.explain_asked.take() {
+            self.copy_explain_command(ui.ctx(), Explained::Track { id, in_b });
         }
         if let Some(ends) = self.plots.take_reveal() {
             self.map.reveal_requested = Some(ends);

@@ -56,7 +56,7 @@ pub fn run_story(
     for t in run.surface_tallies_at(frame) {
         lines.push(format!(
             "{}'s beams: {}",
-            names.of(t.track, frame),
+            short_name(run, report, t.track),
             surface_words(t)
         ));
     }
@@ -109,6 +109,16 @@ pub fn track_fate(
     names.of(id, run.frame_us.len().saturating_sub(1))
 }
 
+/// `mirror #1`, `window #2` where the report lists line `id`, else
+/// `track #id` (`mirror #id` in Zhu's map): for a line that names a line
+/// as a possessive, or many at once.
+pub(super) fn short_name(run: &MirrorRun, report: &RunReport, id: usize) -> String {
+    report.surface_name(id).unwrap_or_else(|| match run.map {
+        RunMap::Tracks(_) => format!("track #{id}"),
+        RunMap::Zhu(_) => format!("mirror #{id}"),
+    })
+}
+
 /// What a step after the last frame did to a track, told at the last frame.
 fn end_of_run_words(e: &EndOfRunEdit, names: &Names<'_>, frame: usize) -> String {
     let name = |id: usize| names.of(id, frame);
@@ -144,7 +154,11 @@ fn sonar_lines(run: &MirrorRun, names: &Names<'_>, frame: usize) -> Vec<String> 
             if through > 0 {
                 said.push(format!("{through} answered from beyond it (an opening)"));
             }
-            format!("{}'s sonar: {}", names.of(id, frame), said.join(", "))
+            format!(
+                "{}'s sonar: {}",
+                short_name(names.run, names.report, id),
+                said.join(", ")
+            )
         })
         .collect()
 }

@@ -10,7 +10,7 @@
 
 use super::observation_outcome::{Fate, ObservationOutcome};
 use super::report::RunReport;
-use super::run_story::track_fate;
+use super::run_story::{short_name, track_fate};
 use super::{DetectorKind, MirrorRun, Params, RunMap};
 use crate::detect::Evidence;
 use crate::geom::{Point2, distance};
@@ -492,15 +492,6 @@ fn verdict_words(e: &SurfaceEvidence) -> String {
         e.head_on,
         e.saturated_head_on
     )
-}
-
-/// `mirror #1`, `window #2` where the report lists line `id`, else
-/// `track #id` (`mirror #id` in Zhu's map): an unseen stretch names many.
-fn short_name(run: &MirrorRun, report: &RunReport, id: usize) -> String {
-    report.surface_name(id).unwrap_or_else(|| match run.map {
-        RunMap::Tracks(_) => format!("track #{id}"),
-        RunMap::Zhu(_) => format!("mirror #{id}"),
-    })
 }
 
 /// Two lines lie in one place when they are within this angle...

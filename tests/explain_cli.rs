@@ -306,3 +306,113 @@ fn explain_track_tells_a_lines_life_as_the_tracks_file_has_it() {
     assert!(text(&o).1.contains("--frame"), "{}", text(&o).1);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--frames A..=B --run --json`: a line per frame and the sum. Over
+/// zhu_corridor's frames 25-58, every jump out over d the file's ranges
+/// give (Eq. 3, round the seam of a full turn) is counted once; the frames
+/// that observed nothing are the ones `--track 0` says did not observe the
+/// lost line; the gaps are those `--frame N --run` lists.
+#[test]
+fn explain_frames_counts_what_the_file_gives() {
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--frames",
+        "25..=58",
+        "--run",
+        "--json",
+    ]);
+    let (out, err) = text(&o);
+    assert!(o.status.success(), "{err}");
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let per_frame = j["per_frame"].as_array().unwrap();
+    assert_eq!(per_frame.len(), 34);
+    assert_eq!((j["from"].as_u64(), j["to"].as_u64()), (Some(25), Some(58)));
+    let rec = read_recording(
+        Path::new("recordings/zhu_corridor.mcap"),
+        &TopicChoice::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let mut total = 0;
+    for (f, counted) in (25..=58).zip(per_frame) {
+        assert_eq!(counted["frame"], f);
+        let s = &rec.frames[f].scan;
+        let n = s.ranges.len();
+        let returns = |k: usize| {
+            s.ranges[k].is_finite() && s.ranges[k] >= s.range_min && s.ranges[k] <= s.range_max
+        };
+        let next = if s.covers_full_turn() { n } else { n - 1 };
+        let outs = (0..next)
+            .filter(|&k| {
+                let m = (k + 1) % n;
+                returns(k) && (!returns(m) || (s.ranges[m] - s.ranges[k]) as f64 > 1.5)
+            })
+            .count();
+        let jumps = &counted["jump_outs"];
+        let sum: u64 = jumps
+            .as_object()
+            .unwrap()
+            .values()
+            .map(|v| v.as_u64().unwrap())
+            .sum();
+        assert_eq!(sum as usize, outs, "frame {f}");
+        total += outs;
+    }
+    let tally = &j["tally"];
+    let tally_sum: u64 = tally["jump_outs"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    assert_eq!(tally_sum as usize, total);
+    // The lost line's unseen frames (27-55) gave the map nothing; its two
+    // observed frames gave it something.
+    let observations = |f: usize| per_frame[f - 25]["observations"].as_u64().unwrap();
+    assert!((27..=55).all(|f| observations(f) == 0));
+    assert!(observations(25) >= 1 && observations(26) >= 1);
+    // One frame's gaps as `--frame N --run` lists them.
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--frame",
+        "40",
+        "--run",
+    ]);
+    let frame = text(&o).0;
+    let rejected = frame.matches(": rejected\n").count() as u64;
+    let mirrors = frame.matches(": mirror\n").count() as u64;
+    assert_eq!(per_frame[15]["gaps_rejected"].as_u64(), Some(rejected));
+    assert_eq!(per_frame[15]["gaps_mirror"].as_u64(), Some(mirrors));
+    assert_eq!(
+        tally["gaps_rejected"].as_u64().unwrap() + tally["gaps_mirror"].as_u64().unwrap(),
+        per_frame
+            .iter()
+            .map(|f| f["gaps_rejected"].as_u64().unwrap() + f["gaps_mirror"].as_u64().unwrap())
+            .sum::<u64>()
+    );
+    // The text ends with the sum; a range outside the recording is refused.
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--frames",
+        "25..=58",
+    ]);
+    let out = text(&o).0;
+    assert!(out.contains("Over these 34 frames:\n"), "{out}");
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--frames",
+        "500..600",
+    ]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(out.is_empty());
+    assert!(
+        err.contains("recordings/zhu_corridor.mcap")
+            && err.contains("--frames 500..600: the recording has 508 frames"),
+        "{err}"
+    );
+}

@@ -4,14 +4,18 @@
 //! over d with what became of it; with `--run`, what the whole-recording
 //! run did at that frame). `--track N`: one tracked line's life over the
 //! run, as the viewer's mirror history lists it (why it was lost, or not
-//! reported). For a bug report, a CI log, or a terminal without a display.
+//! reported). `--frames A..B`: a line per frame of what each detector made
+//! of it, and the sum. For a bug report, a CI log, or a terminal without a
+//! display.
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use anyhow::bail;
+use anyhow::{Context, bail};
 use serde::Serialize;
 
+use super::explain_frames::{explain_frames, frames_text};
+use super::frame_range::parse_frames;
 use super::{TopicArgs, load_to_show};
 use crate::detect::yang_wang::JumpOutFate;
 use crate::io::read_params_file;
@@ -26,8 +30,12 @@ pub struct ExplainArgs {
     /// The recording (MCAP, or CARMEN .log/.log.gz).
     pub file: PathBuf,
     /// The frame to explain (0-based).
-    #[arg(long, value_name = "N", required_unless_present = "track")]
+    #[arg(long, value_name = "N", required_unless_present_any = ["track", "frames"])]
     pub frame: Option<usize>,
+    /// A run of frames, `A..B` (B excluded) or `A..=B`: a line per frame of
+    /// what each detector made of it, and the sum.
+    #[arg(long, value_name = "A..B", conflicts_with_all = ["frame", "track"])]
+    pub frames: Option<String>,
     /// The tracked line whose life over the run to tell (its id in `run
     /// --tracks`, the report and the GUI's tracks table); runs the whole
     /// recording.
@@ -138,6 +146,28 @@ pub fn run(args: ExplainArgs) -> anyhow::Result<()> {
         );
     }
     let pipeline = Pipeline::with_params(rec.clone(), params.clone());
+    if let Some(range) = &args.frames {
+        let range =
+            parse_frames(range, frames).with_context(|| format!("{}", args.file.display()))?;
+        let run = args.run.then(|| run_mirrors(&rec, &params));
+        if let Some(r) = &run {
+            pipeline.set_map_field(r.map_field.clone());
+        }
+        let explained = explain_frames(
+            args.file.display().to_string(),
+            params.detector.name().to_string(),
+            &pipeline,
+            run.as_ref(),
+            range,
+        );
+        if args.json {
+            outln!("{}", serde_json::to_string_pretty(&explained)?);
+        } else {
+            let l = params.yang_wang.min_likelihood;
+            out!("{}", frames_text(&explained, run.is_some(), l));
+        }
+        return Ok(());
+    }
     let ran = (args.run || args.track.is_some()).then(|| {
         let run = run_mirrors(&rec, &params);
         let report = run_report(&rec.file_name(), &rec, &run, &params);

@@ -30,6 +30,8 @@ macro_rules! errln {
 }
 
 mod explain;
+mod explain_frames;
+mod frame_range;
 mod gap;
 mod info;
 mod progress;

@@ -198,27 +198,6 @@ fn parse_region(text: &str, size: [u32; 2]) -> anyhow::Result<[[f64; 2]; 2]> {
     Ok([[x0, y0], [x1, y1]])
 }
 
-/// `A..B` or `A..=B` as the half-open range `[A, B)`, within `0..len`.
-fn parse_frames(text: &str, len: usize) -> anyhow::Result<(usize, usize)> {
-    let bad = || anyhow::anyhow!("--frames {text}: expected A..B or A..=B (frame numbers)");
-    let (a, b, inclusive) = if let Some((a, b)) = text.split_once("..=") {
-        (a, b, true)
-    } else if let Some((a, b)) = text.split_once("..") {
-        (a, b, false)
-    } else {
-        return Err(bad());
-    };
-    let a: usize = a.trim().parse().map_err(|_| bad())?;
-    let b: usize = b.trim().parse::<usize>().map_err(|_| bad())? + usize::from(inclusive);
-    if a >= b || b > len {
-        bail!(
-            "--frames {text}: the recording has {len} frames (0..{}); the range must lie within them and hold at least one frame",
-            len.saturating_sub(1)
-        );
-    }
-    Ok((a, b))
-}
-
 fn png_bytes(image: &image::RgbaImage) -> anyhow::Result<Vec<u8>> {
     let mut bytes = Vec::new();
     image.write_to(
@@ -286,7 +265,7 @@ pub fn run(args: SnapshotArgs) -> anyhow::Result<ExitCode> {
     };
     let named = |e: String| anyhow::anyhow!("{}: {e}", file.display());
     if let (Some(range), Some(dir)) = (&args.frames, &args.out_dir) {
-        let (a, b) = parse_frames(range, rec.len())?;
+        let (a, b) = super::frame_range::parse_frames(range, rec.len())?;
         std::fs::create_dir_all(dir)
             .with_context(|| format!("{}: cannot create the directory", dir.display()))?;
         // The series' first frame is where a followed view starts.

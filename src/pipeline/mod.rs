@@ -9,6 +9,7 @@ mod end_of_run;
 mod evaluation;
 mod frame_data;
 mod frame_events;
+mod frames_tally;
 mod grids;
 mod map_quality;
 mod maps_report;
@@ -37,6 +38,7 @@ pub use evaluation::{
 };
 pub use frame_data::{BeamPoint, FrameData};
 pub use frame_events::{FrameEvent, FrameEventKind, frame_events, next_event, track_events};
+pub use frames_tally::{FramesTally, JumpOutTally};
 pub use grids::{
     AfterMethod, CorrectionParams, GridBounds, IncrementalMaps, MapInputs, RecordingMaps,
     map_after, map_before, mark_surfaces, recording_geometry, recording_maps,

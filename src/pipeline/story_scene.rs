@@ -7,6 +7,7 @@
 //! and saturate (255, as the simulator's mirror met head on does). Every
 //! other beam returns 100.
 
+use super::{FrameData, Params};
 use crate::geom::Pose2;
 use crate::record::{Frame, Recording, Scan};
 
@@ -102,4 +103,27 @@ pub fn without_mirror(
         f.scan.ranges.iter_mut().for_each(|r| *r = 2.0);
         f.scan.intensities.iter_mut().for_each(|i| *i = 100.0);
     }
+}
+
+/// Frame 0 of a recording of one sweep, beams `degrees` apart from 0 deg
+/// (0.05..12 m), as the viewer computes it with the default parameters:
+/// for the stories' tests of one scan's gaps and jumps out.
+pub fn one_sweep(ranges: Vec<f32>, degrees: f32) -> FrameData {
+    let scan = Scan {
+        angle_increment: degrees.to_radians(),
+        range_min: 0.05,
+        range_max: 12.0,
+        ranges,
+        ..Scan::default()
+    };
+    let recording = Recording {
+        frames: vec![Frame {
+            stamp_ns: 0,
+            scan,
+            pose: None,
+            sonar: Vec::new(),
+        }],
+        ..Default::default()
+    };
+    FrameData::compute(&recording, 0, &Params::default(), None)
 }

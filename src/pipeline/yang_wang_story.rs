@@ -147,34 +147,12 @@ pub fn opened_a_gap(out: &JumpOut) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::Params;
-    use crate::record::{Frame, Recording, Scan};
-
     /// Frame 0 of a recording of one sweep of one-degree beams (0.05..12 m).
     fn frame_of(ranges: Vec<f32>) -> FrameData {
         frame_of_beams(ranges, 1.0)
     }
 
-    /// The same, beams `degrees` apart.
-    fn frame_of_beams(ranges: Vec<f32>, degrees: f32) -> FrameData {
-        let scan = Scan {
-            angle_increment: degrees.to_radians(),
-            range_min: 0.05,
-            range_max: 12.0,
-            ranges,
-            ..Scan::default()
-        };
-        let recording = Recording {
-            frames: vec![Frame {
-                stamp_ns: 0,
-                scan,
-                pose: None,
-                sonar: Vec::new(),
-            }],
-            ..Default::default()
-        };
-        FrameData::compute(&recording, 0, &Params::default(), None)
-    }
+    use crate::pipeline::story_scene::one_sweep as frame_of_beams;
 
     /// Each jump out of `data`, its beam and its words.
     fn said(data: &FrameData) -> Vec<(usize, String)> {

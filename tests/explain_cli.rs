@@ -280,9 +280,10 @@ fn explain_track_tells_a_lines_life_as_the_tracks_file_has_it() {
     let out = text(&o).0;
     assert!(
         out.ends_with(&format!(
-            "What the detectors made of a frame that did not observe it: mirrorscope explain \
-             recordings/zhu_corridor.mcap --frame {} --run\n",
-            last + 1
+            "What the detectors made of the frames that did not observe it: mirrorscope explain \
+             recordings/zhu_corridor.mcap --frames {}..={} --run\n",
+            last + 1,
+            dropped - 1
         )),
         "{out}"
     );

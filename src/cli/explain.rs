@@ -258,8 +258,8 @@ fn track_words(
     }
 }
 
-/// A line's life as text, with where to look next at the first frame that
-/// did not observe it.
+/// A line's life as text, with where to look next: the first stretch of
+/// frames that did not observe it.
 fn track_text(file: &str, t: &TrackWords) -> String {
     let mut s = format!(
         "{file}: {}
@@ -280,9 +280,9 @@ fn track_text(file: &str, t: &TrackWords) -> String {
     }
     if let Some(first) = t.life.iter().find(|l| l.kind == "unseen") {
         s.push_str(&format!(
-            "What the detectors made of a frame that did not observe it: \
-             mirrorscope explain {file} --frame {} --run\n",
-            first.from
+            "What the detectors made of the frames that did not observe it: \
+             mirrorscope explain {file} --frames {}..={} --run\n",
+            first.from, first.to
         ));
     }
     s

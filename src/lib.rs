@@ -20,3 +20,4 @@ pub mod snapshot;
 pub mod track;
 pub mod validate;
 pub mod view;
+pub mod words;

@@ -263,6 +263,33 @@ impl PlotsPanel {
         Some(line)
     }
 
+    /// The history of `mirror` (judged `judged`) from run `r` with `frame`
+    /// marked; its life's "Copy explain command" is kept for the viewer.
+    fn history(
+        &mut self,
+        ui: &mut egui::Ui,
+        mirror: &ReportMirror,
+        judged: SurfaceKind,
+        r: &RecordingRun,
+        frame: usize,
+    ) -> Option<usize> {
+        let mut explain = false;
+        let went = super::mirror_history::ui(
+            ui,
+            mirror,
+            judged,
+            &r.run,
+            &r.report,
+            &r.params,
+            frame,
+            &mut explain,
+        );
+        if explain {
+            self.explain_asked = Some((mirror.id, self.selected_in_b));
+        }
+        went
+    }
+
     /// The run a tab tells: comparing, A's or B's as the user picks (each
     /// run numbers its own lines, so a line picked there is of that run);
     /// else A's. With whether it is B's (B's run may not have finished).
@@ -427,44 +454,17 @@ impl PlotsPanel {
                     let k = r.params.map.min_observations;
                     Some((r, k, self.selected_unreported(&r.run, &r.report, k)?))
                 });
-                let mut explain = false;
                 if let Some((r, k, m)) = unreported {
                     ui.label(format!(
                         "not reported: {}",
                         track_fate(&r.run, &r.report, k, m.id)
                     ));
-                    let went = super::mirror_history::ui(
-                        ui,
-                        &m,
-                        SurfaceKind::Unknown,
-                        &r.run,
-                        &r.report,
-                        &r.params,
-                        frame,
-                        &mut explain,
-                    );
-                    if explain {
-                        self.explain_asked = Some((m.id, self.selected_in_b));
-                    }
-                    return went;
+                    return self.history(ui, &m, SurfaceKind::Unknown, r, frame);
                 }
                 let found = run.and_then(|r| Some((r, self.selected_in(&r.report)?)));
                 match found {
                     Some((r, (m, judged))) => {
-                        let went = super::mirror_history::ui(
-                            ui,
-                            m,
-                            judged,
-                            &r.run,
-                            &r.report,
-                            &r.params,
-                            frame,
-                            &mut explain,
-                        );
-                        if explain {
-                            self.explain_asked = Some((m.id, self.selected_in_b));
-                        }
-                        return went;
+                        return self.history(ui, m, judged, r, frame);
                     }
                     None if self.selected.is_some() && run.is_some() => {
                         ui.label(

@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use super::FrameData;
 use crate::detect::yang_wang::{EdgeFault, JumpOutFate, NoGap};
+use crate::words::plural;
 
 /// Jumps out over d by what became of them.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
@@ -240,10 +241,6 @@ impl FramesTally {
         }
         lines
     }
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@ use super::{DetectorKind, MirrorRun, Params, RunMap};
 use crate::detect::Evidence;
 use crate::geom::{Point2, distance};
 use crate::track::{DropReason, KindReason, MirrorTrack, SurfaceEvidence, SurfaceKind};
+use crate::words::ordinal;
 
 /// Unseen stretches at least this long get a line of their own; shorter
 /// ones are told in the count of frames of the observed stretch around them
@@ -563,17 +564,6 @@ fn evidence_words(e: Evidence) -> &'static str {
         Evidence::Gap => "a Yang & Wang gap",
         Evidence::HeadOn => "a head-on return",
     }
-}
-
-fn ordinal(n: usize) -> String {
-    let suffix = match (n % 10, n % 100) {
-        (_, 11..=13) => "th",
-        (1, _) => "st",
-        (2, _) => "nd",
-        (3, _) => "rd",
-        _ => "th",
-    };
-    format!("{n}{suffix}")
 }
 
 /// A frame's lines in the order things happen on it.

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::geom::Point2;
+use crate::words::ordinal;
 
 /// What a segment is made of; decides how the laser sees it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -139,18 +140,6 @@ pub enum WorldError {
     },
 }
 
-/// `n` as an English ordinal: 1st, 2nd, 3rd, 4th, ..., 11th, 12th, 13th, 21st.
-fn ordinal(n: usize) -> String {
-    let suffix = match (n % 10, n % 100) {
-        (_, 11..=13) => "th",
-        (1, _) => "st",
-        (2, _) => "nd",
-        (3, _) => "rd",
-        _ => "th",
-    };
-    format!("{n}{suffix}")
-}
-
 impl World {
     /// Parses the TOML world-file form and validates it.
     pub fn from_toml_str(text: &str) -> Result<World, WorldError> {
@@ -222,20 +211,6 @@ mod tests {
         assert_eq!(w.segments.len(), 2);
         assert_eq!(w.segments[1].material, Material::Mirror);
         assert!((w.segments[1].length() - 0.6).abs() < 1e-12);
-    }
-
-    #[test]
-    fn ordinals_by_hand() {
-        let got: Vec<String> = [1, 2, 3, 4, 10, 11, 12, 13, 21, 22, 23, 101, 111, 112]
-            .map(ordinal)
-            .into();
-        assert_eq!(
-            got,
-            [
-                "1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd",
-                "101st", "111th", "112th"
-            ]
-        );
     }
 
     #[test]

@@ -4725,3 +4725,37 @@ fn run_copied_explain(cmd: &str) -> String {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
+
+/// The side panel's story of a frame names the lines its observations went
+/// to; a button per line shows that line's history. On zhu_corridor's frame
+/// 25 the fused run's gap started track #0, later dropped unseen.
+#[test]
+fn the_runs_story_at_a_frame_opens_the_history_of_a_line_it_names() {
+    let mut h = harness();
+    open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
+    wait_while(&mut h, |v| v.params.is_running());
+    h.state_mut().timeline.frame = 25;
+    h.run();
+    open_section(&mut h, "The run at this frame");
+    h.get_by_label_contains("Yang & Wang gap: started track #0");
+    h.get_by_label("history of:");
+    // The frame names no other line.
+    assert!(h.query_by_label("#1").is_none());
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "#0")
+        .click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().plots.tab, mirrorscope::app::PlotTab::Mirror);
+    assert_eq!(h.state().plots.selected.map(|s| s.id), Some(0));
+    h.get_by_label("not reported: track #0, dropped at frame 56: unseen before it was confirmed");
+    // Frame 27 observed nothing, but its beams voted on track #0: still named.
+    h.state_mut().timeline.frame = 27;
+    h.run();
+    h.get_by_label_contains("track #0's beams: ");
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "#0");
+    // Frame 10 names no line: no buttons.
+    h.state_mut().timeline.frame = 10;
+    h.run();
+    h.get_by_label("no observation on this frame");
+    assert!(h.query_by_label("history of:").is_none());
+}

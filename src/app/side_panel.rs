@@ -6,8 +6,9 @@ use super::RecordingRun;
 use super::map_view::{Hover, hover_text};
 use super::simulate_panel::{SimulateAction, SimulatePanel};
 use super::{frame_gaps, legend_panel, topic_picker};
+use crate::geom::Point2;
 use crate::io::TopicChoice;
-use crate::pipeline::{Pipeline, run_story, zhu_story};
+use crate::pipeline::{Fate, MirrorRun, Pipeline, outcomes_at, run_story, zhu_story};
 use crate::view::{LayerKind, LayerSet, legend_for};
 
 /// Side panel (stateless: everything it changes lives in the viewer).
@@ -22,6 +23,8 @@ pub struct SidePanelAction {
     pub topics: Option<TopicChoice>,
     /// Copy the `mirrorscope explain` command that prints this frame's story.
     pub copy_explain: bool,
+    /// Show the history of this line of A's run, which stood last at these ends.
+    pub history: Option<(usize, [Point2; 2])>,
 }
 
 impl SidePanel {
@@ -100,7 +103,7 @@ impl SidePanel {
         egui::CollapsingHeader::new("The run at this frame")
             .default_open(false)
             .show(ui, |ui| {
-                run_at_frame(ui, pipeline, run, frame);
+                action.history = run_at_frame(ui, pipeline, run, frame);
                 action.copy_explain = ui
                     .button("Copy explain command for this frame")
                     .on_hover_text(
@@ -155,10 +158,18 @@ impl SidePanel {
 }
 
 /// What the last whole-recording run did with the frame's observations.
-fn run_at_frame(ui: &mut egui::Ui, pipeline: &Pipeline, run: Option<&RecordingRun>, frame: usize) {
+/// The run's story at `frame`, with a button per line it names that shows
+/// that line's history (and life); returns the line clicked and where it
+/// stood last.
+fn run_at_frame(
+    ui: &mut egui::Ui,
+    pipeline: &Pipeline,
+    run: Option<&RecordingRun>,
+    frame: usize,
+) -> Option<(usize, [Point2; 2])> {
     let Some(r) = run else {
         ui.weak("the whole-recording run has not finished yet");
-        return;
+        return None;
     };
     ui.label(format!(
         "the {} run over the whole recording",
@@ -174,4 +185,43 @@ fn run_at_frame(ui: &mut egui::Ui, pipeline: &Pipeline, run: Option<&RecordingRu
     for line in run_story(&r.run, &r.report, k, frame) {
         ui.label(line);
     }
+    let named = lines_named_at(&r.run, frame);
+    let mut clicked = None;
+    if !named.is_empty() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("history of:");
+            for id in named {
+                let Some(t) = r.tracks.find(id) else {
+                    continue;
+                };
+                if ui
+                    .button(format!("#{id}"))
+                    .on_hover_text(format!(
+                        "{}: its history and its life, frame by frame",
+                        t.words
+                    ))
+                    .clicked()
+                {
+                    clicked = Some((id, [t.start, t.end]));
+                }
+            }
+        });
+    }
+    clicked
+}
+
+/// The lines frame `frame`'s story names: those its observations updated,
+/// started or lay behind, and those its beams voted on, in id order.
+fn lines_named_at(run: &MirrorRun, frame: usize) -> Vec<usize> {
+    let mut ids: Vec<usize> = outcomes_at(&run.outcomes, frame)
+        .iter()
+        .filter_map(|o| match o.fate {
+            Fate::Joined(id) | Fate::Started(id) | Fate::SeenThrough(id) => Some(id),
+            Fate::Waiting | Fate::NoPose => None,
+        })
+        .chain(run.surface_tallies_at(frame).iter().map(|t| t.track))
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
 }

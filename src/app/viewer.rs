@@ -578,6 +578,13 @@ impl Viewer {
             Some(GapAction::Calibrate(c)) => self.calibrate_laser(c, ctx.input(|i| i.time)),
             None => {}
         }
+        if let Some((id, ends)) = side_action.history {
+            // A's line, as the tracks table's `history #N` shows it.
+            self.plots.select(id, ends);
+            self.plots.selected_in_b = false;
+            self.map.reveal_requested = Some(ends);
+            self.layout.plots = true;
+        }
         if side_action.copy_explain {
             self.copy_explain_command(ui.ctx(), Explained::Frame(self.timeline.frame));
         }

@@ -20,8 +20,9 @@ use super::{TopicArgs, load_to_show};
 use crate::detect::yang_wang::JumpOutFate;
 use crate::io::read_params_file;
 use crate::pipeline::{
-    FrameData, LifeKind, LifeLine, MirrorRun, Params, Pipeline, RunReport, fate_words, run_mirrors,
-    run_report, run_story, track_fate, track_story, yang_wang_story, zhu_story,
+    AtItsPlace, FrameData, LifeKind, LifeLine, MirrorRun, Params, Pipeline, RunReport,
+    at_its_place, fate_words, run_mirrors, run_report, run_story, track_fate, track_story,
+    tracks_at, yang_wang_story, zhu_story,
 };
 
 /// Arguments of `explain`.
@@ -117,6 +118,13 @@ pub struct LifeWords {
     pub kind: &'static str,
     /// The words.
     pub words: String,
+    /// For an `unseen` stretch: what the detectors found where the line
+    /// lay (as it stood before the stretch) on those frames.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub where_it_lies: Option<AtItsPlace>,
+    /// The same in words.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub where_it_lies_words: Option<String>,
 }
 
 /// One jump out over d.
@@ -188,7 +196,9 @@ pub fn run(args: ExplainArgs) -> anyhow::Result<()> {
                     params.detector.name(),
                 );
             };
-            Some(track_words(run, report, &params, id, life))
+            // Gaps checked as the run checked them, against the map so far.
+            pipeline.set_map_field(run.map_field.clone());
+            Some(track_words(run, report, &pipeline, id, life))
         }
         _ => None,
     };
@@ -229,30 +239,45 @@ pub fn run(args: ExplainArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Line `id`'s `life` of `run` (whose report is `report`) for the output.
+/// Line `id`'s `life` of `run` (whose report is `report`, made with
+/// `pipeline`'s parameters) for the output, each unseen stretch with what
+/// the detectors found where the line lay.
 fn track_words(
     run: &MirrorRun,
     report: &RunReport,
-    params: &Params,
+    pipeline: &Pipeline,
     id: usize,
     life: Vec<LifeLine>,
 ) -> TrackWords {
+    let params = pipeline.params();
+    let at_place = |line: &LifeLine| {
+        let (from, to) = line.frames;
+        // Where it lay as it stood before the stretch.
+        let before = tracks_at(run, from.saturating_sub(1));
+        let ends = before.iter().find(|s| s.track == id)?.ends;
+        Some(at_its_place(pipeline, ends, from, to))
+    };
     TrackWords {
         id,
         fate: track_fate(run, report, params.map.min_observations, id),
         life: life
             .into_iter()
-            .map(|l| LifeWords {
-                from: l.frames.0,
-                to: l.frames.1,
-                kind: match l.kind {
-                    LifeKind::Started => "started",
-                    LifeKind::Observed => "observed",
-                    LifeKind::Unseen => "unseen",
-                    LifeKind::Event => "event",
-                    LifeKind::End => "end",
-                },
-                words: l.words,
+            .map(|l| {
+                let place = at_place(&l).filter(|_| l.kind == LifeKind::Unseen);
+                LifeWords {
+                    from: l.frames.0,
+                    to: l.frames.1,
+                    kind: match l.kind {
+                        LifeKind::Started => "started",
+                        LifeKind::Observed => "observed",
+                        LifeKind::Unseen => "unseen",
+                        LifeKind::Event => "event",
+                        LifeKind::End => "end",
+                    },
+                    words: l.words,
+                    where_it_lies: place,
+                    where_it_lies_words: place.map(|p| p.words(params.yang_wang.min_likelihood)),
+                }
             })
             .collect(),
     }
@@ -261,22 +286,17 @@ fn track_words(
 /// A line's life as text, with where to look next: the first stretch of
 /// frames that did not observe it.
 fn track_text(file: &str, t: &TrackWords) -> String {
-    let mut s = format!(
-        "{file}: {}
-",
-        t.fate
-    );
+    let mut s = format!("{file}: {}\n", t.fate);
     for l in &t.life {
         let frames = if l.from == l.to {
             format!("frame {}", l.from)
         } else {
             format!("frames {}-{}", l.from, l.to)
         };
-        s.push_str(&format!(
-            "  {frames}: {}
-",
-            l.words
-        ));
+        s.push_str(&format!("  {frames}: {}\n", l.words));
+        if let Some(w) = &l.where_it_lies_words {
+            s.push_str(&format!("    {w}\n"));
+        }
     }
     if let Some(first) = t.life.iter().find(|l| l.kind == "unseen") {
         s.push_str(&format!(

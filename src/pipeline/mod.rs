@@ -3,6 +3,7 @@
 //! themselves. (Detection, tracking, correction and mapping join here as
 //! stages when they exist.)
 
+mod at_its_place;
 mod corner_tally;
 mod detector;
 mod end_of_run;
@@ -30,6 +31,7 @@ mod track_story;
 mod yang_wang_story;
 mod zhu_story;
 
+pub use at_its_place::{AtItsPlace, at_its_place};
 pub use corner_tally::{CornerBeams, CornerTally, corner_beams_at};
 pub use end_of_run::{EndOfRunEdit, EndOfRunStep};
 pub use evaluation::{

@@ -529,7 +529,7 @@ fn lines_where_it_lay(run: &MirrorRun, id: usize, name: &dyn Fn(usize) -> String
 
 /// Whether segments `a` and `b` lie in one place ([`SAME_PLACE_DEG`],
 /// [`SAME_PLACE_M`]).
-fn same_place(a: [Point2; 2], b: [Point2; 2]) -> bool {
+pub(super) fn same_place(a: [Point2; 2], b: [Point2; 2]) -> bool {
     let dir = |s: [Point2; 2]| [s[1][0] - s[0][0], s[1][1] - s[0][1]];
     let (da, db) = (dir(a), dir(b));
     let (la, lb) = (da[0].hypot(da[1]), db[0].hypot(db[1]));

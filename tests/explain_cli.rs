@@ -255,6 +255,36 @@ fn explain_track_tells_a_lines_life_as_the_tracks_file_has_it() {
             .ends_with("nothing was observed on them"),
         "{unseen:?}"
     );
+    // What lay where it lay on those frames: gaps among all the frames'
+    // gaps (`--frames`), here every one of them, rejected, the likeliest the
+    // same: the line was lost to the likelihood.
+    let place = &unseen[0]["where_it_lies"];
+    assert_eq!(place["frames"].as_u64(), Some(dropped - 1 - last));
+    let o = mirrorscope(&[
+        "explain",
+        "recordings/zhu_corridor.mcap",
+        "--frames",
+        &format!("{}..={}", last + 1, dropped - 1),
+        "--run",
+        "--json",
+    ]);
+    let all: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let all = &all["tally"];
+    let rejected = place["gaps_rejected"].as_u64().unwrap();
+    assert!(rejected > 0 && rejected <= all["gaps_rejected"].as_u64().unwrap());
+    assert!(place["gaps_mirror"].as_u64().unwrap() <= all["gaps_mirror"].as_u64().unwrap());
+    assert_eq!(place["likeliest_rejected"], all["closest_rejected"]);
+    let l = place["likeliest_rejected"][1].as_f64().unwrap();
+    assert!(l < 0.5, "{l}");
+    assert!(
+        unseen[0]["where_it_lies_words"]
+            .as_str()
+            .unwrap()
+            .starts_with(&format!(
+                "where it lies: {rejected} Yang & Wang gaps, all rejected"
+            )),
+        "{unseen:?}"
+    );
     for frame in [last + 1, (last + dropped) / 2, dropped - 1] {
         let o = mirrorscope(&[
             "explain",

@@ -106,3 +106,53 @@ impl AtItsPlace {
         format!("where it lies: {yw}{likeliest}; {zhu}{no_pose}")
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::geom::Pose2;
+    use crate::pipeline::story_scene::{mirror_room, without_mirror};
+
+    #[test]
+    fn the_mirror_rooms_findings_lie_at_the_mirror_by_hand() {
+        // Three frames with the mirror (x = 2 m, |y| <= 0.5 m: Yang & Wang's
+        // two gaps either side of the saturated head-on beams, taken for a
+        // mirror, and Zhu's one segment), then two without, then one with no pose.
+        let mut poses = vec![Some(Pose2::IDENTITY); 5];
+        poses.push(None);
+        let mut rec = mirror_room(&poses);
+        without_mirror(&mut rec, 3..5);
+        let pipeline = Pipeline::new(Arc::new(rec));
+        let mirror = [[2.0, -0.5], [2.0, 0.5]];
+        let at = at_its_place(&pipeline, mirror, 0, 5);
+        assert_eq!(
+            at,
+            AtItsPlace {
+                frames: 6,
+                no_pose: 1,
+                gaps_mirror: 6,
+                gaps_rejected: 0,
+                likeliest_rejected: None,
+                zhu_segments: 3,
+            }
+        );
+        assert_eq!(
+            at.words(0.5),
+            "where it lies: 6 Yang & Wang gaps, 6 taken for a mirror, 0 rejected; 3 Zhu \
+             segments; 1 frame without a pose"
+        );
+        // The wall behind the laser (x = -1 m): nothing lies there.
+        let wall = [[-1.0, -0.5], [-1.0, 0.5]];
+        let none = at_its_place(&pipeline, wall, 0, 4);
+        assert_eq!(
+            (none.frames, none.gaps_mirror, none.zhu_segments),
+            (5, 0, 0)
+        );
+        assert_eq!(
+            none.words(0.5),
+            "where it lies: no Yang & Wang gap; no Zhu segment"
+        );
+    }
+}

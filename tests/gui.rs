@@ -1364,6 +1364,26 @@ fn click_mirror(h: &mut Harness<'static, Viewer>, id: usize, [a, b]: [[f64; 2]; 
     assert_eq!(h.state().plots.selected.map(|s| s.id), Some(id));
 }
 
+/// Goes to `frame`, clicks the first mirror known by then on the map, and
+/// gives what the run's report says of it.
+fn click_the_first_known_mirror(
+    h: &mut Harness<'static, Viewer>,
+    frame: usize,
+) -> mirrorscope::pipeline::ReportMirror {
+    h.state_mut().timeline.frame = frame;
+    h.run();
+    let (id, ends) = h.state().params.known_mirrors(frame)[0];
+    click_mirror(h, id, ends);
+    h.run();
+    last_run(h)
+        .report
+        .mirrors
+        .iter()
+        .find(|m| m.id == id)
+        .cloned()
+        .expect("the clicked mirror is reported")
+}
+
 /// A press and release at `pos`, as the windowing integration reports a click.
 fn click_at(h: &mut Harness<'static, Viewer>, pos: egui::Pos2) {
     h.hover_at(pos);
@@ -1456,18 +1476,8 @@ fn a_click_on_a_plot_over_frames_goes_to_that_frame() {
 
     // The clicked mirror's history, from the last frame: its uncertainty
     // over its own frames.
-    h.state_mut().timeline.frame = 398;
-    h.run();
-    let (id, ends) = h.state().params.known_mirrors(398)[0];
-    click_mirror(&mut h, id, ends);
-    h.run();
-    let life = last_run(&h)
-        .report
-        .mirrors
-        .iter()
-        .find(|m| m.id == id)
-        .map(|m| (m.first_frame, m.last_frame))
-        .expect("the clicked mirror is reported");
+    let clicked = click_the_first_known_mirror(&mut h, 398);
+    let (id, life) = (clicked.id, (clicked.first_frame, clicked.last_frame));
     let sigma = h
         .get_by_label("uncertainty per frame (click: go to a frame)")
         .rect();
@@ -4603,18 +4613,8 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
     open(&mut h, Path::new("recordings/zhu_corridor.mcap"));
     wait_while(&mut h, |v| v.params.is_running());
     let last = h.state().pipeline().unwrap().len() - 1;
-    h.state_mut().timeline.frame = last;
-    h.run();
-    let (id, ends) = h.state().params.known_mirrors(last)[0];
-    click_mirror(&mut h, id, ends);
-    h.run();
-    let first = last_run(&h)
-        .report
-        .mirrors
-        .iter()
-        .find(|m| m.id == id)
-        .map(|m| m.first_frame)
-        .expect("the clicked mirror is reported");
+    let clicked = click_the_first_known_mirror(&mut h, last);
+    let (id, first) = (clicked.id, clicked.first_frame);
     // Folded away until opened.
     assert!(h.query_by_label_contains("started by").is_none());
     h.get_by_label("its life, frame by frame (why it was lost, or not reported)")
@@ -4677,10 +4677,14 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
         lines[0],
         format!("recordings/zhu_corridor.mcap: mirror #{id}")
     );
+    // Its lines are indented by two; what lay where it lay, under an
+    // unseen stretch, by four (the command's alone: the GUI's life is the run's).
     let life: Vec<&str> = lines[1..]
         .iter()
+        .filter(|l| !l.starts_with("    "))
         .filter_map(|l| l.strip_prefix("  "))
         .collect();
+    assert!(lines.iter().any(|l| l.starts_with("    where it lies: ")));
     assert!(life.len() >= 5, "{printed}");
     for line in &life {
         h.get_by_label(line);
@@ -4689,6 +4693,11 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
     h.state_mut().params.params.yang_wang.min_likelihood = 0.4;
     h.run();
     wait_while(&mut h, |v| v.params.is_running());
+    // Brought into the side panel's view first: below it, a click would
+    // land on the plots panel under it.
+    h.get_by_label("Copy explain command for this frame")
+        .scroll_to_me();
+    h.run();
     h.get_by_label("Copy explain command for this frame")
         .click();
     h.run();

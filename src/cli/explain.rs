@@ -263,7 +263,7 @@ fn track_words(
         life: life
             .into_iter()
             .map(|l| {
-                let place = at_place(&l).filter(|_| l.kind == LifeKind::Unseen);
+                let place = (l.kind == LifeKind::Unseen).then(|| at_place(&l)).flatten();
                 LifeWords {
                     from: l.frames.0,
                     to: l.frames.1,

@@ -30,7 +30,7 @@ pub struct AtItsPlace {
 }
 
 /// What `pipeline`'s frames `from..=to` found lying where the segment
-/// `ends` (map frame) lies ([`same_place`]: a gap's edges or a Zhu segment
+/// `ends` (map frame) lies (a gap's edges or a Zhu segment
 /// within 5 deg of its line and 0.3 m of it).
 pub fn at_its_place(pipeline: &Pipeline, ends: [Point2; 2], from: usize, to: usize) -> AtItsPlace {
     let mut at = AtItsPlace::default();

@@ -208,7 +208,9 @@ fn surface_words(t: &SurfaceTally) -> String {
     format!("{}: {vote}", said.join(", "))
 }
 
-fn evidence_name(e: Evidence) -> &'static str {
+/// What saw an observation, as the stories name it: `Zhu segment`, `Yang &
+/// Wang gap`, `head-on return`.
+pub(super) fn evidence_name(e: Evidence) -> &'static str {
     match e {
         Evidence::Intensity => "Zhu segment",
         Evidence::Gap => "Yang & Wang gap",

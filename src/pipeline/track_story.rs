@@ -10,7 +10,7 @@
 
 use super::observation_outcome::{Fate, ObservationOutcome};
 use super::report::RunReport;
-use super::run_story::{short_name, track_fate};
+use super::run_story::{evidence_name, short_name, track_fate};
 use super::{DetectorKind, MirrorRun, Params, RunMap};
 use crate::detect::Evidence;
 use crate::geom::{Point2, distance};
@@ -94,14 +94,14 @@ pub fn track_story(
         lines.push(LifeLine {
             frames: (first.frame, first.frame),
             kind: LifeKind::Started,
-            words: format!("started by {}", evidence_words(first.evidence)),
+            words: format!("started by a {}", evidence_name(first.evidence)),
         });
     }
     let stretches = observed_stretches(&own);
     let mut seen_to = None;
     for s in &stretches {
         if let Some(to) = seen_to {
-            lines.extend(unseen(run, id, to + 1, s.from - 1, &short));
+            lines.extend(unseen_told(run, id, to + 1, s.from - 1, &short));
         }
         // A start that is the stretch's one observation is told by its start.
         if !(s.frames == 1 && s.observations() == 1 && lines.len() == 1 && seen_to.is_none()) {
@@ -205,7 +205,7 @@ impl Stretch {
             .iter()
             .zip(self.by_evidence)
             .filter(|(_, n)| *n > 0)
-            .map(|(e, n)| format!("{} {n}", evidence_name(*e)))
+            .map(|(e, n)| format!("{}s {n}", evidence_name(*e)))
             .collect();
         let span = self.to - self.from + 1;
         let words = match (observations, self.frames) {
@@ -256,8 +256,9 @@ fn observed_stretches(own: &[&ObservationOutcome]) -> Vec<Stretch> {
     stretches
 }
 
-/// The line of an unseen stretch between two observed ones.
-fn unseen(
+/// Frames `from..=to` did not observe line `id`: what they observed
+/// instead (`None` for no frames: two stretches that meet).
+fn unseen_told(
     run: &MirrorRun,
     id: usize,
     from: usize,
@@ -267,17 +268,6 @@ fn unseen(
     if to < from {
         return None;
     }
-    unseen_told(run, id, from, to, name)
-}
-
-/// Frames `from..=to` did not observe line `id`: what they observed instead.
-fn unseen_told(
-    run: &MirrorRun,
-    id: usize,
-    from: usize,
-    to: usize,
-    name: &dyn Fn(usize) -> String,
-) -> Option<LifeLine> {
     let span = to - from + 1;
     let others: Vec<&ObservationOutcome> = run
         .outcomes
@@ -548,22 +538,6 @@ fn to_segment(p: Point2, s: [Point2; 2]) -> f64 {
     let t = (((p[0] - s[0][0]) * d[0] + (p[1] - s[0][1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]))
         .clamp(0.0, 1.0);
     distance(p, [s[0][0] + t * d[0], s[0][1] + t * d[1]])
-}
-
-fn evidence_name(e: Evidence) -> &'static str {
-    match e {
-        Evidence::Intensity => "Zhu segments",
-        Evidence::Gap => "Yang & Wang gaps",
-        Evidence::HeadOn => "head-on returns",
-    }
-}
-
-fn evidence_words(e: Evidence) -> &'static str {
-    match e {
-        Evidence::Intensity => "a Zhu segment",
-        Evidence::Gap => "a Yang & Wang gap",
-        Evidence::HeadOn => "a head-on return",
-    }
 }
 
 /// A frame's lines in the order things happen on it.

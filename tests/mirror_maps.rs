@@ -121,16 +121,21 @@ const MISCALIBRATED: &str = "../shared/data/independent/hidden_mount_yaw.mcap";
 #[test]
 fn fused_finds_every_mirror_and_nothing_else() {
     // Over: Eq. 12 keeps the farthest ends ever seen, so the noise of the
-    // farthest one shows (1.2 cm on zhu_classroom's 30 cm mirror: 104%).
+    // farthest one shows: within 2.5% (corridor60's 60 cm mirror 101.9%,
+    // box4's 40 cm face 101.3%). While Zhu's segments were weighed ten times
+    // surer of their offset than the gaps (`segment_sigma_rho_m` 0.02 m),
+    // their few lines pulled a track off its mirror by 5 mm, which grazing
+    // beams turned into ends 1-2 cm out: zhu_classroom's 30 cm mirror 104.4%,
+    // corridor60's 103.5%.
     // Angle: within 0.15 deg where a mirror sits in a surface (0.09 at
     // worst), 0.3 deg on the pillars' 40 cm faces (0.24). Before Zhu's runs
     // cut by the sweep's edge were left out, both yw_corridor recordings had
     // their mirror 0.33-0.36 deg off, the bias of those runs.
     for file in HELD {
-        hold(file, DetectorKind::Fused, 0.05, 0.15);
+        hold(file, DetectorKind::Fused, 0.025, 0.15);
     }
     for file in PILLARS {
-        hold(file, DetectorKind::Fused, 0.05, 0.3);
+        hold(file, DetectorKind::Fused, 0.025, 0.3);
     }
     let r = run(MISCALIBRATED, DetectorKind::Fused);
     assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);
@@ -184,12 +189,24 @@ fn a_miscalibrated_laser_given_its_turn_meets_the_thresholds() {
     let yaw_deg = key["hidden_params"]["yaw_deg"].as_f64().unwrap();
     let plain = run(MISCALIBRATED, DetectorKind::Fused);
     assert_eq!(plain.laser, None, "no calibration, none reported");
+    // Uncalibrated, no mirror is where it is: each lands turned by more than
+    // a degree, or so far off its line that it is not found at all (the
+    // first mirror, seen mostly by gaps from along the wall: a turned sweep
+    // keeps each line's distance from the laser, so a line seen from 2 m
+    // along lands 7 cm off there, and one counted false instead).
     let uncalibrated = plain.evaluation.unwrap();
     assert!(
         uncalibrated
             .true_mirrors
             .iter()
-            .all(|r| r.angle_error_deg.is_some_and(|a| a > 1.0)),
+            .all(|r| r.detected_id.is_none() || r.angle_error_deg.is_some_and(|a| a > 1.0)),
+        "{uncalibrated:?}"
+    );
+    assert!(
+        uncalibrated
+            .true_mirrors
+            .iter()
+            .any(|r| r.detected_id.is_some()),
         "{uncalibrated:?}"
     );
     for detector in [DetectorKind::Fused, DetectorKind::YangWang] {

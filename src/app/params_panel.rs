@@ -480,14 +480,21 @@ impl ParamsPanel {
             &mut t.intensity_sigma_alpha_deg,
             0.05..=10.0,
             "intensity sigma_alpha (deg)",
-            "Angle uncertainty of a Zhu segment as an EKF observation. Default 1 deg.",
+            "Angle uncertainty of a Zhu segment or a head-on return as an EKF observation. Default 1 deg.",
         );
         changed |= slider(
             ui,
             &mut t.intensity_sigma_rho_m,
             0.001..=0.5,
-            "intensity sigma_rho (m)",
-            "Offset uncertainty of a Zhu segment as an EKF observation. Default 0.02 m.",
+            "head-on sigma_rho (m)",
+            "Offset uncertainty of a head-on return with no segment (a pane, or a mirror met only head on) as an EKF observation. Default 0.02 m.",
+        );
+        changed |= slider(
+            ui,
+            &mut t.segment_sigma_rho_m,
+            0.001..=1.0,
+            "segment sigma_rho (m)",
+            "Offset uncertainty of a Zhu segment as an EKF observation: as a gap's (Yang & Wang's sigma_rho), since the mirror's gaps see its line as surely. Default 0.2 m.",
         );
         changed |= slider(
             ui,

@@ -9,8 +9,11 @@ use crate::geom::Point2;
 
 /// A Zhu detection with a segment as an observation: the candidate line
 /// (perpendicular to the head-on beam through its hit) over the segment, with
-/// the fused detector's intensity uncertainties (the beam's direction is only
-/// known to within the beams that pass the threshold, its range to the range noise).
+/// the fused detector's intensity angle uncertainty (the beam's direction is
+/// only known to within the beams that pass the threshold) and its segment
+/// offset uncertainty, which weighs the line as a gap's is weighed: both are
+/// one sweep's line of a mirror whose gaps also observe it, and one head-on
+/// range is no surer than a gap's registration against the wall around it.
 pub fn zhu_observation(
     d: &ZhuDetection,
     scan: &crate::record::Scan,
@@ -18,13 +21,10 @@ pub fn zhu_observation(
 ) -> Option<LineObservation> {
     let ends = d.segment?;
     let hits = run_hits(&d.detection, scan)?;
-    Some(intensity_observation(
-        &d.line,
-        ends,
-        hits,
-        Evidence::Intensity,
-        params,
-    ))
+    let mut o = intensity_observation(&d.line, ends, hits, Evidence::Intensity, params);
+    let sr = params.track.segment_sigma_rho_m;
+    o.covariance[1][1] = sr * sr;
+    Some(o)
 }
 
 /// Where the first and last beam of `detection`'s run hit the surface (laser frame).
@@ -160,6 +160,29 @@ mod tests {
                 .collect(),
             ..Default::default()
         }
+    }
+
+    #[test]
+    fn a_zhu_segment_is_weighed_by_its_own_offset_uncertainty_and_a_bare_head_on_run_by_one_range()
+    {
+        // The story scene's mirror on x = 2 (|y| <= 0.5), met head on over
+        // -1.5..1.5 deg: Zhu finds its segment. The same run observed as the
+        // fused detector observes a run with no segment is a bare head-on return.
+        let mut params = Params::default();
+        params.track.segment_sigma_rho_m = 0.3;
+        params.track.intensity_sigma_rho_m = 0.01;
+        let sa = params.track.intensity_sigma_alpha_deg.to_radians();
+        let scan = super::super::story_scene::mirror_room_scan();
+        let zhu = crate::detect::zhu::detect(&scan, &params.zhu);
+        let o = zhu_observation(&zhu[0], &scan, &params).expect("a segment");
+        assert_eq!(o.evidence, Evidence::Intensity);
+        assert!((o.rho - 2.0).abs() < 1e-3 && o.alpha.abs() < 1e-6, "{o:?}");
+        assert!((o.covariance[1][1] - 0.09).abs() < 1e-15, "{o:?}");
+        assert!((o.covariance[0][0] - sa * sa).abs() < 1e-15, "{o:?}");
+        let bare = head_on_observation(&zhu[0].detection, &scan, &params).expect("a run");
+        assert_eq!(bare.evidence, Evidence::HeadOn);
+        assert!((bare.covariance[1][1] - 1e-4).abs() < 1e-15, "{bare:?}");
+        assert!((bare.covariance[0][0] - sa * sa).abs() < 1e-15, "{bare:?}");
     }
 
     #[test]

@@ -22,10 +22,12 @@ pub struct TrackParams {
     pub nis_window: usize,
     /// A track whose mean normalised innovation squared exceeds this diverges and is dropped (a consistent track averages 2).
     pub max_mean_nis: f64,
-    /// Zhu observations (intensity + symmetry) in the fused detector: angle uncertainty, degrees.
+    /// Zhu observations (intensity + symmetry) and head-on returns in the fused detector: angle uncertainty, degrees.
     pub intensity_sigma_alpha_deg: f64,
-    /// Zhu observations in the fused detector: offset uncertainty, metres.
+    /// Head-on returns with no segment (a pane, or a mirror met only head on) in the fused detector: offset uncertainty, metres (one range: the sensor model's range noise is 1 cm).
     pub intensity_sigma_rho_m: f64,
+    /// Zhu segments in the fused detector: offset uncertainty, metres. Not in Zhu et al.: as Yang & Wang's sigma_rho weighs a gap (0.2 m), since a mirror's gaps observe it too and are as sure of its line as one head-on range (on corridor60 the offsets of 215 gaps scatter by 5.6 mm, of 23 segments by 9.2 mm); at 0.02 m a few segments pulled the line off and its ends out along grazing beams.
+    pub segment_sigma_rho_m: f64,
     /// The fused detector's head-on observations whose run the sweep's edge or a wall in the surface's own plane cut: angle uncertainty, degrees (the middle beam may be off the normal by up to the near-normal window's half-width, 1.5-3 deg in the sensor model).
     pub cut_run_sigma_alpha_deg: f64,
     /// The fused detector's window seeds: head-on returns above this intensity (0-255) but below Zhu's threshold (glass returns about 240 at normal incidence).
@@ -48,6 +50,7 @@ impl Default for TrackParams {
             max_mean_nis: 6.0,
             intensity_sigma_alpha_deg: 1.0,
             intensity_sigma_rho_m: 0.02,
+            segment_sigma_rho_m: 0.2,
             cut_run_sigma_alpha_deg: 3.0,
             window_intensity_threshold: 200.0,
             min_window_frames: 20,
@@ -95,6 +98,10 @@ impl TrackParams {
         check(
             self.intensity_sigma_rho_m > 0.0 && self.intensity_sigma_rho_m <= 10.0,
             "intensity_sigma_rho_m must be in (0, 10] m",
+        )?;
+        check(
+            self.segment_sigma_rho_m > 0.0 && self.segment_sigma_rho_m <= 10.0,
+            "segment_sigma_rho_m must be in (0, 10] m",
         )?;
         check(
             self.cut_run_sigma_alpha_deg > 0.0 && self.cut_run_sigma_alpha_deg <= 45.0,

@@ -447,3 +447,106 @@ fn explain_frames_counts_what_the_file_gives() {
         "{err}"
     );
 }
+
+/// The observations a life's "observed" lines count, and whether any names
+/// Zhu's segments.
+fn observed_in(life: &[serde_json::Value]) -> (u64, bool) {
+    let mut n = 0;
+    let mut zhu = false;
+    for l in life.iter().filter(|l| l["kind"] == "observed") {
+        let words = l["words"].as_str().unwrap();
+        n += if words.starts_with("observed once") {
+            1
+        } else if words.starts_with("observed twice") {
+            2
+        } else {
+            let count = words
+                .strip_prefix("observed ")
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap();
+            count.parse::<u64>().unwrap()
+        };
+        zhu |= words.contains("Zhu segment");
+    }
+    (n, zhu)
+}
+
+/// `explain --detector` picks the run as `run --detector` does, so a track id
+/// from `run --detector yang-wang --tracks` tells that run's line: on
+/// zhu_corridor mirror #1 is 191 gaps under yang-wang, and the fused run's
+/// line of the same id also took 26 of Zhu's segments. The flag wins over the
+/// parameter file's `detector`, as it does for `run`.
+#[test]
+fn explain_takes_the_detector_as_run_does() {
+    let dir = std::env::temp_dir().join(format!("explain_detector_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let tracks_of = |detector: &str| {
+        let tracks = dir.join(format!("{detector}.tracks.json"));
+        let report = dir.join(format!("{detector}.json"));
+        let o = mirrorscope(&[
+            "run",
+            "recordings/zhu_corridor.mcap",
+            "--detector",
+            detector,
+            "--report",
+            report.to_str().unwrap(),
+            "--tracks",
+            tracks.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", text(&o).1);
+        let t: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&tracks).unwrap()).unwrap();
+        t["tracks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|l| l["id"] == 1)
+            .unwrap()
+            .clone()
+    };
+    let explained = |extra: &[&str]| {
+        let mut args = vec![
+            "explain",
+            "recordings/zhu_corridor.mcap",
+            "--track",
+            "1",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let o = mirrorscope(&args);
+        let (out, err) = text(&o);
+        assert!(o.status.success(), "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()
+    };
+    let zhu_params = dir.join("zhu.toml");
+    std::fs::write(&zhu_params, "detector = \"zhu\"\n").unwrap();
+    let zhu_params = zhu_params.to_str().unwrap();
+    for (detector, zhu_segments) in [("yang-wang", false), ("fused", true)] {
+        let line = tracks_of(detector);
+        assert_eq!(line["fate"], "mirror");
+        assert_eq!(
+            line["evidence"]["intensity"].as_u64().unwrap() > 0,
+            zhu_segments
+        );
+        for extra in [
+            &["--detector", detector][..],
+            &["--params", zhu_params, "--detector", detector],
+        ] {
+            let j = explained(extra);
+            assert_eq!(j["detector"], detector, "{extra:?}");
+            assert_eq!(j["track"]["fate"], line["words"], "{extra:?}");
+            let (n, zhu) = observed_in(j["track"]["life"].as_array().unwrap());
+            assert_eq!(
+                n,
+                line["observations"].as_u64().unwrap(),
+                "{detector} {extra:?}"
+            );
+            assert_eq!(zhu, zhu_segments, "{detector} {extra:?}");
+        }
+    }
+    // Without the flag, the parameters' detector (fused by default).
+    assert_eq!(explained(&[])["detector"], "fused");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -42,6 +42,10 @@ pub struct ExplainArgs {
     /// recording.
     #[arg(long, value_name = "ID")]
     pub track: Option<usize>,
+    /// The detector (default: the parameter file's `detector`, else `fused`),
+    /// as `run --detector`: a track id is the one that run's `--tracks` gives.
+    #[arg(long, value_enum)]
+    pub detector: Option<super::run::Detector>,
     /// Parameters (TOML, as `run --params` and the GUI's Save write them).
     #[arg(long, value_name = "P.toml")]
     pub params: Option<PathBuf>,
@@ -141,10 +145,13 @@ pub struct JumpOutWords {
 /// Runs `explain`.
 pub fn run(args: ExplainArgs) -> anyhow::Result<()> {
     let rec = Arc::new(load_to_show(&args.file, &args.topics.choice())?);
-    let params = match &args.params {
+    let mut params = match &args.params {
         Some(p) => read_params_file(p)?,
         None => Params::default(),
     };
+    if let Some(d) = args.detector {
+        params.detector = d.into();
+    }
     let frames = rec.len();
     if let Some(frame) = args.frame.filter(|&f| f >= frames) {
         bail!(

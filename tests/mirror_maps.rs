@@ -121,21 +121,23 @@ const MISCALIBRATED: &str = "../shared/data/independent/hidden_mount_yaw.mcap";
 #[test]
 fn fused_finds_every_mirror_and_nothing_else() {
     // Over: Eq. 12 keeps the farthest ends ever seen, so the noise of the
-    // farthest one shows: within 2.5% (corridor60's 60 cm mirror 101.9%,
-    // box4's 40 cm face 101.3%). While Zhu's segments were weighed ten times
-    // surer of their offset than the gaps (`segment_sigma_rho_m` 0.02 m),
-    // their few lines pulled a track off its mirror by 5 mm, which grazing
-    // beams turned into ends 1-2 cm out: zhu_classroom's 30 cm mirror 104.4%,
-    // corridor60's 103.5%.
+    // farthest one shows: within 1.5% (zhu_classroom's 30 cm mirrors 101.2%).
+    // While Zhu's segments were weighed ten times surer of their offset than
+    // the gaps (`segment_sigma_rho_m` 0.02 m), their few lines pulled a track
+    // off its mirror by 5 mm, which grazing beams turned into ends 1-2 cm
+    // out (zhu_classroom's 104.4%, corridor60's 103.5%); and while a
+    // segment's ends were taken on its own line, not crossed with the
+    // track's, one frame's offset error put them up to 8 mm out (corridor60
+    // 101.9%, box4's faces 101.3% and 101.2%).
     // Angle: within 0.15 deg where a mirror sits in a surface (0.09 at
     // worst), 0.3 deg on the pillars' 40 cm faces (0.24). Before Zhu's runs
     // cut by the sweep's edge were left out, both yw_corridor recordings had
     // their mirror 0.33-0.36 deg off, the bias of those runs.
     for file in HELD {
-        hold(file, DetectorKind::Fused, 0.025, 0.15);
+        hold(file, DetectorKind::Fused, 0.015, 0.15);
     }
     for file in PILLARS {
-        hold(file, DetectorKind::Fused, 0.025, 0.3);
+        hold(file, DetectorKind::Fused, 0.015, 0.3);
     }
     let r = run(MISCALIBRATED, DetectorKind::Fused);
     assert_eq!(r.evaluation.unwrap().glass_as_mirror, 0);

@@ -354,7 +354,9 @@ fn a_view_and_a_region_frame_the_map_by_hand() {
 /// with B" shows them. At 400x200 centred on corridor60's mirror (x = 6.0 to
 /// 6.6 on y = 0) at 100 px/m, each map is 188 px wide with its centre at
 /// pixel 102 (A) and 298 (B), as side by side: A's confirmed mirror (white)
-/// runs 30 px either side of its centre and stops before 45 px; B draws none.
+/// runs to within a pixel of 30 px either side of its centre (its ends lie
+/// within a millimetre of 6.0 and 6.6, so the end pixels are partly covered)
+/// and stops before 45 px; B draws none.
 #[test]
 fn an_a_b_comparison_shows_each_parameter_set_with_one_camera() {
     let dir = tempfile::tempdir().unwrap();
@@ -385,7 +387,7 @@ fn an_a_b_comparison_shows_each_parameter_set_with_one_camera() {
     assert!(!rows.is_empty(), "A shows its mirror");
     assert!(
         rows.iter()
-            .any(|&y| white(72, y) && white(132, y) && !white(57, y) && !white(147, y)),
+            .any(|&y| white(73, y) && white(131, y) && !white(57, y) && !white(147, y)),
         "A's mirror spans 6.0 to 6.6 m: rows {rows:?}"
     );
     for x in [268, 298, 328] {

@@ -20,7 +20,7 @@ pub enum Evidence {
 pub struct ObservedEndBeams {
     /// Their directions, radians.
     pub bearings: [f64; 2],
-    /// The surface points bounding the mirror (a gap's edges): the ends lie between them.
+    /// The points bounding the mirror (a gap's edges, a Zhu segment's own ends): the ends lie between them.
     pub edges: [Point2; 2],
 }
 

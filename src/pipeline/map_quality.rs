@@ -35,9 +35,65 @@ pub struct WorldMasks {
     near_surface: Vec<bool>,
     /// On the back side of a true mirror and within reach of it.
     behind_mirror: Vec<bool>,
-    /// Cells of each mirror and each pane (rasterised).
-    mirror_cells: Vec<usize>,
-    window_cells: Vec<usize>,
+    /// Cells of each mirror and each pane (rasterised), each with its ties.
+    mirror_cells: Vec<SurfaceCell>,
+    window_cells: Vec<SurfaceCell>,
+}
+
+/// A cell a true surface passes through, and its ties: the 4-neighbours off
+/// the surface's own cells that it passes as near (within half a cell of
+/// their centres, as of the cell's own when it runs along the edge between
+/// them). A mirror on
+/// a cell edge (box4's x = 3.75 on 5 cm cells) is drawn in either column by
+/// a line a hundredth of a millimetre to one side, so either is the mirror.
+struct SurfaceCell {
+    cell: usize,
+    ties: Vec<usize>,
+}
+
+/// How much of a true mirror or pane a cell must hold to be counted as the
+/// surface's, metres: an end cell holding a sliver of it is occupied or not
+/// as the estimated end falls a few millimetres either way (box4's face found
+/// 4 mm short of its end left a cell holding 3 mm of it empty).
+pub const SURFACE_SLIVER_M: f64 = 0.01;
+
+/// The cells `a`-`b` passes through for at least [`SURFACE_SLIVER_M`] (the
+/// segment rasterised that far inside its ends), with their ties.
+fn surface_cells(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<SurfaceCell> {
+    let near = 0.5 * geometry.resolution + 1e-9;
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = dx.hypot(dy);
+    let (inner_a, inner_b) = if len > 4.0 * SURFACE_SLIVER_M {
+        let u = [dx / len * SURFACE_SLIVER_M, dy / len * SURFACE_SLIVER_M];
+        ([a[0] + u[0], a[1] + u[1]], [b[0] - u[0], b[1] - u[1]])
+    } else {
+        (a, b)
+    };
+    let own = raster(geometry, inner_a, inner_b);
+    own.iter()
+        .map(|&i| {
+            let (x, y) = geometry.cell_at(i);
+            let ties = [(x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)]
+                .into_iter()
+                .filter(|&c| segment_distance(a, b, geometry.center(c)) <= near)
+                .filter_map(|c| geometry.index(c))
+                .filter(|t| !own.contains(t))
+                .collect();
+            SurfaceCell { cell: i, ties }
+        })
+        .collect()
+}
+
+/// The distance from `p` to the segment `a`-`b`.
+fn segment_distance(a: Point2, b: Point2, p: Point2) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let u = if len2 > 0.0 {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - u * d[0]).hypot(p[1] - a[1] - u * d[1])
 }
 
 fn raster(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<usize> {
@@ -72,8 +128,8 @@ impl WorldMasks {
                 }
             }
             match s.material {
-                Material::Mirror => mirror_cells.extend(cells),
-                Material::Glass => window_cells.extend(cells),
+                Material::Mirror => mirror_cells.extend(surface_cells(geometry, s.from, s.to)),
+                Material::Glass => window_cells.extend(surface_cells(geometry, s.from, s.to)),
                 _ => {}
             }
         }
@@ -93,11 +149,7 @@ impl WorldMasks {
                 continue;
             }
             let side = |p: Point2| (d[0] * (p[1] - a[1]) - d[1] * (p[0] - a[0])).signum();
-            let dist = |p: Point2| {
-                let u =
-                    (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / (len * len)).clamp(0.0, 1.0);
-                (p[0] - a[0] - u * d[0]).hypot(p[1] - a[1] - u * d[1])
-            };
+            let dist = |p: Point2| segment_distance(a, b, p);
             let front: f64 = poses
                 .iter()
                 .filter(|p| dist(**p) <= reach)
@@ -136,7 +188,13 @@ impl WorldMasks {
                 phantom_cells += 1;
             }
         }
-        let count = |cells: &[usize]| cells.iter().filter(|&&i| occupied(i)).count();
+        // A surface cell counts when it or one of its ties is occupied.
+        let count = |cells: &[SurfaceCell]| {
+            cells
+                .iter()
+                .filter(|c| occupied(c.cell) || c.ties.iter().any(|&t| occupied(t)))
+                .count()
+        };
         MapQuality {
             phantom_cells,
             surface_cells_occupied,
@@ -161,5 +219,49 @@ impl WorldMasks {
         (0..before.log_odds.len())
             .filter(|&i| self.near_surface[i] && occupied(before, i) && !occupied(after, i))
             .count()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 10 x 10 cells of 5 cm from the origin.
+    fn grid() -> GridGeometry {
+        GridGeometry {
+            resolution: 0.05,
+            origin: [0.0, 0.0],
+            width: 10,
+            height: 10,
+        }
+    }
+
+    #[test]
+    fn a_surface_on_a_cell_edge_ties_the_cells_on_both_sides() {
+        let g = grid();
+        let at = |x: i64, y: i64| g.index((x, y)).unwrap();
+        // x = 0.15 is the edge between columns 2 and 3: every cell on it is
+        // tied to its neighbour across the edge, and to nothing else (the
+        // cells above and below are the surface's own, not ties).
+        let on_edge = surface_cells(&g, [0.15, 0.125], [0.15, 0.325]);
+        assert_eq!(on_edge.len(), 5);
+        for c in &on_edge {
+            let (x, y) = g.cell_at(c.cell);
+            let across = if x == 3 { at(2, y) } else { at(3, y) };
+            assert_eq!(c.ties, vec![across], "cell ({x}, {y})");
+        }
+        // Through the cells' centres (x = 0.125, column 2): no ties, a line
+        // in column 1 or 3 is a cell off.
+        let through = surface_cells(&g, [0.125, 0.125], [0.125, 0.325]);
+        assert_eq!(through.len(), 5);
+        assert!(through.iter().all(|c| c.ties.is_empty()));
+        assert!((segment_distance([0.0, 0.0], [1.0, 0.0], [2.0, 1.0]) - 2f64.sqrt()).abs() < 1e-12);
+        // A surface from y = 0.105 to 0.305 holds 0.5 cm of row 6 and 4.5 cm
+        // of row 2: row 6 is a sliver, not counted; row 2 is.
+        let rows: Vec<i64> = surface_cells(&g, [0.125, 0.105], [0.125, 0.305])
+            .iter()
+            .map(|c| g.cell_at(c.cell).1)
+            .collect();
+        assert_eq!(rows, vec![2, 3, 4, 5]);
     }
 }

@@ -4,7 +4,7 @@ use super::Params;
 use super::detector::DetectorKind;
 use crate::detect::yang_wang::YangWangCandidate;
 use crate::detect::zhu::{DetectionPoint, ZhuDetection, candidate_line, detection_points};
-use crate::detect::{Evidence, Line2, LineObservation};
+use crate::detect::{Evidence, Line2, LineObservation, ObservedEndBeams};
 use crate::geom::Point2;
 
 /// A Zhu detection with a segment as an observation: the candidate line
@@ -14,6 +14,7 @@ use crate::geom::Point2;
 /// offset uncertainty, which weighs the line as a gap's is weighed: both are
 /// one sweep's line of a mirror whose gaps also observe it, and one head-on
 /// range is no surer than a gap's registration against the wall around it.
+/// Its end beams are the rays through the segment's ends, as a gap's are.
 pub fn zhu_observation(
     d: &ZhuDetection,
     scan: &crate::record::Scan,
@@ -24,6 +25,15 @@ pub fn zhu_observation(
     let mut o = intensity_observation(&d.line, ends, hits, Evidence::Intensity, params);
     let sr = params.track.segment_sigma_rho_m;
     o.covariance[1][1] = sr * sr;
+    // Each end is where the ray from the laser through a phantom crosses Zhu's
+    // line; crossed with the track's surer line instead, and kept no farther
+    // out than seen, a segment's ends no longer carry this frame's offset
+    // error along grazing rays, and Eq. 12's farthest pair approaches the
+    // mirror's ends from inside.
+    o.end_beams = Some(ObservedEndBeams {
+        bearings: ends.map(|p| p[1].atan2(p[0])),
+        edges: ends,
+    });
     Some(o)
 }
 
@@ -179,6 +189,18 @@ mod tests {
         assert!((o.rho - 2.0).abs() < 1e-3 && o.alpha.abs() < 1e-6, "{o:?}");
         assert!((o.covariance[1][1] - 0.09).abs() < 1e-15, "{o:?}");
         assert!((o.covariance[0][0] - sa * sa).abs() < 1e-15, "{o:?}");
+        // Its end beams: the rays through its ends, which lie on the mirror's
+        // edge beams (|y| <= 0.5 at x = 2: within 14.04 deg, and within a beam
+        // of 0.5 deg of it), bounded by the ends themselves.
+        let eb = o.end_beams.expect("end beams");
+        let edge = 0.25f64.atan();
+        for k in 0..2 {
+            assert_eq!(eb.edges[k], o.ends[k]);
+            assert!((eb.bearings[k] - o.ends[k][1].atan2(o.ends[k][0])).abs() < 1e-12);
+            let b = eb.bearings[k].abs();
+            assert!(b <= edge + 1e-9 && b > edge - 0.5f64.to_radians(), "{eb:?}");
+        }
+        assert!(eb.bearings[0] * eb.bearings[1] < 0.0, "{eb:?}");
         let bare = head_on_observation(&zhu[0].detection, &scan, &params).expect("a run");
         assert_eq!(bare.evidence, Evidence::HeadOn);
         assert!((bare.covariance[1][1] - 1e-4).abs() < 1e-15, "{bare:?}");

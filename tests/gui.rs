@@ -4722,6 +4722,37 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
         printed.contains("The whole-recording run at this frame:\n"),
         "{printed}"
     );
+    // Only the detector picked: `--detector`, and no parameter file saved.
+    std::fs::remove_file(&params).unwrap();
+    h.state_mut().params.params = mirrorscope::pipeline::Params {
+        detector: mirrorscope::pipeline::DetectorKind::YangWang,
+        ..Default::default()
+    };
+    h.run();
+    wait_while(&mut h, |v| v.params.is_running());
+    h.get_by_label("Copy explain command for this frame")
+        .scroll_to_me();
+    h.run();
+    h.get_by_label("Copy explain command for this frame")
+        .click();
+    h.run();
+    let cmd = h.state().last_explain_command.clone().unwrap();
+    assert_eq!(
+        cmd,
+        format!(
+            "mirrorscope explain recordings/zhu_corridor.mcap --frame {from} --run --detector yang-wang"
+        )
+    );
+    assert!(!params.exists());
+    let printed = run_copied_explain(&cmd);
+    assert!(
+        printed
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with(", detector yang-wang"),
+        "{printed}"
+    );
 }
 
 /// Runs a copied `mirrorscope explain` command and gives what it printed.

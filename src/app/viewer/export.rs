@@ -154,7 +154,8 @@ impl Viewer {
     /// tells of `what`: a frame's story (Zhu's points, Yang & Wang's gaps,
     /// the run at the frame, as the side panel has them) or a tracked line's
     /// life (as its history lists it), with the parameters shown (saved
-    /// beside the exports when not the defaults) and the topics picked.
+    /// beside the exports when not the defaults; `--detector` when only the
+    /// detector is not) and the topics picked.
     pub fn explain_command(&mut self, what: Explained) -> Result<String, String> {
         let Some(path) = self.path.clone() else {
             return Err("this recording is not a file (simulated here): save it first".into());
@@ -183,7 +184,16 @@ impl Viewer {
             quote(&path.display().to_string())
         );
         cmd.push_str(&self.topic_flags());
-        cmd.push_str(&self.params_flag(params, &file)?);
+        // Only the detector picked: said with `--detector`, no file to save.
+        let defaults_but_detector = crate::pipeline::Params {
+            detector: params.detector,
+            ..Default::default()
+        };
+        if *params != crate::pipeline::Params::default() && *params == defaults_but_detector {
+            cmd.push_str(&format!(" --detector {}", params.detector.name()));
+        } else {
+            cmd.push_str(&self.params_flag(params, &file)?);
+        }
         Ok(cmd)
     }
 

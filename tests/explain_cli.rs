@@ -184,19 +184,7 @@ fn explain_names_the_file_and_the_problem() {
 fn explain_track_tells_a_lines_life_as_the_tracks_file_has_it() {
     let dir = std::env::temp_dir().join(format!("explain_track_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let tracks = dir.join("tracks.json");
-    let report = dir.join("report.json");
-    let o = mirrorscope(&[
-        "run",
-        "recordings/zhu_corridor.mcap",
-        "--report",
-        report.to_str().unwrap(),
-        "--tracks",
-        tracks.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", text(&o).1);
-    let t: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&tracks).unwrap()).unwrap();
+    let t = tracks_of_run(&dir, "fused");
     let line = |id: u64| {
         t["tracks"]
             .as_array()
@@ -448,6 +436,25 @@ fn explain_frames_counts_what_the_file_gives() {
     );
 }
 
+/// `run recordings/zhu_corridor.mcap --detector DETECTOR --tracks` in `dir`:
+/// the tracks file it wrote.
+fn tracks_of_run(dir: &Path, detector: &str) -> serde_json::Value {
+    let tracks = dir.join(format!("{detector}.tracks.json"));
+    let report = dir.join(format!("{detector}.json"));
+    let o = mirrorscope(&[
+        "run",
+        "recordings/zhu_corridor.mcap",
+        "--detector",
+        detector,
+        "--report",
+        report.to_str().unwrap(),
+        "--tracks",
+        tracks.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o).1);
+    serde_json::from_str(&std::fs::read_to_string(&tracks).unwrap()).unwrap()
+}
+
 /// The observations a life's "observed" lines count, and whether any names
 /// Zhu's segments.
 fn observed_in(life: &[serde_json::Value]) -> (u64, bool) {
@@ -483,22 +490,7 @@ fn explain_takes_the_detector_as_run_does() {
     let dir = std::env::temp_dir().join(format!("explain_detector_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let tracks_of = |detector: &str| {
-        let tracks = dir.join(format!("{detector}.tracks.json"));
-        let report = dir.join(format!("{detector}.json"));
-        let o = mirrorscope(&[
-            "run",
-            "recordings/zhu_corridor.mcap",
-            "--detector",
-            detector,
-            "--report",
-            report.to_str().unwrap(),
-            "--tracks",
-            tracks.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", text(&o).1);
-        let t: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&tracks).unwrap()).unwrap();
-        t["tracks"]
+        tracks_of_run(&dir, detector)["tracks"]
             .as_array()
             .unwrap()
             .iter()

@@ -4693,19 +4693,7 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
     h.state_mut().params.params.yang_wang.min_likelihood = 0.4;
     h.run();
     wait_while(&mut h, |v| v.params.is_running());
-    // Brought into the side panel's view first: below it, a click would
-    // land on the plots panel under it.
-    h.get_by_label("Copy explain command for this frame")
-        .scroll_to_me();
-    h.run();
-    h.get_by_label("Copy explain command for this frame")
-        .click();
-    h.run();
-    let cmd = h
-        .state()
-        .last_explain_command
-        .clone()
-        .expect("a copied command");
+    let cmd = copy_frame_explain(&mut h);
     let params = dir
         .path()
         .join(format!("zhu_corridor_frame{from:06}_params.toml"));
@@ -4730,13 +4718,7 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
     };
     h.run();
     wait_while(&mut h, |v| v.params.is_running());
-    h.get_by_label("Copy explain command for this frame")
-        .scroll_to_me();
-    h.run();
-    h.get_by_label("Copy explain command for this frame")
-        .click();
-    h.run();
-    let cmd = h.state().last_explain_command.clone().unwrap();
+    let cmd = copy_frame_explain(&mut h);
     assert_eq!(
         cmd,
         format!(
@@ -4753,6 +4735,21 @@ fn a_mirrors_life_is_listed_and_goes_to_its_frames() {
             .ends_with(", detector yang-wang"),
         "{printed}"
     );
+}
+
+/// Clicks the side panel's "Copy explain command for this frame" and gives
+/// the command copied. Brought into the panel's view first: below it, a
+/// click would land on the plots panel under it.
+fn copy_frame_explain(h: &mut Harness<'static, Viewer>) -> String {
+    let label = "Copy explain command for this frame";
+    h.get_by_label(label).scroll_to_me();
+    h.run();
+    h.get_by_label(label).click();
+    h.run();
+    h.state()
+        .last_explain_command
+        .clone()
+        .expect("a copied command")
 }
 
 /// Runs a copied `mirrorscope explain` command and gives what it printed.

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::geom::Point2;
+use crate::geom::{Point2, segment_distance};
 use crate::grid::{GridGeometry, GridParams, Occupancy, OccupancyGrid};
 use crate::record::{Material, Recording, World};
 
@@ -82,18 +82,6 @@ fn surface_cells(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<SurfaceCe
             SurfaceCell { cell: i, ties }
         })
         .collect()
-}
-
-/// The distance from `p` to the segment `a`-`b`.
-fn segment_distance(a: Point2, b: Point2, p: Point2) -> f64 {
-    let d = [b[0] - a[0], b[1] - a[1]];
-    let len2 = d[0] * d[0] + d[1] * d[1];
-    let u = if len2 > 0.0 {
-        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - u * d[0]).hypot(p[1] - a[1] - u * d[1])
 }
 
 fn raster(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<usize> {
@@ -255,7 +243,6 @@ mod tests {
         let through = surface_cells(&g, [0.125, 0.125], [0.125, 0.325]);
         assert_eq!(through.len(), 5);
         assert!(through.iter().all(|c| c.ties.is_empty()));
-        assert!((segment_distance([0.0, 0.0], [1.0, 0.0], [2.0, 1.0]) - 2f64.sqrt()).abs() < 1e-12);
         // A surface from y = 0.105 to 0.305 holds 0.5 cm of row 6 and 4.5 cm
         // of row 2: row 6 is a sliver, not counted; row 2 is.
         let rows: Vec<i64> = surface_cells(&g, [0.125, 0.105], [0.125, 0.305])

@@ -5,7 +5,7 @@
 //! the smallest distance over the segments that cover it.
 
 use super::tracer::{SurfaceHit, Tracer};
-use crate::geom::{Point2, normalize_angle};
+use crate::geom::{Point2, normalize_angle, segment_distance};
 
 /// Nearest hits of beams `i = 0..n` at angles `angle0 + i * increment` (map frame)
 /// from `origin`, within `max_distance`. Same answers as [`Tracer::first_hit`]
@@ -59,7 +59,7 @@ pub fn first_hits_fan_dirs(
     let full_circle = step * n as f64 >= std::f64::consts::TAU - 0.5 * step;
     for (k, [a, b]) in tracer.segments().iter().enumerate() {
         // Segments entirely beyond reach cannot be hit.
-        if seg_point_distance(*a, *b, origin) > max_distance {
+        if segment_distance(*a, *b, origin) > max_distance {
             continue;
         }
         let pa = (a[1] - origin[1]).atan2(a[0] - origin[0]);
@@ -98,17 +98,6 @@ pub fn first_hits_fan_dirs(
         .zip(dirs)
         .map(|(&(t, k), d)| (k != usize::MAX).then(|| tracer.surface_hit(k, origin, *d, t)))
         .collect()
-}
-
-fn seg_point_distance(a: Point2, b: Point2, p: Point2) -> f64 {
-    let e = [b[0] - a[0], b[1] - a[1]];
-    let len2 = e[0] * e[0] + e[1] * e[1];
-    let u = if len2 > 0.0 {
-        (((p[0] - a[0]) * e[0] + (p[1] - a[1]) * e[1]) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - u * e[0]).hypot(p[1] - a[1] - u * e[1])
 }
 
 #[cfg(test)]

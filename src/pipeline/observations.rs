@@ -22,9 +22,8 @@ pub fn zhu_observation(
 ) -> Option<LineObservation> {
     let ends = d.segment?;
     let hits = run_hits(&d.detection, scan)?;
-    let mut o = intensity_observation(&d.line, ends, hits, Evidence::Intensity, params);
     let sr = params.track.segment_sigma_rho_m;
-    o.covariance[1][1] = sr * sr;
+    let mut o = intensity_observation(&d.line, ends, hits, Evidence::Intensity, sr, params);
     // Each end is where the ray from the laser through a phantom crosses Zhu's
     // line; crossed with the track's surer line instead, and kept no farther
     // out than seen, a segment's ends no longer carry this frame's offset
@@ -43,16 +42,16 @@ fn run_hits(detection: &DetectionPoint, scan: &crate::record::Scan) -> Option<[P
 }
 
 /// `line` seen over `ends`, hit head on at `hits`, with the fused detector's
-/// intensity uncertainties.
+/// intensity angle uncertainty and offset uncertainty `sr`, metres.
 fn intensity_observation(
     line: &Line2,
     ends: [Point2; 2],
     hits: [Point2; 2],
     evidence: Evidence,
+    sr: f64,
     params: &Params,
 ) -> LineObservation {
     let sa = params.track.intensity_sigma_alpha_deg.to_radians();
-    let sr = params.track.intensity_sigma_rho_m;
     LineObservation::new(line, ends, [[sa * sa, 0.0], [0.0, sr * sr]], evidence).hit_at(hits)
 }
 
@@ -75,7 +74,8 @@ pub fn head_on_observation(
     let line = candidate_line(detection);
     let hits = run_hits(detection, scan)?;
     let ends = hits.map(|p| line.point_at(line.along(p)));
-    let mut o = intensity_observation(&line, ends, hits, Evidence::HeadOn, params);
+    let sr = params.track.intensity_sigma_rho_m;
+    let mut o = intensity_observation(&line, ends, hits, Evidence::HeadOn, sr, params);
     if detection.near_sweep_edge(scan) || detection.cut_by_surface(scan, &line, CUT_TOLERANCE_M) {
         let sa = params.track.cut_run_sigma_alpha_deg.to_radians();
         o.covariance[0][0] = sa * sa;

@@ -62,7 +62,11 @@ pub fn ui(
                             _ => text,
                         };
                         let hint = if line.kind == LifeKind::Unseen {
-                            format!("go to frame {from}: the side panel says what the detectors made of it")
+                            format!(
+                                "go to frame {from}: the side panel says what the detectors made of it \
+                                 (the explain command for this line also says what they found \
+                                 where the line lay on each of these frames)"
+                            )
                         } else {
                             format!("go to frame {from}")
                         };

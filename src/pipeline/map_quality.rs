@@ -43,9 +43,9 @@ pub struct WorldMasks {
 /// A cell a true surface passes through, and its ties: the 4-neighbours off
 /// the surface's own cells that it passes as near (within half a cell of
 /// their centres, as of the cell's own when it runs along the edge between
-/// them). A mirror on
-/// a cell edge (box4's x = 3.75 on 5 cm cells) is drawn in either column by
-/// a line a hundredth of a millimetre to one side, so either is the mirror.
+/// them). A mirror on a cell edge (box4's x = 3.75 on 5 cm cells) is drawn
+/// in either column by a line a hundredth of a millimetre to one side, so
+/// either is the mirror.
 struct SurfaceCell {
     cell: usize,
     ties: Vec<usize>,
@@ -58,7 +58,8 @@ struct SurfaceCell {
 pub const SURFACE_SLIVER_M: f64 = 0.01;
 
 /// The cells `a`-`b` passes through for at least [`SURFACE_SLIVER_M`] (the
-/// segment rasterised that far inside its ends), with their ties.
+/// segment rasterised that far inside its ends; one shorter than four
+/// slivers whole), with their ties.
 fn surface_cells(geometry: &GridGeometry, a: Point2, b: Point2) -> Vec<SurfaceCell> {
     let near = 0.5 * geometry.resolution + 1e-9;
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);

@@ -394,8 +394,9 @@ impl MirrorTrack {
     ) {
         let observed = align(&self.state, z);
         let (state, nis) = update_about(&self.state, &observed, self.centre());
-        // The crossings stay between the gap's edges (a beam by an edge may have
-        // met the line beside the mirror). Of the crossing and the observed end,
+        // The crossings stay between the observation's bounding points (a gap's
+        // edges, a Zhu segment's own ends: a beam by an edge may have met the
+        // line beside the mirror). Of the crossing and the observed end,
         // the one less far out is kept: both are the same beam met by a line
         // with some offset error, which a grazing beam turns into a large shift
         // along it, and Eq. 12's farthest pair would keep the worst shift.
